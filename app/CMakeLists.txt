@@ -1,0 +1,12 @@
+# gdch: the command-line tool.
+add_library(gdch_cli STATIC
+  cli/arguments.cpp
+  cli/scenario_loading.cpp
+  cli/verb_new.cpp
+  cli/verb_validate.cpp
+  cli/verb_tree.cpp
+)
+target_link_libraries(gdch_cli PUBLIC gdch_core)
+
+add_executable(gdch cli/main.cpp)
+target_link_libraries(gdch PRIVATE gdch_cli)

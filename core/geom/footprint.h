@@ -1,0 +1,31 @@
+// Vehicle footprints (oriented rectangles) and the distance gap between them.
+#pragma once
+
+#include <array>
+
+#include "core/geom/vec2.h"
+
+namespace gdch {
+
+/// A vehicle footprint: a rectangle centred on `centre` [m], its long side along
+/// `heading_rad`, of full `length_m` x `width_m`.
+struct Footprint {
+  Vec2 centre = Vec2::Zero();
+  double heading_rad = 0.0;
+  double length_m = 4.5;
+  double width_m = 1.8;
+
+  /// Corners in the world frame [m]: front-left, rear-left, rear-right, front-right.
+  std::array<Vec2, 4> Corners() const;
+  /// Radius of the circumscribed circle [m].
+  double CircumRadius() const;
+};
+
+/// Euclidean distance between two footprints [m]: 0 when they touch or overlap, otherwise
+/// the smallest distance between their boundaries. Exact for oriented rectangles.
+double FootprintGap(const Footprint& a, const Footprint& b);
+
+/// True when the two footprints overlap or touch (separating-axis test).
+bool FootprintsOverlap(const Footprint& a, const Footprint& b);
+
+}  // namespace gdch

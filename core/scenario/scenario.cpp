@@ -1,0 +1,42 @@
+#include "core/scenario/scenario.h"
+
+namespace gdch {
+
+const VehicleDef* Scenario::FindVehicle(int id) const {
+  for (const VehicleDef& v : vehicles)
+    if (v.id == id) return &v;
+  return nullptr;
+}
+
+const char* ManeuverName(Maneuver m) { return m == Maneuver::kWait ? "wait" : "proceed"; }
+
+const char* SafetyPresetName(SafetyPreset p) {
+  return p == SafetyPreset::kLogistic ? "logistic" : "authors_erf";
+}
+
+const char* AggregationName(Aggregation a) {
+  return a == Aggregation::kLexicographic ? "lexicographic" : "threshold_scalar";
+}
+
+const char* SuccessKindName(SuccessKind k) {
+  switch (k) {
+    case SuccessKind::kNone: return "none";
+    case SuccessKind::kIntersectionClearance: return "intersection_clearance";
+    case SuccessKind::kMergeBeforeIntersection: return "merge_before_intersection";
+    case SuccessKind::kParkingPullout: return "parking_pullout";
+  }
+  return "none";
+}
+
+const std::vector<std::string>& KnownModelNames() {
+  static const std::vector<std::string> names = {"maxmax", "maxmin", "ac",   "nac",  "l1",
+                                                 "qlk",    "spne",   "sspe", "mspe", "robust"};
+  return names;
+}
+
+TrajectoryCounts DefaultTrajectoryCounts(int vehicle_count) {
+  if (vehicle_count >= 3) return {2, 3};
+  return {4, 4};
+}
+
+}  // namespace gdch

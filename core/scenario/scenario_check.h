@@ -1,0 +1,15 @@
+// Semantic checks of a scenario beyond the types and ranges of single values.
+#pragma once
+
+#include "core/scenario/scenario.h"
+
+namespace gdch {
+
+/// Checks cross references (unique ids; vehicles' paths, paths' lanes, the success
+/// predicate's vehicles, box and lane; observed vehicles), geometry (degenerate lanes and
+/// paths, initial positions on their paths, vehicles overlapping at the start), timing
+/// (dt_p divides dt_h, the sample step divides dt_p, normal limits within the maximal ones)
+/// and sweep fields. Throws InputError at the JSON pointer of the first problem found.
+void CheckScenario(const Scenario& scenario);
+
+}  // namespace gdch

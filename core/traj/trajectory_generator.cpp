@@ -1,0 +1,164 @@
+#include "core/traj/trajectory_generator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gdch {
+namespace {
+
+constexpr double kEps = 1e-9;
+// the weakest peak deceleration a wait trajectory uses [m/s^2]
+constexpr double kGentlestDecel = 0.05;
+
+double StopDistance(const VehicleState& x, double accel, double jerk) {
+  return SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, 0.0, accel, jerk).transient_distance_m();
+}
+
+// the weakest stop (within one jerk style) that comes to rest within `distance` [m]
+SpeedProfile StopWithin(const VehicleState& x, double distance, double max_accel, double jerk) {
+  double lo = kGentlestDecel, hi = max_accel;
+  if (StopDistance(x, lo, jerk) <= distance) return SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, 0.0, lo, jerk);
+  // invariant: a peak of `hi` stops within the distance, `lo` does not
+  for (int it = 0; it < 60 && hi - lo > 1e-7; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (StopDistance(x, mid, jerk) <= distance)
+      hi = mid;
+    else
+      lo = mid;
+  }
+  return SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, 0.0, hi, jerk);
+}
+
+// the stop profile of a wait trajectory at rest within `distance`: normal style if it can
+SpeedProfile StopProfile(const VehicleState& x, double distance, const KinematicLimits& lim) {
+  if (StopDistance(x, lim.normal_accel_mps2, lim.normal_jerk_mps3) <= distance + kEps)
+    return StopWithin(x, distance, lim.normal_accel_mps2, lim.normal_jerk_mps3);
+  return StopWithin(x, distance, lim.max_accel_mps2, lim.max_jerk_mps3);
+}
+
+// checks every limit over the span and fills the trajectory; false when infeasible
+bool Realise(const TrajectoryRequest& rq, Maneuver maneuver, double target, const SpeedProfile& profile,
+             Trajectory* out) {
+  const KinematicLimits& lim = rq.limits;
+  if (profile.min_speed_mps() < -1e-6) return false;
+  if (profile.max_speed_mps() > lim.max_speed_mps + kEps) return false;
+  if (profile.peak_abs_accel_mps2() > lim.max_accel_mps2 + 1e-6) return false;
+  if (profile.peak_abs_jerk_mps3() > lim.max_jerk_mps3 + 1e-6) return false;
+
+  // lateral acceleration v^2 |kappa| over the whole profile and at least the horizon
+  const double span = std::max(profile.transient_duration_s(), rq.dt_h_s);
+  double peak_lat = 0.0;
+  const int n = static_cast<int>(std::ceil(span / rq.sample_dt_s - 1e-9));
+  for (int k = 0; k <= n; ++k) {
+    const LongitudinalState st = profile.At(k * rq.sample_dt_s);
+    const double kappa = std::abs(rq.path->PoseAt(rq.state.s_m + st.s_m).curvature_per_m);
+    peak_lat = std::max(peak_lat, st.v_mps * st.v_mps * kappa);
+  }
+  if (peak_lat > lim.max_lat_accel_mps2 + kEps) return false;
+
+  Trajectory& t = *out;
+  t.maneuver = maneuver;
+  t.target_speed_mps = target;
+  t.profile = profile;
+  t.s_start_m = rq.state.s_m;
+  t.s_transient_end_m = rq.state.s_m + profile.transient_distance_m();
+  t.peak_lat_accel_mps2 = peak_lat;
+  t.aggressive = profile.peak_abs_accel_mps2() > lim.normal_accel_mps2 + 1e-6 ||
+                 profile.peak_abs_jerk_mps3() > lim.normal_jerk_mps3 + 1e-6 || peak_lat > lim.normal_lat_accel_mps2 + kEps;
+  const int steps = static_cast<int>(std::lround(rq.dt_p_s / rq.sample_dt_s));
+  t.step = SampleTrajectory(*rq.path, profile, rq.state.s_m, 0.0, rq.sample_dt_s, steps);
+  return true;
+}
+
+// true when `t` lies within the tolerance of an earlier trajectory of the same maneuver
+bool NearDuplicate(const std::vector<Trajectory>& kept, const Trajectory& t, double tolerance) {
+  if (tolerance <= 0.0) return false;
+  for (const Trajectory& k : kept) {
+    if (k.maneuver != t.maneuver) continue;
+    double worst = 0.0;
+    for (size_t i = 0; i < t.step.size(); ++i) worst = std::max(worst, std::abs(k.step[i].s_m - t.step[i].s_m));
+    if (worst <= tolerance) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<TrajectorySample> SampleTrajectory(const Path& path, const SpeedProfile& profile, double s_start_m,
+                                               double t0_s, double sample_dt_s, int count) {
+  std::vector<TrajectorySample> out;
+  out.reserve(count);
+  for (int k = 1; k <= count; ++k) {
+    const double t = t0_s + k * sample_dt_s;
+    const LongitudinalState st = profile.At(t);
+    const PathPose pose = path.PoseAt(s_start_m + st.s_m);
+    out.push_back({t, s_start_m + st.s_m, st.v_mps, st.a_mps2, pose.position.x(), pose.position.y(), pose.heading_rad});
+  }
+  return out;
+}
+
+std::vector<Trajectory> GenerateTrajectories(const TrajectoryRequest& rq, GenerationReport* report) {
+  GenerationReport local;
+  GenerationReport& rep = report ? *report : local;
+  std::vector<Trajectory> out;
+  const KinematicLimits& lim = rq.limits;
+  const VehicleState& x = rq.state;
+  const bool at_rest = x.v_mps < 0.05 && std::abs(x.a_mps2) < 0.05;
+
+  auto consider = [&](Maneuver m, double target, const SpeedProfile& profile, const SpeedProfile* fallback) {
+    ++rep.candidates;
+    Trajectory t;
+    if (!Realise(rq, m, target, profile, &t) && !(fallback && Realise(rq, m, target, *fallback, &t))) {
+      ++rep.dropped_infeasible;
+      return;
+    }
+    if (NearDuplicate(out, t, rq.merge_tolerance_m)) {
+      ++rep.dropped_merged;
+      return;
+    }
+    out.push_back(std::move(t));
+  };
+
+  // wait: come to rest, the gentlest at the stop point (or the far end of the stop window)
+  if (rq.counts.wait > 0) {
+    if (at_rest) {
+      consider(Maneuver::kWait, 0.0, SpeedProfile(0.0, 0.0, {}, /*stop_at_zero=*/true), nullptr);
+    } else {
+      const double d_min = StopDistance(x, lim.max_accel_mps2, lim.max_jerk_mps3);
+      // the far end of the window: the stop point when it can be reached, else past d_min
+      const bool stop_reachable = rq.stop_centre_s_m && *rq.stop_centre_s_m - x.s_m >= d_min;
+      const double d_hi = stop_reachable ? *rq.stop_centre_s_m - x.s_m : d_min + rq.stop_window_m;
+      const double d_lo = std::max(d_min, d_hi - rq.stop_window_m);
+      const int w = rq.counts.wait;
+      for (int k = 0; k < w; ++k) {
+        const double d = w == 1 ? d_hi : d_hi - (d_hi - d_lo) * k / (w - 1);
+        consider(Maneuver::kWait, 0.0, StopProfile(x, d, lim), nullptr);
+      }
+    }
+  }
+
+  // proceed: target speeds spread over the path's range, the nearest one snapped to v0
+  if (rq.counts.proceed > 0) {
+    const double lo = std::max(0.0, rq.proceed_speeds.min_mps);
+    const double hi = std::min(rq.proceed_speeds.max_mps, lim.max_speed_mps);
+    if (hi >= lo) {
+      const int p = rq.counts.proceed;
+      std::vector<double> targets;
+      for (int k = 0; k < p; ++k) targets.push_back(p == 1 ? std::clamp(x.v_mps, lo, hi) : lo + (hi - lo) * k / (p - 1));
+      if (p > 1 && x.v_mps >= lo && x.v_mps <= hi) {
+        size_t nearest = 0;
+        for (size_t k = 1; k < targets.size(); ++k)
+          if (std::abs(targets[k] - x.v_mps) < std::abs(targets[nearest] - x.v_mps)) nearest = k;
+        targets[nearest] = x.v_mps;
+      }
+      for (double vt : targets) {
+        const SpeedProfile normal = SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, vt, lim.normal_accel_mps2, lim.normal_jerk_mps3);
+        const SpeedProfile strong = SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, vt, lim.max_accel_mps2, lim.max_jerk_mps3);
+        consider(Maneuver::kProceed, vt, normal, &strong);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace gdch

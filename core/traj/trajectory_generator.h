@@ -1,0 +1,57 @@
+// Generation of wait and proceed trajectory sets at a node (SPEC section 1).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/geom/path.h"
+#include "core/scenario/scenario.h"
+#include "core/traj/trajectory.h"
+
+namespace gdch {
+
+/// A vehicle's longitudinal state at a node: arc position [m], speed [m/s], acceleration
+/// [m/s^2].
+struct VehicleState {
+  double s_m = 0.0;
+  double v_mps = 0.0;
+  double a_mps2 = 0.0;
+};
+
+/// What the generator needs to know about the vehicle and the game.
+struct TrajectoryRequest {
+  const Path* path = nullptr;
+  VehicleState state;
+  /// Centre position where wait trajectories must be at rest, if a stop point lies ahead [m].
+  std::optional<double> stop_centre_s_m;
+  SpeedRange proceed_speeds;
+  TrajectoryCounts counts;
+  KinematicLimits limits;
+  double dt_p_s = 2.0;
+  double dt_h_s = 6.0;
+  double sample_dt_s = 0.1;
+  double stop_window_m = 10.0;
+  double merge_tolerance_m = 0.0;
+};
+
+/// Why candidates were dropped, for diagnostics (`gdch tree`).
+struct GenerationReport {
+  int candidates = 0;
+  int dropped_infeasible = 0;
+  int dropped_merged = 0;
+};
+
+/// The trajectory set T_i(X) of a vehicle at a node: up to counts.wait wait trajectories
+/// (stops spread over the stop window, the gentlest stopping at the stop point) followed by up
+/// to counts.proceed proceed trajectories (target speeds spread over the proceed range, the
+/// nearest snapped to the current speed). Every kinematic limit is checked over the profile
+/// until max(transient end, dt_h); infeasible candidates are dropped, never clipped. A
+/// vehicle at rest has a single wait trajectory (it stays at rest).
+std::vector<Trajectory> GenerateTrajectories(const TrajectoryRequest& request, GenerationReport* report = nullptr);
+
+/// Samples `trajectory` at t = t0 + k * sample_dt for k = 1..count (positions from the path;
+/// beyond the profile's transient the final speed holds).
+std::vector<TrajectorySample> SampleTrajectory(const Path& path, const SpeedProfile& profile, double s_start_m,
+                                               double t0_s, double sample_dt_s, int count);
+
+}  // namespace gdch

@@ -1,0 +1,330 @@
+// [SECTION] index
+// - construction and budget
+// - pair tables: footprint gaps computed once per pair of trajectories
+// - edges: per-edge safety from the pair tables
+// - accessors
+#include "core/tree/game_tree.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "core/base/input_error.h"
+#include "core/geom/footprint.h"
+#include "core/utility/combined_utility.h"
+
+namespace gdch {
+namespace {
+
+int PairIndex(int i, int j, int n) {
+  if (i > j) std::swap(i, j);
+  // pairs (0,1), (0,2), ..., (0,n-1), (1,2), ...
+  return i * n - i * (i + 1) / 2 + (j - i - 1);
+}
+
+struct GapResult {
+  double gap = std::numeric_limits<double>::infinity();
+  double centre = std::numeric_limits<double>::infinity();
+};
+
+// smallest footprint gap and centre distance over paired samples; the exact rectangle
+// distance is skipped at samples whose circle bound cannot beat the best gap so far
+GapResult MinGapOverSamples(const std::vector<TrajectorySample>& a, const VehicleDef& va,
+                            const std::vector<TrajectorySample>& b, const VehicleDef& vb) {
+  GapResult r;
+  const size_t n = std::min(a.size(), b.size());
+  const double radii = 0.5 * std::hypot(va.length_m, va.width_m) + 0.5 * std::hypot(vb.length_m, vb.width_m);
+  size_t closest = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const double dc = std::hypot(a[k].x_m - b[k].x_m, a[k].y_m - b[k].y_m);
+    if (dc < r.centre) {
+      r.centre = dc;
+      closest = k;
+    }
+  }
+  auto exact = [&](size_t k) {
+    const Footprint fa{Vec2(a[k].x_m, a[k].y_m), a[k].heading_rad, va.length_m, va.width_m};
+    const Footprint fb{Vec2(b[k].x_m, b[k].y_m), b[k].heading_rad, vb.length_m, vb.width_m};
+    return FootprintGap(fa, fb);
+  };
+  if (n == 0) return r;
+  r.gap = exact(closest);
+  for (size_t k = 0; k < n && r.gap > 0.0; ++k) {
+    if (k == closest) continue;
+    const double lower = std::hypot(a[k].x_m - b[k].x_m, a[k].y_m - b[k].y_m) - radii;
+    if (lower >= r.gap) continue;
+    r.gap = std::min(r.gap, exact(k));
+  }
+  return r;
+}
+
+}  // namespace
+
+// [SECTION] construction and budget
+
+GameTree::GameTree(const Scenario& scenario)
+    : scenario_(scenario),
+      world_(scenario.road),
+      game_(scenario.game),
+      safety_(scenario.game.safety, scenario.game.crash_gap_m) {
+  const auto t0 = std::chrono::steady_clock::now();
+  levels_ = static_cast<int>(std::lround(game_.dt_h_s / game_.dt_p_s));
+  const int n = static_cast<int>(scenario_.vehicles.size());
+  const double budget_bytes = game_.memory_budget_mib * 1024.0 * 1024.0;
+
+  // the vehicles' own lattices are small (sum over levels of per-node counts to the level);
+  // they give the exact size of the joint tree before it is expanded
+  const long max_traj = static_cast<long>(std::min(budget_bytes / 1200.0, 5e7));
+  for (int i = 0; i < n; ++i) lattices_.emplace_back(world_, scenario_.vehicles[i], game_, levels_, max_traj);
+
+  for (int i = 0; i < n; ++i) {
+    if (lattices_[i].nodes()[0].trajectory_count == 0) {
+      const GenerationReport& r = lattices_[i].report();
+      throw InputError("/vehicles/" + std::to_string(i),
+                       "vehicle " + std::to_string(scenario_.vehicles[i].id) + " has no feasible trajectory at the start (" +
+                           std::to_string(r.dropped_infeasible) +
+                           " candidates all violate the kinematic limits); lower its speed or acceleration, or relax game.limits");
+    }
+  }
+
+  // exact counts from the lattices
+  TreeSizeEstimate exact;
+  exact.exact = true;
+  exact.levels = levels_;
+  std::vector<std::vector<double>> traj(n, std::vector<double>(levels_));
+  for (int k = 0; k < levels_; ++k) {
+    double nodes = 1.0, edges = 1.0;
+    for (int i = 0; i < n; ++i) {
+      traj[i][k] = lattices_[i].level_trajectory_count(k);
+      nodes *= lattices_[i].level_node_count(k);
+      edges *= traj[i][k];
+    }
+    exact.nodes_per_level.push_back(nodes);
+    exact.edges_per_level.push_back(edges);
+    exact.total_edges += edges;
+  }
+  exact.bytes = TreeBytes(n, exact.edges_per_level, traj);
+  estimate_ = exact;
+  if (exact.bytes > budget_bytes) throw ResourceError(exact.RefusalMessage(game_.memory_budget_mib));
+
+  // node numbering and edge offsets
+  node_count_.resize(levels_);
+  edge_count_.resize(levels_);
+  edge_begin_.resize(levels_);
+  std::vector<int> members(n);
+  for (int k = 0; k < levels_; ++k) {
+    node_count_[k] = static_cast<int64_t>(exact.nodes_per_level[k]);
+    edge_begin_[k].resize(node_count_[k] + 1);
+    int64_t offset = 0;
+    for (int64_t node = 0; node < node_count_[k]; ++node) {
+      edge_begin_[k][node] = offset;
+      NodeMembers(k, node, members.data());
+      int64_t actions = 1;
+      for (int i = 0; i < n; ++i) actions *= lattices_[i].nodes()[members[i]].trajectory_count;
+      offset += actions;
+    }
+    edge_begin_[k][node_count_[k]] = offset;
+    edge_count_[k] = offset;
+  }
+
+  // progress per trajectory, normalised by the path's length share of one step
+  progress_.resize(n);
+  continuation_progress_.resize(n);
+  const double step_share = game_.dt_p_s / game_.dt_h_s;
+  for (int i = 0; i < n; ++i) {
+    const VehicleLattice& lat = lattices_[i];
+    const double length = ProgressLength(world_.road().paths[lat.path_index()], game_.progress);
+    for (const Trajectory& t : lat.trajectories()) progress_[i].push_back(static_cast<float>(ProgressUtility(t.step_length_m(), length * step_share)));
+    const int last = levels_ - 1;
+    for (int t = lat.level_trajectory_begin(last); t < lat.level_trajectory_begin(last) + lat.level_trajectory_count(last); ++t) {
+      const auto& c = lat.continuation(t);
+      const double covered = c.empty() ? 0.0 : c.back().s_m - lat.trajectories()[t].end().s_m;
+      continuation_progress_[i].push_back(static_cast<float>(ProgressUtility(covered, length)));
+    }
+  }
+
+  BuildPairTables();
+  BuildEdges();
+  build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// [SECTION] pair tables: footprint gaps computed once per pair of trajectories
+
+void GameTree::BuildPairTables() {
+  const int n = vehicle_count();
+  const bool centre = safety_.distance_kind() == SafetyDistance::kCentreDistance;
+  pair_tables_.assign(levels_, std::vector<PairTable>(n * (n - 1) / 2));
+  continuation_tables_.assign(n * (n - 1) / 2, PairTable{});
+  for (int k = 0; k < levels_; ++k) {
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        const VehicleLattice& li = lattices_[i];
+        const VehicleLattice& lj = lattices_[j];
+        const VehicleDef& vi = scenario_.vehicles[i];
+        const VehicleDef& vj = scenario_.vehicles[j];
+        const int bi = li.level_trajectory_begin(k), bj = lj.level_trajectory_begin(k);
+        const bool last = k + 1 == levels_;
+        PairTable& table = pair_tables_[k][PairIndex(i, j, n)];
+        PairTable& cont = continuation_tables_[PairIndex(i, j, n)];
+        table.rows = li.level_trajectory_count(k);
+        table.cols = lj.level_trajectory_count(k);
+        table.gap.resize(size_t(table.rows) * table.cols);
+        table.value.resize(table.gap.size());
+        if (last) {
+          cont.rows = table.rows;
+          cont.cols = table.cols;
+          cont.gap.resize(table.gap.size());
+          cont.value.resize(table.gap.size());
+        }
+        for (int a = 0; a < table.rows; ++a) {
+          for (int b = 0; b < table.cols; ++b) {
+            const size_t cell = size_t(a) * table.cols + b;
+            const GapResult g = MinGapOverSamples(li.trajectories()[bi + a].step, vi, lj.trajectories()[bj + b].step, vj);
+            table.gap[cell] = static_cast<float>(g.gap);
+            table.value[cell] = static_cast<float>(safety_(centre ? g.centre : g.gap));
+            if (last) {
+              const GapResult c = MinGapOverSamples(li.continuation(bi + a), vi, lj.continuation(bj + b), vj);
+              cont.gap[cell] = static_cast<float>(c.gap);
+              cont.value[cell] = static_cast<float>(safety_(centre ? c.centre : c.gap));
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+// [SECTION] edges: per-edge safety from the pair tables
+
+void GameTree::BuildEdges() {
+  const int n = vehicle_count();
+  safety_edges_.resize(levels_);
+  std::vector<int> members(n), traj(n), local(n), first(n), count(n);
+  for (int k = 0; k < levels_; ++k) {
+    const bool last = k + 1 == levels_;
+    safety_edges_[k].assign(size_t(edge_count_[k]) * n, 1.0f);
+    if (last) continuation_safety_.assign(size_t(edge_count_[k]) * n, 1.0f);
+    for (int64_t node = 0; node < node_count_[k]; ++node) {
+      NodeMembers(k, node, members.data());
+      bool empty = false;
+      for (int i = 0; i < n; ++i) {
+        const LatticeNode& ln = lattices_[i].nodes()[members[i]];
+        first[i] = ln.first_trajectory - lattices_[i].level_trajectory_begin(k);
+        count[i] = ln.trajectory_count;
+        local[i] = 0;
+        empty |= count[i] == 0;
+      }
+      if (empty) continue;
+      // odometer over the joint actions, vehicle n-1 fastest
+      for (int64_t e = edge_begin_[k][node]; e < edge_begin_[k][node + 1]; ++e) {
+        for (int i = 0; i < n; ++i) traj[i] = first[i] + local[i];
+        float* out = &safety_edges_[k][size_t(e) * n];
+        float* cont = last ? &continuation_safety_[size_t(e) * n] : nullptr;
+        for (int i = 0; i < n; ++i) {
+          for (int j = i + 1; j < n; ++j) {
+            const PairTable& t = pair_tables_[k][PairIndex(i, j, n)];
+            const float v = t.value[size_t(traj[i]) * t.cols + traj[j]];
+            out[i] = std::min(out[i], v);
+            out[j] = std::min(out[j], v);
+            if (cont) {
+              const PairTable& c = continuation_tables_[PairIndex(i, j, n)];
+              const float cv = c.value[size_t(traj[i]) * c.cols + traj[j]];
+              cont[i] = std::min(cont[i], cv);
+              cont[j] = std::min(cont[j], cv);
+            }
+          }
+        }
+        for (int i = n - 1; i >= 0; --i) {
+          if (++local[i] < count[i]) break;
+          local[i] = 0;
+        }
+      }
+    }
+  }
+}
+
+// [SECTION] accessors
+
+void GameTree::NodeMembers(int level, int64_t node, int* out) const {
+  for (int i = vehicle_count() - 1; i >= 0; --i) {
+    const int c = lattices_[i].level_node_count(level);
+    out[i] = lattices_[i].level_node_begin(level) + static_cast<int>(node % c);
+    node /= c;
+  }
+}
+
+int64_t GameTree::NodeOf(int level, const int* lattice_nodes) const {
+  int64_t node = 0;
+  for (int i = 0; i < vehicle_count(); ++i)
+    node = node * lattices_[i].level_node_count(level) + (lattice_nodes[i] - lattices_[i].level_node_begin(level));
+  return node;
+}
+
+void GameTree::ActionMembers(int level, int64_t node, int64_t action, int* out) const {
+  std::vector<int> members(vehicle_count());
+  NodeMembers(level, node, members.data());
+  for (int i = vehicle_count() - 1; i >= 0; --i) {
+    const LatticeNode& ln = lattices_[i].nodes()[members[i]];
+    out[i] = ln.first_trajectory + static_cast<int>(action % ln.trajectory_count);
+    action /= ln.trajectory_count;
+  }
+}
+
+int64_t GameTree::Child(int level, int64_t node, int64_t action) const {
+  std::vector<int> traj(vehicle_count()), child(vehicle_count());
+  ActionMembers(level, node, action, traj.data());
+  for (int i = 0; i < vehicle_count(); ++i) child[i] = lattices_[i].child_of(traj[i]);
+  return NodeOf(level + 1, child.data());
+}
+
+const GameTree::PairTable& GameTree::Table(int level, int i, int j) const {
+  return pair_tables_[level][PairIndex(i, j, vehicle_count())];
+}
+
+float GameTree::PairGap(int level, int i, int j, int ti, int tj) const {
+  const PairTable& t = Table(level, i, j);
+  int a = ti - lattices_[i].level_trajectory_begin(level);
+  int b = tj - lattices_[j].level_trajectory_begin(level);
+  if (i > j) std::swap(a, b);
+  return t.gap[size_t(a) * t.cols + b];
+}
+
+float GameTree::PairContinuationGap(int i, int j, int ti, int tj) const {
+  const PairTable& t = continuation_tables_[PairIndex(i, j, vehicle_count())];
+  int a = ti - lattices_[i].level_trajectory_begin(levels_ - 1);
+  int b = tj - lattices_[j].level_trajectory_begin(levels_ - 1);
+  if (i > j) std::swap(a, b);
+  return t.gap[size_t(a) * t.cols + b];
+}
+
+float GameTree::EdgeMinGap(int level, int64_t node, int64_t action) const {
+  std::vector<int> traj(vehicle_count());
+  ActionMembers(level, node, action, traj.data());
+  float best = std::numeric_limits<float>::infinity();
+  for (int i = 0; i < vehicle_count(); ++i)
+    for (int j = i + 1; j < vehicle_count(); ++j) best = std::min(best, PairGap(level, i, j, traj[i], traj[j]));
+  return best;
+}
+
+float GameTree::continuation_progress(int vehicle, int trajectory) const {
+  return continuation_progress_[vehicle][trajectory - lattices_[vehicle].level_trajectory_begin(levels_ - 1)];
+}
+
+size_t GameTree::memory_bytes() const {
+  size_t bytes = 0;
+  for (const auto& v : safety_edges_) bytes += v.size() * sizeof(float);
+  bytes += continuation_safety_.size() * sizeof(float);
+  for (const auto& level : pair_tables_)
+    for (const PairTable& t : level) bytes += (t.gap.size() + t.value.size()) * sizeof(float);
+  for (const PairTable& t : continuation_tables_) bytes += (t.gap.size() + t.value.size()) * sizeof(float);
+  for (const auto& e : edge_begin_) bytes += e.size() * sizeof(int64_t);
+  for (const VehicleLattice& l : lattices_) {
+    for (const Trajectory& t : l.trajectories())
+      bytes += sizeof(Trajectory) + t.step.size() * sizeof(TrajectorySample) + t.profile.segments().size() * 64;
+    bytes += l.nodes().size() * sizeof(LatticeNode);
+  }
+  return bytes;
+}
+
+}  // namespace gdch

@@ -1,0 +1,109 @@
+// The game tree of N vehicles with its raw (type-independent) utilities.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/scenario/scenario.h"
+#include "core/scenario/world.h"
+#include "core/tree/tree_budget.h"
+#include "core/tree/vehicle_lattice.h"
+#include "core/utility/safety_curve.h"
+
+namespace gdch {
+
+/// The game tree. Decision levels k = 0..levels()-1 at t = k dt_p. A joint node of level k
+/// is one lattice node per vehicle; its joint actions are the product of the vehicles'
+/// trajectory sets there (vehicle 0 most significant). Raw utilities are computed once:
+/// pairwise footprint gaps per level (tables over the vehicles' level-k trajectories), and from
+/// them each edge's safety u_s per vehicle (against the nearest other vehicle); progress per
+/// trajectory; for the last level, the continuation's safety and progress. Solving for any
+/// type combination reads these arrays and never recomputes geometry.
+///
+/// Joint nodes of level k are numbered in mixed radix over the vehicles' level-k lattice
+/// nodes; edges of level k are numbered consecutively, node by node.
+class GameTree {
+ public:
+  /// Builds the tree for a checked scenario (CheckScenario). Throws ResourceError when the
+  /// estimate (EstimateTreeSize) exceeds game.memory_budget_mib, and InputError at
+  /// /vehicles/K when a vehicle has no feasible trajectory at the root.
+  explicit GameTree(const Scenario& scenario);
+
+  const Scenario& scenario() const { return scenario_; }
+  const World& world() const { return world_; }
+  int vehicle_count() const { return static_cast<int>(lattices_.size()); }
+  int levels() const { return levels_; }
+  const VehicleLattice& lattice(int vehicle_index) const { return lattices_[vehicle_index]; }
+  const SafetyCurve& safety_curve() const { return safety_; }
+
+  /// Number of joint nodes and joint actions (edges) at a level.
+  int64_t node_count(int level) const { return node_count_[level]; }
+  int64_t edge_count(int level) const { return edge_count_[level]; }
+  /// First edge of a joint node and its number of joint actions.
+  int64_t edge_begin(int level, int64_t node) const { return edge_begin_[level][node]; }
+  int64_t action_count(int level, int64_t node) const {
+    return edge_begin_[level][node + 1] - edge_begin_[level][node];
+  }
+  /// The vehicles' lattice nodes of a joint node (lattice-wide indices).
+  void NodeMembers(int level, int64_t node, int* lattice_nodes) const;
+  /// The vehicles' trajectories (lattice-wide indices) of joint action `action` at a node.
+  void ActionMembers(int level, int64_t node, int64_t action, int* trajectories) const;
+  /// The joint node of level+1 reached by a joint action (level < levels() - 1).
+  int64_t Child(int level, int64_t node, int64_t action) const;
+  /// Joint node of level k holding these lattice nodes.
+  int64_t NodeOf(int level, const int* lattice_nodes) const;
+
+  /// Step safety of vehicle i on an edge of a level, in [-1, 1].
+  float safety(int level, int64_t edge, int vehicle) const {
+    return safety_edges_[level][edge * vehicle_count() + vehicle];
+  }
+  /// Safety of vehicle i over the continuation of a last-level edge, in [-1, 1].
+  float continuation_safety(int64_t edge, int vehicle) const {
+    return continuation_safety_[edge * vehicle_count() + vehicle];
+  }
+  /// Step progress of a trajectory of vehicle i, and (last level) its continuation's, in [0, 1].
+  float progress(int vehicle, int trajectory) const { return progress_[vehicle][trajectory]; }
+  float continuation_progress(int vehicle, int trajectory) const;
+  /// Smallest footprint gap between vehicles i and j over an edge's step [m] (i != j).
+  float PairGap(int level, int i, int j, int trajectory_i, int trajectory_j) const;
+  /// Smallest footprint gap over the continuation of a last-level pair [m].
+  float PairContinuationGap(int i, int j, int trajectory_i, int trajectory_j) const;
+  /// Smallest footprint gap over all pairs of an edge [m] (infinity for one vehicle).
+  float EdgeMinGap(int level, int64_t node, int64_t action) const;
+
+  /// The size estimate the builder checked against the budget, and measured build figures.
+  const TreeSizeEstimate& estimate() const { return estimate_; }
+  double build_seconds() const { return build_seconds_; }
+  /// Bytes held by the tree's arrays.
+  size_t memory_bytes() const;
+
+ private:
+  struct PairTable {
+    int rows = 0, cols = 0;
+    std::vector<float> gap;    // footprint gap [m]
+    std::vector<float> value;  // u_s of the pair
+  };
+  const PairTable& Table(int level, int i, int j) const;
+  void BuildPairTables();
+  void BuildEdges();
+
+  Scenario scenario_;
+  World world_;
+  GameSettings game_;
+  SafetyCurve safety_;
+  int levels_ = 0;
+  std::vector<VehicleLattice> lattices_;
+  std::vector<int64_t> node_count_, edge_count_;
+  std::vector<std::vector<int64_t>> edge_begin_;  // per level, node_count + 1 entries
+  std::vector<std::vector<PairTable>> pair_tables_;  // [level][pair]
+  std::vector<PairTable> continuation_tables_;       // [pair], last level
+  std::vector<std::vector<float>> safety_edges_;     // [level][edge * N + i]
+  std::vector<float> continuation_safety_;           // [edge * N + i], last level
+  std::vector<std::vector<float>> progress_;         // [vehicle][trajectory]
+  std::vector<std::vector<float>> continuation_progress_;  // [vehicle][last-level trajectory]
+  TreeSizeEstimate estimate_;
+  double build_seconds_ = 0.0;
+};
+
+}  // namespace gdch

@@ -1,0 +1,68 @@
+#include "core/tree/vehicle_lattice.h"
+
+#include <cmath>
+
+#include "core/base/input_error.h"
+
+namespace gdch {
+
+VehicleLattice::VehicleLattice(const World& world, const VehicleDef& v, const GameSettings& game, int levels,
+                               long max_trajectories) {
+  path_index_ = world.PathIndex(v.path);
+  const PathDef& def = world.road().paths[path_index_];
+  TrajectoryRequest rq;
+  rq.path = &world.path(path_index_);
+  rq.proceed_speeds = def.proceed_speed_mps ? *def.proceed_speed_mps : DefaultProceedSpeeds(def.kind);
+  rq.counts = game.trajectories;
+  rq.limits = game.limits;
+  rq.dt_p_s = game.dt_p_s;
+  rq.dt_h_s = game.dt_h_s;
+  rq.sample_dt_s = game.sample_dt_s;
+  rq.stop_window_m = game.stop_window_m;
+  rq.merge_tolerance_m = game.merge_tolerance_m;
+
+  nodes_.push_back(LatticeNode{0, VehicleState{v.s0_m, v.speed_mps, v.accel_mps2}, -1, 0, 0});
+  level_node_begin_ = {0};
+  level_traj_begin_ = {0};
+  for (int level = 0; level < levels; ++level) {
+    const int node_end = static_cast<int>(nodes_.size());
+    // trajectories of every node of this level
+    for (int n = level_node_begin_[level]; n < node_end; ++n) {
+      rq.state = nodes_[n].state;
+      rq.stop_centre_s_m = world.StopCentreAhead(path_index_, rq.state.s_m, 0.5 * v.length_m);
+      std::vector<Trajectory> set = GenerateTrajectories(rq, &report_);
+      nodes_[n].first_trajectory = static_cast<int>(trajectories_.size());
+      nodes_[n].trajectory_count = static_cast<int>(set.size());
+      if (static_cast<long>(trajectories_.size() + set.size()) > max_trajectories)
+        throw ResourceError("vehicle " + std::to_string(v.id) + "'s lattice exceeds " + std::to_string(max_trajectories) +
+                            " trajectories; reduce game.trajectories or the number of levels (dt_h_s / dt_p_s)");
+      for (Trajectory& t : set) {
+        trajectories_.push_back(std::move(t));
+        traj_node_.push_back(n);
+        traj_child_.push_back(-1);
+      }
+    }
+    level_traj_begin_.push_back(static_cast<int>(trajectories_.size()));
+    level_node_begin_.push_back(node_end);
+    if (level + 1 == levels) break;
+    // the children: one node per trajectory, at the state where its step ends
+    for (int t = level_traj_begin_[level]; t < level_traj_begin_[level + 1]; ++t) {
+      const TrajectorySample& e = trajectories_[t].end();
+      traj_child_[t] = static_cast<int>(nodes_.size());
+      nodes_.push_back(LatticeNode{level + 1, VehicleState{e.s_m, e.v_mps, e.a_mps2}, t, 0, 0});
+    }
+  }
+  // continuation of the last level: the same profile for another dt_h
+  const int last = levels - 1;
+  const int count = static_cast<int>(std::lround(game.dt_h_s / game.sample_dt_s));
+  for (int t = level_traj_begin_[last]; t < level_traj_begin_[last + 1]; ++t) {
+    const Trajectory& tr = trajectories_[t];
+    continuation_.push_back(SampleTrajectory(*rq.path, tr.profile, tr.s_start_m, game.dt_p_s, game.sample_dt_s, count));
+  }
+}
+
+const std::vector<TrajectorySample>& VehicleLattice::continuation(int trajectory) const {
+  return continuation_[trajectory - level_traj_begin_[levels() - 1]];
+}
+
+}  // namespace gdch

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs every Debian package gdch needs to build, test, fuzz and benchmark.
+# Does nothing when all are present; runs `apt-get update` only when something is missing.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ cmake make pkg-config git
+  clang libclang-rt-14-dev
+  # libraries
+  libeigen3-dev nlohmann-json3-dev doctest-dev libstb-dev
+  libimgui-dev libglfw3-dev
+  libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
+  libbenchmark-dev
+  # headless GUI tests and figure sequences
+  xvfb xauth xdotool ffmpeg
+  # xml checks of SVG output in tests
+  libxml2-utils
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if [[ ${#missing[@]} -eq 0 ]]; then
+  exit 0
+fi
+
+echo "deps: installing ${missing[*]}" >&2
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -q >&2
+$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}" >&2
