@@ -1,1 +1,29 @@
+find_package(doctest REQUIRED)
+include(${doctest_DIR}/doctest.cmake)
 
+# [SECTION] core
+add_executable(gdch_core_tests
+  core/test_main.cpp
+  core/geom/polyline_test.cpp
+  core/geom/path_test.cpp
+  core/geom/footprint_test.cpp
+  core/traj/speed_profile_test.cpp
+  core/traj/trajectory_generator_test.cpp
+  core/utility/safety_curve_test.cpp
+  core/utility/combined_utility_test.cpp
+  core/io/scenario_json_test.cpp
+  core/io/bad_input_corpus_test.cpp
+  core/scenario/scenario_templates_test.cpp
+  core/scenario/scenario_fields_test.cpp
+  core/tree/game_tree_test.cpp
+)
+target_link_libraries(gdch_core_tests PRIVATE gdch_core doctest::doctest)
+target_compile_definitions(gdch_core_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(gdch_core_tests PROPERTIES LABELS "core")
+
+# [SECTION] command line
+add_test(NAME cli.bad_input_corpus
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_corpus.sh $<TARGET_FILE:gdch> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
+add_test(NAME cli.verbs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/verbs_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bad_input_corpus cli.verbs PROPERTIES LABELS "cli")

@@ -15,14 +15,11 @@ std::vector<Vec2> RemoveNearDuplicatePoints(const std::vector<Vec2>& points, dou
   std::vector<Vec2> out;
   if (points.empty()) return out;
   out.push_back(points.front());
-  for (size_t i = 1; i + 1 < points.size(); ++i) {
+  for (size_t i = 1; i < points.size(); ++i) {
     if ((points[i] - out.back()).norm() >= min_spacing_m) out.push_back(points[i]);
   }
-  if (points.size() > 1) {
-    // the last point is kept exactly; drop the previous one if it crowds it
-    if (out.size() > 1 && (points.back() - out.back()).norm() < min_spacing_m) out.pop_back();
-    if ((points.back() - out.back()).norm() > 0.0 || out.size() == 1) out.push_back(points.back());
-  }
+  // the last point is kept exactly: it replaces a kept point that crowds it
+  if (out.size() > 1 && out.back() != points.back()) out.back() = points.back();
   return out;
 }
 

@@ -1,5 +1,6 @@
 #include "core/scenario/scenario_templates.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -26,7 +27,7 @@ std::vector<TemplateParam> MergeParamList() {
   return {{"lane_width_m", d.lane_width_m, 2.5, 5.0, false, "lane width [m]"},
           {"approach_length_m", d.approach_length_m, 40, 300, false, "approach length before the stop line [m]"},
           {"merge_start_m", d.merge_start_m, 10, 200, false, "lane change starts this far before the stop line [m]"},
-          {"merge_length_m", d.merge_length_m, 5, 100, false, "length of the lane change [m]"},
+          {"merge_length_m", d.merge_length_m, 15, 100, false, "length of the lane change [m]"},
           {"left_turn_radius_m", d.left_turn_radius_m, 8, 25, false, "left-turn arc radius [m]"},
           {"exit_length_m", d.exit_length_m, 10, 300, false, "exit length [m]"}};
 }
@@ -57,26 +58,27 @@ const std::vector<ScenarioTemplate>& Templates() {
     t.push_back({"parking_strip", "travel lane with a parking strip; a parked and an approaching vehicle", ParkingParamList()});
     t.push_back({"lt", "unprotected left turn (LT) with an oncoming vehicle",
                  With(FourWayParamList(), {{"turner_distance_m", 10, 0, 20, false, "left-turner's centre before its stop line [m]"},
-                                           {"turner_speed_mps", 5, 0, 15, false, "left-turner's initial speed [m/s]"},
+                                           {"turner_speed_mps", 5, 0, 8, false, "left-turner's initial speed [m/s]"},
                                            {"oncoming_distance_m", 30, 5, 45, false, "oncoming vehicle's centre before its stop line [m]"},
                                            {"oncoming_speed_mps", 10, 0, 20, false, "oncoming vehicle's initial speed [m/s]"}})});
     t.push_back({"rt", "right turn (RT) with an oncoming left-turner into the same exit lane",
                  With(FourWayParamList(), {{"turner_distance_m", 8, 0, 20, false, "right-turner's centre before its stop line [m]"},
-                                           {"turner_speed_mps", 4, 0, 10, false, "right-turner's initial speed [m/s]"},
+                                           {"turner_speed_mps", 4, 0, 6, false, "right-turner's initial speed [m/s]"},
                                            {"oncoming_distance_m", 20, 5, 45, false, "oncoming left-turner's centre before its stop line [m]"},
-                                           {"oncoming_speed_mps", 7, 0, 15, false, "oncoming left-turner's initial speed [m/s]"}})});
+                                           {"oncoming_speed_mps", 7, 0, 10, false, "oncoming left-turner's initial speed [m/s]"}})});
     std::vector<TemplateParam> ic_road = FourWayParamList();
     ic_road[0].default_value = 2;  // two oncoming lanes side by side
+    ic_road[0].lo = 2;
     t.push_back({"ic", "intersection clearance (IC): a left-turner inside the box at yellow, two oncoming vehicles",
                  With(ic_road, {{"turner_inside_m", 8, 0, 20, false, "left-turner's centre past its stop line [m]"},
-                                           {"turner_speed_mps", 3, 0, 10, false, "left-turner's initial speed [m/s]"},
+                                           {"turner_speed_mps", 3, 0, 7, false, "left-turner's initial speed [m/s]"},
                                            {"oncoming1_distance_m", 30, 5, 45, false, "first oncoming vehicle before its stop line [m]"},
                                            {"oncoming1_speed_mps", 10, 0, 20, false, "first oncoming vehicle's speed [m/s]"},
                                            {"oncoming2_distance_m", 38, 5, 45, false, "second oncoming vehicle before its stop line [m]"},
                                            {"oncoming2_speed_mps", 11, 0, 20, false, "second oncoming vehicle's speed [m/s]"}})});
     t.push_back({"mbi", "merge before intersection (MBI): a left-turner in the wrong lane merges ahead of the on-lane vehicle",
                  With(MergeParamList(), {{"merging_distance_m", 50, 20, 75, false, "merging vehicle's centre before the stop line [m]"},
-                                         {"merging_speed_mps", 7, 0, 15, false, "merging vehicle's speed [m/s]"},
+                                         {"merging_speed_mps", 7, 0, 12, false, "merging vehicle's speed [m/s]"},
                                          {"on_lane_behind_m", 5, 0, 30, false, "on-lane vehicle's centre behind the merging one's [m]"},
                                          {"on_lane_speed_mps", 8, 0, 15, false, "on-lane vehicle's speed [m/s]"}})});
     t.push_back({"pp", "parking pullout (PP): a parked vehicle pulls out while another approaches from behind",
@@ -196,7 +198,8 @@ Scenario Build(const std::string& name, const Values& v) {
     const MergeTurnLaneParams p = MergeFrom(v);
     s.road = MergeTurnLane(p);
     const double a = p.approach_length_m;
-    const double dist = name == "mbi" ? v.at("merging_distance_m") : 50.0;
+    // the generic template places the pair just before the lane change, within the approach
+    const double dist = name == "mbi" ? v.at("merging_distance_m") : std::min(p.merge_start_m + 5.0, a - 7.0);
     const double behind = name == "mbi" ? v.at("on_lane_behind_m") : 5.0;
     const double v_merge = name == "mbi" ? v.at("merging_speed_mps") : 7.0;
     const double v_on = name == "mbi" ? v.at("on_lane_speed_mps") : 8.0;
@@ -220,7 +223,7 @@ Scenario Build(const std::string& name, const Values& v) {
     const ParkingStripParams p = ParkingFrom(v);
     s.road = ParkingStrip(p);
     const double pos = name == "pp" ? v.at("parked_position_m") : 2.0;
-    const double behind = name == "pp" ? v.at("approaching_behind_m") : 30.0;
+    const double behind = name == "pp" ? v.at("approaching_behind_m") : std::min(30.0, p.approach_length_m + pos);
     const double speed = name == "pp" ? v.at("approaching_speed_mps") : 10.0;
     if (behind > p.approach_length_m + pos)
       throw InputError("--approaching_behind_m", Fmt("puts the approaching vehicle before the start of the travel lane (at most %g)", p.approach_length_m + pos));

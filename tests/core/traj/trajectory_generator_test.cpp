@@ -1,0 +1,155 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "core/traj/trajectory_generator.h"
+#include "tests/core/test_util.h"
+
+using namespace gdch;
+
+namespace {
+
+TrajectoryRequest StraightRequest(const Path& path, double s, double v, double a) {
+  TrajectoryRequest rq;
+  rq.path = &path;
+  rq.state = {s, v, a};
+  rq.proceed_speeds = {5, 18};
+  rq.counts = {4, 4};
+  return rq;
+}
+
+// checks every kinematic limit by finite differences of the sampled profile, until `span`
+void CheckLimits(const TrajectoryRequest& rq, const Trajectory& t, double span) {
+  const KinematicLimits& lim = rq.limits;
+  const double h = 0.01;
+  for (double time = h; time < span; time += h) {
+    const auto x = t.profile.At(time);
+    CHECK(x.v_mps >= -1e-9);
+    CHECK(x.v_mps <= lim.max_speed_mps + 1e-9);
+    CHECK(std::abs(x.a_mps2) <= lim.max_accel_mps2 + 1e-9);
+    const double jerk = (t.profile.At(time + 1e-4).a_mps2 - t.profile.At(time - 1e-4).a_mps2) / 2e-4;
+    const bool at_stop = t.profile.At(time + 1e-4).v_mps == 0.0;  // brake hold releases the brake
+    if (!at_stop) CHECK(std::abs(jerk) <= lim.max_jerk_mps3 + 1e-3);
+    const double kappa = std::abs(rq.path->PoseAt(rq.state.s_m + x.s_m).curvature_per_m);
+    CHECK(x.v_mps * x.v_mps * kappa <= lim.max_lat_accel_mps2 + 1e-9);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("trajectories start from the vehicle's state and respect every limit") {
+  const Path path({{0, 0}, {400, 0}});
+  for (double v : {0.0, 3.0, 10.0, 17.0}) {
+    for (double a : {-1.5, 0.0, 1.0}) {
+      if (v == 0.0 && a < 0) continue;
+      const TrajectoryRequest rq = StraightRequest(path, 20.0, v, a);
+      const auto set = GenerateTrajectories(rq);
+      REQUIRE(!set.empty());
+      for (const Trajectory& t : set) {
+        CHECK(t.profile.At(0).v_mps == doctest::Approx(v));
+        CHECK(t.profile.At(0).a_mps2 == doctest::Approx(a));
+        CHECK(t.s_start_m == 20.0);
+        REQUIRE(t.step.size() == 20);
+        CHECK(t.step.front().t_s == doctest::Approx(0.1));
+        CHECK(t.step.back().t_s == doctest::Approx(2.0));
+        // positions come from the path at the profile's arc position
+        CHECK(t.step[5].x_m == doctest::Approx(20.0 + t.profile.At(0.6).s_m));
+        CheckLimits(rq, t, std::max(t.profile.transient_duration_s(), rq.dt_h_s) + 0.5);
+        // the label matches the profile's peaks
+        const bool normal = t.profile.peak_abs_accel_mps2() <= rq.limits.normal_accel_mps2 + 1e-6 &&
+                            t.profile.peak_abs_jerk_mps3() <= rq.limits.normal_jerk_mps3 + 1e-6;
+        CHECK(t.aggressive == !normal);
+      }
+    }
+  }
+}
+
+TEST_CASE("wait trajectories come to rest no later than the stop point") {
+  const Path path({{0, 0}, {400, 0}});
+  TrajectoryRequest rq = StraightRequest(path, 10.0, 10.0, 0.0);
+  rq.stop_centre_s_m = 60.0;  // 50 m ahead: reachable with normal braking (36 m needed)
+  const auto set = GenerateTrajectories(rq);
+  int waits = 0;
+  double farthest = 0.0;
+  for (const Trajectory& t : set) {
+    if (t.maneuver != Maneuver::kWait) continue;
+    ++waits;
+    CHECK(t.profile.final_speed_mps() == 0.0);
+    CHECK(t.s_transient_end_m <= 60.0 + 1e-6);
+    CHECK(t.s_transient_end_m >= 60.0 - rq.stop_window_m - 1e-6);
+    farthest = std::max(farthest, t.s_transient_end_m);
+  }
+  CHECK(waits == 4);
+  CHECK(farthest == doctest::Approx(60.0).epsilon(1e-4));  // the gentlest stops at the point
+}
+
+TEST_CASE("a stop point out of reach: waits stop in the window past the minimum distance") {
+  const Path path({{0, 0}, {400, 0}});
+  TrajectoryRequest rq = StraightRequest(path, 0.0, 15.0, 0.0);
+  rq.stop_centre_s_m = 10.0;  // far too close to stop from 15 m/s
+  const auto set = GenerateTrajectories(rq);
+  // minimum stopping distance at 5 m/s^2 and 2 m/s^3: v0 >= A^2/J, so T = v0/A + A/J = 5.5 s
+  const double d_min = 15.0 * 5.5 / 2.0;
+  for (const Trajectory& t : set) {
+    if (t.maneuver != Maneuver::kWait) continue;
+    CHECK(t.s_transient_end_m >= d_min - 1e-6);
+    CHECK(t.s_transient_end_m <= d_min + rq.stop_window_m + 1e-6);
+    CHECK(t.aggressive);
+  }
+}
+
+TEST_CASE("a vehicle at rest has one wait trajectory: it stays at rest") {
+  const Path path({{0, 0}, {400, 0}});
+  const auto set = GenerateTrajectories(StraightRequest(path, 5.0, 0.0, 0.0));
+  int waits = 0;
+  for (const Trajectory& t : set) {
+    if (t.maneuver != Maneuver::kWait) continue;
+    ++waits;
+    for (const auto& s : t.step) CHECK(s.s_m == 5.0);
+  }
+  CHECK(waits == 1);
+}
+
+TEST_CASE("proceed targets spread over the range, the nearest snapped to the current speed") {
+  const Path path({{0, 0}, {400, 0}});
+  const auto set = GenerateTrajectories(StraightRequest(path, 0.0, 10.0, 0.0));
+  std::vector<double> targets;
+  for (const Trajectory& t : set)
+    if (t.maneuver == Maneuver::kProceed) targets.push_back(t.target_speed_mps);
+  // linspace(5, 18, 4) = 5, 9.33, 13.67, 18, with 9.33 replaced by the current 10
+  REQUIRE(targets.size() == 4);
+  CHECK(targets[0] == doctest::Approx(5.0));
+  CHECK(targets[1] == doctest::Approx(10.0));
+  CHECK(targets[2] == doctest::Approx(13.0 + 2.0 / 3.0));
+  CHECK(targets[3] == doctest::Approx(18.0));
+}
+
+TEST_CASE("infeasible candidates on a tight curve are dropped, not clipped") {
+  std::vector<Vec2> pts = {{0, -30}};
+  for (int k = 0; k <= 45; ++k) {
+    const double a = M_PI / 2 * k / 45.0;
+    pts.emplace_back(-12 + 12 * std::cos(a), 12 * std::sin(a));
+  }
+  const Path path(pts);
+  TrajectoryRequest rq = StraightRequest(path, 25.0, 5.0, 0.0);
+  rq.proceed_speeds = {0.5, 12.0};
+  GenerationReport report;
+  const auto set = GenerateTrajectories(rq, &report);
+  // on a radius of 12 m the lateral limit 5.6 m/s^2 allows sqrt(5.6 * 12) = 8.2 m/s
+  for (const Trajectory& t : set) CHECK(t.target_speed_mps <= std::sqrt(5.6 * 12.0) + 0.2);
+  CHECK(report.dropped_infeasible >= 1);
+  CHECK(report.candidates == report.dropped_infeasible + static_cast<int>(set.size()));
+}
+
+TEST_CASE("merging near-identical trajectories keeps the first of each cluster") {
+  const Path path({{0, 0}, {400, 0}});
+  TrajectoryRequest rq = StraightRequest(path, 0.0, 10.0, 0.0);
+  rq.proceed_speeds = {10.0, 10.2};
+  rq.counts = {0, 4};
+  CHECK(GenerateTrajectories(rq).size() == 4);
+  rq.merge_tolerance_m = 0.5;
+  GenerationReport report;
+  const auto merged = GenerateTrajectories(rq, &report);
+  CHECK(merged.size() == 1);
+  CHECK(report.dropped_merged == 3);
+}

@@ -1,0 +1,231 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "core/base/input_error.h"
+#include "core/geom/footprint.h"
+#include "core/io/scenario_json.h"
+#include "core/tree/game_tree.h"
+#include "core/tree/tree_summary.h"
+#include "core/utility/combined_utility.h"
+#include "tests/core/test_util.h"
+
+using namespace gdch;
+
+namespace {
+
+// vehicles on parallel straight roads `spacing_m` apart, all at 12 m/s
+Scenario ParallelRoads(int vehicles, int wait, int proceed, double dt_p, double dt_h, double spacing_m = 100.0) {
+  Scenario s;
+  s.name = "parallel";
+  for (int i = 0; i < vehicles; ++i) {
+    PathDef p;
+    p.id = "road" + std::to_string(i);
+    p.points = {{0.0, spacing_m * i}, {600.0, spacing_m * i}};
+    s.road.paths.push_back(p);
+    VehicleDef v;
+    v.id = i + 1;
+    v.path = p.id;
+    v.s0_m = 10.0;
+    v.speed_mps = 12.0;
+    s.vehicles.push_back(v);
+  }
+  s.game.dt_p_s = dt_p;
+  s.game.dt_h_s = dt_h;
+  s.game.trajectories = {wait, proceed};
+  return s;
+}
+
+// the minimum footprint gap over two sample sequences, every sample evaluated (no pruning)
+double BruteGap(const std::vector<TrajectorySample>& a, const VehicleDef& va, const std::vector<TrajectorySample>& b,
+                const VehicleDef& vb, double* centre) {
+  double best = 1e300;
+  *centre = 1e300;
+  for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+    const Footprint fa{Vec2(a[k].x_m, a[k].y_m), a[k].heading_rad, va.length_m, va.width_m};
+    const Footprint fb{Vec2(b[k].x_m, b[k].y_m), b[k].heading_rad, vb.length_m, vb.width_m};
+    best = std::min(best, FootprintGap(fa, fb));
+    *centre = std::min(*centre, (fa.centre - fb.centre).norm());
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("tree sizes equal the product formula when every candidate is feasible") {
+  SUBCASE("two vehicles, 2 + 3 trajectories, three levels") {
+    const GameTree tree(ParallelRoads(2, 2, 3, 1.0, 3.0));
+    REQUIRE(tree.levels() == 3);
+    for (int i = 0; i < 2; ++i) CHECK(tree.lattice(i).report().dropped_infeasible == 0);
+    for (int k = 0; k < 3; ++k) {
+      CHECK(tree.node_count(k) == static_cast<int64_t>(std::pow(25, k)));
+      CHECK(tree.edge_count(k) == static_cast<int64_t>(std::pow(25, k + 1)));
+    }
+  }
+  SUBCASE("three vehicles, 1 + 2 trajectories, two levels") {
+    const GameTree tree(ParallelRoads(3, 1, 2, 2.0, 4.0));
+    REQUIRE(tree.levels() == 2);
+    CHECK(tree.edge_count(0) == 27);
+    CHECK(tree.node_count(1) == 27);
+    CHECK(tree.edge_count(1) == 729);
+    for (int64_t n = 0; n < tree.node_count(1); ++n) CHECK(tree.action_count(1, n) == 27);
+  }
+}
+
+TEST_CASE("node numbering: members, NodeOf and Child agree with the lattices") {
+  const GameTree tree(test::Shipped("ic"));
+  const int n = tree.vehicle_count();
+  std::vector<int> members(n), traj(n), child(n);
+  auto rng = test::Rng(11);
+  for (int k = 0; k + 1 < tree.levels(); ++k) {
+    for (int trial = 0; trial < 200; ++trial) {
+      const int64_t node = std::uniform_int_distribution<int64_t>(0, tree.node_count(k) - 1)(rng);
+      tree.NodeMembers(k, node, members.data());
+      CHECK(tree.NodeOf(k, members.data()) == node);
+      if (tree.action_count(k, node) == 0) continue;
+      const int64_t a = std::uniform_int_distribution<int64_t>(0, tree.action_count(k, node) - 1)(rng);
+      tree.ActionMembers(k, node, a, traj.data());
+      for (int i = 0; i < n; ++i) {
+        CHECK(tree.lattice(i).node_of(traj[i]) == members[i]);
+        child[i] = tree.lattice(i).child_of(traj[i]);
+      }
+      CHECK(tree.Child(k, node, a) == tree.NodeOf(k + 1, child.data()));
+    }
+  }
+}
+
+TEST_CASE("raw utilities equal an independent recomputation from the trajectories") {
+  for (const char* name : {"lt", "ic"}) {
+    for (SafetyPreset preset : {SafetyPreset::kLogistic, SafetyPreset::kAuthorsErf}) {
+      CAPTURE(name);
+      Scenario s = test::Shipped(name);
+      s.game.safety.preset = preset;
+      const GameTree tree(s);
+      const SafetyCurve curve(s.game.safety, s.game.crash_gap_m);
+      const int n = tree.vehicle_count();
+      std::vector<int> traj(n);
+      auto rng = test::Rng(5);
+      for (int k = 0; k < tree.levels(); ++k) {
+        for (int trial = 0; trial < 150; ++trial) {
+          const int64_t node = std::uniform_int_distribution<int64_t>(0, tree.node_count(k) - 1)(rng);
+          if (tree.action_count(k, node) == 0) continue;
+          const int64_t a = std::uniform_int_distribution<int64_t>(0, tree.action_count(k, node) - 1)(rng);
+          const int64_t edge = tree.edge_begin(k, node) + a;
+          tree.ActionMembers(k, node, a, traj.data());
+          const bool last = k + 1 == tree.levels();
+          for (int i = 0; i < n; ++i) {
+            double expected = 1.0, expected_cont = 1.0;
+            for (int j = 0; j < n; ++j) {
+              if (j == i) continue;
+              const auto& ti = tree.lattice(i).trajectories()[traj[i]];
+              const auto& tj = tree.lattice(j).trajectories()[traj[j]];
+              double centre = 0;
+              const double gap = BruteGap(ti.step, s.vehicles[i], tj.step, s.vehicles[j], &centre);
+              CHECK(tree.PairGap(k, i, j, traj[i], traj[j]) == doctest::Approx(gap).epsilon(1e-5));
+              expected = std::min(expected, curve(preset == SafetyPreset::kLogistic ? gap : centre));
+              if (last) {
+                const double cgap = BruteGap(tree.lattice(i).continuation(traj[i]), s.vehicles[i],
+                                             tree.lattice(j).continuation(traj[j]), s.vehicles[j], &centre);
+                CHECK(tree.PairContinuationGap(i, j, traj[i], traj[j]) == doctest::Approx(cgap).epsilon(1e-5));
+                expected_cont = std::min(expected_cont, curve(preset == SafetyPreset::kLogistic ? cgap : centre));
+              }
+            }
+            CHECK(tree.safety(k, edge, i) == doctest::Approx(expected).epsilon(1e-5));
+            if (last) CHECK(tree.continuation_safety(edge, i) == doctest::Approx(expected_cont).epsilon(1e-5));
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("progress is the step length over the step's share of the normalisation length") {
+  const Scenario s = test::Shipped("lt");
+  const GameTree tree(s);
+  // vehicle 1 turns left: L = 17 m over the 6 s horizon, so a 2 s step earns 1 at 17/3 m
+  const auto& lat = tree.lattice(0);
+  for (int t = 0; t < static_cast<int>(lat.trajectories().size()); t += 7) {
+    const double expected = std::min(1.0, lat.trajectories()[t].step_length_m() / (17.0 / 3.0));
+    CHECK(tree.progress(0, t) == doctest::Approx(expected).epsilon(1e-5));
+  }
+  // vehicle 2 drives straight through: L = 60 m
+  const auto& lat2 = tree.lattice(1);
+  CHECK(tree.progress(1, 0) == doctest::Approx(std::min(1.0, lat2.trajectories()[0].step_length_m() / 20.0)).epsilon(1e-5));
+}
+
+TEST_CASE("a collision course produces crashes; far-apart vehicles are safe") {
+  // two vehicles racing to the same crossing point at the same time
+  Scenario s = ParallelRoads(2, 2, 2, 2.0, 6.0);
+  s.road.paths[1].points = {{40.0, -60.0}, {40.0, 300.0}};
+  s.vehicles[1].s0_m = 30.0;  // 30 m from the crossing at 12 m/s, like vehicle 1
+  const GameTree crash(s);
+  float min_gap = 1e9f, min_safety = 1.0f;
+  for (int64_t e = 0; e < crash.edge_count(1); ++e) min_safety = std::min(min_safety, crash.safety(1, e, 0));
+  for (int64_t node = 0; node < crash.node_count(1); ++node)
+    for (int64_t a = 0; a < crash.action_count(1, node); ++a) min_gap = std::min(min_gap, crash.EdgeMinGap(1, node, a));
+  CHECK(min_gap <= s.game.crash_gap_m);
+  CHECK(min_safety == -1.0f);
+
+  const GameTree apart(ParallelRoads(2, 2, 2, 2.0, 6.0, 500.0));
+  for (int k = 0; k < apart.levels(); ++k)
+    for (int64_t e = 0; e < apart.edge_count(k); ++e) CHECK(apart.safety(k, e, 0) > 0.999f);
+}
+
+TEST_CASE("raw utilities do not depend on the order of vehicles in the file") {
+  const Scenario s = test::Shipped("lt");
+  Scenario swapped = s;
+  std::swap(swapped.vehicles[0], swapped.vehicles[1]);
+  const GameTree a(s), b(swapped);
+  REQUIRE(a.edge_count(2) == b.edge_count(2));
+  std::vector<int> ma(2), mb(2), ta(2);
+  for (int k = 0; k < a.levels(); ++k) {
+    for (int64_t node = 0; node < a.node_count(k); node += 13) {
+      a.NodeMembers(k, node, ma.data());
+      mb = {ma[1], ma[0]};
+      const int64_t node_b = b.NodeOf(k, mb.data());
+      const int n0 = static_cast<int>(a.lattice(0).nodes()[ma[0]].trajectory_count);
+      const int n1 = static_cast<int>(a.lattice(1).nodes()[ma[1]].trajectory_count);
+      for (int64_t act = 0; act < a.action_count(k, node); ++act) {
+        // (t0, t1) in a is (t1, t0) in b
+        const int64_t t0 = act / n1, t1 = act % n1;
+        const int64_t act_b = t1 * n0 + t0;
+        CHECK(a.safety(k, a.edge_begin(k, node) + act, 0) == b.safety(k, b.edge_begin(k, node_b) + act_b, 1));
+        CHECK(a.safety(k, a.edge_begin(k, node) + act, 1) == b.safety(k, b.edge_begin(k, node_b) + act_b, 0));
+      }
+    }
+  }
+}
+
+TEST_CASE("a tree over the memory budget is refused before expansion, with the numbers") {
+  Scenario s = test::Shipped("ic");
+  s.game.memory_budget_mib = 1.0;
+  try {
+    GameTree tree(s);
+    FAIL("the tree was built");
+  } catch (const ResourceError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("more than the memory budget of 1 MiB") != std::string::npos);
+    CHECK(what.find("reduce game.trajectories") != std::string::npos);
+    CHECK(what.find("joint actions over 3 levels") != std::string::npos);
+  }
+  // the upper bound from the counts alone is never below the exact size
+  const TreeSizeEstimate bound = UpperBoundTreeSize(test::Shipped("ic"));
+  const GameTree tree(test::Shipped("ic"));
+  CHECK(bound.bytes >= tree.estimate().bytes);
+  CHECK(bound.edges_per_level[2] == 125.0 * 125.0 * 125.0);
+  CHECK(tree.estimate().total_edges == static_cast<double>(tree.edge_count(0) + tree.edge_count(1) + tree.edge_count(2)));
+}
+
+TEST_CASE("tree summary counts trajectories per vehicle, level and maneuver") {
+  const GameTree tree(test::Shipped("pp"));
+  const TreeSummary s = SummarizeTree(tree);
+  REQUIRE(s.vehicles.size() == 2);
+  // the parked vehicle is at rest: one wait (stay) and four proceed trajectories at the root
+  CHECK(s.vehicles[0].levels[0].wait == 1);
+  CHECK(s.vehicles[0].levels[0].proceed == 4);
+  for (int k = 0; k < s.levels; ++k) {
+    const auto& c = s.vehicles[1].levels[k];
+    CHECK(c.wait + c.proceed == tree.lattice(1).level_trajectory_count(k));
+  }
+  CHECK(TreeSummaryText(s).find("total joint actions") != std::string::npos);
+}
