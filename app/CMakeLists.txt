@@ -5,6 +5,8 @@ add_library(gdch_cli STATIC
   cli/verb_new.cpp
   cli/verb_validate.cpp
   cli/verb_tree.cpp
+  cli/verb_solve.cpp
+  cli/interrupt.cpp
 )
 target_link_libraries(gdch_cli PUBLIC gdch_core)
 

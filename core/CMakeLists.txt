@@ -20,8 +20,35 @@ add_library(gdch_core STATIC
   tree/vehicle_lattice.cpp
   tree/tree_budget.cpp
   tree/game_tree.cpp
+  tree/sample_gap.cpp
+  model/node_view.cpp
+  model/path_value.cpp
+  model/model_options.cpp
+  model/solution.cpp
+  model/model_registry.cpp
+  model/solve_session.cpp
+  model/automaton.cpp
+  model/consistent_cells.cpp
+  model/one_step_response.cpp
+  model/subgame_perfect.cpp
+  model/satisficing.cpp
+  model/level_k.cpp
+  model/robust.cpp
+  model/maxmax_model.cpp
+  model/maxmin_model.cpp
+  model/ac_model.cpp
+  model/nac_model.cpp
+  model/level_k_model.cpp
+  model/qlk_model.cpp
+  model/spne_model.cpp
+  model/sspe_model.cpp
+  model/mspe_model.cpp
+  model/robust_model.cpp
+  model/solve_play.cpp
   tree/tree_summary.cpp
   io/tree_summary_json.cpp
+  io/solve_json.cpp
+  io/tree_dump.cpp
 )
 target_include_directories(gdch_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gdch_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

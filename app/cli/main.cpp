@@ -13,6 +13,7 @@ const std::vector<Verb>& Verbs() {
       {NewSpec, RunNew},
       {ValidateSpec, RunValidate},
       {TreeSpec, RunTree},
+      {SolveSpec, RunSolve},
   };
   return verbs;
 }

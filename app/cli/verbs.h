@@ -20,6 +20,8 @@ VerbSpec ValidateSpec();
 int RunValidate(const Arguments& args);
 VerbSpec TreeSpec();
 int RunTree(const Arguments& args);
+VerbSpec SolveSpec();
+int RunSolve(const Arguments& args);
 
 /// Every verb, in the order `gdch --help` lists them (registered explicitly here).
 const std::vector<Verb>& Verbs();

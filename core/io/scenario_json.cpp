@@ -237,6 +237,9 @@ GameSettings ReadGame(const Json* j, const std::string& ptr, int vehicle_count) 
   g.aggregation = r.Choice("aggregation", "lexicographic", {"lexicographic", "threshold_scalar"}) == "lexicographic"
                       ? Aggregation::kLexicographic
                       : Aggregation::kThresholdScalar;
+  g.value_mode = r.Choice("value", "combine_steps", {"combine_steps", "combine_means"}) == "combine_steps"
+                     ? GameSettings::ValueMode::kCombineSteps
+                     : GameSettings::ValueMode::kCombineMeans;
   g.crash_gap_m = r.Number("crash_gap_m", g.crash_gap_m, Bounds::NonNegative());
   g.merge_tolerance_m = r.Number("merge_tolerance_m", g.merge_tolerance_m, Bounds::Closed(0.0, 10.0));
   g.stop_window_m = r.Number("stop_window_m", g.stop_window_m, Bounds{0.0, 500.0, true, false});
@@ -420,6 +423,7 @@ Json GameJson(const GameSettings& g) {
                 {"erf_knee_m", c.erf_knee_m}}},
               {"progress", {{"turning_length_m", g.progress.turning_length_m}, {"through_length_m", g.progress.through_length_m}}},
               {"aggregation", AggregationName(g.aggregation)},
+              {"value", ValueModeName(g.value_mode)},
               {"crash_gap_m", g.crash_gap_m},
               {"merge_tolerance_m", g.merge_tolerance_m},
               {"stop_window_m", g.stop_window_m},

@@ -18,6 +18,10 @@ const char* AggregationName(Aggregation a) {
   return a == Aggregation::kLexicographic ? "lexicographic" : "threshold_scalar";
 }
 
+const char* ValueModeName(GameSettings::ValueMode m) {
+  return m == GameSettings::ValueMode::kCombineSteps ? "combine_steps" : "combine_means";
+}
+
 const char* SuccessKindName(SuccessKind k) {
   switch (k) {
     case SuccessKind::kNone: return "none";

@@ -16,6 +16,9 @@ namespace gdch {
 /// Current scenario-file schema version.
 inline constexpr int kScenarioSchemaVersion = 1;
 
+/// Most vehicles a scenario may hold (the joint tree grows as a product over vehicles).
+inline constexpr int kMaxVehicles = 8;
+
 /// A model option value: a number, a flag or a name.
 using OptionValue = std::variant<double, bool, std::string>;
 
@@ -103,6 +106,11 @@ struct GameSettings {
   SafetyCurveConfig safety;
   ProgressConfig progress;
   Aggregation aggregation = Aggregation::kLexicographic;
+  /// Value over the horizon (docs/models.md): combine safety and progress per step, then
+  /// take the discounted mean (default, the authors' reading), or take the discounted means of
+  /// safety and progress and combine them once.
+  enum class ValueMode { kCombineSteps, kCombineMeans };
+  ValueMode value_mode = ValueMode::kCombineSteps;
   /// A footprint gap at or below this is a crash [m].
   double crash_gap_m = 0.1;
   /// Trajectories of one vehicle at one node whose samples all lie within this distance of
@@ -195,6 +203,7 @@ struct Scenario {
 const char* ManeuverName(Maneuver m);
 const char* SafetyPresetName(SafetyPreset p);
 const char* AggregationName(Aggregation a);
+const char* ValueModeName(GameSettings::ValueMode m);
 const char* SuccessKindName(SuccessKind k);
 
 /// The behaviour model names a vehicle may name (docs/models.md).

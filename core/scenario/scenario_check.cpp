@@ -6,6 +6,7 @@
 
 #include "core/base/input_error.h"
 #include "core/geom/footprint.h"
+#include "core/model/model_options.h"
 #include "core/scenario/scenario_fields.h"
 #include "core/scenario/world.h"
 #include "core/traj/trajectory_generator.h"
@@ -50,6 +51,10 @@ void CheckVehicleRef(const Scenario& s, int id, const std::string& ptr) {
 }  // namespace
 
 void CheckScenario(const Scenario& s) {
+  if (s.vehicles.size() > kMaxVehicles)
+    throw InputError("/vehicles", "at most " + std::to_string(kMaxVehicles) + " vehicles are supported, got " +
+                                      std::to_string(s.vehicles.size()));
+
   // ids
   CheckUnique(s.road.lanes, "/road/lanes", "lane", [](const Lane& l) { return l.id; });
   CheckUnique(s.road.paths, "/road/paths", "path", [](const PathDef& p) { return p.id; });
@@ -96,6 +101,10 @@ void CheckScenario(const Scenario& s) {
     if (std::abs(v.accel_mps2) > k.max_accel_mps2)
       throw InputError(ptr + "/accel_mps2", Fmt("expected |accel| at most max_accel_mps2 (%g), got %g", k.max_accel_mps2, v.accel_mps2));
   }
+
+  // model options must be ones the vehicle's model takes
+  for (size_t i = 0; i < s.vehicles.size(); ++i)
+    ParseModelOptions(s.vehicles[i].model, s.vehicles[i].options, "/vehicles/" + std::to_string(i) + "/options");
 
   // no two vehicles may start in contact
   for (size_t i = 0; i < s.vehicles.size(); ++i) {

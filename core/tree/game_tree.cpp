@@ -12,6 +12,7 @@
 
 #include "core/base/input_error.h"
 #include "core/geom/footprint.h"
+#include "core/tree/sample_gap.h"
 #include "core/utility/combined_utility.h"
 
 namespace gdch {
@@ -21,42 +22,6 @@ int PairIndex(int i, int j, int n) {
   if (i > j) std::swap(i, j);
   // pairs (0,1), (0,2), ..., (0,n-1), (1,2), ...
   return i * n - i * (i + 1) / 2 + (j - i - 1);
-}
-
-struct GapResult {
-  double gap = std::numeric_limits<double>::infinity();
-  double centre = std::numeric_limits<double>::infinity();
-};
-
-// smallest footprint gap and centre distance over paired samples; the exact rectangle
-// distance is skipped at samples whose circle bound cannot beat the best gap so far
-GapResult MinGapOverSamples(const std::vector<TrajectorySample>& a, const VehicleDef& va,
-                            const std::vector<TrajectorySample>& b, const VehicleDef& vb) {
-  GapResult r;
-  const size_t n = std::min(a.size(), b.size());
-  const double radii = 0.5 * std::hypot(va.length_m, va.width_m) + 0.5 * std::hypot(vb.length_m, vb.width_m);
-  size_t closest = 0;
-  for (size_t k = 0; k < n; ++k) {
-    const double dc = std::hypot(a[k].x_m - b[k].x_m, a[k].y_m - b[k].y_m);
-    if (dc < r.centre) {
-      r.centre = dc;
-      closest = k;
-    }
-  }
-  auto exact = [&](size_t k) {
-    const Footprint fa{Vec2(a[k].x_m, a[k].y_m), a[k].heading_rad, va.length_m, va.width_m};
-    const Footprint fb{Vec2(b[k].x_m, b[k].y_m), b[k].heading_rad, vb.length_m, vb.width_m};
-    return FootprintGap(fa, fb);
-  };
-  if (n == 0) return r;
-  r.gap = exact(closest);
-  for (size_t k = 0; k < n && r.gap > 0.0; ++k) {
-    if (k == closest) continue;
-    const double lower = std::hypot(a[k].x_m - b[k].x_m, a[k].y_m - b[k].y_m) - radii;
-    if (lower >= r.gap) continue;
-    r.gap = std::min(r.gap, exact(k));
-  }
-  return r;
 }
 
 }  // namespace
@@ -180,11 +145,11 @@ void GameTree::BuildPairTables() {
         for (int a = 0; a < table.rows; ++a) {
           for (int b = 0; b < table.cols; ++b) {
             const size_t cell = size_t(a) * table.cols + b;
-            const GapResult g = MinGapOverSamples(li.trajectories()[bi + a].step, vi, lj.trajectories()[bj + b].step, vj);
+            const SampleGap g = MinGapOverSamples(li.trajectories()[bi + a].step, vi, lj.trajectories()[bj + b].step, vj);
             table.gap[cell] = static_cast<float>(g.gap);
             table.value[cell] = static_cast<float>(safety_(centre ? g.centre : g.gap));
             if (last) {
-              const GapResult c = MinGapOverSamples(li.continuation(bi + a), vi, lj.continuation(bj + b), vj);
+              const SampleGap c = MinGapOverSamples(li.continuation(bi + a), vi, lj.continuation(bj + b), vj);
               cont.gap[cell] = static_cast<float>(c.gap);
               cont.value[cell] = static_cast<float>(safety_(centre ? c.centre : c.gap));
             }
@@ -288,6 +253,14 @@ float GameTree::PairGap(int level, int i, int j, int ti, int tj) const {
   int b = tj - lattices_[j].level_trajectory_begin(level);
   if (i > j) std::swap(a, b);
   return t.gap[size_t(a) * t.cols + b];
+}
+
+float GameTree::PairSafety(int level, int i, int j, int ti, int tj) const {
+  const PairTable& t = Table(level, i, j);
+  int a = ti - lattices_[i].level_trajectory_begin(level);
+  int b = tj - lattices_[j].level_trajectory_begin(level);
+  if (i > j) std::swap(a, b);
+  return t.value[size_t(a) * t.cols + b];
 }
 
 float GameTree::PairContinuationGap(int i, int j, int ti, int tj) const {

@@ -69,6 +69,8 @@ class GameTree {
   float PairGap(int level, int i, int j, int trajectory_i, int trajectory_j) const;
   /// Smallest footprint gap over the continuation of a last-level pair [m].
   float PairContinuationGap(int i, int j, int trajectory_i, int trajectory_j) const;
+  /// Step safety u_s of the pair (i, j) playing trajectories ti, tj at a level, in [-1, 1].
+  float PairSafety(int level, int i, int j, int trajectory_i, int trajectory_j) const;
   /// Smallest footprint gap over all pairs of an edge [m] (infinity for one vehicle).
   float EdgeMinGap(int level, int64_t node, int64_t action) const;
 

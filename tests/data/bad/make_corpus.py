@@ -108,7 +108,7 @@ cases = [
   ("safety-preset-unknown", setp("/game/safety", {"preset": "sigmoid"}), "/game/safety/preset: expected one of logistic, authors_erf, got \"sigmoid\""),
   ("aggregation-unknown", setp("/game/aggregation", "sum"), "/game/aggregation: expected one of lexicographic, threshold_scalar, got \"sum\""),
   ("limits-normal-above-max", setp("/game/limits", {"normal_accel_mps2": 6}), "/game/limits/normal_accel_mps2: expected at most max_accel_mps2 (5), got 6"),
-  ("game-unknown-key", setp("/game/horizon", 6), "/game/horizon: unknown key (known keys here: aggregation, crash_gap_m, discount, dt_h_s, dt_p_s, limits, memory_budget_mib, merge_tolerance_m, progress, safety, sample_dt_s, stop_window_m, trajectories, type_grid)"),
+  ("game-unknown-key", setp("/game/horizon", 6), "/game/horizon: unknown key (known keys here: aggregation, crash_gap_m, discount, dt_h_s, dt_p_s, limits, memory_budget_mib, merge_tolerance_m, progress, safety, sample_dt_s, stop_window_m, trajectories, type_grid, value)"),
   ("too-many-levels", both(setp("/game/dt_p_s", 0.5), setp("/game/dt_h_s", 10)), "/game/dt_p_s: the game has 20 decision levels; at most 12 are supported"),
   # success, sweep, observed
   ("success-unknown-kind", setp("/success", {"kind": "arrive"}), "/success/kind: expected one of none, intersection_clearance, merge_before_intersection, parking_pullout, got \"arrive\""),

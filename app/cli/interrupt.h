@@ -1,0 +1,27 @@
+// Ctrl-C handling for long verbs: the first SIGINT asks the job to stop after the work in
+// hand (finished work is kept); a second one ends the process at once.
+#pragma once
+
+namespace gdch::cli {
+
+/// Installs the handler; call once before a long job.
+void InstallInterruptHandler();
+/// True once SIGINT has been received.
+bool Interrupted();
+
+/// A progress line on stderr: redrawn in place on a terminal, one plain line per percent
+/// otherwise.
+class Progress {
+ public:
+  Progress(const char* what, long total);
+  void Step(long done);
+  void Finish();
+
+ private:
+  const char* what_;
+  long total_;
+  int last_percent_ = -1;
+  bool tty_;
+};
+
+}  // namespace gdch::cli

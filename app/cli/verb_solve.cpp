@@ -1,0 +1,221 @@
+// gdch solve: every model's solutions (and beliefs) at the nodes reached, per type combination.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "app/cli/interrupt.h"
+#include "app/cli/scenario_loading.h"
+#include "app/cli/verbs.h"
+#include "core/base/input_error.h"
+#include "core/io/atomic_file.h"
+#include "core/io/solve_json.h"
+#include "core/io/tree_dump.h"
+#include "core/model/solve_play.h"
+#include "core/tree/game_tree.h"
+
+namespace gdch::cli {
+
+VerbSpec SolveSpec() {
+  VerbSpec s;
+  s.name = "solve";
+  s.usage = "gdch solve FILE [--model NAME|all] [--types all|LIST] [--json OUT] [--dump-tree OUT.json [--depth K]]";
+  s.summary = "each vehicle's solution set (or distribution) and beliefs at every node reached, per model and type combination";
+  s.options = {{"model", true, "NAME|all", "every vehicle plays NAME (all: each model in turn); default: each vehicle's own model"},
+               {"types", true, "all|LIST", "all combinations of the type grid, or one type per vehicle (0.5,-1); default: the file's"},
+               {"json", true, "OUT", "write the full result as JSON to OUT (- for standard output)"},
+               {"dump-tree", true, "OUT.json", "write the game tree with raw utilities and solution sets (docs/tree-format.md)"},
+               {"depth", true, "K", "with --dump-tree: only the first K levels"},
+               {"max-dump-mib", true, "N", "with --dump-tree: stop past N MiB (default 512)"},
+               {"max-nodes", true, "N", "explore at most N reached nodes per run (default 10000)"},
+               {"verbose", false, "", "print every reached node, not only the root"},
+               {"budget-mib", true, "N", "memory budget for the tree [MiB]"}};
+  s.min_positional = 1;
+  s.max_positional = 1;
+  s.details = "Models: maxmax maxmin ac nac l1 qlk spne sspe mspe robust (docs/models.md).\n"
+              "Ctrl-C stops after the run in hand; the runs finished so far are kept in the JSON output.\n";
+  return s;
+}
+
+namespace {
+
+std::vector<double> ParseTypes(const std::string& text, int vehicles) {
+  std::vector<double> types;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double v = 0.0;
+    if (!ParseNumber(item, &v) || v < -1.0 || v > 1.0)
+      throw UsageError("--types: expected numbers in [-1, 1] separated by commas, got \"" + text + "\"");
+    types.push_back(v);
+  }
+  if (static_cast<int>(types.size()) != vehicles)
+    throw UsageError("--types: expected " + std::to_string(vehicles) + " types (one per vehicle), got " + std::to_string(types.size()));
+  return types;
+}
+
+// "wait[3 4] proceed[7]" or, for a distribution, "P(wait)=0.42, mode proceed[7]"
+std::string Describe(const GameTree& tree, int vehicle, const Solution& s) {
+  const VehicleLattice& lat = tree.lattice(vehicle);
+  std::string out;
+  if (s.mixed) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "P(wait)=%.3f, mode ", s.ManeuverProbability(lat, Maneuver::kWait));
+    out = buf;
+  }
+  for (Maneuver m : {Maneuver::kWait, Maneuver::kProceed}) {
+    std::string ids;
+    for (int t : s.mixed ? PlayedTrajectories(s) : s.trajectories)
+      if (lat.trajectories()[t].maneuver == m) ids += (ids.empty() ? "" : " ") + std::to_string(t);
+    if (!ids.empty()) out += std::string(out.empty() || s.mixed ? "" : " ") + ManeuverName(m) + "[" + ids + "]";
+  }
+  return out.empty() ? "(none)" : out;
+}
+
+std::string TypesText(const std::vector<double>& types) {
+  std::string out = "(";
+  char buf[32];
+  for (size_t i = 0; i < types.size(); ++i) {
+    std::snprintf(buf, sizeof buf, "%s%g", i ? ", " : "", types[i]);
+    out += buf;
+  }
+  return out + ")";
+}
+
+void PrintRun(const GameTree& tree, const SolveRun& run, bool verbose) {
+  const Scenario& s = tree.scenario();
+  std::printf("%s, types %s: %zu nodes reached%s\n", run.label.c_str(), TypesText(run.types).c_str(), run.play.nodes.size(),
+              run.play.truncated ? " (truncated)" : "");
+  for (const ReachedNode& node : run.play.nodes) {
+    if (!verbose && node.level > 0) break;
+    std::printf("  t=%-4g node %lld\n", node.level * s.game.dt_p_s, static_cast<long long>(node.node));
+    for (size_t i = 0; i < node.solutions.size(); ++i) {
+      std::printf("    V%-3d %-7s %s\n", s.vehicles[i].id, run.assignment[i].model.c_str(),
+                  Describe(tree, static_cast<int>(i), node.solutions[i]).c_str());
+      for (const VehicleBelief& b : node.beliefs[i].about) {
+        std::string cells;
+        for (size_t m = 0; m < b.models.size(); ++m) {
+          std::string types;
+          for (double t : MaskTypes(b.masks[m], s.game.type_grid)) {
+            char buf[16];
+            std::snprintf(buf, sizeof buf, "%s%g", types.empty() ? "" : " ", t);
+            types += buf;
+          }
+          cells += " " + b.models[m] + "{" + types + "}";
+        }
+        std::printf("         believes V%d:%s%s\n", s.vehicles[b.vehicle].id, cells.c_str(), b.reset ? " (reset)" : "");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+int RunSolve(const Arguments& args) {
+  const std::string file = args.positional[0];
+  Scenario scenario = LoadScenarioForCli(file);
+  if (args.Has("budget-mib")) scenario.game.memory_budget_mib = args.Number("budget-mib", 0.0);
+  const int n = static_cast<int>(scenario.vehicles.size());
+
+  // which assignments and which type combinations
+  std::vector<std::pair<std::string, std::vector<VehicleModel>>> assignments;
+  const std::string model = args.Value("model", "");
+  if (model.empty() || model == "scenario") {
+    assignments.push_back({"scenario", ScenarioAssignment(scenario)});
+  } else if (model == "all") {
+    for (const std::string& m : ModelRegistry::Builtin().Names()) assignments.push_back({m, HomogeneousAssignment(scenario, m)});
+  } else {
+    if (!ModelRegistry::Builtin().Find(model)) {
+      std::string names;
+      for (const std::string& m : ModelRegistry::Builtin().Names()) names += (names.empty() ? "" : ", ") + m;
+      throw UsageError("--model: unknown model \"" + model + "\" (models: " + names + ", all)");
+    }
+    assignments.push_back({model, HomogeneousAssignment(scenario, model)});
+  }
+  std::vector<std::vector<double>> combos;
+  const std::string types = args.Value("types", "");
+  if (types == "all")
+    combos = AllTypeCombinations(scenario.game.type_grid, n);
+  else if (!types.empty())
+    combos.push_back(ParseTypes(types, n));
+  else {
+    std::vector<double> own;
+    for (const VehicleDef& v : scenario.vehicles) own.push_back(v.gamma);
+    combos.push_back(own);
+  }
+  const double max_nodes = args.Number("max-nodes", 10000);
+  if (!(max_nodes >= 1)) throw UsageError("--max-nodes: expected a number >= 1");
+  const bool dumping = args.Has("dump-tree");
+  if (args.Has("depth") && !dumping) throw UsageError("--depth goes with --dump-tree");
+  const double depth = args.Number("depth", 0);
+  if (dumping && args.Has("depth") && !(depth >= 1 && depth == std::floor(depth))) throw UsageError("--depth: expected an integer >= 1");
+
+  std::unique_ptr<GameTree> tree;
+  try {
+    tree = std::make_unique<GameTree>(scenario);
+  } catch (const InputError& e) {
+    throw InputError(file + ": " + e.location(), e.message());
+  } catch (const ResourceError& e) {
+    throw ResourceError(file + ": " + e.what());
+  }
+  SolveSession session(*tree);
+
+  // the JSON goes to a temporary beside its target and is renamed when complete
+  std::unique_ptr<std::ofstream> json_file;
+  std::ostream* json_out = nullptr;
+  const std::string json_path = args.Value("json", "");
+  const std::string json_tmp = json_path + ".partial";
+  if (json_path == "-") {
+    json_out = &std::cout;
+  } else if (!json_path.empty()) {
+    json_file = std::make_unique<std::ofstream>(json_tmp);
+    if (!*json_file) throw std::runtime_error("cannot write " + json_path);
+    json_out = json_file.get();
+  }
+  std::unique_ptr<SolveJsonWriter> writer;
+  if (json_out) writer = std::make_unique<SolveJsonWriter>(*json_out, *tree);
+
+  InstallInterruptHandler();
+  const long total = static_cast<long>(assignments.size() * combos.size());
+  Progress progress("solving", total);
+  const bool text = json_path != "-";
+  const bool quiet_runs = total > 20 && !args.Has("verbose");
+  if (text)
+    std::printf("%s: %d vehicles, %d levels, %.0f joint actions, tree built in %.2f s\n", file.c_str(), n, tree->levels(),
+                tree->estimate().total_edges, tree->build_seconds());
+  std::vector<SolveRun> kept;  // for the tree dump
+  long done = 0;
+  for (const auto& [label, assignment] : assignments) {
+    for (const std::vector<double>& t : combos) {
+      if (Interrupted()) break;
+      SolveRun run{label, assignment, t, SolvePlay(session, assignment, t, static_cast<size_t>(max_nodes))};
+      if (writer) writer->WriteRun(run);
+      if (text && !quiet_runs) PrintRun(*tree, run, args.Has("verbose"));
+      if (dumping) kept.push_back(std::move(run));
+      if (quiet_runs) progress.Step(++done);
+      else ++done;
+    }
+  }
+  if (quiet_runs) progress.Finish();
+  if (text && quiet_runs) std::printf("%ld runs solved; use --json OUT for the solutions or --verbose to print them\n", done);
+  if (writer) writer->Finish();
+  if (json_file) {
+    json_file->close();
+    if (!*json_file || std::rename(json_tmp.c_str(), json_path.c_str()) != 0) throw std::runtime_error("cannot write " + json_path);
+  }
+  if (Interrupted()) {
+    std::fprintf(stderr, "gdch solve: interrupted after %ld of %ld runs; the finished runs were written\n", done, total);
+    return kExitRuntime;
+  }
+  if (dumping) {
+    TreeDumpOptions opts;
+    opts.depth = static_cast<int>(depth);
+    opts.max_bytes = static_cast<size_t>(args.Number("max-dump-mib", 512) * 1024 * 1024);
+    DumpTree(*tree, kept, opts, args.Value("dump-tree"));
+  }
+  return kExitOk;
+}
+
+}  // namespace gdch::cli

@@ -1,0 +1,39 @@
+#include "core/model/consistent_cells.h"
+
+namespace gdch {
+
+const CellMasks& ConsistentCellTracker::At(int level, int64_t node, int vehicle, int models, const CellTest& test) {
+  std::vector<CellMasks>& slot = table_.at(level, node);
+  if (slot.empty()) slot.resize(tree_->vehicle_count());
+  CellMasks& out = slot[vehicle];
+  if (!out.masks.empty()) return out;
+  const int types = static_cast<int>(tree_->scenario().game.type_grid.size());
+  const uint64_t all = AllTypes(types);
+  if (level == 0) {
+    out.masks.assign(models, all);
+    return out;
+  }
+  int64_t parent = 0, action = 0;
+  ParentOf(*tree_, level, node, &parent, &action);
+  const CellMasks parent_masks = At(level - 1, parent, vehicle, models, test);  // copy: the table may grow
+  const NodeView view = MakeNodeView(*tree_, level - 1, parent);
+  const int observed = view.Local(vehicle, action);
+  std::vector<uint64_t> masks(models, 0);
+  bool any = false;
+  for (int m = 0; m < models; ++m) {
+    for (int g = 0; g < types; ++g) {
+      if (!(parent_masks.masks[m] >> g & 1)) continue;
+      if (test(level - 1, parent, vehicle, m, g, observed)) masks[m] |= uint64_t{1} << g;
+    }
+    any |= masks[m] != 0;
+  }
+  // no cell explains the history: start again from every cell, and say so
+  if (!any) {
+    masks.assign(models, all);
+    out.reset = true;
+  }
+  out.masks = masks;
+  return out;
+}
+
+}  // namespace gdch

@@ -1,0 +1,41 @@
+#include "core/model/behaviour_model.h"
+
+namespace gdch {
+
+void ModelRegistry::Register(std::unique_ptr<BehaviourModel> model) { models_.push_back(std::move(model)); }
+
+const BehaviourModel* ModelRegistry::Find(const std::string& name) const {
+  for (const auto& m : models_)
+    if (m->name() == name) return m.get();
+  return nullptr;
+}
+
+std::vector<std::string> ModelRegistry::Names() const {
+  std::vector<std::string> names;
+  for (const auto& m : models_) names.push_back(m->name());
+  return names;
+}
+
+void RegisterBuiltinModels(ModelRegistry& registry) {
+  registry.Register(MakeMaxmaxModel());
+  registry.Register(MakeMaxminModel());
+  registry.Register(MakeAcModel());
+  registry.Register(MakeNacModel());
+  registry.Register(MakeLevelKModel());
+  registry.Register(MakeQlkModel());
+  registry.Register(MakeSpneModel());
+  registry.Register(MakeSspeModel());
+  registry.Register(MakeMspeModel());
+  registry.Register(MakeRobustModel());
+}
+
+const ModelRegistry& ModelRegistry::Builtin() {
+  static const ModelRegistry registry = [] {
+    ModelRegistry r;
+    RegisterBuiltinModels(r);
+    return r;
+  }();
+  return registry;
+}
+
+}  // namespace gdch

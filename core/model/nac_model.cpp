@@ -1,0 +1,22 @@
+// The non-accommodating automaton: proceeds while some proceed trajectory is safe enough for its type, else waits.
+#include "core/model/behaviour_model.h"
+#include "core/model/one_step_response.h"
+
+namespace gdch {
+namespace {
+
+class NacModel : public BehaviourModel {
+ public:
+  std::string name() const override { return "nac"; }
+  std::string layer() const override { return "non-strategic"; }
+  std::string summary() const override { return "non-accommodating automaton: proceeds while some proceed trajectory is safe enough for its type, else waits"; }
+  Solution Solve(SolveSession& session, const ModelQuery& query, int level, int64_t node) const override {
+    return AutomatonSolution(session, Automaton::kNonAccommodating, query, level, node);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<BehaviourModel> MakeNacModel() { return std::make_unique<NacModel>(); }
+
+}  // namespace gdch

@@ -1,0 +1,58 @@
+#include "core/model/node_view.h"
+
+namespace gdch {
+
+NodeView MakeNodeView(const GameTree& tree, int level, int64_t node) {
+  NodeView v;
+  v.level = level;
+  v.node = node;
+  v.vehicles = tree.vehicle_count();
+  tree.NodeMembers(level, node, v.member.data());
+  int64_t stride = 1;
+  for (int i = v.vehicles - 1; i >= 0; --i) {
+    const LatticeNode& ln = tree.lattice(i).nodes()[v.member[i]];
+    v.first[i] = ln.first_trajectory;
+    v.count[i] = ln.trajectory_count;
+    v.stride[i] = stride;
+    stride *= ln.trajectory_count;
+  }
+  v.edge_begin = tree.edge_begin(level, node);
+  v.actions = tree.action_count(level, node);
+  return v;
+}
+
+void ParentOf(const GameTree& tree, int level, int64_t node, int64_t* parent, int64_t* action) {
+  const int n = tree.vehicle_count();
+  std::array<int, kMaxVehicles> members{}, parents{}, locals{};
+  tree.NodeMembers(level, node, members.data());
+  for (int i = 0; i < n; ++i) {
+    const VehicleLattice& lat = tree.lattice(i);
+    const int t = lat.nodes()[members[i]].parent_trajectory;
+    parents[i] = lat.node_of(t);
+    locals[i] = t - lat.nodes()[parents[i]].first_trajectory;
+  }
+  *parent = tree.NodeOf(level - 1, parents.data());
+  int64_t a = 0;
+  for (int i = 0; i < n; ++i) a = a * tree.lattice(i).nodes()[parents[i]].trajectory_count + locals[i];
+  *action = a;
+}
+
+}  // namespace gdch
+
+namespace gdch {
+
+ChildIndex MakeChildIndex(const GameTree& tree, const NodeView& view) {
+  ChildIndex index;
+  const int next = view.level + 1;
+  int64_t stride = 1;
+  for (int i = view.vehicles - 1; i >= 0; --i) {
+    const VehicleLattice& lat = tree.lattice(i);
+    index.term[i].resize(view.count[i]);
+    for (int a = 0; a < view.count[i]; ++a)
+      index.term[i][a] = (lat.child_of(view.first[i] + a) - lat.level_node_begin(next)) * stride;
+    stride *= lat.level_node_count(next);
+  }
+  return index;
+}
+
+}  // namespace gdch

@@ -1,0 +1,56 @@
+// A joint node's joint actions seen through its vehicles' trajectory sets.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "core/tree/game_tree.h"
+
+namespace gdch {
+
+/// The joint actions of one joint node. Action a decodes as local index (a / stride[i]) %
+/// count[i] for vehicle i; the lattice-wide trajectory is first[i] + local.
+struct NodeView {
+  int level = 0;
+  int64_t node = 0;
+  int vehicles = 0;
+  std::array<int, kMaxVehicles> member{};   // lattice node of each vehicle
+  std::array<int, kMaxVehicles> first{};    // its first trajectory (lattice-wide)
+  std::array<int, kMaxVehicles> count{};    // its number of trajectories
+  std::array<int64_t, kMaxVehicles> stride{};
+  int64_t edge_begin = 0;
+  int64_t actions = 0;
+
+  int Local(int vehicle, int64_t action) const { return static_cast<int>((action / stride[vehicle]) % count[vehicle]); }
+  int Trajectory(int vehicle, int64_t action) const { return first[vehicle] + Local(vehicle, action); }
+  /// The action with vehicle `vehicle`'s local index replaced by `local`.
+  int64_t WithLocal(int64_t action, int vehicle, int local) const {
+    return action + (local - Local(vehicle, action)) * stride[vehicle];
+  }
+};
+
+/// The view of joint node `node` of `level`.
+NodeView MakeNodeView(const GameTree& tree, int level, int64_t node);
+
+/// The joint node of the level above that leads to `node` (level > 0), and the joint action
+/// taken there.
+void ParentOf(const GameTree& tree, int level, int64_t node, int64_t* parent, int64_t* action);
+
+}  // namespace gdch
+
+namespace gdch {
+
+/// Child node numbering of a node's joint actions: child(a) = sum_i term[i][local_i(a)].
+struct ChildIndex {
+  std::array<std::vector<int64_t>, kMaxVehicles> term;
+  int64_t Child(const NodeView& view, int64_t action) const {
+    int64_t c = 0;
+    for (int i = 0; i < view.vehicles; ++i) c += term[i][view.Local(i, action)];
+    return c;
+  }
+};
+
+/// The child numbering of `view`'s joint actions (view.level < levels - 1).
+ChildIndex MakeChildIndex(const GameTree& tree, const NodeView& view);
+
+}  // namespace gdch

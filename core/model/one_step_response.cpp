@@ -1,0 +1,49 @@
+#include "core/model/one_step_response.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/utility/combined_utility.h"
+
+namespace gdch {
+
+std::vector<Maneuver> NodeManeuvers(const GameTree& tree, const NodeView& view, int vehicle) {
+  std::vector<Maneuver> m(view.count[vehicle]);
+  for (int a = 0; a < view.count[vehicle]; ++a) m[a] = tree.lattice(vehicle).trajectories()[view.first[vehicle] + a].maneuver;
+  return m;
+}
+
+Solution LocalSolution(const NodeView& view, int vehicle, const std::vector<int>& locals) {
+  std::vector<int> t;
+  for (int a : locals) t.push_back(view.first[vehicle] + a);
+  return Solution::Uniform(std::move(t));
+}
+
+Solution ExtremalResponse(SolveSession& session, const ModelQuery& q, int level, int64_t node, bool best_case) {
+  const GameTree& tree = session.tree();
+  const NodeView view = MakeNodeView(tree, level, node);
+  const int i = q.vehicle;
+  const Aggregation agg = tree.scenario().game.aggregation;
+  std::vector<double> value(view.count[i], best_case ? -std::numeric_limits<double>::infinity()
+                                                     : std::numeric_limits<double>::infinity());
+  // the others' joint actions are the node's joint actions with the own local index fixed
+  for (int64_t e = 0; e < view.actions; ++e) {
+    const int a = view.Local(i, e);
+    const double u = CombinedUtility(tree.safety(level, view.edge_begin + e, i), tree.progress(i, view.first[i] + a),
+                                     q.own_type(), agg);
+    value[a] = best_case ? std::max(value[a], u) : std::min(value[a], u);
+  }
+  const double top = value.empty() ? 0.0 : *std::max_element(value.begin(), value.end());
+  std::vector<int> locals;
+  for (int a = 0; a < view.count[i]; ++a)
+    if (value[a] >= top - 1e-9) locals.push_back(a);
+  return LocalSolution(view, i, locals);
+}
+
+Solution AutomatonSolution(SolveSession& session, Automaton automaton, const ModelQuery& q, int level, int64_t node) {
+  const NodeView view = MakeNodeView(session.tree(), level, node);
+  const std::vector<float>& s = session.StepSafety(q.options.step_safety, level, node, q.vehicle);
+  return LocalSolution(view, q.vehicle, AutomatonActions(automaton, s, NodeManeuvers(session.tree(), view, q.vehicle), q.own_type()));
+}
+
+}  // namespace gdch

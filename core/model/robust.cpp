@@ -1,0 +1,200 @@
+#include "core/model/robust.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <memory>
+
+#include "core/model/automaton.h"
+#include "core/model/level_k.h"
+#include "core/model/one_step_response.h"
+#include "core/model/satisficing.h"
+#include "core/model/subgame_perfect.h"
+
+namespace gdch {
+namespace {
+
+constexpr double kTie = 1e-9;
+
+struct RobustCache {
+  explicit RobustCache(const GameTree&) {}
+  std::map<std::string, std::unique_ptr<RobustSolver>> solvers;
+};
+
+std::string Key(double gamma, const ModelOptions& o) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g/", gamma);
+  return buf + o.Key();
+}
+
+}  // namespace
+
+const std::vector<std::string>& RobustSolver::CellModels() {
+  static const std::vector<std::string> m = {"ac", "nac", "l1", "sspe", "mspe"};
+  return m;
+}
+
+RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma, const ModelOptions& options)
+    : session_(session), vehicle_(vehicle), gamma_(gamma), options_(options), rule_(session.tree().scenario().game, gamma),
+      nodes_(session.tree()) {
+  // beliefs about a vehicle do not depend on who holds them, only on gamma_R and the options
+  beliefs_ = &session.Cache<ConsistentCellTracker>("robust_beliefs/" + Key(gamma, options));
+  test_ = [this](int level, int64_t node, int j, int m, int g, int observed) {
+    const std::vector<int> p = Predict(level, node, j, m, g);
+    if (options_.belief_rule == BeliefRule::kTrajectory) return std::binary_search(p.begin(), p.end(), observed);
+    const NodeView view = MakeNodeView(session_.tree(), level, node);
+    const auto maneuvers = NodeManeuvers(session_.tree(), view, j);
+    for (int a : p)
+      if (maneuvers[a] == maneuvers[observed]) return true;
+    return false;
+  };
+  const GameTree& tree = session.tree();
+  for (int level = tree.levels() - 1; level >= 0; --level)
+    for (int64_t node = 0; node < tree.node_count(level); ++node) SolveNode(level, node);
+}
+
+std::vector<int> RobustSolver::Predict(int level, int64_t node, int j, int m, int g) {
+  const GameTree& tree = session_.tree();
+  const double type = session_.type_grid()[g];
+  switch (m) {
+    case 0:
+    case 1: {
+      const NodeView view = MakeNodeView(tree, level, node);
+      const auto& safety = session_.StepSafety(options_.step_safety, level, node, j);
+      return AutomatonActions(m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating, safety,
+                              NodeManeuvers(tree, view, j), type);
+    }
+    case 2: {
+      ModelOptions l1;
+      l1.belief_rule = options_.belief_rule;
+      l1.step_safety = options_.step_safety;
+      return LevelKFor(session_, j, type, l1).At(level, node).solution;
+    }
+    default: {
+      // the equilibrium cells: j has the cell's type, everyone else the robust agent's own
+      std::vector<double> types(tree.vehicle_count(), gamma_);
+      types[j] = type;
+      return m == 3 ? SafetySatisfied(session_, types, j, level, node) : ManeuverSatisfied(session_, types, j, level, node);
+    }
+  }
+}
+
+const CellMasks& RobustSolver::Beliefs(int level, int64_t node, int other) {
+  return beliefs_->At(level, node, other, static_cast<int>(CellModels().size()), test_);
+}
+
+void RobustSolver::SolveNode(int level, int64_t node) {
+  const GameTree& tree = session_.tree();
+  const int n = tree.vehicle_count(), i = vehicle_;
+  const NodeView view = MakeNodeView(tree, level, node);
+  RobustNode& out = nodes_.at(level, node);
+  if (view.actions == 0) {
+    out.value = rule_.DeadEnd();
+    return;
+  }
+  const int types = static_cast<int>(session_.type_grid().size());
+  const int models = static_cast<int>(CellModels().size());
+
+  // per other vehicle: the distinct predicted action sets of its consistent cells
+  struct Group {
+    std::vector<int> actions;
+    std::pair<int, int> cell;  // the first cell with this prediction
+  };
+  std::vector<std::vector<Group>> groups(n);
+  for (int j = 0; j < n; ++j) {
+    if (j == i) continue;
+    const CellMasks masks = Beliefs(level, node, j);
+    for (int m = 0; m < models; ++m) {
+      for (int g = 0; g < types; ++g) {
+        if (!(masks.masks[m] >> g & 1)) continue;
+        std::vector<int> p = Predict(level, node, j, m, g);
+        auto same = std::find_if(groups[j].begin(), groups[j].end(), [&](const Group& x) { return x.actions == p; });
+        if (same == groups[j].end()) groups[j].push_back({std::move(p), {m, g}});
+      }
+    }
+  }
+
+  // every joint action's value for the robust agent, its own robust play continuing below
+  const bool last = level + 1 == tree.levels();
+  const ChildIndex children = last ? ChildIndex{} : MakeChildIndex(tree, view);
+  std::vector<PathValue> value(view.actions);
+  for (int64_t e = 0; e < view.actions; ++e) {
+    const PathValue child = last ? PathValue{} : nodes_.at(level + 1, children.Child(view, e)).value;
+    value[e] = EdgeValue(tree, rule_, view, e, i, child);
+  }
+
+  // equation (6): argmax over own a of inf over cells of (max | min | mean) over predicted actions
+  std::vector<int> others;
+  for (int j = 0; j < n; ++j)
+    if (j != i) others.push_back(j);
+  double best_score = -std::numeric_limits<double>::infinity();
+  std::vector<std::pair<int, PathValue>> per_own;  // (own local, worst-case value)
+  std::vector<std::vector<std::pair<int, int>>> worst_cells(view.count[i]);
+  for (int a = 0; a < view.count[i]; ++a) {
+    PathValue worst{0, 0, std::numeric_limits<double>::infinity()};
+    std::vector<size_t> combo(others.size(), 0);
+    std::vector<std::pair<int, int>> worst_combo;
+    while (true) {
+      // inner operator over the product of this combination's predicted actions
+      PathValue inner{0, 0, options_.robust_inner == RobustInner::kMin ? std::numeric_limits<double>::infinity()
+                                                                        : -std::numeric_limits<double>::infinity()};
+      PathValue sum{0, 0, 0};
+      int count = 0;
+      std::vector<size_t> pick(others.size(), 0);
+      while (true) {
+        int64_t e = view.WithLocal(0, i, a);
+        for (size_t k = 0; k < others.size(); ++k) e += groups[others[k]][combo[k]].actions[pick[k]] * view.stride[others[k]];
+        const PathValue& v = value[e];
+        if (options_.robust_inner == RobustInner::kMax ? v.score > inner.score : v.score < inner.score) inner = v;
+        sum.safety += v.safety;
+        sum.progress += v.progress;
+        sum.score += v.score;
+        ++count;
+        size_t k = 0;
+        for (; k < others.size(); ++k) {
+          if (++pick[k] < groups[others[k]][combo[k]].actions.size()) break;
+          pick[k] = 0;
+        }
+        if (k == others.size()) break;
+      }
+      if (options_.robust_inner == RobustInner::kMean) inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
+      if (inner.score < worst.score - kTie || worst_combo.empty()) {
+        worst = inner;
+        worst_combo.assign(n, {-1, -1});
+        for (size_t k = 0; k < others.size(); ++k) worst_combo[others[k]] = groups[others[k]][combo[k]].cell;
+      }
+      size_t k = 0;
+      for (; k < others.size(); ++k) {
+        if (++combo[k] < groups[others[k]].size()) break;
+        combo[k] = 0;
+      }
+      if (k == others.size()) break;
+    }
+    per_own.push_back({a, worst});
+    worst_cells[a] = worst_combo;
+    best_score = std::max(best_score, worst.score);
+  }
+  // ties: all count; the value and the reported worst cell come from the first by geometric rank
+  int first = -1;
+  for (const auto& [a, v] : per_own) {
+    if (v.score < best_score - kTie) continue;
+    out.solution.push_back(a);
+    if (first < 0 || session_.TrajectoryRank(i, view.first[i] + a) < session_.TrajectoryRank(i, view.first[i] + first)) first = a;
+  }
+  out.value = per_own[first].second;
+  out.worst_cell = worst_cells[first];
+}
+
+RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma, const ModelOptions& options) {
+  RobustCache& cache = session.Cache<RobustCache>("robust");
+  const std::string k = std::to_string(vehicle) + "/" + Key(gamma, options);
+  auto it = cache.solvers.find(k);
+  if (it == cache.solvers.end()) {
+    auto solver = std::make_unique<RobustSolver>(session, vehicle, gamma, options);
+    it = cache.solvers.emplace(k, std::move(solver)).first;
+  }
+  return *it->second;
+}
+
+}  // namespace gdch

@@ -1,0 +1,52 @@
+// The robust layer: beliefs over other vehicles' (model, type) cells, and the robust
+// response of the paper's equation (6), looking ahead through the tree.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/model/consistent_cells.h"
+#include "core/model/path_value.h"
+#include "core/model/solve_session.h"
+
+namespace gdch {
+
+/// A robust agent's result at one node.
+struct RobustNode {
+  PathValue value;
+  /// Local indices of its response, increasing.
+  std::vector<int> solution;
+  /// For the first action of the solution, the cell of each other vehicle (by vehicle index;
+  /// (model, type index), or (-1, -1) for the vehicle itself) whose predictions set its worst case.
+  std::vector<std::pair<int, int>> worst_cell;
+};
+
+/// The whole tree for one robust vehicle, type gamma_R and options, solved bottom-up once.
+class RobustSolver {
+ public:
+  RobustSolver(SolveSession& session, int vehicle, double gamma, const ModelOptions& options);
+  const RobustNode& At(int level, int64_t node) const { return nodes_.at(level, node); }
+  /// Consistent cells of another vehicle at a node (masks by CellModels()).
+  const CellMasks& Beliefs(int level, int64_t node, int other);
+  /// The cell models of the type expansion: ac, nac, l1, sspe, mspe.
+  static const std::vector<std::string>& CellModels();
+  /// Predicted actions (local indices) of vehicle j under cell (model m, type index g).
+  std::vector<int> Predict(int level, int64_t node, int j, int m, int g);
+
+ private:
+  void SolveNode(int level, int64_t node);
+
+  SolveSession& session_;
+  int vehicle_;
+  double gamma_;
+  ModelOptions options_;
+  ValueRule rule_;
+  NodeTable<RobustNode> nodes_;
+  ConsistentCellTracker* beliefs_;
+  CellTest test_;
+};
+
+RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma, const ModelOptions& options);
+
+}  // namespace gdch

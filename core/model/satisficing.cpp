@@ -1,0 +1,52 @@
+#include "core/model/satisficing.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "core/model/subgame_perfect.h"
+
+namespace gdch {
+namespace {
+constexpr double kTie = 1e-9;
+}
+
+std::vector<int> SafetySatisfied(SolveSession& session, const std::vector<double>& types, int i, int level, int64_t node) {
+  const SubgamePerfect& spne = SpneFor(session, types);
+  const EquilibriumNode& eq = spne.At(level, node);
+  std::vector<int> out;
+  if (eq.selected < 0) return out;
+  const NodeView view = MakeNodeView(session.tree(), level, node);
+  const double threshold = std::min(eq.value[i].safety, types[i]);
+  for (int a = 0; a < view.count[i]; ++a) {
+    const int64_t e = view.WithLocal(eq.selected, i, a);
+    if (spne.ActionValue(level, node, e, i).safety >= threshold - kTie) out.push_back(a);
+  }
+  return out;
+}
+
+std::vector<int> ManeuverSatisfied(SolveSession& session, const std::vector<double>& types, int i, int level,
+                                   int64_t node) {
+  const SubgamePerfect& spne = SpneFor(session, types);
+  const EquilibriumNode& eq = spne.At(level, node);
+  std::vector<int> out;
+  if (eq.selected < 0) return out;
+  const GameTree& tree = session.tree();
+  const NodeView view = MakeNodeView(tree, level, node);
+  const auto& trajectories = tree.lattice(i).trajectories();
+  const int star = view.Local(i, eq.selected);
+  const Maneuver m_star = trajectories[view.first[i] + star].maneuver;
+  // the best value the other maneuver offers against the others' equilibrium actions
+  double other_best = -std::numeric_limits<double>::infinity();
+  std::vector<double> score(view.count[i]);
+  for (int a = 0; a < view.count[i]; ++a) {
+    score[a] = spne.ActionValue(level, node, view.WithLocal(eq.selected, i, a), i).score;
+    if (trajectories[view.first[i] + a].maneuver != m_star) other_best = std::max(other_best, score[a]);
+  }
+  for (int a = 0; a < view.count[i]; ++a) {
+    if (trajectories[view.first[i] + a].maneuver != m_star) continue;
+    if (a == star || score[a] > other_best + kTie) out.push_back(a);
+  }
+  return out;
+}
+
+}  // namespace gdch

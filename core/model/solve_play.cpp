@@ -1,0 +1,110 @@
+#include "core/model/solve_play.h"
+
+#include <algorithm>
+#include <deque>
+#include <set>
+
+#include "core/base/input_error.h"
+
+namespace gdch {
+
+std::vector<VehicleModel> ScenarioAssignment(const Scenario& s) {
+  std::vector<VehicleModel> out;
+  for (size_t k = 0; k < s.vehicles.size(); ++k)
+    out.push_back({s.vehicles[k].model, ParseModelOptions(s.vehicles[k].model, s.vehicles[k].options,
+                                                          "/vehicles/" + std::to_string(k) + "/options")});
+  return out;
+}
+
+std::vector<VehicleModel> HomogeneousAssignment(const Scenario& s, const std::string& model) {
+  std::vector<VehicleModel> out;
+  for (size_t k = 0; k < s.vehicles.size(); ++k) {
+    ModelOptions o;
+    if (s.vehicles[k].model == model)
+      o = ParseModelOptions(model, s.vehicles[k].options, "/vehicles/" + std::to_string(k) + "/options");
+    out.push_back({model, o});
+  }
+  return out;
+}
+
+std::vector<int> PlayedTrajectories(const Solution& s) {
+  if (!s.mixed) return s.trajectories;
+  std::vector<int> out;
+  double top = 0.0;
+  for (double p : s.probabilities) top = std::max(top, p);
+  for (size_t k = 0; k < s.trajectories.size(); ++k)
+    if (s.probabilities[k] >= top - 1e-12) out.push_back(s.trajectories[k]);
+  return out;
+}
+
+PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
+                     size_t max_nodes) {
+  const GameTree& tree = session.tree();
+  const int n = tree.vehicle_count();
+  PlayResult result;
+  std::deque<std::pair<int, int64_t>> queue = {{0, 0}};
+  std::set<std::pair<int, int64_t>> seen = {{0, 0}};
+  while (!queue.empty()) {
+    if (result.nodes.size() >= max_nodes) {
+      result.truncated = true;
+      break;
+    }
+    const auto [level, node] = queue.front();
+    queue.pop_front();
+    ReachedNode r;
+    r.level = level;
+    r.node = node;
+    for (int i = 0; i < n; ++i) {
+      const BehaviourModel* model = session.registry().Find(assignment[i].model);
+      ModelQuery q{i, types, assignment[i].options};
+      r.solutions.push_back(model->Solve(session, q, level, node));
+      r.beliefs.push_back(model->Beliefs(session, q, level, node));
+    }
+    // children: the product of what each vehicle plays
+    if (level + 1 < tree.levels()) {
+      const NodeView view = MakeNodeView(tree, level, node);
+      std::vector<std::vector<int>> played(n);
+      bool empty = false;
+      for (int i = 0; i < n; ++i) {
+        for (int t : PlayedTrajectories(r.solutions[i])) played[i].push_back(t - view.first[i]);
+        empty |= played[i].empty();
+      }
+      if (!empty) {
+        std::vector<size_t> pick(n, 0);
+        while (true) {
+          int64_t a = 0;
+          for (int i = 0; i < n; ++i) a += played[i][pick[i]] * view.stride[i];
+          const int64_t child = tree.Child(level, node, a);
+          if (seen.insert({level + 1, child}).second) queue.push_back({level + 1, child});
+          int i = n - 1;
+          for (; i >= 0; --i) {
+            if (++pick[i] < played[i].size()) break;
+            pick[i] = 0;
+          }
+          if (i < 0) break;
+        }
+      }
+    }
+    result.nodes.push_back(std::move(r));
+  }
+  return result;
+}
+
+std::vector<std::vector<double>> AllTypeCombinations(const std::vector<double>& grid, int vehicles) {
+  std::vector<std::vector<double>> out;
+  std::vector<size_t> pick(vehicles, 0);
+  while (true) {
+    std::vector<double> t(vehicles);
+    for (int i = 0; i < vehicles; ++i) t[i] = grid[pick[i]];
+    out.push_back(t);
+    int i = vehicles - 1;
+    for (; i >= 0; --i) {
+      if (++pick[i] < grid.size()) break;
+      pick[i] = 0;
+    }
+    if (i < 0) break;
+  }
+  return out;
+}
+
+}  // namespace gdch

@@ -1,0 +1,53 @@
+// Solving a scenario: each vehicle's solution at every node reached when all vehicles play
+// their models' solutions from the root.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/model/solve_session.h"
+
+namespace gdch {
+
+/// The model a vehicle plays and its options.
+struct VehicleModel {
+  std::string model;
+  ModelOptions options;
+};
+
+/// The scenario's own assignment (each vehicle's model and options from the file).
+/// Throws InputError for options a model does not take.
+std::vector<VehicleModel> ScenarioAssignment(const Scenario& scenario);
+/// Every vehicle plays `model` with its options from the file where that vehicle already
+/// names `model`, else with the defaults (a homogeneous population).
+std::vector<VehicleModel> HomogeneousAssignment(const Scenario& scenario, const std::string& model);
+
+/// One reached node with every vehicle's solution and beliefs there.
+struct ReachedNode {
+  int level = 0;
+  int64_t node = 0;
+  std::vector<Solution> solutions;
+  std::vector<BeliefReport> beliefs;
+};
+
+struct PlayResult {
+  std::vector<ReachedNode> nodes;
+  /// True when `max_nodes` cut the exploration short.
+  bool truncated = false;
+};
+
+/// Explores the tree from the root: at each node every vehicle's solution; the children are
+/// the joint actions whose parts are all in the solutions (for a mixed strategy, its most
+/// probable trajectories). Breadth first; at most `max_nodes` nodes.
+PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
+                     size_t max_nodes = 100000);
+
+/// The trajectories a vehicle is taken to play from a solution: all members of a set, the
+/// most probable ones of a distribution.
+std::vector<int> PlayedTrajectories(const Solution& solution);
+
+/// Every combination of types over the grid, vehicle 0 slowest (|grid|^N of them).
+std::vector<std::vector<double>> AllTypeCombinations(const std::vector<double>& grid, int vehicles);
+
+}  // namespace gdch

@@ -1,0 +1,109 @@
+#include "core/model/solve_session.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <tuple>
+
+#include "core/traj/trajectory_generator.h"
+#include "core/tree/sample_gap.h"
+
+namespace gdch {
+
+SolveSession::SolveSession(const GameTree& tree, const ModelRegistry& registry) : tree_(tree), registry_(registry) {
+  const int n = tree_.vehicle_count();
+  // geometric ranks within each lattice node: maneuver, target speed, where the transient ends
+  ranks_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const VehicleLattice& lat = tree_.lattice(i);
+    ranks_[i].assign(lat.trajectories().size(), 0);
+    for (const LatticeNode& node : lat.nodes()) {
+      std::vector<int> order(node.trajectory_count);
+      std::iota(order.begin(), order.end(), node.first_trajectory);
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        const Trajectory& ta = lat.trajectories()[a];
+        const Trajectory& tb = lat.trajectories()[b];
+        return std::make_tuple(static_cast<int>(ta.maneuver), ta.target_speed_mps, ta.s_transient_end_m, ta.aggressive) <
+               std::make_tuple(static_cast<int>(tb.maneuver), tb.target_speed_mps, tb.s_transient_end_m, tb.aggressive);
+      });
+      for (int r = 0; r < node.trajectory_count; ++r) ranks_[i][order[r]] = r;
+    }
+  }
+  id_order_.resize(n);
+  std::iota(id_order_.begin(), id_order_.end(), 0);
+  std::sort(id_order_.begin(), id_order_.end(),
+            [&](int a, int b) { return tree_.scenario().vehicles[a].id < tree_.scenario().vehicles[b].id; });
+}
+
+Solution SolveSession::Solve(const std::string& model, const ModelQuery& query, int level, int64_t node) {
+  const BehaviourModel* m = registry_.Find(model);
+  return m->Solve(*this, query, level, node);
+}
+
+bool SolveSession::KeyLess(const NodeView& view, int64_t a, int64_t b) const {
+  for (int i : id_order_) {
+    const int ra = ranks_[i][view.Trajectory(i, a)], rb = ranks_[i][view.Trajectory(i, b)];
+    if (ra != rb) return ra < rb;
+  }
+  return false;
+}
+
+namespace {
+using StepSafetyTable = NodeTable<std::vector<float>>;
+}
+
+const std::vector<float>& SolveSession::StepSafety(StepSafetyReference reference, int level, int64_t node, int vehicle) {
+  StepSafetyTable& table =
+      Cache<StepSafetyTable>("step_safety/" + std::to_string(static_cast<int>(reference)) + "/" + std::to_string(vehicle));
+  std::vector<float>& slot = table.at(level, node);
+  const NodeView view = MakeNodeView(tree_, level, node);
+  if (slot.size() != static_cast<size_t>(view.count[vehicle])) slot = ComputeStepSafety(reference, view, vehicle);
+  return slot;
+}
+
+std::vector<float> SolveSession::ComputeStepSafety(StepSafetyReference reference, const NodeView& view, int j) const {
+  const int n = tree_.vehicle_count();
+  const int level = view.level;
+  std::vector<float> out(view.count[j], 1.0f);
+  const GameSettings& game = tree_.scenario().game;
+
+  // the others' constant-velocity motion over the step, when that is the reference
+  std::vector<std::vector<TrajectorySample>> cv(n);
+  if (reference == StepSafetyReference::kConstantVelocity) {
+    const int steps = static_cast<int>(std::lround(game.dt_p_s / game.sample_dt_s));
+    for (int k = 0; k < n; ++k) {
+      if (k == j) continue;
+      const LatticeNode& ln = tree_.lattice(k).nodes()[view.member[k]];
+      const Path& path = tree_.world().path(tree_.lattice(k).path_index());
+      cv[k] = SampleTrajectory(path, SpeedProfile(ln.state.v_mps, 0.0, {}), ln.state.s_m, 0.0, game.sample_dt_s, steps);
+    }
+  }
+  const bool centre = tree_.safety_curve().distance_kind() == SafetyDistance::kCentreDistance;
+  for (int a = 0; a < view.count[j]; ++a) {
+    const int ta = view.first[j] + a;
+    double s = 1.0;
+    for (int k = 0; k < n; ++k) {
+      if (k == j) continue;
+      double against;
+      if (reference == StepSafetyReference::kConstantVelocity) {
+        const SampleGap g = MinGapOverSamples(tree_.lattice(j).trajectories()[ta].step, tree_.scenario().vehicles[j], cv[k],
+                                              tree_.scenario().vehicles[k]);
+        against = tree_.safety_curve()(centre ? g.centre : g.gap);
+      } else {
+        if (view.count[k] == 0) continue;
+        const bool best = reference == StepSafetyReference::kBestCase;
+        against = best ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+        for (int b = 0; b < view.count[k]; ++b) {
+          const double v = tree_.PairSafety(level, j, k, ta, view.first[k] + b);
+          against = best ? std::max(against, v) : std::min(against, v);
+        }
+      }
+      s = std::min(s, against);
+    }
+    out[a] = static_cast<float>(s);
+  }
+  return out;
+}
+
+}  // namespace gdch

@@ -1,0 +1,77 @@
+// Everything the models compute from one game tree, cached for reuse across models, type
+// combinations and vehicles. One session per thread; the tree is shared read-only.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/model/behaviour_model.h"
+#include "core/model/node_view.h"
+#include "core/tree/game_tree.h"
+
+namespace gdch {
+
+/// Per-node storage over the whole tree: one T for every joint node of every level.
+template <typename T>
+struct NodeTable {
+  std::vector<std::vector<T>> levels;
+  explicit NodeTable(const GameTree& tree) {
+    for (int k = 0; k < tree.levels(); ++k) levels.emplace_back(static_cast<size_t>(tree.node_count(k)));
+  }
+  T& at(int level, int64_t node) { return levels[level][static_cast<size_t>(node)]; }
+  const T& at(int level, int64_t node) const { return levels[level][static_cast<size_t>(node)]; }
+};
+
+class SolveSession {
+ public:
+  explicit SolveSession(const GameTree& tree, const ModelRegistry& registry = ModelRegistry::Builtin());
+
+  const GameTree& tree() const { return tree_; }
+  const ModelRegistry& registry() const { return registry_; }
+  const std::vector<double>& type_grid() const { return tree_.scenario().game.type_grid; }
+
+  /// The solution of a named model (convenience over registry().Find(name)->Solve).
+  Solution Solve(const std::string& model, const ModelQuery& query, int level, int64_t node);
+
+  /// Step safety of each of `vehicle`'s trajectories at a node (by local index), as a
+  /// non-strategic agent reads it: against the nearest other vehicle, taking the others'
+  /// available trajectories in the best or worst case, or their constant-velocity motion.
+  const std::vector<float>& StepSafety(StepSafetyReference reference, int level, int64_t node, int vehicle);
+
+  /// True when joint action a precedes b in the tie-break order: vehicles in increasing id,
+  /// each compared by its trajectory's geometric key (maneuver, target speed, end of the
+  /// transient), never by position in a list.
+  bool KeyLess(const NodeView& view, int64_t a, int64_t b) const;
+  /// Geometric rank of a trajectory among its node's trajectories (lattice-wide index).
+  int TrajectoryRank(int vehicle, int trajectory) const { return ranks_[vehicle][trajectory]; }
+
+  /// A cache slot owned by the session, created empty on first use.
+  template <typename T>
+  T& Cache(const std::string& key) {
+    auto it = caches_.find(key);
+    if (it == caches_.end()) it = caches_.emplace(key, std::make_unique<Holder<T>>(tree_)).first;
+    return static_cast<Holder<T>*>(it->second.get())->value;
+  }
+
+ private:
+  struct HolderBase {
+    virtual ~HolderBase() = default;
+  };
+  template <typename T>
+  struct Holder : HolderBase {
+    explicit Holder(const GameTree& tree) : value(tree) {}
+    T value;
+  };
+
+  std::vector<float> ComputeStepSafety(StepSafetyReference reference, const NodeView& view, int vehicle) const;
+
+  const GameTree& tree_;
+  const ModelRegistry& registry_;
+  std::vector<std::vector<int>> ranks_;  // [vehicle][trajectory]
+  std::vector<int> id_order_;            // vehicle indices by increasing id
+  std::map<std::string, std::unique_ptr<HolderBase>> caches_;
+};
+
+}  // namespace gdch

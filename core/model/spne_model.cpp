@@ -1,0 +1,35 @@
+// spne: the vehicle's action in the selected subgame-perfect equilibrium (complete information).
+#include <algorithm>
+
+#include "core/model/behaviour_model.h"
+#include "core/model/one_step_response.h"
+#include "core/model/subgame_perfect.h"
+
+namespace gdch {
+namespace {
+
+class SpneModel : public BehaviourModel {
+ public:
+  std::string name() const override { return "spne"; }
+  std::string layer() const override { return "strategic"; }
+  std::string summary() const override {
+    return "subgame-perfect Nash equilibrium by backward induction with combined utilities and known types";
+  }
+  bool complete_information() const override { return true; }
+  Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
+    const SubgamePerfect& spne = SpneFor(session, q.types);
+    const EquilibriumNode& e = spne.At(level, node);
+    const NodeView view = MakeNodeView(session.tree(), level, node);
+    if (e.selected < 0) return {};
+    std::vector<int> locals = {view.Local(q.vehicle, e.selected)};
+    if (q.options.spne_set == SpneSet::kAll)
+      for (int64_t a : e.listed) locals.push_back(view.Local(q.vehicle, a));
+    return LocalSolution(view, q.vehicle, locals);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<BehaviourModel> MakeSpneModel() { return std::make_unique<SpneModel>(); }
+
+}  // namespace gdch
