@@ -16,6 +16,9 @@ add_executable(gdch_core_tests
   core/scenario/scenario_templates_test.cpp
   core/scenario/scenario_fields_test.cpp
   core/tree/game_tree_test.cpp
+  core/model/hand_built_games_test.cpp
+  core/model/model_properties_test.cpp
+  core/model/scenario_models_test.cpp
 )
 target_link_libraries(gdch_core_tests PRIVATE gdch_core doctest::doctest)
 target_compile_definitions(gdch_core_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -124,45 +124,65 @@ void RobustSolver::SolveNode(int level, int64_t node) {
     value[e] = EdgeValue(tree, rule_, view, e, i, child);
   }
 
-  // equation (6): argmax over own a of inf over cells of (max | min | mean) over predicted actions
+  // equation (6), then ties: the value and the reported worst cell come from the first by geometric rank
+  std::vector<std::vector<std::vector<int>>> sets(n);
+  for (int j = 0; j < n; ++j)
+    for (const Group& g : groups[j]) sets[j].push_back(g.actions);
+  const RobustChoice choice = RobustResponse(view, i, value, sets, options_.robust_inner);
+  out.solution = choice.solution;
+  int first = out.solution.front();
+  for (int a : out.solution)
+    if (session_.TrajectoryRank(i, view.first[i] + a) < session_.TrajectoryRank(i, view.first[i] + first)) first = a;
+  out.value = choice.worst[first];
+  out.worst_cell.assign(n, {-1, -1});
+  for (int j = 0; j < n; ++j)
+    if (j != i) out.worst_cell[j] = groups[j][choice.worst_groups[first][j]].cell;
+}
+
+RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathValue>& value,
+                            const std::vector<std::vector<std::vector<int>>>& groups, RobustInner inner_op) {
+  const int n = view.vehicles;
   std::vector<int> others;
   for (int j = 0; j < n; ++j)
     if (j != i) others.push_back(j);
+  RobustChoice out;
+  out.worst.resize(view.count[i]);
+  out.worst_groups.resize(view.count[i]);
   double best_score = -std::numeric_limits<double>::infinity();
-  std::vector<std::pair<int, PathValue>> per_own;  // (own local, worst-case value)
-  std::vector<std::vector<std::pair<int, int>>> worst_cells(view.count[i]);
   for (int a = 0; a < view.count[i]; ++a) {
     PathValue worst{0, 0, std::numeric_limits<double>::infinity()};
     std::vector<size_t> combo(others.size(), 0);
-    std::vector<std::pair<int, int>> worst_combo;
+    bool have = false;
     while (true) {
       // inner operator over the product of this combination's predicted actions
-      PathValue inner{0, 0, options_.robust_inner == RobustInner::kMin ? std::numeric_limits<double>::infinity()
-                                                                        : -std::numeric_limits<double>::infinity()};
+      PathValue inner{0, 0, inner_op == RobustInner::kMin ? std::numeric_limits<double>::infinity()
+                                                           : -std::numeric_limits<double>::infinity()};
       PathValue sum{0, 0, 0};
       int count = 0;
       std::vector<size_t> pick(others.size(), 0);
       while (true) {
         int64_t e = view.WithLocal(0, i, a);
-        for (size_t k = 0; k < others.size(); ++k) e += groups[others[k]][combo[k]].actions[pick[k]] * view.stride[others[k]];
+        for (size_t k = 0; k < others.size(); ++k) e += groups[others[k]][combo[k]][pick[k]] * view.stride[others[k]];
         const PathValue& v = value[e];
-        if (options_.robust_inner == RobustInner::kMax ? v.score > inner.score : v.score < inner.score) inner = v;
+        if (inner_op == RobustInner::kMax ? v.score > inner.score : v.score < inner.score) inner = v;
         sum.safety += v.safety;
         sum.progress += v.progress;
         sum.score += v.score;
         ++count;
         size_t k = 0;
         for (; k < others.size(); ++k) {
-          if (++pick[k] < groups[others[k]][combo[k]].actions.size()) break;
+          if (++pick[k] < groups[others[k]][combo[k]].size()) break;
           pick[k] = 0;
         }
         if (k == others.size()) break;
       }
-      if (options_.robust_inner == RobustInner::kMean) inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
-      if (inner.score < worst.score - kTie || worst_combo.empty()) {
+      if (inner_op == RobustInner::kMean) inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
+      // the inf over cells: keep the first combination that attains it
+      if (!have || inner.score < worst.score - kTie) {
         worst = inner;
-        worst_combo.assign(n, {-1, -1});
-        for (size_t k = 0; k < others.size(); ++k) worst_combo[others[k]] = groups[others[k]][combo[k]].cell;
+        out.worst_groups[a].assign(n, -1);
+        for (size_t k = 0; k < others.size(); ++k) out.worst_groups[a][others[k]] = static_cast<int>(combo[k]);
+        have = true;
       }
       size_t k = 0;
       for (; k < others.size(); ++k) {
@@ -171,19 +191,12 @@ void RobustSolver::SolveNode(int level, int64_t node) {
       }
       if (k == others.size()) break;
     }
-    per_own.push_back({a, worst});
-    worst_cells[a] = worst_combo;
+    out.worst[a] = worst;
     best_score = std::max(best_score, worst.score);
   }
-  // ties: all count; the value and the reported worst cell come from the first by geometric rank
-  int first = -1;
-  for (const auto& [a, v] : per_own) {
-    if (v.score < best_score - kTie) continue;
-    out.solution.push_back(a);
-    if (first < 0 || session_.TrajectoryRank(i, view.first[i] + a) < session_.TrajectoryRank(i, view.first[i] + first)) first = a;
-  }
-  out.value = per_own[first].second;
-  out.worst_cell = worst_cells[first];
+  for (int a = 0; a < view.count[i]; ++a)
+    if (out.worst[a].score >= best_score - kTie) out.solution.push_back(a);
+  return out;
 }
 
 RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma, const ModelOptions& options) {

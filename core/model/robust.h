@@ -22,6 +22,19 @@ struct RobustNode {
   std::vector<std::pair<int, int>> worst_cell;
 };
 
+/// Equation (6) at one node, for the robust vehicle `vehicle`: `value[e]` is its value of
+/// joint action e of `view`; `groups[j]` are the distinct predicted action sets (local
+/// indices) of each other vehicle j's consistent cells (ignored for `vehicle`). For every own
+/// action: the inf over group combinations of the inner operator (max, min or mean) over the
+/// combination's predicted joint actions. `solution` holds the maximising own actions.
+struct RobustChoice {
+  std::vector<int> solution;
+  std::vector<PathValue> worst;                // by own local action
+  std::vector<std::vector<int>> worst_groups;  // by own local action: the group index per vehicle (-1 for itself)
+};
+RobustChoice RobustResponse(const NodeView& view, int vehicle, const std::vector<PathValue>& value,
+                            const std::vector<std::vector<std::vector<int>>>& groups, RobustInner inner);
+
 /// The whole tree for one robust vehicle, type gamma_R and options, solved bottom-up once.
 class RobustSolver {
  public:

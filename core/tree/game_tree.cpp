@@ -73,25 +73,7 @@ GameTree::GameTree(const Scenario& scenario)
   estimate_ = exact;
   if (exact.bytes > budget_bytes) throw ResourceError(exact.RefusalMessage(game_.memory_budget_mib));
 
-  // node numbering and edge offsets
-  node_count_.resize(levels_);
-  edge_count_.resize(levels_);
-  edge_begin_.resize(levels_);
-  std::vector<int> members(n);
-  for (int k = 0; k < levels_; ++k) {
-    node_count_[k] = static_cast<int64_t>(exact.nodes_per_level[k]);
-    edge_begin_[k].resize(node_count_[k] + 1);
-    int64_t offset = 0;
-    for (int64_t node = 0; node < node_count_[k]; ++node) {
-      edge_begin_[k][node] = offset;
-      NodeMembers(k, node, members.data());
-      int64_t actions = 1;
-      for (int i = 0; i < n; ++i) actions *= lattices_[i].nodes()[members[i]].trajectory_count;
-      offset += actions;
-    }
-    edge_begin_[k][node_count_[k]] = offset;
-    edge_count_[k] = offset;
-  }
+  Index();
 
   // progress per trajectory, normalised by the path's length share of one step
   progress_.resize(n);
@@ -112,6 +94,100 @@ GameTree::GameTree(const Scenario& scenario)
   BuildPairTables();
   BuildEdges();
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void GameTree::Index() {
+  // node numbering and edge offsets
+  const int n = vehicle_count();
+  node_count_.resize(levels_);
+  edge_count_.resize(levels_);
+  edge_begin_.resize(levels_);
+  std::vector<int> members(n);
+  for (int k = 0; k < levels_; ++k) {
+    int64_t nodes = 1;
+    for (int i = 0; i < n; ++i) nodes *= lattices_[i].level_node_count(k);
+    node_count_[k] = nodes;
+    edge_begin_[k].resize(node_count_[k] + 1);
+    int64_t offset = 0;
+    for (int64_t node = 0; node < node_count_[k]; ++node) {
+      edge_begin_[k][node] = offset;
+      NodeMembers(k, node, members.data());
+      int64_t actions = 1;
+      for (int i = 0; i < n; ++i) actions *= lattices_[i].nodes()[members[i]].trajectory_count;
+      offset += actions;
+    }
+    edge_begin_[k][node_count_[k]] = offset;
+    edge_count_[k] = offset;
+  }
+}
+
+GameTree::GameTree(const SyntheticGame& g)
+    : scenario_([&] {
+        Scenario s;
+        s.name = "synthetic";
+        PathDef p;
+        p.id = "p";
+        p.points = {{0.0, 0.0}, {1.0, 0.0}};
+        s.road.paths.push_back(p);
+        for (size_t i = 0; i < g.maneuvers.size(); ++i) {
+          VehicleDef v;
+          v.id = g.ids.empty() ? static_cast<int>(i) + 1 : g.ids[i];
+          v.path = "p";
+          s.vehicles.push_back(v);
+        }
+        s.game = g.game;
+        s.game.dt_p_s = 1.0;
+        s.game.dt_h_s = g.levels;
+        return s;
+      }()),
+      world_(scenario_.road),
+      game_(scenario_.game),
+      safety_(scenario_.game.safety, scenario_.game.crash_gap_m),
+      levels_(g.levels) {
+  const int n = static_cast<int>(g.maneuvers.size());
+  for (int i = 0; i < n; ++i) lattices_.emplace_back(g.maneuvers[i], levels_);
+  Index();
+  progress_.resize(n);
+  continuation_progress_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const VehicleLattice& lat = lattices_[i];
+    for (int t = 0; t < static_cast<int>(lat.trajectories().size()); ++t) progress_[i].push_back(static_cast<float>(g.progress(i, t)));
+    const int last = levels_ - 1;
+    for (int t = lat.level_trajectory_begin(last); t < lat.level_trajectory_begin(last) + lat.level_trajectory_count(last); ++t)
+      continuation_progress_[i].push_back(static_cast<float>(g.continuation_progress(i, t)));
+  }
+  // pair tables straight from the given utilities
+  pair_tables_.assign(levels_, std::vector<PairTable>(n * (n - 1) / 2));
+  continuation_tables_.assign(n * (n - 1) / 2, PairTable{});
+  for (int k = 0; k < levels_; ++k) {
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        const int bi = lattices_[i].level_trajectory_begin(k), bj = lattices_[j].level_trajectory_begin(k);
+        const bool last = k + 1 == levels_;
+        PairTable& t = pair_tables_[k][PairIndex(i, j, n)];
+        PairTable& c = continuation_tables_[PairIndex(i, j, n)];
+        t.rows = lattices_[i].level_trajectory_count(k);
+        t.cols = lattices_[j].level_trajectory_count(k);
+        for (int a = 0; a < t.rows; ++a) {
+          for (int b = 0; b < t.cols; ++b) {
+            const double v = g.pair_safety(k, i, j, bi + a, bj + b);
+            t.value.push_back(static_cast<float>(v));
+            t.gap.push_back(v <= -1.0 ? 0.0f : 10.0f);
+            if (last) {
+              const double cv = g.continuation_safety(i, j, bi + a, bj + b);
+              c.value.push_back(static_cast<float>(cv));
+              c.gap.push_back(cv <= -1.0 ? 0.0f : 10.0f);
+            }
+          }
+        }
+        if (last) {
+          c.rows = t.rows;
+          c.cols = t.cols;
+        }
+      }
+    }
+  }
+  BuildEdges();
 }
 
 // [SECTION] pair tables: footprint gaps computed once per pair of trajectories

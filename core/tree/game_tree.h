@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -12,6 +13,25 @@
 #include "core/utility/safety_curve.h"
 
 namespace gdch {
+
+/// A game given by its raw utilities instead of geometry: for hand-built examples and for
+/// property tests on random games. Every node of vehicle i offers one trajectory per entry of
+/// maneuvers[i]. Trajectories are lattice-wide indices, as in GameTree.
+struct SyntheticGame {
+  std::vector<std::vector<Maneuver>> maneuvers;
+  /// Vehicle ids (the tie-break key); default 1, 2, ...
+  std::vector<int> ids;
+  int levels = 1;
+  /// Settings the models read: type grid, aggregation, discount, value mode (dt_p_s and
+  /// dt_h_s are set from `levels`).
+  GameSettings game;
+  /// u_s of the pair (i < j) playing (ti, tj) at a level, and over the continuation.
+  std::function<double(int level, int i, int j, int ti, int tj)> pair_safety;
+  std::function<double(int i, int j, int ti, int tj)> continuation_safety;
+  /// Step progress of trajectory t of vehicle i, and its continuation's (last level).
+  std::function<double(int i, int t)> progress;
+  std::function<double(int i, int t)> continuation_progress;
+};
 
 /// The game tree. Decision levels k = 0..levels()-1 at t = k dt_p. A joint node of level k
 /// is one lattice node per vehicle; its joint actions are the product of the vehicles'
@@ -29,6 +49,9 @@ class GameTree {
   /// estimate (EstimateTreeSize) exceeds game.memory_budget_mib, and InputError at
   /// /vehicles/K when a vehicle has no feasible trajectory at the root.
   explicit GameTree(const Scenario& scenario);
+  /// A tree with the given utilities and no geometry (gaps are reported as 0 where u_s is -1
+  /// and 10 m elsewhere).
+  explicit GameTree(const SyntheticGame& game);
 
   const Scenario& scenario() const { return scenario_; }
   const World& world() const { return world_; }
@@ -87,6 +110,7 @@ class GameTree {
     std::vector<float> value;  // u_s of the pair
   };
   const PairTable& Table(int level, int i, int j) const;
+  void Index();
   void BuildPairTables();
   void BuildEdges();
 

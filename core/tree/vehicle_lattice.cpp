@@ -66,3 +66,37 @@ const std::vector<TrajectorySample>& VehicleLattice::continuation(int trajectory
 }
 
 }  // namespace gdch
+
+namespace gdch {
+
+VehicleLattice::VehicleLattice(const std::vector<Maneuver>& maneuvers, int levels) {
+  nodes_.push_back(LatticeNode{0, VehicleState{}, -1, 0, 0});
+  level_node_begin_ = {0};
+  level_traj_begin_ = {0};
+  for (int level = 0; level < levels; ++level) {
+    const int node_end = static_cast<int>(nodes_.size());
+    for (int n = level_node_begin_[level]; n < node_end; ++n) {
+      nodes_[n].first_trajectory = static_cast<int>(trajectories_.size());
+      nodes_[n].trajectory_count = static_cast<int>(maneuvers.size());
+      for (size_t k = 0; k < maneuvers.size(); ++k) {
+        Trajectory t;
+        t.maneuver = maneuvers[k];
+        t.target_speed_mps = static_cast<double>(k);
+        t.step = {TrajectorySample{}};
+        trajectories_.push_back(t);
+        traj_node_.push_back(n);
+        traj_child_.push_back(-1);
+      }
+    }
+    level_traj_begin_.push_back(static_cast<int>(trajectories_.size()));
+    level_node_begin_.push_back(node_end);
+    if (level + 1 == levels) break;
+    for (int t = level_traj_begin_[level]; t < level_traj_begin_[level + 1]; ++t) {
+      traj_child_[t] = static_cast<int>(nodes_.size());
+      nodes_.push_back(LatticeNode{level + 1, VehicleState{}, t, 0, 0});
+    }
+  }
+  continuation_.assign(level_traj_begin_[levels] - level_traj_begin_[levels - 1], {TrajectorySample{}});
+}
+
+}  // namespace gdch

@@ -29,6 +29,10 @@ class VehicleLattice {
   /// the lattice would hold more than `max_trajectories` trajectories.
   VehicleLattice(const World& world, const VehicleDef& vehicle, const GameSettings& game, int levels,
                  long max_trajectories);
+  /// A synthetic lattice (SyntheticGame): every node has one trajectory per entry of
+  /// `maneuvers`, without geometry; trajectory k of a node has target speed k, so the
+  /// geometric tie-break order is the order of `maneuvers` within each maneuver.
+  VehicleLattice(const std::vector<Maneuver>& maneuvers, int levels);
 
   int levels() const { return static_cast<int>(level_node_begin_.size()) - 1; }
   const std::vector<LatticeNode>& nodes() const { return nodes_; }

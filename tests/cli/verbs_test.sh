@@ -28,7 +28,7 @@ expect() {
 expect 0 "verbs:" "$gdch" --help
 expect 2 "usage: gdch VERB" "$gdch"
 expect 2 'unknown verb "frobnicate"' "$gdch" frobnicate
-for verb in new validate tree; do
+for verb in new validate tree solve; do
   expect 0 "^usage: gdch $verb" "$gdch" $verb --help
 done
 expect 2 "gdch tree: unknown option --colour" "$gdch" tree "$root/scenarios/lt.json" --colour
@@ -65,6 +65,36 @@ expect 1 "would need .* MiB .* more than the memory budget of 1 MiB; reduce game
 expect 2 "syntax-empty-file.json: line 1, column 1" "$gdch" tree "$root/tests/data/bad/syntax-empty-file.json"
 "$gdch" tree "$root/scenarios/lt.json" --json --out "$tmp/t.json" && grep -q '"levels": 3' "$tmp/t.json" \
   && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: tree --out"; }
+
+# solve
+json_ok() { python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$1"; }
+expect 0 "V1   l1 " "$gdch" solve "$root/scenarios/lt.json"
+expect 0 "believes V2: ac\{" "$gdch" solve "$root/scenarios/lt.json" --model robust --types 0.5,0.5
+expect 0 "P\(wait\)=" "$gdch" solve "$root/scenarios/lt.json" --model qlk
+expect 2 "gdch solve: --types: expected numbers in \[-1, 1\]" "$gdch" solve "$root/scenarios/lt.json" --types 2,0
+expect 2 "gdch solve: --types: expected 2 types \(one per vehicle\), got 1" "$gdch" solve "$root/scenarios/lt.json" --types 0.5
+expect 2 'gdch solve: --model: unknown model "level9"' "$gdch" solve "$root/scenarios/lt.json" --model level9
+expect 2 "gdch solve: --depth goes with --dump-tree" "$gdch" solve "$root/scenarios/lt.json" --depth 2
+"$gdch" solve "$root/scenarios/lt.json" --model all --types 0,0 --json "$tmp/s.json" >/dev/null && json_ok "$tmp/s.json" \
+  && [[ $(grep -o '"label":' "$tmp/s.json" | wc -l) -eq 10 ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: solve --json"; }
+"$gdch" solve "$root/scenarios/lt.json" --dump-tree "$tmp/d.json" --depth 2 >/dev/null && json_ok "$tmp/d.json" \
+  && [[ $(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(len(d["nodes"]), d["dumped_levels"])' "$tmp/d.json") == "57 2" ]] \
+  && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: solve --dump-tree --depth 2"; }
+expect 1 "the tree dump would exceed 1 MiB; dump fewer levels with --depth K" "$gdch" solve "$root/scenarios/lt.json" --dump-tree "$tmp/big.json" --max-dump-mib 1
+[[ ! -e "$tmp/big.json" ]] && ! ls "$tmp"/big.json.tmp* >/dev/null 2>&1 && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: a refused dump left a file"; }
+# Ctrl-C keeps the finished runs, in a complete JSON document
+"$gdch" solve "$root/scenarios/lt.json" --model all --types all --json "$tmp/int.json" >/dev/null 2>"$tmp/int.err" &
+pid=$!
+sleep 1.5
+kill -INT $pid
+wait $pid
+rc=$?
+runs=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["runs"]))' "$tmp/int.json" 2>/dev/null || echo none)
+if [[ $rc -eq 1 ]] && grep -q "interrupted after" "$tmp/int.err" && [[ "$runs" != none && "$runs" -lt 250 ]]; then
+  pass=$((pass + 1))
+else
+  fail=$((fail + 1)); echo "FAIL: interrupted solve: exit $rc, runs $runs"; cat "$tmp/int.err"
+fi
 
 echo "$pass passed, $fail failed"
 [[ $fail -eq 0 ]]

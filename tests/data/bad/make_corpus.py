@@ -76,6 +76,11 @@ cases = [
                                        setp("/road/paths/1/points", [[-60, 0], [0, 0], [0, 60]]),
                                        setp(V1 + "/s0_m", 58), setp(V1 + "/speed_mps", 9)),
    "/vehicles/1: vehicle 2 has no feasible trajectory at the start: all 4 candidates violate the kinematic limits (game.limits); lower its speed or acceleration, or relax the limits"),
+  ("option-unknown-for-model", setp(V1 + "/options", {"level": 2}), "/vehicles/1/options/level: model ac takes no option \"level\" (its options: step_safety)"),
+  ("option-level-out-of-range", setp("/vehicles/0/options", {"level": 5}), "/vehicles/0/options/level: expected an integer in [1, 3], got 5"),
+  ("option-bad-choice", setp("/vehicles/0/options", {"response": "best"}), "/vehicles/0/options/response: expected one of pairs, expected, union, got \"best\""),
+  ("option-for-model-without-options", both(setp(V1 + "/model", "sspe"), setp(V1 + "/options", {"lambda": 1})), "/vehicles/1/options/lambda: model sspe takes no option \"lambda\" (it has no options)"),
+  ("too-many-vehicles", setp("/vehicles", [{"id": k, "path": "eastbound", "s0_m": 10 * k} for k in range(9)]), "/vehicles: at most 8 vehicles are supported, got 9"),
   # road
   ("paths-empty", setp("/road/paths", []), "/road/paths: expected at least one path, got an empty array"),
   ("path-both-lanes-and-points", setp("/road/paths/0/points", [[0, 0], [1, 1]]), "/road/paths/0: expected exactly one of \"lanes\" (lane ids) and \"points\" (a polyline)"),

@@ -1,0 +1,337 @@
+// Properties of the models on hundreds of random games (SPEC section 3 and issue 3).
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/model/automaton.h"
+#include "core/model/level_k.h"
+#include "core/model/robust.h"
+#include "core/model/satisficing.h"
+#include "core/model/subgame_perfect.h"
+#include "core/utility/combined_utility.h"
+#include "tests/core/model/synthetic_games.h"
+
+using namespace gdch;
+using namespace gdch::test;
+
+namespace {
+
+struct Shape {
+  int vehicles, levels, per_node;
+};
+const Shape kShapes[] = {{2, 1, 2}, {2, 2, 3}, {2, 3, 2}, {3, 1, 2}, {3, 2, 2}, {2, 2, 4}};
+
+std::vector<double> RandomTypes(std::mt19937_64& rng, const GameTree& tree) {
+  std::vector<double> t;
+  for (int i = 0; i < tree.vehicle_count(); ++i) t.push_back(tree.scenario().game.type_grid[rng() % 5]);
+  return t;
+}
+
+// an independent backward induction: vehicle i's value of every node, following the selected
+// equilibrium actions, from the raw utilities alone
+double BruteValue(const GameTree& tree, const SubgamePerfect& spne, const std::vector<double>& types, int level,
+                  int64_t node, int i, int64_t action) {
+  const NodeView view = MakeNodeView(tree, level, node);
+  const int t = view.Trajectory(i, action);
+  const double step = CombinedUtility(tree.safety(level, view.edge_begin + action, i), tree.progress(i, t), types[i],
+                                      Aggregation::kLexicographic);
+  if (level + 1 == tree.levels()) {
+    const double cont = CombinedUtility(tree.continuation_safety(view.edge_begin + action, i), tree.continuation_progress(i, t),
+                                        types[i], Aggregation::kLexicographic);
+    return (step + cont) / 2.0;
+  }
+  const int64_t child = tree.Child(level, node, action);
+  const EquilibriumNode& c = spne.At(level + 1, child);
+  const double below = c.selected < 0 ? -1.0 : BruteValue(tree, spne, types, level + 1, child, i, c.selected);
+  const int terms = tree.levels() - level;  // the child's steps and the continuation
+  return (step + terms * below) / (1.0 + terms);
+}
+
+}  // namespace
+
+TEST_CASE("equilibria on random games: selection, SSPE and MSPE contain the SPNE action") {
+  auto rng = Rng(1);
+  int games = 0;
+  for (const Shape& shape : kShapes) {
+    for (int trial = 0; trial < 50; ++trial, ++games) {
+      const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+      SolveSession s(tree);
+      const std::vector<double> types = RandomTypes(rng, tree);
+      const SubgamePerfect& spne = SpneFor(s, types);
+      for (int level = 0; level < tree.levels(); ++level) {
+        for (int64_t node = 0; node < tree.node_count(level); ++node) {
+          const EquilibriumNode& e = spne.At(level, node);
+          const NodeView view = MakeNodeView(tree, level, node);
+          REQUIRE(e.selected >= 0);
+          // payoffs recomputed independently; the selection is an equilibrium of largest sum
+          std::vector<std::vector<double>> pay(view.actions, std::vector<double>(view.vehicles));
+          for (int64_t a = 0; a < view.actions; ++a)
+            for (int i = 0; i < view.vehicles; ++i) pay[a][i] = BruteValue(tree, spne, types, level, node, i, a);
+          auto regret = [&](int64_t a) {
+            double r = 0;
+            for (int i = 0; i < view.vehicles; ++i)
+              for (int x = 0; x < view.count[i]; ++x) r = std::max(r, pay[view.WithLocal(a, i, x)][i] - pay[a][i]);
+            return r;
+          };
+          double best_sum = -1e9, least_regret = 1e9;
+          int64_t nash = 0;
+          for (int64_t a = 0; a < view.actions; ++a) {
+            least_regret = std::min(least_regret, regret(a));
+            if (regret(a) > 1e-7) continue;
+            ++nash;
+            double sum = 0;
+            for (double x : pay[a]) sum += x;
+            best_sum = std::max(best_sum, sum);
+          }
+          CHECK(e.equilibria == nash);
+          for (int i = 0; i < view.vehicles; ++i) CHECK(e.value[i].score == doctest::Approx(pay[e.selected][i]));
+          if (nash > 0) {
+            double sum = 0;
+            for (double x : pay[e.selected]) sum += x;
+            CHECK(regret(e.selected) <= 1e-7);
+            CHECK(sum == doctest::Approx(best_sum));
+          } else {
+            CHECK(regret(e.selected) == doctest::Approx(least_regret));
+          }
+          // SSPE and MSPE around it
+          for (int i = 0; i < view.vehicles; ++i) {
+            const int star = view.Local(i, e.selected);
+            const std::vector<int> ss = SafetySatisfied(s, types, i, level, node);
+            const std::vector<int> ms = ManeuverSatisfied(s, types, i, level, node);
+            CHECK(std::find(ss.begin(), ss.end(), star) != ss.end());
+            CHECK(std::find(ms.begin(), ms.end(), star) != ms.end());
+            const Maneuver m_star = tree.lattice(i).trajectories()[view.first[i] + star].maneuver;
+            for (int a : ms) CHECK(tree.lattice(i).trajectories()[view.first[i] + a].maneuver == m_star);
+          }
+        }
+      }
+    }
+  }
+  CHECK(games == 300);
+}
+
+TEST_CASE("automata: the closed-form consistent types equal brute force at maneuver level") {
+  auto rng = Rng(2);
+  for (int trial = 0; trial < 600; ++trial) {
+    const Automaton automaton = trial % 2 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
+    const int length = 1 + static_cast<int>(rng() % 4);
+    std::vector<ManeuverObservation> history;
+    std::vector<std::pair<std::vector<float>, std::vector<Maneuver>>> nodes;
+    std::vector<int> observed;
+    for (int k = 0; k < length; ++k) {
+      // a node: up to three waits and three proceeds with random step safety, one maneuver sometimes missing
+      std::vector<float> s;
+      std::vector<Maneuver> m;
+      const int waits = static_cast<int>(rng() % 4), proceeds = waits == 0 ? 1 + static_cast<int>(rng() % 3) : static_cast<int>(rng() % 4);
+      for (int w = 0; w < waits; ++w) {
+        s.push_back(static_cast<float>(std::round(Uniform(rng, -1.0, 1.0) * 4) / 4));
+        m.push_back(W);
+      }
+      for (int p = 0; p < proceeds; ++p) {
+        s.push_back(static_cast<float>(std::round(Uniform(rng, -1.0, 1.0) * 4) / 4));
+        m.push_back(P);
+      }
+      const int obs = static_cast<int>(rng() % s.size());
+      nodes.push_back({s, m});
+      observed.push_back(obs);
+      history.push_back({BestStepSafety(s, m), m[obs]});
+    }
+    const TypeInterval closed = ConsistentTypeInterval(automaton, history);
+    // brute force over a fine grid that contains every safety value and points just beside them
+    for (int g = -100; g <= 100; ++g) {
+      for (double eps : {0.0, 1e-6, -1e-6}) {
+        const double gamma = g / 100.0 + eps;
+        bool brute = true;
+        for (int k = 0; k < length; ++k)
+          brute = brute && AutomatonConsistent(automaton, nodes[k].first, nodes[k].second, gamma, observed[k], BeliefRule::kManeuver);
+        CAPTURE(trial);
+        CAPTURE(gamma);
+        CHECK(closed.Contains(gamma) == brute);
+        // the trajectory rule is tighter
+        bool traj = true;
+        for (int k = 0; k < length; ++k)
+          traj = traj && AutomatonConsistent(automaton, nodes[k].first, nodes[k].second, gamma, observed[k], BeliefRule::kTrajectory);
+        if (traj) CHECK(brute);
+      }
+    }
+  }
+}
+
+TEST_CASE("automata: the trajectory rule requires the observed trajectory itself to be safe enough") {
+  // AC waited with a trajectory of step safety 0.2 while another wait had 0.9
+  const std::vector<float> s = {0.2f, 0.9f, 0.5f};
+  const std::vector<Maneuver> m = {W, W, P};
+  // maneuver level: any gamma <= 0.9 explains a wait
+  CHECK(AutomatonConsistent(Automaton::kAccommodating, s, m, 0.5, 0, BeliefRule::kManeuver));
+  // trajectory level: the observed wait (0.2) is played only by types <= 0.2
+  CHECK_FALSE(AutomatonConsistent(Automaton::kAccommodating, s, m, 0.5, 0, BeliefRule::kTrajectory));
+  CHECK(AutomatonConsistent(Automaton::kAccommodating, s, m, 0.2, 0, BeliefRule::kTrajectory));
+  // in P_AC (gamma above every wait) any proceed is played
+  CHECK(AutomatonConsistent(Automaton::kAccommodating, s, m, 0.95, 2, BeliefRule::kTrajectory));
+  // the paper's always-proceeding agent stays consistent with AC (types above m_W)
+  CHECK(ConsistentTypeInterval(Automaton::kAccommodating, {{BestStepSafety(s, m), P}}).Contains(1.0));
+}
+
+TEST_CASE("beliefs shrink or stay along every history, except at a recorded reset") {
+  auto rng = Rng(3);
+  for (int trial = 0; trial < 60; ++trial) {
+    const Shape shape = kShapes[1 + trial % 2];  // two and three levels
+    const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+    SolveSession s(tree);
+    for (BeliefRule rule : {BeliefRule::kTrajectory, BeliefRule::kManeuver}) {
+      ModelOptions o;
+      o.belief_rule = rule;
+      LevelKSolver& l1 = LevelKFor(s, 0, 0.0, o);
+      RobustSolver& robust = RobustFor(s, 0, 0.0, o);
+      for (int level = 1; level < tree.levels(); ++level) {
+        for (int64_t node = 0; node < tree.node_count(level); ++node) {
+          int64_t parent = 0, action = 0;
+          ParentOf(tree, level, node, &parent, &action);
+          for (auto* beliefs : {&l1.Beliefs(level, node, 1), &robust.Beliefs(level, node, 1)}) {
+            const CellMasks& child = *beliefs;
+            const CellMasks& up = beliefs == &l1.Beliefs(level, node, 1) ? l1.Beliefs(level - 1, parent, 1)
+                                                                          : robust.Beliefs(level - 1, parent, 1);
+            if (child.reset) continue;
+            bool any = false;
+            for (size_t m = 0; m < child.masks.size(); ++m) {
+              CHECK((child.masks[m] & ~up.masks[m]) == 0);
+              any |= child.masks[m] != 0;
+            }
+            CHECK(any);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("robust with a single cell is the best response to that cell's predictions") {
+  auto rng = Rng(4);
+  for (int trial = 0; trial < 300; ++trial) {
+    const GameTree tree(RandomGame(rng, 2 + trial % 2, 1, 3));
+    const NodeView view = MakeNodeView(tree, 0, 0);
+    std::vector<PathValue> value(view.actions);
+    for (PathValue& v : value) v.score = std::round(Uniform(rng, -1.0, 2.0) * 8) / 8;  // with ties
+    // one group per other vehicle: a random non-empty subset of its actions
+    std::vector<std::vector<std::vector<int>>> groups(view.vehicles);
+    for (int j = 1; j < view.vehicles; ++j) {
+      std::vector<int> set;
+      for (int b = 0; b < view.count[j]; ++b)
+        if (rng() % 2) set.push_back(b);
+      if (set.empty()) set.push_back(0);
+      groups[j] = {set};
+    }
+    for (RobustInner inner : {RobustInner::kMax, RobustInner::kMin, RobustInner::kMean}) {
+      const RobustChoice choice = RobustResponse(view, 0, value, groups, inner);
+      // the argmax over own a of (max | min | mean) over b in pred(beta) of u(a, b)
+      std::vector<double> score(view.count[0]);
+      for (int a = 0; a < view.count[0]; ++a) {
+        double best = inner == RobustInner::kMin ? 1e9 : -1e9, sum = 0;
+        int count = 0;
+        for (int64_t e = 0; e < view.actions; ++e) {
+          if (view.Local(0, e) != a) continue;
+          bool in = true;
+          for (int j = 1; j < view.vehicles; ++j)
+            in = in && std::count(groups[j][0].begin(), groups[j][0].end(), view.Local(j, e)) > 0;
+          if (!in) continue;
+          best = inner == RobustInner::kMin ? std::min(best, value[e].score) : std::max(best, value[e].score);
+          sum += value[e].score;
+          ++count;
+        }
+        score[a] = inner == RobustInner::kMean ? sum / count : best;
+      }
+      const double top = *std::max_element(score.begin(), score.end());
+      std::vector<int> expected;
+      for (int a = 0; a < view.count[0]; ++a)
+        if (score[a] >= top - 1e-9) expected.push_back(a);
+      CHECK(choice.solution == expected);
+    }
+  }
+}
+
+TEST_CASE("QLk: a distribution that matches an independent computation and sharpens with lambda") {
+  auto rng = Rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    const GameTree tree(RandomGame(rng, 2, 1, 3));
+    SolveSession s(tree);
+    const std::vector<double> types = RandomTypes(rng, tree);
+    const NodeView view = MakeNodeView(tree, 0, 0);
+    for (double lambda : {0.5, 1.0, 400.0}) {
+      ModelOptions o;
+      o.lambda = lambda;
+      const Solution q = s.Solve("qlk", ModelQuery{0, types, o}, 0, 0);
+      double total = 0;
+      for (double p : q.probabilities) total += p;
+      CHECK(total == doctest::Approx(1.0));
+      // independently: level-0 quantal maxmax for vehicle 1, then the quantal response of vehicle 0
+      auto u = [&](int i, int64_t e) {
+        const int t = view.Trajectory(i, e);
+        const double step = CombinedUtility(tree.safety(0, e, i), tree.progress(i, t), types[i], Aggregation::kLexicographic);
+        return step;
+      };
+      std::vector<double> u0(view.count[1], -1e9), p0(view.count[1]);
+      for (int64_t e = 0; e < view.actions; ++e) u0[view.Local(1, e)] = std::max(u0[view.Local(1, e)], u(1, e));
+      double z = 0, top0 = *std::max_element(u0.begin(), u0.end());
+      for (int b = 0; b < view.count[1]; ++b) z += p0[b] = std::exp(lambda * (u0[b] - top0));
+      for (double& p : p0) p /= z;
+      std::vector<double> eu(view.count[0], 0.0);
+      for (int64_t e = 0; e < view.actions; ++e) {
+        const int t = view.Trajectory(0, e);
+        const double cont = CombinedUtility(tree.continuation_safety(e, 0), tree.continuation_progress(0, t), types[0],
+                                            Aggregation::kLexicographic);
+        eu[view.Local(0, e)] += p0[view.Local(1, e)] * (u(0, e) + cont) / 2.0;
+      }
+      const double top = *std::max_element(eu.begin(), eu.end());
+      double z1 = 0;
+      for (double x : eu) z1 += std::exp(lambda * (x - top));
+      for (int a = 0; a < view.count[0]; ++a) CHECK(q.probabilities[a] == doctest::Approx(std::exp(lambda * (eu[a] - top)) / z1));
+      if (lambda > 100) {
+        // nearly all mass on the (near-)best responses
+        double mass = 0;
+        for (int a = 0; a < view.count[0]; ++a)
+          if (eu[a] >= top - 0.02) mass += q.probabilities[a];
+        CHECK(mass > 0.99);
+      }
+    }
+  }
+}
+
+TEST_CASE("solutions do not depend on the order of vehicles") {
+  auto rng = Rng(6);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Shape shape = kShapes[trial % 6];
+    SyntheticGame g = RandomGame(rng, shape.vehicles, shape.levels, shape.per_node);
+    g.ids.clear();
+    for (int i = 0; i < shape.vehicles; ++i) g.ids.push_back(10 * (i + 1));
+    // the same game with the vehicles listed in reverse
+    const int n = shape.vehicles;
+    auto old = [n](int k) { return n - 1 - k; };
+    SyntheticGame r = g;
+    std::reverse(r.maneuvers.begin(), r.maneuvers.end());
+    std::reverse(r.ids.begin(), r.ids.end());
+    r.pair_safety = [g, old](int level, int i, int j, int ti, int tj) {
+      const int a = old(i), b = old(j);
+      return a < b ? g.pair_safety(level, a, b, ti, tj) : g.pair_safety(level, b, a, tj, ti);
+    };
+    r.continuation_safety = [g, old](int i, int j, int ti, int tj) {
+      const int a = old(i), b = old(j);
+      return a < b ? g.continuation_safety(a, b, ti, tj) : g.continuation_safety(b, a, tj, ti);
+    };
+    r.progress = [g, old](int i, int t) { return g.progress(old(i), t); };
+    r.continuation_progress = [g, old](int i, int t) { return g.continuation_progress(old(i), t); };
+    const GameTree ta(g), tb(r);
+    SolveSession sa(ta), sb(tb);
+    std::vector<double> types = RandomTypes(rng, ta), reversed(types.rbegin(), types.rend());
+    for (const std::string& model : ModelRegistry::Builtin().Names()) {
+      for (int i = 0; i < n; ++i) {
+        CAPTURE(model);
+        const Solution a = sa.Solve(model, ModelQuery{i, types, {}}, 0, 0);
+        const Solution b = sb.Solve(model, ModelQuery{old(i), reversed, {}}, 0, 0);
+        CHECK(a.trajectories == b.trajectories);
+        for (size_t k = 0; k < a.probabilities.size() && k < b.probabilities.size(); ++k)
+          CHECK(a.probabilities[k] == doctest::Approx(b.probabilities[k]));
+      }
+    }
+  }
+}
