@@ -6,6 +6,8 @@ add_library(gdch_cli STATIC
   cli/verb_validate.cpp
   cli/verb_tree.cpp
   cli/verb_solve.cpp
+  cli/verb_simulate.cpp
+  cli/verb_sweep.cpp
   cli/interrupt.cpp
 )
 target_link_libraries(gdch_cli PUBLIC gdch_core)

@@ -45,10 +45,15 @@ add_library(gdch_core STATIC
   model/mspe_model.cpp
   model/robust_model.cpp
   model/solve_play.cpp
+  sim/rollout.cpp
+  sim/success_predicate.cpp
+  sim/sweep.cpp
+  io/sweep_files.cpp
+  io/simulation_json.cpp
   tree/tree_summary.cpp
   io/tree_summary_json.cpp
   io/solve_json.cpp
   io/tree_dump.cpp
 )
 target_include_directories(gdch_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gdch_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(gdch_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

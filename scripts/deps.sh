@@ -15,7 +15,7 @@ packages=(
   # headless GUI tests and figure sequences
   xvfb xauth xdotool ffmpeg
   # xml checks of SVG output in tests
-  libxml2-utils python3
+  libxml2-utils python3 parallel
 )
 
 missing=()

@@ -18,15 +18,29 @@ add_executable(gdch_core_tests
   core/tree/game_tree_test.cpp
   core/model/hand_built_games_test.cpp
   core/model/model_properties_test.cpp
-  core/model/scenario_models_test.cpp
+  core/sim/rollout_test.cpp
 )
 target_link_libraries(gdch_core_tests PRIVATE gdch_core doctest::doctest)
 target_compile_definitions(gdch_core_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(gdch_core_tests PROPERTIES LABELS "core")
+
+# [SECTION] studies: every model on the shipped scenarios, sweeps (label "study": long
+# under sanitizers, run in the Release pass of CI)
+add_executable(gdch_study_tests
+  core/test_main.cpp
+  core/model/scenario_models_test.cpp
+  core/sim/sweep_test.cpp
+)
+target_link_libraries(gdch_study_tests PRIVATE gdch_core doctest::doctest)
+target_compile_definitions(gdch_study_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(gdch_study_tests TEST_PREFIX "study: " PROPERTIES LABELS "study")
 
 # [SECTION] command line
 add_test(NAME cli.bad_input_corpus
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_corpus.sh $<TARGET_FILE:gdch> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)
 add_test(NAME cli.verbs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/verbs_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.bad_input_corpus cli.verbs PROPERTIES LABELS "cli")
+add_test(NAME cli.sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bad_input_corpus PROPERTIES LABELS "cli")
+set_tests_properties(cli.verbs cli.sweep PROPERTIES LABELS "cli;long")

@@ -14,6 +14,9 @@ const std::vector<Verb>& Verbs() {
       {ValidateSpec, RunValidate},
       {TreeSpec, RunTree},
       {SolveSpec, RunSolve},
+      {SimulateSpec, RunSimulate},
+      {SweepSpec, RunSweep},
+      {MergeSpec, RunMerge},
   };
   return verbs;
 }

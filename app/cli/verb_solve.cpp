@@ -114,6 +114,7 @@ void PrintRun(const GameTree& tree, const SolveRun& run, bool verbose) {
 }  // namespace
 
 int RunSolve(const Arguments& args) {
+  InstallInterruptHandler();
   const std::string file = args.positional[0];
   Scenario scenario = LoadScenarioForCli(file);
   if (args.Has("budget-mib")) scenario.game.memory_budget_mib = args.Number("budget-mib", 0.0);
@@ -177,7 +178,6 @@ int RunSolve(const Arguments& args) {
   std::unique_ptr<SolveJsonWriter> writer;
   if (json_out) writer = std::make_unique<SolveJsonWriter>(*json_out, *tree);
 
-  InstallInterruptHandler();
   const long total = static_cast<long>(assignments.size() * combos.size());
   Progress progress("solving", total);
   const bool text = json_path != "-";

@@ -22,6 +22,12 @@ VerbSpec TreeSpec();
 int RunTree(const Arguments& args);
 VerbSpec SolveSpec();
 int RunSolve(const Arguments& args);
+VerbSpec SimulateSpec();
+int RunSimulate(const Arguments& args);
+VerbSpec SweepSpec();
+int RunSweep(const Arguments& args);
+VerbSpec MergeSpec();
+int RunMerge(const Arguments& args);
 
 /// Every verb, in the order `gdch --help` lists them (registered explicitly here).
 const std::vector<Verb>& Verbs();

@@ -97,9 +97,15 @@ PathPose Path::PoseAt(double s_m) const {
   return pose;
 }
 
-double Path::Project(const Vec2& p) const {
+double Path::Project(const Vec2& p) const { return ProjectNear(p, 0.5 * length_, length_ + 1.0); }
+
+double Path::ProjectNear(const Vec2& p, double s_hint_m, double window_m) const {
+  if (points_.size() < 2) return 0.0;
+  const long last = static_cast<long>(points_.size()) - 2;
+  const long lo = std::clamp(static_cast<long>((s_hint_m - window_m) / spacing_) - 1, 0L, last);
+  const long hi = std::clamp(static_cast<long>((s_hint_m + window_m) / spacing_) + 1, 0L, last);
   double best_d = 1e300, best_s = 0.0;
-  for (size_t i = 0; i + 1 < points_.size(); ++i) {
+  for (long i = lo; i <= hi; ++i) {
     const Vec2 ab = points_[i + 1] - points_[i];
     const double len2 = ab.squaredNorm();
     const double t = len2 > 0 ? std::clamp((p - points_[i]).dot(ab) / len2, 0.0, 1.0) : 0.0;

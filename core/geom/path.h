@@ -42,6 +42,9 @@ class Path {
   PathPose PoseAt(double s_m) const;
   /// Arc position of the point of the path closest to `p` [m], clamped to [0, length()].
   double Project(const Vec2& p) const;
+  /// The same, searching only within `window_m` of `s_hint_m` (for points that move
+  /// continuously along the path).
+  double ProjectNear(const Vec2& p, double s_hint_m, double window_m) const;
   /// The resampled points (for drawing).
   const std::vector<Vec2>& points() const { return points_; }
   /// Largest |curvature| over s in [s0, s1] [1/m].

@@ -28,7 +28,7 @@ expect() {
 expect 0 "verbs:" "$gdch" --help
 expect 2 "usage: gdch VERB" "$gdch"
 expect 2 'unknown verb "frobnicate"' "$gdch" frobnicate
-for verb in new validate tree solve; do
+for verb in new validate tree solve simulate sweep merge; do
   expect 0 "^usage: gdch $verb" "$gdch" $verb --help
 done
 expect 2 "gdch tree: unknown option --colour" "$gdch" tree "$root/scenarios/lt.json" --colour
@@ -85,7 +85,8 @@ expect 1 "the tree dump would exceed 1 MiB; dump fewer levels with --depth K" "$
 # Ctrl-C keeps the finished runs, in a complete JSON document
 "$gdch" solve "$root/scenarios/lt.json" --model all --types all --json "$tmp/int.json" >/dev/null 2>"$tmp/int.err" &
 pid=$!
-sleep 1.5
+# interrupt once the first run is done (the handler is installed by then)
+for _ in $(seq 600); do grep -q "solving:" "$tmp/int.err" 2>/dev/null && break; sleep 0.1; done
 kill -INT $pid
 wait $pid
 rc=$?

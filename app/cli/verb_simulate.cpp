@@ -1,0 +1,114 @@
+// gdch simulate: play a scenario forward and report its outcomes.
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "app/cli/scenario_loading.h"
+#include "app/cli/verbs.h"
+#include "core/base/input_error.h"
+#include "core/io/atomic_file.h"
+#include "core/io/simulation_json.h"
+#include "core/sim/rollout.h"
+#include "core/tree/game_tree.h"
+
+namespace gdch::cli {
+
+VerbSpec SimulateSpec() {
+  VerbSpec s;
+  s.name = "simulate";
+  s.usage = "gdch simulate FILE [--seed S] [--json OUT] [--choice enumerate|sample] [--model NAME] [--types LIST]";
+  s.summary = "play the game forward: outcomes with crash, minimum gap, maneuvers per level and the success predicate";
+  s.options = {{"seed", true, "S", "seed of the sampling generator (default 1)"},
+               {"json", true, "OUT", "write every outcome as JSON to OUT (- for standard output)"},
+               {"choice", true, "MODE", "enumerate (default: every outcome with its weight) or sample"},
+               {"samples", true, "N", "outcomes drawn when sampling (default 200)"},
+               {"max-outcomes", true, "N", "enumeration falls back to sampling past N outcomes (default 20000)"},
+               {"model", true, "NAME", "every vehicle plays NAME (default: each vehicle's own model)"},
+               {"types", true, "LIST", "one type per vehicle, 0.5,-1 (default: the file's)"},
+               {"budget-mib", true, "N", "memory budget for the tree [MiB]"}};
+  s.min_positional = 1;
+  s.max_positional = 1;
+  return s;
+}
+
+namespace {
+
+std::vector<double> ParseTypeList(const std::string& text, int vehicles) {
+  std::vector<double> types;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double v = 0.0;
+    if (!ParseNumber(item, &v) || v < -1.0 || v > 1.0)
+      throw UsageError("--types: expected numbers in [-1, 1] separated by commas, got \"" + text + "\"");
+    types.push_back(v);
+  }
+  if (static_cast<int>(types.size()) != vehicles)
+    throw UsageError("--types: expected " + std::to_string(vehicles) + " types (one per vehicle), got " + std::to_string(types.size()));
+  return types;
+}
+
+}  // namespace
+
+int RunSimulate(const Arguments& args) {
+  const std::string file = args.positional[0];
+  Scenario scenario = LoadScenarioForCli(file);
+  if (args.Has("budget-mib")) scenario.game.memory_budget_mib = args.Number("budget-mib", 0.0);
+  const int n = static_cast<int>(scenario.vehicles.size());
+  RolloutOptions ro;
+  const double seed = args.Number("seed", 1);
+  if (!(seed >= 0) || seed != static_cast<double>(static_cast<uint64_t>(seed))) throw UsageError("--seed: expected a whole number >= 0");
+  ro.seed = static_cast<uint64_t>(seed);
+  const std::string choice = args.Value("choice", "enumerate");
+  if (choice != "enumerate" && choice != "sample") throw UsageError("--choice: expected enumerate or sample, got \"" + choice + "\"");
+  ro.mode = choice == "enumerate" ? ChoiceMode::kEnumerate : ChoiceMode::kSample;
+  ro.samples = static_cast<int>(args.Number("samples", 200));
+  ro.max_outcomes = static_cast<int64_t>(args.Number("max-outcomes", 20000));
+  if (ro.samples < 1 || ro.max_outcomes < 1) throw UsageError("--samples and --max-outcomes take numbers >= 1");
+  std::vector<VehicleModel> assignment;
+  if (args.Has("model")) {
+    if (!ModelRegistry::Builtin().Find(args.Value("model"))) throw UsageError("--model: unknown model \"" + args.Value("model") + "\"");
+    assignment = HomogeneousAssignment(scenario, args.Value("model"));
+  } else {
+    assignment = ScenarioAssignment(scenario);
+  }
+  std::vector<double> types;
+  if (args.Has("types")) types = ParseTypeList(args.Value("types"), n);
+  else
+    for (const VehicleDef& v : scenario.vehicles) types.push_back(v.gamma);
+
+  std::unique_ptr<GameTree> tree;
+  try {
+    tree = std::make_unique<GameTree>(scenario);
+  } catch (const InputError& e) {
+    throw InputError(file + ": " + e.location(), e.message());
+  } catch (const ResourceError& e) {
+    throw ResourceError(file + ": " + e.what());
+  }
+  SolveSession session(*tree);
+  const SimulationResult r = Simulate(session, assignment, types, ro);
+  const std::string json_path = args.Value("json", "");
+  if (json_path == "-") {
+    std::fputs(SimulationToJson(*tree, assignment, types, r, ro.seed).c_str(), stdout);
+    return kExitOk;
+  }
+  if (!json_path.empty()) WriteFileAtomic(json_path, SimulationToJson(*tree, assignment, types, r, ro.seed));
+  std::printf("%s: %s, %zu outcomes%s\n", file.c_str(), r.mode == ChoiceMode::kEnumerate ? "enumerated" : "sampled",
+              r.outcomes.size(), r.fell_back ? " (enumeration exceeded --max-outcomes)" : "");
+  std::printf("success probability %.4f, crash probability %.4f, minimum gap %.2f m (expected %.2f m)\n", r.success_probability,
+              r.crash_probability, r.min_gap_m, r.expected_min_gap_m);
+  if (!r.outcomes.empty()) {
+    const RolloutOutcome& o = r.outcomes[r.most_probable];
+    std::printf("most probable outcome (weight %.4f): %s, %s%s\n", o.weight, ManeuverText(scenario, o).c_str(),
+                o.success ? "success" : "no success", o.crash ? ", crash" : "");
+    for (const RolloutOutcome& c : r.outcomes) {
+      if (!c.crash) continue;
+      std::printf("first crashing outcome: vehicles %d and %d at t = %.1f s (%s)\n", scenario.vehicles[c.crash_a].id,
+                  scenario.vehicles[c.crash_b].id, c.crash_time_s, ManeuverText(scenario, c).c_str());
+      break;
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace gdch::cli

@@ -1,0 +1,153 @@
+#include "core/io/sweep_files.h"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/base/input_error.h"
+#include "core/io/atomic_file.h"
+
+namespace gdch {
+namespace {
+
+const char* kRunsHeader =
+    "scenario,state,state_values,population,types,mode,outcomes,success,crash,expected_min_gap_m,min_gap_m,maneuvers";
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string Quote(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? "\"\"" : std::string(1, c);
+  return out + "\"";
+}
+
+std::vector<std::string> SplitCsvLine(const std::string& line, bool* ok) {
+  std::vector<std::string> fields;
+  std::string cur;
+  bool quoted = false;
+  *ok = true;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cur += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cur += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (quoted) *ok = false;
+  fields.push_back(cur);
+  return fields;
+}
+
+double ParseDouble(const std::string& s, const std::string& where) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE) throw InputError(where, "expected a number, got \"" + s + "\"");
+  return v;
+}
+
+}  // namespace
+
+std::string RunsCsv(const std::vector<SweepRow>& rows) {
+  std::string out = std::string(kRunsHeader) + "\n";
+  for (const SweepRow& r : rows) {
+    std::string types;
+    for (size_t k = 0; k < r.types.size(); ++k) types += (k ? ";" : "") + Num(r.types[k]);
+    out += Quote(r.scenario) + "," + std::to_string(r.state) + "," + Quote(r.state_values) + "," + Quote(r.population) + "," +
+           types + "," + r.mode + "," + std::to_string(r.outcomes) + "," + Num(r.success) + "," + Num(r.crash) + "," +
+           Num(r.expected_min_gap_m) + "," + Num(r.min_gap_m) + "," + Quote(r.maneuvers) + "\n";
+  }
+  return out;
+}
+
+std::vector<SweepRow> ParseRunsCsv(const std::string& text, const std::string& file) {
+  std::vector<SweepRow> rows;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string where = file + ": line " + std::to_string(number);
+    if (number == 1) {
+      if (line != kRunsHeader) throw InputError(where, std::string("expected the runs.csv header \"") + kRunsHeader + "\"");
+      continue;
+    }
+    if (line.empty()) continue;
+    bool ok = true;
+    const std::vector<std::string> f = SplitCsvLine(line, &ok);
+    if (!ok) throw InputError(where, "unterminated quoted field");
+    if (f.size() != 12) throw InputError(where, "expected 12 fields, got " + std::to_string(f.size()));
+    SweepRow r;
+    r.scenario = f[0];
+    r.state = static_cast<int>(ParseDouble(f[1], where + ", column 2"));
+    r.state_values = f[2];
+    r.population = f[3];
+    std::stringstream ts(f[4]);
+    std::string t;
+    while (std::getline(ts, t, ';')) r.types.push_back(ParseDouble(t, where + ", column 5"));
+    r.mode = f[5];
+    if (r.mode != "enumerated" && r.mode != "sampled") throw InputError(where + ", column 6", "expected enumerated or sampled, got \"" + r.mode + "\"");
+    r.outcomes = static_cast<int64_t>(ParseDouble(f[6], where + ", column 7"));
+    r.success = ParseDouble(f[7], where + ", column 8");
+    r.crash = ParseDouble(f[8], where + ", column 9");
+    r.expected_min_gap_m = ParseDouble(f[9], where + ", column 10");
+    r.min_gap_m = ParseDouble(f[10], where + ", column 11");
+    r.maneuvers = f[11];
+    rows.push_back(std::move(r));
+  }
+  if (number == 0) throw InputError(file + ": line 1", "empty file; expected the runs.csv header");
+  return rows;
+}
+
+std::string SummaryCsv(const std::vector<SummaryRow>& summary) {
+  std::string out = "scenario,population,mean_success,sd_success,crash_rate,count\n";
+  for (const SummaryRow& s : summary)
+    out += Quote(s.scenario) + "," + Quote(s.population) + "," + Num(s.mean_success) + "," + Num(s.sd_success) + "," +
+           Num(s.crash_rate) + "," + std::to_string(s.count) + "\n";
+  return out;
+}
+
+std::string SummaryJson(const std::vector<SummaryRow>& summary) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const SummaryRow& s : summary)
+    j.push_back({{"scenario", s.scenario},
+                 {"population", s.population},
+                 {"mean_success", s.mean_success},
+                 {"sd_success", s.sd_success},
+                 {"crash_rate", s.crash_rate},
+                 {"count", s.count}});
+  return j.dump(2) + "\n";
+}
+
+void WriteSweepFiles(const std::string& dir, const std::vector<SweepRow>& rows) {
+  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) throw std::runtime_error("cannot create " + dir + ": " + std::strerror(errno));
+  const std::vector<SummaryRow> summary = Summarize(rows);
+  WriteFileAtomic(dir + "/runs.csv", RunsCsv(rows));
+  WriteFileAtomic(dir + "/summary.csv", SummaryCsv(summary));
+  WriteFileAtomic(dir + "/summary.json", SummaryJson(summary));
+}
+
+}  // namespace gdch

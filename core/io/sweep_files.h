@@ -1,0 +1,23 @@
+// The files of a sweep: runs.csv (one row per rollout), summary.csv and summary.json.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/sim/sweep.h"
+
+namespace gdch {
+
+/// runs.csv text: a header and one row per rollout, numbers with 17 significant digits so
+/// that reading them back gives the same doubles.
+std::string RunsCsv(const std::vector<SweepRow>& rows);
+/// Parses runs.csv text; throws InputError "FILE: line L: ..." on a malformed file.
+std::vector<SweepRow> ParseRunsCsv(const std::string& text, const std::string& file);
+
+std::string SummaryCsv(const std::vector<SummaryRow>& summary);
+std::string SummaryJson(const std::vector<SummaryRow>& summary);
+
+/// Writes runs.csv, summary.csv and summary.json into `dir` (created if missing), atomically.
+void WriteSweepFiles(const std::string& dir, const std::vector<SweepRow>& rows);
+
+}  // namespace gdch

@@ -1,0 +1,218 @@
+#include "core/sim/rollout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "core/geom/footprint.h"
+#include "core/sim/success_predicate.h"
+
+namespace gdch {
+namespace {
+
+// a vehicle's choices at a node: local indices with positive probability
+struct Choices {
+  std::vector<int> local;
+  std::vector<double> probability;
+};
+
+std::vector<Choices> NodeChoices(SolveSession& session, const std::vector<VehicleModel>& assignment,
+                                 const std::vector<double>& types, int level, int64_t node) {
+  const NodeView view = MakeNodeView(session.tree(), level, node);
+  std::vector<Choices> out(view.vehicles);
+  for (int i = 0; i < view.vehicles; ++i) {
+    const BehaviourModel* model = session.registry().Find(assignment[i].model);
+    const Solution s = model->Solve(session, ModelQuery{i, types, assignment[i].options}, level, node);
+    for (size_t k = 0; k < s.trajectories.size(); ++k) {
+      if (s.probabilities[k] <= 0.0) continue;
+      out[i].local.push_back(s.trajectories[k] - view.first[i]);
+      out[i].probability.push_back(s.probabilities[k]);
+    }
+  }
+  return out;
+}
+
+uint64_t Mix(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// depth-first enumeration; false when the outcome budget ran out
+bool Enumerate(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
+               int level, int64_t node, double weight, RolloutOutcome& path, int64_t budget, std::vector<RolloutOutcome>& out) {
+  const GameTree& tree = session.tree();
+  const NodeView view = MakeNodeView(tree, level, node);
+  const std::vector<Choices> choices = NodeChoices(session, assignment, types, level, node);
+  bool empty = view.actions == 0;
+  for (const Choices& c : choices) empty |= c.local.empty();
+  if (empty) {
+    // a dead end before the horizon: the outcome ends here
+    if (static_cast<int64_t>(out.size()) >= budget) return false;
+    RolloutOutcome o = path;
+    o.weight = weight;
+    out.push_back(std::move(o));
+    return true;
+  }
+  std::vector<size_t> pick(view.vehicles, 0);
+  while (true) {
+    int64_t action = 0;
+    double w = weight;
+    for (int i = 0; i < view.vehicles; ++i) {
+      action += choices[i].local[pick[i]] * view.stride[i];
+      w *= choices[i].probability[pick[i]];
+    }
+    path.nodes.push_back(node);
+    path.actions.push_back(action);
+    bool ok = true;
+    if (level + 1 == tree.levels()) {
+      if (static_cast<int64_t>(out.size()) >= budget) ok = false;
+      else {
+        RolloutOutcome o = path;
+        o.weight = w;
+        out.push_back(std::move(o));
+      }
+    } else {
+      ok = Enumerate(session, assignment, types, level + 1, tree.Child(level, node, action), w, path, budget, out);
+    }
+    path.nodes.pop_back();
+    path.actions.pop_back();
+    if (!ok) return false;
+    int i = view.vehicles - 1;
+    for (; i >= 0; --i) {
+      if (++pick[i] < choices[i].local.size()) break;
+      pick[i] = 0;
+    }
+    if (i < 0) return true;
+  }
+}
+
+RolloutOutcome SampleOne(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
+                         std::mt19937_64& rng) {
+  const GameTree& tree = session.tree();
+  RolloutOutcome o;
+  int64_t node = 0;
+  for (int level = 0; level < tree.levels(); ++level) {
+    const NodeView view = MakeNodeView(tree, level, node);
+    const std::vector<Choices> choices = NodeChoices(session, assignment, types, level, node);
+    bool empty = view.actions == 0;
+    for (const Choices& c : choices) empty |= c.local.empty();
+    if (empty) break;
+    int64_t action = 0;
+    for (int i = 0; i < view.vehicles; ++i) {
+      // inverse transform on the cumulative probabilities
+      const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+      double acc = 0.0;
+      size_t k = 0;
+      for (; k + 1 < choices[i].local.size(); ++k) {
+        acc += choices[i].probability[k];
+        if (u < acc) break;
+      }
+      action += choices[i].local[k] * view.stride[i];
+    }
+    o.nodes.push_back(node);
+    o.actions.push_back(action);
+    if (level + 1 < tree.levels()) node = tree.Child(level, node, action);
+  }
+  return o;
+}
+
+}  // namespace
+
+void EvaluateOutcome(const GameTree& tree, RolloutOutcome* o) {
+  const Scenario& s = tree.scenario();
+  const int n = tree.vehicle_count();
+  const int played = static_cast<int>(o->actions.size());
+  o->maneuvers.assign(n, {});
+  o->min_gap_m = std::numeric_limits<double>::infinity();
+  o->crash = false;
+  PlayedMotion motion;
+  motion.samples.assign(n, {});
+  std::vector<int> traj(n);
+  for (int level = 0; level < played; ++level) {
+    tree.ActionMembers(level, o->nodes[level], o->actions[level], traj.data());
+    for (int i = 0; i < n; ++i) {
+      const Trajectory& t = tree.lattice(i).trajectories()[traj[i]];
+      o->maneuvers[i].push_back(t.maneuver);
+      for (TrajectorySample x : t.step) {
+        x.t_s += level * s.game.dt_p_s;
+        motion.samples[i].push_back(x);
+      }
+    }
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        const double gap = tree.PairGap(level, i, j, traj[i], traj[j]);
+        o->min_gap_m = std::min(o->min_gap_m, gap);
+        if (gap > s.game.crash_gap_m || o->crash) continue;
+        // the first sample of this step where the pair is within the crash gap
+        const auto& a = tree.lattice(i).trajectories()[traj[i]].step;
+        const auto& b = tree.lattice(j).trajectories()[traj[j]].step;
+        for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
+          const Footprint fa{Vec2(a[k].x_m, a[k].y_m), a[k].heading_rad, s.vehicles[i].length_m, s.vehicles[i].width_m};
+          const Footprint fb{Vec2(b[k].x_m, b[k].y_m), b[k].heading_rad, s.vehicles[j].length_m, s.vehicles[j].width_m};
+          if (FootprintGap(fa, fb) <= s.game.crash_gap_m) {
+            o->crash = true;
+            o->crash_time_s = level * s.game.dt_p_s + a[k].t_s;
+            o->crash_a = i;
+            o->crash_b = j;
+            break;
+          }
+        }
+      }
+    }
+  }
+  if (n < 2) o->min_gap_m = 0.0;
+  // a path that ended before the horizon (a vehicle had no trajectory) is no success
+  o->success = played == tree.levels() && EvaluateSuccess(s, tree.world(), motion, o->crash);
+}
+
+SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
+                          const RolloutOptions& options) {
+  const GameTree& tree = session.tree();
+  SimulationResult r;
+  r.mode = options.mode;
+  if (options.mode == ChoiceMode::kEnumerate) {
+    RolloutOutcome path;
+    if (!Enumerate(session, assignment, types, 0, 0, 1.0, path, options.max_outcomes, r.outcomes)) {
+      r.outcomes.clear();
+      r.mode = ChoiceMode::kSample;
+      r.fell_back = true;
+    }
+  }
+  if (r.mode == ChoiceMode::kSample) {
+    for (int k = 0; k < options.samples; ++k) {
+      std::mt19937_64 rng(Mix(options.seed ^ Mix(static_cast<uint64_t>(k))));
+      RolloutOutcome o = SampleOne(session, assignment, types, rng);
+      o.weight = 1.0 / options.samples;
+      r.outcomes.push_back(std::move(o));
+    }
+  }
+  r.min_gap_m = std::numeric_limits<double>::infinity();
+  double best_weight = -1.0;
+  for (size_t k = 0; k < r.outcomes.size(); ++k) {
+    RolloutOutcome& o = r.outcomes[k];
+    EvaluateOutcome(tree, &o);
+    r.success_probability += o.weight * (o.success ? 1.0 : 0.0);
+    r.crash_probability += o.weight * (o.crash ? 1.0 : 0.0);
+    r.expected_min_gap_m += o.weight * o.min_gap_m;
+    r.min_gap_m = std::min(r.min_gap_m, o.min_gap_m);
+    if (o.weight > best_weight + 1e-12) {
+      best_weight = o.weight;
+      r.most_probable = k;
+    }
+  }
+  return r;
+}
+
+std::string ManeuverText(const Scenario& s, const RolloutOutcome& o) {
+  std::string out;
+  for (size_t i = 0; i < o.maneuvers.size(); ++i) {
+    out += (i ? " " : "") + std::to_string(s.vehicles[i].id) + ":";
+    for (Maneuver m : o.maneuvers[i]) out += m == Maneuver::kWait ? "W" : "P";
+  }
+  return out;
+}
+
+}  // namespace gdch

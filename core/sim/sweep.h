@@ -1,0 +1,88 @@
+// Parameter sweeps of critical scenarios: every initial state x type combination x model.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/sim/rollout.h"
+
+namespace gdch {
+
+/// What a sweep runs.
+struct SweepOptions {
+  /// Homogeneous populations: every vehicle plays each of these models in turn.
+  std::vector<std::string> models = {"l1", "sspe", "mspe", "qlk", "robust"};
+  /// Also (or only) run the scenario's own mixed population, labelled "mixed".
+  bool mixed = false;
+  bool homogeneous = true;
+  /// Every combination of the type grid, or only `types`.
+  bool all_types = true;
+  std::vector<double> types;
+  /// Replaces every speed axis of the scenarios' sweeps by lo:hi:n.
+  std::optional<SweepAxis> speeds;
+  RolloutOptions rollout;
+  /// Run only the units whose index is shard_index modulo shard_count.
+  int shard_index = 0;
+  int shard_count = 1;
+  int threads = 1;
+};
+
+/// One rollout's result: a row of runs.csv.
+struct SweepRow {
+  std::string scenario;
+  int state = 0;
+  std::string state_values;  // "/vehicles/1/speed_mps=10;..."
+  std::string population;    // the model, or "mixed"
+  std::vector<double> types;
+  std::string mode;  // "enumerated" or "sampled"
+  int64_t outcomes = 0;
+  double success = 0.0;
+  double crash = 0.0;
+  double expected_min_gap_m = 0.0;
+  double min_gap_m = 0.0;
+  std::string maneuvers;  // of the most probable outcome
+};
+
+/// One (scenario, initial state): a tree is built once for it and serves every rollout.
+struct SweepUnit {
+  std::string scenario;
+  int scenario_index = 0;
+  int state = 0;
+  std::string state_values;
+  Scenario instance;
+};
+
+/// Expands the scenarios' sweep axes (product, the first axis slowest) into units. Throws
+/// InputError when --speeds is given for a scenario without a speed axis.
+std::vector<SweepUnit> PlanSweep(const std::vector<std::pair<std::string, Scenario>>& scenarios, const SweepOptions& options);
+
+/// Number of rollouts a unit runs.
+int64_t RolloutsPerUnit(const SweepUnit& unit, const SweepOptions& options);
+
+/// Runs the units of this shard on `options.threads` threads. `progress(done, total)` is
+/// called after each rollout (from the worker threads, serialised); `cancel` stops the
+/// sweep between rollouts, keeping finished rows. Rows come back in canonical order, the
+/// same for any thread count.
+std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& units, const SweepOptions& options,
+                               const std::function<void(int64_t, int64_t)>& progress, const std::atomic<bool>* cancel);
+
+/// Canonical row order: scenario, state, population, types.
+void SortRows(std::vector<SweepRow>& rows);
+
+/// Per scenario and population: mean success over states and types, the standard deviation
+/// across type combinations of the per-combination mean success, mean crash probability, rows.
+struct SummaryRow {
+  std::string scenario;
+  std::string population;
+  double mean_success = 0.0;
+  double sd_success = 0.0;
+  double crash_rate = 0.0;
+  int64_t count = 0;
+};
+std::vector<SummaryRow> Summarize(const std::vector<SweepRow>& rows);
+
+}  // namespace gdch

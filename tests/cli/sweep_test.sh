@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# gdch simulate, sweep and merge: determinism, shards through GNU parallel, interruption.
+set -u
+gdch=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+
+# a small study: PP with two speeds, three models
+study=(sweep "$root/scenarios/pp.json" --speeds 8:12:2 --models l1,sspe,qlk)
+
+# simulate
+out=$("$gdch" simulate "$root/scenarios/lt.json" 2>&1) && grep -q "enumerated, [0-9]* outcomes" <<<"$out" && ok || bad "simulate: $out"
+"$gdch" simulate "$root/scenarios/mbi.json" --choice sample --samples 50 --seed 3 --json "$tmp/a.json" >/dev/null &&
+  "$gdch" simulate "$root/scenarios/mbi.json" --choice sample --samples 50 --seed 3 --json "$tmp/b.json" >/dev/null &&
+  cmp -s "$tmp/a.json" "$tmp/b.json" && grep -q '"mode": "sampled"' "$tmp/a.json" && ok || bad "simulate is not deterministic for a seed"
+out=$("$gdch" simulate "$root/scenarios/lt.json" --choice maybe 2>&1); [[ $? -eq 2 ]] && grep -q "expected enumerate or sample" <<<"$out" && ok || bad "simulate --choice maybe"
+
+# the same seed with one and two threads: identical files
+"$gdch" "${study[@]}" --threads 1 --out "$tmp/t1" 2>/dev/null && "$gdch" "${study[@]}" --threads 2 --out "$tmp/t2" 2>/dev/null || bad "sweep failed"
+for f in runs.csv summary.csv summary.json; do
+  [[ $(sha256sum <"$tmp/t1/$f") == $(sha256sum <"$tmp/t2/$f") ]] && ok || bad "$f differs between thread counts"
+done
+[[ $(wc -l <"$tmp/t1/runs.csv") -eq $((1 + 2 * 3 * 25)) ]] && ok || bad "runs.csv has $(wc -l <"$tmp/t1/runs.csv") lines"
+
+# shards through GNU parallel, merged: byte for byte the unsharded output
+parallel --will-cite --jobs 2 "$gdch" "${study[@]}" --threads 1 --shard {}/3 --out "$tmp/shard-{}" ::: 1 2 3 2>/dev/null || bad "parallel shards failed"
+"$gdch" merge "$tmp/shard-1" "$tmp/shard-2" "$tmp/shard-3" --out "$tmp/merged" 2>/dev/null || bad "merge failed"
+for f in runs.csv summary.csv summary.json; do
+  cmp -s "$tmp/t1/$f" "$tmp/merged/$f" && ok || bad "merged $f differs from the unsharded run"
+done
+out=$("$gdch" merge "$tmp/shard-1" "$tmp/shard-1" --out "$tmp/twice" 2>&1); [[ $? -eq 2 ]] && grep -q "appears twice" <<<"$out" && ok || bad "merge of a shard twice: $out"
+out=$("$gdch" merge "$tmp/nothing" --out "$tmp/x" 2>&1); [[ $? -eq 2 ]] && grep -q "nothing/runs.csv: cannot read" <<<"$out" && ok || bad "merge of a missing folder: $out"
+out=$("$gdch" "${study[@]}" --shard 4/3 --out "$tmp/x" 2>&1); [[ $? -eq 2 ]] && grep -q "expected K/N with 1 <= K <= N" <<<"$out" && ok || bad "--shard 4/3: $out"
+out=$("$gdch" sweep "$root/scenarios/lt.json" --speeds 5:9:3 --out "$tmp/x" 2>&1); [[ $? -eq 2 ]] && grep -q "lt has no speed axis" <<<"$out" && ok || bad "--speeds on lt: $out"
+
+# Ctrl-C keeps the finished rows
+"$gdch" sweep "$root/scenarios/pp.json" --models l1,sspe,mspe,qlk,robust --threads 1 --out "$tmp/int" 2>"$tmp/int.err" &
+pid=$!
+for _ in $(seq 600); do grep -q "sweep:" "$tmp/int.err" 2>/dev/null && break; sleep 0.1; done
+kill -INT $pid
+wait $pid
+rc=$?
+rows=$(($(wc -l <"$tmp/int/runs.csv" 2>/dev/null || echo 1) - 1))
+[[ $rc -eq 1 ]] && grep -q "interrupted; [0-9]* finished rows written" "$tmp/int.err" && [[ $rows -gt 0 && $rows -lt 625 ]] && ok ||
+  bad "interrupted sweep: exit $rc, $rows rows: $(cat "$tmp/int.err" | tail -1)"
+
+# the Slurm wrapper parses (no Slurm here)
+bash -n "$root/scripts/slurm-sweep.sh" && ok || bad "slurm-sweep.sh syntax"
+
+echo "$pass passed, $fail failed"
+[[ $fail -eq 0 ]]

@@ -1,0 +1,180 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "core/sim/rollout.h"
+#include "core/sim/success_predicate.h"
+#include "core/tree/game_tree.h"
+#include "tests/core/test_util.h"
+
+using namespace gdch;
+
+namespace {
+
+// two vehicles on straight roads crossing at (40, 0), both 30 m from the crossing at 12 m/s
+Scenario Crossing(int wait, int proceed) {
+  Scenario s;
+  PathDef a, b;
+  a.id = "east";
+  a.points = {{0, 0}, {300, 0}};
+  b.id = "north";
+  b.points = {{40, -60}, {40, 300}};
+  s.road.paths = {a, b};
+  VehicleDef v1, v2;
+  v1.id = 1;
+  v1.path = "east";
+  v1.s0_m = 10;
+  v1.speed_mps = 12;
+  v1.model = "ac";
+  v2 = v1;
+  v2.id = 2;
+  v2.path = "north";
+  v2.s0_m = 30;
+  s.vehicles = {v1, v2};
+  s.game.trajectories = {wait, proceed};
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("two vehicles that must crash") {
+  // only one trajectory each: keep 12 m/s; both reach the crossing at t = 30 / 12 = 2.5 s
+  Scenario s = Crossing(0, 1);
+  s.road.paths[0].proceed_speed_mps = SpeedRange{12, 12};
+  s.road.paths[1].proceed_speed_mps = SpeedRange{12, 12};
+  const GameTree tree(s);
+  SolveSession session(tree);
+  const SimulationResult r = Simulate(session, ScenarioAssignment(s), {0.0, 0.0}, {});
+  REQUIRE(r.outcomes.size() == 1);
+  const RolloutOutcome& o = r.outcomes[0];
+  CHECK(o.crash);
+  CHECK(r.crash_probability == 1.0);
+  CHECK(r.success_probability == 0.0);
+  CHECK(o.min_gap_m <= s.game.crash_gap_m);
+  // the footprints (4.5 x 1.8) first touch when the centres are 2.25 + 0.9 from the crossing
+  // along each road: 30 - 3.15 m at 12 m/s is 2.24 s, on the 0.1 s grid 2.3 s
+  CHECK(o.crash_time_s == doctest::Approx(2.3).epsilon(0.05));
+  CHECK(((o.crash_a == 0 && o.crash_b == 1) || (o.crash_a == 1 && o.crash_b == 0)));
+  CHECK(ManeuverText(s, o) == "1:PPP 2:PPP");
+}
+
+TEST_CASE("two vehicles that cannot meet") {
+  Scenario s = Crossing(2, 2);
+  s.road.paths[1].points = {{0, 100}, {300, 100}};  // a parallel road 100 m away
+  s.vehicles[1].s0_m = 10;
+  const GameTree tree(s);
+  SolveSession session(tree);
+  for (const char* model : {"ac", "nac", "l1", "robust", "sspe"}) {
+    const SimulationResult r = Simulate(session, HomogeneousAssignment(s, model), {0.5, -0.5}, {});
+    CHECK(r.crash_probability == 0.0);
+    CHECK(r.success_probability == doctest::Approx(1.0));  // no predicate: success is no crash
+    CHECK(r.min_gap_m >= 100.0 - 1.8 - 1e-3);  // gaps are stored as float
+    double total = 0;
+    for (const RolloutOutcome& o : r.outcomes) total += o.weight;
+    CHECK(total == doctest::Approx(1.0));
+  }
+}
+
+TEST_CASE("enumerated weights are the products of uniform choices; sampling is seeded") {
+  Scenario s = Crossing(2, 2);
+  const GameTree tree(s);
+  SolveSession session(tree);
+  // sspe with low types: set-valued choices at every level
+  const auto assignment = HomogeneousAssignment(s, "sspe");
+  const SimulationResult e = Simulate(session, assignment, {-1.0, -1.0}, {});
+  CHECK(e.mode == ChoiceMode::kEnumerate);
+  CHECK(e.outcomes.size() > 1);
+  double total = 0;
+  for (const RolloutOutcome& o : e.outcomes) total += o.weight;
+  CHECK(total == doctest::Approx(1.0));
+  // sampling: the same seed gives the same outcomes; the frequency approaches the enumerated one
+  RolloutOptions ro;
+  ro.mode = ChoiceMode::kSample;
+  ro.samples = 4000;
+  ro.seed = 9;
+  const SimulationResult a = Simulate(session, assignment, {-1.0, -1.0}, ro);
+  const SimulationResult b = Simulate(session, assignment, {-1.0, -1.0}, ro);
+  REQUIRE(a.outcomes.size() == 4000);
+  for (size_t k = 0; k < a.outcomes.size(); ++k) CHECK(a.outcomes[k].actions == b.outcomes[k].actions);
+  CHECK(a.crash_probability == doctest::Approx(e.crash_probability).epsilon(0.05).scale(1.0));
+  // enumeration past the budget falls back to sampling and says so
+  RolloutOptions small;
+  small.max_outcomes = 1;
+  small.samples = 7;
+  const SimulationResult f = Simulate(session, assignment, {-1.0, -1.0}, small);
+  CHECK(f.fell_back);
+  CHECK(f.mode == ChoiceMode::kSample);
+  CHECK(f.outcomes.size() == 7);
+}
+
+namespace {
+
+// a motion where each vehicle holds one pose from t = 0.1 to 6 s, except as overridden
+PlayedMotion Hold(const Scenario& s, const World& w, const std::vector<std::pair<double, double>>& s_and_speed) {
+  PlayedMotion m;
+  for (size_t i = 0; i < s.vehicles.size(); ++i) {
+    const Path& p = w.path(w.PathIndex(s.vehicles[i].path));
+    std::vector<TrajectorySample> x;
+    for (int k = 1; k <= 60; ++k) {
+      const PathPose pose = p.PoseAt(s_and_speed[i].first);
+      x.push_back({0.1 * k, s_and_speed[i].first, s_and_speed[i].second, 0, pose.position.x(), pose.position.y(), pose.heading_rad});
+    }
+    m.samples.push_back(x);
+  }
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("intersection clearance on hand-made end states") {
+  const Scenario s = test::Shipped("ic");
+  const World w(s.road);
+  // the box spans 13.25 m either side of the centre; nb_left reaches it at s = 50
+  const double clear = 50 + 50, inside = 50 + 10;
+  CHECK(EvaluateSuccess(s, w, Hold(s, w, {{clear, 5}, {90, 10}, {90, 10}}), false));
+  CHECK_FALSE(EvaluateSuccess(s, w, Hold(s, w, {{clear, 5}, {90, 10}, {90, 10}}), true));  // a crash
+  CHECK_FALSE(EvaluateSuccess(s, w, Hold(s, w, {{inside, 2}, {90, 10}, {90, 10}}), false));  // still inside
+  // an oncoming vehicle at rest inside the box
+  CHECK_FALSE(EvaluateSuccess(s, w, Hold(s, w, {{clear, 5}, {56, 0}, {20, 0}}), false));
+  // at rest before its stop line is fine
+  CHECK(EvaluateSuccess(s, w, Hold(s, w, {{clear, 5}, {45, 0}, {20, 0}}), false));
+}
+
+TEST_CASE("merge before intersection on hand-made end states") {
+  const Scenario s = test::Shipped("mbi");
+  const World w(s.road);
+  // merge: the lane change ends 20 m before the stop line (s = 60 on "merge"); turn_left starts at y = -80
+  // merged and ahead: merging at y = -10 (s ~ 70), on-lane at y = -20 (s = 60)
+  const double merge_s_at_minus_10 = w.path(w.PathIndex("merge")).Project({1.75, -10});
+  CHECK(EvaluateSuccess(s, w, Hold(s, w, {{merge_s_at_minus_10, 6}, {60, 6}}), false));
+  // merged but behind
+  CHECK_FALSE(EvaluateSuccess(s, w, Hold(s, w, {{merge_s_at_minus_10, 6}, {75, 6}}), false));
+  // still in the through lane (before the lane change) though ahead of the on-lane vehicle
+  CHECK_FALSE(EvaluateSuccess(s, w, Hold(s, w, {{30, 6}, {20, 6}}), false));
+}
+
+TEST_CASE("parking pullout on hand-made motions") {
+  const Scenario s = test::Shipped("pp");
+  const World w(s.road);
+  const Path& pull = w.path(w.PathIndex("pullout"));
+  const Path& travel = w.path(w.PathIndex("travel"));
+  auto motion = [&](double parked_from, double parked_to, double start_move_s, double approach_v) {
+    PlayedMotion m;
+    m.samples.resize(2);
+    for (int k = 1; k <= 60; ++k) {
+      const double t = 0.1 * k;
+      const double sp = t < start_move_s ? parked_from : std::min(parked_to, parked_from + 4.0 * (t - start_move_s));
+      const PathPose a = pull.PoseAt(sp);
+      m.samples[0].push_back({t, sp, 0, 0, a.position.x(), a.position.y(), a.heading_rad});
+      const double sa = s.vehicles[1].s0_m + approach_v * t;
+      const PathPose b = travel.PoseAt(sa);
+      m.samples[1].push_back({t, sa, approach_v, 0, b.position.x(), b.position.y(), b.heading_rad});
+    }
+    return m;
+  };
+  // the approaching vehicle (30 m behind at 10 m/s) has passed after about 3.5 s
+  CHECK(EvaluateSuccess(s, w, motion(2, 40, 4.0, 10), false));       // waits, then pulls out
+  CHECK_FALSE(EvaluateSuccess(s, w, motion(2, 40, 0.0, 10), false));  // pulls out at once, ahead of it
+  CHECK(EvaluateSuccess(s, w, motion(2, 2, 0.0, 10), false));         // never moves
+  CHECK_FALSE(EvaluateSuccess(s, w, motion(2, 2, 0.0, 10), true));    // a crash
+}

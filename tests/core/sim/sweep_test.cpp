@@ -1,0 +1,128 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <map>
+
+#include "core/io/atomic_file.h"
+#include "core/io/sweep_files.h"
+#include "core/sim/sweep.h"
+#include "tests/core/test_util.h"
+
+using namespace gdch;
+
+namespace {
+
+SweepOptions SmallOptions() {
+  SweepOptions o;
+  o.models = {"l1", "sspe", "qlk"};
+  return o;
+}
+
+std::vector<std::pair<std::string, Scenario>> PpAndMbi() {
+  Scenario pp = test::Shipped("pp");
+  pp.sweep[0].values = {8.0, 12.0};  // two states keep the test short
+  Scenario mbi = test::Shipped("mbi");
+  mbi.sweep = {mbi.sweep[0]};
+  mbi.sweep[0].values = {6.0, 8.0};
+  return {{"pp", pp}, {"mbi", mbi}};
+}
+
+}  // namespace
+
+TEST_CASE("the sweep plan is the product of the axes, the first slowest") {
+  Scenario ic = test::Shipped("ic");
+  const auto units = PlanSweep({{"ic", ic}}, SweepOptions{});
+  REQUIRE(units.size() == 9);
+  CHECK(units[0].state_values == "/vehicles/1/speed_mps=8;/vehicles/2/speed_mps=9");
+  CHECK(units[1].state_values == "/vehicles/1/speed_mps=8;/vehicles/2/speed_mps=11");
+  CHECK(units[3].state_values == "/vehicles/1/speed_mps=10;/vehicles/2/speed_mps=9");
+  CHECK(units[8].instance.vehicles[2].speed_mps == 13.0);
+  CHECK(RolloutsPerUnit(units[0], SweepOptions{}) == 5 * 125);
+  // --speeds replaces every speed axis
+  SweepOptions o;
+  SweepAxis speeds;
+  speeds.values = {5, 6};
+  o.speeds = speeds;
+  const auto replaced = PlanSweep({{"ic", ic}}, o);
+  CHECK(replaced.size() == 4);
+  CHECK(replaced[3].state_values == "/vehicles/1/speed_mps=6;/vehicles/2/speed_mps=6");
+}
+
+TEST_CASE("summary equals a recomputation from runs.csv") {
+  const SweepOptions o = SmallOptions();
+  const auto rows = RunSweep(PlanSweep(PpAndMbi(), o), o, nullptr, nullptr);
+  CHECK(rows.size() == 2 * 3 * 25 * 2);
+  const std::vector<SweepRow> parsed = ParseRunsCsv(RunsCsv(rows), "runs.csv");
+  REQUIRE(parsed.size() == rows.size());
+  // independently: mean over rows, SD over the per-type-combination means, mean crash
+  std::map<std::pair<std::string, std::string>, std::map<std::vector<double>, std::pair<double, int>>> by;
+  std::map<std::pair<std::string, std::string>, std::pair<double, double>> totals;  // success, crash sums
+  for (const SweepRow& r : parsed) {
+    auto& cell = by[{r.scenario, r.population}][r.types];
+    cell.first += r.success;
+    cell.second += 1;
+    totals[{r.scenario, r.population}].first += r.success;
+    totals[{r.scenario, r.population}].second += r.crash;
+  }
+  const auto summary = Summarize(parsed);
+  CHECK(summary.size() == 6);
+  for (const SummaryRow& s : summary) {
+    const auto& types = by[{s.scenario, s.population}];
+    double mean = 0;
+    int n = 0;
+    for (const auto& [t, c] : types) {
+      mean += c.first / c.second;
+      n += c.second;
+    }
+    mean /= types.size();
+    double var = 0;
+    for (const auto& [t, c] : types) var += std::pow(c.first / c.second - mean, 2);
+    CHECK(s.count == n);
+    CHECK(s.mean_success == doctest::Approx(totals[{s.scenario, s.population}].first / n));
+    CHECK(s.sd_success == doctest::Approx(std::sqrt(var / types.size())));
+    CHECK(s.crash_rate == doctest::Approx(totals[{s.scenario, s.population}].second / n));
+  }
+  // reading runs.csv back gives the same text
+  CHECK(RunsCsv(parsed) == RunsCsv(rows));
+}
+
+TEST_CASE("shards merged equal one unsharded run; thread counts do not change the output") {
+  SweepOptions o = SmallOptions();
+  const auto units = PlanSweep(PpAndMbi(), o);
+  o.threads = 1;
+  const std::string one = RunsCsv(RunSweep(units, o, nullptr, nullptr));
+  o.threads = 2;
+  CHECK(RunsCsv(RunSweep(units, o, nullptr, nullptr)) == one);
+  std::vector<SweepRow> merged;
+  for (int k = 0; k < 3; ++k) {
+    SweepOptions shard = o;
+    shard.shard_index = k;
+    shard.shard_count = 3;
+    for (SweepRow& r : RunSweep(units, shard, nullptr, nullptr)) merged.push_back(r);
+  }
+  SortRows(merged);
+  CHECK(RunsCsv(merged) == one);
+  CHECK(SummaryCsv(Summarize(merged)) == SummaryCsv(Summarize(ParseRunsCsv(one, "runs.csv"))));
+}
+
+TEST_CASE("a cancelled sweep keeps its finished rows") {
+  SweepOptions o = SmallOptions();
+  const auto units = PlanSweep(PpAndMbi(), o);
+  std::atomic<bool> cancel{false};
+  int64_t seen = 0;
+  const auto rows = RunSweep(units, o, [&](int64_t done, int64_t) {
+    seen = done;
+    if (done == 10) cancel = true;
+  }, &cancel);
+  CHECK(rows.size() == 10);
+  CHECK(seen == 10);
+}
+
+TEST_CASE("runs.csv errors name the file, line and column") {
+  CHECK_THROWS_WITH(ParseRunsCsv("nonsense\n", "a/runs.csv"), doctest::Contains("a/runs.csv: line 1: expected the runs.csv header"));
+  const std::string header = "scenario,state,state_values,population,types,mode,outcomes,success,crash,expected_min_gap_m,min_gap_m,maneuvers\n";
+  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x,l1,0;0,enumerated,3,high,0,1,1,m\n", "r.csv"),
+                    "r.csv: line 2, column 8: expected a number, got \"high\"");
+  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x\n", "r.csv"), "r.csv: line 2: expected 12 fields, got 3");
+  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,\"x,l1\n", "r.csv"), "r.csv: line 2: unterminated quoted field");
+}
