@@ -73,8 +73,8 @@ enum class SafetyPreset { kLogistic, kAuthorsErf };
 /// (erf((d_c - c) / (2 s)) + 2)^(d_c / knee) - 2 below, with c, s, knee below.
 struct SafetyCurveConfig {
   SafetyPreset preset = SafetyPreset::kLogistic;
-  double logistic_midpoint_m = 5.0;
-  double logistic_steepness_per_m = 0.8;
+  double logistic_midpoint_m = 1.0;
+  double logistic_steepness_per_m = 3.0;
   double erf_centre_m = 10.5;
   double erf_scale_m = 3.0;
   double erf_knee_m = 7.0;

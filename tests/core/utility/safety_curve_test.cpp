@@ -7,15 +7,20 @@
 using namespace gdch;
 
 TEST_CASE("logistic safety on the footprint gap at known points") {
-  const SafetyCurve u(SafetyCurveConfig{}, 0.1);  // midpoint 5 m, steepness 0.8 /m
+  const SafetyCurve u(SafetyCurveConfig{}, 0.1);  // midpoint 1 m, steepness 3 /m
   CHECK(u.distance_kind() == SafetyDistance::kFootprintGap);
   CHECK(u(0.0) == -1.0);
   CHECK(u(0.1) == -1.0);
   CHECK(u(-2.0) == -1.0);
-  // f(d) = 1 / (1 + exp(-0.8 (d - 5))); u = -1 + 2 (f(d) - f(0.1)) / (1 - f(0.1))
-  const double f_crash = 1.0 / (1.0 + std::exp(0.8 * 4.9));
-  CHECK(u(5.0) == doctest::Approx(-1.0 + 2.0 * (0.5 - f_crash) / (1.0 - f_crash)));
-  CHECK(u(5.0) == doctest::Approx(-0.0198).epsilon(1e-2));
+  // f(d) = 1 / (1 + exp(-3 (d - 1))); u = -1 + 2 (f(d) - f(0.1)) / (1 - f(0.1))
+  const double f_crash = 1.0 / (1.0 + std::exp(3.0 * 0.9));
+  CHECK(u(1.0) == doctest::Approx(-1.0 + 2.0 * (0.5 - f_crash) / (1.0 - f_crash)));
+  CHECK(u(1.0) == doctest::Approx(-0.067).epsilon(1e-2));
+  // passing a parked car (1.2 m) is fair, adjacent 3.5 m lanes (1.7 m) safe, half a metre not
+  CHECK(u(1.2) == doctest::Approx(0.244).epsilon(1e-2));
+  CHECK(u(1.7) == doctest::Approx(0.767).epsilon(1e-2));
+  CHECK(u(0.5) == doctest::Approx(-0.745).epsilon(1e-2));
+  CHECK(u(3.0) == doctest::Approx(0.995).epsilon(1e-2));
   CHECK(u(1000.0) == doctest::Approx(1.0));
   double previous = -1.0;
   for (double d = 0.1; d < 40.0; d += 0.05) {
