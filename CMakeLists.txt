@@ -3,6 +3,7 @@ project(gdch VERSION 0.1.0 LANGUAGES CXX)
 
 # [SECTION] options
 option(GDCH_BUILD_TESTS "Build the doctest suites and register them with ctest" ON)
+option(GDCH_BUILD_BENCHMARKS "Build the Google Benchmark suites" ON)
 option(GDCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -27,6 +28,9 @@ find_package(Threads REQUIRED)
 # [SECTION] layers: app -> render -> core
 add_subdirectory(core)
 add_subdirectory(app)
+if(GDCH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
 
 # [SECTION] tests
 if(GDCH_BUILD_TESTS)

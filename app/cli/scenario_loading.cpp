@@ -1,5 +1,8 @@
 #include "app/cli/scenario_loading.h"
 
+#include <sstream>
+
+#include "app/cli/arguments.h"
 #include "core/base/input_error.h"
 #include "core/io/scenario_json.h"
 
@@ -12,6 +15,31 @@ Scenario LoadScenarioForCli(const std::string& path) {
     // prefix the file so the message reads "FILE: /pointer: message"
     throw InputError(path + (e.location().empty() ? "" : ": " + e.location()), e.message());
   }
+}
+
+std::unique_ptr<GameTree> BuildTreeForCli(const std::string& path, const Scenario& scenario) {
+  try {
+    return std::make_unique<GameTree>(scenario);
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.location(), e.message());
+  } catch (const ResourceError& e) {
+    throw ResourceError(path + ": " + e.what());
+  }
+}
+
+std::vector<double> ParseTypeList(const std::string& text, int vehicles) {
+  std::vector<double> types;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double v = 0.0;
+    if (!ParseNumber(item, &v) || v < -1.0 || v > 1.0)
+      throw UsageError("--types: expected numbers in [-1, 1] separated by commas, got \"" + text + "\"");
+    types.push_back(v);
+  }
+  if (static_cast<int>(types.size()) != vehicles)
+    throw UsageError("--types: expected " + std::to_string(vehicles) + " types (one per vehicle), got " + std::to_string(types.size()));
+  return types;
 }
 
 }  // namespace gdch::cli

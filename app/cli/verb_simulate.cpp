@@ -31,25 +31,6 @@ VerbSpec SimulateSpec() {
   return s;
 }
 
-namespace {
-
-std::vector<double> ParseTypeList(const std::string& text, int vehicles) {
-  std::vector<double> types;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    double v = 0.0;
-    if (!ParseNumber(item, &v) || v < -1.0 || v > 1.0)
-      throw UsageError("--types: expected numbers in [-1, 1] separated by commas, got \"" + text + "\"");
-    types.push_back(v);
-  }
-  if (static_cast<int>(types.size()) != vehicles)
-    throw UsageError("--types: expected " + std::to_string(vehicles) + " types (one per vehicle), got " + std::to_string(types.size()));
-  return types;
-}
-
-}  // namespace
-
 int RunSimulate(const Arguments& args) {
   const std::string file = args.positional[0];
   Scenario scenario = LoadScenarioForCli(file);
@@ -77,14 +58,7 @@ int RunSimulate(const Arguments& args) {
   else
     for (const VehicleDef& v : scenario.vehicles) types.push_back(v.gamma);
 
-  std::unique_ptr<GameTree> tree;
-  try {
-    tree = std::make_unique<GameTree>(scenario);
-  } catch (const InputError& e) {
-    throw InputError(file + ": " + e.location(), e.message());
-  } catch (const ResourceError& e) {
-    throw ResourceError(file + ": " + e.what());
-  }
+  const std::unique_ptr<GameTree> tree = BuildTreeForCli(file, scenario);
   SolveSession session(*tree);
   const SimulationResult r = Simulate(session, assignment, types, ro);
   const std::string json_path = args.Value("json", "");

@@ -41,21 +41,6 @@ VerbSpec SolveSpec() {
 
 namespace {
 
-std::vector<double> ParseTypes(const std::string& text, int vehicles) {
-  std::vector<double> types;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    double v = 0.0;
-    if (!ParseNumber(item, &v) || v < -1.0 || v > 1.0)
-      throw UsageError("--types: expected numbers in [-1, 1] separated by commas, got \"" + text + "\"");
-    types.push_back(v);
-  }
-  if (static_cast<int>(types.size()) != vehicles)
-    throw UsageError("--types: expected " + std::to_string(vehicles) + " types (one per vehicle), got " + std::to_string(types.size()));
-  return types;
-}
-
 // "wait[3 4] proceed[7]" or, for a distribution, "P(wait)=0.42, mode proceed[7]"
 std::string Describe(const GameTree& tree, int vehicle, const Solution& s) {
   const VehicleLattice& lat = tree.lattice(vehicle);
@@ -140,7 +125,7 @@ int RunSolve(const Arguments& args) {
   if (types == "all")
     combos = AllTypeCombinations(scenario.game.type_grid, n);
   else if (!types.empty())
-    combos.push_back(ParseTypes(types, n));
+    combos.push_back(ParseTypeList(types, n));
   else {
     std::vector<double> own;
     for (const VehicleDef& v : scenario.vehicles) own.push_back(v.gamma);
@@ -153,14 +138,7 @@ int RunSolve(const Arguments& args) {
   const double depth = args.Number("depth", 0);
   if (dumping && args.Has("depth") && !(depth >= 1 && depth == std::floor(depth))) throw UsageError("--depth: expected an integer >= 1");
 
-  std::unique_ptr<GameTree> tree;
-  try {
-    tree = std::make_unique<GameTree>(scenario);
-  } catch (const InputError& e) {
-    throw InputError(file + ": " + e.location(), e.message());
-  } catch (const ResourceError& e) {
-    throw ResourceError(file + ": " + e.what());
-  }
+  const std::unique_ptr<GameTree> tree = BuildTreeForCli(file, scenario);
   SolveSession session(*tree);
 
   // the JSON goes to a temporary beside its target and is renamed when complete

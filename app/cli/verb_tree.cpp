@@ -1,5 +1,6 @@
 // gdch tree: build a scenario's game tree and report its size.
 #include <cstdio>
+#include <memory>
 
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
@@ -33,16 +34,9 @@ int RunTree(const Arguments& args) {
     if (!(budget > 0.0)) throw UsageError("--budget-mib: expected a number > 0");
     scenario.game.memory_budget_mib = budget;
   }
-  std::string text;
-  try {
-    const GameTree tree(scenario);
-    const TreeSummary summary = SummarizeTree(tree);
-    text = args.Has("json") ? TreeSummaryToJson(summary) : TreeSummaryText(summary);
-  } catch (const InputError& e) {
-    throw InputError(file + ": " + e.location(), e.message());
-  } catch (const ResourceError& e) {
-    throw ResourceError(file + ": " + e.what());
-  }
+  const std::unique_ptr<GameTree> tree = BuildTreeForCli(file, scenario);
+  const TreeSummary summary = SummarizeTree(*tree);
+  const std::string text = args.Has("json") ? TreeSummaryToJson(summary) : TreeSummaryText(summary);
   if (args.Has("out"))
     WriteFileAtomic(args.Value("out"), text);
   else

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/geom/polyline.h"
 
 namespace gdch {
 
@@ -47,19 +46,43 @@ bool FootprintsOverlap(const Footprint& a, const Footprint& b) {
   return true;
 }
 
-double FootprintGap(const Footprint& a, const Footprint& b) {
-  if (FootprintsOverlap(a, b)) return 0.0;
-  // for disjoint convex polygons the closest pair involves a vertex of one and an edge of the other
-  const auto ca = a.Corners();
-  const auto cb = b.Corners();
-  double best = 1e300;
-  for (int i = 0; i < 4; ++i) {
-    for (int j = 0; j < 4; ++j) {
-      best = std::min(best, PointSegmentDistance(ca[i], cb[j], cb[(j + 1) % 4]));
-      best = std::min(best, PointSegmentDistance(cb[i], ca[j], ca[(j + 1) % 4]));
-    }
+namespace {
+
+// corners of b in a's frame: separation along a's axes, and the smallest squared distance of a
+// corner of b to a's box; false when a's axes do not separate the boxes
+bool CornersInFrame(const OrientedBox& a, const OrientedBox& b, double* best2) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  // b's centre and half axes in a's frame
+  const double px = a.c * dx + a.s * dy, py = -a.s * dx + a.c * dy;
+  const double rc = a.c * b.c + a.s * b.s, rs = a.c * b.s - a.s * b.c;  // relative rotation
+  const double ux = rc * b.half_length, uy = rs * b.half_length;
+  const double vx = -rs * b.half_width, vy = rc * b.half_width;
+  const double ex = std::abs(ux) + std::abs(vx), ey = std::abs(uy) + std::abs(vy);
+  const bool separated = px - ex > a.half_length || px + ex < -a.half_length || py - ey > a.half_width || py + ey < -a.half_width;
+  const double cx[4] = {px + ux + vx, px + ux - vx, px - ux + vx, px - ux - vx};
+  const double cy[4] = {py + uy + vy, py + uy - vy, py - uy + vy, py - uy - vy};
+  for (int k = 0; k < 4; ++k) {
+    const double qx = std::max(std::abs(cx[k]) - a.half_length, 0.0);
+    const double qy = std::max(std::abs(cy[k]) - a.half_width, 0.0);
+    *best2 = std::min(*best2, qx * qx + qy * qy);
   }
-  return best;
+  return separated;
+}
+
+}  // namespace
+
+double BoxGap(const OrientedBox& a, const OrientedBox& b) {
+  double best2 = 1e300;
+  const bool sep_a = CornersInFrame(a, b, &best2);
+  const bool sep_b = CornersInFrame(b, a, &best2);
+  if (!sep_a && !sep_b) return 0.0;
+  return std::sqrt(best2);
+}
+
+double FootprintGap(const Footprint& a, const Footprint& b) {
+  const OrientedBox ba{a.centre.x(), a.centre.y(), std::cos(a.heading_rad), std::sin(a.heading_rad), 0.5 * a.length_m, 0.5 * a.width_m};
+  const OrientedBox bb{b.centre.x(), b.centre.y(), std::cos(b.heading_rad), std::sin(b.heading_rad), 0.5 * b.length_m, 0.5 * b.width_m};
+  return BoxGap(ba, bb);
 }
 
 }  // namespace gdch

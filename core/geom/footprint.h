@@ -28,4 +28,17 @@ double FootprintGap(const Footprint& a, const Footprint& b);
 /// True when the two footprints overlap or touch (separating-axis test).
 bool FootprintsOverlap(const Footprint& a, const Footprint& b);
 
+/// A footprint with its heading's cosine and sine precomputed (the gap kernel's input).
+struct OrientedBox {
+  double x = 0.0, y = 0.0;      // centre [m]
+  double c = 1.0, s = 0.0;      // cos and sin of the heading
+  double half_length = 2.25, half_width = 0.9;  // [m]
+};
+
+/// FootprintGap on precomputed boxes: each box's corners are taken into the other's frame,
+/// where a separating-axis test on the four axes decides overlap and the distance is the
+/// smallest corner-to-box distance (exact: for disjoint convex polygons the closest pair
+/// involves a vertex). One square root, no trigonometry.
+double BoxGap(const OrientedBox& a, const OrientedBox& b);
+
 }  // namespace gdch

@@ -18,6 +18,9 @@ struct TrajectorySample {
   double x_m = 0.0;
   double y_m = 0.0;
   double heading_rad = 0.0;
+  /// cos and sin of the heading, for the gap kernel.
+  double cos_heading = 1.0;
+  double sin_heading = 0.0;
 };
 
 /// A trajectory: a speed profile along the vehicle's path from its state at a node. The

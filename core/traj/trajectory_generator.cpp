@@ -92,7 +92,8 @@ std::vector<TrajectorySample> SampleTrajectory(const Path& path, const SpeedProf
     const double t = t0_s + k * sample_dt_s;
     const LongitudinalState st = profile.At(t);
     const PathPose pose = path.PoseAt(s_start_m + st.s_m);
-    out.push_back({t, s_start_m + st.s_m, st.v_mps, st.a_mps2, pose.position.x(), pose.position.y(), pose.heading_rad});
+    out.push_back({t, s_start_m + st.s_m, st.v_mps, st.a_mps2, pose.position.x(), pose.position.y(), pose.heading_rad,
+                   std::cos(pose.heading_rad), std::sin(pose.heading_rad)});
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "core/base/input_error.h"
 #include "core/geom/footprint.h"
@@ -218,19 +219,27 @@ void GameTree::BuildPairTables() {
           cont.gap.resize(table.gap.size());
           cont.value.resize(table.gap.size());
         }
-        for (int a = 0; a < table.rows; ++a) {
-          for (int b = 0; b < table.cols; ++b) {
-            const size_t cell = size_t(a) * table.cols + b;
-            const SampleGap g = MinGapOverSamples(li.trajectories()[bi + a].step, vi, lj.trajectories()[bj + b].step, vj);
-            table.gap[cell] = static_cast<float>(g.gap);
-            table.value[cell] = static_cast<float>(safety_(centre ? g.centre : g.gap));
-            if (last) {
-              const SampleGap c = MinGapOverSamples(li.continuation(bi + a), vi, lj.continuation(bj + b), vj);
-              cont.gap[cell] = static_cast<float>(c.gap);
-              cont.value[cell] = static_cast<float>(safety_(centre ? c.centre : c.gap));
+        // rows are independent: split them over the cores (the result does not depend on how)
+        auto fill_rows = [&, bi, bj, last](int row_begin, int row_end) {
+          for (int a = row_begin; a < row_end; ++a) {
+            for (int b = 0; b < table.cols; ++b) {
+              const size_t cell = size_t(a) * table.cols + b;
+              const SampleGap g = MinGapOverSamples(li.trajectories()[bi + a].step, vi, lj.trajectories()[bj + b].step, vj);
+              table.gap[cell] = static_cast<float>(g.gap);
+              table.value[cell] = static_cast<float>(safety_(centre ? g.centre : g.gap));
+              if (last) {
+                const SampleGap c = MinGapOverSamples(li.continuation(bi + a), vi, lj.continuation(bj + b), vj);
+                cont.gap[cell] = static_cast<float>(c.gap);
+                cont.value[cell] = static_cast<float>(safety_(centre ? c.centre : c.gap));
+              }
             }
           }
-        }
+        };
+        const int threads = std::max(1, std::min<int>(std::thread::hardware_concurrency(), table.rows / 8));
+        std::vector<std::thread> pool;
+        for (int t = 1; t < threads; ++t) pool.emplace_back(fill_rows, table.rows * t / threads, table.rows * (t + 1) / threads);
+        fill_rows(0, table.rows / threads);
+        for (std::thread& t : pool) t.join();
       }
     }
   }

@@ -1,0 +1,121 @@
+// Engine benchmarks (scripts/bench.sh). The lattice is part of each benchmark's name.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/geom/footprint.h"
+#include "core/io/scenario_json.h"
+#include "core/model/solve_play.h"
+#include "core/sim/sweep.h"
+#include "core/tree/game_tree.h"
+#include "core/tree/sample_gap.h"
+
+namespace {
+
+using namespace gdch;
+
+Scenario Load(const std::string& name) { return LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/" + name + ".json"); }
+
+std::string Lattice(const Scenario& s) {
+  return std::to_string(s.game.trajectories.wait) + "w" + std::to_string(s.game.trajectories.proceed) + "p";
+}
+
+// every model's solution at every node reached, for every type combination (fills the caches
+// the way a sweep or the studio does)
+int64_t SolveAllModelsAllTypes(const GameTree& tree) {
+  SolveSession session(tree);
+  int64_t reached = 0;
+  const auto combos = AllTypeCombinations(tree.scenario().game.type_grid, tree.vehicle_count());
+  for (const std::string& model : ModelRegistry::Builtin().Names())
+    for (const auto& types : combos) reached += SolvePlay(session, HomogeneousAssignment(tree.scenario(), model), types, 64).nodes.size();
+  return reached;
+}
+
+void TreeBuild(benchmark::State& state, const std::string& name) {
+  const Scenario s = Load(name);
+  int64_t edges = 0;
+  for (auto _ : state) {
+    const GameTree tree(s);
+    edges = static_cast<int64_t>(tree.estimate().total_edges);
+    benchmark::DoNotOptimize(tree.edge_count(0));
+  }
+  state.counters["joint_actions"] = static_cast<double>(edges);
+  state.counters["joint_actions_per_s"] = benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(Lattice(s));
+}
+
+void TreeAndAllModels(benchmark::State& state, const std::string& name) {
+  const Scenario s = Load(name);
+  int64_t edges = 0;
+  for (auto _ : state) {
+    const GameTree tree(s);
+    edges = static_cast<int64_t>(tree.estimate().total_edges);
+    benchmark::DoNotOptimize(SolveAllModelsAllTypes(tree));
+  }
+  state.counters["joint_actions_per_s"] = benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(Lattice(s));
+}
+
+void CriticalScenarioSweep(benchmark::State& state) {
+  std::vector<std::pair<std::string, Scenario>> scenarios = {{"ic", Load("ic")}, {"mbi", Load("mbi")}, {"pp", Load("pp")}};
+  SweepOptions o;
+  o.threads = 2;
+  int64_t rows = 0;
+  for (auto _ : state) rows = static_cast<int64_t>(RunSweep(PlanSweep(scenarios, o), o, nullptr, nullptr).size());
+  state.counters["rollouts"] = static_cast<double>(rows);
+}
+
+// the inner loop: exact footprint gaps over paired samples, against the machine's arithmetic
+void FootprintGapKernel(benchmark::State& state) {
+  std::vector<TrajectorySample> a(20), b(20);
+  for (int k = 0; k < 20; ++k) {
+    a[k] = {0.1 * k, 0, 0, 0, 1.0 * k, 0.0, 0.0};
+    b[k] = {0.1 * k, 0, 0, 0, 30.0 - 0.5 * k, 3.0 + 0.1 * k, 1.0};
+  }
+  VehicleDef v;
+  for (auto _ : state) benchmark::DoNotOptimize(MinGapOverSamples(a, v, b, v).gap);
+  state.counters["gap_samples_per_s"] = benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void ExactRectangleGap(benchmark::State& state) {
+  Footprint a{Vec2(0, 0), 0.3, 4.5, 1.8}, b{Vec2(6, 2), 1.2, 4.5, 1.8};
+  for (auto _ : state) {
+    b.centre.x() += 1e-9;
+    benchmark::DoNotOptimize(FootprintGap(a, b));
+  }
+  state.counters["gaps_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+// the simple bound: a plain loop over centre distances (what the arithmetic allows)
+void CentreDistanceBound(benchmark::State& state) {
+  std::vector<float> ax(262144 * 20), ay(ax.size()), bx(ax.size()), by(ax.size());
+  for (size_t k = 0; k < ax.size(); ++k) {
+    ax[k] = static_cast<float>(k % 97);
+    ay[k] = static_cast<float>(k % 89);
+    bx[k] = static_cast<float>(k % 83);
+    by[k] = static_cast<float>(k % 79);
+  }
+  for (auto _ : state) {
+    float best = 1e30f;
+    for (size_t k = 0; k < ax.size(); ++k) {
+      const float dx = ax[k] - bx[k], dy = ay[k] - by[k];
+      best = std::min(best, dx * dx + dy * dy);
+    }
+    benchmark::DoNotOptimize(best);
+  }
+  state.counters["distances_per_s"] = benchmark::Counter(static_cast<double>(ax.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(TreeBuild, lt_2veh_4w4p, std::string("lt"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(TreeBuild, ic_3veh_2w3p, std::string("ic"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(TreeAndAllModels, lt_2veh_4w4p_25types, std::string("lt"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(TreeAndAllModels, ic_3veh_2w3p_125types, std::string("ic"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(CriticalScenarioSweep)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(FootprintGapKernel);
+BENCHMARK(ExactRectangleGap);
+BENCHMARK(CentreDistanceBound)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
