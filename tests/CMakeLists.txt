@@ -13,6 +13,7 @@ add_executable(gdch_core_tests
   core/utility/combined_utility_test.cpp
   core/io/scenario_json_test.cpp
   core/io/bad_input_corpus_test.cpp
+  core/io/fuzz_regressions_test.cpp
   core/scenario/scenario_templates_test.cpp
   core/scenario/scenario_fields_test.cpp
   core/tree/game_tree_test.cpp

@@ -28,11 +28,14 @@ double ThreePointCurvature(const Vec2& a, const Vec2& b, const Vec2& c) {
 Path::Path(const std::vector<Vec2>& polyline, const PathSmoothing& smoothing) {
   std::vector<Vec2> clean = RemoveNearDuplicatePoints(polyline, 1e-6);
   if (clean.size() < 2) throw std::invalid_argument("needs at least two distinct points");
-  if (PolylineLength(clean) < 0.5) throw std::invalid_argument("is shorter than 0.5 m");
   for (const Vec2& p : clean) {
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
-      throw std::invalid_argument("has a non-finite coordinate");
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y())) throw std::invalid_argument("has a non-finite coordinate");
+    if (std::abs(p.x()) > kMaxCoordinate_m || std::abs(p.y()) > kMaxCoordinate_m)
+      throw std::invalid_argument("has a coordinate beyond 1000 km from the origin");
   }
+  const double length = PolylineLength(clean);
+  if (length < 0.5) throw std::invalid_argument("is shorter than 0.5 m");
+  if (length > kMaxLength_m) throw std::invalid_argument("is longer than 100 km");
 
   // smooth the corners, then resample uniformly so that s lookups are O(1)
   spacing_ = smoothing.resample_spacing_m;

@@ -25,6 +25,10 @@ struct PathSmoothing {
   int curvature_window = 2;
 };
 
+/// Bounds on path geometry: inputs beyond them are refused rather than approximated.
+inline constexpr double kMaxCoordinate_m = 1e6;
+inline constexpr double kMaxLength_m = 1e5;
+
 /// A smoothed polyline parameterised by arc length s in [0, length()]. Queries beyond the
 /// ends extrapolate along the end tangent with zero curvature, so a vehicle that runs past
 /// the end of its path keeps going straight.
@@ -32,8 +36,8 @@ class Path {
  public:
   Path() = default;
   /// Builds the path from a polyline of at least two distinct points; throws
-  /// std::invalid_argument for a degenerate polyline (fewer than two distinct points or
-  /// total length below 0.5 m).
+  /// std::invalid_argument for a degenerate polyline (fewer than two distinct points, total
+  /// length below 0.5 m or above kMaxLength_m, a coordinate beyond kMaxCoordinate_m).
   explicit Path(const std::vector<Vec2>& polyline, const PathSmoothing& smoothing = {});
 
   /// Arc length of the whole path [m].

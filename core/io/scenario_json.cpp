@@ -187,6 +187,7 @@ GameSettings ReadGame(const Json* j, const std::string& ptr, int vehicle_count) 
     const std::string p = r.PointerOf("type_grid");
     io::ExpectArray(*grid, p);
     if (grid->empty()) throw InputError(p, "expected at least one type, got an empty array");
+    if (grid->size() > 32) throw InputError(p, "expected at most 32 types, got " + std::to_string(grid->size()));
     g.type_grid.clear();
     for (size_t k = 0; k < grid->size(); ++k) {
       const double t = io::ExpectNumber((*grid)[k], JoinPointer(p, k), Bounds::Closed(-1.0, 1.0));
@@ -477,6 +478,16 @@ Scenario ParseScenarioJson(const std::string& text) {
     root = Json::parse(text);
   } catch (const Json::parse_error& e) {
     throw InputError(LineColumn(text, e.byte == 0 ? 0 : e.byte - 1), "malformed JSON: " + ParseErrorReason(e.what()));
+  } catch (const Json::out_of_range& e) {
+    // a number too large for a double: the library names the literal but not its place
+    const std::string what = e.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    const std::string literal = open != std::string::npos && close > open ? what.substr(open + 1, close - open - 1) : "";
+    const size_t at = literal.empty() ? std::string::npos : text.find(literal);
+    throw InputError(at == std::string::npos ? "" : LineColumn(text, at),
+                     "malformed JSON: number out of range" + (literal.empty() ? std::string() : ": " + literal));
+  } catch (const Json::exception& e) {
+    throw InputError("", std::string("malformed JSON: ") + e.what());
   }
   ObjectReader r(root, "");
   Scenario s;

@@ -14,9 +14,10 @@ namespace {
 
 constexpr double kTie = 1e-9;
 
+using LevelKKey = std::tuple<int, double, decltype(ModelOptions{}.Tuple())>;
 struct LevelKCache {
   explicit LevelKCache(const GameTree&) {}
-  std::map<std::string, std::unique_ptr<LevelKSolver>> solvers;
+  std::map<LevelKKey, std::unique_ptr<LevelKSolver>> solvers;
 };
 
 // the beliefs about level-0 (or level-(k-1)) agents depend on the rule, not on the observer
@@ -198,9 +199,7 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
 
 LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma, const ModelOptions& options) {
   LevelKCache& cache = session.Cache<LevelKCache>("levelk");
-  char key[64];
-  std::snprintf(key, sizeof key, "%d/%.17g/", vehicle, gamma);
-  const std::string k = key + options.Key();
+  const LevelKKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);
   if (it == cache.solvers.end()) {
     // construct first, then insert: the constructor may build lower-level solvers recursively

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/scenario/scenario.h"
@@ -44,6 +45,11 @@ struct ModelOptions {
 
   /// A stable text form ("level=1,lambda=1,..."), used as a cache key.
   std::string Key() const;
+  /// The options as a comparable value (cache keys without formatting).
+  auto Tuple() const {
+    return std::make_tuple(static_cast<int>(step_safety), static_cast<int>(belief_rule), static_cast<int>(response), level,
+                           lambda, static_cast<int>(spne_set), static_cast<int>(robust_inner));
+  }
 };
 
 /// The option names a model accepts.

@@ -92,7 +92,7 @@ class QlkSolver {
 
 struct QlkCache {
   explicit QlkCache(const GameTree&) {}
-  std::map<std::string, std::unique_ptr<QlkSolver>> solvers;
+  std::map<std::tuple<int, double, std::vector<double>>, std::unique_ptr<QlkSolver>> solvers;
 };
 
 class QlkModel : public BehaviourModel {
@@ -105,8 +105,7 @@ class QlkModel : public BehaviourModel {
   bool complete_information() const override { return true; }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
     QlkCache& cache = session.Cache<QlkCache>("qlk");
-    std::string key = std::to_string(q.vehicle) + "/" + std::to_string(q.options.lambda);
-    for (double t : q.types) key += "/" + std::to_string(t);
+    const auto key = std::make_tuple(q.vehicle, q.options.lambda, q.types);
     auto it = cache.solvers.find(key);
     if (it == cache.solvers.end())
       it = cache.solvers.emplace(key, std::make_unique<QlkSolver>(session, q.vehicle, q.types, q.options.lambda)).first;

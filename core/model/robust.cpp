@@ -17,9 +17,10 @@ namespace {
 
 constexpr double kTie = 1e-9;
 
+using RobustKey = std::tuple<int, double, decltype(ModelOptions{}.Tuple())>;
 struct RobustCache {
   explicit RobustCache(const GameTree&) {}
-  std::map<std::string, std::unique_ptr<RobustSolver>> solvers;
+  std::map<RobustKey, std::unique_ptr<RobustSolver>> solvers;
 };
 
 std::string Key(double gamma, const ModelOptions& o) {
@@ -201,7 +202,7 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
 
 RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma, const ModelOptions& options) {
   RobustCache& cache = session.Cache<RobustCache>("robust");
-  const std::string k = std::to_string(vehicle) + "/" + Key(gamma, options);
+  const RobustKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);
   if (it == cache.solvers.end()) {
     auto solver = std::make_unique<RobustSolver>(session, vehicle, gamma, options);

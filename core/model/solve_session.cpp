@@ -54,11 +54,13 @@ using StepSafetyTable = NodeTable<std::vector<float>>;
 }
 
 const std::vector<float>& SolveSession::StepSafety(StepSafetyReference reference, int level, int64_t node, int vehicle) {
-  StepSafetyTable& table =
-      Cache<StepSafetyTable>("step_safety/" + std::to_string(static_cast<int>(reference)) + "/" + std::to_string(vehicle));
-  std::vector<float>& slot = table.at(level, node);
-  const NodeView view = MakeNodeView(tree_, level, node);
-  if (slot.size() != static_cast<size_t>(view.count[vehicle])) slot = ComputeStepSafety(reference, view, vehicle);
+  auto& table = step_safety_[static_cast<int>(reference)][vehicle];
+  if (!table) table = std::make_unique<StepSafetyTable>(tree_);
+  std::vector<float>& slot = table->at(level, node);
+  if (slot.empty()) {
+    const NodeView view = MakeNodeView(tree_, level, node);
+    slot = ComputeStepSafety(reference, view, vehicle);
+  }
   return slot;
 }
 

@@ -2,6 +2,7 @@
 // combinations and vehicles. One session per thread; the tree is shared read-only.
 #pragma once
 
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -71,6 +72,7 @@ class SolveSession {
   const ModelRegistry& registry_;
   std::vector<std::vector<int>> ranks_;  // [vehicle][trajectory]
   std::vector<int> id_order_;            // vehicle indices by increasing id
+  std::array<std::array<std::unique_ptr<NodeTable<std::vector<float>>>, kMaxVehicles>, 3> step_safety_;
   std::map<std::string, std::unique_ptr<HolderBase>> caches_;
 };
 

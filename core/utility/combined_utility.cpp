@@ -1,6 +1,7 @@
 #include "core/utility/combined_utility.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace gdch {
 
@@ -15,12 +16,8 @@ double CombinedUtility(double safety, double progress, double gamma, Aggregation
 }
 
 double TailWeight(int terms, double discount) {
-  double w = 0.0, d = 1.0;
-  for (int j = 0; j < terms; ++j) {
-    w += d;
-    d *= discount;
-  }
-  return w;
+  if (discount == 1.0) return terms;
+  return (1.0 - std::pow(discount, terms)) / (1.0 - discount);
 }
 
 double HorizonValue(const double* u, int steps, double continuation, double discount) {

@@ -45,6 +45,7 @@ cases = [
   ("syntax-empty-file", "", "line 1, column 1: malformed JSON: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"),
   ("syntax-unclosed", '{"schema_version": 1,\n "road": {\n', "line 3, column 1: malformed JSON: syntax error while parsing object key - unexpected end of input; expected string literal"),
   ("syntax-bare-word", '{"schema_version": one}\n', "line 1, column 20: malformed JSON: syntax error while parsing value - invalid literal; last read: '\"schema_version\": o'"),
+  ("syntax-number-overflow", '{"schema_version": 1,\n "name": 2e999}\n', "line 2, column 10: malformed JSON: number out of range: 2e999"),
   ("root-array", "[1, 2]\n", "/: expected an object, got an array"),
   # root
   ("missing-schema-version", delp("/schema_version"), "/: missing required key \"schema_version\""),
@@ -88,6 +89,9 @@ cases = [
   ("path-lanes-disconnected", setp("/road/lanes/1/centreline", [[5, 0], [5, 60]]), "/road/paths/0/lanes/1: lane \"north\" starts 5.00 m from the end of the previous lane (at most 1 m allowed)"),
   ("path-degenerate-points", setp("/road/paths/1/points", [[3, 3], [3, 3]]), "/road/paths/1/points: degenerate path: needs at least two distinct points"),
   ("path-too-short", setp("/road/paths/1/points", [[0, 0], [0.2, 0]]), "/road/paths/1/points: degenerate path: is shorter than 0.5 m"),
+  ("path-far-coordinate", setp("/road/paths/1/points", [[0, 0], [5e6, 0]]), "/road/paths/1/points: degenerate path: has a coordinate beyond 1000 km from the origin"),
+  ("path-too-long", setp("/road/paths/1/points", [[-9e5, 0], [9e5, 0]]), "/road/paths/1/points: degenerate path: is longer than 100 km"),
+  ("type-grid-too-fine", setp("/game/type_grid", [k / 20 - 1 for k in range(41)]), "/game/type_grid: expected at most 32 types, got 41"),
   ("path-one-point", setp("/road/paths/1/points", [[0, 0]]), "/road/paths/1/points: expected at least 2 points, got 1"),
   ("point-not-pair", setp("/road/paths/1/points", [[0, 0], [1, 2, 3]]), "/road/paths/1/points/1: expected a point [x, y], got an array"),
   ("point-coordinate-string", setp("/road/paths/1/points", [[0, 0], ["10", 0]]), "/road/paths/1/points/1/0: expected a number, got \"10\""),
