@@ -156,6 +156,31 @@ TEST_CASE("3 x 3: equilibria, satisficing sets, automata") {
   CHECK(Root(s, "maxmin", types, 0) == V{0});
   // maxmax: W 1.1, S 1.5, F 2.0
   CHECK(Root(s, "maxmax", types, 0) == V{2});
+
+  // l1: every AC type waits (m_W = 1), every NAC type proceeds slow or fast (both 1), so the
+  // believed level-0 set is {W, S, F}. Pairs: the best pair is (F, W) at 2.0.
+  CHECK(Root(s, "l1", types, 0) == V{2});
+  // expected: W 1.1; S (1.5 + 0.3 - 1) / 3 = 0.27; F (2 - 1 - 1) / 3 = 0
+  ModelOptions expected;
+  expected.response = LevelKResponse::kExpected;
+  CHECK(Root(s, "l1", types, 0, expected) == V{0});
+  // union: against W the best is F; against S and F it is W
+  ModelOptions uni;
+  uni.response = LevelKResponse::kUnion;
+  CHECK(Root(s, "l1", types, 0, uni) == V{0, 2});
+  // robust (gamma_R 0.5): the ac cells predict {W}, the nac cells {S, F}, l1 {F}. Waiting is
+  // worth 1.1 against every prediction; slow proceed has at most 0.3 against {S, F}, fast -1
+  // against {F}: whatever the satisficing cells predict, the worst case picks the wait.
+  CHECK(Root(s, "robust", types, 0) == V{0});
+
+  // QLk (lambda 1): level-0 V2's best-case utilities are W 1.1, S 1.5, F 2.0; V1's expected
+  // value of each own action against that mixture, then its softmax
+  const double z0 = std::exp(1.1) + std::exp(1.5) + std::exp(2.0);
+  const double p0[3] = {std::exp(1.1) / z0, std::exp(1.5) / z0, std::exp(2.0) / z0};
+  const double eu[3] = {1.1, 1.5 * p0[0] + 0.3 * p0[1] - 1.0 * p0[2], 2.0 * p0[0] - p0[1] - p0[2]};
+  const double z1 = std::exp(eu[0]) + std::exp(eu[1]) + std::exp(eu[2]);
+  const Solution q = s.Solve("qlk", ModelQuery{0, types, {}}, 0, 0);
+  for (int a = 0; a < 3; ++a) CHECK(q.probabilities[a] == doctest::Approx(std::exp(eu[a]) / z1));
 }
 
 TEST_CASE("no pure equilibrium: the joint action of least maximal regret") {

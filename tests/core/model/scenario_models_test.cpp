@@ -60,15 +60,9 @@ TEST_CASE("every model solves every type combination of the two-vehicle scenario
   }
 }
 
-TEST_CASE("every model solves the intersection-clearance scenario (a fixed sample of type combinations)") {
+TEST_CASE("every model solves every type combination of the intersection-clearance scenario") {
   const Scenario s = test::Shipped("ic");
-  const auto all = AllTypeCombinations(s.game.type_grid, 3);
-  // the diagonal and every 13th combination: 15 of the 125
-  std::vector<std::vector<double>> sample;
-  for (size_t k = 0; k < all.size(); ++k)
-    if (k % 31 == 0 || k % 13 == 5) sample.push_back(all[k]);
-  CHECK(sample.size() >= 10);
-  CheckScenarioModels("ic", sample);
+  CheckScenarioModels("ic", AllTypeCombinations(s.game.type_grid, 3));
 }
 
 TEST_CASE("solutions on a real scenario do not depend on the order of vehicles in the file") {
