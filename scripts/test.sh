@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
 if [[ "${GDCH_SANITIZE:-0}" == "1" ]]; then
-  scripts/build.sh build-asan -DGDCH_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo
+  scripts/build.sh build-asan -DGDCH_SANITIZE=ON -DGDCH_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo
   dir=build-asan
 else
   scripts/build.sh build

@@ -45,3 +45,9 @@ add_test(NAME cli.sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.bad_input_corpus PROPERTIES LABELS "cli")
 set_tests_properties(cli.verbs cli.sweep PROPERTIES LABELS "cli;long")
+
+# [SECTION] benchmarks: CI only checks that they run (scripts/bench.sh measures)
+if(TARGET gdch_bench)
+  add_test(NAME bench.runs COMMAND gdch_bench --benchmark_filter=Kernel|Exact|TreeBuild/lt --benchmark_min_time=0.01)
+  set_tests_properties(bench.runs PROPERTIES LABELS "bench")
+endif()
