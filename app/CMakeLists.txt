@@ -8,9 +8,10 @@ add_library(gdch_cli STATIC
   cli/verb_solve.cpp
   cli/verb_simulate.cpp
   cli/verb_sweep.cpp
+  cli/verb_render.cpp
   cli/interrupt.cpp
 )
-target_link_libraries(gdch_cli PUBLIC gdch_core)
+target_link_libraries(gdch_cli PUBLIC gdch_core gdch_render)
 
 add_executable(gdch cli/main.cpp)
 target_link_libraries(gdch PRIVATE gdch_cli)

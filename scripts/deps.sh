@@ -10,7 +10,7 @@ packages=(
   # libraries
   libeigen3-dev nlohmann-json3-dev doctest-dev libstb-dev
   libimgui-dev libglfw3-dev
-  libgl-dev libegl-dev libgl1-mesa-dri libegl-mesa0
+  libgl-dev libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   libbenchmark-dev
   # headless GUI tests and figure sequences
   xvfb xauth xdotool ffmpeg

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds Release, and runs the main job on the default scenario.
 # Until the studio exists (issue 7) the main job is the command-line pipeline: validate the
-# default scenario, build its game tree and print the tree's size.
+# default scenario, print its game tree's size and its solutions, and render its figures
+# headless (PNG through off-screen OpenGL, and SVG) into out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
@@ -10,3 +11,8 @@ scenario=${1:-scenarios/lt.json}
 echo "gdch: the studio is not built yet; running the command-line pipeline on $scenario" >&2
 build/app/gdch validate "$scenario"
 build/app/gdch tree "$scenario"
+build/app/gdch solve "$scenario"
+mkdir -p out
+name=$(basename "$scenario" .json)
+build/app/gdch render "$scenario" --out "out/$name.png"
+build/app/gdch render "$scenario" --out "out/$name.svg"

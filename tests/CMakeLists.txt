@@ -36,6 +36,12 @@ target_link_libraries(gdch_study_tests PRIVATE gdch_core doctest::doctest)
 target_compile_definitions(gdch_study_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(gdch_study_tests TEST_PREFIX "study: " PROPERTIES LABELS "study")
 
+# [SECTION] render (off-screen OpenGL through EGL on Mesa, no display)
+add_executable(gdch_render_tests core/test_main.cpp render/render_test.cpp)
+target_link_libraries(gdch_render_tests PRIVATE gdch_render doctest::doctest)
+target_compile_definitions(gdch_render_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(gdch_render_tests TEST_PREFIX "render: " PROPERTIES LABELS "render" ENVIRONMENT "DISPLAY=")
+
 # [SECTION] command line
 add_test(NAME cli.bad_input_corpus
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_corpus.sh $<TARGET_FILE:gdch> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)

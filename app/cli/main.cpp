@@ -17,6 +17,7 @@ const std::vector<Verb>& Verbs() {
       {SimulateSpec, RunSimulate},
       {SweepSpec, RunSweep},
       {MergeSpec, RunMerge},
+      {RenderSpec, RunRender},
   };
   return verbs;
 }

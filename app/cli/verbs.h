@@ -28,6 +28,8 @@ VerbSpec SweepSpec();
 int RunSweep(const Arguments& args);
 VerbSpec MergeSpec();
 int RunMerge(const Arguments& args);
+VerbSpec RenderSpec();
+int RunRender(const Arguments& args);
 
 /// Every verb, in the order `gdch --help` lists them (registered explicitly here).
 const std::vector<Verb>& Verbs();

@@ -130,6 +130,37 @@ std::string SummaryCsv(const std::vector<SummaryRow>& summary) {
   return out;
 }
 
+std::vector<SummaryRow> ParseSummaryCsv(const std::string& text, const std::string& file) {
+  const std::string header = "scenario,population,mean_success,sd_success,crash_rate,count";
+  std::vector<SummaryRow> rows;
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string where = file + ": line " + std::to_string(number);
+    if (number == 1) {
+      if (line != header) throw InputError(where, "expected the summary.csv header \"" + header + "\"");
+      continue;
+    }
+    if (line.empty()) continue;
+    bool ok = true;
+    const std::vector<std::string> f = SplitCsvLine(line, &ok);
+    if (!ok) throw InputError(where, "unterminated quoted field");
+    if (f.size() != 6) throw InputError(where, "expected 6 fields, got " + std::to_string(f.size()));
+    SummaryRow r;
+    r.scenario = f[0];
+    r.population = f[1];
+    r.mean_success = ParseDouble(f[2], where + ", column 3");
+    r.sd_success = ParseDouble(f[3], where + ", column 4");
+    r.crash_rate = ParseDouble(f[4], where + ", column 5");
+    r.count = static_cast<int64_t>(ParseDouble(f[5], where + ", column 6"));
+    rows.push_back(r);
+  }
+  if (number == 0) throw InputError(file + ": line 1", "empty file; expected the summary.csv header");
+  return rows;
+}
+
 std::string SummaryJson(const std::vector<SummaryRow>& summary) {
   nlohmann::ordered_json j = nlohmann::ordered_json::array();
   for (const SummaryRow& s : summary)

@@ -15,6 +15,8 @@ std::string RunsCsv(const std::vector<SweepRow>& rows);
 std::vector<SweepRow> ParseRunsCsv(const std::string& text, const std::string& file);
 
 std::string SummaryCsv(const std::vector<SummaryRow>& summary);
+/// Parses summary.csv text; throws InputError "FILE: line L[, column C]: ..." when malformed.
+std::vector<SummaryRow> ParseSummaryCsv(const std::string& text, const std::string& file);
 std::string SummaryJson(const std::vector<SummaryRow>& summary);
 
 /// Writes runs.csv, summary.csv and summary.json into `dir` (created if missing), atomically.

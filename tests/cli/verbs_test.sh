@@ -28,7 +28,7 @@ expect() {
 expect 0 "verbs:" "$gdch" --help
 expect 2 "usage: gdch VERB" "$gdch"
 expect 2 'unknown verb "frobnicate"' "$gdch" frobnicate
-for verb in new validate tree solve simulate sweep merge; do
+for verb in new validate tree solve simulate sweep merge render; do
   expect 0 "^usage: gdch $verb" "$gdch" $verb --help
 done
 expect 2 "gdch tree: unknown option --colour" "$gdch" tree "$root/scenarios/lt.json" --colour
@@ -82,6 +82,18 @@ expect 2 "gdch solve: --depth goes with --dump-tree" "$gdch" solve "$root/scenar
   && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: solve --dump-tree --depth 2"; }
 expect 1 "the tree dump would exceed 1 MiB; dump fewer levels with --depth K" "$gdch" solve "$root/scenarios/lt.json" --dump-tree "$tmp/big.json" --max-dump-mib 1
 [[ ! -e "$tmp/big.json" ]] && ! ls "$tmp"/big.json.tmp* >/dev/null 2>&1 && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: a refused dump left a file"; }
+# render, with no display
+expect 0 "wrote $tmp/r.png \(640x480\)" env -u DISPLAY "$gdch" render "$root/scenarios/ic.json" --size 640x480 --out "$tmp/r.png"
+[[ $(head -c 8 "$tmp/r.png" | od -An -c | tr -d ' ') == "211PNG\r\n032\n" ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: render wrote no PNG"; }
+expect 0 "wrote $tmp/r.svg" "$gdch" render "$root/scenarios/lt.json" --model robust --types 0.5,0.5 --out "$tmp/r.svg"
+xmllint --noout "$tmp/r.svg" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: render SVG does not parse"; }
+expect 2 "gdch render: --out: expected a file ending in .png or .svg" "$gdch" render "$root/scenarios/lt.json" --out "$tmp/r.gif"
+expect 2 "gdch render: --size: expected WxH" "$gdch" render "$root/scenarios/lt.json" --size big --out "$tmp/r.png"
+expect 0 "wrote $tmp/f.svg" "$gdch" render --view sweep --summary "$root/docs/results/summary.csv" --out "$tmp/f.svg"
+[[ $(grep -o 'class="point"' "$tmp/f.svg" | wc -l) -eq 15 ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: sweep figure points"; }
+expect 2 "gdch render: --view sweep needs --summary" "$gdch" render --view sweep --out "$tmp/f.svg"
+expect 2 "gdch render: --level: expected 0 to 2" "$gdch" render "$root/scenarios/lt.json" --level 5 --out "$tmp/r.png"
+
 # Ctrl-C keeps the finished runs, in a complete JSON document
 "$gdch" solve "$root/scenarios/lt.json" --model all --types all --json "$tmp/int.json" >/dev/null 2>"$tmp/int.err" &
 pid=$!

@@ -1,0 +1,23 @@
+# gdch_render: draws core's data. ImGui draw lists on OpenGL (studio and off-screen through
+# EGL) and SVG. Depends on core, ImGui and OpenGL/EGL; never on GLFW.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_library(IMGUI_LIBRARY imgui REQUIRED)
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends)
+
+add_library(gdch_render STATIC
+  scene.cpp
+  palette.cpp
+  view_transform.cpp
+  canvas.cpp
+  svg_canvas.cpp
+  imgui_canvas.cpp
+  scene_builder.cpp
+  plot.cpp
+  offscreen_renderer.cpp
+  ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp
+)
+# the backend is the package's code: its warnings are not ours
+set_source_files_properties(${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-w")
+target_include_directories(gdch_render PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
+target_link_libraries(gdch_render PUBLIC gdch_core ${IMGUI_LIBRARY} stb OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})

@@ -1,0 +1,48 @@
+// Off-screen rendering with no window system: an EGL context (Mesa's surfaceless platform
+// on machines without a GPU, the vendor driver's device platform where there is one), a
+// framebuffer object, Dear ImGui's OpenGL 3 backend, glReadPixels.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/scene.h"
+#include "render/view_transform.h"
+
+namespace gdch::render {
+
+/// An RGBA8 image, rows top to bottom.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgba;
+  Color At(int x, int y) const {
+    const size_t k = (static_cast<size_t>(y) * width + x) * 4;
+    return Color{rgba[k], rgba[k + 1], rgba[k + 2], rgba[k + 3]};
+  }
+};
+
+class OffscreenRenderer {
+ public:
+  /// Opens an EGL display and a 3.3 core context. Throws std::runtime_error with a clear
+  /// message when no EGL display can be opened.
+  OffscreenRenderer();
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  /// Draws the scene through the view on `background` and reads the pixels back.
+  Image Render(const Scene& scene, const ViewTransform& view, Color background);
+  /// "Mesa ... llvmpipe", for logs.
+  std::string Describe() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+/// PNG bytes of an image (stb_image_write; deterministic).
+std::string EncodePng(const Image& image);
+
+}  // namespace gdch::render

@@ -1,0 +1,133 @@
+#include "render/plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "render/palette.h"
+
+namespace gdch::render {
+namespace {
+
+Primitive Line(std::vector<Vec2> pts, Color c, double w, const std::string& tag) {
+  Primitive p;
+  p.points = std::move(pts);
+  p.color = c;
+  p.width_px = w;
+  p.tag = tag;
+  return p;
+}
+
+Primitive Label(const Vec2& at, const std::string& text, double size, const std::string& tag) {
+  Primitive p;
+  p.kind = PrimitiveKind::kText;
+  p.points = {at};
+  p.text = text;
+  p.color = kText;
+  p.text_size_px = size;
+  p.tag = tag;
+  return p;
+}
+
+std::string Format(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", std::abs(v) < 1e-12 ? 0.0 : v);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<double> NiceTicks(double lo, double hi, int count) {
+  std::vector<double> ticks;
+  if (!(hi > lo) || count < 2) return {lo};
+  const double raw = (hi - lo) / (count - 1);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = mag;
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (m * mag >= raw) {
+      step = m * mag;
+      break;
+    }
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step) ticks.push_back(t);
+  return ticks;
+}
+
+ViewTransform FigureView(int width_px, int height_px) {
+  ViewTransform v;
+  v.width_px = width_px;
+  v.height_px = height_px;
+  v.scale_px_per_m = 1.0;
+  v.offset_px = Vec2::Zero();
+  return v;
+}
+
+Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int height) {
+  Scene scene;
+  scene.Include(Vec2(0, 0));
+  scene.Include(Vec2(width, height));
+  const double legend_w = 150.0, left = 60.0, bottom = 55.0, top = 35.0, gap = 55.0;
+  const int n = std::max<int>(1, static_cast<int>(panels.size()));
+  const double panel_w = (width - legend_w - left - gap * (n - 1) - 15.0) / n;
+  const double panel_h = height - bottom - top;
+  std::vector<std::pair<std::string, Color>> legend;
+  for (int k = 0; k < static_cast<int>(panels.size()); ++k) {
+    const PlotPanel& p = panels[k];
+    const double x0 = left + k * (panel_w + gap), y0 = bottom;
+    auto map = [&](double x, double y) {
+      return Vec2(x0 + (x - p.x_min) / (p.x_max - p.x_min) * panel_w, y0 + (y - p.y_min) / (p.y_max - p.y_min) * panel_h);
+    };
+    // frame, ticks and labels
+    Primitive frame = Line({{x0, y0}, {x0 + panel_w, y0}, {x0 + panel_w, y0 + panel_h}, {x0, y0 + panel_h}}, kText, 1.0,
+                           "axes:" + p.title);
+    frame.closed = true;
+    scene.Add(frame);
+    for (double t : NiceTicks(p.x_min, p.x_max, 6)) {
+      const Vec2 a = map(t, p.y_min);
+      scene.Add(Line({a, a - Vec2(0, 5)}, kText, 1.0, "tick:" + p.title + ":x"));
+      scene.Add(Label(a - Vec2(8, 8), Format(t), 12, "ticklabel:" + p.title));
+    }
+    for (double t : NiceTicks(p.y_min, p.y_max, 6)) {
+      const Vec2 a = map(p.x_min, t);
+      scene.Add(Line({a, a - Vec2(5, 0)}, kText, 1.0, "tick:" + p.title + ":y"));
+      scene.Add(Label(a - Vec2(38, -6), Format(t), 12, "ticklabel:" + p.title));
+    }
+    scene.Add(Label(Vec2(x0 + 0.5 * panel_w - 4.0 * p.title.size(), y0 + panel_h + 25), p.title, 15, "title:" + p.title));
+    scene.Add(Label(Vec2(x0 + 0.5 * panel_w - 3.2 * p.x_label.size(), y0 - 28), p.x_label, 13, "xlabel:" + p.title));
+    scene.Add(Label(Vec2(x0 + 4, y0 + panel_h - 4), p.y_label, 12, "ylabel:" + p.title));
+    // series
+    for (const PlotSeries& s : p.series) {
+      if (std::find_if(legend.begin(), legend.end(), [&](const auto& e) { return e.first == s.label; }) == legend.end())
+        legend.push_back({s.label, s.color});
+      if (s.line && s.points.size() > 1) {
+        std::vector<Vec2> pts;
+        for (const Vec2& q : s.points) pts.push_back(map(q.x(), q.y()));
+        scene.Add(Line(pts, s.color, 2.0, "line:" + p.title + ":" + s.label));
+      }
+      for (const Vec2& q : s.points) {
+        Primitive dot;
+        dot.kind = PrimitiveKind::kDisc;
+        dot.points = {map(q.x(), q.y())};
+        dot.color = s.color;
+        dot.width_px = 6.0;
+        dot.tag = "point:" + p.title + ":" + s.label;
+        scene.Add(dot);
+      }
+    }
+  }
+  // one legend for every panel
+  const double lx = width - legend_w + 10, ly = height - top - 10;
+  for (size_t k = 0; k < legend.size(); ++k) {
+    Primitive dot;
+    dot.kind = PrimitiveKind::kDisc;
+    dot.points = {Vec2(lx, ly - 22.0 * k)};
+    dot.color = legend[k].second;
+    dot.width_px = 6.0;
+    dot.tag = "legend:" + legend[k].first;
+    scene.Add(dot);
+    scene.Add(Label(Vec2(lx + 14, ly - 22.0 * k + 7), legend[k].first, 13, "legendlabel:" + legend[k].first));
+  }
+  return scene;
+}
+
+}  // namespace gdch::render

@@ -1,0 +1,35 @@
+// Plots (axes, ticks, legend; scatter and line series) as scenes in figure pixels, y up.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/scene.h"
+#include "render/view_transform.h"
+
+namespace gdch::render {
+
+struct PlotSeries {
+  std::string label;
+  Color color;
+  std::vector<Vec2> points;  // data coordinates
+  bool line = false;         // connect the points; otherwise a scatter
+};
+
+struct PlotPanel {
+  std::string title, x_label, y_label;
+  double x_min = 0, x_max = 1, y_min = 0, y_max = 1;
+  std::vector<PlotSeries> series;
+};
+
+/// Panels side by side in a figure of width x height pixels, one legend for all series
+/// labels. Tags: "axes:PANEL", "tick:...", "point:PANEL:LABEL", "line:PANEL:LABEL", "legend:LABEL".
+Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width_px, int height_px);
+
+/// The view that draws a figure scene one unit to one pixel.
+ViewTransform FigureView(int width_px, int height_px);
+
+/// Up to `count` round tick values covering [lo, hi].
+std::vector<double> NiceTicks(double lo, double hi, int count);
+
+}  // namespace gdch::render

@@ -1,0 +1,22 @@
+#include "render/scene.h"
+
+namespace gdch::render {
+
+void Scene::Include(const Vec2& p) {
+  min = min.cwiseMin(p);
+  max = max.cwiseMax(p);
+}
+
+void Scene::Add(Primitive p) {
+  if (p.kind != PrimitiveKind::kText)
+    for (const Vec2& q : p.points) Include(q);
+  items.push_back(std::move(p));
+}
+
+int Scene::Count(const std::string& prefix) const {
+  int n = 0;
+  for (const Primitive& p : items) n += p.tag.rfind(prefix, 0) == 0 ? 1 : 0;
+  return n;
+}
+
+}  // namespace gdch::render

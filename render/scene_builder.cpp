@@ -1,0 +1,124 @@
+#include "render/scene_builder.h"
+
+#include <algorithm>
+
+#include "core/geom/footprint.h"
+#include "render/palette.h"
+
+namespace gdch::render {
+namespace {
+
+// a vehicle's arc position at the shown node
+double StateS(const Scenario& s, const SceneViewOptions& o, int i) {
+  if (!o.tree) return s.vehicles[i].s0_m;
+  std::vector<int> members(o.tree->vehicle_count());
+  o.tree->NodeMembers(o.level, o.node, members.data());
+  return o.tree->lattice(i).nodes()[members[i]].state.s_m;
+}
+
+}  // namespace
+
+Vec2 VehicleCentre(const Scenario& s, const World& w, const SceneViewOptions& o, int i) {
+  return w.path(w.PathIndex(s.vehicles[i].path)).PoseAt(StateS(s, o, i)).position;
+}
+
+Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptions& o) {
+  Scene scene;
+  // [road] lane surfaces as wide strokes along the centrelines, then their edges
+  for (const Lane& lane : s.road.lanes) {
+    Primitive p;
+    p.kind = PrimitiveKind::kPolyline;
+    p.points = lane.centreline;
+    p.color = kLaneSurface;
+    p.width_m = lane.width_m;
+    p.tag = "lane:" + lane.id;
+    scene.Add(p);
+  }
+  for (const StopLine& line : s.road.stop_lines) {
+    Primitive p;
+    p.points = {line.from, line.to};
+    p.color = kStopLine;
+    p.width_px = 3.0;
+    p.tag = "stop:" + line.id;
+    scene.Add(p);
+  }
+  for (const IntersectionBox& box : s.road.boxes) {
+    Primitive p;
+    p.points = box.polygon;
+    p.closed = true;
+    p.color = kBoxOutline;
+    p.width_px = 1.5;
+    p.tag = "box:" + box.id;
+    scene.Add(p);
+  }
+  // paths without lanes (explicit polylines) are drawn as thin guides
+  for (const PathDef& def : s.road.paths) {
+    if (def.points.empty()) continue;
+    Primitive p;
+    p.points = w.path(w.PathIndex(def.id)).points();
+    p.color = Color{150, 150, 150, 255};
+    p.width_px = 1.0;
+    p.tag = "path:" + def.id;
+    scene.Add(p);
+  }
+
+  // [trajectories] proceed first, waits on top; chosen ones wider
+  if (o.tree) {
+    std::vector<int> members(o.tree->vehicle_count());
+    o.tree->NodeMembers(o.level, o.node, members.data());
+    for (Maneuver pass : {Maneuver::kProceed, Maneuver::kWait}) {
+      for (int i = 0; i < o.tree->vehicle_count(); ++i) {
+        const VehicleLattice& lat = o.tree->lattice(i);
+        const LatticeNode& ln = lat.nodes()[members[i]];
+        const Path& path = w.path(lat.path_index());
+        for (int t = ln.first_trajectory; t < ln.first_trajectory + ln.trajectory_count; ++t) {
+          const Trajectory& tr = lat.trajectories()[t];
+          if (tr.maneuver != pass) continue;
+          const bool chosen = i < static_cast<int>(o.chosen.size()) &&
+                              std::find(o.chosen[i].begin(), o.chosen[i].end(), t) != o.chosen[i].end();
+          Primitive p;
+          p.points.push_back(path.PoseAt(ln.state.s_m).position);
+          for (const TrajectorySample& x : tr.step) p.points.emplace_back(x.x_m, x.y_m);
+          p.color = pass == Maneuver::kWait ? kWait : kProceed;
+          p.width_px = chosen ? 4.0 : 1.5;
+          p.tag = "trajectory:" + std::to_string(s.vehicles[i].id) + ":" + std::to_string(t) + ":" + ManeuverName(pass);
+          scene.Add(p);
+          Primitive end;
+          end.kind = PrimitiveKind::kDisc;
+          end.points = {p.points.back()};
+          end.color = p.color;
+          end.width_px = chosen ? 4.0 : 2.5;
+          end.tag = "trajectory-end:" + std::to_string(s.vehicles[i].id) + ":" + std::to_string(t);
+          scene.Add(end);
+        }
+      }
+    }
+  }
+
+  // [vehicles] footprints last, so that nothing covers them
+  for (size_t i = 0; i < s.vehicles.size(); ++i) {
+    const VehicleDef& v = s.vehicles[i];
+    const Path& path = w.path(w.PathIndex(v.path));
+    const PathPose pose = path.PoseAt(StateS(s, o, static_cast<int>(i)));
+    const Footprint f{pose.position, pose.heading_rad, v.length_m, v.width_m};
+    const auto c = f.Corners();
+    Primitive p;
+    p.kind = PrimitiveKind::kPolygon;
+    p.points.assign(c.begin(), c.end());
+    p.color = VehicleColor(static_cast<int>(i));
+    p.tag = "vehicle:" + std::to_string(v.id);
+    scene.Add(p);
+    if (o.labels) {
+      Primitive label;
+      label.kind = PrimitiveKind::kText;
+      label.points = {pose.position + Vec2(0.5 * v.length_m + 0.5, 0.5 * v.length_m + 0.5)};
+      label.text = "V" + std::to_string(v.id);
+      label.color = kText;
+      label.tag = "label:" + std::to_string(v.id);
+      scene.Add(label);
+    }
+  }
+  return scene;
+}
+
+}  // namespace gdch::render

@@ -1,0 +1,33 @@
+// Scenes built from core's data.
+#pragma once
+
+#include <vector>
+
+#include "core/scenario/world.h"
+#include "core/tree/game_tree.h"
+#include "render/scene.h"
+
+namespace gdch::render {
+
+/// What the scene view shows.
+struct SceneViewOptions {
+  /// The tree node whose state and candidate trajectories are drawn (level 0, node 0: the
+  /// start); without a tree, the scenario's initial state and no trajectories.
+  const GameTree* tree = nullptr;
+  int level = 0;
+  int64_t node = 0;
+  /// Per vehicle index, the chosen trajectories (lattice-wide) to emphasise; may be empty.
+  std::vector<std::vector<int>> chosen;
+  bool labels = true;
+};
+
+/// The road (lane surfaces, edges, stop lines, intersection boxes), the vehicles as oriented
+/// footprints with labels, and each vehicle's candidate trajectories at the node coloured by
+/// maneuver (proceed under wait; chosen ones wider, with an end marker). Tags: "lane:ID",
+/// "stop:ID", "box:ID", "trajectory:VEHICLE:T:wait|proceed", "vehicle:ID", "label:ID".
+Scene BuildScenarioScene(const Scenario& scenario, const World& world, const SceneViewOptions& options);
+
+/// Where vehicle i's footprint centre is in the scene's state [m].
+Vec2 VehicleCentre(const Scenario& scenario, const World& world, const SceneViewOptions& options, int vehicle);
+
+}  // namespace gdch::render

@@ -1,0 +1,170 @@
+// The render layer on Mesa without a display (DISPLAY is unset by scripts/test.sh).
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <cmath>
+#include <cstdlib>
+
+#include "core/io/atomic_file.h"
+#include "core/io/scenario_json.h"
+#include "core/io/sweep_files.h"
+#include "core/tree/game_tree.h"
+#include "render/imgui_canvas.h"
+#include "render/offscreen_renderer.h"
+#include "render/palette.h"
+#include "render/plot.h"
+#include "render/scene_builder.h"
+#include "render/svg_canvas.h"
+
+using namespace gdch;
+using namespace gdch::render;
+
+namespace doctest {
+template <>
+struct StringMaker<gdch::render::Color> {
+  static String convert(const gdch::render::Color& c) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "rgba(%d, %d, %d, %d)", c.r, c.g, c.b, c.a);
+    return buf;
+  }
+};
+}  // namespace doctest
+
+namespace {
+
+Scenario Shipped(const std::string& name) {
+  return LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/" + name + ".json");
+}
+
+struct Rendered {
+  Scene scene;
+  ViewTransform view;
+  Image image;
+};
+
+Rendered RenderScenario(OffscreenRenderer& renderer, const GameTree& tree, int width, int height) {
+  SceneViewOptions o;
+  o.tree = &tree;
+  Rendered r;
+  r.scene = BuildScenarioScene(tree.scenario(), tree.world(), o);
+  r.view = ViewTransform::Fit(r.scene.min, r.scene.max, width, height);
+  r.image = renderer.Render(r.scene, r.view, kBackground);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("every shipped scenario renders off-screen: size, content, vehicle and wait pixels") {
+  OffscreenRenderer renderer;
+  MESSAGE("renderer: " << renderer.Describe());
+  for (const char* name : {"lt", "rt", "ic", "mbi", "pp"}) {
+    CAPTURE(std::string(name));
+    const Scenario s = Shipped(name);
+    const GameTree tree(s);
+    const Rendered r = RenderScenario(renderer, tree, 900, 700);
+    REQUIRE(r.image.width == 900);
+    REQUIRE(r.image.height == 700);
+    // the background is not all there is
+    int other = 0;
+    for (int y = 0; y < r.image.height; y += 3)
+      for (int x = 0; x < r.image.width; x += 3) other += r.image.At(x, y) == kBackground ? 0 : 1;
+    CHECK(other > 300);  // of ~70,000 samples; the parking strip is long and thin
+    // the colour at the projected centre of each vehicle is that vehicle's colour
+    SceneViewOptions o;
+    o.tree = &tree;
+    for (int i = 0; i < tree.vehicle_count(); ++i) {
+      const Vec2 c = r.view.ToPixel(VehicleCentre(s, tree.world(), o, i));
+      CHECK(r.image.At(static_cast<int>(c.x()), static_cast<int>(c.y())) == VehicleColor(i));
+    }
+    // a wait trajectory's end marker, away from every vehicle, carries the wait colour
+    bool probed = false;
+    for (const Primitive& p : r.scene.items) {
+      if (p.kind != PrimitiveKind::kDisc || p.color != kWait) continue;
+      bool clear = true;
+      for (int i = 0; i < tree.vehicle_count(); ++i)
+        clear = clear && (VehicleCentre(s, tree.world(), o, i) - p.points[0]).norm() > 4.0;
+      if (!clear) continue;
+      const Vec2 c = r.view.ToPixel(p.points[0]);
+      CHECK(r.image.At(static_cast<int>(std::lround(c.x())), static_cast<int>(std::lround(c.y()))) == kWait);
+      probed = true;
+      break;
+    }
+    CHECK(probed);
+  }
+}
+
+TEST_CASE("rendering twice gives identical bytes") {
+  OffscreenRenderer renderer;
+  const GameTree tree(Shipped("ic"));
+  const std::string a = EncodePng(RenderScenario(renderer, tree, 640, 480).image);
+  const std::string b = EncodePng(RenderScenario(renderer, tree, 640, 480).image);
+  CHECK(a.size() > 1000);
+  CHECK(a == b);
+  CHECK(a.compare(1, 3, "PNG") == 0);
+}
+
+TEST_CASE("SVG export: valid XML with one element per vehicle and per trajectory") {
+  for (const char* name : {"lt", "ic", "pp"}) {
+    CAPTURE(name);
+    const Scenario s = Shipped(name);
+    const GameTree tree(s);
+    SceneViewOptions o;
+    o.tree = &tree;
+    const Scene scene = BuildScenarioScene(s, tree.world(), o);
+    SvgCanvas canvas(800, 600, kBackground);
+    DrawScene(scene, ViewTransform::Fit(scene.min, scene.max, 800, 600), canvas);
+    const std::string svg = canvas.Finish();
+    const std::string path = "/tmp/gdch-render-test-" + std::string(name) + ".svg";
+    WriteFileAtomic(path, svg);
+    CHECK(std::system(("xmllint --noout " + path).c_str()) == 0);
+    // elements by class
+    auto count = [&](const std::string& needle) {
+      int n = 0;
+      for (size_t at = svg.find(needle); at != std::string::npos; at = svg.find(needle, at + 1)) ++n;
+      return n;
+    };
+    CHECK(count("class=\"vehicle\"") == static_cast<int>(s.vehicles.size()));
+    int trajectories = 0;
+    for (int i = 0; i < tree.vehicle_count(); ++i) trajectories += tree.lattice(i).nodes()[0].trajectory_count;
+    CHECK(count("class=\"trajectory\"") == trajectories);
+    CHECK(scene.Count("trajectory:") == trajectories);
+    std::remove(path.c_str());
+  }
+}
+
+TEST_CASE("ear clipping fills non-convex polygons completely") {
+  // an L shape: area 3 unit squares
+  const std::vector<Vec2> l = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+  const std::vector<int> tri = TriangulatePolygon(l);
+  REQUIRE(tri.size() == 12);
+  double area = 0;
+  for (size_t k = 0; k < tri.size(); k += 3) area += 0.5 * std::abs(Cross(l[tri[k + 1]] - l[tri[k]], l[tri[k + 2]] - l[tri[k]]));
+  CHECK(area == doctest::Approx(3.0));
+}
+
+TEST_CASE("the sweep figure: one point per scenario and model, ticks, a legend") {
+  const std::string text = ReadFile(std::string(GDCH_SOURCE_DIR) + "/docs/results/summary.csv");
+  const auto rows = ParseSummaryCsv(text, "summary.csv");
+  REQUIRE(rows.size() == 15);
+  std::vector<PlotPanel> panels(3);
+  const char* names[] = {"ic", "mbi", "pp"};
+  for (int k = 0; k < 3; ++k) {
+    panels[k].title = names[k];
+    for (const SummaryRow& r : rows)
+      if (r.scenario == names[k]) panels[k].series.push_back({r.population, kProceed, {Vec2(r.mean_success, r.sd_success)}, false});
+  }
+  const Scene fig = BuildPlotFigure(panels, 1100, 420);
+  CHECK(fig.Count("point:") == 15);
+  CHECK(fig.Count("legend:") == 5);
+  CHECK(fig.Count("axes:") == 3);
+  CHECK(NiceTicks(0, 1, 6) == std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1});
+  OffscreenRenderer renderer;
+  const Image image = renderer.Render(fig, FigureView(1100, 420), kBackground);
+  // a data point's centre carries its colour
+  for (const Primitive& p : fig.items) {
+    if (p.tag.rfind("point:", 0) != 0) continue;
+    const Vec2 c = FigureView(1100, 420).ToPixel(p.points[0]);
+    CHECK(image.At(static_cast<int>(std::lround(c.x())), static_cast<int>(std::lround(c.y()))) == kProceed);
+  }
+  CHECK_THROWS_WITH(ParseSummaryCsv("scenario,population\n", "s.csv"), doctest::Contains("s.csv: line 1: expected the summary.csv header"));
+}
