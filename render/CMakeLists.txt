@@ -14,6 +14,8 @@ add_library(gdch_render STATIC
   imgui_canvas.cpp
   scene_builder.cpp
   plot.cpp
+  utility_view.cpp
+  belief_view.cpp
   offscreen_renderer.cpp
   ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp
 )

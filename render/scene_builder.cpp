@@ -19,6 +19,7 @@ double StateS(const Scenario& s, const SceneViewOptions& o, int i) {
 }  // namespace
 
 Vec2 VehicleCentre(const Scenario& s, const World& w, const SceneViewOptions& o, int i) {
+  if (i < static_cast<int>(o.poses.size())) return o.poses[i].position;
   return w.path(w.PathIndex(s.vehicles[i].path)).PoseAt(StateS(s, o, i)).position;
 }
 
@@ -62,8 +63,19 @@ Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptio
     scene.Add(p);
   }
 
+  // [trails] of a rollout frame
+  for (size_t i = 0; i < o.trails.size(); ++i) {
+    if (o.trails[i].size() < 2) continue;
+    Primitive p;
+    p.points = o.trails[i];
+    p.color = VehicleColor(static_cast<int>(i));
+    p.width_px = 2.0;
+    p.tag = "trail:" + std::to_string(s.vehicles[i].id);
+    scene.Add(p);
+  }
+
   // [trajectories] proceed first, waits on top; chosen ones wider
-  if (o.tree) {
+  if (o.tree && o.poses.empty()) {
     std::vector<int> members(o.tree->vehicle_count());
     o.tree->NodeMembers(o.level, o.node, members.data());
     for (Maneuver pass : {Maneuver::kProceed, Maneuver::kWait}) {
@@ -99,7 +111,7 @@ Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptio
   for (size_t i = 0; i < s.vehicles.size(); ++i) {
     const VehicleDef& v = s.vehicles[i];
     const Path& path = w.path(w.PathIndex(v.path));
-    const PathPose pose = path.PoseAt(StateS(s, o, static_cast<int>(i)));
+    const PathPose pose = i < o.poses.size() ? o.poses[i] : path.PoseAt(StateS(s, o, static_cast<int>(i)));
     const Footprint f{pose.position, pose.heading_rad, v.length_m, v.width_m};
     const auto c = f.Corners();
     Primitive p;
@@ -117,6 +129,15 @@ Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptio
       label.tag = "label:" + std::to_string(v.id);
       scene.Add(label);
     }
+  }
+  for (const Vec2& c : o.crashes) {
+    Primitive p;
+    p.kind = PrimitiveKind::kDisc;
+    p.points = {c};
+    p.color = kCrash;
+    p.width_px = 7.0;
+    p.tag = "crash";
+    scene.Add(p);
   }
   return scene;
 }

@@ -19,6 +19,13 @@ struct SceneViewOptions {
   /// Per vehicle index, the chosen trajectories (lattice-wide) to emphasise; may be empty.
   std::vector<std::vector<int>> chosen;
   bool labels = true;
+  /// A frame of a rollout: when non-empty, the vehicles are drawn at these poses (by vehicle
+  /// index) instead of the node's state, and no candidate trajectories are drawn.
+  std::vector<PathPose> poses;
+  /// Paths already driven, drawn under the vehicles (by vehicle index).
+  std::vector<std::vector<Vec2>> trails;
+  /// Crash points, drawn on top (tag "crash").
+  std::vector<Vec2> crashes;
 };
 
 /// The road (lane surfaces, edges, stop lines, intersection boxes), the vehicles as oriented

@@ -1,5 +1,10 @@
 // gdch render: figures without a display (PNG through EGL off-screen OpenGL, or SVG).
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,9 +15,12 @@
 #include "core/io/atomic_file.h"
 #include "core/io/sweep_files.h"
 #include "core/model/solve_play.h"
+#include "core/sim/rollout.h"
 #include "render/offscreen_renderer.h"
 #include "render/palette.h"
 #include "render/plot.h"
+#include "render/belief_view.h"
+#include "render/utility_view.h"
 #include "render/scene_builder.h"
 #include "render/svg_canvas.h"
 
@@ -24,7 +32,12 @@ VerbSpec RenderSpec() {
   s.usage = "gdch render FILE [--view scene] [--level K --node N] [--model NAME] [--size WxH] --out OUT.png|OUT.svg\n"
             "       gdch render --view sweep --summary SUMMARY.csv [--size WxH] --out OUT.png|OUT.svg";
   s.summary = "draw a figure without a display: PNG by off-screen OpenGL (EGL), or SVG";
-  s.options = {{"view", true, "VIEW", "scene (default): road, vehicles, candidate trajectories by maneuver; sweep: mean success vs SD per model"},
+  s.options = {{"view", true, "VIEW",
+                "scene (default): road, vehicles, candidate trajectories; utilities: a node's joint-action safety matrix; "
+                "beliefs: what a vehicle believes along the most probable rollout; sweep: mean success vs SD per model"},
+               {"vehicle", true, "ID", "utilities: the rows' vehicle; beliefs: the observer (default: the first that forms beliefs)"},
+               {"against", true, "ID", "utilities: the columns' vehicle; beliefs: the vehicle believed about (default: the next)"},
+               {"frames", true, "DIR", "scene: write the most probable rollout as DIR/frame_NNNN.png (and DIR/rollout.mp4 with ffmpeg)"},
                {"summary", true, "FILE", "with --view sweep: the summary.csv of gdch sweep"},
                {"level", true, "K", "decision level of the node shown (default 0)"},
                {"node", true, "N", "joint node within the level (default 0, the start)"},
@@ -90,16 +103,66 @@ int RenderSweep(const Arguments& args, const std::string& out, bool svg, int wid
   return kExitOk;
 }
 
+// one PNG per sample time of the played path, and an MP4 when ffmpeg is installed
+int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::string& dir, int width, int height) {
+  const Scenario& s = tree.scenario();
+  const int n = tree.vehicle_count();
+  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) throw std::runtime_error("cannot create " + dir + ": " + std::strerror(errno));
+  // every vehicle's motion: the start, then the played steps' samples
+  std::vector<std::vector<PathPose>> motion(n);
+  std::vector<int> traj(n);
+  for (int i = 0; i < n; ++i) {
+    const Path& p = tree.world().path(tree.lattice(i).path_index());
+    motion[i].push_back(p.PoseAt(s.vehicles[i].s0_m));
+  }
+  for (size_t k = 0; k < path.actions.size(); ++k) {
+    tree.ActionMembers(static_cast<int>(k), path.nodes[k], path.actions[k], traj.data());
+    for (int i = 0; i < n; ++i)
+      for (const TrajectorySample& x : tree.lattice(i).trajectories()[traj[i]].step)
+        motion[i].push_back(PathPose{Vec2(x.x_m, x.y_m), x.heading_rad, 0.0});
+  }
+  render::SceneViewOptions base;
+  const render::Scene whole = render::BuildScenarioScene(s, tree.world(), base);
+  const render::ViewTransform view = render::ViewTransform::Fit(whole.min, whole.max, width, height);
+  render::OffscreenRenderer renderer;
+  const size_t frames = motion[0].size();
+  const int crash_frame = path.crash ? static_cast<int>(std::lround(path.crash_time_s / s.game.sample_dt_s)) : -1;
+  for (size_t f = 0; f < frames; ++f) {
+    render::SceneViewOptions o;
+    o.trails.resize(n);
+    for (int i = 0; i < n; ++i) {
+      o.poses.push_back(motion[i][f]);
+      for (size_t k = 0; k <= f; ++k) o.trails[i].push_back(motion[i][k].position);
+    }
+    if (crash_frame >= 0 && static_cast<int>(f) >= crash_frame && crash_frame < static_cast<int>(frames))
+      o.crashes.push_back(0.5 * (motion[path.crash_a][crash_frame].position + motion[path.crash_b][crash_frame].position));
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame_%04zu.png", f);
+    WriteFileAtomic(dir + name, render::EncodePng(renderer.Render(render::BuildScenarioScene(s, tree.world(), o), view, render::kBackground)));
+  }
+  std::fprintf(stderr, "wrote %zu frames to %s (%s)\n", frames, dir.c_str(), ManeuverText(s, path).c_str());
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
+    const std::string cmd = "ffmpeg -loglevel error -y -framerate 10 -i '" + dir + "/frame_%04d.png' -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' "
+                            "-pix_fmt yuv420p '" + dir + "/rollout.mp4'";
+    if (std::system(cmd.c_str()) == 0) std::fprintf(stderr, "wrote %s/rollout.mp4\n", dir.c_str());
+    else std::fprintf(stderr, "ffmpeg failed; the frames are there\n");
+  } else {
+    std::fprintf(stderr, "ffmpeg is not installed: no video, the frames are there\n");
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int RunRender(const Arguments& args) {
-  if (!args.Has("out")) throw UsageError("--out OUT.png|OUT.svg is required");
-  const std::string out = args.Value("out");
+  if (!args.Has("out") && !args.Has("frames")) throw UsageError("--out OUT.png|OUT.svg (or --frames DIR) is required");
+  const std::string out = args.Value("out", args.Has("frames") ? "frames.png" : "");
   const bool svg = out.size() > 4 && out.compare(out.size() - 4, 4, ".svg") == 0;
   const bool png = out.size() > 4 && out.compare(out.size() - 4, 4, ".png") == 0;
   if (!svg && !png) throw UsageError("--out: expected a file ending in .png or .svg, got \"" + out + "\"");
   const std::string view_name = args.Value("view", "scene");
-  if (view_name != "scene" && view_name != "sweep") throw UsageError("--view: expected scene or sweep, got \"" + view_name + "\"");
+  if (view_name != "scene" && view_name != "sweep" && view_name != "utilities" && view_name != "beliefs")
+    throw UsageError("--view: expected scene, utilities, beliefs or sweep, got \"" + view_name + "\"");
   int width = view_name == "sweep" ? 1100 : 1200, height = view_name == "sweep" ? 420 : 900;
   if (args.Has("size")) {
     const std::string size = args.Value("size");
@@ -137,6 +200,64 @@ int RunRender(const Arguments& args) {
   for (int i = 0; i < n; ++i) {
     const Solution s = session.Solve(assignment[i].model, ModelQuery{i, types, assignment[i].options}, opts.level, opts.node);
     opts.chosen.push_back(PlayedTrajectories(s));
+  }
+  auto index_of = [&](const char* option, int fallback) {
+    if (!args.Has(option)) return fallback;
+    const int id = static_cast<int>(args.Number(option, 0));
+    for (int i = 0; i < n; ++i)
+      if (scenario.vehicles[i].id == id) return i;
+    throw UsageError(std::string("--") + option + ": no vehicle with id " + std::to_string(id));
+  };
+  if (view_name == "utilities") {
+    if (n < 2) throw UsageError("--view utilities needs two vehicles or more");
+    render::UtilityViewOptions u;
+    u.tree = tree.get();
+    u.level = opts.level;
+    u.node = opts.node;
+    u.row_vehicle = index_of("vehicle", 0);
+    u.column_vehicle = index_of("against", (u.row_vehicle + 1) % n);
+    if (u.column_vehicle == u.row_vehicle) throw UsageError("--against: expected a vehicle other than --vehicle");
+    WriteFigure(render::BuildUtilityMatrix(u, width, height), render::FigureView(width, height), out, svg);
+    std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
+    return kExitOk;
+  }
+  if (view_name == "beliefs" || args.Has("frames")) {
+    // the most probable rollout under the assignment
+    const SimulationResult sim = Simulate(session, assignment, types, RolloutOptions{});
+    if (sim.outcomes.empty()) throw std::runtime_error("the rollout has no outcome");
+    const RolloutOutcome& path = sim.outcomes[sim.most_probable];
+    if (view_name == "beliefs") {
+      int observer = -1;
+      if (args.Has("vehicle")) observer = index_of("vehicle", 0);
+      for (int i = 0; i < n && observer < 0; ++i)
+        if (!session.registry().Find(assignment[i].model)->Beliefs(session, ModelQuery{i, types, assignment[i].options}, 0, 0).about.empty())
+          observer = i;
+      if (observer < 0) throw UsageError("no vehicle forms beliefs here; give l1 or robust with --model");
+      const BehaviourModel* model = session.registry().Find(assignment[observer].model);
+      const ModelQuery q{observer, types, assignment[observer].options};
+      if (model->Beliefs(session, q, 0, 0).about.empty())
+        throw UsageError("--vehicle: model " + assignment[observer].model + " forms no beliefs (l1 and robust do)");
+      const int about = index_of("against", (observer + 1) % n);
+      render::BeliefHistory h;
+      h.observer = "V" + std::to_string(scenario.vehicles[observer].id) + " (" + assignment[observer].model + ")";
+      h.about = "V" + std::to_string(scenario.vehicles[about].id);
+      h.type_grid = scenario.game.type_grid;
+      h.dt_p_s = scenario.game.dt_p_s;
+      for (size_t k = 0; k < path.nodes.size(); ++k) {
+        const BeliefReport report = model->Beliefs(session, q, static_cast<int>(k), path.nodes[k]);
+        for (const VehicleBelief& b : report.about) {
+          if (b.vehicle != about) continue;
+          h.models = b.models;
+          h.masks.push_back(b.masks);
+          h.resets.push_back(b.reset);
+        }
+      }
+      if (h.masks.empty()) throw UsageError("--against: the observer holds no beliefs about that vehicle");
+      WriteFigure(render::BuildBeliefView(h, width, height), render::FigureView(width, height), out, svg);
+      std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
+      return kExitOk;
+    }
+    return RenderFrames(*tree, path, args.Value("frames"), width, height);
   }
   const render::Scene scene = render::BuildScenarioScene(scenario, tree->world(), opts);
   const render::ViewTransform view = render::ViewTransform::Fit(scene.min, scene.max, width, height);

@@ -91,6 +91,12 @@ expect 2 "gdch render: --out: expected a file ending in .png or .svg" "$gdch" re
 expect 2 "gdch render: --size: expected WxH" "$gdch" render "$root/scenarios/lt.json" --size big --out "$tmp/r.png"
 expect 0 "wrote $tmp/f.svg" "$gdch" render --view sweep --summary "$root/docs/results/summary.csv" --out "$tmp/f.svg"
 [[ $(grep -o 'class="point"' "$tmp/f.svg" | wc -l) -eq 15 ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: sweep figure points"; }
+expect 0 "wrote $tmp/u.png" env -u DISPLAY "$gdch" render "$root/scenarios/ic.json" --view utilities --vehicle 1 --against 3 --out "$tmp/u.png"
+expect 0 "wrote $tmp/b.svg" "$gdch" render "$root/scenarios/lt.json" --view beliefs --model robust --out "$tmp/b.svg"
+expect 2 "forms no beliefs" "$gdch" render "$root/scenarios/lt.json" --view beliefs --vehicle 2 --out "$tmp/b.svg"
+expect 0 "wrote 61 frames to $tmp/frames" env -u DISPLAY "$gdch" render "$root/scenarios/mbi.json" --frames "$tmp/frames" --size 320x240
+[[ -f "$tmp/frames/frame_0000.png" && -f "$tmp/frames/frame_0060.png" ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: frames"; }
+if command -v ffmpeg >/dev/null; then [[ -s "$tmp/frames/rollout.mp4" ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: no rollout.mp4"; }; fi
 expect 2 "gdch render: --view sweep needs --summary" "$gdch" render --view sweep --out "$tmp/f.svg"
 expect 2 "gdch render: --level: expected 0 to 2" "$gdch" render "$root/scenarios/lt.json" --level 5 --out "$tmp/r.png"
 

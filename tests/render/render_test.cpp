@@ -13,6 +13,8 @@
 #include "render/offscreen_renderer.h"
 #include "render/palette.h"
 #include "render/plot.h"
+#include "render/belief_view.h"
+#include "render/utility_view.h"
 #include "render/scene_builder.h"
 #include "render/svg_canvas.h"
 
@@ -167,4 +169,54 @@ TEST_CASE("the sweep figure: one point per scenario and model, ticks, a legend")
     CHECK(image.At(static_cast<int>(std::lround(c.x())), static_cast<int>(std::lround(c.y()))) == kProceed);
   }
   CHECK_THROWS_WITH(ParseSummaryCsv("scenario,population\n", "s.csv"), doctest::Contains("s.csv: line 1: expected the summary.csv header"));
+}
+
+TEST_CASE("utility heat map: one cell per joint action of the slice, coloured by the row vehicle's safety") {
+  const GameTree tree(Shipped("lt"));
+  // a deeper node, where the values differ
+  UtilityViewOptions u;
+  u.tree = &tree;
+  u.level = 2;
+  u.node = tree.node_count(2) / 2;
+  const Scene scene = BuildUtilityMatrix(u, 800, 600);
+  std::vector<int> members(2);
+  tree.NodeMembers(u.level, u.node, members.data());
+  const int rows = tree.lattice(0).nodes()[members[0]].trajectory_count, cols = tree.lattice(1).nodes()[members[1]].trajectory_count;
+  CHECK(scene.Count("cell:") == rows * cols);
+  OffscreenRenderer renderer;
+  const Image image = renderer.Render(scene, FigureView(800, 600), kBackground);
+  for (const Primitive& p : scene.items) {
+    if (p.tag.rfind("cell:", 0) != 0) continue;
+    int r = 0, c = 0;
+    std::sscanf(p.tag.c_str(), "cell:%d:%d", &r, &c);
+    const double v = tree.safety(u.level, tree.edge_begin(u.level, u.node) + r * cols + c, 0);
+    CHECK(p.color == UtilityColor(v));
+    const Vec2 centre = FigureView(800, 600).ToPixel(0.25 * (p.points[0] + p.points[1] + p.points[2] + p.points[3]));
+    CHECK(image.At(static_cast<int>(centre.x()), static_cast<int>(centre.y())) == UtilityColor(v));
+  }
+  CHECK(UtilityColor(-1.0) == Color{202, 0, 32, 255});
+  CHECK(UtilityColor(1.0) == Color{5, 113, 176, 255});
+  CHECK(UtilityColor(0.0) == Color{240, 240, 240, 255});
+}
+
+TEST_CASE("belief views mark exactly the consistent cells") {
+  BeliefHistory h;
+  h.observer = "V1 (l1)";
+  h.about = "V2";
+  h.type_grid = {-1, -0.5, 0, 0.5, 1};
+  h.models = {"ac", "nac"};
+  h.masks = {{0b11111, 0b11111}, {0b00111, 0b11000}, {0b00110, 0b10000}};
+  h.resets = {false, false, false};
+  const Scene interval = BuildBeliefView(h, 900, 500);
+  CHECK(interval.Count("belief:") == 10 + 5 + 3);
+  CHECK(interval.Count("belief:1:nac:0.5") == 1);
+  CHECK(interval.Count("belief:2:ac:-1") == 0);
+  CHECK(interval.Count("interval:") == 5);  // every model-level with two types or more
+  h.models = {"ac", "nac", "l1", "sspe", "mspe"};
+  h.masks = {{31, 31, 31, 31, 31}, {1, 0, 0, 2, 0}};
+  h.resets = {false, true};
+  const Scene grid = BuildBeliefView(h, 900, 500);
+  CHECK(grid.Count("belief:") == 25 + 2);
+  CHECK(grid.Count("belief:1:sspe:-0.5") == 1);
+  CHECK(grid.Count("reset:1") == 1);
 }
