@@ -19,7 +19,9 @@ add_library(gdch_render STATIC
   offscreen_renderer.cpp
   ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp
 )
-# the backend is the package's code: its warnings are not ours
-set_source_files_properties(${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-w")
+# the backend is the package's code: its warnings are not ours, and its bundled GL loader
+# indexes past a function-pointer array (reported by UBSan in imgui_impl_opengl3_loader.h), so
+# it is built without the sanitizers (docs/reliability.md)
+set_source_files_properties(${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=all")
 target_include_directories(gdch_render PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
 target_link_libraries(gdch_render PUBLIC gdch_core ${IMGUI_LIBRARY} stb OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})

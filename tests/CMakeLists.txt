@@ -40,7 +40,9 @@ doctest_discover_tests(gdch_study_tests TEST_PREFIX "study: " PROPERTIES LABELS 
 add_executable(gdch_render_tests core/test_main.cpp render/render_test.cpp)
 target_link_libraries(gdch_render_tests PRIVATE gdch_render doctest::doctest)
 target_compile_definitions(gdch_render_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-doctest_discover_tests(gdch_render_tests TEST_PREFIX "render: " PROPERTIES LABELS "render" ENVIRONMENT "DISPLAY=")
+# Mesa's llvmpipe keeps JIT state (allocated from LLVM-generated code, so no suppression can
+# name it) until exit: leak detection is off for the GL tests, every other sanitizer check stays
+doctest_discover_tests(gdch_render_tests TEST_PREFIX "render: " PROPERTIES LABELS "render" ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
 # [SECTION] command line
 add_test(NAME cli.bad_input_corpus
