@@ -2,21 +2,10 @@
 
 #include <cstdio>
 
-#include "render/palette.h"
+#include "render/primitives.h"
 
 namespace gdch::render {
 namespace {
-
-Primitive Text(const Vec2& at, const std::string& s, double size, const std::string& tag) {
-  Primitive p;
-  p.kind = PrimitiveKind::kText;
-  p.points = {at};
-  p.text = s;
-  p.color = kText;
-  p.text_size_px = size;
-  p.tag = tag;
-  return p;
-}
 
 std::string Num(double v) {
   char buf[16];
@@ -33,7 +22,7 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
   const int levels = static_cast<int>(h.masks.size());
   const int types = static_cast<int>(h.type_grid.size());
   const int models = static_cast<int>(h.models.size());
-  scene.Add(Text(Vec2(20, height - 12), h.observer + " believes about " + h.about, 15, "title"));
+  scene.Add(MakeText(Vec2(20, height - 12), h.observer + " believes about " + h.about, 15, "title"));
   const double left = 80, bottom = 50, top = 45, right = 30;
   const double w = width - left - right, hgt = height - bottom - top;
   if (models <= 2) {
@@ -45,12 +34,12 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
       grid.color = Color{225, 225, 225, 255};
       grid.tag = "grid";
       scene.Add(grid);
-      scene.Add(Text(Vec2(left - 40, y_of(g) + 6), Num(h.type_grid[g]), 12, "typelabel"));
+      scene.Add(MakeText(Vec2(left - 40, y_of(g) + 6), Num(h.type_grid[g]), 12, "typelabel"));
     }
     for (int k = 0; k < levels; ++k) {
       const double x = left + w * (k + 0.5) / levels;
-      scene.Add(Text(Vec2(x - 15, bottom - 20), "t=" + Num(k * h.dt_p_s) + "s", 12, "levellabel"));
-      if (h.resets[k]) scene.Add(Text(Vec2(x - 18, height - top + 10), "reset", 12, "reset:" + std::to_string(k)));
+      scene.Add(MakeText(Vec2(x - 15, bottom - 20), "t=" + Num(k * h.dt_p_s) + "s", 12, "levellabel"));
+      if (h.resets[k]) scene.Add(MakeText(Vec2(x - 18, height - top + 10), "reset", 12, "reset:" + std::to_string(k)));
       for (int m = 0; m < models; ++m) {
         const double xm = x + (m == 0 ? -14.0 : 14.0) * (models > 1 ? 1 : 0);
         const Color c = VehicleColor(m == 0 ? 0 : 2);
@@ -77,7 +66,7 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
         }
       }
     }
-    for (int m = 0; m < models; ++m) scene.Add(Text(Vec2(left + w - 160 + 80 * m, height - top + 10), h.models[m], 13, "legend:" + h.models[m]));
+    for (int m = 0; m < models; ++m) scene.Add(MakeText(Vec2(left + w - 160 + 80 * m, height - top + 10), h.models[m], 13, "legend:" + h.models[m]));
     return scene;
   }
   // model x type grids, one per level
@@ -85,10 +74,10 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
   const double cell = std::min(panel_w / types, hgt / models);
   for (int k = 0; k < levels; ++k) {
     const double x0 = left + k * (panel_w + 20);
-    scene.Add(Text(Vec2(x0, bottom - 20), "t=" + Num(k * h.dt_p_s) + "s" + (h.resets[k] ? " (reset)" : ""), 12,
+    scene.Add(MakeText(Vec2(x0, bottom - 20), "t=" + Num(k * h.dt_p_s) + "s" + (h.resets[k] ? " (reset)" : ""), 12,
                    h.resets[k] ? "reset:" + std::to_string(k) : "levellabel"));
     for (int m = 0; m < models; ++m) {
-      if (k == 0) scene.Add(Text(Vec2(10, bottom + (models - m - 0.5) * cell + 6), h.models[m], 12, "modellabel"));
+      if (k == 0) scene.Add(MakeText(Vec2(10, bottom + (models - m - 0.5) * cell + 6), h.models[m], 12, "modellabel"));
       for (int g = 0; g < types; ++g) {
         const bool on = h.masks[k][m] >> g & 1;
         const double y1 = bottom + (models - m) * cell, x = x0 + g * cell;
@@ -100,7 +89,7 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
         scene.Add(r);
       }
     }
-    for (int g = 0; g < types; ++g) scene.Add(Text(Vec2(x0 + g * cell + 2, bottom + models * cell + 16), Num(h.type_grid[g]), 11, "typelabel"));
+    for (int g = 0; g < types; ++g) scene.Add(MakeText(Vec2(x0 + g * cell + 2, bottom + models * cell + 16), Num(h.type_grid[g]), 11, "typelabel"));
   }
   return scene;
 }

@@ -5,30 +5,10 @@
 #include <cstdio>
 #include <set>
 
-#include "render/palette.h"
+#include "render/primitives.h"
 
 namespace gdch::render {
 namespace {
-
-Primitive Line(std::vector<Vec2> pts, Color c, double w, const std::string& tag) {
-  Primitive p;
-  p.points = std::move(pts);
-  p.color = c;
-  p.width_px = w;
-  p.tag = tag;
-  return p;
-}
-
-Primitive Label(const Vec2& at, const std::string& text, double size, const std::string& tag) {
-  Primitive p;
-  p.kind = PrimitiveKind::kText;
-  p.points = {at};
-  p.text = text;
-  p.color = kText;
-  p.text_size_px = size;
-  p.tag = tag;
-  return p;
-}
 
 std::string Format(double v) {
   char buf[32];
@@ -78,23 +58,23 @@ Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int heigh
       return Vec2(x0 + (x - p.x_min) / (p.x_max - p.x_min) * panel_w, y0 + (y - p.y_min) / (p.y_max - p.y_min) * panel_h);
     };
     // frame, ticks and labels
-    Primitive frame = Line({{x0, y0}, {x0 + panel_w, y0}, {x0 + panel_w, y0 + panel_h}, {x0, y0 + panel_h}}, kText, 1.0,
+    Primitive frame = MakeLine({{x0, y0}, {x0 + panel_w, y0}, {x0 + panel_w, y0 + panel_h}, {x0, y0 + panel_h}}, kText, 1.0,
                            "axes:" + p.title);
     frame.closed = true;
     scene.Add(frame);
     for (double t : NiceTicks(p.x_min, p.x_max, 6)) {
       const Vec2 a = map(t, p.y_min);
-      scene.Add(Line({a, a - Vec2(0, 5)}, kText, 1.0, "tick:" + p.title + ":x"));
-      scene.Add(Label(a - Vec2(8, 8), Format(t), 12, "ticklabel:" + p.title));
+      scene.Add(MakeLine({a, a - Vec2(0, 5)}, kText, 1.0, "tick:" + p.title + ":x"));
+      scene.Add(MakeText(a - Vec2(8, 8), Format(t), 12, "ticklabel:" + p.title));
     }
     for (double t : NiceTicks(p.y_min, p.y_max, 6)) {
       const Vec2 a = map(p.x_min, t);
-      scene.Add(Line({a, a - Vec2(5, 0)}, kText, 1.0, "tick:" + p.title + ":y"));
-      scene.Add(Label(a - Vec2(38, -6), Format(t), 12, "ticklabel:" + p.title));
+      scene.Add(MakeLine({a, a - Vec2(5, 0)}, kText, 1.0, "tick:" + p.title + ":y"));
+      scene.Add(MakeText(a - Vec2(38, -6), Format(t), 12, "ticklabel:" + p.title));
     }
-    scene.Add(Label(Vec2(x0 + 0.5 * panel_w - 4.0 * p.title.size(), y0 + panel_h + 25), p.title, 15, "title:" + p.title));
-    scene.Add(Label(Vec2(x0 + 0.5 * panel_w - 3.2 * p.x_label.size(), y0 - 28), p.x_label, 13, "xlabel:" + p.title));
-    scene.Add(Label(Vec2(x0 + 4, y0 + panel_h - 4), p.y_label, 12, "ylabel:" + p.title));
+    scene.Add(MakeText(Vec2(x0 + 0.5 * panel_w - 4.0 * p.title.size(), y0 + panel_h + 25), p.title, 15, "title:" + p.title));
+    scene.Add(MakeText(Vec2(x0 + 0.5 * panel_w - 3.2 * p.x_label.size(), y0 - 28), p.x_label, 13, "xlabel:" + p.title));
+    scene.Add(MakeText(Vec2(x0 + 4, y0 + panel_h - 4), p.y_label, 12, "ylabel:" + p.title));
     // series
     for (const PlotSeries& s : p.series) {
       if (std::find_if(legend.begin(), legend.end(), [&](const auto& e) { return e.first == s.label; }) == legend.end())
@@ -102,7 +82,7 @@ Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int heigh
       if (s.line && s.points.size() > 1) {
         std::vector<Vec2> pts;
         for (const Vec2& q : s.points) pts.push_back(map(q.x(), q.y()));
-        scene.Add(Line(pts, s.color, 2.0, "line:" + p.title + ":" + s.label));
+        scene.Add(MakeLine(pts, s.color, 2.0, "line:" + p.title + ":" + s.label));
       }
       for (const Vec2& q : s.points) {
         Primitive dot;
@@ -125,7 +105,7 @@ Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int heigh
     dot.width_px = 6.0;
     dot.tag = "legend:" + legend[k].first;
     scene.Add(dot);
-    scene.Add(Label(Vec2(lx + 14, ly - 22.0 * k + 7), legend[k].first, 13, "legendlabel:" + legend[k].first));
+    scene.Add(MakeText(Vec2(lx + 14, ly - 22.0 * k + 7), legend[k].first, 13, "legendlabel:" + legend[k].first));
   }
   return scene;
 }

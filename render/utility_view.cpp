@@ -4,30 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "render/palette.h"
+#include "render/primitives.h"
 
 namespace gdch::render {
 namespace {
-
-Primitive Text(const Vec2& at, const std::string& s, double size, const std::string& tag) {
-  Primitive p;
-  p.kind = PrimitiveKind::kText;
-  p.points = {at};
-  p.text = s;
-  p.color = kText;
-  p.text_size_px = size;
-  p.tag = tag;
-  return p;
-}
-
-Primitive Rect(double x0, double y0, double x1, double y1, Color c, const std::string& tag) {
-  Primitive p;
-  p.kind = PrimitiveKind::kPolygon;
-  p.points = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-  p.color = c;
-  p.tag = tag;
-  return p;
-}
 
 std::string TrajectoryName(const GameTree& tree, int vehicle, int trajectory) {
   const Trajectory& t = tree.lattice(vehicle).trajectories()[trajectory];
@@ -78,29 +58,29 @@ Scene BuildUtilityMatrix(const UtilityViewOptions& o, int width, int height) {
       const double v = tree.safety(o.level, edge_begin + action, o.row_vehicle);
       // row 0 at the top
       const double y1 = gy + (rows - r) * cell, y0 = y1 - cell;
-      scene.Add(Rect(gx + c * cell, y0, gx + (c + 1) * cell - 1, y1 - 1, UtilityColor(v), "cell:" + std::to_string(r) + ":" + std::to_string(c)));
+      scene.Add(MakeRect(gx + c * cell, y0, gx + (c + 1) * cell - 1, y1 - 1, UtilityColor(v), "cell:" + std::to_string(r) + ":" + std::to_string(c)));
     }
-    scene.Add(Text(Vec2(gx - 45, gy + (rows - r - 0.5) * cell + 6), TrajectoryName(tree, o.row_vehicle, first[o.row_vehicle] + r), 12,
+    scene.Add(MakeText(Vec2(gx - 45, gy + (rows - r - 0.5) * cell + 6), TrajectoryName(tree, o.row_vehicle, first[o.row_vehicle] + r), 12,
                    "rowlabel:" + std::to_string(r)));
   }
   for (int c = 0; c < cols; ++c)
-    scene.Add(Text(Vec2(gx + (c + 0.2) * cell, gy - 8), TrajectoryName(tree, o.column_vehicle, first[o.column_vehicle] + c), 12,
+    scene.Add(MakeText(Vec2(gx + (c + 0.2) * cell, gy - 8), TrajectoryName(tree, o.column_vehicle, first[o.column_vehicle] + c), 12,
                    "columnlabel:" + std::to_string(c)));
   const std::string rid = std::to_string(tree.scenario().vehicles[o.row_vehicle].id);
   const std::string cid = std::to_string(tree.scenario().vehicles[o.column_vehicle].id);
-  scene.Add(Text(Vec2(gx, height - 12), "u_s of V" + rid + " (rows: V" + rid + ", columns: V" + cid + ")", 14, "title"));
+  scene.Add(MakeText(Vec2(gx, height - 12), "u_s of V" + rid + " (rows: V" + rid + ", columns: V" + cid + ")", 14, "title"));
   // colour bar from -1 (bottom) to 1 (top)
   const double bx = width - bar_w + 10, by0 = gy, by1 = gy + rows * cell;
   const int steps = 40;
   for (int k = 0; k < steps; ++k) {
     const double v0 = -1.0 + 2.0 * k / steps;
-    scene.Add(Rect(bx, by0 + (by1 - by0) * k / steps, bx + 18, by0 + (by1 - by0) * (k + 1) / steps, UtilityColor(v0 + 1.0 / steps),
+    scene.Add(MakeRect(bx, by0 + (by1 - by0) * k / steps, bx + 18, by0 + (by1 - by0) * (k + 1) / steps, UtilityColor(v0 + 1.0 / steps),
                    "colorbar"));
   }
   for (double t : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
     char buf[16];
     std::snprintf(buf, sizeof buf, "%g", t);
-    scene.Add(Text(Vec2(bx + 24, by0 + (by1 - by0) * (t + 1) / 2 + 6), buf, 12, "colorbarlabel"));
+    scene.Add(MakeText(Vec2(bx + 24, by0 + (by1 - by0) * (t + 1) / 2 + 6), buf, 12, "colorbarlabel"));
   }
   return scene;
 }

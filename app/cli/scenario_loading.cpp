@@ -42,4 +42,22 @@ std::vector<double> ParseTypeList(const std::string& text, int vehicles) {
   return types;
 }
 
+std::vector<VehicleModel> AssignmentFromArgs(const Arguments& args, const Scenario& scenario) {
+  if (!args.Has("model")) return ScenarioAssignment(scenario);
+  const std::string model = args.Value("model");
+  if (!ModelRegistry::Builtin().Find(model)) {
+    std::string names;
+    for (const std::string& m : ModelRegistry::Builtin().Names()) names += (names.empty() ? "" : ", ") + m;
+    throw UsageError("--model: unknown model \"" + model + "\" (models: " + names + ")");
+  }
+  return HomogeneousAssignment(scenario, model);
+}
+
+std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenario) {
+  if (args.Has("types")) return ParseTypeList(args.Value("types"), static_cast<int>(scenario.vehicles.size()));
+  std::vector<double> types;
+  for (const VehicleDef& v : scenario.vehicles) types.push_back(v.gamma);
+  return types;
+}
+
 }  // namespace gdch::cli

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "core/scenario/scenario.h"
+#include "app/cli/arguments.h"
+#include "core/model/solve_play.h"
 #include "core/tree/game_tree.h"
 
 namespace gdch::cli {
@@ -19,5 +21,10 @@ std::unique_ptr<GameTree> BuildTreeForCli(const std::string& path, const Scenari
 
 /// "0.5,-1": one type in [-1, 1] per vehicle; UsageError (naming --types) otherwise.
 std::vector<double> ParseTypeList(const std::string& text, int vehicles);
+
+/// --model NAME: every vehicle plays NAME; without it, each vehicle its own model.
+std::vector<VehicleModel> AssignmentFromArgs(const Arguments& args, const Scenario& scenario);
+/// --types LIST, or the file's types.
+std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenario);
 
 }  // namespace gdch::cli

@@ -186,17 +186,8 @@ int RunRender(const Arguments& args) {
   // the trajectories each vehicle's model chooses at the node
   SolveSession session(*tree);
   const int n = tree->vehicle_count();
-  std::vector<VehicleModel> assignment;
-  if (args.Has("model")) {
-    if (!ModelRegistry::Builtin().Find(args.Value("model"))) throw UsageError("--model: unknown model \"" + args.Value("model") + "\"");
-    assignment = HomogeneousAssignment(scenario, args.Value("model"));
-  } else {
-    assignment = ScenarioAssignment(scenario);
-  }
-  std::vector<double> types;
-  if (args.Has("types")) types = ParseTypeList(args.Value("types"), n);
-  else
-    for (const VehicleDef& v : scenario.vehicles) types.push_back(v.gamma);
+  const std::vector<VehicleModel> assignment = AssignmentFromArgs(args, scenario);
+  const std::vector<double> types = TypesFromArgs(args, scenario);
   for (int i = 0; i < n; ++i) {
     const Solution s = session.Solve(assignment[i].model, ModelQuery{i, types, assignment[i].options}, opts.level, opts.node);
     opts.chosen.push_back(PlayedTrajectories(s));

@@ -35,7 +35,6 @@ int RunSimulate(const Arguments& args) {
   const std::string file = args.positional[0];
   Scenario scenario = LoadScenarioForCli(file);
   if (args.Has("budget-mib")) scenario.game.memory_budget_mib = args.Number("budget-mib", 0.0);
-  const int n = static_cast<int>(scenario.vehicles.size());
   RolloutOptions ro;
   const double seed = args.Number("seed", 1);
   if (!(seed >= 0) || seed != static_cast<double>(static_cast<uint64_t>(seed))) throw UsageError("--seed: expected a whole number >= 0");
@@ -46,18 +45,8 @@ int RunSimulate(const Arguments& args) {
   ro.samples = static_cast<int>(args.Number("samples", 200));
   ro.max_outcomes = static_cast<int64_t>(args.Number("max-outcomes", 20000));
   if (ro.samples < 1 || ro.max_outcomes < 1) throw UsageError("--samples and --max-outcomes take numbers >= 1");
-  std::vector<VehicleModel> assignment;
-  if (args.Has("model")) {
-    if (!ModelRegistry::Builtin().Find(args.Value("model"))) throw UsageError("--model: unknown model \"" + args.Value("model") + "\"");
-    assignment = HomogeneousAssignment(scenario, args.Value("model"));
-  } else {
-    assignment = ScenarioAssignment(scenario);
-  }
-  std::vector<double> types;
-  if (args.Has("types")) types = ParseTypeList(args.Value("types"), n);
-  else
-    for (const VehicleDef& v : scenario.vehicles) types.push_back(v.gamma);
-
+  const std::vector<VehicleModel> assignment = AssignmentFromArgs(args, scenario);
+  const std::vector<double> types = TypesFromArgs(args, scenario);
   const std::unique_ptr<GameTree> tree = BuildTreeForCli(file, scenario);
   SolveSession session(*tree);
   const SimulationResult r = Simulate(session, assignment, types, ro);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -17,6 +18,7 @@ namespace {
 
 const char* kRunsHeader =
     "scenario,state,state_values,population,types,mode,outcomes,success,crash,expected_min_gap_m,min_gap_m,maneuvers";
+const char* kSummaryHeader = "scenario,population,mean_success,sd_success,crash_rate,count";
 
 std::string Num(double v) {
   char buf[32];
@@ -69,6 +71,30 @@ double ParseDouble(const std::string& s, const std::string& where) {
   return v;
 }
 
+// the data rows of a CSV text with a fixed header, each split into exactly `fields` fields;
+// `row(fields, where)` receives them with the location "FILE: line L"
+void ReadCsv(const std::string& text, const std::string& file, const std::string& header, size_t fields,
+             const std::function<void(const std::vector<std::string>&, const std::string&)>& row) {
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::string where = file + ": line " + std::to_string(number);
+    if (number == 1) {
+      if (line != header) throw InputError(where, "expected the header \"" + header + "\"");
+      continue;
+    }
+    if (line.empty()) continue;
+    bool ok = true;
+    const std::vector<std::string> f = SplitCsvLine(line, &ok);
+    if (!ok) throw InputError(where, "unterminated quoted field");
+    if (f.size() != fields) throw InputError(where, "expected " + std::to_string(fields) + " fields, got " + std::to_string(f.size()));
+    row(f, where);
+  }
+  if (number == 0) throw InputError(file + ": line 1", "empty file; expected the header \"" + header + "\"");
+}
+
 }  // namespace
 
 std::string RunsCsv(const std::vector<SweepRow>& rows) {
@@ -85,21 +111,7 @@ std::string RunsCsv(const std::vector<SweepRow>& rows) {
 
 std::vector<SweepRow> ParseRunsCsv(const std::string& text, const std::string& file) {
   std::vector<SweepRow> rows;
-  std::istringstream in(text);
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::string where = file + ": line " + std::to_string(number);
-    if (number == 1) {
-      if (line != kRunsHeader) throw InputError(where, std::string("expected the runs.csv header \"") + kRunsHeader + "\"");
-      continue;
-    }
-    if (line.empty()) continue;
-    bool ok = true;
-    const std::vector<std::string> f = SplitCsvLine(line, &ok);
-    if (!ok) throw InputError(where, "unterminated quoted field");
-    if (f.size() != 12) throw InputError(where, "expected 12 fields, got " + std::to_string(f.size()));
+  ReadCsv(text, file, kRunsHeader, 12, [&](const std::vector<std::string>& f, const std::string& where) {
     SweepRow r;
     r.scenario = f[0];
     r.state = static_cast<int>(ParseDouble(f[1], where + ", column 2"));
@@ -109,7 +121,8 @@ std::vector<SweepRow> ParseRunsCsv(const std::string& text, const std::string& f
     std::string t;
     while (std::getline(ts, t, ';')) r.types.push_back(ParseDouble(t, where + ", column 5"));
     r.mode = f[5];
-    if (r.mode != "enumerated" && r.mode != "sampled") throw InputError(where + ", column 6", "expected enumerated or sampled, got \"" + r.mode + "\"");
+    if (r.mode != "enumerated" && r.mode != "sampled")
+      throw InputError(where + ", column 6", "expected enumerated or sampled, got \"" + r.mode + "\"");
     r.outcomes = static_cast<int64_t>(ParseDouble(f[6], where + ", column 7"));
     r.success = ParseDouble(f[7], where + ", column 8");
     r.crash = ParseDouble(f[8], where + ", column 9");
@@ -117,13 +130,12 @@ std::vector<SweepRow> ParseRunsCsv(const std::string& text, const std::string& f
     r.min_gap_m = ParseDouble(f[10], where + ", column 11");
     r.maneuvers = f[11];
     rows.push_back(std::move(r));
-  }
-  if (number == 0) throw InputError(file + ": line 1", "empty file; expected the runs.csv header");
+  });
   return rows;
 }
 
 std::string SummaryCsv(const std::vector<SummaryRow>& summary) {
-  std::string out = "scenario,population,mean_success,sd_success,crash_rate,count\n";
+  std::string out = std::string(kSummaryHeader) + "\n";
   for (const SummaryRow& s : summary)
     out += Quote(s.scenario) + "," + Quote(s.population) + "," + Num(s.mean_success) + "," + Num(s.sd_success) + "," +
            Num(s.crash_rate) + "," + std::to_string(s.count) + "\n";
@@ -131,23 +143,8 @@ std::string SummaryCsv(const std::vector<SummaryRow>& summary) {
 }
 
 std::vector<SummaryRow> ParseSummaryCsv(const std::string& text, const std::string& file) {
-  const std::string header = "scenario,population,mean_success,sd_success,crash_rate,count";
   std::vector<SummaryRow> rows;
-  std::istringstream in(text);
-  std::string line;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    const std::string where = file + ": line " + std::to_string(number);
-    if (number == 1) {
-      if (line != header) throw InputError(where, "expected the summary.csv header \"" + header + "\"");
-      continue;
-    }
-    if (line.empty()) continue;
-    bool ok = true;
-    const std::vector<std::string> f = SplitCsvLine(line, &ok);
-    if (!ok) throw InputError(where, "unterminated quoted field");
-    if (f.size() != 6) throw InputError(where, "expected 6 fields, got " + std::to_string(f.size()));
+  ReadCsv(text, file, kSummaryHeader, 6, [&](const std::vector<std::string>& f, const std::string& where) {
     SummaryRow r;
     r.scenario = f[0];
     r.population = f[1];
@@ -156,8 +153,7 @@ std::vector<SummaryRow> ParseSummaryCsv(const std::string& text, const std::stri
     r.crash_rate = ParseDouble(f[4], where + ", column 5");
     r.count = static_cast<int64_t>(ParseDouble(f[5], where + ", column 6"));
     rows.push_back(r);
-  }
-  if (number == 0) throw InputError(file + ": line 1", "empty file; expected the summary.csv header");
+  });
   return rows;
 }
 

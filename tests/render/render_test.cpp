@@ -168,7 +168,7 @@ TEST_CASE("the sweep figure: one point per scenario and model, ticks, a legend")
     const Vec2 c = FigureView(1100, 420).ToPixel(p.points[0]);
     CHECK(image.At(static_cast<int>(std::lround(c.x())), static_cast<int>(std::lround(c.y()))) == kProceed);
   }
-  CHECK_THROWS_WITH(ParseSummaryCsv("scenario,population\n", "s.csv"), doctest::Contains("s.csv: line 1: expected the summary.csv header"));
+  CHECK_THROWS_WITH(ParseSummaryCsv("scenario,population\n", "s.csv"), doctest::Contains("s.csv: line 1: expected the header \"scenario,population,mean_success"));
 }
 
 TEST_CASE("utility heat map: one cell per joint action of the slice, coloured by the row vehicle's safety") {

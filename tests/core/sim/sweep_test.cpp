@@ -119,7 +119,7 @@ TEST_CASE("a cancelled sweep keeps its finished rows") {
 }
 
 TEST_CASE("runs.csv errors name the file, line and column") {
-  CHECK_THROWS_WITH(ParseRunsCsv("nonsense\n", "a/runs.csv"), doctest::Contains("a/runs.csv: line 1: expected the runs.csv header"));
+  CHECK_THROWS_WITH(ParseRunsCsv("nonsense\n", "a/runs.csv"), doctest::Contains("a/runs.csv: line 1: expected the header \"scenario,state,"));
   const std::string header = "scenario,state,state_values,population,types,mode,outcomes,success,crash,expected_min_gap_m,min_gap_m,maneuvers\n";
   CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x,l1,0;0,enumerated,3,high,0,1,1,m\n", "r.csv"),
                     "r.csv: line 2, column 8: expected a number, got \"high\"");
