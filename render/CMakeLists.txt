@@ -16,6 +16,7 @@ add_library(gdch_render STATIC
   plot.cpp
   utility_view.cpp
   belief_view.cpp
+  tree_view.cpp
   offscreen_renderer.cpp
   ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp
 )

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <sstream>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -20,6 +21,7 @@
 #include "render/palette.h"
 #include "render/plot.h"
 #include "render/belief_view.h"
+#include "render/tree_view.h"
 #include "render/utility_view.h"
 #include "render/scene_builder.h"
 #include "render/svg_canvas.h"
@@ -34,9 +36,11 @@ VerbSpec RenderSpec() {
   s.summary = "draw a figure without a display: PNG by off-screen OpenGL (EGL), or SVG";
   s.options = {{"view", true, "VIEW",
                 "scene (default): road, vehicles, candidate trajectories; utilities: a node's joint-action safety matrix; "
-                "beliefs: what a vehicle believes along the most probable rollout; sweep: mean success vs SD per model"},
+                "beliefs: what a vehicle believes along the most probable rollout; tree: the nodes reached under the models' "
+                "solutions; sweep: mean success vs SD per model"},
                {"vehicle", true, "ID", "utilities: the rows' vehicle; beliefs: the observer (default: the first that forms beliefs)"},
                {"against", true, "ID", "utilities: the columns' vehicle; beliefs: the vehicle believed about (default: the next)"},
+               {"fix", true, "ID=T,...", "utilities with three vehicles or more: the local trajectory index each other vehicle plays"},
                {"frames", true, "DIR", "scene: write the most probable rollout as DIR/frame_NNNN.png (and DIR/rollout.mp4 with ffmpeg)"},
                {"summary", true, "FILE", "with --view sweep: the summary.csv of gdch sweep"},
                {"level", true, "K", "decision level of the node shown (default 0)"},
@@ -161,8 +165,8 @@ int RunRender(const Arguments& args) {
   const bool png = out.size() > 4 && out.compare(out.size() - 4, 4, ".png") == 0;
   if (!svg && !png) throw UsageError("--out: expected a file ending in .png or .svg, got \"" + out + "\"");
   const std::string view_name = args.Value("view", "scene");
-  if (view_name != "scene" && view_name != "sweep" && view_name != "utilities" && view_name != "beliefs")
-    throw UsageError("--view: expected scene, utilities, beliefs or sweep, got \"" + view_name + "\"");
+  if (view_name != "scene" && view_name != "sweep" && view_name != "utilities" && view_name != "beliefs" && view_name != "tree")
+    throw UsageError("--view: expected scene, utilities, beliefs, tree or sweep, got \"" + view_name + "\"");
   int width = view_name == "sweep" ? 1100 : 1200, height = view_name == "sweep" ? 420 : 900;
   if (args.Has("size")) {
     const std::string size = args.Value("size");
@@ -208,8 +212,39 @@ int RunRender(const Arguments& args) {
     u.row_vehicle = index_of("vehicle", 0);
     u.column_vehicle = index_of("against", (u.row_vehicle + 1) % n);
     if (u.column_vehicle == u.row_vehicle) throw UsageError("--against: expected a vehicle other than --vehicle");
+    u.fixed.assign(n, 0);
+    if (args.Has("fix")) {
+      std::vector<int> members(n);
+      tree->NodeMembers(u.level, u.node, members.data());
+      std::stringstream ss(args.Value("fix"));
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        int id = 0, local = 0;
+        if (std::sscanf(item.c_str(), "%d=%d", &id, &local) != 2) throw UsageError("--fix: expected ID=T[,ID=T...], got \"" + item + "\"");
+        int i = -1;
+        for (int k = 0; k < n; ++k)
+          if (scenario.vehicles[k].id == id) i = k;
+        if (i < 0) throw UsageError("--fix: no vehicle with id " + std::to_string(id));
+        const int count = tree->lattice(i).nodes()[members[i]].trajectory_count;
+        if (local < 0 || local >= count)
+          throw UsageError("--fix: vehicle " + std::to_string(id) + " has trajectories 0 to " + std::to_string(count - 1) + " at this node");
+        u.fixed[i] = local;
+      }
+    }
     WriteFigure(render::BuildUtilityMatrix(u, width, height), render::FigureView(width, height), out, svg);
     std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
+    return kExitOk;
+  }
+  if (view_name == "tree") {
+    const PlayResult play = SolvePlay(session, assignment, types, 400);
+    const SimulationResult sim = Simulate(session, assignment, types, RolloutOptions{});
+    render::TreeViewOptions t;
+    t.tree = tree.get();
+    for (const ReachedNode& r : play.nodes) t.nodes.push_back({r.level, r.node});
+    if (!sim.outcomes.empty()) t.highlight = sim.outcomes[sim.most_probable].nodes;
+    WriteFigure(render::BuildTreeView(t, width, height), render::FigureView(width, height), out, svg);
+    std::fprintf(stderr, "wrote %s (%dx%d, %zu nodes%s)\n", out.c_str(), width, height, play.nodes.size(),
+                 play.truncated ? ", truncated at 400" : "");
     return kExitOk;
   }
   if (view_name == "beliefs" || args.Has("frames")) {

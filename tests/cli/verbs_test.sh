@@ -93,6 +93,8 @@ expect 0 "wrote $tmp/f.svg" "$gdch" render --view sweep --summary "$root/docs/re
 [[ $(grep -o 'class="point"' "$tmp/f.svg" | wc -l) -eq 15 ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: sweep figure points"; }
 expect 0 "wrote $tmp/u.png" env -u DISPLAY "$gdch" render "$root/scenarios/ic.json" --view utilities --vehicle 1 --against 3 --out "$tmp/u.png"
 expect 0 "wrote $tmp/b.svg" "$gdch" render "$root/scenarios/lt.json" --view beliefs --model robust --out "$tmp/b.svg"
+expect 0 "wrote $tmp/t.svg \(1200x900, [0-9]+ nodes" "$gdch" render "$root/scenarios/mbi.json" --view tree --out "$tmp/t.svg"
+expect 2 "gdch render: --fix: vehicle 3 has trajectories 0 to 4 at this node" "$gdch" render "$root/scenarios/ic.json" --view utilities --fix 3=9 --out "$tmp/u.svg"
 expect 2 "forms no beliefs" "$gdch" render "$root/scenarios/lt.json" --view beliefs --vehicle 2 --out "$tmp/b.svg"
 expect 0 "wrote 61 frames to $tmp/frames" env -u DISPLAY "$gdch" render "$root/scenarios/mbi.json" --frames "$tmp/frames" --size 320x240
 [[ -f "$tmp/frames/frame_0000.png" && -f "$tmp/frames/frame_0060.png" ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: frames"; }

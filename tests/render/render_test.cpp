@@ -14,7 +14,9 @@
 #include "render/palette.h"
 #include "render/plot.h"
 #include "render/belief_view.h"
+#include "render/tree_view.h"
 #include "render/utility_view.h"
+#include "core/model/solve_play.h"
 #include "render/scene_builder.h"
 #include "render/svg_canvas.h"
 
@@ -219,4 +221,42 @@ TEST_CASE("belief views mark exactly the consistent cells") {
   CHECK(grid.Count("belief:") == 25 + 2);
   CHECK(grid.Count("belief:1:sspe:-0.5") == 1);
   CHECK(grid.Count("reset:1") == 1);
+}
+
+TEST_CASE("tree view: one node per reached node, one edge to each from its parent") {
+  const GameTree tree(Shipped("mbi"));
+  SolveSession session(tree);
+  const PlayResult play = SolvePlay(session, ScenarioAssignment(tree.scenario()), {0.0, 0.0}, 400);
+  TreeViewOptions t;
+  t.tree = &tree;
+  for (const ReachedNode& r : play.nodes) t.nodes.push_back({r.level, r.node});
+  t.highlight = {0};
+  const Scene scene = BuildTreeView(t, 800, 600);
+  CHECK(scene.Count("node:") == static_cast<int>(play.nodes.size()));
+  CHECK(scene.Count("edge:") == static_cast<int>(play.nodes.size()) - 1);
+  CHECK(scene.Count("node:0:0") == 1);
+}
+
+TEST_CASE("utility slice of three vehicles: the fixed vehicle's trajectory selects the values") {
+  const GameTree tree(Shipped("ic"));
+  UtilityViewOptions u;
+  u.tree = &tree;
+  u.level = 1;
+  u.node = 7;
+  u.row_vehicle = 0;
+  u.column_vehicle = 1;
+  std::vector<int> members(3);
+  tree.NodeMembers(u.level, u.node, members.data());
+  const int c1 = tree.lattice(1).nodes()[members[1]].trajectory_count, c2 = tree.lattice(2).nodes()[members[2]].trajectory_count;
+  for (int fixed = 0; fixed < c2; ++fixed) {
+    u.fixed = {0, 0, fixed};
+    const Scene scene = BuildUtilityMatrix(u, 600, 400);
+    for (const Primitive& p : scene.items) {
+      if (p.tag.rfind("cell:", 0) != 0) continue;
+      int r = 0, c = 0;
+      std::sscanf(p.tag.c_str(), "cell:%d:%d", &r, &c);
+      const int64_t action = (static_cast<int64_t>(r) * c1 + c) * c2 + fixed;
+      CHECK(p.color == UtilityColor(tree.safety(u.level, tree.edge_begin(u.level, u.node) + action, 0)));
+    }
+  }
 }
