@@ -31,9 +31,21 @@ namespace {
 EGLDisplay OpenDisplay() {
   auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (get_platform_display) {
-    // Mesa without a window system first; then the default display (a vendor driver)
+    // Mesa without a window system (llvmpipe where there is no GPU)
     EGLDisplay d = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (d != EGL_NO_DISPLAY && eglInitialize(d, nullptr, nullptr)) return d;
+    // a vendor driver's device platform (for example NVIDIA's, which has no surfaceless platform)
+    auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    if (query_devices) {
+      EGLDeviceEXT devices[8];
+      EGLint count = 0;
+      if (query_devices(8, devices, &count)) {
+        for (EGLint k = 0; k < count; ++k) {
+          d = get_platform_display(EGL_PLATFORM_DEVICE_EXT, devices[k], nullptr);
+          if (d != EGL_NO_DISPLAY && eglInitialize(d, nullptr, nullptr)) return d;
+        }
+      }
+    }
   }
   EGLDisplay d = eglGetDisplay(EGL_DEFAULT_DISPLAY);
   if (d != EGL_NO_DISPLAY && eglInitialize(d, nullptr, nullptr)) return d;

@@ -1,8 +1,10 @@
 #include "render/scene_builder.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/geom/footprint.h"
+#include "core/geom/polyline.h"
 #include "render/palette.h"
 
 namespace gdch::render {
@@ -34,6 +36,26 @@ Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptio
     p.width_m = lane.width_m;
     p.tag = "lane:" + lane.id;
     scene.Add(p);
+  }
+  // lane edges as thin white markings, sampled every metre along the smoothed centreline;
+  // connectors through an intersection box are not marked, as on real roads
+  for (const Lane& lane : s.road.lanes) {
+    const Path centre(lane.centreline);
+    bool in_box = false;
+    for (const IntersectionBox& box : s.road.boxes) in_box |= PointInPolygon(centre.PoseAt(0.5 * centre.length()).position, box.polygon);
+    if (in_box) continue;
+    for (double side : {-0.5, 0.5}) {
+      Primitive p;
+      for (double x = 0.0;; x = std::min(x + 1.0, centre.length())) {
+        const PathPose pose = centre.PoseAt(x);
+        p.points.push_back(pose.position + side * lane.width_m * Vec2(-std::sin(pose.heading_rad), std::cos(pose.heading_rad)));
+        if (x >= centre.length()) break;
+      }
+      p.color = kLaneMarking;
+      p.width_px = 1.0;
+      p.tag = "marking:" + lane.id;
+      scene.Add(p);
+    }
   }
   for (const StopLine& line : s.road.stop_lines) {
     Primitive p;
