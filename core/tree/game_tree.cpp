@@ -6,6 +6,7 @@
 #include "core/tree/game_tree.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -312,7 +313,7 @@ int64_t GameTree::NodeOf(int level, const int* lattice_nodes) const {
 }
 
 void GameTree::ActionMembers(int level, int64_t node, int64_t action, int* out) const {
-  std::vector<int> members(vehicle_count());
+  std::array<int, kMaxVehicles> members{};
   NodeMembers(level, node, members.data());
   for (int i = vehicle_count() - 1; i >= 0; --i) {
     const LatticeNode& ln = lattices_[i].nodes()[members[i]];
@@ -322,7 +323,7 @@ void GameTree::ActionMembers(int level, int64_t node, int64_t action, int* out) 
 }
 
 int64_t GameTree::Child(int level, int64_t node, int64_t action) const {
-  std::vector<int> traj(vehicle_count()), child(vehicle_count());
+  std::array<int, kMaxVehicles> traj{}, child{};
   ActionMembers(level, node, action, traj.data());
   for (int i = 0; i < vehicle_count(); ++i) child[i] = lattices_[i].child_of(traj[i]);
   return NodeOf(level + 1, child.data());
@@ -357,7 +358,7 @@ float GameTree::PairContinuationGap(int i, int j, int ti, int tj) const {
 }
 
 float GameTree::EdgeMinGap(int level, int64_t node, int64_t action) const {
-  std::vector<int> traj(vehicle_count());
+  std::array<int, kMaxVehicles> traj{};
   ActionMembers(level, node, action, traj.data());
   float best = std::numeric_limits<float>::infinity();
   for (int i = 0; i < vehicle_count(); ++i)
