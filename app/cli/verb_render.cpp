@@ -159,11 +159,13 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
 }  // namespace
 
 int RunRender(const Arguments& args) {
-  if (!args.Has("out") && !args.Has("frames")) throw UsageError("--out OUT.png|OUT.svg (or --frames DIR) is required");
-  const std::string out = args.Value("out", args.Has("frames") ? "frames.png" : "");
+  // --frames writes a folder of PNGs; every other figure goes to --out
+  const bool frames = args.Has("frames");
+  if (!frames && !args.Has("out")) throw UsageError("--out OUT.png|OUT.svg (or --frames DIR) is required");
+  const std::string out = args.Value("out", "");
   const bool svg = out.size() > 4 && out.compare(out.size() - 4, 4, ".svg") == 0;
   const bool png = out.size() > 4 && out.compare(out.size() - 4, 4, ".png") == 0;
-  if (!svg && !png) throw UsageError("--out: expected a file ending in .png or .svg, got \"" + out + "\"");
+  if (!out.empty() && !svg && !png) throw UsageError("--out: expected a file ending in .png or .svg, got \"" + out + "\"");
   const std::string view_name = args.Value("view", "scene");
   if (view_name != "scene" && view_name != "sweep" && view_name != "utilities" && view_name != "beliefs" && view_name != "tree")
     throw UsageError("--view: expected scene, utilities, beliefs, tree or sweep, got \"" + view_name + "\"");
@@ -173,6 +175,7 @@ int RunRender(const Arguments& args) {
     if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 || width > 8192 || height > 8192)
       throw UsageError("--size: expected WxH with 16 <= W, H <= 8192, got \"" + size + "\"");
   }
+  if (frames && view_name != "scene") throw UsageError("--frames goes with --view scene");
   if (view_name == "sweep") return RenderSweep(args, out, svg, width, height);
   if (args.positional.empty()) throw UsageError("missing FILE; usage: gdch render FILE ... --out OUT");
   const std::string file = args.positional[0];
@@ -247,7 +250,7 @@ int RunRender(const Arguments& args) {
                  play.truncated ? ", truncated at 400" : "");
     return kExitOk;
   }
-  if (view_name == "beliefs" || args.Has("frames")) {
+  if (view_name == "beliefs" || frames) {
     // the most probable rollout under the assignment
     const SimulationResult sim = Simulate(session, assignment, types, RolloutOptions{});
     if (sim.outcomes.empty()) throw std::runtime_error("the rollout has no outcome");

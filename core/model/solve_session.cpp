@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <tuple>
 
 #include "core/traj/trajectory_generator.h"
@@ -38,6 +39,7 @@ SolveSession::SolveSession(const GameTree& tree, const ModelRegistry& registry) 
 
 Solution SolveSession::Solve(const std::string& model, const ModelQuery& query, int level, int64_t node) {
   const BehaviourModel* m = registry_.Find(model);
+  if (!m) throw std::invalid_argument("unknown behaviour model \"" + model + "\"");
   return m->Solve(*this, query, level, node);
 }
 

@@ -33,7 +33,8 @@ class SolveSession {
   const ModelRegistry& registry() const { return registry_; }
   const std::vector<double>& type_grid() const { return tree_.scenario().game.type_grid; }
 
-  /// The solution of a named model (convenience over registry().Find(name)->Solve).
+  /// The solution of a named model (convenience over registry().Find(name)->Solve); throws
+  /// std::invalid_argument for a name the registry does not hold.
   Solution Solve(const std::string& model, const ModelQuery& query, int level, int64_t node);
 
   /// Step safety of each of `vehicle`'s trajectories at a node (by local index), as a

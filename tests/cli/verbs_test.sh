@@ -99,6 +99,7 @@ expect 2 "forms no beliefs" "$gdch" render "$root/scenarios/lt.json" --view beli
 expect 0 "wrote 61 frames to $tmp/frames" env -u DISPLAY "$gdch" render "$root/scenarios/mbi.json" --frames "$tmp/frames" --size 320x240
 [[ -f "$tmp/frames/frame_0000.png" && -f "$tmp/frames/frame_0060.png" ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: frames"; }
 if command -v ffmpeg >/dev/null; then [[ -s "$tmp/frames/rollout.mp4" ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: no rollout.mp4"; }; fi
+expect 2 "gdch render: --frames goes with --view scene" "$gdch" render "$root/scenarios/lt.json" --view beliefs --frames "$tmp/f2"
 expect 2 "gdch render: --view sweep needs --summary" "$gdch" render --view sweep --out "$tmp/f.svg"
 expect 2 "gdch render: --level: expected 0 to 2" "$gdch" render "$root/scenarios/lt.json" --level 5 --out "$tmp/r.png"
 
