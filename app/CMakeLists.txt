@@ -10,6 +10,10 @@ add_library(gdch_cli STATIC
   cli/verb_sweep.cpp
   cli/verb_render.cpp
   cli/interrupt.cpp
+  cli/data_arguments.cpp
+  cli/verb_extract.cpp
+  cli/verb_match.cpp
+  cli/verb_synth.cpp
 )
 target_link_libraries(gdch_cli PUBLIC gdch_core gdch_render)
 

@@ -54,6 +54,19 @@ add_library(gdch_core STATIC
   io/tree_summary_json.cpp
   io/solve_json.cpp
   io/tree_dump.cpp
+  data/csv_stream.cpp
+  data/text_table.cpp
+  data/recording.cpp
+  data/track_geometry.cpp
+  data/ind_format.cpp
+  data/interaction_format.cpp
+  data/ngsim_format.cpp
+  data/dataset_format.cpp
+  data/observed_play.cpp
+  data/game_extraction.cpp
+  data/match_rate.cpp
+  data/synthetic_traffic.cpp
+  io/match_files.cpp
 )
 target_include_directories(gdch_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gdch_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

@@ -26,6 +26,20 @@ void InstallInterruptHandler() {
 
 bool Interrupted() { return g_interrupts.load() > 0; }
 
+CancelOnInterrupt::CancelOnInterrupt(std::atomic<bool>* flag) : flag_(flag) {
+  watcher_ = std::thread([this] {
+    while (!stop_.load()) {
+      if (Interrupted()) flag_->store(true);
+      usleep(50000);
+    }
+  });
+}
+
+CancelOnInterrupt::~CancelOnInterrupt() {
+  stop_ = true;
+  watcher_.join();
+}
+
 Progress::Progress(const char* what, long total) : what_(what), total_(total), tty_(isatty(STDERR_FILENO)) {}
 
 void Progress::Step(long done) {

@@ -2,12 +2,30 @@
 // hand (finished work is kept); a second one ends the process at once.
 #pragma once
 
+#include <atomic>
+#include <thread>
+
 namespace gdch::cli {
 
 /// Installs the handler; call once before a long job.
 void InstallInterruptHandler();
 /// True once SIGINT has been received.
 bool Interrupted();
+
+/// Sets `flag` once SIGINT arrives, polling every 50 ms on its own thread until destroyed
+/// (core jobs take a cancel flag, not a signal).
+class CancelOnInterrupt {
+ public:
+  explicit CancelOnInterrupt(std::atomic<bool>* flag);
+  ~CancelOnInterrupt();
+  CancelOnInterrupt(const CancelOnInterrupt&) = delete;
+  CancelOnInterrupt& operator=(const CancelOnInterrupt&) = delete;
+
+ private:
+  std::atomic<bool>* flag_;
+  std::atomic<bool> stop_{false};
+  std::thread watcher_;
+};
 
 /// A progress line on stderr: redrawn in place on a terminal, one plain line per percent
 /// otherwise.

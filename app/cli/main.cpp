@@ -17,6 +17,9 @@ const std::vector<Verb>& Verbs() {
       {SimulateSpec, RunSimulate},
       {SweepSpec, RunSweep},
       {MergeSpec, RunMerge},
+      {ExtractSpec, RunExtract},
+      {MatchSpec, RunMatch},
+      {SynthSpec, RunSynth},
       {RenderSpec, RunRender},
   };
   return verbs;

@@ -60,4 +60,20 @@ std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenari
   return types;
 }
 
+std::vector<std::string> ParseModelList(const std::string& text, const std::string& option) {
+  std::vector<std::string> models;
+  std::stringstream ss(text);
+  std::string m;
+  while (std::getline(ss, m, ',')) {
+    if (!ModelRegistry::Builtin().Find(m)) {
+      std::string names;
+      for (const std::string& n : ModelRegistry::Builtin().Names()) names += (names.empty() ? "" : ", ") + n;
+      throw UsageError(option + ": unknown model \"" + m + "\" (models: " + names + ")");
+    }
+    models.push_back(m);
+  }
+  if (models.empty()) throw UsageError(option + ": expected at least one model");
+  return models;
+}
+
 }  // namespace gdch::cli

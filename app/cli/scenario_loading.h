@@ -27,4 +27,8 @@ std::vector<VehicleModel> AssignmentFromArgs(const Arguments& args, const Scenar
 /// --types LIST, or the file's types.
 std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenario);
 
+/// A comma-separated list of model names (for `option`, e.g. "--models"); UsageError for
+/// an unknown name or an empty list.
+std::vector<std::string> ParseModelList(const std::string& text, const std::string& option);
+
 }  // namespace gdch::cli

@@ -1,8 +1,8 @@
 // gdch sweep and gdch merge: critical-scenario studies, sharded if need be.
-#include <unistd.h>
 
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -74,16 +74,7 @@ int RunSweep(const Arguments& args) {
   SweepOptions o;
   std::vector<std::pair<std::string, Scenario>> scenarios;
   for (const std::string& file : args.positional) scenarios.push_back({BaseName(file), LoadScenarioForCli(file)});
-  if (args.Has("models")) {
-    o.models.clear();
-    std::stringstream ss(args.Value("models"));
-    std::string m;
-    while (std::getline(ss, m, ',')) {
-      if (!ModelRegistry::Builtin().Find(m)) throw UsageError("--models: unknown model \"" + m + "\"");
-      o.models.push_back(m);
-    }
-    if (o.models.empty()) throw UsageError("--models: expected at least one model");
-  }
+  if (args.Has("models")) o.models = ParseModelList(args.Value("models"), "--models");
   const std::string population = args.Value("population", "homogeneous");
   if (population != "homogeneous" && population != "mixed" && population != "both")
     throw UsageError("--population: expected homogeneous, mixed or both, got \"" + population + "\"");
@@ -140,12 +131,7 @@ int RunSweep(const Arguments& args) {
 
   const std::vector<SweepUnit> units = PlanSweep(scenarios, o);
   std::atomic<bool> cancel{false};
-  std::thread watcher([&] {
-    while (!cancel.load()) {
-      if (Interrupted()) cancel = true;
-      usleep(50000);
-    }
-  });
+  std::optional<CancelOnInterrupt> watcher(&cancel);
   int64_t total = 0;
   for (size_t k = 0; k < units.size(); ++k)
     if (static_cast<int>(k % o.shard_count) == o.shard_index) total += RolloutsPerUnit(units[k], o);
@@ -162,8 +148,7 @@ int RunSweep(const Arguments& args) {
     failure = e.what();
   }
   const bool interrupted = Interrupted();
-  cancel = true;
-  watcher.join();
+  watcher.reset();
   progress.Finish();
   if (!failure.empty()) throw std::runtime_error(failure);
   WriteSweepFiles(args.Value("out"), rows);

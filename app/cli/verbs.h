@@ -28,6 +28,12 @@ VerbSpec SweepSpec();
 int RunSweep(const Arguments& args);
 VerbSpec MergeSpec();
 int RunMerge(const Arguments& args);
+VerbSpec ExtractSpec();
+int RunExtract(const Arguments& args);
+VerbSpec MatchSpec();
+int RunMatch(const Arguments& args);
+VerbSpec SynthSpec();
+int RunSynth(const Arguments& args);
 VerbSpec RenderSpec();
 int RunRender(const Arguments& args);
 

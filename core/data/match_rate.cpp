@@ -1,0 +1,204 @@
+#include "core/data/match_rate.h"
+
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "core/base/input_error.h"
+#include "core/data/observed_play.h"
+#include "core/model/model_options.h"
+#include "core/model/solve_session.h"
+#include "core/scenario/scenario_check.h"
+
+namespace gdch {
+
+namespace {
+
+// does the vehicle's solution at every observed level hold its observed maneuver?
+bool VehicleMatches(SolveSession& session, const std::string& model, const ModelOptions& model_options,
+                    const ObservedJointPlay& joint, int vehicle, const std::vector<double>& types, double threshold) {
+  const VehicleLattice& lattice = session.tree().lattice(vehicle);
+  ModelQuery query;
+  query.vehicle = vehicle;
+  query.types = types;
+  query.options = model_options;
+  for (int k = 0; k < joint.levels(); ++k) {
+    const ObservedPlay& play = joint.plays[static_cast<size_t>(vehicle)];
+    // the maneuvers the observation is consistent with (both at an ambiguous level)
+    bool allowed[2] = {false, false};
+    for (int t : play.candidates[static_cast<size_t>(k)])
+      allowed[lattice.trajectories()[static_cast<size_t>(t)].maneuver == Maneuver::kWait ? 0 : 1] = true;
+    const Solution sol = session.Solve(model, query, k, joint.nodes[static_cast<size_t>(k)]);
+    bool ok = false;
+    if (sol.mixed) {
+      for (int m = 0; m < 2; ++m)
+        if (allowed[m] && sol.ManeuverProbability(lattice, m == 0 ? Maneuver::kWait : Maneuver::kProceed) >= threshold - 1e-12)
+          ok = true;
+    } else {
+      for (int t : sol.trajectories)
+        if (allowed[lattice.trajectories()[static_cast<size_t>(t)].maneuver == Maneuver::kWait ? 0 : 1]) ok = true;
+    }
+    if (!ok) return false;
+  }
+  return true;
+}
+
+double Mean(const std::vector<double>& v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return sum / static_cast<double>(v.size());
+}
+
+}  // namespace
+
+const char* MatchCountingName(MatchCounting counting) { return counting == MatchCounting::kGame ? "game" : "vehicle"; }
+
+bool ParseMatchCounting(const std::string& name, MatchCounting* counting) {
+  if (name == "game") *counting = MatchCounting::kGame;
+  else if (name == "vehicle") *counting = MatchCounting::kVehicle;
+  else return false;
+  return true;
+}
+
+GameMatch MatchGame(const Scenario& game, const MatchOptions& options) {
+  const std::optional<GameKind> kind = GameKindOf(game);
+  if (!kind) throw InputError("/vehicles", "not a turn game: expected two vehicles, the first on a left_turn or right_turn path");
+  if (!game.observed) throw InputError("/observed", "the game has no observed block (extract games with gdch extract)");
+  CheckScenario(game);
+  const GameTree tree(game);
+  SolveSession session(tree);
+  const ObservedJointPlay joint = ObserveInTree(tree, *game.observed, options.nearest);
+  if (joint.levels() == 0) throw InputError("/observed", "no decision level is observed for both vehicles");
+  GameMatch out;
+  out.game = game.name;
+  out.kind = *kind;
+  out.levels = joint.levels();
+  for (int v = 0; v < 2; ++v) {
+    if (v) out.observed += ' ';
+    std::string letters = ManeuverLetters(joint.plays[static_cast<size_t>(v)]);
+    letters.resize(static_cast<size_t>(joint.levels()));
+    out.observed += std::to_string(game.vehicles[static_cast<size_t>(v)].id) + ":" + letters;
+  }
+  const std::vector<double>& grid = game.game.type_grid;
+  for (const std::string& name : options.models) {
+    const BehaviourModel* model = session.registry().Find(name);
+    if (!model) throw std::invalid_argument("unknown model \"" + name + "\"");
+    const ModelOptions model_options = ParseModelOptions(name, {}, "");
+    ModelMatch mm;
+    mm.model = name;
+    mm.vehicle_matched.assign(2, false);
+    mm.mean_matched_type.assign(2, std::numeric_limits<double>::quiet_NaN());
+    // matches[v][a][b]: vehicle v matches under types (grid[a], grid[b])
+    const size_t n = grid.size();
+    std::vector<std::vector<std::vector<bool>>> matches(2, std::vector<std::vector<bool>>(n, std::vector<bool>(n)));
+    for (int v = 0; v < 2; ++v) {
+      if (!model->complete_information()) {
+        // the solution reads only the own type: one solve per own type
+        for (size_t g = 0; g < n; ++g) {
+          const bool ok = VehicleMatches(session, name, model_options, joint, v, {grid[g], grid[g]}, options.mixed_threshold);
+          for (size_t h = 0; h < n; ++h) matches[v][v == 0 ? g : h][v == 0 ? h : g] = ok;
+        }
+      } else {
+        for (size_t a = 0; a < n; ++a)
+          for (size_t b = 0; b < n; ++b)
+            matches[v][a][b] = VehicleMatches(session, name, model_options, joint, v, {grid[a], grid[b]}, options.mixed_threshold);
+      }
+    }
+    // count as the options say
+    std::vector<double> types[2];
+    for (size_t a = 0; a < n; ++a)
+      for (size_t b = 0; b < n; ++b) {
+        const bool both = matches[0][a][b] && matches[1][a][b];
+        if (both) ++mm.matching_combinations;
+        if (options.counting == MatchCounting::kGame) {
+          if (both) {
+            types[0].push_back(grid[a]);
+            types[1].push_back(grid[b]);
+          }
+        } else {
+          if (matches[0][a][b]) types[0].push_back(grid[a]);
+          if (matches[1][a][b]) types[1].push_back(grid[b]);
+        }
+      }
+    for (int v = 0; v < 2; ++v) {
+      mm.vehicle_matched[static_cast<size_t>(v)] = !types[v].empty();
+      mm.mean_matched_type[static_cast<size_t>(v)] = Mean(types[v]);
+    }
+    if (options.counting == MatchCounting::kGame) mm.score = mm.matching_combinations > 0 ? 1.0 : 0.0;
+    else mm.score = 0.5 * (mm.vehicle_matched[0] ? 1 : 0) + 0.5 * (mm.vehicle_matched[1] ? 1 : 0);
+    out.models.push_back(std::move(mm));
+  }
+  return out;
+}
+
+MatchRun MatchGames(const std::vector<Scenario>& games, const MatchOptions& options, int threads,
+                    const std::function<void(size_t)>& progress, const std::atomic<bool>* cancel) {
+  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::optional<GameMatch>> slots(games.size());
+  std::vector<std::string> errors(games.size());
+  std::atomic<size_t> next{0};
+  std::atomic<size_t> done{0};
+  std::mutex mutex;
+  auto worker = [&] {
+    while (!(cancel && cancel->load())) {
+      const size_t k = next.fetch_add(1);
+      if (k >= games.size()) return;
+      try {
+        slots[k] = MatchGame(games[k], options);
+      } catch (const std::exception& e) {
+        errors[k] = games[k].name + ": " + e.what();
+      }
+      const size_t d = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(mutex);
+        progress(d);
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  MatchRun run;
+  run.cancelled = cancel && cancel->load();
+  for (size_t k = 0; k < games.size(); ++k) {
+    if (slots[k]) run.results.push_back(std::move(*slots[k]));
+    if (!errors[k].empty()) run.errors.push_back(errors[k]);
+  }
+  return run;
+}
+
+std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& results, const std::vector<std::string>& models) {
+  std::vector<MatchTableRow> rows;
+  for (const std::string& model : models)
+    for (GameKind kind : {GameKind::kLeftTurn, GameKind::kRightTurn}) {
+      MatchTableRow row;
+      row.model = model;
+      row.kind = kind;
+      std::vector<double> all, role[2];
+      for (const GameMatch& g : results) {
+        if (g.kind != kind) continue;
+        for (const ModelMatch& m : g.models) {
+          if (m.model != model) continue;
+          ++row.games;
+          row.score += m.score;
+          for (int v = 0; v < 2; ++v)
+            if (m.vehicle_matched[static_cast<size_t>(v)]) {
+              all.push_back(m.mean_matched_type[static_cast<size_t>(v)]);
+              role[v].push_back(m.mean_matched_type[static_cast<size_t>(v)]);
+            }
+        }
+      }
+      row.rate = row.games ? row.score / row.games : std::numeric_limits<double>::quiet_NaN();
+      row.mean_matched_type = Mean(all);
+      row.mean_matched_type_turner = Mean(role[0]);
+      row.mean_matched_type_other = Mean(role[1]);
+      rows.push_back(row);
+    }
+  return rows;
+}
+
+}  // namespace gdch

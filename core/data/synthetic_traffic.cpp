@@ -1,0 +1,210 @@
+#include "core/data/synthetic_traffic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "core/base/input_error.h"
+#include "core/data/text_table.h"
+#include "core/geom/path.h"
+#include "core/model/model_options.h"
+#include "core/road/road_templates.h"
+#include "core/scenario/world.h"
+#include "core/sim/rollout.h"
+
+namespace gdch {
+
+namespace {
+
+// uniform in [0, 1) from the top 53 bits: the same numbers on every standard library
+double Uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double Uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * Uniform(rng); }
+size_t Pick(std::mt19937_64& rng, size_t n) { return static_cast<size_t>(Uniform(rng) * static_cast<double>(n)) % n; }
+
+// one dense sample of a vehicle's motion
+struct Motion {
+  double t_s, x_m, y_m, heading_rad, speed_mps, accel_mps2;
+};
+
+// the piece of a path from arc position s on, resampled at 1 m
+std::vector<Vec2> PathFrom(const Path& path, double s) {
+  std::vector<Vec2> pts;
+  const int n = std::max(1, static_cast<int>(std::ceil(path.length() - s)));
+  for (int k = 0; k <= n; ++k) pts.push_back(path.PoseAt(s + (path.length() - s) * k / n).position);
+  return pts;
+}
+
+Motion Interpolate(const std::vector<Motion>& m, double t) {
+  auto it = std::lower_bound(m.begin(), m.end(), t, [](const Motion& a, double v) { return a.t_s < v; });
+  if (it == m.begin()) return m.front();
+  if (it == m.end()) return m.back();
+  const Motion& b = *it;
+  const Motion& a = *(it - 1);
+  const double w = (t - a.t_s) / (b.t_s - a.t_s);
+  double dh = std::remainder(b.heading_rad - a.heading_rad, 2.0 * 3.14159265358979323846);
+  return {t, a.x_m + w * (b.x_m - a.x_m), a.y_m + w * (b.y_m - a.y_m), a.heading_rad + w * dh,
+          a.speed_mps + w * (b.speed_mps - a.speed_mps), a.accel_mps2 + w * (b.accel_mps2 - a.accel_mps2)};
+}
+
+}  // namespace
+
+SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz, const std::function<void(int)>& progress,
+                              const std::atomic<bool>* cancel) {
+  if (options.games < 0) throw std::invalid_argument("SynthesizeTraffic: negative game count");
+  if (options.models.empty() || options.kinds.empty()) throw std::invalid_argument("SynthesizeTraffic: no models or kinds");
+  const double frames_per_grid = frame_rate_hz * 0.2;
+  if (!(frame_rate_hz > 0.0) || std::fabs(frames_per_grid - std::round(frames_per_grid)) > 1e-9)
+    throw std::invalid_argument("SynthesizeTraffic: the frame rate must be a multiple of 5 Hz");
+  for (const std::string& m : options.models)
+    if (!ModelRegistry::Builtin().Find(m)) throw InputError("--models", "unknown model \"" + m + "\"");
+  const Road road = FourWayIntersection(FourWayParams{});
+  const World world(road);
+  std::mt19937_64 rng(options.seed);
+  SynthResult out;
+  out.recording.frame_rate_hz = frame_rate_hz;
+  double start_s = 1.0;  // the first game starts 1 s into the recording
+  for (int g = 0; g < options.games; ++g) {
+    if (cancel && cancel->load()) break;
+    // draw games until one can be played (a draw can leave a vehicle without trajectories)
+    for (int attempt = 0;; ++attempt) {
+      if (attempt >= 100) throw std::runtime_error("SynthesizeTraffic: no playable game in 100 draws");
+      SynthTruth truth;
+      truth.game = g;
+      truth.kind = options.kinds[Pick(rng, options.kinds.size())];
+      const bool lt = truth.kind == GameKind::kLeftTurn;
+      const Path& turner_full = world.path(world.PathIndex(lt ? "nb_left" : "nb_right"));
+      const Path& other_full = world.path(world.PathIndex(lt ? "sb_thru_0" : "eb_thru_0"));
+      const std::optional<Conflict> full_conflict =
+          FindConflict(truth.kind, turner_full.points(), other_full.points(), options.extraction);
+      if (!full_conflict) throw std::logic_error("SynthesizeTraffic: template paths do not meet");
+      GameVehicleSpec spec[2];
+      const double s_start[2] = {full_conflict->turner_s_m - Uniform(rng, options.distance_min_m, options.distance_max_m),
+                                 full_conflict->other_s_m - Uniform(rng, options.distance_min_m, options.distance_max_m)};
+      const Path* full[2] = {&turner_full, &other_full};
+      spec[0].speed_mps = Uniform(rng, options.turner_speed_min_mps, options.turner_speed_max_mps);
+      spec[1].speed_mps = Uniform(rng, options.other_speed_min_mps, options.other_speed_max_mps);
+      for (int v = 0; v < 2; ++v) {
+        spec[v].track_id = 2 * g + 1 + v;
+        spec[v].path_points = PathFrom(*full[v], std::max(0.0, s_start[v]));
+        spec[v].s0_m = 0.0;
+        spec[v].kind = v == 0 ? (lt ? PathKind::kLeftTurn : PathKind::kRightTurn) : PathKind::kThrough;
+      }
+      const std::vector<double>& grid = GameSettings{}.type_grid;
+      std::vector<double> types = {grid[Pick(rng, grid.size())], grid[Pick(rng, grid.size())]};
+      std::vector<VehicleModel> assignment;
+      for (int v = 0; v < 2; ++v) {
+        const std::string& model = options.models[Pick(rng, options.models.size())];
+        assignment.push_back({model, ParseModelOptions(model, {}, "")});
+      }
+      const uint64_t play_seed = rng();
+      Scenario scenario;
+      try {
+        scenario = InstantiateGame(truth.kind, spec[0], spec[1], options.extraction, "synthetic game " + std::to_string(g));
+      } catch (const InputError&) {
+        continue;
+      }
+      for (int v = 0; v < 2; ++v) {
+        scenario.vehicles[static_cast<size_t>(v)].model = assignment[static_cast<size_t>(v)].model;
+        scenario.vehicles[static_cast<size_t>(v)].gamma = types[static_cast<size_t>(v)];
+      }
+      std::unique_ptr<GameTree> tree;
+      try {
+        tree = std::make_unique<GameTree>(scenario);
+      } catch (const InputError&) {
+        continue;
+      }
+      // one played outcome
+      SolveSession session(*tree);
+      RolloutOptions ro;
+      ro.mode = ChoiceMode::kSample;
+      ro.samples = 1;
+      ro.seed = play_seed;
+      const SimulationResult sim = Simulate(session, assignment, types, ro);
+      const RolloutOutcome& outcome = sim.outcomes.front();
+      // dense motion: the played steps, then the drive on to the end of the path
+      std::vector<Motion> motion[2];
+      const World& game_world = tree->world();
+      std::vector<int> members(2);
+      for (int v = 0; v < 2; ++v) {
+        const VehicleDef& d = scenario.vehicles[static_cast<size_t>(v)];
+        const Path& path = game_world.path(game_world.PathIndex(d.path));
+        const PathPose p0 = path.PoseAt(d.s0_m);
+        motion[v].push_back({0.0, p0.position.x(), p0.position.y(), p0.heading_rad, d.speed_mps, d.accel_mps2});
+      }
+      double s_end[2] = {0, 0}, v_end[2] = {0, 0};
+      for (int k = 0; k < tree->levels(); ++k) {
+        tree->ActionMembers(k, outcome.nodes[static_cast<size_t>(k)], outcome.actions[static_cast<size_t>(k)], members.data());
+        for (int v = 0; v < 2; ++v) {
+          const Trajectory& t = tree->lattice(v).trajectories()[static_cast<size_t>(members[static_cast<size_t>(v)])];
+          for (const TrajectorySample& x : t.step)
+            motion[v].push_back({k * scenario.game.dt_p_s + x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps, x.a_mps2});
+          s_end[v] = t.end().s_m;
+          v_end[v] = t.end().v_mps;
+        }
+      }
+      const double dt = scenario.game.sample_dt_s;
+      for (int v = 0; v < 2; ++v) {
+        const VehicleDef& d = scenario.vehicles[static_cast<size_t>(v)];
+        const Path& path = game_world.path(game_world.PathIndex(d.path));
+        double s = s_end[v], speed = v_end[v], t = motion[v].back().t_s;
+        while (s < path.length()) {
+          const double a = speed < options.drive_on_speed_mps ? options.drive_on_accel_mps2 : 0.0;
+          speed = std::min(options.drive_on_speed_mps, speed + a * dt);
+          s += speed * dt;
+          t += dt;
+          const PathPose p = path.PoseAt(s);
+          motion[v].push_back({t, p.position.x(), p.position.y(), p.heading_rad, speed, a});
+        }
+      }
+      // sample on the recording's frame grid
+      double last_t = start_s;
+      for (int v = 0; v < 2; ++v) {
+        RecordedTrack track;
+        track.id = spec[v].track_id;
+        track.agent_class = "car";
+        track.length_m = scenario.vehicles[static_cast<size_t>(v)].length_m;
+        track.width_m = scenario.vehicles[static_cast<size_t>(v)].width_m;
+        const int64_t first = std::llround(start_s * frame_rate_hz);
+        const int64_t last = static_cast<int64_t>(std::floor((start_s + motion[v].back().t_s) * frame_rate_hz + 1e-9));
+        for (int64_t f = first; f <= last; ++f) {
+          const double t_abs = static_cast<double>(f) / frame_rate_hz;
+          const Motion m = Interpolate(motion[v], t_abs - start_s);
+          track.samples.push_back({t_abs, m.x_m, m.y_m, m.heading_rad, m.speed_mps, m.accel_mps2});
+        }
+        last_t = std::max(last_t, track.samples.back().t_s);
+        out.recording.tracks.push_back(std::move(track));
+      }
+      truth.turner_track = spec[0].track_id;
+      truth.other_track = spec[1].track_id;
+      truth.t0_s = start_s;
+      truth.turner_model = assignment[0].model;
+      truth.other_model = assignment[1].model;
+      truth.turner_gamma = types[0];
+      truth.other_gamma = types[1];
+      for (int v = 0; v < 2; ++v) {
+        std::string& letters = v == 0 ? truth.turner_maneuvers : truth.other_maneuvers;
+        for (Maneuver m : outcome.maneuvers[static_cast<size_t>(v)]) letters += m == Maneuver::kWait ? 'W' : 'P';
+      }
+      out.truth.push_back(truth);
+      out.scenarios.push_back(scenario);
+      // the next game starts after this one's last sample, on the 0.2 s grid
+      start_s = std::ceil((last_t + options.gap_s) * 5.0 - 1e-9) / 5.0;
+      break;
+    }
+    if (progress) progress(g + 1);
+  }
+  return out;
+}
+
+std::string SynthTruthCsv(const std::vector<SynthTruth>& truth) {
+  TextTable t({"game", "kind", "turner_track", "other_track", "t0_s", "turner_model", "turner_gamma", "turner_maneuvers",
+               "other_model", "other_gamma", "other_maneuvers"});
+  for (const SynthTruth& g : truth)
+    t.Row({std::to_string(g.game), GameKindName(g.kind), std::to_string(g.turner_track), std::to_string(g.other_track),
+           TextTable::Num(g.t0_s), g.turner_model, TextTable::Num(g.turner_gamma), g.turner_maneuvers, g.other_model,
+           TextTable::Num(g.other_gamma), g.other_maneuvers});
+  return t.str();
+}
+
+}  // namespace gdch
