@@ -20,6 +20,9 @@ add_executable(gdch_core_tests
   core/model/hand_built_games_test.cpp
   core/model/model_properties_test.cpp
   core/sim/rollout_test.cpp
+  core/data/dataset_readers_test.cpp
+  core/data/game_extraction_test.cpp
+  core/data/match_rate_test.cpp
 )
 target_link_libraries(gdch_core_tests PRIVATE gdch_core doctest::doctest)
 target_compile_definitions(gdch_core_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -31,6 +34,7 @@ add_executable(gdch_study_tests
   core/test_main.cpp
   core/model/scenario_models_test.cpp
   core/sim/sweep_test.cpp
+  core/data/ground_truth_test.cpp
 )
 target_link_libraries(gdch_study_tests PRIVATE gdch_core doctest::doctest)
 target_compile_definitions(gdch_study_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -37,21 +37,76 @@ bool ParseNearestRule(const std::string& name, NearestRule* rule) {
   return true;
 }
 
+namespace {
+
+// the distance (by `rule`) of a trajectory's step from the observed advance
+double StepError(const Trajectory& tr, const std::vector<double>& advance, NearestRule rule) {
+  if (rule == NearestRule::kStepLength) return std::fabs(tr.step_length_m() - advance.back());
+  double sum = 0.0;
+  const size_t n = std::min(tr.step.size(), advance.size());
+  for (size_t i = 0; i < n; ++i) {
+    const double d = (tr.step[i].s_m - tr.s_start_m) - advance[i];
+    sum += d * d;
+  }
+  return std::sqrt(sum / static_cast<double>(std::max<size_t>(1, n)));
+}
+
+// the best fit below a node: at each level only trajectories within the tie tolerance of
+// that level's nearest are considered, and among them the one whose continuation fits
+// the rest of the track best (so a tie between equivalent steps is broken by what the
+// vehicle did next). `budget` bounds the search; when it runs out the nearest is taken.
+struct Fit {
+  double total = 0.0;
+  std::vector<int> path;
+};
+
+Fit BestFit(const VehicleLattice& lattice, const std::vector<std::vector<double>>& advances, NearestRule rule, int node,
+            int level, int* budget) {
+  Fit fit;
+  if (node < 0 || level >= static_cast<int>(advances.size())) return fit;
+  const LatticeNode& n = lattice.nodes()[static_cast<size_t>(node)];
+  if (n.trajectory_count == 0) return fit;
+  std::vector<double> errors;
+  double best = std::numeric_limits<double>::infinity();
+  for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t) {
+    errors.push_back(StepError(lattice.trajectories()[static_cast<size_t>(t)], advances[static_cast<size_t>(level)], rule));
+    best = std::min(best, errors.back());
+  }
+  fit.total = std::numeric_limits<double>::infinity();
+  for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t) {
+    const double e = errors[static_cast<size_t>(t - n.first_trajectory)];
+    if (e > best + kObservedTieTolerance_m) continue;
+    Fit below;
+    if (--*budget > 0) below = BestFit(lattice, advances, rule, lattice.child_of(t), level + 1, budget);
+    const double total = e + below.total;
+    if (total < fit.total) {
+      fit.total = total;
+      fit.path = {t};
+      fit.path.insert(fit.path.end(), below.path.begin(), below.path.end());
+    }
+    if (*budget <= 0 && !fit.path.empty()) break;
+  }
+  return fit;
+}
+
+}  // namespace
+
 ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& lattice, const ObservedTrack& track,
                                  double dt_p_s, NearestRule rule) {
   ObservedPlay play;
   const Path& path = world.path(lattice.path_index());
-  int node = lattice.level_node_begin(0);
+  const int root = lattice.level_node_begin(0);
+  const LatticeNode& root_node = lattice.nodes()[static_cast<size_t>(root)];
   Vec2 p;
-  if (!PositionAt(track, 0.0, &p)) return play;
-  double s_prev = path.ProjectNear(p, lattice.nodes()[static_cast<size_t>(node)].state.s_m, 30.0);
+  if (root_node.trajectory_count == 0 || !PositionAt(track, 0.0, &p)) return play;
+  // the observed advance along the path at each sample time of each observed step,
+  // measured from the track's own position at the step's start
+  const std::vector<TrajectorySample>& ref = lattice.trajectories()[static_cast<size_t>(root_node.first_trajectory)].step;
+  std::vector<std::vector<double>> advances;
+  double s_prev = path.ProjectNear(p, root_node.state.s_m, 30.0);
   for (int k = 0; k < lattice.levels(); ++k) {
     const double t_k = k * dt_p_s;
     if (!PositionAt(track, t_k + dt_p_s, &p)) break;
-    const LatticeNode& n = lattice.nodes()[static_cast<size_t>(node)];
-    if (n.trajectory_count == 0) break;
-    // the observed advance along the path at each sample time of the step
-    const std::vector<TrajectorySample>& ref = lattice.trajectories()[static_cast<size_t>(n.first_trajectory)].step;
     std::vector<double> advance(ref.size());
     double s_run = s_prev;
     for (size_t i = 0; i < ref.size(); ++i) {
@@ -60,43 +115,31 @@ ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& latti
       s_run = path.ProjectNear(q, s_run, 30.0);
       advance[i] = s_run - s_prev;
     }
-    const double observed_length = advance.back();
+    s_prev = s_run;
+    advances.push_back(std::move(advance));
+  }
+  int budget = 20000;
+  play.trajectories = BestFit(lattice, advances, rule, root, 0, &budget).path;
+  // per level: the maneuver, and the trajectories the observation cannot tell apart
+  for (size_t k = 0; k < play.trajectories.size(); ++k) {
+    const int t = play.trajectories[k];
+    const LatticeNode& n = lattice.nodes()[static_cast<size_t>(lattice.node_of(t))];
+    double best = std::numeric_limits<double>::infinity();
     std::vector<double> errors;
-    int best = -1;
-    double best_error = std::numeric_limits<double>::infinity();
-    for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t) {
-      const Trajectory& tr = lattice.trajectories()[static_cast<size_t>(t)];
-      double error = 0.0;
-      if (rule == NearestRule::kStepLength) {
-        error = std::fabs(tr.step_length_m() - observed_length);
-      } else {
-        for (size_t i = 0; i < tr.step.size() && i < advance.size(); ++i) {
-          const double d = (tr.step[i].s_m - tr.s_start_m) - advance[i];
-          error += d * d;
-        }
-        error = std::sqrt(error / static_cast<double>(std::max<size_t>(1, tr.step.size())));
-      }
-      errors.push_back(error);
-      if (error < best_error) {
-        best_error = error;
-        best = t;
-      }
+    for (int u = n.first_trajectory; u < n.first_trajectory + n.trajectory_count; ++u) {
+      errors.push_back(StepError(lattice.trajectories()[static_cast<size_t>(u)], advances[k], rule));
+      best = std::min(best, errors.back());
     }
-    // the trajectories the observation cannot tell from the nearest
     std::vector<int> candidates;
     bool wait = false, proceed = false;
-    for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t)
-      if (errors[static_cast<size_t>(t - n.first_trajectory)] <= best_error + kObservedTieTolerance_m) {
-        candidates.push_back(t);
-        (lattice.trajectories()[static_cast<size_t>(t)].maneuver == Maneuver::kWait ? wait : proceed) = true;
+    for (int u = n.first_trajectory; u < n.first_trajectory + n.trajectory_count; ++u)
+      if (errors[static_cast<size_t>(u - n.first_trajectory)] <= best + kObservedTieTolerance_m) {
+        candidates.push_back(u);
+        (lattice.trajectories()[static_cast<size_t>(u)].maneuver == Maneuver::kWait ? wait : proceed) = true;
       }
+    play.maneuvers.push_back(lattice.trajectories()[static_cast<size_t>(t)].maneuver);
     play.candidates.push_back(std::move(candidates));
     play.ambiguous.push_back(wait && proceed);
-    s_prev = s_run;
-    play.trajectories.push_back(best);
-    play.maneuvers.push_back(lattice.trajectories()[static_cast<size_t>(best)].maneuver);
-    node = lattice.child_of(best);
-    if (node < 0) break;
   }
   return play;
 }

@@ -41,8 +41,9 @@ bool ParseNearestRule(const std::string& name, NearestRule* rule);
 /// Maps a track (times relative to the game start) onto a lattice: at level k the vehicle
 /// sits at the node reached by the trajectories chosen before, and the chosen trajectory
 /// is the nearest (by `rule`) to what the track does along the path from k dt_p to
-/// (k + 1) dt_p, positions measured from the track's own position at k dt_p (ties: the
-/// lower index).
+/// (k + 1) dt_p, positions measured from the track's own position at k dt_p. Trajectories
+/// within kObservedTieTolerance_m of the nearest count as equally near; among them the one
+/// whose continuation fits the later levels best is taken (then the lower index).
 ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& lattice, const ObservedTrack& track,
                                  double dt_p_s, NearestRule rule = NearestRule::kPositionRms);
 

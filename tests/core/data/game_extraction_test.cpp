@@ -1,0 +1,157 @@
+// The extraction rule on hand-made tracks: a clear left turn with an oncoming car, a right
+// turn into crossing traffic, and pairs that must not be games.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "core/data/game_extraction.h"
+#include "core/data/track_geometry.h"
+
+namespace gdch {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// a track along a polyline at constant speed, sampled at 10 Hz from t_begin
+RecordedTrack Drive(int64_t id, const std::vector<Vec2>& polyline, double speed, double t_begin, double duration) {
+  RecordedTrack t;
+  t.id = id;
+  t.agent_class = "car";
+  std::vector<double> run = {0.0};
+  for (size_t k = 1; k < polyline.size(); ++k) run.push_back(run.back() + (polyline[k] - polyline[k - 1]).norm());
+  for (int f = 0; f <= static_cast<int>(std::lround(duration * 10)); ++f) {
+    const double s = std::min(run.back(), speed * f * 0.1);
+    size_t k = 1;
+    while (k + 1 < run.size() && run[k] < s) ++k;
+    const double w = (s - run[k - 1]) / (run[k] - run[k - 1]);
+    const Vec2 p = polyline[k - 1] + w * (polyline[k] - polyline[k - 1]);
+    const Vec2 d = polyline[k] - polyline[k - 1];
+    t.samples.push_back({t_begin + f * 0.1, p.x(), p.y(), std::atan2(d.y(), d.x()), speed, 0.0});
+  }
+  return t;
+}
+
+std::vector<Vec2> Line(Vec2 a, Vec2 b) {
+  std::vector<Vec2> pts;
+  const int n = static_cast<int>(std::ceil((b - a).norm()));
+  for (int k = 0; k <= n; ++k) pts.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  return pts;
+}
+
+// north from (1.75, -40) to y = -10, a left arc of radius 12 about (-10.25, -10), west to x = -50
+std::vector<Vec2> LeftTurnPath() {
+  std::vector<Vec2> pts = Line({1.75, -40}, {1.75, -10});
+  for (int k = 1; k <= 45; ++k) {
+    const double a = kPi / 2 * k / 45;
+    pts.push_back(Vec2(-10.25 + 12 * std::cos(a), -10 + 12 * std::sin(a)));
+  }
+  for (const Vec2& p : Line({-10.25, 2}, {-50, 2})) pts.push_back(p);
+  return pts;
+}
+
+Recording WithTracks(std::vector<RecordedTrack> tracks) {
+  Recording rec;
+  rec.dataset = "test";
+  rec.id = "hand";
+  rec.frame_rate_hz = 10;
+  rec.tracks = std::move(tracks);
+  return rec;
+}
+
+TEST_CASE("track shapes: left, right and straight from the driven geometry") {
+  CHECK(ClassifyTrack(Drive(1, LeftTurnPath(), 6, 0, 20)).turn == TurnKind::kLeft);
+  const TrackShape left = ClassifyTrack(Drive(1, LeftTurnPath(), 6, 0, 20));
+  CHECK(left.heading_change_rad == doctest::Approx(kPi / 2).epsilon(0.02));
+  CHECK(ClassifyTrack(Drive(2, Line({-1.75, 40}, {-1.75, -50}), 8, 0, 12)).turn == TurnKind::kStraight);
+  // a right turn: the left-turn path mirrored in x
+  std::vector<Vec2> right = LeftTurnPath();
+  for (Vec2& p : right) p.x() = -p.x();
+  CHECK(ClassifyTrack(Drive(3, right, 6, 0, 20)).turn == TurnKind::kRight);
+  // too short to tell
+  CHECK(ClassifyTrack(Drive(4, Line({0, 0}, {0, 10}), 5, 0, 2)).turn == TurnKind::kOther);
+}
+
+TEST_CASE("a clear left turn with an oncoming car is one LT game, starting when both are within approach_m") {
+  const Recording rec = WithTracks({Drive(11, LeftTurnPath(), 6, 0, 14), Drive(12, Line({-1.75, 40}, {-1.75, -60}), 8, 0, 12)});
+  ExtractionOptions options;
+  const ExtractionReport report = ExtractGames(rec, options);
+  REQUIRE(report.games.size() == 1);
+  const ExtractedGame& g = report.games[0];
+  CHECK(g.kind == GameKind::kLeftTurn);
+  CHECK(g.turner_track == 11);
+  CHECK(g.other_track == 12);
+  // the turner crosses x = -1.75 on the arc where cos(a) = (-1.75 + 10.25) / 12, so the
+  // conflict is at y_c = -10 + 12 sin(a) = -1.53 m; the oncoming car (y = 40 - 8 t) is 40 m
+  // before it from t = -y_c / 8 = 0.19 s: the first frame is 0.2 s; the
+  // turner is then well within 40 m (39.4 m at t = 0)
+  const double a = std::acos(8.5 / 12.0), y_c = -10 + 12 * std::sin(a);
+  CHECK(y_c == doctest::Approx(-1.53).epsilon(0.01));
+  CHECK(g.t0_s == doctest::Approx(0.2));
+  const Scenario& s = g.scenario;
+  REQUIRE(s.vehicles.size() == 2);
+  CHECK(s.road.FindPath(s.vehicles[0].path)->kind == PathKind::kLeftTurn);
+  CHECK(s.game.dt_p_s == 2.0);
+  CHECK(s.game.dt_h_s == 6.0);
+  // initial states: speeds as observed; the oncoming car is 8 * 0.2 m down its path
+  CHECK(s.vehicles[0].speed_mps == doctest::Approx(6.0));
+  CHECK(s.vehicles[1].speed_mps == doctest::Approx(8.0));
+  // wait trajectories stop stop_clearance before the conflict point
+  const PathDef* other_path = s.road.FindPath(s.vehicles[1].path);
+  REQUIRE(other_path->stop_s_m);
+  CHECK(*other_path->stop_s_m == doctest::Approx(40.0 - y_c - options.stop_clearance_m).epsilon(0.01));
+  // both drove on at constant speed: proceed at every level
+  REQUIRE(s.observed);
+  REQUIRE(s.observed->maneuvers.size() == 2);
+  for (const ObservedManeuvers& m : s.observed->maneuvers) {
+    CHECK(m.levels.size() == 3);
+    for (Maneuver x : m.levels) CHECK(x == Maneuver::kProceed);
+  }
+  // observed tracks from t0, in game time
+  CHECK(s.observed->tracks[0].samples.front().t_s == doctest::Approx(0.0));
+}
+
+TEST_CASE("a right turn in front of crossing traffic is one RT game") {
+  std::vector<Vec2> right = LeftTurnPath();
+  for (Vec2& p : right) p.x() = -p.x();  // north, then a right arc, then east along y = 2
+  // the crossing vehicle drives east along y = 2 from x = -40
+  const Recording rec = WithTracks({Drive(21, right, 5, 0, 16), Drive(22, Line({-40, 2}, {60, 2}), 9, 0, 11)});
+  const ExtractionReport report = ExtractGames(rec, ExtractionOptions{});
+  REQUIRE(report.games.size() == 1);
+  CHECK(report.games[0].kind == GameKind::kRightTurn);
+  CHECK(report.games[0].turner_track == 21);
+}
+
+TEST_CASE("pairs that are not games") {
+  const Recording straight = WithTracks({Drive(1, Line({1.75, -40}, {1.75, 60}), 8, 0, 12),
+                                         Drive(2, Line({-1.75, 40}, {-1.75, -60}), 8, 0, 12)});
+  CHECK(ExtractGames(straight, ExtractionOptions{}).games.empty());
+  // a left-turner with a car behind it, same direction: not oncoming
+  const Recording following = WithTracks({Drive(3, LeftTurnPath(), 6, 0, 14), Drive(4, Line({1.75, -60}, {1.75, 60}), 8, 0, 14)});
+  CHECK(ExtractGames(following, ExtractionOptions{}).games.empty());
+  // the oncoming car comes a minute later: never present together
+  const Recording later = WithTracks({Drive(5, LeftTurnPath(), 6, 0, 14), Drive(6, Line({-1.75, 40}, {-1.75, -60}), 8, 60, 12)});
+  CHECK(ExtractGames(later, ExtractionOptions{}).games.empty());
+  // the oncoming car is through the conflict before the turner comes within approach_m
+  ExtractionOptions tight;
+  tight.approach_m = 15;
+  const Recording passed = WithTracks({Drive(7, LeftTurnPath(), 6, 0, 14), Drive(8, Line({-1.75, 10}, {-1.75, -60}), 8, 0, 8)});
+  const ExtractionReport report = ExtractGames(passed, tight);
+  CHECK(report.games.empty());
+  REQUIRE(report.skipped.size() == 1);
+  CHECK(report.skipped[0].find("passed the conflict point") != std::string::npos);
+}
+
+TEST_CASE("FittedAcceleration is the slope of the local quadratic") {
+  RecordedTrack t;
+  for (int f = 0; f <= 40; ++f) {
+    const double u = f * 0.1;
+    t.samples.push_back({u, 0, 0, 0, 3 + 2 * u + 0.5 * u * u, 0});
+  }
+  CHECK(FittedAcceleration(t, 1.0, 0.5) == doctest::Approx(3.0));
+  // at the first sample the window is one-sided; the fit is still exact for a quadratic
+  CHECK(FittedAcceleration(t, 0.0, 0.5) == doctest::Approx(2.0));
+  CHECK(FittedAcceleration(t, 10.0, 0.5) == 0.0);  // no samples there
+}
+
+}  // namespace
+}  // namespace gdch
