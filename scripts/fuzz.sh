@@ -1,23 +1,41 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS
-# (default 60) on its seed corpus. A crash is saved under build-fuzz/crashes/; copy it into
-# tests/data/fuzz-regressions/ so the regular suite replays it.
-# Usage: scripts/fuzz.sh [SECONDS]   run for SECONDS (default 60)
-#        scripts/fuzz.sh --ci        the seed corpus plus 20000 mutations with a fixed seed
-#                                    (deterministic: what CI runs)
+# (default 60) on its seed corpus: the scenario loader and the inD, INTERACTION and NGSIM
+# readers. A crash is saved under build-fuzz/crashes/TARGET-*; copy it into
+# tests/data/fuzz-regressions/ (scenario) or tests/data/fuzz-regressions/FORMAT/ so the
+# regular suite replays it.
+# Usage: scripts/fuzz.sh [SECONDS]   run each target for SECONDS (default 60)
+#        scripts/fuzz.sh --ci        the seed corpus plus a fixed number of mutations with a
+#                                    fixed seed (deterministic: what CI runs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [[ "${1:-}" == "--ci" ]]; then
-  limit=(-runs=20000 -seed=1)
+  scenario_limit=(-runs=20000 -seed=1)
+  data_limit=(-runs=50000 -seed=1)
 else
-  limit=(-max_total_time="${1:-60}")
+  scenario_limit=(-max_total_time="${1:-60}")
+  data_limit=(-max_total_time="${1:-60}")
 fi
 scripts/deps.sh
 CXX=clang++ CC=clang cmake -S . -B build-fuzz -DGDCH_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target scenario_fuzz
+cmake --build build-fuzz -j"$(nproc)" --target scenario_fuzz ind_fuzz interaction_fuzz ngsim_fuzz
 mkdir -p build-fuzz/corpus/scenario build-fuzz/crashes
 cp -n tests/data/good/*.json tests/data/bad/*.json scenarios/*.json build-fuzz/corpus/scenario/ 2>/dev/null || true
-cp -n tests/data/fuzz-regressions/* build-fuzz/corpus/scenario/ 2>/dev/null || true
+cp -n tests/data/fuzz-regressions/*.json build-fuzz/corpus/scenario/ 2>/dev/null || true
 # -rss_limit_mb bounds memory; -timeout flags inputs that take over 10 s (a hang)
-build-fuzz/tests/fuzz/scenario_fuzz build-fuzz/corpus/scenario "${limit[@]}" -timeout=10 \
-  -rss_limit_mb=4096 -max_len=65536 -artifact_prefix=build-fuzz/crashes/ -print_final_stats=1
+common=(-timeout=10 -rss_limit_mb=4096 -print_final_stats=1)
+build-fuzz/tests/fuzz/scenario_fuzz build-fuzz/corpus/scenario "${scenario_limit[@]}" "${common[@]}" -max_len=65536 \
+  -artifact_prefix=build-fuzz/crashes/scenario-
+# dataset readers: seeds are the fixtures and a small synthetic recording of each format
+for format in ind interaction ngsim; do
+  corpus=build-fuzz/corpus/$format
+  mkdir -p "$corpus"
+  case $format in
+    ind) cp -n tests/data/datasets/ind/*_tracks.csv "$corpus/" ;;
+    interaction) cp -n tests/data/datasets/interaction/*.csv "$corpus/" ;;
+    ngsim) cp -n tests/data/datasets/ngsim/*.csv "$corpus/" ;;
+  esac
+  cp -n tests/data/fuzz-regressions/$format/* "$corpus/" 2>/dev/null || true
+  build-fuzz/tests/fuzz/${format}_fuzz "$corpus" "${data_limit[@]}" "${common[@]}" -max_len=16384 \
+    -artifact_prefix=build-fuzz/crashes/$format-
+done

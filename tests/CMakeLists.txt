@@ -56,7 +56,9 @@ add_test(NAME cli.verbs
 add_test(NAME cli.sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.bad_input_corpus PROPERTIES LABELS "cli")
-set_tests_properties(cli.verbs cli.sweep PROPERTIES LABELS "cli;long")
+add_test(NAME cli.data_verbs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_verbs_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.verbs cli.sweep cli.data_verbs PROPERTIES LABELS "cli;long")
 
 # [SECTION] benchmarks: CI only checks that they run (scripts/bench.sh measures)
 if(TARGET gdch_bench)

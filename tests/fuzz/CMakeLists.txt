@@ -2,3 +2,12 @@
 add_executable(scenario_fuzz scenario_fuzz.cpp)
 target_link_libraries(scenario_fuzz PRIVATE gdch_core)
 target_link_options(scenario_fuzz PRIVATE -fsanitize=fuzzer)
+
+set(formats ind interaction ngsim)
+foreach(index RANGE 2)
+  list(GET formats ${index} format)
+  add_executable(${format}_fuzz dataset_fuzz.cpp)
+  target_compile_definitions(${format}_fuzz PRIVATE GDCH_FUZZ_FORMAT=${index})
+  target_link_libraries(${format}_fuzz PRIVATE gdch_core)
+  target_link_options(${format}_fuzz PRIVATE -fsanitize=fuzzer)
+endforeach()
