@@ -3,7 +3,7 @@
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_library(IMGUI_LIBRARY imgui REQUIRED)
 find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
-set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends)
+set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends CACHE INTERNAL "")
 
 add_library(gdch_render STATIC
   scene.cpp

@@ -1,0 +1,215 @@
+#include "app/studio/app_state.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "core/base/input_error.h"
+#include "core/io/scenario_json.h"
+#include "core/scenario/scenario_check.h"
+#include "core/scenario/scenario_fields.h"
+
+namespace gdch::studio {
+
+AppState::AppState(Scenario scenario)
+    : scenario_(std::move(scenario)), world_(std::make_unique<World>(scenario_.road)), solve_job_(std::make_unique<SolveJob>()) {}
+
+void AppState::Replace(const Scenario& s) {
+  auto world = std::make_unique<World>(s.road);
+  scenario_ = s;
+  world_ = std::move(world);
+  if (selected >= static_cast<int>(scenario_.vehicles.size())) selected = -1;
+  cursor.level = 0;
+  cursor.node = 0;
+  if (cursor.types.size() != scenario_.vehicles.size()) cursor.types.clear();
+}
+
+void AppState::Open(const std::string& path) {
+  const Scenario s = LoadScenarioFile(path);
+  Reset(s);
+  file_path_ = path;
+}
+
+void AppState::Save(const std::string& path) {
+  const std::string target = path.empty() ? file_path_ : path;
+  if (target.empty()) throw std::runtime_error("no file name: use Save As");
+  SaveScenarioFile(scenario_, target);
+  file_path_ = target;
+  saved_revision_ = history_.revision();
+}
+
+void AppState::Reset(Scenario scenario) {
+  solve_job_->Cancel();
+  solve_job_->Wait();
+  solve_job_ = std::make_unique<SolveJob>();
+  history_ = UndoStack();
+  saved_revision_ = history_.revision();
+  file_path_.clear();
+  selected = -1;
+  cursor = GameCursor();
+  Replace(scenario);
+}
+
+std::string AppState::Apply(const std::string& label, const std::string& merge_key, const Scenario& edited) {
+  try {
+    CheckScenario(edited);
+    const World check(edited.road);
+    (void)check;
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  EditCommand c{label, merge_key, scenario_, edited};
+  Replace(edited);
+  history_.Push(std::move(c));
+  return "";
+}
+
+std::string AppState::SetNumber(const std::string& pointer, double value, const std::string& merge_key) {
+  Scenario s = scenario_;
+  std::string error;
+  if (!SetNumericField(s, pointer, value, &error)) return pointer + ": " + error;
+  char label[160];
+  std::snprintf(label, sizeof label, "set %s = %g", pointer.c_str(), value);
+  return Apply(label, merge_key.empty() ? "" : merge_key, s);
+}
+
+std::string AppState::SetModel(int vehicle, const std::string& model) {
+  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size())) return "no vehicle " + std::to_string(vehicle);
+  Scenario s = scenario_;
+  s.vehicles[static_cast<size_t>(vehicle)].model = model;
+  s.vehicles[static_cast<size_t>(vehicle)].options.clear();  // options belong to the old model
+  return Apply("model of " + s.vehicles[static_cast<size_t>(vehicle)].name + " = " + model, "", s);
+}
+
+std::string AppState::SetGamma(int vehicle, double gamma) {
+  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size())) return "no vehicle " + std::to_string(vehicle);
+  const std::vector<double>& grid = scenario_.game.type_grid;
+  double snapped = grid.front();
+  for (double g : grid)
+    if (std::fabs(g - gamma) < std::fabs(snapped - gamma)) snapped = g;
+  Scenario s = scenario_;
+  s.vehicles[static_cast<size_t>(vehicle)].gamma = snapped;
+  char label[96];
+  std::snprintf(label, sizeof label, "gamma of %s = %g", s.vehicles[static_cast<size_t>(vehicle)].name.c_str(), snapped);
+  return Apply(label, "gamma:" + std::to_string(vehicle), s);
+}
+
+std::string AppState::MoveVehicle(int vehicle, double s_m) {
+  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size())) return "no vehicle " + std::to_string(vehicle);
+  Scenario s = scenario_;
+  VehicleDef& v = s.vehicles[static_cast<size_t>(vehicle)];
+  const int p = world_->PathIndex(v.path);
+  v.s0_m = std::clamp(s_m, 0.0, world_->path(p).length());
+  return Apply("move " + v.name, "move:" + std::to_string(vehicle), s);
+}
+
+std::string AppState::AddVehicle(const std::string& path, double s_m) {
+  if (scenario_.vehicles.size() >= static_cast<size_t>(kMaxVehicles)) return "at most " + std::to_string(kMaxVehicles) + " vehicles";
+  const int p = world_->PathIndex(path);
+  if (p < 0) return "no path \"" + path + "\"";
+  Scenario s = scenario_;
+  VehicleDef v;
+  for (const VehicleDef& o : s.vehicles) v.id = std::max(v.id, o.id);
+  v.id += 1;
+  v.name = "V" + std::to_string(v.id);
+  v.path = path;
+  v.s0_m = std::clamp(s_m, 0.0, world_->path(p).length());
+  v.speed_mps = 8.0;
+  s.vehicles.push_back(v);
+  // the default lattice depends on the vehicle count (SPEC section 1)
+  s.game.trajectories = DefaultTrajectoryCounts(static_cast<int>(s.vehicles.size()));
+  const std::string error = Apply("add " + v.name + " on " + path, "", s);
+  if (error.empty()) selected = static_cast<int>(scenario_.vehicles.size()) - 1;
+  return error;
+}
+
+std::string AppState::DeleteVehicle(int vehicle) {
+  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size())) return "no vehicle " + std::to_string(vehicle);
+  Scenario s = scenario_;
+  const std::string name = s.vehicles[static_cast<size_t>(vehicle)].name;
+  s.vehicles.erase(s.vehicles.begin() + vehicle);
+  if (s.vehicles.empty()) return "a scenario needs a vehicle";
+  const std::string error = Apply("delete " + name, "", s);
+  if (error.empty()) selected = -1;
+  return error;
+}
+
+void AppState::Undo() {
+  if (const Scenario* s = history_.Undo()) Replace(*s);
+}
+
+void AppState::Redo() {
+  if (const Scenario* s = history_.Redo()) Replace(*s);
+}
+
+std::vector<double> AppState::CursorTypes() const {
+  if (cursor.types.size() == scenario_.vehicles.size()) return cursor.types;
+  std::vector<double> types;
+  for (const VehicleDef& v : scenario_.vehicles) types.push_back(v.gamma);
+  return types;
+}
+
+void AppState::StartSolve() {
+  cursor.level = 0;
+  cursor.node = 0;
+  solve_job_->Start(scenario_, cursor.model, CursorTypes());
+}
+
+const SolveOutput* AppState::Solved() const {
+  const SolveOutput* out = solve_job_->output();
+  if (!out) return nullptr;
+  // stale once the document changed
+  if (ScenarioToJson(out->scenario) != ScenarioToJson(scenario_)) return nullptr;
+  return out;
+}
+
+bool AppState::Step(int steps) {
+  const SolveOutput* out = Solved();
+  if (!out) return false;
+  const GameTree& tree = *out->tree;
+  while (steps != 0) {
+    if (steps > 0) {
+      if (cursor.level + 1 >= tree.levels()) return false;
+      // the first reached child of this node
+      const int here = out->Find(cursor.level, cursor.node);
+      if (here < 0) return false;
+      bool moved = false;
+      for (const ReachedNode& r : out->play.nodes) {
+        if (r.level != cursor.level + 1) continue;
+        std::vector<int> parent_members(static_cast<size_t>(tree.vehicle_count()));
+        // a child of the cursor node: its lattice nodes' parents lead from the cursor's
+        tree.NodeMembers(r.level, r.node, parent_members.data());
+        bool child = true;
+        std::vector<int> here_members(static_cast<size_t>(tree.vehicle_count()));
+        tree.NodeMembers(cursor.level, cursor.node, here_members.data());
+        for (int i = 0; i < tree.vehicle_count() && child; ++i) {
+          const LatticeNode& n = tree.lattice(i).nodes()[static_cast<size_t>(parent_members[static_cast<size_t>(i)])];
+          child = tree.lattice(i).node_of(n.parent_trajectory) == here_members[static_cast<size_t>(i)];
+        }
+        if (child) {
+          cursor.level = r.level;
+          cursor.node = r.node;
+          moved = true;
+          break;
+        }
+      }
+      if (!moved) return false;
+      --steps;
+    } else {
+      if (cursor.level == 0) return false;
+      std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
+      tree.NodeMembers(cursor.level, cursor.node, members.data());
+      for (int i = 0; i < tree.vehicle_count(); ++i) {
+        const LatticeNode& n = tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
+        members[static_cast<size_t>(i)] = tree.lattice(i).node_of(n.parent_trajectory);
+      }
+      cursor.level -= 1;
+      cursor.node = tree.NodeOf(cursor.level, members.data());
+      ++steps;
+    }
+  }
+  return true;
+}
+
+}  // namespace gdch::studio

@@ -1,0 +1,88 @@
+// Everything the studio edits and shows, in one object; no ImGui, GLFW or GL here, so the
+// whole editing model is testable without a window.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/studio/solve_job.h"
+#include "app/studio/undo_stack.h"
+#include "core/scenario/scenario.h"
+#include "core/scenario/world.h"
+
+namespace gdch::studio {
+
+/// What the game panels show: the node, the model and the types.
+struct GameCursor {
+  int level = 0;
+  int64_t node = 0;
+  /// "" plays each vehicle's own model (the scenario's assignment); else every vehicle
+  /// plays this model.
+  std::string model;
+  /// Types by vehicle index; empty: the vehicles' own gammas.
+  std::vector<double> types;
+};
+
+class AppState {
+ public:
+  /// Starts with `scenario` as an unsaved, unnamed document.
+  explicit AppState(Scenario scenario);
+
+  // [SECTION] document
+  const Scenario& scenario() const { return scenario_; }
+  const World& world() const { return *world_; }
+  const std::string& file_path() const { return file_path_; }
+  /// True when the scenario differs from what was last saved or opened.
+  bool dirty() const { return history_.revision() != saved_revision_; }
+  /// Loads a scenario file (InputError/runtime_error on failure, the document unchanged).
+  void Open(const std::string& path);
+  /// Saves atomically to `path` (or the current path); on failure throws and stays dirty.
+  void Save(const std::string& path = "");
+  /// Replaces the document with a new unsaved one (a template).
+  void Reset(Scenario scenario);
+
+  // [SECTION] edits: each validates the result (CheckScenario and a World build) and
+  // returns an error message without changing anything when it is invalid
+  std::string Apply(const std::string& label, const std::string& merge_key, const Scenario& edited);
+  /// Sets a numeric field by JSON pointer ("/vehicles/0/speed_mps").
+  std::string SetNumber(const std::string& pointer, double value, const std::string& merge_key = "");
+  std::string SetModel(int vehicle, const std::string& model);
+  /// Sets gamma, snapped to the nearest type of the grid.
+  std::string SetGamma(int vehicle, double gamma);
+  /// Moves a vehicle along its path to arc position s [m] (drags merge per vehicle).
+  std::string MoveVehicle(int vehicle, double s_m);
+  std::string AddVehicle(const std::string& path, double s_m);
+  std::string DeleteVehicle(int vehicle);
+  void Undo();
+  void Redo();
+  /// Ends merging of consecutive edits (a drag ended).
+  void SealHistory() { history_.Seal(); }
+  const UndoStack& history() const { return history_; }
+
+  // [SECTION] selection and the game
+  int selected = -1;  // vehicle index or -1
+  GameCursor cursor;
+  SolveJob& solve_job() { return *solve_job_; }
+  /// Starts solving the current scenario with the cursor's model and types.
+  void StartSolve();
+  /// The finished solve, if its scenario is still the document's.
+  const SolveOutput* Solved() const;
+  /// Moves the cursor `steps` levels along the played branch (first reached child) or back
+  /// to the parent; false when it cannot move.
+  bool Step(int steps);
+  /// The types the cursor uses (its own or the vehicles' gammas).
+  std::vector<double> CursorTypes() const;
+
+ private:
+  void Replace(const Scenario& s);
+  Scenario scenario_;
+  std::unique_ptr<World> world_;
+  std::string file_path_;
+  UndoStack history_;
+  long saved_revision_ = 0;
+  std::unique_ptr<SolveJob> solve_job_;
+};
+
+}  // namespace gdch::studio

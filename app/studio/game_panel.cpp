@@ -1,0 +1,112 @@
+// Game controls: solve in the background, step through levels, the shown model and types,
+// the timeline, and each vehicle's chosen set at the cursor.
+#include <imgui.h>
+
+#include <cstdio>
+
+#include "app/studio/studio_ui.h"
+
+namespace gdch::studio {
+
+void DrawGamePanel(Studio& studio) {
+  AppState& state = studio.state;
+  if (!ImGui::Begin("Game")) {
+    ImGui::End();
+    return;
+  }
+  const Scenario& s = state.scenario();
+  // the model every vehicle plays ("scenario": each its own)
+  const char* shown = state.cursor.model.empty() ? "scenario (each vehicle its own)" : state.cursor.model.c_str();
+  if (ImGui::BeginCombo("model", shown)) {
+    if (ImGui::Selectable("scenario (each vehicle its own)", state.cursor.model.empty())) state.cursor.model.clear();
+    for (const std::string& m : KnownModelNames())
+      if (ImGui::Selectable(m.c_str(), m == state.cursor.model)) state.cursor.model = m;
+    ImGui::EndCombo();
+  }
+  // the type combination
+  std::vector<double> types = state.CursorTypes();
+  bool changed = false;
+  for (size_t k = 0; k < types.size(); ++k) {
+    float t = static_cast<float>(types[k]);
+    const std::string label = "type of " + s.vehicles[k].name;
+    if (ImGui::SliderFloat(label.c_str(), &t, -1.0f, 1.0f, "%.2f")) {
+      double snapped = s.game.type_grid.front();
+      for (double g : s.game.type_grid)
+        if (std::fabs(g - t) < std::fabs(snapped - t)) snapped = g;
+      types[k] = snapped;
+      changed = true;
+    }
+  }
+  if (changed) state.cursor.types = types;
+  // solve, with progress and cancel; the window stays live meanwhile
+  SolveJob& job = state.solve_job();
+  if (job.running()) {
+    ImGui::Text("%s...", job.phase().c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) job.Cancel();
+  } else {
+    if (ImGui::Button("Solve (F5)")) state.StartSolve();
+    if (!job.error().empty()) ImGui::TextColored(ImVec4(0.9f, 0.2f, 0.2f, 1), "%s", job.error().c_str());
+  }
+  const SolveOutput* out = state.Solved();
+  if (!out) {
+    ImGui::TextDisabled(job.output() ? "the scenario changed since the last solve: solve again" : "not solved yet");
+    ImGui::End();
+    return;
+  }
+  const GameTree& tree = *out->tree;
+  ImGui::Text("tree %d levels, %lld leaf joint actions; solved in %.2f s", tree.levels(),
+              static_cast<long long>(tree.edge_count(tree.levels() - 1)), out->seconds);
+  // step back and forth along the played branch
+  ImGui::BeginDisabled(state.cursor.level == 0);
+  if (ImGui::ArrowButton("back", ImGuiDir_Left)) state.Step(-1);
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::Text("level %d of %d (t = %.1f s), node %lld", state.cursor.level, tree.levels() - 1, state.cursor.level * s.game.dt_p_s,
+              static_cast<long long>(state.cursor.node));
+  ImGui::SameLine();
+  ImGui::BeginDisabled(state.cursor.level + 1 >= tree.levels());
+  if (ImGui::ArrowButton("forward", ImGuiDir_Right)) state.Step(1);
+  ImGui::EndDisabled();
+  // the timeline: scrub over the levels, play steps through them
+  int level = state.cursor.level;
+  if (ImGui::SliderInt("timeline", &level, 0, tree.levels() - 1)) state.Step(level - state.cursor.level);
+  ImGui::SameLine();
+  if (ImGui::Button(studio.playing ? "Pause" : "Play")) {
+    studio.playing = !studio.playing;
+    studio.play_time_s = 0.0;
+  }
+  if (studio.playing) {
+    studio.play_time_s += ImGui::GetIO().DeltaTime;
+    if (studio.play_time_s >= 1.0) {
+      studio.play_time_s = 0.0;
+      if (!state.Step(1)) studio.playing = false;
+    }
+  }
+  // each vehicle's solution at the cursor, by maneuver
+  const int k = out->Find(state.cursor.level, state.cursor.node);
+  ImGui::Separator();
+  if (k < 0) {
+    ImGui::TextDisabled("this node is not on a played branch");
+  } else {
+    const ReachedNode& r = out->play.nodes[static_cast<size_t>(k)];
+    std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
+    tree.NodeMembers(r.level, r.node, members.data());
+    for (int i = 0; i < tree.vehicle_count(); ++i) {
+      const VehicleLattice& lat = tree.lattice(i);
+      const LatticeNode& n = lat.nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
+      ImGui::Text("%s (%s):", s.vehicles[static_cast<size_t>(i)].name.c_str(), out->assignment[static_cast<size_t>(i)].model.c_str());
+      for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t) {
+        const Trajectory& tr = lat.trajectories()[static_cast<size_t>(t)];
+        const bool chosen = r.solutions[static_cast<size_t>(i)].Contains(t);
+        ImGui::SameLine();
+        ImGui::TextColored(chosen ? ImVec4(0.1f, 0.6f, 0.1f, 1) : ImVec4(0.5f, 0.5f, 0.5f, 1), "%c%.0f%s",
+                           tr.maneuver == Maneuver::kWait ? 'W' : 'P', tr.target_speed_mps, chosen ? "*" : "");
+      }
+    }
+    ImGui::TextDisabled("* chosen; W wait, P proceed with target speed [m/s]");
+  }
+  ImGui::End();
+}
+
+}  // namespace gdch::studio

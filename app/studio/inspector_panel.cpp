@@ -1,0 +1,121 @@
+// The inspector: the selected vehicle's fields, model and type; every change is an edit.
+#include <imgui.h>
+
+#include <cstdio>
+
+#include "app/studio/studio_ui.h"
+
+namespace gdch::studio {
+
+namespace {
+
+// a numeric field bound to a JSON pointer; a drag merges into one edit per field
+void NumberField(Studio& studio, const char* label, const std::string& pointer, double value, double lo, double hi, const char* format) {
+  double v = value;
+  if (ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.05f, &lo, &hi, format)) {
+    const std::string e = studio.state.SetNumber(pointer, v, "field:" + pointer);
+    if (!e.empty()) studio.error = e;
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit()) studio.state.SealHistory();
+}
+
+}  // namespace
+
+void DrawInspectorPanel(Studio& studio) {
+  AppState& state = studio.state;
+  if (!ImGui::Begin("Inspector")) {
+    ImGui::End();
+    return;
+  }
+  const Scenario& s = state.scenario();
+  // vehicle list
+  for (size_t k = 0; k < s.vehicles.size(); ++k) {
+    char label[96];
+    std::snprintf(label, sizeof label, "%s (id %d, %s, gamma %.2f)", s.vehicles[k].name.c_str(), s.vehicles[k].id, s.vehicles[k].model.c_str(), s.vehicles[k].gamma);
+    if (ImGui::Selectable(label, state.selected == static_cast<int>(k))) state.selected = static_cast<int>(k);
+  }
+  if (ImGui::Button("Add vehicle...")) ImGui::OpenPopup("add");
+  if (ImGui::BeginPopup("add")) {
+    for (const PathDef& p : s.road.paths)
+      if (ImGui::MenuItem(p.id.c_str())) {
+        studio.adding_vehicle = true;
+        studio.add_path = p.id;
+      }
+    ImGui::EndPopup();
+  }
+  ImGui::SameLine();
+  ImGui::BeginDisabled(state.selected < 0);
+  if (ImGui::Button("Delete (Del)")) {
+    const std::string e = state.DeleteVehicle(state.selected);
+    if (!e.empty()) studio.error = e;
+  }
+  ImGui::EndDisabled();
+  ImGui::Separator();
+  if (state.selected < 0 || state.selected >= static_cast<int>(s.vehicles.size())) {
+    ImGui::TextDisabled("select a vehicle on the canvas or in the list");
+    ImGui::End();
+    return;
+  }
+  const int i = state.selected;
+  const VehicleDef& v = s.vehicles[static_cast<size_t>(i)];
+  const std::string base = "/vehicles/" + std::to_string(i);
+  ImGui::Text("%s on path %s", v.name.c_str(), v.path.c_str());
+  // name and path
+  char name[64];
+  std::snprintf(name, sizeof name, "%s", v.name.c_str());
+  if (ImGui::InputText("name", name, sizeof name, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    Scenario e = s;
+    e.vehicles[static_cast<size_t>(i)].name = name;
+    const std::string err = state.Apply("rename " + v.name, "", e);
+    if (!err.empty()) studio.error = err;
+  }
+  if (ImGui::BeginCombo("path", v.path.c_str())) {
+    for (const PathDef& p : s.road.paths)
+      if (ImGui::Selectable(p.id.c_str(), p.id == v.path)) {
+        Scenario e = s;
+        e.vehicles[static_cast<size_t>(i)].path = p.id;
+        e.vehicles[static_cast<size_t>(i)].s0_m = 0.0;
+        const std::string err = state.Apply(v.name + " onto path " + p.id, "", e);
+        if (!err.empty()) studio.error = err;
+      }
+    ImGui::EndCombo();
+  }
+  const double path_len = state.world().path(state.world().PathIndex(v.path)).length();
+  NumberField(studio, "s0 [m]", base + "/s0_m", v.s0_m, 0.0, path_len, "%.2f");
+  NumberField(studio, "speed [m/s]", base + "/speed_mps", v.speed_mps, 0.0, s.game.limits.max_speed_mps, "%.2f");
+  NumberField(studio, "accel [m/s2]", base + "/accel_mps2", v.accel_mps2, -s.game.limits.max_accel_mps2, s.game.limits.max_accel_mps2, "%.2f");
+  NumberField(studio, "length [m]", base + "/length_m", v.length_m, 1.0, 25.0, "%.2f");
+  NumberField(studio, "width [m]", base + "/width_m", v.width_m, 0.5, 4.0, "%.2f");
+  // behaviour model
+  if (ImGui::BeginCombo("model", v.model.c_str())) {
+    for (const std::string& m : KnownModelNames())
+      if (ImGui::Selectable(m.c_str(), m == v.model)) {
+        const std::string err = state.SetModel(i, m);
+        if (!err.empty()) studio.error = err;
+      }
+    ImGui::EndCombo();
+  }
+  // the type snaps to the grid
+  float gamma = static_cast<float>(v.gamma);
+  if (ImGui::SliderFloat("gamma (type)", &gamma, -1.0f, 1.0f, "%.2f")) {
+    const std::string err = state.SetGamma(i, gamma);
+    if (!err.empty()) studio.error = err;
+  }
+  if (ImGui::IsItemDeactivatedAfterEdit()) state.SealHistory();
+  ImGui::TextDisabled("type grid:");
+  for (size_t k = 0; k < s.game.type_grid.size(); ++k) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("%.2f", s.game.type_grid[k]);
+  }
+  if (!v.options.empty()) {
+    ImGui::Text("options:");
+    for (const auto& [key, value] : v.options) {
+      if (const double* d = std::get_if<double>(&value)) ImGui::BulletText("%s = %g", key.c_str(), *d);
+      else if (const bool* b = std::get_if<bool>(&value)) ImGui::BulletText("%s = %s", key.c_str(), *b ? "true" : "false");
+      else ImGui::BulletText("%s = %s", key.c_str(), std::get<std::string>(value).c_str());
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace gdch::studio

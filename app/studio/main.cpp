@@ -1,0 +1,255 @@
+// gdch-studio: the window layer (GLFW, the ImGui GLFW and OpenGL 3 backends), command-line
+// options, script replay, screenshots, autosave and settings. Everything else is Studio.
+//   gdch-studio [FILE] [--screenshot OUT.png] [--frames N] [--script FILE]
+#define GLFW_INCLUDE_NONE
+#define GL_GLEXT_PROTOTYPES
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "app/studio/studio_script.h"
+#include "app/studio/studio_ui.h"
+#include "core/base/input_error.h"
+#include "core/io/atomic_file.h"
+#include "core/io/scenario_json.h"
+#include "core/scenario/scenario_templates.h"
+#include "render/offscreen_renderer.h"
+
+namespace fs = std::filesystem;
+using namespace gdch;
+using namespace gdch::studio;
+
+namespace {
+
+struct Options {
+  std::string file, screenshot, script;
+  int frames = -1;  // run this many frames, then quit (with --screenshot: shot of the last)
+};
+
+int Usage(const char* message) {
+  if (message) std::fprintf(stderr, "gdch-studio: %s\n", message);
+  std::fprintf(message ? stderr : stdout,
+               "usage: gdch-studio [FILE] [--screenshot OUT.png] [--frames N] [--script FILE]\n"
+               "  FILE              a scenario to open (default: the lt template)\n"
+               "  --screenshot OUT  write a PNG of the window after the last frame and quit\n"
+               "  --frames N        run N frames, then quit\n"
+               "  --script FILE     replay UI actions (docs/studio.md) one per frame, then quit\n");
+  return message ? 2 : 0;
+}
+
+// where settings, recent files and the recovery file live
+fs::path ConfigDir() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  const char* home = std::getenv("HOME");
+  fs::path dir = xdg && *xdg ? fs::path(xdg) / "gdch" : fs::path(home ? home : "/tmp") / ".config" / "gdch";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  return dir;
+}
+
+void SaveRecent(const fs::path& file, const std::vector<std::string>& recent) {
+  std::string text;
+  for (const std::string& r : recent) text += r + "\n";
+  try {
+    WriteFileAtomic(file.string(), text);
+  } catch (const std::exception&) {
+  }
+}
+
+std::vector<std::string> LoadRecent(const fs::path& file) {
+  std::vector<std::string> out;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) out.push_back(line);
+  return out;
+}
+
+// a PNG of the default framebuffer
+void Screenshot(const std::string& path, int width, int height) {
+  render::Image image;
+  image.width = width;
+  image.height = height;
+  image.rgba.resize(static_cast<size_t>(width) * height * 4);
+  std::vector<unsigned char> rows(image.rgba.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+  // GL rows run bottom-up
+  for (int y = 0; y < height; ++y)
+    std::copy_n(rows.begin() + static_cast<long>(y) * width * 4, width * 4,
+                image.rgba.begin() + static_cast<long>(height - 1 - y) * width * 4);
+  WriteFileAtomic(path, render::EncodePng(image));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](const char* name) -> std::string {
+      if (i + 1 >= argc) throw std::runtime_error(std::string(name) + " needs a value");
+      return argv[++i];
+    };
+    try {
+      if (a == "--help" || a == "-h") return Usage(nullptr);
+      if (a == "--screenshot") o.screenshot = value("--screenshot");
+      else if (a == "--script") o.script = value("--script");
+      else if (a == "--frames") {
+        const std::string v = value("--frames");
+        char* end = nullptr;
+        o.frames = static_cast<int>(std::strtol(v.c_str(), &end, 10));
+        if (*end || o.frames < 1) return Usage("--frames: expected a whole number >= 1");
+      } else if (a.rfind("--", 0) == 0) return Usage(("unknown option " + a).c_str());
+      else if (o.file.empty()) o.file = a;
+      else return Usage(("unexpected argument " + a).c_str());
+    } catch (const std::exception& e) {
+      return Usage(e.what());
+    }
+  }
+  // the document and the script, before any window: bad input exits 2 with no window
+  Scenario scenario;
+  std::vector<ScriptAction> script;
+  try {
+    scenario = o.file.empty() ? BuildScenarioFromTemplate("lt", {}) : LoadScenarioFile(o.file);
+    if (!o.script.empty()) script = ParseScript(ReadFile(o.script), o.script);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "gdch-studio: %s%s\n", o.file.empty() || !o.script.empty() ? "" : (o.file + ": ").c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gdch-studio: %s\n", e.what());
+    return 2;
+  }
+  const bool automated = !o.script.empty() || o.frames > 0 || !o.screenshot.empty();
+
+  // the window
+  if (!glfwInit()) {
+    std::fprintf(stderr, "gdch-studio: cannot initialise GLFW (no display? run under xvfb-run)\n");
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  GLFWwindow* window = glfwCreateWindow(1400, 900, "gdch studio", nullptr, nullptr);
+  if (!window) {
+    std::fprintf(stderr, "gdch-studio: cannot create an OpenGL 3.3 window\n");
+    glfwTerminate();
+    return 1;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(automated ? 0 : 1);
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  const fs::path config = ConfigDir();
+  const std::string ini = (config / "studio.ini").string();
+  ImGui::GetIO().IniFilename = automated ? nullptr : ini.c_str();  // scripted runs leave settings alone
+  ImGui::StyleColorsLight();
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+
+  Studio studio(scenario);
+  if (!o.file.empty()) {
+    studio.state.Open(o.file);
+    studio.AddRecent(o.file);
+  }
+  const fs::path recovery = config / "recovery.json";
+  if (!automated) {
+    studio.recent = LoadRecent(config / "recent.txt");
+    if (!o.file.empty()) studio.AddRecent(o.file);
+    std::error_code ec;
+    if (fs::exists(recovery, ec)) studio.recovery_offer = recovery.string();
+  }
+  int exit_code = 0;
+  size_t next_action = 0;
+  int frame = 0;
+  auto last_autosave = std::chrono::steady_clock::now();
+  long autosaved_revision = -1;
+  std::string shown_title;
+  while (!glfwWindowShouldClose(window)) {
+    glfwPollEvents();
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    // one script action per frame, so every action is drawn
+    if (next_action < script.size()) {
+      const ScriptAction& a = script[next_action++];
+      if (a.verb == "screenshot") studio.requests.screenshot_path = a.args[0];
+      else if (a.verb == "quit") studio.requests.quit = true;
+      else if (a.verb == "frames") o.frames = frame + std::atoi(a.args[0].c_str());
+      else {
+        const std::string e = RunScriptAction(studio.state, a);
+        if (!e.empty()) {
+          std::fprintf(stderr, "gdch-studio: %s: line %d: %s: %s\n", o.script.c_str(), a.line, a.verb.c_str(), e.c_str());
+          exit_code = 1;
+          studio.requests.quit = true;
+        }
+      }
+    }
+    studio.Frame();
+    ImGui::Render();
+    // the window title names the document and marks unsaved changes
+    const std::string title = "gdch studio - " + (studio.state.file_path().empty() ? std::string("(unsaved)") : studio.state.file_path()) +
+                              (studio.state.dirty() ? " *" : "");
+    if (title != shown_title) {
+      glfwSetWindowTitle(window, title.c_str());
+      shown_title = title;
+    }
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window, &w, &h);
+    glViewport(0, 0, w, h);
+    glClearColor(0.93f, 0.93f, 0.92f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ++frame;
+    const bool last = (o.frames > 0 && frame >= o.frames) || (!o.script.empty() && next_action >= script.size() && o.frames <= frame);
+    if (!studio.requests.screenshot_path.empty() || (last && !o.screenshot.empty())) {
+      const std::string path = studio.requests.screenshot_path.empty() ? o.screenshot : studio.requests.screenshot_path;
+      try {
+        Screenshot(path, w, h);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "gdch-studio: screenshot %s: %s\n", path.c_str(), e.what());
+        exit_code = 1;
+      }
+      studio.requests.screenshot_path.clear();
+    }
+    glfwSwapBuffers(window);
+    // autosave every 30 s while there are unsaved changes
+    if (!automated && studio.state.dirty() && studio.state.history().revision() != autosaved_revision &&
+        std::chrono::steady_clock::now() - last_autosave > std::chrono::seconds(30)) {
+      try {
+        SaveScenarioFile(studio.state.scenario(), recovery.string());
+        autosaved_revision = studio.state.history().revision();
+      } catch (const std::exception&) {
+      }
+      last_autosave = std::chrono::steady_clock::now();
+    }
+    if (glfwWindowShouldClose(window) && !automated && studio.state.dirty()) {
+      glfwSetWindowShouldClose(window, GLFW_FALSE);  // ask first
+      studio.confirm_quit = true;
+    }
+    if (studio.requests.quit || last) break;
+  }
+  // a clean end: settings kept, the recovery file removed
+  if (!automated) {
+    SaveRecent(config / "recent.txt", studio.recent);
+    std::error_code ec;
+    fs::remove(recovery, ec);
+  }
+  studio.state.solve_job().Cancel();
+  studio.state.solve_job().Wait();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return exit_code;
+}

@@ -1,0 +1,83 @@
+#include "app/studio/solve_job.h"
+
+#include <chrono>
+
+namespace gdch::studio {
+
+int SolveOutput::Find(int level, int64_t node) const {
+  for (size_t k = 0; k < play.nodes.size(); ++k)
+    if (play.nodes[k].level == level && play.nodes[k].node == node) return static_cast<int>(k);
+  return -1;
+}
+
+SolveJob::~SolveJob() {
+  Cancel();
+  Wait();
+}
+
+void SolveJob::Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types) {
+  Cancel();
+  Wait();
+  cancel_ = false;
+  running_ = true;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    error_.clear();
+    phase_ = "building tree";
+  }
+  worker_ = std::thread(&SolveJob::Run, this, scenario, model, types);
+}
+
+void SolveJob::Cancel() { cancel_ = true; }
+
+void SolveJob::Wait() {
+  if (worker_.joinable()) worker_.join();
+  Poll();
+}
+
+std::string SolveJob::phase() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return phase_;
+}
+
+std::string SolveJob::error() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return error_;
+}
+
+void SolveJob::Poll() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (pending_) output_ = std::move(pending_);
+}
+
+void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> types) {
+  const auto start = std::chrono::steady_clock::now();
+  auto out = std::make_unique<SolveOutput>();
+  try {
+    // the tree: pair tables over every trajectory pair (the longest phase)
+    out->scenario = scenario;
+    out->tree = std::make_unique<GameTree>(out->scenario);
+    if (cancel_) throw std::runtime_error("cancelled");
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      phase_ = "solving";
+    }
+    // every vehicle's solution along the played branches
+    out->session = std::make_unique<SolveSession>(*out->tree);
+    out->assignment = model.empty() ? ScenarioAssignment(out->scenario) : HomogeneousAssignment(out->scenario, model);
+    out->types = types;
+    out->play = SolvePlay(*out->session, out->assignment, out->types, 2000);
+    if (cancel_) throw std::runtime_error("cancelled");
+    out->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = std::move(out);
+    phase_.clear();
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    error_ = e.what();
+    phase_.clear();
+  }
+  running_ = false;
+}
+
+}  // namespace gdch::studio

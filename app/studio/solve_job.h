@@ -1,0 +1,61 @@
+// Solving in the background: the tree and every vehicle's solution at the reached nodes,
+// computed on a worker thread so the window never freezes.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/model/solve_play.h"
+#include "core/tree/game_tree.h"
+
+namespace gdch::studio {
+
+/// A finished solve.
+struct SolveOutput {
+  /// The scenario as solved (the document may have changed since).
+  Scenario scenario;
+  std::unique_ptr<GameTree> tree;
+  std::unique_ptr<SolveSession> session;
+  std::vector<VehicleModel> assignment;
+  std::vector<double> types;
+  PlayResult play;
+  double seconds = 0.0;
+  /// The reached node (level, node) -> index in play.nodes, -1 when not reached.
+  int Find(int level, int64_t node) const;
+};
+
+class SolveJob {
+ public:
+  SolveJob() = default;
+  ~SolveJob();
+  /// Starts a solve (cancelling one under way). `model` empty: the scenario's own models.
+  void Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types);
+  /// Asks the worker to stop; it stops between phases.
+  void Cancel();
+  /// Blocks until the worker is idle.
+  void Wait();
+  bool running() const { return running_.load(); }
+  /// "building tree", "solving", "" when idle.
+  std::string phase() const;
+  /// The last error ("" when none).
+  std::string error() const;
+  /// The latest finished output (nullptr before the first).
+  const SolveOutput* output() const { return output_.get(); }
+  /// Takes a finished output from the worker into output(); call once per frame.
+  void Poll();
+
+ private:
+  void Run(Scenario scenario, std::string model, std::vector<double> types);
+  std::thread worker_;
+  std::atomic<bool> running_{false};
+  std::atomic<bool> cancel_{false};
+  mutable std::mutex mutex_;
+  std::string phase_, error_;
+  std::unique_ptr<SolveOutput> pending_, output_;
+};
+
+}  // namespace gdch::studio
