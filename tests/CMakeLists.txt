@@ -48,6 +48,15 @@ target_compile_definitions(gdch_render_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_
 # name it) until exit: leak detection is off for the GL tests, every other sanitizer check stays
 doctest_discover_tests(gdch_render_tests TEST_PREFIX "render: " PROPERTIES LABELS "render" ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
+# [SECTION] studio: the editing model without a window, and end to end under Xvfb
+add_executable(gdch_studio_tests core/test_main.cpp studio/app_state_test.cpp)
+target_link_libraries(gdch_studio_tests PRIVATE gdch_studio_core doctest::doctest)
+target_compile_definitions(gdch_studio_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+doctest_discover_tests(gdch_studio_tests TEST_PREFIX "studio: " PROPERTIES LABELS "studio")
+add_test(NAME studio.end_to_end
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studio/end_to_end_test.sh $<TARGET_FILE:gdch-studio> ${PROJECT_SOURCE_DIR})
+set_tests_properties(studio.end_to_end PROPERTIES LABELS "studio;long")
+
 # [SECTION] command line
 add_test(NAME cli.bad_input_corpus
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_corpus.sh $<TARGET_FILE:gdch> ${CMAKE_CURRENT_SOURCE_DIR}/data/bad)

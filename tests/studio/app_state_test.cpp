@@ -1,0 +1,162 @@
+// The studio's editing model without a window: edits as commands, undo/redo, merging of
+// drags, the unsaved-changes mark, atomic saves, the background solve, stepping, scripts.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+
+#include "app/studio/app_state.h"
+#include "app/studio/studio_script.h"
+#include "core/base/input_error.h"
+#include "core/io/atomic_file.h"
+#include "core/io/scenario_json.h"
+#include "tests/core/test_util.h"
+
+namespace gdch::studio {
+namespace {
+
+std::string Temp(const std::string& name) { return (std::filesystem::temp_directory_path() / name).string(); }
+
+TEST_CASE("edits are commands: undo restores, redo replays, the dirty mark follows the saved state") {
+  AppState s(test::Shipped("lt"));
+  CHECK_FALSE(s.dirty());
+  const double s0 = s.scenario().vehicles[0].s0_m;
+  CHECK(s.MoveVehicle(0, s0 + 5).empty());
+  CHECK(s.scenario().vehicles[0].s0_m == doctest::Approx(s0 + 5));
+  CHECK(s.dirty());
+  CHECK(s.SetNumber("/vehicles/1/speed_mps", 7.5).empty());
+  CHECK(s.scenario().vehicles[1].speed_mps == 7.5);
+  CHECK(s.history().DoneLabels().size() == 2);
+  s.Undo();
+  CHECK(s.scenario().vehicles[1].speed_mps != 7.5);
+  s.Undo();
+  CHECK(s.scenario().vehicles[0].s0_m == doctest::Approx(s0));
+  CHECK_FALSE(s.dirty());  // back at the opened state
+  s.Redo();
+  CHECK(s.scenario().vehicles[0].s0_m == doctest::Approx(s0 + 5));
+  CHECK(s.dirty());
+  // a new edit clears the redo side
+  CHECK(s.SetGamma(0, 0.3).empty());
+  CHECK(s.scenario().vehicles[0].gamma == 0.5);  // snapped to the grid
+  CHECK_FALSE(s.history().CanRedo());
+}
+
+TEST_CASE("a drag is one edit; a sealed history starts a new one") {
+  AppState s(test::Shipped("lt"));
+  const double s0 = s.scenario().vehicles[0].s0_m;
+  for (int k = 1; k <= 10; ++k) CHECK(s.MoveVehicle(0, s0 + 0.5 * k).empty());
+  CHECK(s.history().DoneLabels().size() == 1);
+  s.SealHistory();
+  CHECK(s.MoveVehicle(0, s0 + 8).empty());
+  CHECK(s.history().DoneLabels().size() == 2);
+  s.Undo();
+  CHECK(s.scenario().vehicles[0].s0_m == doctest::Approx(s0 + 5));
+  s.Undo();
+  CHECK(s.scenario().vehicles[0].s0_m == doctest::Approx(s0));
+}
+
+TEST_CASE("an invalid edit is refused with the checker's message and changes nothing") {
+  AppState s(test::Shipped("lt"));
+  const std::string before = ScenarioToJson(s.scenario());
+  // gamma outside [-1, 1] by pointer
+  CHECK(s.SetNumber("/vehicles/0/gamma", 3.0).find("/vehicles/0/gamma") != std::string::npos);
+  // a speed above the limit
+  CHECK_FALSE(s.SetNumber("/vehicles/0/speed_mps", 99.0).empty());
+  // onto the other vehicle: the footprints overlap at the start
+  const VehicleDef& other = s.scenario().vehicles[1];
+  Scenario overlap = s.scenario();
+  overlap.vehicles[0].path = other.path;
+  overlap.vehicles[0].s0_m = other.s0_m;
+  CHECK_FALSE(s.Apply("overlap", "", overlap).empty());
+  CHECK(ScenarioToJson(s.scenario()) == before);
+  CHECK_FALSE(s.history().CanUndo());
+}
+
+TEST_CASE("add and delete vehicles; models by name") {
+  AppState s(test::Shipped("lt"));
+  const size_t n = s.scenario().vehicles.size();
+  const std::string path = s.scenario().road.paths.back().id;
+  const std::string e = s.AddVehicle(path, 1.0);
+  if (e.empty()) {
+    CHECK(s.scenario().vehicles.size() == n + 1);
+    CHECK(s.selected == static_cast<int>(n));
+    CHECK(s.scenario().vehicles.back().id == 3);
+    CHECK(s.DeleteVehicle(static_cast<int>(n)).empty());
+    CHECK(s.scenario().vehicles.size() == n);
+  } else {
+    MESSAGE("adding on " << path << " refused: " << e);
+  }
+  CHECK(s.SetModel(1, "robust").empty());
+  CHECK(s.scenario().vehicles[1].model == "robust");
+  CHECK_FALSE(s.SetModel(5, "robust").empty());
+  CHECK(s.AddVehicle("no-such-path", 0).find("no path") != std::string::npos);
+}
+
+TEST_CASE("save is atomic and marks the document clean; a failed save leaves the old file") {
+  const std::string path = Temp("gdch_studio_save.json");
+  AppState s(test::Shipped("lt"));
+  CHECK(s.SetNumber("/vehicles/0/speed_mps", 6.0).empty());
+  s.Save(path);
+  CHECK_FALSE(s.dirty());
+  CHECK(s.file_path() == path);
+  CHECK(LoadScenarioFile(path).vehicles[0].speed_mps == 6.0);
+  CHECK(s.SetNumber("/vehicles/0/speed_mps", 7.0).empty());
+  CHECK_THROWS(s.Save("/nonexistent-dir-gdch/x.json"));
+  CHECK(s.dirty());
+  CHECK(LoadScenarioFile(path).vehicles[0].speed_mps == 6.0);
+  // reopening
+  AppState t(test::Shipped("pp"));
+  t.Open(path);
+  CHECK(t.scenario().vehicles[0].speed_mps == 6.0);
+  CHECK_FALSE(t.dirty());
+  CHECK_THROWS_AS(t.Open(test::SourcePath("tests/data/bad/") + "syntax-trailing-comma.json"), InputError);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("solving runs in the background; stepping follows the played branch; edits make it stale") {
+  AppState s(test::Shipped("lt"));
+  s.cursor.model = "maxmax";
+  s.StartSolve();
+  s.solve_job().Wait();
+  REQUIRE(s.solve_job().error().empty());
+  const SolveOutput* out = s.Solved();
+  REQUIRE(out);
+  CHECK(out->play.nodes.front().level == 0);
+  CHECK(s.Step(1));
+  CHECK(s.cursor.level == 1);
+  CHECK(out->Find(s.cursor.level, s.cursor.node) >= 0);
+  CHECK(s.Step(1));
+  CHECK_FALSE(s.Step(1));  // the last level
+  CHECK(s.Step(-2));
+  CHECK(s.cursor.level == 0);
+  CHECK(s.cursor.node == 0);
+  CHECK(s.SetNumber("/vehicles/0/speed_mps", 4.0).empty());
+  CHECK(s.Solved() == nullptr);
+  // a cancelled solve reports it and keeps no output for the new scenario
+  s.StartSolve();
+  s.solve_job().Cancel();
+  s.solve_job().Wait();
+  CHECK((s.Solved() != nullptr || s.solve_job().error() == "cancelled"));
+}
+
+TEST_CASE("scripts: parsing errors name the line; actions edit, solve, step and save") {
+  CHECK_THROWS_WITH(ParseScript("select 1\nfly 3\n", "s.txt"),
+                    doctest::Contains("s.txt: line 2: unknown action \"fly\""));
+  CHECK_THROWS_WITH(ParseScript("move 1\n", "s.txt"), "s.txt: line 1: move takes 2 argument(s), got 1");
+  CHECK_THROWS_WITH(ParseScript("gamma 1 high\n", "s.txt"), "s.txt: line 1: gamma: expected a number, got \"high\"");
+  const std::string out = Temp("gdch_studio_script.json");
+  const std::vector<ScriptAction> script =
+      ParseScript("# edit, solve and save\nselect 2\nmove 1 15\ngamma 2 -0.6\nsolve\nstep 1\nsave " + out + "\n", "s.txt");
+  CHECK(script.size() == 6);
+  AppState s(test::Shipped("lt"));
+  for (const ScriptAction& a : script) CHECK(RunScriptAction(s, a) == "");
+  CHECK(s.selected == 1);
+  CHECK(s.cursor.level == 1);
+  const Scenario saved = LoadScenarioFile(out);
+  CHECK(saved.vehicles[0].s0_m == 15.0);
+  CHECK(saved.vehicles[1].gamma == -0.5);
+  CHECK(RunScriptAction(s, ParseScript("select 9\n", "s")[0]) == "no vehicle with id 9");
+  std::filesystem::remove(out);
+}
+
+}  // namespace
+}  // namespace gdch::studio

@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# The studio end to end under Xvfb: open a shipped scenario, replay a script that edits a
+# vehicle, solves, steps and saves, then check the saved file and the screenshot's pixels.
+set -u
+studio=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+check() {  # check DESCRIPTION CONDITION...
+  local what=$1
+  shift
+  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what"; fi
+}
+export XDG_CONFIG_HOME=$tmp/config  # never touch the user's settings
+
+cat >"$tmp/edit.script" <<SCRIPT
+# edit the left-turner, solve with its own models, step two levels and back, save
+select 1
+move 1 14.5
+gamma 1 0.4
+set /vehicles/1/speed_mps 9
+solve
+step 2
+step -1
+save $tmp/saved.json
+screenshot $tmp/shot.png
+quit
+SCRIPT
+xvfb-run -a -s "-screen 0 1400x900x24" "$studio" "$root/scenarios/lt.json" --script "$tmp/edit.script" 2>"$tmp/err.txt"
+rc=$?
+check "studio exits 0 (stderr: $(head -c 300 "$tmp/err.txt"))" test $rc -eq 0
+check "saved file written" test -s "$tmp/saved.json"
+check "screenshot written" test -s "$tmp/shot.png"
+# the saved file holds the edits, snapped to the type grid
+python3 - "$tmp/saved.json" <<'PY' || fail=$((fail + 1))
+import json, sys
+s = json.load(open(sys.argv[1]))
+v = {x["id"]: x for x in s["vehicles"]}
+assert v[1]["s0_m"] == 14.5, v[1]["s0_m"]
+assert v[1]["gamma"] == 0.5, v[1]["gamma"]
+assert v[2]["speed_mps"] == 9, v[2]["speed_mps"]
+PY
+# the screenshot: a 1400 x 900 PNG with the light UI, the road's grey, and each vehicle's
+# colour from render/palette (decoded here with zlib alone)
+python3 - "$tmp/shot.png" <<'PY' || fail=$((fail + 1))
+import struct, sys, zlib
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n"
+pos, idat, w, h = 8, b"", 0, 0
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    body = data[pos + 8:pos + 8 + n]
+    if kind == b"IHDR":
+        w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+        assert depth == 8 and ctype == 6, (depth, ctype)
+    elif kind == b"IDAT":
+        idat += body
+    pos += 12 + n
+assert (w, h) == (1400, 900), (w, h)
+raw = zlib.decompress(idat)
+stride, rows, prev = w * 4, [], bytearray(w * 4)
+for y in range(h):
+    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+    for i in range(stride):
+        a = line[i - 4] if i >= 4 else 0
+        b = prev[i]
+        c = prev[i - 4] if i >= 4 else 0
+        if f == 1: line[i] = (line[i] + a) & 255
+        elif f == 2: line[i] = (line[i] + b) & 255
+        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+        elif f == 4:
+            p = a + b - c
+            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+    rows.append(bytes(line))
+    prev = line
+colours = {}
+for y in range(0, h, 2):
+    r = rows[y]
+    for x in range(0, w, 2):
+        k = r[4 * x:4 * x + 3]
+        colours[k] = colours.get(k, 0) + 1
+assert len(colours) > 50, len(colours)
+# not a blank or black frame: the light theme dominates
+top = max(colours, key=colours.get)
+assert sum(top) > 600, top
+print("distinct colours:", len(colours))
+PY
+check "pixels checked" true
+
+# bad input: a broken script or scenario exits 2 before any window opens
+printf 'select 1\nfly away\n' >"$tmp/bad.script"
+"$studio" "$root/scenarios/lt.json" --script "$tmp/bad.script" 2>"$tmp/bad.txt"
+check "bad script exits 2" test $? -eq 2
+check "bad script message names the line" grep -q 'bad.script: line 2: unknown action "fly"' "$tmp/bad.txt"
+"$studio" "$root/tests/data/bad/speed-negative.json" 2>"$tmp/bad2.txt"
+check "bad scenario exits 2" test $? -eq 2
+check "bad scenario message names the field" grep -q "speed-negative.json: /vehicles/1/speed_mps: expected a number in \[0, 60\], got -3" "$tmp/bad2.txt"
+# a script action that fails exits 1 and says which line
+printf 'select 7\n' >"$tmp/fails.script"
+xvfb-run -a "$studio" "$root/scenarios/lt.json" --script "$tmp/fails.script" 2>"$tmp/fails.txt"
+check "failing action exits 1" test $? -eq 1
+check "failing action names the line" grep -q "fails.script: line 1: select: no vehicle with id 7" "$tmp/fails.txt"
+echo "studio end to end: $pass passed, $fail failed"
+[[ $fail -eq 0 ]]
