@@ -27,6 +27,7 @@ add_library(gdch_studio_core STATIC
   studio/solve_job.cpp
   studio/app_state.cpp
   studio/studio_script.cpp
+  studio/sweep_job.cpp
 )
 target_link_libraries(gdch_studio_core PUBLIC gdch_core)
 target_include_directories(gdch_studio_core PUBLIC ${PROJECT_SOURCE_DIR})
@@ -41,6 +42,9 @@ add_library(gdch_studio_ui STATIC
   studio/tree_panel.cpp
   studio/beliefs_panel.cpp
   studio/history_panel.cpp
+  studio/utilities_panel.cpp
+  studio/sweep_panel.cpp
+  studio/road_panel.cpp
 )
 # GLFW's header is read for key codes only (io.KeysDown is indexed by GLFW key in 1.86)
 target_link_libraries(gdch_studio_ui PUBLIC gdch_studio_core gdch_render)

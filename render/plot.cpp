@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 
+#include "render/palette.h"
 #include "render/primitives.h"
 
 namespace gdch::render {
@@ -108,6 +109,33 @@ Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int heigh
     scene.Add(MakeText(Vec2(lx + 14, ly - 22.0 * k + 7), legend[k].first, 13, "legendlabel:" + legend[k].first));
   }
   return scene;
+}
+
+std::vector<PlotPanel> SweepPanels(const std::vector<SummaryRow>& rows) {
+  std::vector<std::string> scenarios, models;
+  double sd_max = 0.05;
+  for (const SummaryRow& r : rows) {
+    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end()) scenarios.push_back(r.scenario);
+    if (std::find(models.begin(), models.end(), r.population) == models.end()) models.push_back(r.population);
+    sd_max = std::max(sd_max, r.sd_success);
+  }
+  std::vector<PlotPanel> panels;
+  for (const std::string& sc : scenarios) {
+    PlotPanel p;
+    p.title = sc;
+    p.x_label = "mean success";
+    p.y_label = "SD across types";
+    p.x_min = 0;
+    p.x_max = 1;
+    p.y_min = 0;
+    p.y_max = std::ceil(sd_max * 1.15 * 20) / 20;
+    for (size_t m = 0; m < models.size(); ++m)
+      for (const SummaryRow& r : rows)
+        if (r.scenario == sc && r.population == models[m])
+          p.series.push_back({models[m], VehicleColor(static_cast<int>(m)), {Vec2(r.mean_success, r.sd_success)}, false});
+    panels.push_back(p);
+  }
+  return panels;
 }
 
 }  // namespace gdch::render

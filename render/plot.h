@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/sweep.h"
 #include "render/scene.h"
 #include "render/view_transform.h"
 
@@ -25,6 +26,10 @@ struct PlotPanel {
 /// Panels side by side in a figure of width x height pixels, one legend for all series
 /// labels. Tags: "axes:PANEL", "tick:...", "point:PANEL:LABEL", "line:PANEL:LABEL", "legend:LABEL".
 Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width_px, int height_px);
+
+/// The paper's Fig. 4 from a sweep summary: one panel per scenario, each model's mean
+/// success (x) against its SD across type combinations (y), a colour per population.
+std::vector<PlotPanel> SweepPanels(const std::vector<SummaryRow>& rows);
 
 /// The view that draws a figure scene one unit to one pixel.
 ViewTransform FigureView(int width_px, int height_px);

@@ -79,29 +79,7 @@ int RenderSweep(const Arguments& args, const std::string& out, bool svg, int wid
   }
   const std::vector<SummaryRow> rows = ParseSummaryCsv(text, file);
   if (rows.empty()) throw InputError(file, "no rows to plot");
-  std::vector<std::string> scenarios, models;
-  double sd_max = 0.05;
-  for (const SummaryRow& r : rows) {
-    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end()) scenarios.push_back(r.scenario);
-    if (std::find(models.begin(), models.end(), r.population) == models.end()) models.push_back(r.population);
-    sd_max = std::max(sd_max, r.sd_success);
-  }
-  std::vector<render::PlotPanel> panels;
-  for (const std::string& sc : scenarios) {
-    render::PlotPanel p;
-    p.title = sc;
-    p.x_label = "mean success";
-    p.y_label = "SD across types";
-    p.x_min = 0;
-    p.x_max = 1;
-    p.y_min = 0;
-    p.y_max = std::ceil(sd_max * 1.15 * 20) / 20;
-    for (size_t m = 0; m < models.size(); ++m)
-      for (const SummaryRow& r : rows)
-        if (r.scenario == sc && r.population == models[m])
-          p.series.push_back({models[m], render::VehicleColor(static_cast<int>(m)), {Vec2(r.mean_success, r.sd_success)}, false});
-    panels.push_back(p);
-  }
+  const std::vector<render::PlotPanel> panels = render::SweepPanels(rows);
   WriteFigure(render::BuildPlotFigure(panels, width, height), render::FigureView(width, height), out, svg);
   std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
   return kExitOk;

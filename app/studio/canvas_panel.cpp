@@ -93,6 +93,12 @@ void DrawCanvasPanel(Studio& studio) {
   const render::ViewTransform screen = OnScreen(studio.view, origin, avail.y);
   render::ImGuiCanvas canvas(list);
   render::DrawScene(scene, screen, canvas);
+  if (studio.edit_road)
+    for (const Lane& lane : state.scenario().road.lanes)
+      for (const Vec2& p : lane.centreline) {
+        const Vec2 q = screen.ToPixel(p);
+        list->AddCircleFilled(ImVec2(static_cast<float>(q.x()), static_cast<float>(q.y())), 4.0f, IM_COL32(40, 90, 200, 255));
+      }
   if (state.selected >= 0) {
     const Vec2 c = screen.ToPixel(render::VehicleCentre(state.scenario(), state.world(), options, state.selected));
     list->AddCircle(ImVec2(static_cast<float>(c.x()), static_cast<float>(c.y())), 18.0f, IM_COL32(255, 170, 0, 255), 24, 2.5f);
@@ -112,7 +118,34 @@ void DrawCanvasPanel(Studio& studio) {
     studio.view.offset_px.x() -= moved.x();
     studio.view.offset_px.y() += moved.y();
   }
-  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+  if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && studio.edit_road) {
+    // the lane point under the cursor (within 7 px)
+    studio.dragged_lane = studio.dragged_point = -1;
+    double best = 7.0;
+    const auto& lanes = state.scenario().road.lanes;
+    for (size_t l = 0; l < lanes.size(); ++l)
+      for (size_t k = 0; k < lanes[l].centreline.size(); ++k) {
+        const double d = (screen.ToPixel(lanes[l].centreline[k]) - mouse).norm();
+        if (d < best) {
+          best = d;
+          studio.dragged_lane = static_cast<int>(l);
+          studio.dragged_point = static_cast<int>(k);
+        }
+      }
+  }
+  if (studio.dragged_lane >= 0 && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+    Scenario e = state.scenario();
+    Lane& lane = e.road.lanes[static_cast<size_t>(studio.dragged_lane)];
+    lane.centreline[static_cast<size_t>(studio.dragged_point)] = mouse_world;
+    const std::string label = "move point of " + lane.id;
+    const std::string err = state.Apply(label, "lanepoint:" + lane.id + ":" + std::to_string(studio.dragged_point), e);
+    (void)err;  // a point that breaks the road (lanes no longer connect) is refused while dragging
+  }
+  if (studio.dragged_lane >= 0 && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
+    studio.dragged_lane = studio.dragged_point = -1;
+    state.SealHistory();
+  }
+  if (studio.dragged_lane < 0 && hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     if (studio.adding_vehicle) {
       const int p = state.world().PathIndex(studio.add_path);
       if (p >= 0) {
@@ -142,7 +175,8 @@ void DrawCanvasPanel(Studio& studio) {
     const Path& path = state.world().path(state.world().PathIndex(v.path));
     const std::string e = state.MoveVehicle(studio.dragging, path.ProjectNear(mouse_world, v.s0_m, 30.0));
     (void)e;  // an overlap refuses the move; the vehicle stays where it was
-  } else if (hovered && (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || (studio.dragging < 0 && ImGui::IsMouseDragging(ImGuiMouseButton_Left)))) {
+  } else if (studio.dragged_lane < 0 && hovered &&
+             (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || (studio.dragging < 0 && ImGui::IsMouseDragging(ImGuiMouseButton_Left)))) {
     studio.view.offset_px.x() += io.MouseDelta.x;
     studio.view.offset_px.y() -= io.MouseDelta.y;
   }

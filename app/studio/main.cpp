@@ -184,6 +184,7 @@ int main(int argc, char** argv) {
       const ScriptAction& a = script[next_action++];
       if (a.verb == "screenshot") studio.requests.screenshot_path = a.args[0];
       else if (a.verb == "quit") studio.requests.quit = true;
+      else if (a.verb == "open") studio.open_panel = a.args[0];
       else if (a.verb == "frames") o.frames = frame + std::atoi(a.args[0].c_str());
       else {
         const std::string e = RunScriptAction(studio.state, a);

@@ -18,6 +18,7 @@ namespace {
 void OpenFile(Studio& studio, const std::string& path) {
   try {
     studio.state.Open(path);
+    studio.template_name.clear();
     studio.AddRecent(path);
     studio.fit_pending = true;
   } catch (const std::exception& e) {
@@ -37,6 +38,8 @@ void SaveFile(Studio& studio, const std::string& path) {
 void FromTemplate(Studio& studio, const ScenarioTemplate& t) {
   try {
     studio.state.Reset(BuildScenarioFromTemplate(t.name, {}));
+    studio.template_name = t.name;
+    studio.template_values.clear();
     studio.fit_pending = true;
   } catch (const std::exception& e) {
     studio.error = e.what();

@@ -3,10 +3,13 @@
 // draw lists only: no GLFW or GL, so a frame can be built headless (bench/, tests).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
 #include "app/studio/app_state.h"
+#include "app/studio/sweep_job.h"
+#include "render/scene.h"
 #include "render/scene_builder.h"
 #include "render/view_transform.h"
 
@@ -41,6 +44,8 @@ class Studio {
   /// Timeline playback over the horizon [s] (negative: not playing).
   double play_time_s = -1.0;
   bool playing = false;
+  /// A panel to expand and focus in the next frame (script action `open`).
+  std::string open_panel;
   /// The last error to show in the error dialog ("" none).
   std::string error;
   /// File dialog state.
@@ -51,6 +56,21 @@ class Studio {
   bool confirm_quit = false;
   /// An offered recovery file ("" none).
   std::string recovery_offer;
+
+  /// A joint action of the cursor node picked in the utilities panel (its members are
+  /// drawn as the chosen trajectories); empty: the solution's sets.
+  std::vector<int> picked_action;
+  /// The utilities panel's row and column vehicles.
+  int utility_row = 0, utility_column = 1;
+  /// The sweep of the open scenario.
+  SweepJob sweep_job;
+  SweepOptions sweep_options;
+  /// Road editing on the canvas: lane centreline points become handles.
+  bool edit_road = false;
+  int dragged_lane = -1, dragged_point = -1;
+  /// The template the document came from (live road parameters), "" none.
+  std::string template_name;
+  std::map<std::string, double> template_values;
 
   /// The scene options of the canvas at the cursor (solved tree, chosen sets).
   render::SceneViewOptions SceneOptions() const;
@@ -68,6 +88,15 @@ void DrawGamePanel(Studio& studio);
 void DrawTreePanel(Studio& studio);
 void DrawBeliefsPanel(Studio& studio);
 void DrawHistoryPanel(Studio& studio);
+void DrawUtilitiesPanel(Studio& studio);
+void DrawSweepPanel(Studio& studio);
+void DrawRoadPanel(Studio& studio);
+
+/// Draws a figure scene (figure pixels, y up, w x h) at the cursor as an item; returns the
+/// figure pixel under the mouse (y up) and whether the item is hovered.
+bool DrawFigure(const render::Scene& scene, int width_px, int height_px, Vec2* mouse_px);
+/// The tag of the topmost polygon of `scene` under a figure pixel ("" none).
+std::string TagAt(const render::Scene& scene, const Vec2& figure_px);
 void DrawDialogs(Studio& studio);
 /// Keyboard shortcuts (read through io.KeysDown for keys ImGui 1.86 does not name).
 void HandleShortcuts(Studio& studio);
