@@ -2,8 +2,10 @@
 #include <imgui.h>
 
 #include <cstdio>
+#include <cstdlib>
 
 #include "app/studio/studio_ui.h"
+#include "core/model/model_options.h"
 
 namespace gdch::studio {
 
@@ -102,17 +104,73 @@ void DrawInspectorPanel(Studio& studio) {
     if (!err.empty()) studio.error = err;
   }
   if (ImGui::IsItemDeactivatedAfterEdit()) state.SealHistory();
-  ImGui::TextDisabled("type grid:");
-  for (size_t k = 0; k < s.game.type_grid.size(); ++k) {
-    ImGui::SameLine();
-    ImGui::TextDisabled("%.2f", s.game.type_grid[k]);
+  // the type grid, editable as a list
+  {
+    std::string text;
+    for (double g : s.game.type_grid) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%s%g", text.empty() ? "" : ", ", g);
+      text += b;
+    }
+    char grid[256];
+    std::snprintf(grid, sizeof grid, "%s", text.c_str());
+    if (ImGui::InputText("type grid", grid, sizeof grid, ImGuiInputTextFlags_EnterReturnsTrue)) {
+      std::vector<double> values;
+      std::string item;
+      bool ok = true;
+      for (const char* c = grid;; ++c) {
+        if (*c == ',' || *c == 0) {
+          char* end = nullptr;
+          const double v = std::strtod(item.c_str(), &end);
+          if (item.find_first_not_of(" ") == std::string::npos || (end && *end && std::string(end).find_first_not_of(" ") != std::string::npos)) ok = false;
+          values.push_back(v);
+          item.clear();
+          if (*c == 0) break;
+        } else {
+          item += *c;
+        }
+      }
+      if (!ok) {
+        studio.error = "type grid: expected numbers separated by commas, got \"" + std::string(grid) + "\"";
+      } else {
+        Scenario e = s;
+        e.game.type_grid = values;
+        const std::string err = state.Apply("type grid", "", e);
+        if (!err.empty()) studio.error = err;
+      }
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("increasing types in [-1, 1], Enter to apply");
   }
-  if (!v.options.empty()) {
-    ImGui::Text("options:");
-    for (const auto& [key, value] : v.options) {
-      if (const double* d = std::get_if<double>(&value)) ImGui::BulletText("%s = %g", key.c_str(), *d);
-      else if (const bool* b = std::get_if<bool>(&value)) ImGui::BulletText("%s = %s", key.c_str(), *b ? "true" : "false");
-      else ImGui::BulletText("%s = %s", key.c_str(), std::get<std::string>(value).c_str());
+  // the model's options: every option it takes, blank for the default
+  ImGui::Text("options of %s:", v.model.c_str());
+  for (const std::string& key : ModelOptionNames(v.model)) {
+    const auto it = v.options.find(key);
+    std::string shown;
+    if (it != v.options.end()) {
+      if (const double* d = std::get_if<double>(&it->second)) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%g", *d);
+        shown = b;
+      } else if (const bool* b = std::get_if<bool>(&it->second)) {
+        shown = *b ? "true" : "false";
+      } else {
+        shown = std::get<std::string>(it->second);
+      }
+    }
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%s", shown.c_str());
+    if (ImGui::InputTextWithHint(key.c_str(), "default", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
+      Scenario e = s;
+      auto& options = e.vehicles[static_cast<size_t>(i)].options;
+      const std::string text = buf;
+      char* end = nullptr;
+      const double number = std::strtod(text.c_str(), &end);
+      if (text.empty()) options.erase(key);
+      else if (text == "true" || text == "false") options[key] = text == "true";
+      else if (end && *end == 0) options[key] = number;
+      else options[key] = text;
+      const std::string err = state.Apply("option " + key + " of " + v.name, "", e);
+      if (!err.empty()) studio.error = err;
     }
   }
   ImGui::End();
