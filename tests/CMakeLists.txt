@@ -69,6 +69,12 @@ add_test(NAME cli.data_verbs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_verbs_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.verbs cli.sweep cli.data_verbs PROPERTIES LABELS "cli;long")
 
+# [SECTION] a guard: doctest_discover_tests splits test names at ';' (a CMake list), and the
+# halves then match no test and pass without running anything
+add_test(NAME tests.no_semicolon_in_names
+         COMMAND bash -c "! grep -rn 'TEST_CASE(\"[^\"]*;' ${CMAKE_CURRENT_SOURCE_DIR}")
+set_tests_properties(tests.no_semicolon_in_names PROPERTIES LABELS "core")
+
 # [SECTION] benchmarks: CI only checks that they run (scripts/bench.sh measures)
 if(TARGET gdch_bench)
   add_test(NAME bench.runs COMMAND gdch_bench --benchmark_filter=Kernel|Exact|TreeBuild/lt --benchmark_min_time=0.01)

@@ -153,15 +153,15 @@ std::vector<double> AppState::CursorTypes() const {
 void AppState::StartSolve() {
   cursor.level = 0;
   cursor.node = 0;
-  solve_job_->Start(scenario_, cursor.model, CursorTypes());
+  solve_job_->Start(scenario_, cursor.model, CursorTypes(), history_.revision());
 }
 
 const SolveOutput* AppState::Solved() const {
   const SolveOutput* out = solve_job_->output();
   if (!out) return nullptr;
-  // stale once the document changed
-  if (ScenarioToJson(out->scenario) != ScenarioToJson(scenario_)) return nullptr;
-  return out;
+  // stale once the document changed (revisions name document states: undoing back to the
+  // solved state makes it current again)
+  return out->revision == history_.revision() ? out : nullptr;
 }
 
 bool AppState::Step(int steps) {

@@ -5,9 +5,8 @@
 namespace gdch::studio {
 
 int SolveOutput::Find(int level, int64_t node) const {
-  for (size_t k = 0; k < play.nodes.size(); ++k)
-    if (play.nodes[k].level == level && play.nodes[k].node == node) return static_cast<int>(k);
-  return -1;
+  const auto it = index.find({level, node});
+  return it == index.end() ? -1 : it->second;
 }
 
 SolveJob::~SolveJob() {
@@ -15,7 +14,7 @@ SolveJob::~SolveJob() {
   Wait();
 }
 
-void SolveJob::Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types) {
+void SolveJob::Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, long revision) {
   Cancel();
   Wait();
   cancel_ = false;
@@ -25,7 +24,7 @@ void SolveJob::Start(const Scenario& scenario, const std::string& model, const s
     error_.clear();
     phase_ = "building tree";
   }
-  worker_ = std::thread(&SolveJob::Run, this, scenario, model, types);
+  worker_ = std::thread(&SolveJob::Run, this, scenario, model, types, revision);
 }
 
 void SolveJob::Cancel() { cancel_ = true; }
@@ -50,7 +49,7 @@ void SolveJob::Poll() {
   if (pending_) output_ = std::move(pending_);
 }
 
-void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> types) {
+void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> types, long revision) {
   const auto start = std::chrono::steady_clock::now();
   auto out = std::make_unique<SolveOutput>();
   try {
@@ -67,6 +66,9 @@ void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> typ
     out->assignment = model.empty() ? ScenarioAssignment(out->scenario) : HomogeneousAssignment(out->scenario, model);
     out->types = types;
     out->play = SolvePlay(*out->session, out->assignment, out->types, 2000);
+    for (size_t k = 0; k < out->play.nodes.size(); ++k)
+      out->index[{out->play.nodes[k].level, out->play.nodes[k].node}] = static_cast<int>(k);
+    out->revision = revision;
     if (cancel_) throw std::runtime_error("cancelled");
     out->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::lock_guard<std::mutex> lock(mutex_);

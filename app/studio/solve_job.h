@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -24,8 +25,12 @@ struct SolveOutput {
   std::vector<double> types;
   PlayResult play;
   double seconds = 0.0;
+  /// The document revision it was started from (stale once the document moves on).
+  long revision = 0;
   /// The reached node (level, node) -> index in play.nodes, -1 when not reached.
   int Find(int level, int64_t node) const;
+  /// (level, node) -> index in play.nodes, built by the worker.
+  std::map<std::pair<int, int64_t>, int> index;
 };
 
 class SolveJob {
@@ -33,7 +38,7 @@ class SolveJob {
   SolveJob() = default;
   ~SolveJob();
   /// Starts a solve (cancelling one under way). `model` empty: the scenario's own models.
-  void Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types);
+  void Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, long revision = 0);
   /// Asks the worker to stop; it stops between phases.
   void Cancel();
   /// Blocks until the worker is idle.
@@ -49,7 +54,7 @@ class SolveJob {
   void Poll();
 
  private:
-  void Run(Scenario scenario, std::string model, std::vector<double> types);
+  void Run(Scenario scenario, std::string model, std::vector<double> types, long revision);
   std::thread worker_;
   std::atomic<bool> running_{false};
   std::atomic<bool> cancel_{false};

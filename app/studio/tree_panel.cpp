@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <cstdio>
+#include <set>
 
 #include "app/studio/studio_ui.h"
 
@@ -33,22 +34,20 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
     ImGui::BulletText("%s plays {%s}", studio.state.scenario().vehicles[i].name.c_str(), chosen.c_str());
   }
   if (r.level + 1 < tree.levels()) {
-    const int64_t begin = tree.edge_begin(r.level, r.node);
+    std::vector<std::set<int>> played_sets;
+    for (const Solution& sol : r.solutions) {
+      const std::vector<int> p = PlayedTrajectories(sol);
+      played_sets.emplace_back(p.begin(), p.end());
+    }
     for (int64_t a = 0; a < tree.action_count(r.level, r.node); ++a) {
-      const int64_t child = tree.Child(r.level, r.node, a);
-      const int c = out.Find(r.level + 1, child);
-      if (c < 0) continue;
       // only children reached through this node's played actions
       std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
       tree.ActionMembers(r.level, r.node, a, members.data());
       bool played = true;
-      for (size_t i = 0; i < r.solutions.size(); ++i) {
-        const std::vector<int> p = PlayedTrajectories(r.solutions[i]);
-        played = played && std::find(p.begin(), p.end(), members[i]) != p.end();
-      }
+      for (size_t i = 0; i < r.solutions.size() && played; ++i) played = played_sets[i].count(members[i]) > 0;
       if (!played) continue;
-      (void)begin;
-      NodeOutline(studio, out, c);
+      const int c = out.Find(r.level + 1, tree.Child(r.level, r.node, a));
+      if (c >= 0) NodeOutline(studio, out, c);
     }
   }
   ImGui::TreePop();

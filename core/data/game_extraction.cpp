@@ -199,13 +199,19 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
     if (info.shape.turn == TurnKind::kOther) continue;
     info.points = TrackPolyline(t);
     if (info.points.size() < 2) continue;
+    try {
+      const Path check(info.points);  // a path must be buildable from the track (length, bounds)
+    } catch (const std::invalid_argument& e) {
+      report.skipped.push_back("track " + std::to_string(t.id) + ": " + e.what());
+      continue;
+    }
     infos.push_back(std::move(info));
   }
   for (const Info& turner : infos) {
     if (turner.shape.turn != TurnKind::kLeft && turner.shape.turn != TurnKind::kRight) continue;
     ++report.turning_tracks;
     const GameKind kind = turner.shape.turn == TurnKind::kLeft ? GameKind::kLeftTurn : GameKind::kRightTurn;
-    const Path turner_path(turner.points);
+    const Path turner_path(turner.points);  // tracks whose path cannot be built were dropped above
     for (const Info& other : infos) {
       if (&other == &turner || other.shape.turn != TurnKind::kStraight) continue;
       // direction: oncoming for LT, the traffic merged into for RT
@@ -303,6 +309,9 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
           throw InputError("", "no decision level is observed for both vehicles");
         game.scenario.observed = std::move(obs);
       } catch (const InputError& e) {
+        report.skipped.push_back(std::string(pair) + ": " + e.what());
+        continue;
+      } catch (const std::invalid_argument& e) {
         report.skipped.push_back(std::string(pair) + ": " + e.what());
         continue;
       }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/base/input_error.h"
+#include "core/geom/path.h"
 
 namespace gdch {
 
@@ -20,8 +21,13 @@ void FinalizeRecording(Recording* recording, const std::string& source) {
     for (size_t k = 1; k < track.samples.size(); ++k)
       if (track.samples[k].t_s - track.samples[k - 1].t_s < 1e-6)
         throw InputError(where, "two samples at the same time " + std::to_string(track.samples[k].t_s) + " s");
-    for (const RecordedSample& s : track.samples)
+    for (const RecordedSample& s : track.samples) {
       if (s.speed_mps < 0.0) throw InputError(where, "negative speed at t = " + std::to_string(s.t_s) + " s");
+      // beyond this no path can be built (and no intersection is this large)
+      if (std::fabs(s.x_m) > kMaxCoordinate_m || std::fabs(s.y_m) > kMaxCoordinate_m)
+        throw InputError(where, "position (" + std::to_string(s.x_m) + ", " + std::to_string(s.y_m) + ") m at t = " +
+                                    std::to_string(s.t_s) + " s is beyond the supported 1000 km of the origin");
+    }
   }
 }
 

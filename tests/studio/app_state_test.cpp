@@ -40,7 +40,7 @@ TEST_CASE("edits are commands: undo restores, redo replays, the dirty mark follo
   CHECK_FALSE(s.history().CanRedo());
 }
 
-TEST_CASE("a drag is one edit; a sealed history starts a new one") {
+TEST_CASE("a drag is one edit, a sealed history starts a new one") {
   AppState s(test::Shipped("lt"));
   const double s0 = s.scenario().vehicles[0].s0_m;
   for (int k = 1; k <= 10; ++k) CHECK(s.MoveVehicle(0, s0 + 0.5 * k).empty());
@@ -71,7 +71,7 @@ TEST_CASE("an invalid edit is refused with the checker's message and changes not
   CHECK_FALSE(s.history().CanUndo());
 }
 
-TEST_CASE("add and delete vehicles; models by name") {
+TEST_CASE("add and delete vehicles, models by name") {
   AppState s(test::Shipped("lt"));
   const size_t n = s.scenario().vehicles.size();
   const std::string path = s.scenario().road.paths.back().id;
@@ -91,7 +91,7 @@ TEST_CASE("add and delete vehicles; models by name") {
   CHECK(s.AddVehicle("no-such-path", 0).find("no path") != std::string::npos);
 }
 
-TEST_CASE("save is atomic and marks the document clean; a failed save leaves the old file") {
+TEST_CASE("save is atomic and marks the document clean, a failed save leaves the old file") {
   const std::string path = Temp("gdch_studio_save.json");
   AppState s(test::Shipped("lt"));
   CHECK(s.SetNumber("/vehicles/0/speed_mps", 6.0).empty());
@@ -112,7 +112,7 @@ TEST_CASE("save is atomic and marks the document clean; a failed save leaves the
   std::filesystem::remove(path);
 }
 
-TEST_CASE("solving runs in the background; stepping follows the played branch; edits make it stale") {
+TEST_CASE("solving runs in the background, stepping follows the played branch, edits make it stale") {
   AppState s(test::Shipped("lt"));
   s.cursor.model = "maxmax";
   s.StartSolve();
@@ -138,7 +138,7 @@ TEST_CASE("solving runs in the background; stepping follows the played branch; e
   CHECK((s.Solved() != nullptr || s.solve_job().error() == "cancelled"));
 }
 
-TEST_CASE("scripts: parsing errors name the line; actions edit, solve, step and save") {
+TEST_CASE("scripts: parsing errors name the line, actions edit, solve, step and save") {
   CHECK_THROWS_WITH(ParseScript("select 1\nfly 3\n", "s.txt"),
                     doctest::Contains("s.txt: line 2: unknown action \"fly\""));
   CHECK_THROWS_WITH(ParseScript("move 1\n", "s.txt"), "s.txt: line 1: move takes 2 argument(s), got 1");

@@ -9,9 +9,11 @@
 #include "core/base/input_error.h"
 #include "core/data/csv_stream.h"
 #include "core/data/dataset_format.h"
+#include "core/data/game_extraction.h"
 #include "core/data/ind_format.h"
 #include "core/data/interaction_format.h"
 #include "core/data/ngsim_format.h"
+#include "core/io/atomic_file.h"
 #include "tests/core/test_util.h"
 
 namespace gdch {
@@ -232,6 +234,34 @@ TEST_CASE("FindRecordings: files by format, and clear errors") {
   CHECK(ErrorOf([] { FindRecordings(Fixture("ind"), DatasetFormat::kInteraction); }).find("no interaction recording here") !=
         std::string::npos);
   CHECK(ErrorOf([] { FindRecordings("/nonexistent-gdch", DatasetFormat::kInd); }) == "/nonexistent-gdch: no such file or folder");
+}
+
+TEST_CASE("dataset fuzz regressions read and extract, or fail with an InputError") {
+  int replayed = 0;
+  for (const char* format : {"ind", "interaction", "ngsim"}) {
+    const std::filesystem::path dir = test::SourcePath(std::string("tests/data/fuzz-regressions/") + format);
+    if (!std::filesystem::exists(dir)) continue;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      CAPTURE(e.path().string());
+      std::istringstream in(ReadFile(e.path().string()));
+      try {
+        Recording rec;
+        if (std::string(format) == "ind") {
+          std::istringstream meta("recordingId,frameRate\n1,25\n");
+          std::istringstream tracks_meta("recordingId,trackId,width,length,class\n1,0,1.8,4.5,car\n1,1,1.9,4.6,car\n");
+          rec = ReadIndRecording(meta, "m", tracks_meta, "tm", in, "t");
+        } else if (std::string(format) == "interaction") {
+          rec = ReadInteractionRecording(in, "v.csv");
+        } else {
+          rec = ReadNgsimRecording(in, "n.csv");
+        }
+        ExtractGames(rec, ExtractionOptions{});
+      } catch (const InputError&) {
+      }
+      ++replayed;
+    }
+  }
+  CHECK(replayed >= 1);
 }
 
 }  // namespace

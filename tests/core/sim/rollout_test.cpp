@@ -75,7 +75,7 @@ TEST_CASE("two vehicles that cannot meet") {
   }
 }
 
-TEST_CASE("enumerated weights are the products of uniform choices; sampling is seeded") {
+TEST_CASE("enumerated weights are the products of uniform choices, sampling is seeded") {
   Scenario s = Crossing(2, 2);
   const GameTree tree(s);
   SolveSession session(tree);

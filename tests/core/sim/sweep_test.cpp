@@ -86,7 +86,7 @@ TEST_CASE("summary equals a recomputation from runs.csv") {
   CHECK(RunsCsv(parsed) == RunsCsv(rows));
 }
 
-TEST_CASE("shards merged equal one unsharded run; thread counts do not change the output") {
+TEST_CASE("shards merged equal one unsharded run, thread counts do not change the output") {
   SweepOptions o = SmallOptions();
   const auto units = PlanSweep(PpAndMbi(), o);
   o.threads = 1;

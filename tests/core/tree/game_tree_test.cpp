@@ -153,7 +153,7 @@ TEST_CASE("progress is the step length over the step's share of the normalisatio
   CHECK(tree.progress(1, 0) == doctest::Approx(std::min(1.0, lat2.trajectories()[0].step_length_m() / 20.0)).epsilon(1e-5));
 }
 
-TEST_CASE("a collision course produces crashes; far-apart vehicles are safe") {
+TEST_CASE("a collision course produces crashes, far-apart vehicles are safe") {
   // two vehicles racing to the same crossing point at the same time
   Scenario s = ParallelRoads(2, 2, 2, 2.0, 6.0);
   s.road.paths[1].points = {{40.0, -60.0}, {40.0, 300.0}};
