@@ -24,6 +24,7 @@ struct OffscreenRenderer::State {
   ImGuiContext* imgui = nullptr;
   GLuint fbo = 0, color = 0;
   int width = 0, height = 0;
+  bool own_egl = true;
 };
 
 namespace {
@@ -54,8 +55,31 @@ EGLDisplay OpenDisplay() {
 
 }  // namespace
 
-OffscreenRenderer::OffscreenRenderer() : state_(std::make_unique<State>()) {
+namespace {
+
+// the renderer has its own ImGui context; whoever called it (the studio) gets theirs back
+struct KeepImGuiContext {
+  ImGuiContext* previous = ImGui::GetCurrentContext();
+  ~KeepImGuiContext() {
+    if (previous) ImGui::SetCurrentContext(previous);
+  }
+};
+
+}  // namespace
+
+OffscreenRenderer::OffscreenRenderer(Context context) : state_(std::make_unique<State>()) {
   State& s = *state_;
+  s.own_egl = context == Context::kOwnEgl;
+  if (s.own_egl) OpenEglContext(s);
+  const KeepImGuiContext keep;
+  s.imgui = ImGui::CreateContext();
+  ImGui::SetCurrentContext(s.imgui);
+  ImGui::GetIO().IniFilename = nullptr;
+  ImGui::GetIO().DisplaySize = ImVec2(64, 64);
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw std::runtime_error("Dear ImGui's OpenGL 3 backend failed to start");
+}
+
+void OffscreenRenderer::OpenEglContext(State& s) {
   s.display = OpenDisplay();
   if (s.display == EGL_NO_DISPLAY)
     throw std::runtime_error("no EGL display could be opened for off-screen rendering (install Mesa: libegl-mesa0 libgl1-mesa-dri)");
@@ -70,20 +94,17 @@ OffscreenRenderer::OffscreenRenderer() : state_(std::make_unique<State>()) {
   if (s.context == EGL_NO_CONTEXT) throw std::runtime_error("EGL could not create an OpenGL 3.3 core context");
   if (!eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context))
     throw std::runtime_error("EGL could not make the context current without a surface");
-  s.imgui = ImGui::CreateContext();
-  ImGui::SetCurrentContext(s.imgui);
-  ImGui::GetIO().IniFilename = nullptr;
-  ImGui::GetIO().DisplaySize = ImVec2(64, 64);
-  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw std::runtime_error("Dear ImGui's OpenGL 3 backend failed to start");
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
   State& s = *state_;
+  const KeepImGuiContext keep;
   ImGui::SetCurrentContext(s.imgui);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui::DestroyContext(s.imgui);
   if (s.fbo) glDeleteFramebuffers(1, &s.fbo);
   if (s.color) glDeleteTextures(1, &s.color);
+  if (!s.own_egl) return;
   eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(s.display, s.context);
   eglTerminate(s.display);
@@ -97,8 +118,9 @@ std::string OffscreenRenderer::Describe() const {
 
 Image OffscreenRenderer::Render(const Scene& scene, const ViewTransform& view, Color background) {
   State& s = *state_;
+  const KeepImGuiContext keep;
   ImGui::SetCurrentContext(s.imgui);
-  eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context);
+  if (s.own_egl) eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context);
   // a colour target of the view's size
   if (s.width != view.width_px || s.height != view.height_px) {
     if (s.fbo) glDeleteFramebuffers(1, &s.fbo);
@@ -140,6 +162,7 @@ Image OffscreenRenderer::Render(const Scene& scene, const ViewTransform& view, C
   image.rgba.resize(raw.size());
   const size_t row = static_cast<size_t>(image.width) * 4;
   for (int y = 0; y < image.height; ++y) std::copy_n(&raw[(image.height - 1 - y) * row], row, &image.rgba[y * row]);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return image;
 }
 

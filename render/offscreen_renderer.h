@@ -25,20 +25,28 @@ struct Image {
 
 class OffscreenRenderer {
  public:
-  /// Opens an EGL display and a 3.3 core context. Throws std::runtime_error with a clear
-  /// message when no EGL display can be opened.
-  OffscreenRenderer();
+  /// Which OpenGL context draws.
+  enum class Context {
+    kOwnEgl,   // its own EGL display and 3.3 core context (headless: the CLI, tests)
+    kCurrent,  // the context current on this thread (a window's, e.g. the studio's)
+  };
+  /// With kOwnEgl, opens an EGL display and a 3.3 core context; throws std::runtime_error
+  /// with a clear message when no EGL display can be opened. With kCurrent, a 3.3 core
+  /// context must be current and stay current while the renderer is used.
+  explicit OffscreenRenderer(Context context = Context::kOwnEgl);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
-  /// Draws the scene through the view on `background` and reads the pixels back.
+  /// Draws the scene through the view on `background` into a framebuffer object and reads
+  /// the pixels back; the default framebuffer is bound again afterwards.
   Image Render(const Scene& scene, const ViewTransform& view, Color background);
   /// "Mesa ... llvmpipe", for logs.
   std::string Describe() const;
 
  private:
   struct State;
+  static void OpenEglContext(State& s);
   std::unique_ptr<State> state_;
 };
 

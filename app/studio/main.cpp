@@ -185,6 +185,7 @@ int main(int argc, char** argv) {
       if (a.verb == "screenshot") studio.requests.screenshot_path = a.args[0];
       else if (a.verb == "quit") studio.requests.quit = true;
       else if (a.verb == "open") studio.open_panel = a.args[0];
+      else if (a.verb == "export") studio.requests.export_path = a.args[0];
       else if (a.verb == "frames") o.frames = frame + std::atoi(a.args[0].c_str());
       else {
         const std::string e = RunScriptAction(studio.state, a);
@@ -197,6 +198,20 @@ int main(int argc, char** argv) {
     }
     studio.Frame();
     ImGui::Render();
+    // a figure export renders into a framebuffer object of the window's context
+    if (!studio.requests.export_path.empty()) {
+      try {
+        studio.ExportFigure(studio.requests.export_path, 1600, 1200);
+      } catch (const std::exception& e) {
+        if (!o.script.empty()) {
+          std::fprintf(stderr, "gdch-studio: export %s: %s\n", studio.requests.export_path.c_str(), e.what());
+          exit_code = 1;
+          studio.requests.quit = true;
+        }
+        studio.error = e.what();
+      }
+      studio.requests.export_path.clear();
+    }
     // the window title names the document and marks unsaved changes
     const std::string title = "gdch studio - " + (studio.state.file_path().empty() ? std::string("(unsaved)") : studio.state.file_path()) +
                               (studio.state.dirty() ? " *" : "");

@@ -124,14 +124,8 @@ void DrawDialogs(Studio& studio) {
   };
   path_dialog(&studio.open_dialog, "Open scenario", "Open", [&](const std::string& p) { OpenFile(studio, p); });
   path_dialog(&studio.save_as_dialog, "Save scenario as", "Save", [&](const std::string& p) { SaveFile(studio, p); });
-  path_dialog(&studio.export_dialog, "Export figure", "Export", [&](const std::string& p) {
-    try {
-      if (p.size() > 4 && p.compare(p.size() - 4, 4, ".png") == 0) studio.requests.screenshot_path = p;
-      else studio.ExportSvg(p, 1200, 900);
-    } catch (const std::exception& e) {
-      studio.error = e.what();
-    }
-  });
+  path_dialog(&studio.export_dialog, "Export figure (.svg or .png)", "Export",
+              [&](const std::string& p) { studio.requests.export_path = p; });
   // errors
   if (!studio.error.empty()) ImGui::OpenPopup("Error");
   if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {

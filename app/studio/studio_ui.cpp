@@ -8,6 +8,7 @@
 #include "core/geom/polyline.h"
 #include "render/canvas.h"
 #include "render/imgui_canvas.h"
+#include "render/offscreen_renderer.h"
 #include "render/plot.h"
 #include "render/svg_canvas.h"
 
@@ -105,10 +106,20 @@ void Studio::AddRecent(const std::string& path) {
   if (recent.size() > 10) recent.resize(10);
 }
 
-void Studio::ExportSvg(const std::string& path, int width_px, int height_px) const {
+void Studio::ExportFigure(const std::string& path, int width_px, int height_px) const {
   const render::Scene scene = render::BuildScenarioScene(state.scenario(), state.world(), SceneOptions());
   const render::ViewTransform fit = render::ViewTransform::Fit(scene.min, scene.max, width_px, height_px);
-  render::SvgCanvas svg(width_px, height_px, render::Color{255, 255, 255, 255});
+  const render::Color white{255, 255, 255, 255};
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".png") == 0) {
+    // in the window's own GL context: a second (EGL) context beside a GLX window is not
+    // available everywhere (Mesa under Xvfb refuses a surfaceless EGL context then)
+    render::OffscreenRenderer renderer(render::OffscreenRenderer::Context::kCurrent);
+    WriteFileAtomic(path, render::EncodePng(renderer.Render(scene, fit, white)));
+    return;
+  }
+  if (path.size() < 4 || path.compare(path.size() - 4, 4, ".svg") != 0)
+    throw std::runtime_error("export: expected a file name ending in .svg or .png, got \"" + path + "\"");
+  render::SvgCanvas svg(width_px, height_px, white);
   render::DrawScene(scene, fit, svg);
   WriteFileAtomic(path, svg.Finish());
 }

@@ -19,6 +19,7 @@ namespace gdch::studio {
 struct WindowRequests {
   bool quit = false;
   std::string screenshot_path;  // a PNG of the next frame
+  std::string export_path;      // the canvas's scene as .svg or .png (render/, off-screen)
 };
 
 class Studio {
@@ -76,8 +77,10 @@ class Studio {
   render::SceneViewOptions SceneOptions() const;
   /// Records a file in the recent list.
   void AddRecent(const std::string& path);
-  /// Writes the current view's scene as SVG.
-  void ExportSvg(const std::string& path, int width_px, int height_px) const;
+  /// Writes the canvas's scene, fitted to width x height, as SVG (render/'s SVG canvas) or
+  /// PNG (render/'s off-screen renderer in the current GL context, into a framebuffer
+  /// object). The format follows the extension.
+  void ExportFigure(const std::string& path, int width_px, int height_px) const;
 };
 
 // [SECTION] panels, one file each

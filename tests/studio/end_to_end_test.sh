@@ -25,6 +25,9 @@ solve
 step 2
 step -1
 save $tmp/saved.json
+open Utilities
+export $tmp/figure.svg
+export $tmp/figure.png
 screenshot $tmp/shot.png
 quit
 SCRIPT
@@ -33,6 +36,8 @@ rc=$?
 check "studio exits 0 (stderr: $(head -c 300 "$tmp/err.txt"))" test $rc -eq 0
 check "saved file written" test -s "$tmp/saved.json"
 check "screenshot written" test -s "$tmp/shot.png"
+check "SVG figure of the scene exported" grep -q 'data-tag="vehicle:1"' "$tmp/figure.svg"
+check "PNG figure exported" test "$(head -c 4 "$tmp/figure.png" | tail -c 3)" = PNG
 # the saved file holds the edits, snapped to the type grid
 python3 - "$tmp/saved.json" <<'PY' || fail=$((fail + 1))
 import json, sys
