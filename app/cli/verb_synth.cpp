@@ -71,7 +71,7 @@ int RunSynth(const Arguments& args) {
   WriteFileAtomic(out + "/ground_truth.csv", SynthTruthCsv(result.truth));
   std::filesystem::create_directories(out + "/truth");
   for (size_t g = 0; g < result.scenarios.size(); ++g) {
-    char name[32];
+    char name[48];
     std::snprintf(name, sizeof name, "/truth/game_%04zu.json", g);
     SaveScenarioFile(result.scenarios[g], out + name);
   }

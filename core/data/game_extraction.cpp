@@ -77,6 +77,14 @@ std::optional<Conflict> FindConflict(GameKind kind, const std::vector<Vec2>& tur
   const Path turner(turner_points), other(other_points);
   const std::vector<Vec2>& a = turner.points();
   const std::vector<Vec2>& b = other.points();
+  // the conflict at fraction w of the turner's segment i, which starts at arc position run
+  auto conflict_at = [&](size_t i, double w, double run) {
+    Conflict c;
+    c.point = a[i - 1] + (a[i] - a[i - 1]) * w;
+    c.turner_s_m = run + (a[i] - a[i - 1]).norm() * w;
+    c.other_s_m = other.Project(c.point);
+    return c;
+  };
   if (kind == GameKind::kLeftTurn) {
     // the first crossing along the turner's path
     double run = 0.0;
@@ -87,13 +95,7 @@ std::optional<Conflict> FindConflict(GameKind kind, const std::vector<Vec2>& tur
         double t = 0.0;
         if (SegmentIntersection(a[i - 1], a[i], b[j - 1], b[j], &t)) best_t = std::min(best_t, t);
       }
-      if (best_t <= 1.0) {
-        Conflict c;
-        c.point = a[i - 1] + (a[i] - a[i - 1]) * best_t;
-        c.turner_s_m = run + seg * best_t;
-        c.other_s_m = other.Project(c.point);
-        return c;
-      }
+      if (best_t <= 1.0) return conflict_at(i, best_t, run);
       run += seg;
     }
     return std::nullopt;
@@ -113,14 +115,8 @@ std::optional<Conflict> FindConflict(GameKind kind, const std::vector<Vec2>& tur
     const double seg = (a[i] - a[i - 1]).norm();
     double s_other = 0.0;
     const double d = gap(a[i], &s_other);
-    if (d <= options.merge_radius_m) {
-      const double w = std::isfinite(d_prev) && d_prev > d ? (d_prev - options.merge_radius_m) / (d_prev - d) : 1.0;
-      Conflict c;
-      c.point = a[i - 1] + (a[i] - a[i - 1]) * w;
-      c.turner_s_m = run + seg * w;
-      c.other_s_m = other.Project(c.point);
-      return c;
-    }
+    if (d <= options.merge_radius_m)
+      return conflict_at(i, std::isfinite(d_prev) && d_prev > d ? (d_prev - options.merge_radius_m) / (d_prev - d) : 1.0, run);
     run += seg;
     d_prev = d;
   }

@@ -15,19 +15,13 @@ namespace {
 
 bool IsVehicleType(std::string_view t) { return t == "car" || t == "truck" || t == "bus" || t == "motorcycle"; }
 
-std::string Stem(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  const size_t dot = base.rfind('.');
-  return dot == std::string::npos ? base : base.substr(0, dot);
-}
 
 }  // namespace
 
 Recording ReadInteractionRecording(std::istream& stream, const std::string& name) {
   Recording rec;
   rec.dataset = "interaction";
-  rec.id = Stem(name);
+  rec.id = FileStem(name);
   rec.frame_rate_hz = 10.0;
   rec.records_accel = false;
   CsvStream in(stream, name);
@@ -65,13 +59,7 @@ Recording ReadInteractionRecording(std::istream& stream, const std::string& name
   rec.skipped_tracks = static_cast<int64_t>(skipped.size());
   FinalizeRecording(&rec, name);
   // the format records no acceleration: from the speeds
-  for (RecordedTrack& t : rec.tracks) {
-    for (size_t k = 0; k < t.samples.size(); ++k) {
-      const size_t a = k > 0 ? k - 1 : k, b = k + 1 < t.samples.size() ? k + 1 : k;
-      const double dt = t.samples[b].t_s - t.samples[a].t_s;
-      t.samples[k].accel_mps2 = dt > 0.0 ? (t.samples[b].speed_mps - t.samples[a].speed_mps) / dt : 0.0;
-    }
-  }
+  for (RecordedTrack& t : rec.tracks) DeriveAccelerationFromSpeed(&t);
   return rec;
 }
 

@@ -19,12 +19,6 @@ constexpr double kPi = 3.14159265358979323846;
 // an arbitrary epoch for written files: 2005-06-15 (the Lankershim collection day) [ms]
 constexpr int64_t kWrittenEpochMs = 1118846979200;
 
-std::string Stem(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  const size_t dot = base.rfind('.');
-  return dot == std::string::npos ? base : base.substr(0, dot);
-}
 
 const char* ClassName(int64_t v_class) {
   switch (v_class) {
@@ -40,7 +34,7 @@ const char* ClassName(int64_t v_class) {
 Recording ReadNgsimRecording(std::istream& stream, const std::string& name) {
   Recording rec;
   rec.dataset = "ngsim";
-  rec.id = Stem(name);
+  rec.id = FileStem(name);
   rec.frame_rate_hz = 10.0;
   CsvStream in(stream, name);
   const int c_id = in.Require("Vehicle_ID"), c_time = in.Require("Global_Time");

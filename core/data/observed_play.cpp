@@ -5,26 +5,13 @@
 #include <limits>
 
 #include "core/base/input_error.h"
+#include "core/data/track_geometry.h"
 
 namespace gdch {
 
 namespace {
 
-bool PositionAt(const ObservedTrack& track, double t, Vec2* p) {
-  const auto& s = track.samples;
-  if (s.empty() || t < s.front().t_s - 1e-6 || t > s.back().t_s + 1e-6) return false;
-  auto it = std::lower_bound(s.begin(), s.end(), t, [](const TrackSample& a, double v) { return a.t_s < v; });
-  if (it == s.end()) it = s.end() - 1;
-  if (it == s.begin() || std::fabs(it->t_s - t) < 1e-9) {
-    *p = Vec2(it->x_m, it->y_m);
-    return true;
-  }
-  const TrackSample& b = *it;
-  const TrackSample& a = *(it - 1);
-  const double w = (t - a.t_s) / (b.t_s - a.t_s);
-  *p = Vec2(a.x_m + w * (b.x_m - a.x_m), a.y_m + w * (b.y_m - a.y_m));
-  return true;
-}
+bool PositionAt(const ObservedTrack& track, double t, Vec2* p) { return PositionAtTime(track.samples, t, p); }
 
 }  // namespace
 

@@ -66,12 +66,24 @@ void DeriveHeadingFromMotion(RecordedTrack* track, double min_step_m) {
     else heading[k] = last;
   }
   for (size_t k = 0; k < n; ++k) s[k].heading_rad = heading[k];
-  // acceleration from the speed by central differences
+  DeriveAccelerationFromSpeed(track);
+}
+
+void DeriveAccelerationFromSpeed(RecordedTrack* track) {
+  std::vector<RecordedSample>& s = track->samples;
+  const size_t n = s.size();
   for (size_t k = 0; k < n; ++k) {
     const size_t a = k > 0 ? k - 1 : k, b = k + 1 < n ? k + 1 : k;
     const double dt = s[b].t_s - s[a].t_s;
     s[k].accel_mps2 = dt > 0.0 ? (s[b].speed_mps - s[a].speed_mps) / dt : 0.0;
   }
+}
+
+std::string FileStem(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const size_t dot = base.rfind('.');
+  return dot == std::string::npos ? base : base.substr(0, dot);
 }
 
 size_t RecordingBytes(const Recording& recording) {

@@ -61,6 +61,13 @@ void FinalizeRecording(Recording* recording, const std::string& source);
 /// acceleration from the speeds, for datasets that record neither.
 void DeriveHeadingFromMotion(RecordedTrack* track, double min_step_m = 0.5);
 
+/// Fills each sample's acceleration from the speeds (central differences; one-sided at the
+/// ends), for datasets that record none.
+void DeriveAccelerationFromSpeed(RecordedTrack* track);
+
+/// The file name of a path without folders and extension ("vehicle_tracks_000").
+std::string FileStem(const std::string& path);
+
 /// Bytes held by a recording's samples (for the bounded-memory claim in docs/data.md).
 size_t RecordingBytes(const Recording& recording);
 

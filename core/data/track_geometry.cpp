@@ -69,20 +69,4 @@ TrackShape ClassifyTrack(const RecordedTrack& track, const TrackShapeRule& rule)
   return shape;
 }
 
-bool TrackPositionAt(const RecordedTrack& track, double t_s, Vec2* position) {
-  const auto& s = track.samples;
-  if (s.empty() || t_s < s.front().t_s - 1e-9 || t_s > s.back().t_s + 1e-9) return false;
-  auto it = std::lower_bound(s.begin(), s.end(), t_s, [](const RecordedSample& a, double t) { return a.t_s < t; });
-  if (it == s.end()) it = s.end() - 1;
-  if (it == s.begin() || std::fabs(it->t_s - t_s) < 1e-9) {
-    *position = Vec2(it->x_m, it->y_m);
-    return true;
-  }
-  const RecordedSample& b = *it;
-  const RecordedSample& a = *(it - 1);
-  const double w = (t_s - a.t_s) / (b.t_s - a.t_s);
-  *position = Vec2(a.x_m + w * (b.x_m - a.x_m), a.y_m + w * (b.y_m - a.y_m));
-  return true;
-}
-
 }  // namespace gdch

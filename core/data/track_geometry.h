@@ -2,6 +2,8 @@
 // turns left, turns right or goes straight.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/data/recording.h"
@@ -44,7 +46,27 @@ std::vector<Vec2> TrackPolyline(const RecordedTrack& track, double spacing_m = 0
 /// recorded headings, so a dataset's heading convention or noise does not matter.
 TrackShape ClassifyTrack(const RecordedTrack& track, const TrackShapeRule& rule = {});
 
-/// The position of a track at time t [m] (linear between samples); false outside its span.
-bool TrackPositionAt(const RecordedTrack& track, double t_s, Vec2* position);
+/// The position at time t [m] of samples with t_s, x_m and y_m, increasing in time (linear
+/// between samples); false outside their span (1e-6 s of slack at the ends).
+template <typename Sample>
+bool PositionAtTime(const std::vector<Sample>& s, double t_s, Vec2* position) {
+  if (s.empty() || t_s < s.front().t_s - 1e-6 || t_s > s.back().t_s + 1e-6) return false;
+  auto it = std::lower_bound(s.begin(), s.end(), t_s, [](const Sample& a, double t) { return a.t_s < t; });
+  if (it == s.end()) it = s.end() - 1;
+  if (it == s.begin() || std::fabs(it->t_s - t_s) < 1e-9) {
+    *position = Vec2(it->x_m, it->y_m);
+    return true;
+  }
+  const Sample& b = *it;
+  const Sample& a = *(it - 1);
+  const double w = (t_s - a.t_s) / (b.t_s - a.t_s);
+  *position = Vec2(a.x_m + w * (b.x_m - a.x_m), a.y_m + w * (b.y_m - a.y_m));
+  return true;
+}
+
+/// The position of a track at time t [m]; false outside its span.
+inline bool TrackPositionAt(const RecordedTrack& track, double t_s, Vec2* position) {
+  return PositionAtTime(track.samples, t_s, position);
+}
 
 }  // namespace gdch

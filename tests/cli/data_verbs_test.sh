@@ -3,31 +3,7 @@
 set -u
 gdch=$1
 root=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-
-# expect CODE PATTERN CMD...: CMD exits with CODE and its stderr+stdout match PATTERN (grep -E)
-expect() {
-  local code=$1 pattern=$2
-  shift 2
-  local out
-  out=$("$@" 2>&1)
-  local rc=$?
-  if [[ $rc -eq $code ]] && grep -qE -- "$pattern" <<<"$out"; then
-    pass=$((pass + 1))
-  else
-    fail=$((fail + 1))
-    echo "FAIL: $* -> exit $rc (expected $code), output:"
-    echo "$out" | head -5
-  fi
-}
-check() {  # check DESCRIPTION CONDITION...
-  local what=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what"; fi
-}
+source "$(dirname "$0")/test_lib.sh"
 
 for verb in extract match synth; do expect 0 "^usage: gdch $verb" "$gdch" $verb --help; done
 
@@ -49,6 +25,12 @@ check "synth is deterministic" cmp -s "$tmp/ind/01_tracks.csv" "$tmp/again/01_tr
 expect 0 "\| ac \|" "$gdch" match "$tmp/ind-games" --models ac,nac,qlk --out "$tmp/match"
 for f in match.csv match.json match.md games.csv; do check "match wrote $f" test -s "$tmp/match/$f"; done
 check "match.csv has 6 rows" test "$(($(wc -l <"$tmp/match/match.csv") - 1))" -eq 6
+# the same games on one and two threads: identical files
+"$gdch" match "$tmp/ind-games" --models ac,nac,qlk --threads 1 --out "$tmp/match1" >/dev/null 2>&1
+for f in match.csv match.json match.md games.csv; do check "match $f equal for 1 and 2 threads" cmp -s "$tmp/match/$f" "$tmp/match1/$f"; done
+# extraction is deterministic too
+"$gdch" extract "$tmp/ind" --format ind --out "$tmp/ind-games-again" >/dev/null 2>&1
+check "extract is deterministic" diff -r -q "$tmp/ind-games" "$tmp/ind-games-again"
 # straight from a recording, and with the authors' counting
 expect 0 "12 of 12 games matched \(vehicle counting\)" "$gdch" match "$tmp/interaction" --format interaction --models ac --counting vehicle
 # the same games from a folder of json files (no index.csv)
@@ -70,5 +52,4 @@ expect 2 "vehicle_tracks_009.csv: line 2, column 7 \(vx\): expected a number, fo
   "$gdch" extract "$tmp/vehicle_tracks_009.csv" --format interaction --out "$tmp/x"
 expect 2 "missing column 'frameRate'" "$gdch" extract "$root/tests/data/datasets/bad/ind-no-framerate/01_tracks.csv" --format ind --out "$tmp/x"
 
-echo "data verbs: $pass passed, $fail failed"
-[[ $fail -eq 0 ]]
+finish "data verbs"

@@ -3,32 +3,13 @@
 set -u
 gdch=$1
 root=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-
-# expect CODE PATTERN CMD...: CMD exits with CODE and its stderr+stdout match PATTERN (grep -E)
-expect() {
-  local code=$1 pattern=$2
-  shift 2
-  local out
-  out=$("$@" 2>&1)
-  local rc=$?
-  if [[ $rc -eq $code ]] && grep -qE -- "$pattern" <<<"$out"; then
-    pass=$((pass + 1))
-  else
-    fail=$((fail + 1))
-    echo "FAIL: $* -> exit $rc (expected $code), output:"
-    echo "$out" | head -5
-  fi
-}
+source "$(dirname "$0")/test_lib.sh"
 
 # help and usage
 expect 0 "verbs:" "$gdch" --help
 expect 2 "usage: gdch VERB" "$gdch"
 expect 2 'unknown verb "frobnicate"' "$gdch" frobnicate
-for verb in new validate tree solve simulate sweep merge render; do
+for verb in new validate tree solve simulate sweep merge extract match synth render; do
   expect 0 "^usage: gdch $verb" "$gdch" $verb --help
 done
 expect 2 "gdch tree: unknown option --colour" "$gdch" tree "$root/scenarios/lt.json" --colour
@@ -118,5 +99,4 @@ else
   fail=$((fail + 1)); echo "FAIL: interrupted solve: exit $rc, runs $runs"; cat "$tmp/int.err"
 fi
 
-echo "$pass passed, $fail failed"
-[[ $fail -eq 0 ]]
+finish "verbs"

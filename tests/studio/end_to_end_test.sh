@@ -4,15 +4,7 @@
 set -u
 studio=$1
 root=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() {  # check DESCRIPTION CONDITION...
-  local what=$1
-  shift
-  if "$@"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $what"; fi
-}
+source "$(dirname "$0")/../cli/test_lib.sh"
 export XDG_CONFIG_HOME=$tmp/config  # never touch the user's settings
 
 cat >"$tmp/edit.script" <<SCRIPT
@@ -108,5 +100,4 @@ printf 'select 7\n' >"$tmp/fails.script"
 xvfb-run -a "$studio" "$root/scenarios/lt.json" --script "$tmp/fails.script" 2>"$tmp/fails.txt"
 check "failing action exits 1" test $? -eq 1
 check "failing action names the line" grep -q "fails.script: line 1: select: no vehicle with id 7" "$tmp/fails.txt"
-echo "studio end to end: $pass passed, $fail failed"
-[[ $fail -eq 0 ]]
+finish "studio end to end"
