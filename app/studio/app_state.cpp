@@ -43,6 +43,7 @@ void AppState::Reset(Scenario scenario) {
   solve_job_ = std::make_unique<SolveJob>();
   history_ = UndoStack();
   saved_revision_ = history_.revision();
+  started_solve_key_.clear();
   file_path_.clear();
   selected = -1;
   cursor = GameCursor();
@@ -150,18 +151,25 @@ std::vector<double> AppState::CursorTypes() const {
   return types;
 }
 
+std::string AppState::SolveKey() const {
+  std::string key = std::to_string(history_.revision()) + "|" + cursor.model + "|";
+  for (double t : CursorTypes()) key += std::to_string(t) + ",";
+  return key;
+}
+
 void AppState::StartSolve() {
   cursor.level = 0;
   cursor.node = 0;
-  solve_job_->Start(scenario_, cursor.model, CursorTypes(), history_.revision());
+  started_solve_key_ = SolveKey();
+  solve_job_->Start(scenario_, cursor.model, CursorTypes(), started_solve_key_);
 }
 
 const SolveOutput* AppState::Solved() const {
   const SolveOutput* out = solve_job_->output();
   if (!out) return nullptr;
-  // stale once the document changed (revisions name document states: undoing back to the
-  // solved state makes it current again)
-  return out->revision == history_.revision() ? out : nullptr;
+  // stale once the document, model or types changed (revisions name document states:
+  // undoing back to the solved state makes it current again)
+  return out->key == SolveKey() ? out : nullptr;
 }
 
 bool AppState::Step(int steps) {

@@ -67,6 +67,10 @@ class AppState {
   SolveJob& solve_job() { return *solve_job_; }
   /// Starts solving the current scenario with the cursor's model and types.
   void StartSolve();
+  /// What a solve depends on (document revision, shown model, types), and what the last
+  /// started solve was for: they differ when the shown solution is out of date.
+  std::string SolveKey() const;
+  const std::string& started_solve_key() const { return started_solve_key_; }
   /// The finished solve, if its scenario is still the document's.
   const SolveOutput* Solved() const;
   /// Moves the cursor `steps` levels along the played branch (first reached child) or back
@@ -83,6 +87,7 @@ class AppState {
   UndoStack history_;
   long saved_revision_ = 0;
   std::unique_ptr<SolveJob> solve_job_;
+  std::string started_solve_key_;
 };
 
 }  // namespace gdch::studio

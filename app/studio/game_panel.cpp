@@ -46,6 +46,8 @@ void DrawGamePanel(Studio& studio) {
     if (ImGui::Button("Cancel")) job.Cancel();
   } else {
     if (ImGui::Button("Solve (F5)")) state.StartSolve();
+    ImGui::SameLine();
+    ImGui::Checkbox("re-solve on every change", &studio.auto_solve);
     if (!job.error().empty()) ImGui::TextColored(ImVec4(0.9f, 0.2f, 0.2f, 1), "%s", job.error().c_str());
   }
   const SolveOutput* out = state.Solved();

@@ -157,6 +157,8 @@ int main(int argc, char** argv) {
   ImGui_ImplOpenGL3_Init("#version 330");
 
   Studio studio(scenario);
+  // the shipped scenarios: beside the working folder, else in the source tree built from
+  studio.scenario_dirs = {"scenarios", GDCH_SCENARIOS_DIR};
   if (!o.file.empty()) {
     studio.state.Open(o.file);
     studio.AddRecent(o.file);

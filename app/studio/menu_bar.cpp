@@ -4,7 +4,9 @@
 #include <GLFW/glfw3.h>  // key codes only: io.KeysDown is indexed by GLFW key (1.86)
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <cstring>
 
 #include "app/studio/studio_ui.h"
@@ -55,6 +57,24 @@ void DrawMenuBar(Studio& studio) {
     if (ImGui::BeginMenu("New from template")) {
       for (const ScenarioTemplate& t : ScenarioTemplates())
         if (ImGui::MenuItem(t.name.c_str())) FromTemplate(studio, t);
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Shipped scenarios")) {
+      // the first folder of scenario_dirs that exists
+      bool any = false;
+      for (const std::string& dir : studio.scenario_dirs) {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(dir, ec)) continue;
+        std::vector<std::string> files;
+        for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+          if (e.path().extension() == ".json") files.push_back(e.path().string());
+        std::sort(files.begin(), files.end());
+        for (const std::string& f : files)
+          if (ImGui::MenuItem(std::filesystem::path(f).stem().string().c_str())) OpenFile(studio, f);
+        any = !files.empty();
+        if (any) break;
+      }
+      if (!any) ImGui::TextDisabled("no scenarios/ folder found");
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Open...", "Ctrl+O")) studio.open_dialog = true;

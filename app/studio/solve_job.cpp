@@ -14,7 +14,7 @@ SolveJob::~SolveJob() {
   Wait();
 }
 
-void SolveJob::Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, long revision) {
+void SolveJob::Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, const std::string& key) {
   Cancel();
   Wait();
   cancel_ = false;
@@ -24,7 +24,7 @@ void SolveJob::Start(const Scenario& scenario, const std::string& model, const s
     error_.clear();
     phase_ = "building tree";
   }
-  worker_ = std::thread(&SolveJob::Run, this, scenario, model, types, revision);
+  worker_ = std::thread(&SolveJob::Run, this, scenario, model, types, key);
 }
 
 void SolveJob::Cancel() { cancel_ = true; }
@@ -49,7 +49,7 @@ void SolveJob::Poll() {
   if (pending_) output_ = std::move(pending_);
 }
 
-void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> types, long revision) {
+void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> types, std::string key) {
   const auto start = std::chrono::steady_clock::now();
   auto out = std::make_unique<SolveOutput>();
   try {
@@ -68,7 +68,7 @@ void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> typ
     out->play = SolvePlay(*out->session, out->assignment, out->types, 2000);
     for (size_t k = 0; k < out->play.nodes.size(); ++k)
       out->index[{out->play.nodes[k].level, out->play.nodes[k].node}] = static_cast<int>(k);
-    out->revision = revision;
+    out->key = key;
     if (cancel_) throw std::runtime_error("cancelled");
     out->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::lock_guard<std::mutex> lock(mutex_);

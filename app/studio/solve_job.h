@@ -25,8 +25,9 @@ struct SolveOutput {
   std::vector<double> types;
   PlayResult play;
   double seconds = 0.0;
-  /// The document revision it was started from (stale once the document moves on).
-  long revision = 0;
+  /// What it was started for (AppState::SolveKey: document revision, model, types); it is
+  /// stale once the key moves on.
+  std::string key;
   /// The reached node (level, node) -> index in play.nodes, -1 when not reached.
   int Find(int level, int64_t node) const;
   /// (level, node) -> index in play.nodes, built by the worker.
@@ -38,7 +39,7 @@ class SolveJob {
   SolveJob() = default;
   ~SolveJob();
   /// Starts a solve (cancelling one under way). `model` empty: the scenario's own models.
-  void Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, long revision = 0);
+  void Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, const std::string& key = "");
   /// Asks the worker to stop; it stops between phases.
   void Cancel();
   /// Blocks until the worker is idle.
@@ -54,7 +55,7 @@ class SolveJob {
   void Poll();
 
  private:
-  void Run(Scenario scenario, std::string model, std::vector<double> types, long revision);
+  void Run(Scenario scenario, std::string model, std::vector<double> types, std::string key);
   std::thread worker_;
   std::atomic<bool> running_{false};
   std::atomic<bool> cancel_{false};

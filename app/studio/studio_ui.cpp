@@ -18,6 +18,9 @@ Studio::Studio(Scenario scenario) : state(std::move(scenario)) {}
 
 void Studio::Frame() {
   state.solve_job().Poll();
+  // keep the shown solution current: a changed document, model or type combination
+  // starts a solve (the previous one is cancelled)
+  if (auto_solve && state.SolveKey() != state.started_solve_key()) state.StartSolve();
   // a panel asked for by name opens in front
   auto Expand = [&](const char* name) {
     if (open_panel != name) return;

@@ -35,6 +35,11 @@ class Studio {
   /// The canvas transform [px per m, offsets]; refit when `fit_pending`.
   render::ViewTransform view;
   bool fit_pending = true;
+  /// Re-solve whenever the document, the shown model or the types change (the result shows
+  /// as soon as it is ready; an edit during a solve restarts it).
+  bool auto_solve = true;
+  /// Folders searched for the shipped scenarios (File > Shipped scenarios).
+  std::vector<std::string> scenario_dirs;
   /// Show every vehicle's candidate trajectories at the cursor node.
   bool show_candidates = true;
   /// Add-vehicle mode: the next click on a path adds a vehicle there.
