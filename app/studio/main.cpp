@@ -34,16 +34,19 @@ namespace {
 struct Options {
   std::string file, screenshot, script;
   int frames = -1;  // run this many frames, then quit (with --screenshot: shot of the last)
+  double autosave_s = -1.0;  // -1: 30 s interactively, off in automated runs
 };
 
 int Usage(const char* message) {
   if (message) std::fprintf(stderr, "gdch-studio: %s\n", message);
   std::fprintf(message ? stderr : stdout,
-               "usage: gdch-studio [FILE] [--screenshot OUT.png] [--frames N] [--script FILE]\n"
+               "usage: gdch-studio [FILE] [--screenshot OUT.png] [--frames N] [--script FILE] [--autosave S]\n"
                "  FILE              a scenario to open (default: the lt template)\n"
                "  --screenshot OUT  write a PNG of the window after the last frame and quit\n"
                "  --frames N        run N frames, then quit\n"
-               "  --script FILE     replay UI actions (docs/studio.md) one per frame, then quit\n");
+               "  --script FILE     replay UI actions (docs/studio.md) one per frame, then quit\n"
+               "  --autosave S      write the recovery file every S seconds while there are unsaved\n"
+               "                    changes (default 30; off in automated runs unless given)\n");
   return message ? 2 : 0;
 }
 
@@ -104,6 +107,12 @@ int main(int argc, char** argv) {
       if (a == "--help" || a == "-h") return Usage(nullptr);
       if (a == "--screenshot") o.screenshot = value("--screenshot");
       else if (a == "--script") o.script = value("--script");
+      else if (a == "--autosave") {
+        const std::string v = value("--autosave");
+        char* end = nullptr;
+        o.autosave_s = std::strtod(v.c_str(), &end);
+        if (*end || !(o.autosave_s > 0.0)) return Usage("--autosave: expected seconds > 0");
+      }
       else if (a == "--frames") {
         const std::string v = value("--frames");
         char* end = nullptr;
@@ -130,6 +139,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const bool automated = !o.script.empty() || o.frames > 0 || !o.screenshot.empty();
+  const double autosave_s = o.autosave_s > 0.0 ? o.autosave_s : automated ? 0.0 : 30.0;
 
   // the window
   if (!glfwInit()) {
@@ -167,9 +177,10 @@ int main(int argc, char** argv) {
   if (!automated) {
     studio.recent = LoadRecent(config / "recent.txt");
     if (!o.file.empty()) studio.AddRecent(o.file);
-    std::error_code ec;
-    if (fs::exists(recovery, ec)) studio.recovery_offer = recovery.string();
   }
+  // a recovery file left by a session that did not end cleanly is offered back
+  std::error_code recovery_ec;
+  if (autosave_s > 0.0 && fs::exists(recovery, recovery_ec)) studio.recovery_offer = recovery.string();
   int exit_code = 0;
   size_t next_action = 0;
   int frame = 0;
@@ -188,6 +199,18 @@ int main(int argc, char** argv) {
       else if (a.verb == "quit") studio.requests.quit = true;
       else if (a.verb == "open") studio.open_panel = a.args[0];
       else if (a.verb == "export") studio.requests.export_path = a.args[0];
+      else if (a.verb == "recover") {
+        // what the Recover dialog's Restore does
+        if (studio.recovery_offer.empty()) {
+          std::fprintf(stderr, "gdch-studio: %s: line %d: recover: no recovery file was offered\n", o.script.c_str(), a.line);
+          exit_code = 1;
+          studio.requests.quit = true;
+        } else {
+          studio.state.Reset(LoadScenarioFile(studio.recovery_offer));
+          studio.recovery_offer.clear();
+          studio.fit_pending = true;
+        }
+      }
       else if (a.verb == "frames") o.frames = frame + std::atoi(a.args[0].c_str());
       else {
         const std::string e = RunScriptAction(studio.state, a);
@@ -240,9 +263,9 @@ int main(int argc, char** argv) {
       studio.requests.screenshot_path.clear();
     }
     glfwSwapBuffers(window);
-    // autosave every 30 s while there are unsaved changes
-    if (!automated && studio.state.dirty() && studio.state.history().revision() != autosaved_revision &&
-        std::chrono::steady_clock::now() - last_autosave > std::chrono::seconds(30)) {
+    // autosave while there are unsaved changes
+    if (autosave_s > 0.0 && studio.state.dirty() && studio.state.history().revision() != autosaved_revision &&
+        std::chrono::steady_clock::now() - last_autosave > std::chrono::duration<double>(autosave_s)) {
       try {
         SaveScenarioFile(studio.state.scenario(), recovery.string());
         autosaved_revision = studio.state.history().revision();
@@ -257,8 +280,8 @@ int main(int argc, char** argv) {
     if (studio.requests.quit || last) break;
   }
   // a clean end: settings kept, the recovery file removed
-  if (!automated) {
-    SaveRecent(config / "recent.txt", studio.recent);
+  if (!automated) SaveRecent(config / "recent.txt", studio.recent);
+  if (autosave_s > 0.0) {
     std::error_code ec;
     fs::remove(recovery, ec);
   }

@@ -2,7 +2,7 @@
 // (`gdch-studio --script FILE`). One action per line; '#' starts a comment:
 //   select ID | set POINTER VALUE | move ID S_M | model ID NAME | gamma ID GAMMA |
 //   add PATH S_M | delete ID | undo | redo | solve | step N | save PATH |
-//   screenshot PATH | export PATH.svg|PATH.png | frames N | open PANEL | quit
+//   screenshot PATH | export PATH.svg|PATH.png | frames N | open PANEL | recover | quit
 // (open expands a panel: Scene, Inspector, Game, Tree, Beliefs, History, Utilities,
 // Sweep, Road.)
 // Vehicles are named by id, as in the scenario file.
@@ -25,7 +25,7 @@ struct ScriptAction {
 /// number of arguments or a malformed number.
 std::vector<ScriptAction> ParseScript(const std::string& text, const std::string& name);
 
-/// Carries out an action on the state; the window-side actions (screenshot, export, frames, open, quit)
+/// Carries out an action on the state; the window-side actions (screenshot, export, frames, open, recover, quit)
 /// are the caller's. `solve` waits for the solve to finish. Returns "" or what went wrong.
 std::string RunScriptAction(AppState& state, const ScriptAction& action);
 

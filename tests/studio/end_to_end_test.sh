@@ -100,4 +100,25 @@ printf 'select 7\n' >"$tmp/fails.script"
 xvfb-run -a "$studio" "$root/scenarios/lt.json" --script "$tmp/fails.script" 2>"$tmp/fails.txt"
 check "failing action exits 1" test $? -eq 1
 check "failing action names the line" grep -q "fails.script: line 1: select: no vehicle with id 7" "$tmp/fails.txt"
+# no edit is lost: a session killed with unsaved changes leaves a recovery file, and the
+# next session offers it back
+printf 'move 1 16.5\nframes 100000\n' >"$tmp/crash.script"
+xvfb-run -a "$studio" "$root/scenarios/lt.json" --script "$tmp/crash.script" --autosave 0.2 2>/dev/null &
+runner=$!
+recovery=$XDG_CONFIG_HOME/gdch/recovery.json
+for _ in $(seq 100); do [[ -s $recovery ]] && break; sleep 0.1; done
+pkill -KILL -f "^$studio .*crash.script"  # the studio only: xvfb-run then stops its server
+wait $runner 2>/dev/null
+check "a recovery file is written while there are unsaved changes" test -s "$recovery"
+check "the recovery file holds the edit" grep -q '"s0_m": 16.5' "$recovery"
+printf 'recover\nsave %s\nquit\n' "$tmp/recovered.json" >"$tmp/recover.script"
+xvfb-run -a "$studio" "$root/scenarios/pp.json" --script "$tmp/recover.script" --autosave 30 2>"$tmp/recover.txt"
+check "recovering exits 0 ($(head -c 200 "$tmp/recover.txt"))" test $? -eq 0
+check "the recovered scenario is the edited one" grep -q '"s0_m": 16.5' "$tmp/recovered.json"
+check "a clean exit removes the recovery file" test ! -e "$recovery"
+printf 'recover\n' >"$tmp/nothing.script"
+xvfb-run -a "$studio" "$root/scenarios/lt.json" --script "$tmp/nothing.script" --autosave 30 2>"$tmp/nothing.txt"
+check "recover without a recovery file fails" test $? -eq 1
+check "and says so" grep -q "no recovery file was offered" "$tmp/nothing.txt"
+
 finish "studio end to end"
