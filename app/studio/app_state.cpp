@@ -172,6 +172,25 @@ const SolveOutput* AppState::Solved() const {
   return out->key == SolveKey() ? out : nullptr;
 }
 
+std::vector<int64_t> AppState::PathToCursor() const {
+  const SolveOutput* out = Solved();
+  if (!out) return {};
+  const GameTree& tree = *out->tree;
+  std::vector<int64_t> path(static_cast<size_t>(cursor.level) + 1);
+  std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
+  tree.NodeMembers(cursor.level, cursor.node, members.data());
+  for (int k = cursor.level; k >= 0; --k) {
+    path[static_cast<size_t>(k)] = tree.NodeOf(k, members.data());
+    if (k == 0) break;
+    // each vehicle's lattice node one level up
+    for (int i = 0; i < tree.vehicle_count(); ++i) {
+      const LatticeNode& n = tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
+      members[static_cast<size_t>(i)] = tree.lattice(i).node_of(n.parent_trajectory);
+    }
+  }
+  return path;
+}
+
 bool AppState::Step(int steps) {
   const SolveOutput* out = Solved();
   if (!out) return false;

@@ -76,6 +76,8 @@ class AppState {
   /// Moves the cursor `steps` levels along the played branch (first reached child) or back
   /// to the parent; false when it cannot move.
   bool Step(int steps);
+  /// The joint nodes from the root to the cursor, one per level (empty when not solved).
+  std::vector<int64_t> PathToCursor() const;
   /// The types the cursor uses (its own or the vehicles' gammas).
   std::vector<double> CursorTypes() const;
 

@@ -2,9 +2,11 @@
 // every other vehicle, and for every vehicle what it chose.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/studio/studio_ui.h"
+#include "render/belief_view.h"
 
 namespace gdch::studio {
 
@@ -55,6 +57,42 @@ void DrawBeliefsPanel(Studio& studio) {
     }
   }
   if (!any) ImGui::TextDisabled("no belief-forming vehicle (l1, robust) at this node");
+  // how one belief evolved from the root to here (render/belief_view)
+  if (any && ImGui::CollapsingHeader("Over the levels to this node", ImGuiTreeNodeFlags_DefaultOpen)) {
+    static int pick = 0;
+    std::vector<std::pair<int, int>> pairs;  // (observer, about)
+    for (size_t i = 0; i < r.beliefs.size(); ++i)
+      for (const VehicleBelief& b : r.beliefs[i].about) pairs.push_back({static_cast<int>(i), b.vehicle});
+    pick = std::clamp(pick, 0, static_cast<int>(pairs.size()) - 1);
+    auto label = [&](const std::pair<int, int>& p) {
+      return s.vehicles[static_cast<size_t>(p.first)].name + " about " + s.vehicles[static_cast<size_t>(p.second)].name;
+    };
+    if (ImGui::BeginCombo("belief", label(pairs[static_cast<size_t>(pick)]).c_str())) {
+      for (size_t k = 0; k < pairs.size(); ++k)
+        if (ImGui::Selectable(label(pairs[k]).c_str(), static_cast<int>(k) == pick)) pick = static_cast<int>(k);
+      ImGui::EndCombo();
+    }
+    const auto [observer, about] = pairs[static_cast<size_t>(pick)];
+    render::BeliefHistory history;
+    history.observer = s.vehicles[static_cast<size_t>(observer)].name + " (" + out->assignment[static_cast<size_t>(observer)].model + ")";
+    history.about = s.vehicles[static_cast<size_t>(about)].name;
+    history.type_grid = grid;
+    history.dt_p_s = s.game.dt_p_s;
+    for (int64_t node : studio.state.PathToCursor()) {
+      const int idx = out->Find(static_cast<int>(history.masks.size()), node);
+      if (idx < 0) break;
+      for (const VehicleBelief& b : out->play.nodes[static_cast<size_t>(idx)].beliefs[static_cast<size_t>(observer)].about)
+        if (b.vehicle == about) {
+          history.models = b.models;
+          history.masks.push_back(b.masks);
+          history.resets.push_back(b.reset);
+        }
+    }
+    if (!history.masks.empty()) {
+      const int w = std::max(300, static_cast<int>(ImGui::GetContentRegionAvail().x)), h = 220;
+      DrawFigure(render::BuildBeliefView(history, w, h), w, h, nullptr);
+    }
+  }
   ImGui::Separator();
   // what each vehicle chose, with its probability
   for (size_t i = 0; i < r.solutions.size(); ++i) {

@@ -125,6 +125,12 @@ TEST_CASE("solving runs in the background, stepping follows the played branch, e
   CHECK(s.cursor.level == 1);
   CHECK(out->Find(s.cursor.level, s.cursor.node) >= 0);
   CHECK(s.Step(1));
+  // the path back to the root passes the nodes stepped through
+  const std::vector<int64_t> path = s.PathToCursor();
+  REQUIRE(path.size() == 3);
+  CHECK(path[0] == 0);
+  CHECK(path[2] == s.cursor.node);
+  CHECK(out->Find(1, path[1]) >= 0);
   CHECK_FALSE(s.Step(1));  // the last level
   CHECK(s.Step(-2));
   CHECK(s.cursor.level == 0);
