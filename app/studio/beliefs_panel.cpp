@@ -94,6 +94,44 @@ void DrawBeliefsPanel(Studio& studio) {
     }
   }
   ImGui::Separator();
+  // the values the choices rest on: each trajectory's step safety against the others' best
+  // and worst case (what the automata and maxmax/maxmin compare) and its step progress
+  if (ImGui::CollapsingHeader("Values at this node")) {
+    const GameTree& tree = *out->tree;
+    std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
+    tree.NodeMembers(r.level, r.node, members.data());
+    for (int i = 0; i < tree.vehicle_count(); ++i) {
+      const LatticeNode& n = tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
+      const std::vector<float>& best = out->session->StepSafety(StepSafetyReference::kBestCase, r.level, r.node, i);
+      const std::vector<float>& worst = out->session->StepSafety(StepSafetyReference::kWorstCase, r.level, r.node, i);
+      ImGui::Text("%s (%s, type %.2f)", s.vehicles[static_cast<size_t>(i)].name.c_str(), out->assignment[static_cast<size_t>(i)].model.c_str(),
+                  out->types[static_cast<size_t>(i)]);
+      if (ImGui::BeginTable(("values" + std::to_string(i)).c_str(), 6, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+        for (const char* h : {"trajectory", "maneuver", "target m/s", "u_s best", "u_s worst", "u_p"}) ImGui::TableSetupColumn(h);
+        ImGui::TableHeadersRow();
+        for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t) {
+          const Trajectory& tr = tree.lattice(i).trajectories()[static_cast<size_t>(t)];
+          const size_t local = static_cast<size_t>(t - n.first_trajectory);
+          ImGui::TableNextRow();
+          if (r.solutions[static_cast<size_t>(i)].Contains(t)) ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(200, 235, 200, 255));
+          ImGui::TableNextColumn();
+          ImGui::Text("%d", t);
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(ManeuverName(tr.maneuver));
+          ImGui::TableNextColumn();
+          ImGui::Text("%.1f", tr.target_speed_mps);
+          ImGui::TableNextColumn();
+          ImGui::Text("%.3f", local < best.size() ? best[local] : 0.0f);
+          ImGui::TableNextColumn();
+          ImGui::Text("%.3f", local < worst.size() ? worst[local] : 0.0f);
+          ImGui::TableNextColumn();
+          ImGui::Text("%.3f", tree.progress(i, t));
+        }
+        ImGui::EndTable();
+      }
+    }
+    ImGui::TextDisabled("green rows: in the vehicle's solution");
+  }
   // what each vehicle chose, with its probability
   for (size_t i = 0; i < r.solutions.size(); ++i) {
     const Solution& sol = r.solutions[i];
