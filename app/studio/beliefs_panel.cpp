@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "app/studio/studio_ui.h"
+#include "core/model/robust.h"
 #include "render/belief_view.h"
 
 namespace gdch::studio {
@@ -54,6 +55,17 @@ void DrawBeliefsPanel(Studio& studio) {
         }
         ImGui::EndTable();
       }
+    }
+  }
+  // for robust vehicles: which believed cell of each other vehicle set the worst case
+  for (size_t i = 0; i < r.beliefs.size(); ++i) {
+    if (out->assignment[i].model != "robust") continue;
+    const RobustNode& rn = RobustFor(*out->session, static_cast<int>(i), out->types[i], out->assignment[i].options).At(r.level, r.node);
+    for (size_t j = 0; j < rn.worst_cell.size(); ++j) {
+      const auto [m, g] = rn.worst_cell[j];
+      if (m < 0 || g < 0) continue;
+      ImGui::Text("%s's worst case about %s: the cell (%s, type %.2f)", s.vehicles[i].name.c_str(), s.vehicles[j].name.c_str(),
+                  RobustSolver::CellModels()[static_cast<size_t>(m)].c_str(), grid[static_cast<size_t>(g)]);
     }
   }
   if (!any) ImGui::TextDisabled("no belief-forming vehicle (l1, robust) at this node");
