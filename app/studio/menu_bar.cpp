@@ -48,6 +48,34 @@ void FromTemplate(Studio& studio, const ScenarioTemplate& t) {
   }
 }
 
+// a folder browser under the path field: folders (click to enter) and the .json files of
+// the folder of the path (click to pick)
+void FileBrowser(char* buffer, size_t size) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path current(buffer[0] ? buffer : ".");
+  fs::path dir = fs::is_directory(current, ec) ? current : current.parent_path();
+  if (dir.empty()) dir = ".";
+  ImGui::TextDisabled("%s", fs::absolute(dir, ec).string().c_str());
+  ImGui::BeginChild("files", ImVec2(480, 220), true);
+  std::vector<fs::directory_entry> folders, files;
+  for (const auto& e : fs::directory_iterator(dir, fs::directory_options::skip_permission_denied, ec)) {
+    if (e.path().filename().string().rfind('.', 0) == 0) continue;  // hidden
+    if (e.is_directory(ec)) folders.push_back(e);
+    else if (e.path().extension() == ".json") files.push_back(e);
+  }
+  auto by_name = [](const fs::directory_entry& a, const fs::directory_entry& b) { return a.path().filename() < b.path().filename(); };
+  std::sort(folders.begin(), folders.end(), by_name);
+  std::sort(files.begin(), files.end(), by_name);
+  auto set = [&](const fs::path& p) { std::snprintf(buffer, size, "%s", p.string().c_str()); };
+  if (ImGui::Selectable("../")) set(fs::absolute(dir, ec).parent_path() / "");
+  for (const auto& f : folders)
+    if (ImGui::Selectable((f.path().filename().string() + "/").c_str())) set(f.path() / "");
+  for (const auto& f : files)
+    if (ImGui::Selectable(f.path().filename().string().c_str(), f.path() == current)) set(f.path());
+  ImGui::EndChild();
+}
+
 }  // namespace
 
 void DrawMenuBar(Studio& studio) {
@@ -133,6 +161,7 @@ void DrawDialogs(Studio& studio) {
     if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
       ImGui::SetNextItemWidth(480);
       const bool enter = ImGui::InputText("path", studio.path_buffer, sizeof studio.path_buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+      FileBrowser(studio.path_buffer, sizeof studio.path_buffer);
       if (ImGui::Button(action) || enter) {
         on_accept(std::string(studio.path_buffer));
         ImGui::CloseCurrentPopup();
