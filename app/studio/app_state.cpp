@@ -152,7 +152,7 @@ std::vector<double> AppState::CursorTypes() const {
 }
 
 std::string AppState::SolveKey() const {
-  std::string key = std::to_string(history_.revision()) + "|" + cursor.model + "|";
+  std::string key = std::to_string(history_.revision()) + "|" + cursor.model + (cursor.compare_models ? "|all|" : "|");
   for (double t : CursorTypes()) key += std::to_string(t) + ",";
   return key;
 }
@@ -161,7 +161,7 @@ void AppState::StartSolve() {
   cursor.level = 0;
   cursor.node = 0;
   started_solve_key_ = SolveKey();
-  solve_job_->Start(scenario_, cursor.model, CursorTypes(), started_solve_key_);
+  solve_job_->Start(scenario_, cursor.model, CursorTypes(), started_solve_key_, cursor.compare_models);
 }
 
 const SolveOutput* AppState::Solved() const {

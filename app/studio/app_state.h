@@ -23,6 +23,9 @@ struct GameCursor {
   std::string model;
   /// Types by vehicle index; empty: the vehicles' own gammas.
   std::vector<double> types;
+  /// Also solve every built-in model at the reached nodes (the tree panel marks each
+  /// model's branches).
+  bool compare_models = false;
 };
 
 class AppState {

@@ -14,7 +14,8 @@ SolveJob::~SolveJob() {
   Wait();
 }
 
-void SolveJob::Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, const std::string& key) {
+void SolveJob::Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, const std::string& key,
+                     bool compare_models) {
   Cancel();
   Wait();
   cancel_ = false;
@@ -24,7 +25,7 @@ void SolveJob::Start(const Scenario& scenario, const std::string& model, const s
     error_.clear();
     phase_ = "building tree";
   }
-  worker_ = std::thread(&SolveJob::Run, this, scenario, model, types, key);
+  worker_ = std::thread(&SolveJob::Run, this, scenario, model, types, key, compare_models);
 }
 
 void SolveJob::Cancel() { cancel_ = true; }
@@ -49,7 +50,7 @@ void SolveJob::Poll() {
   if (pending_) output_ = std::move(pending_);
 }
 
-void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> types, std::string key) {
+void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> types, std::string key, bool compare_models) {
   const auto start = std::chrono::steady_clock::now();
   auto out = std::make_unique<SolveOutput>();
   try {
@@ -70,6 +71,30 @@ void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> typ
       out->index[{out->play.nodes[k].level, out->play.nodes[k].node}] = static_cast<int>(k);
     out->key = key;
     if (cancel_) throw std::runtime_error("cancelled");
+    // every model's choice at the reached nodes, each vehicle playing it, the same types
+    if (compare_models) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        phase_ = "comparing models";
+      }
+      out->compared_models = out->session->registry().Names();
+      out->compared.assign(out->play.nodes.size(), {});
+      for (const std::string& m : out->compared_models) {
+        const std::vector<VehicleModel> assignment = HomogeneousAssignment(out->scenario, m);
+        for (size_t k = 0; k < out->play.nodes.size(); ++k) {
+          if (cancel_) throw std::runtime_error("cancelled");
+          std::vector<std::vector<int>> per_vehicle;
+          for (size_t i = 0; i < assignment.size(); ++i) {
+            ModelQuery q;
+            q.vehicle = static_cast<int>(i);
+            q.types = out->types;
+            q.options = assignment[i].options;
+            per_vehicle.push_back(PlayedTrajectories(out->session->Solve(m, q, out->play.nodes[k].level, out->play.nodes[k].node)));
+          }
+          out->compared[k].push_back(std::move(per_vehicle));
+        }
+      }
+    }
     out->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::lock_guard<std::mutex> lock(mutex_);
     pending_ = std::move(out);

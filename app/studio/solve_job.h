@@ -32,6 +32,10 @@ struct SolveOutput {
   int Find(int level, int64_t node) const;
   /// (level, node) -> index in play.nodes, built by the worker.
   std::map<std::pair<int, int64_t>, int> index;
+  /// With model comparison: every built-in model's played trajectories at each reached
+  /// node, for the same types: compared[node index][model] = per vehicle trajectories.
+  std::vector<std::string> compared_models;
+  std::vector<std::vector<std::vector<std::vector<int>>>> compared;
 };
 
 class SolveJob {
@@ -39,7 +43,8 @@ class SolveJob {
   SolveJob() = default;
   ~SolveJob();
   /// Starts a solve (cancelling one under way). `model` empty: the scenario's own models.
-  void Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, const std::string& key = "");
+  void Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, const std::string& key = "",
+             bool compare_models = false);
   /// Asks the worker to stop; it stops between phases.
   void Cancel();
   /// Blocks until the worker is idle.
@@ -55,7 +60,7 @@ class SolveJob {
   void Poll();
 
  private:
-  void Run(Scenario scenario, std::string model, std::vector<double> types, std::string key);
+  void Run(Scenario scenario, std::string model, std::vector<double> types, std::string key, bool compare_models);
   std::thread worker_;
   std::atomic<bool> running_{false};
   std::atomic<bool> cancel_{false};

@@ -2,6 +2,7 @@
 // vehicle's chosen joint actions; selecting a node shows it on the canvas.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <set>
 
@@ -27,6 +28,19 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
     studio.state.cursor.node = r.node;
   }
   if (!open) return;
+  // every model's choice here, when compared
+  if (!out.compared.empty()) {
+    const auto& here = out.compared[static_cast<size_t>(index)];
+    for (size_t m = 0; m < here.size(); ++m) {
+      std::string text;
+      for (size_t i = 0; i < here[m].size(); ++i) {
+        text += (i ? "  " : "") + studio.state.scenario().vehicles[i].name + " {";
+        for (size_t t = 0; t < here[m][i].size(); ++t) text += (t ? "," : "") + std::to_string(here[m][i][t]);
+        text += "}";
+      }
+      ImGui::TextDisabled("  %-7s %s", out.compared_models[m].c_str(), text.c_str());
+    }
+  }
   // the chosen sets, then the reached children
   for (size_t i = 0; i < r.solutions.size(); ++i) {
     std::string chosen;
@@ -47,7 +61,20 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
       for (size_t i = 0; i < r.solutions.size() && played; ++i) played = played_sets[i].count(members[i]) > 0;
       if (!played) continue;
       const int c = out.Find(r.level + 1, tree.Child(r.level, r.node, a));
-      if (c >= 0) NodeOutline(studio, out, c);
+      if (c < 0) continue;
+      // which compared models also play this joint action
+      if (!out.compared.empty()) {
+        std::string models;
+        const auto& here = out.compared[static_cast<size_t>(index)];
+        for (size_t m = 0; m < here.size(); ++m) {
+          bool all = true;
+          for (size_t i = 0; i < here[m].size() && all; ++i)
+            all = std::find(here[m][i].begin(), here[m][i].end(), members[i]) != here[m][i].end();
+          if (all) models += (models.empty() ? "" : ",") + out.compared_models[m];
+        }
+        ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.8f, 1), "  branch also chosen by: %s", models.empty() ? "(no other model)" : models.c_str());
+      }
+      NodeOutline(studio, out, c);
     }
   }
   ImGui::TreePop();
@@ -69,6 +96,7 @@ void DrawTreePanel(Studio& studio) {
       ImGui::Text("level %d: %lld nodes, %lld joint actions", k, static_cast<long long>(tree.node_count(k)),
                   static_cast<long long>(tree.edge_count(k)));
     ImGui::Text("%zu nodes reached by the played branches%s", out->play.nodes.size(), out->play.truncated ? " (truncated)" : "");
+    ImGui::Checkbox("compare every model at these nodes (solves all ten: slower)", &studio.state.cursor.compare_models);
     ImGui::Separator();
     if (!out->play.nodes.empty()) NodeOutline(studio, *out, 0);
   }

@@ -2,6 +2,7 @@
 // drags, the unsaved-changes mark, atomic saves, the background solve, stepping, scripts.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "app/studio/app_state.h"
@@ -142,6 +143,25 @@ TEST_CASE("solving runs in the background, stepping follows the played branch, e
   s.solve_job().Cancel();
   s.solve_job().Wait();
   CHECK((s.Solved() != nullptr || s.solve_job().error() == "cancelled"));
+}
+
+TEST_CASE("comparing models: every model's choice at the reached nodes, the shown model's equal to the play") {
+  AppState s(test::Shipped("lt"));
+  s.cursor.model = "sspe";
+  s.cursor.compare_models = true;
+  s.StartSolve();
+  s.solve_job().Wait();
+  const SolveOutput* out = s.Solved();
+  REQUIRE(out);
+  REQUIRE(out->compared_models.size() == 10);
+  REQUIRE(out->compared.size() == out->play.nodes.size());
+  const size_t m = static_cast<size_t>(std::find(out->compared_models.begin(), out->compared_models.end(), "sspe") - out->compared_models.begin());
+  REQUIRE(m < 10);
+  for (size_t k = 0; k < out->play.nodes.size(); ++k)
+    for (size_t i = 0; i < 2; ++i) CHECK(out->compared[k][m][i] == PlayedTrajectories(out->play.nodes[k].solutions[i]));
+  // the comparison is part of what a solve is for: turning it off makes this one stale
+  s.cursor.compare_models = false;
+  CHECK(s.Solved() == nullptr);
 }
 
 TEST_CASE("scripts: parsing errors name the line, actions edit, solve, step and save") {
