@@ -94,7 +94,7 @@ render::SceneViewOptions Studio::SceneOptions() const {
   o.level = state.cursor.level;
   o.node = state.cursor.node;
   const int k = out->Find(o.level, o.node);
-  if (picked_action.size() == state.scenario().vehicles.size()) {
+  if (picked_action.size() == state.scenario().vehicles.size() && picked_level == o.level && picked_node == o.node) {
     for (int t : picked_action) o.chosen.push_back({t});
   } else if (k >= 0) {
     for (const Solution& s : out->play.nodes[static_cast<size_t>(k)].solutions) o.chosen.push_back(PlayedTrajectories(s));

@@ -66,6 +66,15 @@ class Studio {
   /// A joint action of the cursor node picked in the utilities panel (its members are
   /// drawn as the chosen trajectories); empty: the solution's sets.
   std::vector<int> picked_action;
+  /// The node the picked action belongs to (it is drawn only there).
+  int picked_level = -1;
+  int64_t picked_node = -1;
+  /// Picks a joint action (its members, lattice-wide) at the cursor node.
+  void PickAction(std::vector<int> members) {
+    picked_action = std::move(members);
+    picked_level = state.cursor.level;
+    picked_node = state.cursor.node;
+  }
   /// The utilities panel's row and column vehicles.
   int utility_row = 0, utility_column = 1;
   /// The sweep of the open scenario.

@@ -26,6 +26,7 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
   if (ImGui::IsItemClicked()) {
     studio.state.cursor.level = r.level;
     studio.state.cursor.node = r.node;
+    studio.picked_action.clear();
   }
   if (!open) return;
   // every model's choice here, when compared
@@ -62,6 +63,18 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
       if (!played) continue;
       const int c = out.Find(r.level + 1, tree.Child(r.level, r.node, a));
       if (c < 0) continue;
+      // the joint action itself: click to draw it on the canvas from this node
+      {
+        std::string label = "joint action " + std::to_string(a) + " (";
+        for (size_t i = 0; i < members.size(); ++i) label += (i ? "," : "") + std::to_string(members[i]);
+        label += ")##a" + std::to_string(index) + "_" + std::to_string(a);
+        const bool picked = studio.state.cursor.level == r.level && studio.state.cursor.node == r.node && studio.picked_action == members;
+        if (ImGui::Selectable(label.c_str(), picked)) {
+          studio.state.cursor.level = r.level;
+          studio.state.cursor.node = r.node;
+          studio.PickAction(members);
+        }
+      }
       // which compared models also play this joint action
       if (!out.compared.empty()) {
         std::string models;

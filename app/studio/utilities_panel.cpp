@@ -74,7 +74,7 @@ void DrawUtilitiesPanel(Studio& studio) {
                 tree.PairGap(o.level, o.row_vehicle, o.column_vehicle, action[static_cast<size_t>(o.row_vehicle)], action[static_cast<size_t>(o.column_vehicle)]));
     ImGui::TextDisabled("click: show on the canvas");
     ImGui::EndTooltip();
-    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) studio.picked_action = action;
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) studio.PickAction(action);
   }
   if (!studio.picked_action.empty()) {
     if (ImGui::Button("Show the solution again")) studio.picked_action.clear();
