@@ -1,5 +1,7 @@
 #include "app/cli/data_arguments.h"
 
+#include <cmath>
+
 namespace gdch::cli {
 
 DatasetFormat FormatFromArgs(const Arguments& args) {
@@ -19,6 +21,10 @@ ExtractionOptions ExtractionFromArgs(const Arguments& args) {
   if (!(o.approach_m > 0.0 && o.approach_m <= 500.0)) throw UsageError("--approach: expected metres in (0, 500]");
   if (!(o.dt_p_s > 0.0) || !(o.dt_h_s >= o.dt_p_s) || o.dt_h_s > 60.0)
     throw UsageError("--dt-p, --dt-h: expected 0 < dt-p <= dt-h <= 60 s");
+  const double levels = o.dt_h_s / o.dt_p_s;
+  if (std::fabs(levels - std::round(levels)) > 1e-9)
+    throw UsageError("--dt-p, --dt-h: the decision period must divide the horizon, got " + args.Value("dt-p", "2") + " and " +
+                     args.Value("dt-h", "6"));
   if (wait < 1 || wait > 16 || wait != static_cast<int>(wait) || proceed < 1 || proceed > 16 || proceed != static_cast<int>(proceed))
     throw UsageError("--wait, --proceed: expected whole numbers in [1, 16]");
   if (args.Has("nearest") && !ParseNearestRule(args.Value("nearest"), &o.nearest))

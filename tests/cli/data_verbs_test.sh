@@ -42,6 +42,7 @@ expect 2 "--format ind\|interaction\|ngsim is required" "$gdch" extract "$tmp/in
 expect 2 '--format: expected ind, interaction or ngsim, got "csv"' "$gdch" extract "$tmp/ind" --format csv --out "$tmp/x"
 expect 2 "no such file or folder" "$gdch" extract "$tmp/none" --format ind --out "$tmp/x"
 expect 2 "no interaction recording here" "$gdch" extract "$tmp/ind" --format interaction --out "$tmp/x"
+expect 2 "the decision period must divide the horizon, got 4 and 6" "$gdch" extract "$tmp/ind" --format ind --dt-p 4 --out "$tmp/x"
 expect 2 '--models: unknown model "lk9"' "$gdch" match "$tmp/ind-games" --models lk9
 expect 2 '--counting: expected game or vehicle, got "half"' "$gdch" match "$tmp/ind-games" --counting half
 expect 2 "--games: expected a whole number" "$gdch" synth --format ind --games -3 --out "$tmp/x"
