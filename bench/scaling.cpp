@@ -27,9 +27,13 @@ using namespace gdch;
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double Seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock::now() - a).count(); }
+double Seconds(Clock::time_point a) {
+  return std::chrono::duration<double>(Clock::now() - a).count();
+}
 
-Scenario Load(const std::string& name) { return LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/" + name + ".json"); }
+Scenario Load(const std::string& name) {
+  return LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/" + name + ".json");
+}
 
 // the models a sweep runs
 const std::vector<std::string> kModels = {"l1", "sspe", "mspe", "qlk", "robust"};
@@ -69,14 +73,15 @@ Point Measure(const std::string& factor, double value, const Scenario& s) {
   }
   std::fprintf(stderr, "%-12s %5g: %s\n", factor.c_str(), value,
                p.refused ? ("refused: " + p.note.substr(0, 120)).c_str()
-                         : (std::to_string(p.joint_actions) + " joint actions, tree " + std::to_string(p.tree_s) + " s, " +
-                            std::to_string(p.tree_mib) + " MiB, models " + std::to_string(p.solve_s) + " s")
+                         : (std::to_string(p.joint_actions) + " joint actions, tree " +
+                            std::to_string(p.tree_s) + " s, " + std::to_string(p.tree_mib) +
+                            " MiB, models " + std::to_string(p.solve_s) + " s")
                                .c_str());
   return p;
 }
 
-void WritePlot(const std::string& path, const std::string& title, const std::string& x_label, const std::vector<Point>& points,
-               const std::string& factor) {
+void WritePlot(const std::string& path, const std::string& title, const std::string& x_label,
+               const std::vector<Point>& points, const std::string& factor) {
   render::PlotPanel time, memory;
   time.title = title + ": time";
   time.x_label = x_label;
@@ -84,7 +89,8 @@ void WritePlot(const std::string& path, const std::string& title, const std::str
   memory.title = title + ": tree memory";
   memory.x_label = x_label;
   memory.y_label = "MiB";
-  render::PlotSeries tree{"tree build", render::VehicleColor(0), {}, true}, solve{"5 models, 1 type combination", render::VehicleColor(1), {}, true},
+  render::PlotSeries tree{"tree build", render::VehicleColor(0), {}, true},
+      solve{"5 models, 1 type combination", render::VehicleColor(1), {}, true},
       mib{"tree arrays", render::VehicleColor(2), {}, true};
   double x_min = 1e300, x_max = -1e300, t_max = 0.01, m_max = 1;
   for (const Point& p : points) {
@@ -119,8 +125,10 @@ int main(int argc, char** argv) {
   bool quick = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) out = argv[++i];
-    else if (a == "--quick") quick = true;
+    if (a == "--out" && i + 1 < argc)
+      out = argv[++i];
+    else if (a == "--quick")
+      quick = true;
     else {
       std::fprintf(stderr, "usage: gdch_scaling [--out DIR] [--quick]\n");
       return 2;
@@ -174,7 +182,8 @@ int main(int argc, char** argv) {
       {
         const GameTree tree(s);
         SolveSession session(tree);
-        for (size_t c = 0; c < k; ++c) SolvePlay(session, HomogeneousAssignment(s, "sspe"), combos[c], 64);
+        for (size_t c = 0; c < k; ++c)
+          SolvePlay(session, HomogeneousAssignment(s, "sspe"), combos[c], 64);
       }
       const double shared = Seconds(t0);
       t0 = Clock::now();
@@ -184,22 +193,27 @@ int main(int argc, char** argv) {
         SolvePlay(session, HomogeneousAssignment(s, "sspe"), combos[c], 64);
       }
       const double scratch = Seconds(t0);
-      shared_table.Row({std::to_string(k), TextTable::Num(shared), TextTable::Num(scratch), TextTable::Num(scratch / shared)});
-      std::fprintf(stderr, "k = %zu type combinations: one session %.3f s, from scratch %.3f s\n", k, shared, scratch);
+      shared_table.Row({std::to_string(k), TextTable::Num(shared), TextTable::Num(scratch),
+                        TextTable::Num(scratch / shared)});
+      std::fprintf(stderr, "k = %zu type combinations: one session %.3f s, from scratch %.3f s\n",
+                   k, shared, scratch);
     }
   }
   // the files
-  TextTable table({"factor", "value", "refused", "joint_actions", "tree_s", "tree_mib", "models_s", "note"});
+  TextTable table(
+      {"factor", "value", "refused", "joint_actions", "tree_s", "tree_mib", "models_s", "note"});
   for (const Point& p : points) {
     std::string note = p.note;
     for (char& c : note)
       if (c == ',' || c == '\n') c = ';';
-    table.Row({p.factor, TextTable::Num(p.value), p.refused ? "1" : "0", std::to_string(p.joint_actions), TextTable::Num(p.tree_s),
+    table.Row({p.factor, TextTable::Num(p.value), p.refused ? "1" : "0",
+               std::to_string(p.joint_actions), TextTable::Num(p.tree_s),
                TextTable::Num(p.tree_mib), TextTable::Num(p.solve_s), note});
   }
   WriteFileAtomic(out + "/scaling.csv", table.str());
   WriteFileAtomic(out + "/shared_types.csv", shared_table.str());
-  WritePlot(out + "/scaling_trajectories.svg", "LT", "trajectories per maneuver", points, "trajectories");
+  WritePlot(out + "/scaling_trajectories.svg", "LT", "trajectories per maneuver", points,
+            "trajectories");
   WritePlot(out + "/scaling_vehicles.svg", "IC family", "vehicles", points, "vehicles");
   WritePlot(out + "/scaling_levels.svg", "LT", "decision levels", points, "levels");
   std::fprintf(stderr, "wrote %s/scaling.csv, shared_types.csv and scaling_*.svg\n", out.c_str());

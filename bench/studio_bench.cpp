@@ -23,10 +23,12 @@ void StudioFrame(benchmark::State& bench, const std::string& name) {
   unsigned char* pixels = nullptr;
   int w = 0, h = 0;
   io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
-  studio::Studio studio(LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/" + name + ".json"));
+  studio::Studio studio(
+      LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/" + name + ".json"));
   studio.state.StartSolve();
   studio.state.solve_job().Wait();
-  if (!studio.state.Solved()) bench.SkipWithError(("solve failed: " + studio.state.solve_job().error()).c_str());
+  if (!studio.state.Solved())
+    bench.SkipWithError(("solve failed: " + studio.state.solve_job().error()).c_str());
   studio.show_candidates = true;
   size_t vertices = 0;
   for (auto _ : bench) {
@@ -49,7 +51,8 @@ void MatchRate(benchmark::State& bench, int games) {
   o.models = {"ac", "nac"};
   const SynthResult synth = SynthesizeTraffic(o, 10.0);
   std::vector<Scenario> scenarios;
-  for (ExtractedGame& g : ExtractGames(synth.recording, ExtractionOptions{}).games) scenarios.push_back(std::move(g.scenario));
+  for (ExtractedGame& g : ExtractGames(synth.recording, ExtractionOptions{}).games)
+    scenarios.push_back(std::move(g.scenario));
   MatchOptions mo;
   mo.models = {"ac", "nac", "maxmax", "maxmin"};
   for (auto _ : bench) {
@@ -57,8 +60,11 @@ void MatchRate(benchmark::State& bench, int games) {
     benchmark::DoNotOptimize(run.results.size());
   }
   bench.counters["games"] = static_cast<double>(scenarios.size());
-  bench.counters["games_per_s"] = benchmark::Counter(static_cast<double>(scenarios.size()), benchmark::Counter::kIsIterationInvariantRate);
+  bench.counters["games_per_s"] = benchmark::Counter(static_cast<double>(scenarios.size()),
+                                                     benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK_CAPTURE(MatchRate, games_1000_4w4p_4models, 1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(MatchRate, games_1000_4w4p_4models, 1000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace

@@ -30,13 +30,16 @@ struct OffscreenRenderer::State {
 namespace {
 
 EGLDisplay OpenDisplay() {
-  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+      eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (get_platform_display) {
     // Mesa without a window system (llvmpipe where there is no GPU)
-    EGLDisplay d = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    EGLDisplay d =
+        get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (d != EGL_NO_DISPLAY && eglInitialize(d, nullptr, nullptr)) return d;
     // a vendor driver's device platform (for example NVIDIA's, which has no surfaceless platform)
-    auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    auto query_devices =
+        reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
     if (query_devices) {
       EGLDeviceEXT devices[8];
       EGLint count = 0;
@@ -76,22 +79,32 @@ OffscreenRenderer::OffscreenRenderer(Context context) : state_(std::make_unique<
   ImGui::SetCurrentContext(s.imgui);
   ImGui::GetIO().IniFilename = nullptr;
   ImGui::GetIO().DisplaySize = ImVec2(64, 64);
-  if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw std::runtime_error("Dear ImGui's OpenGL 3 backend failed to start");
+  if (!ImGui_ImplOpenGL3_Init("#version 330 core"))
+    throw std::runtime_error("Dear ImGui's OpenGL 3 backend failed to start");
 }
 
 void OffscreenRenderer::OpenEglContext(State& s) {
   s.display = OpenDisplay();
   if (s.display == EGL_NO_DISPLAY)
-    throw std::runtime_error("no EGL display could be opened for off-screen rendering (install Mesa: libegl-mesa0 libgl1-mesa-dri)");
+    throw std::runtime_error(
+        "no EGL display could be opened for off-screen rendering (install Mesa: libegl-mesa0 "
+        "libgl1-mesa-dri)");
   if (!eglBindAPI(EGL_OPENGL_API)) throw std::runtime_error("EGL cannot bind the OpenGL API");
   const EGLint config_attr[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configs = 0;
   eglChooseConfig(s.display, config_attr, &config, 1, &configs);
-  const EGLint context_attr[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                 EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-  s.context = eglCreateContext(s.display, configs > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, context_attr);
-  if (s.context == EGL_NO_CONTEXT) throw std::runtime_error("EGL could not create an OpenGL 3.3 core context");
+  const EGLint context_attr[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                 3,
+                                 EGL_CONTEXT_MINOR_VERSION,
+                                 3,
+                                 EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                 EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                 EGL_NONE};
+  s.context = eglCreateContext(s.display, configs > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT,
+                               context_attr);
+  if (s.context == EGL_NO_CONTEXT)
+    throw std::runtime_error("EGL could not create an OpenGL 3.3 core context");
   if (!eglMakeCurrent(s.display, EGL_NO_SURFACE, EGL_NO_SURFACE, s.context))
     throw std::runtime_error("EGL could not make the context current without a surface");
 }
@@ -127,7 +140,8 @@ Image OffscreenRenderer::Render(const Scene& scene, const ViewTransform& view, C
     if (s.color) glDeleteTextures(1, &s.color);
     glGenTextures(1, &s.color);
     glBindTexture(GL_TEXTURE_2D, s.color);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, view.width_px, view.height_px, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, view.width_px, view.height_px, 0, GL_RGBA,
+                 GL_UNSIGNED_BYTE, nullptr);
     glGenFramebuffers(1, &s.fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, s.fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, s.color, 0);
@@ -148,7 +162,8 @@ Image OffscreenRenderer::Render(const Scene& scene, const ViewTransform& view, C
   DrawScene(scene, view, canvas);
   ImGui::Render();
   glViewport(0, 0, view.width_px, view.height_px);
-  glClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, background.a / 255.0f);
+  glClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f,
+               background.a / 255.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
@@ -161,7 +176,8 @@ Image OffscreenRenderer::Render(const Scene& scene, const ViewTransform& view, C
   glReadPixels(0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
   image.rgba.resize(raw.size());
   const size_t row = static_cast<size_t>(image.width) * 4;
-  for (int y = 0; y < image.height; ++y) std::copy_n(&raw[(image.height - 1 - y) * row], row, &image.rgba[y * row]);
+  for (int y = 0; y < image.height; ++y)
+    std::copy_n(&raw[(image.height - 1 - y) * row], row, &image.rgba[y * row]);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return image;
 }
@@ -169,8 +185,10 @@ Image OffscreenRenderer::Render(const Scene& scene, const ViewTransform& view, C
 std::string EncodePng(const Image& image) {
   std::string out;
   stbi_write_png_to_func(
-      [](void* context, void* data, int size) { static_cast<std::string*>(context)->append(static_cast<char*>(data), size); }, &out,
-      image.width, image.height, 4, image.rgba.data(), image.width * 4);
+      [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<char*>(data), size);
+      },
+      &out, image.width, image.height, 4, image.rgba.data(), image.width * 4);
   return out;
 }
 

@@ -30,7 +30,8 @@ std::vector<double> NiceTicks(double lo, double hi, int count) {
       step = m * mag;
       break;
     }
-  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step) ticks.push_back(t);
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step)
+    ticks.push_back(t);
   return ticks;
 }
 
@@ -56,11 +57,13 @@ Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int heigh
     const PlotPanel& p = panels[k];
     const double x0 = left + k * (panel_w + gap), y0 = bottom;
     auto map = [&](double x, double y) {
-      return Vec2(x0 + (x - p.x_min) / (p.x_max - p.x_min) * panel_w, y0 + (y - p.y_min) / (p.y_max - p.y_min) * panel_h);
+      return Vec2(x0 + (x - p.x_min) / (p.x_max - p.x_min) * panel_w,
+                  y0 + (y - p.y_min) / (p.y_max - p.y_min) * panel_h);
     };
     // frame, ticks and labels
-    Primitive frame = MakeLine({{x0, y0}, {x0 + panel_w, y0}, {x0 + panel_w, y0 + panel_h}, {x0, y0 + panel_h}}, kText, 1.0,
-                           "axes:" + p.title);
+    Primitive frame =
+        MakeLine({{x0, y0}, {x0 + panel_w, y0}, {x0 + panel_w, y0 + panel_h}, {x0, y0 + panel_h}},
+                 kText, 1.0, "axes:" + p.title);
     frame.closed = true;
     scene.Add(frame);
     for (double t : NiceTicks(p.x_min, p.x_max, 6)) {
@@ -73,12 +76,15 @@ Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int heigh
       scene.Add(MakeLine({a, a - Vec2(5, 0)}, kText, 1.0, "tick:" + p.title + ":y"));
       scene.Add(MakeText(a - Vec2(38, -6), Format(t), 12, "ticklabel:" + p.title));
     }
-    scene.Add(MakeText(Vec2(x0 + 0.5 * panel_w - 4.0 * p.title.size(), y0 + panel_h + 25), p.title, 15, "title:" + p.title));
-    scene.Add(MakeText(Vec2(x0 + 0.5 * panel_w - 3.2 * p.x_label.size(), y0 - 28), p.x_label, 13, "xlabel:" + p.title));
+    scene.Add(MakeText(Vec2(x0 + 0.5 * panel_w - 4.0 * p.title.size(), y0 + panel_h + 25), p.title,
+                       15, "title:" + p.title));
+    scene.Add(MakeText(Vec2(x0 + 0.5 * panel_w - 3.2 * p.x_label.size(), y0 - 28), p.x_label, 13,
+                       "xlabel:" + p.title));
     scene.Add(MakeText(Vec2(x0 + 4, y0 + panel_h - 4), p.y_label, 12, "ylabel:" + p.title));
     // series
     for (const PlotSeries& s : p.series) {
-      if (std::find_if(legend.begin(), legend.end(), [&](const auto& e) { return e.first == s.label; }) == legend.end())
+      if (std::find_if(legend.begin(), legend.end(),
+                       [&](const auto& e) { return e.first == s.label; }) == legend.end())
         legend.push_back({s.label, s.color});
       if (s.line && s.points.size() > 1) {
         std::vector<Vec2> pts;
@@ -106,7 +112,8 @@ Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int heigh
     dot.width_px = 6.0;
     dot.tag = "legend:" + legend[k].first;
     scene.Add(dot);
-    scene.Add(MakeText(Vec2(lx + 14, ly - 22.0 * k + 7), legend[k].first, 13, "legendlabel:" + legend[k].first));
+    scene.Add(MakeText(Vec2(lx + 14, ly - 22.0 * k + 7), legend[k].first, 13,
+                       "legendlabel:" + legend[k].first));
   }
   return scene;
 }
@@ -115,8 +122,10 @@ std::vector<PlotPanel> SweepPanels(const std::vector<SummaryRow>& rows) {
   std::vector<std::string> scenarios, models;
   double sd_max = 0.05;
   for (const SummaryRow& r : rows) {
-    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end()) scenarios.push_back(r.scenario);
-    if (std::find(models.begin(), models.end(), r.population) == models.end()) models.push_back(r.population);
+    if (std::find(scenarios.begin(), scenarios.end(), r.scenario) == scenarios.end())
+      scenarios.push_back(r.scenario);
+    if (std::find(models.begin(), models.end(), r.population) == models.end())
+      models.push_back(r.population);
     sd_max = std::max(sd_max, r.sd_success);
   }
   std::vector<PlotPanel> panels;
@@ -132,7 +141,10 @@ std::vector<PlotPanel> SweepPanels(const std::vector<SummaryRow>& rows) {
     for (size_t m = 0; m < models.size(); ++m)
       for (const SummaryRow& r : rows)
         if (r.scenario == sc && r.population == models[m])
-          p.series.push_back({models[m], VehicleColor(static_cast<int>(m)), {Vec2(r.mean_success, r.sd_success)}, false});
+          p.series.push_back({models[m],
+                              VehicleColor(static_cast<int>(m)),
+                              {Vec2(r.mean_success, r.sd_success)},
+                              false});
     panels.push_back(p);
   }
   return panels;

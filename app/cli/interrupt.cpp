@@ -24,7 +24,9 @@ void InstallInterruptHandler() {
   sigaction(SIGINT, &sa, nullptr);
 }
 
-bool Interrupted() { return g_interrupts.load() > 0; }
+bool Interrupted() {
+  return g_interrupts.load() > 0;
+}
 
 CancelOnInterrupt::CancelOnInterrupt(std::atomic<bool>* flag) : flag_(flag) {
   watcher_ = std::thread([this] {
@@ -40,7 +42,8 @@ CancelOnInterrupt::~CancelOnInterrupt() {
   watcher_.join();
 }
 
-Progress::Progress(const char* what, long total) : what_(what), total_(total), tty_(isatty(STDERR_FILENO)) {}
+Progress::Progress(const char* what, long total)
+    : what_(what), total_(total), tty_(isatty(STDERR_FILENO)) {}
 
 void Progress::Step(long done) {
   const int percent = total_ > 0 ? static_cast<int>(100 * done / total_) : 100;
@@ -48,8 +51,8 @@ void Progress::Step(long done) {
   last_percent_ = percent;
   if (tty_) {
     const int width = 30, filled = width * percent / 100;
-    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%% (%ld/%ld)", what_, filled, "##############################", width - filled, "",
-                 percent, done, total_);
+    std::fprintf(stderr, "\r%s [%.*s%*s] %3d%% (%ld/%ld)", what_, filled,
+                 "##############################", width - filled, "", percent, done, total_);
   } else {
     std::fprintf(stderr, "%s: %d%% (%ld/%ld)\n", what_, percent, done, total_);
   }

@@ -10,32 +10,28 @@ namespace gdch::cli {
 
 const std::vector<Verb>& Verbs() {
   static const std::vector<Verb> verbs = {
-      {NewSpec, RunNew},
-      {ValidateSpec, RunValidate},
-      {TreeSpec, RunTree},
-      {SolveSpec, RunSolve},
-      {SimulateSpec, RunSimulate},
-      {SweepSpec, RunSweep},
-      {MergeSpec, RunMerge},
-      {ExtractSpec, RunExtract},
-      {MatchSpec, RunMatch},
-      {SynthSpec, RunSynth},
-      {RenderSpec, RunRender},
+      {NewSpec, RunNew},     {ValidateSpec, RunValidate}, {TreeSpec, RunTree},
+      {SolveSpec, RunSolve}, {SimulateSpec, RunSimulate}, {SweepSpec, RunSweep},
+      {MergeSpec, RunMerge}, {ExtractSpec, RunExtract},   {MatchSpec, RunMatch},
+      {SynthSpec, RunSynth}, {RenderSpec, RunRender},
   };
   return verbs;
 }
 
 int ReportError(const std::string& prefix, const std::exception& e) {
   std::fprintf(stderr, "%s: %s\n", prefix.c_str(), e.what());
-  if (dynamic_cast<const InputError*>(&e) || dynamic_cast<const UsageError*>(&e)) return kExitBadInput;
+  if (dynamic_cast<const InputError*>(&e) || dynamic_cast<const UsageError*>(&e))
+    return kExitBadInput;
   return kExitRuntime;
 }
 
 namespace {
 
 void PrintOverview(FILE* out) {
-  std::fprintf(out, "usage: gdch VERB [ARGS]   (gdch VERB --help for each verb)\n\n"
-                    "Generalized dynamic cognitive hierarchy models of driving: scenarios, game trees, models.\n\nverbs:\n");
+  std::fprintf(out,
+               "usage: gdch VERB [ARGS]   (gdch VERB --help for each verb)\n\n"
+               "Generalized dynamic cognitive hierarchy models of driving: scenarios, game trees, "
+               "models.\n\nverbs:\n");
   for (const Verb& v : Verbs()) {
     const VerbSpec s = v.spec();
     std::fprintf(out, "  %-10s %s\n", s.name.c_str(), s.summary.c_str());
@@ -54,7 +50,8 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
-    if (args.size() > 1) args = {args[1], "--help"};
+    if (args.size() > 1)
+      args = {args[1], "--help"};
     else {
       PrintOverview(stdout);
       return kExitOk;
@@ -78,6 +75,7 @@ int main(int argc, char** argv) {
       return ReportError("gdch " + spec.name, e);
     }
   }
-  std::fprintf(stderr, "gdch: unknown verb \"%s\" (gdch --help lists the verbs)\n", args[0].c_str());
+  std::fprintf(stderr, "gdch: unknown verb \"%s\" (gdch --help lists the verbs)\n",
+               args[0].c_str());
   return kExitBadInput;
 }

@@ -34,11 +34,13 @@ std::vector<double> ParseTypeList(const std::string& text, int vehicles) {
   while (std::getline(ss, item, ',')) {
     double v = 0.0;
     if (!ParseNumber(item, &v) || v < -1.0 || v > 1.0)
-      throw UsageError("--types: expected numbers in [-1, 1] separated by commas, got \"" + text + "\"");
+      throw UsageError("--types: expected numbers in [-1, 1] separated by commas, got \"" + text +
+                       "\"");
     types.push_back(v);
   }
   if (static_cast<int>(types.size()) != vehicles)
-    throw UsageError("--types: expected " + std::to_string(vehicles) + " types (one per vehicle), got " + std::to_string(types.size()));
+    throw UsageError("--types: expected " + std::to_string(vehicles) +
+                     " types (one per vehicle), got " + std::to_string(types.size()));
   return types;
 }
 
@@ -47,14 +49,16 @@ std::vector<VehicleModel> AssignmentFromArgs(const Arguments& args, const Scenar
   const std::string model = args.Value("model");
   if (!ModelRegistry::Builtin().Find(model)) {
     std::string names;
-    for (const std::string& m : ModelRegistry::Builtin().Names()) names += (names.empty() ? "" : ", ") + m;
+    for (const std::string& m : ModelRegistry::Builtin().Names())
+      names += (names.empty() ? "" : ", ") + m;
     throw UsageError("--model: unknown model \"" + model + "\" (models: " + names + ")");
   }
   return HomogeneousAssignment(scenario, model);
 }
 
 std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenario) {
-  if (args.Has("types")) return ParseTypeList(args.Value("types"), static_cast<int>(scenario.vehicles.size()));
+  if (args.Has("types"))
+    return ParseTypeList(args.Value("types"), static_cast<int>(scenario.vehicles.size()));
   std::vector<double> types;
   for (const VehicleDef& v : scenario.vehicles) types.push_back(v.gamma);
   return types;
@@ -67,7 +71,8 @@ std::vector<std::string> ParseModelList(const std::string& text, const std::stri
   while (std::getline(ss, m, ',')) {
     if (!ModelRegistry::Builtin().Find(m)) {
       std::string names;
-      for (const std::string& n : ModelRegistry::Builtin().Names()) names += (names.empty() ? "" : ", ") + n;
+      for (const std::string& n : ModelRegistry::Builtin().Names())
+        names += (names.empty() ? "" : ", ") + n;
       throw UsageError(option + ": unknown model \"" + m + "\" (models: " + names + ")");
     }
     models.push_back(m);

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/scenario/scenario.h"
 #include "app/cli/arguments.h"
 #include "core/model/solve_play.h"
+#include "core/scenario/scenario.h"
 #include "core/tree/game_tree.h"
 
 namespace gdch::cli {

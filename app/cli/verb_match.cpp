@@ -19,19 +19,27 @@ namespace fs = std::filesystem;
 VerbSpec MatchSpec() {
   VerbSpec s;
   s.name = "match";
-  s.usage = "gdch match GAMES-DIR|DATA [--format FORMAT] [--models LIST] [--counting game|vehicle] [--out DIR]";
+  s.usage =
+      "gdch match GAMES-DIR|DATA [--format FORMAT] [--models LIST] [--counting game|vehicle] "
+      "[--out DIR]";
   s.summary = "how often observed maneuvers lie in each model's solution (per model, LT and RT)";
-  s.options = {{"format", true, "FORMAT", "read DATA as a recording (ind, interaction, ngsim) and extract its games first"},
-               {"models", true, "LIST", "models to evaluate (default ac,nac,maxmax,l1,sspe,mspe,qlk,robust)"},
-               {"counting", true, "HOW", "game (default: one type combination must fit both vehicles) or vehicle (the authors': each vehicle half a game)"},
-               {"threads", true, "N", "worker threads (default: all cores)"},
-               {"out", true, "DIR", "write match.csv, match.json, match.md and games.csv here (created)"}};
+  s.options = {
+      {"format", true, "FORMAT",
+       "read DATA as a recording (ind, interaction, ngsim) and extract its games first"},
+      {"models", true, "LIST",
+       "models to evaluate (default ac,nac,maxmax,l1,sspe,mspe,qlk,robust)"},
+      {"counting", true, "HOW",
+       "game (default: one type combination must fit both vehicles) or vehicle (the authors': each "
+       "vehicle half a game)"},
+      {"threads", true, "N", "worker threads (default: all cores)"},
+      {"out", true, "DIR", "write match.csv, match.json, match.md and games.csv here (created)"}};
   for (const OptionSpec& o : ExtractionOptionSpecs()) s.options.push_back(o);
   s.min_positional = 1;
   s.max_positional = 1;
-  s.details = "GAMES-DIR is what gdch extract wrote (its index.csv lists the games), a folder of game\n"
-              "scenario files or one such file. The table is printed on stdout (Markdown). Ctrl-C stops\n"
-              "after the games under way; the table then covers the finished games (exit 1).\n";
+  s.details =
+      "GAMES-DIR is what gdch extract wrote (its index.csv lists the games), a folder of game\n"
+      "scenario files or one such file. The table is printed on stdout (Markdown). Ctrl-C stops\n"
+      "after the games under way; the table then covers the finished games (exit 1).\n";
   return s;
 }
 
@@ -53,7 +61,9 @@ std::vector<std::string> GameFiles(const std::string& path) {
   for (const fs::directory_entry& e : fs::directory_iterator(path, ec))
     if (e.path().extension() == ".json") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
-  if (files.empty()) throw InputError(path, "no games here (expected index.csv from gdch extract, or *.json game files)");
+  if (files.empty())
+    throw InputError(path,
+                     "no games here (expected index.csv from gdch extract, or *.json game files)");
   return files;
 }
 
@@ -64,11 +74,13 @@ int RunMatch(const Arguments& args) {
   MatchOptions o;
   if (args.Has("models")) o.models = ParseModelList(args.Value("models"), "--models");
   if (args.Has("counting") && !ParseMatchCounting(args.Value("counting"), &o.counting))
-    throw UsageError("--counting: expected game or vehicle, got \"" + args.Value("counting") + "\"");
+    throw UsageError("--counting: expected game or vehicle, got \"" + args.Value("counting") +
+                     "\"");
   if (args.Has("nearest") && !ParseNearestRule(args.Value("nearest"), &o.nearest))
     throw UsageError("--nearest: expected rms or length, got \"" + args.Value("nearest") + "\"");
   const double threads = args.Number("threads", 0);
-  if (threads < 0 || threads != static_cast<int>(threads)) throw UsageError("--threads: expected a whole number >= 1");
+  if (threads < 0 || threads != static_cast<int>(threads))
+    throw UsageError("--threads: expected a whole number >= 1");
   // the games: extracted now from a recording, or read from files
   std::vector<Scenario> games;
   if (args.Has("format")) {
@@ -76,13 +88,18 @@ int RunMatch(const Arguments& args) {
     const ExtractionOptions extraction = ExtractionFromArgs(args);
     for (const RecordingSource& src : FindRecordings(args.positional[0], format)) {
       const Recording rec = ReadRecording(src);
-      for (ExtractedGame& g : ExtractGames(rec, extraction).games) games.push_back(std::move(g.scenario));
+      for (ExtractedGame& g : ExtractGames(rec, extraction).games)
+        games.push_back(std::move(g.scenario));
     }
   } else {
     for (const std::string& file : GameFiles(args.positional[0])) {
       Scenario s = LoadScenarioForCli(file);
-      if (!s.observed) throw InputError(file + ": /observed", "not a naturalistic game: no observed block");
-      if (!GameKindOf(s)) throw InputError(file + ": /vehicles", "not a turn game: expected two vehicles, the first on a left_turn or right_turn path");
+      if (!s.observed)
+        throw InputError(file + ": /observed", "not a naturalistic game: no observed block");
+      if (!GameKindOf(s))
+        throw InputError(
+            file + ": /vehicles",
+            "not a turn game: expected two vehicles, the first on a left_turn or right_turn path");
       s.name = fs::path(file).stem().string();
       games.push_back(std::move(s));
     }
@@ -93,15 +110,19 @@ int RunMatch(const Arguments& args) {
   {
     CancelOnInterrupt watcher(&cancel);
     Progress progress("match", static_cast<long>(games.size()));
-    run = MatchGames(games, o, static_cast<int>(threads), [&](size_t done) { progress.Step(static_cast<long>(done)); }, &cancel);
+    run = MatchGames(
+        games, o, static_cast<int>(threads),
+        [&](size_t done) { progress.Step(static_cast<long>(done)); }, &cancel);
     progress.Finish();
   }
-  for (const std::string& e : run.errors) std::fprintf(stderr, "gdch match: skipped %s\n", e.c_str());
+  for (const std::string& e : run.errors)
+    std::fprintf(stderr, "gdch match: skipped %s\n", e.c_str());
   const std::vector<MatchTableRow> rows = SummarizeMatches(run.results, o.models);
   std::fputs(MatchMarkdown(rows).c_str(), stdout);
   if (args.Has("out")) WriteMatchFiles(args.Value("out"), run.results, o.models, o.counting);
-  std::fprintf(stderr, "%s%zu of %zu games matched (%s counting)%s\n", run.cancelled ? "interrupted: " : "",
-               run.results.size(), games.size(), MatchCountingName(o.counting),
+  std::fprintf(stderr, "%s%zu of %zu games matched (%s counting)%s\n",
+               run.cancelled ? "interrupted: " : "", run.results.size(), games.size(),
+               MatchCountingName(o.counting),
                args.Has("out") ? (", files in " + args.Value("out")).c_str() : "");
   if (run.cancelled) return kExitRuntime;
   return run.errors.empty() ? kExitOk : kExitRuntime;

@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdlib>
-#include <cstring>
-#include <sstream>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
+#include <sstream>
 
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
@@ -17,38 +17,53 @@
 #include "core/io/sweep_files.h"
 #include "core/model/solve_play.h"
 #include "core/sim/rollout.h"
+#include "render/belief_view.h"
 #include "render/offscreen_renderer.h"
 #include "render/palette.h"
 #include "render/plot.h"
-#include "render/belief_view.h"
-#include "render/tree_view.h"
-#include "render/utility_view.h"
 #include "render/scene_builder.h"
 #include "render/svg_canvas.h"
+#include "render/tree_view.h"
+#include "render/utility_view.h"
 
 namespace gdch::cli {
 
 VerbSpec RenderSpec() {
   VerbSpec s;
   s.name = "render";
-  s.usage = "gdch render FILE [--view scene] [--level K --node N] [--model NAME] [--size WxH] --out OUT.png|OUT.svg\n"
-            "       gdch render --view sweep --summary SUMMARY.csv [--size WxH] --out OUT.png|OUT.svg";
+  s.usage =
+      "gdch render FILE [--view scene] [--level K --node N] [--model NAME] [--size WxH] --out "
+      "OUT.png|OUT.svg\n"
+      "       gdch render --view sweep --summary SUMMARY.csv [--size WxH] --out OUT.png|OUT.svg";
   s.summary = "draw a figure without a display: PNG by off-screen OpenGL (EGL), or SVG";
-  s.options = {{"view", true, "VIEW",
-                "scene (default): road, vehicles, candidate trajectories; utilities: a node's joint-action safety matrix; "
-                "beliefs: what a vehicle believes along the most probable rollout; tree: the nodes reached under the models' "
-                "solutions; sweep: mean success vs SD per model"},
-               {"vehicle", true, "ID", "utilities: the rows' vehicle; beliefs: the observer (default: the first that forms beliefs)"},
-               {"against", true, "ID", "utilities: the columns' vehicle; beliefs: the vehicle believed about (default: the next)"},
-               {"fix", true, "ID=T,...", "utilities with three vehicles or more: the local trajectory index each other vehicle plays"},
-               {"frames", true, "DIR", "scene: write the most probable rollout as DIR/frame_NNNN.png (and DIR/rollout.mp4 with ffmpeg)"},
-               {"summary", true, "FILE", "with --view sweep: the summary.csv of gdch sweep"},
-               {"level", true, "K", "decision level of the node shown (default 0)"},
-               {"node", true, "N", "joint node within the level (default 0, the start)"},
-               {"model", true, "NAME", "emphasise the trajectories every vehicle's NAME solution chooses (default: each vehicle's own model)"},
-               {"types", true, "LIST", "types for the chosen trajectories, one per vehicle (default: the file's)"},
-               {"size", true, "WxH", "image size in pixels (default 1200x900)"},
-               {"out", true, "OUT", "OUT.png or OUT.svg"}};
+  s.options = {
+      {"view", true, "VIEW",
+       "scene (default): road, vehicles, candidate trajectories; utilities: a node's joint-action "
+       "safety matrix; "
+       "beliefs: what a vehicle believes along the most probable rollout; tree: the nodes reached "
+       "under the models' "
+       "solutions; sweep: mean success vs SD per model"},
+      {"vehicle", true, "ID",
+       "utilities: the rows' vehicle; beliefs: the observer (default: the first that forms "
+       "beliefs)"},
+      {"against", true, "ID",
+       "utilities: the columns' vehicle; beliefs: the vehicle believed about (default: the next)"},
+      {"fix", true, "ID=T,...",
+       "utilities with three vehicles or more: the local trajectory index each other vehicle "
+       "plays"},
+      {"frames", true, "DIR",
+       "scene: write the most probable rollout as DIR/frame_NNNN.png (and DIR/rollout.mp4 with "
+       "ffmpeg)"},
+      {"summary", true, "FILE", "with --view sweep: the summary.csv of gdch sweep"},
+      {"level", true, "K", "decision level of the node shown (default 0)"},
+      {"node", true, "N", "joint node within the level (default 0, the start)"},
+      {"model", true, "NAME",
+       "emphasise the trajectories every vehicle's NAME solution chooses (default: each vehicle's "
+       "own model)"},
+      {"types", true, "LIST",
+       "types for the chosen trajectories, one per vehicle (default: the file's)"},
+      {"size", true, "WxH", "image size in pixels (default 1200x900)"},
+      {"out", true, "OUT", "OUT.png or OUT.svg"}};
   s.min_positional = 0;
   s.max_positional = 1;
   return s;
@@ -56,7 +71,8 @@ VerbSpec RenderSpec() {
 
 namespace {
 
-void WriteFigure(const render::Scene& scene, const render::ViewTransform& view, const std::string& out, bool svg) {
+void WriteFigure(const render::Scene& scene, const render::ViewTransform& view,
+                 const std::string& out, bool svg) {
   if (svg) {
     render::SvgCanvas canvas(view.width_px, view.height_px, render::kBackground);
     render::DrawScene(scene, view, canvas);
@@ -80,16 +96,19 @@ int RenderSweep(const Arguments& args, const std::string& out, bool svg, int wid
   const std::vector<SummaryRow> rows = ParseSummaryCsv(text, file);
   if (rows.empty()) throw InputError(file, "no rows to plot");
   const std::vector<render::PlotPanel> panels = render::SweepPanels(rows);
-  WriteFigure(render::BuildPlotFigure(panels, width, height), render::FigureView(width, height), out, svg);
+  WriteFigure(render::BuildPlotFigure(panels, width, height), render::FigureView(width, height),
+              out, svg);
   std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
   return kExitOk;
 }
 
 // one PNG per sample time of the played path, and an MP4 when ffmpeg is installed
-int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::string& dir, int width, int height) {
+int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::string& dir,
+                 int width, int height) {
   const Scenario& s = tree.scenario();
   const int n = tree.vehicle_count();
-  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) throw std::runtime_error("cannot create " + dir + ": " + std::strerror(errno));
+  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
+    throw std::runtime_error("cannot create " + dir + ": " + std::strerror(errno));
   // every vehicle's motion: the start, then the played steps' samples
   std::vector<std::vector<PathPose>> motion(n);
   std::vector<int> traj(n);
@@ -105,10 +124,12 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
   }
   render::SceneViewOptions base;
   const render::Scene whole = render::BuildScenarioScene(s, tree.world(), base);
-  const render::ViewTransform view = render::ViewTransform::Fit(whole.min, whole.max, width, height);
+  const render::ViewTransform view =
+      render::ViewTransform::Fit(whole.min, whole.max, width, height);
   render::OffscreenRenderer renderer;
   const size_t frames = motion[0].size();
-  const int crash_frame = path.crash ? static_cast<int>(std::lround(path.crash_time_s / s.game.sample_dt_s)) : -1;
+  const int crash_frame =
+      path.crash ? static_cast<int>(std::lround(path.crash_time_s / s.game.sample_dt_s)) : -1;
   for (size_t f = 0; f < frames; ++f) {
     render::SceneViewOptions o;
     o.trails.resize(n);
@@ -116,18 +137,27 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
       o.poses.push_back(motion[i][f]);
       for (size_t k = 0; k <= f; ++k) o.trails[i].push_back(motion[i][k].position);
     }
-    if (crash_frame >= 0 && static_cast<int>(f) >= crash_frame && crash_frame < static_cast<int>(frames))
-      o.crashes.push_back(0.5 * (motion[path.crash_a][crash_frame].position + motion[path.crash_b][crash_frame].position));
+    if (crash_frame >= 0 && static_cast<int>(f) >= crash_frame &&
+        crash_frame < static_cast<int>(frames))
+      o.crashes.push_back(0.5 * (motion[path.crash_a][crash_frame].position +
+                                 motion[path.crash_b][crash_frame].position));
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%04zu.png", f);
-    WriteFileAtomic(dir + name, render::EncodePng(renderer.Render(render::BuildScenarioScene(s, tree.world(), o), view, render::kBackground)));
+    WriteFileAtomic(dir + name, render::EncodePng(
+                                    renderer.Render(render::BuildScenarioScene(s, tree.world(), o),
+                                                    view, render::kBackground)));
   }
-  std::fprintf(stderr, "wrote %zu frames to %s (%s)\n", frames, dir.c_str(), ManeuverText(s, path).c_str());
+  std::fprintf(stderr, "wrote %zu frames to %s (%s)\n", frames, dir.c_str(),
+               ManeuverText(s, path).c_str());
   if (std::system("command -v ffmpeg >/dev/null 2>&1") == 0) {
-    const std::string cmd = "ffmpeg -loglevel error -y -framerate 10 -i '" + dir + "/frame_%04d.png' -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' "
-                            "-pix_fmt yuv420p '" + dir + "/rollout.mp4'";
-    if (std::system(cmd.c_str()) == 0) std::fprintf(stderr, "wrote %s/rollout.mp4\n", dir.c_str());
-    else std::fprintf(stderr, "ffmpeg failed; the frames are there\n");
+    const std::string cmd = "ffmpeg -loglevel error -y -framerate 10 -i '" + dir +
+                            "/frame_%04d.png' -vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' "
+                            "-pix_fmt yuv420p '" +
+                            dir + "/rollout.mp4'";
+    if (std::system(cmd.c_str()) == 0)
+      std::fprintf(stderr, "wrote %s/rollout.mp4\n", dir.c_str());
+    else
+      std::fprintf(stderr, "ffmpeg failed; the frames are there\n");
   } else {
     std::fprintf(stderr, "ffmpeg is not installed: no video, the frames are there\n");
   }
@@ -139,23 +169,29 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
 int RunRender(const Arguments& args) {
   // --frames writes a folder of PNGs; every other figure goes to --out
   const bool frames = args.Has("frames");
-  if (!frames && !args.Has("out")) throw UsageError("--out OUT.png|OUT.svg (or --frames DIR) is required");
+  if (!frames && !args.Has("out"))
+    throw UsageError("--out OUT.png|OUT.svg (or --frames DIR) is required");
   const std::string out = args.Value("out", "");
   const bool svg = out.size() > 4 && out.compare(out.size() - 4, 4, ".svg") == 0;
   const bool png = out.size() > 4 && out.compare(out.size() - 4, 4, ".png") == 0;
-  if (!out.empty() && !svg && !png) throw UsageError("--out: expected a file ending in .png or .svg, got \"" + out + "\"");
+  if (!out.empty() && !svg && !png)
+    throw UsageError("--out: expected a file ending in .png or .svg, got \"" + out + "\"");
   const std::string view_name = args.Value("view", "scene");
-  if (view_name != "scene" && view_name != "sweep" && view_name != "utilities" && view_name != "beliefs" && view_name != "tree")
-    throw UsageError("--view: expected scene, utilities, beliefs, tree or sweep, got \"" + view_name + "\"");
+  if (view_name != "scene" && view_name != "sweep" && view_name != "utilities" &&
+      view_name != "beliefs" && view_name != "tree")
+    throw UsageError("--view: expected scene, utilities, beliefs, tree or sweep, got \"" +
+                     view_name + "\"");
   int width = view_name == "sweep" ? 1100 : 1200, height = view_name == "sweep" ? 420 : 900;
   if (args.Has("size")) {
     const std::string size = args.Value("size");
-    if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 || width > 8192 || height > 8192)
+    if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 ||
+        width > 8192 || height > 8192)
       throw UsageError("--size: expected WxH with 16 <= W, H <= 8192, got \"" + size + "\"");
   }
   if (frames && view_name != "scene") throw UsageError("--frames goes with --view scene");
   if (view_name == "sweep") return RenderSweep(args, out, svg, width, height);
-  if (args.positional.empty()) throw UsageError("missing FILE; usage: gdch render FILE ... --out OUT");
+  if (args.positional.empty())
+    throw UsageError("missing FILE; usage: gdch render FILE ... --out OUT");
   const std::string file = args.positional[0];
   const Scenario scenario = LoadScenarioForCli(file);
   const std::unique_ptr<GameTree> tree = BuildTreeForCli(file, scenario);
@@ -166,7 +202,8 @@ int RunRender(const Arguments& args) {
     throw UsageError("--level: expected 0 to " + std::to_string(tree->levels() - 1));
   opts.node = static_cast<int64_t>(args.Number("node", 0));
   if (opts.node < 0 || opts.node >= tree->node_count(opts.level))
-    throw UsageError("--node: level " + std::to_string(opts.level) + " has nodes 0 to " + std::to_string(tree->node_count(opts.level) - 1));
+    throw UsageError("--node: level " + std::to_string(opts.level) + " has nodes 0 to " +
+                     std::to_string(tree->node_count(opts.level) - 1));
 
   // the trajectories each vehicle's model chooses at the node
   SolveSession session(*tree);
@@ -174,7 +211,8 @@ int RunRender(const Arguments& args) {
   const std::vector<VehicleModel> assignment = AssignmentFromArgs(args, scenario);
   const std::vector<double> types = TypesFromArgs(args, scenario);
   for (int i = 0; i < n; ++i) {
-    const Solution s = session.Solve(assignment[i].model, ModelQuery{i, types, assignment[i].options}, opts.level, opts.node);
+    const Solution s = session.Solve(
+        assignment[i].model, ModelQuery{i, types, assignment[i].options}, opts.level, opts.node);
     opts.chosen.push_back(PlayedTrajectories(s));
   }
   auto index_of = [&](const char* option, int fallback) {
@@ -192,7 +230,8 @@ int RunRender(const Arguments& args) {
     u.node = opts.node;
     u.row_vehicle = index_of("vehicle", 0);
     u.column_vehicle = index_of("against", (u.row_vehicle + 1) % n);
-    if (u.column_vehicle == u.row_vehicle) throw UsageError("--against: expected a vehicle other than --vehicle");
+    if (u.column_vehicle == u.row_vehicle)
+      throw UsageError("--against: expected a vehicle other than --vehicle");
     u.fixed.assign(n, 0);
     if (args.Has("fix")) {
       std::vector<int> members(n);
@@ -201,18 +240,21 @@ int RunRender(const Arguments& args) {
       std::string item;
       while (std::getline(ss, item, ',')) {
         int id = 0, local = 0;
-        if (std::sscanf(item.c_str(), "%d=%d", &id, &local) != 2) throw UsageError("--fix: expected ID=T[,ID=T...], got \"" + item + "\"");
+        if (std::sscanf(item.c_str(), "%d=%d", &id, &local) != 2)
+          throw UsageError("--fix: expected ID=T[,ID=T...], got \"" + item + "\"");
         int i = -1;
         for (int k = 0; k < n; ++k)
           if (scenario.vehicles[k].id == id) i = k;
         if (i < 0) throw UsageError("--fix: no vehicle with id " + std::to_string(id));
         const int count = tree->lattice(i).nodes()[members[i]].trajectory_count;
         if (local < 0 || local >= count)
-          throw UsageError("--fix: vehicle " + std::to_string(id) + " has trajectories 0 to " + std::to_string(count - 1) + " at this node");
+          throw UsageError("--fix: vehicle " + std::to_string(id) + " has trajectories 0 to " +
+                           std::to_string(count - 1) + " at this node");
         u.fixed[i] = local;
       }
     }
-    WriteFigure(render::BuildUtilityMatrix(u, width, height), render::FigureView(width, height), out, svg);
+    WriteFigure(render::BuildUtilityMatrix(u, width, height), render::FigureView(width, height),
+                out, svg);
     std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
     return kExitOk;
   }
@@ -223,9 +265,10 @@ int RunRender(const Arguments& args) {
     t.tree = tree.get();
     for (const ReachedNode& r : play.nodes) t.nodes.push_back({r.level, r.node});
     if (!sim.outcomes.empty()) t.highlight = sim.outcomes[sim.most_probable].nodes;
-    WriteFigure(render::BuildTreeView(t, width, height), render::FigureView(width, height), out, svg);
-    std::fprintf(stderr, "wrote %s (%dx%d, %zu nodes%s)\n", out.c_str(), width, height, play.nodes.size(),
-                 play.truncated ? ", truncated at 400" : "");
+    WriteFigure(render::BuildTreeView(t, width, height), render::FigureView(width, height), out,
+                svg);
+    std::fprintf(stderr, "wrote %s (%dx%d, %zu nodes%s)\n", out.c_str(), width, height,
+                 play.nodes.size(), play.truncated ? ", truncated at 400" : "");
     return kExitOk;
   }
   if (view_name == "beliefs" || frames) {
@@ -237,16 +280,22 @@ int RunRender(const Arguments& args) {
       int observer = -1;
       if (args.Has("vehicle")) observer = index_of("vehicle", 0);
       for (int i = 0; i < n && observer < 0; ++i)
-        if (!session.registry().Find(assignment[i].model)->Beliefs(session, ModelQuery{i, types, assignment[i].options}, 0, 0).about.empty())
+        if (!session.registry()
+                 .Find(assignment[i].model)
+                 ->Beliefs(session, ModelQuery{i, types, assignment[i].options}, 0, 0)
+                 .about.empty())
           observer = i;
-      if (observer < 0) throw UsageError("no vehicle forms beliefs here; give l1 or robust with --model");
+      if (observer < 0)
+        throw UsageError("no vehicle forms beliefs here; give l1 or robust with --model");
       const BehaviourModel* model = session.registry().Find(assignment[observer].model);
       const ModelQuery q{observer, types, assignment[observer].options};
       if (model->Beliefs(session, q, 0, 0).about.empty())
-        throw UsageError("--vehicle: model " + assignment[observer].model + " forms no beliefs (l1 and robust do)");
+        throw UsageError("--vehicle: model " + assignment[observer].model +
+                         " forms no beliefs (l1 and robust do)");
       const int about = index_of("against", (observer + 1) % n);
       render::BeliefHistory h;
-      h.observer = "V" + std::to_string(scenario.vehicles[observer].id) + " (" + assignment[observer].model + ")";
+      h.observer = "V" + std::to_string(scenario.vehicles[observer].id) + " (" +
+                   assignment[observer].model + ")";
       h.about = "V" + std::to_string(scenario.vehicles[about].id);
       h.type_grid = scenario.game.type_grid;
       h.dt_p_s = scenario.game.dt_p_s;
@@ -259,15 +308,18 @@ int RunRender(const Arguments& args) {
           h.resets.push_back(b.reset);
         }
       }
-      if (h.masks.empty()) throw UsageError("--against: the observer holds no beliefs about that vehicle");
-      WriteFigure(render::BuildBeliefView(h, width, height), render::FigureView(width, height), out, svg);
+      if (h.masks.empty())
+        throw UsageError("--against: the observer holds no beliefs about that vehicle");
+      WriteFigure(render::BuildBeliefView(h, width, height), render::FigureView(width, height), out,
+                  svg);
       std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
       return kExitOk;
     }
     return RenderFrames(*tree, path, args.Value("frames"), width, height);
   }
   const render::Scene scene = render::BuildScenarioScene(scenario, tree->world(), opts);
-  const render::ViewTransform view = render::ViewTransform::Fit(scene.min, scene.max, width, height);
+  const render::ViewTransform view =
+      render::ViewTransform::Fit(scene.min, scene.max, width, height);
   WriteFigure(scene, view, out, svg);
   std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
   return kExitOk;

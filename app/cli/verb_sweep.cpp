@@ -20,23 +20,32 @@ namespace gdch::cli {
 VerbSpec SweepSpec() {
   VerbSpec s;
   s.name = "sweep";
-  s.usage = "gdch sweep FILE... --out DIR [--speeds LO:HI:N] [--models LIST] [--types all|LIST] [--threads N] [--shard K/N]";
+  s.usage =
+      "gdch sweep FILE... --out DIR [--speeds LO:HI:N] [--models LIST] [--types all|LIST] "
+      "[--threads N] [--shard K/N]";
   s.summary = "every initial state x type combination x model: runs.csv, summary.csv, summary.json";
-  s.options = {{"out", true, "DIR", "folder for runs.csv, summary.csv and summary.json (created)"},
-               {"speeds", true, "LO:HI:N", "replace every speed axis of the scenarios' sweeps by N speeds from LO to HI"},
-               {"models", true, "LIST", "models played by every vehicle, comma separated (default l1,sspe,mspe,qlk,robust)"},
-               {"population", true, "KIND", "homogeneous (default), mixed (each vehicle its own model) or both"},
-               {"types", true, "all|LIST", "every combination of the type grid (default) or one, 0.5,-1"},
-               {"threads", true, "N", "worker threads (default: all cores)"},
-               {"shard", true, "K/N", "run only shard K of N (1 <= K <= N); combine shards with gdch merge"},
-               {"seed", true, "S", "seed for sampled rollouts (default 1)"},
-               {"choice", true, "MODE", "enumerate (default) or sample"},
-               {"samples", true, "N", "outcomes drawn when sampling (default 200)"},
-               {"max-outcomes", true, "N", "enumeration falls back to sampling past N outcomes (default 20000)"}};
+  s.options = {
+      {"out", true, "DIR", "folder for runs.csv, summary.csv and summary.json (created)"},
+      {"speeds", true, "LO:HI:N",
+       "replace every speed axis of the scenarios' sweeps by N speeds from LO to HI"},
+      {"models", true, "LIST",
+       "models played by every vehicle, comma separated (default l1,sspe,mspe,qlk,robust)"},
+      {"population", true, "KIND",
+       "homogeneous (default), mixed (each vehicle its own model) or both"},
+      {"types", true, "all|LIST", "every combination of the type grid (default) or one, 0.5,-1"},
+      {"threads", true, "N", "worker threads (default: all cores)"},
+      {"shard", true, "K/N", "run only shard K of N (1 <= K <= N); combine shards with gdch merge"},
+      {"seed", true, "S", "seed for sampled rollouts (default 1)"},
+      {"choice", true, "MODE", "enumerate (default) or sample"},
+      {"samples", true, "N", "outcomes drawn when sampling (default 200)"},
+      {"max-outcomes", true, "N",
+       "enumeration falls back to sampling past N outcomes (default 20000)"}};
   s.min_positional = 1;
   s.max_positional = -1;
-  s.details = "Ctrl-C stops the sweep and writes the rows finished so far (exit 1).\n"
-              "The output is the same for any --threads; shards merged with gdch merge equal one unsharded run.\n";
+  s.details =
+      "Ctrl-C stops the sweep and writes the rows finished so far (exit 1).\n"
+      "The output is the same for any --threads; shards merged with gdch merge equal one unsharded "
+      "run.\n";
   return s;
 }
 
@@ -44,7 +53,9 @@ VerbSpec MergeSpec() {
   VerbSpec s;
   s.name = "merge";
   s.usage = "gdch merge DIR... --out DIR";
-  s.summary = "combine the runs.csv of sweep shards into one runs.csv and summary, as one unsharded sweep writes them";
+  s.summary =
+      "combine the runs.csv of sweep shards into one runs.csv and summary, as one unsharded sweep "
+      "writes them";
   s.options = {{"out", true, "DIR", "folder for the merged files"}};
   s.min_positional = 1;
   s.max_positional = -1;
@@ -62,7 +73,8 @@ std::string BaseName(const std::string& path) {
 
 int ParsePositive(const Arguments& args, const char* name, int fallback) {
   const double v = args.Number(name, fallback);
-  if (!(v >= 1) || v != static_cast<int>(v)) throw UsageError(std::string("--") + name + ": expected a whole number >= 1");
+  if (!(v >= 1) || v != static_cast<int>(v))
+    throw UsageError(std::string("--") + name + ": expected a whole number >= 1");
   return static_cast<int>(v);
 }
 
@@ -73,11 +85,13 @@ int RunSweep(const Arguments& args) {
   if (!args.Has("out")) throw UsageError("--out DIR is required");
   SweepOptions o;
   std::vector<std::pair<std::string, Scenario>> scenarios;
-  for (const std::string& file : args.positional) scenarios.push_back({BaseName(file), LoadScenarioForCli(file)});
+  for (const std::string& file : args.positional)
+    scenarios.push_back({BaseName(file), LoadScenarioForCli(file)});
   if (args.Has("models")) o.models = ParseModelList(args.Value("models"), "--models");
   const std::string population = args.Value("population", "homogeneous");
   if (population != "homogeneous" && population != "mixed" && population != "both")
-    throw UsageError("--population: expected homogeneous, mixed or both, got \"" + population + "\"");
+    throw UsageError("--population: expected homogeneous, mixed or both, got \"" + population +
+                     "\"");
   o.homogeneous = population != "mixed";
   o.mixed = population != "homogeneous";
   const std::string types = args.Value("types", "all");
@@ -87,34 +101,40 @@ int RunSweep(const Arguments& args) {
     std::string t;
     while (std::getline(ss, t, ',')) {
       double v = 0;
-      if (!ParseNumber(t, &v) || v < -1 || v > 1) throw UsageError("--types: expected all or numbers in [-1, 1], got \"" + types + "\"");
+      if (!ParseNumber(t, &v) || v < -1 || v > 1)
+        throw UsageError("--types: expected all or numbers in [-1, 1], got \"" + types + "\"");
       o.types.push_back(v);
     }
     for (const auto& [name, s] : scenarios)
       if (s.vehicles.size() != o.types.size())
-        throw UsageError("--types: " + name + " has " + std::to_string(s.vehicles.size()) + " vehicles, got " + std::to_string(o.types.size()) + " types");
+        throw UsageError("--types: " + name + " has " + std::to_string(s.vehicles.size()) +
+                         " vehicles, got " + std::to_string(o.types.size()) + " types");
   }
   if (args.Has("speeds")) {
     const std::string text = args.Value("speeds");
     double lo = 0, hi = 0, n = 0;
     const size_t a = text.find(':'), b = text.rfind(':');
-    if (a == std::string::npos || a == b || !ParseNumber(text.substr(0, a), &lo) || !ParseNumber(text.substr(a + 1, b - a - 1), &hi) ||
-        !ParseNumber(text.substr(b + 1), &n) || n < 1 || n != static_cast<int>(n) || hi < lo || lo < 0)
-      throw UsageError("--speeds: expected LO:HI:N with 0 <= LO <= HI and N >= 1, got \"" + text + "\"");
+    if (a == std::string::npos || a == b || !ParseNumber(text.substr(0, a), &lo) ||
+        !ParseNumber(text.substr(a + 1, b - a - 1), &hi) || !ParseNumber(text.substr(b + 1), &n) ||
+        n < 1 || n != static_cast<int>(n) || hi < lo || lo < 0)
+      throw UsageError("--speeds: expected LO:HI:N with 0 <= LO <= HI and N >= 1, got \"" + text +
+                       "\"");
     SweepAxis axis;
     axis.from_range = true;
     axis.range_lo = lo;
     axis.range_hi = hi;
     axis.range_n = static_cast<int>(n);
-    for (int k = 0; k < axis.range_n; ++k) axis.values.push_back(axis.range_n == 1 ? lo : lo + (hi - lo) * k / (axis.range_n - 1));
+    for (int k = 0; k < axis.range_n; ++k)
+      axis.values.push_back(axis.range_n == 1 ? lo : lo + (hi - lo) * k / (axis.range_n - 1));
     o.speeds = axis;
   }
   if (args.Has("shard")) {
     const std::string text = args.Value("shard");
     const size_t slash = text.find('/');
     double k = 0, n = 0;
-    if (slash == std::string::npos || !ParseNumber(text.substr(0, slash), &k) || !ParseNumber(text.substr(slash + 1), &n) || n < 1 ||
-        k < 1 || k > n || k != static_cast<int>(k) || n != static_cast<int>(n))
+    if (slash == std::string::npos || !ParseNumber(text.substr(0, slash), &k) ||
+        !ParseNumber(text.substr(slash + 1), &n) || n < 1 || k < 1 || k > n ||
+        k != static_cast<int>(k) || n != static_cast<int>(n))
       throw UsageError("--shard: expected K/N with 1 <= K <= N, got \"" + text + "\"");
     o.shard_index = static_cast<int>(k) - 1;
     o.shard_count = static_cast<int>(n);
@@ -124,7 +144,8 @@ int RunSweep(const Arguments& args) {
   if (!(seed >= 0)) throw UsageError("--seed: expected a whole number >= 0");
   o.rollout.seed = static_cast<uint64_t>(seed);
   const std::string choice = args.Value("choice", "enumerate");
-  if (choice != "enumerate" && choice != "sample") throw UsageError("--choice: expected enumerate or sample, got \"" + choice + "\"");
+  if (choice != "enumerate" && choice != "sample")
+    throw UsageError("--choice: expected enumerate or sample, got \"" + choice + "\"");
   o.rollout.mode = choice == "enumerate" ? ChoiceMode::kEnumerate : ChoiceMode::kSample;
   o.rollout.samples = ParsePositive(args, "samples", 200);
   o.rollout.max_outcomes = ParsePositive(args, "max-outcomes", 20000);
@@ -140,10 +161,13 @@ int RunSweep(const Arguments& args) {
   std::vector<SweepRow> rows;
   std::string failure;
   try {
-    rows = RunSweep(units, o, [&](int64_t done, int64_t) {
-      std::lock_guard<std::mutex> g(print);
-      progress.Step(static_cast<long>(done));
-    }, &cancel);
+    rows = RunSweep(
+        units, o,
+        [&](int64_t done, int64_t) {
+          std::lock_guard<std::mutex> g(print);
+          progress.Step(static_cast<long>(done));
+        },
+        &cancel);
   } catch (const std::exception& e) {
     failure = e.what();
   }
@@ -153,10 +177,12 @@ int RunSweep(const Arguments& args) {
   if (!failure.empty()) throw std::runtime_error(failure);
   WriteSweepFiles(args.Value("out"), rows);
   if (interrupted) {
-    std::fprintf(stderr, "gdch sweep: interrupted; %zu finished rows written to %s\n", rows.size(), args.Value("out").c_str());
+    std::fprintf(stderr, "gdch sweep: interrupted; %zu finished rows written to %s\n", rows.size(),
+                 args.Value("out").c_str());
     return kExitRuntime;
   }
-  std::fprintf(stderr, "wrote %zu rows to %s/runs.csv, summary.csv, summary.json\n", rows.size(), args.Value("out").c_str());
+  std::fprintf(stderr, "wrote %zu rows to %s/runs.csv, summary.csv, summary.json\n", rows.size(),
+               args.Value("out").c_str());
   return kExitOk;
 }
 
@@ -177,9 +203,10 @@ int RunMerge(const Arguments& args) {
   for (size_t k = 1; k < rows.size(); ++k) {
     const SweepRow& a = rows[k - 1];
     const SweepRow& b = rows[k];
-    if (a.scenario == b.scenario && a.state == b.state && a.population == b.population && a.types == b.types)
-      throw InputError("", "the same rollout (" + a.scenario + " state " + std::to_string(a.state) + ", " + a.population +
-                               ") appears twice; were the shards run twice?");
+    if (a.scenario == b.scenario && a.state == b.state && a.population == b.population &&
+        a.types == b.types)
+      throw InputError("", "the same rollout (" + a.scenario + " state " + std::to_string(a.state) +
+                               ", " + a.population + ") appears twice; were the shards run twice?");
   }
   WriteSweepFiles(args.Value("out"), rows);
   std::fprintf(stderr, "merged %zu rows into %s\n", rows.size(), args.Value("out").c_str());

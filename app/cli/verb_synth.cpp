@@ -18,18 +18,24 @@ namespace gdch::cli {
 VerbSpec SynthSpec() {
   VerbSpec s;
   s.name = "synth";
-  s.usage = "gdch synth --format ind|interaction|ngsim --games N --seed S --out DIR [--models LIST] [--kinds lt,rt]";
-  s.summary = "write a recording of simulated intersection traffic whose drivers follow known models and types";
-  s.options = {{"format", true, "FORMAT", "ind (25 Hz), interaction (10 Hz) or ngsim (10 Hz, feet)"},
-               {"games", true, "N", "number of games (default 100)"},
-               {"seed", true, "S", "seed of the generator (default 1)"},
-               {"out", true, "DIR", "folder for the recording and ground_truth.csv (created)"},
-               {"models", true, "LIST", "drivers' models, each drawn uniformly per vehicle (default ac)"},
-               {"kinds", true, "LIST", "lt, rt or lt,rt (default)"}};
-  s.details = "Every game is instantiated by gdch extract's rule, so extracting the recording finds the\n"
-              "same games; ground_truth.csv names each game's tracks, models, types and maneuvers.\n"
-              "The scenario each game was played on is in truth/game_NNNN.json.\n"
-              "Ctrl-C stops after the game in hand and writes the games done (exit 1).\n";
+  s.usage =
+      "gdch synth --format ind|interaction|ngsim --games N --seed S --out DIR [--models LIST] "
+      "[--kinds lt,rt]";
+  s.summary =
+      "write a recording of simulated intersection traffic whose drivers follow known models and "
+      "types";
+  s.options = {
+      {"format", true, "FORMAT", "ind (25 Hz), interaction (10 Hz) or ngsim (10 Hz, feet)"},
+      {"games", true, "N", "number of games (default 100)"},
+      {"seed", true, "S", "seed of the generator (default 1)"},
+      {"out", true, "DIR", "folder for the recording and ground_truth.csv (created)"},
+      {"models", true, "LIST", "drivers' models, each drawn uniformly per vehicle (default ac)"},
+      {"kinds", true, "LIST", "lt, rt or lt,rt (default)"}};
+  s.details =
+      "Every game is instantiated by gdch extract's rule, so extracting the recording finds the\n"
+      "same games; ground_truth.csv names each game's tracks, models, types and maneuvers.\n"
+      "The scenario each game was played on is in truth/game_NNNN.json.\n"
+      "Ctrl-C stops after the game in hand and writes the games done (exit 1).\n";
   return s;
 }
 
@@ -39,8 +45,10 @@ int RunSynth(const Arguments& args) {
   if (!args.Has("out")) throw UsageError("--out DIR is required");
   SynthOptions o;
   const double games = args.Number("games", o.games), seed = args.Number("seed", 1);
-  if (games < 0 || games > 100000 || games != static_cast<int>(games)) throw UsageError("--games: expected a whole number in [0, 100000]");
-  if (seed < 0 || seed != static_cast<double>(static_cast<uint64_t>(seed))) throw UsageError("--seed: expected a whole number >= 0");
+  if (games < 0 || games > 100000 || games != static_cast<int>(games))
+    throw UsageError("--games: expected a whole number in [0, 100000]");
+  if (seed < 0 || seed != static_cast<double>(static_cast<uint64_t>(seed)))
+    throw UsageError("--seed: expected a whole number >= 0");
   o.games = static_cast<int>(games);
   o.seed = static_cast<uint64_t>(seed);
   if (args.Has("models")) o.models = ParseModelList(args.Value("models"), "--models");
@@ -49,9 +57,12 @@ int RunSynth(const Arguments& args) {
     std::stringstream ss(args.Value("kinds"));
     std::string k;
     while (std::getline(ss, k, ',')) {
-      if (k == "lt") o.kinds.push_back(GameKind::kLeftTurn);
-      else if (k == "rt") o.kinds.push_back(GameKind::kRightTurn);
-      else throw UsageError("--kinds: expected lt, rt or lt,rt, got \"" + args.Value("kinds") + "\"");
+      if (k == "lt")
+        o.kinds.push_back(GameKind::kLeftTurn);
+      else if (k == "rt")
+        o.kinds.push_back(GameKind::kRightTurn);
+      else
+        throw UsageError("--kinds: expected lt, rt or lt,rt, got \"" + args.Value("kinds") + "\"");
     }
     if (o.kinds.empty()) throw UsageError("--kinds: expected lt, rt or lt,rt");
   }
@@ -61,11 +72,14 @@ int RunSynth(const Arguments& args) {
   {
     CancelOnInterrupt watcher(&cancel);
     Progress progress("synth", o.games);
-    result = SynthesizeTraffic(o, rate, [&](int done) { progress.Step(done); }, &cancel);
+    result = SynthesizeTraffic(
+        o, rate, [&](int done) { progress.Step(done); }, &cancel);
     progress.Finish();
   }
   result.recording.dataset = DatasetFormatName(format);
-  result.recording.id = format == DatasetFormat::kInd ? "01" : format == DatasetFormat::kInteraction ? "vehicle_tracks_000" : "trajectories-synthetic";
+  result.recording.id = format == DatasetFormat::kInd           ? "01"
+                        : format == DatasetFormat::kInteraction ? "vehicle_tracks_000"
+                                                                : "trajectories-synthetic";
   const std::string out = args.Value("out");
   const std::vector<std::string> files = WriteRecording(result.recording, format, out);
   WriteFileAtomic(out + "/ground_truth.csv", SynthTruthCsv(result.truth));
@@ -76,8 +90,9 @@ int RunSynth(const Arguments& args) {
     SaveScenarioFile(result.scenarios[g], out + name);
   }
   const bool interrupted = cancel.load();
-  std::fprintf(stderr, "%s%zu games, %zu tracks written to %s (%s, ground_truth.csv)\n", interrupted ? "interrupted: " : "",
-               result.truth.size(), result.recording.tracks.size(), out.c_str(), files.back().c_str());
+  std::fprintf(stderr, "%s%zu games, %zu tracks written to %s (%s, ground_truth.csv)\n",
+               interrupted ? "interrupted: " : "", result.truth.size(),
+               result.recording.tracks.size(), out.c_str(), files.back().c_str());
   return interrupted ? kExitRuntime : kExitOk;
 }
 

@@ -11,7 +11,9 @@
 namespace gdch::studio {
 
 AppState::AppState(Scenario scenario)
-    : scenario_(std::move(scenario)), world_(std::make_unique<World>(scenario_.road)), solve_job_(std::make_unique<SolveJob>()) {}
+    : scenario_(std::move(scenario)),
+      world_(std::make_unique<World>(scenario_.road)),
+      solve_job_(std::make_unique<SolveJob>()) {}
 
 void AppState::Replace(const Scenario& s) {
   auto world = std::make_unique<World>(s.road);
@@ -50,7 +52,8 @@ void AppState::Reset(Scenario scenario) {
   Replace(scenario);
 }
 
-std::string AppState::Apply(const std::string& label, const std::string& merge_key, const Scenario& edited) {
+std::string AppState::Apply(const std::string& label, const std::string& merge_key,
+                            const Scenario& edited) {
   try {
     CheckScenario(edited);
     const World check(edited.road);
@@ -66,7 +69,8 @@ std::string AppState::Apply(const std::string& label, const std::string& merge_k
   return "";
 }
 
-std::string AppState::SetNumber(const std::string& pointer, double value, const std::string& merge_key) {
+std::string AppState::SetNumber(const std::string& pointer, double value,
+                                const std::string& merge_key) {
   Scenario s = scenario_;
   std::string error;
   if (!SetNumericField(s, pointer, value, &error)) return pointer + ": " + error;
@@ -76,7 +80,8 @@ std::string AppState::SetNumber(const std::string& pointer, double value, const 
 }
 
 std::string AppState::SetModel(int vehicle, const std::string& model) {
-  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size())) return "no vehicle " + std::to_string(vehicle);
+  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size()))
+    return "no vehicle " + std::to_string(vehicle);
   Scenario s = scenario_;
   s.vehicles[static_cast<size_t>(vehicle)].model = model;
   s.vehicles[static_cast<size_t>(vehicle)].options.clear();  // options belong to the old model
@@ -84,7 +89,8 @@ std::string AppState::SetModel(int vehicle, const std::string& model) {
 }
 
 std::string AppState::SetGamma(int vehicle, double gamma) {
-  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size())) return "no vehicle " + std::to_string(vehicle);
+  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size()))
+    return "no vehicle " + std::to_string(vehicle);
   const std::vector<double>& grid = scenario_.game.type_grid;
   double snapped = grid.front();
   for (double g : grid)
@@ -92,12 +98,14 @@ std::string AppState::SetGamma(int vehicle, double gamma) {
   Scenario s = scenario_;
   s.vehicles[static_cast<size_t>(vehicle)].gamma = snapped;
   char label[96];
-  std::snprintf(label, sizeof label, "gamma of %s = %g", s.vehicles[static_cast<size_t>(vehicle)].name.c_str(), snapped);
+  std::snprintf(label, sizeof label, "gamma of %s = %g",
+                s.vehicles[static_cast<size_t>(vehicle)].name.c_str(), snapped);
   return Apply(label, "gamma:" + std::to_string(vehicle), s);
 }
 
 std::string AppState::MoveVehicle(int vehicle, double s_m) {
-  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size())) return "no vehicle " + std::to_string(vehicle);
+  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size()))
+    return "no vehicle " + std::to_string(vehicle);
   Scenario s = scenario_;
   VehicleDef& v = s.vehicles[static_cast<size_t>(vehicle)];
   const int p = world_->PathIndex(v.path);
@@ -106,7 +114,8 @@ std::string AppState::MoveVehicle(int vehicle, double s_m) {
 }
 
 std::string AppState::AddVehicle(const std::string& path, double s_m) {
-  if (scenario_.vehicles.size() >= static_cast<size_t>(kMaxVehicles)) return "at most " + std::to_string(kMaxVehicles) + " vehicles";
+  if (scenario_.vehicles.size() >= static_cast<size_t>(kMaxVehicles))
+    return "at most " + std::to_string(kMaxVehicles) + " vehicles";
   const int p = world_->PathIndex(path);
   if (p < 0) return "no path \"" + path + "\"";
   Scenario s = scenario_;
@@ -126,7 +135,8 @@ std::string AppState::AddVehicle(const std::string& path, double s_m) {
 }
 
 std::string AppState::DeleteVehicle(int vehicle) {
-  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size())) return "no vehicle " + std::to_string(vehicle);
+  if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size()))
+    return "no vehicle " + std::to_string(vehicle);
   Scenario s = scenario_;
   const std::string name = s.vehicles[static_cast<size_t>(vehicle)].name;
   s.vehicles.erase(s.vehicles.begin() + vehicle);
@@ -152,7 +162,8 @@ std::vector<double> AppState::CursorTypes() const {
 }
 
 std::string AppState::SolveKey() const {
-  std::string key = std::to_string(history_.revision()) + "|" + cursor.model + (cursor.compare_models ? "|all|" : "|");
+  std::string key = std::to_string(history_.revision()) + "|" + cursor.model +
+                    (cursor.compare_models ? "|all|" : "|");
   for (double t : CursorTypes()) key += std::to_string(t) + ",";
   return key;
 }
@@ -161,7 +172,8 @@ void AppState::StartSolve() {
   cursor.level = 0;
   cursor.node = 0;
   started_solve_key_ = SolveKey();
-  solve_job_->Start(scenario_, cursor.model, CursorTypes(), started_solve_key_, cursor.compare_models);
+  solve_job_->Start(scenario_, cursor.model, CursorTypes(), started_solve_key_,
+                    cursor.compare_models);
 }
 
 const SolveOutput* AppState::Solved() const {
@@ -184,7 +196,8 @@ std::vector<int64_t> AppState::PathToCursor() const {
     if (k == 0) break;
     // each vehicle's lattice node one level up
     for (int i = 0; i < tree.vehicle_count(); ++i) {
-      const LatticeNode& n = tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
+      const LatticeNode& n =
+          tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
       members[static_cast<size_t>(i)] = tree.lattice(i).node_of(n.parent_trajectory);
     }
   }
@@ -211,8 +224,10 @@ bool AppState::Step(int steps) {
         std::vector<int> here_members(static_cast<size_t>(tree.vehicle_count()));
         tree.NodeMembers(cursor.level, cursor.node, here_members.data());
         for (int i = 0; i < tree.vehicle_count() && child; ++i) {
-          const LatticeNode& n = tree.lattice(i).nodes()[static_cast<size_t>(parent_members[static_cast<size_t>(i)])];
-          child = tree.lattice(i).node_of(n.parent_trajectory) == here_members[static_cast<size_t>(i)];
+          const LatticeNode& n =
+              tree.lattice(i).nodes()[static_cast<size_t>(parent_members[static_cast<size_t>(i)])];
+          child =
+              tree.lattice(i).node_of(n.parent_trajectory) == here_members[static_cast<size_t>(i)];
         }
         if (child) {
           cursor.level = r.level;
@@ -228,7 +243,8 @@ bool AppState::Step(int steps) {
       std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
       tree.NodeMembers(cursor.level, cursor.node, members.data());
       for (int i = 0; i < tree.vehicle_count(); ++i) {
-        const LatticeNode& n = tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
+        const LatticeNode& n =
+            tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
         members[static_cast<size_t>(i)] = tree.lattice(i).node_of(n.parent_trajectory);
       }
       cursor.level -= 1;

@@ -50,7 +50,8 @@ class AppState {
   // returns an error message without changing anything when it is invalid
   std::string Apply(const std::string& label, const std::string& merge_key, const Scenario& edited);
   /// Sets a numeric field by JSON pointer ("/vehicles/0/speed_mps").
-  std::string SetNumber(const std::string& pointer, double value, const std::string& merge_key = "");
+  std::string SetNumber(const std::string& pointer, double value,
+                        const std::string& merge_key = "");
   std::string SetModel(int vehicle, const std::string& model);
   /// Sets gamma, snapped to the nearest type of the grid.
   std::string SetGamma(int vehicle, double gamma);

@@ -22,7 +22,8 @@ render::ViewTransform OnScreen(const render::ViewTransform& v, ImVec2 origin, fl
   return s;
 }
 
-void TrajectoryTooltip(const Studio& studio, const render::ViewTransform& screen, const Vec2& mouse_px) {
+void TrajectoryTooltip(const Studio& studio, const render::ViewTransform& screen,
+                       const Vec2& mouse_px) {
   const SolveOutput* out = studio.state.Solved();
   if (!out || !studio.show_candidates) return;
   const GameTree& tree = *out->tree;
@@ -31,9 +32,11 @@ void TrajectoryTooltip(const Studio& studio, const render::ViewTransform& screen
   int best_v = -1, best_t = -1;
   double best = 7.0;  // px
   for (int i = 0; i < tree.vehicle_count(); ++i) {
-    const LatticeNode& n = tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
+    const LatticeNode& n =
+        tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
     for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t)
-      for (const TrajectorySample& s : tree.lattice(i).trajectories()[static_cast<size_t>(t)].step) {
+      for (const TrajectorySample& s :
+           tree.lattice(i).trajectories()[static_cast<size_t>(t)].step) {
         const double d = (screen.ToPixel(Vec2(s.x_m, s.y_m)) - mouse_px).norm();
         if (d < best) {
           best = d;
@@ -44,14 +47,19 @@ void TrajectoryTooltip(const Studio& studio, const render::ViewTransform& screen
   }
   if (best_v < 0) return;
   const Trajectory& tr = tree.lattice(best_v).trajectories()[static_cast<size_t>(best_t)];
-  const int local = best_t - tree.lattice(best_v).nodes()[static_cast<size_t>(members[static_cast<size_t>(best_v)])].first_trajectory;
-  const std::vector<float>& safety = out->session->StepSafety(StepSafetyReference::kBestCase, studio.state.cursor.level,
-                                                              studio.state.cursor.node, best_v);
+  const int local = best_t - tree.lattice(best_v)
+                                 .nodes()[static_cast<size_t>(members[static_cast<size_t>(best_v)])]
+                                 .first_trajectory;
+  const std::vector<float>& safety = out->session->StepSafety(
+      StepSafetyReference::kBestCase, studio.state.cursor.level, studio.state.cursor.node, best_v);
   ImGui::BeginTooltip();
-  ImGui::Text("%s, trajectory %d", studio.state.scenario().vehicles[static_cast<size_t>(best_v)].name.c_str(), best_t);
-  ImGui::Text("maneuver %s%s, target %.1f m/s", ManeuverName(tr.maneuver), tr.aggressive ? " (aggressive)" : "", tr.target_speed_mps);
+  ImGui::Text("%s, trajectory %d",
+              studio.state.scenario().vehicles[static_cast<size_t>(best_v)].name.c_str(), best_t);
+  ImGui::Text("maneuver %s%s, target %.1f m/s", ManeuverName(tr.maneuver),
+              tr.aggressive ? " (aggressive)" : "", tr.target_speed_mps);
   ImGui::Text("step length %.1f m, ends at %.1f m/s", tr.step_length_m(), tr.end().v_mps);
-  ImGui::Text("safety u_s %.3f (best case), progress u_p %.3f", local < static_cast<int>(safety.size()) ? safety[static_cast<size_t>(local)] : 0.0f,
+  ImGui::Text("safety u_s %.3f (best case), progress u_p %.3f",
+              local < static_cast<int>(safety.size()) ? safety[static_cast<size_t>(local)] : 0.0f,
               tree.progress(best_v, best_t));
   ImGui::EndTooltip();
 }
@@ -68,24 +76,30 @@ void DrawCanvasPanel(Studio& studio) {
   ImGui::SameLine();
   if (ImGui::Button("Fit (F)")) studio.fit_pending = true;
   ImGui::SameLine();
-  if (studio.adding_vehicle) ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "click on path %s to add a vehicle (Esc cancels)", studio.add_path.c_str());
-  else ImGui::TextDisabled("drag: pan / move vehicle, wheel: zoom");
+  if (studio.adding_vehicle)
+    ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "click on path %s to add a vehicle (Esc cancels)",
+                       studio.add_path.c_str());
+  else
+    ImGui::TextDisabled("drag: pan / move vehicle, wheel: zoom");
 
   const ImVec2 origin = ImGui::GetCursorScreenPos();
   ImVec2 avail = ImGui::GetContentRegionAvail();
   avail.x = std::max(avail.x, 50.0f);
   avail.y = std::max(avail.y, 50.0f);
-  ImGui::InvisibleButton("canvas", avail, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+  ImGui::InvisibleButton("canvas", avail,
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   const bool hovered = ImGui::IsItemHovered();
   ImDrawList* list = ImGui::GetWindowDrawList();
-  list->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(245, 245, 240, 255));
+  list->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y),
+                      IM_COL32(245, 245, 240, 255));
   list->PushClipRect(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), true);
 
   // the scene at the cursor
   render::SceneViewOptions options = studio.SceneOptions();
   const render::Scene scene = render::BuildScenarioScene(state.scenario(), state.world(), options);
   if (studio.fit_pending) {
-    studio.view = render::ViewTransform::Fit(scene.min, scene.max, static_cast<int>(avail.x), static_cast<int>(avail.y));
+    studio.view = render::ViewTransform::Fit(scene.min, scene.max, static_cast<int>(avail.x),
+                                             static_cast<int>(avail.y));
     studio.fit_pending = false;
   }
   studio.view.width_px = static_cast<int>(avail.x);
@@ -97,11 +111,14 @@ void DrawCanvasPanel(Studio& studio) {
     for (const Lane& lane : state.scenario().road.lanes)
       for (const Vec2& p : lane.centreline) {
         const Vec2 q = screen.ToPixel(p);
-        list->AddCircleFilled(ImVec2(static_cast<float>(q.x()), static_cast<float>(q.y())), 4.0f, IM_COL32(40, 90, 200, 255));
+        list->AddCircleFilled(ImVec2(static_cast<float>(q.x()), static_cast<float>(q.y())), 4.0f,
+                              IM_COL32(40, 90, 200, 255));
       }
   if (state.selected >= 0) {
-    const Vec2 c = screen.ToPixel(render::VehicleCentre(state.scenario(), state.world(), options, state.selected));
-    list->AddCircle(ImVec2(static_cast<float>(c.x()), static_cast<float>(c.y())), 18.0f, IM_COL32(255, 170, 0, 255), 24, 2.5f);
+    const Vec2 c = screen.ToPixel(
+        render::VehicleCentre(state.scenario(), state.world(), options, state.selected));
+    list->AddCircle(ImVec2(static_cast<float>(c.x()), static_cast<float>(c.y())), 18.0f,
+                    IM_COL32(255, 170, 0, 255), 24, 2.5f);
   }
   list->PopClipRect();
 
@@ -138,7 +155,8 @@ void DrawCanvasPanel(Studio& studio) {
     Lane& lane = e.road.lanes[static_cast<size_t>(studio.dragged_lane)];
     lane.centreline[static_cast<size_t>(studio.dragged_point)] = mouse_world;
     const std::string label = "move point of " + lane.id;
-    const std::string err = state.Apply(label, "lanepoint:" + lane.id + ":" + std::to_string(studio.dragged_point), e);
+    const std::string err =
+        state.Apply(label, "lanepoint:" + lane.id + ":" + std::to_string(studio.dragged_point), e);
     (void)err;  // a point that breaks the road (lanes no longer connect) is refused while dragging
   }
   if (studio.dragged_lane >= 0 && ImGui::IsMouseReleased(ImGuiMouseButton_Left)) {
@@ -149,7 +167,8 @@ void DrawCanvasPanel(Studio& studio) {
     if (studio.adding_vehicle) {
       const int p = state.world().PathIndex(studio.add_path);
       if (p >= 0) {
-        const std::string e = state.AddVehicle(studio.add_path, state.world().path(p).Project(mouse_world));
+        const std::string e =
+            state.AddVehicle(studio.add_path, state.world().path(p).Project(mouse_world));
         if (!e.empty()) studio.error = e;
       }
       studio.adding_vehicle = false;
@@ -159,7 +178,10 @@ void DrawCanvasPanel(Studio& studio) {
       double best = std::numeric_limits<double>::infinity();
       for (size_t k = 0; k < state.scenario().vehicles.size(); ++k) {
         const VehicleDef& v = state.scenario().vehicles[k];
-        const double d = (render::VehicleCentre(state.scenario(), state.world(), options, static_cast<int>(k)) - mouse_world).norm();
+        const double d =
+            (render::VehicleCentre(state.scenario(), state.world(), options, static_cast<int>(k)) -
+             mouse_world)
+                .norm();
         if (d < 0.6 * v.length_m + 0.5 && d < best) {
           best = d;
           hit = static_cast<int>(k);
@@ -173,10 +195,12 @@ void DrawCanvasPanel(Studio& studio) {
     // snap to the path: the arc position of the mouse's nearest path point
     const VehicleDef& v = state.scenario().vehicles[static_cast<size_t>(studio.dragging)];
     const Path& path = state.world().path(state.world().PathIndex(v.path));
-    const std::string e = state.MoveVehicle(studio.dragging, path.ProjectNear(mouse_world, v.s0_m, 30.0));
+    const std::string e =
+        state.MoveVehicle(studio.dragging, path.ProjectNear(mouse_world, v.s0_m, 30.0));
     (void)e;  // an overlap refuses the move; the vehicle stays where it was
   } else if (studio.dragged_lane < 0 && hovered &&
-             (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || (studio.dragging < 0 && ImGui::IsMouseDragging(ImGuiMouseButton_Left)))) {
+             (ImGui::IsMouseDragging(ImGuiMouseButton_Right) ||
+              (studio.dragging < 0 && ImGui::IsMouseDragging(ImGuiMouseButton_Left)))) {
     studio.view.offset_px.x() += io.MouseDelta.x;
     studio.view.offset_px.y() -= io.MouseDelta.y;
   }

@@ -16,9 +16,11 @@ void DrawGamePanel(Studio& studio) {
   }
   const Scenario& s = state.scenario();
   // the model every vehicle plays ("scenario": each its own)
-  const char* shown = state.cursor.model.empty() ? "scenario (each vehicle its own)" : state.cursor.model.c_str();
+  const char* shown =
+      state.cursor.model.empty() ? "scenario (each vehicle its own)" : state.cursor.model.c_str();
   if (ImGui::BeginCombo("model", shown)) {
-    if (ImGui::Selectable("scenario (each vehicle its own)", state.cursor.model.empty())) state.cursor.model.clear();
+    if (ImGui::Selectable("scenario (each vehicle its own)", state.cursor.model.empty()))
+      state.cursor.model.clear();
     for (const std::string& m : KnownModelNames())
       if (ImGui::Selectable(m.c_str(), m == state.cursor.model)) state.cursor.model = m;
     ImGui::EndCombo();
@@ -48,11 +50,13 @@ void DrawGamePanel(Studio& studio) {
     if (ImGui::Button("Solve (F5)")) state.StartSolve();
     ImGui::SameLine();
     ImGui::Checkbox("re-solve on every change", &studio.auto_solve);
-    if (!job.error().empty()) ImGui::TextColored(ImVec4(0.9f, 0.2f, 0.2f, 1), "%s", job.error().c_str());
+    if (!job.error().empty())
+      ImGui::TextColored(ImVec4(0.9f, 0.2f, 0.2f, 1), "%s", job.error().c_str());
   }
   const SolveOutput* out = state.Solved();
   if (!out) {
-    ImGui::TextDisabled(job.output() ? "the scenario changed since the last solve: solve again" : "not solved yet");
+    ImGui::TextDisabled(job.output() ? "the scenario changed since the last solve: solve again"
+                                     : "not solved yet");
     ImGui::End();
     return;
   }
@@ -64,15 +68,16 @@ void DrawGamePanel(Studio& studio) {
   if (ImGui::ArrowButton("back", ImGuiDir_Left)) state.Step(-1);
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::Text("level %d of %d (t = %.1f s), node %lld", state.cursor.level, tree.levels() - 1, state.cursor.level * s.game.dt_p_s,
-              static_cast<long long>(state.cursor.node));
+  ImGui::Text("level %d of %d (t = %.1f s), node %lld", state.cursor.level, tree.levels() - 1,
+              state.cursor.level * s.game.dt_p_s, static_cast<long long>(state.cursor.node));
   ImGui::SameLine();
   ImGui::BeginDisabled(state.cursor.level + 1 >= tree.levels());
   if (ImGui::ArrowButton("forward", ImGuiDir_Right)) state.Step(1);
   ImGui::EndDisabled();
   // the timeline: scrub over the levels, play steps through them
   int level = state.cursor.level;
-  if (ImGui::SliderInt("timeline", &level, 0, tree.levels() - 1)) state.Step(level - state.cursor.level);
+  if (ImGui::SliderInt("timeline", &level, 0, tree.levels() - 1))
+    state.Step(level - state.cursor.level);
   ImGui::SameLine();
   if (ImGui::Button(studio.playing ? "Pause" : "Play")) {
     studio.playing = !studio.playing;
@@ -97,13 +102,15 @@ void DrawGamePanel(Studio& studio) {
     for (int i = 0; i < tree.vehicle_count(); ++i) {
       const VehicleLattice& lat = tree.lattice(i);
       const LatticeNode& n = lat.nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
-      ImGui::Text("%s (%s):", s.vehicles[static_cast<size_t>(i)].name.c_str(), out->assignment[static_cast<size_t>(i)].model.c_str());
+      ImGui::Text("%s (%s):", s.vehicles[static_cast<size_t>(i)].name.c_str(),
+                  out->assignment[static_cast<size_t>(i)].model.c_str());
       for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t) {
         const Trajectory& tr = lat.trajectories()[static_cast<size_t>(t)];
         const bool chosen = r.solutions[static_cast<size_t>(i)].Contains(t);
         ImGui::SameLine();
-        ImGui::TextColored(chosen ? ImVec4(0.1f, 0.6f, 0.1f, 1) : ImVec4(0.5f, 0.5f, 0.5f, 1), "%c%.0f%s",
-                           tr.maneuver == Maneuver::kWait ? 'W' : 'P', tr.target_speed_mps, chosen ? "*" : "");
+        ImGui::TextColored(chosen ? ImVec4(0.1f, 0.6f, 0.1f, 1) : ImVec4(0.5f, 0.5f, 0.5f, 1),
+                           "%c%.0f%s", tr.maneuver == Maneuver::kWait ? 'W' : 'P',
+                           tr.target_speed_mps, chosen ? "*" : "");
       }
     }
     ImGui::TextDisabled("* chosen; W wait, P proceed with target speed [m/s]");

@@ -12,7 +12,8 @@ namespace gdch::studio {
 namespace {
 
 // a numeric field bound to a JSON pointer; a drag merges into one edit per field
-void NumberField(Studio& studio, const char* label, const std::string& pointer, double value, double lo, double hi, const char* format) {
+void NumberField(Studio& studio, const char* label, const std::string& pointer, double value,
+                 double lo, double hi, const char* format) {
   double v = value;
   if (ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.05f, &lo, &hi, format)) {
     const std::string e = studio.state.SetNumber(pointer, v, "field:" + pointer);
@@ -33,8 +34,10 @@ void DrawInspectorPanel(Studio& studio) {
   // vehicle list
   for (size_t k = 0; k < s.vehicles.size(); ++k) {
     char label[96];
-    std::snprintf(label, sizeof label, "%s (id %d, %s, gamma %.2f)", s.vehicles[k].name.c_str(), s.vehicles[k].id, s.vehicles[k].model.c_str(), s.vehicles[k].gamma);
-    if (ImGui::Selectable(label, state.selected == static_cast<int>(k))) state.selected = static_cast<int>(k);
+    std::snprintf(label, sizeof label, "%s (id %d, %s, gamma %.2f)", s.vehicles[k].name.c_str(),
+                  s.vehicles[k].id, s.vehicles[k].model.c_str(), s.vehicles[k].gamma);
+    if (ImGui::Selectable(label, state.selected == static_cast<int>(k)))
+      state.selected = static_cast<int>(k);
   }
   if (ImGui::Button("Add vehicle...")) ImGui::OpenPopup("add");
   if (ImGui::BeginPopup("add")) {
@@ -84,8 +87,10 @@ void DrawInspectorPanel(Studio& studio) {
   }
   const double path_len = state.world().path(state.world().PathIndex(v.path)).length();
   NumberField(studio, "s0 [m]", base + "/s0_m", v.s0_m, 0.0, path_len, "%.2f");
-  NumberField(studio, "speed [m/s]", base + "/speed_mps", v.speed_mps, 0.0, s.game.limits.max_speed_mps, "%.2f");
-  NumberField(studio, "accel [m/s2]", base + "/accel_mps2", v.accel_mps2, -s.game.limits.max_accel_mps2, s.game.limits.max_accel_mps2, "%.2f");
+  NumberField(studio, "speed [m/s]", base + "/speed_mps", v.speed_mps, 0.0,
+              s.game.limits.max_speed_mps, "%.2f");
+  NumberField(studio, "accel [m/s2]", base + "/accel_mps2", v.accel_mps2,
+              -s.game.limits.max_accel_mps2, s.game.limits.max_accel_mps2, "%.2f");
   NumberField(studio, "length [m]", base + "/length_m", v.length_m, 1.0, 25.0, "%.2f");
   NumberField(studio, "width [m]", base + "/width_m", v.width_m, 0.5, 4.0, "%.2f");
   // behaviour model
@@ -122,7 +127,9 @@ void DrawInspectorPanel(Studio& studio) {
         if (*c == ',' || *c == 0) {
           char* end = nullptr;
           const double v = std::strtod(item.c_str(), &end);
-          if (item.find_first_not_of(" ") == std::string::npos || (end && *end && std::string(end).find_first_not_of(" ") != std::string::npos)) ok = false;
+          if (item.find_first_not_of(" ") == std::string::npos ||
+              (end && *end && std::string(end).find_first_not_of(" ") != std::string::npos))
+            ok = false;
           values.push_back(v);
           item.clear();
           if (*c == 0) break;
@@ -131,7 +138,8 @@ void DrawInspectorPanel(Studio& studio) {
         }
       }
       if (!ok) {
-        studio.error = "type grid: expected numbers separated by commas, got \"" + std::string(grid) + "\"";
+        studio.error =
+            "type grid: expected numbers separated by commas, got \"" + std::string(grid) + "\"";
       } else {
         Scenario e = s;
         e.game.type_grid = values;
@@ -159,16 +167,21 @@ void DrawInspectorPanel(Studio& studio) {
     }
     char buf[64];
     std::snprintf(buf, sizeof buf, "%s", shown.c_str());
-    if (ImGui::InputTextWithHint(key.c_str(), "default", buf, sizeof buf, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    if (ImGui::InputTextWithHint(key.c_str(), "default", buf, sizeof buf,
+                                 ImGuiInputTextFlags_EnterReturnsTrue)) {
       Scenario e = s;
       auto& options = e.vehicles[static_cast<size_t>(i)].options;
       const std::string text = buf;
       char* end = nullptr;
       const double number = std::strtod(text.c_str(), &end);
-      if (text.empty()) options.erase(key);
-      else if (text == "true" || text == "false") options[key] = text == "true";
-      else if (end && *end == 0) options[key] = number;
-      else options[key] = text;
+      if (text.empty())
+        options.erase(key);
+      else if (text == "true" || text == "false")
+        options[key] = text == "true";
+      else if (end && *end == 0)
+        options[key] = number;
+      else
+        options[key] = text;
       const std::string err = state.Apply("option " + key + " of " + v.name, "", e);
       if (!err.empty()) studio.error = err;
     }

@@ -39,14 +39,16 @@ struct Options {
 
 int Usage(const char* message) {
   if (message) std::fprintf(stderr, "gdch-studio: %s\n", message);
-  std::fprintf(message ? stderr : stdout,
-               "usage: gdch-studio [FILE] [--screenshot OUT.png] [--frames N] [--script FILE] [--autosave S]\n"
-               "  FILE              a scenario to open (default: the lt template)\n"
-               "  --screenshot OUT  write a PNG of the window after the last frame and quit\n"
-               "  --frames N        run N frames, then quit\n"
-               "  --script FILE     replay UI actions (docs/studio.md) one per frame, then quit\n"
-               "  --autosave S      write the recovery file every S seconds while there are unsaved\n"
-               "                    changes (default 30; off in automated runs unless given)\n");
+  std::fprintf(
+      message ? stderr : stdout,
+      "usage: gdch-studio [FILE] [--screenshot OUT.png] [--frames N] [--script FILE] [--autosave "
+      "S]\n"
+      "  FILE              a scenario to open (default: the lt template)\n"
+      "  --screenshot OUT  write a PNG of the window after the last frame and quit\n"
+      "  --frames N        run N frames, then quit\n"
+      "  --script FILE     replay UI actions (docs/studio.md) one per frame, then quit\n"
+      "  --autosave S      write the recovery file every S seconds while there are unsaved\n"
+      "                    changes (default 30; off in automated runs unless given)\n");
   return message ? 2 : 0;
 }
 
@@ -54,7 +56,8 @@ int Usage(const char* message) {
 fs::path ConfigDir() {
   const char* xdg = std::getenv("XDG_CONFIG_HOME");
   const char* home = std::getenv("HOME");
-  fs::path dir = xdg && *xdg ? fs::path(xdg) / "gdch" : fs::path(home ? home : "/tmp") / ".config" / "gdch";
+  fs::path dir =
+      xdg && *xdg ? fs::path(xdg) / "gdch" : fs::path(home ? home : "/tmp") / ".config" / "gdch";
   std::error_code ec;
   fs::create_directories(dir, ec);
   return dir;
@@ -105,22 +108,26 @@ int main(int argc, char** argv) {
     };
     try {
       if (a == "--help" || a == "-h") return Usage(nullptr);
-      if (a == "--screenshot") o.screenshot = value("--screenshot");
-      else if (a == "--script") o.script = value("--script");
+      if (a == "--screenshot")
+        o.screenshot = value("--screenshot");
+      else if (a == "--script")
+        o.script = value("--script");
       else if (a == "--autosave") {
         const std::string v = value("--autosave");
         char* end = nullptr;
         o.autosave_s = std::strtod(v.c_str(), &end);
         if (*end || !(o.autosave_s > 0.0)) return Usage("--autosave: expected seconds > 0");
-      }
-      else if (a == "--frames") {
+      } else if (a == "--frames") {
         const std::string v = value("--frames");
         char* end = nullptr;
         o.frames = static_cast<int>(std::strtol(v.c_str(), &end, 10));
         if (*end || o.frames < 1) return Usage("--frames: expected a whole number >= 1");
-      } else if (a.rfind("--", 0) == 0) return Usage(("unknown option " + a).c_str());
-      else if (o.file.empty()) o.file = a;
-      else return Usage(("unexpected argument " + a).c_str());
+      } else if (a.rfind("--", 0) == 0)
+        return Usage(("unknown option " + a).c_str());
+      else if (o.file.empty())
+        o.file = a;
+      else
+        return Usage(("unexpected argument " + a).c_str());
     } catch (const std::exception& e) {
       return Usage(e.what());
     }
@@ -132,7 +139,8 @@ int main(int argc, char** argv) {
     scenario = o.file.empty() ? BuildScenarioFromTemplate("lt", {}) : LoadScenarioFile(o.file);
     if (!o.script.empty()) script = ParseScript(ReadFile(o.script), o.script);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "gdch-studio: %s%s\n", o.file.empty() || !o.script.empty() ? "" : (o.file + ": ").c_str(), e.what());
+    std::fprintf(stderr, "gdch-studio: %s%s\n",
+                 o.file.empty() || !o.script.empty() ? "" : (o.file + ": ").c_str(), e.what());
     return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "gdch-studio: %s\n", e.what());
@@ -161,7 +169,8 @@ int main(int argc, char** argv) {
   ImGui::CreateContext();
   const fs::path config = ConfigDir();
   const std::string ini = (config / "studio.ini").string();
-  ImGui::GetIO().IniFilename = automated ? nullptr : ini.c_str();  // scripted runs leave settings alone
+  ImGui::GetIO().IniFilename =
+      automated ? nullptr : ini.c_str();  // scripted runs leave settings alone
   ImGui::StyleColorsLight();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
@@ -180,7 +189,8 @@ int main(int argc, char** argv) {
   }
   // a recovery file left by a session that did not end cleanly is offered back
   std::error_code recovery_ec;
-  if (autosave_s > 0.0 && fs::exists(recovery, recovery_ec)) studio.recovery_offer = recovery.string();
+  if (autosave_s > 0.0 && fs::exists(recovery, recovery_ec))
+    studio.recovery_offer = recovery.string();
   int exit_code = 0;
   size_t next_action = 0;
   int frame = 0;
@@ -195,14 +205,19 @@ int main(int argc, char** argv) {
     // one script action per frame, so every action is drawn
     if (next_action < script.size()) {
       const ScriptAction& a = script[next_action++];
-      if (a.verb == "screenshot") studio.requests.screenshot_path = a.args[0];
-      else if (a.verb == "quit") studio.requests.quit = true;
-      else if (a.verb == "open") studio.open_panel = a.args[0];
-      else if (a.verb == "export") studio.requests.export_path = a.args[0];
+      if (a.verb == "screenshot")
+        studio.requests.screenshot_path = a.args[0];
+      else if (a.verb == "quit")
+        studio.requests.quit = true;
+      else if (a.verb == "open")
+        studio.open_panel = a.args[0];
+      else if (a.verb == "export")
+        studio.requests.export_path = a.args[0];
       else if (a.verb == "recover") {
         // what the Recover dialog's Restore does
         if (studio.recovery_offer.empty()) {
-          std::fprintf(stderr, "gdch-studio: %s: line %d: recover: no recovery file was offered\n", o.script.c_str(), a.line);
+          std::fprintf(stderr, "gdch-studio: %s: line %d: recover: no recovery file was offered\n",
+                       o.script.c_str(), a.line);
           exit_code = 1;
           studio.requests.quit = true;
         } else {
@@ -210,12 +225,13 @@ int main(int argc, char** argv) {
           studio.recovery_offer.clear();
           studio.fit_pending = true;
         }
-      }
-      else if (a.verb == "frames") o.frames = frame + std::atoi(a.args[0].c_str());
+      } else if (a.verb == "frames")
+        o.frames = frame + std::atoi(a.args[0].c_str());
       else {
         const std::string e = RunScriptAction(studio.state, a);
         if (!e.empty()) {
-          std::fprintf(stderr, "gdch-studio: %s: line %d: %s: %s\n", o.script.c_str(), a.line, a.verb.c_str(), e.c_str());
+          std::fprintf(stderr, "gdch-studio: %s: line %d: %s: %s\n", o.script.c_str(), a.line,
+                       a.verb.c_str(), e.c_str());
           exit_code = 1;
           studio.requests.quit = true;
         }
@@ -229,7 +245,8 @@ int main(int argc, char** argv) {
         studio.ExportFigure(studio.requests.export_path, 1600, 1200);
       } catch (const std::exception& e) {
         if (!o.script.empty()) {
-          std::fprintf(stderr, "gdch-studio: export %s: %s\n", studio.requests.export_path.c_str(), e.what());
+          std::fprintf(stderr, "gdch-studio: export %s: %s\n", studio.requests.export_path.c_str(),
+                       e.what());
           exit_code = 1;
           studio.requests.quit = true;
         }
@@ -238,8 +255,10 @@ int main(int argc, char** argv) {
       studio.requests.export_path.clear();
     }
     // the window title names the document and marks unsaved changes
-    const std::string title = "gdch studio - " + (studio.state.file_path().empty() ? std::string("(unsaved)") : studio.state.file_path()) +
-                              (studio.state.dirty() ? " *" : "");
+    const std::string title =
+        "gdch studio - " +
+        (studio.state.file_path().empty() ? std::string("(unsaved)") : studio.state.file_path()) +
+        (studio.state.dirty() ? " *" : "");
     if (title != shown_title) {
       glfwSetWindowTitle(window, title.c_str());
       shown_title = title;
@@ -251,9 +270,11 @@ int main(int argc, char** argv) {
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frame;
-    const bool last = (o.frames > 0 && frame >= o.frames) || (!o.script.empty() && next_action >= script.size() && o.frames <= frame);
+    const bool last = (o.frames > 0 && frame >= o.frames) ||
+                      (!o.script.empty() && next_action >= script.size() && o.frames <= frame);
     if (!studio.requests.screenshot_path.empty() || (last && !o.screenshot.empty())) {
-      const std::string path = studio.requests.screenshot_path.empty() ? o.screenshot : studio.requests.screenshot_path;
+      const std::string path =
+          studio.requests.screenshot_path.empty() ? o.screenshot : studio.requests.screenshot_path;
       try {
         Screenshot(path, w, h);
       } catch (const std::exception& e) {
@@ -264,8 +285,10 @@ int main(int argc, char** argv) {
     }
     glfwSwapBuffers(window);
     // autosave while there are unsaved changes
-    if (autosave_s > 0.0 && studio.state.dirty() && studio.state.history().revision() != autosaved_revision &&
-        std::chrono::steady_clock::now() - last_autosave > std::chrono::duration<double>(autosave_s)) {
+    if (autosave_s > 0.0 && studio.state.dirty() &&
+        studio.state.history().revision() != autosaved_revision &&
+        std::chrono::steady_clock::now() - last_autosave >
+            std::chrono::duration<double>(autosave_s)) {
       try {
         SaveScenarioFile(studio.state.scenario(), recovery.string());
         autosaved_revision = studio.state.history().revision();

@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <cstring>
+#include <filesystem>
 
 #include "app/studio/studio_ui.h"
 #include "core/io/scenario_json.h"
@@ -59,12 +59,17 @@ void FileBrowser(char* buffer, size_t size) {
   ImGui::TextDisabled("%s", fs::absolute(dir, ec).string().c_str());
   ImGui::BeginChild("files", ImVec2(480, 220), true);
   std::vector<fs::directory_entry> folders, files;
-  for (const auto& e : fs::directory_iterator(dir, fs::directory_options::skip_permission_denied, ec)) {
+  for (const auto& e :
+       fs::directory_iterator(dir, fs::directory_options::skip_permission_denied, ec)) {
     if (e.path().filename().string().rfind('.', 0) == 0) continue;  // hidden
-    if (e.is_directory(ec)) folders.push_back(e);
-    else if (e.path().extension() == ".json") files.push_back(e);
+    if (e.is_directory(ec))
+      folders.push_back(e);
+    else if (e.path().extension() == ".json")
+      files.push_back(e);
   }
-  auto by_name = [](const fs::directory_entry& a, const fs::directory_entry& b) { return a.path().filename() < b.path().filename(); };
+  auto by_name = [](const fs::directory_entry& a, const fs::directory_entry& b) {
+    return a.path().filename() < b.path().filename();
+  };
   std::sort(folders.begin(), folders.end(), by_name);
   std::sort(files.begin(), files.end(), by_name);
   auto set = [&](const fs::path& p) { std::snprintf(buffer, size, "%s", p.string().c_str()); };
@@ -98,7 +103,8 @@ void DrawMenuBar(Studio& studio) {
           if (e.path().extension() == ".json") files.push_back(e.path().string());
         std::sort(files.begin(), files.end());
         for (const std::string& f : files)
-          if (ImGui::MenuItem(std::filesystem::path(f).stem().string().c_str())) OpenFile(studio, f);
+          if (ImGui::MenuItem(std::filesystem::path(f).stem().string().c_str()))
+            OpenFile(studio, f);
         any = !files.empty();
         if (any) break;
       }
@@ -112,8 +118,10 @@ void DrawMenuBar(Studio& studio) {
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Save", "Ctrl+S")) {
-      if (state.file_path().empty()) studio.save_as_dialog = true;
-      else SaveFile(studio, "");
+      if (state.file_path().empty())
+        studio.save_as_dialog = true;
+      else
+        SaveFile(studio, "");
     }
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) studio.save_as_dialog = true;
     if (ImGui::MenuItem("Export figure (SVG/PNG)...", "Ctrl+E")) studio.export_dialog = true;
@@ -123,7 +131,8 @@ void DrawMenuBar(Studio& studio) {
   }
   if (ImGui::BeginMenu("Edit")) {
     if (ImGui::MenuItem("Undo", "Ctrl+Z", false, state.history().CanUndo())) state.Undo();
-    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z / Ctrl+Y", false, state.history().CanRedo())) state.Redo();
+    if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z / Ctrl+Y", false, state.history().CanRedo()))
+      state.Redo();
     ImGui::Separator();
     if (ImGui::MenuItem("Delete vehicle", "Del", false, state.selected >= 0)) {
       const std::string e = state.DeleteVehicle(state.selected);
@@ -133,7 +142,8 @@ void DrawMenuBar(Studio& studio) {
   }
   if (ImGui::BeginMenu("Game")) {
     if (ImGui::MenuItem("Solve", "F5", false, !state.solve_job().running())) state.StartSolve();
-    if (ImGui::MenuItem("Cancel solve", "Esc", false, state.solve_job().running())) state.solve_job().Cancel();
+    if (ImGui::MenuItem("Cancel solve", "Esc", false, state.solve_job().running()))
+      state.solve_job().Cancel();
     if (ImGui::MenuItem("Step forward", "Right")) state.Step(1);
     if (ImGui::MenuItem("Step back", "Left")) state.Step(-1);
     ImGui::EndMenu();
@@ -144,7 +154,9 @@ void DrawMenuBar(Studio& studio) {
     ImGui::EndMenu();
   }
   // the document and its state on the right
-  const std::string title = (state.file_path().empty() ? std::string("(unsaved)") : state.file_path()) + (state.dirty() ? " *" : "");
+  const std::string title =
+      (state.file_path().empty() ? std::string("(unsaved)") : state.file_path()) +
+      (state.dirty() ? " *" : "");
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 20);
   ImGui::TextUnformatted(title.c_str());
   ImGui::EndMainMenuBar();
@@ -156,11 +168,13 @@ void DrawDialogs(Studio& studio) {
     if (*open) {
       ImGui::OpenPopup(title);
       *open = false;
-      std::snprintf(studio.path_buffer, sizeof studio.path_buffer, "%s", studio.state.file_path().c_str());
+      std::snprintf(studio.path_buffer, sizeof studio.path_buffer, "%s",
+                    studio.state.file_path().c_str());
     }
     if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
       ImGui::SetNextItemWidth(480);
-      const bool enter = ImGui::InputText("path", studio.path_buffer, sizeof studio.path_buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+      const bool enter = ImGui::InputText("path", studio.path_buffer, sizeof studio.path_buffer,
+                                          ImGuiInputTextFlags_EnterReturnsTrue);
       FileBrowser(studio.path_buffer, sizeof studio.path_buffer);
       if (ImGui::Button(action) || enter) {
         on_accept(std::string(studio.path_buffer));
@@ -171,8 +185,10 @@ void DrawDialogs(Studio& studio) {
       ImGui::EndPopup();
     }
   };
-  path_dialog(&studio.open_dialog, "Open scenario", "Open", [&](const std::string& p) { OpenFile(studio, p); });
-  path_dialog(&studio.save_as_dialog, "Save scenario as", "Save", [&](const std::string& p) { SaveFile(studio, p); });
+  path_dialog(&studio.open_dialog, "Open scenario", "Open",
+              [&](const std::string& p) { OpenFile(studio, p); });
+  path_dialog(&studio.save_as_dialog, "Save scenario as", "Save",
+              [&](const std::string& p) { SaveFile(studio, p); });
   path_dialog(&studio.export_dialog, "Export figure (.svg or .png)", "Export",
               [&](const std::string& p) { studio.requests.export_path = p; });
   // errors
@@ -190,13 +206,16 @@ void DrawDialogs(Studio& studio) {
   // quitting with unsaved changes asks
   if (studio.confirm_quit) {
     studio.confirm_quit = false;
-    if (studio.state.dirty()) ImGui::OpenPopup("Unsaved changes");
-    else studio.requests.quit = true;
+    if (studio.state.dirty())
+      ImGui::OpenPopup("Unsaved changes");
+    else
+      studio.requests.quit = true;
   }
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("The scenario has unsaved changes.");
     if (ImGui::Button("Save and quit")) {
-      if (studio.state.file_path().empty()) studio.save_as_dialog = true;
+      if (studio.state.file_path().empty())
+        studio.save_as_dialog = true;
       else {
         SaveFile(studio, "");
         studio.requests.quit = studio.error.empty();
@@ -215,7 +234,8 @@ void DrawDialogs(Studio& studio) {
   // a recovery file from a session that did not end cleanly
   if (!studio.recovery_offer.empty()) ImGui::OpenPopup("Recover");
   if (ImGui::BeginPopupModal("Recover", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("An autosaved scenario from a session that did not end cleanly exists:\n%s", studio.recovery_offer.c_str());
+    ImGui::Text("An autosaved scenario from a session that did not end cleanly exists:\n%s",
+                studio.recovery_offer.c_str());
     if (ImGui::Button("Restore")) {
       try {
         Scenario s = LoadScenarioFile(studio.recovery_offer);
@@ -241,12 +261,17 @@ void HandleShortcuts(Studio& studio) {
   if (io.WantTextInput) return;
   AppState& state = studio.state;
   const bool ctrl = io.KeyCtrl, shift = io.KeyShift;
-  if (ctrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z))) shift ? state.Redo() : state.Undo();
+  if (ctrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z)))
+    shift ? state.Redo() : state.Undo();
   if (ctrl && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y))) state.Redo();
-  auto pressed = [&](int glfw_key) { return glfw_key >= 0 && glfw_key < 512 && ImGui::IsKeyPressed(glfw_key); };
+  auto pressed = [&](int glfw_key) {
+    return glfw_key >= 0 && glfw_key < 512 && ImGui::IsKeyPressed(glfw_key);
+  };
   if (ctrl && pressed(GLFW_KEY_S)) {
-    if (shift || state.file_path().empty()) studio.save_as_dialog = true;
-    else SaveFile(studio, "");
+    if (shift || state.file_path().empty())
+      studio.save_as_dialog = true;
+    else
+      SaveFile(studio, "");
   }
   if (ctrl && pressed(GLFW_KEY_O)) studio.open_dialog = true;
   if (ctrl && pressed(GLFW_KEY_E)) studio.export_dialog = true;

@@ -26,9 +26,11 @@ void TemplateSection(Studio& studio) {
   }
   ImGui::Text("template %s", t->name.c_str());
   for (const TemplateParam& p : t->params) {
-    double v = studio.template_values.count(p.name) ? studio.template_values[p.name] : p.default_value;
+    double v =
+        studio.template_values.count(p.name) ? studio.template_values[p.name] : p.default_value;
     double lo = p.lo, hi = p.hi;
-    if (ImGui::SliderScalar(p.name.c_str(), ImGuiDataType_Double, &v, &lo, &hi, p.integer ? "%.0f" : "%.2f")) {
+    if (ImGui::SliderScalar(p.name.c_str(), ImGuiDataType_Double, &v, &lo, &hi,
+                            p.integer ? "%.0f" : "%.2f")) {
       if (p.integer) v = std::round(v);
       std::map<std::string, double> values = studio.template_values;
       values[p.name] = v;
@@ -37,9 +39,13 @@ void TemplateSection(Studio& studio) {
         const Scenario fresh = BuildScenarioFromTemplate(t->name, values);
         Scenario edited = studio.state.scenario();
         edited.road = fresh.road;
-        const std::string e = studio.state.Apply("template " + p.name + " = " + std::to_string(v), "template:" + p.name, edited);
-        if (e.empty()) studio.template_values = values;
-        else studio.error = "the road with " + p.name + " = " + std::to_string(v) + " does not fit the vehicles: " + e;
+        const std::string e = studio.state.Apply("template " + p.name + " = " + std::to_string(v),
+                                                 "template:" + p.name, edited);
+        if (e.empty())
+          studio.template_values = values;
+        else
+          studio.error = "the road with " + p.name + " = " + std::to_string(v) +
+                         " does not fit the vehicles: " + e;
       } catch (const std::exception& e) {
         studio.error = e.what();
       }
@@ -59,7 +65,8 @@ void LaneSection(Studio& studio) {
   lane = std::clamp(lane, 0, static_cast<int>(s.road.lanes.size()) - 1);
   if (ImGui::BeginCombo("lane", s.road.lanes[static_cast<size_t>(lane)].id.c_str())) {
     for (size_t k = 0; k < s.road.lanes.size(); ++k)
-      if (ImGui::Selectable(s.road.lanes[k].id.c_str(), static_cast<int>(k) == lane)) lane = static_cast<int>(k);
+      if (ImGui::Selectable(s.road.lanes[k].id.c_str(), static_cast<int>(k) == lane))
+        lane = static_cast<int>(k);
     ImGui::EndCombo();
   }
   const Lane& l = s.road.lanes[static_cast<size_t>(lane)];
@@ -70,7 +77,8 @@ void LaneSection(Studio& studio) {
     Report(studio, studio.state.Apply("width of " + l.id, "lanewidth:" + l.id, e));
   }
   if (ImGui::IsItemDeactivatedAfterEdit()) studio.state.SealHistory();
-  ImGui::Text("centreline (%zu points; drag them on the canvas with Edit road on):", l.centreline.size());
+  ImGui::Text("centreline (%zu points; drag them on the canvas with Edit road on):",
+              l.centreline.size());
   for (size_t k = 0; k < l.centreline.size(); ++k) {
     ImGui::PushID(static_cast<int>(k));
     double xy[2] = {l.centreline[k].x(), l.centreline[k].y()};
@@ -78,21 +86,24 @@ void LaneSection(Studio& studio) {
     if (ImGui::DragScalarN("##p", ImGuiDataType_Double, xy, 2, 0.1f)) {
       Scenario e = s;
       e.road.lanes[static_cast<size_t>(lane)].centreline[k] = Vec2(xy[0], xy[1]);
-      Report(studio, studio.state.Apply("move point of " + l.id, "lanepoint:" + l.id + ":" + std::to_string(k), e));
+      Report(studio, studio.state.Apply("move point of " + l.id,
+                                        "lanepoint:" + l.id + ":" + std::to_string(k), e));
     }
     if (ImGui::IsItemDeactivatedAfterEdit()) studio.state.SealHistory();
     ImGui::SameLine();
     if (ImGui::SmallButton("insert after")) {
       Scenario e = s;
       auto& pts = e.road.lanes[static_cast<size_t>(lane)].centreline;
-      const Vec2 next = k + 1 < pts.size() ? pts[k + 1] : pts[k] + (pts[k] - pts[k > 0 ? k - 1 : k]);
+      const Vec2 next =
+          k + 1 < pts.size() ? pts[k + 1] : pts[k] + (pts[k] - pts[k > 0 ? k - 1 : k]);
       pts.insert(pts.begin() + static_cast<long>(k) + 1, 0.5 * (pts[k] + next));
       Report(studio, studio.state.Apply("insert point in " + l.id, "", e));
     }
     ImGui::SameLine();
     if (ImGui::SmallButton("delete")) {
       Scenario e = s;
-      e.road.lanes[static_cast<size_t>(lane)].centreline.erase(e.road.lanes[static_cast<size_t>(lane)].centreline.begin() + static_cast<long>(k));
+      e.road.lanes[static_cast<size_t>(lane)].centreline.erase(
+          e.road.lanes[static_cast<size_t>(lane)].centreline.begin() + static_cast<long>(k));
       Report(studio, studio.state.Apply("delete point of " + l.id, "", e));
     }
     ImGui::PopID();
@@ -106,12 +117,14 @@ void PathSection(Studio& studio) {
   path = std::clamp(path, 0, static_cast<int>(s.road.paths.size()) - 1);
   if (ImGui::BeginCombo("path", s.road.paths[static_cast<size_t>(path)].id.c_str())) {
     for (size_t k = 0; k < s.road.paths.size(); ++k)
-      if (ImGui::Selectable(s.road.paths[k].id.c_str(), static_cast<int>(k) == path)) path = static_cast<int>(k);
+      if (ImGui::Selectable(s.road.paths[k].id.c_str(), static_cast<int>(k) == path))
+        path = static_cast<int>(k);
     ImGui::EndCombo();
   }
   const PathDef& p = s.road.paths[static_cast<size_t>(path)];
   if (ImGui::BeginCombo("kind", PathKindName(p.kind))) {
-    for (PathKind k : {PathKind::kThrough, PathKind::kLeftTurn, PathKind::kRightTurn, PathKind::kMerge, PathKind::kExit})
+    for (PathKind k : {PathKind::kThrough, PathKind::kLeftTurn, PathKind::kRightTurn,
+                       PathKind::kMerge, PathKind::kExit})
       if (ImGui::Selectable(PathKindName(k), k == p.kind)) {
         Scenario e = s;
         e.road.paths[static_cast<size_t>(path)].kind = k;
@@ -130,7 +143,8 @@ void PathSection(Studio& studio) {
     ImGui::SameLine();
     if (ImGui::SmallButton("remove") && p.lanes.size() > 1) {
       Scenario e = s;
-      e.road.paths[static_cast<size_t>(path)].lanes.erase(e.road.paths[static_cast<size_t>(path)].lanes.begin() + static_cast<long>(k));
+      e.road.paths[static_cast<size_t>(path)].lanes.erase(
+          e.road.paths[static_cast<size_t>(path)].lanes.begin() + static_cast<long>(k));
       Report(studio, studio.state.Apply("remove lane from " + p.id, "", e));
     }
     ImGui::PopID();

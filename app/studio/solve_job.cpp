@@ -14,7 +14,8 @@ SolveJob::~SolveJob() {
   Wait();
 }
 
-void SolveJob::Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, const std::string& key,
+void SolveJob::Start(const Scenario& scenario, const std::string& model,
+                     const std::vector<double>& types, const std::string& key,
                      bool compare_models) {
   Cancel();
   Wait();
@@ -28,7 +29,9 @@ void SolveJob::Start(const Scenario& scenario, const std::string& model, const s
   worker_ = std::thread(&SolveJob::Run, this, scenario, model, types, key, compare_models);
 }
 
-void SolveJob::Cancel() { cancel_ = true; }
+void SolveJob::Cancel() {
+  cancel_ = true;
+}
 
 void SolveJob::Wait() {
   if (worker_.joinable()) worker_.join();
@@ -50,7 +53,8 @@ void SolveJob::Poll() {
   if (pending_) output_ = std::move(pending_);
 }
 
-void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> types, std::string key, bool compare_models) {
+void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> types, std::string key,
+                   bool compare_models) {
   const auto start = std::chrono::steady_clock::now();
   auto out = std::make_unique<SolveOutput>();
   try {
@@ -64,7 +68,8 @@ void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> typ
     }
     // every vehicle's solution along the played branches
     out->session = std::make_unique<SolveSession>(*out->tree);
-    out->assignment = model.empty() ? ScenarioAssignment(out->scenario) : HomogeneousAssignment(out->scenario, model);
+    out->assignment = model.empty() ? ScenarioAssignment(out->scenario)
+                                    : HomogeneousAssignment(out->scenario, model);
     out->types = types;
     out->play = SolvePlay(*out->session, out->assignment, out->types, 2000);
     for (size_t k = 0; k < out->play.nodes.size(); ++k)
@@ -89,7 +94,8 @@ void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> typ
             q.vehicle = static_cast<int>(i);
             q.types = out->types;
             q.options = assignment[i].options;
-            per_vehicle.push_back(PlayedTrajectories(out->session->Solve(m, q, out->play.nodes[k].level, out->play.nodes[k].node)));
+            per_vehicle.push_back(PlayedTrajectories(
+                out->session->Solve(m, q, out->play.nodes[k].level, out->play.nodes[k].node)));
           }
           out->compared[k].push_back(std::move(per_vehicle));
         }

@@ -43,8 +43,8 @@ class SolveJob {
   SolveJob() = default;
   ~SolveJob();
   /// Starts a solve (cancelling one under way). `model` empty: the scenario's own models.
-  void Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types, const std::string& key = "",
-             bool compare_models = false);
+  void Start(const Scenario& scenario, const std::string& model, const std::vector<double>& types,
+             const std::string& key = "", bool compare_models = false);
   /// Asks the worker to stop; it stops between phases.
   void Cancel();
   /// Blocks until the worker is idle.
@@ -60,7 +60,8 @@ class SolveJob {
   void Poll();
 
  private:
-  void Run(Scenario scenario, std::string model, std::vector<double> types, std::string key, bool compare_models);
+  void Run(Scenario scenario, std::string model, std::vector<double> types, std::string key,
+           bool compare_models);
   std::thread worker_;
   std::atomic<bool> running_{false};
   std::atomic<bool> cancel_{false};

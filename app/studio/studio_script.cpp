@@ -13,9 +13,9 @@ namespace {
 // how many arguments each action takes
 const std::map<std::string, int>& Arity() {
   static const std::map<std::string, int> arity = {
-      {"select", 1}, {"set", 2},  {"move", 2},  {"model", 2}, {"gamma", 2},      {"add", 2},    {"delete", 1}, {"undo", 0},
-      {"redo", 0},   {"solve", 0}, {"step", 1}, {"save", 1},  {"screenshot", 1}, {"frames", 1}, {"quit", 0},
-      {"open", 1},   {"export", 1}, {"recover", 0}};
+      {"select", 1},     {"set", 2},    {"move", 2}, {"model", 2}, {"gamma", 2},  {"add", 2},
+      {"delete", 1},     {"undo", 0},   {"redo", 0}, {"solve", 0}, {"step", 1},   {"save", 1},
+      {"screenshot", 1}, {"frames", 1}, {"quit", 0}, {"open", 1},  {"export", 1}, {"recover", 0}};
   return arity;
 }
 
@@ -57,13 +57,16 @@ std::vector<ScriptAction> ParseScript(const std::string& text, const std::string
       throw InputError(where, "unknown action \"" + a.verb + "\" (actions: " + known + ")");
     }
     if (static_cast<int>(a.args.size()) != it->second)
-      throw InputError(where, a.verb + " takes " + std::to_string(it->second) + " argument(s), got " + std::to_string(a.args.size()));
+      throw InputError(where, a.verb + " takes " + std::to_string(it->second) +
+                                  " argument(s), got " + std::to_string(a.args.size()));
     // numbers where numbers are due
     auto number_at = [&](size_t k) {
       double v = 0;
-      if (!ToNumber(a.args[k], &v)) throw InputError(where, a.verb + ": expected a number, got \"" + a.args[k] + "\"");
+      if (!ToNumber(a.args[k], &v))
+        throw InputError(where, a.verb + ": expected a number, got \"" + a.args[k] + "\"");
     };
-    if (a.verb == "select" || a.verb == "delete" || a.verb == "step" || a.verb == "frames") number_at(0);
+    if (a.verb == "select" || a.verb == "delete" || a.verb == "step" || a.verb == "frames")
+      number_at(0);
     if (a.verb == "set" || a.verb == "add") number_at(1);
     if (a.verb == "move" || a.verb == "gamma") {
       number_at(0);
@@ -115,7 +118,9 @@ std::string RunScriptAction(AppState& state, const ScriptAction& a) {
       if (!state.solve_job().error().empty()) return "solve: " + state.solve_job().error();
     } else if (a.verb == "step") {
       ToNumber(a.args[0], &x);
-      if (!state.Step(static_cast<int>(x))) return "step: cannot move " + a.args[0] + " level(s) from level " + std::to_string(state.cursor.level);
+      if (!state.Step(static_cast<int>(x)))
+        return "step: cannot move " + a.args[0] + " level(s) from level " +
+               std::to_string(state.cursor.level);
     } else if (a.verb == "save") {
       state.Save(a.args[0]);
     }

@@ -25,8 +25,9 @@ struct ScriptAction {
 /// number of arguments or a malformed number.
 std::vector<ScriptAction> ParseScript(const std::string& text, const std::string& name);
 
-/// Carries out an action on the state; the window-side actions (screenshot, export, frames, open, recover, quit)
-/// are the caller's. `solve` waits for the solve to finish. Returns "" or what went wrong.
+/// Carries out an action on the state; the window-side actions (screenshot, export, frames, open,
+/// recover, quit) are the caller's. `solve` waits for the solve to finish. Returns "" or what went
+/// wrong.
 std::string RunScriptAction(AppState& state, const ScriptAction& action);
 
 }  // namespace gdch::studio

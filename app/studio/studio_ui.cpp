@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "core/io/atomic_file.h"
 #include "core/geom/polyline.h"
+#include "core/io/atomic_file.h"
 #include "render/canvas.h"
 #include "render/imgui_canvas.h"
 #include "render/offscreen_renderer.h"
@@ -32,16 +32,19 @@ void Studio::Frame() {
   // a fixed layout (ImGui 1.86 has no docking): canvas in the middle, inspector and game
   // on the right, tree and beliefs below; windows can still be moved and resized
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  const float top = ImGui::GetFrameHeight(), right_w = std::max(300.0f, size.x * 0.28f), bottom_h = std::max(180.0f, size.y * 0.3f);
+  const float top = ImGui::GetFrameHeight(), right_w = std::max(300.0f, size.x * 0.28f),
+              bottom_h = std::max(180.0f, size.y * 0.3f);
   ImGui::SetNextWindowPos(ImVec2(0, top), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(size.x - right_w, size.y - top - bottom_h), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(size.x - right_w, size.y - top - bottom_h),
+                           ImGuiCond_FirstUseEver);
   Expand("Scene");
   DrawCanvasPanel(*this);
   ImGui::SetNextWindowPos(ImVec2(size.x - right_w, top), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(right_w, (size.y - top) * 0.5f), ImGuiCond_FirstUseEver);
   Expand("Inspector");
   DrawInspectorPanel(*this);
-  ImGui::SetNextWindowPos(ImVec2(size.x - right_w, top + (size.y - top) * 0.5f), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(size.x - right_w, top + (size.y - top) * 0.5f),
+                          ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(right_w, (size.y - top) * 0.5f), ImGuiCond_FirstUseEver);
   Expand("Game");
   DrawGamePanel(*this);
@@ -49,11 +52,13 @@ void Studio::Frame() {
   ImGui::SetNextWindowSize(ImVec2((size.x - right_w) * 0.4f, bottom_h), ImGuiCond_FirstUseEver);
   Expand("Tree");
   DrawTreePanel(*this);
-  ImGui::SetNextWindowPos(ImVec2((size.x - right_w) * 0.4f, size.y - bottom_h), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2((size.x - right_w) * 0.4f, size.y - bottom_h),
+                          ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2((size.x - right_w) * 0.35f, bottom_h), ImGuiCond_FirstUseEver);
   Expand("Beliefs");
   DrawBeliefsPanel(*this);
-  ImGui::SetNextWindowPos(ImVec2((size.x - right_w) * 0.75f, size.y - bottom_h), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2((size.x - right_w) * 0.75f, size.y - bottom_h),
+                          ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2((size.x - right_w) * 0.25f, bottom_h), ImGuiCond_FirstUseEver);
   Expand("History");
   DrawHistoryPanel(*this);
@@ -94,10 +99,12 @@ render::SceneViewOptions Studio::SceneOptions() const {
   o.level = state.cursor.level;
   o.node = state.cursor.node;
   const int k = out->Find(o.level, o.node);
-  if (picked_action.size() == state.scenario().vehicles.size() && picked_level == o.level && picked_node == o.node) {
+  if (picked_action.size() == state.scenario().vehicles.size() && picked_level == o.level &&
+      picked_node == o.node) {
     for (int t : picked_action) o.chosen.push_back({t});
   } else if (k >= 0) {
-    for (const Solution& s : out->play.nodes[static_cast<size_t>(k)].solutions) o.chosen.push_back(PlayedTrajectories(s));
+    for (const Solution& s : out->play.nodes[static_cast<size_t>(k)].solutions)
+      o.chosen.push_back(PlayedTrajectories(s));
   }
   if (!show_candidates) o.tree = nullptr;
   return o;
@@ -110,8 +117,10 @@ void Studio::AddRecent(const std::string& path) {
 }
 
 void Studio::ExportFigure(const std::string& path, int width_px, int height_px) const {
-  const render::Scene scene = render::BuildScenarioScene(state.scenario(), state.world(), SceneOptions());
-  const render::ViewTransform fit = render::ViewTransform::Fit(scene.min, scene.max, width_px, height_px);
+  const render::Scene scene =
+      render::BuildScenarioScene(state.scenario(), state.world(), SceneOptions());
+  const render::ViewTransform fit =
+      render::ViewTransform::Fit(scene.min, scene.max, width_px, height_px);
   const render::Color white{255, 255, 255, 255};
   if (path.size() > 4 && path.compare(path.size() - 4, 4, ".png") == 0) {
     // in the window's own GL context: a second (EGL) context beside a GLX window is not
@@ -121,7 +130,8 @@ void Studio::ExportFigure(const std::string& path, int width_px, int height_px) 
     return;
   }
   if (path.size() < 4 || path.compare(path.size() - 4, 4, ".svg") != 0)
-    throw std::runtime_error("export: expected a file name ending in .svg or .png, got \"" + path + "\"");
+    throw std::runtime_error("export: expected a file name ending in .svg or .png, got \"" + path +
+                             "\"");
   render::SvgCanvas svg(width_px, height_px, white);
   render::DrawScene(scene, fit, svg);
   WriteFileAtomic(path, svg.Finish());
@@ -129,10 +139,12 @@ void Studio::ExportFigure(const std::string& path, int width_px, int height_px) 
 
 bool DrawFigure(const render::Scene& scene, int width_px, int height_px, Vec2* mouse_px) {
   const ImVec2 origin = ImGui::GetCursorScreenPos();
-  ImGui::InvisibleButton("figure", ImVec2(static_cast<float>(width_px), static_cast<float>(height_px)));
+  ImGui::InvisibleButton("figure",
+                         ImVec2(static_cast<float>(width_px), static_cast<float>(height_px)));
   const bool hovered = ImGui::IsItemHovered();
   ImDrawList* list = ImGui::GetWindowDrawList();
-  list->AddRectFilled(origin, ImVec2(origin.x + width_px, origin.y + height_px), IM_COL32(255, 255, 255, 255));
+  list->AddRectFilled(origin, ImVec2(origin.x + width_px, origin.y + height_px),
+                      IM_COL32(255, 255, 255, 255));
   render::ViewTransform v = render::FigureView(width_px, height_px);
   v.offset_px = Vec2(origin.x, 0.0);
   v.height_px = static_cast<int>(origin.y) + height_px;
@@ -145,7 +157,8 @@ bool DrawFigure(const render::Scene& scene, int width_px, int height_px, Vec2* m
 
 std::string TagAt(const render::Scene& scene, const Vec2& p) {
   for (auto it = scene.items.rbegin(); it != scene.items.rend(); ++it)
-    if (it->kind == render::PrimitiveKind::kPolygon && PointInPolygon(p, it->points)) return it->tag;
+    if (it->kind == render::PrimitiveKind::kPolygon && PointInPolygon(p, it->points))
+      return it->tag;
   return "";
 }
 

@@ -20,11 +20,13 @@ void SweepJob::Start(const Scenario& scenario, const SweepOptions& options) {
   }
   worker_ = std::thread([this, scenario, options] {
     try {
-      const std::vector<SweepUnit> units = PlanSweep({{scenario.name.empty() ? "scenario" : scenario.name, scenario}}, options);
+      const std::vector<SweepUnit> units =
+          PlanSweep({{scenario.name.empty() ? "scenario" : scenario.name, scenario}}, options);
       int64_t total = 0;
       for (const SweepUnit& u : units) total += RolloutsPerUnit(u, options);
       total_ = total;
-      std::vector<SweepRow> rows = RunSweep(units, options, [this](int64_t done, int64_t) { done_ = done; }, &cancel_);
+      std::vector<SweepRow> rows = RunSweep(
+          units, options, [this](int64_t done, int64_t) { done_ = done; }, &cancel_);
       std::vector<SummaryRow> summary = Summarize(rows);
       std::lock_guard<std::mutex> lock(mutex_);
       rows_ = std::move(rows);

@@ -19,35 +19,44 @@ void DrawSweepPanel(Studio& studio) {
   ImGui::Text("%zu sweep axis(es) in the scenario; models:", s.sweep.size());
   // which models the homogeneous populations play
   for (const std::string& m : KnownModelNames()) {
-    bool on = std::find(studio.sweep_options.models.begin(), studio.sweep_options.models.end(), m) != studio.sweep_options.models.end();
+    bool on = std::find(studio.sweep_options.models.begin(), studio.sweep_options.models.end(),
+                        m) != studio.sweep_options.models.end();
     ImGui::SameLine();
     if (ImGui::Checkbox(m.c_str(), &on)) {
       auto& ms = studio.sweep_options.models;
-      if (on) ms.push_back(m);
-      else ms.erase(std::remove(ms.begin(), ms.end(), m), ms.end());
+      if (on)
+        ms.push_back(m);
+      else
+        ms.erase(std::remove(ms.begin(), ms.end(), m), ms.end());
     }
   }
   if (job.running()) {
-    const float f = job.total() > 0 ? static_cast<float>(job.done()) / static_cast<float>(job.total()) : 0.0f;
+    const float f =
+        job.total() > 0 ? static_cast<float>(job.done()) / static_cast<float>(job.total()) : 0.0f;
     char label[64];
-    std::snprintf(label, sizeof label, "%lld / %lld rollouts", static_cast<long long>(job.done()), static_cast<long long>(job.total()));
+    std::snprintf(label, sizeof label, "%lld / %lld rollouts", static_cast<long long>(job.done()),
+                  static_cast<long long>(job.total()));
     ImGui::ProgressBar(f, ImVec2(-80, 0), label);
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) job.Cancel();
   } else {
     ImGui::BeginDisabled(studio.sweep_options.models.empty());
     if (ImGui::Button("Run sweep")) {
-      studio.sweep_options.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      studio.sweep_options.threads =
+          static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
       job.Start(s, studio.sweep_options);
     }
     ImGui::EndDisabled();
-    if (!job.error().empty()) ImGui::TextColored(ImVec4(0.9f, 0.2f, 0.2f, 1), "%s", job.error().c_str());
+    if (!job.error().empty())
+      ImGui::TextColored(ImVec4(0.9f, 0.2f, 0.2f, 1), "%s", job.error().c_str());
   }
   const std::vector<SummaryRow> summary = job.summary();
   if (!summary.empty()) {
     // the table
     if (ImGui::BeginTable("summary", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
-      for (const char* h : {"population", "mean success", "SD across types", "crash rate", "rollouts"}) ImGui::TableSetupColumn(h);
+      for (const char* h :
+           {"population", "mean success", "SD across types", "crash rate", "rollouts"})
+        ImGui::TableSetupColumn(h);
       ImGui::TableHeadersRow();
       for (const SummaryRow& r : summary) {
         ImGui::TableNextRow();
@@ -66,7 +75,8 @@ void DrawSweepPanel(Studio& studio) {
     }
     // the plot
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    const int w = std::max(300, static_cast<int>(avail.x)), h = std::max(220, static_cast<int>(avail.y));
+    const int w = std::max(300, static_cast<int>(avail.x)),
+              h = std::max(220, static_cast<int>(avail.y));
     DrawFigure(render::BuildPlotFigure(render::SweepPanels(summary), w, h), w, h, nullptr);
   }
   ImGui::End();

@@ -16,7 +16,8 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
   const ReachedNode& r = out.play.nodes[static_cast<size_t>(index)];
   const GameTree& tree = *out.tree;
   char label[128];
-  std::snprintf(label, sizeof label, "level %d node %lld (%lld joint actions)##%d", r.level, static_cast<long long>(r.node),
+  std::snprintf(label, sizeof label, "level %d node %lld (%lld joint actions)##%d", r.level,
+                static_cast<long long>(r.node),
                 static_cast<long long>(tree.action_count(r.level, r.node)), index);
   const bool here = studio.state.cursor.level == r.level && studio.state.cursor.node == r.node;
   ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_DefaultOpen;
@@ -36,7 +37,8 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
       std::string text;
       for (size_t i = 0; i < here[m].size(); ++i) {
         text += (i ? "  " : "") + studio.state.scenario().vehicles[i].name + " {";
-        for (size_t t = 0; t < here[m][i].size(); ++t) text += (t ? "," : "") + std::to_string(here[m][i][t]);
+        for (size_t t = 0; t < here[m][i].size(); ++t)
+          text += (t ? "," : "") + std::to_string(here[m][i][t]);
         text += "}";
       }
       ImGui::TextDisabled("  %-7s %s", out.compared_models[m].c_str(), text.c_str());
@@ -45,8 +47,10 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
   // the chosen sets, then the reached children
   for (size_t i = 0; i < r.solutions.size(); ++i) {
     std::string chosen;
-    for (int t : PlayedTrajectories(r.solutions[i])) chosen += (chosen.empty() ? "" : ",") + std::to_string(t);
-    ImGui::BulletText("%s plays {%s}", studio.state.scenario().vehicles[i].name.c_str(), chosen.c_str());
+    for (int t : PlayedTrajectories(r.solutions[i]))
+      chosen += (chosen.empty() ? "" : ",") + std::to_string(t);
+    ImGui::BulletText("%s plays {%s}", studio.state.scenario().vehicles[i].name.c_str(),
+                      chosen.c_str());
   }
   if (r.level + 1 < tree.levels()) {
     std::vector<std::set<int>> played_sets;
@@ -59,16 +63,19 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
       std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
       tree.ActionMembers(r.level, r.node, a, members.data());
       bool played = true;
-      for (size_t i = 0; i < r.solutions.size() && played; ++i) played = played_sets[i].count(members[i]) > 0;
+      for (size_t i = 0; i < r.solutions.size() && played; ++i)
+        played = played_sets[i].count(members[i]) > 0;
       if (!played) continue;
       const int c = out.Find(r.level + 1, tree.Child(r.level, r.node, a));
       if (c < 0) continue;
       // the joint action itself: click to draw it on the canvas from this node
       {
         std::string label = "joint action " + std::to_string(a) + " (";
-        for (size_t i = 0; i < members.size(); ++i) label += (i ? "," : "") + std::to_string(members[i]);
+        for (size_t i = 0; i < members.size(); ++i)
+          label += (i ? "," : "") + std::to_string(members[i]);
         label += ")##a" + std::to_string(index) + "_" + std::to_string(a);
-        const bool picked = studio.state.cursor.level == r.level && studio.state.cursor.node == r.node && studio.picked_action == members;
+        const bool picked = studio.state.cursor.level == r.level &&
+                            studio.state.cursor.node == r.node && studio.picked_action == members;
         if (ImGui::Selectable(label.c_str(), picked)) {
           studio.state.cursor.level = r.level;
           studio.state.cursor.node = r.node;
@@ -85,7 +92,8 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
             all = std::find(here[m][i].begin(), here[m][i].end(), members[i]) != here[m][i].end();
           if (all) models += (models.empty() ? "" : ",") + out.compared_models[m];
         }
-        ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.8f, 1), "  branch also chosen by: %s", models.empty() ? "(no other model)" : models.c_str());
+        ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.8f, 1), "  branch also chosen by: %s",
+                           models.empty() ? "(no other model)" : models.c_str());
       }
       NodeOutline(studio, out, c);
     }
@@ -106,10 +114,13 @@ void DrawTreePanel(Studio& studio) {
   } else {
     const GameTree& tree = *out->tree;
     for (int k = 0; k < tree.levels(); ++k)
-      ImGui::Text("level %d: %lld nodes, %lld joint actions", k, static_cast<long long>(tree.node_count(k)),
+      ImGui::Text("level %d: %lld nodes, %lld joint actions", k,
+                  static_cast<long long>(tree.node_count(k)),
                   static_cast<long long>(tree.edge_count(k)));
-    ImGui::Text("%zu nodes reached by the played branches%s", out->play.nodes.size(), out->play.truncated ? " (truncated)" : "");
-    ImGui::Checkbox("compare every model at these nodes (solves all ten: slower)", &studio.state.cursor.compare_models);
+    ImGui::Text("%zu nodes reached by the played branches%s", out->play.nodes.size(),
+                out->play.truncated ? " (truncated)" : "");
+    ImGui::Checkbox("compare every model at these nodes (solves all ten: slower)",
+                    &studio.state.cursor.compare_models);
     ImGui::Separator();
     if (!out->play.nodes.empty()) NodeOutline(studio, *out, 0);
   }

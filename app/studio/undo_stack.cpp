@@ -5,7 +5,8 @@ namespace gdch::studio {
 void UndoStack::Push(EditCommand command) {
   undone_.clear();
   undone_revisions_.clear();
-  if (!sealed_ && !done_.empty() && !command.merge_key.empty() && done_.back().merge_key == command.merge_key) {
+  if (!sealed_ && !done_.empty() && !command.merge_key.empty() &&
+      done_.back().merge_key == command.merge_key) {
     // a continued drag: keep the first before, take the newest after
     done_.back().after = std::move(command.after);
     done_.back().label = std::move(command.label);

@@ -32,7 +32,8 @@ CsvStream::CsvStream(std::istream& in, std::string source) : in_(in), source_(st
     std::string name(fields_[c]);
     if (name.empty()) Fail(static_cast<int>(c), "empty column name in the header");
     for (const std::string& earlier : header_)
-      if (earlier == name) Fail(static_cast<int>(c), "column '" + name + "' appears twice in the header");
+      if (earlier == name)
+        Fail(static_cast<int>(c), "column '" + name + "' appears twice in the header");
     header_.push_back(std::move(name));
   }
   // strip a UTF-8 byte-order mark from the first name
@@ -58,7 +59,8 @@ int CsvStream::Require(std::string_view name) const {
   if (c >= 0) return c;
   std::string have;
   for (const std::string& h : header_) have += (have.empty() ? "" : ", ") + h;
-  throw InputError(source_ + ": line 1", "missing column '" + std::string(name) + "' (the header has: " + have + ")");
+  throw InputError(source_ + ": line 1",
+                   "missing column '" + std::string(name) + "' (the header has: " + have + ")");
 }
 
 bool CsvStream::ReadLine() {
@@ -71,8 +73,9 @@ bool CsvStream::ReadLine() {
       any = true;
       if (ch == '\n') break;
       if (text_.size() >= kMaxLineBytes)
-        throw InputError(source_ + ": line " + std::to_string(line_ + 1),
-                         "line longer than " + std::to_string(kMaxLineBytes) + " bytes (not a text table?)");
+        throw InputError(
+            source_ + ": line " + std::to_string(line_ + 1),
+            "line longer than " + std::to_string(kMaxLineBytes) + " bytes (not a text table?)");
       text_.push_back(static_cast<char>(ch));
     }
     if (!any) return false;
@@ -103,8 +106,10 @@ void CsvStream::Split() {
       if (j == std::string_view::npos) j = text.size();
       std::string_view field = text.substr(i, j - i);
       // trim spaces around a field
-      while (!field.empty() && (field.front() == ' ' || field.front() == '\t')) field.remove_prefix(1);
-      while (!field.empty() && (field.back() == ' ' || field.back() == '\t')) field.remove_suffix(1);
+      while (!field.empty() && (field.front() == ' ' || field.front() == '\t'))
+        field.remove_prefix(1);
+      while (!field.empty() && (field.back() == ' ' || field.back() == '\t'))
+        field.remove_suffix(1);
       fields_.push_back(field);
       if (j >= text.size()) break;
       i = j + 1;
@@ -132,7 +137,8 @@ double CsvStream::Number(int column) const {
   if (!digits.empty() && digits.front() == '+') digits.remove_prefix(1);
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (digits.empty() || ec != std::errc() || end != digits.data() + digits.size())
-    Fail(column, "expected a number, found " + (text.empty() ? std::string("an empty field") : Quote(text)));
+    Fail(column, "expected a number, found " +
+                     (text.empty() ? std::string("an empty field") : Quote(text)));
   if (!std::isfinite(value)) Fail(column, "expected a finite number, found " + Quote(text));
   return value;
 }
@@ -145,8 +151,10 @@ int64_t CsvStream::Integer(int column) const {
 }
 
 void CsvStream::Fail(int column, const std::string& message) const {
-  std::string where = source_ + ": line " + std::to_string(line_) + ", column " + std::to_string(column + 1);
-  if (column >= 0 && static_cast<size_t>(column) < header_.size()) where += " (" + header_[static_cast<size_t>(column)] + ")";
+  std::string where =
+      source_ + ": line " + std::to_string(line_) + ", column " + std::to_string(column + 1);
+  if (column >= 0 && static_cast<size_t>(column) < header_.size())
+    where += " (" + header_[static_cast<size_t>(column)] + ")";
   throw InputError(where, message);
 }
 

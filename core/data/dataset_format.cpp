@@ -22,9 +22,12 @@ bool EndsWith(const std::string& s, const std::string& tail) {
 
 bool IsTrackFile(const std::string& name, DatasetFormat format) {
   switch (format) {
-    case DatasetFormat::kInd: return EndsWith(name, "_tracks.csv");
-    case DatasetFormat::kInteraction: return name.rfind("vehicle_tracks_", 0) == 0 && EndsWith(name, ".csv");
-    case DatasetFormat::kNgsim: return EndsWith(name, ".csv") || EndsWith(name, ".txt");
+    case DatasetFormat::kInd:
+      return EndsWith(name, "_tracks.csv");
+    case DatasetFormat::kInteraction:
+      return name.rfind("vehicle_tracks_", 0) == 0 && EndsWith(name, ".csv");
+    case DatasetFormat::kNgsim:
+      return EndsWith(name, ".csv") || EndsWith(name, ".txt");
   }
   return false;
 }
@@ -33,9 +36,12 @@ bool IsTrackFile(const std::string& name, DatasetFormat format) {
 
 const char* DatasetFormatName(DatasetFormat format) {
   switch (format) {
-    case DatasetFormat::kInd: return "ind";
-    case DatasetFormat::kInteraction: return "interaction";
-    case DatasetFormat::kNgsim: return "ngsim";
+    case DatasetFormat::kInd:
+      return "ind";
+    case DatasetFormat::kInteraction:
+      return "interaction";
+    case DatasetFormat::kNgsim:
+      return "ngsim";
   }
   return "ind";
 }
@@ -69,39 +75,49 @@ std::vector<RecordingSource> FindRecordings(const std::string& path, DatasetForm
     }
     found.push_back({format, e.path().string()});
   }
-  std::sort(found.begin(), found.end(),
-            [](const RecordingSource& a, const RecordingSource& b) { return a.tracks_path < b.tracks_path; });
+  std::sort(found.begin(), found.end(), [](const RecordingSource& a, const RecordingSource& b) {
+    return a.tracks_path < b.tracks_path;
+  });
   if (found.empty()) {
-    const char* what = format == DatasetFormat::kInd           ? "XX_tracks.csv"
-                       : format == DatasetFormat::kInteraction ? "vehicle_tracks_*.csv"
-                                                               : "*.csv or *.txt with a Vehicle_ID column";
-    throw InputError(path, std::string("no ") + DatasetFormatName(format) + " recording here (looked for " + what + ")");
+    const char* what = format == DatasetFormat::kInd ? "XX_tracks.csv"
+                       : format == DatasetFormat::kInteraction
+                           ? "vehicle_tracks_*.csv"
+                           : "*.csv or *.txt with a Vehicle_ID column";
+    throw InputError(path, std::string("no ") + DatasetFormatName(format) +
+                               " recording here (looked for " + what + ")");
   }
   return found;
 }
 
 Recording ReadRecording(const RecordingSource& source) {
   switch (source.format) {
-    case DatasetFormat::kInd: return ReadIndRecording(source.tracks_path);
-    case DatasetFormat::kInteraction: return ReadInteractionRecording(source.tracks_path);
-    case DatasetFormat::kNgsim: return ReadNgsimRecording(source.tracks_path);
+    case DatasetFormat::kInd:
+      return ReadIndRecording(source.tracks_path);
+    case DatasetFormat::kInteraction:
+      return ReadInteractionRecording(source.tracks_path);
+    case DatasetFormat::kNgsim:
+      return ReadNgsimRecording(source.tracks_path);
   }
   throw InputError(source.tracks_path, "unknown format");
 }
 
-std::vector<std::string> WriteRecording(const Recording& recording, DatasetFormat format, const std::string& dir) {
+std::vector<std::string> WriteRecording(const Recording& recording, DatasetFormat format,
+                                        const std::string& dir) {
   fs::create_directories(dir);
   std::vector<std::pair<std::string, std::string>> files;
   switch (format) {
     case DatasetFormat::kInd: {
       const std::vector<std::string> text = IndFiles(recording);
       const std::string prefix = (fs::path(dir) / (recording.id + "_")).string();
-      files = {{prefix + "recordingMeta.csv", text[0]}, {prefix + "tracksMeta.csv", text[1]}, {prefix + "tracks.csv", text[2]}};
+      files = {{prefix + "recordingMeta.csv", text[0]},
+               {prefix + "tracksMeta.csv", text[1]},
+               {prefix + "tracks.csv", text[2]}};
       break;
     }
     case DatasetFormat::kInteraction: {
-      const std::string stem =
-          recording.id.rfind("vehicle_tracks_", 0) == 0 ? recording.id : "vehicle_tracks_" + recording.id;
+      const std::string stem = recording.id.rfind("vehicle_tracks_", 0) == 0
+                                   ? recording.id
+                                   : "vehicle_tracks_" + recording.id;
       files = {{(fs::path(dir) / (stem + ".csv")).string(), InteractionFile(recording)}};
       break;
     }

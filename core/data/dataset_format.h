@@ -34,6 +34,7 @@ Recording ReadRecording(const RecordingSource& source);
 /// Writes `recording` in `format` into folder `dir` (created if missing), every file
 /// atomically; returns the paths written. Samples must lie on the frame grid of
 /// recording.frame_rate_hz (t = frame / rate); NGSIM always writes 10 Hz.
-std::vector<std::string> WriteRecording(const Recording& recording, DatasetFormat format, const std::string& dir);
+std::vector<std::string> WriteRecording(const Recording& recording, DatasetFormat format,
+                                        const std::string& dir);
 
 }  // namespace gdch

@@ -22,7 +22,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double AngleBetween(const Vec2& a, const Vec2& b) { return std::fabs(std::atan2(Cross(a, b), a.dot(b))) * 180.0 / kPi; }
+double AngleBetween(const Vec2& a, const Vec2& b) {
+  return std::fabs(std::atan2(Cross(a, b), a.dot(b))) * 180.0 / kPi;
+}
 
 // the part of a path between arc positions [a, b], resampled at `spacing` (the path's
 // smoothed geometry, so trimming does not move it)
@@ -61,7 +63,9 @@ double FittedAcceleration(const RecordedTrack& track, double t_s, double half_wi
   return std::isfinite(c[1]) ? c[1] : 0.0;
 }
 
-const char* GameKindName(GameKind kind) { return kind == GameKind::kLeftTurn ? "LT" : "RT"; }
+const char* GameKindName(GameKind kind) {
+  return kind == GameKind::kLeftTurn ? "LT" : "RT";
+}
 
 std::optional<GameKind> GameKindOf(const Scenario& scenario) {
   if (scenario.vehicles.size() != 2) return std::nullopt;
@@ -73,7 +77,8 @@ std::optional<GameKind> GameKindOf(const Scenario& scenario) {
 }
 
 std::optional<Conflict> FindConflict(GameKind kind, const std::vector<Vec2>& turner_points,
-                                     const std::vector<Vec2>& other_points, const ExtractionOptions& options) {
+                                     const std::vector<Vec2>& other_points,
+                                     const ExtractionOptions& options) {
   const Path turner(turner_points), other(other_points);
   const std::vector<Vec2>& a = turner.points();
   const std::vector<Vec2>& b = other.points();
@@ -105,7 +110,8 @@ std::optional<Conflict> FindConflict(GameKind kind, const std::vector<Vec2>& tur
   // spacing would otherwise quantise the conflict)
   auto gap = [&](const Vec2& p, double* s_on_other) {
     *s_on_other = other.Project(p);
-    if (*s_on_other <= 0.0 || *s_on_other >= other.length()) return std::numeric_limits<double>::infinity();
+    if (*s_on_other <= 0.0 || *s_on_other >= other.length())
+      return std::numeric_limits<double>::infinity();
     return (other.PoseAt(*s_on_other).position - p).norm();
   };
   double run = 0.0, s_prev = 0.0;
@@ -116,7 +122,11 @@ std::optional<Conflict> FindConflict(GameKind kind, const std::vector<Vec2>& tur
     double s_other = 0.0;
     const double d = gap(a[i], &s_other);
     if (d <= options.merge_radius_m)
-      return conflict_at(i, std::isfinite(d_prev) && d_prev > d ? (d_prev - options.merge_radius_m) / (d_prev - d) : 1.0, run);
+      return conflict_at(i,
+                         std::isfinite(d_prev) && d_prev > d
+                             ? (d_prev - options.merge_radius_m) / (d_prev - d)
+                             : 1.0,
+                         run);
     run += seg;
     d_prev = d;
   }
@@ -125,12 +135,14 @@ std::optional<Conflict> FindConflict(GameKind kind, const std::vector<Vec2>& tur
 
 Scenario InstantiateGame(GameKind kind, const GameVehicleSpec& turner, const GameVehicleSpec& other,
                          const ExtractionOptions& options, const std::string& name) {
-  const std::optional<Conflict> conflict = FindConflict(kind, turner.path_points, other.path_points, options);
+  const std::optional<Conflict> conflict =
+      FindConflict(kind, turner.path_points, other.path_points, options);
   if (!conflict) throw InputError("", "the paths do not meet");
   Scenario s;
   s.name = name;
-  s.description = std::string(kind == GameKind::kLeftTurn ? "Unprotected left turn" : "Right turn") +
-                  " game instantiated from observed paths (gdch extract rule, docs/data.md).";
+  s.description =
+      std::string(kind == GameKind::kLeftTurn ? "Unprotected left turn" : "Right turn") +
+      " game instantiated from observed paths (gdch extract rule, docs/data.md).";
   s.game.dt_p_s = options.dt_p_s;
   s.game.dt_h_s = options.dt_h_s;
   s.game.trajectories.wait = options.wait_trajectories;
@@ -143,14 +155,16 @@ Scenario InstantiateGame(GameKind kind, const GameVehicleSpec& turner, const Gam
     const Path full(g.path_points);
     const double half = 0.5 * g.length_m;
     if (g.s0_m + half >= conflict_s[v])
-      throw InputError("", Fmt(v == 0 ? "the turner is past the conflict point (%.1f m)" : "the other vehicle is past the conflict point (%.1f m)",
+      throw InputError("", Fmt(v == 0 ? "the turner is past the conflict point (%.1f m)"
+                                      : "the other vehicle is past the conflict point (%.1f m)",
                                g.s0_m + half - conflict_s[v]));
     // trim the path around the part the game can reach
     const double start = std::max(0.0, g.s0_m - options.path_before_m);
     PathDef path;
     path.id = ids[v];
     path.kind = g.kind;
-    path.points = PathPiece(full, start, conflict_s[v] + options.path_after_m, options.path_spacing_m);
+    path.points =
+        PathPiece(full, start, conflict_s[v] + options.path_after_m, options.path_spacing_m);
     path.stop_s_m = conflict_s[v] - start - options.stop_clearance_m;
     s.road.paths.push_back(path);
     VehicleDef d;
@@ -161,7 +175,8 @@ Scenario InstantiateGame(GameKind kind, const GameVehicleSpec& turner, const Gam
     const Path trimmed(path.points);
     d.s0_m = std::clamp(trimmed.Project(full.PoseAt(g.s0_m).position), 0.0, trimmed.length());
     d.speed_mps = std::clamp(g.speed_mps, 0.0, s.game.limits.max_speed_mps);
-    d.accel_mps2 = std::clamp(g.accel_mps2, -s.game.limits.max_accel_mps2, s.game.limits.max_accel_mps2);
+    d.accel_mps2 =
+        std::clamp(g.accel_mps2, -s.game.limits.max_accel_mps2, s.game.limits.max_accel_mps2);
     d.length_m = g.length_m;
     d.width_m = g.width_m;
     d.model = "l1";
@@ -174,8 +189,8 @@ Scenario InstantiateGame(GameKind kind, const GameVehicleSpec& turner, const Gam
   const double r = options.box_half_m;
   IntersectionBox box;
   box.id = "conflict";
-  box.polygon = {conflict->point - r * f - r * l, conflict->point + r * f - r * l, conflict->point + r * f + r * l,
-                 conflict->point - r * f + r * l};
+  box.polygon = {conflict->point - r * f - r * l, conflict->point + r * f - r * l,
+                 conflict->point + r * f + r * l, conflict->point - r * f + r * l};
   s.road.boxes.push_back(box);
   CheckScenario(s);
   return s;
@@ -206,18 +221,24 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
   for (const Info& turner : infos) {
     if (turner.shape.turn != TurnKind::kLeft && turner.shape.turn != TurnKind::kRight) continue;
     ++report.turning_tracks;
-    const GameKind kind = turner.shape.turn == TurnKind::kLeft ? GameKind::kLeftTurn : GameKind::kRightTurn;
+    const GameKind kind =
+        turner.shape.turn == TurnKind::kLeft ? GameKind::kLeftTurn : GameKind::kRightTurn;
     const Path turner_path(turner.points);  // tracks whose path cannot be built were dropped above
     for (const Info& other : infos) {
       if (&other == &turner || other.shape.turn != TurnKind::kStraight) continue;
       // direction: oncoming for LT, the traffic merged into for RT
-      const Vec2 reference = kind == GameKind::kLeftTurn ? Vec2(-turner.shape.start_direction) : turner.shape.end_direction;
-      if (AngleBetween(other.shape.start_direction, reference) > options.direction_tolerance_deg) continue;
+      const Vec2 reference = kind == GameKind::kLeftTurn ? Vec2(-turner.shape.start_direction)
+                                                         : turner.shape.end_direction;
+      if (AngleBetween(other.shape.start_direction, reference) > options.direction_tolerance_deg)
+        continue;
       // present together
-      const double begin = std::max(turner.track->samples.front().t_s, other.track->samples.front().t_s);
-      const double end = std::min(turner.track->samples.back().t_s, other.track->samples.back().t_s);
+      const double begin =
+          std::max(turner.track->samples.front().t_s, other.track->samples.front().t_s);
+      const double end =
+          std::min(turner.track->samples.back().t_s, other.track->samples.back().t_s);
       if (end - begin < options.dt_p_s) continue;
-      const std::optional<Conflict> conflict = FindConflict(kind, turner.points, other.points, options);
+      const std::optional<Conflict> conflict =
+          FindConflict(kind, turner.points, other.points, options);
       if (!conflict) continue;
       ++report.candidate_pairs;
       // the start: the first common frame with both within approach_m before the conflict
@@ -229,7 +250,8 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
         if (sample.t_s > end - options.dt_p_s + 1e-9) break;
         Vec2 q;
         if (!TrackPositionAt(*other.track, sample.t_s, &q)) continue;
-        const double st = turner_path.Project(Vec2(sample.x_m, sample.y_m)), so = other_path.Project(q);
+        const double st = turner_path.Project(Vec2(sample.x_m, sample.y_m)),
+                     so = other_path.Project(q);
         const double dt = conflict->turner_s_m - st, d_o = conflict->other_s_m - so;
         if (dt <= 0.5 * turner.track->length_m || d_o <= 0.5 * other.track->length_m) {
           passed = true;
@@ -243,24 +265,31 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
         }
       }
       char pair[96];
-      std::snprintf(pair, sizeof pair, "tracks %lld and %lld", static_cast<long long>(turner.track->id),
+      std::snprintf(pair, sizeof pair, "tracks %lld and %lld",
+                    static_cast<long long>(turner.track->id),
                     static_cast<long long>(other.track->id));
       if (t0 < 0.0) {
-        if (passed) report.skipped.push_back(std::string(pair) + ": a vehicle passed the conflict point before both were within approach_m");
+        if (passed)
+          report.skipped.push_back(
+              std::string(pair) +
+              ": a vehicle passed the conflict point before both were within approach_m");
         continue;
       }
       // instantiate with the observed state at t0
-      auto state_at = [&](const RecordedTrack& track, double t, double s, const std::vector<Vec2>& pts) {
+      auto state_at = [&](const RecordedTrack& track, double t, double s,
+                          const std::vector<Vec2>& pts) {
         GameVehicleSpec g;
         g.track_id = track.id;
         g.path_points = pts;
         g.s0_m = s;
-        const auto it = std::lower_bound(track.samples.begin(), track.samples.end(), t - 1e-9,
-                                         [](const RecordedSample& a, double v) { return a.t_s < v; });
+        const auto it =
+            std::lower_bound(track.samples.begin(), track.samples.end(), t - 1e-9,
+                             [](const RecordedSample& a, double v) { return a.t_s < v; });
         const RecordedSample& at = it == track.samples.end() ? track.samples.back() : *it;
         g.speed_mps = at.speed_mps;
-        g.accel_mps2 = recording.records_accel ? at.accel_mps2
-                                               : FittedAcceleration(track, at.t_s, options.accel_fit_half_window_s);
+        g.accel_mps2 = recording.records_accel
+                           ? at.accel_mps2
+                           : FittedAcceleration(track, at.t_s, options.accel_fit_half_window_s);
         g.length_m = track.length_m;
         g.width_m = track.width_m;
         return g;
@@ -270,8 +299,9 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
       GameVehicleSpec os = state_at(*other.track, t0, s_other, other.points);
       os.kind = PathKind::kThrough;
       char name[160];
-      std::snprintf(name, sizeof name, "%s %s %s T%lld O%lld t%.2f", recording.dataset.c_str(), recording.id.c_str(),
-                    GameKindName(kind), static_cast<long long>(ts.track_id), static_cast<long long>(os.track_id), t0);
+      std::snprintf(name, sizeof name, "%s %s %s T%lld O%lld t%.2f", recording.dataset.c_str(),
+                    recording.id.c_str(), GameKindName(kind), static_cast<long long>(ts.track_id),
+                    static_cast<long long>(os.track_id), t0);
       ExtractedGame game;
       game.kind = kind;
       game.turner_track = turner.track->id;
@@ -294,10 +324,10 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
         const World world(game.scenario.road);
         const int levels = static_cast<int>(std::lround(options.dt_h_s / options.dt_p_s));
         for (int v = 0; v < 2; ++v) {
-          const VehicleLattice lattice(world, game.scenario.vehicles[static_cast<size_t>(v)], game.scenario.game, levels,
-                                       1000000);
-          const ObservedPlay play =
-              ObservedLatticePath(world, lattice, obs.tracks[static_cast<size_t>(v)], options.dt_p_s, options.nearest);
+          const VehicleLattice lattice(world, game.scenario.vehicles[static_cast<size_t>(v)],
+                                       game.scenario.game, levels, 1000000);
+          const ObservedPlay play = ObservedLatticePath(
+              world, lattice, obs.tracks[static_cast<size_t>(v)], options.dt_p_s, options.nearest);
           obs.maneuvers.push_back({v + 1, play.maneuvers});
           game.plays[v] = play;
         }
@@ -314,11 +344,12 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
       report.games.push_back(std::move(game));
     }
   }
-  std::sort(report.games.begin(), report.games.end(), [](const ExtractedGame& a, const ExtractedGame& b) {
-    if (a.t0_s != b.t0_s) return a.t0_s < b.t0_s;
-    if (a.turner_track != b.turner_track) return a.turner_track < b.turner_track;
-    return a.other_track < b.other_track;
-  });
+  std::sort(report.games.begin(), report.games.end(),
+            [](const ExtractedGame& a, const ExtractedGame& b) {
+              if (a.t0_s != b.t0_s) return a.t0_s < b.t0_s;
+              if (a.turner_track != b.turner_track) return a.turner_track < b.turner_track;
+              return a.other_track < b.other_track;
+            });
   return report;
 }
 

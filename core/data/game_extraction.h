@@ -84,7 +84,8 @@ struct Conflict {
   double other_s_m = 0.0;
 };
 std::optional<Conflict> FindConflict(GameKind kind, const std::vector<Vec2>& turner_path,
-                                     const std::vector<Vec2>& other_path, const ExtractionOptions& options);
+                                     const std::vector<Vec2>& other_path,
+                                     const ExtractionOptions& options);
 
 /// The scenario of a game: vehicle 1 the turner, 2 the other, both "l1" at gamma 0 (the
 /// model under evaluation replaces them); paths trimmed to [s0 - path_before, conflict +

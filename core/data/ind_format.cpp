@@ -18,7 +18,8 @@ constexpr double kPi = 3.14159265358979323846;
 
 std::string Sibling(const std::string& tracks_path, const std::string& suffix) {
   const std::string tail = "tracks.csv";
-  if (tracks_path.size() < tail.size() || tracks_path.compare(tracks_path.size() - tail.size(), tail.size(), tail) != 0)
+  if (tracks_path.size() < tail.size() ||
+      tracks_path.compare(tracks_path.size() - tail.size(), tail.size(), tail) != 0)
     throw InputError(tracks_path, "an inD tracks file is named XX_tracks.csv");
   return tracks_path.substr(0, tracks_path.size() - tail.size()) + suffix;
 }
@@ -31,13 +32,13 @@ struct TrackMeta {
 }  // namespace
 
 bool IsIndVehicleClass(const std::string& name) {
-  return name == "car" || name == "van" || name == "truck" || name == "bus" || name == "truck_bus" ||
-         name == "trailer" || name == "motorcycle";
+  return name == "car" || name == "van" || name == "truck" || name == "bus" ||
+         name == "truck_bus" || name == "trailer" || name == "motorcycle";
 }
 
 Recording ReadIndRecording(std::istream& recording_meta, const std::string& recording_meta_name,
-                           std::istream& tracks_meta, const std::string& tracks_meta_name, std::istream& tracks,
-                           const std::string& tracks_name) {
+                           std::istream& tracks_meta, const std::string& tracks_meta_name,
+                           std::istream& tracks, const std::string& tracks_name) {
   Recording rec;
   rec.dataset = "ind";
   // recording meta: one row with the frame rate
@@ -48,7 +49,8 @@ Recording ReadIndRecording(std::istream& recording_meta, const std::string& reco
     rec.id = std::string(meta.Text(c_id));
     rec.frame_rate_hz = meta.Number(c_rate);
     if (!(rec.frame_rate_hz > 0.0 && rec.frame_rate_hz <= 1000.0))
-      meta.Fail(c_rate, "expected a frame rate in (0, 1000] Hz, found " + std::string(meta.Text(c_rate)));
+      meta.Fail(c_rate,
+                "expected a frame rate in (0, 1000] Hz, found " + std::string(meta.Text(c_rate)));
     if (meta.Next()) meta.FailRow("expected one recording row, found another");
   }
   // tracks meta: class and footprint of every track
@@ -64,9 +66,10 @@ Recording ReadIndRecording(std::istream& recording_meta, const std::string& reco
       m.width_m = meta.Number(c_w);
       m.length_m = meta.Number(c_l);
       if (IsIndVehicleClass(m.agent_class) && !(m.width_m > 0.0 && m.length_m > 0.0))
-        meta.FailRow("a vehicle needs a positive width and length, found " + std::string(meta.Text(c_w)) + " x " +
-                     std::string(meta.Text(c_l)) + " m");
-      if (!metas.emplace(id, m).second) meta.Fail(c_track, "track " + std::to_string(id) + " is listed twice");
+        meta.FailRow("a vehicle needs a positive width and length, found " +
+                     std::string(meta.Text(c_w)) + " x " + std::string(meta.Text(c_l)) + " m");
+      if (!metas.emplace(id, m).second)
+        meta.Fail(c_track, "track " + std::to_string(id) + " is listed twice");
     }
   }
   // tracks: one row per track and frame
@@ -80,7 +83,8 @@ Recording ReadIndRecording(std::istream& recording_meta, const std::string& reco
   while (in.Next()) {
     const int64_t id = in.Integer(c_track);
     const auto meta = metas.find(id);
-    if (meta == metas.end()) in.Fail(c_track, "track " + std::to_string(id) + " is not in " + tracks_meta_name);
+    if (meta == metas.end())
+      in.Fail(c_track, "track " + std::to_string(id) + " is not in " + tracks_meta_name);
     if (!IsIndVehicleClass(meta->second.agent_class)) {
       skipped[id] = true;
       continue;
@@ -113,44 +117,54 @@ Recording ReadIndRecording(std::istream& recording_meta, const std::string& reco
 Recording ReadIndRecording(const std::string& tracks_path) {
   const std::string rec_meta = Sibling(tracks_path, "recordingMeta.csv");
   const std::string tracks_meta = Sibling(tracks_path, "tracksMeta.csv");
-  std::ifstream a(rec_meta, std::ios::binary), b(tracks_meta, std::ios::binary), c(tracks_path, std::ios::binary);
-  if (!a) throw InputError(rec_meta, "cannot open file (inD needs XX_recordingMeta.csv beside XX_tracks.csv)");
-  if (!b) throw InputError(tracks_meta, "cannot open file (inD needs XX_tracksMeta.csv beside XX_tracks.csv)");
+  std::ifstream a(rec_meta, std::ios::binary), b(tracks_meta, std::ios::binary),
+      c(tracks_path, std::ios::binary);
+  if (!a)
+    throw InputError(rec_meta,
+                     "cannot open file (inD needs XX_recordingMeta.csv beside XX_tracks.csv)");
+  if (!b)
+    throw InputError(tracks_meta,
+                     "cannot open file (inD needs XX_tracksMeta.csv beside XX_tracks.csv)");
   if (!c) throw InputError(tracks_path, "cannot open file");
   return ReadIndRecording(a, rec_meta, b, tracks_meta, c, tracks_path);
 }
 
 std::vector<std::string> IndFiles(const Recording& rec) {
   const double rate = rec.frame_rate_hz;
-  TextTable meta({"recordingId", "locationId", "frameRate", "speedLimit", "weekday", "startTime", "duration",
-                  "numTracks", "numVehicles", "numVRUs", "latLocation", "lonLocation", "xUtmOrigin", "yUtmOrigin",
-                  "orthoPxToMeter"});
+  TextTable meta({"recordingId", "locationId", "frameRate", "speedLimit", "weekday", "startTime",
+                  "duration", "numTracks", "numVehicles", "numVRUs", "latLocation", "lonLocation",
+                  "xUtmOrigin", "yUtmOrigin", "orthoPxToMeter"});
   double duration = 0.0;
   for (const RecordedTrack& t : rec.tracks)
     if (!t.samples.empty()) duration = std::max(duration, t.samples.back().t_s);
   const std::string n = std::to_string(rec.tracks.size());
-  meta.Row({rec.id, "0", TextTable::Num(rate), "13.89", "monday", "8", TextTable::Num(duration), n, n, "0",
-            "50.78", "6.07", "0", "0", "0.0127"});
-  TextTable tracks_meta({"recordingId", "trackId", "initialFrame", "finalFrame", "numFrames", "width", "length", "class"});
-  TextTable tracks({"recordingId", "trackId", "frame", "trackLifetime", "xCenter", "yCenter", "heading", "width",
-                    "length", "xVelocity", "yVelocity", "xAcceleration", "yAcceleration", "lonVelocity",
-                    "latVelocity", "lonAcceleration", "latAcceleration"});
+  meta.Row({rec.id, "0", TextTable::Num(rate), "13.89", "monday", "8", TextTable::Num(duration), n,
+            n, "0", "50.78", "6.07", "0", "0", "0.0127"});
+  TextTable tracks_meta({"recordingId", "trackId", "initialFrame", "finalFrame", "numFrames",
+                         "width", "length", "class"});
+  TextTable tracks({"recordingId", "trackId", "frame", "trackLifetime", "xCenter", "yCenter",
+                    "heading", "width", "length", "xVelocity", "yVelocity", "xAcceleration",
+                    "yAcceleration", "lonVelocity", "latVelocity", "lonAcceleration",
+                    "latAcceleration"});
   for (const RecordedTrack& t : rec.tracks) {
     if (t.samples.empty()) continue;
-    const int64_t first = std::llround(t.samples.front().t_s * rate), last = std::llround(t.samples.back().t_s * rate);
+    const int64_t first = std::llround(t.samples.front().t_s * rate),
+                  last = std::llround(t.samples.back().t_s * rate);
     tracks_meta.Row({rec.id, std::to_string(t.id), std::to_string(first), std::to_string(last),
-                     std::to_string(t.samples.size()), TextTable::Num(t.width_m), TextTable::Num(t.length_m),
-                     t.agent_class.empty() ? "car" : t.agent_class});
+                     std::to_string(t.samples.size()), TextTable::Num(t.width_m),
+                     TextTable::Num(t.length_m), t.agent_class.empty() ? "car" : t.agent_class});
     for (const RecordedSample& s : t.samples) {
       const int64_t frame = std::llround(s.t_s * rate);
       const double c = std::cos(s.heading_rad), sn = std::sin(s.heading_rad);
       double heading_deg = s.heading_rad * 180.0 / kPi;
       heading_deg = std::fmod(heading_deg, 360.0);
       if (heading_deg < 0.0) heading_deg += 360.0;
-      tracks.Row({rec.id, std::to_string(t.id), std::to_string(frame), std::to_string(frame - first),
-                  TextTable::Num(s.x_m), TextTable::Num(s.y_m), TextTable::Num(heading_deg), TextTable::Num(t.width_m),
-                  TextTable::Num(t.length_m), TextTable::Num(s.speed_mps * c), TextTable::Num(s.speed_mps * sn),
-                  TextTable::Num(s.accel_mps2 * c), TextTable::Num(s.accel_mps2 * sn), TextTable::Num(s.speed_mps), "0",
+      tracks.Row({rec.id, std::to_string(t.id), std::to_string(frame),
+                  std::to_string(frame - first), TextTable::Num(s.x_m), TextTable::Num(s.y_m),
+                  TextTable::Num(heading_deg), TextTable::Num(t.width_m),
+                  TextTable::Num(t.length_m), TextTable::Num(s.speed_mps * c),
+                  TextTable::Num(s.speed_mps * sn), TextTable::Num(s.accel_mps2 * c),
+                  TextTable::Num(s.accel_mps2 * sn), TextTable::Num(s.speed_mps), "0",
                   TextTable::Num(s.accel_mps2), "0"});
     }
   }

@@ -14,8 +14,8 @@ namespace gdch {
 /// the names are used in messages. Only motor vehicles are kept (classes car, van, truck,
 /// bus, truck_bus, trailer, motorcycle). Throws InputError naming file, line and column.
 Recording ReadIndRecording(std::istream& recording_meta, const std::string& recording_meta_name,
-                           std::istream& tracks_meta, const std::string& tracks_meta_name, std::istream& tracks,
-                           const std::string& tracks_name);
+                           std::istream& tracks_meta, const std::string& tracks_meta_name,
+                           std::istream& tracks, const std::string& tracks_name);
 
 /// Reads the recording whose tracks file is `tracks_path` (XX_tracks.csv); the meta files
 /// are the XX_tracksMeta.csv and XX_recordingMeta.csv beside it.

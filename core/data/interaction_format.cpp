@@ -13,8 +13,9 @@ namespace gdch {
 
 namespace {
 
-bool IsVehicleType(std::string_view t) { return t == "car" || t == "truck" || t == "bus" || t == "motorcycle"; }
-
+bool IsVehicleType(std::string_view t) {
+  return t == "car" || t == "truck" || t == "bus" || t == "motorcycle";
+}
 
 }  // namespace
 
@@ -25,8 +26,10 @@ Recording ReadInteractionRecording(std::istream& stream, const std::string& name
   rec.frame_rate_hz = 10.0;
   rec.records_accel = false;
   CsvStream in(stream, name);
-  const int c_track = in.Require("track_id"), c_time = in.Require("timestamp_ms"), c_type = in.Require("agent_type");
-  const int c_x = in.Require("x"), c_y = in.Require("y"), c_vx = in.Require("vx"), c_vy = in.Require("vy");
+  const int c_track = in.Require("track_id"), c_time = in.Require("timestamp_ms"),
+            c_type = in.Require("agent_type");
+  const int c_x = in.Require("x"), c_y = in.Require("y"), c_vx = in.Require("vx"),
+            c_vy = in.Require("vy");
   const int c_psi = in.Require("psi_rad"), c_l = in.Require("length"), c_w = in.Require("width");
   std::unordered_map<int64_t, size_t> index;
   std::unordered_set<int64_t> skipped;
@@ -44,8 +47,10 @@ Recording ReadInteractionRecording(std::istream& stream, const std::string& name
       t.agent_class = std::string(type);
       t.length_m = in.Number(c_l);
       t.width_m = in.Number(c_w);
-      if (!(t.length_m > 0.0)) in.Fail(c_l, "expected a positive vehicle length [m], found " + std::string(in.Text(c_l)));
-      if (!(t.width_m > 0.0)) in.Fail(c_w, "expected a positive vehicle width [m], found " + std::string(in.Text(c_w)));
+      if (!(t.length_m > 0.0))
+        in.Fail(c_l, "expected a positive vehicle length [m], found " + std::string(in.Text(c_l)));
+      if (!(t.width_m > 0.0))
+        in.Fail(c_w, "expected a positive vehicle width [m], found " + std::string(in.Text(c_w)));
       rec.tracks.push_back(std::move(t));
     }
     RecordedSample s;
@@ -70,14 +75,16 @@ Recording ReadInteractionRecording(const std::string& path) {
 }
 
 std::string InteractionFile(const Recording& rec) {
-  TextTable out({"track_id", "frame_id", "timestamp_ms", "agent_type", "x", "y", "vx", "vy", "psi_rad", "length", "width"});
+  TextTable out({"track_id", "frame_id", "timestamp_ms", "agent_type", "x", "y", "vx", "vy",
+                 "psi_rad", "length", "width"});
   for (const RecordedTrack& t : rec.tracks)
     for (const RecordedSample& s : t.samples) {
       const int64_t ms = std::llround(s.t_s * 1000.0);
       out.Row({std::to_string(t.id), std::to_string(ms / 100 + 1), std::to_string(ms),
-               t.agent_class.empty() ? "car" : t.agent_class, TextTable::Num(s.x_m), TextTable::Num(s.y_m),
-               TextTable::Num(s.speed_mps * std::cos(s.heading_rad)), TextTable::Num(s.speed_mps * std::sin(s.heading_rad)),
-               TextTable::Num(s.heading_rad), TextTable::Num(t.length_m), TextTable::Num(t.width_m)});
+               t.agent_class.empty() ? "car" : t.agent_class, TextTable::Num(s.x_m),
+               TextTable::Num(s.y_m), TextTable::Num(s.speed_mps * std::cos(s.heading_rad)),
+               TextTable::Num(s.speed_mps * std::sin(s.heading_rad)), TextTable::Num(s.heading_rad),
+               TextTable::Num(t.length_m), TextTable::Num(t.width_m)});
     }
   return out.str();
 }

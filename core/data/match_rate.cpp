@@ -17,8 +17,9 @@ namespace gdch {
 namespace {
 
 // does the vehicle's solution at every observed level hold its observed maneuver?
-bool VehicleMatches(SolveSession& session, const std::string& model, const ModelOptions& model_options,
-                    const ObservedJointPlay& joint, int vehicle, const std::vector<double>& types, double threshold) {
+bool VehicleMatches(SolveSession& session, const std::string& model,
+                    const ModelOptions& model_options, const ObservedJointPlay& joint, int vehicle,
+                    const std::vector<double>& types, double threshold) {
   const VehicleLattice& lattice = session.tree().lattice(vehicle);
   ModelQuery query;
   query.vehicle = vehicle;
@@ -29,16 +30,21 @@ bool VehicleMatches(SolveSession& session, const std::string& model, const Model
     // the maneuvers the observation is consistent with (both at an ambiguous level)
     bool allowed[2] = {false, false};
     for (int t : play.candidates[static_cast<size_t>(k)])
-      allowed[lattice.trajectories()[static_cast<size_t>(t)].maneuver == Maneuver::kWait ? 0 : 1] = true;
+      allowed[lattice.trajectories()[static_cast<size_t>(t)].maneuver == Maneuver::kWait ? 0 : 1] =
+          true;
     const Solution sol = session.Solve(model, query, k, joint.nodes[static_cast<size_t>(k)]);
     bool ok = false;
     if (sol.mixed) {
       for (int m = 0; m < 2; ++m)
-        if (allowed[m] && sol.ManeuverProbability(lattice, m == 0 ? Maneuver::kWait : Maneuver::kProceed) >= threshold - 1e-12)
+        if (allowed[m] &&
+            sol.ManeuverProbability(lattice, m == 0 ? Maneuver::kWait : Maneuver::kProceed) >=
+                threshold - 1e-12)
           ok = true;
     } else {
       for (int t : sol.trajectories)
-        if (allowed[lattice.trajectories()[static_cast<size_t>(t)].maneuver == Maneuver::kWait ? 0 : 1]) ok = true;
+        if (allowed[lattice.trajectories()[static_cast<size_t>(t)].maneuver == Maneuver::kWait ? 0
+                                                                                               : 1])
+          ok = true;
     }
     if (!ok) return false;
   }
@@ -54,24 +60,35 @@ double Mean(const std::vector<double>& v) {
 
 }  // namespace
 
-const char* MatchCountingName(MatchCounting counting) { return counting == MatchCounting::kGame ? "game" : "vehicle"; }
+const char* MatchCountingName(MatchCounting counting) {
+  return counting == MatchCounting::kGame ? "game" : "vehicle";
+}
 
 bool ParseMatchCounting(const std::string& name, MatchCounting* counting) {
-  if (name == "game") *counting = MatchCounting::kGame;
-  else if (name == "vehicle") *counting = MatchCounting::kVehicle;
-  else return false;
+  if (name == "game")
+    *counting = MatchCounting::kGame;
+  else if (name == "vehicle")
+    *counting = MatchCounting::kVehicle;
+  else
+    return false;
   return true;
 }
 
 GameMatch MatchGame(const Scenario& game, const MatchOptions& options) {
   const std::optional<GameKind> kind = GameKindOf(game);
-  if (!kind) throw InputError("/vehicles", "not a turn game: expected two vehicles, the first on a left_turn or right_turn path");
-  if (!game.observed) throw InputError("/observed", "the game has no observed block (extract games with gdch extract)");
+  if (!kind)
+    throw InputError(
+        "/vehicles",
+        "not a turn game: expected two vehicles, the first on a left_turn or right_turn path");
+  if (!game.observed)
+    throw InputError("/observed",
+                     "the game has no observed block (extract games with gdch extract)");
   CheckScenario(game);
   const GameTree tree(game);
   SolveSession session(tree);
   const ObservedJointPlay joint = ObserveInTree(tree, *game.observed, options.nearest);
-  if (joint.levels() == 0) throw InputError("/observed", "no decision level is observed for both vehicles");
+  if (joint.levels() == 0)
+    throw InputError("/observed", "no decision level is observed for both vehicles");
   GameMatch out;
   out.game = game.name;
   out.kind = *kind;
@@ -93,18 +110,21 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options) {
     mm.mean_matched_type.assign(2, std::numeric_limits<double>::quiet_NaN());
     // matches[v][a][b]: vehicle v matches under types (grid[a], grid[b])
     const size_t n = grid.size();
-    std::vector<std::vector<std::vector<bool>>> matches(2, std::vector<std::vector<bool>>(n, std::vector<bool>(n)));
+    std::vector<std::vector<std::vector<bool>>> matches(
+        2, std::vector<std::vector<bool>>(n, std::vector<bool>(n)));
     for (int v = 0; v < 2; ++v) {
       if (!model->complete_information()) {
         // the solution reads only the own type: one solve per own type
         for (size_t g = 0; g < n; ++g) {
-          const bool ok = VehicleMatches(session, name, model_options, joint, v, {grid[g], grid[g]}, options.mixed_threshold);
+          const bool ok = VehicleMatches(session, name, model_options, joint, v, {grid[g], grid[g]},
+                                         options.mixed_threshold);
           for (size_t h = 0; h < n; ++h) matches[v][v == 0 ? g : h][v == 0 ? h : g] = ok;
         }
       } else {
         for (size_t a = 0; a < n; ++a)
           for (size_t b = 0; b < n; ++b)
-            matches[v][a][b] = VehicleMatches(session, name, model_options, joint, v, {grid[a], grid[b]}, options.mixed_threshold);
+            matches[v][a][b] = VehicleMatches(session, name, model_options, joint, v,
+                                              {grid[a], grid[b]}, options.mixed_threshold);
       }
     }
     // count as the options say
@@ -127,8 +147,10 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options) {
       mm.vehicle_matched[static_cast<size_t>(v)] = !types[v].empty();
       mm.mean_matched_type[static_cast<size_t>(v)] = Mean(types[v]);
     }
-    if (options.counting == MatchCounting::kGame) mm.score = mm.matching_combinations > 0 ? 1.0 : 0.0;
-    else mm.score = 0.5 * (mm.vehicle_matched[0] ? 1 : 0) + 0.5 * (mm.vehicle_matched[1] ? 1 : 0);
+    if (options.counting == MatchCounting::kGame)
+      mm.score = mm.matching_combinations > 0 ? 1.0 : 0.0;
+    else
+      mm.score = 0.5 * (mm.vehicle_matched[0] ? 1 : 0) + 0.5 * (mm.vehicle_matched[1] ? 1 : 0);
     out.models.push_back(std::move(mm));
   }
   return out;
@@ -171,7 +193,8 @@ MatchRun MatchGames(const std::vector<Scenario>& games, const MatchOptions& opti
   return run;
 }
 
-std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& results, const std::vector<std::string>& models) {
+std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& results,
+                                            const std::vector<std::string>& models) {
   std::vector<MatchTableRow> rows;
   for (const std::string& model : models)
     for (GameKind kind : {GameKind::kLeftTurn, GameKind::kRightTurn}) {

@@ -87,6 +87,7 @@ struct MatchTableRow {
   double mean_matched_type_turner = 0.0;
   double mean_matched_type_other = 0.0;
 };
-std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& results, const std::vector<std::string>& models);
+std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& results,
+                                            const std::vector<std::string>& models);
 
 }  // namespace gdch

@@ -19,13 +19,16 @@ constexpr double kPi = 3.14159265358979323846;
 // an arbitrary epoch for written files: 2005-06-15 (the Lankershim collection day) [ms]
 constexpr int64_t kWrittenEpochMs = 1118846979200;
 
-
 const char* ClassName(int64_t v_class) {
   switch (v_class) {
-    case 1: return "motorcycle";
-    case 2: return "auto";
-    case 3: return "truck";
-    default: return nullptr;
+    case 1:
+      return "motorcycle";
+    case 2:
+      return "auto";
+    case 3:
+      return "truck";
+    default:
+      return nullptr;
   }
 }
 
@@ -39,7 +42,8 @@ Recording ReadNgsimRecording(std::istream& stream, const std::string& name) {
   CsvStream in(stream, name);
   const int c_id = in.Require("Vehicle_ID"), c_time = in.Require("Global_Time");
   const int c_x = in.Require("Local_X"), c_y = in.Require("Local_Y");
-  const int c_l = in.Require("v_Length"), c_w = in.Require("v_Width"), c_class = in.Require("v_Class");
+  const int c_l = in.Require("v_Length"), c_w = in.Require("v_Width"),
+            c_class = in.Require("v_Class");
   const int c_v = in.Require("v_Vel"), c_a = in.Require("v_Acc");
   std::unordered_map<int64_t, size_t> index;
   int64_t earliest_ms = std::numeric_limits<int64_t>::max();
@@ -48,7 +52,9 @@ Recording ReadNgsimRecording(std::istream& stream, const std::string& name) {
     const int64_t id = in.Integer(c_id);
     const int64_t v_class = in.Integer(c_class);
     const char* class_name = ClassName(v_class);
-    if (!class_name) in.Fail(c_class, "expected v_Class 1 (motorcycle), 2 (auto) or 3 (truck), found " + std::to_string(v_class));
+    if (!class_name)
+      in.Fail(c_class, "expected v_Class 1 (motorcycle), 2 (auto) or 3 (truck), found " +
+                           std::to_string(v_class));
     auto [it, added] = index.emplace(id, rec.tracks.size());
     if (added) {
       RecordedTrack t;
@@ -56,8 +62,10 @@ Recording ReadNgsimRecording(std::istream& stream, const std::string& name) {
       t.agent_class = class_name;
       t.length_m = in.Number(c_l) * kMetresPerFoot;
       t.width_m = in.Number(c_w) * kMetresPerFoot;
-      if (!(t.length_m > 0.0)) in.Fail(c_l, "expected a positive vehicle length [ft], found " + std::string(in.Text(c_l)));
-      if (!(t.width_m > 0.0)) in.Fail(c_w, "expected a positive vehicle width [ft], found " + std::string(in.Text(c_w)));
+      if (!(t.length_m > 0.0))
+        in.Fail(c_l, "expected a positive vehicle length [ft], found " + std::string(in.Text(c_l)));
+      if (!(t.width_m > 0.0))
+        in.Fail(c_w, "expected a positive vehicle width [ft], found " + std::string(in.Text(c_w)));
       rec.tracks.push_back(std::move(t));
       times_ms.emplace_back();
     }
@@ -67,7 +75,8 @@ Recording ReadNgsimRecording(std::istream& stream, const std::string& name) {
     s.x_m = in.Number(c_x) * kMetresPerFoot;
     s.y_m = in.Number(c_y) * kMetresPerFoot;
     s.speed_mps = in.Number(c_v) * kMetresPerFoot;
-    if (s.speed_mps < 0.0) in.Fail(c_v, "expected a speed >= 0 [ft/s], found " + std::string(in.Text(c_v)));
+    if (s.speed_mps < 0.0)
+      in.Fail(c_v, "expected a speed >= 0 [ft/s], found " + std::string(in.Text(c_v)));
     s.accel_mps2 = in.Number(c_a) * kMetresPerFoot;
     rec.tracks[it->second].samples.push_back(s);
     times_ms[it->second].push_back(ms);
@@ -93,26 +102,47 @@ Recording ReadNgsimRecording(const std::string& path) {
 }
 
 std::string NgsimFile(const Recording& rec) {
-  TextTable out({"Vehicle_ID", "Frame_ID", "Total_Frames", "Global_Time", "Local_X", "Local_Y", "Global_X", "Global_Y",
-                 "v_Length", "v_Width", "v_Class", "v_Vel", "v_Acc", "Lane_ID", "O_Zone", "D_Zone", "Int_ID",
-                 "Section_ID", "Direction", "Movement", "Preceding", "Following", "Space_Headway", "Time_Headway"});
+  TextTable out({"Vehicle_ID", "Frame_ID",  "Total_Frames",  "Global_Time", "Local_X",
+                 "Local_Y",    "Global_X",  "Global_Y",      "v_Length",    "v_Width",
+                 "v_Class",    "v_Vel",     "v_Acc",         "Lane_ID",     "O_Zone",
+                 "D_Zone",     "Int_ID",    "Section_ID",    "Direction",   "Movement",
+                 "Preceding",  "Following", "Space_Headway", "Time_Headway"});
   const double ft = 1.0 / kMetresPerFoot;
   for (const RecordedTrack& t : rec.tracks) {
     if (t.samples.empty()) continue;
     // direction from the initial heading, movement from the turn
     const double h = t.samples.front().heading_rad;
-    const int direction = 1 + static_cast<int>(std::lround(std::fmod(h / (kPi / 2) + 8.0, 4.0))) % 4;
+    const int direction =
+        1 + static_cast<int>(std::lround(std::fmod(h / (kPi / 2) + 8.0, 4.0))) % 4;
     const TrackShape shape = ClassifyTrack(t);
     const int movement = shape.turn == TurnKind::kLeft ? 2 : shape.turn == TurnKind::kRight ? 3 : 1;
     const int v_class = t.agent_class == "motorcycle" ? 1 : t.agent_class == "truck" ? 3 : 2;
     for (const RecordedSample& s : t.samples) {
       const int64_t ms = std::llround(s.t_s * 1000.0);
-      out.Row({std::to_string(t.id), std::to_string(ms / 100 + 1), std::to_string(t.samples.size()),
-               std::to_string(kWrittenEpochMs + ms), TextTable::Num(s.x_m * ft), TextTable::Num(s.y_m * ft),
-               TextTable::Num(6451000.0 + s.x_m * ft), TextTable::Num(1873000.0 + s.y_m * ft),
-               TextTable::Num(t.length_m * ft), TextTable::Num(t.width_m * ft), std::to_string(v_class),
-               TextTable::Num(s.speed_mps * ft), TextTable::Num(s.accel_mps2 * ft), "0", "0", "0", "0", "0",
-               std::to_string(direction), std::to_string(movement), "0", "0", "0", "0"});
+      out.Row({std::to_string(t.id),
+               std::to_string(ms / 100 + 1),
+               std::to_string(t.samples.size()),
+               std::to_string(kWrittenEpochMs + ms),
+               TextTable::Num(s.x_m * ft),
+               TextTable::Num(s.y_m * ft),
+               TextTable::Num(6451000.0 + s.x_m * ft),
+               TextTable::Num(1873000.0 + s.y_m * ft),
+               TextTable::Num(t.length_m * ft),
+               TextTable::Num(t.width_m * ft),
+               std::to_string(v_class),
+               TextTable::Num(s.speed_mps * ft),
+               TextTable::Num(s.accel_mps2 * ft),
+               "0",
+               "0",
+               "0",
+               "0",
+               "0",
+               std::to_string(direction),
+               std::to_string(movement),
+               "0",
+               "0",
+               "0",
+               "0"});
     }
   }
   return out.str();

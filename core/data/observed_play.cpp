@@ -11,16 +11,23 @@ namespace gdch {
 
 namespace {
 
-bool PositionAt(const ObservedTrack& track, double t, Vec2* p) { return PositionAtTime(track.samples, t, p); }
+bool PositionAt(const ObservedTrack& track, double t, Vec2* p) {
+  return PositionAtTime(track.samples, t, p);
+}
 
 }  // namespace
 
-const char* NearestRuleName(NearestRule rule) { return rule == NearestRule::kPositionRms ? "rms" : "length"; }
+const char* NearestRuleName(NearestRule rule) {
+  return rule == NearestRule::kPositionRms ? "rms" : "length";
+}
 
 bool ParseNearestRule(const std::string& name, NearestRule* rule) {
-  if (name == "rms") *rule = NearestRule::kPositionRms;
-  else if (name == "length") *rule = NearestRule::kStepLength;
-  else return false;
+  if (name == "rms")
+    *rule = NearestRule::kPositionRms;
+  else if (name == "length")
+    *rule = NearestRule::kStepLength;
+  else
+    return false;
   return true;
 }
 
@@ -47,8 +54,8 @@ struct Fit {
   std::vector<int> path;
 };
 
-Fit BestFit(const VehicleLattice& lattice, const std::vector<std::vector<double>>& advances, NearestRule rule, int node,
-            int level, int* budget) {
+Fit BestFit(const VehicleLattice& lattice, const std::vector<std::vector<double>>& advances,
+            NearestRule rule, int node, int level, int* budget) {
   Fit fit;
   if (node < 0 || level >= static_cast<int>(advances.size())) return fit;
   const LatticeNode& n = lattice.nodes()[static_cast<size_t>(node)];
@@ -56,7 +63,8 @@ Fit BestFit(const VehicleLattice& lattice, const std::vector<std::vector<double>
   std::vector<double> errors;
   double best = std::numeric_limits<double>::infinity();
   for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t) {
-    errors.push_back(StepError(lattice.trajectories()[static_cast<size_t>(t)], advances[static_cast<size_t>(level)], rule));
+    errors.push_back(StepError(lattice.trajectories()[static_cast<size_t>(t)],
+                               advances[static_cast<size_t>(level)], rule));
     best = std::min(best, errors.back());
   }
   fit.total = std::numeric_limits<double>::infinity();
@@ -64,7 +72,8 @@ Fit BestFit(const VehicleLattice& lattice, const std::vector<std::vector<double>
     const double e = errors[static_cast<size_t>(t - n.first_trajectory)];
     if (e > best + kObservedTieTolerance_m) continue;
     Fit below;
-    if (--*budget > 0) below = BestFit(lattice, advances, rule, lattice.child_of(t), level + 1, budget);
+    if (--*budget > 0)
+      below = BestFit(lattice, advances, rule, lattice.child_of(t), level + 1, budget);
     const double total = e + below.total;
     if (total < fit.total) {
       fit.total = total;
@@ -78,8 +87,8 @@ Fit BestFit(const VehicleLattice& lattice, const std::vector<std::vector<double>
 
 }  // namespace
 
-ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& lattice, const ObservedTrack& track,
-                                 double dt_p_s, NearestRule rule) {
+ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& lattice,
+                                 const ObservedTrack& track, double dt_p_s, NearestRule rule) {
   ObservedPlay play;
   const Path& path = world.path(lattice.path_index());
   const int root = lattice.level_node_begin(0);
@@ -88,7 +97,8 @@ ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& latti
   if (root_node.trajectory_count == 0 || !PositionAt(track, 0.0, &p)) return play;
   // the observed advance along the path at each sample time of each observed step,
   // measured from the track's own position at the step's start
-  const std::vector<TrajectorySample>& ref = lattice.trajectories()[static_cast<size_t>(root_node.first_trajectory)].step;
+  const std::vector<TrajectorySample>& ref =
+      lattice.trajectories()[static_cast<size_t>(root_node.first_trajectory)].step;
   std::vector<std::vector<double>> advances;
   double s_prev = path.ProjectNear(p, root_node.state.s_m, 30.0);
   for (int k = 0; k < lattice.levels(); ++k) {
@@ -114,7 +124,8 @@ ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& latti
     double best = std::numeric_limits<double>::infinity();
     std::vector<double> errors;
     for (int u = n.first_trajectory; u < n.first_trajectory + n.trajectory_count; ++u) {
-      errors.push_back(StepError(lattice.trajectories()[static_cast<size_t>(u)], advances[k], rule));
+      errors.push_back(
+          StepError(lattice.trajectories()[static_cast<size_t>(u)], advances[k], rule));
       best = std::min(best, errors.back());
     }
     std::vector<int> candidates;
@@ -122,7 +133,9 @@ ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& latti
     for (int u = n.first_trajectory; u < n.first_trajectory + n.trajectory_count; ++u)
       if (errors[static_cast<size_t>(u - n.first_trajectory)] <= best + kObservedTieTolerance_m) {
         candidates.push_back(u);
-        (lattice.trajectories()[static_cast<size_t>(u)].maneuver == Maneuver::kWait ? wait : proceed) = true;
+        (lattice.trajectories()[static_cast<size_t>(u)].maneuver == Maneuver::kWait ? wait
+                                                                                    : proceed) =
+            true;
       }
     play.maneuvers.push_back(lattice.trajectories()[static_cast<size_t>(t)].maneuver);
     play.candidates.push_back(std::move(candidates));
@@ -141,7 +154,8 @@ ObservedJointPlay ObserveInTree(const GameTree& tree, const Observed& observed, 
     const ObservedTrack* track = nullptr;
     for (const ObservedTrack& t : observed.tracks)
       if (t.vehicle == id) track = &t;
-    if (!track) throw InputError("/observed/tracks", "no observed track for vehicle " + std::to_string(id));
+    if (!track)
+      throw InputError("/observed/tracks", "no observed track for vehicle " + std::to_string(id));
     joint.plays.push_back(ObservedLatticePath(tree.world(), tree.lattice(i), *track, dt_p, rule));
     levels = std::min(levels, static_cast<int>(joint.plays.back().trajectories.size()));
   }

@@ -44,8 +44,9 @@ bool ParseNearestRule(const std::string& name, NearestRule* rule);
 /// (k + 1) dt_p, positions measured from the track's own position at k dt_p. Trajectories
 /// within kObservedTieTolerance_m of the nearest count as equally near; among them the one
 /// whose continuation fits the later levels best is taken (then the lower index).
-ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& lattice, const ObservedTrack& track,
-                                 double dt_p_s, NearestRule rule = NearestRule::kPositionRms);
+ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& lattice,
+                                 const ObservedTrack& track, double dt_p_s,
+                                 NearestRule rule = NearestRule::kPositionRms);
 
 /// The observed play of every vehicle and the joint nodes it passes, as far as every vehicle
 /// was observed: nodes[k] is the joint node of level k (levels = nodes.size()).

@@ -14,19 +14,24 @@ void FinalizeRecording(Recording* recording, const std::string& source) {
   for (RecordedTrack& track : recording->tracks) {
     const std::string where = source + ": track " + std::to_string(track.id);
     if (!(track.length_m > 0.0) || !(track.width_m > 0.0))
-      throw InputError(where, "footprint must be positive, found length " + std::to_string(track.length_m) +
-                                  " m and width " + std::to_string(track.width_m) + " m");
-    std::stable_sort(track.samples.begin(), track.samples.end(),
-                     [](const RecordedSample& a, const RecordedSample& b) { return a.t_s < b.t_s; });
+      throw InputError(where, "footprint must be positive, found length " +
+                                  std::to_string(track.length_m) + " m and width " +
+                                  std::to_string(track.width_m) + " m");
+    std::stable_sort(
+        track.samples.begin(), track.samples.end(),
+        [](const RecordedSample& a, const RecordedSample& b) { return a.t_s < b.t_s; });
     for (size_t k = 1; k < track.samples.size(); ++k)
       if (track.samples[k].t_s - track.samples[k - 1].t_s < 1e-6)
-        throw InputError(where, "two samples at the same time " + std::to_string(track.samples[k].t_s) + " s");
+        throw InputError(
+            where, "two samples at the same time " + std::to_string(track.samples[k].t_s) + " s");
     for (const RecordedSample& s : track.samples) {
-      if (s.speed_mps < 0.0) throw InputError(where, "negative speed at t = " + std::to_string(s.t_s) + " s");
+      if (s.speed_mps < 0.0)
+        throw InputError(where, "negative speed at t = " + std::to_string(s.t_s) + " s");
       // beyond this no path can be built (and no intersection is this large)
       if (std::fabs(s.x_m) > kMaxCoordinate_m || std::fabs(s.y_m) > kMaxCoordinate_m)
-        throw InputError(where, "position (" + std::to_string(s.x_m) + ", " + std::to_string(s.y_m) + ") m at t = " +
-                                    std::to_string(s.t_s) + " s is beyond the supported 1000 km of the origin");
+        throw InputError(where, "position (" + std::to_string(s.x_m) + ", " +
+                                    std::to_string(s.y_m) + ") m at t = " + std::to_string(s.t_s) +
+                                    " s is beyond the supported 1000 km of the origin");
     }
   }
 }
@@ -41,7 +46,9 @@ void DeriveHeadingFromMotion(RecordedTrack* track, double min_step_m) {
   std::vector<bool> known(n, false);
   for (size_t k = 0; k < n; ++k) {
     size_t a = k, b = k;
-    auto dist = [&](size_t i, size_t j) { return std::hypot(s[j].x_m - s[i].x_m, s[j].y_m - s[i].y_m); };
+    auto dist = [&](size_t i, size_t j) {
+      return std::hypot(s[j].x_m - s[i].x_m, s[j].y_m - s[i].y_m);
+    };
     while (a > 0 && dist(a, k) < 0.5 * min_step_m) --a;
     while (b + 1 < n && dist(k, b) < 0.5 * min_step_m) ++b;
     if (dist(a, b) >= 0.5 * min_step_m) {
@@ -62,8 +69,10 @@ void DeriveHeadingFromMotion(RecordedTrack* track, double min_step_m) {
     }
   }
   for (size_t k = n; k-- > 0;) {
-    if (known[k]) last = heading[k];
-    else heading[k] = last;
+    if (known[k])
+      last = heading[k];
+    else
+      heading[k] = last;
   }
   for (size_t k = 0; k < n; ++k) s[k].heading_rad = heading[k];
   DeriveAccelerationFromSpeed(track);
@@ -89,7 +98,8 @@ std::string FileStem(const std::string& path) {
 size_t RecordingBytes(const Recording& recording) {
   size_t bytes = sizeof(Recording);
   for (const RecordedTrack& t : recording.tracks)
-    bytes += sizeof(RecordedTrack) + t.agent_class.capacity() + t.samples.capacity() * sizeof(RecordedSample);
+    bytes += sizeof(RecordedTrack) + t.agent_class.capacity() +
+             t.samples.capacity() * sizeof(RecordedSample);
   return bytes;
 }
 

@@ -18,9 +18,15 @@ namespace gdch {
 namespace {
 
 // uniform in [0, 1) from the top 53 bits: the same numbers on every standard library
-double Uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-double Uniform(std::mt19937_64& rng, double lo, double hi) { return lo + (hi - lo) * Uniform(rng); }
-size_t Pick(std::mt19937_64& rng, size_t n) { return static_cast<size_t>(Uniform(rng) * static_cast<double>(n)) % n; }
+double Uniform(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
+double Uniform(std::mt19937_64& rng, double lo, double hi) {
+  return lo + (hi - lo) * Uniform(rng);
+}
+size_t Pick(std::mt19937_64& rng, size_t n) {
+  return static_cast<size_t>(Uniform(rng) * static_cast<double>(n)) % n;
+}
 
 // one dense sample of a vehicle's motion
 struct Motion {
@@ -36,28 +42,36 @@ std::vector<Vec2> PathFrom(const Path& path, double s) {
 }
 
 Motion Interpolate(const std::vector<Motion>& m, double t) {
-  auto it = std::lower_bound(m.begin(), m.end(), t, [](const Motion& a, double v) { return a.t_s < v; });
+  auto it =
+      std::lower_bound(m.begin(), m.end(), t, [](const Motion& a, double v) { return a.t_s < v; });
   if (it == m.begin()) return m.front();
   if (it == m.end()) return m.back();
   const Motion& b = *it;
   const Motion& a = *(it - 1);
   const double w = (t - a.t_s) / (b.t_s - a.t_s);
   double dh = std::remainder(b.heading_rad - a.heading_rad, 2.0 * 3.14159265358979323846);
-  return {t, a.x_m + w * (b.x_m - a.x_m), a.y_m + w * (b.y_m - a.y_m), a.heading_rad + w * dh,
-          a.speed_mps + w * (b.speed_mps - a.speed_mps), a.accel_mps2 + w * (b.accel_mps2 - a.accel_mps2)};
+  return {t,
+          a.x_m + w * (b.x_m - a.x_m),
+          a.y_m + w * (b.y_m - a.y_m),
+          a.heading_rad + w * dh,
+          a.speed_mps + w * (b.speed_mps - a.speed_mps),
+          a.accel_mps2 + w * (b.accel_mps2 - a.accel_mps2)};
 }
 
 }  // namespace
 
-SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz, const std::function<void(int)>& progress,
+SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
+                              const std::function<void(int)>& progress,
                               const std::atomic<bool>* cancel) {
   if (options.games < 0) throw std::invalid_argument("SynthesizeTraffic: negative game count");
-  if (options.models.empty() || options.kinds.empty()) throw std::invalid_argument("SynthesizeTraffic: no models or kinds");
+  if (options.models.empty() || options.kinds.empty())
+    throw std::invalid_argument("SynthesizeTraffic: no models or kinds");
   const double frames_per_grid = frame_rate_hz * 0.2;
   if (!(frame_rate_hz > 0.0) || std::fabs(frames_per_grid - std::round(frames_per_grid)) > 1e-9)
     throw std::invalid_argument("SynthesizeTraffic: the frame rate must be a multiple of 5 Hz");
   for (const std::string& m : options.models)
-    if (!ModelRegistry::Builtin().Find(m)) throw InputError("--models", "unknown model \"" + m + "\"");
+    if (!ModelRegistry::Builtin().Find(m))
+      throw InputError("--models", "unknown model \"" + m + "\"");
   const Road road = FourWayIntersection(FourWayParams{});
   const World world(road);
   std::mt19937_64 rng(options.seed);
@@ -68,7 +82,8 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
     if (cancel && cancel->load()) break;
     // draw games until one can be played (a draw can leave a vehicle without trajectories)
     for (int attempt = 0;; ++attempt) {
-      if (attempt >= 100) throw std::runtime_error("SynthesizeTraffic: no playable game in 100 draws");
+      if (attempt >= 100)
+        throw std::runtime_error("SynthesizeTraffic: no playable game in 100 draws");
       SynthTruth truth;
       truth.game = g;
       truth.kind = options.kinds[Pick(rng, options.kinds.size())];
@@ -79,8 +94,9 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
           FindConflict(truth.kind, turner_full.points(), other_full.points(), options.extraction);
       if (!full_conflict) throw std::logic_error("SynthesizeTraffic: template paths do not meet");
       GameVehicleSpec spec[2];
-      const double s_start[2] = {full_conflict->turner_s_m - Uniform(rng, options.distance_min_m, options.distance_max_m),
-                                 full_conflict->other_s_m - Uniform(rng, options.distance_min_m, options.distance_max_m)};
+      const double s_start[2] = {
+          full_conflict->turner_s_m - Uniform(rng, options.distance_min_m, options.distance_max_m),
+          full_conflict->other_s_m - Uniform(rng, options.distance_min_m, options.distance_max_m)};
       const Path* full[2] = {&turner_full, &other_full};
       spec[0].speed_mps = Uniform(rng, options.turner_speed_min_mps, options.turner_speed_max_mps);
       spec[1].speed_mps = Uniform(rng, options.other_speed_min_mps, options.other_speed_max_mps);
@@ -88,7 +104,8 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
         spec[v].track_id = 2 * g + 1 + v;
         spec[v].path_points = PathFrom(*full[v], std::max(0.0, s_start[v]));
         spec[v].s0_m = 0.0;
-        spec[v].kind = v == 0 ? (lt ? PathKind::kLeftTurn : PathKind::kRightTurn) : PathKind::kThrough;
+        spec[v].kind =
+            v == 0 ? (lt ? PathKind::kLeftTurn : PathKind::kRightTurn) : PathKind::kThrough;
       }
       const std::vector<double>& grid = GameSettings{}.type_grid;
       std::vector<double> types = {grid[Pick(rng, grid.size())], grid[Pick(rng, grid.size())]};
@@ -100,7 +117,8 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
       const uint64_t play_seed = rng();
       Scenario scenario;
       try {
-        scenario = InstantiateGame(truth.kind, spec[0], spec[1], options.extraction, "synthetic game " + std::to_string(g));
+        scenario = InstantiateGame(truth.kind, spec[0], spec[1], options.extraction,
+                                   "synthetic game " + std::to_string(g));
       } catch (const InputError&) {
         continue;
       }
@@ -130,15 +148,19 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
         const VehicleDef& d = scenario.vehicles[static_cast<size_t>(v)];
         const Path& path = game_world.path(game_world.PathIndex(d.path));
         const PathPose p0 = path.PoseAt(d.s0_m);
-        motion[v].push_back({0.0, p0.position.x(), p0.position.y(), p0.heading_rad, d.speed_mps, d.accel_mps2});
+        motion[v].push_back(
+            {0.0, p0.position.x(), p0.position.y(), p0.heading_rad, d.speed_mps, d.accel_mps2});
       }
       double s_end[2] = {0, 0}, v_end[2] = {0, 0};
       for (int k = 0; k < tree->levels(); ++k) {
-        tree->ActionMembers(k, outcome.nodes[static_cast<size_t>(k)], outcome.actions[static_cast<size_t>(k)], members.data());
+        tree->ActionMembers(k, outcome.nodes[static_cast<size_t>(k)],
+                            outcome.actions[static_cast<size_t>(k)], members.data());
         for (int v = 0; v < 2; ++v) {
-          const Trajectory& t = tree->lattice(v).trajectories()[static_cast<size_t>(members[static_cast<size_t>(v)])];
+          const Trajectory& t =
+              tree->lattice(v).trajectories()[static_cast<size_t>(members[static_cast<size_t>(v)])];
           for (const TrajectorySample& x : t.step)
-            motion[v].push_back({k * scenario.game.dt_p_s + x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps, x.a_mps2});
+            motion[v].push_back(
+                {k * scenario.game.dt_p_s + x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps, x.a_mps2});
           s_end[v] = t.end().s_m;
           v_end[v] = t.end().v_mps;
         }
@@ -166,7 +188,8 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
         track.length_m = scenario.vehicles[static_cast<size_t>(v)].length_m;
         track.width_m = scenario.vehicles[static_cast<size_t>(v)].width_m;
         const int64_t first = std::llround(start_s * frame_rate_hz);
-        const int64_t last = static_cast<int64_t>(std::floor((start_s + motion[v].back().t_s) * frame_rate_hz + 1e-9));
+        const int64_t last = static_cast<int64_t>(
+            std::floor((start_s + motion[v].back().t_s) * frame_rate_hz + 1e-9));
         for (int64_t f = first; f <= last; ++f) {
           const double t_abs = static_cast<double>(f) / frame_rate_hz;
           const Motion m = Interpolate(motion[v], t_abs - start_s);
@@ -184,7 +207,8 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
       truth.other_gamma = types[1];
       for (int v = 0; v < 2; ++v) {
         std::string& letters = v == 0 ? truth.turner_maneuvers : truth.other_maneuvers;
-        for (Maneuver m : outcome.maneuvers[static_cast<size_t>(v)]) letters += m == Maneuver::kWait ? 'W' : 'P';
+        for (Maneuver m : outcome.maneuvers[static_cast<size_t>(v)])
+          letters += m == Maneuver::kWait ? 'W' : 'P';
       }
       out.truth.push_back(truth);
       out.scenarios.push_back(scenario);
@@ -198,11 +222,13 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
 }
 
 std::string SynthTruthCsv(const std::vector<SynthTruth>& truth) {
-  TextTable t({"game", "kind", "turner_track", "other_track", "t0_s", "turner_model", "turner_gamma", "turner_maneuvers",
-               "other_model", "other_gamma", "other_maneuvers"});
+  TextTable t({"game", "kind", "turner_track", "other_track", "t0_s", "turner_model",
+               "turner_gamma", "turner_maneuvers", "other_model", "other_gamma",
+               "other_maneuvers"});
   for (const SynthTruth& g : truth)
-    t.Row({std::to_string(g.game), GameKindName(g.kind), std::to_string(g.turner_track), std::to_string(g.other_track),
-           TextTable::Num(g.t0_s), g.turner_model, TextTable::Num(g.turner_gamma), g.turner_maneuvers, g.other_model,
+    t.Row({std::to_string(g.game), GameKindName(g.kind), std::to_string(g.turner_track),
+           std::to_string(g.other_track), TextTable::Num(g.t0_s), g.turner_model,
+           TextTable::Num(g.turner_gamma), g.turner_maneuvers, g.other_model,
            TextTable::Num(g.other_gamma), g.other_maneuvers});
   return t.str();
 }

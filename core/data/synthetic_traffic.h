@@ -62,7 +62,8 @@ struct SynthResult {
 /// Deterministic in the seed. `progress` is called after each game with the number done;
 /// `cancel` stops early, keeping the games done.
 SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
-                              const std::function<void(int)>& progress = {}, const std::atomic<bool>* cancel = nullptr);
+                              const std::function<void(int)>& progress = {},
+                              const std::atomic<bool>* cancel = nullptr);
 
 /// The ground truth as CSV (game, kind, turner_track, other_track, t0_s, turner_model,
 /// turner_gamma, turner_maneuvers, other_model, other_gamma, other_maneuvers).

@@ -5,10 +5,13 @@
 
 namespace gdch {
 
-TextTable::TextTable(const std::vector<std::string>& header) : columns_(header.size()) { Row(header); }
+TextTable::TextTable(const std::vector<std::string>& header) : columns_(header.size()) {
+  Row(header);
+}
 
 void TextTable::Row(const std::vector<std::string>& fields) {
-  if (fields.size() != columns_) throw std::logic_error("TextTable: row width differs from the header's");
+  if (fields.size() != columns_)
+    throw std::logic_error("TextTable: row width differs from the header's");
   for (size_t c = 0; c < fields.size(); ++c) out_ << (c ? "," : "") << fields[c];
   out_ << '\n';
 }

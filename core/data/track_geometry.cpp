@@ -26,10 +26,14 @@ Vec2 PointAtArc(const std::vector<Vec2>& pts, double s) {
 
 const char* TurnKindName(TurnKind kind) {
   switch (kind) {
-    case TurnKind::kStraight: return "straight";
-    case TurnKind::kLeft: return "left";
-    case TurnKind::kRight: return "right";
-    case TurnKind::kOther: return "other";
+    case TurnKind::kStraight:
+      return "straight";
+    case TurnKind::kLeft:
+      return "left";
+    case TurnKind::kRight:
+      return "right";
+    case TurnKind::kOther:
+      return "other";
   }
   return "other";
 }
@@ -63,7 +67,8 @@ TrackShape ClassifyTrack(const RecordedTrack& track, const TrackShapeRule& rule)
   shape.heading_change_rad = std::atan2(Cross(shape.start_direction, shape.end_direction),
                                         shape.start_direction.dot(shape.end_direction));
   const double deg = std::fabs(shape.heading_change_rad) * 180.0 / kPi;
-  if (deg <= rule.straight_max_deg) shape.turn = TurnKind::kStraight;
+  if (deg <= rule.straight_max_deg)
+    shape.turn = TurnKind::kStraight;
   else if (deg >= rule.turn_min_deg && deg <= rule.turn_max_deg)
     shape.turn = shape.heading_change_rad > 0.0 ? TurnKind::kLeft : TurnKind::kRight;
   return shape;

@@ -51,7 +51,8 @@ TrackShape ClassifyTrack(const RecordedTrack& track, const TrackShapeRule& rule 
 template <typename Sample>
 bool PositionAtTime(const std::vector<Sample>& s, double t_s, Vec2* position) {
   if (s.empty() || t_s < s.front().t_s - 1e-6 || t_s > s.back().t_s + 1e-6) return false;
-  auto it = std::lower_bound(s.begin(), s.end(), t_s, [](const Sample& a, double t) { return a.t_s < t; });
+  auto it = std::lower_bound(s.begin(), s.end(), t_s,
+                             [](const Sample& a, double t) { return a.t_s < t; });
   if (it == s.end()) it = s.end() - 1;
   if (it == s.begin() || std::fabs(it->t_s - t_s) < 1e-9) {
     *position = Vec2(it->x_m, it->y_m);

@@ -12,7 +12,9 @@ namespace gdch {
 
 namespace {
 
-std::string NumOrEmpty(double v) { return std::isfinite(v) ? TextTable::Num(v) : ""; }
+std::string NumOrEmpty(double v) {
+  return std::isfinite(v) ? TextTable::Num(v) : "";
+}
 
 std::string Fixed(double v) {
   if (!std::isfinite(v)) return "-";
@@ -21,20 +23,24 @@ std::string Fixed(double v) {
   return buf;
 }
 
-nlohmann::json NumOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json NumOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 
 }  // namespace
 
 std::string MatchCsv(const std::vector<MatchTableRow>& rows) {
-  TextTable t({"model", "kind", "games", "score", "match_rate", "mean_matched_type", "mean_matched_type_turner",
-               "mean_matched_type_other"});
+  TextTable t({"model", "kind", "games", "score", "match_rate", "mean_matched_type",
+               "mean_matched_type_turner", "mean_matched_type_other"});
   for (const MatchTableRow& r : rows)
-    t.Row({r.model, GameKindName(r.kind), std::to_string(r.games), TextTable::Num(r.score), NumOrEmpty(r.rate),
-           NumOrEmpty(r.mean_matched_type), NumOrEmpty(r.mean_matched_type_turner), NumOrEmpty(r.mean_matched_type_other)});
+    t.Row({r.model, GameKindName(r.kind), std::to_string(r.games), TextTable::Num(r.score),
+           NumOrEmpty(r.rate), NumOrEmpty(r.mean_matched_type),
+           NumOrEmpty(r.mean_matched_type_turner), NumOrEmpty(r.mean_matched_type_other)});
   return t.str();
 }
 
-std::string MatchJson(const std::vector<MatchTableRow>& rows, MatchCounting counting, size_t games_total) {
+std::string MatchJson(const std::vector<MatchTableRow>& rows, MatchCounting counting,
+                      size_t games_total) {
   nlohmann::json root;
   root["counting"] = MatchCountingName(counting);
   root["games"] = games_total;
@@ -58,7 +64,8 @@ std::string MatchMarkdown(const std::vector<MatchTableRow>& rows) {
     if (models.empty() || models.back() != r.model) models.push_back(r.model);
     (r.kind == GameKind::kLeftTurn ? lt : rt) = r.games;
   }
-  std::string out = "| model | LT rate (" + std::to_string(lt) + " games) | LT mean type | RT rate (" + std::to_string(rt) +
+  std::string out = "| model | LT rate (" + std::to_string(lt) +
+                    " games) | LT mean type | RT rate (" + std::to_string(rt) +
                     " games) | RT mean type |\n|---|---:|---:|---:|---:|\n";
   for (const std::string& m : models) {
     std::string cells[4] = {"-", "-", "-", "-"};
@@ -68,7 +75,8 @@ std::string MatchMarkdown(const std::vector<MatchTableRow>& rows) {
       cells[base] = Fixed(r.rate);
       cells[base + 1] = Fixed(r.mean_matched_type);
     }
-    out += "| " + m + " | " + cells[0] + " | " + cells[1] + " | " + cells[2] + " | " + cells[3] + " |\n";
+    out += "| " + m + " | " + cells[0] + " | " + cells[1] + " | " + cells[2] + " | " + cells[3] +
+           " |\n";
   }
   return out;
 }
@@ -80,18 +88,19 @@ std::string MatchGamesCsv(const std::vector<GameMatch>& results) {
       if (c == ',' || c == '\n' || c == '\r') c = ' ';
     return s;
   };
-  TextTable t({"game", "kind", "levels", "observed", "model", "score", "turner_matched", "other_matched",
-               "matching_combinations", "turner_mean_type", "other_mean_type"});
+  TextTable t({"game", "kind", "levels", "observed", "model", "score", "turner_matched",
+               "other_matched", "matching_combinations", "turner_mean_type", "other_mean_type"});
   for (const GameMatch& g : results)
     for (const ModelMatch& m : g.models)
-      t.Row({clean(g.game), GameKindName(g.kind), std::to_string(g.levels), g.observed, m.model, TextTable::Num(m.score),
-             m.vehicle_matched[0] ? "1" : "0", m.vehicle_matched[1] ? "1" : "0", std::to_string(m.matching_combinations),
+      t.Row({clean(g.game), GameKindName(g.kind), std::to_string(g.levels), g.observed, m.model,
+             TextTable::Num(m.score), m.vehicle_matched[0] ? "1" : "0",
+             m.vehicle_matched[1] ? "1" : "0", std::to_string(m.matching_combinations),
              NumOrEmpty(m.mean_matched_type[0]), NumOrEmpty(m.mean_matched_type[1])});
   return t.str();
 }
 
-void WriteMatchFiles(const std::string& dir, const std::vector<GameMatch>& results, const std::vector<std::string>& models,
-                     MatchCounting counting) {
+void WriteMatchFiles(const std::string& dir, const std::vector<GameMatch>& results,
+                     const std::vector<std::string>& models, MatchCounting counting) {
   std::filesystem::create_directories(dir);
   const std::vector<MatchTableRow> rows = SummarizeMatches(results, models);
   WriteFileAtomic(dir + "/match.csv", MatchCsv(rows));

@@ -11,14 +11,15 @@ namespace gdch {
 
 std::string MatchCsv(const std::vector<MatchTableRow>& rows);
 /// `counting` and `games_total` are recorded beside the rows.
-std::string MatchJson(const std::vector<MatchTableRow>& rows, MatchCounting counting, size_t games_total);
+std::string MatchJson(const std::vector<MatchTableRow>& rows, MatchCounting counting,
+                      size_t games_total);
 /// Models as rows; for LT and RT the match rate and the mean matched type (two decimals);
 /// the number of games in the header.
 std::string MatchMarkdown(const std::vector<MatchTableRow>& rows);
 std::string MatchGamesCsv(const std::vector<GameMatch>& results);
 
 /// Writes the four files into `dir` (created), each atomically.
-void WriteMatchFiles(const std::string& dir, const std::vector<GameMatch>& results, const std::vector<std::string>& models,
-                     MatchCounting counting);
+void WriteMatchFiles(const std::string& dir, const std::vector<GameMatch>& results,
+                     const std::vector<std::string>& models, MatchCounting counting);
 
 }  // namespace gdch

@@ -18,7 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
 #if GDCH_FUZZ_FORMAT == 0
     std::istringstream meta("recordingId,frameRate\n1,25\n");
-    std::istringstream tracks_meta("recordingId,trackId,width,length,class\n1,0,1.8,4.5,car\n1,1,1.9,4.6,car\n1,2,0,0,pedestrian\n");
+    std::istringstream tracks_meta(
+        "recordingId,trackId,width,length,class\n1,0,1.8,4.5,car\n1,1,1.9,4.6,car\n1,2,0,0,"
+        "pedestrian\n");
     const gdch::Recording rec = gdch::ReadIndRecording(meta, "m", tracks_meta, "tm", in, "t");
 #elif GDCH_FUZZ_FORMAT == 1
     const gdch::Recording rec = gdch::ReadInteractionRecording(in, "vehicle_tracks_000.csv");

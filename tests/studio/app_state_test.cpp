@@ -15,9 +15,12 @@
 namespace gdch::studio {
 namespace {
 
-std::string Temp(const std::string& name) { return (std::filesystem::temp_directory_path() / name).string(); }
+std::string Temp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / name).string();
+}
 
-TEST_CASE("edits are commands: undo restores, redo replays, the dirty mark follows the saved state") {
+TEST_CASE(
+    "edits are commands: undo restores, redo replays, the dirty mark follows the saved state") {
   AppState s(test::Shipped("lt"));
   CHECK_FALSE(s.dirty());
   const double s0 = s.scenario().vehicles[0].s0_m;
@@ -109,11 +112,13 @@ TEST_CASE("save is atomic and marks the document clean, a failed save leaves the
   t.Open(path);
   CHECK(t.scenario().vehicles[0].speed_mps == 6.0);
   CHECK_FALSE(t.dirty());
-  CHECK_THROWS_AS(t.Open(test::SourcePath("tests/data/bad/") + "syntax-trailing-comma.json"), InputError);
+  CHECK_THROWS_AS(t.Open(test::SourcePath("tests/data/bad/") + "syntax-trailing-comma.json"),
+                  InputError);
   std::filesystem::remove(path);
 }
 
-TEST_CASE("solving runs in the background, stepping follows the played branch, edits make it stale") {
+TEST_CASE(
+    "solving runs in the background, stepping follows the played branch, edits make it stale") {
   AppState s(test::Shipped("lt"));
   s.cursor.model = "maxmax";
   s.StartSolve();
@@ -145,7 +150,9 @@ TEST_CASE("solving runs in the background, stepping follows the played branch, e
   CHECK((s.Solved() != nullptr || s.solve_job().error() == "cancelled"));
 }
 
-TEST_CASE("comparing models: every model's choice at the reached nodes, the shown model's equal to the play") {
+TEST_CASE(
+    "comparing models: every model's choice at the reached nodes, the shown model's equal to the "
+    "play") {
   AppState s(test::Shipped("lt"));
   s.cursor.model = "sspe";
   s.cursor.compare_models = true;
@@ -155,10 +162,13 @@ TEST_CASE("comparing models: every model's choice at the reached nodes, the show
   REQUIRE(out);
   REQUIRE(out->compared_models.size() == 10);
   REQUIRE(out->compared.size() == out->play.nodes.size());
-  const size_t m = static_cast<size_t>(std::find(out->compared_models.begin(), out->compared_models.end(), "sspe") - out->compared_models.begin());
+  const size_t m = static_cast<size_t>(
+      std::find(out->compared_models.begin(), out->compared_models.end(), "sspe") -
+      out->compared_models.begin());
   REQUIRE(m < 10);
   for (size_t k = 0; k < out->play.nodes.size(); ++k)
-    for (size_t i = 0; i < 2; ++i) CHECK(out->compared[k][m][i] == PlayedTrajectories(out->play.nodes[k].solutions[i]));
+    for (size_t i = 0; i < 2; ++i)
+      CHECK(out->compared[k][m][i] == PlayedTrajectories(out->play.nodes[k].solutions[i]));
   // the comparison is part of what a solve is for: turning it off makes this one stale
   s.cursor.compare_models = false;
   CHECK(s.Solved() == nullptr);
@@ -167,11 +177,15 @@ TEST_CASE("comparing models: every model's choice at the reached nodes, the show
 TEST_CASE("scripts: parsing errors name the line, actions edit, solve, step and save") {
   CHECK_THROWS_WITH(ParseScript("select 1\nfly 3\n", "s.txt"),
                     doctest::Contains("s.txt: line 2: unknown action \"fly\""));
-  CHECK_THROWS_WITH(ParseScript("move 1\n", "s.txt"), "s.txt: line 1: move takes 2 argument(s), got 1");
-  CHECK_THROWS_WITH(ParseScript("gamma 1 high\n", "s.txt"), "s.txt: line 1: gamma: expected a number, got \"high\"");
+  CHECK_THROWS_WITH(ParseScript("move 1\n", "s.txt"),
+                    "s.txt: line 1: move takes 2 argument(s), got 1");
+  CHECK_THROWS_WITH(ParseScript("gamma 1 high\n", "s.txt"),
+                    "s.txt: line 1: gamma: expected a number, got \"high\"");
   const std::string out = Temp("gdch_studio_script.json");
-  const std::vector<ScriptAction> script =
-      ParseScript("# edit, solve and save\nselect 2\nmove 1 15\ngamma 2 -0.6\nsolve\nstep 1\nsave " + out + "\n", "s.txt");
+  const std::vector<ScriptAction> script = ParseScript(
+      "# edit, solve and save\nselect 2\nmove 1 15\ngamma 2 -0.6\nsolve\nstep 1\nsave " + out +
+          "\n",
+      "s.txt");
   CHECK(script.size() == 6);
   AppState s(test::Shipped("lt"));
   for (const ScriptAction& a : script) CHECK(RunScriptAction(s, a) == "");

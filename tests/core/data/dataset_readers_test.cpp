@@ -21,7 +21,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string Fixture(const std::string& name) { return test::SourcePath("tests/data/datasets/" + name); }
+std::string Fixture(const std::string& name) {
+  return test::SourcePath("tests/data/datasets/" + name);
+}
 
 // the message of the InputError `f` throws ("" when it throws none)
 template <typename F>
@@ -34,7 +36,8 @@ std::string ErrorOf(F f) {
   return "";
 }
 
-Recording ReadIndText(const std::string& rec_meta, const std::string& tracks_meta, const std::string& tracks) {
+Recording ReadIndText(const std::string& rec_meta, const std::string& tracks_meta,
+                      const std::string& tracks) {
   std::istringstream a(rec_meta), b(tracks_meta), c(tracks);
   return ReadIndRecording(a, "rm.csv", b, "tm.csv", c, "t.csv");
 }
@@ -77,24 +80,34 @@ TEST_CASE("inD reader: malformed files name file, line, column and what was expe
         "rm.csv: line 1: missing column 'frameRate' (the header has: recordingId)");
   CHECK(ErrorOf([] { ReadIndText("recordingId,frameRate\n3,0\n", kIndTracksMeta, kIndHeader); }) ==
         "rm.csv: line 2, column 2 (frameRate): expected a frame rate in (0, 1000] Hz, found 0");
-  CHECK(ErrorOf([] { ReadIndText(kIndRecMeta, kIndTracksMeta, std::string(kIndHeader) + "3,1,0,1.0,2.0,abc,1,0\n"); }) ==
-        "t.csv: line 2, column 6 (heading): expected a number, found 'abc'");
-  CHECK(ErrorOf([] { ReadIndText(kIndRecMeta, kIndTracksMeta, std::string(kIndHeader) + "3,1,0,1.0,2.0\n"); }) ==
-        "t.csv: line 2: expected 8 fields as in the header, found 5");
-  CHECK(ErrorOf([] { ReadIndText(kIndRecMeta, kIndTracksMeta, std::string(kIndHeader) + "3,9,0,1,2,0,1,0\n"); }) ==
-        "t.csv: line 2, column 2 (trackId): track 9 is not in tm.csv");
   CHECK(ErrorOf([] {
-          ReadIndText(kIndRecMeta, kIndTracksMeta, std::string(kIndHeader) + "3,1,4,1,2,0,1,0\n3,1,4,1,2,0,1,0\n");
+          ReadIndText(kIndRecMeta, kIndTracksMeta,
+                      std::string(kIndHeader) + "3,1,0,1.0,2.0,abc,1,0\n");
+        }) == "t.csv: line 2, column 6 (heading): expected a number, found 'abc'");
+  CHECK(ErrorOf([] {
+          ReadIndText(kIndRecMeta, kIndTracksMeta, std::string(kIndHeader) + "3,1,0,1.0,2.0\n");
+        }) == "t.csv: line 2: expected 8 fields as in the header, found 5");
+  CHECK(ErrorOf([] {
+          ReadIndText(kIndRecMeta, kIndTracksMeta, std::string(kIndHeader) + "3,9,0,1,2,0,1,0\n");
+        }) == "t.csv: line 2, column 2 (trackId): track 9 is not in tm.csv");
+  CHECK(ErrorOf([] {
+          ReadIndText(kIndRecMeta, kIndTracksMeta,
+                      std::string(kIndHeader) + "3,1,4,1,2,0,1,0\n3,1,4,1,2,0,1,0\n");
         }) == "t.csv: track 1: two samples at the same time 0.160000 s");
   CHECK(ErrorOf([] {
-          ReadIndText(kIndRecMeta, "recordingId,trackId,width,length,class\n3,1,-1.8,4.5,car\n", kIndHeader);
+          ReadIndText(kIndRecMeta, "recordingId,trackId,width,length,class\n3,1,-1.8,4.5,car\n",
+                      kIndHeader);
         }) == "tm.csv: line 2: a vehicle needs a positive width and length, found -1.8 x 4.5 m");
-  CHECK(ErrorOf([] { ReadIndText(kIndRecMeta, kIndTracksMeta, std::string(kIndHeader) + "3,1,0,1,nan,0,1,0\n"); }) ==
-        "t.csv: line 2, column 5 (yCenter): expected a finite number, found 'nan'");
-  CHECK(ErrorOf([] { ReadIndText(kIndRecMeta, kIndTracksMeta, std::string(kIndHeader) + "3,1,0.5,1,2,0,1,0\n"); }) ==
-        "t.csv: line 2, column 3 (frame): expected an integer, found '0.5'");
-  CHECK(ErrorOf([] { ReadIndText(kIndRecMeta, kIndTracksMeta, ""); }) == "t.csv: empty file, expected a header line");
-  CHECK(ErrorOf([] { ReadIndRecording("/nonexistent/01_tracks.csv"); }).find("cannot open file") != std::string::npos);
+  CHECK(ErrorOf([] {
+          ReadIndText(kIndRecMeta, kIndTracksMeta, std::string(kIndHeader) + "3,1,0,1,nan,0,1,0\n");
+        }) == "t.csv: line 2, column 5 (yCenter): expected a finite number, found 'nan'");
+  CHECK(ErrorOf([] {
+          ReadIndText(kIndRecMeta, kIndTracksMeta, std::string(kIndHeader) + "3,1,0.5,1,2,0,1,0\n");
+        }) == "t.csv: line 2, column 3 (frame): expected an integer, found '0.5'");
+  CHECK(ErrorOf([] { ReadIndText(kIndRecMeta, kIndTracksMeta, ""); }) ==
+        "t.csv: empty file, expected a header line");
+  CHECK(ErrorOf([] { ReadIndRecording("/nonexistent/01_tracks.csv"); }).find("cannot open file") !=
+        std::string::npos);
 }
 
 TEST_CASE("INTERACTION reader: milliseconds, radians, agent types") {
@@ -114,8 +127,11 @@ TEST_CASE("INTERACTION reader: milliseconds, radians, agent types") {
   CHECK(car.samples[1].accel_mps2 == doctest::Approx(5.0));
   CHECK(rec.tracks[1].agent_class == "truck");
   std::istringstream bad("track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length\n");
-  CHECK(ErrorOf([&] { ReadInteractionRecording(bad, "v.csv"); }).find("missing column 'width'") != std::string::npos);
-  std::istringstream zero("track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width\n1,1,100,car,0,0,0,0,0,0,1.8\n");
+  CHECK(ErrorOf([&] { ReadInteractionRecording(bad, "v.csv"); }).find("missing column 'width'") !=
+        std::string::npos);
+  std::istringstream zero(
+      "track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width\n1,1,100,car,0,0,0,"
+      "0,0,0,1.8\n");
   CHECK(ErrorOf([&] { ReadInteractionRecording(zero, "v.csv"); }) ==
         "v.csv: line 2, column 10 (length): expected a positive vehicle length [m], found 0");
 }
@@ -142,12 +158,15 @@ TEST_CASE("NGSIM reader: feet, feet per second and milliseconds to SI, heading f
   CHECK(truck.agent_class == "truck");
   CHECK(truck.length_m == doctest::Approx(40.0 * 0.3048));
   std::istringstream bad_class(
-      "Vehicle_ID,Global_Time,Local_X,Local_Y,v_Length,v_Width,v_Class,v_Vel,v_Acc\n1,0,0,0,15,6,7,0,0\n");
+      "Vehicle_ID,Global_Time,Local_X,Local_Y,v_Length,v_Width,v_Class,v_Vel,v_Acc\n1,0,0,0,15,6,7,"
+      "0,0\n");
   CHECK(ErrorOf([&] { ReadNgsimRecording(bad_class, "n.csv"); }) ==
-        "n.csv: line 2, column 7 (v_Class): expected v_Class 1 (motorcycle), 2 (auto) or 3 (truck), found 7");
+        "n.csv: line 2, column 7 (v_Class): expected v_Class 1 (motorcycle), 2 (auto) or 3 "
+        "(truck), found 7");
   // the original whitespace-separated release reads the same
-  std::istringstream spaced("Vehicle_ID Global_Time Local_X Local_Y v_Length v_Width v_Class v_Vel v_Acc\n"
-                            "1   0  10.0 20.0 15 6 2 10 0\n1 100 10.0 21.0 15 6 2 10 0\n");
+  std::istringstream spaced(
+      "Vehicle_ID Global_Time Local_X Local_Y v_Length v_Width v_Class v_Vel v_Acc\n"
+      "1   0  10.0 20.0 15 6 2 10 0\n1 100 10.0 21.0 15 6 2 10 0\n");
   const Recording r2 = ReadNgsimRecording(spaced, "s.txt");
   REQUIRE(r2.tracks.size() == 1);
   CHECK(r2.tracks[0].samples[1].y_m == doctest::Approx(21.0 * 0.3048));
@@ -159,10 +178,12 @@ TEST_CASE("CsvStream: a long line without newline is refused, not held") {
   CsvStream csv(in, "big.csv");
   CHECK(ErrorOf([&] { csv.Next(); }).find("line longer than") != std::string::npos);
   std::istringstream dup("a,a\n");
-  CHECK(ErrorOf([&] { CsvStream c(dup, "d.csv"); }) == "d.csv: line 1, column 2: column 'a' appears twice in the header");
+  CHECK(ErrorOf([&] { CsvStream c(dup, "d.csv"); }) ==
+        "d.csv: line 1, column 2: column 'a' appears twice in the header");
   std::istringstream quoted("a,b\n\"1\",2\n");
   CsvStream q(quoted, "q.csv");
-  CHECK(ErrorOf([&] { q.Next(); }) == "q.csv: line 2, column 1 (a): quoted fields are not supported, found '\"1\"'");
+  CHECK(ErrorOf([&] { q.Next(); }) ==
+        "q.csv: line 2, column 1 (a): quoted fields are not supported, found '\"1\"'");
 }
 
 // a recording with awkward values, on each format's frame grid
@@ -179,7 +200,8 @@ Recording SampleRecording(double rate) {
     for (int f = 10 * id; f < 10 * id + 30; ++f) {
       const double u = f / rate;
       const double heading = 0.3 * id + 0.05 * u;
-      t.samples.push_back({u, 100.0 * id + 7.1 * u, -50.0 + 3.3 * u * u, heading, 7.1 + 0.2 * u, 0.2});
+      t.samples.push_back(
+          {u, 100.0 * id + 7.1 * u, -50.0 + 3.3 * u * u, heading, 7.1 + 0.2 * u, 0.2});
     }
     rec.tracks.push_back(t);
   }
@@ -187,9 +209,11 @@ Recording SampleRecording(double rate) {
 }
 
 TEST_CASE("writers and readers agree: reading back a written recording gives the same tracks") {
-  const std::string dir = (std::filesystem::temp_directory_path() / "gdch_readers_roundtrip").string();
+  const std::string dir =
+      (std::filesystem::temp_directory_path() / "gdch_readers_roundtrip").string();
   std::filesystem::remove_all(dir);
-  for (DatasetFormat format : {DatasetFormat::kInd, DatasetFormat::kInteraction, DatasetFormat::kNgsim}) {
+  for (DatasetFormat format :
+       {DatasetFormat::kInd, DatasetFormat::kInteraction, DatasetFormat::kNgsim}) {
     CAPTURE(DatasetFormatName(format));
     const double rate = format == DatasetFormat::kInd ? 25.0 : 10.0;
     const Recording rec = SampleRecording(rate);
@@ -218,9 +242,11 @@ TEST_CASE("writers and readers agree: reading back a written recording gives the
         const double u = a.samples[i].t_s;
         const bool inner = i > 0 && i + 1 < a.samples.size();
         if (format != DatasetFormat::kNgsim)
-          CHECK(std::fabs(std::remainder(b.samples[i].heading_rad - a.samples[i].heading_rad, 2 * kPi)) < 1e-9);
+          CHECK(std::fabs(std::remainder(b.samples[i].heading_rad - a.samples[i].heading_rad,
+                                         2 * kPi)) < 1e-9);
         else if (inner)
-          CHECK(b.samples[i].heading_rad == doctest::Approx(std::atan2(6.6 * u, 7.1)).epsilon(0.01));
+          CHECK(b.samples[i].heading_rad ==
+                doctest::Approx(std::atan2(6.6 * u, 7.1)).epsilon(0.01));
       }
     }
   }
@@ -231,15 +257,18 @@ TEST_CASE("FindRecordings: files by format, and clear errors") {
   CHECK(FindRecordings(Fixture("ind"), DatasetFormat::kInd).size() == 1);
   CHECK(FindRecordings(Fixture("interaction"), DatasetFormat::kInteraction).size() == 1);
   CHECK(FindRecordings(Fixture("ngsim"), DatasetFormat::kNgsim).size() == 1);
-  CHECK(ErrorOf([] { FindRecordings(Fixture("ind"), DatasetFormat::kInteraction); }).find("no interaction recording here") !=
-        std::string::npos);
-  CHECK(ErrorOf([] { FindRecordings("/nonexistent-gdch", DatasetFormat::kInd); }) == "/nonexistent-gdch: no such file or folder");
+  CHECK(ErrorOf([] {
+          FindRecordings(Fixture("ind"), DatasetFormat::kInteraction);
+        }).find("no interaction recording here") != std::string::npos);
+  CHECK(ErrorOf([] { FindRecordings("/nonexistent-gdch", DatasetFormat::kInd); }) ==
+        "/nonexistent-gdch: no such file or folder");
 }
 
 TEST_CASE("dataset fuzz regressions read and extract, or fail with an InputError") {
   int replayed = 0;
   for (const char* format : {"ind", "interaction", "ngsim"}) {
-    const std::filesystem::path dir = test::SourcePath(std::string("tests/data/fuzz-regressions/") + format);
+    const std::filesystem::path dir =
+        test::SourcePath(std::string("tests/data/fuzz-regressions/") + format);
     if (!std::filesystem::exists(dir)) continue;
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
       CAPTURE(e.path().string());
@@ -248,7 +277,8 @@ TEST_CASE("dataset fuzz regressions read and extract, or fail with an InputError
         Recording rec;
         if (std::string(format) == "ind") {
           std::istringstream meta("recordingId,frameRate\n1,25\n");
-          std::istringstream tracks_meta("recordingId,trackId,width,length,class\n1,0,1.8,4.5,car\n1,1,1.9,4.6,car\n");
+          std::istringstream tracks_meta(
+              "recordingId,trackId,width,length,class\n1,0,1.8,4.5,car\n1,1,1.9,4.6,car\n");
           rec = ReadIndRecording(meta, "m", tracks_meta, "tm", in, "t");
         } else if (std::string(format) == "interaction") {
           rec = ReadInteractionRecording(in, "v.csv");

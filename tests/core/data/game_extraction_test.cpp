@@ -13,12 +13,14 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 // a track along a polyline at constant speed, sampled at 10 Hz from t_begin
-RecordedTrack Drive(int64_t id, const std::vector<Vec2>& polyline, double speed, double t_begin, double duration) {
+RecordedTrack Drive(int64_t id, const std::vector<Vec2>& polyline, double speed, double t_begin,
+                    double duration) {
   RecordedTrack t;
   t.id = id;
   t.agent_class = "car";
   std::vector<double> run = {0.0};
-  for (size_t k = 1; k < polyline.size(); ++k) run.push_back(run.back() + (polyline[k] - polyline[k - 1]).norm());
+  for (size_t k = 1; k < polyline.size(); ++k)
+    run.push_back(run.back() + (polyline[k] - polyline[k - 1]).norm());
   for (int f = 0; f <= static_cast<int>(std::lround(duration * 10)); ++f) {
     const double s = std::min(run.back(), speed * f * 0.1);
     size_t k = 1;
@@ -62,7 +64,8 @@ TEST_CASE("track shapes: left, right and straight from the driven geometry") {
   CHECK(ClassifyTrack(Drive(1, LeftTurnPath(), 6, 0, 20)).turn == TurnKind::kLeft);
   const TrackShape left = ClassifyTrack(Drive(1, LeftTurnPath(), 6, 0, 20));
   CHECK(left.heading_change_rad == doctest::Approx(kPi / 2).epsilon(0.02));
-  CHECK(ClassifyTrack(Drive(2, Line({-1.75, 40}, {-1.75, -50}), 8, 0, 12)).turn == TurnKind::kStraight);
+  CHECK(ClassifyTrack(Drive(2, Line({-1.75, 40}, {-1.75, -50}), 8, 0, 12)).turn ==
+        TurnKind::kStraight);
   // a right turn: the left-turn path mirrored in x
   std::vector<Vec2> right = LeftTurnPath();
   for (Vec2& p : right) p.x() = -p.x();
@@ -71,8 +74,11 @@ TEST_CASE("track shapes: left, right and straight from the driven geometry") {
   CHECK(ClassifyTrack(Drive(4, Line({0, 0}, {0, 10}), 5, 0, 2)).turn == TurnKind::kOther);
 }
 
-TEST_CASE("a clear left turn with an oncoming car is one LT game, starting when both are within approach_m") {
-  const Recording rec = WithTracks({Drive(11, LeftTurnPath(), 6, 0, 14), Drive(12, Line({-1.75, 40}, {-1.75, -60}), 8, 0, 12)});
+TEST_CASE(
+    "a clear left turn with an oncoming car is one LT game, starting when both are within "
+    "approach_m") {
+  const Recording rec = WithTracks(
+      {Drive(11, LeftTurnPath(), 6, 0, 14), Drive(12, Line({-1.75, 40}, {-1.75, -60}), 8, 0, 12)});
   ExtractionOptions options;
   const ExtractionReport report = ExtractGames(rec, options);
   REQUIRE(report.games.size() == 1);
@@ -98,7 +104,8 @@ TEST_CASE("a clear left turn with an oncoming car is one LT game, starting when 
   // wait trajectories stop stop_clearance before the conflict point
   const PathDef* other_path = s.road.FindPath(s.vehicles[1].path);
   REQUIRE(other_path->stop_s_m);
-  CHECK(*other_path->stop_s_m == doctest::Approx(40.0 - y_c - options.stop_clearance_m).epsilon(0.01));
+  CHECK(*other_path->stop_s_m ==
+        doctest::Approx(40.0 - y_c - options.stop_clearance_m).epsilon(0.01));
   // both drove on at constant speed: proceed at every level
   REQUIRE(s.observed);
   REQUIRE(s.observed->maneuvers.size() == 2);
@@ -114,7 +121,8 @@ TEST_CASE("a right turn in front of crossing traffic is one RT game") {
   std::vector<Vec2> right = LeftTurnPath();
   for (Vec2& p : right) p.x() = -p.x();  // north, then a right arc, then east along y = 2
   // the crossing vehicle drives east along y = 2 from x = -40
-  const Recording rec = WithTracks({Drive(21, right, 5, 0, 16), Drive(22, Line({-40, 2}, {60, 2}), 9, 0, 11)});
+  const Recording rec =
+      WithTracks({Drive(21, right, 5, 0, 16), Drive(22, Line({-40, 2}, {60, 2}), 9, 0, 11)});
   const ExtractionReport report = ExtractGames(rec, ExtractionOptions{});
   REQUIRE(report.games.size() == 1);
   CHECK(report.games[0].kind == GameKind::kRightTurn);
@@ -126,15 +134,18 @@ TEST_CASE("pairs that are not games") {
                                          Drive(2, Line({-1.75, 40}, {-1.75, -60}), 8, 0, 12)});
   CHECK(ExtractGames(straight, ExtractionOptions{}).games.empty());
   // a left-turner with a car behind it, same direction: not oncoming
-  const Recording following = WithTracks({Drive(3, LeftTurnPath(), 6, 0, 14), Drive(4, Line({1.75, -60}, {1.75, 60}), 8, 0, 14)});
+  const Recording following = WithTracks(
+      {Drive(3, LeftTurnPath(), 6, 0, 14), Drive(4, Line({1.75, -60}, {1.75, 60}), 8, 0, 14)});
   CHECK(ExtractGames(following, ExtractionOptions{}).games.empty());
   // the oncoming car comes a minute later: never present together
-  const Recording later = WithTracks({Drive(5, LeftTurnPath(), 6, 0, 14), Drive(6, Line({-1.75, 40}, {-1.75, -60}), 8, 60, 12)});
+  const Recording later = WithTracks(
+      {Drive(5, LeftTurnPath(), 6, 0, 14), Drive(6, Line({-1.75, 40}, {-1.75, -60}), 8, 60, 12)});
   CHECK(ExtractGames(later, ExtractionOptions{}).games.empty());
   // the oncoming car is through the conflict before the turner comes within approach_m
   ExtractionOptions tight;
   tight.approach_m = 15;
-  const Recording passed = WithTracks({Drive(7, LeftTurnPath(), 6, 0, 14), Drive(8, Line({-1.75, 10}, {-1.75, -60}), 8, 0, 8)});
+  const Recording passed = WithTracks(
+      {Drive(7, LeftTurnPath(), 6, 0, 14), Drive(8, Line({-1.75, 10}, {-1.75, -60}), 8, 0, 8)});
   const ExtractionReport report = ExtractGames(passed, tight);
   CHECK(report.games.empty());
   REQUIRE(report.skipped.size() == 1);

@@ -23,7 +23,9 @@ Recovered WriteReadExtract(const SynthOptions& options, DatasetFormat format) {
   const double rate = format == DatasetFormat::kInd ? 25.0 : 10.0;
   SynthResult synth = SynthesizeTraffic(options, rate);
   synth.recording.id = "gt";
-  const std::string dir = (std::filesystem::temp_directory_path() / ("gdch_gt_" + std::string(DatasetFormatName(format)))).string();
+  const std::string dir = (std::filesystem::temp_directory_path() /
+                           ("gdch_gt_" + std::string(DatasetFormatName(format))))
+                              .string();
   std::filesystem::remove_all(dir);
   WriteRecording(synth.recording, format, dir);
   const std::vector<RecordingSource> sources = FindRecordings(dir, format);
@@ -84,7 +86,8 @@ TEST_CASE("200 games of AC drivers: ac matches at >= 0.95, nac and maxmax measur
   const MatchRun run = MatchGames(Scenarios(r.games), mo, 0, {}, nullptr);
   REQUIRE(run.errors.empty());
   REQUIRE(run.results.size() == 200);
-  const double ac = Rate(run.results, "ac"), nac = Rate(run.results, "nac"), maxmax = Rate(run.results, "maxmax");
+  const double ac = Rate(run.results, "ac"), nac = Rate(run.results, "nac"),
+               maxmax = Rate(run.results, "maxmax");
   MESSAGE("AC drivers: ac " << ac << ", nac " << nac << ", maxmax " << maxmax);
   CHECK(ac >= 0.95);
   CHECK(nac < ac - 0.3);

@@ -17,7 +17,8 @@ TEST_CASE("fuzz regressions load or fail cleanly") {
   int replayed = 0;
   while (dirent* e = readdir(d)) {
     const std::string name = e->d_name;
-    if (name == "." || name == ".." || name == "README.md" || e->d_type == DT_DIR) continue;  // folders: dataset readers
+    if (name == "." || name == ".." || name == "README.md" || e->d_type == DT_DIR)
+      continue;  // folders: dataset readers
     CAPTURE(name);
     const std::string text = gdch::ReadFile(dir + "/" + name);
     try {

@@ -68,7 +68,7 @@ TEST_CASE("two vehicles that cannot meet") {
     const SimulationResult r = Simulate(session, HomogeneousAssignment(s, model), {0.5, -0.5}, {});
     CHECK(r.crash_probability == 0.0);
     CHECK(r.success_probability == doctest::Approx(1.0));  // no predicate: success is no crash
-    CHECK(r.min_gap_m >= 100.0 - 1.8 - 1e-3);  // gaps are stored as float
+    CHECK(r.min_gap_m >= 100.0 - 1.8 - 1e-3);              // gaps are stored as float
     double total = 0;
     for (const RolloutOutcome& o : r.outcomes) total += o.weight;
     CHECK(total == doctest::Approx(1.0));
@@ -95,7 +95,8 @@ TEST_CASE("enumerated weights are the products of uniform choices, sampling is s
   const SimulationResult a = Simulate(session, assignment, {-1.0, -1.0}, ro);
   const SimulationResult b = Simulate(session, assignment, {-1.0, -1.0}, ro);
   REQUIRE(a.outcomes.size() == 4000);
-  for (size_t k = 0; k < a.outcomes.size(); ++k) CHECK(a.outcomes[k].actions == b.outcomes[k].actions);
+  for (size_t k = 0; k < a.outcomes.size(); ++k)
+    CHECK(a.outcomes[k].actions == b.outcomes[k].actions);
   CHECK(a.crash_probability == doctest::Approx(e.crash_probability).epsilon(0.05).scale(1.0));
   // enumeration past the budget falls back to sampling and says so
   RolloutOptions small;
@@ -110,14 +111,16 @@ TEST_CASE("enumerated weights are the products of uniform choices, sampling is s
 namespace {
 
 // a motion where each vehicle holds one pose from t = 0.1 to 6 s, except as overridden
-PlayedMotion Hold(const Scenario& s, const World& w, const std::vector<std::pair<double, double>>& s_and_speed) {
+PlayedMotion Hold(const Scenario& s, const World& w,
+                  const std::vector<std::pair<double, double>>& s_and_speed) {
   PlayedMotion m;
   for (size_t i = 0; i < s.vehicles.size(); ++i) {
     const Path& p = w.path(w.PathIndex(s.vehicles[i].path));
     std::vector<TrajectorySample> x;
     for (int k = 1; k <= 60; ++k) {
       const PathPose pose = p.PoseAt(s_and_speed[i].first);
-      x.push_back({0.1 * k, s_and_speed[i].first, s_and_speed[i].second, 0, pose.position.x(), pose.position.y(), pose.heading_rad});
+      x.push_back({0.1 * k, s_and_speed[i].first, s_and_speed[i].second, 0, pose.position.x(),
+                   pose.position.y(), pose.heading_rad});
     }
     m.samples.push_back(x);
   }
@@ -132,8 +135,10 @@ TEST_CASE("intersection clearance on hand-made end states") {
   // the box spans 13.25 m either side of the centre; nb_left reaches it at s = 50
   const double clear = 50 + 50, inside = 50 + 10;
   CHECK(EvaluateSuccess(s, w, Hold(s, w, {{clear, 5}, {90, 10}, {90, 10}}), false));
-  CHECK_FALSE(EvaluateSuccess(s, w, Hold(s, w, {{clear, 5}, {90, 10}, {90, 10}}), true));  // a crash
-  CHECK_FALSE(EvaluateSuccess(s, w, Hold(s, w, {{inside, 2}, {90, 10}, {90, 10}}), false));  // still inside
+  CHECK_FALSE(
+      EvaluateSuccess(s, w, Hold(s, w, {{clear, 5}, {90, 10}, {90, 10}}), true));  // a crash
+  CHECK_FALSE(
+      EvaluateSuccess(s, w, Hold(s, w, {{inside, 2}, {90, 10}, {90, 10}}), false));  // still inside
   // an oncoming vehicle at rest inside the box
   CHECK_FALSE(EvaluateSuccess(s, w, Hold(s, w, {{clear, 5}, {56, 0}, {20, 0}}), false));
   // at rest before its stop line is fine
@@ -143,8 +148,8 @@ TEST_CASE("intersection clearance on hand-made end states") {
 TEST_CASE("merge before intersection on hand-made end states") {
   const Scenario s = test::Shipped("mbi");
   const World w(s.road);
-  // merge: the lane change ends 20 m before the stop line (s = 60 on "merge"); turn_left starts at y = -80
-  // merged and ahead: merging at y = -10 (s ~ 70), on-lane at y = -20 (s = 60)
+  // merge: the lane change ends 20 m before the stop line (s = 60 on "merge"); turn_left starts at
+  // y = -80 merged and ahead: merging at y = -10 (s ~ 70), on-lane at y = -20 (s = 60)
   const double merge_s_at_minus_10 = w.path(w.PathIndex("merge")).Project({1.75, -10});
   CHECK(EvaluateSuccess(s, w, Hold(s, w, {{merge_s_at_minus_10, 6}, {60, 6}}), false));
   // merged but behind
@@ -163,7 +168,9 @@ TEST_CASE("parking pullout on hand-made motions") {
     m.samples.resize(2);
     for (int k = 1; k <= 60; ++k) {
       const double t = 0.1 * k;
-      const double sp = t < start_move_s ? parked_from : std::min(parked_to, parked_from + 4.0 * (t - start_move_s));
+      const double sp = t < start_move_s
+                            ? parked_from
+                            : std::min(parked_to, parked_from + 4.0 * (t - start_move_s));
       const PathPose a = pull.PoseAt(sp);
       m.samples[0].push_back({t, sp, 0, 0, a.position.x(), a.position.y(), a.heading_rad});
       const double sa = s.vehicles[1].s0_m + approach_v * t;
@@ -173,8 +180,9 @@ TEST_CASE("parking pullout on hand-made motions") {
     return m;
   };
   // the approaching vehicle (30 m behind at 10 m/s) has passed after about 3.5 s
-  CHECK(EvaluateSuccess(s, w, motion(2, 40, 4.0, 10), false));       // waits, then pulls out
-  CHECK_FALSE(EvaluateSuccess(s, w, motion(2, 40, 0.0, 10), false));  // pulls out at once, ahead of it
-  CHECK(EvaluateSuccess(s, w, motion(2, 2, 0.0, 10), false));         // never moves
-  CHECK_FALSE(EvaluateSuccess(s, w, motion(2, 2, 0.0, 10), true));    // a crash
+  CHECK(EvaluateSuccess(s, w, motion(2, 40, 4.0, 10), false));  // waits, then pulls out
+  CHECK_FALSE(
+      EvaluateSuccess(s, w, motion(2, 40, 0.0, 10), false));   // pulls out at once, ahead of it
+  CHECK(EvaluateSuccess(s, w, motion(2, 2, 0.0, 10), false));  // never moves
+  CHECK_FALSE(EvaluateSuccess(s, w, motion(2, 2, 0.0, 10), true));  // a crash
 }

@@ -55,8 +55,11 @@ TEST_CASE("summary equals a recomputation from runs.csv") {
   const std::vector<SweepRow> parsed = ParseRunsCsv(RunsCsv(rows), "runs.csv");
   REQUIRE(parsed.size() == rows.size());
   // independently: mean over rows, SD over the per-type-combination means, mean crash
-  std::map<std::pair<std::string, std::string>, std::map<std::vector<double>, std::pair<double, int>>> by;
-  std::map<std::pair<std::string, std::string>, std::pair<double, double>> totals;  // success, crash sums
+  std::map<std::pair<std::string, std::string>,
+           std::map<std::vector<double>, std::pair<double, int>>>
+      by;
+  std::map<std::pair<std::string, std::string>, std::pair<double, double>>
+      totals;  // success, crash sums
   for (const SweepRow& r : parsed) {
     auto& cell = by[{r.scenario, r.population}][r.types];
     cell.first += r.success;
@@ -110,19 +113,27 @@ TEST_CASE("a cancelled sweep keeps its finished rows") {
   const auto units = PlanSweep(PpAndMbi(), o);
   std::atomic<bool> cancel{false};
   int64_t seen = 0;
-  const auto rows = RunSweep(units, o, [&](int64_t done, int64_t) {
-    seen = done;
-    if (done == 10) cancel = true;
-  }, &cancel);
+  const auto rows = RunSweep(
+      units, o,
+      [&](int64_t done, int64_t) {
+        seen = done;
+        if (done == 10) cancel = true;
+      },
+      &cancel);
   CHECK(rows.size() == 10);
   CHECK(seen == 10);
 }
 
 TEST_CASE("runs.csv errors name the file, line and column") {
-  CHECK_THROWS_WITH(ParseRunsCsv("nonsense\n", "a/runs.csv"), doctest::Contains("a/runs.csv: line 1: expected the header \"scenario,state,"));
-  const std::string header = "scenario,state,state_values,population,types,mode,outcomes,success,crash,expected_min_gap_m,min_gap_m,maneuvers\n";
+  CHECK_THROWS_WITH(ParseRunsCsv("nonsense\n", "a/runs.csv"),
+                    doctest::Contains("a/runs.csv: line 1: expected the header \"scenario,state,"));
+  const std::string header =
+      "scenario,state,state_values,population,types,mode,outcomes,success,crash,expected_min_gap_m,"
+      "min_gap_m,maneuvers\n";
   CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x,l1,0;0,enumerated,3,high,0,1,1,m\n", "r.csv"),
                     "r.csv: line 2, column 8: expected a number, got \"high\"");
-  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x\n", "r.csv"), "r.csv: line 2: expected 12 fields, got 3");
-  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,\"x,l1\n", "r.csv"), "r.csv: line 2: unterminated quoted field");
+  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x\n", "r.csv"),
+                    "r.csv: line 2: expected 12 fields, got 3");
+  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,\"x,l1\n", "r.csv"),
+                    "r.csv: line 2: unterminated quoted field");
 }

@@ -15,7 +15,8 @@ using namespace gdch;
 namespace {
 
 // vehicles on parallel straight roads `spacing_m` apart, all at 12 m/s
-Scenario ParallelRoads(int vehicles, int wait, int proceed, double dt_p, double dt_h, double spacing_m = 100.0) {
+Scenario ParallelRoads(int vehicles, int wait, int proceed, double dt_p, double dt_h,
+                       double spacing_m = 100.0) {
   Scenario s;
   s.name = "parallel";
   for (int i = 0; i < vehicles; ++i) {
@@ -37,8 +38,8 @@ Scenario ParallelRoads(int vehicles, int wait, int proceed, double dt_p, double 
 }
 
 // the minimum footprint gap over two sample sequences, every sample evaluated (no pruning)
-double BruteGap(const std::vector<TrajectorySample>& a, const VehicleDef& va, const std::vector<TrajectorySample>& b,
-                const VehicleDef& vb, double* centre) {
+double BruteGap(const std::vector<TrajectorySample>& a, const VehicleDef& va,
+                const std::vector<TrajectorySample>& b, const VehicleDef& vb, double* centre) {
   double best = 1e300;
   *centre = 1e300;
   for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
@@ -83,7 +84,8 @@ TEST_CASE("node numbering: members, NodeOf and Child agree with the lattices") {
       tree.NodeMembers(k, node, members.data());
       CHECK(tree.NodeOf(k, members.data()) == node);
       if (tree.action_count(k, node) == 0) continue;
-      const int64_t a = std::uniform_int_distribution<int64_t>(0, tree.action_count(k, node) - 1)(rng);
+      const int64_t a =
+          std::uniform_int_distribution<int64_t>(0, tree.action_count(k, node) - 1)(rng);
       tree.ActionMembers(k, node, a, traj.data());
       for (int i = 0; i < n; ++i) {
         CHECK(tree.lattice(i).node_of(traj[i]) == members[i]);
@@ -107,9 +109,11 @@ TEST_CASE("raw utilities equal an independent recomputation from the trajectorie
       auto rng = test::Rng(5);
       for (int k = 0; k < tree.levels(); ++k) {
         for (int trial = 0; trial < 150; ++trial) {
-          const int64_t node = std::uniform_int_distribution<int64_t>(0, tree.node_count(k) - 1)(rng);
+          const int64_t node =
+              std::uniform_int_distribution<int64_t>(0, tree.node_count(k) - 1)(rng);
           if (tree.action_count(k, node) == 0) continue;
-          const int64_t a = std::uniform_int_distribution<int64_t>(0, tree.action_count(k, node) - 1)(rng);
+          const int64_t a =
+              std::uniform_int_distribution<int64_t>(0, tree.action_count(k, node) - 1)(rng);
           const int64_t edge = tree.edge_begin(k, node) + a;
           tree.ActionMembers(k, node, a, traj.data());
           const bool last = k + 1 == tree.levels();
@@ -122,16 +126,22 @@ TEST_CASE("raw utilities equal an independent recomputation from the trajectorie
               double centre = 0;
               const double gap = BruteGap(ti.step, s.vehicles[i], tj.step, s.vehicles[j], &centre);
               CHECK(tree.PairGap(k, i, j, traj[i], traj[j]) == doctest::Approx(gap).epsilon(1e-5));
-              expected = std::min(expected, curve(preset == SafetyPreset::kLogistic ? gap : centre));
+              expected =
+                  std::min(expected, curve(preset == SafetyPreset::kLogistic ? gap : centre));
               if (last) {
-                const double cgap = BruteGap(tree.lattice(i).continuation(traj[i]), s.vehicles[i],
-                                             tree.lattice(j).continuation(traj[j]), s.vehicles[j], &centre);
-                CHECK(tree.PairContinuationGap(i, j, traj[i], traj[j]) == doctest::Approx(cgap).epsilon(1e-5));
-                expected_cont = std::min(expected_cont, curve(preset == SafetyPreset::kLogistic ? cgap : centre));
+                const double cgap =
+                    BruteGap(tree.lattice(i).continuation(traj[i]), s.vehicles[i],
+                             tree.lattice(j).continuation(traj[j]), s.vehicles[j], &centre);
+                CHECK(tree.PairContinuationGap(i, j, traj[i], traj[j]) ==
+                      doctest::Approx(cgap).epsilon(1e-5));
+                expected_cont = std::min(expected_cont,
+                                         curve(preset == SafetyPreset::kLogistic ? cgap : centre));
               }
             }
             CHECK(tree.safety(k, edge, i) == doctest::Approx(expected).epsilon(1e-5));
-            if (last) CHECK(tree.continuation_safety(edge, i) == doctest::Approx(expected_cont).epsilon(1e-5));
+            if (last)
+              CHECK(tree.continuation_safety(edge, i) ==
+                    doctest::Approx(expected_cont).epsilon(1e-5));
           }
         }
       }
@@ -150,7 +160,9 @@ TEST_CASE("progress is the step length over the step's share of the normalisatio
   }
   // vehicle 2 drives straight through: L = 60 m
   const auto& lat2 = tree.lattice(1);
-  CHECK(tree.progress(1, 0) == doctest::Approx(std::min(1.0, lat2.trajectories()[0].step_length_m() / 20.0)).epsilon(1e-5));
+  CHECK(
+      tree.progress(1, 0) ==
+      doctest::Approx(std::min(1.0, lat2.trajectories()[0].step_length_m() / 20.0)).epsilon(1e-5));
 }
 
 TEST_CASE("a collision course produces crashes, far-apart vehicles are safe") {
@@ -160,9 +172,11 @@ TEST_CASE("a collision course produces crashes, far-apart vehicles are safe") {
   s.vehicles[1].s0_m = 30.0;  // 30 m from the crossing at 12 m/s, like vehicle 1
   const GameTree crash(s);
   float min_gap = 1e9f, min_safety = 1.0f;
-  for (int64_t e = 0; e < crash.edge_count(1); ++e) min_safety = std::min(min_safety, crash.safety(1, e, 0));
+  for (int64_t e = 0; e < crash.edge_count(1); ++e)
+    min_safety = std::min(min_safety, crash.safety(1, e, 0));
   for (int64_t node = 0; node < crash.node_count(1); ++node)
-    for (int64_t a = 0; a < crash.action_count(1, node); ++a) min_gap = std::min(min_gap, crash.EdgeMinGap(1, node, a));
+    for (int64_t a = 0; a < crash.action_count(1, node); ++a)
+      min_gap = std::min(min_gap, crash.EdgeMinGap(1, node, a));
   CHECK(min_gap <= s.game.crash_gap_m);
   CHECK(min_safety == -1.0f);
 
@@ -189,8 +203,10 @@ TEST_CASE("raw utilities do not depend on the order of vehicles in the file") {
         // (t0, t1) in a is (t1, t0) in b
         const int64_t t0 = act / n1, t1 = act % n1;
         const int64_t act_b = t1 * n0 + t0;
-        CHECK(a.safety(k, a.edge_begin(k, node) + act, 0) == b.safety(k, b.edge_begin(k, node_b) + act_b, 1));
-        CHECK(a.safety(k, a.edge_begin(k, node) + act, 1) == b.safety(k, b.edge_begin(k, node_b) + act_b, 0));
+        CHECK(a.safety(k, a.edge_begin(k, node) + act, 0) ==
+              b.safety(k, b.edge_begin(k, node_b) + act_b, 1));
+        CHECK(a.safety(k, a.edge_begin(k, node) + act, 1) ==
+              b.safety(k, b.edge_begin(k, node_b) + act_b, 0));
       }
     }
   }
@@ -213,7 +229,8 @@ TEST_CASE("a tree over the memory budget is refused before expansion, with the n
   const GameTree tree(test::Shipped("ic"));
   CHECK(bound.bytes >= tree.estimate().bytes);
   CHECK(bound.edges_per_level[2] == 125.0 * 125.0 * 125.0);
-  CHECK(tree.estimate().total_edges == static_cast<double>(tree.edge_count(0) + tree.edge_count(1) + tree.edge_count(2)));
+  CHECK(tree.estimate().total_edges ==
+        static_cast<double>(tree.edge_count(0) + tree.edge_count(1) + tree.edge_count(2)));
 }
 
 TEST_CASE("tree summary counts trajectories per vehicle, level and maneuver") {
