@@ -15,8 +15,8 @@ AppState::AppState(Scenario scenario)
       world_(std::make_unique<World>(scenario_.road)),
       solve_job_(std::make_unique<SolveJob>()) {}
 
-void AppState::Replace(const Scenario& s) {
-  auto world = std::make_unique<World>(s.road);
+void AppState::Replace(const Scenario& s, std::unique_ptr<World> world) {
+  if (!world) world = std::make_unique<World>(s.road);
   scenario_ = s;
   world_ = std::move(world);
   if (selected >= static_cast<int>(scenario_.vehicles.size())) selected = -1;
@@ -54,17 +54,15 @@ void AppState::Reset(Scenario scenario) {
 
 std::string AppState::Apply(const std::string& label, const std::string& merge_key,
                             const Scenario& edited) {
+  std::unique_ptr<World> world;
   try {
     CheckScenario(edited);
-    const World check(edited.road);
-    (void)check;
-  } catch (const InputError& e) {
-    return e.what();
+    world = std::make_unique<World>(edited.road);
   } catch (const std::exception& e) {
     return e.what();
   }
   EditCommand c{label, merge_key, scenario_, edited};
-  Replace(edited);
+  Replace(edited, std::move(world));
   history_.Push(std::move(c));
   return "";
 }

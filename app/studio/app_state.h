@@ -86,7 +86,8 @@ class AppState {
   std::vector<double> CursorTypes() const;
 
  private:
-  void Replace(const Scenario& s);
+  /// Makes `s` the document; `world` is its World when the caller already built it.
+  void Replace(const Scenario& s, std::unique_ptr<World> world = nullptr);
   Scenario scenario_;
   std::unique_ptr<World> world_;
   std::string file_path_;

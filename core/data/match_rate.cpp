@@ -74,7 +74,7 @@ bool ParseMatchCounting(const std::string& name, MatchCounting* counting) {
   return true;
 }
 
-GameMatch MatchGame(const Scenario& game, const MatchOptions& options) {
+GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_threads) {
   const std::optional<GameKind> kind = GameKindOf(game);
   if (!kind)
     throw InputError(
@@ -84,7 +84,7 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options) {
     throw InputError("/observed",
                      "the game has no observed block (extract games with gdch extract)");
   CheckScenario(game);
-  const GameTree tree(game);
+  const GameTree tree(game, tree_threads);
   SolveSession session(tree);
   const ObservedJointPlay joint = ObserveInTree(tree, *game.observed, options.nearest);
   if (joint.levels() == 0)
@@ -169,7 +169,7 @@ MatchRun MatchGames(const std::vector<Scenario>& games, const MatchOptions& opti
       const size_t k = next.fetch_add(1);
       if (k >= games.size()) return;
       try {
-        slots[k] = MatchGame(games[k], options);
+        slots[k] = MatchGame(games[k], options, threads > 1 ? 1 : 0);
       } catch (const std::exception& e) {
         errors[k] = games[k].name + ": " + e.what();
       }

@@ -58,11 +58,13 @@ struct GameMatch {
   std::vector<ModelMatch> models;
 };
 
-/// Matches one game (a scenario with an `observed` block). Throws InputError for a scenario
-/// that is not a two-vehicle turn game or has no observations.
-GameMatch MatchGame(const Scenario& game, const MatchOptions& options);
+/// Matches one game (a scenario with an `observed` block); its tree is built on
+/// `tree_threads` threads (0: one per core). Throws InputError for a scenario that is not a
+/// two-vehicle turn game or has no observations.
+GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_threads = 0);
 
-/// Matches games on `threads` workers (0: one per core), in input order. `progress` is
+/// Matches games on `threads` workers (0: one per core), in input order; with more than one
+/// worker each tree is built on one thread. `progress` is
 /// called after each game with the number done; `cancel` stops after the games under way
 /// (`done` tells which finished). Errors of a game are reported in `errors` and the game
 /// left out.

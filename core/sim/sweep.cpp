@@ -120,7 +120,7 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& all_units, const Sw
       const SweepUnit& u = *units[k];
       try {
         // one tree and one session per initial state, shared by every model and type combination
-        const GameTree tree(u.instance);
+        const GameTree tree(u.instance, options.threads > 1 ? 1 : 0);
         SolveSession session(tree);
         const auto populations = Populations(u.instance, options);
         const auto combos = Combos(u.instance, options);

@@ -30,12 +30,13 @@ int PairIndex(int i, int j, int n) {
 
 // [SECTION] construction and budget
 
-GameTree::GameTree(const Scenario& scenario)
+GameTree::GameTree(const Scenario& scenario, int threads)
     : scenario_(scenario),
       world_(scenario.road),
       game_(scenario.game),
       safety_(scenario.game.safety, scenario.game.crash_gap_m) {
   const auto t0 = std::chrono::steady_clock::now();
+  threads_ = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   levels_ = static_cast<int>(std::lround(game_.dt_h_s / game_.dt_p_s));
   const int n = static_cast<int>(scenario_.vehicles.size());
   const double budget_bytes = game_.memory_budget_mib * 1024.0 * 1024.0;
@@ -236,7 +237,7 @@ void GameTree::BuildPairTables() {
             }
           }
         };
-        const int threads = std::max(1, std::min<int>(std::thread::hardware_concurrency(), table.rows / 8));
+        const int threads = std::max(1, std::min<int>(threads_, table.rows / 8));
         std::vector<std::thread> pool;
         for (int t = 1; t < threads; ++t) pool.emplace_back(fill_rows, table.rows * t / threads, table.rows * (t + 1) / threads);
         fill_rows(0, table.rows / threads);

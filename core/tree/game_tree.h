@@ -47,8 +47,10 @@ class GameTree {
  public:
   /// Builds the tree for a checked scenario (CheckScenario). Throws ResourceError when the
   /// estimate (EstimateTreeSize) exceeds game.memory_budget_mib, and InputError at
-  /// /vehicles/K when a vehicle has no feasible trajectory at the root.
-  explicit GameTree(const Scenario& scenario);
+  /// /vehicles/K when a vehicle has no feasible trajectory at the root. The pair tables are
+  /// filled on `threads` threads (0: one per core); callers that already run trees in
+  /// parallel (sweeps, match rates) pass 1 so the cores are not oversubscribed.
+  explicit GameTree(const Scenario& scenario, int threads = 0);
   /// A tree with the given utilities and no geometry (gaps are reported as 0 where u_s is -1
   /// and 10 m elsewhere).
   explicit GameTree(const SyntheticGame& game);
@@ -119,6 +121,7 @@ class GameTree {
   GameSettings game_;
   SafetyCurve safety_;
   int levels_ = 0;
+  int threads_ = 0;
   std::vector<VehicleLattice> lattices_;
   std::vector<int64_t> node_count_, edge_count_;
   std::vector<std::vector<int64_t>> edge_begin_;  // per level, node_count + 1 entries
