@@ -7,6 +7,7 @@
 
 #include "app/studio/app_state.h"
 #include "app/studio/studio_script.h"
+#include "app/studio/sweep_job.h"
 #include "core/base/input_error.h"
 #include "core/io/atomic_file.h"
 #include "core/io/scenario_json.h"
@@ -172,6 +173,27 @@ TEST_CASE(
   // the comparison is part of what a solve is for: turning it off makes this one stale
   s.cursor.compare_models = false;
   CHECK(s.Solved() == nullptr);
+}
+
+TEST_CASE("the sweep panel's job: one row per initial state for one model and type combination") {
+  const Scenario pp = test::Shipped("pp");
+  SweepOptions o;
+  o.models = {"maxmax"};
+  o.all_types = false;
+  o.types = std::vector<double>(pp.vehicles.size(), 0.0);
+  o.threads = 1;
+  const std::vector<SweepUnit> units = PlanSweep({{"pp", pp}}, o);
+  SweepJob job;
+  job.Start(pp, o);
+  job.Wait();
+  CHECK(job.error() == "");
+  CHECK(job.total() == static_cast<int64_t>(units.size()));
+  CHECK(job.done() == job.total());
+  CHECK(job.rows().size() == units.size());
+  const std::vector<SummaryRow> summary = job.summary();
+  REQUIRE(summary.size() == 1);
+  CHECK(summary[0].population == "maxmax");
+  CHECK(summary[0].count == static_cast<int64_t>(units.size()));
 }
 
 TEST_CASE("scripts: parsing errors name the line, actions edit, solve, step and save") {
