@@ -89,10 +89,7 @@ std::string AppState::SetModel(int vehicle, const std::string& model) {
 std::string AppState::SetGamma(int vehicle, double gamma) {
   if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size()))
     return "no vehicle " + std::to_string(vehicle);
-  const std::vector<double>& grid = scenario_.game.type_grid;
-  double snapped = grid.front();
-  for (double g : grid)
-    if (std::fabs(g - gamma) < std::fabs(snapped - gamma)) snapped = g;
+  const double snapped = NearestType(scenario_.game.type_grid, gamma);
   Scenario s = scenario_;
   s.vehicles[static_cast<size_t>(vehicle)].gamma = snapped;
   char label[96];

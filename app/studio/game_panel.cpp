@@ -32,10 +32,7 @@ void DrawGamePanel(Studio& studio) {
     float t = static_cast<float>(types[k]);
     const std::string label = "type of " + s.vehicles[k].name;
     if (ImGui::SliderFloat(label.c_str(), &t, -1.0f, 1.0f, "%.2f")) {
-      double snapped = s.game.type_grid.front();
-      for (double g : s.game.type_grid)
-        if (std::fabs(g - t) < std::fabs(snapped - t)) snapped = g;
-      types[k] = snapped;
+      types[k] = NearestType(s.game.type_grid, t);
       changed = true;
     }
   }

@@ -79,7 +79,11 @@ std::optional<GameKind> GameKindOf(const Scenario& scenario) {
 std::optional<Conflict> FindConflict(GameKind kind, const std::vector<Vec2>& turner_points,
                                      const std::vector<Vec2>& other_points,
                                      const ExtractionOptions& options) {
-  const Path turner(turner_points), other(other_points);
+  return FindConflict(kind, Path(turner_points), Path(other_points), options);
+}
+
+std::optional<Conflict> FindConflict(GameKind kind, const Path& turner, const Path& other,
+                                     const ExtractionOptions& options) {
   const std::vector<Vec2>& a = turner.points();
   const std::vector<Vec2>& b = other.points();
   // the conflict at fraction w of the turner's segment i, which starts at arc position run
@@ -203,15 +207,16 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
     const RecordedTrack* track;
     TrackShape shape;
     std::vector<Vec2> points;
+    Path path;  // built once: every pair below reads it
   };
   std::vector<Info> infos;
   for (const RecordedTrack& t : recording.tracks) {
-    Info info{&t, ClassifyTrack(t, options.shape), {}};
+    Info info{&t, ClassifyTrack(t, options.shape), {}, {}};
     if (info.shape.turn == TurnKind::kOther) continue;
     info.points = TrackPolyline(t);
     if (info.points.size() < 2) continue;
     try {
-      const Path check(info.points);  // a path must be buildable from the track (length, bounds)
+      info.path = Path(info.points);  // a path must be buildable from the track (length, bounds)
     } catch (const std::invalid_argument& e) {
       report.skipped.push_back("track " + std::to_string(t.id) + ": " + e.what());
       continue;
@@ -223,7 +228,7 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
     ++report.turning_tracks;
     const GameKind kind =
         turner.shape.turn == TurnKind::kLeft ? GameKind::kLeftTurn : GameKind::kRightTurn;
-    const Path turner_path(turner.points);  // tracks whose path cannot be built were dropped above
+    const Path& turner_path = turner.path;
     for (const Info& other : infos) {
       if (&other == &turner || other.shape.turn != TurnKind::kStraight) continue;
       // direction: oncoming for LT, the traffic merged into for RT
@@ -237,12 +242,11 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
       const double end =
           std::min(turner.track->samples.back().t_s, other.track->samples.back().t_s);
       if (end - begin < options.dt_p_s) continue;
-      const std::optional<Conflict> conflict =
-          FindConflict(kind, turner.points, other.points, options);
+      const std::optional<Conflict> conflict = FindConflict(kind, turner.path, other.path, options);
       if (!conflict) continue;
       ++report.candidate_pairs;
       // the start: the first common frame with both within approach_m before the conflict
-      const Path other_path(other.points);
+      const Path& other_path = other.path;
       double t0 = -1.0, s_turner = 0.0, s_other = 0.0;
       bool passed = false;
       for (const RecordedSample& sample : turner.track->samples) {

@@ -10,6 +10,7 @@
 #include "core/data/observed_play.h"
 #include "core/data/recording.h"
 #include "core/data/track_geometry.h"
+#include "core/geom/path.h"
 #include "core/scenario/scenario.h"
 
 namespace gdch {
@@ -85,6 +86,9 @@ struct Conflict {
 };
 std::optional<Conflict> FindConflict(GameKind kind, const std::vector<Vec2>& turner_path,
                                      const std::vector<Vec2>& other_path,
+                                     const ExtractionOptions& options);
+/// The same on paths already built (extraction tests every pair of a recording's tracks).
+std::optional<Conflict> FindConflict(GameKind kind, const Path& turner, const Path& other,
                                      const ExtractionOptions& options);
 
 /// The scenario of a game: vehicle 1 the turner, 2 the other, both "l1" at gamma 0 (the

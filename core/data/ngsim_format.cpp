@@ -86,12 +86,7 @@ Recording ReadNgsimRecording(std::istream& stream, const std::string& name) {
       rec.tracks[k].samples[i].t_s = static_cast<double>(times_ms[k][i] - earliest_ms) / 1000.0;
   FinalizeRecording(&rec, name);
   // NGSIM has no heading: from the motion (v_Acc is kept as recorded)
-  for (RecordedTrack& t : rec.tracks) {
-    std::vector<double> accel;
-    for (const RecordedSample& s : t.samples) accel.push_back(s.accel_mps2);
-    DeriveHeadingFromMotion(&t);
-    for (size_t i = 0; i < t.samples.size(); ++i) t.samples[i].accel_mps2 = accel[i];
-  }
+  for (RecordedTrack& t : rec.tracks) DeriveHeadingFromMotion(&t);
   return rec;
 }
 

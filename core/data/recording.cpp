@@ -75,7 +75,6 @@ void DeriveHeadingFromMotion(RecordedTrack* track, double min_step_m) {
       heading[k] = last;
   }
   for (size_t k = 0; k < n; ++k) s[k].heading_rad = heading[k];
-  DeriveAccelerationFromSpeed(track);
 }
 
 void DeriveAccelerationFromSpeed(RecordedTrack* track) {

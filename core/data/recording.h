@@ -57,8 +57,8 @@ struct Recording {
 void FinalizeRecording(Recording* recording, const std::string& source);
 
 /// Fills each sample's heading from the direction of motion (central differences over
-/// samples at least `min_step_m` apart; held while the vehicle stands still) and its
-/// acceleration from the speeds, for datasets that record neither.
+/// samples at least `min_step_m` apart; held while the vehicle stands still), for datasets
+/// that record none.
 void DeriveHeadingFromMotion(RecordedTrack* track, double min_step_m = 0.5);
 
 /// Fills each sample's acceleration from the speeds (central differences; one-sided at the

@@ -1,5 +1,7 @@
 #include "core/scenario/scenario.h"
 
+#include <cmath>
+
 namespace gdch {
 
 const VehicleDef* Scenario::FindVehicle(int id) const {
@@ -8,7 +10,9 @@ const VehicleDef* Scenario::FindVehicle(int id) const {
   return nullptr;
 }
 
-const char* ManeuverName(Maneuver m) { return m == Maneuver::kWait ? "wait" : "proceed"; }
+const char* ManeuverName(Maneuver m) {
+  return m == Maneuver::kWait ? "wait" : "proceed";
+}
 
 const char* SafetyPresetName(SafetyPreset p) {
   return p == SafetyPreset::kLogistic ? "logistic" : "authors_erf";
@@ -24,10 +28,14 @@ const char* ValueModeName(GameSettings::ValueMode m) {
 
 const char* SuccessKindName(SuccessKind k) {
   switch (k) {
-    case SuccessKind::kNone: return "none";
-    case SuccessKind::kIntersectionClearance: return "intersection_clearance";
-    case SuccessKind::kMergeBeforeIntersection: return "merge_before_intersection";
-    case SuccessKind::kParkingPullout: return "parking_pullout";
+    case SuccessKind::kNone:
+      return "none";
+    case SuccessKind::kIntersectionClearance:
+      return "intersection_clearance";
+    case SuccessKind::kMergeBeforeIntersection:
+      return "merge_before_intersection";
+    case SuccessKind::kParkingPullout:
+      return "parking_pullout";
   }
   return "none";
 }
@@ -41,6 +49,13 @@ const std::vector<std::string>& KnownModelNames() {
 TrajectoryCounts DefaultTrajectoryCounts(int vehicle_count) {
   if (vehicle_count >= 3) return {2, 3};
   return {4, 4};
+}
+
+double NearestType(const std::vector<double>& grid, double gamma) {
+  double nearest = grid.front();
+  for (double g : grid)
+    if (std::fabs(g - gamma) < std::fabs(nearest - gamma)) nearest = g;
+  return nearest;
 }
 
 }  // namespace gdch

@@ -209,6 +209,9 @@ const char* SuccessKindName(SuccessKind k);
 /// The behaviour model names a vehicle may name (docs/models.md).
 const std::vector<std::string>& KnownModelNames();
 
+/// The type of `grid` nearest to `gamma` (the first of two equally near); `grid` non-empty.
+double NearestType(const std::vector<double>& grid, double gamma);
+
 /// The default trajectory counts for a game of `vehicle_count` vehicles (SPEC section 1).
 TrajectoryCounts DefaultTrajectoryCounts(int vehicle_count);
 

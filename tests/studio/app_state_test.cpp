@@ -80,16 +80,12 @@ TEST_CASE("add and delete vehicles, models by name") {
   AppState s(test::Shipped("lt"));
   const size_t n = s.scenario().vehicles.size();
   const std::string path = s.scenario().road.paths.back().id;
-  const std::string e = s.AddVehicle(path, 1.0);
-  if (e.empty()) {
-    CHECK(s.scenario().vehicles.size() == n + 1);
-    CHECK(s.selected == static_cast<int>(n));
-    CHECK(s.scenario().vehicles.back().id == 3);
-    CHECK(s.DeleteVehicle(static_cast<int>(n)).empty());
-    CHECK(s.scenario().vehicles.size() == n);
-  } else {
-    MESSAGE("adding on " << path << " refused: " << e);
-  }
+  REQUIRE(s.AddVehicle(path, 1.0) == "");
+  CHECK(s.scenario().vehicles.size() == n + 1);
+  CHECK(s.selected == static_cast<int>(n));
+  CHECK(s.scenario().vehicles.back().id == 3);
+  CHECK(s.DeleteVehicle(static_cast<int>(n)).empty());
+  CHECK(s.scenario().vehicles.size() == n);
   CHECK(s.SetModel(1, "robust").empty());
   CHECK(s.scenario().vehicles[1].model == "robust");
   CHECK_FALSE(s.SetModel(5, "robust").empty());

@@ -31,7 +31,7 @@ check "screenshot written" test -s "$tmp/shot.png"
 check "SVG figure of the scene exported" grep -q 'data-tag="vehicle:1"' "$tmp/figure.svg"
 check "PNG figure exported" test "$(head -c 4 "$tmp/figure.png" | tail -c 3)" = PNG
 # the saved file holds the edits, snapped to the type grid
-python3 - "$tmp/saved.json" <<'PY' || fail=$((fail + 1))
+python3 - "$tmp/saved.json" <<'PY' && pass=$((pass + 1)) || fail=$((fail + 1))
 import json, sys
 s = json.load(open(sys.argv[1]))
 v = {x["id"]: x for x in s["vehicles"]}
@@ -41,7 +41,7 @@ assert v[2]["speed_mps"] == 9, v[2]["speed_mps"]
 PY
 # the screenshot: a 1400 x 900 PNG with the light UI, the road's grey, and each vehicle's
 # colour from render/palette (decoded here with zlib alone)
-python3 - "$tmp/shot.png" <<'PY' || fail=$((fail + 1))
+python3 - "$tmp/shot.png" <<'PY' && pass=$((pass + 1)) || fail=$((fail + 1))
 import struct, sys, zlib
 data = open(sys.argv[1], "rb").read()
 assert data[:8] == b"\x89PNG\r\n\x1a\n"
@@ -85,7 +85,6 @@ top = max(colours, key=colours.get)
 assert sum(top) > 600, top
 print("distinct colours:", len(colours))
 PY
-check "pixels checked" true
 
 # bad input: a broken script or scenario exits 2 before any window opens
 printf 'select 1\nfly away\n' >"$tmp/bad.script"
