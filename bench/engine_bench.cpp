@@ -57,6 +57,20 @@ void TreeAndAllModels(benchmark::State& state, const std::string& name) {
   state.SetLabel(Lattice(s));
 }
 
+// one model for every type combination on a prebuilt tree (where the solve time goes)
+void ModelAllTypes(benchmark::State& state, const std::string& name, const std::string& model) {
+  const Scenario s = Load(name);
+  const GameTree tree(s);
+  const auto combos = AllTypeCombinations(s.game.type_grid, tree.vehicle_count());
+  for (auto _ : state) {
+    SolveSession session(tree);
+    int64_t reached = 0;
+    for (const auto& types : combos) reached += SolvePlay(session, HomogeneousAssignment(s, model), types, 64).nodes.size();
+    benchmark::DoNotOptimize(reached);
+  }
+  state.SetLabel(Lattice(s) + " " + std::to_string(combos.size()) + " types");
+}
+
 void CriticalScenarioSweep(benchmark::State& state) {
   std::vector<std::pair<std::string, Scenario>> scenarios = {{"ic", Load("ic")}, {"mbi", Load("mbi")}, {"pp", Load("pp")}};
   SweepOptions o;
@@ -113,6 +127,26 @@ BENCHMARK_CAPTURE(TreeBuild, lt_2veh_4w4p, std::string("lt"))->Unit(benchmark::k
 BENCHMARK_CAPTURE(TreeBuild, ic_3veh_2w3p, std::string("ic"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(TreeAndAllModels, lt_2veh_4w4p_25types, std::string("lt"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(TreeAndAllModels, ic_3veh_2w3p_125types, std::string("ic"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_maxmax, std::string("lt"), std::string("maxmax"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_maxmin, std::string("lt"), std::string("maxmin"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_ac, std::string("lt"), std::string("ac"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_nac, std::string("lt"), std::string("nac"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_l1, std::string("lt"), std::string("l1"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_qlk, std::string("lt"), std::string("qlk"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_spne, std::string("lt"), std::string("spne"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_sspe, std::string("lt"), std::string("sspe"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_mspe, std::string("lt"), std::string("mspe"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_robust, std::string("lt"), std::string("robust"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_maxmax, std::string("ic"), std::string("maxmax"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_maxmin, std::string("ic"), std::string("maxmin"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_ac, std::string("ic"), std::string("ac"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_nac, std::string("ic"), std::string("nac"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_l1, std::string("ic"), std::string("l1"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_qlk, std::string("ic"), std::string("qlk"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_spne, std::string("ic"), std::string("spne"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_sspe, std::string("ic"), std::string("sspe"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_mspe, std::string("ic"), std::string("mspe"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_robust, std::string("ic"), std::string("robust"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(CriticalScenarioSweep)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(FootprintGapKernel);
 BENCHMARK(ExactRectangleGap);

@@ -1,5 +1,7 @@
 #include "core/model/node_view.h"
 
+#include <stdexcept>
+
 namespace gdch {
 
 NodeView MakeNodeView(const GameTree& tree, int level, int64_t node) {
@@ -19,6 +21,26 @@ NodeView MakeNodeView(const GameTree& tree, int level, int64_t node) {
   v.edge_begin = tree.edge_begin(level, node);
   v.actions = tree.action_count(level, node);
   return v;
+}
+
+void LocalIndexTable::Fit(const NodeView& view) {
+  bool same = vehicles_ == view.vehicles;
+  for (int i = 0; same && i < view.vehicles; ++i) same = count_[i] == view.count[i];
+  if (same) return;
+  for (int i = 0; i < view.vehicles; ++i)
+    if (view.count[i] > 65535) throw std::length_error("LocalIndexTable: more than 65535 trajectories at a node");
+  vehicles_ = view.vehicles;
+  for (int i = 0; i < vehicles_; ++i) count_[i] = view.count[i];
+  locals_.assign(size_t(view.actions) * vehicles_, 0);
+  // an odometer over the actions, vehicle n-1 fastest (the action numbering)
+  std::array<int, kMaxVehicles> local{};
+  for (int64_t a = 0; a < view.actions; ++a) {
+    for (int i = 0; i < vehicles_; ++i) locals_[size_t(a) * vehicles_ + i] = static_cast<uint16_t>(local[i]);
+    for (int i = vehicles_ - 1; i >= 0; --i) {
+      if (++local[i] < count_[i]) break;
+      local[i] = 0;
+    }
+  }
 }
 
 void ParentOf(const GameTree& tree, int level, int64_t node, int64_t* parent, int64_t* action) {

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "core/tree/game_tree.h"
 
@@ -27,6 +28,22 @@ struct NodeView {
   int64_t WithLocal(int64_t action, int vehicle, int local) const {
     return action + (local - Local(vehicle, action)) * stride[vehicle];
   }
+};
+
+/// Every joint action's local indices for views of the same trajectory counts, so hot loops
+/// read them instead of dividing. Fit() rebuilds the table only when the counts change, which
+/// along a level is rare (counts differ only where a vehicle has infeasible trajectories).
+class LocalIndexTable {
+ public:
+  /// Makes the table describe `view`'s actions.
+  void Fit(const NodeView& view);
+  /// Local index of vehicle i in joint action a (as NodeView::Local).
+  int Local(int64_t action, int vehicle) const { return locals_[size_t(action) * vehicles_ + vehicle]; }
+
+ private:
+  int vehicles_ = -1;
+  std::array<int, kMaxVehicles> count_{};
+  std::vector<uint16_t> locals_;  // [action * vehicles + i]
 };
 
 /// The view of joint node `node` of `level`.

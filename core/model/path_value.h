@@ -1,7 +1,10 @@
 // Values over the horizon, shared by every model that looks ahead.
 #pragma once
 
+#include <vector>
+
 #include "core/scenario/scenario.h"
+#include "core/utility/combined_utility.h"
 
 namespace gdch {
 
@@ -17,25 +20,62 @@ struct PathValue {
 /// type gamma. `combine_steps` (default): the score is the discounted mean of the combined
 /// step utilities (the authors' reading); `combine_means`: the score combines the discounted
 /// means of safety and progress once. Safety and progress are tracked either way.
+///
+/// The backup weights are computed once per rule, so the inline paths below cost a few
+/// multiplications; they give exactly BackupValue's results (the same operations in the same
+/// order), which the equilibrium code relies on to stay bit-identical across its fast paths.
 class ValueRule {
  public:
   ValueRule(const GameSettings& game, double gamma);
 
   /// Value of a last-level edge: its step followed by the continuation.
-  PathValue Leaf(double step_safety, double step_progress, double cont_safety, double cont_progress) const;
+  PathValue Leaf(double step_safety, double step_progress, double cont_safety, double cont_progress) const {
+    PathValue v;
+    v.safety = Backup(step_safety, cont_safety, 1);
+    v.progress = Backup(step_progress, cont_progress, 1);
+    v.score = combine_steps_ ? Backup(Combine(step_safety, step_progress), Combine(cont_safety, cont_progress), 1)
+                             : Combine(v.safety, v.progress);
+    return v;
+  }
+  /// Leaf(...).score alone.
+  double LeafScore(double step_safety, double step_progress, double cont_safety, double cont_progress) const {
+    if (combine_steps_) return Backup(Combine(step_safety, step_progress), Combine(cont_safety, cont_progress), 1);
+    return Combine(Backup(step_safety, cont_safety, 1), Backup(step_progress, cont_progress, 1));
+  }
   /// Value of an edge at `level` whose child node has value `child`.
-  PathValue Step(double step_safety, double step_progress, const PathValue& child, int level) const;
+  PathValue Step(double step_safety, double step_progress, const PathValue& child, int level) const {
+    // the child's value averages the steps after this one and the continuation
+    const int terms = levels_ - level;
+    PathValue v;
+    v.safety = Backup(step_safety, child.safety, terms);
+    v.progress = Backup(step_progress, child.progress, terms);
+    v.score = combine_steps_ ? Backup(Combine(step_safety, step_progress), child.score, terms) : Combine(v.safety, v.progress);
+    return v;
+  }
+  /// Step(...).score alone.
+  double StepScore(double step_safety, double step_progress, const PathValue& child, int level) const {
+    const int terms = levels_ - level;
+    if (combine_steps_) return Backup(Combine(step_safety, step_progress), child.score, terms);
+    return Combine(Backup(step_safety, child.safety, terms), Backup(step_progress, child.progress, terms));
+  }
   /// Value of a joint node without joint actions (a vehicle has no feasible trajectory).
   PathValue DeadEnd() const;
   double gamma() const { return gamma_; }
 
  private:
-  double Combine(double safety, double progress) const;
-  GameSettings::ValueMode mode_;
-  Aggregation aggregation_;
+  double Combine(double safety, double progress) const {
+    if (lexicographic_) return safety > gamma_ ? 1.0 + progress : safety;
+    return safety <= gamma_ ? safety : progress;
+  }
+  // BackupValue(step, child, terms, discount) with its weight looked up
+  double Backup(double step, double child, int terms) const {
+    return (step + weight_[terms] * child) / (1.0 + weight_[terms]);
+  }
+  bool combine_steps_;
+  bool lexicographic_;
   double gamma_;
-  double discount_;
   int levels_;
+  std::vector<double> weight_;  // [child terms] discount * TailWeight(terms, discount)
 };
 
 }  // namespace gdch

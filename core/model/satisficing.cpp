@@ -12,13 +12,13 @@ constexpr double kTie = 1e-9;
 
 std::vector<int> SafetySatisfied(SolveSession& session, const std::vector<double>& types, int i, int level, int64_t node) {
   const SubgamePerfect& spne = SpneFor(session, types);
-  const EquilibriumNode& eq = spne.At(level, node);
+  const int64_t selected = spne.Selected(level, node);
   std::vector<int> out;
-  if (eq.selected < 0) return out;
+  if (selected < 0) return out;
   const NodeView view = MakeNodeView(session.tree(), level, node);
-  const double threshold = std::min(eq.value[i].safety, types[i]);
+  const double threshold = std::min(spne.Value(level, node, i).safety, types[i]);
   for (int a = 0; a < view.count[i]; ++a) {
-    const int64_t e = view.WithLocal(eq.selected, i, a);
+    const int64_t e = view.WithLocal(selected, i, a);
     if (spne.ActionValue(level, node, e, i).safety >= threshold - kTie) out.push_back(a);
   }
   return out;
@@ -27,19 +27,19 @@ std::vector<int> SafetySatisfied(SolveSession& session, const std::vector<double
 std::vector<int> ManeuverSatisfied(SolveSession& session, const std::vector<double>& types, int i, int level,
                                    int64_t node) {
   const SubgamePerfect& spne = SpneFor(session, types);
-  const EquilibriumNode& eq = spne.At(level, node);
+  const int64_t selected = spne.Selected(level, node);
   std::vector<int> out;
-  if (eq.selected < 0) return out;
+  if (selected < 0) return out;
   const GameTree& tree = session.tree();
   const NodeView view = MakeNodeView(tree, level, node);
   const auto& trajectories = tree.lattice(i).trajectories();
-  const int star = view.Local(i, eq.selected);
+  const int star = view.Local(i, selected);
   const Maneuver m_star = trajectories[view.first[i] + star].maneuver;
   // the best value the other maneuver offers against the others' equilibrium actions
   double other_best = -std::numeric_limits<double>::infinity();
   std::vector<double> score(view.count[i]);
   for (int a = 0; a < view.count[i]; ++a) {
-    score[a] = spne.ActionValue(level, node, view.WithLocal(eq.selected, i, a), i).score;
+    score[a] = spne.ActionValue(level, node, view.WithLocal(selected, i, a), i).score;
     if (trajectories[view.first[i] + a].maneuver != m_star) other_best = std::max(other_best, score[a]);
   }
   for (int a = 0; a < view.count[i]; ++a) {

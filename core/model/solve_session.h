@@ -48,6 +48,8 @@ class SolveSession {
   bool KeyLess(const NodeView& view, int64_t a, int64_t b) const;
   /// Geometric rank of a trajectory among its node's trajectories (lattice-wide index).
   int TrajectoryRank(int vehicle, int trajectory) const { return ranks_[vehicle][trajectory]; }
+  /// Vehicle indices by increasing id (the order KeyLess compares them in).
+  const std::vector<int>& id_order() const { return id_order_; }
 
   /// A cache slot owned by the session, created empty on first use.
   template <typename T>

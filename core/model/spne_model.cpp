@@ -18,7 +18,7 @@ class SpneModel : public BehaviourModel {
   bool complete_information() const override { return true; }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
     const SubgamePerfect& spne = SpneFor(session, q.types);
-    const EquilibriumNode& e = spne.At(level, node);
+    const EquilibriumNode e = spne.At(level, node);
     const NodeView view = MakeNodeView(session.tree(), level, node);
     if (e.selected < 0) return {};
     std::vector<int> locals = {view.Local(q.vehicle, e.selected)};

@@ -1,8 +1,14 @@
+// [SECTION] index
+// - edge values
+// - last-level best responses, shared by every type profile
+// - backward induction for one type profile
+// - accessors and the session cache
 #include "core/model/subgame_perfect.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <map>
 #include <memory>
+#include <utility>
 
 namespace gdch {
 namespace {
@@ -10,6 +16,8 @@ namespace {
 constexpr double kTie = 1e-9;
 
 }  // namespace
+
+// [SECTION] edge values
 
 PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view, int64_t action, int i,
                     const PathValue& child) {
@@ -22,90 +30,290 @@ PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView&
   return rule.Step(ss, sp, child, view.level);
 }
 
-SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>& types)
-    : tree_(session.tree()), types_(types), nodes_(session.tree()) {
-  const int n = tree_.vehicle_count();
-  for (int i = 0; i < n; ++i) rules_.emplace_back(tree_.scenario().game, types_[i]);
-  std::vector<double> score, best;
-  std::vector<PathValue> values;
-  for (int level = tree_.levels() - 1; level >= 0; --level) {
-    const bool last = level + 1 == tree_.levels();
-    for (int64_t node = 0; node < tree_.node_count(level); ++node) {
-      EquilibriumNode& out = nodes_.at(level, node);
-      const NodeView view = MakeNodeView(tree_, level, node);
-      if (view.actions == 0) {
-        for (int i = 0; i < n; ++i) out.value[i] = rules_[i].DeadEnd();
-        continue;
+// [SECTION] last-level best responses, shared by every type profile
+
+namespace {
+
+// For one vehicle and own type, at every last-level joint node, the joint actions at which
+// the vehicle's part is a best response to the others' parts (a bit per action): a leaf's
+// payoff depends on the vehicle's own type alone.
+struct LeafBestResponses {
+  int words = 0;                // 64-bit words per node
+  std::vector<uint64_t> bits;  // [node * words + w]
+
+  LeafBestResponses(const GameTree& tree, int i, const ValueRule& rule) {
+    const int last = tree.levels() - 1;
+    int64_t most = 0;
+    for (int64_t node = 0; node < tree.node_count(last); ++node) most = std::max(most, tree.action_count(last, node));
+    words = static_cast<int>((most + 63) / 64);
+    bits.assign(size_t(tree.node_count(last)) * words, 0);
+    std::vector<double> score, progress, continuation;
+    LocalIndexTable locals;
+    for (int64_t node = 0; node < tree.node_count(last); ++node) {
+      const NodeView view = MakeNodeView(tree, last, node);
+      if (view.actions == 0) continue;
+      locals.Fit(view);
+      const int count = view.count[i];
+      progress.resize(count);
+      continuation.resize(count);
+      for (int k = 0; k < count; ++k) {
+        progress[k] = tree.progress(i, view.first[i] + k);
+        continuation[k] = tree.continuation_progress(i, view.first[i] + k);
       }
-      const ChildIndex children = last ? ChildIndex{} : MakeChildIndex(tree_, view);
-      const int64_t A = view.actions;
-      values.resize(size_t(A) * n);
-      score.resize(size_t(A) * n);
-      // payoffs: each edge's step backed up with the selected equilibrium below it
-      for (int64_t a = 0; a < A; ++a) {
-        const EquilibriumNode* child = last ? nullptr : &nodes_.at(level + 1, children.Child(view, a));
-        for (int i = 0; i < n; ++i) {
-          const PathValue v = EdgeValue(tree_, rules_[i], view, a, i, child ? child->value[i] : PathValue{});
-          values[size_t(a) * n + i] = v;
-          score[size_t(a) * n + i] = v.score;
+      // scores in edge order (the tree's arrays are read front to back)
+      score.resize(size_t(view.actions));
+      for (int64_t a = 0; a < view.actions; ++a) {
+        const int64_t e = view.edge_begin + a;
+        const int k = locals.Local(a, i);
+        score[a] = rule.LeafScore(tree.safety(last, e, i), progress[k], tree.continuation_safety(e, i), continuation[k]);
+      }
+      uint64_t* out = &bits[size_t(node) * words];
+      const int64_t stride = view.stride[i];
+      ForEachOwnGroup(view, i, [&](int64_t base) {
+        double best = -1e300;
+        for (int k = 0; k < count; ++k) best = std::max(best, score[base + k * stride]);
+        // the same test as a zero regret: best - score <= tie
+        for (int k = 0; k < count; ++k) {
+          const int64_t a = base + k * stride;
+          if (best - score[a] <= kTie) out[a >> 6] |= uint64_t{1} << (a & 63);
         }
-      }
-      // best responses: for each vehicle, the best score over its own actions with the others fixed
-      best.assign(size_t(A) * n, -1e300);
-      for (int i = 0; i < n; ++i) {
-        for (int64_t a = 0; a < A; ++a) {
-          const int64_t base = view.WithLocal(a, i, 0);
-          best[size_t(base) * n + i] = std::max(best[size_t(base) * n + i], score[size_t(a) * n + i]);
-        }
-      }
-      auto regret = [&](int64_t a) {
-        double r = 0.0;
-        for (int i = 0; i < n; ++i) r = std::max(r, best[size_t(view.WithLocal(a, i, 0)) * n + i] - score[size_t(a) * n + i]);
-        return r;
-      };
-      auto sum = [&](int64_t a) {
-        double s = 0.0;
-        for (int i = 0; i < n; ++i) s += score[size_t(a) * n + i];
-        return s;
-      };
-      std::vector<int64_t> equilibria;
-      for (int64_t a = 0; a < A; ++a)
-        if (regret(a) <= kTie) equilibria.push_back(a);
-      out.equilibria = static_cast<int64_t>(equilibria.size());
-      // selection order: most total score, then the geometric key
-      auto better = [&](int64_t a, int64_t b) {
-        const double sa = sum(a), sb = sum(b);
-        if (sa > sb + kTie) return true;
-        if (sb > sa + kTie) return false;
-        return session.KeyLess(view, a, b);
-      };
-      if (!equilibria.empty()) {
-        std::sort(equilibria.begin(), equilibria.end(), better);
-        out.selected = equilibria.front();
-        if (equilibria.size() > static_cast<size_t>(kListedEquilibria)) equilibria.resize(kListedEquilibria);
-        out.listed = equilibria;
-      } else {
-        // no pure equilibrium: the joint action of least maximal regret
-        int64_t pick = 0;
-        double pick_regret = regret(0);
-        for (int64_t a = 1; a < A; ++a) {
-          const double r = regret(a);
-          if (r < pick_regret - kTie || (r <= pick_regret + kTie && better(a, pick))) {
-            pick = a;
-            pick_regret = std::min(pick_regret, r);
-          }
-        }
-        out.selected = pick;
-      }
-      for (int i = 0; i < n; ++i) out.value[i] = values[size_t(out.selected) * n + i];
+      });
     }
   }
+};
+
+struct LeafBestResponseCache {
+  explicit LeafBestResponseCache(const GameTree&) {}
+  std::map<std::pair<int, double>, std::unique_ptr<LeafBestResponses>> by_vehicle_type;
+};
+
+const LeafBestResponses& LeafBestResponsesFor(SolveSession& session, int i, const ValueRule& rule) {
+  LeafBestResponseCache& cache = session.Cache<LeafBestResponseCache>("spne_leaf_best_responses");
+  auto& slot = cache.by_vehicle_type[{i, rule.gamma()}];
+  if (!slot) slot = std::make_unique<LeafBestResponses>(session.tree(), i, rule);
+  return *slot;
+}
+
+}  // namespace
+
+// [SECTION] backward induction for one type profile
+
+SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>& types)
+    : tree_(session.tree()), types_(types) {
+  const int n = tree_.vehicle_count();
+  for (int i = 0; i < n; ++i) rules_.emplace_back(tree_.scenario().game, types_[i]);
+  const int levels = tree_.levels();
+  selected_.resize(levels);
+  equilibria_.resize(levels);
+  values_.resize(levels);
+  listed_begin_.resize(levels);
+  listed_.resize(levels);
+  for (int level = 0; level < levels; ++level) {
+    selected_[level].assign(size_t(tree_.node_count(level)), -1);
+    equilibria_[level].assign(size_t(tree_.node_count(level)), 0);
+    values_[level].resize(size_t(tree_.node_count(level)) * n);
+    listed_begin_[level].assign(size_t(tree_.node_count(level)) + 1, 0);
+    listed_[level].reserve(size_t(tree_.node_count(level)) * kListedEquilibria);
+  }
+  SolveLastLevel(session);
+  for (int level = levels - 2; level >= 0; --level) SolveInteriorLevel(session, level);
+}
+
+int64_t SubgamePerfect::Select(SolveSession& session, const NodeView& view, const LocalIndexTable& locals,
+                               std::vector<int64_t>& equilibria, const std::vector<double>& score, bool full_scores) {
+  const int n = tree_.vehicle_count();
+  // without the full table, `score` holds the equilibria's rows in increasing order
+  const std::vector<int64_t> increasing = !full_scores && equilibria.size() > 1 ? equilibria : std::vector<int64_t>{};
+  auto sum = [&](int64_t a) {
+    const size_t row = full_scores ? size_t(a) : size_t(std::lower_bound(increasing.begin(), increasing.end(), a) - increasing.begin());
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) s += score[row * n + i];
+    return s;
+  };
+  // selection order: most total score, then the geometric key
+  auto better = [&](int64_t a, int64_t b) {
+    const double sa = sum(a), sb = sum(b);
+    if (sa > sb + kTie) return true;
+    if (sb > sa + kTie) return false;
+    return session.KeyLess(view, a, b);
+  };
+  const int level = view.level;
+  const size_t node = size_t(view.node);
+  equilibria_[level][node] = static_cast<int64_t>(equilibria.size());
+  if (!equilibria.empty()) {
+    if (equilibria.size() > 1) {
+      // the order of `better`, with each equilibrium's sum and geometric ranks computed once
+      const size_t count = equilibria.size();
+      std::vector<double> sums(count);
+      std::vector<int> ranks(count * n);
+      for (size_t k = 0; k < count; ++k) {
+        sums[k] = sum(equilibria[k]);
+        for (int r = 0; r < n; ++r) {
+          const int i = session.id_order()[r];
+          ranks[k * n + r] = session.TrajectoryRank(i, view.first[i] + locals.Local(equilibria[k], i));
+        }
+      }
+      std::vector<size_t> order(count);
+      for (size_t k = 0; k < count; ++k) order[k] = k;
+      std::sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+        if (sums[x] > sums[y] + kTie) return true;
+        if (sums[y] > sums[x] + kTie) return false;
+        return std::lexicographical_compare(&ranks[x * n], &ranks[x * n] + n, &ranks[y * n], &ranks[y * n] + n);
+      });
+      std::vector<int64_t> sorted(count);
+      for (size_t k = 0; k < count; ++k) sorted[k] = equilibria[order[k]];
+      equilibria.swap(sorted);
+    }
+    if (equilibria.size() > static_cast<size_t>(kListedEquilibria)) equilibria.resize(kListedEquilibria);
+    listed_[level].insert(listed_[level].end(), equilibria.begin(), equilibria.end());
+    return equilibria.front();
+  }
+  // no pure equilibrium: the joint action of least maximal regret (full scores only)
+  std::vector<double> best(size_t(view.actions) * n, -1e300);
+  for (int i = 0; i < n; ++i) {
+    ForEachOwnGroup(view, i, [&](int64_t base) {
+      double m = -1e300;
+      for (int k = 0; k < view.count[i]; ++k) m = std::max(m, score[size_t(base + k * view.stride[i]) * n + i]);
+      for (int k = 0; k < view.count[i]; ++k) best[size_t(base + k * view.stride[i]) * n + i] = m;
+    });
+  }
+  auto regret = [&](int64_t a) {
+    double r = 0.0;
+    for (int i = 0; i < n; ++i) r = std::max(r, best[size_t(a) * n + i] - score[size_t(a) * n + i]);
+    return r;
+  };
+  int64_t pick = 0;
+  double pick_regret = regret(0);
+  for (int64_t a = 1; a < view.actions; ++a) {
+    const double r = regret(a);
+    if (r < pick_regret - kTie || (r <= pick_regret + kTie && better(a, pick))) {
+      pick = a;
+      pick_regret = std::min(pick_regret, r);
+    }
+  }
+  return pick;
+}
+
+void SubgamePerfect::SolveLastLevel(SolveSession& session) {
+  const int n = tree_.vehicle_count();
+  const int last = tree_.levels() - 1;
+  std::vector<const LeafBestResponses*> responses;
+  for (int i = 0; i < n; ++i) responses.push_back(&LeafBestResponsesFor(session, i, rules_[i]));
+  const int words = responses[0]->words;
+  std::vector<uint64_t> common(words);
+  std::vector<int64_t> equilibria;
+  std::vector<double> score;
+  LocalIndexTable locals;
+  auto leaf_score = [&](const NodeView& view, int64_t a, int i) {
+    const int64_t e = view.edge_begin + a;
+    const int t = view.first[i] + locals.Local(a, i);
+    return rules_[i].LeafScore(tree_.safety(last, e, i), tree_.progress(i, t), tree_.continuation_safety(e, i),
+                               tree_.continuation_progress(i, t));
+  };
+  for (int64_t node = 0; node < tree_.node_count(last); ++node) {
+    const NodeView view = MakeNodeView(tree_, last, node);
+    PathValue* value = &values_[last][size_t(node) * n];
+    listed_begin_[last][size_t(node)] = static_cast<uint32_t>(listed_[last].size());
+    if (view.actions == 0) {
+      for (int i = 0; i < n; ++i) value[i] = rules_[i].DeadEnd();
+      continue;
+    }
+    locals.Fit(view);
+    // the equilibria: joint actions where every vehicle best-responds
+    for (int w = 0; w < words; ++w) {
+      uint64_t m = ~uint64_t{0};
+      for (int i = 0; i < n; ++i) m &= responses[i]->bits[size_t(node) * words + w];
+      common[w] = m;
+    }
+    equilibria.clear();
+    for (int w = 0; w < words; ++w)
+      for (uint64_t m = common[w]; m != 0; m &= m - 1) equilibria.push_back(int64_t(w) * 64 + __builtin_ctzll(m));
+    int64_t selected;
+    if (!equilibria.empty()) {
+      // scores of the equilibria only, for the selection by total score
+      score.resize(equilibria.size() * n);
+      if (equilibria.size() > 1)
+        for (size_t k = 0; k < equilibria.size(); ++k)
+          for (int i = 0; i < n; ++i) score[k * n + i] = leaf_score(view, equilibria[k], i);
+      selected = Select(session, view, locals, equilibria, score, false);
+    } else {
+      score.resize(size_t(view.actions) * n);
+      for (int64_t a = 0; a < view.actions; ++a)
+        for (int i = 0; i < n; ++i) score[size_t(a) * n + i] = leaf_score(view, a, i);
+      selected = Select(session, view, locals, equilibria, score, true);
+    }
+    selected_[last][size_t(node)] = selected;
+    for (int i = 0; i < n; ++i) value[i] = EdgeValue(tree_, rules_[i], view, selected, i, PathValue{});
+  }
+  listed_begin_[last][size_t(tree_.node_count(last))] = static_cast<uint32_t>(listed_[last].size());
+}
+
+void SubgamePerfect::SolveInteriorLevel(SolveSession& session, int level) {
+  const int n = tree_.vehicle_count();
+  std::vector<double> score;
+  std::vector<int64_t> equilibria;
+  std::vector<double> best;
+  LocalIndexTable locals;
+  for (int64_t node = 0; node < tree_.node_count(level); ++node) {
+    const NodeView view = MakeNodeView(tree_, level, node);
+    PathValue* value = &values_[level][size_t(node) * n];
+    listed_begin_[level][size_t(node)] = static_cast<uint32_t>(listed_[level].size());
+    if (view.actions == 0) {
+      for (int i = 0; i < n; ++i) value[i] = rules_[i].DeadEnd();
+      continue;
+    }
+    locals.Fit(view);
+    // payoffs: each edge's step backed up with the selected equilibrium below it
+    const ChildIndex children = MakeChildIndex(tree_, view);
+    const int64_t A = view.actions;
+    score.resize(size_t(A) * n);
+    for (int64_t a = 0; a < A; ++a) {
+      int64_t child = 0;
+      for (int i = 0; i < n; ++i) child += children.term[i][locals.Local(a, i)];
+      const int64_t e = view.edge_begin + a;
+      for (int i = 0; i < n; ++i)
+        score[size_t(a) * n + i] = rules_[i].StepScore(tree_.safety(level, e, i), tree_.progress(i, view.first[i] + locals.Local(a, i)),
+                                                       Value(level + 1, child, i), level);
+    }
+    // best responses: the best score over each vehicle's own actions with the others fixed
+    best.assign(size_t(A) * n, -1e300);
+    for (int i = 0; i < n; ++i) {
+      ForEachOwnGroup(view, i, [&](int64_t base) {
+        double m = -1e300;
+        for (int k = 0; k < view.count[i]; ++k) m = std::max(m, score[size_t(base + k * view.stride[i]) * n + i]);
+        for (int k = 0; k < view.count[i]; ++k) best[size_t(base + k * view.stride[i]) * n + i] = m;
+      });
+    }
+    equilibria.clear();
+    for (int64_t a = 0; a < A; ++a) {
+      bool nash = true;
+      for (int i = 0; i < n && nash; ++i) nash = best[size_t(a) * n + i] - score[size_t(a) * n + i] <= kTie;
+      if (nash) equilibria.push_back(a);
+    }
+    const int64_t selected = Select(session, view, locals, equilibria, score, true);
+    selected_[level][size_t(node)] = selected;
+    const int64_t child = children.Child(view, selected);
+    for (int i = 0; i < n; ++i) value[i] = EdgeValue(tree_, rules_[i], view, selected, i, Value(level + 1, child, i));
+  }
+  listed_begin_[level][size_t(tree_.node_count(level))] = static_cast<uint32_t>(listed_[level].size());
+}
+
+// [SECTION] accessors and the session cache
+
+EquilibriumNode SubgamePerfect::At(int level, int64_t node) const {
+  EquilibriumNode e;
+  e.selected = Selected(level, node);
+  e.equilibria = equilibria_[level][size_t(node)];
+  for (int i = 0; i < tree_.vehicle_count(); ++i) e.value[i] = Value(level, node, i);
+  const uint32_t begin = listed_begin_[level][size_t(node)], end = listed_begin_[level][size_t(node) + 1];
+  e.listed.assign(listed_[level].begin() + begin, listed_[level].begin() + end);
+  return e;
 }
 
 PathValue SubgamePerfect::ActionValue(int level, int64_t node, int64_t action, int vehicle) const {
   const NodeView view = MakeNodeView(tree_, level, node);
   PathValue child;
-  if (level + 1 < tree_.levels()) child = nodes_.at(level + 1, tree_.Child(level, node, action)).value[vehicle];
+  if (level + 1 < tree_.levels()) child = Value(level + 1, tree_.Child(level, node, action), vehicle);
   return EdgeValue(tree_, rules_[vehicle], view, action, vehicle, child);
 }
 

@@ -31,21 +31,44 @@ inline constexpr int kListedEquilibria = 16;
 /// docs/models.md: among the stage game's pure Nash equilibria the one with the largest sum
 /// of the vehicles' scores; with none, the joint action of least maximal regret (then the
 /// largest sum); remaining ties by the geometric key (vehicles by id), never by list position.
+///
+/// At the last level a vehicle's payoffs depend on its own type alone, so which joint actions
+/// are its best responses is computed once per (vehicle, type) and kept in the session
+/// (LeafBestResponses); a profile's last-level equilibria are then the intersection of its
+/// vehicles' sets, and payoffs are evaluated only for those (or, at a node without a pure
+/// equilibrium, for the regret fallback).
 class SubgamePerfect {
  public:
   SubgamePerfect(SolveSession& session, const std::vector<double>& types);
 
-  const EquilibriumNode& At(int level, int64_t node) const { return nodes_.at(level, node); }
+  /// The node's analysis (a copy, with its listed equilibria).
+  EquilibriumNode At(int level, int64_t node) const;
+  /// The selected joint action at a node (-1 without joint actions).
+  int64_t Selected(int level, int64_t node) const { return selected_[level][size_t(node)]; }
+  /// Vehicle i's value under the selected equilibrium from a node on.
+  const PathValue& Value(int level, int64_t node, int vehicle) const {
+    return values_[level][size_t(node) * tree_.vehicle_count() + vehicle];
+  }
   /// Vehicle i's value of joint action `action` at a node, continuing with the selected
   /// equilibrium of the subgame it leads to.
   PathValue ActionValue(int level, int64_t node, int64_t action, int vehicle) const;
   const std::vector<double>& types() const { return types_; }
 
  private:
+  void SolveLastLevel(SolveSession& session);
+  void SolveInteriorLevel(SolveSession& session, int level);
+  // the selection among `equilibria` (increasing), or the fallback when it is empty
+  int64_t Select(SolveSession& session, const NodeView& view, const LocalIndexTable& locals,
+                 std::vector<int64_t>& equilibria, const std::vector<double>& score, bool full_scores);
+
   const GameTree& tree_;
   std::vector<double> types_;
   std::vector<ValueRule> rules_;
-  NodeTable<EquilibriumNode> nodes_;
+  std::vector<std::vector<int64_t>> selected_;    // [level][node]
+  std::vector<std::vector<int64_t>> equilibria_;  // [level][node] number of pure equilibria
+  std::vector<std::vector<PathValue>> values_;    // [level][node * N + i]
+  std::vector<std::vector<uint32_t>> listed_begin_;  // [level][node + 1] into listed_
+  std::vector<std::vector<int64_t>> listed_;         // [level] listed equilibria, node by node
 };
 
 /// The session's SubgamePerfect for a type profile (computed once, then reused).
@@ -55,5 +78,14 @@ const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& 
 /// backward inductions of every model).
 PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view, int64_t action, int vehicle,
                     const PathValue& child);
+
+/// Calls f(base) for every group of joint actions that differ only in vehicle i's part: the
+/// group is base + k * view.stride[i] for k < view.count[i].
+template <typename F>
+void ForEachOwnGroup(const NodeView& view, int i, F f) {
+  const int64_t stride = view.stride[i], block = stride * view.count[i];
+  for (int64_t hi = 0; hi < view.actions; hi += block)
+    for (int64_t lo = 0; lo < stride; ++lo) f(hi + lo);
+}
 
 }  // namespace gdch

@@ -367,10 +367,6 @@ float GameTree::EdgeMinGap(int level, int64_t node, int64_t action) const {
   return best;
 }
 
-float GameTree::continuation_progress(int vehicle, int trajectory) const {
-  return continuation_progress_[vehicle][trajectory - lattices_[vehicle].level_trajectory_begin(levels_ - 1)];
-}
-
 size_t GameTree::memory_bytes() const {
   size_t bytes = 0;
   for (const auto& v : safety_edges_) bytes += v.size() * sizeof(float);

@@ -89,7 +89,9 @@ class GameTree {
   }
   /// Step progress of a trajectory of vehicle i, and (last level) its continuation's, in [0, 1].
   float progress(int vehicle, int trajectory) const { return progress_[vehicle][trajectory]; }
-  float continuation_progress(int vehicle, int trajectory) const;
+  float continuation_progress(int vehicle, int trajectory) const {
+    return continuation_progress_[vehicle][trajectory - lattices_[vehicle].level_trajectory_begin(levels_ - 1)];
+  }
   /// Smallest footprint gap between vehicles i and j over an edge's step [m] (i != j).
   float PairGap(int level, int i, int j, int trajectory_i, int trajectory_j) const;
   /// Smallest footprint gap over the continuation of a last-level pair [m].
