@@ -42,7 +42,7 @@ RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma, con
   // beliefs about a vehicle do not depend on who holds them, only on gamma_R and the options
   beliefs_ = &session.Cache<ConsistentCellTracker>("robust_beliefs/" + Key(gamma, options));
   test_ = [this](int level, int64_t node, int j, int m, int g, int observed) {
-    const std::vector<int> p = Predict(level, node, j, m, g);
+    const std::vector<int>& p = PredictKept(level, node, j, m, g);
     if (options_.belief_rule == BeliefRule::kTrajectory) return std::binary_search(p.begin(), p.end(), observed);
     const NodeView view = MakeNodeView(session_.tree(), level, node);
     const auto maneuvers = NodeManeuvers(session_.tree(), view, j);
@@ -51,8 +51,23 @@ RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma, con
     return false;
   };
   const GameTree& tree = session.tree();
+  int64_t offset = 0;
+  for (int level = 0; level < tree.levels(); ++level) {
+    level_offset_.push_back(offset);
+    offset += tree.node_count(level);
+  }
   for (int level = tree.levels() - 1; level >= 0; --level)
     for (int64_t node = 0; node < tree.node_count(level); ++node) SolveNode(level, node);
+}
+
+const std::vector<int>& RobustSolver::PredictKept(int level, int64_t node, int j, int m, int g) {
+  if (level + 1 == session_.tree().levels()) return scratch_ = Predict(level, node, j, m, g);
+  const uint64_t cells = CellModels().size() * session_.type_grid().size();
+  const uint64_t key = ((uint64_t(level_offset_[level] + node) * session_.tree().vehicle_count() + j) * cells) +
+                       uint64_t(m) * session_.type_grid().size() + g;
+  auto it = kept_.find(key);
+  if (it == kept_.end()) it = kept_.emplace(key, Predict(level, node, j, m, g)).first;
+  return it->second;
 }
 
 std::vector<int> RobustSolver::Predict(int level, int64_t node, int j, int m, int g) {
@@ -109,9 +124,9 @@ void RobustSolver::SolveNode(int level, int64_t node) {
     for (int m = 0; m < models; ++m) {
       for (int g = 0; g < types; ++g) {
         if (!(masks.masks[m] >> g & 1)) continue;
-        std::vector<int> p = Predict(level, node, j, m, g);
+        const std::vector<int>& p = PredictKept(level, node, j, m, g);
         auto same = std::find_if(groups[j].begin(), groups[j].end(), [&](const Group& x) { return x.actions == p; });
-        if (same == groups[j].end()) groups[j].push_back({std::move(p), {m, g}});
+        if (same == groups[j].end()) groups[j].push_back({p, {m, g}});
       }
     }
   }

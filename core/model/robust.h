@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -49,6 +50,9 @@ class RobustSolver {
 
  private:
   void SolveNode(int level, int64_t node);
+  // Predict, kept for the levels above the last: the beliefs at every child of a node test
+  // the same predictions at that node
+  const std::vector<int>& PredictKept(int level, int64_t node, int j, int m, int g);
 
   SolveSession& session_;
   int vehicle_;
@@ -58,6 +62,9 @@ class RobustSolver {
   NodeTable<RobustNode> nodes_;
   ConsistentCellTracker* beliefs_;
   CellTest test_;
+  std::unordered_map<uint64_t, std::vector<int>> kept_;  // by (level, node, j, m, g)
+  std::vector<int> scratch_;
+  std::vector<int64_t> level_offset_;  // first flat node index of each level
 };
 
 RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma, const ModelOptions& options);

@@ -19,7 +19,7 @@ std::vector<int> SafetySatisfied(SolveSession& session, const std::vector<double
   const double threshold = std::min(spne.Value(level, node, i).safety, types[i]);
   for (int a = 0; a < view.count[i]; ++a) {
     const int64_t e = view.WithLocal(selected, i, a);
-    if (spne.ActionValue(level, node, e, i).safety >= threshold - kTie) out.push_back(a);
+    if (spne.ActionValue(view, e, i).safety >= threshold - kTie) out.push_back(a);
   }
   return out;
 }
@@ -39,7 +39,7 @@ std::vector<int> ManeuverSatisfied(SolveSession& session, const std::vector<doub
   double other_best = -std::numeric_limits<double>::infinity();
   std::vector<double> score(view.count[i]);
   for (int a = 0; a < view.count[i]; ++a) {
-    score[a] = spne.ActionValue(level, node, view.WithLocal(selected, i, a), i).score;
+    score[a] = spne.ActionValue(view, view.WithLocal(selected, i, a), i).score;
     if (trajectories[view.first[i] + a].maneuver != m_star) other_best = std::max(other_best, score[a]);
   }
   for (int a = 0; a < view.count[i]; ++a) {

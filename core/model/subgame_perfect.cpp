@@ -311,9 +311,17 @@ EquilibriumNode SubgamePerfect::At(int level, int64_t node) const {
 }
 
 PathValue SubgamePerfect::ActionValue(int level, int64_t node, int64_t action, int vehicle) const {
-  const NodeView view = MakeNodeView(tree_, level, node);
+  return ActionValue(MakeNodeView(tree_, level, node), action, vehicle);
+}
+
+PathValue SubgamePerfect::ActionValue(const NodeView& view, int64_t action, int vehicle) const {
   PathValue child;
-  if (level + 1 < tree_.levels()) child = Value(level + 1, tree_.Child(level, node, action), vehicle);
+  if (view.level + 1 < tree_.levels()) {
+    // the child's lattice nodes from the vehicles' trajectories
+    std::array<int, kMaxVehicles> members{};
+    for (int i = 0; i < view.vehicles; ++i) members[i] = tree_.lattice(i).child_of(view.Trajectory(i, action));
+    child = Value(view.level + 1, tree_.NodeOf(view.level + 1, members.data()), vehicle);
+  }
   return EdgeValue(tree_, rules_[vehicle], view, action, vehicle, child);
 }
 

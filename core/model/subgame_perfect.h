@@ -52,6 +52,8 @@ class SubgamePerfect {
   /// Vehicle i's value of joint action `action` at a node, continuing with the selected
   /// equilibrium of the subgame it leads to.
   PathValue ActionValue(int level, int64_t node, int64_t action, int vehicle) const;
+  /// ActionValue at the node of `view`.
+  PathValue ActionValue(const NodeView& view, int64_t action, int vehicle) const;
   const std::vector<double>& types() const { return types_; }
 
  private:

@@ -335,3 +335,39 @@ TEST_CASE("solutions do not depend on the order of vehicles") {
     }
   }
 }
+
+TEST_CASE("solutions do not depend on what the session solved before (shared per-type caches)") {
+  // the equilibria share last-level best responses by (vehicle, type) and QLk its level-0
+  // distributions: a profile solved after others must equal the same profile in a fresh session
+  auto rng = Rng(7);
+  for (const Shape& shape : kShapes) {
+    for (int trial = 0; trial < 20; ++trial) {
+      const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+      std::vector<std::vector<double>> profiles;
+      for (int k = 0; k < 4; ++k) profiles.push_back(RandomTypes(rng, tree));
+      SolveSession shared(tree);
+      for (size_t k = 0; k + 1 < profiles.size(); ++k) {
+        SpneFor(shared, profiles[k]);
+        for (int i = 0; i < tree.vehicle_count(); ++i) shared.Solve("qlk", ModelQuery{i, profiles[k], {}}, 0, 0);
+      }
+      SolveSession fresh(tree);
+      const std::vector<double>& types = profiles.back();
+      const SubgamePerfect& a = SpneFor(shared, types);
+      const SubgamePerfect& b = SpneFor(fresh, types);
+      for (int level = 0; level < tree.levels(); ++level) {
+        for (int64_t node = 0; node < tree.node_count(level); ++node) {
+          const EquilibriumNode ea = a.At(level, node), eb = b.At(level, node);
+          CHECK(ea.selected == eb.selected);
+          CHECK(ea.equilibria == eb.equilibria);
+          CHECK(ea.listed == eb.listed);
+          for (int i = 0; i < tree.vehicle_count(); ++i) {
+            CHECK(ea.value[i].score == eb.value[i].score);
+            const Solution qa = shared.Solve("qlk", ModelQuery{i, types, {}}, level, node);
+            const Solution qb = fresh.Solve("qlk", ModelQuery{i, types, {}}, level, node);
+            CHECK(qa.probabilities == qb.probabilities);
+          }
+        }
+      }
+    }
+  }
+}
