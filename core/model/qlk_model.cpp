@@ -1,4 +1,5 @@
 // qlk (baseline): quantal level-1 against quantal-maxmax level-0 agents, looking ahead.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -7,6 +8,7 @@
 
 #include "core/model/behaviour_model.h"
 #include "core/model/one_step_response.h"
+#include "core/model/solve_play.h"
 #include "core/model/subgame_perfect.h"
 #include "core/utility/combined_utility.h"
 
@@ -79,82 +81,128 @@ const QuantalMaxmax& QuantalMaxmaxFor(SolveSession& session, int j, double gamma
   return *slot;
 }
 
-// the whole tree for one vehicle, type profile and precision
-class QlkSolver {
- public:
-  QlkSolver(SolveSession& session, int vehicle, const std::vector<double>& types, double lambda)
-      : probability_(session.tree(), vehicle), value_(session.tree()) {
-    const GameTree& tree = session.tree();
-    const int n = tree.vehicle_count(), i = vehicle;
-    const ValueRule rule(tree.scenario().game, types[i]);
-    std::vector<const QuantalMaxmax*> level0(n, nullptr);
+// One vehicle's QLk solution over the whole tree for one type profile and precision.
+struct QlkResult {
+  NodeSlices probability;  // over own local trajectories, per node
+  NodeTable<PathValue> value;
+  QlkResult(const GameTree& tree, int vehicle) : probability(tree, vehicle), value(tree) {}
+};
+
+// Solves vehicle i's QLk for several profiles at once: they share i's own type (so the
+// last level's edge values, the costly part, are computed once for all of them) and differ in
+// the others' types. Every profile's numbers are accumulated in the same order as a solve of
+// that profile alone, so the results do not depend on the batch.
+std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, double lambda,
+                                                 const std::vector<std::vector<double>>& profiles) {
+  const GameTree& tree = session.tree();
+  const int n = tree.vehicle_count();
+  const size_t K = profiles.size();
+  const ValueRule rule(tree.scenario().game, profiles[0][i]);
+  std::vector<std::unique_ptr<QlkResult>> out;
+  std::vector<std::vector<const QuantalMaxmax*>> level0(K, std::vector<const QuantalMaxmax*>(n, nullptr));
+  for (size_t k = 0; k < K; ++k) {
+    out.push_back(std::make_unique<QlkResult>(tree, i));
     for (int j = 0; j < n; ++j)
-      if (j != i) level0[j] = &QuantalMaxmaxFor(session, j, types[j], lambda);
-    LocalIndexTable locals;
-    std::vector<PathValue> eu;
-    std::vector<double> scores;
-    std::vector<const double*> p0(n, nullptr);
-    for (int level = tree.levels() - 1; level >= 0; --level) {
-      const bool last = level + 1 == tree.levels();
-      for (int64_t node = 0; node < tree.node_count(level); ++node) {
-        const NodeView view = MakeNodeView(tree, level, node);
-        PathValue& out = value_.at(level, node);
-        if (view.actions == 0) {
-          out = rule.DeadEnd();
-          continue;
-        }
-        locals.Fit(view);
+      if (j != i) level0[k][j] = &QuantalMaxmaxFor(session, j, profiles[k][j], lambda);
+  }
+  LocalIndexTable locals;
+  std::vector<PathValue> eu;  // [k * count_i + own]
+  std::vector<double> scores;
+  std::vector<const double*> p0(K * n, nullptr);
+  for (int level = tree.levels() - 1; level >= 0; --level) {
+    const bool last = level + 1 == tree.levels();
+    for (int64_t node = 0; node < tree.node_count(level); ++node) {
+      const NodeView view = MakeNodeView(tree, level, node);
+      if (view.actions == 0) {
+        for (size_t k = 0; k < K; ++k) out[k]->value.at(level, node) = rule.DeadEnd();
+        continue;
+      }
+      locals.Fit(view);
+      const int count = view.count[i];
+      for (size_t k = 0; k < K; ++k)
         for (int j = 0; j < n; ++j)
-          if (j != i) p0[j] = level0[j]->p.at(level, node);
-        // level 1: expected value of each own action against the level-0 mixture
-        const ChildIndex children = last ? ChildIndex{} : MakeChildIndex(tree, view);
-        eu.assign(view.count[i], PathValue{0, 0, 0});
-        for (int64_t e = 0; e < view.actions; ++e) {
+          if (j != i) p0[k * n + j] = level0[k][j]->p.at(level, node);
+      // level 1: expected value of each own action against the level-0 mixture
+      const ChildIndex children = last ? ChildIndex{} : MakeChildIndex(tree, view);
+      eu.assign(K * count, PathValue{0, 0, 0});
+      for (int64_t e = 0; e < view.actions; ++e) {
+        const int own = locals.Local(e, i);
+        const int t = view.first[i] + own;
+        const int64_t edge = view.edge_begin + e;
+        const double ss = tree.safety(level, edge, i), sp = tree.progress(i, t);
+        PathValue v;
+        int64_t child = 0;
+        if (last) {
+          v = rule.Leaf(ss, sp, tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
+        } else {
+          for (int j = 0; j < n; ++j) child += children.term[j][locals.Local(e, j)];
+        }
+        for (size_t k = 0; k < K; ++k) {
           double w = 1.0;
           for (int j = 0; j < n; ++j)
-            if (j != i) w *= p0[j][locals.Local(e, j)];
-          const int own = locals.Local(e, i);
-          const int t = view.first[i] + own;
-          const int64_t edge = view.edge_begin + e;
-          const double ss = tree.safety(level, edge, i), sp = tree.progress(i, t);
-          PathValue v;
-          if (last) {
-            v = rule.Leaf(ss, sp, tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
-          } else {
-            int64_t child = 0;
-            for (int j = 0; j < n; ++j) child += children.term[j][locals.Local(e, j)];
-            v = rule.Step(ss, sp, value_.at(level + 1, child), level);
-          }
-          PathValue& acc = eu[own];
+            if (j != i) w *= p0[k * n + j][locals.Local(e, j)];
+          if (!last) v = rule.Step(ss, sp, out[k]->value.at(level + 1, child), level);
+          PathValue& acc = eu[k * count + own];
           acc.safety += w * v.safety;
           acc.progress += w * v.progress;
           acc.score += w * v.score;
         }
-        scores.resize(eu.size());
-        for (size_t a = 0; a < eu.size(); ++a) scores[a] = eu[a].score;
-        double* probability = probability_.at(level, node);
+      }
+      scores.resize(count);
+      for (size_t k = 0; k < K; ++k) {
+        const PathValue* u = &eu[k * count];
+        for (int a = 0; a < count; ++a) scores[a] = u[a].score;
+        double* probability = out[k]->probability.at(level, node);
         Softmax(scores, lambda, probability);
-        out = PathValue{0, 0, 0};
-        for (int a = 0; a < view.count[i]; ++a) {
-          out.safety += probability[a] * eu[a].safety;
-          out.progress += probability[a] * eu[a].progress;
-          out.score += probability[a] * eu[a].score;
+        PathValue& value = out[k]->value.at(level, node);
+        value = PathValue{0, 0, 0};
+        for (int a = 0; a < count; ++a) {
+          value.safety += probability[a] * u[a].safety;
+          value.progress += probability[a] * u[a].progress;
+          value.score += probability[a] * u[a].score;
         }
       }
     }
   }
-  /// The vehicle's probabilities over its local trajectories at a node.
-  const double* Probability(int level, int64_t node) const { return probability_.at(level, node); }
+  return out;
+}
 
- private:
-  NodeSlices probability_;
-  NodeTable<PathValue> value_;
-};
-
+// Solved profiles by (vehicle, lambda, types). The first profile of a (vehicle, own type,
+// lambda) is solved alone; a second one means a multi-profile workload (a sweep, a match, all
+// type combinations), and then every combination of the others' grid types is solved in one
+// batch, when the others' types are all on the grid.
 struct QlkCache {
   explicit QlkCache(const GameTree&) {}
-  std::map<std::tuple<int, double, std::vector<double>>, std::unique_ptr<QlkSolver>> solvers;
+  std::map<std::tuple<int, double, std::vector<double>>, std::unique_ptr<QlkResult>> results;
+  std::map<std::tuple<int, double, double>, int> solved_alone;  // (vehicle, own type, lambda)
 };
+
+const QlkResult& QlkFor(SolveSession& session, int i, double lambda, const std::vector<double>& types) {
+  QlkCache& cache = session.Cache<QlkCache>("qlk");
+  const auto key = std::make_tuple(i, lambda, types);
+  auto it = cache.results.find(key);
+  if (it != cache.results.end()) return *it->second;
+  const std::vector<double>& grid = session.type_grid();
+  bool on_grid = true;
+  for (size_t j = 0; j < types.size(); ++j)
+    if (int(j) != i) on_grid &= std::find(grid.begin(), grid.end(), types[j]) != grid.end();
+  int& alone = cache.solved_alone[{i, types[i], lambda}];
+  std::vector<std::vector<double>> profiles = {types};
+  if (on_grid && alone > 0) {
+    // every combination of the others' grid types not solved yet, with i's own type
+    profiles.clear();
+    const int others = static_cast<int>(types.size()) - 1;
+    for (const std::vector<double>& combo : AllTypeCombinations(grid, others)) {
+      std::vector<double> t;
+      for (int j = 0, c = 0; j < static_cast<int>(types.size()); ++j) t.push_back(j == i ? types[i] : combo[c++]);
+      if (!cache.results.count(std::make_tuple(i, lambda, t))) profiles.push_back(t);
+    }
+  }
+  ++alone;
+  std::vector<std::unique_ptr<QlkResult>> solved = SolveQlk(session, i, lambda, profiles);
+  for (size_t k = 0; k < profiles.size(); ++k) cache.results.emplace(std::make_tuple(i, lambda, profiles[k]), std::move(solved[k]));
+  return *cache.results.at(key);
+}
 
 class QlkModel : public BehaviourModel {
  public:
@@ -165,12 +213,7 @@ class QlkModel : public BehaviourModel {
   }
   bool complete_information() const override { return true; }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
-    QlkCache& cache = session.Cache<QlkCache>("qlk");
-    const auto key = std::make_tuple(q.vehicle, q.options.lambda, q.types);
-    auto it = cache.solvers.find(key);
-    if (it == cache.solvers.end())
-      it = cache.solvers.emplace(key, std::make_unique<QlkSolver>(session, q.vehicle, q.types, q.options.lambda)).first;
-    const double* probability = it->second->Probability(level, node);
+    const double* probability = QlkFor(session, q.vehicle, q.options.lambda, q.types).probability.at(level, node);
     const NodeView view = MakeNodeView(session.tree(), level, node);
     Solution s;
     s.mixed = true;

@@ -32,14 +32,25 @@ PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView&
 
 // [SECTION] last-level best responses, shared by every type profile
 
-namespace {
-
 // For one vehicle and own type, at every last-level joint node, the joint actions at which
 // the vehicle's part is a best response to the others' parts (a bit per action): a leaf's
 // payoff depends on the vehicle's own type alone.
 struct LeafBestResponses {
   int words = 0;                // 64-bit words per node
   std::vector<uint64_t> bits;  // [node * words + w]
+  // the scores at the set bits, node by node in increasing action order: an equilibrium's
+  // payoffs are read from here instead of from the tree's scattered edge arrays
+  std::vector<double> scores;
+  std::vector<size_t> score_begin;  // [node + 1]
+
+  /// Score of the vehicle at best-responding joint action a of a node.
+  double ScoreAt(int64_t node, int64_t a) const {
+    const uint64_t* w = &bits[size_t(node) * words];
+    size_t rank = 0;
+    for (int64_t k = 0; k < (a >> 6); ++k) rank += __builtin_popcountll(w[k]);
+    rank += __builtin_popcountll(w[a >> 6] & ((uint64_t{1} << (a & 63)) - 1));
+    return scores[score_begin[size_t(node)] + rank];
+  }
 
   LeafBestResponses(const GameTree& tree, int i, const ValueRule& rule) {
     const int last = tree.levels() - 1;
@@ -47,9 +58,13 @@ struct LeafBestResponses {
     for (int64_t node = 0; node < tree.node_count(last); ++node) most = std::max(most, tree.action_count(last, node));
     words = static_cast<int>((most + 63) / 64);
     bits.assign(size_t(tree.node_count(last)) * words, 0);
+    score_begin.assign(size_t(tree.node_count(last)) + 1, 0);
+    // an upper bound, so the vector never moves; pages that stay untouched cost nothing
+    scores.reserve(size_t(tree.edge_count(last)));
     std::vector<double> score, progress, continuation;
     LocalIndexTable locals;
     for (int64_t node = 0; node < tree.node_count(last); ++node) {
+      score_begin[size_t(node)] = scores.size();
       const NodeView view = MakeNodeView(tree, last, node);
       if (view.actions == 0) continue;
       locals.Fit(view);
@@ -78,9 +93,14 @@ struct LeafBestResponses {
           if (best - score[a] <= kTie) out[a >> 6] |= uint64_t{1} << (a & 63);
         }
       });
+      for (int w = 0; w < words; ++w)
+        for (uint64_t m = out[w]; m != 0; m &= m - 1) scores.push_back(score[int64_t(w) * 64 + __builtin_ctzll(m)]);
     }
+    score_begin.back() = scores.size();
   }
 };
+
+namespace {
 
 struct LeafBestResponseCache {
   explicit LeafBestResponseCache(const GameTree&) {}
@@ -99,47 +119,121 @@ const LeafBestResponses& LeafBestResponsesFor(SolveSession& session, int i, cons
 // [SECTION] backward induction for one type profile
 
 SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>& types)
-    : tree_(session.tree()), types_(types) {
+    : session_(session), tree_(session.tree()), types_(types) {
   const int n = tree_.vehicle_count();
   for (int i = 0; i < n; ++i) rules_.emplace_back(tree_.scenario().game, types_[i]);
+  for (int i = 0; i < n; ++i) responses_.push_back(&LeafBestResponsesFor(session, i, rules_[i]));
   const int levels = tree_.levels();
   selected_.resize(levels);
   equilibria_.resize(levels);
   values_.resize(levels);
-  listed_begin_.resize(levels);
-  listed_.resize(levels);
   for (int level = 0; level < levels; ++level) {
     selected_[level].assign(size_t(tree_.node_count(level)), -1);
     equilibria_[level].assign(size_t(tree_.node_count(level)), 0);
     values_[level].resize(size_t(tree_.node_count(level)) * n);
-    listed_begin_[level].assign(size_t(tree_.node_count(level)) + 1, 0);
-    listed_[level].reserve(size_t(tree_.node_count(level)) * kListedEquilibria);
   }
-  SolveLastLevel(session);
-  for (int level = levels - 2; level >= 0; --level) SolveInteriorLevel(session, level);
+  // bottom-up: a node's payoffs need the selected equilibria below it
+  NodeScratch scratch;
+  for (int level = levels - 1; level >= 0; --level) {
+    for (int64_t node = 0; node < tree_.node_count(level); ++node) {
+      const NodeView view = MakeNodeView(tree_, level, node);
+      PathValue* value = &values_[level][size_t(node) * n];
+      if (view.actions == 0) {
+        for (int i = 0; i < n; ++i) value[i] = rules_[i].DeadEnd();
+        continue;
+      }
+      const int64_t selected = Analyse(view, scratch);
+      selected_[level][size_t(node)] = selected;
+      equilibria_[level][size_t(node)] = static_cast<int64_t>(scratch.equilibria_count);
+      for (int i = 0; i < n; ++i) value[i] = ActionValue(view, selected, i);
+    }
+  }
 }
 
-int64_t SubgamePerfect::Select(SolveSession& session, const NodeView& view, const LocalIndexTable& locals,
-                               std::vector<int64_t>& equilibria, const std::vector<double>& score, bool full_scores) {
+int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch) const {
   const int n = tree_.vehicle_count();
-  // without the full table, `score` holds the equilibria's rows in increasing order
-  const std::vector<int64_t> increasing = !full_scores && equilibria.size() > 1 ? equilibria : std::vector<int64_t>{};
-  auto sum = [&](int64_t a) {
-    const size_t row = full_scores ? size_t(a) : size_t(std::lower_bound(increasing.begin(), increasing.end(), a) - increasing.begin());
+  const int level = view.level;
+  const bool last = level + 1 == tree_.levels();
+  std::vector<int64_t>& equilibria = scratch.equilibria;
+  std::vector<double>& score = scratch.score;
+  scratch.locals.Fit(view);
+  const LocalIndexTable& locals = scratch.locals;
+  auto leaf_score = [&](int64_t a, int i) {
+    const int64_t e = view.edge_begin + a;
+    const int t = view.first[i] + locals.Local(a, i);
+    return rules_[i].LeafScore(tree_.safety(level, e, i), tree_.progress(i, t), tree_.continuation_safety(e, i),
+                               tree_.continuation_progress(i, t));
+  };
+  equilibria.clear();
+  bool full_scores = true;
+  if (last) {
+    // the equilibria: joint actions where every vehicle best-responds
+    const int words = responses_[0]->words;
+    for (int w = 0; w < words; ++w) {
+      uint64_t m = ~uint64_t{0};
+      for (int i = 0; i < n; ++i) m &= responses_[i]->bits[size_t(view.node) * words + w];
+      for (; m != 0; m &= m - 1) equilibria.push_back(int64_t(w) * 64 + __builtin_ctzll(m));
+    }
+    if (!equilibria.empty()) {
+      // payoffs of the equilibria only, kept with the best responses
+      full_scores = false;
+      score.resize(equilibria.size() * n);
+      if (equilibria.size() > 1)
+        for (size_t k = 0; k < equilibria.size(); ++k)
+          for (int i = 0; i < n; ++i) score[k * n + i] = responses_[i]->ScoreAt(view.node, equilibria[k]);
+    } else {
+      score.resize(size_t(view.actions) * n);
+      for (int64_t a = 0; a < view.actions; ++a)
+        for (int i = 0; i < n; ++i) score[size_t(a) * n + i] = leaf_score(a, i);
+    }
+  } else {
+    // payoffs: each edge's step backed up with the selected equilibrium below it
+    const ChildIndex children = MakeChildIndex(tree_, view);
+    score.resize(size_t(view.actions) * n);
+    for (int64_t a = 0; a < view.actions; ++a) {
+      int64_t child = 0;
+      for (int i = 0; i < n; ++i) child += children.term[i][locals.Local(a, i)];
+      const int64_t e = view.edge_begin + a;
+      for (int i = 0; i < n; ++i)
+        score[size_t(a) * n + i] = rules_[i].StepScore(tree_.safety(level, e, i), tree_.progress(i, view.first[i] + locals.Local(a, i)),
+                                                       Value(level + 1, child, i), level);
+    }
+    // best responses: the best score over each vehicle's own actions with the others fixed
+    std::vector<double>& best = scratch.best;
+    best.assign(size_t(view.actions) * n, -1e300);
+    for (int i = 0; i < n; ++i) {
+      ForEachOwnGroup(view, i, [&](int64_t base) {
+        double m = -1e300;
+        for (int k = 0; k < view.count[i]; ++k) m = std::max(m, score[size_t(base + k * view.stride[i]) * n + i]);
+        for (int k = 0; k < view.count[i]; ++k) best[size_t(base + k * view.stride[i]) * n + i] = m;
+      });
+    }
+    for (int64_t a = 0; a < view.actions; ++a) {
+      bool nash = true;
+      for (int i = 0; i < n && nash; ++i) nash = best[size_t(a) * n + i] - score[size_t(a) * n + i] <= kTie;
+      if (nash) equilibria.push_back(a);
+    }
+  }
+  scratch.equilibria_count = equilibria.size();
+  return Select(view, locals, equilibria, score, full_scores);
+}
+
+int64_t SubgamePerfect::Select(const NodeView& view, const LocalIndexTable& locals, std::vector<int64_t>& equilibria,
+                               const std::vector<double>& score, bool full_scores) const {
+  const int n = tree_.vehicle_count();
+  // the sum of the vehicles' scores; without the full table `score` holds the equilibria's rows
+  auto sum_at = [&](size_t row) {
     double s = 0.0;
     for (int i = 0; i < n; ++i) s += score[row * n + i];
     return s;
   };
   // selection order: most total score, then the geometric key
   auto better = [&](int64_t a, int64_t b) {
-    const double sa = sum(a), sb = sum(b);
+    const double sa = sum_at(size_t(a)), sb = sum_at(size_t(b));
     if (sa > sb + kTie) return true;
     if (sb > sa + kTie) return false;
-    return session.KeyLess(view, a, b);
+    return session_.KeyLess(view, a, b);
   };
-  const int level = view.level;
-  const size_t node = size_t(view.node);
-  equilibria_[level][node] = static_cast<int64_t>(equilibria.size());
   if (!equilibria.empty()) {
     if (equilibria.size() > 1) {
       // the order of `better`, with each equilibrium's sum and geometric ranks computed once
@@ -147,10 +241,10 @@ int64_t SubgamePerfect::Select(SolveSession& session, const NodeView& view, cons
       std::vector<double> sums(count);
       std::vector<int> ranks(count * n);
       for (size_t k = 0; k < count; ++k) {
-        sums[k] = sum(equilibria[k]);
+        sums[k] = sum_at(full_scores ? size_t(equilibria[k]) : k);
         for (int r = 0; r < n; ++r) {
-          const int i = session.id_order()[r];
-          ranks[k * n + r] = session.TrajectoryRank(i, view.first[i] + locals.Local(equilibria[k], i));
+          const int i = session_.id_order()[r];
+          ranks[k * n + r] = session_.TrajectoryRank(i, view.first[i] + locals.Local(equilibria[k], i));
         }
       }
       std::vector<size_t> order(count);
@@ -164,8 +258,6 @@ int64_t SubgamePerfect::Select(SolveSession& session, const NodeView& view, cons
       for (size_t k = 0; k < count; ++k) sorted[k] = equilibria[order[k]];
       equilibria.swap(sorted);
     }
-    if (equilibria.size() > static_cast<size_t>(kListedEquilibria)) equilibria.resize(kListedEquilibria);
-    listed_[level].insert(listed_[level].end(), equilibria.begin(), equilibria.end());
     return equilibria.front();
   }
   // no pure equilibrium: the joint action of least maximal regret (full scores only)
@@ -194,110 +286,6 @@ int64_t SubgamePerfect::Select(SolveSession& session, const NodeView& view, cons
   return pick;
 }
 
-void SubgamePerfect::SolveLastLevel(SolveSession& session) {
-  const int n = tree_.vehicle_count();
-  const int last = tree_.levels() - 1;
-  std::vector<const LeafBestResponses*> responses;
-  for (int i = 0; i < n; ++i) responses.push_back(&LeafBestResponsesFor(session, i, rules_[i]));
-  const int words = responses[0]->words;
-  std::vector<uint64_t> common(words);
-  std::vector<int64_t> equilibria;
-  std::vector<double> score;
-  LocalIndexTable locals;
-  auto leaf_score = [&](const NodeView& view, int64_t a, int i) {
-    const int64_t e = view.edge_begin + a;
-    const int t = view.first[i] + locals.Local(a, i);
-    return rules_[i].LeafScore(tree_.safety(last, e, i), tree_.progress(i, t), tree_.continuation_safety(e, i),
-                               tree_.continuation_progress(i, t));
-  };
-  for (int64_t node = 0; node < tree_.node_count(last); ++node) {
-    const NodeView view = MakeNodeView(tree_, last, node);
-    PathValue* value = &values_[last][size_t(node) * n];
-    listed_begin_[last][size_t(node)] = static_cast<uint32_t>(listed_[last].size());
-    if (view.actions == 0) {
-      for (int i = 0; i < n; ++i) value[i] = rules_[i].DeadEnd();
-      continue;
-    }
-    locals.Fit(view);
-    // the equilibria: joint actions where every vehicle best-responds
-    for (int w = 0; w < words; ++w) {
-      uint64_t m = ~uint64_t{0};
-      for (int i = 0; i < n; ++i) m &= responses[i]->bits[size_t(node) * words + w];
-      common[w] = m;
-    }
-    equilibria.clear();
-    for (int w = 0; w < words; ++w)
-      for (uint64_t m = common[w]; m != 0; m &= m - 1) equilibria.push_back(int64_t(w) * 64 + __builtin_ctzll(m));
-    int64_t selected;
-    if (!equilibria.empty()) {
-      // scores of the equilibria only, for the selection by total score
-      score.resize(equilibria.size() * n);
-      if (equilibria.size() > 1)
-        for (size_t k = 0; k < equilibria.size(); ++k)
-          for (int i = 0; i < n; ++i) score[k * n + i] = leaf_score(view, equilibria[k], i);
-      selected = Select(session, view, locals, equilibria, score, false);
-    } else {
-      score.resize(size_t(view.actions) * n);
-      for (int64_t a = 0; a < view.actions; ++a)
-        for (int i = 0; i < n; ++i) score[size_t(a) * n + i] = leaf_score(view, a, i);
-      selected = Select(session, view, locals, equilibria, score, true);
-    }
-    selected_[last][size_t(node)] = selected;
-    for (int i = 0; i < n; ++i) value[i] = EdgeValue(tree_, rules_[i], view, selected, i, PathValue{});
-  }
-  listed_begin_[last][size_t(tree_.node_count(last))] = static_cast<uint32_t>(listed_[last].size());
-}
-
-void SubgamePerfect::SolveInteriorLevel(SolveSession& session, int level) {
-  const int n = tree_.vehicle_count();
-  std::vector<double> score;
-  std::vector<int64_t> equilibria;
-  std::vector<double> best;
-  LocalIndexTable locals;
-  for (int64_t node = 0; node < tree_.node_count(level); ++node) {
-    const NodeView view = MakeNodeView(tree_, level, node);
-    PathValue* value = &values_[level][size_t(node) * n];
-    listed_begin_[level][size_t(node)] = static_cast<uint32_t>(listed_[level].size());
-    if (view.actions == 0) {
-      for (int i = 0; i < n; ++i) value[i] = rules_[i].DeadEnd();
-      continue;
-    }
-    locals.Fit(view);
-    // payoffs: each edge's step backed up with the selected equilibrium below it
-    const ChildIndex children = MakeChildIndex(tree_, view);
-    const int64_t A = view.actions;
-    score.resize(size_t(A) * n);
-    for (int64_t a = 0; a < A; ++a) {
-      int64_t child = 0;
-      for (int i = 0; i < n; ++i) child += children.term[i][locals.Local(a, i)];
-      const int64_t e = view.edge_begin + a;
-      for (int i = 0; i < n; ++i)
-        score[size_t(a) * n + i] = rules_[i].StepScore(tree_.safety(level, e, i), tree_.progress(i, view.first[i] + locals.Local(a, i)),
-                                                       Value(level + 1, child, i), level);
-    }
-    // best responses: the best score over each vehicle's own actions with the others fixed
-    best.assign(size_t(A) * n, -1e300);
-    for (int i = 0; i < n; ++i) {
-      ForEachOwnGroup(view, i, [&](int64_t base) {
-        double m = -1e300;
-        for (int k = 0; k < view.count[i]; ++k) m = std::max(m, score[size_t(base + k * view.stride[i]) * n + i]);
-        for (int k = 0; k < view.count[i]; ++k) best[size_t(base + k * view.stride[i]) * n + i] = m;
-      });
-    }
-    equilibria.clear();
-    for (int64_t a = 0; a < A; ++a) {
-      bool nash = true;
-      for (int i = 0; i < n && nash; ++i) nash = best[size_t(a) * n + i] - score[size_t(a) * n + i] <= kTie;
-      if (nash) equilibria.push_back(a);
-    }
-    const int64_t selected = Select(session, view, locals, equilibria, score, true);
-    selected_[level][size_t(node)] = selected;
-    const int64_t child = children.Child(view, selected);
-    for (int i = 0; i < n; ++i) value[i] = EdgeValue(tree_, rules_[i], view, selected, i, Value(level + 1, child, i));
-  }
-  listed_begin_[level][size_t(tree_.node_count(level))] = static_cast<uint32_t>(listed_[level].size());
-}
-
 // [SECTION] accessors and the session cache
 
 EquilibriumNode SubgamePerfect::At(int level, int64_t node) const {
@@ -305,8 +293,13 @@ EquilibriumNode SubgamePerfect::At(int level, int64_t node) const {
   e.selected = Selected(level, node);
   e.equilibria = equilibria_[level][size_t(node)];
   for (int i = 0; i < tree_.vehicle_count(); ++i) e.value[i] = Value(level, node, i);
-  const uint32_t begin = listed_begin_[level][size_t(node)], end = listed_begin_[level][size_t(node) + 1];
-  e.listed.assign(listed_[level].begin() + begin, listed_[level].begin() + end);
+  if (e.equilibria > 0) {
+    // the listed equilibria are not stored: the node's analysis is repeated (microseconds)
+    NodeScratch scratch;
+    Analyse(MakeNodeView(tree_, level, node), scratch);
+    e.listed = scratch.equilibria;
+    if (e.listed.size() > static_cast<size_t>(kListedEquilibria)) e.listed.resize(kListedEquilibria);
+  }
   return e;
 }
 

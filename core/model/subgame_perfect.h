@@ -24,6 +24,9 @@ struct EquilibriumNode {
   std::vector<int64_t> listed;
 };
 
+/// A vehicle's best responses at the last level for one own type (subgame_perfect.cpp).
+struct LeafBestResponses;
+
 /// At most this many equilibria are kept per node for reports.
 inline constexpr int kListedEquilibria = 16;
 
@@ -57,20 +60,29 @@ class SubgamePerfect {
   const std::vector<double>& types() const { return types_; }
 
  private:
-  void SolveLastLevel(SolveSession& session);
-  void SolveInteriorLevel(SolveSession& session, int level);
-  // the selection among `equilibria` (increasing), or the fallback when it is empty
-  int64_t Select(SolveSession& session, const NodeView& view, const LocalIndexTable& locals,
-                 std::vector<int64_t>& equilibria, const std::vector<double>& score, bool full_scores);
+  // reusable buffers of one node's analysis
+  struct NodeScratch {
+    LocalIndexTable locals;
+    std::vector<int64_t> equilibria;
+    std::vector<double> score, best;
+    size_t equilibria_count = 0;
+  };
+  // the node's stage game: its equilibria in selection order in scratch.equilibria (all of
+  // them), their number, and the selected joint action
+  int64_t Analyse(const NodeView& view, NodeScratch& scratch) const;
+  // the selection among `equilibria` (increasing on entry, in selection order on return), or
+  // the fallback when it is empty; `score` is the full table or the equilibria's rows
+  int64_t Select(const NodeView& view, const LocalIndexTable& locals, std::vector<int64_t>& equilibria,
+                 const std::vector<double>& score, bool full_scores) const;
 
+  SolveSession& session_;
   const GameTree& tree_;
   std::vector<double> types_;
   std::vector<ValueRule> rules_;
-  std::vector<std::vector<int64_t>> selected_;    // [level][node]
-  std::vector<std::vector<int64_t>> equilibria_;  // [level][node] number of pure equilibria
-  std::vector<std::vector<PathValue>> values_;    // [level][node * N + i]
-  std::vector<std::vector<uint32_t>> listed_begin_;  // [level][node + 1] into listed_
-  std::vector<std::vector<int64_t>> listed_;         // [level] listed equilibria, node by node
+  std::vector<const LeafBestResponses*> responses_;  // by vehicle, for its type (session-owned)
+  std::vector<std::vector<int64_t>> selected_;       // [level][node]
+  std::vector<std::vector<int64_t>> equilibria_;     // [level][node] number of pure equilibria
+  std::vector<std::vector<PathValue>> values_;       // [level][node * N + i]
 };
 
 /// The session's SubgamePerfect for a type profile (computed once, then reused).
