@@ -20,6 +20,9 @@
 namespace gdch {
 namespace {
 
+// a pair table's gap for pairs the builder proved beyond the saturation distance
+const float kGapNotComputed = std::numeric_limits<float>::quiet_NaN();
+
 int PairIndex(int i, int j, int n) {
   if (i > j) std::swap(i, j);
   // pairs (0,1), (0,2), ..., (0,n-1), (1,2), ...
@@ -198,8 +201,20 @@ GameTree::GameTree(const SyntheticGame& g)
 void GameTree::BuildPairTables() {
   const int n = vehicle_count();
   const bool centre = safety_.distance_kind() == SafetyDistance::kCentreDistance;
+  // pairs provably beyond this distance score u_s = 1 exactly; their gaps are left to
+  // PairGap, which computes them when asked
+  const double far = safety_.SaturationDistance();
   pair_tables_.assign(levels_, std::vector<PairTable>(n * (n - 1) / 2));
   continuation_tables_.assign(n * (n - 1) / 2, PairTable{});
+  // chunk bounds of every trajectory's step and (last level) continuation
+  std::vector<std::vector<SampleBounds>> step_bounds(n), continuation_bounds(n);
+  for (int i = 0; i < n; ++i) {
+    const VehicleLattice& lat = lattices_[i];
+    for (const Trajectory& t : lat.trajectories()) step_bounds[i].push_back(BoundSamples(t.step));
+    const int begin = lat.level_trajectory_begin(levels_ - 1);
+    for (int t = begin; t < begin + lat.level_trajectory_count(levels_ - 1); ++t)
+      continuation_bounds[i].push_back(BoundSamples(lat.continuation(t)));
+  }
   for (int k = 0; k < levels_; ++k) {
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
@@ -221,19 +236,22 @@ void GameTree::BuildPairTables() {
           cont.gap.resize(table.gap.size());
           cont.value.resize(table.gap.size());
         }
+        auto fill = [&](PairTable& t, size_t cell, const BoundedGap& g) {
+          t.gap[cell] = g.far ? kGapNotComputed : static_cast<float>(g.exact.gap);
+          t.value[cell] = g.far ? 1.0f : static_cast<float>(safety_(centre ? g.exact.centre : g.exact.gap));
+        };
         // rows are independent: split them over the cores (the result does not depend on how)
         auto fill_rows = [&, bi, bj, last](int row_begin, int row_end) {
           for (int a = row_begin; a < row_end; ++a) {
             for (int b = 0; b < table.cols; ++b) {
               const size_t cell = size_t(a) * table.cols + b;
-              const SampleGap g = MinGapOverSamples(li.trajectories()[bi + a].step, vi, lj.trajectories()[bj + b].step, vj);
-              table.gap[cell] = static_cast<float>(g.gap);
-              table.value[cell] = static_cast<float>(safety_(centre ? g.centre : g.gap));
-              if (last) {
-                const SampleGap c = MinGapOverSamples(li.continuation(bi + a), vi, lj.continuation(bj + b), vj);
-                cont.gap[cell] = static_cast<float>(c.gap);
-                cont.value[cell] = static_cast<float>(safety_(centre ? c.centre : c.gap));
-              }
+              fill(table, cell,
+                   MinGapWithBounds(li.trajectories()[bi + a].step, vi, step_bounds[i][bi + a], lj.trajectories()[bj + b].step,
+                                    vj, step_bounds[j][bj + b], far, centre));
+              if (last)
+                fill(cont, cell,
+                     MinGapWithBounds(li.continuation(bi + a), vi, continuation_bounds[i][a], lj.continuation(bj + b), vj,
+                                      continuation_bounds[j][b], far, centre));
             }
           }
         };
@@ -339,7 +357,11 @@ float GameTree::PairGap(int level, int i, int j, int ti, int tj) const {
   int a = ti - lattices_[i].level_trajectory_begin(level);
   int b = tj - lattices_[j].level_trajectory_begin(level);
   if (i > j) std::swap(a, b);
-  return t.gap[size_t(a) * t.cols + b];
+  const float gap = t.gap[size_t(a) * t.cols + b];
+  if (!std::isnan(gap)) return gap;
+  return static_cast<float>(MinGapOverSamples(lattices_[i].trajectories()[ti].step, scenario_.vehicles[i],
+                                              lattices_[j].trajectories()[tj].step, scenario_.vehicles[j])
+                                .gap);
 }
 
 float GameTree::PairSafety(int level, int i, int j, int ti, int tj) const {
@@ -355,7 +377,11 @@ float GameTree::PairContinuationGap(int i, int j, int ti, int tj) const {
   int a = ti - lattices_[i].level_trajectory_begin(levels_ - 1);
   int b = tj - lattices_[j].level_trajectory_begin(levels_ - 1);
   if (i > j) std::swap(a, b);
-  return t.gap[size_t(a) * t.cols + b];
+  const float gap = t.gap[size_t(a) * t.cols + b];
+  if (!std::isnan(gap)) return gap;
+  return static_cast<float>(MinGapOverSamples(lattices_[i].continuation(ti), scenario_.vehicles[i],
+                                              lattices_[j].continuation(tj), scenario_.vehicles[j])
+                                .gap);
 }
 
 float GameTree::EdgeMinGap(int level, int64_t node, int64_t action) const {

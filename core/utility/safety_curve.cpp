@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gdch {
 namespace {
@@ -14,7 +15,21 @@ SafetyCurve::SafetyCurve(const SafetyCurveConfig& config, double crash_gap_m)
     : config_(config),
       kind_(config.preset == SafetyPreset::kLogistic ? SafetyDistance::kFootprintGap : SafetyDistance::kCentreDistance),
       crash_gap_m_(crash_gap_m),
-      logistic_at_crash_(Logistic(config.logistic_steepness_per_m * (crash_gap_m - config.logistic_midpoint_m))) {}
+      logistic_at_crash_(Logistic(config.logistic_steepness_per_m * (crash_gap_m - config.logistic_midpoint_m))) {
+  // u_s increases with the distance, so "rounds to 1" holds from some distance on: bisect for
+  // it, then add a margin
+  auto saturated = [&](double d) { return static_cast<float>((*this)(d)) == 1.0f; };
+  double lo = 0.0, hi = 1e4;
+  if (!saturated(hi)) {
+    saturation_m_ = std::numeric_limits<double>::infinity();
+    return;
+  }
+  for (int k = 0; k < 100 && hi - lo > 1e-6; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (saturated(mid) ? hi : lo) = mid;
+  }
+  saturation_m_ = hi + 0.01;
+}
 
 double SafetyCurve::operator()(double d) const {
   if (kind_ == SafetyDistance::kFootprintGap) {

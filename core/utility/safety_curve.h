@@ -19,12 +19,17 @@ class SafetyCurve {
   SafetyDistance distance_kind() const { return kind_; }
   /// u_s of a distance [m] (footprint gap or centre distance, see distance_kind()).
   double operator()(double distance_m) const;
+  /// A distance [m] from which on u_s rounds to exactly 1 in single precision (the tree's
+  /// storage), or infinity when the curve does not get there within 10 km. The game tree
+  /// skips exact distances for pairs it can bound beyond it.
+  double SaturationDistance() const { return saturation_m_; }
 
  private:
   SafetyCurveConfig config_;
   SafetyDistance kind_;
   double crash_gap_m_;
   double logistic_at_crash_;
+  double saturation_m_;
 };
 
 }  // namespace gdch
