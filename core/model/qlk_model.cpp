@@ -26,22 +26,41 @@ void Softmax(const std::vector<double>& u, double lambda, double* p) {
   for (size_t k = 0; k < u.size(); ++k) p[k] /= sum;
 }
 
-// Per-joint-node storage of one vehicle's numbers over its own trajectories (local indices):
-// a flat pool per level with each node's slice.
-struct NodeSlices {
-  std::vector<std::vector<double>> pool;       // [level]
+// Where each joint node's slice of one vehicle's numbers over its own trajectories begins,
+// per level: the same for every profile, so computed once per vehicle and shared.
+struct SliceOffsets {
   std::vector<std::vector<uint32_t>> begin;  // [level][node + 1]
-  NodeSlices(const GameTree& tree, int vehicle) {
+  SliceOffsets(const GameTree& tree, int vehicle) {
     for (int level = 0; level < tree.levels(); ++level) {
       std::vector<uint32_t> b(size_t(tree.node_count(level)) + 1, 0);
       for (int64_t node = 0; node < tree.node_count(level); ++node)
         b[size_t(node) + 1] = b[size_t(node)] + MakeNodeView(tree, level, node).count[vehicle];
-      pool.emplace_back(b.back(), 0.0);
       begin.push_back(std::move(b));
     }
   }
-  double* at(int level, int64_t node) { return &pool[level][begin[level][size_t(node)]]; }
-  const double* at(int level, int64_t node) const { return &pool[level][begin[level][size_t(node)]]; }
+};
+
+struct SliceOffsetCache {
+  explicit SliceOffsetCache(const GameTree&) {}
+  std::map<int, std::shared_ptr<const SliceOffsets>> by_vehicle;
+};
+
+std::shared_ptr<const SliceOffsets> SliceOffsetsFor(SolveSession& session, int vehicle) {
+  auto& slot = session.Cache<SliceOffsetCache>("qlk_slice_offsets").by_vehicle[vehicle];
+  if (!slot) slot = std::make_shared<const SliceOffsets>(session.tree(), vehicle);
+  return slot;
+}
+
+// Per-joint-node storage of one vehicle's numbers over its own trajectories (local indices):
+// a flat pool per level with each node's slice.
+struct NodeSlices {
+  std::shared_ptr<const SliceOffsets> offsets;
+  std::vector<std::vector<double>> pool;  // [level]
+  explicit NodeSlices(std::shared_ptr<const SliceOffsets> o) : offsets(std::move(o)) {
+    for (const auto& b : offsets->begin) pool.emplace_back(b.back(), 0.0);
+  }
+  double* at(int level, int64_t node) { return &pool[level][offsets->begin[level][size_t(node)]]; }
+  const double* at(int level, int64_t node) const { return &pool[level][offsets->begin[level][size_t(node)]]; }
 };
 
 // The level-0 agent's distribution for vehicle j of type gamma at every node: quantal maxmax
@@ -49,7 +68,8 @@ struct NodeSlices {
 // level-1 solver of the session shares it.
 struct QuantalMaxmax {
   NodeSlices p;
-  QuantalMaxmax(const GameTree& tree, int j, double gamma, double lambda) : p(tree, j) {
+  QuantalMaxmax(const GameTree& tree, std::shared_ptr<const SliceOffsets> offsets, int j, double gamma, double lambda)
+      : p(std::move(offsets)) {
     const Aggregation agg = tree.scenario().game.aggregation;
     LocalIndexTable locals;
     std::vector<double> u;
@@ -77,7 +97,7 @@ struct QuantalMaxmaxCache {
 
 const QuantalMaxmax& QuantalMaxmaxFor(SolveSession& session, int j, double gamma, double lambda) {
   auto& slot = session.Cache<QuantalMaxmaxCache>("qlk_level0").by_key[{j, gamma, lambda}];
-  if (!slot) slot = std::make_unique<QuantalMaxmax>(session.tree(), j, gamma, lambda);
+  if (!slot) slot = std::make_unique<QuantalMaxmax>(session.tree(), SliceOffsetsFor(session, j), j, gamma, lambda);
   return *slot;
 }
 
@@ -85,7 +105,7 @@ const QuantalMaxmax& QuantalMaxmaxFor(SolveSession& session, int j, double gamma
 struct QlkResult {
   NodeSlices probability;  // over own local trajectories, per node
   NodeTable<PathValue> value;
-  QlkResult(const GameTree& tree, int vehicle) : probability(tree, vehicle), value(tree) {}
+  QlkResult(const GameTree& tree, std::shared_ptr<const SliceOffsets> offsets) : probability(std::move(offsets)), value(tree) {}
 };
 
 // Solves vehicle i's QLk for several profiles at once: they share i's own type (so the
@@ -101,13 +121,16 @@ std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, d
   std::vector<std::unique_ptr<QlkResult>> out;
   std::vector<std::vector<const QuantalMaxmax*>> level0(K, std::vector<const QuantalMaxmax*>(n, nullptr));
   for (size_t k = 0; k < K; ++k) {
-    out.push_back(std::make_unique<QlkResult>(tree, i));
+    out.push_back(std::make_unique<QlkResult>(tree, SliceOffsetsFor(session, i)));
     for (int j = 0; j < n; ++j)
       if (j != i) level0[k][j] = &QuantalMaxmaxFor(session, j, profiles[k][j], lambda);
   }
   LocalIndexTable locals;
-  std::vector<PathValue> eu;  // [k * count_i + own]
-  std::vector<double> scores;
+  // per node, profile-minor so the innermost loops run over the profiles: the others'
+  // mixture weight of each of their joint actions, and the expected safety, progress and
+  // score of each own action
+  std::vector<double> weight, eu_safety, eu_progress, eu_score, scores;
+  std::vector<int64_t> others;  // [e] the others' joint action of e (own part removed)
   std::vector<const double*> p0(K * n, nullptr);
   for (int level = tree.levels() - 1; level >= 0; --level) {
     const bool last = level + 1 == tree.levels();
@@ -122,44 +145,64 @@ std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, d
       for (size_t k = 0; k < K; ++k)
         for (int j = 0; j < n; ++j)
           if (j != i) p0[k * n + j] = level0[k][j]->p.at(level, node);
+      // the weights: the product of the others' level-0 probabilities, in vehicle order
+      const int64_t stride = view.stride[i], block = stride * count;
+      others.resize(size_t(view.actions));
+      weight.resize(size_t(view.actions / count) * K);
+      for (int64_t e = 0; e < view.actions; ++e) {
+        others[e] = (e / block) * stride + e % stride;
+        if (locals.Local(e, i) != 0) continue;
+        for (size_t k = 0; k < K; ++k) {
+          double w = 1.0;
+          for (int j = 0; j < n; ++j)
+            if (j != i) w *= p0[k * n + j][locals.Local(e, j)];
+          weight[size_t(others[e]) * K + k] = w;
+        }
+      }
       // level 1: expected value of each own action against the level-0 mixture
       const ChildIndex children = last ? ChildIndex{} : MakeChildIndex(tree, view);
-      eu.assign(K * count, PathValue{0, 0, 0});
+      eu_safety.assign(size_t(count) * K, 0.0);
+      eu_progress.assign(size_t(count) * K, 0.0);
+      eu_score.assign(size_t(count) * K, 0.0);
       for (int64_t e = 0; e < view.actions; ++e) {
         const int own = locals.Local(e, i);
         const int t = view.first[i] + own;
         const int64_t edge = view.edge_begin + e;
         const double ss = tree.safety(level, edge, i), sp = tree.progress(i, t);
-        PathValue v;
-        int64_t child = 0;
+        const double* w = &weight[size_t(others[e]) * K];
+        double* acc_s = &eu_safety[size_t(own) * K];
+        double* acc_p = &eu_progress[size_t(own) * K];
+        double* acc_c = &eu_score[size_t(own) * K];
         if (last) {
-          v = rule.Leaf(ss, sp, tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
+          // the leaf's value depends on the own type alone: once for every profile
+          const PathValue v = rule.Leaf(ss, sp, tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
+          for (size_t k = 0; k < K; ++k) {
+            acc_s[k] += w[k] * v.safety;
+            acc_p[k] += w[k] * v.progress;
+            acc_c[k] += w[k] * v.score;
+          }
         } else {
+          int64_t child = 0;
           for (int j = 0; j < n; ++j) child += children.term[j][locals.Local(e, j)];
-        }
-        for (size_t k = 0; k < K; ++k) {
-          double w = 1.0;
-          for (int j = 0; j < n; ++j)
-            if (j != i) w *= p0[k * n + j][locals.Local(e, j)];
-          if (!last) v = rule.Step(ss, sp, out[k]->value.at(level + 1, child), level);
-          PathValue& acc = eu[k * count + own];
-          acc.safety += w * v.safety;
-          acc.progress += w * v.progress;
-          acc.score += w * v.score;
+          for (size_t k = 0; k < K; ++k) {
+            const PathValue v = rule.Step(ss, sp, out[k]->value.at(level + 1, child), level);
+            acc_s[k] += w[k] * v.safety;
+            acc_p[k] += w[k] * v.progress;
+            acc_c[k] += w[k] * v.score;
+          }
         }
       }
       scores.resize(count);
       for (size_t k = 0; k < K; ++k) {
-        const PathValue* u = &eu[k * count];
-        for (int a = 0; a < count; ++a) scores[a] = u[a].score;
+        for (int a = 0; a < count; ++a) scores[a] = eu_score[size_t(a) * K + k];
         double* probability = out[k]->probability.at(level, node);
         Softmax(scores, lambda, probability);
         PathValue& value = out[k]->value.at(level, node);
         value = PathValue{0, 0, 0};
         for (int a = 0; a < count; ++a) {
-          value.safety += probability[a] * u[a].safety;
-          value.progress += probability[a] * u[a].progress;
-          value.score += probability[a] * u[a].score;
+          value.safety += probability[a] * eu_safety[size_t(a) * K + k];
+          value.progress += probability[a] * eu_progress[size_t(a) * K + k];
+          value.score += probability[a] * eu_score[size_t(a) * K + k];
         }
       }
     }
