@@ -131,13 +131,17 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
     PathValue value;
   };
   std::vector<Pair> pairs;
+  // fitted here and read only in the loop below, which solves nothing else, so the
+  // thread's table is not refitted underneath it by a nested solver
+  thread_local LocalIndexTable locals;
+  locals.Fit(view);
   for (int64_t e = 0; e < view.actions; ++e) {
     bool ok = true;
     for (int j = 0; j < n && ok; ++j)
-      if (j != i) ok = believed[j][view.Local(j, e)] != 0;
+      if (j != i) ok = believed[j][locals.Local(e, j)] != 0;
     if (!ok) continue;
-    const PathValue child = last ? PathValue{} : nodes_.at(level + 1, children.Child(view, e)).value;
-    pairs.push_back({e, EdgeValue(tree, rule_, view, e, i, child)});
+    const PathValue child = last ? PathValue{} : nodes_.at(level + 1, ChildAt(children, view, locals, e)).value;
+    pairs.push_back({e, EdgeValueAt(tree, rule_, view, locals, e, i, child)});
   }
 
   // the pair (or action) that sets the value when several tie: the geometric key decides

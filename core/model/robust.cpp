@@ -134,10 +134,14 @@ void RobustSolver::SolveNode(int level, int64_t node) {
   // every joint action's value for the robust agent, its own robust play continuing below
   const bool last = level + 1 == tree.levels();
   const ChildIndex children = last ? ChildIndex{} : MakeChildIndex(tree, view);
+  // fitted here and read only in the loop below, which solves nothing else, so the
+  // thread's table is not refitted underneath it by a nested solver
+  thread_local LocalIndexTable locals;
+  locals.Fit(view);
   std::vector<PathValue> value(view.actions);
   for (int64_t e = 0; e < view.actions; ++e) {
-    const PathValue child = last ? PathValue{} : nodes_.at(level + 1, children.Child(view, e)).value;
-    value[e] = EdgeValue(tree, rule_, view, e, i, child);
+    const PathValue child = last ? PathValue{} : nodes_.at(level + 1, ChildAt(children, view, locals, e)).value;
+    value[e] = EdgeValueAt(tree, rule_, view, locals, e, i, child);
   }
 
   // equation (6), then ties: the value and the reported worst cell come from the first by geometric rank

@@ -93,6 +93,25 @@ const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& 
 PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view, int64_t action, int vehicle,
                     const PathValue& child);
 
+/// EdgeValue with the action's local indices read from a table fitted to `view`.
+inline PathValue EdgeValueAt(const GameTree& tree, const ValueRule& rule, const NodeView& view, const LocalIndexTable& locals,
+                             int64_t action, int i, const PathValue& child) {
+  const int64_t edge = view.edge_begin + action;
+  const int t = view.first[i] + locals.Local(action, i);
+  const double ss = tree.safety(view.level, edge, i);
+  const double sp = tree.progress(i, t);
+  if (view.level + 1 == tree.levels())
+    return rule.Leaf(ss, sp, tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
+  return rule.Step(ss, sp, child, view.level);
+}
+
+/// The child node of `action` from a ChildIndex and a table fitted to `view`.
+inline int64_t ChildAt(const ChildIndex& children, const NodeView& view, const LocalIndexTable& locals, int64_t action) {
+  int64_t c = 0;
+  for (int i = 0; i < view.vehicles; ++i) c += children.term[i][locals.Local(action, i)];
+  return c;
+}
+
 /// Calls f(base) for every group of joint actions that differ only in vehicle i's part: the
 /// group is base + k * view.stride[i] for k < view.count[i].
 template <typename F>
