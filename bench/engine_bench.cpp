@@ -10,6 +10,7 @@
 #include "core/sim/sweep.h"
 #include "core/tree/game_tree.h"
 #include "core/tree/sample_gap.h"
+#include "core/utility/safety_curve.h"
 
 namespace {
 
@@ -92,6 +93,22 @@ void FootprintGapKernel(benchmark::State& state) {
   state.counters["gap_samples_per_s"] = benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// the tree's kernel: chunk bounds first, exact distances only where they can matter; a pair
+// that comes close (the same input as FootprintGapKernel: the exact path) and one 50 m away
+// (bounded out)
+void BoundedGapKernel(benchmark::State& state, double offset_m) {
+  std::vector<TrajectorySample> a(20), b(20);
+  for (int k = 0; k < 20; ++k) {
+    a[k] = {0.1 * k, 0, 0, 0, 1.0 * k, 0.0, 0.0};
+    b[k] = {0.1 * k, 0, 0, 0, 30.0 - 0.5 * k, offset_m + 0.1 * k, 1.0};
+  }
+  const SampleBounds ba = BoundSamples(a), bb = BoundSamples(b);
+  VehicleDef v;
+  const double far = SafetyCurve().SaturationDistance();
+  for (auto _ : state) benchmark::DoNotOptimize(MinGapWithBounds(a, v, ba, b, v, bb, far, false).exact.gap);
+  state.counters["gap_samples_per_s"] = benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void ExactRectangleGap(benchmark::State& state) {
   Footprint a{Vec2(0, 0), 0.3, 4.5, 1.8}, b{Vec2(6, 2), 1.2, 4.5, 1.8};
   for (auto _ : state) {
@@ -149,6 +166,8 @@ BENCHMARK_CAPTURE(ModelAllTypes, ic_mspe, std::string("ic"), std::string("mspe")
 BENCHMARK_CAPTURE(ModelAllTypes, ic_robust, std::string("ic"), std::string("robust"))->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(CriticalScenarioSweep)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(FootprintGapKernel);
+BENCHMARK_CAPTURE(BoundedGapKernel, near_pair, 3.0);
+BENCHMARK_CAPTURE(BoundedGapKernel, pair_50m_apart, 50.0);
 BENCHMARK(ExactRectangleGap);
 BENCHMARK(CentreDistanceBound)->Unit(benchmark::kMillisecond);
 
