@@ -118,26 +118,40 @@ const LeafBestResponses& LeafBestResponsesFor(SolveSession& session, int i, cons
 
 // [SECTION] backward induction for one type profile
 
+namespace {
+
+// the last level's values of the profile being solved (see leaf_values_)
+struct SpneLeafScratch {
+  explicit SpneLeafScratch(const GameTree&) {}
+  std::vector<PathValue> values;
+};
+
+}  // namespace
+
 SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>& types)
     : session_(session), tree_(session.tree()), types_(types) {
   const int n = tree_.vehicle_count();
   for (int i = 0; i < n; ++i) rules_.emplace_back(tree_.scenario().game, types_[i]);
   for (int i = 0; i < n; ++i) responses_.push_back(&LeafBestResponsesFor(session, i, rules_[i]));
   const int levels = tree_.levels();
+  const int last = levels - 1;
   selected_.resize(levels);
   equilibria_.resize(levels);
   values_.resize(levels);
   for (int level = 0; level < levels; ++level) {
     selected_[level].assign(size_t(tree_.node_count(level)), -1);
     equilibria_[level].assign(size_t(tree_.node_count(level)), 0);
-    values_[level].resize(size_t(tree_.node_count(level)) * n);
+    if (level < last) values_[level].resize(size_t(tree_.node_count(level)) * n);
   }
+  std::vector<PathValue>& leaf = session.Cache<SpneLeafScratch>("spne_leaf_scratch").values;
+  leaf.resize(size_t(tree_.node_count(last)) * n);
+  leaf_values_ = &leaf;
   // bottom-up: a node's payoffs need the selected equilibria below it
   NodeScratch scratch;
-  for (int level = levels - 1; level >= 0; --level) {
+  for (int level = last; level >= 0; --level) {
     for (int64_t node = 0; node < tree_.node_count(level); ++node) {
       const NodeView view = MakeNodeView(tree_, level, node);
-      PathValue* value = &values_[level][size_t(node) * n];
+      PathValue* value = level == last ? &leaf[size_t(node) * n] : &values_[level][size_t(node) * n];
       if (view.actions == 0) {
         for (int i = 0; i < n; ++i) value[i] = rules_[i].DeadEnd();
         continue;
@@ -148,6 +162,14 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
       for (int i = 0; i < n; ++i) value[i] = ActionValue(view, selected, i);
     }
   }
+  leaf_values_ = nullptr;
+}
+
+PathValue SubgamePerfect::LeafValue(int64_t node, int vehicle) const {
+  const int last = tree_.levels() - 1;
+  const int64_t selected = selected_[last][size_t(node)];
+  if (selected < 0) return rules_[vehicle].DeadEnd();
+  return EdgeValue(tree_, rules_[vehicle], MakeNodeView(tree_, last, node), selected, vehicle, PathValue{});
 }
 
 int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch) const {

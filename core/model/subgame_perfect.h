@@ -48,9 +48,13 @@ class SubgamePerfect {
   EquilibriumNode At(int level, int64_t node) const;
   /// The selected joint action at a node (-1 without joint actions).
   int64_t Selected(int level, int64_t node) const { return selected_[level][size_t(node)]; }
-  /// Vehicle i's value under the selected equilibrium from a node on.
-  const PathValue& Value(int level, int64_t node, int vehicle) const {
-    return values_[level][size_t(node) * tree_.vehicle_count() + vehicle];
+  /// Vehicle i's value under the selected equilibrium from a node on. Stored above the last
+  /// level; at the last level recomputed from the selected action (a leaf's value is its
+  /// edge's), which keeps a profile's memory to a few bytes per leaf node.
+  PathValue Value(int level, int64_t node, int vehicle) const {
+    if (level + 1 < tree_.levels()) return values_[level][size_t(node) * tree_.vehicle_count() + vehicle];
+    if (leaf_values_) return (*leaf_values_)[size_t(node) * tree_.vehicle_count() + vehicle];
+    return LeafValue(node, vehicle);
   }
   /// Vehicle i's value of joint action `action` at a node, continuing with the selected
   /// equilibrium of the subgame it leads to.
@@ -75,6 +79,8 @@ class SubgamePerfect {
   int64_t Select(const NodeView& view, const LocalIndexTable& locals, std::vector<int64_t>& equilibria,
                  const std::vector<double>& score, bool full_scores) const;
 
+  PathValue LeafValue(int64_t node, int vehicle) const;
+
   SolveSession& session_;
   const GameTree& tree_;
   std::vector<double> types_;
@@ -82,7 +88,10 @@ class SubgamePerfect {
   std::vector<const LeafBestResponses*> responses_;  // by vehicle, for its type (session-owned)
   std::vector<std::vector<int64_t>> selected_;       // [level][node]
   std::vector<std::vector<int64_t>> equilibria_;     // [level][node] number of pure equilibria
-  std::vector<std::vector<PathValue>> values_;       // [level][node * N + i]
+  std::vector<std::vector<PathValue>> values_;       // [level][node * N + i], levels above the last
+  // while the constructor runs: the last level's values, in a buffer the session reuses for
+  // every profile (fresh memory per profile cost more in page faults than the solve)
+  const std::vector<PathValue>* leaf_values_ = nullptr;
 };
 
 /// The session's SubgamePerfect for a type profile (computed once, then reused).
