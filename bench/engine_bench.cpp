@@ -16,10 +16,13 @@ namespace {
 
 using namespace gdch;
 
-Scenario Load(const std::string& name) { return LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/" + name + ".json"); }
+Scenario Load(const std::string& name) {
+  return LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/" + name + ".json");
+}
 
 std::string Lattice(const Scenario& s) {
-  return std::to_string(s.game.trajectories.wait) + "w" + std::to_string(s.game.trajectories.proceed) + "p";
+  return std::to_string(s.game.trajectories.wait) + "w" +
+         std::to_string(s.game.trajectories.proceed) + "p";
 }
 
 // every model's solution at every node reached, for every type combination (fills the caches
@@ -29,7 +32,9 @@ int64_t SolveAllModelsAllTypes(const GameTree& tree) {
   int64_t reached = 0;
   const auto combos = AllTypeCombinations(tree.scenario().game.type_grid, tree.vehicle_count());
   for (const std::string& model : ModelRegistry::Builtin().Names())
-    for (const auto& types : combos) reached += SolvePlay(session, HomogeneousAssignment(tree.scenario(), model), types, 64).nodes.size();
+    for (const auto& types : combos)
+      reached +=
+          SolvePlay(session, HomogeneousAssignment(tree.scenario(), model), types, 64).nodes.size();
   return reached;
 }
 
@@ -42,7 +47,8 @@ void TreeBuild(benchmark::State& state, const std::string& name) {
     benchmark::DoNotOptimize(tree.edge_count(0));
   }
   state.counters["joint_actions"] = static_cast<double>(edges);
-  state.counters["joint_actions_per_s"] = benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["joint_actions_per_s"] =
+      benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kIsIterationInvariantRate);
   state.SetLabel(Lattice(s));
 }
 
@@ -54,7 +60,8 @@ void TreeAndAllModels(benchmark::State& state, const std::string& name) {
     edges = static_cast<int64_t>(tree.estimate().total_edges);
     benchmark::DoNotOptimize(SolveAllModelsAllTypes(tree));
   }
-  state.counters["joint_actions_per_s"] = benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["joint_actions_per_s"] =
+      benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kIsIterationInvariantRate);
   state.SetLabel(Lattice(s));
 }
 
@@ -66,18 +73,21 @@ void ModelAllTypes(benchmark::State& state, const std::string& name, const std::
   for (auto _ : state) {
     SolveSession session(tree);
     int64_t reached = 0;
-    for (const auto& types : combos) reached += SolvePlay(session, HomogeneousAssignment(s, model), types, 64).nodes.size();
+    for (const auto& types : combos)
+      reached += SolvePlay(session, HomogeneousAssignment(s, model), types, 64).nodes.size();
     benchmark::DoNotOptimize(reached);
   }
   state.SetLabel(Lattice(s) + " " + std::to_string(combos.size()) + " types");
 }
 
 void CriticalScenarioSweep(benchmark::State& state) {
-  std::vector<std::pair<std::string, Scenario>> scenarios = {{"ic", Load("ic")}, {"mbi", Load("mbi")}, {"pp", Load("pp")}};
+  std::vector<std::pair<std::string, Scenario>> scenarios = {
+      {"ic", Load("ic")}, {"mbi", Load("mbi")}, {"pp", Load("pp")}};
   SweepOptions o;
   o.threads = 2;
   int64_t rows = 0;
-  for (auto _ : state) rows = static_cast<int64_t>(RunSweep(PlanSweep(scenarios, o), o, nullptr, nullptr).size());
+  for (auto _ : state)
+    rows = static_cast<int64_t>(RunSweep(PlanSweep(scenarios, o), o, nullptr, nullptr).size());
   state.counters["rollouts"] = static_cast<double>(rows);
 }
 
@@ -90,7 +100,8 @@ void FootprintGapKernel(benchmark::State& state) {
   }
   VehicleDef v;
   for (auto _ : state) benchmark::DoNotOptimize(MinGapOverSamples(a, v, b, v).gap);
-  state.counters["gap_samples_per_s"] = benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["gap_samples_per_s"] =
+      benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // the tree's kernel: chunk bounds first, exact distances only where they can matter; a pair
@@ -105,8 +116,10 @@ void BoundedGapKernel(benchmark::State& state, double offset_m) {
   const SampleBounds ba = BoundSamples(a), bb = BoundSamples(b);
   VehicleDef v;
   const double far = SafetyCurve().SaturationDistance();
-  for (auto _ : state) benchmark::DoNotOptimize(MinGapWithBounds(a, v, ba, b, v, bb, far, false).exact.gap);
-  state.counters["gap_samples_per_s"] = benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(MinGapWithBounds(a, v, ba, b, v, bb, far, false).exact.gap);
+  state.counters["gap_samples_per_s"] =
+      benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void ExactRectangleGap(benchmark::State& state) {
@@ -115,7 +128,8 @@ void ExactRectangleGap(benchmark::State& state) {
     b.centre.x() += 1e-9;
     benchmark::DoNotOptimize(FootprintGap(a, b));
   }
-  state.counters["gaps_per_s"] = benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["gaps_per_s"] =
+      benchmark::Counter(1.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // the simple bound: a plain loop over centre distances (what the arithmetic allows)
@@ -135,35 +149,70 @@ void CentreDistanceBound(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(best);
   }
-  state.counters["distances_per_s"] = benchmark::Counter(static_cast<double>(ax.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["distances_per_s"] = benchmark::Counter(
+      static_cast<double>(ax.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 }  // namespace
 
 BENCHMARK_CAPTURE(TreeBuild, lt_2veh_4w4p, std::string("lt"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(TreeBuild, ic_3veh_2w3p, std::string("ic"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(TreeAndAllModels, lt_2veh_4w4p_25types, std::string("lt"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(TreeAndAllModels, ic_3veh_2w3p_125types, std::string("ic"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_maxmax, std::string("lt"), std::string("maxmax"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_maxmin, std::string("lt"), std::string("maxmin"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_ac, std::string("lt"), std::string("ac"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_nac, std::string("lt"), std::string("nac"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_l1, std::string("lt"), std::string("l1"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_qlk, std::string("lt"), std::string("qlk"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_spne, std::string("lt"), std::string("spne"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_sspe, std::string("lt"), std::string("sspe"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_mspe, std::string("lt"), std::string("mspe"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_robust, std::string("lt"), std::string("robust"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_maxmax, std::string("ic"), std::string("maxmax"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_maxmin, std::string("ic"), std::string("maxmin"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_ac, std::string("ic"), std::string("ac"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_nac, std::string("ic"), std::string("nac"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_l1, std::string("ic"), std::string("l1"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_qlk, std::string("ic"), std::string("qlk"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_spne, std::string("ic"), std::string("spne"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_sspe, std::string("ic"), std::string("sspe"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_mspe, std::string("ic"), std::string("mspe"))->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_robust, std::string("ic"), std::string("robust"))->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(TreeAndAllModels, lt_2veh_4w4p_25types, std::string("lt"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(TreeAndAllModels, ic_3veh_2w3p_125types, std::string("ic"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_maxmax, std::string("lt"), std::string("maxmax"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_maxmin, std::string("lt"), std::string("maxmin"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_ac, std::string("lt"), std::string("ac"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_nac, std::string("lt"), std::string("nac"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_l1, std::string("lt"), std::string("l1"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_qlk, std::string("lt"), std::string("qlk"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_spne, std::string("lt"), std::string("spne"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_sspe, std::string("lt"), std::string("sspe"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_mspe, std::string("lt"), std::string("mspe"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, lt_robust, std::string("lt"), std::string("robust"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_maxmax, std::string("ic"), std::string("maxmax"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_maxmin, std::string("ic"), std::string("maxmin"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_ac, std::string("ic"), std::string("ac"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_nac, std::string("ic"), std::string("nac"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_l1, std::string("ic"), std::string("l1"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_qlk, std::string("ic"), std::string("qlk"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_spne, std::string("ic"), std::string("spne"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_sspe, std::string("ic"), std::string("sspe"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_mspe, std::string("ic"), std::string("mspe"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(ModelAllTypes, ic_robust, std::string("ic"), std::string("robust"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK(CriticalScenarioSweep)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(FootprintGapKernel);
 BENCHMARK_CAPTURE(BoundedGapKernel, near_pair, 3.0);

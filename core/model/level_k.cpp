@@ -48,7 +48,8 @@ std::vector<std::string> LevelKCellModels(int level_k) {
   return {"l" + std::to_string(level_k - 1)};
 }
 
-LevelKSolver::LevelKSolver(SolveSession& session, int vehicle, double gamma, const ModelOptions& options)
+LevelKSolver::LevelKSolver(SolveSession& session, int vehicle, double gamma,
+                           const ModelOptions& options)
     : session_(session),
       vehicle_(vehicle),
       options_(options),
@@ -64,12 +65,14 @@ LevelKSolver::LevelKSolver(SolveSession& session, int vehicle, double gamma, con
       const NodeView view = MakeNodeView(s->tree(), level, node);
       const std::vector<float>& safety = s->StepSafety(opts.step_safety, level, node, j);
       const Automaton a = m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
-      return AutomatonConsistent(a, safety, NodeManeuvers(s->tree(), view, j), grid[g], observed, opts.belief_rule);
+      return AutomatonConsistent(a, safety, NodeManeuvers(s->tree(), view, j), grid[g], observed,
+                                 opts.belief_rule);
     }
     ModelOptions lower = opts;
     lower.level = opts.level - 1;
     const LevelKNode& r = LevelKFor(*s, j, grid[g], lower).At(level, node);
-    if (opts.belief_rule == BeliefRule::kTrajectory) return std::binary_search(r.solution.begin(), r.solution.end(), observed);
+    if (opts.belief_rule == BeliefRule::kTrajectory)
+      return std::binary_search(r.solution.begin(), r.solution.end(), observed);
     const NodeView view = MakeNodeView(s->tree(), level, node);
     const auto maneuvers = NodeManeuvers(s->tree(), view, j);
     for (int a : r.solution)
@@ -140,7 +143,8 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
     for (int j = 0; j < n && ok; ++j)
       if (j != i) ok = believed[j][locals.Local(e, j)] != 0;
     if (!ok) continue;
-    const PathValue child = last ? PathValue{} : nodes_.at(level + 1, ChildAt(children, view, locals, e)).value;
+    const PathValue child =
+        last ? PathValue{} : nodes_.at(level + 1, ChildAt(children, view, locals, e)).value;
     pairs.push_back({e, EdgeValueAt(tree, rule_, view, locals, e, i, child)});
   }
 
@@ -201,7 +205,8 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
   out.solution = solution;
 }
 
-LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma, const ModelOptions& options) {
+LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,
+                        const ModelOptions& options) {
   LevelKCache& cache = session.Cache<LevelKCache>("levelk");
   const LevelKKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);

@@ -28,14 +28,16 @@ void LocalIndexTable::Fit(const NodeView& view) {
   for (int i = 0; same && i < view.vehicles; ++i) same = count_[i] == view.count[i];
   if (same) return;
   for (int i = 0; i < view.vehicles; ++i)
-    if (view.count[i] > 65535) throw std::length_error("LocalIndexTable: more than 65535 trajectories at a node");
+    if (view.count[i] > 65535)
+      throw std::length_error("LocalIndexTable: more than 65535 trajectories at a node");
   vehicles_ = view.vehicles;
   for (int i = 0; i < vehicles_; ++i) count_[i] = view.count[i];
   locals_.assign(size_t(view.actions) * vehicles_, 0);
   // an odometer over the actions, vehicle n-1 fastest (the action numbering)
   std::array<int, kMaxVehicles> local{};
   for (int64_t a = 0; a < view.actions; ++a) {
-    for (int i = 0; i < vehicles_; ++i) locals_[size_t(a) * vehicles_ + i] = static_cast<uint16_t>(local[i]);
+    for (int i = 0; i < vehicles_; ++i)
+      locals_[size_t(a) * vehicles_ + i] = static_cast<uint16_t>(local[i]);
     for (int i = vehicles_ - 1; i >= 0; --i) {
       if (++local[i] < count_[i]) break;
       local[i] = 0;
@@ -55,7 +57,8 @@ void ParentOf(const GameTree& tree, int level, int64_t node, int64_t* parent, in
   }
   *parent = tree.NodeOf(level - 1, parents.data());
   int64_t a = 0;
-  for (int i = 0; i < n; ++i) a = a * tree.lattice(i).nodes()[parents[i]].trajectory_count + locals[i];
+  for (int i = 0; i < n; ++i)
+    a = a * tree.lattice(i).nodes()[parents[i]].trajectory_count + locals[i];
   *action = a;
 }
 

@@ -15,15 +15,19 @@ struct NodeView {
   int level = 0;
   int64_t node = 0;
   int vehicles = 0;
-  std::array<int, kMaxVehicles> member{};   // lattice node of each vehicle
-  std::array<int, kMaxVehicles> first{};    // its first trajectory (lattice-wide)
-  std::array<int, kMaxVehicles> count{};    // its number of trajectories
+  std::array<int, kMaxVehicles> member{};  // lattice node of each vehicle
+  std::array<int, kMaxVehicles> first{};   // its first trajectory (lattice-wide)
+  std::array<int, kMaxVehicles> count{};   // its number of trajectories
   std::array<int64_t, kMaxVehicles> stride{};
   int64_t edge_begin = 0;
   int64_t actions = 0;
 
-  int Local(int vehicle, int64_t action) const { return static_cast<int>((action / stride[vehicle]) % count[vehicle]); }
-  int Trajectory(int vehicle, int64_t action) const { return first[vehicle] + Local(vehicle, action); }
+  int Local(int vehicle, int64_t action) const {
+    return static_cast<int>((action / stride[vehicle]) % count[vehicle]);
+  }
+  int Trajectory(int vehicle, int64_t action) const {
+    return first[vehicle] + Local(vehicle, action);
+  }
   /// The action with vehicle `vehicle`'s local index replaced by `local`.
   int64_t WithLocal(int64_t action, int vehicle, int local) const {
     return action + (local - Local(vehicle, action)) * stride[vehicle];
@@ -38,7 +42,9 @@ class LocalIndexTable {
   /// Makes the table describe `view`'s actions.
   void Fit(const NodeView& view);
   /// Local index of vehicle i in joint action a (as NodeView::Local).
-  int Local(int64_t action, int vehicle) const { return locals_[size_t(action) * vehicles_ + vehicle]; }
+  int Local(int64_t action, int vehicle) const {
+    return locals_[size_t(action) * vehicles_ + vehicle];
+  }
 
  private:
   int vehicles_ = -1;

@@ -10,9 +10,12 @@ ValueRule::ValueRule(const GameSettings& game, double gamma)
       gamma_(gamma),
       levels_(static_cast<int>(std::lround(game.dt_h_s / game.dt_p_s))) {
   // the same weight BackupValue computes, once per number of child terms
-  for (int terms = 0; terms <= levels_ + 1; ++terms) weight_.push_back(game.discount * TailWeight(terms, game.discount));
+  for (int terms = 0; terms <= levels_ + 1; ++terms)
+    weight_.push_back(game.discount * TailWeight(terms, game.discount));
 }
 
-PathValue ValueRule::DeadEnd() const { return PathValue{-1.0, 0.0, Combine(-1.0, 0.0)}; }
+PathValue ValueRule::DeadEnd() const {
+  return PathValue{-1.0, 0.0, Combine(-1.0, 0.0)};
+}
 
 }  // namespace gdch

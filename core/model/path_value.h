@@ -29,34 +29,42 @@ class ValueRule {
   ValueRule(const GameSettings& game, double gamma);
 
   /// Value of a last-level edge: its step followed by the continuation.
-  PathValue Leaf(double step_safety, double step_progress, double cont_safety, double cont_progress) const {
+  PathValue Leaf(double step_safety, double step_progress, double cont_safety,
+                 double cont_progress) const {
     PathValue v;
     v.safety = Backup(step_safety, cont_safety, 1);
     v.progress = Backup(step_progress, cont_progress, 1);
-    v.score = combine_steps_ ? Backup(Combine(step_safety, step_progress), Combine(cont_safety, cont_progress), 1)
+    v.score = combine_steps_ ? Backup(Combine(step_safety, step_progress),
+                                      Combine(cont_safety, cont_progress), 1)
                              : Combine(v.safety, v.progress);
     return v;
   }
   /// Leaf(...).score alone.
-  double LeafScore(double step_safety, double step_progress, double cont_safety, double cont_progress) const {
-    if (combine_steps_) return Backup(Combine(step_safety, step_progress), Combine(cont_safety, cont_progress), 1);
+  double LeafScore(double step_safety, double step_progress, double cont_safety,
+                   double cont_progress) const {
+    if (combine_steps_)
+      return Backup(Combine(step_safety, step_progress), Combine(cont_safety, cont_progress), 1);
     return Combine(Backup(step_safety, cont_safety, 1), Backup(step_progress, cont_progress, 1));
   }
   /// Value of an edge at `level` whose child node has value `child`.
-  PathValue Step(double step_safety, double step_progress, const PathValue& child, int level) const {
+  PathValue Step(double step_safety, double step_progress, const PathValue& child,
+                 int level) const {
     // the child's value averages the steps after this one and the continuation
     const int terms = levels_ - level;
     PathValue v;
     v.safety = Backup(step_safety, child.safety, terms);
     v.progress = Backup(step_progress, child.progress, terms);
-    v.score = combine_steps_ ? Backup(Combine(step_safety, step_progress), child.score, terms) : Combine(v.safety, v.progress);
+    v.score = combine_steps_ ? Backup(Combine(step_safety, step_progress), child.score, terms)
+                             : Combine(v.safety, v.progress);
     return v;
   }
   /// Step(...).score alone.
-  double StepScore(double step_safety, double step_progress, const PathValue& child, int level) const {
+  double StepScore(double step_safety, double step_progress, const PathValue& child,
+                   int level) const {
     const int terms = levels_ - level;
     if (combine_steps_) return Backup(Combine(step_safety, step_progress), child.score, terms);
-    return Combine(Backup(step_safety, child.safety, terms), Backup(step_progress, child.progress, terms));
+    return Combine(Backup(step_safety, child.safety, terms),
+                   Backup(step_progress, child.progress, terms));
   }
   /// Value of a joint node without joint actions (a vehicle has no feasible trajectory).
   PathValue DeadEnd() const;

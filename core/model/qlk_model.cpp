@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <tuple>
 #include <memory>
+#include <tuple>
 
 #include "core/model/behaviour_model.h"
 #include "core/model/one_step_response.h"
@@ -57,12 +57,17 @@ struct NodeSlices {
   std::shared_ptr<const SliceOffsets> offsets;
   std::vector<std::vector<double>> pool;  // [level]
   /// `skip_last_level`: no storage for the last level (its slices must not be used).
-  explicit NodeSlices(std::shared_ptr<const SliceOffsets> o, bool skip_last_level = false) : offsets(std::move(o)) {
+  explicit NodeSlices(std::shared_ptr<const SliceOffsets> o, bool skip_last_level = false)
+      : offsets(std::move(o)) {
     for (size_t level = 0; level < offsets->begin.size(); ++level)
-      pool.emplace_back(skip_last_level && level + 1 == offsets->begin.size() ? 0 : offsets->begin[level].back(), 0.0);
+      pool.emplace_back(
+          skip_last_level && level + 1 == offsets->begin.size() ? 0 : offsets->begin[level].back(),
+          0.0);
   }
   double* at(int level, int64_t node) { return &pool[level][offsets->begin[level][size_t(node)]]; }
-  const double* at(int level, int64_t node) const { return &pool[level][offsets->begin[level][size_t(node)]]; }
+  const double* at(int level, int64_t node) const {
+    return &pool[level][offsets->begin[level][size_t(node)]];
+  }
 };
 
 // The level-0 agent's distribution for vehicle j of type gamma at every node: quantal maxmax
@@ -70,7 +75,8 @@ struct NodeSlices {
 // level-1 solver of the session shares it.
 struct QuantalMaxmax {
   NodeSlices p;
-  QuantalMaxmax(const GameTree& tree, std::shared_ptr<const SliceOffsets> offsets, int j, double gamma, double lambda)
+  QuantalMaxmax(const GameTree& tree, std::shared_ptr<const SliceOffsets> offsets, int j,
+                double gamma, double lambda)
       : p(std::move(offsets)) {
     const Aggregation agg = tree.scenario().game.aggregation;
     LocalIndexTable locals;
@@ -83,8 +89,8 @@ struct QuantalMaxmax {
         u.assign(view.count[j], -1e300);
         for (int64_t e = 0; e < view.actions; ++e) {
           const int b = locals.Local(e, j);
-          u[b] = std::max(u[b], CombinedUtility(tree.safety(level, view.edge_begin + e, j), tree.progress(j, view.first[j] + b),
-                                                gamma, agg));
+          u[b] = std::max(u[b], CombinedUtility(tree.safety(level, view.edge_begin + e, j),
+                                                tree.progress(j, view.first[j] + b), gamma, agg));
         }
         Softmax(u, lambda, p.at(level, node));
       }
@@ -99,7 +105,9 @@ struct QuantalMaxmaxCache {
 
 const QuantalMaxmax& QuantalMaxmaxFor(SolveSession& session, int j, double gamma, double lambda) {
   auto& slot = session.Cache<QuantalMaxmaxCache>("qlk_level0").by_key[{j, gamma, lambda}];
-  if (!slot) slot = std::make_unique<QuantalMaxmax>(session.tree(), SliceOffsetsFor(session, j), j, gamma, lambda);
+  if (!slot)
+    slot = std::make_unique<QuantalMaxmax>(session.tree(), SliceOffsetsFor(session, j), j, gamma,
+                                           lambda);
   return *slot;
 }
 
@@ -107,7 +115,8 @@ const QuantalMaxmax& QuantalMaxmaxFor(SolveSession& session, int j, double gamma
 // (a last-level node's distribution needs no children, so it is recomputed when asked).
 struct QlkResult {
   NodeSlices probability;  // over own local trajectories, per node; the last level left empty
-  explicit QlkResult(std::shared_ptr<const SliceOffsets> offsets) : probability(std::move(offsets), true) {}
+  explicit QlkResult(std::shared_ptr<const SliceOffsets> offsets)
+      : probability(std::move(offsets), true) {}
 };
 
 // reusable buffers of one node's computation
@@ -125,9 +134,10 @@ struct QlkNodeScratch {
 // value to value[k]. Every profile's numbers are accumulated in the same order as for that
 // profile alone, so results do not depend on the batch.
 template <typename ChildValue>
-void SolveQlkNode(const GameTree& tree, const ValueRule& rule, int i, double lambda, const NodeView& view,
-                  const std::vector<const double*>& p0, size_t K, ChildValue child_value, QlkNodeScratch& x,
-                  double* const* probability, PathValue* value) {
+void SolveQlkNode(const GameTree& tree, const ValueRule& rule, int i, double lambda,
+                  const NodeView& view, const std::vector<const double*>& p0, size_t K,
+                  ChildValue child_value, QlkNodeScratch& x, double* const* probability,
+                  PathValue* value) {
   const int n = tree.vehicle_count();
   const int level = view.level;
   const bool last = level + 1 == tree.levels();
@@ -165,7 +175,8 @@ void SolveQlkNode(const GameTree& tree, const ValueRule& rule, int i, double lam
     double* acc_c = &x.eu_score[size_t(own) * K];
     if (last) {
       // the leaf's value depends on the own type alone: once for every profile
-      const PathValue v = rule.Leaf(ss, sp, tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
+      const PathValue v =
+          rule.Leaf(ss, sp, tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
       for (size_t k = 0; k < K; ++k) {
         acc_s[k] += w[k] * v.safety;
         acc_p[k] += w[k] * v.progress;
@@ -215,7 +226,8 @@ std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, d
   const size_t K = profiles.size();
   const ValueRule rule(tree.scenario().game, profiles[0][i]);
   std::vector<std::unique_ptr<QlkResult>> out;
-  std::vector<std::vector<const QuantalMaxmax*>> level0(K, std::vector<const QuantalMaxmax*>(n, nullptr));
+  std::vector<std::vector<const QuantalMaxmax*>> level0(
+      K, std::vector<const QuantalMaxmax*>(n, nullptr));
   for (size_t k = 0; k < K; ++k) {
     out.push_back(std::make_unique<QlkResult>(SliceOffsetsFor(session, i)));
     for (int j = 0; j < n; ++j)
@@ -231,7 +243,9 @@ std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, d
     std::swap(scratch.here, scratch.below);
     scratch.here.resize(size_t(nodes) * K);
     const int64_t below_nodes = last ? 0 : tree.node_count(level + 1);
-    auto child_value = [&](size_t k, int64_t child) -> const PathValue& { return scratch.below[k * below_nodes + child]; };
+    auto child_value = [&](size_t k, int64_t child) -> const PathValue& {
+      return scratch.below[k * below_nodes + child];
+    };
     for (int64_t node = 0; node < nodes; ++node) {
       const NodeView view = MakeNodeView(tree, level, node);
       if (view.actions == 0) {
@@ -244,8 +258,10 @@ std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, d
       // the last level's distributions are not kept (recomputed when asked)
       if (last) scratch.probability.resize(K * view.count[i]);
       for (size_t k = 0; k < K; ++k)
-        probability[k] = last ? &scratch.probability[k * view.count[i]] : out[k]->probability.at(level, node);
-      SolveQlkNode(tree, rule, i, lambda, view, p0, K, child_value, scratch.node, probability.data(), value.data());
+        probability[k] =
+            last ? &scratch.probability[k * view.count[i]] : out[k]->probability.at(level, node);
+      SolveQlkNode(tree, rule, i, lambda, view, p0, K, child_value, scratch.node,
+                   probability.data(), value.data());
       for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = value[k];
     }
   }
@@ -253,8 +269,8 @@ std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, d
 }
 
 // A last-level node's distribution for one profile, as SolveQlk computed it.
-std::vector<double> LastLevelQlk(SolveSession& session, int i, double lambda, const std::vector<double>& types,
-                                 const NodeView& view) {
+std::vector<double> LastLevelQlk(SolveSession& session, int i, double lambda,
+                                 const std::vector<double>& types, const NodeView& view) {
   const GameTree& tree = session.tree();
   const int n = tree.vehicle_count();
   std::vector<double> p(view.count[i], 0.0);
@@ -266,7 +282,9 @@ std::vector<double> LastLevelQlk(SolveSession& session, int i, double lambda, co
   QlkNodeScratch scratch;
   double* out = p.data();
   PathValue value;
-  SolveQlkNode(tree, rule, i, lambda, view, p0, 1, [](size_t, int64_t) { return PathValue{}; }, scratch, &out, &value);
+  SolveQlkNode(
+      tree, rule, i, lambda, view, p0, 1, [](size_t, int64_t) { return PathValue{}; }, scratch,
+      &out, &value);
   return p;
 }
 
@@ -280,7 +298,8 @@ struct QlkCache {
   std::map<std::tuple<int, double, double>, int> solved_alone;  // (vehicle, own type, lambda)
 };
 
-const QlkResult& QlkFor(SolveSession& session, int i, double lambda, const std::vector<double>& types) {
+const QlkResult& QlkFor(SolveSession& session, int i, double lambda,
+                        const std::vector<double>& types) {
   QlkCache& cache = session.Cache<QlkCache>("qlk");
   const auto key = std::make_tuple(i, lambda, types);
   auto it = cache.results.find(key);
@@ -297,13 +316,15 @@ const QlkResult& QlkFor(SolveSession& session, int i, double lambda, const std::
     const int others = static_cast<int>(types.size()) - 1;
     for (const std::vector<double>& combo : AllTypeCombinations(grid, others)) {
       std::vector<double> t;
-      for (int j = 0, c = 0; j < static_cast<int>(types.size()); ++j) t.push_back(j == i ? types[i] : combo[c++]);
+      for (int j = 0, c = 0; j < static_cast<int>(types.size()); ++j)
+        t.push_back(j == i ? types[i] : combo[c++]);
       if (!cache.results.count(std::make_tuple(i, lambda, t))) profiles.push_back(t);
     }
   }
   ++alone;
   std::vector<std::unique_ptr<QlkResult>> solved = SolveQlk(session, i, lambda, profiles);
-  for (size_t k = 0; k < profiles.size(); ++k) cache.results.emplace(std::make_tuple(i, lambda, profiles[k]), std::move(solved[k]));
+  for (size_t k = 0; k < profiles.size(); ++k)
+    cache.results.emplace(std::make_tuple(i, lambda, profiles[k]), std::move(solved[k]));
   return *cache.results.at(key);
 }
 
@@ -312,10 +333,12 @@ class QlkModel : public BehaviourModel {
   std::string name() const override { return "qlk"; }
   std::string layer() const override { return "strategic"; }
   std::string summary() const override {
-    return "quantal level-k (baseline): quantal response P(a) ~ exp(lambda EU(a)) to quantal-maxmax level-0 agents";
+    return "quantal level-k (baseline): quantal response P(a) ~ exp(lambda EU(a)) to "
+           "quantal-maxmax level-0 agents";
   }
   bool complete_information() const override { return true; }
-  Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
+  Solution Solve(SolveSession& session, const ModelQuery& q, int level,
+                 int64_t node) const override {
     const NodeView view = MakeNodeView(session.tree(), level, node);
     const QlkResult& result = QlkFor(session, q.vehicle, q.options.lambda, q.types);
     std::vector<double> recomputed;
@@ -338,6 +361,8 @@ class QlkModel : public BehaviourModel {
 
 }  // namespace
 
-std::unique_ptr<BehaviourModel> MakeQlkModel() { return std::make_unique<QlkModel>(); }
+std::unique_ptr<BehaviourModel> MakeQlkModel() {
+  return std::make_unique<QlkModel>();
+}
 
 }  // namespace gdch

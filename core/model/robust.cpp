@@ -36,14 +36,20 @@ const std::vector<std::string>& RobustSolver::CellModels() {
   return m;
 }
 
-RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma, const ModelOptions& options)
-    : session_(session), vehicle_(vehicle), gamma_(gamma), options_(options), rule_(session.tree().scenario().game, gamma),
+RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma,
+                           const ModelOptions& options)
+    : session_(session),
+      vehicle_(vehicle),
+      gamma_(gamma),
+      options_(options),
+      rule_(session.tree().scenario().game, gamma),
       nodes_(session.tree()) {
   // beliefs about a vehicle do not depend on who holds them, only on gamma_R and the options
   beliefs_ = &session.Cache<ConsistentCellTracker>("robust_beliefs/" + Key(gamma, options));
   test_ = [this](int level, int64_t node, int j, int m, int g, int observed) {
     const std::vector<int>& p = PredictKept(level, node, j, m, g);
-    if (options_.belief_rule == BeliefRule::kTrajectory) return std::binary_search(p.begin(), p.end(), observed);
+    if (options_.belief_rule == BeliefRule::kTrajectory)
+      return std::binary_search(p.begin(), p.end(), observed);
     const NodeView view = MakeNodeView(session_.tree(), level, node);
     const auto maneuvers = NodeManeuvers(session_.tree(), view, j);
     for (int a : p)
@@ -63,8 +69,9 @@ RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma, con
 const std::vector<int>& RobustSolver::PredictKept(int level, int64_t node, int j, int m, int g) {
   if (level + 1 == session_.tree().levels()) return scratch_ = Predict(level, node, j, m, g);
   const uint64_t cells = CellModels().size() * session_.type_grid().size();
-  const uint64_t key = ((uint64_t(level_offset_[level] + node) * session_.tree().vehicle_count() + j) * cells) +
-                       uint64_t(m) * session_.type_grid().size() + g;
+  const uint64_t key =
+      ((uint64_t(level_offset_[level] + node) * session_.tree().vehicle_count() + j) * cells) +
+      uint64_t(m) * session_.type_grid().size() + g;
   auto it = kept_.find(key);
   if (it == kept_.end()) it = kept_.emplace(key, Predict(level, node, j, m, g)).first;
   return it->second;
@@ -78,8 +85,8 @@ std::vector<int> RobustSolver::Predict(int level, int64_t node, int j, int m, in
     case 1: {
       const NodeView view = MakeNodeView(tree, level, node);
       const auto& safety = session_.StepSafety(options_.step_safety, level, node, j);
-      return AutomatonActions(m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating, safety,
-                              NodeManeuvers(tree, view, j), type);
+      return AutomatonActions(m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating,
+                              safety, NodeManeuvers(tree, view, j), type);
     }
     case 2: {
       ModelOptions l1;
@@ -91,7 +98,8 @@ std::vector<int> RobustSolver::Predict(int level, int64_t node, int j, int m, in
       // the equilibrium cells: j has the cell's type, everyone else the robust agent's own
       std::vector<double> types(tree.vehicle_count(), gamma_);
       types[j] = type;
-      return m == 3 ? SafetySatisfied(session_, types, j, level, node) : ManeuverSatisfied(session_, types, j, level, node);
+      return m == 3 ? SafetySatisfied(session_, types, j, level, node)
+                    : ManeuverSatisfied(session_, types, j, level, node);
     }
   }
 }
@@ -125,7 +133,8 @@ void RobustSolver::SolveNode(int level, int64_t node) {
       for (int g = 0; g < types; ++g) {
         if (!(masks.masks[m] >> g & 1)) continue;
         const std::vector<int>& p = PredictKept(level, node, j, m, g);
-        auto same = std::find_if(groups[j].begin(), groups[j].end(), [&](const Group& x) { return x.actions == p; });
+        auto same = std::find_if(groups[j].begin(), groups[j].end(),
+                                 [&](const Group& x) { return x.actions == p; });
         if (same == groups[j].end()) groups[j].push_back({p, {m, g}});
       }
     }
@@ -140,11 +149,13 @@ void RobustSolver::SolveNode(int level, int64_t node) {
   locals.Fit(view);
   std::vector<PathValue> value(view.actions);
   for (int64_t e = 0; e < view.actions; ++e) {
-    const PathValue child = last ? PathValue{} : nodes_.at(level + 1, ChildAt(children, view, locals, e)).value;
+    const PathValue child =
+        last ? PathValue{} : nodes_.at(level + 1, ChildAt(children, view, locals, e)).value;
     value[e] = EdgeValueAt(tree, rule_, view, locals, e, i, child);
   }
 
-  // equation (6), then ties: the value and the reported worst cell come from the first by geometric rank
+  // equation (6), then ties: the value and the reported worst cell come from the first by geometric
+  // rank
   std::vector<std::vector<std::vector<int>>> sets(n);
   for (int j = 0; j < n; ++j)
     for (const Group& g : groups[j]) sets[j].push_back(g.actions);
@@ -152,7 +163,9 @@ void RobustSolver::SolveNode(int level, int64_t node) {
   out.solution = choice.solution;
   int first = out.solution.front();
   for (int a : out.solution)
-    if (session_.TrajectoryRank(i, view.first[i] + a) < session_.TrajectoryRank(i, view.first[i] + first)) first = a;
+    if (session_.TrajectoryRank(i, view.first[i] + a) <
+        session_.TrajectoryRank(i, view.first[i] + first))
+      first = a;
   out.value = choice.worst[first];
   out.worst_cell.assign(n, {-1, -1});
   for (int j = 0; j < n; ++j)
@@ -160,7 +173,8 @@ void RobustSolver::SolveNode(int level, int64_t node) {
 }
 
 RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathValue>& value,
-                            const std::vector<std::vector<std::vector<int>>>& groups, RobustInner inner_op) {
+                            const std::vector<std::vector<std::vector<int>>>& groups,
+                            RobustInner inner_op) {
   const int n = view.vehicles;
   std::vector<int> others;
   for (int j = 0; j < n; ++j)
@@ -175,16 +189,19 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
     bool have = false;
     while (true) {
       // inner operator over the product of this combination's predicted actions
-      PathValue inner{0, 0, inner_op == RobustInner::kMin ? std::numeric_limits<double>::infinity()
-                                                           : -std::numeric_limits<double>::infinity()};
+      PathValue inner{0, 0,
+                      inner_op == RobustInner::kMin ? std::numeric_limits<double>::infinity()
+                                                    : -std::numeric_limits<double>::infinity()};
       PathValue sum{0, 0, 0};
       int count = 0;
       std::vector<size_t> pick(others.size(), 0);
       while (true) {
         int64_t e = view.WithLocal(0, i, a);
-        for (size_t k = 0; k < others.size(); ++k) e += groups[others[k]][combo[k]][pick[k]] * view.stride[others[k]];
+        for (size_t k = 0; k < others.size(); ++k)
+          e += groups[others[k]][combo[k]][pick[k]] * view.stride[others[k]];
         const PathValue& v = value[e];
-        if (inner_op == RobustInner::kMax ? v.score > inner.score : v.score < inner.score) inner = v;
+        if (inner_op == RobustInner::kMax ? v.score > inner.score : v.score < inner.score)
+          inner = v;
         sum.safety += v.safety;
         sum.progress += v.progress;
         sum.score += v.score;
@@ -196,12 +213,14 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
         }
         if (k == others.size()) break;
       }
-      if (inner_op == RobustInner::kMean) inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
+      if (inner_op == RobustInner::kMean)
+        inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
       // the inf over cells: keep the first combination that attains it
       if (!have || inner.score < worst.score - kTie) {
         worst = inner;
         out.worst_groups[a].assign(n, -1);
-        for (size_t k = 0; k < others.size(); ++k) out.worst_groups[a][others[k]] = static_cast<int>(combo[k]);
+        for (size_t k = 0; k < others.size(); ++k)
+          out.worst_groups[a][others[k]] = static_cast<int>(combo[k]);
         have = true;
       }
       size_t k = 0;
@@ -219,7 +238,8 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
   return out;
 }
 
-RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma, const ModelOptions& options) {
+RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,
+                        const ModelOptions& options) {
   RobustCache& cache = session.Cache<RobustCache>("robust");
   const RobustKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);

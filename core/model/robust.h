@@ -30,11 +30,13 @@ struct RobustNode {
 /// combination's predicted joint actions. `solution` holds the maximising own actions.
 struct RobustChoice {
   std::vector<int> solution;
-  std::vector<PathValue> worst;                // by own local action
-  std::vector<std::vector<int>> worst_groups;  // by own local action: the group index per vehicle (-1 for itself)
+  std::vector<PathValue> worst;  // by own local action
+  std::vector<std::vector<int>>
+      worst_groups;  // by own local action: the group index per vehicle (-1 for itself)
 };
 RobustChoice RobustResponse(const NodeView& view, int vehicle, const std::vector<PathValue>& value,
-                            const std::vector<std::vector<std::vector<int>>>& groups, RobustInner inner);
+                            const std::vector<std::vector<std::vector<int>>>& groups,
+                            RobustInner inner);
 
 /// The whole tree for one robust vehicle, type gamma_R and options, solved bottom-up once.
 class RobustSolver {
@@ -67,6 +69,7 @@ class RobustSolver {
   std::vector<int64_t> level_offset_;  // first flat node index of each level
 };
 
-RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma, const ModelOptions& options);
+RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,
+                        const ModelOptions& options);
 
 }  // namespace gdch

@@ -10,7 +10,8 @@ namespace {
 constexpr double kTie = 1e-9;
 }
 
-std::vector<int> SafetySatisfied(SolveSession& session, const std::vector<double>& types, int i, int level, int64_t node) {
+std::vector<int> SafetySatisfied(SolveSession& session, const std::vector<double>& types, int i,
+                                 int level, int64_t node) {
   const SubgamePerfect& spne = SpneFor(session, types);
   const int64_t selected = spne.Selected(level, node);
   std::vector<int> out;
@@ -24,8 +25,8 @@ std::vector<int> SafetySatisfied(SolveSession& session, const std::vector<double
   return out;
 }
 
-std::vector<int> ManeuverSatisfied(SolveSession& session, const std::vector<double>& types, int i, int level,
-                                   int64_t node) {
+std::vector<int> ManeuverSatisfied(SolveSession& session, const std::vector<double>& types, int i,
+                                   int level, int64_t node) {
   const SubgamePerfect& spne = SpneFor(session, types);
   const int64_t selected = spne.Selected(level, node);
   std::vector<int> out;
@@ -40,7 +41,8 @@ std::vector<int> ManeuverSatisfied(SolveSession& session, const std::vector<doub
   std::vector<double> score(view.count[i]);
   for (int a = 0; a < view.count[i]; ++a) {
     score[a] = spne.ActionValue(view, view.WithLocal(selected, i, a), i).score;
-    if (trajectories[view.first[i] + a].maneuver != m_star) other_best = std::max(other_best, score[a]);
+    if (trajectories[view.first[i] + a].maneuver != m_star)
+      other_best = std::max(other_best, score[a]);
   }
   for (int a = 0; a < view.count[i]; ++a) {
     if (trajectories[view.first[i] + a].maneuver != m_star) continue;

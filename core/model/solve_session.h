@@ -19,7 +19,8 @@ template <typename T>
 struct NodeTable {
   std::vector<std::vector<T>> levels;
   explicit NodeTable(const GameTree& tree) {
-    for (int k = 0; k < tree.levels(); ++k) levels.emplace_back(static_cast<size_t>(tree.node_count(k)));
+    for (int k = 0; k < tree.levels(); ++k)
+      levels.emplace_back(static_cast<size_t>(tree.node_count(k)));
   }
   T& at(int level, int64_t node) { return levels[level][static_cast<size_t>(node)]; }
   const T& at(int level, int64_t node) const { return levels[level][static_cast<size_t>(node)]; }
@@ -27,7 +28,8 @@ struct NodeTable {
 
 class SolveSession {
  public:
-  explicit SolveSession(const GameTree& tree, const ModelRegistry& registry = ModelRegistry::Builtin());
+  explicit SolveSession(const GameTree& tree,
+                        const ModelRegistry& registry = ModelRegistry::Builtin());
 
   const GameTree& tree() const { return tree_; }
   const ModelRegistry& registry() const { return registry_; }
@@ -40,7 +42,8 @@ class SolveSession {
   /// Step safety of each of `vehicle`'s trajectories at a node (by local index), as a
   /// non-strategic agent reads it: against the nearest other vehicle, taking the others'
   /// available trajectories in the best or worst case, or their constant-velocity motion.
-  const std::vector<float>& StepSafety(StepSafetyReference reference, int level, int64_t node, int vehicle);
+  const std::vector<float>& StepSafety(StepSafetyReference reference, int level, int64_t node,
+                                       int vehicle);
 
   /// True when joint action a precedes b in the tie-break order: vehicles in increasing id,
   /// each compared by its trajectory's geometric key (maneuver, target speed, end of the
@@ -69,13 +72,15 @@ class SolveSession {
     T value;
   };
 
-  std::vector<float> ComputeStepSafety(StepSafetyReference reference, const NodeView& view, int vehicle) const;
+  std::vector<float> ComputeStepSafety(StepSafetyReference reference, const NodeView& view,
+                                       int vehicle) const;
 
   const GameTree& tree_;
   const ModelRegistry& registry_;
   std::vector<std::vector<int>> ranks_;  // [vehicle][trajectory]
   std::vector<int> id_order_;            // vehicle indices by increasing id
-  std::array<std::array<std::unique_ptr<NodeTable<std::vector<float>>>, kMaxVehicles>, 3> step_safety_;
+  std::array<std::array<std::unique_ptr<NodeTable<std::vector<float>>>, kMaxVehicles>, 3>
+      step_safety_;
   std::map<std::string, std::unique_ptr<HolderBase>> caches_;
 };
 

@@ -13,10 +13,12 @@ class SpneModel : public BehaviourModel {
   std::string name() const override { return "spne"; }
   std::string layer() const override { return "strategic"; }
   std::string summary() const override {
-    return "subgame-perfect Nash equilibrium by backward induction with combined utilities and known types";
+    return "subgame-perfect Nash equilibrium by backward induction with combined utilities and "
+           "known types";
   }
   bool complete_information() const override { return true; }
-  Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
+  Solution Solve(SolveSession& session, const ModelQuery& q, int level,
+                 int64_t node) const override {
     const SubgamePerfect& spne = SpneFor(session, q.types);
     const EquilibriumNode e = spne.At(level, node);
     const NodeView view = MakeNodeView(session.tree(), level, node);
@@ -30,6 +32,8 @@ class SpneModel : public BehaviourModel {
 
 }  // namespace
 
-std::unique_ptr<BehaviourModel> MakeSpneModel() { return std::make_unique<SpneModel>(); }
+std::unique_ptr<BehaviourModel> MakeSpneModel() {
+  return std::make_unique<SpneModel>();
+}
 
 }  // namespace gdch

@@ -19,8 +19,8 @@ constexpr double kTie = 1e-9;
 
 // [SECTION] edge values
 
-PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view, int64_t action, int i,
-                    const PathValue& child) {
+PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view,
+                    int64_t action, int i, const PathValue& child) {
   const int64_t edge = view.edge_begin + action;
   const int t = view.Trajectory(i, action);
   const double ss = tree.safety(view.level, edge, i);
@@ -36,7 +36,7 @@ PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView&
 // the vehicle's part is a best response to the others' parts (a bit per action): a leaf's
 // payoff depends on the vehicle's own type alone.
 struct LeafBestResponses {
-  int words = 0;                // 64-bit words per node
+  int words = 0;               // 64-bit words per node
   std::vector<uint64_t> bits;  // [node * words + w]
   // the scores at the set bits, node by node in increasing action order: an equilibrium's
   // payoffs are read from here instead of from the tree's scattered edge arrays
@@ -55,12 +55,11 @@ struct LeafBestResponses {
   LeafBestResponses(const GameTree& tree, int i, const ValueRule& rule) {
     const int last = tree.levels() - 1;
     int64_t most = 0;
-    for (int64_t node = 0; node < tree.node_count(last); ++node) most = std::max(most, tree.action_count(last, node));
+    for (int64_t node = 0; node < tree.node_count(last); ++node)
+      most = std::max(most, tree.action_count(last, node));
     words = static_cast<int>((most + 63) / 64);
     bits.assign(size_t(tree.node_count(last)) * words, 0);
     score_begin.assign(size_t(tree.node_count(last)) + 1, 0);
-    // an upper bound, so the vector never moves; pages that stay untouched cost nothing
-    scores.reserve(size_t(tree.edge_count(last)));
     std::vector<double> score, progress, continuation;
     LocalIndexTable locals;
     for (int64_t node = 0; node < tree.node_count(last); ++node) {
@@ -80,7 +79,8 @@ struct LeafBestResponses {
       for (int64_t a = 0; a < view.actions; ++a) {
         const int64_t e = view.edge_begin + a;
         const int k = locals.Local(a, i);
-        score[a] = rule.LeafScore(tree.safety(last, e, i), progress[k], tree.continuation_safety(e, i), continuation[k]);
+        score[a] = rule.LeafScore(tree.safety(last, e, i), progress[k],
+                                  tree.continuation_safety(e, i), continuation[k]);
       }
       uint64_t* out = &bits[size_t(node) * words];
       const int64_t stride = view.stride[i];
@@ -94,7 +94,8 @@ struct LeafBestResponses {
         }
       });
       for (int w = 0; w < words; ++w)
-        for (uint64_t m = out[w]; m != 0; m &= m - 1) scores.push_back(score[int64_t(w) * 64 + __builtin_ctzll(m)]);
+        for (uint64_t m = out[w]; m != 0; m &= m - 1)
+          scores.push_back(score[int64_t(w) * 64 + __builtin_ctzll(m)]);
     }
     score_begin.back() = scores.size();
   }
@@ -151,7 +152,8 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
   for (int level = last; level >= 0; --level) {
     for (int64_t node = 0; node < tree_.node_count(level); ++node) {
       const NodeView view = MakeNodeView(tree_, level, node);
-      PathValue* value = level == last ? &leaf[size_t(node) * n] : &values_[level][size_t(node) * n];
+      PathValue* value =
+          level == last ? &leaf[size_t(node) * n] : &values_[level][size_t(node) * n];
       if (view.actions == 0) {
         for (int i = 0; i < n; ++i) value[i] = rules_[i].DeadEnd();
         continue;
@@ -169,7 +171,8 @@ PathValue SubgamePerfect::LeafValue(int64_t node, int vehicle) const {
   const int last = tree_.levels() - 1;
   const int64_t selected = selected_[last][size_t(node)];
   if (selected < 0) return rules_[vehicle].DeadEnd();
-  return EdgeValue(tree_, rules_[vehicle], MakeNodeView(tree_, last, node), selected, vehicle, PathValue{});
+  return EdgeValue(tree_, rules_[vehicle], MakeNodeView(tree_, last, node), selected, vehicle,
+                   PathValue{});
 }
 
 int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch) const {
@@ -183,8 +186,8 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch) cons
   auto leaf_score = [&](int64_t a, int i) {
     const int64_t e = view.edge_begin + a;
     const int t = view.first[i] + locals.Local(a, i);
-    return rules_[i].LeafScore(tree_.safety(level, e, i), tree_.progress(i, t), tree_.continuation_safety(e, i),
-                               tree_.continuation_progress(i, t));
+    return rules_[i].LeafScore(tree_.safety(level, e, i), tree_.progress(i, t),
+                               tree_.continuation_safety(e, i), tree_.continuation_progress(i, t));
   };
   equilibria.clear();
   bool full_scores = true;
@@ -202,7 +205,8 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch) cons
       score.resize(equilibria.size() * n);
       if (equilibria.size() > 1)
         for (size_t k = 0; k < equilibria.size(); ++k)
-          for (int i = 0; i < n; ++i) score[k * n + i] = responses_[i]->ScoreAt(view.node, equilibria[k]);
+          for (int i = 0; i < n; ++i)
+            score[k * n + i] = responses_[i]->ScoreAt(view.node, equilibria[k]);
     } else {
       score.resize(size_t(view.actions) * n);
       for (int64_t a = 0; a < view.actions; ++a)
@@ -217,8 +221,9 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch) cons
       for (int i = 0; i < n; ++i) child += children.term[i][locals.Local(a, i)];
       const int64_t e = view.edge_begin + a;
       for (int i = 0; i < n; ++i)
-        score[size_t(a) * n + i] = rules_[i].StepScore(tree_.safety(level, e, i), tree_.progress(i, view.first[i] + locals.Local(a, i)),
-                                                       Value(level + 1, child, i), level);
+        score[size_t(a) * n + i] = rules_[i].StepScore(
+            tree_.safety(level, e, i), tree_.progress(i, view.first[i] + locals.Local(a, i)),
+            Value(level + 1, child, i), level);
     }
     // best responses: the best score over each vehicle's own actions with the others fixed
     std::vector<double>& best = scratch.best;
@@ -226,13 +231,15 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch) cons
     for (int i = 0; i < n; ++i) {
       ForEachOwnGroup(view, i, [&](int64_t base) {
         double m = -1e300;
-        for (int k = 0; k < view.count[i]; ++k) m = std::max(m, score[size_t(base + k * view.stride[i]) * n + i]);
+        for (int k = 0; k < view.count[i]; ++k)
+          m = std::max(m, score[size_t(base + k * view.stride[i]) * n + i]);
         for (int k = 0; k < view.count[i]; ++k) best[size_t(base + k * view.stride[i]) * n + i] = m;
       });
     }
     for (int64_t a = 0; a < view.actions; ++a) {
       bool nash = true;
-      for (int i = 0; i < n && nash; ++i) nash = best[size_t(a) * n + i] - score[size_t(a) * n + i] <= kTie;
+      for (int i = 0; i < n && nash; ++i)
+        nash = best[size_t(a) * n + i] - score[size_t(a) * n + i] <= kTie;
       if (nash) equilibria.push_back(a);
     }
   }
@@ -240,8 +247,9 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch) cons
   return Select(view, locals, equilibria, score, full_scores);
 }
 
-int64_t SubgamePerfect::Select(const NodeView& view, const LocalIndexTable& locals, std::vector<int64_t>& equilibria,
-                               const std::vector<double>& score, bool full_scores) const {
+int64_t SubgamePerfect::Select(const NodeView& view, const LocalIndexTable& locals,
+                               std::vector<int64_t>& equilibria, const std::vector<double>& score,
+                               bool full_scores) const {
   const int n = tree_.vehicle_count();
   // the sum of the vehicles' scores; without the full table `score` holds the equilibria's rows
   auto sum_at = [&](size_t row) {
@@ -266,7 +274,8 @@ int64_t SubgamePerfect::Select(const NodeView& view, const LocalIndexTable& loca
         sums[k] = sum_at(full_scores ? size_t(equilibria[k]) : k);
         for (int r = 0; r < n; ++r) {
           const int i = session_.id_order()[r];
-          ranks[k * n + r] = session_.TrajectoryRank(i, view.first[i] + locals.Local(equilibria[k], i));
+          ranks[k * n + r] =
+              session_.TrajectoryRank(i, view.first[i] + locals.Local(equilibria[k], i));
         }
       }
       std::vector<size_t> order(count);
@@ -274,7 +283,8 @@ int64_t SubgamePerfect::Select(const NodeView& view, const LocalIndexTable& loca
       std::sort(order.begin(), order.end(), [&](size_t x, size_t y) {
         if (sums[x] > sums[y] + kTie) return true;
         if (sums[y] > sums[x] + kTie) return false;
-        return std::lexicographical_compare(&ranks[x * n], &ranks[x * n] + n, &ranks[y * n], &ranks[y * n] + n);
+        return std::lexicographical_compare(&ranks[x * n], &ranks[x * n] + n, &ranks[y * n],
+                                            &ranks[y * n] + n);
       });
       std::vector<int64_t> sorted(count);
       for (size_t k = 0; k < count; ++k) sorted[k] = equilibria[order[k]];
@@ -287,7 +297,8 @@ int64_t SubgamePerfect::Select(const NodeView& view, const LocalIndexTable& loca
   for (int i = 0; i < n; ++i) {
     ForEachOwnGroup(view, i, [&](int64_t base) {
       double m = -1e300;
-      for (int k = 0; k < view.count[i]; ++k) m = std::max(m, score[size_t(base + k * view.stride[i]) * n + i]);
+      for (int k = 0; k < view.count[i]; ++k)
+        m = std::max(m, score[size_t(base + k * view.stride[i]) * n + i]);
       for (int k = 0; k < view.count[i]; ++k) best[size_t(base + k * view.stride[i]) * n + i] = m;
     });
   }
@@ -320,7 +331,8 @@ EquilibriumNode SubgamePerfect::At(int level, int64_t node) const {
     NodeScratch scratch;
     Analyse(MakeNodeView(tree_, level, node), scratch);
     e.listed = scratch.equilibria;
-    if (e.listed.size() > static_cast<size_t>(kListedEquilibria)) e.listed.resize(kListedEquilibria);
+    if (e.listed.size() > static_cast<size_t>(kListedEquilibria))
+      e.listed.resize(kListedEquilibria);
   }
   return e;
 }
@@ -334,7 +346,8 @@ PathValue SubgamePerfect::ActionValue(const NodeView& view, int64_t action, int 
   if (view.level + 1 < tree_.levels()) {
     // the child's lattice nodes from the vehicles' trajectories
     std::array<int, kMaxVehicles> members{};
-    for (int i = 0; i < view.vehicles; ++i) members[i] = tree_.lattice(i).child_of(view.Trajectory(i, action));
+    for (int i = 0; i < view.vehicles; ++i)
+      members[i] = tree_.lattice(i).child_of(view.Trajectory(i, action));
     child = Value(view.level + 1, tree_.NodeOf(view.level + 1, members.data()), vehicle);
   }
   return EdgeValue(tree_, rules_[vehicle], view, action, vehicle, child);
@@ -353,7 +366,8 @@ struct SpneCache {
 const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& types) {
   SpneCache& cache = session.Cache<SpneCache>("spne");
   auto it = cache.by_types.find(types);
-  if (it == cache.by_types.end()) it = cache.by_types.emplace(types, std::make_unique<SubgamePerfect>(session, types)).first;
+  if (it == cache.by_types.end())
+    it = cache.by_types.emplace(types, std::make_unique<SubgamePerfect>(session, types)).first;
   return *it->second;
 }
 

@@ -52,7 +52,8 @@ class SubgamePerfect {
   /// level; at the last level recomputed from the selected action (a leaf's value is its
   /// edge's), which keeps a profile's memory to a few bytes per leaf node.
   PathValue Value(int level, int64_t node, int vehicle) const {
-    if (level + 1 < tree_.levels()) return values_[level][size_t(node) * tree_.vehicle_count() + vehicle];
+    if (level + 1 < tree_.levels())
+      return values_[level][size_t(node) * tree_.vehicle_count() + vehicle];
     if (leaf_values_) return (*leaf_values_)[size_t(node) * tree_.vehicle_count() + vehicle];
     return LeafValue(node, vehicle);
   }
@@ -76,8 +77,9 @@ class SubgamePerfect {
   int64_t Analyse(const NodeView& view, NodeScratch& scratch) const;
   // the selection among `equilibria` (increasing on entry, in selection order on return), or
   // the fallback when it is empty; `score` is the full table or the equilibria's rows
-  int64_t Select(const NodeView& view, const LocalIndexTable& locals, std::vector<int64_t>& equilibria,
-                 const std::vector<double>& score, bool full_scores) const;
+  int64_t Select(const NodeView& view, const LocalIndexTable& locals,
+                 std::vector<int64_t>& equilibria, const std::vector<double>& score,
+                 bool full_scores) const;
 
   PathValue LeafValue(int64_t node, int vehicle) const;
 
@@ -99,12 +101,13 @@ const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& 
 
 /// Value of `action` for vehicle i at a node given the children's values (shared by the
 /// backward inductions of every model).
-PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view, int64_t action, int vehicle,
-                    const PathValue& child);
+PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view,
+                    int64_t action, int vehicle, const PathValue& child);
 
 /// EdgeValue with the action's local indices read from a table fitted to `view`.
-inline PathValue EdgeValueAt(const GameTree& tree, const ValueRule& rule, const NodeView& view, const LocalIndexTable& locals,
-                             int64_t action, int i, const PathValue& child) {
+inline PathValue EdgeValueAt(const GameTree& tree, const ValueRule& rule, const NodeView& view,
+                             const LocalIndexTable& locals, int64_t action, int i,
+                             const PathValue& child) {
   const int64_t edge = view.edge_begin + action;
   const int t = view.first[i] + locals.Local(action, i);
   const double ss = tree.safety(view.level, edge, i);
@@ -115,7 +118,8 @@ inline PathValue EdgeValueAt(const GameTree& tree, const ValueRule& rule, const 
 }
 
 /// The child node of `action` from a ChildIndex and a table fitted to `view`.
-inline int64_t ChildAt(const ChildIndex& children, const NodeView& view, const LocalIndexTable& locals, int64_t action) {
+inline int64_t ChildAt(const ChildIndex& children, const NodeView& view,
+                       const LocalIndexTable& locals, int64_t action) {
   int64_t c = 0;
   for (int i = 0; i < view.vehicles; ++i) c += children.term[i][locals.Local(action, i)];
   return c;

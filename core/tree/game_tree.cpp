@@ -39,7 +39,8 @@ GameTree::GameTree(const Scenario& scenario, int threads)
       game_(scenario.game),
       safety_(scenario.game.safety, scenario.game.crash_gap_m) {
   const auto t0 = std::chrono::steady_clock::now();
-  threads_ = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads_ =
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   levels_ = static_cast<int>(std::lround(game_.dt_h_s / game_.dt_p_s));
   const int n = static_cast<int>(scenario_.vehicles.size());
   const double budget_bytes = game_.memory_budget_mib * 1024.0 * 1024.0;
@@ -47,15 +48,18 @@ GameTree::GameTree(const Scenario& scenario, int threads)
   // the vehicles' own lattices are small (sum over levels of per-node counts to the level);
   // they give the exact size of the joint tree before it is expanded
   const long max_traj = static_cast<long>(std::min(budget_bytes / 1200.0, 5e7));
-  for (int i = 0; i < n; ++i) lattices_.emplace_back(world_, scenario_.vehicles[i], game_, levels_, max_traj);
+  for (int i = 0; i < n; ++i)
+    lattices_.emplace_back(world_, scenario_.vehicles[i], game_, levels_, max_traj);
 
   for (int i = 0; i < n; ++i) {
     if (lattices_[i].nodes()[0].trajectory_count == 0) {
       const GenerationReport& r = lattices_[i].report();
       throw InputError("/vehicles/" + std::to_string(i),
-                       "vehicle " + std::to_string(scenario_.vehicles[i].id) + " has no feasible trajectory at the start (" +
+                       "vehicle " + std::to_string(scenario_.vehicles[i].id) +
+                           " has no feasible trajectory at the start (" +
                            std::to_string(r.dropped_infeasible) +
-                           " candidates all violate the kinematic limits); lower its speed or acceleration, or relax game.limits");
+                           " candidates all violate the kinematic limits); lower its speed or "
+                           "acceleration, or relax game.limits");
     }
   }
 
@@ -77,7 +81,8 @@ GameTree::GameTree(const Scenario& scenario, int threads)
   }
   exact.bytes = TreeBytes(n, exact.edges_per_level, traj);
   estimate_ = exact;
-  if (exact.bytes > budget_bytes) throw ResourceError(exact.RefusalMessage(game_.memory_budget_mib));
+  if (exact.bytes > budget_bytes)
+    throw ResourceError(exact.RefusalMessage(game_.memory_budget_mib));
 
   Index();
 
@@ -88,9 +93,12 @@ GameTree::GameTree(const Scenario& scenario, int threads)
   for (int i = 0; i < n; ++i) {
     const VehicleLattice& lat = lattices_[i];
     const double length = ProgressLength(world_.road().paths[lat.path_index()], game_.progress);
-    for (const Trajectory& t : lat.trajectories()) progress_[i].push_back(static_cast<float>(ProgressUtility(t.step_length_m(), length * step_share)));
+    for (const Trajectory& t : lat.trajectories())
+      progress_[i].push_back(
+          static_cast<float>(ProgressUtility(t.step_length_m(), length * step_share)));
     const int last = levels_ - 1;
-    for (int t = lat.level_trajectory_begin(last); t < lat.level_trajectory_begin(last) + lat.level_trajectory_count(last); ++t) {
+    for (int t = lat.level_trajectory_begin(last);
+         t < lat.level_trajectory_begin(last) + lat.level_trajectory_count(last); ++t) {
       const auto& c = lat.continuation(t);
       const double covered = c.empty() ? 0.0 : c.back().s_m - lat.trajectories()[t].end().s_m;
       continuation_progress_[i].push_back(static_cast<float>(ProgressUtility(covered, length)));
@@ -157,9 +165,11 @@ GameTree::GameTree(const SyntheticGame& g)
   continuation_progress_.resize(n);
   for (int i = 0; i < n; ++i) {
     const VehicleLattice& lat = lattices_[i];
-    for (int t = 0; t < static_cast<int>(lat.trajectories().size()); ++t) progress_[i].push_back(static_cast<float>(g.progress(i, t)));
+    for (int t = 0; t < static_cast<int>(lat.trajectories().size()); ++t)
+      progress_[i].push_back(static_cast<float>(g.progress(i, t)));
     const int last = levels_ - 1;
-    for (int t = lat.level_trajectory_begin(last); t < lat.level_trajectory_begin(last) + lat.level_trajectory_count(last); ++t)
+    for (int t = lat.level_trajectory_begin(last);
+         t < lat.level_trajectory_begin(last) + lat.level_trajectory_count(last); ++t)
       continuation_progress_[i].push_back(static_cast<float>(g.continuation_progress(i, t)));
   }
   // pair tables straight from the given utilities
@@ -168,7 +178,8 @@ GameTree::GameTree(const SyntheticGame& g)
   for (int k = 0; k < levels_; ++k) {
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
-        const int bi = lattices_[i].level_trajectory_begin(k), bj = lattices_[j].level_trajectory_begin(k);
+        const int bi = lattices_[i].level_trajectory_begin(k),
+                  bj = lattices_[j].level_trajectory_begin(k);
         const bool last = k + 1 == levels_;
         PairTable& t = pair_tables_[k][PairIndex(i, j, n)];
         PairTable& c = continuation_tables_[PairIndex(i, j, n)];
@@ -238,7 +249,8 @@ void GameTree::BuildPairTables() {
         }
         auto fill = [&](PairTable& t, size_t cell, const BoundedGap& g) {
           t.gap[cell] = g.far ? kGapNotComputed : static_cast<float>(g.exact.gap);
-          t.value[cell] = g.far ? 1.0f : static_cast<float>(safety_(centre ? g.exact.centre : g.exact.gap));
+          t.value[cell] =
+              g.far ? 1.0f : static_cast<float>(safety_(centre ? g.exact.centre : g.exact.gap));
         };
         // rows are independent: split them over the cores (the result does not depend on how)
         auto fill_rows = [&, bi, bj, last](int row_begin, int row_end) {
@@ -246,18 +258,21 @@ void GameTree::BuildPairTables() {
             for (int b = 0; b < table.cols; ++b) {
               const size_t cell = size_t(a) * table.cols + b;
               fill(table, cell,
-                   MinGapWithBounds(li.trajectories()[bi + a].step, vi, step_bounds[i][bi + a], lj.trajectories()[bj + b].step,
-                                    vj, step_bounds[j][bj + b], far, centre));
+                   MinGapWithBounds(li.trajectories()[bi + a].step, vi, step_bounds[i][bi + a],
+                                    lj.trajectories()[bj + b].step, vj, step_bounds[j][bj + b], far,
+                                    centre));
               if (last)
                 fill(cont, cell,
-                     MinGapWithBounds(li.continuation(bi + a), vi, continuation_bounds[i][a], lj.continuation(bj + b), vj,
-                                      continuation_bounds[j][b], far, centre));
+                     MinGapWithBounds(li.continuation(bi + a), vi, continuation_bounds[i][a],
+                                      lj.continuation(bj + b), vj, continuation_bounds[j][b], far,
+                                      centre));
             }
           }
         };
         const int threads = std::max(1, std::min<int>(threads_, table.rows / 8));
         std::vector<std::thread> pool;
-        for (int t = 1; t < threads; ++t) pool.emplace_back(fill_rows, table.rows * t / threads, table.rows * (t + 1) / threads);
+        for (int t = 1; t < threads; ++t)
+          pool.emplace_back(fill_rows, table.rows * t / threads, table.rows * (t + 1) / threads);
         fill_rows(0, table.rows / threads);
         for (std::thread& t : pool) t.join();
       }
@@ -327,7 +342,8 @@ void GameTree::NodeMembers(int level, int64_t node, int* out) const {
 int64_t GameTree::NodeOf(int level, const int* lattice_nodes) const {
   int64_t node = 0;
   for (int i = 0; i < vehicle_count(); ++i)
-    node = node * lattices_[i].level_node_count(level) + (lattice_nodes[i] - lattices_[i].level_node_begin(level));
+    node = node * lattices_[i].level_node_count(level) +
+           (lattice_nodes[i] - lattices_[i].level_node_begin(level));
   return node;
 }
 
@@ -359,9 +375,10 @@ float GameTree::PairGap(int level, int i, int j, int ti, int tj) const {
   if (i > j) std::swap(a, b);
   const float gap = t.gap[size_t(a) * t.cols + b];
   if (!std::isnan(gap)) return gap;
-  return static_cast<float>(MinGapOverSamples(lattices_[i].trajectories()[ti].step, scenario_.vehicles[i],
-                                              lattices_[j].trajectories()[tj].step, scenario_.vehicles[j])
-                                .gap);
+  return static_cast<float>(
+      MinGapOverSamples(lattices_[i].trajectories()[ti].step, scenario_.vehicles[i],
+                        lattices_[j].trajectories()[tj].step, scenario_.vehicles[j])
+          .gap);
 }
 
 float GameTree::PairSafety(int level, int i, int j, int ti, int tj) const {
@@ -389,7 +406,8 @@ float GameTree::EdgeMinGap(int level, int64_t node, int64_t action) const {
   ActionMembers(level, node, action, traj.data());
   float best = std::numeric_limits<float>::infinity();
   for (int i = 0; i < vehicle_count(); ++i)
-    for (int j = i + 1; j < vehicle_count(); ++j) best = std::min(best, PairGap(level, i, j, traj[i], traj[j]));
+    for (int j = i + 1; j < vehicle_count(); ++j)
+      best = std::min(best, PairGap(level, i, j, traj[i], traj[j]));
   return best;
 }
 
@@ -399,11 +417,13 @@ size_t GameTree::memory_bytes() const {
   bytes += continuation_safety_.size() * sizeof(float);
   for (const auto& level : pair_tables_)
     for (const PairTable& t : level) bytes += (t.gap.size() + t.value.size()) * sizeof(float);
-  for (const PairTable& t : continuation_tables_) bytes += (t.gap.size() + t.value.size()) * sizeof(float);
+  for (const PairTable& t : continuation_tables_)
+    bytes += (t.gap.size() + t.value.size()) * sizeof(float);
   for (const auto& e : edge_begin_) bytes += e.size() * sizeof(int64_t);
   for (const VehicleLattice& l : lattices_) {
     for (const Trajectory& t : l.trajectories())
-      bytes += sizeof(Trajectory) + t.step.size() * sizeof(TrajectorySample) + t.profile.segments().size() * 64;
+      bytes += sizeof(Trajectory) + t.step.size() * sizeof(TrajectorySample) +
+               t.profile.segments().size() * 64;
     bytes += l.nodes().size() * sizeof(LatticeNode);
   }
   return bytes;

@@ -90,7 +90,8 @@ class GameTree {
   /// Step progress of a trajectory of vehicle i, and (last level) its continuation's, in [0, 1].
   float progress(int vehicle, int trajectory) const { return progress_[vehicle][trajectory]; }
   float continuation_progress(int vehicle, int trajectory) const {
-    return continuation_progress_[vehicle][trajectory - lattices_[vehicle].level_trajectory_begin(levels_ - 1)];
+    return continuation_progress_[vehicle][trajectory -
+                                           lattices_[vehicle].level_trajectory_begin(levels_ - 1)];
   }
   /// Smallest footprint gap between vehicles i and j over an edge's step [m] (i != j).
   float PairGap(int level, int i, int j, int trajectory_i, int trajectory_j) const;
@@ -126,12 +127,12 @@ class GameTree {
   int threads_ = 0;
   std::vector<VehicleLattice> lattices_;
   std::vector<int64_t> node_count_, edge_count_;
-  std::vector<std::vector<int64_t>> edge_begin_;  // per level, node_count + 1 entries
-  std::vector<std::vector<PairTable>> pair_tables_;  // [level][pair]
-  std::vector<PairTable> continuation_tables_;       // [pair], last level
-  std::vector<std::vector<float>> safety_edges_;     // [level][edge * N + i]
-  std::vector<float> continuation_safety_;           // [edge * N + i], last level
-  std::vector<std::vector<float>> progress_;         // [vehicle][trajectory]
+  std::vector<std::vector<int64_t>> edge_begin_;           // per level, node_count + 1 entries
+  std::vector<std::vector<PairTable>> pair_tables_;        // [level][pair]
+  std::vector<PairTable> continuation_tables_;             // [pair], last level
+  std::vector<std::vector<float>> safety_edges_;           // [level][edge * N + i]
+  std::vector<float> continuation_safety_;                 // [edge * N + i], last level
+  std::vector<std::vector<float>> progress_;               // [vehicle][trajectory]
   std::vector<std::vector<float>> continuation_progress_;  // [vehicle][last-level trajectory]
   TreeSizeEstimate estimate_;
   double build_seconds_ = 0.0;

@@ -70,9 +70,10 @@ SampleBounds BoundSamples(const std::vector<TrajectorySample>& s) {
   return out;
 }
 
-BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const VehicleDef& va, const SampleBounds& ba,
-                            const std::vector<TrajectorySample>& b, const VehicleDef& vb, const SampleBounds& bb,
-                            double far_m, bool centre_kind) {
+BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const VehicleDef& va,
+                            const SampleBounds& ba, const std::vector<TrajectorySample>& b,
+                            const VehicleDef& vb, const SampleBounds& bb, double far_m,
+                            bool centre_kind) {
   BoundedGap out;
   if (a.size() != b.size() || ba.samples != a.size() || bb.samples != b.size() || a.empty()) {
     out.exact = MinGapOverSamples(a, va, b, vb);
@@ -102,7 +103,8 @@ BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const Vehicl
   r.gap = std::numeric_limits<double>::infinity();
   double best_d2 = std::numeric_limits<double>::infinity();
   auto scan = [&](size_t c) {
-    const size_t begin = c * SampleBounds::kSampleChunk, end = std::min(a.size(), begin + SampleBounds::kSampleChunk);
+    const size_t begin = c * SampleBounds::kSampleChunk,
+                 end = std::min(a.size(), begin + SampleBounds::kSampleChunk);
     double d2[SampleBounds::kSampleChunk] = {};
     size_t closest = begin;
     for (size_t k = begin; k < end; ++k) {

@@ -45,8 +45,9 @@ struct BoundedGap {
 /// lower bound (centre distance for `centre_kind`, else centre distance minus both
 /// circumradii) is at least `far_m`. Falls back to MinGapOverSamples when a and b differ in
 /// length or the bounds do not belong to them.
-BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const VehicleDef& va, const SampleBounds& ba,
-                            const std::vector<TrajectorySample>& b, const VehicleDef& vb, const SampleBounds& bb,
-                            double far_m, bool centre_kind);
+BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const VehicleDef& va,
+                            const SampleBounds& ba, const std::vector<TrajectorySample>& b,
+                            const VehicleDef& vb, const SampleBounds& bb, double far_m,
+                            bool centre_kind);
 
 }  // namespace gdch

@@ -7,15 +7,19 @@
 namespace gdch {
 namespace {
 
-double Logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+double Logistic(double x) {
+  return 1.0 / (1.0 + std::exp(-x));
+}
 
 }  // namespace
 
 SafetyCurve::SafetyCurve(const SafetyCurveConfig& config, double crash_gap_m)
     : config_(config),
-      kind_(config.preset == SafetyPreset::kLogistic ? SafetyDistance::kFootprintGap : SafetyDistance::kCentreDistance),
+      kind_(config.preset == SafetyPreset::kLogistic ? SafetyDistance::kFootprintGap
+                                                     : SafetyDistance::kCentreDistance),
       crash_gap_m_(crash_gap_m),
-      logistic_at_crash_(Logistic(config.logistic_steepness_per_m * (crash_gap_m - config.logistic_midpoint_m))) {
+      logistic_at_crash_(
+          Logistic(config.logistic_steepness_per_m * (crash_gap_m - config.logistic_midpoint_m))) {
   // u_s increases with the distance, so "rounds to 1" holds from some distance on: bisect for
   // it, then add a margin
   auto saturated = [&](double d) { return static_cast<float>((*this)(d)) == 1.0f; };

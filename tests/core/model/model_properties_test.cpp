@@ -24,26 +24,30 @@ const Shape kShapes[] = {{2, 1, 2}, {2, 2, 3}, {2, 3, 2}, {3, 1, 2}, {3, 2, 2}, 
 
 std::vector<double> RandomTypes(std::mt19937_64& rng, const GameTree& tree) {
   std::vector<double> t;
-  for (int i = 0; i < tree.vehicle_count(); ++i) t.push_back(tree.scenario().game.type_grid[rng() % 5]);
+  for (int i = 0; i < tree.vehicle_count(); ++i)
+    t.push_back(tree.scenario().game.type_grid[rng() % 5]);
   return t;
 }
 
 // an independent backward induction: vehicle i's value of every node, following the selected
 // equilibrium actions, from the raw utilities alone
-double BruteValue(const GameTree& tree, const SubgamePerfect& spne, const std::vector<double>& types, int level,
-                  int64_t node, int i, int64_t action) {
+double BruteValue(const GameTree& tree, const SubgamePerfect& spne,
+                  const std::vector<double>& types, int level, int64_t node, int i,
+                  int64_t action) {
   const NodeView view = MakeNodeView(tree, level, node);
   const int t = view.Trajectory(i, action);
-  const double step = CombinedUtility(tree.safety(level, view.edge_begin + action, i), tree.progress(i, t), types[i],
-                                      Aggregation::kLexicographic);
+  const double step = CombinedUtility(tree.safety(level, view.edge_begin + action, i),
+                                      tree.progress(i, t), types[i], Aggregation::kLexicographic);
   if (level + 1 == tree.levels()) {
-    const double cont = CombinedUtility(tree.continuation_safety(view.edge_begin + action, i), tree.continuation_progress(i, t),
-                                        types[i], Aggregation::kLexicographic);
+    const double cont =
+        CombinedUtility(tree.continuation_safety(view.edge_begin + action, i),
+                        tree.continuation_progress(i, t), types[i], Aggregation::kLexicographic);
     return (step + cont) / 2.0;
   }
   const int64_t child = tree.Child(level, node, action);
   const EquilibriumNode& c = spne.At(level + 1, child);
-  const double below = c.selected < 0 ? -1.0 : BruteValue(tree, spne, types, level + 1, child, i, c.selected);
+  const double below =
+      c.selected < 0 ? -1.0 : BruteValue(tree, spne, types, level + 1, child, i, c.selected);
   const int terms = tree.levels() - level;  // the child's steps and the continuation
   return (step + terms * below) / (1.0 + terms);
 }
@@ -67,11 +71,13 @@ TEST_CASE("equilibria on random games: selection, SSPE and MSPE contain the SPNE
           // payoffs recomputed independently; the selection is an equilibrium of largest sum
           std::vector<std::vector<double>> pay(view.actions, std::vector<double>(view.vehicles));
           for (int64_t a = 0; a < view.actions; ++a)
-            for (int i = 0; i < view.vehicles; ++i) pay[a][i] = BruteValue(tree, spne, types, level, node, i, a);
+            for (int i = 0; i < view.vehicles; ++i)
+              pay[a][i] = BruteValue(tree, spne, types, level, node, i, a);
           auto regret = [&](int64_t a) {
             double r = 0;
             for (int i = 0; i < view.vehicles; ++i)
-              for (int x = 0; x < view.count[i]; ++x) r = std::max(r, pay[view.WithLocal(a, i, x)][i] - pay[a][i]);
+              for (int x = 0; x < view.count[i]; ++x)
+                r = std::max(r, pay[view.WithLocal(a, i, x)][i] - pay[a][i]);
             return r;
           };
           double best_sum = -1e9, least_regret = 1e9;
@@ -85,7 +91,8 @@ TEST_CASE("equilibria on random games: selection, SSPE and MSPE contain the SPNE
             best_sum = std::max(best_sum, sum);
           }
           CHECK(e.equilibria == nash);
-          for (int i = 0; i < view.vehicles; ++i) CHECK(e.value[i].score == doctest::Approx(pay[e.selected][i]));
+          for (int i = 0; i < view.vehicles; ++i)
+            CHECK(e.value[i].score == doctest::Approx(pay[e.selected][i]));
           if (nash > 0) {
             double sum = 0;
             for (double x : pay[e.selected]) sum += x;
@@ -102,7 +109,8 @@ TEST_CASE("equilibria on random games: selection, SSPE and MSPE contain the SPNE
             CHECK(std::find(ss.begin(), ss.end(), star) != ss.end());
             CHECK(std::find(ms.begin(), ms.end(), star) != ms.end());
             const Maneuver m_star = tree.lattice(i).trajectories()[view.first[i] + star].maneuver;
-            for (int a : ms) CHECK(tree.lattice(i).trajectories()[view.first[i] + a].maneuver == m_star);
+            for (int a : ms)
+              CHECK(tree.lattice(i).trajectories()[view.first[i] + a].maneuver == m_star);
           }
         }
       }
@@ -114,16 +122,20 @@ TEST_CASE("equilibria on random games: selection, SSPE and MSPE contain the SPNE
 TEST_CASE("automata: the closed-form consistent types equal brute force at maneuver level") {
   auto rng = Rng(2);
   for (int trial = 0; trial < 600; ++trial) {
-    const Automaton automaton = trial % 2 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
+    const Automaton automaton =
+        trial % 2 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
     const int length = 1 + static_cast<int>(rng() % 4);
     std::vector<ManeuverObservation> history;
     std::vector<std::pair<std::vector<float>, std::vector<Maneuver>>> nodes;
     std::vector<int> observed;
     for (int k = 0; k < length; ++k) {
-      // a node: up to three waits and three proceeds with random step safety, one maneuver sometimes missing
+      // a node: up to three waits and three proceeds with random step safety, one maneuver
+      // sometimes missing
       std::vector<float> s;
       std::vector<Maneuver> m;
-      const int waits = static_cast<int>(rng() % 4), proceeds = waits == 0 ? 1 + static_cast<int>(rng() % 3) : static_cast<int>(rng() % 4);
+      const int waits = static_cast<int>(rng() % 4),
+                proceeds =
+                    waits == 0 ? 1 + static_cast<int>(rng() % 3) : static_cast<int>(rng() % 4);
       for (int w = 0; w < waits; ++w) {
         s.push_back(static_cast<float>(std::round(Uniform(rng, -1.0, 1.0) * 4) / 4));
         m.push_back(W);
@@ -144,33 +156,38 @@ TEST_CASE("automata: the closed-form consistent types equal brute force at maneu
         const double gamma = g / 100.0 + eps;
         bool brute = true;
         for (int k = 0; k < length; ++k)
-          brute = brute && AutomatonConsistent(automaton, nodes[k].first, nodes[k].second, gamma, observed[k], BeliefRule::kManeuver);
+          brute = brute && AutomatonConsistent(automaton, nodes[k].first, nodes[k].second, gamma,
+                                               observed[k], BeliefRule::kManeuver);
         CAPTURE(trial);
         CAPTURE(gamma);
         CHECK(closed.Contains(gamma) == brute);
         // the trajectory rule is tighter
         bool traj = true;
         for (int k = 0; k < length; ++k)
-          traj = traj && AutomatonConsistent(automaton, nodes[k].first, nodes[k].second, gamma, observed[k], BeliefRule::kTrajectory);
+          traj = traj && AutomatonConsistent(automaton, nodes[k].first, nodes[k].second, gamma,
+                                             observed[k], BeliefRule::kTrajectory);
         if (traj) CHECK(brute);
       }
     }
   }
 }
 
-TEST_CASE("automata: the trajectory rule requires the observed trajectory itself to be safe enough") {
+TEST_CASE(
+    "automata: the trajectory rule requires the observed trajectory itself to be safe enough") {
   // AC waited with a trajectory of step safety 0.2 while another wait had 0.9
   const std::vector<float> s = {0.2f, 0.9f, 0.5f};
   const std::vector<Maneuver> m = {W, W, P};
   // maneuver level: any gamma <= 0.9 explains a wait
   CHECK(AutomatonConsistent(Automaton::kAccommodating, s, m, 0.5, 0, BeliefRule::kManeuver));
   // trajectory level: the observed wait (0.2) is played only by types <= 0.2
-  CHECK_FALSE(AutomatonConsistent(Automaton::kAccommodating, s, m, 0.5, 0, BeliefRule::kTrajectory));
+  CHECK_FALSE(
+      AutomatonConsistent(Automaton::kAccommodating, s, m, 0.5, 0, BeliefRule::kTrajectory));
   CHECK(AutomatonConsistent(Automaton::kAccommodating, s, m, 0.2, 0, BeliefRule::kTrajectory));
   // in P_AC (gamma above every wait) any proceed is played
   CHECK(AutomatonConsistent(Automaton::kAccommodating, s, m, 0.95, 2, BeliefRule::kTrajectory));
   // the paper's always-proceeding agent stays consistent with AC (types above m_W)
-  CHECK(ConsistentTypeInterval(Automaton::kAccommodating, {{BestStepSafety(s, m), P}}).Contains(1.0));
+  CHECK(
+      ConsistentTypeInterval(Automaton::kAccommodating, {{BestStepSafety(s, m), P}}).Contains(1.0));
 }
 
 TEST_CASE("beliefs shrink or stay along every history, except at a recorded reset") {
@@ -190,8 +207,9 @@ TEST_CASE("beliefs shrink or stay along every history, except at a recorded rese
           ParentOf(tree, level, node, &parent, &action);
           for (auto* beliefs : {&l1.Beliefs(level, node, 1), &robust.Beliefs(level, node, 1)}) {
             const CellMasks& child = *beliefs;
-            const CellMasks& up = beliefs == &l1.Beliefs(level, node, 1) ? l1.Beliefs(level - 1, parent, 1)
-                                                                          : robust.Beliefs(level - 1, parent, 1);
+            const CellMasks& up = beliefs == &l1.Beliefs(level, node, 1)
+                                      ? l1.Beliefs(level - 1, parent, 1)
+                                      : robust.Beliefs(level - 1, parent, 1);
             if (child.reset) continue;
             bool any = false;
             for (size_t m = 0; m < child.masks.size(); ++m) {
@@ -235,7 +253,8 @@ TEST_CASE("robust with a single cell is the best response to that cell's predict
           for (int j = 1; j < view.vehicles; ++j)
             in = in && std::count(groups[j][0].begin(), groups[j][0].end(), view.Local(j, e)) > 0;
           if (!in) continue;
-          best = inner == RobustInner::kMin ? std::min(best, value[e].score) : std::max(best, value[e].score);
+          best = inner == RobustInner::kMin ? std::min(best, value[e].score)
+                                            : std::max(best, value[e].score);
           sum += value[e].score;
           ++count;
         }
@@ -267,25 +286,29 @@ TEST_CASE("QLk: a distribution that matches an independent computation and sharp
       // independently: level-0 quantal maxmax for vehicle 1, then the quantal response of vehicle 0
       auto u = [&](int i, int64_t e) {
         const int t = view.Trajectory(i, e);
-        const double step = CombinedUtility(tree.safety(0, e, i), tree.progress(i, t), types[i], Aggregation::kLexicographic);
+        const double step = CombinedUtility(tree.safety(0, e, i), tree.progress(i, t), types[i],
+                                            Aggregation::kLexicographic);
         return step;
       };
       std::vector<double> u0(view.count[1], -1e9), p0(view.count[1]);
-      for (int64_t e = 0; e < view.actions; ++e) u0[view.Local(1, e)] = std::max(u0[view.Local(1, e)], u(1, e));
+      for (int64_t e = 0; e < view.actions; ++e)
+        u0[view.Local(1, e)] = std::max(u0[view.Local(1, e)], u(1, e));
       double z = 0, top0 = *std::max_element(u0.begin(), u0.end());
       for (int b = 0; b < view.count[1]; ++b) z += p0[b] = std::exp(lambda * (u0[b] - top0));
       for (double& p : p0) p /= z;
       std::vector<double> eu(view.count[0], 0.0);
       for (int64_t e = 0; e < view.actions; ++e) {
         const int t = view.Trajectory(0, e);
-        const double cont = CombinedUtility(tree.continuation_safety(e, 0), tree.continuation_progress(0, t), types[0],
-                                            Aggregation::kLexicographic);
+        const double cont =
+            CombinedUtility(tree.continuation_safety(e, 0), tree.continuation_progress(0, t),
+                            types[0], Aggregation::kLexicographic);
         eu[view.Local(0, e)] += p0[view.Local(1, e)] * (u(0, e) + cont) / 2.0;
       }
       const double top = *std::max_element(eu.begin(), eu.end());
       double z1 = 0;
       for (double x : eu) z1 += std::exp(lambda * (x - top));
-      for (int a = 0; a < view.count[0]; ++a) CHECK(q.probabilities[a] == doctest::Approx(std::exp(lambda * (eu[a] - top)) / z1));
+      for (int a = 0; a < view.count[0]; ++a)
+        CHECK(q.probabilities[a] == doctest::Approx(std::exp(lambda * (eu[a] - top)) / z1));
       if (lambda > 100) {
         // nearly all mass on the (near-)best responses
         double mass = 0;
@@ -348,7 +371,8 @@ TEST_CASE("solutions do not depend on what the session solved before (shared per
       SolveSession shared(tree);
       for (size_t k = 0; k + 1 < profiles.size(); ++k) {
         SpneFor(shared, profiles[k]);
-        for (int i = 0; i < tree.vehicle_count(); ++i) shared.Solve("qlk", ModelQuery{i, profiles[k], {}}, 0, 0);
+        for (int i = 0; i < tree.vehicle_count(); ++i)
+          shared.Solve("qlk", ModelQuery{i, profiles[k], {}}, 0, 0);
       }
       SolveSession fresh(tree);
       const std::vector<double>& types = profiles.back();

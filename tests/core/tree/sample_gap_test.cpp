@@ -36,12 +36,15 @@ std::vector<TrajectorySample> RandomMotion(std::mt19937_64& rng, size_t samples,
 
 }  // namespace
 
-TEST_CASE("bounded gap kernel: the same gap bit for bit, or far only when every sample is beyond the distance") {
+TEST_CASE(
+    "bounded gap kernel: the same gap bit for bit, or far only when every sample is beyond the "
+    "distance") {
   std::mt19937_64 rng(11);
   VehicleDef va, vb;
   vb.length_m = 5.2;
   vb.width_m = 2.0;
-  const double radii = 0.5 * std::hypot(va.length_m, va.width_m) + 0.5 * std::hypot(vb.length_m, vb.width_m);
+  const double radii =
+      0.5 * std::hypot(va.length_m, va.width_m) + 0.5 * std::hypot(vb.length_m, vb.width_m);
   int far = 0, exact = 0;
   for (int trial = 0; trial < 4000; ++trial) {
     const size_t samples = 1 + rng() % 61;
@@ -50,7 +53,8 @@ TEST_CASE("bounded gap kernel: the same gap bit for bit, or far only when every 
     const SampleGap plain = MinGapOverSamples(a, va, b, vb);
     for (const bool centre_kind : {false, true}) {
       const double far_m = centre_kind ? 30.0 : 7.0;
-      const BoundedGap g = MinGapWithBounds(a, va, BoundSamples(a), b, vb, BoundSamples(b), far_m, centre_kind);
+      const BoundedGap g =
+          MinGapWithBounds(a, va, BoundSamples(a), b, vb, BoundSamples(b), far_m, centre_kind);
       if (g.far) {
         ++far;
         // far is a promise about every sample: no centre distance (less the radii) below far_m
@@ -68,7 +72,8 @@ TEST_CASE("bounded gap kernel: the same gap bit for bit, or far only when every 
   CHECK(exact > 500);
 }
 
-TEST_CASE("saturation distance: u_s rounds to 1 in single precision from there on, and not just before") {
+TEST_CASE(
+    "saturation distance: u_s rounds to 1 in single precision from there on, and not just before") {
   for (const SafetyPreset preset : {SafetyPreset::kLogistic, SafetyPreset::kAuthorsErf}) {
     SafetyCurveConfig config;
     config.preset = preset;
@@ -91,10 +96,14 @@ TEST_CASE("tree: gaps skipped as far are computed on demand and equal the plain 
   const VehicleLattice& l0 = tree.lattice(0);
   const VehicleLattice& l1 = tree.lattice(1);
   int far = 0;
-  for (int a = l0.level_trajectory_begin(last); a < l0.level_trajectory_begin(last) + l0.level_trajectory_count(last); a += 7) {
-    for (int b = l1.level_trajectory_begin(last); b < l1.level_trajectory_begin(last) + l1.level_trajectory_count(last); b += 5) {
-      const SampleGap step = MinGapOverSamples(l0.trajectories()[a].step, s.vehicles[0], l1.trajectories()[b].step, s.vehicles[1]);
-      const SampleGap cont = MinGapOverSamples(l0.continuation(a), s.vehicles[0], l1.continuation(b), s.vehicles[1]);
+  for (int a = l0.level_trajectory_begin(last);
+       a < l0.level_trajectory_begin(last) + l0.level_trajectory_count(last); a += 7) {
+    for (int b = l1.level_trajectory_begin(last);
+         b < l1.level_trajectory_begin(last) + l1.level_trajectory_count(last); b += 5) {
+      const SampleGap step = MinGapOverSamples(l0.trajectories()[a].step, s.vehicles[0],
+                                               l1.trajectories()[b].step, s.vehicles[1]);
+      const SampleGap cont =
+          MinGapOverSamples(l0.continuation(a), s.vehicles[0], l1.continuation(b), s.vehicles[1]);
       CHECK(tree.PairGap(last, 0, 1, a, b) == static_cast<float>(step.gap));
       CHECK(tree.PairGap(last, 1, 0, b, a) == static_cast<float>(step.gap));
       CHECK(tree.PairContinuationGap(0, 1, a, b) == static_cast<float>(cont.gap));
@@ -102,5 +111,6 @@ TEST_CASE("tree: gaps skipped as far are computed on demand and equal the plain 
       far += step.gap > tree.safety_curve().SaturationDistance() + 5.0;
     }
   }
-  CHECK(far > 100);  // many pairs lie beyond the saturation distance, where the builder may skip them
+  CHECK(far >
+        100);  // many pairs lie beyond the saturation distance, where the builder may skip them
 }
