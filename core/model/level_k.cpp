@@ -95,14 +95,19 @@ std::vector<char> LevelKSolver::Believed(int level, int64_t node, int j) {
   std::vector<char> flags(view.count[j], 0);
   const CellMasks& masks = Beliefs(level, node, j);
   const std::vector<double>& grid = session_.type_grid();
+  // the automata's inputs are the same for every type
+  std::vector<Maneuver> maneuvers;
+  const std::vector<float>* safety = nullptr;
+  if (options_.level <= 1) {
+    maneuvers = NodeManeuvers(tree, view, j);
+    safety = &session_.StepSafety(options_.step_safety, level, node, j);
+  }
   for (size_t g = 0; g < grid.size(); ++g) {
     if (options_.level <= 1) {
-      const std::vector<float>& safety = session_.StepSafety(options_.step_safety, level, node, j);
-      const auto maneuvers = NodeManeuvers(tree, view, j);
       for (int m = 0; m < 2; ++m) {
         if (!(masks.masks[m] >> g & 1)) continue;
         const Automaton a = m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
-        for (int x : AutomatonActions(a, safety, maneuvers, grid[g])) flags[x] = 1;
+        for (int x : AutomatonActions(a, *safety, maneuvers, grid[g])) flags[x] = 1;
       }
     } else if (masks.masks[0] >> g & 1) {
       ModelOptions lower = options_;
