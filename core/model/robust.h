@@ -31,8 +31,8 @@ struct RobustNode {
 struct RobustChoice {
   std::vector<int> solution;
   std::vector<PathValue> worst;  // by own local action
-  std::vector<std::vector<int>>
-      worst_groups;  // by own local action: the group index per vehicle (-1 for itself)
+  // by own local action: the group index per vehicle (-1 for itself)
+  std::vector<std::vector<int>> worst_groups;
 };
 RobustChoice RobustResponse(const NodeView& view, int vehicle, const std::vector<PathValue>& value,
                             const std::vector<std::vector<std::vector<int>>>& groups,
