@@ -15,6 +15,23 @@ namespace {
 
 constexpr double kTie = 1e-9;
 
+// best[a * n + i]: vehicle i's best score over its own actions with the others' parts of joint
+// action a fixed, from the full table score[a * n + i]
+void BestResponseScores(const NodeView& view, const std::vector<double>& score,
+                        std::vector<double>* best) {
+  const int n = view.vehicles;
+  best->assign(size_t(view.actions) * n, -1e300);
+  for (int i = 0; i < n; ++i) {
+    ForEachOwnGroup(view, i, [&](int64_t base) {
+      double m = -1e300;
+      for (int k = 0; k < view.count[i]; ++k)
+        m = std::max(m, score[size_t(base + k * view.stride[i]) * n + i]);
+      for (int k = 0; k < view.count[i]; ++k)
+        (*best)[size_t(base + k * view.stride[i]) * n + i] = m;
+    });
+  }
+}
+
 }  // namespace
 
 // [SECTION] edge values
@@ -227,15 +244,7 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch) cons
     }
     // best responses: the best score over each vehicle's own actions with the others fixed
     std::vector<double>& best = scratch.best;
-    best.assign(size_t(view.actions) * n, -1e300);
-    for (int i = 0; i < n; ++i) {
-      ForEachOwnGroup(view, i, [&](int64_t base) {
-        double m = -1e300;
-        for (int k = 0; k < view.count[i]; ++k)
-          m = std::max(m, score[size_t(base + k * view.stride[i]) * n + i]);
-        for (int k = 0; k < view.count[i]; ++k) best[size_t(base + k * view.stride[i]) * n + i] = m;
-      });
-    }
+    BestResponseScores(view, score, &best);
     for (int64_t a = 0; a < view.actions; ++a) {
       bool nash = true;
       for (int i = 0; i < n && nash; ++i)
@@ -293,15 +302,8 @@ int64_t SubgamePerfect::Select(const NodeView& view, const LocalIndexTable& loca
     return equilibria.front();
   }
   // no pure equilibrium: the joint action of least maximal regret (full scores only)
-  std::vector<double> best(size_t(view.actions) * n, -1e300);
-  for (int i = 0; i < n; ++i) {
-    ForEachOwnGroup(view, i, [&](int64_t base) {
-      double m = -1e300;
-      for (int k = 0; k < view.count[i]; ++k)
-        m = std::max(m, score[size_t(base + k * view.stride[i]) * n + i]);
-      for (int k = 0; k < view.count[i]; ++k) best[size_t(base + k * view.stride[i]) * n + i] = m;
-    });
-  }
+  std::vector<double> best;
+  BestResponseScores(view, score, &best);
   auto regret = [&](int64_t a) {
     double r = 0.0;
     for (int i = 0; i < n; ++i) r = std::max(r, best[size_t(a) * n + i] - score[size_t(a) * n + i]);
