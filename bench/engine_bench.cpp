@@ -163,56 +163,18 @@ BENCHMARK_CAPTURE(TreeAndAllModels, lt_2veh_4w4p_25types, std::string("lt"))
 BENCHMARK_CAPTURE(TreeAndAllModels, ic_3veh_2w3p_125types, std::string("ic"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_maxmax, std::string("lt"), std::string("maxmax"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_maxmin, std::string("lt"), std::string("maxmin"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_ac, std::string("lt"), std::string("ac"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_nac, std::string("lt"), std::string("nac"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_l1, std::string("lt"), std::string("l1"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_qlk, std::string("lt"), std::string("qlk"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_spne, std::string("lt"), std::string("spne"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_sspe, std::string("lt"), std::string("sspe"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_mspe, std::string("lt"), std::string("mspe"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, lt_robust, std::string("lt"), std::string("robust"))
-    ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_maxmax, std::string("ic"), std::string("maxmax"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_maxmin, std::string("ic"), std::string("maxmin"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_ac, std::string("ic"), std::string("ac"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_nac, std::string("ic"), std::string("nac"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_l1, std::string("ic"), std::string("l1"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_qlk, std::string("ic"), std::string("qlk"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_spne, std::string("ic"), std::string("spne"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_sspe, std::string("ic"), std::string("sspe"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_mspe, std::string("ic"), std::string("mspe"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
-BENCHMARK_CAPTURE(ModelAllTypes, ic_robust, std::string("ic"), std::string("robust"))
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+// one ModelAllTypes benchmark per registered model and tree, named <tree>_<model>
+const bool kModelBenchmarksRegistered = [] {
+  for (const std::string tree : {"lt", "ic"}) {
+    for (const std::string& model : gdch::ModelRegistry::Builtin().Names()) {
+      auto* b = benchmark::RegisterBenchmark(("ModelAllTypes/" + tree + "_" + model).c_str(),
+                                             ModelAllTypes, tree, model);
+      b->Unit(benchmark::kMillisecond);
+      if (tree == "ic") b->Iterations(1);  // seconds each
+    }
+  }
+  return true;
+}();
 BENCHMARK(CriticalScenarioSweep)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(FootprintGapKernel);
 BENCHMARK_CAPTURE(BoundedGapKernel, near_pair, 3.0);

@@ -38,13 +38,7 @@ void BestResponseScores(const NodeView& view, const std::vector<double>& score,
 
 PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view,
                     int64_t action, int i, const PathValue& child) {
-  const int64_t edge = view.edge_begin + action;
-  const int t = view.Trajectory(i, action);
-  const double ss = tree.safety(view.level, edge, i);
-  const double sp = tree.progress(i, t);
-  if (view.level + 1 == tree.levels())
-    return rule.Leaf(ss, sp, tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
-  return rule.Step(ss, sp, child, view.level);
+  return EdgeValueOf(tree, rule, view, action, i, view.Trajectory(i, action), child);
 }
 
 // [SECTION] last-level best responses, shared by every type profile

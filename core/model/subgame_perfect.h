@@ -104,17 +104,23 @@ const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& 
 PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view,
                     int64_t action, int vehicle, const PathValue& child);
 
+/// EdgeValue for vehicle i playing trajectory `trajectory` (lattice-wide) in `action`.
+inline PathValue EdgeValueOf(const GameTree& tree, const ValueRule& rule, const NodeView& view,
+                             int64_t action, int i, int trajectory, const PathValue& child) {
+  const int64_t edge = view.edge_begin + action;
+  const double ss = tree.safety(view.level, edge, i);
+  const double sp = tree.progress(i, trajectory);
+  if (view.level + 1 == tree.levels())
+    return rule.Leaf(ss, sp, tree.continuation_safety(edge, i),
+                     tree.continuation_progress(i, trajectory));
+  return rule.Step(ss, sp, child, view.level);
+}
+
 /// EdgeValue with the action's local indices read from a table fitted to `view`.
 inline PathValue EdgeValueAt(const GameTree& tree, const ValueRule& rule, const NodeView& view,
                              const LocalIndexTable& locals, int64_t action, int i,
                              const PathValue& child) {
-  const int64_t edge = view.edge_begin + action;
-  const int t = view.first[i] + locals.Local(action, i);
-  const double ss = tree.safety(view.level, edge, i);
-  const double sp = tree.progress(i, t);
-  if (view.level + 1 == tree.levels())
-    return rule.Leaf(ss, sp, tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
-  return rule.Step(ss, sp, child, view.level);
+  return EdgeValueOf(tree, rule, view, action, i, view.first[i] + locals.Local(action, i), child);
 }
 
 /// The child node of `action` from a ChildIndex and a table fitted to `view`.

@@ -111,7 +111,8 @@ class GameTree {
  private:
   struct PairTable {
     int rows = 0, cols = 0;
-    std::vector<float> gap;    // footprint gap [m]
+    std::vector<float>
+        gap;  // footprint gap [m]; NaN beyond the saturation distance (PairGap computes it)
     std::vector<float> value;  // u_s of the pair
   };
   const PairTable& Table(int level, int i, int j) const;

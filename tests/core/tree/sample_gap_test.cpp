@@ -59,7 +59,7 @@ TEST_CASE(
         ++far;
         // far is a promise about every sample: no centre distance (less the radii) below far_m
         CHECK((centre_kind ? plain.centre : plain.centre - radii) >= far_m);
-        CHECK(plain.gap >= (centre_kind ? 0.0 : far_m));
+        if (!centre_kind) CHECK(plain.gap >= far_m);
       } else {
         ++exact;
         CHECK(g.exact.gap == plain.gap);
