@@ -18,35 +18,48 @@ ManeuverSafety BestStepSafety(const std::vector<float>& s, const std::vector<Man
   return out;
 }
 
-std::vector<int> AutomatonActions(Automaton automaton, const std::vector<float>& s, const std::vector<Maneuver>& m,
-                                  double gamma) {
+void AutomatonActionsInto(Automaton automaton, const std::vector<float>& s,
+                          const std::vector<Maneuver>& m, double gamma, std::vector<int>* out) {
   // the preferred maneuver is W for AC and P for NAC
-  const Maneuver preferred = automaton == Automaton::kAccommodating ? Maneuver::kWait : Maneuver::kProceed;
-  const Maneuver other = preferred == Maneuver::kWait ? Maneuver::kProceed : Maneuver::kWait;
-  std::vector<int> satisfied, fallback, preferred_all;
+  const Maneuver preferred =
+      automaton == Automaton::kAccommodating ? Maneuver::kWait : Maneuver::kProceed;
+  // which set applies: the satisfied preferred trajectories, else the other maneuver, else
+  // (the other maneuver is empty) every preferred one
+  bool satisfied = false, other = false;
   for (size_t a = 0; a < s.size(); ++a) {
-    if (m[a] == preferred) {
-      preferred_all.push_back(static_cast<int>(a));
-      if (s[a] >= gamma) satisfied.push_back(static_cast<int>(a));
-    } else if (m[a] == other) {
-      fallback.push_back(static_cast<int>(a));
-    }
+    if (m[a] == preferred)
+      satisfied |= s[a] >= gamma;
+    else
+      other = true;
   }
-  if (!satisfied.empty()) return satisfied;
-  if (!fallback.empty()) return fallback;
-  return preferred_all;  // the other maneuver is empty: keep to the preferred one
+  out->clear();
+  for (size_t a = 0; a < s.size(); ++a) {
+    const bool keep = satisfied ? m[a] == preferred && s[a] >= gamma
+                                : (other ? m[a] != preferred : m[a] == preferred);
+    if (keep) out->push_back(static_cast<int>(a));
+  }
 }
 
-bool AutomatonConsistent(Automaton automaton, const std::vector<float>& s, const std::vector<Maneuver>& m, double gamma,
-                         int observed, BeliefRule rule) {
+std::vector<int> AutomatonActions(Automaton automaton, const std::vector<float>& s,
+                                  const std::vector<Maneuver>& m, double gamma) {
+  std::vector<int> out;
+  AutomatonActionsInto(automaton, s, m, gamma, &out);
+  return out;
+}
+
+bool AutomatonConsistent(Automaton automaton, const std::vector<float>& s,
+                         const std::vector<Maneuver>& m, double gamma, int observed,
+                         BeliefRule rule) {
   const std::vector<int> actions = AutomatonActions(automaton, s, m, gamma);
-  if (rule == BeliefRule::kTrajectory) return std::find(actions.begin(), actions.end(), observed) != actions.end();
+  if (rule == BeliefRule::kTrajectory)
+    return std::find(actions.begin(), actions.end(), observed) != actions.end();
   for (int a : actions)
     if (m[a] == m[observed]) return true;
   return false;
 }
 
-TypeInterval ConsistentTypeInterval(Automaton automaton, const std::vector<ManeuverObservation>& history) {
+TypeInterval ConsistentTypeInterval(Automaton automaton,
+                                    const std::vector<ManeuverObservation>& history) {
   TypeInterval t;
   const bool ac = automaton == Automaton::kAccommodating;
   for (const ManeuverObservation& o : history) {

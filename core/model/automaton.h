@@ -20,7 +20,8 @@ struct ManeuverSafety {
   bool has_proceed = false;
 };
 
-ManeuverSafety BestStepSafety(const std::vector<float>& step_safety, const std::vector<Maneuver>& maneuvers);
+ManeuverSafety BestStepSafety(const std::vector<float>& step_safety,
+                              const std::vector<Maneuver>& maneuvers);
 
 /// The automaton's actions (local indices) at a node for type gamma.
 /// AC: when some wait trajectory has step safety >= gamma (state W_AC) the wait trajectories
@@ -29,12 +30,17 @@ ManeuverSafety BestStepSafety(const std::vector<float>& step_safety, const std::
 /// state's maneuver has no trajectory at the node, the automaton plays the other maneuver.
 std::vector<int> AutomatonActions(Automaton automaton, const std::vector<float>& step_safety,
                                   const std::vector<Maneuver>& maneuvers, double gamma);
+/// AutomatonActions written into `out` (cleared first), which keeps its capacity.
+void AutomatonActionsInto(Automaton automaton, const std::vector<float>& step_safety,
+                          const std::vector<Maneuver>& maneuvers, double gamma,
+                          std::vector<int>* out);
 
 /// True when playing `observed` (a local index) at this node is consistent with the automaton
 /// of type gamma: the observed trajectory is one the automaton may play (trajectory rule,
 /// Definition 1's trace), or its maneuver is the automaton's (maneuver rule, Theorem 1).
-bool AutomatonConsistent(Automaton automaton, const std::vector<float>& step_safety, const std::vector<Maneuver>& maneuvers,
-                         double gamma, int observed, BeliefRule rule);
+bool AutomatonConsistent(Automaton automaton, const std::vector<float>& step_safety,
+                         const std::vector<Maneuver>& maneuvers, double gamma, int observed,
+                         BeliefRule rule);
 
 /// Types g with lower < g <= upper.
 struct TypeInterval {
@@ -55,6 +61,7 @@ struct ManeuverObservation {
 ///   NAC: max over h[W] of m_P  <  g  <=  min over h[P] of m_P
 /// A side with no observed node is open. Nodes where the observed maneuver was forced (the
 /// other maneuver had no trajectory) bound nothing.
-TypeInterval ConsistentTypeInterval(Automaton automaton, const std::vector<ManeuverObservation>& history);
+TypeInterval ConsistentTypeInterval(Automaton automaton,
+                                    const std::vector<ManeuverObservation>& history);
 
 }  // namespace gdch

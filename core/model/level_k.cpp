@@ -1,6 +1,7 @@
 #include "core/model/level_k.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <map>
 #include <memory>
@@ -56,6 +57,8 @@ LevelKSolver::LevelKSolver(SolveSession& session, int vehicle, double gamma,
       rule_(session.tree().scenario().game, gamma),
       nodes_(session.tree()) {
   beliefs_ = &session.Cache<ConsistentCellTracker>("levelk_beliefs/" + BeliefKey(options).Key());
+  believed_ =
+      &session.Cache<BelievedActions>("levelk_believed/" + BeliefKey(options).Key()).by_vehicle;
   const std::vector<double>& grid = session.type_grid();
   const ModelOptions opts = options_;
   SolveSession* s = &session;
@@ -89,10 +92,14 @@ const CellMasks& LevelKSolver::Beliefs(int level, int64_t node, int other) {
   return beliefs_->At(level, node, other, options_.level <= 1 ? 2 : 1, test_);
 }
 
-std::vector<char> LevelKSolver::Believed(int level, int64_t node, int j) {
+const std::vector<char>& LevelKSolver::Believed(int level, int64_t node, int j) {
+  // the same for every observer and type: kept in the session (empty until computed; a node
+  // that is asked about has actions, so its flags are never empty)
+  std::vector<char>& flags = (*believed_)[j].at(level, node);
+  if (!flags.empty()) return flags;
   const GameTree& tree = session_.tree();
   const NodeView view = MakeNodeView(tree, level, node);
-  std::vector<char> flags(view.count[j], 0);
+  flags.assign(view.count[j], 0);
   const CellMasks& masks = Beliefs(level, node, j);
   const std::vector<double>& grid = session_.type_grid();
   // the automata's inputs are the same for every type
@@ -102,12 +109,14 @@ std::vector<char> LevelKSolver::Believed(int level, int64_t node, int j) {
     maneuvers = NodeManeuvers(tree, view, j);
     safety = &session_.StepSafety(options_.step_safety, level, node, j);
   }
+  std::vector<int> actions;
   for (size_t g = 0; g < grid.size(); ++g) {
     if (options_.level <= 1) {
       for (int m = 0; m < 2; ++m) {
         if (!(masks.masks[m] >> g & 1)) continue;
         const Automaton a = m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
-        for (int x : AutomatonActions(a, *safety, maneuvers, grid[g])) flags[x] = 1;
+        AutomatonActionsInto(a, *safety, maneuvers, grid[g], &actions);
+        for (int x : actions) flags[x] = 1;
       }
     } else if (masks.masks[0] >> g & 1) {
       ModelOptions lower = options_;
@@ -127,9 +136,9 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
     out.value = rule_.DeadEnd();
     return;
   }
-  std::vector<std::vector<char>> believed(n);
+  std::array<const std::vector<char>*, kMaxVehicles> believed{};
   for (int j = 0; j < n; ++j)
-    if (j != i) believed[j] = Believed(level, node, j);
+    if (j != i) believed[j] = &Believed(level, node, j);
   const bool last = level + 1 == tree.levels();
   const ChildIndex children = last ? ChildIndex{} : MakeChildIndex(tree, view);
 
@@ -146,7 +155,7 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
   for (int64_t e = 0; e < view.actions; ++e) {
     bool ok = true;
     for (int j = 0; j < n && ok; ++j)
-      if (j != i) ok = believed[j][locals.Local(e, j)] != 0;
+      if (j != i) ok = (*believed[j])[locals.Local(e, j)] != 0;
     if (!ok) continue;
     const PathValue child =
         last ? PathValue{} : nodes_.at(level + 1, ChildAt(children, view, locals, e)).value;

@@ -23,8 +23,9 @@ class LevelKSolver {
  public:
   LevelKSolver(SolveSession& session, int vehicle, double gamma, const ModelOptions& options);
   const LevelKNode& At(int level, int64_t node) const { return nodes_.at(level, node); }
-  /// The believed actions of another vehicle at a node (flags by local index).
-  std::vector<char> Believed(int level, int64_t node, int other);
+  /// The believed actions of another vehicle at a node (flags by local index). They depend on
+  /// the beliefs alone, not on who holds them, so the session keeps them for every observer.
+  const std::vector<char>& Believed(int level, int64_t node, int other);
   /// Beliefs about another vehicle at a node: cells (ac, nac) for k = 1, (l<k-1>) for k > 1.
   const CellMasks& Beliefs(int level, int64_t node, int other);
 
@@ -37,11 +38,20 @@ class LevelKSolver {
   ValueRule rule_;
   NodeTable<LevelKNode> nodes_;
   ConsistentCellTracker* beliefs_;
+  std::vector<NodeTable<std::vector<char>>>* believed_;  // [vehicle], session-owned
   CellTest test_;
 };
 
+/// Believed actions per vehicle and node, shared by the level-k solvers of one belief family.
+struct BelievedActions {
+  explicit BelievedActions(const GameTree& tree)
+      : by_vehicle(size_t(tree.vehicle_count()), NodeTable<std::vector<char>>(tree)) {}
+  std::vector<NodeTable<std::vector<char>>> by_vehicle;
+};
+
 /// The session's solver for (vehicle, gamma, options), built on first use.
-LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma, const ModelOptions& options);
+LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,
+                        const ModelOptions& options);
 
 /// The level-k-1 (k > 1) or automaton (k = 1) cell names a level-k agent believes over.
 std::vector<std::string> LevelKCellModels(int level_k);

@@ -1,6 +1,7 @@
 #include "core/model/robust.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <limits>
 #include <map>
@@ -47,7 +48,7 @@ RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma,
   // beliefs about a vehicle do not depend on who holds them, only on gamma_R and the options
   beliefs_ = &session.Cache<ConsistentCellTracker>("robust_beliefs/" + Key(gamma, options));
   test_ = [this](int level, int64_t node, int j, int m, int g, int observed) {
-    const std::vector<int>& p = PredictKept(level, node, j, m, g);
+    const std::vector<int>& p = PredictKept(level, node, nullptr, j, m, g);
     if (options_.belief_rule == BeliefRule::kTrajectory)
       return std::binary_search(p.begin(), p.end(), observed);
     const NodeView view = MakeNodeView(session_.tree(), level, node);
@@ -57,6 +58,7 @@ RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma,
     return false;
   };
   const GameTree& tree = session.tree();
+  cell_spne_.assign(size_t(tree.vehicle_count()) * session.type_grid().size(), nullptr);
   int64_t offset = 0;
   for (int level = 0; level < tree.levels(); ++level) {
     level_offset_.push_back(offset);
@@ -66,25 +68,36 @@ RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma,
     for (int64_t node = 0; node < tree.node_count(level); ++node) SolveNode(level, node);
 }
 
-const std::vector<int>& RobustSolver::PredictKept(int level, int64_t node, int j, int m, int g) {
-  if (level + 1 == session_.tree().levels()) return scratch_ = Predict(level, node, j, m, g);
+const std::vector<int>& RobustSolver::PredictKept(int level, int64_t node, const NodeView* view,
+                                                  int j, int m, int g) {
+  if (level + 1 == session_.tree().levels()) {
+    if (view) return scratch_ = Predict(*view, j, m, g);
+    return scratch_ = Predict(MakeNodeView(session_.tree(), level, node), j, m, g);
+  }
   const uint64_t cells = CellModels().size() * session_.type_grid().size();
   const uint64_t key =
       ((uint64_t(level_offset_[level] + node) * session_.tree().vehicle_count() + j) * cells) +
       uint64_t(m) * session_.type_grid().size() + g;
   auto it = kept_.find(key);
-  if (it == kept_.end()) it = kept_.emplace(key, Predict(level, node, j, m, g)).first;
+  if (it == kept_.end())
+    it = kept_
+             .emplace(key, view ? Predict(*view, j, m, g)
+                                : Predict(MakeNodeView(session_.tree(), level, node), j, m, g))
+             .first;
   return it->second;
 }
 
 std::vector<int> RobustSolver::Predict(int level, int64_t node, int j, int m, int g) {
+  return Predict(MakeNodeView(session_.tree(), level, node), j, m, g);
+}
+
+std::vector<int> RobustSolver::Predict(const NodeView& view, int j, int m, int g) {
   const GameTree& tree = session_.tree();
   const double type = session_.type_grid()[g];
   switch (m) {
     case 0:
     case 1: {
-      const NodeView view = MakeNodeView(tree, level, node);
-      const auto& safety = session_.StepSafety(options_.step_safety, level, node, j);
+      const auto& safety = session_.StepSafety(options_.step_safety, view.level, view.node, j);
       return AutomatonActions(m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating,
                               safety, NodeManeuvers(tree, view, j), type);
     }
@@ -92,14 +105,18 @@ std::vector<int> RobustSolver::Predict(int level, int64_t node, int j, int m, in
       ModelOptions l1;
       l1.belief_rule = options_.belief_rule;
       l1.step_safety = options_.step_safety;
-      return LevelKFor(session_, j, type, l1).At(level, node).solution;
+      return LevelKFor(session_, j, type, l1).At(view.level, view.node).solution;
     }
     default: {
-      // the equilibrium cells: j has the cell's type, everyone else the robust agent's own
-      std::vector<double> types(tree.vehicle_count(), gamma_);
-      types[j] = type;
-      return m == 3 ? SafetySatisfied(session_, types, j, level, node)
-                    : ManeuverSatisfied(session_, types, j, level, node);
+      // the equilibrium cells: j has the cell's type, everyone else the robust agent's own;
+      // the solved profile is looked up once per cell
+      const SubgamePerfect*& spne = cell_spne_[size_t(j) * session_.type_grid().size() + g];
+      if (!spne) {
+        std::vector<double> types(tree.vehicle_count(), gamma_);
+        types[j] = type;
+        spne = &SpneFor(session_, types);
+      }
+      return m == 3 ? SafetySatisfied(*spne, view, j) : ManeuverSatisfied(*spne, view, j);
     }
   }
 }
@@ -120,24 +137,31 @@ void RobustSolver::SolveNode(int level, int64_t node) {
   const int types = static_cast<int>(session_.type_grid().size());
   const int models = static_cast<int>(CellModels().size());
 
-  // per other vehicle: the distinct predicted action sets of its consistent cells
-  struct Group {
-    std::vector<int> actions;
-    std::pair<int, int> cell;  // the first cell with this prediction
-  };
-  std::vector<std::vector<Group>> groups(n);
+  // per other vehicle: the distinct predicted action sets of its consistent cells, and the
+  // first cell with each (in buffers the solver reuses from node to node)
+  std::vector<std::vector<std::vector<int>>>& sets = sets_;
+  std::vector<std::vector<std::pair<int, int>>>& cells = cells_;
+  sets.resize(n);
+  cells.resize(n);
   for (int j = 0; j < n; ++j) {
-    if (j == i) continue;
-    const CellMasks masks = Beliefs(level, node, j);
-    for (int m = 0; m < models; ++m) {
-      for (int g = 0; g < types; ++g) {
-        if (!(masks.masks[m] >> g & 1)) continue;
-        const std::vector<int>& p = PredictKept(level, node, j, m, g);
-        auto same = std::find_if(groups[j].begin(), groups[j].end(),
-                                 [&](const Group& x) { return x.actions == p; });
-        if (same == groups[j].end()) groups[j].push_back({p, {m, g}});
+    size_t distinct = 0;
+    cells[j].clear();
+    if (j != i) {
+      const CellMasks& masks = Beliefs(level, node, j);
+      for (int m = 0; m < models; ++m) {
+        for (int g = 0; g < types; ++g) {
+          if (!(masks.masks[m] >> g & 1)) continue;
+          const std::vector<int>& p = PredictKept(level, node, &view, j, m, g);
+          if (std::find(sets[j].begin(), sets[j].begin() + distinct, p) !=
+              sets[j].begin() + distinct)
+            continue;
+          if (distinct == sets[j].size()) sets[j].emplace_back();
+          sets[j][distinct++] = p;
+          cells[j].push_back({m, g});
+        }
       }
     }
+    sets[j].resize(distinct);
   }
 
   // every joint action's value for the robust agent, its own robust play continuing below
@@ -147,18 +171,16 @@ void RobustSolver::SolveNode(int level, int64_t node) {
   // thread's table is not refitted underneath it by a nested solver
   thread_local LocalIndexTable locals;
   locals.Fit(view);
-  std::vector<PathValue> value(view.actions);
+  std::vector<PathValue>& value = values_;
+  value.resize(view.actions);
   for (int64_t e = 0; e < view.actions; ++e) {
     const PathValue child =
         last ? PathValue{} : nodes_.at(level + 1, ChildAt(children, view, locals, e)).value;
     value[e] = EdgeValueAt(tree, rule_, view, locals, e, i, child);
   }
 
-  // equation (6), then ties: the value and the reported worst cell come from the first by geometric
-  // rank
-  std::vector<std::vector<std::vector<int>>> sets(n);
-  for (int j = 0; j < n; ++j)
-    for (const Group& g : groups[j]) sets[j].push_back(g.actions);
+  // equation (6), then ties: the value and the reported worst cell come from the first by
+  // geometric rank
   const RobustChoice choice = RobustResponse(view, i, value, sets, options_.robust_inner);
   out.solution = choice.solution;
   int first = out.solution.front();
@@ -169,23 +191,24 @@ void RobustSolver::SolveNode(int level, int64_t node) {
   out.value = choice.worst[first];
   out.worst_cell.assign(n, {-1, -1});
   for (int j = 0; j < n; ++j)
-    if (j != i) out.worst_cell[j] = groups[j][choice.worst_groups[first][j]].cell;
+    if (j != i) out.worst_cell[j] = cells[j][choice.worst_groups[first][j]];
 }
 
 RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathValue>& value,
                             const std::vector<std::vector<std::vector<int>>>& groups,
                             RobustInner inner_op) {
   const int n = view.vehicles;
-  std::vector<int> others;
+  std::array<int, kMaxVehicles> others{};
+  int other_count = 0;
   for (int j = 0; j < n; ++j)
-    if (j != i) others.push_back(j);
+    if (j != i) others[other_count++] = j;
   RobustChoice out;
   out.worst.resize(view.count[i]);
   out.worst_groups.resize(view.count[i]);
   double best_score = -std::numeric_limits<double>::infinity();
   for (int a = 0; a < view.count[i]; ++a) {
     PathValue worst{0, 0, std::numeric_limits<double>::infinity()};
-    std::vector<size_t> combo(others.size(), 0);
+    std::array<size_t, kMaxVehicles> combo{};
     bool have = false;
     while (true) {
       // inner operator over the product of this combination's predicted actions
@@ -194,10 +217,10 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
                                                     : -std::numeric_limits<double>::infinity()};
       PathValue sum{0, 0, 0};
       int count = 0;
-      std::vector<size_t> pick(others.size(), 0);
+      std::array<size_t, kMaxVehicles> pick{};
       while (true) {
         int64_t e = view.WithLocal(0, i, a);
-        for (size_t k = 0; k < others.size(); ++k)
+        for (int k = 0; k < other_count; ++k)
           e += groups[others[k]][combo[k]][pick[k]] * view.stride[others[k]];
         const PathValue& v = value[e];
         if (inner_op == RobustInner::kMax ? v.score > inner.score : v.score < inner.score)
@@ -206,29 +229,29 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
         sum.progress += v.progress;
         sum.score += v.score;
         ++count;
-        size_t k = 0;
-        for (; k < others.size(); ++k) {
+        int k = 0;
+        for (; k < other_count; ++k) {
           if (++pick[k] < groups[others[k]][combo[k]].size()) break;
           pick[k] = 0;
         }
-        if (k == others.size()) break;
+        if (k == other_count) break;
       }
       if (inner_op == RobustInner::kMean)
         inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
       // the inf over cells: keep the first combination that attains it
       if (!have || inner.score < worst.score - kTie) {
         worst = inner;
-        out.worst_groups[a].assign(n, -1);
-        for (size_t k = 0; k < others.size(); ++k)
+        out.worst_groups[a].fill(-1);
+        for (int k = 0; k < other_count; ++k)
           out.worst_groups[a][others[k]] = static_cast<int>(combo[k]);
         have = true;
       }
-      size_t k = 0;
-      for (; k < others.size(); ++k) {
+      int k = 0;
+      for (; k < other_count; ++k) {
         if (++combo[k] < groups[others[k]].size()) break;
         combo[k] = 0;
       }
-      if (k == others.size()) break;
+      if (k == other_count) break;
     }
     out.worst[a] = worst;
     best_score = std::max(best_score, worst.score);

@@ -2,6 +2,7 @@
 // response of the paper's equation (6), looking ahead through the tree.
 #pragma once
 
+#include <array>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -10,6 +11,7 @@
 #include "core/model/consistent_cells.h"
 #include "core/model/path_value.h"
 #include "core/model/solve_session.h"
+#include "core/model/subgame_perfect.h"
 
 namespace gdch {
 
@@ -31,8 +33,8 @@ struct RobustNode {
 struct RobustChoice {
   std::vector<int> solution;
   std::vector<PathValue> worst;  // by own local action
-  // by own local action: the group index per vehicle (-1 for itself)
-  std::vector<std::vector<int>> worst_groups;
+  // by own local action: the group index per vehicle (-1 for itself and beyond the vehicles)
+  std::vector<std::array<int, kMaxVehicles>> worst_groups;
 };
 RobustChoice RobustResponse(const NodeView& view, int vehicle, const std::vector<PathValue>& value,
                             const std::vector<std::vector<std::vector<int>>>& groups,
@@ -49,12 +51,16 @@ class RobustSolver {
   static const std::vector<std::string>& CellModels();
   /// Predicted actions (local indices) of vehicle j under cell (model m, type index g).
   std::vector<int> Predict(int level, int64_t node, int j, int m, int g);
+  /// Predict at the node of `view`.
+  std::vector<int> Predict(const NodeView& view, int j, int m, int g);
 
  private:
   void SolveNode(int level, int64_t node);
   // Predict, kept for the levels above the last: the beliefs at every child of a node test
   // the same predictions at that node
-  const std::vector<int>& PredictKept(int level, int64_t node, int j, int m, int g);
+  // (`view`, when not null, is the node's view)
+  const std::vector<int>& PredictKept(int level, int64_t node, const NodeView* view, int j, int m,
+                                      int g);
 
   SolveSession& session_;
   int vehicle_;
@@ -66,7 +72,13 @@ class RobustSolver {
   CellTest test_;
   std::unordered_map<uint64_t, std::vector<int>> kept_;  // by (level, node, j, m, g)
   std::vector<int> scratch_;
-  std::vector<int64_t> level_offset_;  // first flat node index of each level
+  // SolveNode's buffers, reused from node to node (SolveNode is never re-entered: what it
+  // calls solves other models, not this solver)
+  std::vector<std::vector<std::vector<int>>> sets_;
+  std::vector<std::vector<std::pair<int, int>>> cells_;
+  std::vector<PathValue> values_;
+  std::vector<int64_t> level_offset_;             // first flat node index of each level
+  std::vector<const SubgamePerfect*> cell_spne_;  // [j * types + g], session-owned, lazily
 };
 
 RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,

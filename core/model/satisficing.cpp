@@ -12,12 +12,19 @@ constexpr double kTie = 1e-9;
 
 std::vector<int> SafetySatisfied(SolveSession& session, const std::vector<double>& types, int i,
                                  int level, int64_t node) {
-  const SubgamePerfect& spne = SpneFor(session, types);
-  const int64_t selected = spne.Selected(level, node);
+  return SafetySatisfied(SpneFor(session, types), MakeNodeView(session.tree(), level, node), i);
+}
+
+std::vector<int> ManeuverSatisfied(SolveSession& session, const std::vector<double>& types, int i,
+                                   int level, int64_t node) {
+  return ManeuverSatisfied(SpneFor(session, types), MakeNodeView(session.tree(), level, node), i);
+}
+
+std::vector<int> SafetySatisfied(const SubgamePerfect& spne, const NodeView& view, int i) {
+  const int64_t selected = spne.Selected(view.level, view.node);
   std::vector<int> out;
   if (selected < 0) return out;
-  const NodeView view = MakeNodeView(session.tree(), level, node);
-  const double threshold = std::min(spne.Value(level, node, i).safety, types[i]);
+  const double threshold = std::min(spne.Value(view, i).safety, spne.types()[i]);
   for (int a = 0; a < view.count[i]; ++a) {
     const int64_t e = view.WithLocal(selected, i, a);
     if (spne.ActionValue(view, e, i).safety >= threshold - kTie) out.push_back(a);
@@ -25,15 +32,11 @@ std::vector<int> SafetySatisfied(SolveSession& session, const std::vector<double
   return out;
 }
 
-std::vector<int> ManeuverSatisfied(SolveSession& session, const std::vector<double>& types, int i,
-                                   int level, int64_t node) {
-  const SubgamePerfect& spne = SpneFor(session, types);
-  const int64_t selected = spne.Selected(level, node);
+std::vector<int> ManeuverSatisfied(const SubgamePerfect& spne, const NodeView& view, int i) {
+  const int64_t selected = spne.Selected(view.level, view.node);
   std::vector<int> out;
   if (selected < 0) return out;
-  const GameTree& tree = session.tree();
-  const NodeView view = MakeNodeView(tree, level, node);
-  const auto& trajectories = tree.lattice(i).trajectories();
+  const auto& trajectories = spne.tree().lattice(i).trajectories();
   const int star = view.Local(i, selected);
   const Maneuver m_star = trajectories[view.first[i] + star].maneuver;
   // the best value the other maneuver offers against the others' equilibrium actions

@@ -172,7 +172,11 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
       const int64_t selected = Analyse(view, scratch);
       selected_[level][size_t(node)] = selected;
       equilibria_[level][size_t(node)] = static_cast<int64_t>(scratch.equilibria_count);
-      for (int i = 0; i < n; ++i) value[i] = ActionValue(view, selected, i);
+      // a leaf's value is its edge's (the table Analyse fitted saves the divisions)
+      for (int i = 0; i < n; ++i)
+        value[i] = level == last ? EdgeValueAt(tree_, rules_[i], view, scratch.locals, selected, i,
+                                               PathValue{})
+                                 : ActionValue(view, selected, i);
     }
   }
   leaf_values_ = nullptr;

@@ -57,12 +57,15 @@ class SubgamePerfect {
     if (leaf_values_) return (*leaf_values_)[size_t(node) * tree_.vehicle_count() + vehicle];
     return LeafValue(node, vehicle);
   }
+  /// Value at the node of `view` (saves the view's construction at the last level).
+  PathValue Value(const NodeView& view, int vehicle) const;
   /// Vehicle i's value of joint action `action` at a node, continuing with the selected
   /// equilibrium of the subgame it leads to.
   PathValue ActionValue(int level, int64_t node, int64_t action, int vehicle) const;
   /// ActionValue at the node of `view`.
   PathValue ActionValue(const NodeView& view, int64_t action, int vehicle) const;
   const std::vector<double>& types() const { return types_; }
+  const GameTree& tree() const { return tree_; }
 
  private:
   // reusable buffers of one node's analysis
@@ -114,6 +117,14 @@ inline PathValue EdgeValueOf(const GameTree& tree, const ValueRule& rule, const 
     return rule.Leaf(ss, sp, tree.continuation_safety(edge, i),
                      tree.continuation_progress(i, trajectory));
   return rule.Step(ss, sp, child, view.level);
+}
+
+inline PathValue SubgamePerfect::Value(const NodeView& view, int vehicle) const {
+  if (view.level + 1 < tree_.levels()) return Value(view.level, view.node, vehicle);
+  const int64_t selected = Selected(view.level, view.node);
+  if (selected < 0) return rules_[vehicle].DeadEnd();
+  return EdgeValueOf(tree_, rules_[vehicle], view, selected, vehicle,
+                     view.Trajectory(vehicle, selected), PathValue{});
 }
 
 /// EdgeValue with the action's local indices read from a table fitted to `view`.
