@@ -15,6 +15,20 @@ namespace {
 
 constexpr double kTie = 1e-9;
 
+// set bits of a word: the instruction where the build targets it, else a few inline
+// operations (the library call the builtin becomes otherwise cost more than the rest of a
+// score lookup)
+inline int PopCount(uint64_t x) {
+#ifdef __POPCNT__
+  return __builtin_popcountll(x);
+#else
+  x -= (x >> 1) & 0x5555555555555555ULL;
+  x = (x & 0x3333333333333333ULL) + ((x >> 2) & 0x3333333333333333ULL);
+  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fULL;
+  return static_cast<int>((x * 0x0101010101010101ULL) >> 56);
+#endif
+}
+
 // best[a * n + i]: vehicle i's best score over its own actions with the others' parts of joint
 // action a fixed, from the full table score[a * n + i]
 void BestResponseScores(const NodeView& view, const std::vector<double>& score,
@@ -58,8 +72,8 @@ struct LeafBestResponses {
   double ScoreAt(int64_t node, int64_t a) const {
     const uint64_t* w = &bits[size_t(node) * words];
     size_t rank = 0;
-    for (int64_t k = 0; k < (a >> 6); ++k) rank += __builtin_popcountll(w[k]);
-    rank += __builtin_popcountll(w[a >> 6] & ((uint64_t{1} << (a & 63)) - 1));
+    for (int64_t k = 0; k < (a >> 6); ++k) rank += PopCount(w[k]);
+    rank += PopCount(w[a >> 6] & ((uint64_t{1} << (a & 63)) - 1));
     return scores[score_begin[size_t(node)] + rank];
   }
 
@@ -71,6 +85,9 @@ struct LeafBestResponses {
     words = static_cast<int>((most + 63) / 64);
     bits.assign(size_t(tree.node_count(last)) * words, 0);
     score_begin.assign(size_t(tree.node_count(last)) + 1, 0);
+    // at most one score per joint action; reserving the bound spares the copies of growth
+    // (pages never written are never touched)
+    scores.reserve(size_t(tree.edge_count(last)));
     std::vector<double> score, progress, continuation;
     LocalIndexTable locals;
     for (int64_t node = 0; node < tree.node_count(last); ++node) {
@@ -169,7 +186,7 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
         for (int i = 0; i < n; ++i) value[i] = rules_[i].DeadEnd();
         continue;
       }
-      const int64_t selected = Analyse(view, scratch);
+      const int64_t selected = Analyse(view, scratch, false);
       selected_[level][size_t(node)] = selected;
       equilibria_[level][size_t(node)] = static_cast<int64_t>(scratch.equilibria_count);
       // a leaf's value is its edge's (the table Analyse fitted saves the divisions)
@@ -190,7 +207,7 @@ PathValue SubgamePerfect::LeafValue(int64_t node, int vehicle) const {
                    PathValue{});
 }
 
-int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch) const {
+int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch, bool order_all) const {
   const int n = tree_.vehicle_count();
   const int level = view.level;
   const bool last = level + 1 == tree_.levels();
@@ -251,13 +268,15 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch) cons
     }
   }
   scratch.equilibria_count = equilibria.size();
-  return Select(view, locals, equilibria, score, full_scores);
+  return Select(view, scratch, full_scores, order_all);
 }
 
-int64_t SubgamePerfect::Select(const NodeView& view, const LocalIndexTable& locals,
-                               std::vector<int64_t>& equilibria, const std::vector<double>& score,
-                               bool full_scores) const {
+int64_t SubgamePerfect::Select(const NodeView& view, NodeScratch& scratch, bool full_scores,
+                               bool order_all) const {
   const int n = tree_.vehicle_count();
+  const LocalIndexTable& locals = scratch.locals;
+  std::vector<int64_t>& equilibria = scratch.equilibria;
+  const std::vector<double>& score = scratch.score;
   // the sum of the vehicles' scores; without the full table `score` holds the equilibria's rows
   auto sum_at = [&](size_t row) {
     double s = 0.0;
@@ -275,8 +294,10 @@ int64_t SubgamePerfect::Select(const NodeView& view, const LocalIndexTable& loca
     if (equilibria.size() > 1) {
       // the order of `better`, with each equilibrium's sum and geometric ranks computed once
       const size_t count = equilibria.size();
-      std::vector<double> sums(count);
-      std::vector<int> ranks(count * n);
+      std::vector<double>& sums = scratch.sums;
+      std::vector<int>& ranks = scratch.ranks;
+      sums.resize(count);
+      ranks.resize(count * n);
       for (size_t k = 0; k < count; ++k) {
         sums[k] = sum_at(full_scores ? size_t(equilibria[k]) : k);
         for (int r = 0; r < n; ++r) {
@@ -285,22 +306,36 @@ int64_t SubgamePerfect::Select(const NodeView& view, const LocalIndexTable& loca
               session_.TrajectoryRank(i, view.first[i] + locals.Local(equilibria[k], i));
         }
       }
-      std::vector<size_t> order(count);
-      for (size_t k = 0; k < count; ++k) order[k] = k;
-      std::sort(order.begin(), order.end(), [&](size_t x, size_t y) {
+      auto precedes = [&](size_t x, size_t y) {
         if (sums[x] > sums[y] + kTie) return true;
         if (sums[y] > sums[x] + kTie) return false;
         return std::lexicographical_compare(&ranks[x * n], &ranks[x * n] + n, &ranks[y * n],
                                             &ranks[y * n] + n);
-      });
-      std::vector<int64_t> sorted(count);
-      for (size_t k = 0; k < count; ++k) sorted[k] = equilibria[order[k]];
-      equilibria.swap(sorted);
+      };
+      // the selected equilibrium: one that no other precedes (a scan, not a sort)
+      size_t pick = 0;
+      for (size_t k = 1; k < count; ++k)
+        if (precedes(k, pick)) pick = k;
+      const int64_t selected = equilibria[pick];
+      if (order_all) {
+        std::vector<size_t>& order = scratch.order;
+        order.resize(count);
+        for (size_t k = 0; k < count; ++k) order[k] = k;
+        std::sort(order.begin(), order.end(), precedes);
+        // the tolerance makes near-ties intransitive: the listing starts with the selection
+        std::rotate(order.begin(), std::find(order.begin(), order.end(), pick),
+                    std::find(order.begin(), order.end(), pick) + 1);
+        std::vector<int64_t>& sorted = scratch.sorted;
+        sorted.resize(count);
+        for (size_t k = 0; k < count; ++k) sorted[k] = equilibria[order[k]];
+        equilibria.swap(sorted);
+      }
+      return selected;
     }
     return equilibria.front();
   }
   // no pure equilibrium: the joint action of least maximal regret (full scores only)
-  std::vector<double> best;
+  std::vector<double>& best = scratch.best;
   BestResponseScores(view, score, &best);
   auto regret = [&](int64_t a) {
     double r = 0.0;
@@ -329,7 +364,7 @@ EquilibriumNode SubgamePerfect::At(int level, int64_t node) const {
   if (e.equilibria > 0) {
     // the listed equilibria are not stored: the node's analysis is repeated (microseconds)
     NodeScratch scratch;
-    Analyse(MakeNodeView(tree_, level, node), scratch);
+    Analyse(MakeNodeView(tree_, level, node), scratch, true);
     e.listed = scratch.equilibria;
     if (e.listed.size() > static_cast<size_t>(kListedEquilibria))
       e.listed.resize(kListedEquilibria);

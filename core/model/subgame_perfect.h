@@ -72,17 +72,20 @@ class SubgamePerfect {
   struct NodeScratch {
     LocalIndexTable locals;
     std::vector<int64_t> equilibria;
-    std::vector<double> score, best;
+    std::vector<double> score, best, sums;
+    std::vector<int> ranks;
+    std::vector<size_t> order;
+    std::vector<int64_t> sorted;
     size_t equilibria_count = 0;
   };
-  // the node's stage game: its equilibria in selection order in scratch.equilibria (all of
-  // them), their number, and the selected joint action
-  int64_t Analyse(const NodeView& view, NodeScratch& scratch) const;
-  // the selection among `equilibria` (increasing on entry, in selection order on return), or
-  // the fallback when it is empty; `score` is the full table or the equilibria's rows
-  int64_t Select(const NodeView& view, const LocalIndexTable& locals,
-                 std::vector<int64_t>& equilibria, const std::vector<double>& score,
-                 bool full_scores) const;
+  // the node's stage game: its equilibria (all of them, in selection order when `order_all`)
+  // in scratch.equilibria, their number, and the selected joint action
+  int64_t Analyse(const NodeView& view, NodeScratch& scratch, bool order_all) const;
+  // the selection among scratch.equilibria (increasing on entry; with `order_all`, in
+  // selection order on return, the selected one first), or the fallback when there is none;
+  // scratch.score is the full table or the equilibria's rows
+  int64_t Select(const NodeView& view, NodeScratch& scratch, bool full_scores,
+                 bool order_all) const;
 
   PathValue LeafValue(int64_t node, int vehicle) const;
 
