@@ -153,6 +153,8 @@ namespace {
 struct SpneLeafScratch {
   explicit SpneLeafScratch(const GameTree&) {}
   std::vector<PathValue> values;
+  std::vector<int64_t> edge;    // [node] the selected edge, -1 at a dead end
+  std::vector<int> trajectory;  // [node * N + i] vehicle i's trajectory in it
 };
 
 }  // namespace
@@ -172,11 +174,19 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
     equilibria_[level].assign(size_t(tree_.node_count(level)), 0);
     if (level < last) values_[level].resize(size_t(tree_.node_count(level)) * n);
   }
-  std::vector<PathValue>& leaf = session.Cache<SpneLeafScratch>("spne_leaf_scratch").values;
+  SpneLeafScratch& leaf_scratch = session.Cache<SpneLeafScratch>("spne_leaf_scratch");
+  std::vector<PathValue>& leaf = leaf_scratch.values;
   leaf.resize(size_t(tree_.node_count(last)) * n);
   leaf_values_ = &leaf;
   // bottom-up: a node's payoffs need the selected equilibria below it
   NodeScratch scratch;
+  // the last level's selected edges and the vehicles' trajectories in them: their values are
+  // read from the tree's edge arrays after the analysis, prefetched ahead (scattered reads,
+  // a cache miss each otherwise)
+  std::vector<int64_t>& leaf_edge = leaf_scratch.edge;
+  std::vector<int>& leaf_trajectory = leaf_scratch.trajectory;
+  leaf_edge.assign(size_t(tree_.node_count(last)), -1);
+  leaf_trajectory.resize(size_t(tree_.node_count(last)) * n);
   for (int level = last; level >= 0; --level) {
     for (int64_t node = 0; node < tree_.node_count(level); ++node) {
       const NodeView view = MakeNodeView(tree_, level, node);
@@ -189,11 +199,31 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
       const int64_t selected = Analyse(view, scratch, false);
       selected_[level][size_t(node)] = selected;
       equilibria_[level][size_t(node)] = static_cast<int64_t>(scratch.equilibria_count);
-      // a leaf's value is its edge's (the table Analyse fitted saves the divisions)
-      for (int i = 0; i < n; ++i)
-        value[i] = level == last ? EdgeValueAt(tree_, rules_[i], view, scratch.locals, selected, i,
-                                               PathValue{})
-                                 : ActionValue(view, selected, i);
+      if (level == last) {
+        leaf_edge[size_t(node)] = view.edge_begin + selected;
+        for (int i = 0; i < n; ++i)
+          leaf_trajectory[size_t(node) * n + i] = view.first[i] + scratch.locals.Local(selected, i);
+        continue;
+      }
+      for (int i = 0; i < n; ++i) value[i] = ActionValue(view, selected, i);
+    }
+    if (level != last) continue;
+    // a leaf's value is its edge's (EdgeValueOf's operations, from the stored indices)
+    constexpr int64_t kAhead = 16;
+    const int64_t nodes = tree_.node_count(last);
+    for (int64_t node = 0; node < nodes; ++node) {
+      if (node + kAhead < nodes && leaf_edge[size_t(node + kAhead)] >= 0) {
+        __builtin_prefetch(tree_.safety_row(last, leaf_edge[size_t(node + kAhead)]));
+        __builtin_prefetch(tree_.continuation_safety_row(leaf_edge[size_t(node + kAhead)]));
+      }
+      const int64_t edge = leaf_edge[size_t(node)];
+      if (edge < 0) continue;
+      for (int i = 0; i < n; ++i) {
+        const int t = leaf_trajectory[size_t(node) * n + i];
+        leaf[size_t(node) * n + i] =
+            rules_[i].Leaf(tree_.safety(last, edge, i), tree_.progress(i, t),
+                           tree_.continuation_safety(edge, i), tree_.continuation_progress(i, t));
+      }
     }
   }
   leaf_values_ = nullptr;

@@ -87,6 +87,14 @@ class GameTree {
   float continuation_safety(int64_t edge, int vehicle) const {
     return continuation_safety_[edge * vehicle_count() + vehicle];
   }
+  /// Where an edge's step safeties (one per vehicle) and, at the last level, its
+  /// continuation safeties are stored: for prefetching ahead of scattered reads.
+  const float* safety_row(int level, int64_t edge) const {
+    return &safety_edges_[level][edge * vehicle_count()];
+  }
+  const float* continuation_safety_row(int64_t edge) const {
+    return &continuation_safety_[edge * vehicle_count()];
+  }
   /// Step progress of a trajectory of vehicle i, and (last level) its continuation's, in [0, 1].
   float progress(int vehicle, int trajectory) const { return progress_[vehicle][trajectory]; }
   float continuation_progress(int vehicle, int trajectory) const {
