@@ -1,5 +1,6 @@
 // qlk (baseline): quantal level-1 against quantal-maxmax level-0 agents, looking ahead.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -119,77 +120,194 @@ struct QlkResult {
       : probability(std::move(offsets), true) {}
 };
 
+// How a batch of profiles shares the nested expectation's partial sums. The others (every
+// vehicle but i, in vehicle order) are layers 0..m-1; a partial sum of layer r is the
+// expectation over the others from r on, so it depends on their types alone: the profiles'
+// distinct type suffixes from layer r on are that layer's entries, each naming the profile
+// whose level-0 distributions it reads and the entry of layer r + 1 it continues with.
+struct QlkBatch {
+  std::vector<int> others;                  // [r] vehicle index
+  std::vector<std::vector<size_t>> source;  // [r][s] a profile with this suffix
+  std::vector<std::vector<int>> next;       // [r][s] entry of layer r + 1 (r < m - 1)
+  std::vector<int> entry;                   // [k] profile k's entry of layer 0
+
+  QlkBatch(int n, int i, const std::vector<std::vector<const void*>>& level0) {
+    for (int j = 0; j < n; ++j)
+      if (j != i) others.push_back(j);
+    const int m = static_cast<int>(others.size());
+    const size_t K = level0.size();
+    source.resize(m);
+    next.resize(m);
+    std::vector<int> below(K, -1);  // each profile's entry of layer r + 1
+    for (int r = m - 1; r >= 0; --r) {
+      std::map<std::pair<const void*, int>, int> ids;
+      std::vector<int> here(K);
+      for (size_t k = 0; k < K; ++k) {
+        const auto key = std::make_pair(level0[k][others[r]], below[k]);
+        auto it = ids.find(key);
+        if (it == ids.end()) {
+          it = ids.emplace(key, static_cast<int>(source[r].size())).first;
+          source[r].push_back(k);
+          next[r].push_back(below[k]);
+        }
+        here[k] = it->second;
+      }
+      below = here;
+    }
+    entry = m > 0 ? below : std::vector<int>(K, 0);
+  }
+};
+
 // reusable buffers of one node's computation
 struct QlkNodeScratch {
   LocalIndexTable locals;
-  // profile-minor so the innermost loops run over the profiles: the others' mixture weight of
-  // each of their joint actions, and the expected safety, progress and score of each own action
-  std::vector<double> weight, eu_safety, eu_progress, eu_score, scores, probability;
-  std::vector<int64_t> others;  // [e] the others' joint action of e (own part removed)
+  std::vector<int64_t> action;  // [q] the joint action of nested index q (own, then others)
+  int action_vehicle = -1;      // the vehicle and counts `action` was built for
+  std::array<int, kMaxVehicles> action_count{};
+  std::vector<PathValue> value;  // [e] the edge values the expectation averages
+  // [r] partial sums of layer r: [prefix * entries + s], prefix over (own, b_0 .. b_{r-1})
+  std::vector<std::vector<PathValue>> layer;
+  std::vector<const double*> p;  // [s] the distributions of a layer's entries at the node
+  // the expected safety, progress and score of each own action, profile-minor
+  std::vector<double> eu_safety, eu_progress, eu_score, scores;
 };
 
-// Vehicle i's level-1 response at one node for K profiles at once. p0[k * n + j]: vehicle j's
-// level-0 distribution there under profile k; child_value(k, child): the value of the child
-// node reached (interior levels). Writes each profile's distribution to probability[k] and its
-// value to value[k]. Every profile's numbers are accumulated in the same order as for that
-// profile alone, so results do not depend on the batch.
+// The expectation of x.value over the others' level-0 mixtures as nested sums, the innermost
+// over the last of the others: E[v | own] = sum_b0 p0(b0) sum_b1 p1(b1) ... v(own, b0, b1, ...).
+// Each sum runs in increasing local index from 0, whatever the batch, so a profile's numbers
+// do not depend on which profiles share its partial sums. Writes profile k's expected safety,
+// progress and score of own action a to eu_safety[a * stride + k] (and so on).
+void NestedExpectation(const NodeView& view, int i, const QlkBatch& batch,
+                       const std::vector<std::vector<const QuantalMaxmax*>>& level0, size_t stride,
+                       double* eu_safety, double* eu_progress, double* eu_score,
+                       QlkNodeScratch& x) {
+  const size_t K = batch.entry.size();
+  const int m = static_cast<int>(batch.others.size());
+  const int count = view.count[i];
+  // joint actions in nested order: own most significant, then the others in vehicle order
+  size_t nested = size_t(count);
+  for (int j : batch.others) nested *= size_t(view.count[j]);
+  // (the same for every node of the same shape: rebuilt only when the counts change)
+  bool same = x.action_vehicle == i && x.action.size() == nested;
+  for (int j = 0; same && j < view.vehicles; ++j) same = x.action_count[j] == view.count[j];
+  if (!same) {
+    x.action_vehicle = i;
+    for (int j = 0; j < view.vehicles; ++j) x.action_count[j] = view.count[j];
+    x.action.resize(nested);
+    // an odometer over (own, b_0 .. b_{m-1}), the last of the others fastest
+    std::array<int, kMaxVehicles> b{};
+    int own = 0;
+    for (size_t q = 0; q < nested; ++q) {
+      int64_t e = int64_t(own) * view.stride[i];
+      for (int r = 0; r < m; ++r) e += b[r] * view.stride[batch.others[r]];
+      x.action[q] = e;
+      int r = m - 1;
+      for (; r >= 0; --r) {
+        if (++b[r] < view.count[batch.others[r]]) break;
+        b[r] = 0;
+      }
+      if (r < 0) ++own;
+    }
+  }
+  x.layer.resize(std::max(m, 1));
+  if (m == 0) {
+    // nobody else: the expectation is the value itself
+    for (int a = 0; a < count; ++a)
+      for (size_t k = 0; k < K; ++k) {
+        const PathValue& v = x.value[size_t(x.action[a])];
+        eu_safety[size_t(a) * stride + k] = v.safety;
+        eu_progress[size_t(a) * stride + k] = v.progress;
+        eu_score[size_t(a) * stride + k] = v.score;
+      }
+    return;
+  }
+  // innermost first: layer r sums layer r + 1 (or the values) over the others' part b_r
+  size_t prefixes = nested;
+  for (int r = m - 1; r >= 0; --r) {
+    const int j = batch.others[r];
+    const int c = view.count[j];
+    prefixes /= size_t(c);
+    const size_t entries = batch.source[r].size();
+    x.p.resize(entries);
+    for (size_t s = 0; s < entries; ++s)
+      x.p[s] = level0[batch.source[r][s]][j]->p.at(view.level, view.node);
+    std::vector<PathValue>& out = x.layer[r];
+    out.resize(prefixes * entries);
+    const size_t below_entries = r + 1 < m ? batch.source[r + 1].size() : 0;
+    for (size_t prefix = 0; prefix < prefixes; ++prefix) {
+      for (size_t s = 0; s < entries; ++s) {
+        const double* p = x.p[s];
+        PathValue acc{0.0, 0.0, 0.0};
+        for (int b = 0; b < c; ++b) {
+          const size_t q = prefix * size_t(c) + size_t(b);
+          const PathValue& v = r + 1 < m
+                                   ? x.layer[r + 1][q * below_entries + size_t(batch.next[r][s])]
+                                   : x.value[size_t(x.action[q])];
+          acc.safety += p[b] * v.safety;
+          acc.progress += p[b] * v.progress;
+          acc.score += p[b] * v.score;
+        }
+        out[prefix * entries + s] = acc;
+      }
+    }
+  }
+  const size_t entries0 = batch.source[0].size();
+  for (int a = 0; a < count; ++a)
+    for (size_t k = 0; k < K; ++k) {
+      const PathValue& v = x.layer[0][size_t(a) * entries0 + size_t(batch.entry[k])];
+      eu_safety[size_t(a) * stride + k] = v.safety;
+      eu_progress[size_t(a) * stride + k] = v.progress;
+      eu_score[size_t(a) * stride + k] = v.score;
+    }
+}
+
+// Vehicle i's level-1 response at one node for the K profiles of a batch at once.
+// child_value(k, child): the value of the child node reached under profile k (interior
+// levels). Writes each profile's distribution to probability[k] and its value to value[k].
+// At the last level the edge values depend on i's own type alone and the partial sums are
+// shared by the profiles; above it the values depend on the profile, which is then solved
+// alone (a lone batch has the same sums in the same order).
 template <typename ChildValue>
 void SolveQlkNode(const GameTree& tree, const ValueRule& rule, int i, double lambda,
-                  const NodeView& view, const std::vector<const double*>& p0, size_t K,
+                  const NodeView& view, const QlkBatch& batch, const QlkBatch& lone,
+                  const std::vector<std::vector<const QuantalMaxmax*>>& level0,
                   ChildValue child_value, QlkNodeScratch& x, double* const* probability,
                   PathValue* value) {
-  const int n = tree.vehicle_count();
   const int level = view.level;
   const bool last = level + 1 == tree.levels();
+  const size_t K = level0.size();
   x.locals.Fit(view);
   const LocalIndexTable& locals = x.locals;
   const int count = view.count[i];
-  // the weights: the product of the others' level-0 probabilities, in vehicle order
-  const int64_t stride = view.stride[i], block = stride * count;
-  x.others.resize(size_t(view.actions));
-  x.weight.resize(size_t(view.actions / count) * K);
-  for (int64_t e = 0; e < view.actions; ++e) {
-    x.others[e] = (e / block) * stride + e % stride;
-    if (locals.Local(e, i) != 0) continue;
-    for (size_t k = 0; k < K; ++k) {
-      double w = 1.0;
-      for (int j = 0; j < n; ++j)
-        if (j != i) w *= p0[k * n + j][locals.Local(e, j)];
-      x.weight[size_t(x.others[e]) * K + k] = w;
+  x.eu_safety.resize(size_t(count) * K);
+  x.eu_progress.resize(size_t(count) * K);
+  x.eu_score.resize(size_t(count) * K);
+  x.value.resize(size_t(view.actions));
+  if (last) {
+    // the leaf's value depends on the own type alone: once for every profile
+    for (int64_t e = 0; e < view.actions; ++e) {
+      const int t = view.first[i] + locals.Local(e, i);
+      const int64_t edge = view.edge_begin + e;
+      x.value[size_t(e)] =
+          rule.Leaf(tree.safety(level, edge, i), tree.progress(i, t),
+                    tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
     }
-  }
-  // level 1: expected value of each own action against the level-0 mixture
-  ChildIndex children;
-  if (!last) children = MakeChildIndex(tree, view);
-  x.eu_safety.assign(size_t(count) * K, 0.0);
-  x.eu_progress.assign(size_t(count) * K, 0.0);
-  x.eu_score.assign(size_t(count) * K, 0.0);
-  for (int64_t e = 0; e < view.actions; ++e) {
-    const int own = locals.Local(e, i);
-    const int t = view.first[i] + own;
-    const int64_t edge = view.edge_begin + e;
-    const double ss = tree.safety(level, edge, i), sp = tree.progress(i, t);
-    const double* w = &x.weight[size_t(x.others[e]) * K];
-    double* acc_s = &x.eu_safety[size_t(own) * K];
-    double* acc_p = &x.eu_progress[size_t(own) * K];
-    double* acc_c = &x.eu_score[size_t(own) * K];
-    if (last) {
-      // the leaf's value depends on the own type alone: once for every profile
-      const PathValue v =
-          rule.Leaf(ss, sp, tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
-      for (size_t k = 0; k < K; ++k) {
-        acc_s[k] += w[k] * v.safety;
-        acc_p[k] += w[k] * v.progress;
-        acc_c[k] += w[k] * v.score;
+    NestedExpectation(view, i, batch, level0, K, x.eu_safety.data(), x.eu_progress.data(),
+                      x.eu_score.data(), x);
+  } else {
+    const ChildIndex children = MakeChildIndex(tree, view);
+    std::vector<std::vector<const QuantalMaxmax*>> one(1);
+    for (size_t k = 0; k < K; ++k) {
+      for (int64_t e = 0; e < view.actions; ++e) {
+        const int t = view.first[i] + locals.Local(e, i);
+        x.value[size_t(e)] =
+            rule.Step(tree.safety(level, view.edge_begin + e, i), tree.progress(i, t),
+                      child_value(k, ChildAt(children, view, locals, e)), level);
       }
-    } else {
-      const int64_t child = ChildAt(children, view, locals, e);
-      for (size_t k = 0; k < K; ++k) {
-        const PathValue v = rule.Step(ss, sp, child_value(k, child), level);
-        acc_s[k] += w[k] * v.safety;
-        acc_p[k] += w[k] * v.progress;
-        acc_c[k] += w[k] * v.score;
-      }
+      one[0] = level0[k];
+      // the lone batch's single column is column k
+      NestedExpectation(view, i, lone, one, K, x.eu_safety.data() + k, x.eu_progress.data() + k,
+                        x.eu_score.data() + k, x);
     }
   }
   x.scores.resize(count);
@@ -216,9 +334,16 @@ struct QlkLevelScratch {
   QlkNodeScratch node;
 };
 
+// the batch structure of a set of profiles' level-0 distributions
+QlkBatch MakeBatch(int n, int i, const std::vector<std::vector<const QuantalMaxmax*>>& level0) {
+  std::vector<std::vector<const void*>> keys;
+  for (const auto& row : level0) keys.emplace_back(row.begin(), row.end());
+  return QlkBatch(n, i, keys);
+}
+
 // Solves vehicle i's QLk for several profiles at once: they share i's own type (so the
-// last level's edge values, the costly part, are computed once for all of them) and differ in
-// the others' types.
+// last level's edge values and the partial sums over the others are computed once for all of
+// them) and differ in the others' types.
 std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, double lambda,
                                                  const std::vector<std::vector<double>>& profiles) {
   const GameTree& tree = session.tree();
@@ -233,8 +358,9 @@ std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, d
     for (int j = 0; j < n; ++j)
       if (j != i) level0[k][j] = &QuantalMaxmaxFor(session, j, profiles[k][j], lambda);
   }
+  const QlkBatch batch = MakeBatch(n, i, level0);
+  const QlkBatch lone = MakeBatch(n, i, {level0[0]});
   QlkLevelScratch& scratch = session.Cache<QlkLevelScratch>("qlk_level_scratch");
-  std::vector<const double*> p0(K * n, nullptr);
   std::vector<double*> probability(K);
   std::vector<PathValue> value(K);
   for (int level = tree.levels() - 1; level >= 0; --level) {
@@ -252,15 +378,12 @@ std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, d
         for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = rule.DeadEnd();
         continue;
       }
-      for (size_t k = 0; k < K; ++k)
-        for (int j = 0; j < n; ++j)
-          if (j != i) p0[k * n + j] = level0[k][j]->p.at(level, node);
       // the last level's distributions are not kept (recomputed when asked)
       if (last) scratch.probability.resize(K * view.count[i]);
       for (size_t k = 0; k < K; ++k)
         probability[k] =
             last ? &scratch.probability[k * view.count[i]] : out[k]->probability.at(level, node);
-      SolveQlkNode(tree, rule, i, lambda, view, p0, K, child_value, scratch.node,
+      SolveQlkNode(tree, rule, i, lambda, view, batch, lone, level0, child_value, scratch.node,
                    probability.data(), value.data());
       for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = value[k];
     }
@@ -275,16 +398,18 @@ std::vector<double> LastLevelQlk(SolveSession& session, int i, double lambda,
   const int n = tree.vehicle_count();
   std::vector<double> p(view.count[i], 0.0);
   if (view.actions == 0) return p;
-  std::vector<const double*> p0(n, nullptr);
+  std::vector<std::vector<const QuantalMaxmax*>> level0(
+      1, std::vector<const QuantalMaxmax*>(n, nullptr));
   for (int j = 0; j < n; ++j)
-    if (j != i) p0[j] = QuantalMaxmaxFor(session, j, types[j], lambda).p.at(view.level, view.node);
+    if (j != i) level0[0][j] = &QuantalMaxmaxFor(session, j, types[j], lambda);
+  const QlkBatch lone = MakeBatch(n, i, level0);
   const ValueRule rule(tree.scenario().game, types[i]);
   QlkNodeScratch scratch;
   double* out = p.data();
   PathValue value;
   SolveQlkNode(
-      tree, rule, i, lambda, view, p0, 1, [](size_t, int64_t) { return PathValue{}; }, scratch,
-      &out, &value);
+      tree, rule, i, lambda, view, lone, lone, level0, [](size_t, int64_t) { return PathValue{}; },
+      scratch, &out, &value);
   return p;
 }
 

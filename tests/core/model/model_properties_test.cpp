@@ -270,52 +270,91 @@ TEST_CASE("robust with a single cell is the best response to that cell's predict
 }
 
 TEST_CASE("QLk: a distribution that matches an independent computation and sharpens with lambda") {
+  // two to four vehicles, one level: the expectation runs over the product of the others'
+  // level-0 mixtures, here summed directly over the joint actions with product weights
   auto rng = Rng(5);
-  for (int trial = 0; trial < 200; ++trial) {
-    const GameTree tree(RandomGame(rng, 2, 1, 3));
+  for (int trial = 0; trial < 240; ++trial) {
+    const int vehicles = 2 + trial % 3;
+    const GameTree tree(RandomGame(rng, vehicles, 1, vehicles == 4 ? 2 : 3));
     SolveSession s(tree);
     const std::vector<double> types = RandomTypes(rng, tree);
     const NodeView view = MakeNodeView(tree, 0, 0);
+    const int vehicle = static_cast<int>(rng() % vehicles);
     for (double lambda : {0.5, 1.0, 400.0}) {
       ModelOptions o;
       o.lambda = lambda;
-      const Solution q = s.Solve("qlk", ModelQuery{0, types, o}, 0, 0);
+      const Solution q = s.Solve("qlk", ModelQuery{vehicle, types, o}, 0, 0);
       double total = 0;
       for (double p : q.probabilities) total += p;
       CHECK(total == doctest::Approx(1.0));
-      // independently: level-0 quantal maxmax for vehicle 1, then the quantal response of vehicle 0
+      // independently: level-0 quantal maxmax for every other vehicle, then the quantal
+      // response of `vehicle`
       auto u = [&](int i, int64_t e) {
         const int t = view.Trajectory(i, e);
-        const double step = CombinedUtility(tree.safety(0, e, i), tree.progress(i, t), types[i],
-                                            Aggregation::kLexicographic);
-        return step;
+        return CombinedUtility(tree.safety(0, e, i), tree.progress(i, t), types[i],
+                               Aggregation::kLexicographic);
       };
-      std::vector<double> u0(view.count[1], -1e9), p0(view.count[1]);
-      for (int64_t e = 0; e < view.actions; ++e)
-        u0[view.Local(1, e)] = std::max(u0[view.Local(1, e)], u(1, e));
-      double z = 0, top0 = *std::max_element(u0.begin(), u0.end());
-      for (int b = 0; b < view.count[1]; ++b) z += p0[b] = std::exp(lambda * (u0[b] - top0));
-      for (double& p : p0) p /= z;
-      std::vector<double> eu(view.count[0], 0.0);
+      std::vector<std::vector<double>> p0(vehicles);
+      for (int j = 0; j < vehicles; ++j) {
+        if (j == vehicle) continue;
+        std::vector<double> u0(view.count[j], -1e9);
+        p0[j].resize(view.count[j]);
+        for (int64_t e = 0; e < view.actions; ++e)
+          u0[view.Local(j, e)] = std::max(u0[view.Local(j, e)], u(j, e));
+        double z = 0, top0 = *std::max_element(u0.begin(), u0.end());
+        for (int b = 0; b < view.count[j]; ++b) z += p0[j][b] = std::exp(lambda * (u0[b] - top0));
+        for (double& p : p0[j]) p /= z;
+      }
+      std::vector<double> eu(view.count[vehicle], 0.0);
       for (int64_t e = 0; e < view.actions; ++e) {
-        const int t = view.Trajectory(0, e);
-        const double cont =
-            CombinedUtility(tree.continuation_safety(e, 0), tree.continuation_progress(0, t),
-                            types[0], Aggregation::kLexicographic);
-        eu[view.Local(0, e)] += p0[view.Local(1, e)] * (u(0, e) + cont) / 2.0;
+        const int t = view.Trajectory(vehicle, e);
+        const double cont = CombinedUtility(tree.continuation_safety(e, vehicle),
+                                            tree.continuation_progress(vehicle, t), types[vehicle],
+                                            Aggregation::kLexicographic);
+        double w = 1.0;
+        for (int j = 0; j < vehicles; ++j)
+          if (j != vehicle) w *= p0[j][view.Local(j, e)];
+        eu[view.Local(vehicle, e)] += w * (u(vehicle, e) + cont) / 2.0;
       }
       const double top = *std::max_element(eu.begin(), eu.end());
       double z1 = 0;
       for (double x : eu) z1 += std::exp(lambda * (x - top));
-      for (int a = 0; a < view.count[0]; ++a)
+      for (int a = 0; a < view.count[vehicle]; ++a)
         CHECK(q.probabilities[a] == doctest::Approx(std::exp(lambda * (eu[a] - top)) / z1));
       if (lambda > 100) {
         // nearly all mass on the (near-)best responses
         double mass = 0;
-        for (int a = 0; a < view.count[0]; ++a)
+        for (int a = 0; a < view.count[vehicle]; ++a)
           if (eu[a] >= top - 0.02) mass += q.probabilities[a];
         CHECK(mass > 0.99);
       }
+    }
+  }
+}
+
+TEST_CASE("QLk: a profile solved in a batch equals the profile solved alone") {
+  // a second profile with the same own type solves every grid combination of the others'
+  // types at once, sharing partial sums over the others; each profile's numbers must be those
+  // of a fresh session that solves it alone
+  auto rng = Rng(8);
+  for (int trial = 0; trial < 24; ++trial) {
+    const int vehicles = 3 + trial % 2;
+    const int levels = 1 + trial % (vehicles == 3 ? 3 : 2);
+    const GameTree tree(RandomGame(rng, vehicles, levels, 2));
+    const int i = static_cast<int>(rng() % vehicles);
+    std::vector<double> first = RandomTypes(rng, tree), second = RandomTypes(rng, tree);
+    second[i] = first[i];
+    SolveSession batch(tree);
+    batch.Solve("qlk", ModelQuery{i, first, {}}, 0, 0);
+    batch.Solve("qlk", ModelQuery{i, second, {}}, 0, 0);  // the batch
+    for (int probe = 0; probe < 3; ++probe) {
+      std::vector<double> types = RandomTypes(rng, tree);
+      types[i] = first[i];
+      SolveSession alone(tree);
+      for (int level = 0; level < tree.levels(); ++level)
+        for (int64_t node = 0; node < tree.node_count(level); ++node)
+          CHECK(batch.Solve("qlk", ModelQuery{i, types, {}}, level, node).probabilities ==
+                alone.Solve("qlk", ModelQuery{i, types, {}}, level, node).probabilities);
     }
   }
 }
