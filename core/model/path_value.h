@@ -39,6 +39,10 @@ class ValueRule {
                              : Combine(v.safety, v.progress);
     return v;
   }
+  /// Leaf(...).safety alone (the same for every type).
+  double LeafSafety(double step_safety, double cont_safety) const {
+    return Backup(step_safety, cont_safety, 1);
+  }
   /// Leaf(...).score alone.
   double LeafScore(double step_safety, double step_progress, double cont_safety,
                    double cont_progress) const {

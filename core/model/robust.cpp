@@ -71,8 +71,12 @@ RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma,
 const std::vector<int>& RobustSolver::PredictKept(int level, int64_t node, const NodeView* view,
                                                   int j, int m, int g) {
   if (level + 1 == session_.tree().levels()) {
-    if (view) return scratch_ = Predict(*view, j, m, g);
-    return scratch_ = Predict(MakeNodeView(session_.tree(), level, node), j, m, g);
+    if (view) {
+      PredictInto(*view, j, m, g, &scratch_);
+    } else {
+      PredictInto(MakeNodeView(session_.tree(), level, node), j, m, g, &scratch_);
+    }
+    return scratch_;
   }
   const uint64_t cells = CellModels().size() * session_.type_grid().size();
   const uint64_t key =
@@ -92,20 +96,30 @@ std::vector<int> RobustSolver::Predict(int level, int64_t node, int j, int m, in
 }
 
 std::vector<int> RobustSolver::Predict(const NodeView& view, int j, int m, int g) {
+  std::vector<int> out;
+  PredictInto(view, j, m, g, &out);
+  return out;
+}
+
+void RobustSolver::PredictInto(const NodeView& view, int j, int m, int g, std::vector<int>* out) {
   const GameTree& tree = session_.tree();
   const double type = session_.type_grid()[g];
   switch (m) {
     case 0:
     case 1: {
       const auto& safety = session_.StepSafety(options_.step_safety, view.level, view.node, j);
-      return AutomatonActions(m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating,
-                              safety, NodeManeuvers(tree, view, j), type);
+      AutomatonActionsInto(m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating,
+                           safety, NodeManeuvers(tree, view, j), type, out);
+      return;
     }
     case 2: {
       ModelOptions l1;
       l1.belief_rule = options_.belief_rule;
       l1.step_safety = options_.step_safety;
-      return LevelKFor(session_, j, type, l1).At(view.level, view.node).solution;
+      const std::vector<int>& s =
+          LevelKFor(session_, j, type, l1).At(view.level, view.node).solution;
+      out->assign(s.begin(), s.end());
+      return;
     }
     default: {
       // the equilibrium cells: j has the cell's type, everyone else the robust agent's own;
@@ -116,7 +130,10 @@ std::vector<int> RobustSolver::Predict(const NodeView& view, int j, int m, int g
         types[j] = type;
         spne = &SpneFor(session_, types);
       }
-      return m == 3 ? SafetySatisfied(*spne, view, j) : ManeuverSatisfied(*spne, view, j);
+      if (m == 3)
+        SafetySatisfiedInto(*spne, view, j, out);
+      else
+        ManeuverSatisfiedInto(*spne, view, j, out);
     }
   }
 }

@@ -53,6 +53,8 @@ class RobustSolver {
   std::vector<int> Predict(int level, int64_t node, int j, int m, int g);
   /// Predict at the node of `view`.
   std::vector<int> Predict(const NodeView& view, int j, int m, int g);
+  /// Predict written into `out`, which keeps its capacity.
+  void PredictInto(const NodeView& view, int j, int m, int g, std::vector<int>* out);
 
  private:
   void SolveNode(int level, int64_t node);

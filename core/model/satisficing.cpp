@@ -21,27 +21,41 @@ std::vector<int> ManeuverSatisfied(SolveSession& session, const std::vector<doub
 }
 
 std::vector<int> SafetySatisfied(const SubgamePerfect& spne, const NodeView& view, int i) {
-  const int64_t selected = spne.Selected(view.level, view.node);
   std::vector<int> out;
-  if (selected < 0) return out;
-  const double threshold = std::min(spne.Value(view, i).safety, spne.types()[i]);
-  for (int a = 0; a < view.count[i]; ++a) {
-    const int64_t e = view.WithLocal(selected, i, a);
-    if (spne.ActionValue(view, e, i).safety >= threshold - kTie) out.push_back(a);
-  }
+  SafetySatisfiedInto(spne, view, i, &out);
   return out;
 }
 
 std::vector<int> ManeuverSatisfied(const SubgamePerfect& spne, const NodeView& view, int i) {
-  const int64_t selected = spne.Selected(view.level, view.node);
   std::vector<int> out;
-  if (selected < 0) return out;
+  ManeuverSatisfiedInto(spne, view, i, &out);
+  return out;
+}
+
+void SafetySatisfiedInto(const SubgamePerfect& spne, const NodeView& view, int i,
+                         std::vector<int>* out) {
+  out->clear();
+  const int64_t selected = spne.Selected(view.level, view.node);
+  if (selected < 0) return;
+  const double threshold = std::min(spne.Value(view, i).safety, spne.types()[i]);
+  for (int a = 0; a < view.count[i]; ++a) {
+    const int64_t e = view.WithLocal(selected, i, a);
+    if (spne.ActionSafety(view, e, i) >= threshold - kTie) out->push_back(a);
+  }
+}
+
+void ManeuverSatisfiedInto(const SubgamePerfect& spne, const NodeView& view, int i,
+                           std::vector<int>* out) {
+  out->clear();
+  const int64_t selected = spne.Selected(view.level, view.node);
+  if (selected < 0) return;
   const auto& trajectories = spne.tree().lattice(i).trajectories();
   const int star = view.Local(i, selected);
   const Maneuver m_star = trajectories[view.first[i] + star].maneuver;
   // the best value the other maneuver offers against the others' equilibrium actions
   double other_best = -std::numeric_limits<double>::infinity();
-  std::vector<double> score(view.count[i]);
+  thread_local std::vector<double> score;
+  score.resize(view.count[i]);
   for (int a = 0; a < view.count[i]; ++a) {
     score[a] = spne.ActionValue(view, view.WithLocal(selected, i, a), i).score;
     if (trajectories[view.first[i] + a].maneuver != m_star)
@@ -49,9 +63,8 @@ std::vector<int> ManeuverSatisfied(const SubgamePerfect& spne, const NodeView& v
   }
   for (int a = 0; a < view.count[i]; ++a) {
     if (trajectories[view.first[i] + a].maneuver != m_star) continue;
-    if (a == star || score[a] > other_best + kTie) out.push_back(a);
+    if (a == star || score[a] > other_best + kTie) out->push_back(a);
   }
-  return out;
 }
 
 }  // namespace gdch

@@ -23,5 +23,10 @@ std::vector<int> ManeuverSatisfied(SolveSession& session, const std::vector<doub
 /// callers that ask many nodes of the same profiles).
 std::vector<int> SafetySatisfied(const SubgamePerfect& spne, const NodeView& view, int vehicle);
 std::vector<int> ManeuverSatisfied(const SubgamePerfect& spne, const NodeView& view, int vehicle);
+/// The two above written into `out` (cleared first), which keeps its capacity.
+void SafetySatisfiedInto(const SubgamePerfect& spne, const NodeView& view, int vehicle,
+                         std::vector<int>* out);
+void ManeuverSatisfiedInto(const SubgamePerfect& spne, const NodeView& view, int vehicle,
+                           std::vector<int>* out);
 
 }  // namespace gdch

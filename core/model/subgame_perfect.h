@@ -64,6 +64,13 @@ class SubgamePerfect {
   PathValue ActionValue(int level, int64_t node, int64_t action, int vehicle) const;
   /// ActionValue at the node of `view`.
   PathValue ActionValue(const NodeView& view, int64_t action, int vehicle) const;
+  /// ActionValue(view, action, vehicle).safety (at the last level without the rest).
+  double ActionSafety(const NodeView& view, int64_t action, int vehicle) const {
+    if (view.level + 1 < tree_.levels()) return ActionValue(view, action, vehicle).safety;
+    const int64_t edge = view.edge_begin + action;
+    return rules_[vehicle].LeafSafety(tree_.safety(view.level, edge, vehicle),
+                                      tree_.continuation_safety(edge, vehicle));
+  }
   const std::vector<double>& types() const { return types_; }
   const GameTree& tree() const { return tree_; }
 
