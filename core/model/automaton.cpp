@@ -50,12 +50,22 @@ std::vector<int> AutomatonActions(Automaton automaton, const std::vector<float>&
 bool AutomatonConsistent(Automaton automaton, const std::vector<float>& s,
                          const std::vector<Maneuver>& m, double gamma, int observed,
                          BeliefRule rule) {
-  const std::vector<int> actions = AutomatonActions(automaton, s, m, gamma);
-  if (rule == BeliefRule::kTrajectory)
-    return std::find(actions.begin(), actions.end(), observed) != actions.end();
-  for (int a : actions)
-    if (m[a] == m[observed]) return true;
-  return false;
+  // AutomatonActions' case analysis without building the set: which set applies, then
+  // whether the observation is in it (or shares the maneuver of one of its members; every
+  // member of a set has the same maneuver)
+  const Maneuver preferred =
+      automaton == Automaton::kAccommodating ? Maneuver::kWait : Maneuver::kProceed;
+  bool satisfied = false, other = false;
+  for (size_t a = 0; a < s.size(); ++a) {
+    if (m[a] == preferred)
+      satisfied |= s[a] >= gamma;
+    else
+      other = true;
+  }
+  const bool plays_preferred = satisfied || !other;
+  if (rule == BeliefRule::kManeuver) return (m[observed] == preferred) == plays_preferred;
+  if (satisfied) return m[observed] == preferred && s[observed] >= gamma;
+  return (m[observed] == preferred) == plays_preferred;
 }
 
 TypeInterval ConsistentTypeInterval(Automaton automaton,

@@ -143,11 +143,10 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
   const ChildIndex children = last ? ChildIndex{} : MakeChildIndex(tree, view);
 
   // value of every joint action whose others' parts are believed
-  struct Pair {
-    int64_t action;
-    PathValue value;
-  };
-  std::vector<Pair> pairs;
+  // (a buffer of the solver's, reused: SolveNode is never re-entered, what it calls solves
+  // other solvers)
+  std::vector<Pair>& pairs = pairs_;
+  pairs.clear();
   // fitted here and read only in the loop below, which solves nothing else, so the
   // thread's table is not refitted underneath it by a nested solver
   thread_local LocalIndexTable locals;
@@ -164,7 +163,8 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
 
   // the pair (or action) that sets the value when several tie: the geometric key decides
   auto earlier = [&](int64_t a, int64_t b) { return session_.KeyLess(view, a, b); };
-  std::vector<int> solution;
+  std::vector<int>& solution = out.solution;
+  solution.clear();
   switch (options_.response) {
     case LevelKResponse::kPairs: {
       // equation (3): the best (own, believed) pairs
@@ -216,7 +216,6 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
   }
   std::sort(solution.begin(), solution.end());
   solution.erase(std::unique(solution.begin(), solution.end()), solution.end());
-  out.solution = solution;
 }
 
 LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,

@@ -40,6 +40,12 @@ class LevelKSolver {
   ConsistentCellTracker* beliefs_;
   std::vector<NodeTable<std::vector<char>>>* believed_;  // [vehicle], session-owned
   CellTest test_;
+  // SolveNode's joint actions with their values, reused from node to node
+  struct Pair {
+    int64_t action;
+    PathValue value;
+  };
+  std::vector<Pair> pairs_;
 };
 
 /// Believed actions per vehicle and node, shared by the level-k solvers of one belief family.

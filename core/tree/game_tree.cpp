@@ -235,6 +235,7 @@ void GameTree::BuildPairTables() {
         const VehicleDef& vj = scenario_.vehicles[j];
         const int bi = li.level_trajectory_begin(k), bj = lj.level_trajectory_begin(k);
         const bool last = k + 1 == levels_;
+        const double radii = CircumRadii(vi, vj);
         PairTable& table = pair_tables_[k][PairIndex(i, j, n)];
         PairTable& cont = continuation_tables_[PairIndex(i, j, n)];
         table.rows = li.level_trajectory_count(k);
@@ -253,19 +254,19 @@ void GameTree::BuildPairTables() {
               g.far ? 1.0f : static_cast<float>(safety_(centre ? g.exact.centre : g.exact.gap));
         };
         // rows are independent: split them over the cores (the result does not depend on how)
-        auto fill_rows = [&, bi, bj, last](int row_begin, int row_end) {
+        auto fill_rows = [&, bi, bj, last, radii](int row_begin, int row_end) {
           for (int a = row_begin; a < row_end; ++a) {
             for (int b = 0; b < table.cols; ++b) {
               const size_t cell = size_t(a) * table.cols + b;
               fill(table, cell,
                    MinGapWithBounds(li.trajectories()[bi + a].step, vi, step_bounds[i][bi + a],
                                     lj.trajectories()[bj + b].step, vj, step_bounds[j][bj + b], far,
-                                    centre));
+                                    centre, radii));
               if (last)
                 fill(cont, cell,
                      MinGapWithBounds(li.continuation(bi + a), vi, continuation_bounds[i][a],
                                       lj.continuation(bj + b), vj, continuation_bounds[j][b], far,
-                                      centre));
+                                      centre, radii));
             }
           }
         };

@@ -13,18 +13,18 @@ OrientedBox BoxAt(const TrajectorySample& s, const VehicleDef& v) {
   return OrientedBox{s.x_m, s.y_m, s.cos_heading, s.sin_heading, 0.5 * v.length_m, 0.5 * v.width_m};
 }
 
-double Radii(const VehicleDef& va, const VehicleDef& vb) {
+}  // namespace
+
+double CircumRadii(const VehicleDef& va, const VehicleDef& vb) {
   return 0.5 * std::hypot(va.length_m, va.width_m) + 0.5 * std::hypot(vb.length_m, vb.width_m);
 }
-
-}  // namespace
 
 SampleGap MinGapOverSamples(const std::vector<TrajectorySample>& a, const VehicleDef& va,
                             const std::vector<TrajectorySample>& b, const VehicleDef& vb) {
   SampleGap r{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   const size_t n = std::min(a.size(), b.size());
   if (n == 0) return r;
-  const double radii = Radii(va, vb);
+  const double radii = CircumRadii(va, vb);
   // squared centre distances; the closest sample first
   thread_local std::vector<double> d2;
   d2.resize(n);
@@ -74,12 +74,18 @@ BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const Vehicl
                             const SampleBounds& ba, const std::vector<TrajectorySample>& b,
                             const VehicleDef& vb, const SampleBounds& bb, double far_m,
                             bool centre_kind) {
+  return MinGapWithBounds(a, va, ba, b, vb, bb, far_m, centre_kind, CircumRadii(va, vb));
+}
+
+BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const VehicleDef& va,
+                            const SampleBounds& ba, const std::vector<TrajectorySample>& b,
+                            const VehicleDef& vb, const SampleBounds& bb, double far_m,
+                            bool centre_kind, double radii) {
   BoundedGap out;
   if (a.size() != b.size() || ba.samples != a.size() || bb.samples != b.size() || a.empty()) {
     out.exact = MinGapOverSamples(a, va, b, vb);
     return out;
   }
-  const double radii = Radii(va, vb);
   const size_t chunks = ba.min_x.size();
   // a lower bound on the centre distance per chunk: the distance between the two boxes
   thread_local std::vector<double> bound;

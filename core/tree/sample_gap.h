@@ -49,5 +49,13 @@ BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const Vehicl
                             const SampleBounds& ba, const std::vector<TrajectorySample>& b,
                             const VehicleDef& vb, const SampleBounds& bb, double far_m,
                             bool centre_kind);
+/// MinGapWithBounds with the two footprints' circumradii summed beforehand (CircumRadii), for
+/// callers that evaluate many pairs of the same two vehicles.
+BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const VehicleDef& va,
+                            const SampleBounds& ba, const std::vector<TrajectorySample>& b,
+                            const VehicleDef& vb, const SampleBounds& bb, double far_m,
+                            bool centre_kind, double radii_m);
+/// The sum of both footprints' circumradii [m].
+double CircumRadii(const VehicleDef& va, const VehicleDef& vb);
 
 }  // namespace gdch

@@ -172,6 +172,35 @@ TEST_CASE("automata: the closed-form consistent types equal brute force at maneu
   }
 }
 
+TEST_CASE("automata: consistency is membership in the automaton's action set") {
+  // AutomatonConsistent decides without building the set; it must agree with the set itself,
+  // including nodes with one maneuver only and ties at gamma
+  auto rng = Rng(9);
+  for (int trial = 0; trial < 5000; ++trial) {
+    const int count = 1 + static_cast<int>(rng() % 6);
+    std::vector<float> s(count);
+    std::vector<Maneuver> m(count);
+    const int only = static_cast<int>(rng() % 4);  // 0: wait only, 1: proceed only, else mixed
+    for (int a = 0; a < count; ++a) {
+      s[a] = static_cast<float>(static_cast<int>(rng() % 9) - 4) / 4.0f;
+      m[a] = only == 0 ? W : only == 1 ? P : (rng() % 2 ? W : P);
+    }
+    const double gamma = static_cast<double>(static_cast<int>(rng() % 9) - 4) / 4.0;
+    for (Automaton automaton : {Automaton::kAccommodating, Automaton::kNonAccommodating}) {
+      const std::vector<int> actions = AutomatonActions(automaton, s, m, gamma);
+      REQUIRE_FALSE(actions.empty());
+      for (int observed = 0; observed < count; ++observed) {
+        const bool in = std::count(actions.begin(), actions.end(), observed) > 0;
+        bool same_maneuver = false;
+        for (int a : actions) same_maneuver |= m[a] == m[observed];
+        CHECK(AutomatonConsistent(automaton, s, m, gamma, observed, BeliefRule::kTrajectory) == in);
+        CHECK(AutomatonConsistent(automaton, s, m, gamma, observed, BeliefRule::kManeuver) ==
+              same_maneuver);
+      }
+    }
+  }
+}
+
 TEST_CASE(
     "automata: the trajectory rule requires the observed trajectory itself to be safe enough") {
   // AC waited with a trajectory of step safety 0.2 while another wait had 0.9
