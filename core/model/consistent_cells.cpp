@@ -2,7 +2,8 @@
 
 namespace gdch {
 
-const CellMasks& ConsistentCellTracker::At(int level, int64_t node, int vehicle, int models, const CellTest& test) {
+const CellMasks& ConsistentCellTracker::At(int level, int64_t node, int vehicle, int models,
+                                           const CellTest& test) {
   std::vector<CellMasks>& slot = table_.at(level, node);
   if (slot.empty()) slot.resize(tree_->vehicle_count());
   CellMasks& out = slot[vehicle];
@@ -15,7 +16,8 @@ const CellMasks& ConsistentCellTracker::At(int level, int64_t node, int vehicle,
   }
   int64_t parent = 0, action = 0;
   ParentOf(*tree_, level, node, &parent, &action);
-  const CellMasks parent_masks = At(level - 1, parent, vehicle, models, test);  // copy: the table may grow
+  // a node's slot is sized once, on its first visit, so references into the table stay valid
+  const CellMasks& parent_masks = At(level - 1, parent, vehicle, models, test);
   const NodeView view = MakeNodeView(*tree_, level - 1, parent);
   const int observed = view.Local(vehicle, action);
   std::vector<uint64_t> masks(models, 0);

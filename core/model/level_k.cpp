@@ -163,7 +163,7 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
 
   // the pair (or action) that sets the value when several tie: the geometric key decides
   auto earlier = [&](int64_t a, int64_t b) { return session_.KeyLess(view, a, b); };
-  std::vector<int>& solution = out.solution;
+  std::vector<int>& solution = solution_;
   solution.clear();
   switch (options_.response) {
     case LevelKResponse::kPairs: {
@@ -216,6 +216,8 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
   }
   std::sort(solution.begin(), solution.end());
   solution.erase(std::unique(solution.begin(), solution.end()), solution.end());
+  // an exact-size copy: the nodes' solutions live as long as the solver
+  out.solution.assign(solution.begin(), solution.end());
 }
 
 LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,

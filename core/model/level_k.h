@@ -46,6 +46,7 @@ class LevelKSolver {
     PathValue value;
   };
   std::vector<Pair> pairs_;
+  std::vector<int> solution_;
 };
 
 /// Believed actions per vehicle and node, shared by the level-k solvers of one belief family.
