@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/base/huge_page_allocator.h"
 #include "core/scenario/scenario.h"
 #include "core/scenario/world.h"
 #include "core/tree/tree_budget.h"
@@ -117,11 +118,12 @@ class GameTree {
   size_t memory_bytes() const;
 
  private:
+  // the large arrays, written once and read by every solve (huge pages where available)
+  using FloatArray = std::vector<float, HugePageAllocator<float>>;
   struct PairTable {
     int rows = 0, cols = 0;
-    std::vector<float>
-        gap;  // footprint gap [m]; NaN beyond the saturation distance (PairGap computes it)
-    std::vector<float> value;  // u_s of the pair
+    FloatArray gap;  // footprint gap [m]; NaN beyond the saturation distance (PairGap computes it)
+    FloatArray value;  // u_s of the pair
   };
   const PairTable& Table(int level, int i, int j) const;
   void Index();
@@ -139,8 +141,8 @@ class GameTree {
   std::vector<std::vector<int64_t>> edge_begin_;           // per level, node_count + 1 entries
   std::vector<std::vector<PairTable>> pair_tables_;        // [level][pair]
   std::vector<PairTable> continuation_tables_;             // [pair], last level
-  std::vector<std::vector<float>> safety_edges_;           // [level][edge * N + i]
-  std::vector<float> continuation_safety_;                 // [edge * N + i], last level
+  std::vector<FloatArray> safety_edges_;                   // [level][edge * N + i]
+  FloatArray continuation_safety_;                         // [edge * N + i], last level
   std::vector<std::vector<float>> progress_;               // [vehicle][trajectory]
   std::vector<std::vector<float>> continuation_progress_;  // [vehicle][last-level trajectory]
   TreeSizeEstimate estimate_;

@@ -87,18 +87,20 @@ BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const Vehicl
     return out;
   }
   const size_t chunks = ba.min_x.size();
-  // a lower bound on the centre distance per chunk: the distance between the two boxes
-  thread_local std::vector<double> bound;
-  bound.resize(chunks);
+  // the squared distance between the two boxes of each chunk, a lower bound on the squared
+  // centre distance of its sample pairs; the square root is taken for the nearest chunk alone
+  thread_local std::vector<double> box_d2;
+  box_d2.resize(chunks);
   size_t nearest = 0;
   for (size_t c = 0; c < chunks; ++c) {
     const double dx = std::max({0.0, ba.min_x[c] - bb.max_x[c], bb.min_x[c] - ba.max_x[c]});
     const double dy = std::max({0.0, ba.min_y[c] - bb.max_y[c], bb.min_y[c] - ba.max_y[c]});
-    // less a nanometre, so rounding never lifts the bound above a true distance
-    bound[c] = std::max(0.0, std::sqrt(dx * dx + dy * dy) - 1e-9);
-    if (bound[c] < bound[nearest]) nearest = c;
+    box_d2[c] = dx * dx + dy * dy;
+    if (box_d2[c] < box_d2[nearest]) nearest = c;
   }
-  const double lower = centre_kind ? bound[nearest] : bound[nearest] - radii;
+  // less a nanometre, so rounding never lifts the bound above a true distance
+  const double nearest_bound = std::max(0.0, std::sqrt(box_d2[nearest]) - 1e-9);
+  const double lower = centre_kind ? nearest_bound : nearest_bound - radii;
   if (lower >= far_m) {
     out.far = true;
     return out;
@@ -129,10 +131,15 @@ BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const Vehicl
     }
   };
   scan(nearest);
+  // a chunk is scanned unless its box distance shows it cannot hold a smaller gap or centre
+  // distance; the squared tests carry a micrometre of slack, so they scan every chunk a test
+  // on rooted distances would (scanning more never changes a minimum)
+  constexpr double kSlack = 1e-6;
   for (size_t c = 0; c < chunks; ++c) {
     if (c == nearest) continue;
-    const bool gap_possible = r.gap > 0.0 && bound[c] < r.gap + radii;
-    const bool centre_possible = centre_kind && bound[c] * bound[c] < best_d2;
+    const double reach = r.gap + radii + kSlack;
+    const bool gap_possible = r.gap > 0.0 && box_d2[c] < reach * reach;
+    const bool centre_possible = centre_kind && box_d2[c] < best_d2 + kSlack * (1.0 + best_d2);
     if (gap_possible || centre_possible) scan(c);
   }
   r.centre = std::sqrt(best_d2);

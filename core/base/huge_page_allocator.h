@@ -1,0 +1,56 @@
+// An allocator for the engine's large arrays that asks the kernel for huge pages.
+#pragma once
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace gdch {
+
+/// std::allocator for small blocks; a block of at least kHugePageBytes is aligned to a huge
+/// page and advised as such (Linux, transparent huge pages in `madvise` mode, the common
+/// default). The first touch of a fresh 4 KiB page costs microseconds in a virtual machine,
+/// and the tree's edge arrays are tens of MiB written once: with 2 MiB pages the faults are
+/// 512 times fewer. Elsewhere, or when the kernel declines, it behaves as std::allocator.
+template <typename T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr size_t kHugePageBytes = size_t{2} << 20;
+
+  HugePageAllocator() = default;
+  template <typename U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+
+  T* allocate(size_t n) {
+    const size_t bytes = n * sizeof(T);
+    if (bytes < kHugePageBytes) return static_cast<T*>(::operator new(bytes));
+    // whole huge pages, so the advice covers the block and nothing else
+    const size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+    void* p = std::aligned_alloc(kHugePageBytes, rounded);
+    if (!p) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure leaves ordinary pages
+#endif
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, size_t n) {
+    if (n * sizeof(T) < kHugePageBytes)
+      ::operator delete(p);
+    else
+      std::free(p);
+  }
+  template <typename U>
+  bool operator==(const HugePageAllocator<U>&) const {
+    return true;
+  }
+  template <typename U>
+  bool operator!=(const HugePageAllocator<U>&) const {
+    return false;
+  }
+};
+
+}  // namespace gdch
