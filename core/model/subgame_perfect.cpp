@@ -5,6 +5,8 @@
 // - accessors and the session cache
 #include "core/model/subgame_perfect.h"
 
+#include "core/base/huge_page_allocator.h"
+
 #include <algorithm>
 #include <map>
 #include <memory>
@@ -61,11 +63,11 @@ PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView&
 // the vehicle's part is a best response to the others' parts (a bit per action): a leaf's
 // payoff depends on the vehicle's own type alone.
 struct LeafBestResponses {
-  int words = 0;               // 64-bit words per node
-  std::vector<uint64_t> bits;  // [node * words + w]
+  int words = 0;                                            // 64-bit words per node
+  std::vector<uint64_t, HugePageAllocator<uint64_t>> bits;  // [node * words + w]
   // the scores at the set bits, node by node in increasing action order: an equilibrium's
   // payoffs are read from here instead of from the tree's scattered edge arrays
-  std::vector<double> scores;
+  std::vector<double, HugePageAllocator<double>> scores;
   std::vector<size_t> score_begin;  // [node + 1]
 
   /// Score of the vehicle at best-responding joint action a of a node.
