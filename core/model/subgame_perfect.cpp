@@ -70,6 +70,13 @@ struct LeafBestResponses {
   std::vector<double, HugePageAllocator<double>> scores;
   std::vector<size_t> score_begin;  // [node + 1]
 
+  /// Asks the cache for a node's scores ahead of ScoreAt (a profile reads a few per node,
+  /// scattered over a segment that a stride prefetcher does not foresee).
+  void Prefetch(int64_t node) const {
+    const char* begin = reinterpret_cast<const char*>(scores.data() + score_begin[size_t(node)]);
+    const char* end = reinterpret_cast<const char*>(scores.data() + score_begin[size_t(node) + 1]);
+    for (const char* p = begin; p < end; p += 64) __builtin_prefetch(p);
+  }
   /// Score of the vehicle at best-responding joint action a of a node.
   double ScoreAt(int64_t node, int64_t a) const {
     const uint64_t* w = &bits[size_t(node) * words];
@@ -180,7 +187,9 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
   std::vector<PathValue>& leaf = leaf_scratch.values;
   leaf.resize(size_t(tree_.node_count(last)) * n);
   leaf_values_ = &leaf;
-  // bottom-up: a node's payoffs need the selected equilibria below it
+  // bottom-up: a node's payoffs need the selected equilibria below it; at the last level the
+  // best-response scores of a node a few ahead are prefetched
+  constexpr int64_t kLeafAhead = 4;
   NodeScratch scratch;
   // the last level's selected edges and the vehicles' trajectories in them: their values are
   // read from the tree's edge arrays after the analysis, prefetched ahead (scattered reads,
@@ -198,6 +207,8 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
         for (int i = 0; i < n; ++i) value[i] = rules_[i].DeadEnd();
         continue;
       }
+      if (level == last && node + kLeafAhead < tree_.node_count(last))
+        for (int i = 0; i < n; ++i) responses_[i]->Prefetch(node + kLeafAhead);
       const int64_t selected = Analyse(view, scratch, false);
       selected_[level][size_t(node)] = selected;
       equilibria_[level][size_t(node)] = static_cast<int64_t>(scratch.equilibria_count);
