@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -271,19 +270,11 @@ void GameTree::BuildPairTables() {
             }
           }
         };
-        // rows differ widely in cost (near pairs need exact distances, far ones none), so the
-        // threads take small blocks of rows as they finish rather than one share each
         const int threads = std::max(1, std::min<int>(threads_, table.rows / 8));
-        constexpr int kRowBlock = 4;
-        std::atomic<int> next_row{0};
-        auto take_rows = [&]() {
-          for (int begin = next_row.fetch_add(kRowBlock); begin < table.rows;
-               begin = next_row.fetch_add(kRowBlock))
-            fill_rows(begin, std::min(table.rows, begin + kRowBlock));
-        };
         std::vector<std::thread> pool;
-        for (int t = 1; t < threads; ++t) pool.emplace_back(take_rows);
-        take_rows();
+        for (int t = 1; t < threads; ++t)
+          pool.emplace_back(fill_rows, table.rows * t / threads, table.rows * (t + 1) / threads);
+        fill_rows(0, table.rows / threads);
         for (std::thread& t : pool) t.join();
       }
     }
