@@ -18,26 +18,46 @@ ManeuverSafety BestStepSafety(const std::vector<float>& s, const std::vector<Man
   return out;
 }
 
+namespace {
+
+// AutomatonActions' case analysis at a node: the state's set is the preferred maneuver's
+// trajectories with step safety >= gamma when there is one, else the other maneuver's, else
+// (the other maneuver is empty) every preferred one
+struct AutomatonCase {
+  Maneuver preferred;
+  bool satisfied = false;  // some preferred trajectory has step safety >= gamma
+  bool other = false;      // the other maneuver has a trajectory
+  /// The set's trajectories all share one maneuver: the preferred one unless it falls back.
+  bool plays_preferred() const { return satisfied || !other; }
+  /// True when trajectory a is in the set.
+  bool Plays(const std::vector<float>& s, const std::vector<Maneuver>& m, double gamma,
+             size_t a) const {
+    if (satisfied) return m[a] == preferred && s[a] >= gamma;
+    return (m[a] == preferred) == plays_preferred();
+  }
+};
+
+AutomatonCase CaseAt(Automaton automaton, const std::vector<float>& s,
+                     const std::vector<Maneuver>& m, double gamma) {
+  // the preferred maneuver is W for AC and P for NAC
+  AutomatonCase c{automaton == Automaton::kAccommodating ? Maneuver::kWait : Maneuver::kProceed};
+  for (size_t a = 0; a < s.size(); ++a) {
+    if (m[a] == c.preferred)
+      c.satisfied |= s[a] >= gamma;
+    else
+      c.other = true;
+  }
+  return c;
+}
+
+}  // namespace
+
 void AutomatonActionsInto(Automaton automaton, const std::vector<float>& s,
                           const std::vector<Maneuver>& m, double gamma, std::vector<int>* out) {
-  // the preferred maneuver is W for AC and P for NAC
-  const Maneuver preferred =
-      automaton == Automaton::kAccommodating ? Maneuver::kWait : Maneuver::kProceed;
-  // which set applies: the satisfied preferred trajectories, else the other maneuver, else
-  // (the other maneuver is empty) every preferred one
-  bool satisfied = false, other = false;
-  for (size_t a = 0; a < s.size(); ++a) {
-    if (m[a] == preferred)
-      satisfied |= s[a] >= gamma;
-    else
-      other = true;
-  }
+  const AutomatonCase c = CaseAt(automaton, s, m, gamma);
   out->clear();
-  for (size_t a = 0; a < s.size(); ++a) {
-    const bool keep = satisfied ? m[a] == preferred && s[a] >= gamma
-                                : (other ? m[a] != preferred : m[a] == preferred);
-    if (keep) out->push_back(static_cast<int>(a));
-  }
+  for (size_t a = 0; a < s.size(); ++a)
+    if (c.Plays(s, m, gamma, a)) out->push_back(static_cast<int>(a));
 }
 
 std::vector<int> AutomatonActions(Automaton automaton, const std::vector<float>& s,
@@ -50,22 +70,10 @@ std::vector<int> AutomatonActions(Automaton automaton, const std::vector<float>&
 bool AutomatonConsistent(Automaton automaton, const std::vector<float>& s,
                          const std::vector<Maneuver>& m, double gamma, int observed,
                          BeliefRule rule) {
-  // AutomatonActions' case analysis without building the set: which set applies, then
-  // whether the observation is in it (or shares the maneuver of one of its members; every
-  // member of a set has the same maneuver)
-  const Maneuver preferred =
-      automaton == Automaton::kAccommodating ? Maneuver::kWait : Maneuver::kProceed;
-  bool satisfied = false, other = false;
-  for (size_t a = 0; a < s.size(); ++a) {
-    if (m[a] == preferred)
-      satisfied |= s[a] >= gamma;
-    else
-      other = true;
-  }
-  const bool plays_preferred = satisfied || !other;
-  if (rule == BeliefRule::kManeuver) return (m[observed] == preferred) == plays_preferred;
-  if (satisfied) return m[observed] == preferred && s[observed] >= gamma;
-  return (m[observed] == preferred) == plays_preferred;
+  // the set's case decides without building the set
+  const AutomatonCase c = CaseAt(automaton, s, m, gamma);
+  if (rule == BeliefRule::kManeuver) return (m[observed] == c.preferred) == c.plays_preferred();
+  return c.Plays(s, m, gamma, size_t(observed));
 }
 
 TypeInterval ConsistentTypeInterval(Automaton automaton,

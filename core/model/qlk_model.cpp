@@ -285,13 +285,9 @@ void SolveQlkNode(const GameTree& tree, const ValueRule& rule, int i, double lam
   x.value.resize(size_t(view.actions));
   if (last) {
     // the leaf's value depends on the own type alone: once for every profile
-    for (int64_t e = 0; e < view.actions; ++e) {
-      const int t = view.first[i] + locals.Local(e, i);
-      const int64_t edge = view.edge_begin + e;
+    for (int64_t e = 0; e < view.actions; ++e)
       x.value[size_t(e)] =
-          rule.Leaf(tree.safety(level, edge, i), tree.progress(i, t),
-                    tree.continuation_safety(edge, i), tree.continuation_progress(i, t));
-    }
+          LeafEdgeValue(tree, rule, view.edge_begin + e, i, view.first[i] + locals.Local(e, i));
     NestedExpectation(view, i, batch, level0, K, x.eu_safety.data(), x.eu_progress.data(),
                       x.eu_score.data(), x);
   } else {

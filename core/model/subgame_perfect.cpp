@@ -5,12 +5,12 @@
 // - accessors and the session cache
 #include "core/model/subgame_perfect.h"
 
-#include "core/base/huge_page_allocator.h"
-
 #include <algorithm>
 #include <map>
 #include <memory>
 #include <utility>
+
+#include "core/base/huge_page_allocator.h"
 
 namespace gdch {
 namespace {
@@ -221,7 +221,7 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
       for (int i = 0; i < n; ++i) value[i] = ActionValue(view, selected, i);
     }
     if (level != last) continue;
-    // a leaf's value is its edge's (EdgeValueOf's operations, from the stored indices)
+    // a leaf's value is its edge's
     constexpr int64_t kAhead = 16;
     const int64_t nodes = tree_.node_count(last);
     for (int64_t node = 0; node < nodes; ++node) {
@@ -231,23 +231,16 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
       }
       const int64_t edge = leaf_edge[size_t(node)];
       if (edge < 0) continue;
-      for (int i = 0; i < n; ++i) {
-        const int t = leaf_trajectory[size_t(node) * n + i];
+      for (int i = 0; i < n; ++i)
         leaf[size_t(node) * n + i] =
-            rules_[i].Leaf(tree_.safety(last, edge, i), tree_.progress(i, t),
-                           tree_.continuation_safety(edge, i), tree_.continuation_progress(i, t));
-      }
+            LeafEdgeValue(tree_, rules_[i], edge, i, leaf_trajectory[size_t(node) * n + i]);
     }
   }
   leaf_values_ = nullptr;
 }
 
 PathValue SubgamePerfect::LeafValue(int64_t node, int vehicle) const {
-  const int last = tree_.levels() - 1;
-  const int64_t selected = selected_[last][size_t(node)];
-  if (selected < 0) return rules_[vehicle].DeadEnd();
-  return EdgeValue(tree_, rules_[vehicle], MakeNodeView(tree_, last, node), selected, vehicle,
-                   PathValue{});
+  return Value(MakeNodeView(tree_, tree_.levels() - 1, node), vehicle);
 }
 
 int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch, bool order_all) const {
@@ -366,8 +359,8 @@ int64_t SubgamePerfect::Select(const NodeView& view, NodeScratch& scratch, bool 
         for (size_t k = 0; k < count; ++k) order[k] = k;
         std::sort(order.begin(), order.end(), precedes);
         // the tolerance makes near-ties intransitive: the listing starts with the selection
-        std::rotate(order.begin(), std::find(order.begin(), order.end(), pick),
-                    std::find(order.begin(), order.end(), pick) + 1);
+        const auto at = std::find(order.begin(), order.end(), pick);
+        std::rotate(order.begin(), at, at + 1);
         std::vector<int64_t>& sorted = scratch.sorted;
         sorted.resize(count);
         for (size_t k = 0; k < count; ++k) sorted[k] = equilibria[order[k]];

@@ -117,16 +117,21 @@ const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& 
 PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view,
                     int64_t action, int vehicle, const PathValue& child);
 
+/// Value of a last-level edge (tree-wide index) for vehicle i playing `trajectory` in it: its
+/// step followed by the continuation.
+inline PathValue LeafEdgeValue(const GameTree& tree, const ValueRule& rule, int64_t edge, int i,
+                               int trajectory) {
+  return rule.Leaf(tree.safety(tree.levels() - 1, edge, i), tree.progress(i, trajectory),
+                   tree.continuation_safety(edge, i), tree.continuation_progress(i, trajectory));
+}
+
 /// EdgeValue for vehicle i playing trajectory `trajectory` (lattice-wide) in `action`.
 inline PathValue EdgeValueOf(const GameTree& tree, const ValueRule& rule, const NodeView& view,
                              int64_t action, int i, int trajectory, const PathValue& child) {
   const int64_t edge = view.edge_begin + action;
-  const double ss = tree.safety(view.level, edge, i);
-  const double sp = tree.progress(i, trajectory);
-  if (view.level + 1 == tree.levels())
-    return rule.Leaf(ss, sp, tree.continuation_safety(edge, i),
-                     tree.continuation_progress(i, trajectory));
-  return rule.Step(ss, sp, child, view.level);
+  if (view.level + 1 == tree.levels()) return LeafEdgeValue(tree, rule, edge, i, trajectory);
+  return rule.Step(tree.safety(view.level, edge, i), tree.progress(i, trajectory), child,
+                   view.level);
 }
 
 inline PathValue SubgamePerfect::Value(const NodeView& view, int vehicle) const {
