@@ -104,20 +104,22 @@ void FootprintGapKernel(benchmark::State& state) {
       benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// the tree's kernel: chunk bounds first, exact distances only where they can matter; a pair
-// that comes close (the same input as FootprintGapKernel: the exact path) and one 50 m away
-// (bounded out)
+// the tree's kernel on packed samples: chunk bounds first, exact distances only where they can
+// matter; a pair that comes close (the same input as FootprintGapKernel: the exact path) and
+// one 50 m away (bounded out)
 void BoundedGapKernel(benchmark::State& state, double offset_m) {
   std::vector<TrajectorySample> a(20), b(20);
   for (int k = 0; k < 20; ++k) {
     a[k] = {0.1 * k, 0, 0, 0, 1.0 * k, 0.0, 0.0};
     b[k] = {0.1 * k, 0, 0, 0, 30.0 - 0.5 * k, offset_m + 0.1 * k, 1.0};
   }
-  const SampleBounds ba = BoundSamples(a), bb = BoundSamples(b);
+  PackedSamples pa, pb;
+  pa.Add(a);
+  pb.Add(b);
   VehicleDef v;
-  const double far = SafetyCurve().SaturationDistance();
+  const double far = SafetyCurve().SaturationDistance(), radii = CircumRadii(v, v);
   for (auto _ : state)
-    benchmark::DoNotOptimize(MinGapWithBounds(a, v, ba, b, v, bb, far, false).exact.gap);
+    benchmark::DoNotOptimize(MinGapPacked(pa, 0, v, pb, 0, v, far, false, radii).exact.gap);
   state.counters["gap_samples_per_s"] =
       benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
 }

@@ -20,6 +20,7 @@ add_library(gdch_core STATIC
   tree/vehicle_lattice.cpp
   tree/tree_budget.cpp
   tree/game_tree.cpp
+  tree/packed_samples.cpp
   tree/sample_gap.cpp
   model/node_view.cpp
   model/path_value.cpp

@@ -11,8 +11,8 @@
 
 namespace gdch {
 
-/// std::allocator for small blocks; a block of at least kHugePageBytes is aligned to a huge
-/// page and advised as such (Linux, transparent huge pages in `madvise` mode, the common
+/// std::allocator for small blocks; a block of at least kMinBytes (half a huge page) is
+/// rounded up to whole huge pages, aligned to one and advised as such (Linux, transparent huge pages in `madvise` mode, the common
 /// default). The first touch of a fresh 4 KiB page costs microseconds in a virtual machine,
 /// and the tree's edge arrays are tens of MiB written once: with 2 MiB pages the faults are
 /// 512 times fewer. Elsewhere, or when the kernel declines, it behaves as std::allocator.
@@ -20,6 +20,8 @@ template <typename T>
 struct HugePageAllocator {
   using value_type = T;
   static constexpr size_t kHugePageBytes = size_t{2} << 20;
+  /// Smaller blocks take ordinary pages: rounding them up would waste more than half.
+  static constexpr size_t kMinBytes = kHugePageBytes / 2;
 
   HugePageAllocator() = default;
   template <typename U>
@@ -27,7 +29,7 @@ struct HugePageAllocator {
 
   T* allocate(size_t n) {
     const size_t bytes = n * sizeof(T);
-    if (bytes < kHugePageBytes) return static_cast<T*>(::operator new(bytes));
+    if (bytes < kMinBytes) return static_cast<T*>(::operator new(bytes));
     // whole huge pages, so the advice covers the block and nothing else
     const size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
     void* p = std::aligned_alloc(kHugePageBytes, rounded);
@@ -38,7 +40,7 @@ struct HugePageAllocator {
     return static_cast<T*>(p);
   }
   void deallocate(T* p, size_t n) {
-    if (n * sizeof(T) < kHugePageBytes)
+    if (n * sizeof(T) < kMinBytes)
       ::operator delete(p);
     else
       std::free(p);

@@ -41,4 +41,19 @@ struct OrientedBox {
 /// involves a vertex). One square root, no trigonometry.
 double BoxGap(const OrientedBox& a, const OrientedBox& b);
 
+/// A lower bound on BoxGap(a, b) [m] from the projection onto the line through both centres:
+/// the centre distance less each box's half extent along that line (any direction separates
+/// convex shapes by at least their projections' gap). Tighter than the circumcircles' bound
+/// for elongated boxes, and a few multiplications instead of BoxGap's corner tests.
+/// `dx`, `dy` are b's centre less a's [m] and `distance_m` their norm (> 0).
+inline double ProjectedGapBound(const OrientedBox& a, const OrientedBox& b, double dx, double dy,
+                                double distance_m) {
+  const auto abs = [](double v) { return v < 0.0 ? -v : v; };
+  const double extents = a.half_length * abs(dx * a.c + dy * a.s) +
+                         a.half_width * abs(dy * a.c - dx * a.s) +
+                         b.half_length * abs(dx * b.c + dy * b.s) +
+                         b.half_width * abs(dy * b.c - dx * b.s);
+  return distance_m - extents / distance_m;
+}
+
 }  // namespace gdch

@@ -14,6 +14,7 @@
 
 #include "core/base/input_error.h"
 #include "core/geom/footprint.h"
+#include "core/tree/packed_samples.h"
 #include "core/tree/sample_gap.h"
 #include "core/utility/combined_utility.h"
 
@@ -173,33 +174,27 @@ GameTree::GameTree(const SyntheticGame& g)
       continuation_progress_[i].push_back(static_cast<float>(g.continuation_progress(i, t)));
   }
   // pair tables straight from the given utilities
-  pair_tables_.assign(levels_, std::vector<PairTable>(n * (n - 1) / 2));
-  continuation_tables_.assign(n * (n - 1) / 2, PairTable{});
+  LayOutPairTables();
   for (int k = 0; k < levels_; ++k) {
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
         const int bi = lattices_[i].level_trajectory_begin(k),
                   bj = lattices_[j].level_trajectory_begin(k);
         const bool last = k + 1 == levels_;
-        PairTable& t = pair_tables_[k][PairIndex(i, j, n)];
-        PairTable& c = continuation_tables_[PairIndex(i, j, n)];
-        t.rows = lattices_[i].level_trajectory_count(k);
-        t.cols = lattices_[j].level_trajectory_count(k);
+        const PairTable& t = pair_tables_[k][PairIndex(i, j, n)];
+        const PairTable& c = continuation_tables_[PairIndex(i, j, n)];
         for (int a = 0; a < t.rows; ++a) {
           for (int b = 0; b < t.cols; ++b) {
+            const size_t cell = size_t(a) * t.cols + b;
             const double v = g.pair_safety(k, i, j, bi + a, bj + b);
-            t.value.push_back(static_cast<float>(v));
-            t.gap.push_back(v <= -1.0 ? 0.0f : 10.0f);
+            Values(t)[cell] = static_cast<float>(v);
+            Gaps(t)[cell] = v <= -1.0 ? 0.0f : 10.0f;
             if (last) {
               const double cv = g.continuation_safety(i, j, bi + a, bj + b);
-              c.value.push_back(static_cast<float>(cv));
-              c.gap.push_back(cv <= -1.0 ? 0.0f : 10.0f);
+              Values(c)[cell] = static_cast<float>(cv);
+              Gaps(c)[cell] = cv <= -1.0 ? 0.0f : 10.0f;
             }
           }
-        }
-        if (last) {
-          c.rows = t.rows;
-          c.cols = t.cols;
         }
       }
     }
@@ -209,64 +204,78 @@ GameTree::GameTree(const SyntheticGame& g)
 
 // [SECTION] pair tables: footprint gaps computed once per pair of trajectories
 
+void GameTree::LayOutPairTables() {
+  const int n = vehicle_count();
+  pair_tables_.assign(levels_, std::vector<PairTable>(n * (n - 1) / 2));
+  continuation_tables_.assign(n * (n - 1) / 2, PairTable{});
+  size_t floats = 0;
+  auto lay_out = [&](PairTable& t, int level, int i, int j) {
+    t.rows = lattices_[i].level_trajectory_count(level);
+    t.cols = lattices_[j].level_trajectory_count(level);
+    t.begin = floats;
+    floats += 2 * t.cells();
+  };
+  for (int k = 0; k < levels_; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        lay_out(pair_tables_[k][PairIndex(i, j, n)], k, i, j);
+        if (k + 1 == levels_) lay_out(continuation_tables_[PairIndex(i, j, n)], k, i, j);
+      }
+  pair_store_.resize(floats);
+}
+
 void GameTree::BuildPairTables() {
   const int n = vehicle_count();
   const bool centre = safety_.distance_kind() == SafetyDistance::kCentreDistance;
   // pairs provably beyond this distance score u_s = 1 exactly; their gaps are left to
   // PairGap, which computes them when asked
   const double far = safety_.SaturationDistance();
-  pair_tables_.assign(levels_, std::vector<PairTable>(n * (n - 1) / 2));
-  continuation_tables_.assign(n * (n - 1) / 2, PairTable{});
-  // chunk bounds of every trajectory's step and (last level) continuation
-  std::vector<std::vector<SampleBounds>> step_bounds(n), continuation_bounds(n);
+  LayOutPairTables();
+  // every level's steps and the last level's continuations, packed per vehicle
+  std::vector<std::vector<PackedSamples>> steps(n, std::vector<PackedSamples>(levels_));
+  std::vector<PackedSamples> continuations(n);
   for (int i = 0; i < n; ++i) {
     const VehicleLattice& lat = lattices_[i];
-    for (const Trajectory& t : lat.trajectories()) step_bounds[i].push_back(BoundSamples(t.step));
-    const int begin = lat.level_trajectory_begin(levels_ - 1);
-    for (int t = begin; t < begin + lat.level_trajectory_count(levels_ - 1); ++t)
-      continuation_bounds[i].push_back(BoundSamples(lat.continuation(t)));
+    for (int k = 0; k < levels_; ++k) {
+      const int begin = lat.level_trajectory_begin(k), end = begin + lat.level_trajectory_count(k);
+      size_t samples = 0;
+      for (int t = begin; t < end; ++t) samples += lat.trajectories()[t].step.size();
+      steps[i][k].Reserve(end - begin, samples);
+      for (int t = begin; t < end; ++t) steps[i][k].Add(lat.trajectories()[t].step);
+    }
+    const int begin = lat.level_trajectory_begin(levels_ - 1),
+              end = begin + lat.level_trajectory_count(levels_ - 1);
+    size_t samples = 0;
+    for (int t = begin; t < end; ++t) samples += lat.continuation(t).size();
+    continuations[i].Reserve(end - begin, samples);
+    for (int t = begin; t < end; ++t) continuations[i].Add(lat.continuation(t));
   }
   for (int k = 0; k < levels_; ++k) {
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
-        const VehicleLattice& li = lattices_[i];
-        const VehicleLattice& lj = lattices_[j];
         const VehicleDef& vi = scenario_.vehicles[i];
         const VehicleDef& vj = scenario_.vehicles[j];
-        const int bi = li.level_trajectory_begin(k), bj = lj.level_trajectory_begin(k);
         const bool last = k + 1 == levels_;
         const double radii = CircumRadii(vi, vj);
-        PairTable& table = pair_tables_[k][PairIndex(i, j, n)];
-        PairTable& cont = continuation_tables_[PairIndex(i, j, n)];
-        table.rows = li.level_trajectory_count(k);
-        table.cols = lj.level_trajectory_count(k);
-        table.gap.resize(size_t(table.rows) * table.cols);
-        table.value.resize(table.gap.size());
-        if (last) {
-          cont.rows = table.rows;
-          cont.cols = table.cols;
-          cont.gap.resize(table.gap.size());
-          cont.value.resize(table.gap.size());
-        }
-        auto fill = [&](PairTable& t, size_t cell, const BoundedGap& g) {
-          t.gap[cell] = g.far ? kGapNotComputed : static_cast<float>(g.exact.gap);
-          t.value[cell] =
+        const PairTable& table = pair_tables_[k][PairIndex(i, j, n)];
+        const PairTable& cont = continuation_tables_[PairIndex(i, j, n)];
+        auto fill = [&](const PairTable& t, size_t cell, const BoundedGap& g) {
+          Gaps(t)[cell] = g.far ? kGapNotComputed : static_cast<float>(g.exact.gap);
+          Values(t)[cell] =
               g.far ? 1.0f : static_cast<float>(safety_(centre ? g.exact.centre : g.exact.gap));
         };
         // rows are independent: split them over the cores (the result does not depend on how)
-        auto fill_rows = [&, bi, bj, last, radii](int row_begin, int row_end) {
+        const PackedSamples& step_i = steps[i][k];
+        const PackedSamples& step_j = steps[j][k];
+        auto fill_rows = [&, last, radii](int row_begin, int row_end) {
           for (int a = row_begin; a < row_end; ++a) {
             for (int b = 0; b < table.cols; ++b) {
               const size_t cell = size_t(a) * table.cols + b;
-              fill(table, cell,
-                   MinGapWithBounds(li.trajectories()[bi + a].step, vi, step_bounds[i][bi + a],
-                                    lj.trajectories()[bj + b].step, vj, step_bounds[j][bj + b], far,
-                                    centre, radii));
+              fill(table, cell, MinGapPacked(step_i, a, vi, step_j, b, vj, far, centre, radii));
               if (last)
                 fill(cont, cell,
-                     MinGapWithBounds(li.continuation(bi + a), vi, continuation_bounds[i][a],
-                                      lj.continuation(bj + b), vj, continuation_bounds[j][b], far,
-                                      centre, radii));
+                     MinGapPacked(continuations[i], a, vi, continuations[j], b, vj, far, centre,
+                                  radii));
             }
           }
         };
@@ -310,12 +319,12 @@ void GameTree::BuildEdges() {
         for (int i = 0; i < n; ++i) {
           for (int j = i + 1; j < n; ++j) {
             const PairTable& t = pair_tables_[k][PairIndex(i, j, n)];
-            const float v = t.value[size_t(traj[i]) * t.cols + traj[j]];
+            const float v = Values(t)[size_t(traj[i]) * t.cols + traj[j]];
             out[i] = std::min(out[i], v);
             out[j] = std::min(out[j], v);
             if (cont) {
               const PairTable& c = continuation_tables_[PairIndex(i, j, n)];
-              const float cv = c.value[size_t(traj[i]) * c.cols + traj[j]];
+              const float cv = Values(c)[size_t(traj[i]) * c.cols + traj[j]];
               cont[i] = std::min(cont[i], cv);
               cont[j] = std::min(cont[j], cv);
             }
@@ -374,7 +383,7 @@ float GameTree::PairGap(int level, int i, int j, int ti, int tj) const {
   int a = ti - lattices_[i].level_trajectory_begin(level);
   int b = tj - lattices_[j].level_trajectory_begin(level);
   if (i > j) std::swap(a, b);
-  const float gap = t.gap[size_t(a) * t.cols + b];
+  const float gap = Gaps(t)[size_t(a) * t.cols + b];
   if (!std::isnan(gap)) return gap;
   return static_cast<float>(
       MinGapOverSamples(lattices_[i].trajectories()[ti].step, scenario_.vehicles[i],
@@ -387,7 +396,7 @@ float GameTree::PairSafety(int level, int i, int j, int ti, int tj) const {
   int a = ti - lattices_[i].level_trajectory_begin(level);
   int b = tj - lattices_[j].level_trajectory_begin(level);
   if (i > j) std::swap(a, b);
-  return t.value[size_t(a) * t.cols + b];
+  return Values(t)[size_t(a) * t.cols + b];
 }
 
 float GameTree::PairContinuationGap(int i, int j, int ti, int tj) const {
@@ -395,7 +404,7 @@ float GameTree::PairContinuationGap(int i, int j, int ti, int tj) const {
   int a = ti - lattices_[i].level_trajectory_begin(levels_ - 1);
   int b = tj - lattices_[j].level_trajectory_begin(levels_ - 1);
   if (i > j) std::swap(a, b);
-  const float gap = t.gap[size_t(a) * t.cols + b];
+  const float gap = Gaps(t)[size_t(a) * t.cols + b];
   if (!std::isnan(gap)) return gap;
   return static_cast<float>(MinGapOverSamples(lattices_[i].continuation(ti), scenario_.vehicles[i],
                                               lattices_[j].continuation(tj), scenario_.vehicles[j])
@@ -416,10 +425,7 @@ size_t GameTree::memory_bytes() const {
   size_t bytes = 0;
   for (const auto& v : safety_edges_) bytes += v.size() * sizeof(float);
   bytes += continuation_safety_.size() * sizeof(float);
-  for (const auto& level : pair_tables_)
-    for (const PairTable& t : level) bytes += (t.gap.size() + t.value.size()) * sizeof(float);
-  for (const PairTable& t : continuation_tables_)
-    bytes += (t.gap.size() + t.value.size()) * sizeof(float);
+  bytes += pair_store_.size() * sizeof(float);
   for (const auto& e : edge_begin_) bytes += e.size() * sizeof(int64_t);
   for (const VehicleLattice& l : lattices_) {
     for (const Trajectory& t : l.trajectories())

@@ -120,13 +120,22 @@ class GameTree {
  private:
   // the large arrays, written once and read by every solve (huge pages where available)
   using FloatArray = std::vector<float, HugePageAllocator<float>>;
+  // a table over two vehicles' trajectories of a level, rows by the lower vehicle index,
+  // stored in pair_store_ from `begin`: the footprint gaps [m] (NaN beyond the saturation
+  // distance: PairGap computes them), then u_s of each pair
   struct PairTable {
     int rows = 0, cols = 0;
-    FloatArray gap;  // footprint gap [m]; NaN beyond the saturation distance (PairGap computes it)
-    FloatArray value;  // u_s of the pair
+    size_t begin = 0;
+    size_t cells() const { return size_t(rows) * cols; }
   };
   const PairTable& Table(int level, int i, int j) const;
+  float* Gaps(const PairTable& t) { return pair_store_.data() + t.begin; }
+  float* Values(const PairTable& t) { return pair_store_.data() + t.begin + t.cells(); }
+  const float* Gaps(const PairTable& t) const { return pair_store_.data() + t.begin; }
+  const float* Values(const PairTable& t) const { return pair_store_.data() + t.begin + t.cells(); }
   void Index();
+  // sizes every pair table and allocates their common store
+  void LayOutPairTables();
   void BuildPairTables();
   void BuildEdges();
 
@@ -141,6 +150,7 @@ class GameTree {
   std::vector<std::vector<int64_t>> edge_begin_;           // per level, node_count + 1 entries
   std::vector<std::vector<PairTable>> pair_tables_;        // [level][pair]
   std::vector<PairTable> continuation_tables_;             // [pair], last level
+  FloatArray pair_store_;                                  // every pair table, one block
   std::vector<FloatArray> safety_edges_;                   // [level][edge * N + i]
   FloatArray continuation_safety_;                         // [edge * N + i], last level
   std::vector<std::vector<float>> progress_;               // [vehicle][trajectory]

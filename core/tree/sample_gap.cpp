@@ -9,19 +9,28 @@
 namespace gdch {
 namespace {
 
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
 OrientedBox BoxAt(const TrajectorySample& s, const VehicleDef& v) {
   return OrientedBox{s.x_m, s.y_m, s.cos_heading, s.sin_heading, 0.5 * v.length_m, 0.5 * v.width_m};
+}
+
+Footprint FootprintOf(const VehicleDef& v) {
+  Footprint f;
+  f.length_m = v.length_m;
+  f.width_m = v.width_m;
+  return f;
 }
 
 }  // namespace
 
 double CircumRadii(const VehicleDef& va, const VehicleDef& vb) {
-  return 0.5 * std::hypot(va.length_m, va.width_m) + 0.5 * std::hypot(vb.length_m, vb.width_m);
+  return FootprintOf(va).CircumRadius() + FootprintOf(vb).CircumRadius();
 }
 
 SampleGap MinGapOverSamples(const std::vector<TrajectorySample>& a, const VehicleDef& va,
                             const std::vector<TrajectorySample>& b, const VehicleDef& vb) {
-  SampleGap r{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  SampleGap r{kInfinity, kInfinity};
   const size_t n = std::min(a.size(), b.size());
   if (n == 0) return r;
   const double radii = CircumRadii(va, vb);
@@ -29,7 +38,7 @@ SampleGap MinGapOverSamples(const std::vector<TrajectorySample>& a, const Vehicl
   thread_local std::vector<double> d2;
   d2.resize(n);
   size_t closest = 0;
-  double best_d2 = std::numeric_limits<double>::infinity();
+  double best_d2 = kInfinity;
   for (size_t k = 0; k < n; ++k) {
     const double dx = a[k].x_m - b[k].x_m, dy = a[k].y_m - b[k].y_m;
     d2[k] = dx * dx + dy * dy;
@@ -50,99 +59,70 @@ SampleGap MinGapOverSamples(const std::vector<TrajectorySample>& a, const Vehicl
   return r;
 }
 
-SampleBounds BoundSamples(const std::vector<TrajectorySample>& s) {
-  SampleBounds out;
-  out.samples = s.size();
-  for (size_t begin = 0; begin < s.size(); begin += SampleBounds::kSampleChunk) {
-    const size_t end = std::min(s.size(), begin + SampleBounds::kSampleChunk);
-    double x0 = s[begin].x_m, x1 = x0, y0 = s[begin].y_m, y1 = y0;
-    for (size_t k = begin + 1; k < end; ++k) {
-      x0 = std::min(x0, s[k].x_m);
-      x1 = std::max(x1, s[k].x_m);
-      y0 = std::min(y0, s[k].y_m);
-      y1 = std::max(y1, s[k].y_m);
-    }
-    out.min_x.push_back(x0);
-    out.max_x.push_back(x1);
-    out.min_y.push_back(y0);
-    out.max_y.push_back(y1);
-  }
-  return out;
-}
-
-BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const VehicleDef& va,
-                            const SampleBounds& ba, const std::vector<TrajectorySample>& b,
-                            const VehicleDef& vb, const SampleBounds& bb, double far_m,
-                            bool centre_kind) {
-  return MinGapWithBounds(a, va, ba, b, vb, bb, far_m, centre_kind, CircumRadii(va, vb));
-}
-
-BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const VehicleDef& va,
-                            const SampleBounds& ba, const std::vector<TrajectorySample>& b,
-                            const VehicleDef& vb, const SampleBounds& bb, double far_m,
-                            bool centre_kind, double radii) {
+BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
+                        const PackedSamples& b, int qb, const VehicleDef& vb, double far_m,
+                        bool centre_kind, double radii) {
   BoundedGap out;
-  if (a.size() != b.size() || ba.samples != a.size() || bb.samples != b.size() || a.empty()) {
-    out.exact = MinGapOverSamples(a, va, b, vb);
-    return out;
-  }
-  const size_t chunks = ba.min_x.size();
-  // the squared distance between the two boxes of each chunk, a lower bound on the squared
-  // centre distance of its sample pairs; the square root is taken for the nearest chunk alone
-  thread_local std::vector<double> box_d2;
-  box_d2.resize(chunks);
-  size_t nearest = 0;
-  for (size_t c = 0; c < chunks; ++c) {
-    const double dx = std::max({0.0, ba.min_x[c] - bb.max_x[c], bb.min_x[c] - ba.max_x[c]});
-    const double dy = std::max({0.0, ba.min_y[c] - bb.max_y[c], bb.min_y[c] - ba.max_y[c]});
-    box_d2[c] = dx * dx + dy * dy;
-    if (box_d2[c] < box_d2[nearest]) nearest = c;
+  SampleGap& r = out.exact;
+  r = {kInfinity, kInfinity};
+  const int n = std::min(a.samples(qa), b.samples(qb));
+  if (n == 0) return out;
+
+  // far test: the nearest pair of same-chunk boxes bounds every sample pair's centre distance
+  // (a chunk's boxes contain both sequences' centres there, also when one sequence ends
+  // inside it); squared, one square root for the nearest
+  const int chunks = std::min(a.chunks(qa), b.chunks(qb));
+  const ChunkBox* box_a = a.boxes(qa);
+  const ChunkBox* box_b = b.boxes(qb);
+  double nearest_d2 = kInfinity;
+  for (int c = 0; c < chunks; ++c) {
+    const double dx =
+        std::max({0.0, box_a[c].min_x - box_b[c].max_x, box_b[c].min_x - box_a[c].max_x});
+    const double dy =
+        std::max({0.0, box_a[c].min_y - box_b[c].max_y, box_b[c].min_y - box_a[c].max_y});
+    nearest_d2 = std::min(nearest_d2, dx * dx + dy * dy);
   }
   // less a nanometre, so rounding never lifts the bound above a true distance
-  const double nearest_bound = std::max(0.0, std::sqrt(box_d2[nearest]) - 1e-9);
-  const double lower = centre_kind ? nearest_bound : nearest_bound - radii;
-  if (lower >= far_m) {
+  const double nearest_bound = std::max(0.0, std::sqrt(nearest_d2) - 1e-9);
+  if ((centre_kind ? nearest_bound : nearest_bound - radii) >= far_m) {
     out.far = true;
     return out;
   }
-  // exact distances, chunk by chunk, the chunk nearest by its bound first; a chunk is skipped
-  // when its bound shows it cannot hold a smaller gap (or centre distance) than found so far
-  SampleGap& r = out.exact;
-  r.gap = std::numeric_limits<double>::infinity();
-  double best_d2 = std::numeric_limits<double>::infinity();
-  auto scan = [&](size_t c) {
-    const size_t begin = c * SampleBounds::kSampleChunk,
-                 end = std::min(a.size(), begin + SampleBounds::kSampleChunk);
-    double d2[SampleBounds::kSampleChunk] = {};
-    size_t closest = begin;
-    for (size_t k = begin; k < end; ++k) {
-      const double dx = a[k].x_m - b[k].x_m, dy = a[k].y_m - b[k].y_m;
-      d2[k - begin] = dx * dx + dy * dy;
-      if (d2[k - begin] < d2[closest - begin]) closest = k;
-    }
-    best_d2 = std::min(best_d2, d2[closest - begin]);
-    // the chunk's closest sample first, then the others that could still beat the best gap
-    for (size_t q = 0; q <= end - begin; ++q) {
-      const size_t k = q == 0 ? closest : begin + q - 1;
-      if ((q > 0 && k == closest) || r.gap <= 0.0) continue;
-      const double reach = r.gap + radii;
-      if (d2[k - begin] >= reach * reach) continue;
-      r.gap = std::min(r.gap, BoxGap(BoxAt(a[k], va), BoxAt(b[k], vb)));
-    }
-  };
-  scan(nearest);
-  // a chunk is scanned unless its box distance shows it cannot hold a smaller gap or centre
-  // distance; the squared tests carry a micrometre of slack, so they scan every chunk a test
-  // on rooted distances would (scanning more never changes a minimum)
-  constexpr double kSlack = 1e-6;
-  for (size_t c = 0; c < chunks; ++c) {
-    if (c == nearest) continue;
-    const double reach = r.gap + radii + kSlack;
-    const bool gap_possible = r.gap > 0.0 && box_d2[c] < reach * reach;
-    const bool centre_possible = centre_kind && box_d2[c] < best_d2 + kSlack * (1.0 + best_d2);
-    if (gap_possible || centre_possible) scan(c);
+
+  // every sample's squared centre distance; the closest sample first
+  const double *ax = a.x(qa), *ay = a.y(qa), *ac = a.cos(qa), *as = a.sin(qa);
+  const double *bx = b.x(qb), *by = b.y(qb), *bc = b.cos(qb), *bs = b.sin(qb);
+  thread_local std::vector<double> d2;
+  d2.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const double dx = ax[k] - bx[k], dy = ay[k] - by[k];
+    d2[k] = dx * dx + dy * dy;
   }
-  r.centre = std::sqrt(best_d2);
+  int closest = 0;
+  for (int k = 1; k < n; ++k)
+    if (d2[k] < d2[closest]) closest = k;
+  r.centre = std::sqrt(d2[closest]);
+  const double la = 0.5 * va.length_m, wa = 0.5 * va.width_m;
+  const double lb = 0.5 * vb.length_m, wb = 0.5 * vb.width_m;
+  auto box_a_at = [&](int k) { return OrientedBox{ax[k], ay[k], ac[k], as[k], la, wa}; };
+  auto box_b_at = [&](int k) { return OrientedBox{bx[k], by[k], bc[k], bs[k], lb, wb}; };
+  r.gap = BoxGap(box_a_at(closest), box_b_at(closest));
+
+  // the others in order, as MinGapOverSamples: a sample can beat the best gap only when its
+  // centre distance is below gap + radii, and (the extra test) its projected bound below the
+  // gap; that bound carries a nanometre of slack, so it skips only samples whose exact gap
+  // could not be smaller, and the minimum is MinGapOverSamples's bit for bit
+  constexpr double kSlack = 1e-9;
+  for (int k = 0; k < n && r.gap > 0.0; ++k) {
+    if (k == closest) continue;
+    const double reach = r.gap + radii;
+    if (d2[k] >= reach * reach) continue;
+    const OrientedBox ka = box_a_at(k), kb = box_b_at(k);
+    if (d2[k] > 0.0 &&
+        ProjectedGapBound(ka, kb, bx[k] - ax[k], by[k] - ay[k], std::sqrt(d2[k])) >= r.gap + kSlack)
+      continue;
+    r.gap = std::min(r.gap, BoxGap(ka, kb));
+  }
   return out;
 }
 

@@ -5,6 +5,7 @@
 
 #include "core/scenario/scenario.h"
 #include "core/traj/trajectory.h"
+#include "core/tree/packed_samples.h"
 
 namespace gdch {
 
@@ -17,44 +18,31 @@ struct SampleGap {
 /// Exact minimum over the paired samples of a and b (the shorter length). The exact
 /// rectangle distance is evaluated at the sample of least centre distance first, then only
 /// where the circle bound (centre distance minus both circumradii) could beat the best so far.
+/// The reference kernel: MinGapPacked returns the same values bit for bit.
 SampleGap MinGapOverSamples(const std::vector<TrajectorySample>& a, const VehicleDef& va,
                             const std::vector<TrajectorySample>& b, const VehicleDef& vb);
 
-/// Axis-aligned boxes around a trajectory's centre positions, one per chunk of
-/// kSampleChunk consecutive samples [m], world frame. Two trajectories' boxes of the same
-/// chunk bound from below the centre distance of every sample pair in it.
-struct SampleBounds {
-  static constexpr int kSampleChunk = 5;
-  std::vector<double> min_x, min_y, max_x, max_y;
-  size_t samples = 0;
-};
-SampleBounds BoundSamples(const std::vector<TrajectorySample>& samples);
-
-/// What the bounded kernel found for a pair.
+/// What the packed kernel found for a pair.
 struct BoundedGap {
-  /// True when the centre-distance lower bound alone shows the pair beyond `far_m` (then
-  /// `gap` and `centre` are not computed).
+  /// True when the chunk boxes alone show the pair beyond `far_m` (then `exact` is not
+  /// computed).
   bool far = false;
-  /// When not far: the exact gap, the same value as MinGapOverSamples bit for bit; the
-  /// centre distance is exact too for `centre_kind` (otherwise only an upper bound).
+  /// When not far: the gap and the centre distance, the values MinGapOverSamples returns,
+  /// bit for bit.
   SampleGap exact;
 };
 
-/// MinGapOverSamples with chunk bounds: chunks whose boxes are too far apart to hold the
-/// minimum are skipped, and the pair is reported `far` without exact distances when its
-/// lower bound (centre distance for `centre_kind`, else centre distance minus both
-/// circumradii) is at least `far_m`. Falls back to MinGapOverSamples when a and b differ in
-/// length or the bounds do not belong to them.
-BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const VehicleDef& va,
-                            const SampleBounds& ba, const std::vector<TrajectorySample>& b,
-                            const VehicleDef& vb, const SampleBounds& bb, double far_m,
-                            bool centre_kind);
-/// MinGapWithBounds with the two footprints' circumradii summed beforehand (CircumRadii), for
-/// callers that evaluate many pairs of the same two vehicles.
-BoundedGap MinGapWithBounds(const std::vector<TrajectorySample>& a, const VehicleDef& va,
-                            const SampleBounds& ba, const std::vector<TrajectorySample>& b,
-                            const VehicleDef& vb, const SampleBounds& bb, double far_m,
-                            bool centre_kind, double radii_m);
+/// MinGapOverSamples on packed sequences: sequence qa of `a` (vehicle va) against qb of `b`
+/// (vehicle vb), over the shorter length. The pair is reported `far`, without exact
+/// distances, when the nearest pair of same-chunk boxes shows every sample beyond `far_m`:
+/// the boxes' distance for `centre_kind`, else that distance less `radii_m`
+/// (CircumRadii(va, vb)). Otherwise every sample's centre distance is taken, and the exact
+/// rectangle distance only where neither the circle bound nor ProjectedGapBound shows that
+/// the sample cannot beat the best gap so far.
+BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
+                        const PackedSamples& b, int qb, const VehicleDef& vb, double far_m,
+                        bool centre_kind, double radii_m);
+
 /// The sum of both footprints' circumradii [m].
 double CircumRadii(const VehicleDef& va, const VehicleDef& vb);
 

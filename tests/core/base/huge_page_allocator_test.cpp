@@ -9,8 +9,8 @@
 using gdch::HugePageAllocator;
 
 TEST_CASE("huge-page allocator: small and large vectors hold their values") {
-  // below the huge-page size the allocator is operator new; at or above it, a block aligned
-  // to 2 MiB; growth across the threshold copies the values
+  // below half a huge page the allocator is operator new; from there on, a block aligned to
+  // 2 MiB; growth across the threshold copies the values
   std::vector<float, HugePageAllocator<float>> v;
   const size_t large = HugePageAllocator<float>::kHugePageBytes / sizeof(float) * 3 + 17;
   for (size_t k = 0; k < large; ++k) v.push_back(static_cast<float>(k % 1000));
@@ -27,4 +27,8 @@ TEST_CASE("huge-page allocator: small and large vectors hold their values") {
   CHECK(std::accumulate(copy.begin(), copy.end(), 0.0f) == 10.0f);
   std::vector<double, HugePageAllocator<double>> small(5, 2.5);
   CHECK(small[4] == 2.5);
+  // just at the threshold: aligned too
+  std::vector<char, HugePageAllocator<char>> half(HugePageAllocator<char>::kMinBytes, 'x');
+  CHECK(reinterpret_cast<uintptr_t>(half.data()) % HugePageAllocator<char>::kHugePageBytes == 0);
+  CHECK(half.back() == 'x');
 }

@@ -7,7 +7,10 @@
 #include "tests/core/test_util.h"
 
 using gdch::Footprint;
+using gdch::BoxGap;
 using gdch::FootprintGap;
+using gdch::OrientedBox;
+using gdch::ProjectedGapBound;
 using gdch::Vec2;
 
 namespace {
@@ -73,5 +76,28 @@ TEST_CASE("footprint gap: properties on random pairs") {
     CHECK(g >= dc - a.CircumRadius() - b.CircumRadius() - 1e-9);
     // dense sampling of the outlines agrees to within the sampling step
     CHECK(std::abs(g - SampledGap(a, b)) < 0.05);
+    // the projected bound never exceeds the gap, and beats the circles' bound
+    const OrientedBox oa{a.centre.x(), a.centre.y(), std::cos(a.heading_rad),
+                         std::sin(a.heading_rad), 0.5 * a.length_m, 0.5 * a.width_m};
+    const OrientedBox ob{b.centre.x(), b.centre.y(), std::cos(b.heading_rad),
+                         std::sin(b.heading_rad), 0.5 * b.length_m, 0.5 * b.width_m};
+    const Vec2 d = b.centre - a.centre;
+    const double projected = ProjectedGapBound(oa, ob, d.x(), d.y(), dc);
+    CHECK(projected <= BoxGap(oa, ob) + 1e-12);
+    CHECK(projected >= dc - a.CircumRadius() - b.CircumRadius() - 1e-12);
   }
+}
+
+TEST_CASE("footprint gap: the projected bound, hand-computed") {
+  // nose to tail on the x axis: the bound is the gap, 10 - 2.25 - 2.25
+  const OrientedBox a{0.0, 0.0, 1.0, 0.0, 2.25, 0.9}, b{10.0, 0.0, 1.0, 0.0, 2.25, 0.9};
+  CHECK(ProjectedGapBound(a, b, 10.0, 0.0, 10.0) == doctest::Approx(5.5));
+  CHECK(BoxGap(a, b) == doctest::Approx(5.5));
+  // b turned across at (0, 10): a's half width 0.9 and b's half length 2.25 along y
+  const OrientedBox c{0.0, 10.0, 0.0, 1.0, 2.25, 0.9};
+  CHECK(ProjectedGapBound(a, c, 0.0, 10.0, 10.0) == doctest::Approx(10.0 - 0.9 - 2.25));
+  // diagonal (3, 4), both along x: extents 2.25 * 3/5 + 0.9 * 4/5 each, so 5 - 2 * 2.07
+  const OrientedBox e{3.0, 4.0, 1.0, 0.0, 2.25, 0.9};
+  CHECK(ProjectedGapBound(a, e, 3.0, 4.0, 5.0) == doctest::Approx(5.0 - 2.0 * 2.07));
+  CHECK(ProjectedGapBound(a, e, 3.0, 4.0, 5.0) <= BoxGap(a, e));
 }

@@ -1,4 +1,4 @@
-// The bounded gap kernel against the plain one, and the tree's use of it (issue 9).
+// The packed gap kernel against the plain one, and the tree's use of it (issue 9).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -7,6 +7,7 @@
 #include "core/geom/footprint.h"
 #include "core/io/scenario_json.h"
 #include "core/tree/game_tree.h"
+#include "core/tree/packed_samples.h"
 #include "core/tree/sample_gap.h"
 #include "core/utility/safety_curve.h"
 
@@ -37,24 +38,32 @@ std::vector<TrajectorySample> RandomMotion(std::mt19937_64& rng, size_t samples,
 }  // namespace
 
 TEST_CASE(
-    "bounded gap kernel: the same gap bit for bit, or far only when every sample is beyond the "
-    "distance") {
+    "packed gap kernel: the same gap and centre distance bit for bit, or far only when every "
+    "sample is beyond the distance") {
   std::mt19937_64 rng(11);
   VehicleDef va, vb;
   vb.length_m = 5.2;
   vb.width_m = 2.0;
   const double radii =
       0.5 * std::hypot(va.length_m, va.width_m) + 0.5 * std::hypot(vb.length_m, vb.width_m);
+  CHECK(CircumRadii(va, vb) == radii);
+  // every trial's pair is appended to the same two stores, so sequences are read at offsets
+  PackedSamples pa, pb;
   int far = 0, exact = 0;
   for (int trial = 0; trial < 4000; ++trial) {
+    // mostly equal lengths (the tree's case), a tenth of the pairs one or a few samples apart
     const size_t samples = 1 + rng() % 61;
-    const double spread = trial % 2 ? 12.0 : 40.0;
-    const auto a = RandomMotion(rng, samples, spread), b = RandomMotion(rng, samples, spread);
+    const size_t other = trial % 10 == 0 ? 1 + rng() % 61 : samples;
+    const double spread = trial % 3 == 0 ? 40.0 : trial % 3 == 1 ? 12.0 : 5.0;
+    const auto a = RandomMotion(rng, samples, spread), b = RandomMotion(rng, other, spread);
+    pa.Add(a);
+    pb.Add(b);
+    REQUIRE(pa.samples(trial) == static_cast<int>(samples));
+    REQUIRE(pa.chunks(trial) == static_cast<int>((samples + 4) / 5));
     const SampleGap plain = MinGapOverSamples(a, va, b, vb);
     for (const bool centre_kind : {false, true}) {
       const double far_m = centre_kind ? 30.0 : 7.0;
-      const BoundedGap g =
-          MinGapWithBounds(a, va, BoundSamples(a), b, vb, BoundSamples(b), far_m, centre_kind);
+      const BoundedGap g = MinGapPacked(pa, trial, va, pb, trial, vb, far_m, centre_kind, radii);
       if (g.far) {
         ++far;
         // far is a promise about every sample: no centre distance (less the radii) below far_m
@@ -63,13 +72,44 @@ TEST_CASE(
       } else {
         ++exact;
         CHECK(g.exact.gap == plain.gap);
-        if (centre_kind) CHECK(g.exact.centre == plain.centre);
+        CHECK(g.exact.centre == plain.centre);
       }
     }
   }
   // both branches were exercised
   CHECK(far > 500);
   CHECK(exact > 500);
+}
+
+TEST_CASE("packed samples: runs and chunk boxes hold the sequence") {
+  std::mt19937_64 rng(5);
+  PackedSamples p;
+  p.Add({});
+  const auto s = RandomMotion(rng, 12, 10.0);
+  p.Add(s);
+  REQUIRE(p.size() == 2);
+  CHECK(p.samples(0) == 0);
+  CHECK(p.chunks(0) == 0);
+  REQUIRE(p.samples(1) == 12);
+  REQUIRE(p.chunks(1) == 3);
+  for (int k = 0; k < 12; ++k) {
+    CHECK(p.x(1)[k] == s[k].x_m);
+    CHECK(p.y(1)[k] == s[k].y_m);
+    CHECK(p.cos(1)[k] == s[k].cos_heading);
+    CHECK(p.sin(1)[k] == s[k].sin_heading);
+    const ChunkBox& b = p.boxes(1)[k / 5];
+    CHECK(b.min_x <= s[k].x_m);
+    CHECK(b.max_x >= s[k].x_m);
+    CHECK(b.min_y <= s[k].y_m);
+    CHECK(b.max_y >= s[k].y_m);
+  }
+  // the last chunk's box is spanned by its two samples alone
+  CHECK(p.boxes(1)[2].min_x == std::min(s[10].x_m, s[11].x_m));
+  CHECK(p.boxes(1)[2].max_y == std::max(s[10].y_m, s[11].y_m));
+  // an empty sequence against another: no samples, no gap
+  const BoundedGap g = MinGapPacked(p, 0, VehicleDef{}, p, 1, VehicleDef{}, 7.0, false, 4.8);
+  CHECK_FALSE(g.far);
+  CHECK(std::isinf(g.exact.gap));
 }
 
 TEST_CASE(
