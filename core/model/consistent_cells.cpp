@@ -20,6 +20,17 @@ const CellMasks& ConsistentCellTracker::At(int level, int64_t node, int vehicle,
   const CellMasks& parent_masks = At(level - 1, parent, vehicle, models, test);
   const NodeView view = MakeNodeView(*tree_, level - 1, parent);
   const int observed = view.Local(vehicle, action);
+  // the beliefs depend on the parent and the vehicle's own action there alone: siblings
+  // reached with the same action of the vehicle share them, and the one where every other
+  // vehicle played its first action holds them
+  const int64_t representative = view.WithLocal(0, vehicle, observed);
+  if (representative != action) {
+    const CellMasks& shared =
+        At(level, tree_->Child(level - 1, parent, representative), vehicle, models, test);
+    out.masks = shared.masks;
+    out.reset = shared.reset;
+    return out;
+  }
   std::vector<uint64_t> masks(models, 0);
   bool any = false;
   for (int m = 0; m < models; ++m) {

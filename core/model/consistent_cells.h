@@ -22,7 +22,9 @@ struct CellMasks {
 /// joint node `node` of `level`?
 using CellTest = std::function<bool(int level, int64_t node, int vehicle, int model, int type_index, int observed_local)>;
 
-/// Lazily filled per-node beliefs about every vehicle, for one family of cells.
+/// Lazily filled per-node beliefs about every vehicle, for one family of cells. A test sees
+/// the parent node and the vehicle's action there only, so siblings reached with the same
+/// action of the vehicle share one computation.
 class ConsistentCellTracker {
  public:
   explicit ConsistentCellTracker(const GameTree& tree) : tree_(&tree), table_(tree) {}
