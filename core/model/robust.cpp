@@ -223,9 +223,22 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
   out.worst.resize(view.count[i]);
   out.worst_groups.resize(view.count[i]);
   double best_score = -std::numeric_limits<double>::infinity();
+  // the current combination's predicted sets, one per other vehicle, as pointers and sizes
+  // (re-pointed when the combination moves on)
+  std::array<const int*, kMaxVehicles> members{};
+  std::array<size_t, kMaxVehicles> sizes{};
+  std::array<int64_t, kMaxVehicles> strides{};
+  for (int k = 0; k < other_count; ++k) strides[k] = view.stride[others[k]];
+  auto point = [&](int k, size_t group) {
+    const std::vector<int>& set = groups[others[k]][group];
+    members[k] = set.data();
+    sizes[k] = set.size();
+  };
   for (int a = 0; a < view.count[i]; ++a) {
+    const int64_t own = view.WithLocal(0, i, a);
     PathValue worst{0, 0, std::numeric_limits<double>::infinity()};
     std::array<size_t, kMaxVehicles> combo{};
+    for (int k = 0; k < other_count; ++k) point(k, 0);
     bool have = false;
     while (true) {
       // inner operator over the product of this combination's predicted actions
@@ -236,9 +249,8 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
       int count = 0;
       std::array<size_t, kMaxVehicles> pick{};
       while (true) {
-        int64_t e = view.WithLocal(0, i, a);
-        for (int k = 0; k < other_count; ++k)
-          e += groups[others[k]][combo[k]][pick[k]] * view.stride[others[k]];
+        int64_t e = own;
+        for (int k = 0; k < other_count; ++k) e += members[k][pick[k]] * strides[k];
         const PathValue& v = value[e];
         if (inner_op == RobustInner::kMax ? v.score > inner.score : v.score < inner.score)
           inner = v;
@@ -248,7 +260,7 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
         ++count;
         int k = 0;
         for (; k < other_count; ++k) {
-          if (++pick[k] < groups[others[k]][combo[k]].size()) break;
+          if (++pick[k] < sizes[k]) break;
           pick[k] = 0;
         }
         if (k == other_count) break;
@@ -265,8 +277,12 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
       }
       int k = 0;
       for (; k < other_count; ++k) {
-        if (++combo[k] < groups[others[k]].size()) break;
+        if (++combo[k] < groups[others[k]].size()) {
+          point(k, combo[k]);
+          break;
+        }
         combo[k] = 0;
+        point(k, 0);
       }
       if (k == other_count) break;
     }
