@@ -77,7 +77,7 @@ LevelKSolver::LevelKSolver(SolveSession& session, int vehicle, double gamma,
     if (opts.belief_rule == BeliefRule::kTrajectory)
       return std::binary_search(r.solution.begin(), r.solution.end(), observed);
     const NodeView view = MakeNodeView(s->tree(), level, node);
-    const auto maneuvers = NodeManeuvers(s->tree(), view, j);
+    const auto& maneuvers = NodeManeuvers(s->tree(), view, j);
     for (int a : r.solution)
       if (maneuvers[a] == maneuvers[observed]) return true;
     return false;
@@ -103,10 +103,10 @@ const std::vector<char>& LevelKSolver::Believed(int level, int64_t node, int j) 
   const CellMasks& masks = Beliefs(level, node, j);
   const std::vector<double>& grid = session_.type_grid();
   // the automata's inputs are the same for every type
-  std::vector<Maneuver> maneuvers;
+  const std::vector<Maneuver>* maneuvers = nullptr;
   const std::vector<float>* safety = nullptr;
   if (options_.level <= 1) {
-    maneuvers = NodeManeuvers(tree, view, j);
+    maneuvers = &NodeManeuvers(tree, view, j);
     safety = &session_.StepSafety(options_.step_safety, level, node, j);
   }
   std::vector<int> actions;
@@ -115,7 +115,7 @@ const std::vector<char>& LevelKSolver::Believed(int level, int64_t node, int j) 
       for (int m = 0; m < 2; ++m) {
         if (!(masks.masks[m] >> g & 1)) continue;
         const Automaton a = m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
-        AutomatonActionsInto(a, *safety, maneuvers, grid[g], &actions);
+        AutomatonActionsInto(a, *safety, *maneuvers, grid[g], &actions);
         for (int x : actions) flags[x] = 1;
       }
     } else if (masks.masks[0] >> g & 1) {

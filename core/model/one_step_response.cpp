@@ -7,10 +7,8 @@
 
 namespace gdch {
 
-std::vector<Maneuver> NodeManeuvers(const GameTree& tree, const NodeView& view, int vehicle) {
-  std::vector<Maneuver> m(view.count[vehicle]);
-  for (int a = 0; a < view.count[vehicle]; ++a) m[a] = tree.lattice(vehicle).trajectories()[view.first[vehicle] + a].maneuver;
-  return m;
+const std::vector<Maneuver>& NodeManeuvers(const GameTree& tree, const NodeView& view, int vehicle) {
+  return tree.lattice(vehicle).node_maneuvers(view.member[vehicle]);
 }
 
 Solution LocalSolution(const NodeView& view, int vehicle, const std::vector<int>& locals) {

@@ -6,8 +6,9 @@
 
 namespace gdch {
 
-/// The maneuver of each of a vehicle's trajectories at a node, by local index.
-std::vector<Maneuver> NodeManeuvers(const GameTree& tree, const NodeView& view, int vehicle);
+/// The maneuver of each of a vehicle's trajectories at a node, by local index (kept by the
+/// vehicle's lattice).
+const std::vector<Maneuver>& NodeManeuvers(const GameTree& tree, const NodeView& view, int vehicle);
 
 /// Local indices -> a uniform Solution over lattice-wide trajectories.
 Solution LocalSolution(const NodeView& view, int vehicle, const std::vector<int>& locals);

@@ -52,7 +52,7 @@ RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma,
     if (options_.belief_rule == BeliefRule::kTrajectory)
       return std::binary_search(p.begin(), p.end(), observed);
     const NodeView view = MakeNodeView(session_.tree(), level, node);
-    const auto maneuvers = NodeManeuvers(session_.tree(), view, j);
+    const auto& maneuvers = NodeManeuvers(session_.tree(), view, j);
     for (int a : p)
       if (maneuvers[a] == maneuvers[observed]) return true;
     return false;
@@ -178,7 +178,7 @@ void RobustSolver::SolveNode(int level, int64_t node) {
         }
       }
     }
-    sets[j].resize(distinct);
+    set_count_[j] = distinct;
   }
 
   // every joint action's value for the robust agent, its own robust play continuing below
@@ -198,7 +198,8 @@ void RobustSolver::SolveNode(int level, int64_t node) {
 
   // equation (6), then ties: the value and the reported worst cell come from the first by
   // geometric rank
-  const RobustChoice choice = RobustResponse(view, i, value, sets, options_.robust_inner);
+  RobustChoice& choice = choice_;
+  RobustResponseInto(view, i, value, sets, set_count_, options_.robust_inner, &choice);
   out.solution = choice.solution;
   int first = out.solution.front();
   for (int a : out.solution)
@@ -214,12 +215,24 @@ void RobustSolver::SolveNode(int level, int64_t node) {
 RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathValue>& value,
                             const std::vector<std::vector<std::vector<int>>>& groups,
                             RobustInner inner_op) {
+  std::array<size_t, kMaxVehicles> count{};
+  for (size_t j = 0; j < groups.size() && j < count.size(); ++j) count[j] = groups[j].size();
+  RobustChoice out;
+  RobustResponseInto(view, i, value, groups, count, inner_op, &out);
+  return out;
+}
+
+void RobustResponseInto(const NodeView& view, int i, const std::vector<PathValue>& value,
+                        const std::vector<std::vector<std::vector<int>>>& groups,
+                        const std::array<size_t, kMaxVehicles>& group_count, RobustInner inner_op,
+                        RobustChoice* choice) {
   const int n = view.vehicles;
   std::array<int, kMaxVehicles> others{};
   int other_count = 0;
   for (int j = 0; j < n; ++j)
     if (j != i) others[other_count++] = j;
-  RobustChoice out;
+  RobustChoice& out = *choice;
+  out.solution.clear();
   out.worst.resize(view.count[i]);
   out.worst_groups.resize(view.count[i]);
   double best_score = -std::numeric_limits<double>::infinity();
@@ -277,7 +290,7 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
       }
       int k = 0;
       for (; k < other_count; ++k) {
-        if (++combo[k] < groups[others[k]].size()) {
+        if (++combo[k] < group_count[others[k]]) {
           point(k, combo[k]);
           break;
         }
@@ -291,7 +304,6 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
   }
   for (int a = 0; a < view.count[i]; ++a)
     if (out.worst[a].score >= best_score - kTie) out.solution.push_back(a);
-  return out;
 }
 
 RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,

@@ -39,6 +39,13 @@ struct RobustChoice {
 RobustChoice RobustResponse(const NodeView& view, int vehicle, const std::vector<PathValue>& value,
                             const std::vector<std::vector<std::vector<int>>>& groups,
                             RobustInner inner);
+/// RobustResponse written into `out`, whose buffers keep their capacity, over the first
+/// `group_count[j]` groups of each other vehicle j (so the caller's group buffers need not
+/// shrink).
+void RobustResponseInto(const NodeView& view, int vehicle, const std::vector<PathValue>& value,
+                        const std::vector<std::vector<std::vector<int>>>& groups,
+                        const std::array<size_t, kMaxVehicles>& group_count, RobustInner inner,
+                        RobustChoice* out);
 
 /// The whole tree for one robust vehicle, type gamma_R and options, solved bottom-up once.
 class RobustSolver {
@@ -76,9 +83,12 @@ class RobustSolver {
   std::vector<int> scratch_;
   // SolveNode's buffers, reused from node to node (SolveNode is never re-entered: what it
   // calls solves other models, not this solver)
+  // (each vehicle's first set_count_[j] sets are this node's; the rest keep their capacity)
   std::vector<std::vector<std::vector<int>>> sets_;
+  std::array<size_t, kMaxVehicles> set_count_{};
   std::vector<std::vector<std::pair<int, int>>> cells_;
   std::vector<PathValue> values_;
+  RobustChoice choice_;
   std::vector<int64_t> level_offset_;             // first flat node index of each level
   std::vector<const SubgamePerfect*> cell_spne_;  // [j * types + g], session-owned, lazily
 };

@@ -59,6 +59,14 @@ VehicleLattice::VehicleLattice(const World& world, const VehicleDef& v, const Ga
     const Trajectory& tr = trajectories_[t];
     continuation_.push_back(SampleTrajectory(*rq.path, tr.profile, tr.s_start_m, game.dt_p_s, game.sample_dt_s, count));
   }
+  IndexManeuvers();
+}
+
+void VehicleLattice::IndexManeuvers() {
+  node_maneuvers_.resize(nodes_.size());
+  for (size_t n = 0; n < nodes_.size(); ++n)
+    for (int t = 0; t < nodes_[n].trajectory_count; ++t)
+      node_maneuvers_[n].push_back(trajectories_[nodes_[n].first_trajectory + t].maneuver);
 }
 
 const std::vector<TrajectorySample>& VehicleLattice::continuation(int trajectory) const {
@@ -97,6 +105,7 @@ VehicleLattice::VehicleLattice(const std::vector<Maneuver>& maneuvers, int level
     }
   }
   continuation_.assign(level_traj_begin_[levels] - level_traj_begin_[levels - 1], {TrajectorySample{}});
+  IndexManeuvers();
 }
 
 }  // namespace gdch

@@ -46,6 +46,8 @@ class VehicleLattice {
   int child_of(int trajectory) const { return traj_child_[trajectory]; }
   /// Node a trajectory leaves from.
   int node_of(int trajectory) const { return traj_node_[trajectory]; }
+  /// The maneuvers of a node's trajectories, in order (one entry per trajectory).
+  const std::vector<Maneuver>& node_maneuvers(int node) const { return node_maneuvers_[node]; }
   /// Samples of the continuation: the trajectory extended for dt_h after its step (last level).
   const std::vector<TrajectorySample>& continuation(int trajectory) const;
   /// Generation diagnostics summed over all nodes.
@@ -56,10 +58,13 @@ class VehicleLattice {
   std::vector<LatticeNode> nodes_;
   std::vector<Trajectory> trajectories_;
   std::vector<int> traj_child_, traj_node_;
+  std::vector<std::vector<Maneuver>> node_maneuvers_;  // by node
   std::vector<int> level_node_begin_, level_traj_begin_;
   std::vector<std::vector<TrajectorySample>> continuation_;  // indexed by trajectory - last level begin
   GenerationReport report_;
   int path_index_ = -1;
+  // fills node_maneuvers_ once the nodes and trajectories are in place
+  void IndexManeuvers();
 };
 
 }  // namespace gdch
