@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <deque>
-#include <set>
+#include <unordered_set>
 
 #include "core/base/input_error.h"
 
@@ -43,7 +43,9 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
   const int n = tree.vehicle_count();
   PlayResult result;
   std::deque<std::pair<int, int64_t>> queue = {{0, 0}};
-  std::set<std::pair<int, int64_t>> seen = {{0, 0}};
+  // (level, node) packed into one key: a level's node numbers stay far below 2^56
+  auto key = [](int level, int64_t node) { return uint64_t(level) << 56 | uint64_t(node); };
+  std::unordered_set<uint64_t> seen = {key(0, 0)};
   while (!queue.empty()) {
     if (result.nodes.size() >= max_nodes) {
       result.truncated = true;
@@ -75,7 +77,7 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
           int64_t a = 0;
           for (int i = 0; i < n; ++i) a += played[i][pick[i]] * view.stride[i];
           const int64_t child = tree.Child(level, node, a);
-          if (seen.insert({level + 1, child}).second) queue.push_back({level + 1, child});
+          if (seen.insert(key(level + 1, child)).second) queue.push_back({level + 1, child});
           int i = n - 1;
           for (; i >= 0; --i) {
             if (++pick[i] < played[i].size()) break;
