@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "core/model/automaton.h"
 #include "core/model/level_k.h"
@@ -356,6 +357,85 @@ TEST_CASE("QLk: a distribution that matches an independent computation and sharp
         for (int a = 0; a < view.count[vehicle]; ++a)
           if (eu[a] >= top - 0.02) mass += q.probabilities[a];
         CHECK(mass > 0.99);
+      }
+    }
+  }
+}
+
+TEST_CASE("QLk: looking ahead, every node's distribution matches an independent recursion") {
+  // two and three vehicles, two and three levels: the level-1 agent's value of a node is its
+  // expected score under its own quantal response there, backed up into the parent's edges;
+  // here recomputed from the raw utilities with product weights over the others' mixtures
+  auto rng = Rng(17);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int vehicles = 2 + trial % 2;
+    const int levels = 2 + (trial / 2) % 2;
+    const GameTree tree(RandomGame(rng, vehicles, levels, vehicles == 3 && levels == 3 ? 2 : 3));
+    SolveSession s(tree);
+    const std::vector<double> types = RandomTypes(rng, tree);
+    const int vehicle = static_cast<int>(rng() % vehicles);
+    const double lambda = trial % 3 == 0 ? 0.5 : 1.0;
+    ModelOptions o;
+    o.lambda = lambda;
+    auto step = [&](int level, const NodeView& view, int i, int64_t e) {
+      return CombinedUtility(tree.safety(level, view.edge_begin + e, i),
+                             tree.progress(i, view.Trajectory(i, e)), types[i],
+                             Aggregation::kLexicographic);
+    };
+    auto softmax = [&](const std::vector<double>& u) {
+      const double top = *std::max_element(u.begin(), u.end());
+      std::vector<double> p(u.size());
+      double z = 0;
+      for (size_t k = 0; k < u.size(); ++k) z += p[k] = std::exp(lambda * (u[k] - top));
+      for (double& x : p) x /= z;
+      return p;
+    };
+    // the expected score of each own action at a node, and (through `value`) the node's value
+    std::function<std::vector<double>(int, int64_t)> expected;
+    auto value = [&](int level, int64_t node) {
+      const std::vector<double> eu = expected(level, node);
+      const std::vector<double> p = softmax(eu);
+      double v = 0;
+      for (size_t a = 0; a < eu.size(); ++a) v += p[a] * eu[a];
+      return v;
+    };
+    expected = [&](int level, int64_t node) {
+      const NodeView view = MakeNodeView(tree, level, node);
+      // the others' level-0 quantal maxmax over their best-case step utilities
+      std::vector<std::vector<double>> p0(vehicles);
+      for (int j = 0; j < vehicles; ++j) {
+        if (j == vehicle) continue;
+        std::vector<double> u0(view.count[j], -1e9);
+        for (int64_t e = 0; e < view.actions; ++e)
+          u0[view.Local(j, e)] = std::max(u0[view.Local(j, e)], step(level, view, j, e));
+        p0[j] = softmax(u0);
+      }
+      std::vector<double> eu(view.count[vehicle], 0.0);
+      const int terms = tree.levels() - level;
+      for (int64_t e = 0; e < view.actions; ++e) {
+        double below;
+        if (level + 1 == tree.levels()) {
+          below = CombinedUtility(tree.continuation_safety(view.edge_begin + e, vehicle),
+                                  tree.continuation_progress(vehicle, view.Trajectory(vehicle, e)),
+                                  types[vehicle], Aggregation::kLexicographic);
+        } else {
+          below = value(level + 1, tree.Child(level, node, e));
+        }
+        double w = 1.0;
+        for (int j = 0; j < vehicles; ++j)
+          if (j != vehicle) w *= p0[j][view.Local(j, e)];
+        eu[view.Local(vehicle, e)] +=
+            w * (step(level, view, vehicle, e) + terms * below) / (1.0 + terms);
+      }
+      return eu;
+    };
+    for (int level = 0; level < tree.levels(); ++level) {
+      for (int64_t node = 0; node < tree.node_count(level); ++node) {
+        const std::vector<double> p = softmax(expected(level, node));
+        const Solution q = s.Solve("qlk", ModelQuery{vehicle, types, o}, level, node);
+        REQUIRE(q.probabilities.size() == p.size());
+        for (size_t a = 0; a < p.size(); ++a)
+          CHECK(q.probabilities[a] == doctest::Approx(p[a]).epsilon(1e-12));
       }
     }
   }
