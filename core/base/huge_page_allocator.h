@@ -12,10 +12,11 @@
 namespace gdch {
 
 /// std::allocator for small blocks; a block of at least kMinBytes (half a huge page) is
-/// rounded up to whole huge pages, aligned to one and advised as such (Linux, transparent huge pages in `madvise` mode, the common
-/// default). The first touch of a fresh 4 KiB page costs microseconds in a virtual machine,
-/// and the tree's edge arrays are tens of MiB written once: with 2 MiB pages the faults are
-/// 512 times fewer. Elsewhere, or when the kernel declines, it behaves as std::allocator.
+/// rounded up to whole huge pages, aligned to one and advised as such (Linux, transparent
+/// huge pages in `madvise` mode, the common default). The first touch of a fresh 4 KiB page
+/// costs microseconds in a virtual machine, and the tree's edge arrays are tens of MiB written
+/// once: with 2 MiB pages the faults are 512 times fewer. Elsewhere, or when the kernel
+/// declines, it behaves as std::allocator.
 template <typename T>
 struct HugePageAllocator {
   using value_type = T;

@@ -264,9 +264,9 @@ void GameTree::BuildPairTables() {
           Values(t)[cell] =
               g.far ? 1.0f : static_cast<float>(safety_(centre ? g.exact.centre : g.exact.gap));
         };
-        // rows are independent: split them over the cores (the result does not depend on how)
         const PackedSamples& step_i = steps[i][k];
         const PackedSamples& step_j = steps[j][k];
+        // rows are independent: split them over the cores (the result does not depend on how)
         auto fill_rows = [&, last, radii](int row_begin, int row_end) {
           for (int a = row_begin; a < row_end; ++a) {
             for (int b = 0; b < table.cols; ++b) {

@@ -41,9 +41,4 @@ void PackedSamples::Add(const std::vector<TrajectorySample>& s) {
   }
 }
 
-size_t PackedSamples::memory_bytes() const {
-  return values_.size() * sizeof(double) + boxes_.size() * sizeof(ChunkBox) +
-         sample_count_.size() * (sizeof(int) + 2 * sizeof(size_t));
-}
-
 }  // namespace gdch

@@ -41,8 +41,6 @@ class PackedSamples {
   const double* sin(int q) const { return cos(q) + sample_count_[q]; }
   /// The chunk boxes of sequence q, chunks(q) of them.
   const ChunkBox* boxes(int q) const { return boxes_.data() + box_begin_[q]; }
-  /// Bytes held.
-  size_t memory_bytes() const;
 
  private:
   std::vector<int> sample_count_;
