@@ -20,7 +20,7 @@ void PackedSamples::Add(const std::vector<TrajectorySample>& s) {
   box_begin_.push_back(boxes_.size());
   // four runs: x, y, cos, sin
   values_.resize(values_.size() + 4 * n);
-  double* out = &values_[value_begin_.back()];
+  double* out = values_.data() + value_begin_.back();
   for (size_t k = 0; k < n; ++k) {
     out[k] = s[k].x_m;
     out[n + k] = s[k].y_m;
