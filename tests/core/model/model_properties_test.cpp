@@ -7,6 +7,7 @@
 
 #include "core/model/automaton.h"
 #include "core/model/level_k.h"
+#include "core/model/one_step_response.h"
 #include "core/model/robust.h"
 #include "core/model/satisficing.h"
 #include "core/model/subgame_perfect.h"
@@ -247,6 +248,80 @@ TEST_CASE("beliefs shrink or stay along every history, except at a recorded rese
               any |= child.masks[m] != 0;
             }
             CHECK(any);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("beliefs at every node are the parent's cells that explain the observed action") {
+  // the definition applied node by node, against the trackers (which share one computation
+  // among the siblings reached with the same action of the observed vehicle)
+  auto rng = Rng(23);
+  const Shape shapes[] = {{2, 2, 3}, {2, 3, 2}, {3, 2, 2}};
+  for (int trial = 0; trial < 45; ++trial) {
+    const Shape shape = shapes[trial % 3];
+    const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+    SolveSession s(tree);
+    const std::vector<double>& grid = s.type_grid();
+    const int types = static_cast<int>(grid.size());
+    for (BeliefRule rule : {BeliefRule::kTrajectory, BeliefRule::kManeuver}) {
+      ModelOptions o;
+      o.belief_rule = rule;
+      LevelKSolver& l1 = LevelKFor(s, 0, 0.0, o);
+      RobustSolver& robust = RobustFor(s, 0, 0.0, o);
+      for (int level = 1; level < tree.levels(); ++level) {
+        for (int64_t node = 0; node < tree.node_count(level); ++node) {
+          int64_t parent = 0, action = 0;
+          ParentOf(tree, level, node, &parent, &action);
+          const NodeView up = MakeNodeView(tree, level - 1, parent);
+          for (int j = 1; j < tree.vehicle_count(); ++j) {
+            const int observed = up.Local(j, action);
+            const auto& maneuvers = NodeManeuvers(tree, up, j);
+            auto explains = [&](const std::vector<int>& predicted) {
+              for (int a : predicted)
+                if (rule == BeliefRule::kTrajectory ? a == observed
+                                                    : maneuvers[a] == maneuvers[observed])
+                  return true;
+              return false;
+            };
+            // level-1: the automata cells
+            {
+              const CellMasks& before = l1.Beliefs(level - 1, parent, j);
+              std::vector<uint64_t> expected(2, 0);
+              for (int m = 0; m < 2; ++m)
+                for (int g = 0; g < types; ++g) {
+                  if (!(before.masks[m] >> g & 1)) continue;
+                  const Automaton a =
+                      m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
+                  const std::vector<int> predicted = AutomatonActions(
+                      a, s.StepSafety(o.step_safety, level - 1, parent, j), maneuvers, grid[g]);
+                  if (explains(predicted)) expected[m] |= uint64_t{1} << g;
+                }
+              const CellMasks& now = l1.Beliefs(level, node, j);
+              const bool none = expected[0] == 0 && expected[1] == 0;
+              CHECK(now.reset == none);
+              if (!none) CHECK(now.masks == expected);
+            }
+            // robust: every cell of the type expansion
+            {
+              const int models = static_cast<int>(RobustSolver::CellModels().size());
+              const CellMasks& before = robust.Beliefs(level - 1, parent, j);
+              std::vector<uint64_t> expected(models, 0);
+              bool none = true;
+              for (int m = 0; m < models; ++m)
+                for (int g = 0; g < types; ++g) {
+                  if (!(before.masks[m] >> g & 1)) continue;
+                  if (explains(robust.Predict(level - 1, parent, j, m, g))) {
+                    expected[m] |= uint64_t{1} << g;
+                    none = false;
+                  }
+                }
+              const CellMasks& now = robust.Beliefs(level, node, j);
+              CHECK(now.reset == none);
+              if (!none) CHECK(now.masks == expected);
+            }
           }
         }
       }
