@@ -25,16 +25,20 @@ std::string Lattice(const Scenario& s) {
          std::to_string(s.game.trajectories.proceed) + "p";
 }
 
-// every model's solution at every node reached, for every type combination (fills the caches
-// the way a sweep or the studio does)
+// every model's solution at every node reached, for every type combination, as `gdch solve
+// --model all --types all` does (what the runs share solved ahead on both cores, then the
+// runs one by one)
 int64_t SolveAllModelsAllTypes(const GameTree& tree) {
   SolveSession session(tree);
   int64_t reached = 0;
   const auto combos = AllTypeCombinations(tree.scenario().game.type_grid, tree.vehicle_count());
+  std::vector<std::vector<VehicleModel>> assignments;
   for (const std::string& model : ModelRegistry::Builtin().Names())
+    assignments.push_back(HomogeneousAssignment(tree.scenario(), model));
+  PrepareRuns(session, assignments, combos);
+  for (const auto& assignment : assignments)
     for (const auto& types : combos)
-      reached +=
-          SolvePlay(session, HomogeneousAssignment(tree.scenario(), model), types, 64).nodes.size();
+      reached += SolvePlay(session, assignment, types, 64).nodes.size();
   return reached;
 }
 
@@ -70,11 +74,13 @@ void ModelAllTypes(benchmark::State& state, const std::string& name, const std::
   const Scenario s = Load(name);
   const GameTree tree(s);
   const auto combos = AllTypeCombinations(s.game.type_grid, tree.vehicle_count());
+  const std::vector<VehicleModel> assignment = HomogeneousAssignment(s, model);
   for (auto _ : state) {
     SolveSession session(tree);
     int64_t reached = 0;
+    PrepareRuns(session, {assignment}, combos);
     for (const auto& types : combos)
-      reached += SolvePlay(session, HomogeneousAssignment(s, model), types, 64).nodes.size();
+      reached += SolvePlay(session, assignment, types, 64).nodes.size();
     benchmark::DoNotOptimize(reached);
   }
   state.SetLabel(Lattice(s) + " " + std::to_string(combos.size()) + " types");

@@ -163,6 +163,12 @@ int RunSolve(const Arguments& args) {
   if (text)
     std::printf("%s: %d vehicles, %d levels, %.0f joint actions, tree built in %.2f s\n", file.c_str(), n, tree->levels(),
                 tree->estimate().total_edges, tree->build_seconds());
+  // what many runs share and both cores can solve ahead (the combinations' equilibria)
+  if (total > 1) {
+    std::vector<std::vector<VehicleModel>> plain;
+    for (const auto& entry : assignments) plain.push_back(entry.second);
+    PrepareRuns(session, plain, combos, 0, [] { return Interrupted(); });
+  }
   std::vector<SolveRun> kept;  // for the tree dump
   long done = 0;
   for (const auto& [label, assignment] : assignments) {

@@ -37,6 +37,9 @@ class BehaviourModel {
   virtual std::string summary() const = 0;
   /// True when the solution depends on the other vehicles' types (complete information).
   virtual bool complete_information() const { return false; }
+  /// True when the solution at a type profile reads that profile's subgame-perfect equilibria
+  /// (SpneFor), which PrepareRuns can then solve ahead on several threads.
+  virtual bool reads_equilibria() const { return false; }
   /// The vehicle's solution at joint node `node` of `level` (the node identifies the history).
   virtual Solution Solve(SolveSession& session, const ModelQuery& query, int level, int64_t node) const = 0;
   /// What the vehicle believes about the others there (belief-forming models only).

@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "core/base/input_error.h"
+#include "core/model/subgame_perfect.h"
 
 namespace gdch {
 
@@ -90,6 +91,18 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
     result.nodes.push_back(std::move(r));
   }
   return result;
+}
+
+void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,
+                 const std::vector<std::vector<double>>& combinations, int threads,
+                 const std::function<bool()>& stop) {
+  bool equilibria = false;
+  for (const std::vector<VehicleModel>& assignment : assignments)
+    for (const VehicleModel& v : assignment) {
+      const BehaviourModel* model = session.registry().Find(v.model);
+      equilibria |= model && model->reads_equilibria();
+    }
+  if (equilibria) SolveEquilibria(session, combinations, threads, stop);
 }
 
 std::vector<std::vector<double>> AllTypeCombinations(const std::vector<double>& grid, int vehicles) {

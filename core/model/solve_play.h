@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,17 @@ struct PlayResult {
 /// probable trajectories). Breadth first; at most `max_nodes` nodes.
 PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
                      size_t max_nodes = 100000);
+
+/// Solves ahead, on `threads` threads (0: one per core), what SolvePlay will ask for every
+/// assignment at every type combination and can be solved in parallel: the equilibria of the
+/// combinations when some vehicle of an assignment plays a model that reads them
+/// (BehaviourModel::reads_equilibria). The results are unchanged; SolvePlay then finds them
+/// in the session. For callers that solve many runs on one tree (`gdch solve --types all`);
+/// those that already run games in parallel (sweeps, match rates) do not need it.
+/// `stop`, when given, interrupts it (what was solved is kept).
+void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,
+                 const std::vector<std::vector<double>>& combinations, int threads = 0,
+                 const std::function<bool()>& stop = {});
 
 /// The trajectories a vehicle is taken to play from a solution: all members of a set, the
 /// most probable ones of a distribution.

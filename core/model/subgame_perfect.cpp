@@ -2,15 +2,17 @@
 // - edge values
 // - last-level best responses, shared by every type profile
 // - backward induction for one type profile
-// - accessors and the session cache
+// - accessors and the session cache (and profiles solved ahead on several threads)
 #include "core/model/subgame_perfect.h"
 
 #include <algorithm>
 #include <map>
 #include <memory>
+#include <thread>
 #include <utility>
 
 #include "core/base/huge_page_allocator.h"
+#include "core/base/parallel_for.h"
 
 namespace gdch {
 namespace {
@@ -156,14 +158,18 @@ const LeafBestResponses& LeafBestResponsesFor(SolveSession& session, int i, cons
 
 // [SECTION] backward induction for one type profile
 
+struct SubgamePerfect::LeafBuffer {
+  std::vector<PathValue> values;  // [node * N + i] (see leaf_values_)
+  std::vector<int64_t> edge;      // [node] the selected edge, -1 at a dead end
+  std::vector<int> trajectory;    // [node * N + i] vehicle i's trajectory in it
+};
+
 namespace {
 
-// the last level's values of the profile being solved (see leaf_values_)
+// the session's LeafBuffer, for profiles solved one at a time
 struct SpneLeafScratch {
   explicit SpneLeafScratch(const GameTree&) {}
-  std::vector<PathValue> values;
-  std::vector<int64_t> edge;    // [node] the selected edge, -1 at a dead end
-  std::vector<int> trajectory;  // [node * N + i] vehicle i's trajectory in it
+  SubgamePerfect::LeafBuffer buffer;
 };
 
 }  // namespace
@@ -173,6 +179,19 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
   const int n = tree_.vehicle_count();
   for (int i = 0; i < n; ++i) rules_.emplace_back(tree_.scenario().game, types_[i]);
   for (int i = 0; i < n; ++i) responses_.push_back(&LeafBestResponsesFor(session, i, rules_[i]));
+  Solve(session.Cache<SpneLeafScratch>("spne_leaf_scratch").buffer);
+}
+
+SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>& types,
+                               std::vector<const LeafBestResponses*> responses, LeafBuffer& buffer)
+    : session_(session), tree_(session.tree()), types_(types), responses_(std::move(responses)) {
+  for (int i = 0; i < tree_.vehicle_count(); ++i)
+    rules_.emplace_back(tree_.scenario().game, types_[i]);
+  Solve(buffer);
+}
+
+void SubgamePerfect::Solve(LeafBuffer& buffer) {
+  const int n = tree_.vehicle_count();
   const int levels = tree_.levels();
   const int last = levels - 1;
   selected_.resize(levels);
@@ -183,8 +202,7 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
     equilibria_[level].assign(size_t(tree_.node_count(level)), 0);
     if (level < last) values_[level].resize(size_t(tree_.node_count(level)) * n);
   }
-  SpneLeafScratch& leaf_scratch = session.Cache<SpneLeafScratch>("spne_leaf_scratch");
-  std::vector<PathValue>& leaf = leaf_scratch.values;
+  std::vector<PathValue>& leaf = buffer.values;
   leaf.resize(size_t(tree_.node_count(last)) * n);
   leaf_values_ = &leaf;
   // bottom-up: a node's payoffs need the selected equilibria below it; at the last level the
@@ -194,8 +212,8 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
   // the last level's selected edges and the vehicles' trajectories in them: their values are
   // read from the tree's edge arrays after the analysis, prefetched ahead (scattered reads,
   // a cache miss each otherwise)
-  std::vector<int64_t>& leaf_edge = leaf_scratch.edge;
-  std::vector<int>& leaf_trajectory = leaf_scratch.trajectory;
+  std::vector<int64_t>& leaf_edge = buffer.edge;
+  std::vector<int>& leaf_trajectory = buffer.trajectory;
   leaf_edge.assign(size_t(tree_.node_count(last)), -1);
   leaf_trajectory.resize(size_t(tree_.node_count(last)) * n);
   for (int level = last; level >= 0; --level) {
@@ -440,6 +458,60 @@ const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& 
   if (it == cache.by_types.end())
     it = cache.by_types.emplace(types, std::make_unique<SubgamePerfect>(session, types)).first;
   return *it->second;
+}
+
+void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double>>& profiles,
+                     int threads, const std::function<bool()>& stop) {
+  const GameTree& tree = session.tree();
+  const int n = tree.vehicle_count();
+  SpneCache& cache = session.Cache<SpneCache>("spne");
+  LeafBestResponseCache& tables = session.Cache<LeafBestResponseCache>("spne_leaf_best_responses");
+  // the profiles not solved yet, each once, and the best-response tables they lack
+  std::vector<std::vector<double>> todo;
+  for (const std::vector<double>& types : profiles)
+    if (!cache.by_types.count(types) && std::find(todo.begin(), todo.end(), types) == todo.end())
+      todo.push_back(types);
+  if (todo.empty()) return;
+  std::vector<std::pair<std::pair<int, double>, std::unique_ptr<LeafBestResponses>*>> missing;
+  for (const std::vector<double>& types : todo) {
+    for (int i = 0; i < n; ++i) {
+      auto& slot = tables.by_vehicle_type[{i, types[i]}];
+      if (!slot) {
+        bool listed = false;
+        for (const auto& m : missing) listed |= m.second == &slot;
+        if (!listed) missing.push_back({{i, types[i]}, &slot});
+      }
+    }
+  }
+  // the tables, then the profiles; each task writes only its own slot
+  ParallelFor(
+      missing.size(), threads,
+      [&](size_t k, int) {
+        const auto& [key, slot] = missing[k];
+        *slot = std::make_unique<LeafBestResponses>(tree, key.first,
+                                                    ValueRule(tree.scenario().game, key.second));
+      },
+      stop);
+  // stopped before every table was built: nothing to solve the profiles from
+  for (const auto& m : missing)
+    if (!*m.second) return;
+  std::vector<std::vector<const LeafBestResponses*>> responses(todo.size());
+  for (size_t p = 0; p < todo.size(); ++p)
+    for (int i = 0; i < n; ++i)
+      responses[p].push_back(tables.by_vehicle_type.at({i, todo[p][i]}).get());
+  const int workers =
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<SubgamePerfect::LeafBuffer> buffers(size_t(std::max(1, workers)));
+  std::vector<std::unique_ptr<SubgamePerfect>> solved(todo.size());
+  ParallelFor(
+      todo.size(), workers,
+      [&](size_t p, int worker) {
+        solved[p] =
+            std::make_unique<SubgamePerfect>(session, todo[p], responses[p], buffers[worker]);
+      },
+      stop);
+  for (size_t p = 0; p < todo.size(); ++p)
+    if (solved[p]) cache.by_types.emplace(todo[p], std::move(solved[p]));
 }
 
 }  // namespace gdch

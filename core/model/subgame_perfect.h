@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/model/path_value.h"
@@ -43,6 +44,15 @@ inline constexpr int kListedEquilibria = 16;
 class SubgamePerfect {
  public:
   SubgamePerfect(SolveSession& session, const std::vector<double>& types);
+  /// The last level's values and selected edges while a profile is solved: a buffer reused
+  /// from profile to profile (fresh memory per profile costs more in page faults than the
+  /// solve). The session holds one; SolveEquilibria one per thread.
+  struct LeafBuffer;
+  /// Solves a profile from the given best-response tables (one per vehicle, for its type)
+  /// with `buffer` for the last level. Reads the session through its const members only, so
+  /// several may run at once on different buffers (SolveEquilibria).
+  SubgamePerfect(SolveSession& session, const std::vector<double>& types,
+                 std::vector<const LeafBestResponses*> responses, LeafBuffer& buffer);
 
   /// The node's analysis (a copy, with its listed equilibria).
   EquilibriumNode At(int level, int64_t node) const;
@@ -95,6 +105,8 @@ class SubgamePerfect {
                  bool order_all) const;
 
   PathValue LeafValue(int64_t node, int vehicle) const;
+  // backward induction over the whole tree (both constructors)
+  void Solve(LeafBuffer& buffer);
 
   SolveSession& session_;
   const GameTree& tree_;
@@ -104,13 +116,22 @@ class SubgamePerfect {
   std::vector<std::vector<int64_t>> selected_;       // [level][node]
   std::vector<std::vector<int64_t>> equilibria_;     // [level][node] number of pure equilibria
   std::vector<std::vector<PathValue>> values_;       // [level][node * N + i], levels above the last
-  // while the constructor runs: the last level's values, in a buffer the session reuses for
-  // every profile (fresh memory per profile cost more in page faults than the solve)
+  // while the constructor runs: the last level's values, in the LeafBuffer
   const std::vector<PathValue>* leaf_values_ = nullptr;
 };
 
 /// The session's SubgamePerfect for a type profile (computed once, then reused).
 const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& types);
+
+/// Solves ahead, on `threads` threads (0: one per core), the equilibria of every profile in
+/// `profiles` that the session does not hold yet: first the last level's best-response tables
+/// of each (vehicle, type) they need, then the profiles, a thread taking the next as it
+/// finishes. Each profile is solved as SpneFor would solve it alone, so the results are the
+/// same bit for bit; SpneFor then finds them. The session's caches are looked up and filled on
+/// the calling thread only, and the threads write nothing they share. When `stop` returns
+/// true the remaining work is skipped; the profiles already solved are kept.
+void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double>>& profiles,
+                     int threads = 0, const std::function<bool()>& stop = {});
 
 /// Value of `action` for vehicle i at a node given the children's values (shared by the
 /// backward inductions of every model).

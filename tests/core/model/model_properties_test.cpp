@@ -2,14 +2,17 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 
+#include "core/io/scenario_json.h"
 #include "core/model/automaton.h"
 #include "core/model/level_k.h"
 #include "core/model/one_step_response.h"
 #include "core/model/robust.h"
 #include "core/model/satisficing.h"
+#include "core/model/solve_play.h"
 #include "core/model/subgame_perfect.h"
 #include "core/utility/combined_utility.h"
 #include "tests/core/model/synthetic_games.h"
@@ -580,6 +583,54 @@ TEST_CASE("solutions do not depend on the order of vehicles") {
       }
     }
   }
+}
+
+TEST_CASE("equilibria solved ahead on two threads equal those solved one by one") {
+  // SolveEquilibria builds the best-response tables and the profiles on two threads, each
+  // profile from its own buffer; every node must match SpneFor in a fresh session, bit for bit
+  auto rng = Rng(29);
+  auto same = [](const GameTree& tree, const SubgamePerfect& a, const SubgamePerfect& b) {
+    for (int level = 0; level < tree.levels(); ++level)
+      for (int64_t node = 0; node < tree.node_count(level); ++node) {
+        const EquilibriumNode ea = a.At(level, node), eb = b.At(level, node);
+        CHECK(ea.selected == eb.selected);
+        CHECK(ea.equilibria == eb.equilibria);
+        CHECK(ea.listed == eb.listed);
+        for (int i = 0; i < tree.vehicle_count(); ++i) {
+          CHECK(ea.value[i].safety == eb.value[i].safety);
+          CHECK(ea.value[i].progress == eb.value[i].progress);
+          CHECK(ea.value[i].score == eb.value[i].score);
+        }
+      }
+  };
+  for (const Shape& shape : kShapes) {
+    for (int trial = 0; trial < 6; ++trial) {
+      const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+      std::vector<std::vector<double>> profiles;
+      for (int k = 0; k < 6; ++k) profiles.push_back(RandomTypes(rng, tree));
+      profiles.push_back(profiles.front());  // a repeat is solved once
+      SolveSession ahead(tree), alone(tree);
+      SpneFor(ahead, profiles[1]);  // one already held: kept, not solved again
+      const SubgamePerfect* held = &SpneFor(ahead, profiles[1]);
+      SolveEquilibria(ahead, profiles, 2);
+      CHECK(&SpneFor(ahead, profiles[1]) == held);
+      for (const auto& types : profiles) same(tree, SpneFor(ahead, types), SpneFor(alone, types));
+    }
+  }
+  // a real tree: LT, every combination
+  const Scenario lt = LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/lt.json");
+  const GameTree tree(lt, 1);
+  const auto combos = AllTypeCombinations(lt.game.type_grid, tree.vehicle_count());
+  SolveSession ahead(tree), alone(tree);
+  PrepareRuns(ahead, {HomogeneousAssignment(lt, "sspe")}, combos, 2);
+  for (size_t k = 0; k < combos.size(); k += 6)
+    same(tree, SpneFor(ahead, combos[k]), SpneFor(alone, combos[k]));
+  // interrupted after a few profiles: those solved are kept, the rest solved on demand
+  SolveSession partial(tree);
+  std::atomic<int> asked{0};
+  SolveEquilibria(partial, combos, 2, [&] { return ++asked > 14; });
+  for (size_t k = 0; k < combos.size(); k += 4)
+    same(tree, SpneFor(partial, combos[k]), SpneFor(alone, combos[k]));
 }
 
 TEST_CASE("solutions do not depend on what the session solved before (shared per-type caches)") {
