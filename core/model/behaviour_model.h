@@ -37,9 +37,11 @@ class BehaviourModel {
   virtual std::string summary() const = 0;
   /// True when the solution depends on the other vehicles' types (complete information).
   virtual bool complete_information() const { return false; }
-  /// True when the solution at a type profile reads that profile's subgame-perfect equilibria
-  /// (SpneFor), which PrepareRuns can then solve ahead on several threads.
-  virtual bool reads_equilibria() const { return false; }
+  /// What PrepareRuns may solve ahead for this model, on several threads, before runs at
+  /// many type profiles: the profiles' subgame-perfect equilibria (spne, sspe, mspe read
+  /// them), the vehicle's QLk distributions, or nothing.
+  enum class AheadWork { kNone, kEquilibria, kQlk };
+  virtual AheadWork ahead_work() const { return AheadWork::kNone; }
   /// The vehicle's solution at joint node `node` of `level` (the node identifies the history).
   virtual Solution Solve(SolveSession& session, const ModelQuery& query, int level, int64_t node) const = 0;
   /// What the vehicle believes about the others there (belief-forming models only).

@@ -1,12 +1,16 @@
 // qlk (baseline): quantal level-1 against quantal-maxmax level-0 agents, looking ahead.
+#include "core/model/qlk.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <thread>
 #include <tuple>
 
+#include "core/base/parallel_for.h"
 #include "core/model/behaviour_model.h"
 #include "core/model/one_step_response.h"
 #include "core/model/solve_play.h"
@@ -340,23 +344,20 @@ QlkBatch MakeBatch(int n, int i, const std::vector<std::vector<const QuantalMaxm
 // Solves vehicle i's QLk for several profiles at once: they share i's own type (so the
 // last level's edge values and the partial sums over the others are computed once for all of
 // them) and differ in the others' types.
-std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, double lambda,
-                                                 const std::vector<std::vector<double>>& profiles) {
-  const GameTree& tree = session.tree();
+// From the profiles' level-0 distributions (level0[k][j], vehicle j's in profile k) and
+// vehicle i's slice offsets, with `scratch` for the levels' values: touches no session, so
+// batches run at once on different scratches (SolveQlkAhead).
+std::vector<std::unique_ptr<QlkResult>> SolveQlkBatch(
+    const GameTree& tree, int i, double lambda, const std::vector<std::vector<double>>& profiles,
+    const std::vector<std::vector<const QuantalMaxmax*>>& level0,
+    const std::shared_ptr<const SliceOffsets>& offsets, QlkLevelScratch& scratch) {
   const int n = tree.vehicle_count();
   const size_t K = profiles.size();
   const ValueRule rule(tree.scenario().game, profiles[0][i]);
   std::vector<std::unique_ptr<QlkResult>> out;
-  std::vector<std::vector<const QuantalMaxmax*>> level0(
-      K, std::vector<const QuantalMaxmax*>(n, nullptr));
-  for (size_t k = 0; k < K; ++k) {
-    out.push_back(std::make_unique<QlkResult>(SliceOffsetsFor(session, i)));
-    for (int j = 0; j < n; ++j)
-      if (j != i) level0[k][j] = &QuantalMaxmaxFor(session, j, profiles[k][j], lambda);
-  }
+  for (size_t k = 0; k < K; ++k) out.push_back(std::make_unique<QlkResult>(offsets));
   const QlkBatch batch = MakeBatch(n, i, level0);
   const QlkBatch lone = MakeBatch(n, i, {level0[0]});
-  QlkLevelScratch& scratch = session.Cache<QlkLevelScratch>("qlk_level_scratch");
   std::vector<double*> probability(K);
   std::vector<PathValue> value(K);
   for (int level = tree.levels() - 1; level >= 0; --level) {
@@ -385,6 +386,19 @@ std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, d
     }
   }
   return out;
+}
+
+// SolveQlkBatch with the session's level-0 distributions, offsets and scratch
+std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, double lambda,
+                                                 const std::vector<std::vector<double>>& profiles) {
+  const int n = session.tree().vehicle_count();
+  std::vector<std::vector<const QuantalMaxmax*>> level0(
+      profiles.size(), std::vector<const QuantalMaxmax*>(n, nullptr));
+  for (size_t k = 0; k < profiles.size(); ++k)
+    for (int j = 0; j < n; ++j)
+      if (j != i) level0[k][j] = &QuantalMaxmaxFor(session, j, profiles[k][j], lambda);
+  return SolveQlkBatch(session.tree(), i, lambda, profiles, level0, SliceOffsetsFor(session, i),
+                       session.Cache<QlkLevelScratch>("qlk_level_scratch"));
 }
 
 // A last-level node's distribution for one profile, as SolveQlk computed it.
@@ -449,6 +463,103 @@ const QlkResult& QlkFor(SolveSession& session, int i, double lambda,
   return *cache.results.at(key);
 }
 
+}  // namespace
+
+void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& requests,
+                   const std::vector<std::vector<double>>& profiles, int threads,
+                   const std::function<bool()>& stop) {
+  const GameTree& tree = session.tree();
+  const int n = tree.vehicle_count();
+  QlkCache& cache = session.Cache<QlkCache>("qlk");
+  // batches: per request and own type, the profiles not solved yet (each once)
+  struct Batch {
+    int vehicle;
+    double lambda;
+    std::vector<std::vector<double>> profiles;
+    std::vector<std::vector<const QuantalMaxmax*>> level0;
+    std::shared_ptr<const SliceOffsets> offsets;
+    std::vector<std::unique_ptr<QlkResult>> solved;
+  };
+  std::vector<Batch> batches;
+  std::map<std::tuple<int, double, double>, size_t> batch_of;  // (vehicle, lambda, own type)
+  for (const QlkRequest& r : requests) {
+    for (const std::vector<double>& types : profiles) {
+      if (cache.results.count(std::make_tuple(r.vehicle, r.lambda, types))) continue;
+      const auto key = std::make_tuple(r.vehicle, r.lambda, types[r.vehicle]);
+      auto it = batch_of.find(key);
+      if (it == batch_of.end()) {
+        it = batch_of.emplace(key, batches.size()).first;
+        batches.push_back({r.vehicle, r.lambda, {}, {}, nullptr, {}});
+      }
+      Batch& b = batches[it->second];
+      if (std::find(b.profiles.begin(), b.profiles.end(), types) == b.profiles.end())
+        b.profiles.push_back(types);
+    }
+  }
+  if (batches.empty()) return;
+  // what the batches read, from the session on this thread: the offsets, and the level-0
+  // distributions, built ahead on the threads where missing (each task its own slot)
+  QuantalMaxmaxCache& level0 = session.Cache<QuantalMaxmaxCache>("qlk_level0");
+  std::vector<std::pair<std::tuple<int, double, double>, std::unique_ptr<QuantalMaxmax>*>> missing;
+  for (Batch& b : batches) {
+    b.offsets = SliceOffsetsFor(session, b.vehicle);
+    for (const std::vector<double>& types : b.profiles)
+      for (int j = 0; j < n; ++j) {
+        if (j == b.vehicle) continue;
+        const auto key = std::make_tuple(j, types[j], b.lambda);
+        auto& slot = level0.by_key[key];
+        if (!slot) {
+          bool listed = false;
+          for (const auto& m : missing) listed |= m.second == &slot;
+          if (!listed) missing.push_back({key, &slot});
+        }
+      }
+  }
+  std::vector<std::shared_ptr<const SliceOffsets>> offsets_of(n);
+  for (int j = 0; j < n; ++j) offsets_of[j] = SliceOffsetsFor(session, j);
+  ParallelFor(
+      missing.size(), threads,
+      [&](size_t k, int) {
+        const auto& [key, slot] = missing[k];
+        const int j = std::get<0>(key);
+        *slot = std::make_unique<QuantalMaxmax>(tree, offsets_of[j], j, std::get<1>(key),
+                                                std::get<2>(key));
+      },
+      stop);
+  for (const auto& m : missing)
+    if (!*m.second) return;  // stopped: nothing to solve the batches from
+  for (Batch& b : batches) {
+    b.level0.assign(b.profiles.size(), std::vector<const QuantalMaxmax*>(n, nullptr));
+    for (size_t k = 0; k < b.profiles.size(); ++k)
+      for (int j = 0; j < n; ++j)
+        if (j != b.vehicle)
+          b.level0[k][j] = level0.by_key.at(std::make_tuple(j, b.profiles[k][j], b.lambda)).get();
+  }
+  // the batches, each thread with its own scratch
+  const int workers =
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::unique_ptr<QlkLevelScratch>> scratch;
+  for (int w = 0; w < workers; ++w) scratch.push_back(std::make_unique<QlkLevelScratch>(tree));
+  ParallelFor(
+      batches.size(), workers,
+      [&](size_t k, int worker) {
+        Batch& b = batches[k];
+        b.solved = SolveQlkBatch(tree, b.vehicle, b.lambda, b.profiles, b.level0, b.offsets,
+                                 *scratch[size_t(worker)]);
+      },
+      stop);
+  // into the session: a later profile of the same own type is then solved in a batch too
+  for (Batch& b : batches) {
+    if (b.solved.empty()) continue;
+    for (size_t k = 0; k < b.profiles.size(); ++k)
+      cache.results.emplace(std::make_tuple(b.vehicle, b.lambda, b.profiles[k]),
+                            std::move(b.solved[k]));
+    ++cache.solved_alone[{b.vehicle, b.profiles[0][b.vehicle], b.lambda}];
+  }
+}
+
+namespace {
+
 class QlkModel : public BehaviourModel {
  public:
   std::string name() const override { return "qlk"; }
@@ -458,6 +569,7 @@ class QlkModel : public BehaviourModel {
            "quantal-maxmax level-0 agents";
   }
   bool complete_information() const override { return true; }
+  AheadWork ahead_work() const override { return AheadWork::kQlk; }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level,
                  int64_t node) const override {
     const NodeView view = MakeNodeView(session.tree(), level, node);

@@ -5,6 +5,7 @@
 #include <unordered_set>
 
 #include "core/base/input_error.h"
+#include "core/model/qlk.h"
 #include "core/model/subgame_perfect.h"
 
 namespace gdch {
@@ -97,12 +98,21 @@ void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleMod
                  const std::vector<std::vector<double>>& combinations, int threads,
                  const std::function<bool()>& stop) {
   bool equilibria = false;
+  std::vector<QlkRequest> qlk;
   for (const std::vector<VehicleModel>& assignment : assignments)
-    for (const VehicleModel& v : assignment) {
-      const BehaviourModel* model = session.registry().Find(v.model);
-      equilibria |= model && model->reads_equilibria();
+    for (size_t i = 0; i < assignment.size(); ++i) {
+      const BehaviourModel* model = session.registry().Find(assignment[i].model);
+      if (!model) continue;
+      if (model->ahead_work() == BehaviourModel::AheadWork::kEquilibria) equilibria = true;
+      if (model->ahead_work() == BehaviourModel::AheadWork::kQlk) {
+        const QlkRequest r{static_cast<int>(i), assignment[i].options.lambda};
+        bool listed = false;
+        for (const QlkRequest& q : qlk) listed |= q.vehicle == r.vehicle && q.lambda == r.lambda;
+        if (!listed) qlk.push_back(r);
+      }
     }
   if (equilibria) SolveEquilibria(session, combinations, threads, stop);
+  if (!qlk.empty()) SolveQlkAhead(session, qlk, combinations, threads, stop);
 }
 
 std::vector<std::vector<double>> AllTypeCombinations(const std::vector<double>& grid, int vehicles) {

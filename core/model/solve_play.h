@@ -45,12 +45,13 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
                      size_t max_nodes = 100000);
 
 /// Solves ahead, on `threads` threads (0: one per core), what SolvePlay will ask for every
-/// assignment at every type combination and can be solved in parallel: the equilibria of the
-/// combinations when some vehicle of an assignment plays a model that reads them
-/// (BehaviourModel::reads_equilibria). The results are unchanged; SolvePlay then finds them
-/// in the session. For callers that solve many runs on one tree (`gdch solve --types all`);
-/// those that already run games in parallel (sweeps, match rates) do not need it.
-/// `stop`, when given, interrupts it (what was solved is kept).
+/// assignment at every type combination and can be solved in parallel
+/// (BehaviourModel::ahead_work): the combinations' equilibria when some vehicle plays a model
+/// that reads them (SolveEquilibria), and the QLk distributions of every vehicle playing qlk
+/// (SolveQlkAhead). The results are unchanged; SolvePlay then finds them in the session. For
+/// callers that solve many runs on one tree (`gdch solve --types all`); those that already run
+/// games in parallel (sweeps, match rates) do not need it. `stop`, when given, interrupts it (what
+/// was solved is kept).
 void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,
                  const std::vector<std::vector<double>>& combinations, int threads = 0,
                  const std::function<bool()>& stop = {});

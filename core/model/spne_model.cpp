@@ -17,7 +17,7 @@ class SpneModel : public BehaviourModel {
            "known types";
   }
   bool complete_information() const override { return true; }
-  bool reads_equilibria() const override { return true; }
+  AheadWork ahead_work() const override { return AheadWork::kEquilibria; }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level,
                  int64_t node) const override {
     const SubgamePerfect& spne = SpneFor(session, q.types);

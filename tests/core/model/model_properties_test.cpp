@@ -10,6 +10,7 @@
 #include "core/model/automaton.h"
 #include "core/model/level_k.h"
 #include "core/model/one_step_response.h"
+#include "core/model/qlk.h"
 #include "core/model/robust.h"
 #include "core/model/satisficing.h"
 #include "core/model/solve_play.h"
@@ -631,6 +632,53 @@ TEST_CASE("equilibria solved ahead on two threads equal those solved one by one"
   SolveEquilibria(partial, combos, 2, [&] { return ++asked > 14; });
   for (size_t k = 0; k < combos.size(); k += 4)
     same(tree, SpneFor(partial, combos[k]), SpneFor(alone, combos[k]));
+}
+
+TEST_CASE("QLk solved ahead on two threads equals QLk solved profile by profile") {
+  // SolveQlkAhead builds the level-0 distributions and one batch per (vehicle, own type) on
+  // two threads; every node's distribution must equal a fresh session's, bit for bit
+  auto rng = Rng(31);
+  auto compare = [](SolveSession& a, SolveSession& b, const GameTree& tree,
+                    const std::vector<double>& types, double lambda) {
+    ModelOptions o;
+    o.lambda = lambda;
+    for (int level = 0; level < tree.levels(); ++level)
+      for (int64_t node = 0; node < tree.node_count(level); ++node)
+        for (int i = 0; i < tree.vehicle_count(); ++i)
+          CHECK(a.Solve("qlk", ModelQuery{i, types, o}, level, node).probabilities ==
+                b.Solve("qlk", ModelQuery{i, types, o}, level, node).probabilities);
+  };
+  for (const Shape& shape : kShapes) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+      std::vector<std::vector<double>> profiles;
+      for (int k = 0; k < 6; ++k) profiles.push_back(RandomTypes(rng, tree));
+      const double lambda = trial % 2 ? 0.5 : 1.0;
+      std::vector<QlkRequest> requests;
+      for (int i = 0; i < tree.vehicle_count(); ++i) requests.push_back({i, lambda});
+      SolveSession ahead(tree), alone(tree);
+      SolveQlkAhead(ahead, requests, profiles, 2);
+      for (const auto& types : profiles) compare(ahead, alone, tree, types, lambda);
+    }
+  }
+  // LT through PrepareRuns, every combination, and interrupted part way
+  const Scenario lt = LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/lt.json");
+  const GameTree tree(lt, 1);
+  const auto combos = AllTypeCombinations(lt.game.type_grid, tree.vehicle_count());
+  SolveSession ahead(tree), alone(tree), partial(tree);
+  PrepareRuns(ahead, {HomogeneousAssignment(lt, "qlk")}, combos, 2);
+  std::atomic<int> asked{0};
+  SolveQlkAhead(partial, {{0, 1.0}, {1, 1.0}}, combos, 2, [&] { return ++asked > 12; });
+  for (size_t k = 0; k < combos.size(); k += 7) {
+    ModelOptions o;
+    for (int i = 0; i < 2; ++i)
+      for (int64_t node = 0; node < tree.node_count(1); node += 5) {
+        const auto expected =
+            alone.Solve("qlk", ModelQuery{i, combos[k], o}, 1, node).probabilities;
+        CHECK(ahead.Solve("qlk", ModelQuery{i, combos[k], o}, 1, node).probabilities == expected);
+        CHECK(partial.Solve("qlk", ModelQuery{i, combos[k], o}, 1, node).probabilities == expected);
+      }
+  }
 }
 
 TEST_CASE("solutions do not depend on what the session solved before (shared per-type caches)") {
