@@ -58,6 +58,41 @@ double BruteValue(const GameTree& tree, const SubgamePerfect& spne,
   return (step + terms * below) / (1.0 + terms);
 }
 
+// every node of two solutions of the same profile agrees, bit for bit
+void CheckSameEquilibria(const GameTree& tree, const SubgamePerfect& a, const SubgamePerfect& b) {
+  for (int level = 0; level < tree.levels(); ++level)
+    for (int64_t node = 0; node < tree.node_count(level); ++node) {
+      const EquilibriumNode ea = a.At(level, node), eb = b.At(level, node);
+      CHECK(ea.selected == eb.selected);
+      CHECK(ea.equilibria == eb.equilibria);
+      CHECK(ea.listed == eb.listed);
+      for (int i = 0; i < tree.vehicle_count(); ++i) {
+        CHECK(ea.value[i].safety == eb.value[i].safety);
+        CHECK(ea.value[i].progress == eb.value[i].progress);
+        CHECK(ea.value[i].score == eb.value[i].score);
+      }
+    }
+}
+
+// f(options, l1, robust, level, node, parent, action) at every node below the root, with
+// vehicle 0's level-1 and robust solvers (type 0) under each belief rule (`options`)
+template <typename F>
+void ForEachObservedNode(const GameTree& tree, SolveSession& s, F f) {
+  for (BeliefRule rule : {BeliefRule::kTrajectory, BeliefRule::kManeuver}) {
+    ModelOptions o;
+    o.belief_rule = rule;
+    LevelKSolver& l1 = LevelKFor(s, 0, 0.0, o);
+    RobustSolver& robust = RobustFor(s, 0, 0.0, o);
+    for (int level = 1; level < tree.levels(); ++level) {
+      for (int64_t node = 0; node < tree.node_count(level); ++node) {
+        int64_t parent = 0, action = 0;
+        ParentOf(tree, level, node, &parent, &action);
+        f(o, l1, robust, level, node, parent, action);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 TEST_CASE("equilibria on random games: selection, SSPE and MSPE contain the SPNE action") {
@@ -231,31 +266,23 @@ TEST_CASE("beliefs shrink or stay along every history, except at a recorded rese
     const Shape shape = kShapes[1 + trial % 2];  // two and three levels
     const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
     SolveSession s(tree);
-    for (BeliefRule rule : {BeliefRule::kTrajectory, BeliefRule::kManeuver}) {
-      ModelOptions o;
-      o.belief_rule = rule;
-      LevelKSolver& l1 = LevelKFor(s, 0, 0.0, o);
-      RobustSolver& robust = RobustFor(s, 0, 0.0, o);
-      for (int level = 1; level < tree.levels(); ++level) {
-        for (int64_t node = 0; node < tree.node_count(level); ++node) {
-          int64_t parent = 0, action = 0;
-          ParentOf(tree, level, node, &parent, &action);
-          for (auto* beliefs : {&l1.Beliefs(level, node, 1), &robust.Beliefs(level, node, 1)}) {
-            const CellMasks& child = *beliefs;
-            const CellMasks& up = beliefs == &l1.Beliefs(level, node, 1)
-                                      ? l1.Beliefs(level - 1, parent, 1)
-                                      : robust.Beliefs(level - 1, parent, 1);
-            if (child.reset) continue;
+    ForEachObservedNode(
+        tree, s,
+        [&](const ModelOptions&, LevelKSolver& l1, RobustSolver& robust, int level, int64_t node,
+            int64_t parent, int64_t) {
+          const std::pair<const CellMasks*, const CellMasks*> steps[] = {
+              {&l1.Beliefs(level, node, 1), &l1.Beliefs(level - 1, parent, 1)},
+              {&robust.Beliefs(level, node, 1), &robust.Beliefs(level - 1, parent, 1)}};
+          for (const auto& [child, up] : steps) {
+            if (child->reset) continue;
             bool any = false;
-            for (size_t m = 0; m < child.masks.size(); ++m) {
-              CHECK((child.masks[m] & ~up.masks[m]) == 0);
-              any |= child.masks[m] != 0;
+            for (size_t m = 0; m < child->masks.size(); ++m) {
+              CHECK((child->masks[m] & ~up->masks[m]) == 0);
+              any |= child->masks[m] != 0;
             }
             CHECK(any);
           }
-        }
-      }
-    }
+        });
   }
 }
 
@@ -270,15 +297,11 @@ TEST_CASE("beliefs at every node are the parent's cells that explain the observe
     SolveSession s(tree);
     const std::vector<double>& grid = s.type_grid();
     const int types = static_cast<int>(grid.size());
-    for (BeliefRule rule : {BeliefRule::kTrajectory, BeliefRule::kManeuver}) {
-      ModelOptions o;
-      o.belief_rule = rule;
-      LevelKSolver& l1 = LevelKFor(s, 0, 0.0, o);
-      RobustSolver& robust = RobustFor(s, 0, 0.0, o);
-      for (int level = 1; level < tree.levels(); ++level) {
-        for (int64_t node = 0; node < tree.node_count(level); ++node) {
-          int64_t parent = 0, action = 0;
-          ParentOf(tree, level, node, &parent, &action);
+    ForEachObservedNode(
+        tree, s,
+        [&](const ModelOptions& o, LevelKSolver& l1, RobustSolver& robust, int level, int64_t node,
+            int64_t parent, int64_t action) {
+          const BeliefRule rule = o.belief_rule;
           const NodeView up = MakeNodeView(tree, level - 1, parent);
           for (int j = 1; j < tree.vehicle_count(); ++j) {
             const int observed = up.Local(j, action);
@@ -327,9 +350,7 @@ TEST_CASE("beliefs at every node are the parent's cells that explain the observe
               if (!none) CHECK(now.masks == expected);
             }
           }
-        }
-      }
-    }
+        });
   }
 }
 
@@ -590,20 +611,6 @@ TEST_CASE("equilibria solved ahead on two threads equal those solved one by one"
   // SolveEquilibria builds the best-response tables and the profiles on two threads, each
   // profile from its own buffer; every node must match SpneFor in a fresh session, bit for bit
   auto rng = Rng(29);
-  auto same = [](const GameTree& tree, const SubgamePerfect& a, const SubgamePerfect& b) {
-    for (int level = 0; level < tree.levels(); ++level)
-      for (int64_t node = 0; node < tree.node_count(level); ++node) {
-        const EquilibriumNode ea = a.At(level, node), eb = b.At(level, node);
-        CHECK(ea.selected == eb.selected);
-        CHECK(ea.equilibria == eb.equilibria);
-        CHECK(ea.listed == eb.listed);
-        for (int i = 0; i < tree.vehicle_count(); ++i) {
-          CHECK(ea.value[i].safety == eb.value[i].safety);
-          CHECK(ea.value[i].progress == eb.value[i].progress);
-          CHECK(ea.value[i].score == eb.value[i].score);
-        }
-      }
-  };
   for (const Shape& shape : kShapes) {
     for (int trial = 0; trial < 6; ++trial) {
       const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
@@ -615,7 +622,8 @@ TEST_CASE("equilibria solved ahead on two threads equal those solved one by one"
       const SubgamePerfect* held = &SpneFor(ahead, profiles[1]);
       SolveEquilibria(ahead, profiles, 2);
       CHECK(&SpneFor(ahead, profiles[1]) == held);
-      for (const auto& types : profiles) same(tree, SpneFor(ahead, types), SpneFor(alone, types));
+      for (const auto& types : profiles)
+        CheckSameEquilibria(tree, SpneFor(ahead, types), SpneFor(alone, types));
     }
   }
   // a real tree: LT, every combination
@@ -625,13 +633,13 @@ TEST_CASE("equilibria solved ahead on two threads equal those solved one by one"
   SolveSession ahead(tree), alone(tree);
   PrepareRuns(ahead, {HomogeneousAssignment(lt, "sspe")}, combos, 2);
   for (size_t k = 0; k < combos.size(); k += 6)
-    same(tree, SpneFor(ahead, combos[k]), SpneFor(alone, combos[k]));
+    CheckSameEquilibria(tree, SpneFor(ahead, combos[k]), SpneFor(alone, combos[k]));
   // interrupted after a few profiles: those solved are kept, the rest solved on demand
   SolveSession partial(tree);
   std::atomic<int> asked{0};
   SolveEquilibria(partial, combos, 2, [&] { return ++asked > 14; });
   for (size_t k = 0; k < combos.size(); k += 4)
-    same(tree, SpneFor(partial, combos[k]), SpneFor(alone, combos[k]));
+    CheckSameEquilibria(tree, SpneFor(partial, combos[k]), SpneFor(alone, combos[k]));
 }
 
 TEST_CASE("QLk solved ahead on two threads equals QLk solved profile by profile") {
@@ -698,16 +706,10 @@ TEST_CASE("solutions do not depend on what the session solved before (shared per
       }
       SolveSession fresh(tree);
       const std::vector<double>& types = profiles.back();
-      const SubgamePerfect& a = SpneFor(shared, types);
-      const SubgamePerfect& b = SpneFor(fresh, types);
+      CheckSameEquilibria(tree, SpneFor(shared, types), SpneFor(fresh, types));
       for (int level = 0; level < tree.levels(); ++level) {
         for (int64_t node = 0; node < tree.node_count(level); ++node) {
-          const EquilibriumNode ea = a.At(level, node), eb = b.At(level, node);
-          CHECK(ea.selected == eb.selected);
-          CHECK(ea.equilibria == eb.equilibria);
-          CHECK(ea.listed == eb.listed);
           for (int i = 0; i < tree.vehicle_count(); ++i) {
-            CHECK(ea.value[i].score == eb.value[i].score);
             const Solution qa = shared.Solve("qlk", ModelQuery{i, types, {}}, level, node);
             const Solution qb = fresh.Solve("qlk", ModelQuery{i, types, {}}, level, node);
             CHECK(qa.probabilities == qb.probabilities);
