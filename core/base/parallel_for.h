@@ -13,6 +13,13 @@
 
 namespace gdch {
 
+/// The number of threads to use when `requested` are asked for: itself when positive, else one
+/// per core (at least one).
+inline int ThreadCount(int requested) {
+  return requested > 0 ? requested
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 /// Calls task(index, worker) once for every index in [0, count), on `threads` threads (0: one
 /// per core; never more than count), worker in [0, threads) naming the thread so a task can
 /// use that thread's own buffers. Threads take the next index as they finish. The first
@@ -24,8 +31,7 @@ template <typename Task>
 void ParallelFor(size_t count, int threads, const Task& task,
                  const std::function<bool()>& stop = {}) {
   if (count == 0) return;
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = static_cast<int>(std::min<size_t>(size_t(threads), count));
+  threads = static_cast<int>(std::min<size_t>(size_t(ThreadCount(threads)), count));
   std::atomic<size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;

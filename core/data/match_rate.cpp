@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "core/base/input_error.h"
+#include "core/base/parallel_for.h"
 #include "core/data/observed_play.h"
 #include "core/model/model_options.h"
 #include "core/model/solve_session.h"
@@ -158,7 +159,7 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_
 
 MatchRun MatchGames(const std::vector<Scenario>& games, const MatchOptions& options, int threads,
                     const std::function<void(size_t)>& progress, const std::atomic<bool>* cancel) {
-  if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = ThreadCount(threads);
   std::vector<std::optional<GameMatch>> slots(games.size());
   std::vector<std::string> errors(games.size());
   std::atomic<size_t> next{0};

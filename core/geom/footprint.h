@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 
 #include "core/geom/vec2.h"
 
@@ -48,11 +49,9 @@ double BoxGap(const OrientedBox& a, const OrientedBox& b);
 /// `dx`, `dy` are b's centre less a's [m] and `distance_m` their norm (> 0).
 inline double ProjectedGapBound(const OrientedBox& a, const OrientedBox& b, double dx, double dy,
                                 double distance_m) {
-  const auto abs = [](double v) { return v < 0.0 ? -v : v; };
-  const double extents = a.half_length * abs(dx * a.c + dy * a.s) +
-                         a.half_width * abs(dy * a.c - dx * a.s) +
-                         b.half_length * abs(dx * b.c + dy * b.s) +
-                         b.half_width * abs(dy * b.c - dx * b.s);
+  const double extents =
+      a.half_length * std::abs(dx * a.c + dy * a.s) + a.half_width * std::abs(dy * a.c - dx * a.s) +
+      b.half_length * std::abs(dx * b.c + dy * b.s) + b.half_width * std::abs(dy * b.c - dx * b.s);
   return distance_m - extents / distance_m;
 }
 

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <map>
 #include <memory>
-#include <thread>
 #include <tuple>
 
 #include "core/base/parallel_for.h"
@@ -477,7 +476,6 @@ void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& request
     double lambda;
     std::vector<std::vector<double>> profiles;
     std::vector<std::vector<const QuantalMaxmax*>> level0;
-    std::shared_ptr<const SliceOffsets> offsets;
     std::vector<std::unique_ptr<QlkResult>> solved;
   };
   std::vector<Batch> batches;
@@ -489,7 +487,7 @@ void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& request
       auto it = batch_of.find(key);
       if (it == batch_of.end()) {
         it = batch_of.emplace(key, batches.size()).first;
-        batches.push_back({r.vehicle, r.lambda, {}, {}, nullptr, {}});
+        batches.push_back({r.vehicle, r.lambda, {}, {}, {}});
       }
       Batch& b = batches[it->second];
       if (std::find(b.profiles.begin(), b.profiles.end(), types) == b.profiles.end())
@@ -500,9 +498,10 @@ void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& request
   // what the batches read, from the session on this thread: the offsets, and the level-0
   // distributions, built ahead on the threads where missing (each task its own slot)
   QuantalMaxmaxCache& level0 = session.Cache<QuantalMaxmaxCache>("qlk_level0");
+  std::vector<std::shared_ptr<const SliceOffsets>> offsets_of(n);
+  for (int j = 0; j < n; ++j) offsets_of[j] = SliceOffsetsFor(session, j);
   std::vector<std::pair<std::tuple<int, double, double>, std::unique_ptr<QuantalMaxmax>*>> missing;
   for (Batch& b : batches) {
-    b.offsets = SliceOffsetsFor(session, b.vehicle);
     for (const std::vector<double>& types : b.profiles)
       for (int j = 0; j < n; ++j) {
         if (j == b.vehicle) continue;
@@ -515,8 +514,6 @@ void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& request
         }
       }
   }
-  std::vector<std::shared_ptr<const SliceOffsets>> offsets_of(n);
-  for (int j = 0; j < n; ++j) offsets_of[j] = SliceOffsetsFor(session, j);
   ParallelFor(
       missing.size(), threads,
       [&](size_t k, int) {
@@ -536,16 +533,15 @@ void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& request
           b.level0[k][j] = level0.by_key.at(std::make_tuple(j, b.profiles[k][j], b.lambda)).get();
   }
   // the batches, each thread with its own scratch
-  const int workers =
-      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int workers = ThreadCount(threads);
   std::vector<std::unique_ptr<QlkLevelScratch>> scratch;
   for (int w = 0; w < workers; ++w) scratch.push_back(std::make_unique<QlkLevelScratch>(tree));
   ParallelFor(
       batches.size(), workers,
       [&](size_t k, int worker) {
         Batch& b = batches[k];
-        b.solved = SolveQlkBatch(tree, b.vehicle, b.lambda, b.profiles, b.level0, b.offsets,
-                                 *scratch[size_t(worker)]);
+        b.solved = SolveQlkBatch(tree, b.vehicle, b.lambda, b.profiles, b.level0,
+                                 offsets_of[b.vehicle], *scratch[size_t(worker)]);
       },
       stop);
   // into the session: a later profile of the same own type is then solved in a batch too

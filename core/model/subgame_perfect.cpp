@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <map>
 #include <memory>
-#include <thread>
 #include <utility>
 
 #include "core/base/huge_page_allocator.h"
@@ -499,9 +498,8 @@ void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double
   for (size_t p = 0; p < todo.size(); ++p)
     for (int i = 0; i < n; ++i)
       responses[p].push_back(tables.by_vehicle_type.at({i, todo[p][i]}).get());
-  const int workers =
-      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  std::vector<SubgamePerfect::LeafBuffer> buffers(size_t(std::max(1, workers)));
+  const int workers = ThreadCount(threads);
+  std::vector<SubgamePerfect::LeafBuffer> buffers(static_cast<size_t>(workers));
   std::vector<std::unique_ptr<SubgamePerfect>> solved(todo.size());
   ParallelFor(
       todo.size(), workers,

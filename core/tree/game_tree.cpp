@@ -10,9 +10,9 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 #include "core/base/input_error.h"
+#include "core/base/parallel_for.h"
 #include "core/geom/footprint.h"
 #include "core/tree/packed_samples.h"
 #include "core/tree/sample_gap.h"
@@ -40,8 +40,7 @@ GameTree::GameTree(const Scenario& scenario, int threads)
       game_(scenario.game),
       safety_(scenario.game.safety, scenario.game.crash_gap_m) {
   const auto t0 = std::chrono::steady_clock::now();
-  threads_ =
-      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads_ = ThreadCount(threads);
   levels_ = static_cast<int>(std::lround(game_.dt_h_s / game_.dt_p_s));
   const int n = static_cast<int>(scenario_.vehicles.size());
   const double budget_bytes = game_.memory_budget_mib * 1024.0 * 1024.0;
@@ -280,11 +279,9 @@ void GameTree::BuildPairTables() {
           }
         };
         const int threads = std::max(1, std::min<int>(threads_, table.rows / 8));
-        std::vector<std::thread> pool;
-        for (int t = 1; t < threads; ++t)
-          pool.emplace_back(fill_rows, table.rows * t / threads, table.rows * (t + 1) / threads);
-        fill_rows(0, table.rows / threads);
-        for (std::thread& t : pool) t.join();
+        ParallelFor(threads, threads, [&](size_t t, int) {
+          fill_rows(table.rows * int(t) / threads, table.rows * int(t + 1) / threads);
+        });
       }
     }
   }
