@@ -33,7 +33,9 @@ add_library(gdch_core STATIC
   model/one_step_response.cpp
   model/subgame_perfect.cpp
   model/satisficing.cpp
+  model/level_k_beliefs.cpp
   model/level_k.cpp
+  model/robust_beliefs.cpp
   model/robust.cpp
   model/maxmax_model.cpp
   model/maxmin_model.cpp

@@ -39,8 +39,8 @@ class BehaviourModel {
   virtual bool complete_information() const { return false; }
   /// What PrepareRuns may solve ahead for this model, on several threads, before runs at
   /// many type profiles: the profiles' subgame-perfect equilibria (spne, sspe, mspe read
-  /// them), the vehicle's QLk distributions, or nothing.
-  enum class AheadWork { kNone, kEquilibria, kQlk };
+  /// them), the vehicle's QLk distributions, its level-k or robust solvers, or nothing.
+  enum class AheadWork { kNone, kEquilibria, kQlk, kLevelK, kRobust };
   virtual AheadWork ahead_work() const { return AheadWork::kNone; }
   /// The vehicle's solution at joint node `node` of `level` (the node identifies the history).
   virtual Solution Solve(SolveSession& session, const ModelQuery& query, int level, int64_t node) const = 0;

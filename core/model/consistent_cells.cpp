@@ -4,9 +4,7 @@ namespace gdch {
 
 const CellMasks& ConsistentCellTracker::At(int level, int64_t node, int vehicle, int models,
                                            const CellTest& test) {
-  std::vector<CellMasks>& slot = table_.at(level, node);
-  if (slot.empty()) slot.resize(tree_->vehicle_count());
-  CellMasks& out = slot[vehicle];
+  CellMasks& out = by_vehicle_[vehicle].at(level, node);
   if (!out.masks.empty()) return out;
   const int types = static_cast<int>(tree_->scenario().game.type_grid.size());
   const uint64_t all = AllTypes(types);
@@ -16,7 +14,7 @@ const CellMasks& ConsistentCellTracker::At(int level, int64_t node, int vehicle,
   }
   int64_t parent = 0, action = 0;
   ParentOf(*tree_, level, node, &parent, &action);
-  // a node's slot is sized once, on its first visit, so references into the table stay valid
+  // the tables are sized up front, so references into them stay valid through the recursion
   const CellMasks& parent_masks = At(level - 1, parent, vehicle, models, test);
   const NodeView view = MakeNodeView(*tree_, level - 1, parent);
   const int observed = view.Local(vehicle, action);

@@ -24,17 +24,23 @@ using CellTest = std::function<bool(int level, int64_t node, int vehicle, int mo
 
 /// Lazily filled per-node beliefs about every vehicle, for one family of cells. A test sees
 /// the parent node and the vehicle's action there only, so siblings reached with the same
-/// action of the vehicle share one computation.
+/// action of the vehicle share one computation. Each vehicle has its own table: beliefs about
+/// different vehicles may be filled at once on different threads.
 class ConsistentCellTracker {
  public:
-  explicit ConsistentCellTracker(const GameTree& tree) : tree_(&tree), table_(tree) {}
+  explicit ConsistentCellTracker(const GameTree& tree)
+      : tree_(&tree), by_vehicle_(size_t(tree.vehicle_count()), NodeTable<CellMasks>(tree)) {}
   /// Beliefs about `vehicle` at a node; computed from the parent's beliefs and the action
   /// observed there (the root believes every cell).
   const CellMasks& At(int level, int64_t node, int vehicle, int models, const CellTest& test);
+  /// Beliefs about `vehicle` at a node already computed by At (empty masks when not).
+  const CellMasks& Computed(int level, int64_t node, int vehicle) const {
+    return by_vehicle_[vehicle].at(level, node);
+  }
 
  private:
   const GameTree* tree_;
-  NodeTable<std::vector<CellMasks>> table_;
+  std::vector<NodeTable<CellMasks>> by_vehicle_;  // [vehicle]
 };
 
 /// Every bit of a type grid of `types` entries.

@@ -6,7 +6,7 @@
 #include <map>
 #include <memory>
 
-#include "core/model/automaton.h"
+#include "core/base/parallel_for.h"
 #include "core/model/one_step_response.h"
 #include "core/model/subgame_perfect.h"
 
@@ -20,16 +20,6 @@ struct LevelKCache {
   explicit LevelKCache(const GameTree&) {}
   std::map<LevelKKey, std::unique_ptr<LevelKSolver>> solvers;
 };
-
-// the beliefs about level-0 (or level-(k-1)) agents depend on the rule, not on the observer
-ModelOptions BeliefKey(const ModelOptions& o) {
-  ModelOptions k;
-  k.level = o.level;
-  k.belief_rule = o.belief_rule;
-  k.step_safety = o.step_safety;
-  k.response = o.level > 1 ? o.response : LevelKResponse::kPairs;
-  return k;
-}
 
 PathValue Mean(const std::vector<PathValue>& values) {
   PathValue m{0, 0, 0};
@@ -49,82 +39,18 @@ std::vector<std::string> LevelKCellModels(int level_k) {
   return {"l" + std::to_string(level_k - 1)};
 }
 
-LevelKSolver::LevelKSolver(SolveSession& session, int vehicle, double gamma,
-                           const ModelOptions& options)
+LevelKSolver::LevelKSolver(const SolveSession& session, int vehicle, double gamma,
+                           const ModelOptions& options, const LevelKBeliefs& beliefs)
     : session_(session),
       vehicle_(vehicle),
       options_(options),
       rule_(session.tree().scenario().game, gamma),
-      nodes_(session.tree()) {
-  beliefs_ = &session.Cache<ConsistentCellTracker>("levelk_beliefs/" + BeliefKey(options).Key());
-  believed_ =
-      &session.Cache<BelievedActions>("levelk_believed/" + BeliefKey(options).Key()).by_vehicle;
-  const std::vector<double>& grid = session.type_grid();
-  const ModelOptions opts = options_;
-  SolveSession* s = &session;
-  // is cell (model m, type g) consistent with `observed` played by j at the node?
-  test_ = [s, opts, &grid](int level, int64_t node, int j, int m, int g, int observed) {
-    if (opts.level <= 1) {
-      const NodeView view = MakeNodeView(s->tree(), level, node);
-      const std::vector<float>& safety = s->StepSafety(opts.step_safety, level, node, j);
-      const Automaton a = m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
-      return AutomatonConsistent(a, safety, NodeManeuvers(s->tree(), view, j), grid[g], observed,
-                                 opts.belief_rule);
-    }
-    ModelOptions lower = opts;
-    lower.level = opts.level - 1;
-    const LevelKNode& r = LevelKFor(*s, j, grid[g], lower).At(level, node);
-    if (opts.belief_rule == BeliefRule::kTrajectory)
-      return std::binary_search(r.solution.begin(), r.solution.end(), observed);
-    const NodeView view = MakeNodeView(s->tree(), level, node);
-    const auto& maneuvers = NodeManeuvers(s->tree(), view, j);
-    for (int a : r.solution)
-      if (maneuvers[a] == maneuvers[observed]) return true;
-    return false;
-  };
+      nodes_(session.tree()),
+      beliefs_(&beliefs) {
   // bottom-up: every node's value needs its children's
   const GameTree& tree = session.tree();
   for (int level = tree.levels() - 1; level >= 0; --level)
     for (int64_t node = 0; node < tree.node_count(level); ++node) SolveNode(level, node);
-}
-
-const CellMasks& LevelKSolver::Beliefs(int level, int64_t node, int other) {
-  return beliefs_->At(level, node, other, options_.level <= 1 ? 2 : 1, test_);
-}
-
-const std::vector<char>& LevelKSolver::Believed(int level, int64_t node, int j) {
-  // the same for every observer and type: kept in the session (empty until computed; a node
-  // that is asked about has actions, so its flags are never empty)
-  std::vector<char>& flags = (*believed_)[j].at(level, node);
-  if (!flags.empty()) return flags;
-  const GameTree& tree = session_.tree();
-  const NodeView view = MakeNodeView(tree, level, node);
-  flags.assign(view.count[j], 0);
-  const CellMasks& masks = Beliefs(level, node, j);
-  const std::vector<double>& grid = session_.type_grid();
-  // the automata's inputs are the same for every type
-  const std::vector<Maneuver>* maneuvers = nullptr;
-  const std::vector<float>* safety = nullptr;
-  if (options_.level <= 1) {
-    maneuvers = &NodeManeuvers(tree, view, j);
-    safety = &session_.StepSafety(options_.step_safety, level, node, j);
-  }
-  std::vector<int> actions;
-  for (size_t g = 0; g < grid.size(); ++g) {
-    if (options_.level <= 1) {
-      for (int m = 0; m < 2; ++m) {
-        if (!(masks.masks[m] >> g & 1)) continue;
-        const Automaton a = m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
-        AutomatonActionsInto(a, *safety, *maneuvers, grid[g], &actions);
-        for (int x : actions) flags[x] = 1;
-      }
-    } else if (masks.masks[0] >> g & 1) {
-      ModelOptions lower = options_;
-      lower.level = options_.level - 1;
-      for (int x : LevelKFor(session_, j, grid[g], lower).At(level, node).solution) flags[x] = 1;
-    }
-  }
-  return flags;
 }
 
 void LevelKSolver::SolveNode(int level, int64_t node) {
@@ -147,8 +73,8 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
   // other solvers)
   std::vector<Pair>& pairs = pairs_;
   pairs.clear();
-  // fitted here and read only in the loop below, which solves nothing else, so the
-  // thread's table is not refitted underneath it by a nested solver
+  // the thread's table, fitted here and read only in the loop below, which solves nothing
+  // else (so no nested solver refits it)
   thread_local LocalIndexTable locals;
   locals.Fit(view);
   for (int64_t e = 0; e < view.actions; ++e) {
@@ -226,11 +152,88 @@ LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,
   const LevelKKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);
   if (it == cache.solvers.end()) {
-    // construct first, then insert: the constructor may build lower-level solvers recursively
-    auto solver = std::make_unique<LevelKSolver>(session, vehicle, gamma, options);
+    // the beliefs first (above level 1 they build lower-level solvers), then the solver
+    LevelKBeliefs& beliefs = LevelKBeliefsFor(session, options);
+    for (int j = 0; j < session.tree().vehicle_count(); ++j)
+      if (j != vehicle) beliefs.Fill(j);
+    auto solver = std::make_unique<LevelKSolver>(session, vehicle, gamma, options, beliefs);
     it = cache.solvers.emplace(k, std::move(solver)).first;
   }
   return *it->second;
+}
+
+void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& requests,
+                      int threads, const std::function<bool()>& stop) {
+  LevelKCache& cache = session.Cache<LevelKCache>("levelk");
+  const int n = session.tree().vehicle_count();
+  const std::vector<double>& grid = session.type_grid();
+  // the requests and the lower-level solvers their beliefs read, by level, each once
+  std::map<int, std::map<LevelKKey, LevelKRequest>> by_level;
+  std::vector<LevelKRequest> open = requests;
+  while (!open.empty()) {
+    const LevelKRequest r = open.back();
+    open.pop_back();
+    const LevelKKey key{r.vehicle, r.gamma, r.options.Tuple()};
+    if (cache.solvers.count(key) || !by_level[r.options.level].emplace(key, r).second) continue;
+    if (r.options.level <= 1) continue;
+    // the same options LevelKBeliefs asks the lower level for
+    ModelOptions lower = LevelKBeliefFamily(r.options);
+    lower.level = r.options.level - 1;
+    for (int j = 0; j < n; ++j)
+      if (j != r.vehicle)
+        for (double g : grid) open.push_back({j, g, lower});
+  }
+  for (auto& [level, level_requests] : by_level) {
+    // each belief family's beliefs about every vehicle its solvers observe
+    std::vector<std::pair<LevelKBeliefs*, int>> fills;
+    std::vector<std::pair<StepSafetyReference, int>> step_safety;
+    for (const auto& [key, r] : level_requests) {
+      LevelKBeliefs* beliefs = &LevelKBeliefsFor(session, r.options);
+      for (int j = 0; j < n; ++j) {
+        if (j == r.vehicle || beliefs->filled(j)) continue;
+        const std::pair<LevelKBeliefs*, int> fill{beliefs, j};
+        if (std::find(fills.begin(), fills.end(), fill) == fills.end()) fills.push_back(fill);
+        const std::pair<StepSafetyReference, int> safety{r.options.step_safety, j};
+        if (std::find(step_safety.begin(), step_safety.end(), safety) == step_safety.end())
+          step_safety.push_back(safety);
+      }
+    }
+    if (level <= 1) {
+      // the automata read the vehicles' step safety: each (reference, vehicle) filled once,
+      // then the families fill their beliefs about different vehicles side by side
+      ParallelFor(step_safety.size(), threads, [&](size_t t, int) {
+        session.FillStepSafety(step_safety[t].first, step_safety[t].second);
+      }, stop);
+      if (stop && stop()) return;
+      ParallelFor(fills.size(), threads,
+                  [&](size_t t, int) { fills[t].first->Fill(fills[t].second); }, stop);
+    } else {
+      // above level 1 the beliefs look the lower solvers up in the session: this thread only
+      for (const auto& [beliefs, j] : fills) {
+        if (stop && stop()) return;
+        beliefs->Fill(j);
+      }
+    }
+    if (stop && stop()) return;
+    // then the solvers, which read the session and their beliefs only
+    std::vector<const LevelKRequest*> todo;
+    std::vector<const LevelKBeliefs*> todo_beliefs;
+    for (const auto& [key, r] : level_requests) {
+      todo.push_back(&r);
+      todo_beliefs.push_back(&LevelKBeliefsFor(session, r.options));
+    }
+    std::vector<std::unique_ptr<LevelKSolver>> built(todo.size());
+    const SolveSession& reader = session;
+    ParallelFor(todo.size(), threads, [&](size_t t, int) {
+      built[t] = std::make_unique<LevelKSolver>(reader, todo[t]->vehicle, todo[t]->gamma,
+                                                todo[t]->options, *todo_beliefs[t]);
+    }, stop);
+    for (size_t t = 0; t < todo.size(); ++t)
+      if (built[t])
+        cache.solvers.emplace(LevelKKey{todo[t]->vehicle, todo[t]->gamma, todo[t]->options.Tuple()},
+                              std::move(built[t]));
+    if (stop && stop()) return;
+  }
 }
 
 }  // namespace gdch

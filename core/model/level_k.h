@@ -2,9 +2,11 @@
 // responders (k > 1), updated along the history, looking ahead through the tree.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "core/model/consistent_cells.h"
+#include "core/model/level_k_beliefs.h"
 #include "core/model/path_value.h"
 #include "core/model/solve_session.h"
 
@@ -21,25 +23,31 @@ struct LevelKNode {
 /// The whole tree for one vehicle, type and options, solved bottom-up once.
 class LevelKSolver {
  public:
-  LevelKSolver(SolveSession& session, int vehicle, double gamma, const ModelOptions& options);
+  /// Solves the tree from `beliefs`, which must be filled (LevelKBeliefs::Fill) for every
+  /// other vehicle. Reads the session through its const members only, so several solvers may
+  /// be built at once on different threads (SolveLevelKAhead).
+  LevelKSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
+               const LevelKBeliefs& beliefs);
   const LevelKNode& At(int level, int64_t node) const { return nodes_.at(level, node); }
   /// The believed actions of another vehicle at a node (flags by local index). They depend on
   /// the beliefs alone, not on who holds them, so the session keeps them for every observer.
-  const std::vector<char>& Believed(int level, int64_t node, int other);
+  const std::vector<char>& Believed(int level, int64_t node, int other) const {
+    return beliefs_->Believed(level, node, other);
+  }
   /// Beliefs about another vehicle at a node: cells (ac, nac) for k = 1, (l<k-1>) for k > 1.
-  const CellMasks& Beliefs(int level, int64_t node, int other);
+  const CellMasks& Beliefs(int level, int64_t node, int other) const {
+    return beliefs_->Beliefs(level, node, other);
+  }
 
  private:
   void SolveNode(int level, int64_t node);
 
-  SolveSession& session_;
+  const SolveSession& session_;
   int vehicle_;
   ModelOptions options_;
   ValueRule rule_;
   NodeTable<LevelKNode> nodes_;
-  ConsistentCellTracker* beliefs_;
-  std::vector<NodeTable<std::vector<char>>>* believed_;  // [vehicle], session-owned
-  CellTest test_;
+  const LevelKBeliefs* beliefs_;  // session-owned
   // SolveNode's joint actions with their values, reused from node to node
   struct Pair {
     int64_t action;
@@ -49,16 +57,25 @@ class LevelKSolver {
   std::vector<int> solution_;
 };
 
-/// Believed actions per vehicle and node, shared by the level-k solvers of one belief family.
-struct BelievedActions {
-  explicit BelievedActions(const GameTree& tree)
-      : by_vehicle(size_t(tree.vehicle_count()), NodeTable<std::vector<char>>(tree)) {}
-  std::vector<NodeTable<std::vector<char>>> by_vehicle;
-};
-
-/// The session's solver for (vehicle, gamma, options), built on first use.
+/// The session's solver for (vehicle, gamma, options), built on first use (with the beliefs
+/// it needs).
 LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,
                         const ModelOptions& options);
+
+/// One level-k solver to solve ahead.
+struct LevelKRequest {
+  int vehicle = 0;
+  double gamma = 0.0;
+  ModelOptions options;
+};
+/// Solves ahead, on `threads` threads (0: one per core), the level-k solvers of every
+/// request the session does not hold yet, and the lower levels' solvers they believe over,
+/// level by level: first each belief family's beliefs about every vehicle (on the threads for
+/// level 1), then the solvers. The results are those LevelKFor would build one by one; the
+/// session's caches are looked up and filled on the calling thread only. When `stop` returns
+/// true the remaining work is skipped (what was solved is kept).
+void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& requests,
+                      int threads = 0, const std::function<bool()>& stop = {});
 
 /// The level-k-1 (k > 1) or automaton (k = 1) cell names a level-k agent believes over.
 std::vector<std::string> LevelKCellModels(int level_k);

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <memory>
 
-#include "core/model/automaton.h"
+#include "core/base/parallel_for.h"
 #include "core/model/level_k.h"
 #include "core/model/one_step_response.h"
 #include "core/model/satisficing.h"
@@ -24,122 +23,25 @@ struct RobustCache {
   std::map<RobustKey, std::unique_ptr<RobustSolver>> solvers;
 };
 
-std::string Key(double gamma, const ModelOptions& o) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g/", gamma);
-  return buf + o.Key();
-}
-
 }  // namespace
 
-const std::vector<std::string>& RobustSolver::CellModels() {
-  static const std::vector<std::string> m = {"ac", "nac", "l1", "sspe", "mspe"};
-  return m;
-}
-
-RobustSolver::RobustSolver(SolveSession& session, int vehicle, double gamma,
-                           const ModelOptions& options)
+RobustSolver::RobustSolver(const SolveSession& session, int vehicle, double gamma,
+                           const ModelOptions& options, const RobustBeliefs& beliefs)
     : session_(session),
       vehicle_(vehicle),
-      gamma_(gamma),
       options_(options),
       rule_(session.tree().scenario().game, gamma),
-      nodes_(session.tree()) {
-  // beliefs about a vehicle do not depend on who holds them, only on gamma_R and the options
-  beliefs_ = &session.Cache<ConsistentCellTracker>("robust_beliefs/" + Key(gamma, options));
-  test_ = [this](int level, int64_t node, int j, int m, int g, int observed) {
-    const std::vector<int>& p = PredictKept(level, node, nullptr, j, m, g);
-    if (options_.belief_rule == BeliefRule::kTrajectory)
-      return std::binary_search(p.begin(), p.end(), observed);
-    const NodeView view = MakeNodeView(session_.tree(), level, node);
-    const auto& maneuvers = NodeManeuvers(session_.tree(), view, j);
-    for (int a : p)
-      if (maneuvers[a] == maneuvers[observed]) return true;
-    return false;
-  };
+      nodes_(session.tree()),
+      beliefs_(&beliefs) {
   const GameTree& tree = session.tree();
-  cell_spne_.assign(size_t(tree.vehicle_count()) * session.type_grid().size(), nullptr);
-  int64_t offset = 0;
-  for (int level = 0; level < tree.levels(); ++level) {
-    level_offset_.push_back(offset);
-    offset += tree.node_count(level);
-  }
   for (int level = tree.levels() - 1; level >= 0; --level)
     for (int64_t node = 0; node < tree.node_count(level); ++node) SolveNode(level, node);
 }
 
-const std::vector<int>& RobustSolver::PredictKept(int level, int64_t node, const NodeView* view,
-                                                  int j, int m, int g) {
-  if (level + 1 == session_.tree().levels()) {
-    if (view) {
-      PredictInto(*view, j, m, g, &scratch_);
-    } else {
-      PredictInto(MakeNodeView(session_.tree(), level, node), j, m, g, &scratch_);
-    }
-    return scratch_;
-  }
-  const uint64_t cells = CellModels().size() * session_.type_grid().size();
-  const uint64_t key =
-      ((uint64_t(level_offset_[level] + node) * session_.tree().vehicle_count() + j) * cells) +
-      uint64_t(m) * session_.type_grid().size() + g;
-  auto it = kept_.find(key);
-  if (it == kept_.end())
-    it = kept_
-             .emplace(key, view ? Predict(*view, j, m, g)
-                                : Predict(MakeNodeView(session_.tree(), level, node), j, m, g))
-             .first;
-  return it->second;
-}
-
-std::vector<int> RobustSolver::Predict(int level, int64_t node, int j, int m, int g) {
-  return Predict(MakeNodeView(session_.tree(), level, node), j, m, g);
-}
-
-std::vector<int> RobustSolver::Predict(const NodeView& view, int j, int m, int g) {
+std::vector<int> RobustSolver::Predict(int level, int64_t node, int j, int m, int g) const {
   std::vector<int> out;
-  PredictInto(view, j, m, g, &out);
+  beliefs_->PredictInto(MakeNodeView(session_.tree(), level, node), j, m, g, &out);
   return out;
-}
-
-void RobustSolver::PredictInto(const NodeView& view, int j, int m, int g, std::vector<int>* out) {
-  const GameTree& tree = session_.tree();
-  const double type = session_.type_grid()[g];
-  switch (m) {
-    case 0:
-    case 1: {
-      const auto& safety = session_.StepSafety(options_.step_safety, view.level, view.node, j);
-      AutomatonActionsInto(m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating,
-                           safety, NodeManeuvers(tree, view, j), type, out);
-      return;
-    }
-    case 2: {
-      ModelOptions l1;
-      l1.belief_rule = options_.belief_rule;
-      l1.step_safety = options_.step_safety;
-      const std::vector<int>& s =
-          LevelKFor(session_, j, type, l1).At(view.level, view.node).solution;
-      out->assign(s.begin(), s.end());
-      return;
-    }
-    default: {
-      // the equilibrium cells: j has the cell's type, everyone else the robust agent's own;
-      // the solved profile is looked up once per cell
-      const SubgamePerfect*& spne = cell_spne_[size_t(j) * session_.type_grid().size() + g];
-      if (!spne) {
-        std::vector<double> types(tree.vehicle_count(), gamma_);
-        types[j] = type;
-        spne = &SpneFor(session_, types);
-      }
-      if (m == 3)
-        SafetySatisfiedInto(*spne, view, j, out);
-      else
-        ManeuverSatisfiedInto(*spne, view, j, out);
-    }
-  }
-}
-
-const CellMasks& RobustSolver::Beliefs(int level, int64_t node, int other) {
-  return beliefs_->At(level, node, other, static_cast<int>(CellModels().size()), test_);
 }
 
 void RobustSolver::SolveNode(int level, int64_t node) {
@@ -164,11 +66,17 @@ void RobustSolver::SolveNode(int level, int64_t node) {
     size_t distinct = 0;
     cells[j].clear();
     if (j != i) {
-      const CellMasks& masks = Beliefs(level, node, j);
+      const CellMasks& masks = beliefs_->Beliefs(level, node, j);
       for (int m = 0; m < models; ++m) {
         for (int g = 0; g < types; ++g) {
           if (!(masks.masks[m] >> g & 1)) continue;
-          const std::vector<int>& p = PredictKept(level, node, &view, j, m, g);
+          // kept above the last level (the beliefs at the children tested them), else computed
+          const std::vector<int>* kept = &scratch_;
+          if (level + 1 < tree.levels())
+            kept = &beliefs_->Kept(level, node, j, m, g);
+          else
+            beliefs_->PredictInto(view, j, m, g, &scratch_);
+          const std::vector<int>& p = *kept;
           if (std::find(sets[j].begin(), sets[j].begin() + distinct, p) !=
               sets[j].begin() + distinct)
             continue;
@@ -184,8 +92,7 @@ void RobustSolver::SolveNode(int level, int64_t node) {
   // every joint action's value for the robust agent, its own robust play continuing below
   const bool last = level + 1 == tree.levels();
   const ChildIndex children = last ? ChildIndex{} : MakeChildIndex(tree, view);
-  // fitted here and read only in the loop below, which solves nothing else, so the
-  // thread's table is not refitted underneath it by a nested solver
+  // the thread's table, fitted here and read only in the loop below
   thread_local LocalIndexTable locals;
   locals.Fit(view);
   std::vector<PathValue>& value = values_;
@@ -312,10 +219,80 @@ RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,
   const RobustKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);
   if (it == cache.solvers.end()) {
-    auto solver = std::make_unique<RobustSolver>(session, vehicle, gamma, options);
+    RobustBeliefs& beliefs = RobustBeliefsFor(session, gamma, options);
+    for (int j = 0; j < session.tree().vehicle_count(); ++j) {
+      if (j == vehicle) continue;
+      beliefs.Prepare(j);
+      beliefs.Fill(j);
+    }
+    auto solver = std::make_unique<RobustSolver>(session, vehicle, gamma, options, beliefs);
     it = cache.solvers.emplace(k, std::move(solver)).first;
   }
   return *it->second;
+}
+
+void SolveRobustAhead(SolveSession& session, const std::vector<RobustRequest>& requests,
+                      int threads, const std::function<bool()>& stop) {
+  RobustCache& cache = session.Cache<RobustCache>("robust");
+  const int n = session.tree().vehicle_count();
+  const std::vector<double>& grid = session.type_grid();
+  // the solvers not held yet, each once, and the (beliefs, vehicle) pairs they read
+  std::vector<RobustRequest> todo;
+  std::vector<RobustBeliefs*> todo_beliefs;
+  std::vector<std::pair<RobustBeliefs*, int>> fills;
+  std::vector<LevelKRequest> level1;
+  std::vector<std::vector<double>> profiles;
+  std::vector<std::pair<StepSafetyReference, int>> step_safety;
+  for (const RobustRequest& r : requests) {
+    const RobustKey key{r.vehicle, r.gamma, r.options.Tuple()};
+    if (cache.solvers.count(key)) continue;
+    bool listed = false;
+    for (const RobustRequest& t : todo)
+      listed |= RobustKey{t.vehicle, t.gamma, t.options.Tuple()} == key;
+    if (listed) continue;
+    todo.push_back(r);
+    RobustBeliefs* beliefs = &RobustBeliefsFor(session, r.gamma, r.options);
+    todo_beliefs.push_back(beliefs);
+    for (int j = 0; j < n; ++j) {
+      if (j == r.vehicle || beliefs->filled(j)) continue;
+      const std::pair<RobustBeliefs*, int> fill{beliefs, j};
+      if (std::find(fills.begin(), fills.end(), fill) != fills.end()) continue;
+      fills.push_back(fill);
+      for (double type : grid) {
+        level1.push_back({j, type, RobustLevel1Options(r.options)});
+        profiles.push_back(RobustCellProfile(n, r.gamma, j, type));
+      }
+      const std::pair<StepSafetyReference, int> safety{r.options.step_safety, j};
+      if (std::find(step_safety.begin(), step_safety.end(), safety) == step_safety.end())
+        step_safety.push_back(safety);
+    }
+  }
+  if (todo.empty()) return;
+  // what the cells predict from: the level-1 solvers, the equilibria, the step safety
+  SolveLevelKAhead(session, level1, threads, stop);
+  if (stop && stop()) return;
+  SolveEquilibria(session, profiles, threads, stop);
+  if (stop && stop()) return;
+  ParallelFor(step_safety.size(), threads, [&](size_t t, int) {
+    session.FillStepSafety(step_safety[t].first, step_safety[t].second);
+  }, stop);
+  if (stop && stop()) return;
+  // the beliefs, one task per (family, vehicle), once what they read is in place
+  for (const auto& [beliefs, j] : fills) beliefs->Prepare(j);
+  ParallelFor(fills.size(), threads,
+              [&](size_t t, int) { fills[t].first->Fill(fills[t].second); }, stop);
+  if (stop && stop()) return;
+  // then the solvers
+  std::vector<std::unique_ptr<RobustSolver>> built(todo.size());
+  const SolveSession& reader = session;
+  ParallelFor(todo.size(), threads, [&](size_t t, int) {
+    built[t] = std::make_unique<RobustSolver>(reader, todo[t].vehicle, todo[t].gamma,
+                                              todo[t].options, *todo_beliefs[t]);
+  }, stop);
+  for (size_t t = 0; t < todo.size(); ++t)
+    if (built[t])
+      cache.solvers.emplace(RobustKey{todo[t].vehicle, todo[t].gamma, todo[t].options.Tuple()},
+                            std::move(built[t]));
 }
 
 }  // namespace gdch

@@ -3,13 +3,14 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "core/model/consistent_cells.h"
 #include "core/model/path_value.h"
+#include "core/model/robust_beliefs.h"
 #include "core/model/solve_session.h"
 #include "core/model/subgame_perfect.h"
 
@@ -50,50 +51,59 @@ void RobustResponseInto(const NodeView& view, int vehicle, const std::vector<Pat
 /// The whole tree for one robust vehicle, type gamma_R and options, solved bottom-up once.
 class RobustSolver {
  public:
-  RobustSolver(SolveSession& session, int vehicle, double gamma, const ModelOptions& options);
+  /// Solves the tree from `beliefs` (of gamma_R and the options' family), which must be
+  /// filled (RobustBeliefs::Fill) for every other vehicle. Reads the session and the beliefs
+  /// through their const members only, so several solvers may be built at once on different
+  /// threads (SolveRobustAhead).
+  RobustSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
+               const RobustBeliefs& beliefs);
   const RobustNode& At(int level, int64_t node) const { return nodes_.at(level, node); }
   /// Consistent cells of another vehicle at a node (masks by CellModels()).
-  const CellMasks& Beliefs(int level, int64_t node, int other);
+  const CellMasks& Beliefs(int level, int64_t node, int other) const {
+    return beliefs_->Beliefs(level, node, other);
+  }
   /// The cell models of the type expansion: ac, nac, l1, sspe, mspe.
-  static const std::vector<std::string>& CellModels();
-  /// Predicted actions (local indices) of vehicle j under cell (model m, type index g).
-  std::vector<int> Predict(int level, int64_t node, int j, int m, int g);
-  /// Predict at the node of `view`.
-  std::vector<int> Predict(const NodeView& view, int j, int m, int g);
-  /// Predict written into `out`, which keeps its capacity.
-  void PredictInto(const NodeView& view, int j, int m, int g, std::vector<int>* out);
+  static const std::vector<std::string>& CellModels() { return RobustBeliefs::CellModels(); }
+  /// Predicted actions (local indices) of another vehicle j under cell (model m, type index g).
+  std::vector<int> Predict(int level, int64_t node, int j, int m, int g) const;
 
  private:
   void SolveNode(int level, int64_t node);
-  // Predict, kept for the levels above the last: the beliefs at every child of a node test
-  // the same predictions at that node
-  // (`view`, when not null, is the node's view)
-  const std::vector<int>& PredictKept(int level, int64_t node, const NodeView* view, int j, int m,
-                                      int g);
 
-  SolveSession& session_;
+  const SolveSession& session_;
   int vehicle_;
-  double gamma_;
   ModelOptions options_;
   ValueRule rule_;
   NodeTable<RobustNode> nodes_;
-  ConsistentCellTracker* beliefs_;
-  CellTest test_;
-  std::unordered_map<uint64_t, std::vector<int>> kept_;  // by (level, node, j, m, g)
-  std::vector<int> scratch_;
-  // SolveNode's buffers, reused from node to node (SolveNode is never re-entered: what it
-  // calls solves other models, not this solver)
+  const RobustBeliefs* beliefs_;  // session-owned
+  // SolveNode's buffers, reused from node to node
   // (each vehicle's first set_count_[j] sets are this node's; the rest keep their capacity)
+  std::vector<int> scratch_;
   std::vector<std::vector<std::vector<int>>> sets_;
   std::array<size_t, kMaxVehicles> set_count_{};
   std::vector<std::vector<std::pair<int, int>>> cells_;
   std::vector<PathValue> values_;
   RobustChoice choice_;
-  std::vector<int64_t> level_offset_;             // first flat node index of each level
-  std::vector<const SubgamePerfect*> cell_spne_;  // [j * types + g], session-owned, lazily
 };
 
+/// The session's solver for (vehicle, gamma, options), built on first use (with the beliefs
+/// and the other models it reads).
 RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,
                         const ModelOptions& options);
+
+/// One robust solver to solve ahead.
+struct RobustRequest {
+  int vehicle = 0;
+  double gamma = 0.0;
+  ModelOptions options;
+};
+/// Solves ahead, on `threads` threads (0: one per core), the robust solvers of every request
+/// the session does not hold yet, with what they read: the level-1 solvers and equilibria of
+/// their cells (SolveLevelKAhead, SolveEquilibria), the beliefs about every other vehicle (one
+/// task per family and vehicle), then the solvers. The results are those RobustFor would
+/// build one by one; the session's caches are looked up and filled on the calling thread
+/// only. When `stop` returns true the remaining work is skipped (what was solved is kept).
+void SolveRobustAhead(SolveSession& session, const std::vector<RobustRequest>& requests,
+                      int threads = 0, const std::function<bool()>& stop = {});
 
 }  // namespace gdch

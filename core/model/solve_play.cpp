@@ -5,7 +5,9 @@
 #include <unordered_set>
 
 #include "core/base/input_error.h"
+#include "core/model/level_k.h"
 #include "core/model/qlk.h"
+#include "core/model/robust.h"
 #include "core/model/subgame_perfect.h"
 
 namespace gdch {
@@ -99,20 +101,42 @@ void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleMod
                  const std::function<bool()>& stop) {
   bool equilibria = false;
   std::vector<QlkRequest> qlk;
+  std::vector<LevelKRequest> level_k;
+  std::vector<RobustRequest> robust;
   for (const std::vector<VehicleModel>& assignment : assignments)
     for (size_t i = 0; i < assignment.size(); ++i) {
       const BehaviourModel* model = session.registry().Find(assignment[i].model);
       if (!model) continue;
-      if (model->ahead_work() == BehaviourModel::AheadWork::kEquilibria) equilibria = true;
-      if (model->ahead_work() == BehaviourModel::AheadWork::kQlk) {
-        const QlkRequest r{static_cast<int>(i), assignment[i].options.lambda};
-        bool listed = false;
-        for (const QlkRequest& q : qlk) listed |= q.vehicle == r.vehicle && q.lambda == r.lambda;
-        if (!listed) qlk.push_back(r);
+      const int vehicle = static_cast<int>(i);
+      const ModelOptions& options = assignment[i].options;
+      switch (model->ahead_work()) {
+        case BehaviourModel::AheadWork::kEquilibria:
+          equilibria = true;
+          break;
+        case BehaviourModel::AheadWork::kQlk: {
+          const QlkRequest r{vehicle, options.lambda};
+          bool listed = false;
+          for (const QlkRequest& q : qlk) listed |= q.vehicle == r.vehicle && q.lambda == r.lambda;
+          if (!listed) qlk.push_back(r);
+          break;
+        }
+        // one solver per own type the combinations give the vehicle (the solvers dedupe)
+        case BehaviourModel::AheadWork::kLevelK:
+          for (const std::vector<double>& types : combinations)
+            level_k.push_back({vehicle, types[i], options});
+          break;
+        case BehaviourModel::AheadWork::kRobust:
+          for (const std::vector<double>& types : combinations)
+            robust.push_back({vehicle, types[i], options});
+          break;
+        case BehaviourModel::AheadWork::kNone:
+          break;
       }
     }
   if (equilibria) SolveEquilibria(session, combinations, threads, stop);
   if (!qlk.empty()) SolveQlkAhead(session, qlk, combinations, threads, stop);
+  if (!level_k.empty()) SolveLevelKAhead(session, level_k, threads, stop);
+  if (!robust.empty()) SolveRobustAhead(session, robust, threads, stop);
 }
 
 std::vector<std::vector<double>> AllTypeCombinations(const std::vector<double>& grid, int vehicles) {

@@ -66,6 +66,22 @@ const std::vector<float>& SolveSession::StepSafety(StepSafetyReference reference
   return slot;
 }
 
+void SolveSession::FillStepSafety(StepSafetyReference reference, int vehicle) {
+  bool& filled = step_safety_filled_[static_cast<int>(reference)][vehicle];
+  if (filled) return;
+  for (int level = 0; level < tree_.levels(); ++level)
+    for (int64_t node = 0; node < tree_.node_count(level); ++node)
+      StepSafety(reference, level, node, vehicle);
+  filled = true;
+}
+
+const std::vector<float>& SolveSession::FilledStepSafety(StepSafetyReference reference, int level,
+                                                         int64_t node, int vehicle) const {
+  if (!step_safety_filled_[static_cast<int>(reference)][vehicle])
+    throw std::logic_error("step safety read before FillStepSafety");
+  return step_safety_[static_cast<int>(reference)][vehicle]->at(level, node);
+}
+
 std::vector<float> SolveSession::ComputeStepSafety(StepSafetyReference reference, const NodeView& view, int j) const {
   const int n = tree_.vehicle_count();
   const int level = view.level;

@@ -44,6 +44,14 @@ class SolveSession {
   /// available trajectories in the best or worst case, or their constant-velocity motion.
   const std::vector<float>& StepSafety(StepSafetyReference reference, int level, int64_t node,
                                        int vehicle);
+  /// Computes StepSafety of `vehicle` at every node now (once; later calls return at once).
+  /// It writes that vehicle's table alone, so different vehicles may be filled at once on
+  /// different threads (PrepareRuns).
+  void FillStepSafety(StepSafetyReference reference, int vehicle);
+  /// StepSafety after FillStepSafety(reference, vehicle): a read only, so several threads may
+  /// call it at once. Throws std::logic_error when the vehicle was not filled.
+  const std::vector<float>& FilledStepSafety(StepSafetyReference reference, int level,
+                                             int64_t node, int vehicle) const;
 
   /// True when joint action a precedes b in the tie-break order: vehicles in increasing id,
   /// each compared by its trajectory's geometric key (maneuver, target speed, end of the
@@ -81,6 +89,7 @@ class SolveSession {
   std::vector<int> id_order_;            // vehicle indices by increasing id
   std::array<std::array<std::unique_ptr<NodeTable<std::vector<float>>>, kMaxVehicles>, 3>
       step_safety_;
+  std::array<std::array<bool, kMaxVehicles>, 3> step_safety_filled_{};
   std::map<std::string, std::unique_ptr<HolderBase>> caches_;
 };
 

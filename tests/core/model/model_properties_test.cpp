@@ -74,6 +74,41 @@ void CheckSameEquilibria(const GameTree& tree, const SubgamePerfect& a, const Su
     }
 }
 
+// every node of two level-k solvers of the same (vehicle, type, options) agrees, bit for bit,
+// with their beliefs about every other vehicle
+void CheckSameLevelK(const GameTree& tree, int vehicle, const LevelKSolver& a,
+                     const LevelKSolver& b) {
+  for (int level = 0; level < tree.levels(); ++level)
+    for (int64_t node = 0; node < tree.node_count(level); ++node) {
+      CHECK(a.At(level, node).solution == b.At(level, node).solution);
+      CHECK(a.At(level, node).value.score == b.At(level, node).value.score);
+      CHECK(a.At(level, node).value.safety == b.At(level, node).value.safety);
+      CHECK(a.At(level, node).value.progress == b.At(level, node).value.progress);
+      for (int j = 0; j < tree.vehicle_count(); ++j) {
+        if (j == vehicle) continue;
+        CHECK(a.Beliefs(level, node, j).masks == b.Beliefs(level, node, j).masks);
+        CHECK(a.Beliefs(level, node, j).reset == b.Beliefs(level, node, j).reset);
+      }
+    }
+}
+
+// the same for two robust solvers, with the cells that set each node's worst case
+void CheckSameRobust(const GameTree& tree, int vehicle, const RobustSolver& a,
+                     const RobustSolver& b) {
+  for (int level = 0; level < tree.levels(); ++level)
+    for (int64_t node = 0; node < tree.node_count(level); ++node) {
+      CHECK(a.At(level, node).solution == b.At(level, node).solution);
+      CHECK(a.At(level, node).worst_cell == b.At(level, node).worst_cell);
+      CHECK(a.At(level, node).value.score == b.At(level, node).value.score);
+      CHECK(a.At(level, node).value.safety == b.At(level, node).value.safety);
+      for (int j = 0; j < tree.vehicle_count(); ++j) {
+        if (j == vehicle) continue;
+        CHECK(a.Beliefs(level, node, j).masks == b.Beliefs(level, node, j).masks);
+        CHECK(a.Beliefs(level, node, j).reset == b.Beliefs(level, node, j).reset);
+      }
+    }
+}
+
 // f(options, l1, robust, level, node, parent, action) at every node below the root, with
 // vehicle 0's level-1 and robust solvers (type 0) under each belief rule (`options`)
 template <typename F>
@@ -687,6 +722,79 @@ TEST_CASE("QLk solved ahead on two threads equals QLk solved profile by profile"
         CHECK(partial.Solve("qlk", ModelQuery{i, combos[k], o}, 1, node).probabilities == expected);
       }
   }
+}
+
+TEST_CASE("level-k and robust solvers solved ahead on two threads equal those solved one by one") {
+  // SolveLevelKAhead fills the beliefs about each vehicle and builds the solvers on two
+  // threads (level 2 through its level-1 solvers); SolveRobustAhead adds its cells' level-1
+  // solvers and equilibria, its beliefs per (type, vehicle) and its solvers. Every node must
+  // equal a fresh session's lazily built solver, bit for bit.
+  auto rng = Rng(37);
+  for (const Shape& shape : kShapes) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+      ModelOptions o;
+      o.belief_rule = trial % 2 ? BeliefRule::kManeuver : BeliefRule::kTrajectory;
+      o.step_safety = trial / 2 ? StepSafetyReference::kWorstCase : StepSafetyReference::kBestCase;
+      ModelOptions level2 = o;
+      level2.level = 2;
+      ModelOptions mean = o;
+      mean.robust_inner = RobustInner::kMean;
+      const std::vector<double>& grid = tree.scenario().game.type_grid;
+      std::vector<LevelKRequest> level_k;
+      std::vector<RobustRequest> robust;
+      for (int i = 0; i < tree.vehicle_count(); ++i)
+        for (int k = 0; k < 3; ++k) {
+          const double gamma = grid[rng() % grid.size()];
+          level_k.push_back({i, gamma, k == 2 ? level2 : o});
+          robust.push_back({i, gamma, k == 1 ? mean : o});
+        }
+      level_k.push_back(level_k.front());  // a repeat is solved once
+      SolveSession ahead(tree), alone(tree);
+      SolveLevelKAhead(ahead, level_k, 2);
+      SolveRobustAhead(ahead, robust, 2);
+      for (const LevelKRequest& r : level_k) {
+        CAPTURE(r.options.level);
+        CheckSameLevelK(tree, r.vehicle, LevelKFor(ahead, r.vehicle, r.gamma, r.options),
+                        LevelKFor(alone, r.vehicle, r.gamma, r.options));
+      }
+      for (const RobustRequest& r : robust)
+        CheckSameRobust(tree, r.vehicle, RobustFor(ahead, r.vehicle, r.gamma, r.options),
+                        RobustFor(alone, r.vehicle, r.gamma, r.options));
+    }
+  }
+  // a real tree: LT through PrepareRuns, every combination; and interrupted part way (what
+  // was solved is kept, the rest built on demand)
+  const Scenario lt = LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/lt.json");
+  const GameTree tree(lt, 1);
+  const auto combos = AllTypeCombinations(lt.game.type_grid, tree.vehicle_count());
+  SolveSession ahead(tree), alone(tree);
+  PrepareRuns(ahead, {HomogeneousAssignment(lt, "l1"), HomogeneousAssignment(lt, "robust")},
+              combos, 2);
+  const LevelKSolver* held = &LevelKFor(ahead, 1, lt.game.type_grid[2], {});
+  // how often an uninterrupted run asks whether to stop, then stops at points through it
+  const std::vector<VehicleModel> robust = HomogeneousAssignment(lt, "robust");
+  std::atomic<int> asks{0};
+  {
+    SolveSession counted(tree);
+    PrepareRuns(counted, {robust}, combos, 2, [&] { return ++asks < 0; });
+  }
+  REQUIRE(asks > 20);
+  for (int stop_after : {asks / 5, asks / 2, asks * 4 / 5, asks - 3}) {
+    SolveSession partial(tree);
+    std::atomic<int> asked{0};
+    PrepareRuns(partial, {robust}, combos, 2, [&] { return ++asked > stop_after; });
+    for (int i = 0; i < 2; ++i)
+      for (size_t g = 0; g < lt.game.type_grid.size(); g += 2) {
+        const double gamma = lt.game.type_grid[g];
+        CheckSameRobust(tree, i, RobustFor(partial, i, gamma, {}), RobustFor(alone, i, gamma, {}));
+        CheckSameRobust(tree, i, RobustFor(ahead, i, gamma, {}), RobustFor(alone, i, gamma, {}));
+        CheckSameLevelK(tree, i, LevelKFor(ahead, i, gamma, {}), LevelKFor(alone, i, gamma, {}));
+      }
+  }
+  // solving ahead again finds everything held
+  PrepareRuns(ahead, {HomogeneousAssignment(lt, "l1")}, combos, 2);
+  CHECK(&LevelKFor(ahead, 1, lt.game.type_grid[2], {}) == held);
 }
 
 TEST_CASE("solutions do not depend on what the session solved before (shared per-type caches)") {

@@ -1,0 +1,114 @@
+#include "core/model/level_k_beliefs.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+
+#include "core/model/automaton.h"
+#include "core/model/level_k.h"
+#include "core/model/one_step_response.h"
+
+namespace gdch {
+
+ModelOptions LevelKBeliefFamily(const ModelOptions& o) {
+  ModelOptions k;
+  k.level = o.level;
+  k.belief_rule = o.belief_rule;
+  k.step_safety = o.step_safety;
+  k.response = o.level > 1 ? o.response : LevelKResponse::kPairs;
+  return k;
+}
+
+LevelKBeliefs::LevelKBeliefs(SolveSession& session, const ModelOptions& options)
+    : session_(session),
+      options_(LevelKBeliefFamily(options)),
+      tracker_(session.tree()),
+      believed_(size_t(session.tree().vehicle_count()), NodeTable<std::vector<char>>(session.tree())),
+      filled_(size_t(session.tree().vehicle_count()), 0) {}
+
+void LevelKBeliefs::Fill(int j) {
+  if (filled_[j]) return;
+  const GameTree& tree = session_.tree();
+  // the automata read j's step safety at every node: computed first, then only read
+  if (options_.level <= 1) session_.FillStepSafety(options_.step_safety, j);
+  const CellTest test = [this](int level, int64_t node, int v, int m, int g, int observed) {
+    return Consistent(level, node, v, m, g, observed);
+  };
+  // top down: a node's beliefs follow from its parent's
+  for (int level = 0; level < tree.levels(); ++level)
+    for (int64_t node = 0; node < tree.node_count(level); ++node) {
+      tracker_.At(level, node, j, cell_models(), test);
+      ComputeBelieved(level, node, j);
+    }
+  filled_[j] = 1;
+}
+
+// is cell (model m, type g) consistent with `observed` played by j at the node?
+bool LevelKBeliefs::Consistent(int level, int64_t node, int j, int m, int g, int observed) {
+  const std::vector<double>& grid = session_.type_grid();
+  const GameTree& tree = session_.tree();
+  const NodeView view = MakeNodeView(tree, level, node);
+  if (options_.level <= 1) {
+    const std::vector<float>& safety =
+        session_.FilledStepSafety(options_.step_safety, level, node, j);
+    const Automaton a = m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
+    return AutomatonConsistent(a, safety, NodeManeuvers(tree, view, j), grid[g], observed,
+                               options_.belief_rule);
+  }
+  ModelOptions lower = options_;
+  lower.level = options_.level - 1;
+  const LevelKNode& r = LevelKFor(session_, j, grid[g], lower).At(level, node);
+  if (options_.belief_rule == BeliefRule::kTrajectory)
+    return std::binary_search(r.solution.begin(), r.solution.end(), observed);
+  const auto& maneuvers = NodeManeuvers(tree, view, j);
+  for (int a : r.solution)
+    if (maneuvers[a] == maneuvers[observed]) return true;
+  return false;
+}
+
+// the flags of j's actions some consistent cell plays (a node without actions keeps none)
+void LevelKBeliefs::ComputeBelieved(int level, int64_t node, int j) {
+  const GameTree& tree = session_.tree();
+  const NodeView view = MakeNodeView(tree, level, node);
+  if (view.actions == 0) return;
+  std::vector<char>& flags = believed_[j].at(level, node);
+  flags.assign(view.count[j], 0);
+  const CellMasks& masks = tracker_.Computed(level, node, j);
+  const std::vector<double>& grid = session_.type_grid();
+  // the automata's inputs are the same for every type
+  const std::vector<Maneuver>* maneuvers = nullptr;
+  const std::vector<float>* safety = nullptr;
+  if (options_.level <= 1) {
+    maneuvers = &NodeManeuvers(tree, view, j);
+    safety = &session_.FilledStepSafety(options_.step_safety, level, node, j);
+  }
+  std::vector<int> actions;
+  for (size_t g = 0; g < grid.size(); ++g) {
+    if (options_.level <= 1) {
+      for (int m = 0; m < 2; ++m) {
+        if (!(masks.masks[m] >> g & 1)) continue;
+        const Automaton a = m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
+        AutomatonActionsInto(a, *safety, *maneuvers, grid[g], &actions);
+        for (int x : actions) flags[x] = 1;
+      }
+    } else if (masks.masks[0] >> g & 1) {
+      ModelOptions lower = options_;
+      lower.level = options_.level - 1;
+      for (int x : LevelKFor(session_, j, grid[g], lower).At(level, node).solution) flags[x] = 1;
+    }
+  }
+}
+
+LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const ModelOptions& options) {
+  struct Families {
+    explicit Families(const GameTree&) {}
+    std::map<decltype(ModelOptions{}.Tuple()), std::unique_ptr<LevelKBeliefs>> by_family;
+  };
+  Families& f = session.Cache<Families>("levelk_beliefs");
+  const ModelOptions family = LevelKBeliefFamily(options);
+  std::unique_ptr<LevelKBeliefs>& slot = f.by_family[family.Tuple()];
+  if (!slot) slot = std::make_unique<LevelKBeliefs>(session, family);
+  return *slot;
+}
+
+}  // namespace gdch

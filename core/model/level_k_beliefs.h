@@ -1,0 +1,59 @@
+// What a level-k agent believes about the other vehicles: the consistent cells and the
+// actions they are believed to play at every node. The same for every observer and own type,
+// so the session keeps one per belief family and the level-k solvers share it.
+#pragma once
+
+#include <vector>
+
+#include "core/model/consistent_cells.h"
+#include "core/model/solve_session.h"
+
+namespace gdch {
+
+/// The beliefs of one family (level, belief rule, step-safety reference, and the response for
+/// k > 1): about vehicle j at a node, the cells (ac, nac) for k = 1 or (l<k-1>) for k > 1
+/// consistent with j's history, and the flags of j's actions some consistent cell plays.
+class LevelKBeliefs {
+ public:
+  /// The family of a level-k agent with `options` (only the fields the beliefs depend on are read).
+  LevelKBeliefs(SolveSession& session, const ModelOptions& options);
+
+  /// Computes the beliefs about j at every node, top down; once (later calls return at once).
+  /// For level 1 it fills j's step safety first (SolveSession::FillStepSafety) and then writes
+  /// only this family's tables of j: once that step safety is filled, different vehicles and
+  /// families may be filled at once on different threads. Above level 1 it solves (or finds)
+  /// the level-(k-1) solvers of j in the session, so it must run on the session's thread.
+  void Fill(int j);
+  /// True once Fill(j) has finished.
+  bool filled(int j) const { return filled_[j] != 0; }
+
+  /// Consistent cells about j at a node (after Fill(j)).
+  const CellMasks& Beliefs(int level, int64_t node, int j) const {
+    return tracker_.Computed(level, node, j);
+  }
+  /// Flags by local index of j's actions believed at a node (after Fill(j); empty at a node
+  /// without joint actions).
+  const std::vector<char>& Believed(int level, int64_t node, int j) const {
+    return believed_[j].at(level, node);
+  }
+  /// The cell models the masks are over: ac, nac for k = 1; l<k-1> for k > 1.
+  int cell_models() const { return options_.level <= 1 ? 2 : 1; }
+
+ private:
+  bool Consistent(int level, int64_t node, int j, int m, int g, int observed);
+  void ComputeBelieved(int level, int64_t node, int j);
+
+  SolveSession& session_;
+  ModelOptions options_;  // the family's fields; the rest default
+  ConsistentCellTracker tracker_;
+  std::vector<NodeTable<std::vector<char>>> believed_;  // [vehicle]
+  std::vector<char> filled_;                           // [vehicle]
+};
+
+/// The session's belief family of a level-k agent with `options`.
+LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const ModelOptions& options);
+
+/// The fields of `options` a level-k agent's beliefs depend on (the rest at their defaults).
+ModelOptions LevelKBeliefFamily(const ModelOptions& options);
+
+}  // namespace gdch

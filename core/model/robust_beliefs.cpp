@@ -1,0 +1,162 @@
+#include "core/model/robust_beliefs.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <tuple>
+
+#include "core/model/automaton.h"
+#include "core/model/level_k.h"
+#include "core/model/one_step_response.h"
+#include "core/model/satisficing.h"
+#include "core/model/subgame_perfect.h"
+
+namespace gdch {
+
+ModelOptions RobustLevel1Options(const ModelOptions& o) {
+  ModelOptions l1;
+  l1.belief_rule = o.belief_rule;
+  l1.step_safety = o.step_safety;
+  return l1;
+}
+
+std::vector<double> RobustCellProfile(int vehicles, double gamma, int j, double type) {
+  std::vector<double> types(size_t(vehicles), gamma);
+  types[j] = type;
+  return types;
+}
+
+const std::vector<std::string>& RobustBeliefs::CellModels() {
+  static const std::vector<std::string> m = {"ac", "nac", "l1", "sspe", "mspe"};
+  return m;
+}
+
+RobustBeliefs::RobustBeliefs(SolveSession& session, double gamma, const ModelOptions& options)
+    : session_(session),
+      gamma_(gamma),
+      options_(RobustLevel1Options(options)),
+      tracker_(session.tree()) {
+  const GameTree& tree = session.tree();
+  const size_t n = size_t(tree.vehicle_count());
+  int64_t offset = 0;
+  for (int level = 0; level < tree.levels(); ++level) {
+    level_offset_.push_back(offset);
+    offset += tree.node_count(level);
+  }
+  kept_.resize(n);
+  level1_.assign(n, {});
+  equilibria_.assign(n, {});
+  prepared_.assign(n, 0);
+  filled_.assign(n, 0);
+}
+
+void RobustBeliefs::Prepare(int j) {
+  if (prepared_[j]) return;
+  const std::vector<double>& grid = session_.type_grid();
+  const int n = session_.tree().vehicle_count();
+  session_.FillStepSafety(options_.step_safety, j);
+  for (double type : grid) {
+    level1_[j].push_back(&LevelKFor(session_, j, type, options_));
+    equilibria_[j].push_back(&SpneFor(session_, RobustCellProfile(n, gamma_, j, type)));
+  }
+  prepared_[j] = 1;
+}
+
+void RobustBeliefs::Fill(int j) {
+  if (filled_[j]) return;
+  if (!prepared_[j]) throw std::logic_error("robust beliefs filled before they were prepared");
+  const GameTree& tree = session_.tree();
+  const int models = static_cast<int>(CellModels().size());
+  const int types = static_cast<int>(session_.type_grid().size());
+  // is cell (m, g) consistent with `observed` played by j at the (parent) node?
+  const CellTest test = [&](int level, int64_t node, int v, int m, int g, int observed) {
+    const std::vector<int>& p = Keep(level, node, v, m, g);
+    if (options_.belief_rule == BeliefRule::kTrajectory)
+      return std::binary_search(p.begin(), p.end(), observed);
+    const NodeView view = MakeNodeView(tree, level, node);
+    const auto& maneuvers = NodeManeuvers(tree, view, v);
+    for (int a : p)
+      if (maneuvers[a] == maneuvers[observed]) return true;
+    return false;
+  };
+  // top down: a node's beliefs follow from its parent's and the predictions kept there; the
+  // robust solvers read the predictions of every consistent cell above the last level
+  for (int level = 0; level < tree.levels(); ++level) {
+    const bool last = level + 1 == tree.levels();
+    for (int64_t node = 0; node < tree.node_count(level); ++node) {
+      const CellMasks& masks = tracker_.At(level, node, j, models, test);
+      if (last || MakeNodeView(tree, level, node).actions == 0) continue;
+      for (int m = 0; m < models; ++m)
+        for (int g = 0; g < types; ++g)
+          if (masks.masks[m] >> g & 1) Keep(level, node, j, m, g);
+    }
+  }
+  filled_[j] = 1;
+}
+
+uint64_t RobustBeliefs::KeptKey(int level, int64_t node, int m, int g) const {
+  const uint64_t types = session_.type_grid().size();
+  const uint64_t cells = CellModels().size() * types;
+  return uint64_t(level_offset_[level] + node) * cells + uint64_t(m) * types + uint64_t(g);
+}
+
+const std::vector<int>& RobustBeliefs::Keep(int level, int64_t node, int j, int m, int g) {
+  auto& kept = kept_[j];
+  const uint64_t key = KeptKey(level, node, m, g);
+  auto it = kept.find(key);
+  if (it == kept.end()) {
+    std::vector<int> p;
+    PredictInto(MakeNodeView(session_.tree(), level, node), j, m, g, &p);
+    it = kept.emplace(key, std::move(p)).first;
+  }
+  return it->second;
+}
+
+const std::vector<int>& RobustBeliefs::Kept(int level, int64_t node, int j, int m, int g) const {
+  const auto it = kept_[j].find(KeptKey(level, node, m, g));
+  if (it == kept_[j].end()) throw std::logic_error("robust prediction read before it was kept");
+  return it->second;
+}
+
+void RobustBeliefs::PredictInto(const NodeView& view, int j, int m, int g,
+                                std::vector<int>* out) const {
+  const GameTree& tree = session_.tree();
+  const double type = session_.type_grid()[g];
+  switch (m) {
+    case 0:
+    case 1: {
+      const auto& safety =
+          session_.FilledStepSafety(options_.step_safety, view.level, view.node, j);
+      AutomatonActionsInto(m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating,
+                           safety, NodeManeuvers(tree, view, j), type, out);
+      return;
+    }
+    case 2: {
+      const std::vector<int>& s = level1_[j][g]->At(view.level, view.node).solution;
+      out->assign(s.begin(), s.end());
+      return;
+    }
+    default:
+      // the equilibrium cells: j has the cell's type, everyone else the robust agent's own
+      if (m == 3)
+        SafetySatisfiedInto(*equilibria_[j][g], view, j, out);
+      else
+        ManeuverSatisfiedInto(*equilibria_[j][g], view, j, out);
+  }
+}
+
+RobustBeliefs& RobustBeliefsFor(SolveSession& session, double gamma, const ModelOptions& options) {
+  struct Families {
+    explicit Families(const GameTree&) {}
+    std::map<std::tuple<double, int, int>, std::unique_ptr<RobustBeliefs>> by_family;
+  };
+  Families& f = session.Cache<Families>("robust_beliefs");
+  const std::tuple<double, int, int> key{gamma, static_cast<int>(options.belief_rule),
+                                         static_cast<int>(options.step_safety)};
+  std::unique_ptr<RobustBeliefs>& slot = f.by_family[key];
+  if (!slot) slot = std::make_unique<RobustBeliefs>(session, gamma, options);
+  return *slot;
+}
+
+}  // namespace gdch

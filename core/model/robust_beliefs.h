@@ -1,0 +1,80 @@
+// What a robust agent believes about the other vehicles: the (model, type) cells consistent
+// with each one's history at every node, and what each cell predicts it plays there. The
+// same for every observer of one type gamma_R and options, so the session keeps one per
+// family and the robust solvers share it.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/model/consistent_cells.h"
+#include "core/model/solve_session.h"
+
+namespace gdch {
+
+class LevelKSolver;
+class SubgamePerfect;
+
+/// The beliefs of robust agents of type gamma_R with one belief rule and step-safety reference,
+/// over the cells (ac, nac, l1, sspe, mspe) x type grid of every other vehicle. A cell's
+/// prediction: the automaton's actions, the level-1 solution, or the vehicle's satisficing
+/// set in the equilibrium of the profile where it has the cell's type and every other vehicle
+/// gamma_R.
+class RobustBeliefs {
+ public:
+  RobustBeliefs(SolveSession& session, double gamma, const ModelOptions& options);
+  /// The cell models: ac, nac, l1, sspe, mspe.
+  static const std::vector<std::string>& CellModels();
+
+  /// Makes ready what the predictions about j read, solving what the session lacks: j's step
+  /// safety at every node, j's level-1 solvers at every grid type, and the equilibria of the
+  /// profiles with j at a grid type and the others at gamma_R. Once; on the session's thread.
+  void Prepare(int j);
+  /// After Prepare(j): the beliefs about j at every node, top down, keeping the predictions of
+  /// j's consistent cells at every node above the last level. Once. Writes only j's tables and
+  /// reads the session through const members, so different vehicles and families may be
+  /// filled at once on different threads.
+  void Fill(int j);
+  bool prepared(int j) const { return prepared_[j] != 0; }
+  bool filled(int j) const { return filled_[j] != 0; }
+
+  /// Consistent cells about j at a node (after Fill(j)), masks by CellModels().
+  const CellMasks& Beliefs(int level, int64_t node, int j) const {
+    return tracker_.Computed(level, node, j);
+  }
+  /// Predicted actions (local indices, increasing) of j under cell (model m, type index g) at
+  /// the node of `view`, written into `out` (after Prepare(j)). A read only.
+  void PredictInto(const NodeView& view, int j, int m, int g, std::vector<int>* out) const;
+  /// The prediction kept by Fill(j) at a node above the last level, for a cell consistent
+  /// with j's history there. Throws std::logic_error for one not kept.
+  const std::vector<int>& Kept(int level, int64_t node, int j, int m, int g) const;
+
+ private:
+  // the prediction at a node above the last level, computed and kept on first use
+  const std::vector<int>& Keep(int level, int64_t node, int j, int m, int g);
+  uint64_t KeptKey(int level, int64_t node, int m, int g) const;
+
+  SolveSession& session_;
+  double gamma_;
+  ModelOptions options_;  // belief rule and step safety; the rest default
+  ConsistentCellTracker tracker_;
+  std::vector<int64_t> level_offset_;  // first flat node index of each level
+  std::vector<std::unordered_map<uint64_t, std::vector<int>>> kept_;  // [j] by KeptKey
+  std::vector<std::vector<const LevelKSolver*>> level1_;              // [j][g], session-owned
+  std::vector<std::vector<const SubgamePerfect*>> equilibria_;        // [j][g], session-owned
+  std::vector<char> prepared_, filled_;                               // [j]
+};
+
+/// The session's beliefs of robust agents of type gamma with `options`.
+RobustBeliefs& RobustBeliefsFor(SolveSession& session, double gamma, const ModelOptions& options);
+
+/// The level-1 options of robust's l1 cells (its belief rule and step safety).
+ModelOptions RobustLevel1Options(const ModelOptions& robust_options);
+
+/// The profile of the equilibrium cells about j at type index g: j at the grid's g-th type,
+/// every other vehicle at gamma.
+std::vector<double> RobustCellProfile(int vehicles, double gamma, int j, double type);
+
+}  // namespace gdch
