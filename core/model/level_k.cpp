@@ -21,6 +21,40 @@ struct LevelKCache {
   std::map<LevelKKey, std::unique_ptr<LevelKSolver>> solvers;
 };
 
+// SolveSession::KeyLess as one integer per joint action of a node: each vehicle's geometric
+// rank in as many bits as its count at the node needs, vehicles by id, the first most
+// significant, so Key(a) < Key(b) exactly when KeyLess(view, a, b). packed() is false when
+// the ranks do not fit in 64 bits.
+class TieKeys {
+ public:
+  TieKeys(const SolveSession& session, const NodeView& view) : session_(session), view_(view) {
+    int bits = 0;
+    for (int r = view.vehicles - 1; r >= 0; --r) {
+      const int v = session.id_order()[r];
+      int width = 0;
+      while (width < 32 && (int64_t{1} << width) < view.count[v]) ++width;
+      shift_[v] = width == 0 ? -1 : bits;
+      bits += width;
+    }
+    packed_ = bits <= 64;
+  }
+  bool packed() const { return packed_; }
+  uint64_t Key(const LocalIndexTable& locals, int64_t action) const {
+    uint64_t key = 0;
+    for (int v = 0; v < view_.vehicles; ++v)
+      if (shift_[v] >= 0)
+        key |= uint64_t(session_.TrajectoryRank(v, view_.first[v] + locals.Local(action, v)))
+               << shift_[v];
+    return key;
+  }
+
+ private:
+  const SolveSession& session_;
+  const NodeView& view_;
+  std::array<int, kMaxVehicles> shift_{};
+  bool packed_ = true;
+};
+
 PathValue Mean(const std::vector<PathValue>& values) {
   PathValue m{0, 0, 0};
   for (const PathValue& v : values) {
@@ -93,12 +127,31 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
   solution.clear();
   switch (options_.response) {
     case LevelKResponse::kPairs: {
-      // equation (3): the best (own, believed) pairs
+      // equation (3): the best (own, believed) pairs; ties are common (a far pair's safety
+      // saturates), so the geometric key is packed into one integer per action when the
+      // node's ranks fit (KeyLess otherwise)
+      const TieKeys keys(session_, view);
       const Pair* best = nullptr;
-      for (const Pair& p : pairs)
-        if (!best || p.value.score > best->value.score + kTie ||
-            (p.value.score >= best->value.score - kTie && earlier(p.action, best->action)))
+      uint64_t best_key = 0;
+      bool best_keyed = false;
+      for (const Pair& p : pairs) {
+        if (!best || p.value.score > best->value.score + kTie) {
           best = &p;
+          best_keyed = false;
+        } else if (p.value.score >= best->value.score - kTie) {
+          if (!keys.packed()) {
+            if (earlier(p.action, best->action)) best = &p;
+            continue;
+          }
+          if (!best_keyed) best_key = keys.Key(locals, best->action);
+          best_keyed = true;
+          const uint64_t key = keys.Key(locals, p.action);
+          if (key < best_key) {
+            best = &p;
+            best_key = key;
+          }
+        }
+      }
       for (const Pair& p : pairs)
         if (p.value.score >= best->value.score - kTie) solution.push_back(view.Local(i, p.action));
       out.value = best->value;

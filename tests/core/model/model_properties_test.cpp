@@ -724,6 +724,72 @@ TEST_CASE("QLk solved ahead on two threads equals QLk solved profile by profile"
   }
 }
 
+TEST_CASE("level-1 at every node: the best believed pair's value, ties by the geometric key") {
+  // equation (3) by brute force from the solver's believed actions: the pairs whose others'
+  // parts are believed, valued with the children's recursion values; the best score sets the
+  // value, a tie (within 1e-9; common, far pairs' safety saturates) going to the pair first by
+  // SolveSession::KeyLess; the solution is every own action in a pair within 1e-9 of the best
+  auto rng = Rng(41);
+  int ties = 0;
+  for (const Shape& shape : kShapes) {
+    for (int trial = 0; trial < 5; ++trial) {
+      const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+      SolveSession s(tree);
+      const double gamma = tree.scenario().game.type_grid[rng() % 5];
+      const ValueRule rule(tree.scenario().game, gamma);
+      for (int i = 0; i < tree.vehicle_count(); ++i) {
+        const LevelKSolver& solver = LevelKFor(s, i, gamma, {});
+        NodeTable<PathValue> value(tree);
+        for (int level = tree.levels() - 1; level >= 0; --level)
+          for (int64_t node = 0; node < tree.node_count(level); ++node) {
+            const NodeView view = MakeNodeView(tree, level, node);
+            if (view.actions == 0) {
+              value.at(level, node) = rule.DeadEnd();
+              continue;
+            }
+            int64_t best = -1;
+            PathValue best_value;
+            std::vector<std::pair<int64_t, PathValue>> pairs;
+            for (int64_t e = 0; e < view.actions; ++e) {
+              bool believed = true;
+              for (int j = 0; j < tree.vehicle_count(); ++j)
+                if (j != i) believed &= solver.Believed(level, node, j)[view.Local(j, e)] != 0;
+              if (!believed) continue;
+              const PathValue child = level + 1 == tree.levels()
+                                          ? PathValue{}
+                                          : value.at(level + 1, tree.Child(level, node, e));
+              pairs.push_back({e, EdgeValue(tree, rule, view, e, i, child)});
+            }
+            REQUIRE(!pairs.empty());
+            for (const auto& [e, v] : pairs) {
+              if (best < 0 || v.score > best_value.score + 1e-9) {
+                best = e;
+                best_value = v;
+              } else if (v.score >= best_value.score - 1e-9) {
+                ++ties;
+                if (s.KeyLess(view, e, best)) {
+                  best = e;
+                  best_value = v;
+                }
+              }
+            }
+            std::vector<int> solution;
+            for (const auto& [e, v] : pairs)
+              if (v.score >= best_value.score - 1e-9) solution.push_back(view.Local(i, e));
+            std::sort(solution.begin(), solution.end());
+            solution.erase(std::unique(solution.begin(), solution.end()), solution.end());
+            value.at(level, node) = best_value;
+            CHECK(solver.At(level, node).solution == solution);
+            CHECK(solver.At(level, node).value.score == best_value.score);
+            CHECK(solver.At(level, node).value.safety == best_value.safety);
+            CHECK(solver.At(level, node).value.progress == best_value.progress);
+          }
+      }
+    }
+  }
+  CHECK(ties > 100);  // the tie-break was exercised
+}
+
 TEST_CASE("level-k and robust solvers solved ahead on two threads equal those solved one by one") {
   // SolveLevelKAhead fills the beliefs about each vehicle and builds the solvers on two
   // threads (level 2 through its level-1 solvers); SolveRobustAhead adds its cells' level-1
