@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <stdexcept>
 #include <unordered_set>
 
 #include "core/base/input_error.h"
@@ -49,7 +50,19 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
   std::deque<std::pair<int, int64_t>> queue = {{0, 0}};
   // (level, node) packed into one key: a level's node numbers stay far below 2^56
   auto key = [](int level, int64_t node) { return uint64_t(level) << 56 | uint64_t(node); };
-  std::unordered_set<uint64_t> seen = {key(0, 0)};
+  std::unordered_set<uint64_t> seen;
+  seen.reserve(std::min<size_t>(max_nodes, 256));
+  seen.insert(key(0, 0));
+  // the vehicles' models and queries, looked up and built once
+  std::vector<const BehaviourModel*> models(n);
+  std::vector<ModelQuery> queries;
+  for (int i = 0; i < n; ++i) {
+    models[i] = session.registry().Find(assignment[i].model);
+    if (!models[i])
+      throw std::invalid_argument("unknown behaviour model \"" + assignment[i].model + "\"");
+    queries.push_back(ModelQuery{i, types, assignment[i].options});
+  }
+  std::vector<std::vector<int>> played(n);
   while (!queue.empty()) {
     if (result.nodes.size() >= max_nodes) {
       result.truncated = true;
@@ -60,18 +73,18 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
     ReachedNode r;
     r.level = level;
     r.node = node;
+    r.solutions.reserve(n);
+    r.beliefs.reserve(n);
     for (int i = 0; i < n; ++i) {
-      const BehaviourModel* model = session.registry().Find(assignment[i].model);
-      ModelQuery q{i, types, assignment[i].options};
-      r.solutions.push_back(model->Solve(session, q, level, node));
-      r.beliefs.push_back(model->Beliefs(session, q, level, node));
+      r.solutions.push_back(models[i]->Solve(session, queries[i], level, node));
+      r.beliefs.push_back(models[i]->Beliefs(session, queries[i], level, node));
     }
     // children: the product of what each vehicle plays
     if (level + 1 < tree.levels()) {
       const NodeView view = MakeNodeView(tree, level, node);
-      std::vector<std::vector<int>> played(n);
       bool empty = false;
       for (int i = 0; i < n; ++i) {
+        played[i].clear();
         for (int t : PlayedTrajectories(r.solutions[i])) played[i].push_back(t - view.first[i]);
         empty |= played[i].empty();
       }
