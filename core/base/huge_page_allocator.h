@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <cstdlib>
 #include <new>
+#include <type_traits>
+#include <utility>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -45,6 +47,17 @@ struct HugePageAllocator {
       ::operator delete(p);
     else
       std::free(p);
+  }
+  /// Default-initialises (for float: leaves unwritten) what resize() adds, so a table that
+  /// threads fill is first touched, and its pages faulted in, by those threads; every element
+  /// must be written before it is read.
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible<U>::value) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
   template <typename U>
   bool operator==(const HugePageAllocator<U>&) const {

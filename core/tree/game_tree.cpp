@@ -9,7 +9,9 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <optional>
 
 #include "core/base/input_error.h"
 #include "core/base/parallel_for.h"
@@ -48,8 +50,21 @@ GameTree::GameTree(const Scenario& scenario, int threads)
   // the vehicles' own lattices are small (sum over levels of per-node counts to the level);
   // they give the exact size of the joint tree before it is expanded
   const long max_traj = static_cast<long>(std::min(budget_bytes / 1200.0, 5e7));
-  for (int i = 0; i < n; ++i)
-    lattices_.emplace_back(world_, scenario_.vehicles[i], game_, levels_, max_traj);
+  // one vehicle per thread; a failure is reported for the first failing vehicle, as it
+  // would be one after another
+  std::vector<std::optional<VehicleLattice>> built(n);
+  std::vector<std::exception_ptr> failed(n);
+  ParallelFor(size_t(n), threads_, [&](size_t i, int) {
+    try {
+      built[i].emplace(world_, scenario_.vehicles[i], game_, levels_, max_traj);
+    } catch (...) {
+      failed[i] = std::current_exception();
+    }
+  });
+  for (int i = 0; i < n; ++i) {
+    if (failed[i]) std::rethrow_exception(failed[i]);
+    lattices_.push_back(std::move(*built[i]));
+  }
 
   for (int i = 0; i < n; ++i) {
     if (lattices_[i].nodes()[0].trajectory_count == 0) {
@@ -233,7 +248,8 @@ void GameTree::BuildPairTables() {
   // every level's steps and the last level's continuations, packed per vehicle
   std::vector<std::vector<PackedSamples>> steps(n, std::vector<PackedSamples>(levels_));
   std::vector<PackedSamples> continuations(n);
-  for (int i = 0; i < n; ++i) {
+  ParallelFor(size_t(n), std::max(1, threads_), [&](size_t v, int) {
+    const int i = static_cast<int>(v);
     const VehicleLattice& lat = lattices_[i];
     for (int k = 0; k < levels_; ++k) {
       const int begin = lat.level_trajectory_begin(k), end = begin + lat.level_trajectory_count(k);
@@ -248,7 +264,7 @@ void GameTree::BuildPairTables() {
     for (int t = begin; t < end; ++t) samples += lat.continuation(t).size();
     continuations[i].Reserve(end - begin, samples);
     for (int t = begin; t < end; ++t) continuations[i].Add(lat.continuation(t));
-  }
+  });
   for (int k = 0; k < levels_; ++k) {
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
@@ -292,45 +308,61 @@ void GameTree::BuildPairTables() {
 void GameTree::BuildEdges() {
   const int n = vehicle_count();
   safety_edges_.resize(levels_);
-  std::vector<int> members(n), traj(n), local(n), first(n), count(n);
   for (int k = 0; k < levels_; ++k) {
     const bool last = k + 1 == levels_;
-    safety_edges_[k].assign(size_t(edge_count_[k]) * n, 1.0f);
-    if (last) continuation_safety_.assign(size_t(edge_count_[k]) * n, 1.0f);
-    for (int64_t node = 0; node < node_count_[k]; ++node) {
-      NodeMembers(k, node, members.data());
-      bool empty = false;
+    // unwritten until the blocks below write every edge (each thread touches its own pages)
+    safety_edges_[k].resize(size_t(edge_count_[k]) * n);
+    if (last) continuation_safety_.resize(size_t(edge_count_[k]) * n);
+    // nodes are independent: blocks of them over the cores (the result does not depend on how)
+    // (a synthetic game, with no thread count, builds on the calling thread)
+    const int64_t nodes = node_count_[k];
+    const int workers = std::max(1, threads_);
+    const int blocks = nodes < 64 ? 1 : 4 * workers;
+    ParallelFor(size_t(blocks), workers, [&](size_t b, int) {
+      BuildEdgeBlock(k, nodes * int64_t(b) / blocks, nodes * int64_t(b + 1) / blocks);
+    });
+  }
+}
+
+void GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
+  const int n = vehicle_count();
+  const bool last = k + 1 == levels_;
+  std::array<int, kMaxVehicles> members{}, traj{}, local{}, first{}, count{};
+  for (int64_t node = node_begin; node < node_end; ++node) {
+    NodeMembers(k, node, members.data());
+    bool empty = false;
+    for (int i = 0; i < n; ++i) {
+      const LatticeNode& ln = lattices_[i].nodes()[members[i]];
+      first[i] = ln.first_trajectory - lattices_[i].level_trajectory_begin(k);
+      count[i] = ln.trajectory_count;
+      local[i] = 0;
+      empty |= count[i] == 0;
+    }
+    if (empty) continue;
+    // odometer over the joint actions, vehicle n-1 fastest
+    for (int64_t e = edge_begin_[k][node]; e < edge_begin_[k][node + 1]; ++e) {
+      for (int i = 0; i < n; ++i) traj[i] = first[i] + local[i];
+      float* out = &safety_edges_[k][size_t(e) * n];
+      float* cont = last ? &continuation_safety_[size_t(e) * n] : nullptr;
+      std::fill(out, out + n, 1.0f);
+      if (cont) std::fill(cont, cont + n, 1.0f);
       for (int i = 0; i < n; ++i) {
-        const LatticeNode& ln = lattices_[i].nodes()[members[i]];
-        first[i] = ln.first_trajectory - lattices_[i].level_trajectory_begin(k);
-        count[i] = ln.trajectory_count;
-        local[i] = 0;
-        empty |= count[i] == 0;
-      }
-      if (empty) continue;
-      // odometer over the joint actions, vehicle n-1 fastest
-      for (int64_t e = edge_begin_[k][node]; e < edge_begin_[k][node + 1]; ++e) {
-        for (int i = 0; i < n; ++i) traj[i] = first[i] + local[i];
-        float* out = &safety_edges_[k][size_t(e) * n];
-        float* cont = last ? &continuation_safety_[size_t(e) * n] : nullptr;
-        for (int i = 0; i < n; ++i) {
-          for (int j = i + 1; j < n; ++j) {
-            const PairTable& t = pair_tables_[k][PairIndex(i, j, n)];
-            const float v = Values(t)[size_t(traj[i]) * t.cols + traj[j]];
-            out[i] = std::min(out[i], v);
-            out[j] = std::min(out[j], v);
-            if (cont) {
-              const PairTable& c = continuation_tables_[PairIndex(i, j, n)];
-              const float cv = Values(c)[size_t(traj[i]) * c.cols + traj[j]];
-              cont[i] = std::min(cont[i], cv);
-              cont[j] = std::min(cont[j], cv);
-            }
+        for (int j = i + 1; j < n; ++j) {
+          const PairTable& t = pair_tables_[k][PairIndex(i, j, n)];
+          const float v = Values(t)[size_t(traj[i]) * t.cols + traj[j]];
+          out[i] = std::min(out[i], v);
+          out[j] = std::min(out[j], v);
+          if (cont) {
+            const PairTable& c = continuation_tables_[PairIndex(i, j, n)];
+            const float cv = Values(c)[size_t(traj[i]) * c.cols + traj[j]];
+            cont[i] = std::min(cont[i], cv);
+            cont[j] = std::min(cont[j], cv);
           }
         }
-        for (int i = n - 1; i >= 0; --i) {
-          if (++local[i] < count[i]) break;
-          local[i] = 0;
-        }
+      }
+      for (int i = n - 1; i >= 0; --i) {
+        if (++local[i] < count[i]) break;
+        local[i] = 0;
       }
     }
   }

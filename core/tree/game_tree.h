@@ -138,6 +138,8 @@ class GameTree {
   void LayOutPairTables();
   void BuildPairTables();
   void BuildEdges();
+  // the edges of nodes [node_begin, node_end) of level k (BuildEdges runs blocks in parallel)
+  void BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end);
 
   Scenario scenario_;
   World world_;
