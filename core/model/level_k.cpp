@@ -75,12 +75,17 @@ std::vector<std::string> LevelKCellModels(int level_k) {
 
 LevelKSolver::LevelKSolver(const SolveSession& session, int vehicle, double gamma,
                            const ModelOptions& options, const LevelKBeliefs& beliefs)
+    : LevelKSolver(session, vehicle, gamma, options, beliefs, /*solve=*/true) {}
+
+LevelKSolver::LevelKSolver(const SolveSession& session, int vehicle, double gamma,
+                           const ModelOptions& options, const LevelKBeliefs& beliefs, bool solve)
     : session_(session),
       vehicle_(vehicle),
       options_(options),
       rule_(session.tree().scenario().game, gamma),
       nodes_(session.tree()),
       beliefs_(&beliefs) {
+  if (!solve) return;
   // bottom-up: every node's value needs its children's
   const GameTree& tree = session.tree();
   for (int level = tree.levels() - 1; level >= 0; --level)
@@ -107,8 +112,8 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
   // other solvers)
   std::vector<Pair>& pairs = pairs_;
   pairs.clear();
-  // the thread's table, fitted here and read only in the loop below, which solves nothing
-  // else (so no nested solver refits it)
+  // the thread's table, fitted here and read only in the loop below and in Choose, which
+  // solve nothing else (so no nested solver refits it)
   thread_local LocalIndexTable locals;
   locals.Fit(view);
   for (int64_t e = 0; e < view.actions; ++e) {
@@ -120,7 +125,12 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
         last ? PathValue{} : nodes_.at(level + 1, ChildAt(children, view, locals, e)).value;
     pairs.push_back({e, EdgeValueAt(tree, rule_, view, locals, e, i, child)});
   }
+  Choose(view, locals, out);
+}
 
+void LevelKSolver::Choose(const NodeView& view, const LocalIndexTable& locals, LevelKNode& out) {
+  const int i = vehicle_;
+  const std::vector<Pair>& pairs = pairs_;
   // the pair (or action) that sets the value when several tie: the geometric key decides
   auto earlier = [&](int64_t a, int64_t b) { return session_.KeyLess(view, a, b); };
   std::vector<int>& solution = solution_;
@@ -199,6 +209,59 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
   out.solution.assign(solution.begin(), solution.end());
 }
 
+std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
+    const SolveSession& session, int vehicle, const std::vector<double>& gammas,
+    const ModelOptions& options, const LevelKBeliefs& beliefs) {
+  std::vector<std::unique_ptr<LevelKSolver>> solvers;
+  for (double gamma : gammas)
+    solvers.push_back(std::unique_ptr<LevelKSolver>(
+        new LevelKSolver(session, vehicle, gamma, options, beliefs, /*solve=*/false)));
+  if (solvers.empty()) return solvers;
+  // the last level together (almost all of the work): each believed pair's edge read and its
+  // safety and progress backed up once, the score per type; then each solver's choice
+  const GameTree& tree = session.tree();
+  const int n = tree.vehicle_count(), i = vehicle, last = tree.levels() - 1;
+  const ValueRule& shared = solvers.front()->rule_;
+  thread_local LocalIndexTable locals;
+  for (int64_t node = 0; node < tree.node_count(last); ++node) {
+    const NodeView view = MakeNodeView(tree, last, node);
+    if (view.actions == 0) {
+      for (auto& s : solvers) s->nodes_.at(last, node).value = s->rule_.DeadEnd();
+      continue;
+    }
+    std::array<const std::vector<char>*, kMaxVehicles> believed{};
+    for (int j = 0; j < n; ++j)
+      if (j != i) believed[j] = &beliefs.Believed(last, node, j);
+    for (auto& s : solvers) s->pairs_.clear();
+    locals.Fit(view);
+    for (int64_t e = 0; e < view.actions; ++e) {
+      bool ok = true;
+      for (int j = 0; j < n && ok; ++j)
+        if (j != i) ok = (*believed[j])[locals.Local(e, j)] != 0;
+      if (!ok) continue;
+      // LeafEdgeValue's operations, its type-free parts once
+      const int64_t edge = view.edge_begin + e;
+      const int t = view.first[i] + locals.Local(e, i);
+      const double step_safety = tree.safety(last, edge, i), step_progress = tree.progress(i, t);
+      const double cont_safety = tree.continuation_safety(edge, i);
+      const double cont_progress = tree.continuation_progress(i, t);
+      const double safety = shared.LeafSafety(step_safety, cont_safety);
+      const double progress = shared.LeafProgress(step_progress, cont_progress);
+      for (auto& s : solvers)
+        s->pairs_.push_back(
+            {e, PathValue{safety, progress,
+                          s->rule_.LeafScore(step_safety, step_progress, cont_safety,
+                                             cont_progress)}});
+    }
+    for (auto& s : solvers) s->Choose(view, locals, s->nodes_.at(last, node));
+  }
+  // the levels above, one solver at a time
+  for (auto& s : solvers)
+    for (int level = last - 1; level >= 0; --level)
+      for (int64_t node = 0; node < tree.node_count(level); ++node) s->SolveNode(level, node);
+  return solvers;
+}
+
 LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,
                         const ModelOptions& options) {
   LevelKCache& cache = session.Cache<LevelKCache>("levelk");
@@ -268,23 +331,45 @@ void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& r
       }
     }
     if (stop && stop()) return;
-    // then the solvers, which read the session and their beliefs only
-    std::vector<const LevelKRequest*> todo;
-    std::vector<const LevelKBeliefs*> todo_beliefs;
+    // then the solvers, which read the session and their beliefs only: one task per vehicle
+    // and options with all its types (SolveMany shares their last level), each group halved
+    // when the groups alone would leave a thread idle at the end
+    struct Group {
+      int vehicle;
+      ModelOptions options;
+      std::vector<double> gammas;
+    };
+    std::vector<Group> groups;
     for (const auto& [key, r] : level_requests) {
-      todo.push_back(&r);
-      todo_beliefs.push_back(&LevelKBeliefsFor(session, r.options));
+      Group* g = nullptr;
+      for (Group& c : groups)
+        if (c.vehicle == r.vehicle && c.options.Tuple() == r.options.Tuple()) g = &c;
+      if (!g) g = &groups.emplace_back(Group{r.vehicle, r.options, {}});
+      g->gammas.push_back(r.gamma);
     }
-    std::vector<std::unique_ptr<LevelKSolver>> built(todo.size());
+    const size_t workers = size_t(ThreadCount(threads));
+    if (groups.size() % workers != 0) {
+      std::vector<Group> halves;
+      for (const Group& g : groups) {
+        const auto middle = g.gammas.begin() + (g.gammas.size() + 1) / 2;
+        halves.push_back({g.vehicle, g.options, {g.gammas.begin(), middle}});
+        if (middle != g.gammas.end()) halves.push_back({g.vehicle, g.options, {middle, g.gammas.end()}});
+      }
+      groups = std::move(halves);
+    }
+    std::vector<const LevelKBeliefs*> group_beliefs;
+    for (const Group& g : groups) group_beliefs.push_back(&LevelKBeliefsFor(session, g.options));
+    std::vector<std::vector<std::unique_ptr<LevelKSolver>>> built(groups.size());
     const SolveSession& reader = session;
-    ParallelFor(todo.size(), threads, [&](size_t t, int) {
-      built[t] = std::make_unique<LevelKSolver>(reader, todo[t]->vehicle, todo[t]->gamma,
-                                                todo[t]->options, *todo_beliefs[t]);
+    ParallelFor(groups.size(), threads, [&](size_t t, int) {
+      built[t] = LevelKSolver::SolveMany(reader, groups[t].vehicle, groups[t].gammas,
+                                         groups[t].options, *group_beliefs[t]);
     }, stop);
-    for (size_t t = 0; t < todo.size(); ++t)
-      if (built[t])
-        cache.solvers.emplace(LevelKKey{todo[t]->vehicle, todo[t]->gamma, todo[t]->options.Tuple()},
-                              std::move(built[t]));
+    for (size_t t = 0; t < groups.size(); ++t)
+      for (size_t k = 0; k < built[t].size(); ++k)
+        cache.solvers.emplace(
+            LevelKKey{groups[t].vehicle, groups[t].gammas[k], groups[t].options.Tuple()},
+            std::move(built[t][k]));
     if (stop && stop()) return;
   }
 }

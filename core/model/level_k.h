@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "core/model/consistent_cells.h"
@@ -28,6 +29,13 @@ class LevelKSolver {
   /// be built at once on different threads (SolveLevelKAhead).
   LevelKSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
                const LevelKBeliefs& beliefs);
+  /// Solvers of one vehicle and options for several types, as the constructor would build
+  /// them one by one (bit for bit), the last level's believed pairs read once for all.
+  static std::vector<std::unique_ptr<LevelKSolver>> SolveMany(const SolveSession& session,
+                                                              int vehicle,
+                                                              const std::vector<double>& gammas,
+                                                              const ModelOptions& options,
+                                                              const LevelKBeliefs& beliefs);
   const LevelKNode& At(int level, int64_t node) const { return nodes_.at(level, node); }
   /// The believed actions of another vehicle at a node (flags by local index). They depend on
   /// the beliefs alone, not on who holds them, so the session keeps them for every observer.
@@ -40,7 +48,11 @@ class LevelKSolver {
   }
 
  private:
+  LevelKSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
+               const LevelKBeliefs& beliefs, bool solve);
   void SolveNode(int level, int64_t node);
+  // the node's solution and value from pairs_ (the believed pairs with their values)
+  void Choose(const NodeView& view, const LocalIndexTable& locals, LevelKNode& out);
 
   const SolveSession& session_;
   int vehicle_;

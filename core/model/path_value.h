@@ -43,6 +43,10 @@ class ValueRule {
   double LeafSafety(double step_safety, double cont_safety) const {
     return Backup(step_safety, cont_safety, 1);
   }
+  /// Leaf(...).progress alone (the same for every type).
+  double LeafProgress(double step_progress, double cont_progress) const {
+    return Backup(step_progress, cont_progress, 1);
+  }
   /// Leaf(...).score alone.
   double LeafScore(double step_safety, double step_progress, double cont_safety,
                    double cont_progress) const {
