@@ -27,12 +27,17 @@ struct RobustCache {
 
 RobustSolver::RobustSolver(const SolveSession& session, int vehicle, double gamma,
                            const ModelOptions& options, const RobustBeliefs& beliefs)
+    : RobustSolver(session, vehicle, gamma, options, beliefs, /*solve=*/true) {}
+
+RobustSolver::RobustSolver(const SolveSession& session, int vehicle, double gamma,
+                           const ModelOptions& options, const RobustBeliefs& beliefs, bool solve)
     : session_(session),
       vehicle_(vehicle),
       options_(options),
       rule_(session.tree().scenario().game, gamma),
       nodes_(session.tree()),
       beliefs_(&beliefs) {
+  if (!solve) return;
   const GameTree& tree = session.tree();
   for (int level = tree.levels() - 1; level >= 0; --level)
     for (int64_t node = 0; node < tree.node_count(level); ++node) SolveNode(level, node);
@@ -46,48 +51,14 @@ std::vector<int> RobustSolver::Predict(int level, int64_t node, int j, int m, in
 
 void RobustSolver::SolveNode(int level, int64_t node) {
   const GameTree& tree = session_.tree();
-  const int n = tree.vehicle_count(), i = vehicle_;
+  const int i = vehicle_;
   const NodeView view = MakeNodeView(tree, level, node);
   RobustNode& out = nodes_.at(level, node);
   if (view.actions == 0) {
     out.value = rule_.DeadEnd();
     return;
   }
-  const int types = static_cast<int>(session_.type_grid().size());
-  const int models = static_cast<int>(CellModels().size());
-
-  // per other vehicle: the distinct predicted action sets of its consistent cells, and the
-  // first cell with each (in buffers the solver reuses from node to node)
-  std::vector<std::vector<std::vector<int>>>& sets = sets_;
-  std::vector<std::vector<std::pair<int, int>>>& cells = cells_;
-  sets.resize(n);
-  cells.resize(n);
-  for (int j = 0; j < n; ++j) {
-    size_t distinct = 0;
-    cells[j].clear();
-    if (j != i) {
-      const CellMasks& masks = beliefs_->Beliefs(level, node, j);
-      for (int m = 0; m < models; ++m) {
-        for (int g = 0; g < types; ++g) {
-          if (!(masks.masks[m] >> g & 1)) continue;
-          // kept above the last level (the beliefs at the children tested them), else computed
-          const std::vector<int>* kept = &scratch_;
-          if (level + 1 < tree.levels())
-            kept = &beliefs_->Kept(level, node, j, m, g);
-          else
-            beliefs_->PredictInto(view, j, m, g, &scratch_);
-          const std::vector<int>& p = *kept;
-          if (std::find(sets[j].begin(), sets[j].begin() + distinct, p) !=
-              sets[j].begin() + distinct)
-            continue;
-          if (distinct == sets[j].size()) sets[j].emplace_back();
-          sets[j][distinct++] = p;
-          cells[j].push_back({m, g});
-        }
-      }
-    }
-    set_count_[j] = distinct;
-  }
+  CollectSets(view);
 
   // every joint action's value for the robust agent, its own robust play continuing below
   const bool last = level + 1 == tree.levels();
@@ -102,11 +73,54 @@ void RobustSolver::SolveNode(int level, int64_t node) {
         last ? PathValue{} : nodes_.at(level + 1, ChildAt(children, view, locals, e)).value;
     value[e] = EdgeValueAt(tree, rule_, view, locals, e, i, child);
   }
+  Respond(view, out);
+}
 
+void RobustSolver::CollectSets(const NodeView& view) {
+  const GameTree& tree = session_.tree();
+  const int n = tree.vehicle_count(), i = vehicle_, level = view.level;
+  const int types = static_cast<int>(session_.type_grid().size());
+  const int models = static_cast<int>(CellModels().size());
+  // per other vehicle: the distinct predicted action sets of its consistent cells, and the
+  // first cell with each (in buffers the solver reuses from node to node)
+  std::vector<std::vector<std::vector<int>>>& sets = sets_;
+  std::vector<std::vector<std::pair<int, int>>>& cells = cells_;
+  sets.resize(n);
+  cells.resize(n);
+  for (int j = 0; j < n; ++j) {
+    size_t distinct = 0;
+    cells[j].clear();
+    if (j != i) {
+      const CellMasks& masks = beliefs_->Beliefs(level, view.node, j);
+      for (int m = 0; m < models; ++m) {
+        for (int g = 0; g < types; ++g) {
+          if (!(masks.masks[m] >> g & 1)) continue;
+          // kept above the last level (the beliefs at the children tested them), else computed
+          const std::vector<int>* kept = &scratch_;
+          if (level + 1 < tree.levels())
+            kept = &beliefs_->Kept(level, view.node, j, m, g);
+          else
+            beliefs_->PredictInto(view, j, m, g, &scratch_);
+          const std::vector<int>& p = *kept;
+          if (std::find(sets[j].begin(), sets[j].begin() + distinct, p) !=
+              sets[j].begin() + distinct)
+            continue;
+          if (distinct == sets[j].size()) sets[j].emplace_back();
+          sets[j][distinct++] = p;
+          cells[j].push_back({m, g});
+        }
+      }
+    }
+    set_count_[j] = distinct;
+  }
+}
+
+void RobustSolver::Respond(const NodeView& view, RobustNode& out) {
+  const int n = view.vehicles, i = vehicle_;
   // equation (6), then ties: the value and the reported worst cell come from the first by
   // geometric rank
   RobustChoice& choice = choice_;
-  RobustResponseInto(view, i, value, sets, set_count_, options_.robust_inner, &choice);
+  RobustResponseInto(view, i, values_, sets_, set_count_, options_.robust_inner, &choice);
   out.solution = choice.solution;
   int first = out.solution.front();
   for (int a : out.solution)
@@ -116,7 +130,55 @@ void RobustSolver::SolveNode(int level, int64_t node) {
   out.value = choice.worst[first];
   out.worst_cell.assign(n, {-1, -1});
   for (int j = 0; j < n; ++j)
-    if (j != i) out.worst_cell[j] = cells[j][choice.worst_groups[first][j]];
+    if (j != i) out.worst_cell[j] = cells_[j][choice.worst_groups[first][j]];
+}
+
+std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
+    const SolveSession& session, int vehicle, const std::vector<double>& gammas,
+    const ModelOptions& options, const std::vector<const RobustBeliefs*>& beliefs) {
+  std::vector<std::unique_ptr<RobustSolver>> solvers;
+  for (size_t k = 0; k < gammas.size(); ++k)
+    solvers.push_back(std::unique_ptr<RobustSolver>(
+        new RobustSolver(session, vehicle, gammas[k], options, *beliefs[k], /*solve=*/false)));
+  if (solvers.empty()) return solvers;
+  // the last level together: each joint action's edge read and its safety and progress backed
+  // up once, the score per type; then each solver's sets and response
+  const GameTree& tree = session.tree();
+  const int i = vehicle, last = tree.levels() - 1;
+  const ValueRule& shared = solvers.front()->rule_;
+  thread_local LocalIndexTable locals;
+  for (int64_t node = 0; node < tree.node_count(last); ++node) {
+    const NodeView view = MakeNodeView(tree, last, node);
+    if (view.actions == 0) {
+      for (auto& s : solvers) s->nodes_.at(last, node).value = s->rule_.DeadEnd();
+      continue;
+    }
+    locals.Fit(view);
+    for (auto& s : solvers) s->values_.resize(view.actions);
+    for (int64_t e = 0; e < view.actions; ++e) {
+      // LeafEdgeValue's operations, its type-free parts once
+      const int64_t edge = view.edge_begin + e;
+      const int t = view.first[i] + locals.Local(e, i);
+      const double step_safety = tree.safety(last, edge, i), step_progress = tree.progress(i, t);
+      const double cont_safety = tree.continuation_safety(edge, i);
+      const double cont_progress = tree.continuation_progress(i, t);
+      const double safety = shared.LeafSafety(step_safety, cont_safety);
+      const double progress = shared.LeafProgress(step_progress, cont_progress);
+      for (auto& s : solvers)
+        s->values_[e] = PathValue{
+            safety, progress,
+            s->rule_.LeafScore(step_safety, step_progress, cont_safety, cont_progress)};
+    }
+    for (auto& s : solvers) {
+      s->CollectSets(view);
+      s->Respond(view, s->nodes_.at(last, node));
+    }
+  }
+  // the levels above, one solver at a time
+  for (auto& s : solvers)
+    for (int level = last - 1; level >= 0; --level)
+      for (int64_t node = 0; node < tree.node_count(level); ++node) s->SolveNode(level, node);
+  return solvers;
 }
 
 RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathValue>& value,
@@ -282,17 +344,48 @@ void SolveRobustAhead(SolveSession& session, const std::vector<RobustRequest>& r
   ParallelFor(fills.size(), threads,
               [&](size_t t, int) { fills[t].first->Fill(fills[t].second); }, stop);
   if (stop && stop()) return;
-  // then the solvers
-  std::vector<std::unique_ptr<RobustSolver>> built(todo.size());
+  // then the solvers: one task per vehicle and options with all its types (SolveMany shares
+  // their last level's edge reads), each group halved when the groups alone would leave a
+  // thread idle at the end
+  struct Group {
+    int vehicle;
+    ModelOptions options;
+    std::vector<double> gammas;
+    std::vector<const RobustBeliefs*> beliefs;
+  };
+  std::vector<Group> groups;
+  for (size_t t = 0; t < todo.size(); ++t) {
+    Group* g = nullptr;
+    for (Group& c : groups)
+      if (c.vehicle == todo[t].vehicle && c.options.Tuple() == todo[t].options.Tuple()) g = &c;
+    if (!g) g = &groups.emplace_back(Group{todo[t].vehicle, todo[t].options, {}, {}});
+    g->gammas.push_back(todo[t].gamma);
+    g->beliefs.push_back(todo_beliefs[t]);
+  }
+  if (groups.size() % size_t(ThreadCount(threads)) != 0) {
+    std::vector<Group> halves;
+    for (const Group& g : groups) {
+      const size_t middle = (g.gammas.size() + 1) / 2;
+      auto half = [&](size_t from, size_t to) {
+        halves.push_back({g.vehicle, g.options, {g.gammas.begin() + from, g.gammas.begin() + to},
+                          {g.beliefs.begin() + from, g.beliefs.begin() + to}});
+      };
+      half(0, middle);
+      if (middle < g.gammas.size()) half(middle, g.gammas.size());
+    }
+    groups = std::move(halves);
+  }
+  std::vector<std::vector<std::unique_ptr<RobustSolver>>> built(groups.size());
   const SolveSession& reader = session;
-  ParallelFor(todo.size(), threads, [&](size_t t, int) {
-    built[t] = std::make_unique<RobustSolver>(reader, todo[t].vehicle, todo[t].gamma,
-                                              todo[t].options, *todo_beliefs[t]);
+  ParallelFor(groups.size(), threads, [&](size_t t, int) {
+    built[t] = RobustSolver::SolveMany(reader, groups[t].vehicle, groups[t].gammas,
+                                       groups[t].options, groups[t].beliefs);
   }, stop);
-  for (size_t t = 0; t < todo.size(); ++t)
-    if (built[t])
-      cache.solvers.emplace(RobustKey{todo[t].vehicle, todo[t].gamma, todo[t].options.Tuple()},
-                            std::move(built[t]));
+  for (size_t t = 0; t < groups.size(); ++t)
+    for (size_t k = 0; k < built[t].size(); ++k)
+      cache.solvers.emplace(
+          RobustKey{groups[t].vehicle, groups[t].gammas[k], groups[t].options.Tuple()},
+          std::move(built[t][k]));
 }
 
 }  // namespace gdch

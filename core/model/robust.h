@@ -4,6 +4,7 @@
 
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,6 +58,12 @@ class RobustSolver {
   /// threads (SolveRobustAhead).
   RobustSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
                const RobustBeliefs& beliefs);
+  /// Solvers of one vehicle and options for several types (beliefs[k] of gammas[k] and the
+  /// options' family, each filled for every other vehicle), as the constructor would build
+  /// them one by one (bit for bit), the last level's edges read once for all.
+  static std::vector<std::unique_ptr<RobustSolver>> SolveMany(
+      const SolveSession& session, int vehicle, const std::vector<double>& gammas,
+      const ModelOptions& options, const std::vector<const RobustBeliefs*>& beliefs);
   const RobustNode& At(int level, int64_t node) const { return nodes_.at(level, node); }
   /// Consistent cells of another vehicle at a node (masks by CellModels()).
   const CellMasks& Beliefs(int level, int64_t node, int other) const {
@@ -68,7 +75,14 @@ class RobustSolver {
   std::vector<int> Predict(int level, int64_t node, int j, int m, int g) const;
 
  private:
+  RobustSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
+               const RobustBeliefs& beliefs, bool solve);
   void SolveNode(int level, int64_t node);
+  // the distinct predicted sets of the other vehicles' consistent cells at the node (sets_,
+  // set_count_, cells_)
+  void CollectSets(const NodeView& view);
+  // equation (6) from the sets and values_, into the node's result
+  void Respond(const NodeView& view, RobustNode& out);
 
   const SolveSession& session_;
   int vehicle_;
