@@ -83,3 +83,34 @@ TEST_CASE("solutions on a real scenario do not depend on the order of vehicles i
     }
   }
 }
+
+TEST_CASE("a play cut at max_nodes is the first max_nodes nodes of the whole play, and says so") {
+  // breadth first: the nodes explored under a cap are a prefix of the uncapped exploration;
+  // `truncated` exactly when the uncapped one reaches more
+  const Scenario s = test::Shipped("lt");
+  const GameTree tree(s);
+  SolveSession session(tree);
+  const auto combos = AllTypeCombinations(s.game.type_grid, tree.vehicle_count());
+  int cut = 0;
+  for (const char* model : {"sspe", "maxmax", "l1", "qlk"}) {
+    const std::vector<VehicleModel> assignment = HomogeneousAssignment(s, model);
+    for (size_t c = 0; c < combos.size(); c += 4) {
+      const PlayResult whole = SolvePlay(session, assignment, combos[c]);
+      REQUIRE_FALSE(whole.truncated);
+      for (size_t cap : {size_t{1}, size_t{2}, size_t{7}, size_t{30}, whole.nodes.size(),
+                         whole.nodes.size() + 1}) {
+        CAPTURE(model);
+        CAPTURE(cap);
+        const PlayResult part = SolvePlay(session, assignment, combos[c], cap);
+        CHECK(part.truncated == (whole.nodes.size() > cap));
+        cut += part.truncated;
+        REQUIRE(part.nodes.size() == std::min(cap, whole.nodes.size()));
+        for (size_t k = 0; k < part.nodes.size(); ++k) {
+          CHECK(part.nodes[k].level == whole.nodes[k].level);
+          CHECK(part.nodes[k].node == whole.nodes[k].node);
+        }
+      }
+    }
+  }
+  CHECK(cut > 20);
+}
