@@ -8,6 +8,7 @@
 
 #include "core/base/parallel_for.h"
 #include "core/model/one_step_response.h"
+#include "core/model/solver_groups.h"
 #include "core/model/subgame_perfect.h"
 
 namespace gdch {
@@ -240,18 +241,9 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
         if (j != i) ok = (*believed[j])[locals.Local(e, j)] != 0;
       if (!ok) continue;
       // LeafEdgeValue's operations, its type-free parts once
-      const int64_t edge = view.edge_begin + e;
-      const int t = view.first[i] + locals.Local(e, i);
-      const double step_safety = tree.safety(last, edge, i), step_progress = tree.progress(i, t);
-      const double cont_safety = tree.continuation_safety(edge, i);
-      const double cont_progress = tree.continuation_progress(i, t);
-      const double safety = shared.LeafSafety(step_safety, cont_safety);
-      const double progress = shared.LeafProgress(step_progress, cont_progress);
-      for (auto& s : solvers)
-        s->pairs_.push_back(
-            {e, PathValue{safety, progress,
-                          s->rule_.LeafScore(step_safety, step_progress, cont_safety,
-                                             cont_progress)}});
+      const LeafEdgeParts parts(tree, shared, view.edge_begin + e, i,
+                                view.first[i] + locals.Local(e, i));
+      for (auto& s : solvers) s->pairs_.push_back({e, parts.For(s->rule_)});
     }
     for (auto& s : solvers) s->Choose(view, locals, s->nodes_.at(last, node));
   }
@@ -332,44 +324,27 @@ void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& r
     }
     if (stop && stop()) return;
     // then the solvers, which read the session and their beliefs only: one task per vehicle
-    // and options with all its types (SolveMany shares their last level), each group halved
-    // when the groups alone would leave a thread idle at the end
-    struct Group {
-      int vehicle;
-      ModelOptions options;
-      std::vector<double> gammas;
-    };
-    std::vector<Group> groups;
-    for (const auto& [key, r] : level_requests) {
-      Group* g = nullptr;
-      for (Group& c : groups)
-        if (c.vehicle == r.vehicle && c.options.Tuple() == r.options.Tuple()) g = &c;
-      if (!g) g = &groups.emplace_back(Group{r.vehicle, r.options, {}});
-      g->gammas.push_back(r.gamma);
-    }
-    const size_t workers = size_t(ThreadCount(threads));
-    if (groups.size() % workers != 0) {
-      std::vector<Group> halves;
-      for (const Group& g : groups) {
-        const auto middle = g.gammas.begin() + (g.gammas.size() + 1) / 2;
-        halves.push_back({g.vehicle, g.options, {g.gammas.begin(), middle}});
-        if (middle != g.gammas.end()) halves.push_back({g.vehicle, g.options, {middle, g.gammas.end()}});
-      }
-      groups = std::move(halves);
-    }
-    std::vector<const LevelKBeliefs*> group_beliefs;
-    for (const Group& g : groups) group_beliefs.push_back(&LevelKBeliefsFor(session, g.options));
+    // and options with all its types (SolveMany shares their last level)
+    std::vector<LevelKRequest> todo;
+    for (const auto& [key, r] : level_requests) todo.push_back(r);
+    const std::vector<std::vector<size_t>> groups = GroupForSolveMany(todo, threads);
+    std::vector<const LevelKBeliefs*> beliefs;  // looked up here, not on the threads
+    for (const std::vector<size_t>& g : groups)
+      beliefs.push_back(&LevelKBeliefsFor(session, todo[g.front()].options));
     std::vector<std::vector<std::unique_ptr<LevelKSolver>>> built(groups.size());
     const SolveSession& reader = session;
     ParallelFor(groups.size(), threads, [&](size_t t, int) {
-      built[t] = LevelKSolver::SolveMany(reader, groups[t].vehicle, groups[t].gammas,
-                                         groups[t].options, *group_beliefs[t]);
+      const LevelKRequest& first = todo[groups[t].front()];
+      std::vector<double> gammas;
+      for (size_t r : groups[t]) gammas.push_back(todo[r].gamma);
+      built[t] = LevelKSolver::SolveMany(reader, first.vehicle, gammas, first.options, *beliefs[t]);
     }, stop);
     for (size_t t = 0; t < groups.size(); ++t)
-      for (size_t k = 0; k < built[t].size(); ++k)
-        cache.solvers.emplace(
-            LevelKKey{groups[t].vehicle, groups[t].gammas[k], groups[t].options.Tuple()},
-            std::move(built[t][k]));
+      for (size_t k = 0; k < built[t].size(); ++k) {
+        const LevelKRequest& r = todo[groups[t][k]];
+        cache.solvers.emplace(LevelKKey{r.vehicle, r.gamma, r.options.Tuple()},
+                              std::move(built[t][k]));
+      }
     if (stop && stop()) return;
   }
 }

@@ -10,6 +10,7 @@
 #include "core/model/level_k.h"
 #include "core/model/one_step_response.h"
 #include "core/model/satisficing.h"
+#include "core/model/solver_groups.h"
 #include "core/model/subgame_perfect.h"
 
 namespace gdch {
@@ -157,17 +158,9 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
     for (auto& s : solvers) s->values_.resize(view.actions);
     for (int64_t e = 0; e < view.actions; ++e) {
       // LeafEdgeValue's operations, its type-free parts once
-      const int64_t edge = view.edge_begin + e;
-      const int t = view.first[i] + locals.Local(e, i);
-      const double step_safety = tree.safety(last, edge, i), step_progress = tree.progress(i, t);
-      const double cont_safety = tree.continuation_safety(edge, i);
-      const double cont_progress = tree.continuation_progress(i, t);
-      const double safety = shared.LeafSafety(step_safety, cont_safety);
-      const double progress = shared.LeafProgress(step_progress, cont_progress);
-      for (auto& s : solvers)
-        s->values_[e] = PathValue{
-            safety, progress,
-            s->rule_.LeafScore(step_safety, step_progress, cont_safety, cont_progress)};
+      const LeafEdgeParts parts(tree, shared, view.edge_begin + e, i,
+                                view.first[i] + locals.Local(e, i));
+      for (auto& s : solvers) s->values_[e] = parts.For(s->rule_);
     }
     for (auto& s : solvers) {
       s->CollectSets(view);
@@ -345,47 +338,26 @@ void SolveRobustAhead(SolveSession& session, const std::vector<RobustRequest>& r
               [&](size_t t, int) { fills[t].first->Fill(fills[t].second); }, stop);
   if (stop && stop()) return;
   // then the solvers: one task per vehicle and options with all its types (SolveMany shares
-  // their last level's edge reads), each group halved when the groups alone would leave a
-  // thread idle at the end
-  struct Group {
-    int vehicle;
-    ModelOptions options;
-    std::vector<double> gammas;
-    std::vector<const RobustBeliefs*> beliefs;
-  };
-  std::vector<Group> groups;
-  for (size_t t = 0; t < todo.size(); ++t) {
-    Group* g = nullptr;
-    for (Group& c : groups)
-      if (c.vehicle == todo[t].vehicle && c.options.Tuple() == todo[t].options.Tuple()) g = &c;
-    if (!g) g = &groups.emplace_back(Group{todo[t].vehicle, todo[t].options, {}, {}});
-    g->gammas.push_back(todo[t].gamma);
-    g->beliefs.push_back(todo_beliefs[t]);
-  }
-  if (groups.size() % size_t(ThreadCount(threads)) != 0) {
-    std::vector<Group> halves;
-    for (const Group& g : groups) {
-      const size_t middle = (g.gammas.size() + 1) / 2;
-      auto half = [&](size_t from, size_t to) {
-        halves.push_back({g.vehicle, g.options, {g.gammas.begin() + from, g.gammas.begin() + to},
-                          {g.beliefs.begin() + from, g.beliefs.begin() + to}});
-      };
-      half(0, middle);
-      if (middle < g.gammas.size()) half(middle, g.gammas.size());
-    }
-    groups = std::move(halves);
-  }
+  // their last level's edge reads)
+  const std::vector<std::vector<size_t>> groups = GroupForSolveMany(todo, threads);
   std::vector<std::vector<std::unique_ptr<RobustSolver>>> built(groups.size());
   const SolveSession& reader = session;
   ParallelFor(groups.size(), threads, [&](size_t t, int) {
-    built[t] = RobustSolver::SolveMany(reader, groups[t].vehicle, groups[t].gammas,
-                                       groups[t].options, groups[t].beliefs);
+    const RobustRequest& first = todo[groups[t].front()];
+    std::vector<double> gammas;
+    std::vector<const RobustBeliefs*> beliefs;
+    for (size_t r : groups[t]) {
+      gammas.push_back(todo[r].gamma);
+      beliefs.push_back(todo_beliefs[r]);
+    }
+    built[t] = RobustSolver::SolveMany(reader, first.vehicle, gammas, first.options, beliefs);
   }, stop);
   for (size_t t = 0; t < groups.size(); ++t)
-    for (size_t k = 0; k < built[t].size(); ++k)
-      cache.solvers.emplace(
-          RobustKey{groups[t].vehicle, groups[t].gammas[k], groups[t].options.Tuple()},
-          std::move(built[t][k]));
+    for (size_t k = 0; k < built[t].size(); ++k) {
+      const RobustRequest& r = todo[groups[t][k]];
+      cache.solvers.emplace(RobustKey{r.vehicle, r.gamma, r.options.Tuple()},
+                            std::move(built[t][k]));
+    }
 }
 
 }  // namespace gdch

@@ -47,8 +47,10 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
 /// Solves ahead, on `threads` threads (0: one per core), what SolvePlay will ask for every
 /// assignment at every type combination and can be solved in parallel
 /// (BehaviourModel::ahead_work): the combinations' equilibria when some vehicle plays a model
-/// that reads them (SolveEquilibria), and the QLk distributions of every vehicle playing qlk
-/// (SolveQlkAhead). The results are unchanged; SolvePlay then finds them in the session. For
+/// that reads them (SolveEquilibria), the QLk distributions of every vehicle playing qlk
+/// (SolveQlkAhead), and the level-k and robust solvers of every vehicle playing l1 or robust
+/// at each own type the combinations give it (SolveLevelKAhead, SolveRobustAhead). The
+/// results are unchanged; SolvePlay then finds them in the session. For
 /// callers that solve many runs on one tree (`gdch solve --types all`); those that already run
 /// games in parallel (sweeps, match rates) do not need it. `stop`, when given, interrupts it (what
 /// was solved is kept).

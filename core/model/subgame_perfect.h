@@ -146,6 +146,26 @@ inline PathValue LeafEdgeValue(const GameTree& tree, const ValueRule& rule, int6
                    tree.continuation_safety(edge, i), tree.continuation_progress(i, trajectory));
 }
 
+/// A last-level edge's utilities for vehicle i and the parts of its value that do not depend
+/// on the type, for solving several types at once: For(rule) is LeafEdgeValue(..., rule, ...)
+/// bit for bit (the same operations), with only the score computed per rule.
+struct LeafEdgeParts {
+  double step_safety, step_progress, cont_safety, cont_progress;
+  double safety, progress;  // the backed-up means (ValueRule::LeafSafety, LeafProgress)
+  LeafEdgeParts(const GameTree& tree, const ValueRule& any_rule, int64_t edge, int i,
+                int trajectory)
+      : step_safety(tree.safety(tree.levels() - 1, edge, i)),
+        step_progress(tree.progress(i, trajectory)),
+        cont_safety(tree.continuation_safety(edge, i)),
+        cont_progress(tree.continuation_progress(i, trajectory)),
+        safety(any_rule.LeafSafety(step_safety, cont_safety)),
+        progress(any_rule.LeafProgress(step_progress, cont_progress)) {}
+  PathValue For(const ValueRule& rule) const {
+    return PathValue{safety, progress,
+                     rule.LeafScore(step_safety, step_progress, cont_safety, cont_progress)};
+  }
+};
+
 /// EdgeValue for vehicle i playing trajectory `trajectory` (lattice-wide) in `action`.
 inline PathValue EdgeValueOf(const GameTree& tree, const ValueRule& rule, const NodeView& view,
                              int64_t action, int i, int trajectory, const PathValue& child) {
