@@ -309,10 +309,7 @@ void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& r
     if (level <= 1) {
       // the automata read the vehicles' step safety: each (reference, vehicle) filled once,
       // then the families fill their beliefs about different vehicles side by side
-      ParallelFor(step_safety.size(), threads, [&](size_t t, int) {
-        session.FillStepSafety(step_safety[t].first, step_safety[t].second);
-      }, stop);
-      if (stop && stop()) return;
+      if (!FillStepSafetyAhead(session, step_safety, threads, stop)) return;
       ParallelFor(fills.size(), threads,
                   [&](size_t t, int) { fills[t].first->Fill(fills[t].second); }, stop);
     } else {
@@ -322,7 +319,9 @@ void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& r
         beliefs->Fill(j);
       }
     }
-    if (stop && stop()) return;
+    // stopped before every belief was filled: the solvers must not read a partial one
+    for (const auto& [beliefs, j] : fills)
+      if (!beliefs->filled(j)) return;
     // then the solvers, which read the session and their beliefs only: one task per vehicle
     // and options with all its types (SolveMany shares their last level)
     std::vector<LevelKRequest> todo;

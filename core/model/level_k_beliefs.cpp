@@ -4,6 +4,7 @@
 #include <map>
 #include <memory>
 
+#include "core/base/parallel_for.h"
 #include "core/model/automaton.h"
 #include "core/model/level_k.h"
 #include "core/model/one_step_response.h"
@@ -97,6 +98,17 @@ void LevelKBeliefs::ComputeBelieved(int level, int64_t node, int j) {
       for (int x : LevelKFor(session_, j, grid[g], lower).At(level, node).solution) flags[x] = 1;
     }
   }
+}
+
+bool FillStepSafetyAhead(SolveSession& session,
+                         const std::vector<std::pair<StepSafetyReference, int>>& which,
+                         int threads, const std::function<bool()>& stop) {
+  ParallelFor(which.size(), threads, [&](size_t t, int) {
+    session.FillStepSafety(which[t].first, which[t].second);
+  }, stop);
+  for (const auto& [reference, vehicle] : which)
+    if (!session.step_safety_filled(reference, vehicle)) return false;
+  return true;
 }
 
 LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const ModelOptions& options) {

@@ -3,6 +3,8 @@
 // so the session keeps one per belief family and the level-k solvers share it.
 #pragma once
 
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/model/consistent_cells.h"
@@ -52,6 +54,13 @@ class LevelKBeliefs {
 
 /// The session's belief family of a level-k agent with `options`.
 LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const ModelOptions& options);
+
+/// Fills the step safety of every (reference, vehicle) in `which` on `threads` threads (0: one
+/// per core), one task each (SolveSession::FillStepSafety). True when all were filled (false
+/// when `stop` cut it short).
+bool FillStepSafetyAhead(SolveSession& session,
+                         const std::vector<std::pair<StepSafetyReference, int>>& which,
+                         int threads, const std::function<bool()>& stop);
 
 /// The fields of `options` a level-k agent's beliefs depend on (the rest at their defaults).
 ModelOptions LevelKBeliefFamily(const ModelOptions& options);

@@ -328,15 +328,17 @@ void SolveRobustAhead(SolveSession& session, const std::vector<RobustRequest>& r
   if (stop && stop()) return;
   SolveEquilibria(session, profiles, threads, stop);
   if (stop && stop()) return;
-  ParallelFor(step_safety.size(), threads, [&](size_t t, int) {
-    session.FillStepSafety(step_safety[t].first, step_safety[t].second);
-  }, stop);
+  if (!FillStepSafetyAhead(session, step_safety, threads, stop)) return;
+  // the beliefs, one task per (family, vehicle), once what they read is in place (stopped
+  // before the level-1 solvers or equilibria were all there, Prepare would solve the rest
+  // here: return instead)
   if (stop && stop()) return;
-  // the beliefs, one task per (family, vehicle), once what they read is in place
   for (const auto& [beliefs, j] : fills) beliefs->Prepare(j);
   ParallelFor(fills.size(), threads,
               [&](size_t t, int) { fills[t].first->Fill(fills[t].second); }, stop);
-  if (stop && stop()) return;
+  // stopped before every belief was filled: the solvers must not read a partial one
+  for (const auto& [beliefs, j] : fills)
+    if (!beliefs->filled(j)) return;
   // then the solvers: one task per vehicle and options with all its types (SolveMany shares
   // their last level's edge reads)
   const std::vector<std::vector<size_t>> groups = GroupForSolveMany(todo, threads);

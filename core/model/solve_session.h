@@ -48,6 +48,10 @@ class SolveSession {
   /// It writes that vehicle's table alone, so different vehicles may be filled at once on
   /// different threads (PrepareRuns).
   void FillStepSafety(StepSafetyReference reference, int vehicle);
+  /// True once FillStepSafety(reference, vehicle) has finished.
+  bool step_safety_filled(StepSafetyReference reference, int vehicle) const {
+    return step_safety_filled_[static_cast<int>(reference)][vehicle];
+  }
   /// StepSafety after FillStepSafety(reference, vehicle): a read only, so several threads may
   /// call it at once. Throws std::logic_error when the vehicle was not filled.
   const std::vector<float>& FilledStepSafety(StepSafetyReference reference, int level,

@@ -846,10 +846,17 @@ TEST_CASE("level-k and robust solvers solved ahead on two threads equal those so
     PrepareRuns(counted, {robust}, combos, 2, [&] { return ++asks < 0; });
   }
   REQUIRE(asks > 20);
-  for (int stop_after : {asks / 5, asks / 2, asks * 4 / 5, asks - 3}) {
+  // (and a stop that holds for two asks only: the tasks it skipped must not leave a
+  // partial result that a later phase reads)
+  std::vector<int> stops = {asks / 5, asks / 2, asks * 4 / 5, asks - 3};
+  for (int k = 1; k < 10; ++k) stops.push_back(-asks * k / 10);
+  for (int stop_after : stops) {
     SolveSession partial(tree);
     std::atomic<int> asked{0};
-    PrepareRuns(partial, {robust}, combos, 2, [&] { return ++asked > stop_after; });
+    PrepareRuns(partial, {robust}, combos, 2, [&] {
+      const int k = ++asked;
+      return stop_after >= 0 ? k > stop_after : k > -stop_after && k <= -stop_after + 2;
+    });
     for (int i = 0; i < 2; ++i)
       for (size_t g = 0; g < lt.game.type_grid.size(); g += 2) {
         const double gamma = lt.game.type_grid[g];
