@@ -56,6 +56,15 @@ class TieKeys {
   bool packed_ = true;
 };
 
+// is every other vehicle's part of joint action e (of the view `locals` is fitted to)
+// believed? (believed[j]: j's flags by local index; vehicle i's own entry unused)
+bool AllOthersBelieved(const std::array<const std::vector<char>*, kMaxVehicles>& believed,
+                       const LocalIndexTable& locals, int64_t e, int n, int i) {
+  for (int j = 0; j < n; ++j)
+    if (j != i && !(*believed[j])[locals.Local(e, j)]) return false;
+  return true;
+}
+
 PathValue Mean(const std::vector<PathValue>& values) {
   PathValue m{0, 0, 0};
   for (const PathValue& v : values) {
@@ -118,10 +127,7 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
   thread_local LocalIndexTable locals;
   locals.Fit(view);
   for (int64_t e = 0; e < view.actions; ++e) {
-    bool ok = true;
-    for (int j = 0; j < n && ok; ++j)
-      if (j != i) ok = (*believed[j])[locals.Local(e, j)] != 0;
-    if (!ok) continue;
+    if (!AllOthersBelieved(believed, locals, e, n, i)) continue;
     const PathValue child =
         last ? PathValue{} : nodes_.at(level + 1, ChildAt(children, view, locals, e)).value;
     pairs.push_back({e, EdgeValueAt(tree, rule_, view, locals, e, i, child)});
@@ -236,10 +242,7 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
     for (auto& s : solvers) s->pairs_.clear();
     locals.Fit(view);
     for (int64_t e = 0; e < view.actions; ++e) {
-      bool ok = true;
-      for (int j = 0; j < n && ok; ++j)
-        if (j != i) ok = (*believed[j])[locals.Local(e, j)] != 0;
-      if (!ok) continue;
+      if (!AllOthersBelieved(believed, locals, e, n, i)) continue;
       // LeafEdgeValue's operations, its type-free parts once
       const LeafEdgeParts parts(tree, shared, view.edge_begin + e, i,
                                 view.first[i] + locals.Local(e, i));
