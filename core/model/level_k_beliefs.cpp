@@ -24,7 +24,8 @@ LevelKBeliefs::LevelKBeliefs(SolveSession& session, const ModelOptions& options)
     : session_(session),
       options_(LevelKBeliefFamily(options)),
       tracker_(session.tree()),
-      believed_(size_t(session.tree().vehicle_count()), NodeTable<std::vector<char>>(session.tree())),
+      believed_(size_t(session.tree().vehicle_count()),
+                NodeTable<std::vector<char>>(session.tree())),
       filled_(size_t(session.tree().vehicle_count()), 0) {}
 
 void LevelKBeliefs::Fill(int j) {
@@ -101,11 +102,11 @@ void LevelKBeliefs::ComputeBelieved(int level, int64_t node, int j) {
 }
 
 bool FillStepSafetyAhead(SolveSession& session,
-                         const std::vector<std::pair<StepSafetyReference, int>>& which,
-                         int threads, const std::function<bool()>& stop) {
-  ParallelFor(which.size(), threads, [&](size_t t, int) {
-    session.FillStepSafety(which[t].first, which[t].second);
-  }, stop);
+                         const std::vector<std::pair<StepSafetyReference, int>>& which, int threads,
+                         const std::function<bool()>& stop) {
+  ParallelFor(
+      which.size(), threads,
+      [&](size_t t, int) { session.FillStepSafety(which[t].first, which[t].second); }, stop);
   for (const auto& [reference, vehicle] : which)
     if (!session.step_safety_filled(reference, vehicle)) return false;
   return true;

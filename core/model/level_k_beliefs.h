@@ -49,7 +49,7 @@ class LevelKBeliefs {
   ModelOptions options_;  // the family's fields; the rest default
   ConsistentCellTracker tracker_;
   std::vector<NodeTable<std::vector<char>>> believed_;  // [vehicle]
-  std::vector<char> filled_;                           // [vehicle]
+  std::vector<char> filled_;                            // [vehicle]
 };
 
 /// The session's belief family of a level-k agent with `options`.
@@ -59,8 +59,8 @@ LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const ModelOptions& optio
 /// per core), one task each (SolveSession::FillStepSafety). True when all were filled (false
 /// when `stop` cut it short).
 bool FillStepSafetyAhead(SolveSession& session,
-                         const std::vector<std::pair<StepSafetyReference, int>>& which,
-                         int threads, const std::function<bool()>& stop);
+                         const std::vector<std::pair<StepSafetyReference, int>>& which, int threads,
+                         const std::function<bool()>& stop);
 
 /// The fields of `options` a level-k agent's beliefs depend on (the rest at their defaults).
 ModelOptions LevelKBeliefFamily(const ModelOptions& options);
