@@ -71,6 +71,14 @@ void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> typ
     out->assignment = model.empty() ? ScenarioAssignment(out->scenario)
                                     : HomogeneousAssignment(out->scenario, model);
     out->types = types;
+    // what the play (and the comparison, every model) reads and both cores can solve ahead:
+    // level-k, robust, QLk and the equilibria at these types (the same results, sooner)
+    std::vector<std::vector<VehicleModel>> ahead = {out->assignment};
+    if (compare_models)
+      for (const std::string& m : out->session->registry().Names())
+        ahead.push_back(HomogeneousAssignment(out->scenario, m));
+    PrepareRuns(*out->session, ahead, {out->types}, 0, [this] { return cancel_.load(); });
+    if (cancel_) throw std::runtime_error("cancelled");
     out->play = SolvePlay(*out->session, out->assignment, out->types, 2000);
     for (size_t k = 0; k < out->play.nodes.size(); ++k)
       out->index[{out->play.nodes[k].level, out->play.nodes[k].node}] = static_cast<int>(k);

@@ -171,6 +171,40 @@ TEST_CASE(
   CHECK(s.Solved() == nullptr);
 }
 
+TEST_CASE("the solve job (solving ahead on both cores) equals a fresh session model by model") {
+  // the job calls PrepareRuns for the play and the comparison; the same play and every
+  // model's choice at every reached node from a session that solves one query at a time
+  AppState s(test::Shipped("lt"));
+  s.cursor.model = "robust";
+  s.cursor.compare_models = true;
+  s.StartSolve();
+  s.solve_job().Wait();
+  REQUIRE(s.solve_job().error().empty());
+  const SolveOutput* out = s.Solved();
+  REQUIRE(out);
+  const GameTree tree(out->scenario);
+  SolveSession fresh(tree);
+  const PlayResult play = SolvePlay(fresh, out->assignment, out->types, 2000);
+  REQUIRE(play.nodes.size() == out->play.nodes.size());
+  for (size_t k = 0; k < play.nodes.size(); ++k) {
+    CHECK(play.nodes[k].node == out->play.nodes[k].node);
+    for (size_t i = 0; i < play.nodes[k].solutions.size(); ++i)
+      CHECK(play.nodes[k].solutions[i].trajectories ==
+            out->play.nodes[k].solutions[i].trajectories);
+  }
+  for (size_t m = 0; m < out->compared_models.size(); ++m) {
+    const std::vector<VehicleModel> assignment =
+        HomogeneousAssignment(out->scenario, out->compared_models[m]);
+    for (size_t k = 0; k < play.nodes.size(); ++k)
+      for (int i = 0; i < tree.vehicle_count(); ++i) {
+        CAPTURE(out->compared_models[m]);
+        const ModelQuery q{i, out->types, assignment[size_t(i)].options};
+        CHECK(PlayedTrajectories(fresh.Solve(out->compared_models[m], q, play.nodes[k].level,
+                                             play.nodes[k].node)) == out->compared[k][m][size_t(i)]);
+      }
+  }
+}
+
 TEST_CASE("the sweep panel's job: one row per initial state for one model and type combination") {
   const Scenario pp = test::Shipped("pp");
   SweepOptions o;
