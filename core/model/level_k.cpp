@@ -229,18 +229,14 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
   const GameTree& tree = session.tree();
   const int n = tree.vehicle_count(), i = vehicle, last = tree.levels() - 1;
   const ValueRule& shared = solvers.front()->rule_;
-  thread_local LocalIndexTable locals;
-  for (int64_t node = 0; node < tree.node_count(last); ++node) {
-    const NodeView view = MakeNodeView(tree, last, node);
-    if (view.actions == 0) {
-      for (auto& s : solvers) s->nodes_.at(last, node).value = s->rule_.DeadEnd();
-      continue;
-    }
+  auto dead_end = [&](int64_t node) {
+    for (auto& s : solvers) s->nodes_.at(last, node).value = s->rule_.DeadEnd();
+  };
+  ForEachLevelNode(tree, last, dead_end, [&](const NodeView& view, const LocalIndexTable& locals) {
     std::array<const std::vector<char>*, kMaxVehicles> believed{};
     for (int j = 0; j < n; ++j)
-      if (j != i) believed[j] = &beliefs.Believed(last, node, j);
+      if (j != i) believed[j] = &beliefs.Believed(last, view.node, j);
     for (auto& s : solvers) s->pairs_.clear();
-    locals.Fit(view);
     for (int64_t e = 0; e < view.actions; ++e) {
       if (!AllOthersBelieved(believed, locals, e, n, i)) continue;
       // LeafEdgeValue's operations, its type-free parts once
@@ -248,8 +244,8 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
                                 view.first[i] + locals.Local(e, i));
       for (auto& s : solvers) s->pairs_.push_back({e, parts.For(s->rule_)});
     }
-    for (auto& s : solvers) s->Choose(view, locals, s->nodes_.at(last, node));
-  }
+    for (auto& s : solvers) s->Choose(view, locals, s->nodes_.at(last, view.node));
+  });
   // the levels above, one solver at a time
   for (auto& s : solvers)
     for (int level = last - 1; level >= 0; --level)

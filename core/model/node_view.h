@@ -55,6 +55,22 @@ class LocalIndexTable {
 /// The view of joint node `node` of `level`.
 NodeView MakeNodeView(const GameTree& tree, int level, int64_t node);
 
+/// Over every joint node of `level`: dead_end(node) where it has no joint action, else
+/// f(view, locals) with `locals` (the calling thread's table) fitted to the view.
+template <typename DeadEnd, typename F>
+void ForEachLevelNode(const GameTree& tree, int level, DeadEnd dead_end, F f) {
+  thread_local LocalIndexTable locals;
+  for (int64_t node = 0; node < tree.node_count(level); ++node) {
+    const NodeView view = MakeNodeView(tree, level, node);
+    if (view.actions == 0) {
+      dead_end(node);
+      continue;
+    }
+    locals.Fit(view);
+    f(view, static_cast<const LocalIndexTable&>(locals));
+  }
+}
+
 /// The joint node of the level above that leads to `node` (level > 0), and the joint action
 /// taken there.
 void ParentOf(const GameTree& tree, int level, int64_t node, int64_t* parent, int64_t* action);

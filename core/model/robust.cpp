@@ -147,14 +147,10 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
   const GameTree& tree = session.tree();
   const int i = vehicle, last = tree.levels() - 1;
   const ValueRule& shared = solvers.front()->rule_;
-  thread_local LocalIndexTable locals;
-  for (int64_t node = 0; node < tree.node_count(last); ++node) {
-    const NodeView view = MakeNodeView(tree, last, node);
-    if (view.actions == 0) {
-      for (auto& s : solvers) s->nodes_.at(last, node).value = s->rule_.DeadEnd();
-      continue;
-    }
-    locals.Fit(view);
+  auto dead_end = [&](int64_t node) {
+    for (auto& s : solvers) s->nodes_.at(last, node).value = s->rule_.DeadEnd();
+  };
+  ForEachLevelNode(tree, last, dead_end, [&](const NodeView& view, const LocalIndexTable& locals) {
     for (auto& s : solvers) s->values_.resize(view.actions);
     for (int64_t e = 0; e < view.actions; ++e) {
       // LeafEdgeValue's operations, its type-free parts once
@@ -164,9 +160,9 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
     }
     for (auto& s : solvers) {
       s->CollectSets(view);
-      s->Respond(view, s->nodes_.at(last, node));
+      s->Respond(view, s->nodes_.at(last, view.node));
     }
-  }
+  });
   // the levels above, one solver at a time
   for (auto& s : solvers)
     for (int level = last - 1; level >= 0; --level)

@@ -95,15 +95,12 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
           for (int i = 0; i < n; ++i) a += played[i][pick[i]] * view.stride[i];
           const int64_t child = tree.Child(level, node, a);
           const uint64_t k = key(level + 1, child);
-          if (!seen.count(k)) {
-            // a node queued after the first max_nodes is never explored: not queued at all,
-            // but the exploration is cut short all the same
-            if (seen.size() >= max_nodes) {
-              result.truncated = true;
-            } else {
-              seen.insert(k);
-              queue.push_back({level + 1, child});
-            }
+          // a node queued after the first max_nodes is never explored: not queued at all,
+          // but the exploration is cut short all the same
+          if (seen.size() < max_nodes) {
+            if (seen.insert(k).second) queue.push_back({level + 1, child});
+          } else if (!seen.count(k)) {
+            result.truncated = true;
           }
           int i = n - 1;
           for (; i >= 0; --i) {
