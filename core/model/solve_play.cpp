@@ -42,17 +42,31 @@ std::vector<int> PlayedTrajectories(const Solution& s) {
   return out;
 }
 
+namespace {
+
+// drops repeated entries, keeping the order of the first ones (solutions list their
+// trajectories increasing, for which this is std::unique)
+void KeepFirstOccurrences(std::vector<int>* v) {
+  if (std::is_sorted(v->begin(), v->end())) {
+    v->erase(std::unique(v->begin(), v->end()), v->end());
+    return;
+  }
+  std::unordered_set<int> kept;
+  v->erase(std::remove_if(v->begin(), v->end(), [&](int t) { return !kept.insert(t).second; }),
+           v->end());
+}
+
+}  // namespace
+
 PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
                      size_t max_nodes) {
   const GameTree& tree = session.tree();
   const int n = tree.vehicle_count();
   PlayResult result;
   std::deque<std::pair<int, int64_t>> queue = {{0, 0}};
-  // (level, node) packed into one key: a level's node numbers stay far below 2^56
-  auto key = [](int level, int64_t node) { return uint64_t(level) << 56 | uint64_t(node); };
-  std::unordered_set<uint64_t> seen;
-  seen.reserve(std::min<size_t>(max_nodes, 256));
-  seen.insert(key(0, 0));
+  // nodes queued so far: the tree has one path to each node and the played parts of a node
+  // are distinct, so no node is reached twice and no set of seen nodes is needed
+  size_t queued = 1;
   // the vehicles' models and queries, looked up and built once
   std::vector<const BehaviourModel*> models(n);
   std::vector<ModelQuery> queries;
@@ -63,6 +77,8 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
     queries.push_back(ModelQuery{i, types, assignment[i].options});
   }
   std::vector<std::vector<int>> played(n);
+  std::vector<std::vector<int64_t>> term(n);
+  std::vector<size_t> pick(n, 0);
   while (!queue.empty()) {
     if (result.nodes.size() >= max_nodes) {
       result.truncated = true;
@@ -79,32 +95,37 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
       r.solutions.push_back(models[i]->Solve(session, queries[i], level, node));
       r.beliefs.push_back(models[i]->Beliefs(session, queries[i], level, node));
     }
-    // children: the product of what each vehicle plays
+    // children: the product of what each vehicle plays, each child's number the sum of its
+    // vehicles' terms (its lattice node's offset in the next level times the vehicle's stride)
     if (level + 1 < tree.levels()) {
-      const NodeView view = MakeNodeView(tree, level, node);
       bool empty = false;
-      for (int i = 0; i < n; ++i) {
-        played[i].clear();
-        for (int t : PlayedTrajectories(r.solutions[i])) played[i].push_back(t - view.first[i]);
+      int64_t stride = 1;
+      for (int i = n - 1; i >= 0; --i) {
+        const VehicleLattice& lattice = tree.lattice(i);
+        played[i] = PlayedTrajectories(r.solutions[i]);
+        KeepFirstOccurrences(&played[i]);
+        term[i].clear();
+        for (int t : played[i])
+          term[i].push_back((lattice.child_of(t) - lattice.level_node_begin(level + 1)) * stride);
+        stride *= lattice.level_node_count(level + 1);
         empty |= played[i].empty();
       }
       if (!empty) {
-        std::vector<size_t> pick(n, 0);
+        std::fill(pick.begin(), pick.end(), 0);
         while (true) {
-          int64_t a = 0;
-          for (int i = 0; i < n; ++i) a += played[i][pick[i]] * view.stride[i];
-          const int64_t child = tree.Child(level, node, a);
-          const uint64_t k = key(level + 1, child);
+          int64_t child = 0;
+          for (int i = 0; i < n; ++i) child += term[i][pick[i]];
           // a node queued after the first max_nodes is never explored: not queued at all,
           // but the exploration is cut short all the same
-          if (seen.size() < max_nodes) {
-            if (seen.insert(k).second) queue.push_back({level + 1, child});
-          } else if (!seen.count(k)) {
+          if (queued < max_nodes) {
+            queue.push_back({level + 1, child});
+            ++queued;
+          } else {
             result.truncated = true;
           }
           int i = n - 1;
           for (; i >= 0; --i) {
-            if (++pick[i] < played[i].size()) break;
+            if (++pick[i] < term[i].size()) break;
             pick[i] = 0;
           }
           if (i < 0) break;
