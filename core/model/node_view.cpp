@@ -4,25 +4,6 @@
 
 namespace gdch {
 
-NodeView MakeNodeView(const GameTree& tree, int level, int64_t node) {
-  NodeView v;
-  v.level = level;
-  v.node = node;
-  v.vehicles = tree.vehicle_count();
-  tree.NodeMembers(level, node, v.member.data());
-  int64_t stride = 1;
-  for (int i = v.vehicles - 1; i >= 0; --i) {
-    const LatticeNode& ln = tree.lattice(i).nodes()[v.member[i]];
-    v.first[i] = ln.first_trajectory;
-    v.count[i] = ln.trajectory_count;
-    v.stride[i] = stride;
-    stride *= ln.trajectory_count;
-  }
-  v.edge_begin = tree.edge_begin(level, node);
-  v.actions = tree.action_count(level, node);
-  return v;
-}
-
 void LocalIndexTable::Fit(const NodeView& view) {
   bool same = vehicles_ == view.vehicles;
   for (int i = 0; same && i < view.vehicles; ++i) same = count_[i] == view.count[i];

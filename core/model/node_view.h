@@ -52,8 +52,25 @@ class LocalIndexTable {
   std::vector<uint16_t> locals_;  // [action * vehicles + i]
 };
 
-/// The view of joint node `node` of `level`.
-NodeView MakeNodeView(const GameTree& tree, int level, int64_t node);
+/// The view of joint node `node` of `level` (inline: the solvers make one at every visit).
+inline NodeView MakeNodeView(const GameTree& tree, int level, int64_t node) {
+  NodeView v;
+  v.level = level;
+  v.node = node;
+  v.vehicles = tree.vehicle_count();
+  tree.NodeMembers(level, node, v.member.data());
+  int64_t stride = 1;
+  for (int i = v.vehicles - 1; i >= 0; --i) {
+    const LatticeNode& ln = tree.lattice(i).nodes()[v.member[i]];
+    v.first[i] = ln.first_trajectory;
+    v.count[i] = ln.trajectory_count;
+    v.stride[i] = stride;
+    stride *= ln.trajectory_count;
+  }
+  v.edge_begin = tree.edge_begin(level, node);
+  v.actions = tree.action_count(level, node);
+  return v;
+}
 
 /// Over every joint node of `level`: dead_end(node) where it has no joint action, else
 /// f(view, locals) with `locals` (the calling thread's table) fitted to the view.

@@ -131,16 +131,24 @@ void GameTree::Index() {
   node_count_.resize(levels_);
   edge_count_.resize(levels_);
   edge_begin_.resize(levels_);
-  std::vector<int> members(n);
+  node_members_.resize(levels_);
   for (int k = 0; k < levels_; ++k) {
     int64_t nodes = 1;
     for (int i = 0; i < n; ++i) nodes *= lattices_[i].level_node_count(k);
     node_count_[k] = nodes;
     edge_begin_[k].resize(node_count_[k] + 1);
+    node_members_[k].resize(size_t(nodes) * n);
     int64_t offset = 0;
     for (int64_t node = 0; node < node_count_[k]; ++node) {
       edge_begin_[k][node] = offset;
-      NodeMembers(k, node, members.data());
+      // the node's lattice nodes, decoded once (the solvers ask for them at every visit)
+      int* members = &node_members_[k][size_t(node) * n];
+      int64_t rest = node;
+      for (int i = n - 1; i >= 0; --i) {
+        const int c = lattices_[i].level_node_count(k);
+        members[i] = lattices_[i].level_node_begin(k) + static_cast<int>(rest % c);
+        rest /= c;
+      }
       int64_t actions = 1;
       for (int i = 0; i < n; ++i) actions *= lattices_[i].nodes()[members[i]].trajectory_count;
       offset += actions;
@@ -369,14 +377,6 @@ void GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
 }
 
 // [SECTION] accessors
-
-void GameTree::NodeMembers(int level, int64_t node, int* out) const {
-  for (int i = vehicle_count() - 1; i >= 0; --i) {
-    const int c = lattices_[i].level_node_count(level);
-    out[i] = lattices_[i].level_node_begin(level) + static_cast<int>(node % c);
-    node /= c;
-  }
-}
 
 int64_t GameTree::NodeOf(int level, const int* lattice_nodes) const {
   int64_t node = 0;

@@ -72,7 +72,11 @@ class GameTree {
     return edge_begin_[level][node + 1] - edge_begin_[level][node];
   }
   /// The vehicles' lattice nodes of a joint node (lattice-wide indices).
-  void NodeMembers(int level, int64_t node, int* lattice_nodes) const;
+  void NodeMembers(int level, int64_t node, int* lattice_nodes) const {
+    const size_t n = lattices_.size();
+    const int* members = &node_members_[level][size_t(node) * n];
+    for (size_t i = 0; i < n; ++i) lattice_nodes[i] = members[i];
+  }
   /// The vehicles' trajectories (lattice-wide indices) of joint action `action` at a node.
   void ActionMembers(int level, int64_t node, int64_t action, int* trajectories) const;
   /// The joint node of level+1 reached by a joint action (level < levels() - 1).
@@ -150,6 +154,7 @@ class GameTree {
   std::vector<VehicleLattice> lattices_;
   std::vector<int64_t> node_count_, edge_count_;
   std::vector<std::vector<int64_t>> edge_begin_;           // per level, node_count + 1 entries
+  std::vector<std::vector<int>> node_members_;             // per level, [node * n + i]
   std::vector<std::vector<PairTable>> pair_tables_;        // [level][pair]
   std::vector<PairTable> continuation_tables_;             // [pair], last level
   FloatArray pair_store_;                                  // every pair table, one block
