@@ -1,6 +1,7 @@
 // How the solving-ahead functions split solvers into tasks that solve several types at once.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -10,9 +11,11 @@ namespace gdch {
 
 /// The requests (each with `vehicle` and `options`) grouped by (vehicle, options), in the
 /// order first seen: each group is one task of a SolveMany (level-k, robust), whose members
-/// share the last level's edge reads. When the groups do not divide evenly over `threads`
-/// threads (0: one per core), each group is halved (its first half the larger), so that no
-/// thread idles through a whole last round. Returns each group's request indices.
+/// share the last level's edge reads. While there are fewer than two tasks per thread
+/// (`threads`, 0: one per core), the largest group is halved (its first half the larger):
+/// a few long tasks of unequal length leave a thread idle through the last of them, and a
+/// split costs only the shared reads. The tasks come largest first, so that the threads,
+/// taking them in order, start the long ones first. Returns each task's request indices.
 template <typename Request>
 std::vector<std::vector<size_t>> GroupForSolveMany(const std::vector<Request>& requests,
                                                    int threads) {
@@ -30,14 +33,23 @@ std::vector<std::vector<size_t>> GroupForSolveMany(const std::vector<Request>& r
     else
       groups.push_back({r});
   }
-  if (groups.size() % size_t(ThreadCount(threads)) == 0) return groups;
-  std::vector<std::vector<size_t>> halves;
-  for (const std::vector<size_t>& g : groups) {
-    const auto middle = g.begin() + static_cast<std::ptrdiff_t>((g.size() + 1) / 2);
-    halves.emplace_back(g.begin(), middle);
-    if (middle != g.end()) halves.emplace_back(middle, g.end());
+  const size_t wanted = 2 * size_t(ThreadCount(threads));
+  while (groups.size() < wanted) {
+    auto largest = std::max_element(groups.begin(), groups.end(),
+                                    [](const std::vector<size_t>& a, const std::vector<size_t>& b) {
+                                      return a.size() < b.size();
+                                    });
+    if (largest == groups.end() || largest->size() < 2) break;
+    const auto middle = largest->begin() + static_cast<std::ptrdiff_t>((largest->size() + 1) / 2);
+    std::vector<size_t> second(middle, largest->end());
+    largest->erase(middle, largest->end());
+    groups.insert(largest + 1, std::move(second));
   }
-  return halves;
+  std::stable_sort(groups.begin(), groups.end(),
+                   [](const std::vector<size_t>& a, const std::vector<size_t>& b) {
+                     return a.size() > b.size();
+                   });
+  return groups;
 }
 
 }  // namespace gdch

@@ -302,9 +302,12 @@ void GameTree::BuildPairTables() {
             }
           }
         };
+        // in blocks of rows taken as the threads come free: near pairs, which cost the
+        // exact distances, cluster in some rows, so equal shares would not take equal time
         const int threads = std::max(1, std::min<int>(threads_, table.rows / 8));
-        ParallelFor(threads, threads, [&](size_t t, int) {
-          fill_rows(table.rows * int(t) / threads, table.rows * int(t + 1) / threads);
+        const int blocks = threads == 1 ? 1 : std::min(table.rows, 8 * threads);
+        ParallelFor(size_t(blocks), threads, [&](size_t b, int) {
+          fill_rows(table.rows * int(b) / blocks, table.rows * int(b + 1) / blocks);
         });
       }
     }
