@@ -25,21 +25,29 @@ std::string Lattice(const Scenario& s) {
          std::to_string(s.game.trajectories.proceed) + "p";
 }
 
+// the runs of `assignments` at every combination on both cores, as `gdch solve` does (what the
+// runs share solved ahead, then the runs); the number of nodes reached
+int64_t SolveRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,
+                  const std::vector<std::vector<double>>& combos) {
+  PrepareRuns(session, assignments, combos);
+  std::vector<PlayRequest> runs;
+  for (const auto& assignment : assignments)
+    for (const auto& types : combos) runs.push_back({assignment, types});
+  int64_t reached = 0;
+  SolvePlays(session, runs, 64, 0,
+             [&](size_t, PlayResult&& play) { reached += int64_t(play.nodes.size()); });
+  return reached;
+}
+
 // every model's solution at every node reached, for every type combination, as `gdch solve
-// --model all --types all` does (what the runs share solved ahead on both cores, then the
-// runs one by one)
+// --model all --types all` does
 int64_t SolveAllModelsAllTypes(const GameTree& tree) {
   SolveSession session(tree);
-  int64_t reached = 0;
   const auto combos = AllTypeCombinations(tree.scenario().game.type_grid, tree.vehicle_count());
   std::vector<std::vector<VehicleModel>> assignments;
   for (const std::string& model : ModelRegistry::Builtin().Names())
     assignments.push_back(HomogeneousAssignment(tree.scenario(), model));
-  PrepareRuns(session, assignments, combos);
-  for (const auto& assignment : assignments)
-    for (const auto& types : combos)
-      reached += SolvePlay(session, assignment, types, 64).nodes.size();
-  return reached;
+  return SolveRuns(session, assignments, combos);
 }
 
 void TreeBuild(benchmark::State& state, const std::string& name) {
@@ -77,11 +85,7 @@ void ModelAllTypes(benchmark::State& state, const std::string& name, const std::
   const std::vector<VehicleModel> assignment = HomogeneousAssignment(s, model);
   for (auto _ : state) {
     SolveSession session(tree);
-    int64_t reached = 0;
-    PrepareRuns(session, {assignment}, combos);
-    for (const auto& types : combos)
-      reached += SolvePlay(session, assignment, types, 64).nodes.size();
-    benchmark::DoNotOptimize(reached);
+    benchmark::DoNotOptimize(SolveRuns(session, {assignment}, combos));
   }
   state.SetLabel(Lattice(s) + " " + std::to_string(combos.size()) + " types");
 }

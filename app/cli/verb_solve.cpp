@@ -171,17 +171,22 @@ int RunSolve(const Arguments& args) {
   }
   std::vector<SolveRun> kept;  // for the tree dump
   long done = 0;
-  for (const auto& [label, assignment] : assignments) {
-    for (const std::vector<double>& t : combos) {
-      if (Interrupted()) break;
-      SolveRun run{label, assignment, t, SolvePlay(session, assignment, t, static_cast<size_t>(max_nodes))};
-      if (writer) writer->WriteRun(run);
-      if (text && !quiet_runs) PrintRun(*tree, run, args.Has("verbose"));
-      if (dumping) kept.push_back(std::move(run));
-      if (quiet_runs) progress.Step(++done);
-      else ++done;
-    }
-  }
+  // the runs on both cores, handed over in order (written and printed as they come)
+  std::vector<PlayRequest> requests;
+  for (const auto& entry : assignments)
+    for (const std::vector<double>& t : combos) requests.push_back({entry.second, t});
+  SolvePlays(
+      session, requests, static_cast<size_t>(max_nodes), 0,
+      [&](size_t k, PlayResult&& play) {
+        SolveRun run{assignments[k / combos.size()].first, requests[k].assignment, requests[k].types,
+                     std::move(play)};
+        if (writer) writer->WriteRun(run);
+        if (text && !quiet_runs) PrintRun(*tree, run, args.Has("verbose"));
+        if (dumping) kept.push_back(std::move(run));
+        if (quiet_runs) progress.Step(++done);
+        else ++done;
+      },
+      [] { return Interrupted(); });
   if (quiet_runs) progress.Finish();
   if (text && quiet_runs) std::printf("%ld runs solved; use --json OUT for the solutions or --verbose to print them\n", done);
   if (writer) writer->Finish();

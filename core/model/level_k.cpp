@@ -259,6 +259,7 @@ LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,
   const LevelKKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);
   if (it == cache.solvers.end()) {
+    session.RequireWritable("a level-k solver");
     // the beliefs first (above level 1 they build lower-level solvers), then the solver
     LevelKBeliefs& beliefs = LevelKBeliefsFor(session, options);
     for (int j = 0; j < session.tree().vehicle_count(); ++j)

@@ -119,9 +119,8 @@ LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const ModelOptions& optio
   };
   Families& f = session.Cache<Families>("levelk_beliefs");
   const ModelOptions family = LevelKBeliefFamily(options);
-  std::unique_ptr<LevelKBeliefs>& slot = f.by_family[family.Tuple()];
-  if (!slot) slot = std::make_unique<LevelKBeliefs>(session, family);
-  return *slot;
+  return *FindOrBuild(session, f.by_family, family.Tuple(), "a level-k belief family",
+                      [&] { return std::make_unique<LevelKBeliefs>(session, family); });
 }
 
 }  // namespace gdch

@@ -13,6 +13,7 @@ const std::vector<Maneuver>& NodeManeuvers(const GameTree& tree, const NodeView&
 
 Solution LocalSolution(const NodeView& view, int vehicle, const std::vector<int>& locals) {
   std::vector<int> t;
+  t.reserve(locals.size());
   for (int a : locals) t.push_back(view.first[vehicle] + a);
   return Solution::Uniform(std::move(t));
 }
@@ -33,6 +34,7 @@ Solution ExtremalResponse(SolveSession& session, const ModelQuery& q, int level,
   }
   const double top = value.empty() ? 0.0 : *std::max_element(value.begin(), value.end());
   std::vector<int> locals;
+  locals.reserve(view.count[i]);
   for (int a = 0; a < view.count[i]; ++a)
     if (value[a] >= top - 1e-9) locals.push_back(a);
   return LocalSolution(view, i, locals);

@@ -50,9 +50,10 @@ struct SliceOffsetCache {
 };
 
 std::shared_ptr<const SliceOffsets> SliceOffsetsFor(SolveSession& session, int vehicle) {
-  auto& slot = session.Cache<SliceOffsetCache>("qlk_slice_offsets").by_vehicle[vehicle];
-  if (!slot) slot = std::make_shared<const SliceOffsets>(session.tree(), vehicle);
-  return slot;
+  auto& map = session.Cache<SliceOffsetCache>("qlk_slice_offsets").by_vehicle;
+  return FindOrBuild(session, map, vehicle, "qlk slice offsets", [&] {
+    return std::make_shared<const SliceOffsets>(session.tree(), vehicle);
+  });
 }
 
 // Per-joint-node storage of one vehicle's numbers over its own trajectories (local indices):
@@ -108,11 +109,11 @@ struct QuantalMaxmaxCache {
 };
 
 const QuantalMaxmax& QuantalMaxmaxFor(SolveSession& session, int j, double gamma, double lambda) {
-  auto& slot = session.Cache<QuantalMaxmaxCache>("qlk_level0").by_key[{j, gamma, lambda}];
-  if (!slot)
-    slot = std::make_unique<QuantalMaxmax>(session.tree(), SliceOffsetsFor(session, j), j, gamma,
+  auto& map = session.Cache<QuantalMaxmaxCache>("qlk_level0").by_key;
+  return *FindOrBuild(session, map, std::make_tuple(j, gamma, lambda), "a qlk level-0 agent", [&] {
+    return std::make_unique<QuantalMaxmax>(session.tree(), SliceOffsetsFor(session, j), j, gamma,
                                            lambda);
-  return *slot;
+  });
 }
 
 // One vehicle's QLk distributions above the last level for one type profile and precision
@@ -438,6 +439,7 @@ const QlkResult& QlkFor(SolveSession& session, int i, double lambda,
   const auto key = std::make_tuple(i, lambda, types);
   auto it = cache.results.find(key);
   if (it != cache.results.end()) return *it->second;
+  session.RequireWritable("qlk distributions");
   const std::vector<double>& grid = session.type_grid();
   bool on_grid = true;
   for (size_t j = 0; j < types.size(); ++j)

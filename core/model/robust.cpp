@@ -129,7 +129,7 @@ void RobustSolver::Respond(const NodeView& view, RobustNode& out) {
         session_.TrajectoryRank(i, view.first[i] + first))
       first = a;
   out.value = choice.worst[first];
-  out.worst_cell.assign(n, {-1, -1});
+  out.worst_cell = NoCells();
   for (int j = 0; j < n; ++j)
     if (j != i) out.worst_cell[j] = cells_[j][choice.worst_groups[first][j]];
 }
@@ -270,6 +270,7 @@ RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,
   const RobustKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);
   if (it == cache.solvers.end()) {
+    session.RequireWritable("a robust solver");
     RobustBeliefs& beliefs = RobustBeliefsFor(session, gamma, options);
     for (int j = 0; j < session.tree().vehicle_count(); ++j) {
       if (j == vehicle) continue;

@@ -17,14 +17,22 @@
 
 namespace gdch {
 
+/// Every vehicle's cell unset: (-1, -1).
+inline std::array<std::pair<int, int>, kMaxVehicles> NoCells() {
+  std::array<std::pair<int, int>, kMaxVehicles> cells{};
+  for (auto& c : cells) c = {-1, -1};
+  return cells;
+}
+
 /// A robust agent's result at one node.
 struct RobustNode {
   PathValue value;
   /// Local indices of its response, increasing.
   std::vector<int> solution;
   /// For the first action of the solution, the cell of each other vehicle (by vehicle index;
-  /// (model, type index), or (-1, -1) for the vehicle itself) whose predictions set its worst case.
-  std::vector<std::pair<int, int>> worst_cell;
+  /// (model, type index), or (-1, -1) for the vehicle itself and beyond the vehicles) whose
+  /// predictions set its worst case. (Fixed size: one allocation fewer per node.)
+  std::array<std::pair<int, int>, kMaxVehicles> worst_cell = NoCells();
 };
 
 /// Equation (6) at one node, for the robust vehicle `vehicle`: `value[e]` is its value of

@@ -154,9 +154,8 @@ RobustBeliefs& RobustBeliefsFor(SolveSession& session, double gamma, const Model
   Families& f = session.Cache<Families>("robust_beliefs");
   const std::tuple<double, int, int> key{gamma, static_cast<int>(options.belief_rule),
                                          static_cast<int>(options.step_safety)};
-  std::unique_ptr<RobustBeliefs>& slot = f.by_family[key];
-  if (!slot) slot = std::make_unique<RobustBeliefs>(session, gamma, options);
-  return *slot;
+  return *FindOrBuild(session, f.by_family, key, "a robust belief family",
+                      [&] { return std::make_unique<RobustBeliefs>(session, gamma, options); });
 }
 
 }  // namespace gdch

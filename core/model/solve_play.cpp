@@ -1,11 +1,15 @@
 #include "core/model/solve_play.h"
 
 #include <algorithm>
+#include <condition_variable>
 #include <deque>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
 #include <unordered_set>
 
 #include "core/base/input_error.h"
+#include "core/base/parallel_for.h"
 #include "core/model/level_k.h"
 #include "core/model/qlk.h"
 #include "core/model/robust.h"
@@ -33,13 +37,21 @@ std::vector<VehicleModel> HomogeneousAssignment(const Scenario& s, const std::st
 }
 
 std::vector<int> PlayedTrajectories(const Solution& s) {
-  if (!s.mixed) return s.trajectories;
   std::vector<int> out;
+  PlayedTrajectoriesInto(s, &out);
+  return out;
+}
+
+void PlayedTrajectoriesInto(const Solution& s, std::vector<int>* out) {
+  if (!s.mixed) {
+    out->assign(s.trajectories.begin(), s.trajectories.end());
+    return;
+  }
+  out->clear();
   double top = 0.0;
   for (double p : s.probabilities) top = std::max(top, p);
   for (size_t k = 0; k < s.trajectories.size(); ++k)
-    if (s.probabilities[k] >= top - 1e-12) out.push_back(s.trajectories[k]);
-  return out;
+    if (s.probabilities[k] >= top - 1e-12) out->push_back(s.trajectories[k]);
 }
 
 namespace {
@@ -63,6 +75,7 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
   const GameTree& tree = session.tree();
   const int n = tree.vehicle_count();
   PlayResult result;
+  result.nodes.reserve(std::min<size_t>(max_nodes, 64));
   std::deque<std::pair<int, int64_t>> queue = {{0, 0}};
   // nodes queued so far: the tree has one path to each node and the played parts of a node
   // are distinct, so no node is reached twice and no set of seen nodes is needed
@@ -102,7 +115,7 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
       int64_t stride = 1;
       for (int i = n - 1; i >= 0; --i) {
         const VehicleLattice& lattice = tree.lattice(i);
-        played[i] = PlayedTrajectories(r.solutions[i]);
+        PlayedTrajectoriesInto(r.solutions[i], &played[i]);
         KeepFirstOccurrences(&played[i]);
         term[i].clear();
         for (int t : played[i])
@@ -135,6 +148,98 @@ PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& ass
     result.nodes.push_back(std::move(r));
   }
   return result;
+}
+
+namespace {
+
+// the session frozen for as long as the guard lives
+class FrozenScope {
+ public:
+  explicit FrozenScope(SolveSession& session) : session_(session) { session_.Freeze(true); }
+  ~FrozenScope() { session_.Freeze(false); }
+  FrozenScope(const FrozenScope&) = delete;
+  FrozenScope& operator=(const FrozenScope&) = delete;
+
+ private:
+  SolveSession& session_;
+};
+
+}  // namespace
+
+void SolvePlays(SolveSession& session, const std::vector<PlayRequest>& requests, size_t max_nodes,
+                int threads, const std::function<void(size_t, PlayResult&&)>& done,
+                const std::function<bool()>& stop) {
+  const int workers = ThreadCount(threads);
+  // one thread (or one run, or a session frozen by the caller): one run after another
+  if (workers == 1 || requests.size() <= 1 || session.frozen()) {
+    for (size_t k = 0; k < requests.size(); ++k) {
+      if (stop && stop()) return;
+      done(k, SolvePlay(session, requests[k].assignment, requests[k].types, max_nodes));
+    }
+    return;
+  }
+  // each run's slot, written by the thread that ran it
+  enum State { kPending, kSolved, kMissed, kFailed };
+  struct Slot {
+    PlayResult result;
+    std::exception_ptr error;
+    State state = kPending;
+  };
+  std::vector<Slot> slots(requests.size());
+  // the hand-over: the thread that solved run `next` hands it over, once every run before it
+  // has been, so results are freed on the thread that allocated them (freeing on another
+  // thread contends for the allocator's locks, which cost more than the runs here). A run
+  // that missed or failed holds the rest back until the threads are done.
+  std::mutex turn_mutex;
+  std::condition_variable turn;
+  size_t next = 0;
+  bool held = false;  // a run before `next` missed or failed, or done threw: the rest wait
+  {
+    const FrozenScope frozen(session);
+    ParallelFor(
+        requests.size(), workers,
+        [&](size_t k, int) {
+          const PlayRequest& r = requests[k];
+          Slot& slot = slots[k];
+          try {
+            slot.result = SolvePlay(session, r.assignment, r.types, max_nodes);
+            slot.state = kSolved;
+          } catch (const SessionFrozen&) {
+            slot.state = kMissed;
+          } catch (...) {
+            slot.error = std::current_exception();
+            slot.state = kFailed;
+          }
+          std::unique_lock<std::mutex> lock(turn_mutex);
+          turn.wait(lock, [&] { return next == k || held; });
+          if (held || slot.state != kSolved) {
+            held = true;  // handed over after the threads, in order
+          } else {
+            try {
+              done(k, std::move(slot.result));
+            } catch (...) {
+              held = true;
+              turn.notify_all();
+              throw;
+            }
+            slot.result = PlayResult{};
+            ++next;
+          }
+          turn.notify_all();
+        },
+        stop);
+  }
+  // the rest in order: a run that missed something solved again here, writable; a failed
+  // run's error rethrown; a run never started (stopped) ends the hand-over
+  for (; next < slots.size(); ++next) {
+    Slot& slot = slots[next];
+    if (slot.state == kPending) return;
+    if (slot.state == kFailed) std::rethrow_exception(slot.error);
+    const PlayRequest& r = requests[next];
+    if (slot.state == kMissed) slot.result = SolvePlay(session, r.assignment, r.types, max_nodes);
+    done(next, std::move(slot.result));
+    slot.result = PlayResult{};
+  }
 }
 
 void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,

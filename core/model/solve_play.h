@@ -44,6 +44,27 @@ struct PlayResult {
 PlayResult SolvePlay(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
                      size_t max_nodes = 100000);
 
+/// One run of SolvePlays: every vehicle plays its model of `assignment`, the types `types`.
+struct PlayRequest {
+  std::vector<VehicleModel> assignment;
+  std::vector<double> types;
+};
+
+/// SolvePlay(session, r.assignment, r.types, max_nodes) for every request r, on `threads`
+/// threads (0: one per core), each result handed to `done(index, result)` in request order,
+/// one call at a time (from the thread that solved the run, so `done` must not depend on
+/// which thread calls it, nor use the session): the results are SolvePlay's one run after
+/// another. The threads read the session frozen (SolveSession::Freeze), so call PrepareRuns
+/// first: a run that finds something missing there is solved again on the calling thread
+/// once the others are done, with the session writable (correct, only not in parallel; the
+/// runs after it wait for it).
+/// When `stop` returns true no further run starts, and the runs finished before the first one
+/// not started are handed over. An exception a run throws is rethrown after the runs before it
+/// have been handed over.
+void SolvePlays(SolveSession& session, const std::vector<PlayRequest>& requests, size_t max_nodes,
+                int threads, const std::function<void(size_t, PlayResult&&)>& done,
+                const std::function<bool()>& stop = {});
+
 /// Solves ahead, on `threads` threads (0: one per core), what SolvePlay will ask for every
 /// assignment at every type combination and can be solved in parallel
 /// (BehaviourModel::ahead_work): the combinations' equilibria when some vehicle plays a model
@@ -61,6 +82,8 @@ void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleMod
 /// The trajectories a vehicle is taken to play from a solution: all members of a set, the
 /// most probable ones of a distribution.
 std::vector<int> PlayedTrajectories(const Solution& solution);
+/// PlayedTrajectories written into `out` (its capacity kept).
+void PlayedTrajectoriesInto(const Solution& solution, std::vector<int>* out);
 
 /// Every combination of types over the grid, vehicle 0 slowest (|grid|^N of them).
 std::vector<std::vector<double>> AllTypeCombinations(const std::vector<double>& grid, int vehicles);

@@ -57,9 +57,15 @@ using StepSafetyTable = NodeTable<std::vector<float>>;
 
 const std::vector<float>& SolveSession::StepSafety(StepSafetyReference reference, int level, int64_t node, int vehicle) {
   auto& table = step_safety_[static_cast<int>(reference)][vehicle];
-  if (!table) table = std::make_unique<StepSafetyTable>(tree_);
+  // filled: every node's row is there (an empty one where the vehicle has no trajectory)
+  if (step_safety_filled_[static_cast<int>(reference)][vehicle]) return table->at(level, node);
+  if (!table) {
+    RequireWritable("step safety");
+    table = std::make_unique<StepSafetyTable>(tree_);
+  }
   std::vector<float>& slot = table->at(level, node);
   if (slot.empty()) {
+    RequireWritable("step safety");
     const NodeView view = MakeNodeView(tree_, level, node);
     slot = ComputeStepSafety(reference, view, vehicle);
   }
@@ -69,6 +75,7 @@ const std::vector<float>& SolveSession::StepSafety(StepSafetyReference reference
 void SolveSession::FillStepSafety(StepSafetyReference reference, int vehicle) {
   bool& filled = step_safety_filled_[static_cast<int>(reference)][vehicle];
   if (filled) return;
+  RequireWritable("step safety");
   for (int level = 0; level < tree_.levels(); ++level)
     for (int64_t node = 0; node < tree_.node_count(level); ++node)
       StepSafety(reference, level, node, vehicle);

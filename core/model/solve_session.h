@@ -5,6 +5,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,14 @@ struct NodeTable {
   }
   T& at(int level, int64_t node) { return levels[level][static_cast<size_t>(node)]; }
   const T& at(int level, int64_t node) const { return levels[level][static_cast<size_t>(node)]; }
+};
+
+/// Thrown by a frozen session (SolveSession::Freeze) where it would have to compute and keep
+/// something it lacks.
+class SessionFrozen : public std::logic_error {
+ public:
+  explicit SessionFrozen(const std::string& what)
+      : std::logic_error("the session is frozen and lacks " + what) {}
 };
 
 class SolveSession {
@@ -70,8 +79,23 @@ class SolveSession {
   template <typename T>
   T& Cache(const std::string& key) {
     auto it = caches_.find(key);
-    if (it == caches_.end()) it = caches_.emplace(key, std::make_unique<Holder<T>>(tree_)).first;
+    if (it == caches_.end()) {
+      RequireWritable("the cache \"" + key + "\"");
+      it = caches_.emplace(key, std::make_unique<Holder<T>>(tree_)).first;
+    }
     return static_cast<Holder<T>*>(it->second.get())->value;
+  }
+
+  /// Frozen, the session only reads: every path that would compute and keep something it
+  /// lacks (a cache slot, a solver, a row of step safety) throws SessionFrozen first, so
+  /// several threads may solve runs on it at once (SolvePlays), each finding what PrepareRuns
+  /// solved ahead. Set and cleared on the session's own thread, while no other uses it.
+  void Freeze(bool frozen) { frozen_ = frozen; }
+  bool frozen() const { return frozen_; }
+  /// Throws SessionFrozen (naming `what`) when the session is frozen; every write calls it
+  /// first.
+  void RequireWritable(const std::string& what) const {
+    if (frozen_) throw SessionFrozen(what);
   }
 
  private:
@@ -95,6 +119,24 @@ class SolveSession {
       step_safety_;
   std::array<std::array<bool, kMaxVehicles>, 3> step_safety_filled_{};
   std::map<std::string, std::unique_ptr<HolderBase>> caches_;
+  bool frozen_ = false;
 };
+
+/// The entry of `key` in one of the session's cache maps of (smart) pointers, built by make()
+/// when missing or null (a slot an interrupted solve-ahead left empty): a write, refused while
+/// the session is frozen. Looks up without inserting, so frozen readers only read.
+template <typename Map, typename Key, typename Make>
+typename Map::mapped_type& FindOrBuild(const SolveSession& session, Map& map, const Key& key,
+                                       const char* what, Make make) {
+  auto it = map.find(key);
+  if (it == map.end() || !it->second) {
+    session.RequireWritable(what);
+    auto built = make();
+    it = map.find(key);  // make() may have added entries (never this one)
+    if (it == map.end()) it = map.emplace(key, nullptr).first;
+    it->second = std::move(built);
+  }
+  return it->second;
+}
 
 }  // namespace gdch

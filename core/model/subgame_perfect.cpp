@@ -148,9 +148,9 @@ struct LeafBestResponseCache {
 
 const LeafBestResponses& LeafBestResponsesFor(SolveSession& session, int i, const ValueRule& rule) {
   LeafBestResponseCache& cache = session.Cache<LeafBestResponseCache>("spne_leaf_best_responses");
-  auto& slot = cache.by_vehicle_type[{i, rule.gamma()}];
-  if (!slot) slot = std::make_unique<LeafBestResponses>(session.tree(), i, rule);
-  return *slot;
+  return *FindOrBuild(session, cache.by_vehicle_type, std::make_pair(i, rule.gamma()),
+                      "last-level best responses",
+                      [&] { return std::make_unique<LeafBestResponses>(session.tree(), i, rule); });
 }
 
 }  // namespace
@@ -453,10 +453,8 @@ struct SpneCache {
 
 const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& types) {
   SpneCache& cache = session.Cache<SpneCache>("spne");
-  auto it = cache.by_types.find(types);
-  if (it == cache.by_types.end())
-    it = cache.by_types.emplace(types, std::make_unique<SubgamePerfect>(session, types)).first;
-  return *it->second;
+  return *FindOrBuild(session, cache.by_types, types, "an equilibrium",
+                      [&] { return std::make_unique<SubgamePerfect>(session, types); });
 }
 
 void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double>>& profiles,

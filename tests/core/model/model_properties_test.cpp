@@ -900,3 +900,155 @@ TEST_CASE("solutions do not depend on what the session solved before (shared per
     }
   }
 }
+
+namespace {
+
+// two plays equal in every field: the nodes in order, every solution and belief
+void CheckSamePlay(const PlayResult& a, const PlayResult& b) {
+  CHECK(a.truncated == b.truncated);
+  REQUIRE(a.nodes.size() == b.nodes.size());
+  for (size_t k = 0; k < a.nodes.size(); ++k) {
+    const ReachedNode& x = a.nodes[k];
+    const ReachedNode& y = b.nodes[k];
+    CHECK(x.level == y.level);
+    CHECK(x.node == y.node);
+    REQUIRE(x.solutions.size() == y.solutions.size());
+    for (size_t i = 0; i < x.solutions.size(); ++i) {
+      CHECK(x.solutions[i].trajectories == y.solutions[i].trajectories);
+      CHECK(x.solutions[i].probabilities == y.solutions[i].probabilities);
+      CHECK(x.solutions[i].mixed == y.solutions[i].mixed);
+    }
+    REQUIRE(x.beliefs.size() == y.beliefs.size());
+    for (size_t i = 0; i < x.beliefs.size(); ++i) {
+      REQUIRE(x.beliefs[i].about.size() == y.beliefs[i].about.size());
+      for (size_t j = 0; j < x.beliefs[i].about.size(); ++j) {
+        CHECK(x.beliefs[i].about[j].vehicle == y.beliefs[i].about[j].vehicle);
+        CHECK(x.beliefs[i].about[j].models == y.beliefs[i].about[j].models);
+        CHECK(x.beliefs[i].about[j].masks == y.beliefs[i].about[j].masks);
+        CHECK(x.beliefs[i].about[j].reset == y.beliefs[i].about[j].reset);
+      }
+    }
+  }
+}
+
+// every built-in model at every type combination of a tree's grid
+std::vector<PlayRequest> EveryModelEveryType(const GameTree& tree) {
+  std::vector<PlayRequest> runs;
+  for (const std::string& model : ModelRegistry::Builtin().Names())
+    for (const auto& types :
+         AllTypeCombinations(tree.scenario().game.type_grid, tree.vehicle_count()))
+      runs.push_back({HomogeneousAssignment(tree.scenario(), model), types});
+  return runs;
+}
+
+}  // namespace
+
+TEST_CASE("runs solved on two threads equal the runs one after another, handed over in order") {
+  // SolvePlays reads the session frozen on two threads: after PrepareRuns every run finds
+  // what it reads; without it (or for what PrepareRuns does not solve, the automata's step
+  // safety at other references) runs miss, are solved again writable, and must still equal a
+  // fresh session's runs one by one, in request order
+  auto check = [](const GameTree& tree, const std::vector<PlayRequest>& runs, bool prepare,
+                  size_t max_nodes) {
+    SolveSession parallel(tree), serial(tree);
+    if (prepare) {
+      std::vector<std::vector<VehicleModel>> assignments;
+      std::vector<std::vector<double>> combos;
+      for (const PlayRequest& r : runs) {
+        assignments.push_back(r.assignment);
+        combos.push_back(r.types);
+      }
+      PrepareRuns(parallel, assignments, combos, 2);
+    }
+    size_t next = 0;
+    SolvePlays(parallel, runs, max_nodes, 2, [&](size_t k, PlayResult&& result) {
+      REQUIRE(k == next++);
+      CAPTURE(runs[k].assignment[0].model);
+      CheckSamePlay(result, SolvePlay(serial, runs[k].assignment, runs[k].types, max_nodes));
+    });
+    CHECK(next == runs.size());
+    CHECK_FALSE(parallel.frozen());
+  };
+  auto rng = Rng(41);
+  for (const Shape& shape : kShapes) {
+    const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+    check(tree, EveryModelEveryType(tree), true, 100000);
+    check(tree, EveryModelEveryType(tree), false, 7);
+  }
+  const Scenario lt = LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/lt.json");
+  const GameTree tree(lt, 1);
+  std::vector<PlayRequest> runs = EveryModelEveryType(tree);
+  check(tree, runs, true, 64);
+  // options PrepareRuns leaves to the runs: automata at the constant-velocity reference
+  std::vector<PlayRequest> cv;
+  for (const char* model : {"ac", "nac", "l1"})
+    for (size_t c = 0; c < 25; c += 6) {
+      PlayRequest r{HomogeneousAssignment(lt, model), runs[c].types};
+      for (VehicleModel& v : r.assignment)
+        v.options.step_safety = StepSafetyReference::kConstantVelocity;
+      cv.push_back(r);
+    }
+  check(tree, cv, true, 64);
+
+  // stopped part way: the runs handed over are the first ones, in order, and none after
+  SolveSession session(tree);
+  std::atomic<int> asks{0};
+  std::vector<size_t> handed;
+  SolvePlays(session, runs, 64, 2, [&](size_t k, PlayResult&&) { handed.push_back(k); },
+             [&] { return ++asks > 30; });
+  REQUIRE_FALSE(handed.empty());
+  CHECK(handed.size() < runs.size());
+  for (size_t k = 0; k < handed.size(); ++k) CHECK(handed[k] == k);
+  CHECK_FALSE(session.frozen());
+
+  // an unknown model: the runs before it are handed over, then its error
+  std::vector<PlayRequest> bad(runs.begin(), runs.begin() + 11);
+  bad[9].assignment[1].model = "no-such-model";
+  handed.clear();
+  CHECK_THROWS_AS(SolvePlays(session, bad, 64, 2,
+                             [&](size_t k, PlayResult&&) { handed.push_back(k); }),
+                  std::invalid_argument);
+  CHECK(handed.size() == 9);
+  CHECK_FALSE(session.frozen());
+
+  // a hand-over that throws (a write failing, say): the runs stop, the error comes out
+  handed.clear();
+  CHECK_THROWS_WITH(SolvePlays(session, runs, 64, 2,
+                               [&](size_t k, PlayResult&&) {
+                                 handed.push_back(k);
+                                 if (k == 5) throw std::runtime_error("disk full");
+                               }),
+                    "disk full");
+  CHECK(handed.size() == 6);
+  CHECK_FALSE(session.frozen());
+}
+
+TEST_CASE("a frozen session refuses every write and keeps what it holds") {
+  const Scenario lt = LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/lt.json");
+  const GameTree tree(lt, 1);
+  SolveSession session(tree);
+  const std::vector<double> types = {0.0, 0.5};
+  const ModelQuery q{0, types, {}};
+  // nothing solved yet: every model that keeps something refuses, naming what it lacks
+  session.Freeze(true);
+  for (const char* model : {"spne", "sspe", "mspe", "qlk", "l1", "robust", "ac", "nac"})
+    CHECK_THROWS_AS(session.Solve(model, q, 0, 0), SessionFrozen);
+  CHECK_THROWS_WITH_AS(session.StepSafety(StepSafetyReference::kBestCase, 0, 0, 0),
+                       doctest::Contains("step safety"), SessionFrozen);
+  // maxmax and maxmin keep nothing
+  CHECK_NOTHROW(session.Solve("maxmax", q, 0, 0));
+  // solved writable, then read frozen: the same solutions
+  session.Freeze(false);
+  std::vector<Solution> writable;
+  for (const char* model : {"spne", "qlk", "l1", "robust", "ac"})
+    writable.push_back(session.Solve(model, q, 1, 3));
+  session.Freeze(true);
+  size_t m = 0;
+  for (const char* model : {"spne", "qlk", "l1", "robust", "ac"}) {
+    CAPTURE(model);
+    CHECK(session.Solve(model, q, 1, 3).trajectories == writable[m++].trajectories);
+  }
+  // another profile's equilibrium is a new solve: refused
+  CHECK_THROWS_AS(session.Solve("spne", ModelQuery{0, {1.0, 1.0}, {}}, 0, 0), SessionFrozen);
+  session.Freeze(false);
+}
