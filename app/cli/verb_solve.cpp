@@ -35,7 +35,7 @@ VerbSpec SolveSpec() {
   s.min_positional = 1;
   s.max_positional = 1;
   s.details = "Models: maxmax maxmin ac nac l1 qlk spne sspe mspe robust (docs/models.md).\n"
-              "Ctrl-C stops after the run in hand; the runs finished so far are kept in the JSON output.\n";
+              "Ctrl-C stops after the runs in hand (one per core); the runs finished so far are kept in the JSON output, in order.\n";
   return s;
 }
 
