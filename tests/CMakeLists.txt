@@ -6,6 +6,7 @@ add_executable(gdch_core_tests
   core/test_main.cpp
   core/base/huge_page_allocator_test.cpp
   core/base/parallel_for_test.cpp
+  core/base/index_arena_test.cpp
   core/geom/polyline_test.cpp
   core/geom/path_test.cpp
   core/geom/footprint_test.cpp

@@ -9,7 +9,7 @@ const CellMasks& ConsistentCellTracker::At(int level, int64_t node, int vehicle,
   const int types = static_cast<int>(tree_->scenario().game.type_grid.size());
   const uint64_t all = AllTypes(types);
   if (level == 0) {
-    out.masks.assign(models, all);
+    out.masks.assign(size_t(models), all);
     return out;
   }
   int64_t parent = 0, action = 0;
@@ -29,7 +29,8 @@ const CellMasks& ConsistentCellTracker::At(int level, int64_t node, int vehicle,
     out.reset = shared.reset;
     return out;
   }
-  std::vector<uint64_t> masks(models, 0);
+  ModelMasks masks;
+  masks.assign(size_t(models), 0);
   bool any = false;
   for (int m = 0; m < models; ++m) {
     for (int g = 0; g < types; ++g) {
@@ -40,7 +41,7 @@ const CellMasks& ConsistentCellTracker::At(int level, int64_t node, int vehicle,
   }
   // no cell explains the history: start again from every cell, and say so
   if (!any) {
-    masks.assign(models, all);
+    masks.assign(size_t(models), all);
     out.reset = true;
   }
   out.masks = masks;

@@ -2,7 +2,9 @@
 // everything it was observed to do on the way to a node.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <stdexcept>
 #include <functional>
 #include <vector>
 
@@ -10,11 +12,39 @@
 
 namespace gdch {
 
+/// One type mask per cell model, at most kCapacity of them, stored in place: a node's beliefs
+/// about a vehicle cost no allocation (the trackers hold one per node, vehicle and family).
+class ModelMasks {
+ public:
+  /// The most cell models a family has (robust's ac, nac, l1, sspe, mspe).
+  static constexpr size_t kCapacity = 5;
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  uint64_t& operator[](size_t m) { return masks_[m]; }
+  const uint64_t& operator[](size_t m) const { return masks_[m]; }
+  const uint64_t* begin() const { return masks_.data(); }
+  const uint64_t* end() const { return masks_.data() + size_; }
+  /// `count` masks equal to `value`; throws std::length_error beyond kCapacity.
+  void assign(size_t count, uint64_t value) {
+    if (count > kCapacity) throw std::length_error("ModelMasks: more cell models than it holds");
+    size_ = static_cast<uint8_t>(count);
+    for (size_t m = 0; m < kCapacity; ++m) masks_[m] = m < count ? value : 0;
+  }
+  /// The masks as a vector (the reports' form).
+  std::vector<uint64_t> ToVector() const { return std::vector<uint64_t>(begin(), end()); }
+  bool operator==(const ModelMasks& o) const { return size_ == o.size_ && masks_ == o.masks_; }
+  bool operator!=(const ModelMasks& o) const { return !(*this == o); }
+
+ private:
+  std::array<uint64_t, kCapacity> masks_{};
+  uint8_t size_ = 0;
+};
+
 /// Consistent cells of one observed vehicle at one node: masks[m] has bit g set when cell
 /// (model m, type_grid[g]) is consistent. `reset` marks a node where no cell stayed
 /// consistent and the belief restarted from every cell.
 struct CellMasks {
-  std::vector<uint64_t> masks;
+  ModelMasks masks;
   bool reset = false;
 };
 

@@ -212,8 +212,8 @@ void LevelKSolver::Choose(const NodeView& view, const LocalIndexTable& locals, L
   }
   std::sort(solution.begin(), solution.end());
   solution.erase(std::unique(solution.begin(), solution.end()), solution.end());
-  // an exact-size copy: the nodes' solutions live as long as the solver
-  out.solution.assign(solution.begin(), solution.end());
+  // kept by the solver, in its arena
+  out.solution = solutions_.Store(solution);
 }
 
 std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/base/index_arena.h"
 #include "core/model/consistent_cells.h"
 #include "core/model/level_k_beliefs.h"
 #include "core/model/path_value.h"
@@ -17,8 +18,9 @@ namespace gdch {
 struct LevelKNode {
   /// Its value from the node on (it keeps responding; the others keep their believed models).
   PathValue value;
-  /// Its solution (local indices of its trajectories at the node, increasing).
-  std::vector<int> solution;
+  /// Its solution (local indices of its trajectories at the node, increasing; kept by the
+  /// solver).
+  IndexSpan solution;
 };
 
 /// The whole tree for one vehicle, type and options, solved bottom-up once.
@@ -59,6 +61,7 @@ class LevelKSolver {
   ModelOptions options_;
   ValueRule rule_;
   NodeTable<LevelKNode> nodes_;
+  IndexArena solutions_;  // where the nodes' solutions are kept
   const LevelKBeliefs* beliefs_;  // session-owned
   // SolveNode's joint actions with their values, reused from node to node
   struct Pair {

@@ -11,11 +11,24 @@ const std::vector<Maneuver>& NodeManeuvers(const GameTree& tree, const NodeView&
   return tree.lattice(vehicle).node_maneuvers(view.member[vehicle]);
 }
 
-Solution LocalSolution(const NodeView& view, int vehicle, const std::vector<int>& locals) {
+namespace {
+
+template <typename Locals>
+Solution LocalSolutionOf(const NodeView& view, int vehicle, const Locals& locals) {
   std::vector<int> t;
   t.reserve(locals.size());
   for (int a : locals) t.push_back(view.first[vehicle] + a);
   return Solution::Uniform(std::move(t));
+}
+
+}  // namespace
+
+Solution LocalSolution(const NodeView& view, int vehicle, const std::vector<int>& locals) {
+  return LocalSolutionOf(view, vehicle, locals);
+}
+
+Solution LocalSolution(const NodeView& view, int vehicle, const IndexSpan& locals) {
+  return LocalSolutionOf(view, vehicle, locals);
 }
 
 Solution ExtremalResponse(SolveSession& session, const ModelQuery& q, int level, int64_t node, bool best_case) {

@@ -1,6 +1,7 @@
 // Shared by the non-strategic models: one-step evaluations of a vehicle's own trajectories.
 #pragma once
 
+#include "core/base/index_arena.h"
 #include "core/model/automaton.h"
 #include "core/model/solve_session.h"
 
@@ -12,6 +13,8 @@ const std::vector<Maneuver>& NodeManeuvers(const GameTree& tree, const NodeView&
 
 /// Local indices -> a uniform Solution over lattice-wide trajectories.
 Solution LocalSolution(const NodeView& view, int vehicle, const std::vector<int>& locals);
+/// LocalSolution of a solver's kept solution.
+Solution LocalSolution(const NodeView& view, int vehicle, const IndexSpan& locals);
 
 /// maxmax (best_case) or maxmin: the own trajectories whose best (worst) combined step
 /// utility over the others' joint actions at the node is largest. Ties within 1e-9 all count.

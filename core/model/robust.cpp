@@ -122,7 +122,7 @@ void RobustSolver::Respond(const NodeView& view, RobustNode& out) {
   // geometric rank
   RobustChoice& choice = choice_;
   RobustResponseInto(view, i, values_, sets_, set_count_, options_.robust_inner, &choice);
-  out.solution = choice.solution;
+  out.solution = solutions_.Store(choice.solution);
   int first = out.solution.front();
   for (int a : out.solution)
     if (session_.TrajectoryRank(i, view.first[i] + a) <

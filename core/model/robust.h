@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/index_arena.h"
 #include "core/model/consistent_cells.h"
 #include "core/model/path_value.h"
 #include "core/model/robust_beliefs.h"
@@ -27,8 +28,8 @@ inline std::array<std::pair<int, int>, kMaxVehicles> NoCells() {
 /// A robust agent's result at one node.
 struct RobustNode {
   PathValue value;
-  /// Local indices of its response, increasing.
-  std::vector<int> solution;
+  /// Local indices of its response, increasing (kept by the solver).
+  IndexSpan solution;
   /// For the first action of the solution, the cell of each other vehicle (by vehicle index;
   /// (model, type index), or (-1, -1) for the vehicle itself and beyond the vehicles) whose
   /// predictions set its worst case. (Fixed size: one allocation fewer per node.)
@@ -97,6 +98,7 @@ class RobustSolver {
   ModelOptions options_;
   ValueRule rule_;
   NodeTable<RobustNode> nodes_;
+  IndexArena solutions_;  // where the nodes' solutions are kept
   const RobustBeliefs* beliefs_;  // session-owned
   // SolveNode's buffers, reused from node to node
   // (each vehicle's first set_count_[j] sets are this node's; the rest keep their capacity)

@@ -133,7 +133,7 @@ void RobustBeliefs::PredictInto(const NodeView& view, int j, int m, int g,
       return;
     }
     case 2: {
-      const std::vector<int>& s = level1_[j][g]->At(view.level, view.node).solution;
+      const IndexSpan& s = level1_[j][g]->At(view.level, view.node).solution;
       out->assign(s.begin(), s.end());
       return;
     }

@@ -24,7 +24,7 @@ class RobustModel : public BehaviourModel {
     for (int j = 0; j < session.tree().vehicle_count(); ++j) {
       if (j == q.vehicle) continue;
       const CellMasks& m = solver.Beliefs(level, node, j);
-      report.about.push_back({j, RobustSolver::CellModels(), m.masks, m.reset});
+      report.about.push_back({j, RobustSolver::CellModels(), m.masks.ToVector(), m.reset});
     }
     return report;
   }

@@ -364,7 +364,7 @@ TEST_CASE("beliefs at every node are the parent's cells that explain the observe
               const CellMasks& now = l1.Beliefs(level, node, j);
               const bool none = expected[0] == 0 && expected[1] == 0;
               CHECK(now.reset == none);
-              if (!none) CHECK(now.masks == expected);
+              if (!none) CHECK(now.masks.ToVector() == expected);
             }
             // robust: every cell of the type expansion
             {
@@ -382,7 +382,7 @@ TEST_CASE("beliefs at every node are the parent's cells that explain the observe
                 }
               const CellMasks& now = robust.Beliefs(level, node, j);
               CHECK(now.reset == none);
-              if (!none) CHECK(now.masks == expected);
+              if (!none) CHECK(now.masks.ToVector() == expected);
             }
           }
         });
