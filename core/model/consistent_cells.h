@@ -4,8 +4,8 @@
 
 #include <array>
 #include <cstdint>
-#include <stdexcept>
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 #include "core/model/solve_session.h"
