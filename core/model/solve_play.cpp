@@ -166,17 +166,18 @@ class FrozenScope {
 
 }  // namespace
 
-void SolvePlays(SolveSession& session, const std::vector<PlayRequest>& requests, size_t max_nodes,
-                int threads, const std::function<void(size_t, PlayResult&&)>& done,
-                const std::function<bool()>& stop) {
+size_t SolvePlays(SolveSession& session, const std::vector<PlayRequest>& requests,
+                  size_t max_nodes, int threads,
+                  const std::function<void(size_t, PlayResult&&)>& done,
+                  const std::function<bool()>& stop) {
   const int workers = ThreadCount(threads);
   // one thread (or one run, or a session frozen by the caller): one run after another
   if (workers == 1 || requests.size() <= 1 || session.frozen()) {
     for (size_t k = 0; k < requests.size(); ++k) {
-      if (stop && stop()) return;
+      if (stop && stop()) return 0;
       done(k, SolvePlay(session, requests[k].assignment, requests[k].types, max_nodes));
     }
-    return;
+    return 0;
   }
   // each run's slot, written by the thread that ran it
   enum State { kPending, kSolved, kMissed, kFailed };
@@ -186,6 +187,11 @@ void SolvePlays(SolveSession& session, const std::vector<PlayRequest>& requests,
     State state = kPending;
   };
   std::vector<Slot> slots(requests.size());
+  // hands run k's result over and frees it here, on the thread handing it over
+  auto hand_over = [&](size_t k) {
+    done(k, std::move(slots[k].result));
+    slots[k].result = PlayResult{};
+  };
   // the hand-over: the thread that solved run `next` hands it over, once every run before it
   // has been, so results are freed on the thread that allocated them (freeing on another
   // thread contends for the allocator's locks, which cost more than the runs here). A run
@@ -216,13 +222,12 @@ void SolvePlays(SolveSession& session, const std::vector<PlayRequest>& requests,
             held = true;  // handed over after the threads, in order
           } else {
             try {
-              done(k, std::move(slot.result));
+              hand_over(k);
             } catch (...) {
               held = true;
               turn.notify_all();
               throw;
             }
-            slot.result = PlayResult{};
             ++next;
           }
           turn.notify_all();
@@ -231,15 +236,19 @@ void SolvePlays(SolveSession& session, const std::vector<PlayRequest>& requests,
   }
   // the rest in order: a run that missed something solved again here, writable; a failed
   // run's error rethrown; a run never started (stopped) ends the hand-over
+  size_t solved_again = 0;
   for (; next < slots.size(); ++next) {
     Slot& slot = slots[next];
-    if (slot.state == kPending) return;
+    if (slot.state == kPending) break;
     if (slot.state == kFailed) std::rethrow_exception(slot.error);
-    const PlayRequest& r = requests[next];
-    if (slot.state == kMissed) slot.result = SolvePlay(session, r.assignment, r.types, max_nodes);
-    done(next, std::move(slot.result));
-    slot.result = PlayResult{};
+    if (slot.state == kMissed) {
+      const PlayRequest& r = requests[next];
+      slot.result = SolvePlay(session, r.assignment, r.types, max_nodes);
+      ++solved_again;
+    }
+    hand_over(next);
   }
+  return solved_again;
 }
 
 void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,

@@ -57,13 +57,16 @@ struct PlayRequest {
 /// another. The threads read the session frozen (SolveSession::Freeze), so call PrepareRuns
 /// first: a run that finds something missing there is solved again on the calling thread
 /// once the others are done, with the session writable (correct, only not in parallel; the
-/// runs after it wait for it).
+/// runs after it wait for it). Returns how many runs were solved again so (0 when PrepareRuns
+/// solved everything they read). On one thread, or on a session the caller froze, the runs go
+/// one after another on the calling thread (on a frozen session a miss throws SessionFrozen).
 /// When `stop` returns true no further run starts, and the runs finished before the first one
 /// not started are handed over. An exception a run throws is rethrown after the runs before it
 /// have been handed over.
-void SolvePlays(SolveSession& session, const std::vector<PlayRequest>& requests, size_t max_nodes,
-                int threads, const std::function<void(size_t, PlayResult&&)>& done,
-                const std::function<bool()>& stop = {});
+size_t SolvePlays(SolveSession& session, const std::vector<PlayRequest>& requests,
+                  size_t max_nodes, int threads,
+                  const std::function<void(size_t, PlayResult&&)>& done,
+                  const std::function<bool()>& stop = {});
 
 /// Solves ahead, on `threads` threads (0: one per core), what SolvePlay will ask for every
 /// assignment at every type combination and can be solved in parallel

@@ -129,13 +129,11 @@ template <typename Map, typename Key, typename Make>
 typename Map::mapped_type& FindOrBuild(const SolveSession& session, Map& map, const Key& key,
                                        const char* what, Make make) {
   auto it = map.find(key);
-  if (it == map.end() || !it->second) {
-    session.RequireWritable(what);
-    auto built = make();
-    it = map.find(key);  // make() may have added entries (never this one)
-    if (it == map.end()) it = map.emplace(key, nullptr).first;
-    it->second = std::move(built);
-  }
+  if (it != map.end() && it->second) return it->second;
+  session.RequireWritable(what);
+  // (a map's iterators survive the insertions make() may do elsewhere in it)
+  if (it == map.end()) return map.emplace(key, make()).first->second;
+  it->second = make();
   return it->second;
 }
 

@@ -961,34 +961,38 @@ TEST_CASE("runs solved on two threads equal the runs one after another, handed o
       PrepareRuns(parallel, assignments, combos, 2);
     }
     size_t next = 0;
-    SolvePlays(parallel, runs, max_nodes, 2, [&](size_t k, PlayResult&& result) {
-      REQUIRE(k == next++);
-      CAPTURE(runs[k].assignment[0].model);
-      CheckSamePlay(result, SolvePlay(serial, runs[k].assignment, runs[k].types, max_nodes));
-    });
+    const size_t solved_again =
+        SolvePlays(parallel, runs, max_nodes, 2, [&](size_t k, PlayResult&& result) {
+          REQUIRE(k == next++);
+          CAPTURE(runs[k].assignment[0].model);
+          CheckSamePlay(result, SolvePlay(serial, runs[k].assignment, runs[k].types, max_nodes));
+        });
     CHECK(next == runs.size());
     CHECK_FALSE(parallel.frozen());
+    return solved_again;
   };
   auto rng = Rng(41);
   for (const Shape& shape : kShapes) {
     const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
-    check(tree, EveryModelEveryType(tree), true, 100000);
-    check(tree, EveryModelEveryType(tree), false, 7);
+    // prepared, nothing is missing; unprepared, the first run of each model misses
+    CHECK(check(tree, EveryModelEveryType(tree), true, 100000) == 0);
+    CHECK(check(tree, EveryModelEveryType(tree), false, 7) > 0);
   }
   const Scenario lt = LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/lt.json");
   const GameTree tree(lt, 1);
   std::vector<PlayRequest> runs = EveryModelEveryType(tree);
-  check(tree, runs, true, 64);
-  // options PrepareRuns leaves to the runs: automata at the constant-velocity reference
+  CHECK(check(tree, runs, true, 64) == 0);
+  // what PrepareRuns leaves to the runs: the automata's step safety (at the constant-velocity
+  // reference, which no prepared model fills here)
   std::vector<PlayRequest> cv;
-  for (const char* model : {"ac", "nac", "l1"})
+  for (const char* model : {"ac", "nac"})
     for (size_t c = 0; c < 25; c += 6) {
       PlayRequest r{HomogeneousAssignment(lt, model), runs[c].types};
       for (VehicleModel& v : r.assignment)
         v.options.step_safety = StepSafetyReference::kConstantVelocity;
       cv.push_back(r);
     }
-  check(tree, cv, true, 64);
+  CHECK(check(tree, cv, true, 64) > 0);
 
   // stopped part way: the runs handed over are the first ones, in order, and none after
   SolveSession session(tree);
