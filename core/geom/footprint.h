@@ -1,6 +1,7 @@
 // Vehicle footprints (oriented rectangles) and the distance gap between them.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -53,6 +54,27 @@ inline double ProjectedGapBound(const OrientedBox& a, const OrientedBox& b, doub
       a.half_length * std::abs(dx * a.c + dy * a.s) + a.half_width * std::abs(dy * a.c - dx * a.s) +
       b.half_length * std::abs(dx * b.c + dy * b.s) + b.half_width * std::abs(dy * b.c - dx * b.s);
   return distance_m - extents / distance_m;
+}
+
+/// A lower bound on BoxGap(a, b) [m] from the separating axes: the largest gap between the
+/// boxes' projections onto the four axes of either box (each direction separates convex
+/// shapes by at least their projections' gap). It equals the gap when the nearest features
+/// are a corner and an edge, the common case for separated boxes, is below it when two corners
+/// are nearest, and at most 0 when the boxes overlap. A fifth of BoxGap's operations.
+inline double AxisGapBound(const OrientedBox& a, const OrientedBox& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  // the relative rotation's cosine and sine, magnitudes only: a box's half extent along the
+  // other's axes
+  const double rc = std::abs(a.c * b.c + a.s * b.s), rs = std::abs(a.c * b.s - a.s * b.c);
+  const double along_a = std::abs(a.c * dx + a.s * dy) - a.half_length -
+                         (rc * b.half_length + rs * b.half_width);
+  const double across_a = std::abs(a.c * dy - a.s * dx) - a.half_width -
+                          (rs * b.half_length + rc * b.half_width);
+  const double along_b = std::abs(b.c * dx + b.s * dy) - b.half_length -
+                         (rc * a.half_length + rs * a.half_width);
+  const double across_b = std::abs(b.c * dy - b.s * dx) - b.half_width -
+                          (rs * a.half_length + rc * a.half_width);
+  return std::max(std::max(along_a, across_a), std::max(along_b, across_b));
 }
 
 }  // namespace gdch

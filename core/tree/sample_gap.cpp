@@ -109,9 +109,10 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
   r.gap = BoxGap(box_a_at(closest), box_b_at(closest));
 
   // the others in order, as MinGapOverSamples: a sample can beat the best gap only when its
-  // centre distance is below gap + radii, and (the extra test) its projected bound below the
-  // gap; that bound carries a nanometre of slack, so it skips only samples whose exact gap
-  // could not be smaller, and the minimum is MinGapOverSamples's bit for bit
+  // centre distance is below gap + radii, and (the extra tests, cheapest first) its
+  // projected bound and its separating-axis bound below the gap; the bounds carry a
+  // nanometre of slack, so they skip only samples whose exact gap could not be smaller, and
+  // the minimum is MinGapOverSamples's bit for bit
   constexpr double kSlack = 1e-9;
   for (int k = 0; k < n && r.gap > 0.0; ++k) {
     if (k == closest) continue;
@@ -121,6 +122,7 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
     if (d2[k] > 0.0 &&
         ProjectedGapBound(ka, kb, bx[k] - ax[k], by[k] - ay[k], std::sqrt(d2[k])) >= r.gap + kSlack)
       continue;
+    if (AxisGapBound(ka, kb) >= r.gap + kSlack) continue;
     r.gap = std::min(r.gap, BoxGap(ka, kb));
   }
   return out;

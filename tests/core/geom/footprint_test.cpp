@@ -6,6 +6,7 @@
 #include "core/geom/polyline.h"
 #include "tests/core/test_util.h"
 
+using gdch::AxisGapBound;
 using gdch::Footprint;
 using gdch::BoxGap;
 using gdch::FootprintGap;
@@ -85,6 +86,11 @@ TEST_CASE("footprint gap: properties on random pairs") {
     const double projected = ProjectedGapBound(oa, ob, d.x(), d.y(), dc);
     CHECK(projected <= BoxGap(oa, ob) + 1e-12);
     CHECK(projected >= dc - a.CircumRadius() - b.CircumRadius() - 1e-12);
+    // so does the separating-axis bound, in either order; it is at most 0 when they touch
+    const double axes = AxisGapBound(oa, ob);
+    CHECK(axes <= BoxGap(oa, ob) + 1e-12);
+    CHECK(axes == doctest::Approx(AxisGapBound(ob, oa)).epsilon(1e-12));
+    if (g == 0.0) CHECK(axes <= 1e-12);
   }
 }
 
@@ -100,4 +106,30 @@ TEST_CASE("footprint gap: the projected bound, hand-computed") {
   const OrientedBox e{3.0, 4.0, 1.0, 0.0, 2.25, 0.9};
   CHECK(ProjectedGapBound(a, e, 3.0, 4.0, 5.0) == doctest::Approx(5.0 - 2.0 * 2.07));
   CHECK(ProjectedGapBound(a, e, 3.0, 4.0, 5.0) <= BoxGap(a, e));
+}
+
+TEST_CASE("footprint gap: the separating-axis bound, hand-computed") {
+  // nose to tail: a corner meets an edge, so the bound is the gap, 10 - 2.25 - 2.25
+  const OrientedBox a{0.0, 0.0, 1.0, 0.0, 2.25, 0.9}, b{10.0, 0.0, 1.0, 0.0, 2.25, 0.9};
+  CHECK(AxisGapBound(a, b) == doctest::Approx(5.5));
+  // b turned across at (0, 10): along a's y axis 10 - 0.9 - 2.25
+  const OrientedBox c{0.0, 10.0, 0.0, 1.0, 2.25, 0.9};
+  CHECK(AxisGapBound(a, c) == doctest::Approx(10.0 - 0.9 - 2.25));
+  CHECK(BoxGap(a, c) == doctest::Approx(10.0 - 0.9 - 2.25));
+  // diagonal squares (2 x 2) at (0, 0) and (4, 4): corners (1, 1) and (3, 3) are nearest,
+  // the gap is sqrt(8), the best axis leaves 4 - 1 - 1 = 2
+  const OrientedBox s{0.0, 0.0, 1.0, 0.0, 1.0, 1.0}, t{4.0, 4.0, 1.0, 0.0, 1.0, 1.0};
+  CHECK(AxisGapBound(s, t) == doctest::Approx(2.0));
+  CHECK(BoxGap(s, t) == doctest::Approx(std::sqrt(8.0)));
+  // a square turned 45 degrees at (4, 0) pointing a corner at s's side: its half extent along
+  // x is sqrt(2), so the bound is the gap, 4 - 1 - sqrt(2); along its own axes it is less
+  const double r = std::sqrt(0.5);
+  const OrientedBox u{4.0, 0.0, r, r, 1.0, 1.0};
+  CHECK(AxisGapBound(s, u) == doctest::Approx(3.0 - std::sqrt(2.0)));
+  CHECK(BoxGap(s, u) == doctest::Approx(3.0 - std::sqrt(2.0)));
+  // overlapping, offset 1 m along x: negative, the largest of the axes' overlaps (across,
+  // 0 - 0.9 - 0.9, against 1 - 2.25 - 2.25 along)
+  const OrientedBox v{1.0, 0.0, 1.0, 0.0, 2.25, 0.9};
+  CHECK(AxisGapBound(a, v) == doctest::Approx(-1.8));
+  CHECK(BoxGap(a, v) == 0.0);
 }
