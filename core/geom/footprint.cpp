@@ -46,36 +46,44 @@ bool FootprintsOverlap(const Footprint& a, const Footprint& b) {
   return true;
 }
 
-namespace {
-
-// corners of b in a's frame: separation along a's axes, and the smallest squared distance of a
-// corner of b to a's box; false when a's axes do not separate the boxes
-bool CornersInFrame(const OrientedBox& a, const OrientedBox& b, double* best2) {
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  // b's centre and half axes in a's frame
-  const double px = a.c * dx + a.s * dy, py = -a.s * dx + a.c * dy;
-  const double rc = a.c * b.c + a.s * b.s, rs = a.c * b.s - a.s * b.c;  // relative rotation
-  const double ux = rc * b.half_length, uy = rs * b.half_length;
-  const double vx = -rs * b.half_width, vy = rc * b.half_width;
-  const double ex = std::abs(ux) + std::abs(vx), ey = std::abs(uy) + std::abs(vy);
-  const bool separated = px - ex > a.half_length || px + ex < -a.half_length || py - ey > a.half_width || py + ey < -a.half_width;
-  const double cx[4] = {px + ux + vx, px + ux - vx, px - ux + vx, px - ux - vx};
-  const double cy[4] = {py + uy + vy, py + uy - vy, py - uy + vy, py - uy - vy};
-  for (int k = 0; k < 4; ++k) {
-    const double qx = std::max(std::abs(cx[k]) - a.half_length, 0.0);
-    const double qy = std::max(std::abs(cy[k]) - a.half_width, 0.0);
-    *best2 = std::min(*best2, qx * qx + qy * qy);
-  }
-  return separated;
-}
-
-}  // namespace
-
 double BoxGap(const OrientedBox& a, const OrientedBox& b) {
-  double best2 = 1e300;
-  const bool sep_a = CornersInFrame(a, b, &best2);
-  const bool sep_b = CornersInFrame(b, a, &best2);
-  if (!sep_a && !sep_b) return 0.0;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double rc = a.c * b.c + a.s * b.s, rs = a.c * b.s - a.s * b.c;  // relative rotation
+  // b's centre and half axes in a's frame
+  const double pax = a.c * dx + a.s * dy, pay = -a.s * dx + a.c * dy;
+  const double uax = rc * b.half_length, uay = rs * b.half_length;
+  const double vax = -rs * b.half_width, vay = rc * b.half_width;
+  // a's in b's frame: the transposed rotation (its negations are exact, so these are the
+  // numbers the same construction from b's side gives)
+  const double pbx = -(b.c * dx + b.s * dy), pby = -(-b.s * dx + b.c * dy);
+  const double ubx = rc * a.half_length, uby = -rs * a.half_length;
+  const double vbx = rs * a.half_width, vby = rc * a.half_width;
+  // separating-axis test on the four axes: overlapping or touching boxes are 0 apart
+  const double eax = std::abs(uax) + std::abs(vax), eay = std::abs(uay) + std::abs(vay);
+  const double ebx = std::abs(ubx) + std::abs(vbx), eby = std::abs(uby) + std::abs(vby);
+  const bool separated = pax - eax > a.half_length || pax + eax < -a.half_length ||
+                         pay - eay > a.half_width || pay + eay < -a.half_width ||
+                         pbx - ebx > b.half_length || pbx + ebx < -b.half_length ||
+                         pby - eby > b.half_width || pby + eby < -b.half_width;
+  if (!separated) return 0.0;
+  // the smallest distance of a corner of either box to the other box, in that box's frame:
+  // eight independent lanes the compiler vectorises
+  const double cx[8] = {pax + uax + vax, pax + uax - vax, pax - uax + vax, pax - uax - vax,
+                        pbx + ubx + vbx, pbx + ubx - vbx, pbx - ubx + vbx, pbx - ubx - vbx};
+  const double cy[8] = {pay + uay + vay, pay + uay - vay, pay - uay + vay, pay - uay - vay,
+                        pby + uby + vby, pby + uby - vby, pby - uby + vby, pby - uby - vby};
+  const double hx[8] = {a.half_length, a.half_length, a.half_length, a.half_length,
+                        b.half_length, b.half_length, b.half_length, b.half_length};
+  const double hy[8] = {a.half_width, a.half_width, a.half_width, a.half_width,
+                        b.half_width, b.half_width, b.half_width, b.half_width};
+  double q2[8];
+  for (int k = 0; k < 8; ++k) {
+    const double qx = std::max(std::abs(cx[k]) - hx[k], 0.0);
+    const double qy = std::max(std::abs(cy[k]) - hy[k], 0.0);
+    q2[k] = qx * qx + qy * qy;
+  }
+  double best2 = q2[0];
+  for (int k = 1; k < 8; ++k) best2 = std::min(best2, q2[k]);
   return std::sqrt(best2);
 }
 
