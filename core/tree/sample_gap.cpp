@@ -98,10 +98,19 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
     const double dx = ax[k] - bx[k], dy = ay[k] - by[k];
     d2[k] = dx * dx + dy * dy;
   }
+  // the least, in two independent chains (a minimum in any order is the same number), then
+  // its first sample
+  double least_even = d2[0], least_odd = d2[0];
+  int k = 1;
+  for (; k + 1 < n; k += 2) {
+    least_odd = std::min(least_odd, d2[k]);
+    least_even = std::min(least_even, d2[k + 1]);
+  }
+  if (k < n) least_odd = std::min(least_odd, d2[k]);
+  const double least = std::min(least_even, least_odd);
   int closest = 0;
-  for (int k = 1; k < n; ++k)
-    if (d2[k] < d2[closest]) closest = k;
-  r.centre = std::sqrt(d2[closest]);
+  while (closest + 1 < n && d2[closest] != least) ++closest;
+  r.centre = std::sqrt(least);
   const double la = 0.5 * va.length_m, wa = 0.5 * va.width_m;
   const double lb = 0.5 * vb.length_m, wb = 0.5 * vb.width_m;
   auto box_a_at = [&](int k) { return OrientedBox{ax[k], ay[k], ac[k], as[k], la, wa}; };
@@ -114,16 +123,20 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
   // nanometre of slack, so they skip only samples whose exact gap could not be smaller, and
   // the minimum is MinGapOverSamples's bit for bit
   constexpr double kSlack = 1e-9;
+  // (reach2: the squared centre distance below which a sample could beat the gap)
+  double reach2 = (r.gap + radii) * (r.gap + radii);
   for (int k = 0; k < n && r.gap > 0.0; ++k) {
-    if (k == closest) continue;
-    const double reach = r.gap + radii;
-    if (d2[k] >= reach * reach) continue;
+    if (d2[k] >= reach2 || k == closest) continue;
     const OrientedBox ka = box_a_at(k), kb = box_b_at(k);
     if (d2[k] > 0.0 &&
         ProjectedGapBound(ka, kb, bx[k] - ax[k], by[k] - ay[k], std::sqrt(d2[k])) >= r.gap + kSlack)
       continue;
     if (AxisGapBound(ka, kb) >= r.gap + kSlack) continue;
-    r.gap = std::min(r.gap, BoxGap(ka, kb));
+    const double gap = BoxGap(ka, kb);
+    if (gap < r.gap) {
+      r.gap = gap;
+      reach2 = (r.gap + radii) * (r.gap + radii);
+    }
   }
   return out;
 }
