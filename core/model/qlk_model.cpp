@@ -75,13 +75,56 @@ struct NodeSlices {
   }
 };
 
+// Vehicle j's best step safety over the others' actions, per node and own trajectory: the
+// same for every type, so the level-0 agents of j's types share it.
+struct OwnBestSafety {
+  NodeSlices best;
+  OwnBestSafety(const GameTree& tree, std::shared_ptr<const SliceOffsets> offsets, int j)
+      : best(std::move(offsets)) {
+    LocalIndexTable locals;
+    for (int level = 0; level < tree.levels(); ++level) {
+      for (int64_t node = 0; node < tree.node_count(level); ++node) {
+        const NodeView view = MakeNodeView(tree, level, node);
+        if (view.actions == 0) continue;
+        locals.Fit(view);
+        double* out = best.at(level, node);
+        std::fill(out, out + view.count[j], -1e300);
+        for (int64_t e = 0; e < view.actions; ++e) {
+          const int b = locals.Local(e, j);
+          out[b] = std::max(out[b], double(tree.safety(level, view.edge_begin + e, j)));
+        }
+      }
+    }
+  }
+};
+
+struct OwnBestSafetyCache {
+  explicit OwnBestSafetyCache(const GameTree&) {}
+  std::map<int, std::unique_ptr<OwnBestSafety>> by_vehicle;
+};
+
+const OwnBestSafety& OwnBestSafetyFor(SolveSession& session, int j) {
+  auto& map = session.Cache<OwnBestSafetyCache>("qlk_best_step_safety").by_vehicle;
+  return *FindOrBuild(session, map, j, "a qlk best step safety", [&] {
+    return std::make_unique<OwnBestSafety>(session.tree(), SliceOffsetsFor(session, j), j);
+  });
+}
+
+// whether a level-0 agent's best case is the combination of its best safety (OwnBestSafety)
+bool BestSafetyDecides(const GameTree& tree) {
+  return tree.scenario().game.aggregation == Aggregation::kLexicographic;
+}
+
 // The level-0 agent's distribution for vehicle j of type gamma at every node: quantal maxmax
 // over its best-case combined step utility. It depends on (j, gamma, lambda) alone, so every
-// level-1 solver of the session shares it.
+// level-1 solver of the session shares it. With the lexicographic combination, which is
+// non-decreasing in the safety, the best case is the combination of the best safety
+// (`best_safety`, the same numbers as the maximum over the others' actions); the threshold
+// combination is not monotone, so there every joint action is combined (`best_safety` null).
 struct QuantalMaxmax {
   NodeSlices p;
   QuantalMaxmax(const GameTree& tree, std::shared_ptr<const SliceOffsets> offsets, int j,
-                double gamma, double lambda)
+                double gamma, double lambda, const OwnBestSafety* best_safety)
       : p(std::move(offsets)) {
     const Aggregation agg = tree.scenario().game.aggregation;
     LocalIndexTable locals;
@@ -90,12 +133,19 @@ struct QuantalMaxmax {
       for (int64_t node = 0; node < tree.node_count(level); ++node) {
         const NodeView view = MakeNodeView(tree, level, node);
         if (view.actions == 0) continue;
-        locals.Fit(view);
-        u.assign(view.count[j], -1e300);
-        for (int64_t e = 0; e < view.actions; ++e) {
-          const int b = locals.Local(e, j);
-          u[b] = std::max(u[b], CombinedUtility(tree.safety(level, view.edge_begin + e, j),
-                                                tree.progress(j, view.first[j] + b), gamma, agg));
+        if (best_safety) {
+          const double* best = best_safety->best.at(level, node);
+          u.resize(view.count[j]);
+          for (int b = 0; b < view.count[j]; ++b)
+            u[b] = CombinedUtility(best[b], tree.progress(j, view.first[j] + b), gamma, agg);
+        } else {
+          locals.Fit(view);
+          u.assign(view.count[j], -1e300);
+          for (int64_t e = 0; e < view.actions; ++e) {
+            const int b = locals.Local(e, j);
+            u[b] = std::max(u[b], CombinedUtility(tree.safety(level, view.edge_begin + e, j),
+                                                  tree.progress(j, view.first[j] + b), gamma, agg));
+          }
         }
         Softmax(u, lambda, p.at(level, node));
       }
@@ -111,8 +161,9 @@ struct QuantalMaxmaxCache {
 const QuantalMaxmax& QuantalMaxmaxFor(SolveSession& session, int j, double gamma, double lambda) {
   auto& map = session.Cache<QuantalMaxmaxCache>("qlk_level0").by_key;
   return *FindOrBuild(session, map, std::make_tuple(j, gamma, lambda), "a qlk level-0 agent", [&] {
-    return std::make_unique<QuantalMaxmax>(session.tree(), SliceOffsetsFor(session, j), j, gamma,
-                                           lambda);
+    return std::make_unique<QuantalMaxmax>(
+        session.tree(), SliceOffsetsFor(session, j), j, gamma, lambda,
+        BestSafetyDecides(session.tree()) ? &OwnBestSafetyFor(session, j) : nullptr);
   });
 }
 
@@ -516,13 +567,34 @@ void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& request
         }
       }
   }
+  // (first the best step safety of each vehicle they read, one task per vehicle)
+  OwnBestSafetyCache& best_cache = session.Cache<OwnBestSafetyCache>("qlk_best_step_safety");
+  std::vector<int> best_missing;
+  const bool best_decides = BestSafetyDecides(tree);
+  for (const auto& m : missing) {
+    if (!best_decides) break;
+    const int j = std::get<0>(m.first);
+    if (!best_cache.by_vehicle[j] &&
+        std::find(best_missing.begin(), best_missing.end(), j) == best_missing.end())
+      best_missing.push_back(j);
+  }
+  ParallelFor(
+      best_missing.size(), threads,
+      [&](size_t k, int) {
+        const int j = best_missing[k];
+        best_cache.by_vehicle.at(j) = std::make_unique<OwnBestSafety>(tree, offsets_of[j], j);
+      },
+      stop);
+  for (int j : best_missing)
+    if (!best_cache.by_vehicle.at(j)) return;  // stopped
   ParallelFor(
       missing.size(), threads,
       [&](size_t k, int) {
         const auto& [key, slot] = missing[k];
         const int j = std::get<0>(key);
-        *slot = std::make_unique<QuantalMaxmax>(tree, offsets_of[j], j, std::get<1>(key),
-                                                std::get<2>(key));
+        *slot = std::make_unique<QuantalMaxmax>(
+            tree, offsets_of[j], j, std::get<1>(key), std::get<2>(key),
+            best_decides ? best_cache.by_vehicle.at(j).get() : nullptr);
       },
       stop);
   for (const auto& m : missing)

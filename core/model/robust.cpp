@@ -180,10 +180,14 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
   return out;
 }
 
-void RobustResponseInto(const NodeView& view, int i, const std::vector<PathValue>& value,
-                        const std::vector<std::vector<std::vector<int>>>& groups,
-                        const std::array<size_t, kMaxVehicles>& group_count, RobustInner inner_op,
-                        RobustChoice* choice) {
+namespace {
+
+// RobustResponseInto for one inner operator (a template parameter, so the max and min paths
+// carry no mean's sums and no operator tests in the innermost loop)
+template <RobustInner kInner>
+void RobustResponseFor(const NodeView& view, int i, const std::vector<PathValue>& value,
+                       const std::vector<std::vector<std::vector<int>>>& groups,
+                       const std::array<size_t, kMaxVehicles>& group_count, RobustChoice* choice) {
   const int n = view.vehicles;
   std::array<int, kMaxVehicles> others{};
   int other_count = 0;
@@ -214,30 +218,51 @@ void RobustResponseInto(const NodeView& view, int i, const std::vector<PathValue
     while (true) {
       // inner operator over the product of this combination's predicted actions
       PathValue inner{0, 0,
-                      inner_op == RobustInner::kMin ? std::numeric_limits<double>::infinity()
-                                                    : -std::numeric_limits<double>::infinity()};
-      PathValue sum{0, 0, 0};
-      int count = 0;
-      std::array<size_t, kMaxVehicles> pick{};
-      while (true) {
-        int64_t e = own;
-        for (int k = 0; k < other_count; ++k) e += members[k][pick[k]] * strides[k];
-        const PathValue& v = value[e];
-        if (inner_op == RobustInner::kMax ? v.score > inner.score : v.score < inner.score)
-          inner = v;
-        sum.safety += v.safety;
-        sum.progress += v.progress;
-        sum.score += v.score;
-        ++count;
-        int k = 0;
-        for (; k < other_count; ++k) {
-          if (++pick[k] < sizes[k]) break;
-          pick[k] = 0;
+                      kInner == RobustInner::kMin ? std::numeric_limits<double>::infinity()
+                                                  : -std::numeric_limits<double>::infinity()};
+      if (other_count == 1 && kInner != RobustInner::kMean) {
+        // one other vehicle: a scan of its set for the first extreme in set order (selects,
+        // not branches: which member wins is data, and mispredicted branches cost more than
+        // the scan)
+        const int* m = members[0];
+        const int64_t stride = strides[0];
+        int64_t pick = -1;
+        double extreme = inner.score;
+        for (size_t t = 0; t < sizes[0]; ++t) {
+          const int64_t e = own + m[t] * stride;
+          const double score = value[size_t(e)].score;
+          const bool better = kInner == RobustInner::kMax ? score > extreme : score < extreme;
+          extreme = better ? score : extreme;
+          pick = better ? e : pick;
         }
-        if (k == other_count) break;
+        if (pick >= 0) inner = value[size_t(pick)];
+      } else {
+        PathValue sum{0, 0, 0};
+        int count = 0;
+        std::array<size_t, kMaxVehicles> pick{};
+        while (true) {
+          int64_t e = own;
+          for (int k = 0; k < other_count; ++k) e += members[k][pick[k]] * strides[k];
+          const PathValue& v = value[e];
+          if (kInner == RobustInner::kMean) {
+            sum.safety += v.safety;
+            sum.progress += v.progress;
+            sum.score += v.score;
+            ++count;
+          } else if (kInner == RobustInner::kMax ? v.score > inner.score
+                                                 : v.score < inner.score) {
+            inner = v;
+          }
+          int k = 0;
+          for (; k < other_count; ++k) {
+            if (++pick[k] < sizes[k]) break;
+            pick[k] = 0;
+          }
+          if (k == other_count) break;
+        }
+        if (kInner == RobustInner::kMean)
+          inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
       }
-      if (inner_op == RobustInner::kMean)
-        inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
       // the inf over cells: keep the first combination that attains it
       if (!have || inner.score < worst.score - kTie) {
         worst = inner;
@@ -262,6 +287,22 @@ void RobustResponseInto(const NodeView& view, int i, const std::vector<PathValue
   }
   for (int a = 0; a < view.count[i]; ++a)
     if (out.worst[a].score >= best_score - kTie) out.solution.push_back(a);
+}
+
+}  // namespace
+
+void RobustResponseInto(const NodeView& view, int i, const std::vector<PathValue>& value,
+                        const std::vector<std::vector<std::vector<int>>>& groups,
+                        const std::array<size_t, kMaxVehicles>& group_count, RobustInner inner_op,
+                        RobustChoice* choice) {
+  switch (inner_op) {
+    case RobustInner::kMax:
+      return RobustResponseFor<RobustInner::kMax>(view, i, value, groups, group_count, choice);
+    case RobustInner::kMin:
+      return RobustResponseFor<RobustInner::kMin>(view, i, value, groups, group_count, choice);
+    case RobustInner::kMean:
+      return RobustResponseFor<RobustInner::kMean>(view, i, value, groups, group_count, choice);
+  }
 }
 
 RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,

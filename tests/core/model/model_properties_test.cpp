@@ -498,14 +498,20 @@ TEST_CASE("QLk: a distribution that matches an independent computation and sharp
 }
 
 TEST_CASE("QLk: looking ahead, every node's distribution matches an independent recursion") {
-  // two and three vehicles, two and three levels: the level-1 agent's value of a node is its
-  // expected score under its own quantal response there, backed up into the parent's edges;
-  // here recomputed from the raw utilities with product weights over the others' mixtures
+  // two and three vehicles, two and three levels, both aggregations (the level-0 agents take
+  // the lexicographic best case from the best safety, the threshold one from every joint
+  // action): the level-1 agent's value of a node is its expected score under its own quantal
+  // response there, backed up into the parent's edges; here recomputed from the raw
+  // utilities with product weights over the others' mixtures
   auto rng = Rng(17);
-  for (int trial = 0; trial < 60; ++trial) {
+  for (int trial = 0; trial < 80; ++trial) {
     const int vehicles = 2 + trial % 2;
     const int levels = 2 + (trial / 2) % 2;
-    const GameTree tree(RandomGame(rng, vehicles, levels, vehicles == 3 && levels == 3 ? 2 : 3));
+    const Aggregation agg =
+        (trial / 4) % 2 == 0 ? Aggregation::kLexicographic : Aggregation::kThresholdScalar;
+    SyntheticGame game = RandomGame(rng, vehicles, levels, vehicles == 3 && levels == 3 ? 2 : 3);
+    game.game.aggregation = agg;
+    const GameTree tree(game);
     SolveSession s(tree);
     const std::vector<double> types = RandomTypes(rng, tree);
     const int vehicle = static_cast<int>(rng() % vehicles);
@@ -515,7 +521,7 @@ TEST_CASE("QLk: looking ahead, every node's distribution matches an independent 
     auto step = [&](int level, const NodeView& view, int i, int64_t e) {
       return CombinedUtility(tree.safety(level, view.edge_begin + e, i),
                              tree.progress(i, view.Trajectory(i, e)), types[i],
-                             Aggregation::kLexicographic);
+                             agg);
     };
     auto softmax = [&](const std::vector<double>& u) {
       const double top = *std::max_element(u.begin(), u.end());
@@ -552,7 +558,7 @@ TEST_CASE("QLk: looking ahead, every node's distribution matches an independent 
         if (level + 1 == tree.levels()) {
           below = CombinedUtility(tree.continuation_safety(view.edge_begin + e, vehicle),
                                   tree.continuation_progress(vehicle, view.Trajectory(vehicle, e)),
-                                  types[vehicle], Aggregation::kLexicographic);
+                                  types[vehicle], agg);
         } else {
           below = value(level + 1, tree.Child(level, node, e));
         }
