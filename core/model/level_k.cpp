@@ -242,7 +242,11 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
       // LeafEdgeValue's operations, its type-free parts once
       const LeafEdgeParts parts(tree, shared, view.edge_begin + e, i,
                                 view.first[i] + locals.Local(e, i));
-      for (auto& s : solvers) s->pairs_.push_back({e, parts.For(s->rule_)});
+      for (auto& s : solvers) {
+        Pair& pair = s->pairs_.emplace_back();
+        pair.action = e;
+        parts.WriteFor(s->rule_, &pair.value);
+      }
     }
     for (auto& s : solvers) s->Choose(view, locals, s->nodes_.at(last, view.node));
   });

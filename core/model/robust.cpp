@@ -156,7 +156,7 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
       // LeafEdgeValue's operations, its type-free parts once
       const LeafEdgeParts parts(tree, shared, view.edge_begin + e, i,
                                 view.first[i] + locals.Local(e, i));
-      for (auto& s : solvers) s->values_[e] = parts.For(s->rule_);
+      for (auto& s : solvers) parts.WriteFor(s->rule_, &s->values_[e]);
     }
     for (auto& s : solvers) {
       s->CollectSets(view);

@@ -160,9 +160,17 @@ struct LeafEdgeParts {
         cont_progress(tree.continuation_progress(i, trajectory)),
         safety(any_rule.LeafSafety(step_safety, cont_safety)),
         progress(any_rule.LeafProgress(step_progress, cont_progress)) {}
-  PathValue For(const ValueRule& rule) const {
-    return PathValue{safety, progress,
-                     rule.LeafScore(step_safety, step_progress, cont_safety, cont_progress)};
+  PathValue For(const ValueRule& rule) const { return PathValue{safety, progress, Score(rule)}; }
+  /// For(rule).score alone.
+  double Score(const ValueRule& rule) const {
+    return rule.LeafScore(step_safety, step_progress, cont_safety, cont_progress);
+  }
+  /// Writes For(rule) into `out` field by field (a PathValue built aside and copied whole
+  /// makes the copy's wide load wait on the narrow store of the fresh score).
+  void WriteFor(const ValueRule& rule, PathValue* out) const {
+    out->safety = safety;
+    out->progress = progress;
+    out->score = Score(rule);
   }
 };
 
