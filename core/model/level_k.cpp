@@ -170,14 +170,14 @@ void LevelKSolver::Choose(const NodeView& view, const LocalIndexTable& locals, L
         }
       }
       for (const Pair& p : pairs)
-        if (p.value.score >= best->value.score - kTie) solution.push_back(view.Local(i, p.action));
+        if (p.value.score >= best->value.score - kTie) solution.push_back(locals.Local(p.action, i));
       out.value = best->value;
       break;
     }
     case LevelKResponse::kExpected: {
       // best response to the uniform mixture over the believed joint actions of the others
       std::vector<std::vector<PathValue>> by_own(view.count[i]);
-      for (const Pair& p : pairs) by_own[view.Local(i, p.action)].push_back(p.value);
+      for (const Pair& p : pairs) by_own[locals.Local(p.action, i)].push_back(p.value);
       double top = -std::numeric_limits<double>::infinity();
       for (const auto& v : by_own)
         if (!v.empty()) top = std::max(top, Mean(v).score);
@@ -193,7 +193,8 @@ void LevelKSolver::Choose(const NodeView& view, const LocalIndexTable& locals, L
     case LevelKResponse::kUnion: {
       // the best responses to each believed joint action of the others, united
       std::map<int64_t, std::vector<const Pair*>> by_others;
-      for (const Pair& p : pairs) by_others[view.WithLocal(p.action, i, 0)].push_back(&p);
+      for (const Pair& p : pairs)
+        by_others[p.action - locals.Local(p.action, i) * view.stride[i]].push_back(&p);
       std::vector<PathValue> bests;
       for (const auto& [others, list] : by_others) {
         double top = -std::numeric_limits<double>::infinity();
@@ -201,7 +202,7 @@ void LevelKSolver::Choose(const NodeView& view, const LocalIndexTable& locals, L
         bool first = true;
         for (const Pair* p : list) {
           if (p->value.score < top - kTie) continue;
-          solution.push_back(view.Local(i, p->action));
+          solution.push_back(locals.Local(p->action, i));
           if (first) bests.push_back(p->value);
           first = false;
         }

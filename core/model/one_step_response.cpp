@@ -39,8 +39,10 @@ Solution ExtremalResponse(SolveSession& session, const ModelQuery& q, int level,
   std::vector<double> value(view.count[i], best_case ? -std::numeric_limits<double>::infinity()
                                                      : std::numeric_limits<double>::infinity());
   // the others' joint actions are the node's joint actions with the own local index fixed
+  thread_local LocalIndexTable table;
+  table.Fit(view);
   for (int64_t e = 0; e < view.actions; ++e) {
-    const int a = view.Local(i, e);
+    const int a = table.Local(e, i);
     const double u = CombinedUtility(tree.safety(level, view.edge_begin + e, i), tree.progress(i, view.first[i] + a),
                                      q.own_type(), agg);
     value[a] = best_case ? std::max(value[a], u) : std::min(value[a], u);

@@ -210,7 +210,7 @@ void RobustResponseFor(const NodeView& view, int i, const std::vector<PathValue>
     sizes[k] = set.size();
   };
   for (int a = 0; a < view.count[i]; ++a) {
-    const int64_t own = view.WithLocal(0, i, a);
+    const int64_t own = int64_t(a) * view.stride[i];  // WithLocal(0, i, a)
     PathValue worst{0, 0, std::numeric_limits<double>::infinity()};
     std::array<size_t, kMaxVehicles> combo{};
     for (int k = 0; k < other_count; ++k) point(k, 0);
