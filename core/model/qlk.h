@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "core/model/solve_session.h"
@@ -24,5 +25,29 @@ struct QlkRequest {
 void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& requests,
                    const std::vector<std::vector<double>>& profiles, int threads = 0,
                    const std::function<bool()>& stop = {});
+
+/// SolveQlkAhead in three steps, so that its work can overlap other work on the same session
+/// (PrepareRuns): the constructor looks the session up and reserves the slots the work fills
+/// (on the session's thread), Run computes (on any one thread at a time, `threads` threads of
+/// its own; it touches no part of the session but QLk's own slots, which nothing else reads
+/// or writes meanwhile), and Commit keeps the results in the session (on the session's
+/// thread, after Run). SolveQlkAhead is the three in a row.
+class QlkAhead {
+ public:
+  QlkAhead(SolveSession& session, const std::vector<QlkRequest>& requests,
+           const std::vector<std::vector<double>>& profiles);
+  ~QlkAhead();
+  QlkAhead(const QlkAhead&) = delete;
+  QlkAhead& operator=(const QlkAhead&) = delete;
+  /// The work, on `threads` threads (0: one per core); `stop` as SolveQlkAhead's.
+  void Run(int threads, const std::function<bool()>& stop = {});
+  /// Keeps what Run solved (nothing when Run was not called or stopped before a batch).
+  void Commit();
+
+ private:
+  struct Batch;
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace gdch

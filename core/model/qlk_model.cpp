@@ -517,115 +517,152 @@ const QlkResult& QlkFor(SolveSession& session, int i, double lambda,
 
 }  // namespace
 
-void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& requests,
-                   const std::vector<std::vector<double>>& profiles, int threads,
-                   const std::function<bool()>& stop) {
+// [SECTION] solving ahead
+
+// a batch of SolveQlkAhead: per request and own type, the profiles not solved yet
+struct QlkAhead::Batch {
+  int vehicle;
+  double lambda;
+  std::vector<std::vector<double>> profiles;
+  std::vector<std::vector<const QuantalMaxmax*>> level0;
+  std::vector<std::unique_ptr<QlkResult>> solved;
+};
+
+// what Run reads and fills, all looked up or reserved by the constructor
+struct QlkAhead::State {
+  const GameTree& tree;
+  QlkCache& cache;
+  QuantalMaxmaxCache& level0;
+  OwnBestSafetyCache& best_cache;
+  std::vector<Batch> batches;
+  std::vector<std::shared_ptr<const SliceOffsets>> offsets_of;
+  // the level-0 distributions and best safeties to build (their slots, reserved empty)
+  std::vector<std::pair<std::tuple<int, double, double>, std::unique_ptr<QuantalMaxmax>*>> missing;
+  std::vector<int> best_missing;
+  bool best_decides = false;
+};
+
+QlkAhead::QlkAhead(SolveSession& session, const std::vector<QlkRequest>& requests,
+                   const std::vector<std::vector<double>>& profiles) {
   const GameTree& tree = session.tree();
   const int n = tree.vehicle_count();
-  QlkCache& cache = session.Cache<QlkCache>("qlk");
+  state_.reset(new State{tree, session.Cache<QlkCache>("qlk"),
+                         session.Cache<QuantalMaxmaxCache>("qlk_level0"),
+                         session.Cache<OwnBestSafetyCache>("qlk_best_step_safety"),
+                         {}, {}, {}, {}, BestSafetyDecides(tree)});
+  State& x = *state_;
   // batches: per request and own type, the profiles not solved yet (each once)
-  struct Batch {
-    int vehicle;
-    double lambda;
-    std::vector<std::vector<double>> profiles;
-    std::vector<std::vector<const QuantalMaxmax*>> level0;
-    std::vector<std::unique_ptr<QlkResult>> solved;
-  };
-  std::vector<Batch> batches;
   std::map<std::tuple<int, double, double>, size_t> batch_of;  // (vehicle, lambda, own type)
   for (const QlkRequest& r : requests) {
     for (const std::vector<double>& types : profiles) {
-      if (cache.results.count(std::make_tuple(r.vehicle, r.lambda, types))) continue;
+      if (x.cache.results.count(std::make_tuple(r.vehicle, r.lambda, types))) continue;
       const auto key = std::make_tuple(r.vehicle, r.lambda, types[r.vehicle]);
       auto it = batch_of.find(key);
       if (it == batch_of.end()) {
-        it = batch_of.emplace(key, batches.size()).first;
-        batches.push_back({r.vehicle, r.lambda, {}, {}, {}});
+        it = batch_of.emplace(key, x.batches.size()).first;
+        x.batches.push_back({r.vehicle, r.lambda, {}, {}, {}});
       }
-      Batch& b = batches[it->second];
+      Batch& b = x.batches[it->second];
       if (std::find(b.profiles.begin(), b.profiles.end(), types) == b.profiles.end())
         b.profiles.push_back(types);
     }
   }
-  if (batches.empty()) return;
-  // what the batches read, from the session on this thread: the offsets, and the level-0
-  // distributions, built ahead on the threads where missing (each task its own slot)
-  QuantalMaxmaxCache& level0 = session.Cache<QuantalMaxmaxCache>("qlk_level0");
-  std::vector<std::shared_ptr<const SliceOffsets>> offsets_of(n);
-  for (int j = 0; j < n; ++j) offsets_of[j] = SliceOffsetsFor(session, j);
-  std::vector<std::pair<std::tuple<int, double, double>, std::unique_ptr<QuantalMaxmax>*>> missing;
-  for (Batch& b : batches) {
+  if (x.batches.empty()) return;
+  // what the batches read: the offsets, and the level-0 distributions and best safeties,
+  // whose missing slots are reserved here for Run to fill (each task its own slot)
+  x.offsets_of.resize(size_t(n));
+  for (int j = 0; j < n; ++j) x.offsets_of[j] = SliceOffsetsFor(session, j);
+  for (Batch& b : x.batches) {
     for (const std::vector<double>& types : b.profiles)
       for (int j = 0; j < n; ++j) {
         if (j == b.vehicle) continue;
         const auto key = std::make_tuple(j, types[j], b.lambda);
-        auto& slot = level0.by_key[key];
+        auto& slot = x.level0.by_key[key];
         if (!slot) {
           bool listed = false;
-          for (const auto& m : missing) listed |= m.second == &slot;
-          if (!listed) missing.push_back({key, &slot});
+          for (const auto& m : x.missing) listed |= m.second == &slot;
+          if (!listed) x.missing.push_back({key, &slot});
         }
       }
   }
-  // (first the best step safety of each vehicle they read, one task per vehicle)
-  OwnBestSafetyCache& best_cache = session.Cache<OwnBestSafetyCache>("qlk_best_step_safety");
-  std::vector<int> best_missing;
-  const bool best_decides = BestSafetyDecides(tree);
-  for (const auto& m : missing) {
-    if (!best_decides) break;
+  for (const auto& m : x.missing) {
+    if (!x.best_decides) break;
     const int j = std::get<0>(m.first);
-    if (!best_cache.by_vehicle[j] &&
-        std::find(best_missing.begin(), best_missing.end(), j) == best_missing.end())
-      best_missing.push_back(j);
+    if (!x.best_cache.by_vehicle[j] &&
+        std::find(x.best_missing.begin(), x.best_missing.end(), j) == x.best_missing.end())
+      x.best_missing.push_back(j);
   }
+}
+
+QlkAhead::~QlkAhead() = default;
+
+void QlkAhead::Run(int threads, const std::function<bool()>& stop) {
+  State& x = *state_;
+  if (x.batches.empty()) return;
+  const GameTree& tree = x.tree;
+  const int n = tree.vehicle_count();
+  // the best safeties, one task per vehicle, then the level-0 distributions
   ParallelFor(
-      best_missing.size(), threads,
+      x.best_missing.size(), threads,
       [&](size_t k, int) {
-        const int j = best_missing[k];
-        best_cache.by_vehicle.at(j) = std::make_unique<OwnBestSafety>(tree, offsets_of[j], j);
+        const int j = x.best_missing[k];
+        x.best_cache.by_vehicle.at(j) = std::make_unique<OwnBestSafety>(tree, x.offsets_of[j], j);
       },
       stop);
-  for (int j : best_missing)
-    if (!best_cache.by_vehicle.at(j)) return;  // stopped
+  for (int j : x.best_missing)
+    if (!x.best_cache.by_vehicle.at(j)) return;  // stopped
   ParallelFor(
-      missing.size(), threads,
+      x.missing.size(), threads,
       [&](size_t k, int) {
-        const auto& [key, slot] = missing[k];
+        const auto& [key, slot] = x.missing[k];
         const int j = std::get<0>(key);
         *slot = std::make_unique<QuantalMaxmax>(
-            tree, offsets_of[j], j, std::get<1>(key), std::get<2>(key),
-            best_decides ? best_cache.by_vehicle.at(j).get() : nullptr);
+            tree, x.offsets_of[j], j, std::get<1>(key), std::get<2>(key),
+            x.best_decides ? x.best_cache.by_vehicle.at(j).get() : nullptr);
       },
       stop);
-  for (const auto& m : missing)
+  for (const auto& m : x.missing)
     if (!*m.second) return;  // stopped: nothing to solve the batches from
-  for (Batch& b : batches) {
+  for (Batch& b : x.batches) {
     b.level0.assign(b.profiles.size(), std::vector<const QuantalMaxmax*>(n, nullptr));
     for (size_t k = 0; k < b.profiles.size(); ++k)
       for (int j = 0; j < n; ++j)
         if (j != b.vehicle)
-          b.level0[k][j] = level0.by_key.at(std::make_tuple(j, b.profiles[k][j], b.lambda)).get();
+          b.level0[k][j] = x.level0.by_key.at(std::make_tuple(j, b.profiles[k][j], b.lambda)).get();
   }
   // the batches, each thread with its own scratch
   const int workers = ThreadCount(threads);
   std::vector<std::unique_ptr<QlkLevelScratch>> scratch;
   for (int w = 0; w < workers; ++w) scratch.push_back(std::make_unique<QlkLevelScratch>(tree));
   ParallelFor(
-      batches.size(), workers,
+      x.batches.size(), workers,
       [&](size_t k, int worker) {
-        Batch& b = batches[k];
+        Batch& b = x.batches[k];
         b.solved = SolveQlkBatch(tree, b.vehicle, b.lambda, b.profiles, b.level0,
-                                 offsets_of[b.vehicle], *scratch[size_t(worker)]);
+                                 x.offsets_of[b.vehicle], *scratch[size_t(worker)]);
       },
       stop);
+}
+
+void QlkAhead::Commit() {
+  State& x = *state_;
   // into the session: a later profile of the same own type is then solved in a batch too
-  for (Batch& b : batches) {
+  for (Batch& b : x.batches) {
     if (b.solved.empty()) continue;
     for (size_t k = 0; k < b.profiles.size(); ++k)
-      cache.results.emplace(std::make_tuple(b.vehicle, b.lambda, b.profiles[k]),
-                            std::move(b.solved[k]));
-    ++cache.solved_alone[{b.vehicle, b.profiles[0][b.vehicle], b.lambda}];
+      x.cache.results.emplace(std::make_tuple(b.vehicle, b.lambda, b.profiles[k]),
+                              std::move(b.solved[k]));
+    ++x.cache.solved_alone[{b.vehicle, b.profiles[0][b.vehicle], b.lambda}];
+    b.solved.clear();
   }
+}
+
+void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& requests,
+                   const std::vector<std::vector<double>>& profiles, int threads,
+                   const std::function<bool()>& stop) {
+  QlkAhead ahead(session, requests, profiles);
+  ahead.Run(threads, stop);
+  ahead.Commit();
 }
 
 namespace {

@@ -221,9 +221,7 @@ void RobustResponseFor(const NodeView& view, int i, const std::vector<PathValue>
                       kInner == RobustInner::kMin ? std::numeric_limits<double>::infinity()
                                                   : -std::numeric_limits<double>::infinity()};
       if (other_count == 1 && kInner != RobustInner::kMean) {
-        // one other vehicle: a scan of its set for the first extreme in set order (selects,
-        // not branches: which member wins is data, and mispredicted branches cost more than
-        // the scan)
+        // one other vehicle: a scan of its set for the first extreme in set order
         const int* m = members[0];
         const int64_t stride = strides[0];
         int64_t pick = -1;

@@ -6,6 +6,7 @@
 #include <exception>
 #include <mutex>
 #include <stdexcept>
+#include <thread>
 #include <unordered_set>
 
 #include "core/base/input_error.h"
@@ -288,10 +289,39 @@ void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleMod
           break;
       }
     }
-  if (equilibria) SolveEquilibria(session, combinations, threads, stop);
-  if (!qlk.empty()) SolveQlkAhead(session, qlk, combinations, threads, stop);
-  if (!level_k.empty()) SolveLevelKAhead(session, level_k, threads, stop);
-  if (!robust.empty()) SolveRobustAhead(session, robust, threads, stop);
+  auto the_rest = [&] {
+    if (equilibria) SolveEquilibria(session, combinations, threads, stop);
+    if (!level_k.empty()) SolveLevelKAhead(session, level_k, threads, stop);
+    if (!robust.empty()) SolveRobustAhead(session, robust, threads, stop);
+  };
+  if (qlk.empty()) return the_rest();
+  const bool rest = equilibria || !level_k.empty() || !robust.empty();
+  if (!rest || ThreadCount(threads) < 2) {
+    SolveQlkAhead(session, qlk, combinations, threads, stop);
+    return the_rest();
+  }
+  // QLk reads none of the others' results and they none of its, so its work runs on a thread
+  // of its own beside theirs: the tails of their phases, where one of their threads waits for
+  // the other's last task, and the serial stretches between them are filled with QLk's
+  // (the session's QLk slots are reserved here; nothing else touches them meanwhile)
+  QlkAhead ahead(session, qlk, combinations);
+  std::exception_ptr qlk_error;
+  std::thread qlk_thread([&] {
+    try {
+      ahead.Run(1, stop);
+    } catch (...) {
+      qlk_error = std::current_exception();
+    }
+  });
+  try {
+    the_rest();
+  } catch (...) {
+    qlk_thread.join();
+    throw;
+  }
+  qlk_thread.join();
+  if (qlk_error) std::rethrow_exception(qlk_error);
+  ahead.Commit();
 }
 
 std::vector<std::vector<double>> AllTypeCombinations(const std::vector<double>& grid, int vehicles) {

@@ -101,12 +101,12 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
   // the least, in two independent chains (a minimum in any order is the same number), then
   // its first sample
   double least_even = d2[0], least_odd = d2[0];
-  int k = 1;
-  for (; k + 1 < n; k += 2) {
-    least_odd = std::min(least_odd, d2[k]);
-    least_even = std::min(least_even, d2[k + 1]);
+  int odd = 1;
+  for (; odd + 1 < n; odd += 2) {
+    least_odd = std::min(least_odd, d2[odd]);
+    least_even = std::min(least_even, d2[odd + 1]);
   }
-  if (k < n) least_odd = std::min(least_odd, d2[k]);
+  if (odd < n) least_odd = std::min(least_odd, d2[odd]);
   const double least = std::min(least_even, least_odd);
   int closest = 0;
   while (closest + 1 < n && d2[closest] != least) ++closest;

@@ -1033,6 +1033,39 @@ TEST_CASE("runs solved on two threads equal the runs one after another, handed o
   CHECK_FALSE(session.frozen());
 }
 
+TEST_CASE("QLk solved ahead beside the other models, whole or stopped part way, leaves runs "
+          "equal to a fresh session's") {
+  // PrepareRuns runs QLk's work on a thread of its own beside the equilibria, level-k and
+  // robust (QlkAhead); a stop that trips part way, asked from both threads, must leave the
+  // session consistent: the runs then find what was kept and solve the rest themselves
+  const Scenario lt = LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/lt.json");
+  const GameTree tree(lt, 1);
+  const auto combos = AllTypeCombinations(lt.game.type_grid, tree.vehicle_count());
+  std::vector<std::vector<VehicleModel>> assignments;
+  for (const char* model : {"qlk", "sspe", "l1", "robust"})
+    assignments.push_back(HomogeneousAssignment(lt, model));
+  SolveSession serial(tree);
+  for (const int limit : {-1, 3, 40, 400}) {
+    CAPTURE(limit);
+    SolveSession ahead(tree);
+    std::atomic<int> asks{0};
+    PrepareRuns(ahead, assignments, combos, 2,
+                [&] { return limit >= 0 && ++asks > limit; });
+    if (limit < 0) {
+      // whole: the qlk runs read only what was solved ahead
+      ahead.Freeze(true);
+      for (size_t c = 0; c < combos.size(); c += 4)
+        CheckSamePlay(SolvePlay(ahead, assignments[0], combos[c], 64),
+                      SolvePlay(serial, assignments[0], combos[c], 64));
+      ahead.Freeze(false);
+    }
+    for (const auto& assignment : assignments)
+      for (size_t c = 0; c < combos.size(); c += 6)
+        CheckSamePlay(SolvePlay(ahead, assignment, combos[c], 64),
+                      SolvePlay(serial, assignment, combos[c], 64));
+  }
+}
+
 TEST_CASE("a frozen session refuses every write and keeps what it holds") {
   const Scenario lt = LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/lt.json");
   const GameTree tree(lt, 1);
