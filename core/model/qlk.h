@@ -20,8 +20,8 @@ struct QlkRequest {
 /// need first, then one batch per (request, own type), a thread taking the next batch as it
 /// finishes, each with its own buffers. A batch gives every profile the numbers it has solved
 /// alone (docs/performance.md), so the results are unchanged; the qlk model then finds them.
-/// The session is looked up and filled on the calling thread only. When `stop` returns true
-/// the remaining work is skipped; finished batches are kept.
+/// The session is looked up and filled on the calling thread only (QlkAhead splits the work
+/// off). When `stop` returns true the remaining work is skipped; finished batches are kept.
 void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& requests,
                    const std::vector<std::vector<double>>& profiles, int threads = 0,
                    const std::function<bool()>& stop = {});

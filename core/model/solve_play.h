@@ -74,7 +74,8 @@ size_t SolvePlays(SolveSession& session, const std::vector<PlayRequest>& request
 /// that reads them (SolveEquilibria), the QLk distributions of every vehicle playing qlk
 /// (SolveQlkAhead), and the level-k and robust solvers of every vehicle playing l1 or robust
 /// at each own type the combinations give it (SolveLevelKAhead, SolveRobustAhead). The
-/// results are unchanged; SolvePlay then finds them in the session. For
+/// results are unchanged; SolvePlay then finds them in the session. With two threads or more,
+/// QLk's part runs on one more thread of its own beside the others (QlkAhead). For
 /// callers that solve many runs on one tree (`gdch solve --types all`); those that already run
 /// games in parallel (sweeps, match rates) do not need it. `stop`, when given, interrupts it (what
 /// was solved is kept).
