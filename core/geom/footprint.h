@@ -66,14 +66,14 @@ inline double AxisGapBound(const OrientedBox& a, const OrientedBox& b) {
   // the relative rotation's cosine and sine, magnitudes only: a box's half extent along the
   // other's axes
   const double rc = std::abs(a.c * b.c + a.s * b.s), rs = std::abs(a.c * b.s - a.s * b.c);
-  const double along_a = std::abs(a.c * dx + a.s * dy) - a.half_length -
-                         (rc * b.half_length + rs * b.half_width);
-  const double across_a = std::abs(a.c * dy - a.s * dx) - a.half_width -
-                          (rs * b.half_length + rc * b.half_width);
-  const double along_b = std::abs(b.c * dx + b.s * dy) - b.half_length -
-                         (rc * a.half_length + rs * a.half_width);
-  const double across_b = std::abs(b.c * dy - b.s * dx) - b.half_width -
-                          (rs * a.half_length + rc * a.half_width);
+  const double along_a =
+      std::abs(a.c * dx + a.s * dy) - a.half_length - (rc * b.half_length + rs * b.half_width);
+  const double across_a =
+      std::abs(a.c * dy - a.s * dx) - a.half_width - (rs * b.half_length + rc * b.half_width);
+  const double along_b =
+      std::abs(b.c * dx + b.s * dy) - b.half_length - (rc * a.half_length + rs * a.half_width);
+  const double across_b =
+      std::abs(b.c * dy - b.s * dx) - b.half_width - (rs * a.half_length + rc * a.half_width);
   return std::max(std::max(along_a, across_a), std::max(along_b, across_b));
 }
 

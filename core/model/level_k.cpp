@@ -170,7 +170,8 @@ void LevelKSolver::Choose(const NodeView& view, const LocalIndexTable& locals, L
         }
       }
       for (const Pair& p : pairs)
-        if (p.value.score >= best->value.score - kTie) solution.push_back(locals.Local(p.action, i));
+        if (p.value.score >= best->value.score - kTie)
+          solution.push_back(locals.Local(p.action, i));
       out.value = best->value;
       break;
     }

@@ -530,6 +530,8 @@ struct QlkAhead::Batch {
 
 // what Run reads and fills, all looked up or reserved by the constructor
 struct QlkAhead::State {
+  State(const GameTree& t, QlkCache& c, QuantalMaxmaxCache& l, OwnBestSafetyCache& b)
+      : tree(t), cache(c), level0(l), best_cache(b) {}
   const GameTree& tree;
   QlkCache& cache;
   QuantalMaxmaxCache& level0;
@@ -546,10 +548,10 @@ QlkAhead::QlkAhead(SolveSession& session, const std::vector<QlkRequest>& request
                    const std::vector<std::vector<double>>& profiles) {
   const GameTree& tree = session.tree();
   const int n = tree.vehicle_count();
-  state_.reset(new State{tree, session.Cache<QlkCache>("qlk"),
-                         session.Cache<QuantalMaxmaxCache>("qlk_level0"),
-                         session.Cache<OwnBestSafetyCache>("qlk_best_step_safety"),
-                         {}, {}, {}, {}, BestSafetyDecides(tree)});
+  state_ = std::make_unique<State>(tree, session.Cache<QlkCache>("qlk"),
+                                   session.Cache<QuantalMaxmaxCache>("qlk_level0"),
+                                   session.Cache<OwnBestSafetyCache>("qlk_best_step_safety"));
+  state_->best_decides = BestSafetyDecides(tree);
   State& x = *state_;
   // batches: per request and own type, the profiles not solved yet (each once)
   std::map<std::tuple<int, double, double>, size_t> batch_of;  // (vehicle, lambda, own type)

@@ -247,8 +247,7 @@ void RobustResponseFor(const NodeView& view, int i, const std::vector<PathValue>
             sum.progress += v.progress;
             sum.score += v.score;
             ++count;
-          } else if (kInner == RobustInner::kMax ? v.score > inner.score
-                                                 : v.score < inner.score) {
+          } else if (kInner == RobustInner::kMax ? v.score > inner.score : v.score < inner.score) {
             inner = v;
           }
           int k = 0;

@@ -7,8 +7,8 @@
 #include "tests/core/test_util.h"
 
 using gdch::AxisGapBound;
-using gdch::Footprint;
 using gdch::BoxGap;
+using gdch::Footprint;
 using gdch::FootprintGap;
 using gdch::OrientedBox;
 using gdch::ProjectedGapBound;

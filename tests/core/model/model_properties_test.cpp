@@ -520,8 +520,7 @@ TEST_CASE("QLk: looking ahead, every node's distribution matches an independent 
     o.lambda = lambda;
     auto step = [&](int level, const NodeView& view, int i, int64_t e) {
       return CombinedUtility(tree.safety(level, view.edge_begin + e, i),
-                             tree.progress(i, view.Trajectory(i, e)), types[i],
-                             agg);
+                             tree.progress(i, view.Trajectory(i, e)), types[i], agg);
     };
     auto softmax = [&](const std::vector<double>& u) {
       const double top = *std::max_element(u.begin(), u.end());
@@ -1033,8 +1032,9 @@ TEST_CASE("runs solved on two threads equal the runs one after another, handed o
   CHECK_FALSE(session.frozen());
 }
 
-TEST_CASE("QLk solved ahead beside the other models, whole or stopped part way, leaves runs "
-          "equal to a fresh session's") {
+TEST_CASE(
+    "QLk solved ahead beside the other models, whole or stopped part way, leaves runs "
+    "equal to a fresh session's") {
   // PrepareRuns runs QLk's work on a thread of its own beside the equilibria, level-k and
   // robust (QlkAhead); a stop that trips part way, asked from both threads, must leave the
   // session consistent: the runs then find what was kept and solve the rest themselves
@@ -1049,8 +1049,7 @@ TEST_CASE("QLk solved ahead beside the other models, whole or stopped part way, 
     CAPTURE(limit);
     SolveSession ahead(tree);
     std::atomic<int> asks{0};
-    PrepareRuns(ahead, assignments, combos, 2,
-                [&] { return limit >= 0 && ++asks > limit; });
+    PrepareRuns(ahead, assignments, combos, 2, [&] { return limit >= 0 && ++asks > limit; });
     if (limit < 0) {
       // whole: the qlk runs read only what was solved ahead
       ahead.Freeze(true);
