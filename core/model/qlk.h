@@ -27,15 +27,18 @@ void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& request
                    const std::function<bool()>& stop = {});
 
 /// SolveQlkAhead in three steps, so that its work can overlap other work on the same session
-/// (PrepareRuns): the constructor looks the session up and reserves the slots the work fills
-/// (on the session's thread), Run computes (on any one thread at a time, `threads` threads of
-/// its own; it touches no part of the session but QLk's own slots, which nothing else reads
-/// or writes meanwhile), and Commit keeps the results in the session (on the session's
-/// thread, after Run). SolveQlkAhead is the three in a row.
+/// (PrepareRuns): the constructor looks the session up, reserves the slots the work fills and
+/// fills the best-case step safety the level-0 agents read (on the session's thread, that
+/// filling on `threads` threads), Run computes (on any one thread at a time, `threads` threads
+/// of its own; it reads that step safety and writes QLk's own slots, and nothing else of the
+/// session, while nothing else writes either), and Commit keeps the results in the session
+/// (on the session's thread, after Run). SolveQlkAhead is the three in a row. `stop` as
+/// SolveQlkAhead's.
 class QlkAhead {
  public:
   QlkAhead(SolveSession& session, const std::vector<QlkRequest>& requests,
-           const std::vector<std::vector<double>>& profiles);
+           const std::vector<std::vector<double>>& profiles, int threads = 0,
+           const std::function<bool()>& stop = {});
   ~QlkAhead();
   QlkAhead(const QlkAhead&) = delete;
   QlkAhead& operator=(const QlkAhead&) = delete;

@@ -11,6 +11,7 @@
 
 #include "core/base/parallel_for.h"
 #include "core/model/behaviour_model.h"
+#include "core/model/level_k_beliefs.h"
 #include "core/model/one_step_response.h"
 #include "core/model/solve_play.h"
 #include "core/model/subgame_perfect.h"
@@ -75,56 +76,26 @@ struct NodeSlices {
   }
 };
 
-// Vehicle j's best step safety over the others' actions, per node and own trajectory: the
-// same for every type, so the level-0 agents of j's types share it.
-struct OwnBestSafety {
-  NodeSlices best;
-  OwnBestSafety(const GameTree& tree, std::shared_ptr<const SliceOffsets> offsets, int j)
-      : best(std::move(offsets)) {
-    LocalIndexTable locals;
-    for (int level = 0; level < tree.levels(); ++level) {
-      for (int64_t node = 0; node < tree.node_count(level); ++node) {
-        const NodeView view = MakeNodeView(tree, level, node);
-        if (view.actions == 0) continue;
-        locals.Fit(view);
-        double* out = best.at(level, node);
-        std::fill(out, out + view.count[j], -1e300);
-        for (int64_t e = 0; e < view.actions; ++e) {
-          const int b = locals.Local(e, j);
-          out[b] = std::max(out[b], double(tree.safety(level, view.edge_begin + e, j)));
-        }
-      }
-    }
-  }
-};
-
-struct OwnBestSafetyCache {
-  explicit OwnBestSafetyCache(const GameTree&) {}
-  std::map<int, std::unique_ptr<OwnBestSafety>> by_vehicle;
-};
-
-const OwnBestSafety& OwnBestSafetyFor(SolveSession& session, int j) {
-  auto& map = session.Cache<OwnBestSafetyCache>("qlk_best_step_safety").by_vehicle;
-  return *FindOrBuild(session, map, j, "a qlk best step safety", [&] {
-    return std::make_unique<OwnBestSafety>(session.tree(), SliceOffsetsFor(session, j), j);
-  });
-}
-
-// whether a level-0 agent's best case is the combination of its best safety (OwnBestSafety)
+// whether a level-0 agent's best case is the combination of its best-case step safety: the
+// lexicographic combination is non-decreasing in the safety, so the best combined utility
+// over the others' joint actions combines the best safety over them, which is the session's
+// best-case step safety (SolveSession::StepSafety; the maximum over the others' joint
+// actions of the least pair safety is the least over the others of each one's best, since
+// they choose independently), the same for every type
 bool BestSafetyDecides(const GameTree& tree) {
   return tree.scenario().game.aggregation == Aggregation::kLexicographic;
 }
 
 // The level-0 agent's distribution for vehicle j of type gamma at every node: quantal maxmax
 // over its best-case combined step utility. It depends on (j, gamma, lambda) alone, so every
-// level-1 solver of the session shares it. With the lexicographic combination, which is
-// non-decreasing in the safety, the best case is the combination of the best safety
-// (`best_safety`, the same numbers as the maximum over the others' actions); the threshold
-// combination is not monotone, so there every joint action is combined (`best_safety` null).
+// level-1 solver of the session shares it. With the lexicographic combination the best case
+// combines the best-case step safety (BestSafetyDecides), read from `best_case`'s filled rows;
+// the threshold combination is not monotone, so there every joint action is combined
+// (`best_case` null).
 struct QuantalMaxmax {
   NodeSlices p;
   QuantalMaxmax(const GameTree& tree, std::shared_ptr<const SliceOffsets> offsets, int j,
-                double gamma, double lambda, const OwnBestSafety* best_safety)
+                double gamma, double lambda, const SolveSession* best_case)
       : p(std::move(offsets)) {
     const Aggregation agg = tree.scenario().game.aggregation;
     LocalIndexTable locals;
@@ -133,8 +104,9 @@ struct QuantalMaxmax {
       for (int64_t node = 0; node < tree.node_count(level); ++node) {
         const NodeView view = MakeNodeView(tree, level, node);
         if (view.actions == 0) continue;
-        if (best_safety) {
-          const double* best = best_safety->best.at(level, node);
+        if (best_case) {
+          const std::vector<float>& best =
+              best_case->FilledStepSafety(StepSafetyReference::kBestCase, level, node, j);
           u.resize(view.count[j]);
           for (int b = 0; b < view.count[j]; ++b)
             u[b] = CombinedUtility(best[b], tree.progress(j, view.first[j] + b), gamma, agg);
@@ -161,9 +133,10 @@ struct QuantalMaxmaxCache {
 const QuantalMaxmax& QuantalMaxmaxFor(SolveSession& session, int j, double gamma, double lambda) {
   auto& map = session.Cache<QuantalMaxmaxCache>("qlk_level0").by_key;
   return *FindOrBuild(session, map, std::make_tuple(j, gamma, lambda), "a qlk level-0 agent", [&] {
-    return std::make_unique<QuantalMaxmax>(
-        session.tree(), SliceOffsetsFor(session, j), j, gamma, lambda,
-        BestSafetyDecides(session.tree()) ? &OwnBestSafetyFor(session, j) : nullptr);
+    const bool best_decides = BestSafetyDecides(session.tree());
+    if (best_decides) session.FillStepSafety(StepSafetyReference::kBestCase, j);
+    return std::make_unique<QuantalMaxmax>(session.tree(), SliceOffsetsFor(session, j), j, gamma,
+                                           lambda, best_decides ? &session : nullptr);
   });
 }
 
@@ -530,27 +503,26 @@ struct QlkAhead::Batch {
 
 // what Run reads and fills, all looked up or reserved by the constructor
 struct QlkAhead::State {
-  State(const GameTree& t, QlkCache& c, QuantalMaxmaxCache& l, OwnBestSafetyCache& b)
-      : tree(t), cache(c), level0(l), best_cache(b) {}
-  const GameTree& tree;
+  State(const SolveSession& s, QlkCache& c, QuantalMaxmaxCache& l)
+      : session(s), cache(c), level0(l) {}
+  const SolveSession& session;  // read through its filled best-case step safety only
   QlkCache& cache;
   QuantalMaxmaxCache& level0;
-  OwnBestSafetyCache& best_cache;
   std::vector<Batch> batches;
   std::vector<std::shared_ptr<const SliceOffsets>> offsets_of;
-  // the level-0 distributions and best safeties to build (their slots, reserved empty)
+  // the level-0 distributions to build (their slots, reserved empty)
   std::vector<std::pair<std::tuple<int, double, double>, std::unique_ptr<QuantalMaxmax>*>> missing;
-  std::vector<int> best_missing;
   bool best_decides = false;
+  bool ready = true;  // false when stopped before the step safety they read was filled
 };
 
 QlkAhead::QlkAhead(SolveSession& session, const std::vector<QlkRequest>& requests,
-                   const std::vector<std::vector<double>>& profiles) {
+                   const std::vector<std::vector<double>>& profiles, int threads,
+                   const std::function<bool()>& stop) {
   const GameTree& tree = session.tree();
   const int n = tree.vehicle_count();
-  state_ = std::make_unique<State>(tree, session.Cache<QlkCache>("qlk"),
-                                   session.Cache<QuantalMaxmaxCache>("qlk_level0"),
-                                   session.Cache<OwnBestSafetyCache>("qlk_best_step_safety"));
+  state_ = std::make_unique<State>(session, session.Cache<QlkCache>("qlk"),
+                                   session.Cache<QuantalMaxmaxCache>("qlk_level0"));
   state_->best_decides = BestSafetyDecides(tree);
   State& x = *state_;
   // batches: per request and own type, the profiles not solved yet (each once)
@@ -587,32 +559,27 @@ QlkAhead::QlkAhead(SolveSession& session, const std::vector<QlkRequest>& request
         }
       }
   }
+  // and the best-case step safety those distributions read, filled here (the automata read
+  // the same rows, so it is often there already)
+  std::vector<std::pair<StepSafetyReference, int>> fill;
   for (const auto& m : x.missing) {
-    if (!x.best_decides) break;
-    const int j = std::get<0>(m.first);
-    if (!x.best_cache.by_vehicle[j] &&
-        std::find(x.best_missing.begin(), x.best_missing.end(), j) == x.best_missing.end())
-      x.best_missing.push_back(j);
+    const std::pair<StepSafetyReference, int> row{StepSafetyReference::kBestCase,
+                                                  std::get<0>(m.first)};
+    if (x.best_decides && !session.step_safety_filled(row.first, row.second) &&
+        std::find(fill.begin(), fill.end(), row) == fill.end())
+      fill.push_back(row);
   }
+  x.ready = FillStepSafetyAhead(session, fill, threads, stop);
 }
 
 QlkAhead::~QlkAhead() = default;
 
 void QlkAhead::Run(int threads, const std::function<bool()>& stop) {
   State& x = *state_;
-  if (x.batches.empty()) return;
-  const GameTree& tree = x.tree;
+  if (x.batches.empty() || !x.ready) return;
+  const GameTree& tree = x.session.tree();
   const int n = tree.vehicle_count();
-  // the best safeties, one task per vehicle, then the level-0 distributions
-  ParallelFor(
-      x.best_missing.size(), threads,
-      [&](size_t k, int) {
-        const int j = x.best_missing[k];
-        x.best_cache.by_vehicle.at(j) = std::make_unique<OwnBestSafety>(tree, x.offsets_of[j], j);
-      },
-      stop);
-  for (int j : x.best_missing)
-    if (!x.best_cache.by_vehicle.at(j)) return;  // stopped
+  // the level-0 distributions, then the batches
   ParallelFor(
       x.missing.size(), threads,
       [&](size_t k, int) {
@@ -620,7 +587,7 @@ void QlkAhead::Run(int threads, const std::function<bool()>& stop) {
         const int j = std::get<0>(key);
         *slot = std::make_unique<QuantalMaxmax>(
             tree, x.offsets_of[j], j, std::get<1>(key), std::get<2>(key),
-            x.best_decides ? x.best_cache.by_vehicle.at(j).get() : nullptr);
+            x.best_decides ? &x.session : nullptr);
       },
       stop);
   for (const auto& m : x.missing)
@@ -662,7 +629,7 @@ void QlkAhead::Commit() {
 void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& requests,
                    const std::vector<std::vector<double>>& profiles, int threads,
                    const std::function<bool()>& stop) {
-  QlkAhead ahead(session, requests, profiles);
+  QlkAhead ahead(session, requests, profiles, threads, stop);
   ahead.Run(threads, stop);
   ahead.Commit();
 }

@@ -220,46 +220,30 @@ void RobustResponseFor(const NodeView& view, int i, const std::vector<PathValue>
       PathValue inner{0, 0,
                       kInner == RobustInner::kMin ? std::numeric_limits<double>::infinity()
                                                   : -std::numeric_limits<double>::infinity()};
-      if (other_count == 1 && kInner != RobustInner::kMean) {
-        // one other vehicle: a scan of its set for the first extreme in set order
-        const int* m = members[0];
-        const int64_t stride = strides[0];
-        int64_t pick = -1;
-        double extreme = inner.score;
-        for (size_t t = 0; t < sizes[0]; ++t) {
-          const int64_t e = own + m[t] * stride;
-          const double score = value[size_t(e)].score;
-          const bool better = kInner == RobustInner::kMax ? score > extreme : score < extreme;
-          extreme = better ? score : extreme;
-          pick = better ? e : pick;
+      PathValue sum{0, 0, 0};
+      int count = 0;
+      std::array<size_t, kMaxVehicles> pick{};
+      while (true) {
+        int64_t e = own;
+        for (int k = 0; k < other_count; ++k) e += members[k][pick[k]] * strides[k];
+        const PathValue& v = value[e];
+        if (kInner == RobustInner::kMean) {
+          sum.safety += v.safety;
+          sum.progress += v.progress;
+          sum.score += v.score;
+          ++count;
+        } else if (kInner == RobustInner::kMax ? v.score > inner.score : v.score < inner.score) {
+          inner = v;
         }
-        if (pick >= 0) inner = value[size_t(pick)];
-      } else {
-        PathValue sum{0, 0, 0};
-        int count = 0;
-        std::array<size_t, kMaxVehicles> pick{};
-        while (true) {
-          int64_t e = own;
-          for (int k = 0; k < other_count; ++k) e += members[k][pick[k]] * strides[k];
-          const PathValue& v = value[e];
-          if (kInner == RobustInner::kMean) {
-            sum.safety += v.safety;
-            sum.progress += v.progress;
-            sum.score += v.score;
-            ++count;
-          } else if (kInner == RobustInner::kMax ? v.score > inner.score : v.score < inner.score) {
-            inner = v;
-          }
-          int k = 0;
-          for (; k < other_count; ++k) {
-            if (++pick[k] < sizes[k]) break;
-            pick[k] = 0;
-          }
-          if (k == other_count) break;
+        int k = 0;
+        for (; k < other_count; ++k) {
+          if (++pick[k] < sizes[k]) break;
+          pick[k] = 0;
         }
-        if (kInner == RobustInner::kMean)
-          inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
+        if (k == other_count) break;
       }
+      if (kInner == RobustInner::kMean)
+        inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
       // the inf over cells: keep the first combination that attains it
       if (!have || inner.score < worst.score - kTie) {
         worst = inner;

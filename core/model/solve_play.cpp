@@ -304,7 +304,7 @@ void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleMod
   // of its own beside theirs: the tails of their phases, where one of their threads waits for
   // the other's last task, and the serial stretches between them are filled with QLk's
   // (the session's QLk slots are reserved here; nothing else touches them meanwhile)
-  QlkAhead ahead(session, qlk, combinations);
+  QlkAhead ahead(session, qlk, combinations, threads, stop);
   std::exception_ptr qlk_error;
   std::thread qlk_thread([&] {
     try {
