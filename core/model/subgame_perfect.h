@@ -147,8 +147,8 @@ inline PathValue LeafEdgeValue(const GameTree& tree, const ValueRule& rule, int6
 }
 
 /// A last-level edge's utilities for vehicle i and the parts of its value that do not depend
-/// on the type, for solving several types at once: For(rule) is LeafEdgeValue(..., rule, ...)
-/// bit for bit (the same operations), with only the score computed per rule.
+/// on the type, for solving several types at once: WriteFor(rule) writes LeafEdgeValue(...,
+/// rule, ...) bit for bit (the same operations), with only the score computed per rule.
 struct LeafEdgeParts {
   double step_safety, step_progress, cont_safety, cont_progress;
   double safety, progress;  // the backed-up means (ValueRule::LeafSafety, LeafProgress)
@@ -160,17 +160,12 @@ struct LeafEdgeParts {
         cont_progress(tree.continuation_progress(i, trajectory)),
         safety(any_rule.LeafSafety(step_safety, cont_safety)),
         progress(any_rule.LeafProgress(step_progress, cont_progress)) {}
-  PathValue For(const ValueRule& rule) const { return PathValue{safety, progress, Score(rule)}; }
-  /// For(rule).score alone.
-  double Score(const ValueRule& rule) const {
-    return rule.LeafScore(step_safety, step_progress, cont_safety, cont_progress);
-  }
-  /// Writes For(rule) into `out` field by field (a PathValue built aside and copied whole
-  /// makes the copy's wide load wait on the narrow store of the fresh score).
+  /// Writes the edge's value under `rule` into `out` field by field (a PathValue built aside
+  /// and copied whole makes the copy's wide load wait on the narrow store of the fresh score).
   void WriteFor(const ValueRule& rule, PathValue* out) const {
     out->safety = safety;
     out->progress = progress;
-    out->score = Score(rule);
+    out->score = rule.LeafScore(step_safety, step_progress, cont_safety, cont_progress);
   }
 };
 
