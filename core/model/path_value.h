@@ -1,6 +1,7 @@
 // Values over the horizon, shared by every model that looks ahead.
 #pragma once
 
+#include <cstring>
 #include <vector>
 
 #include "core/scenario/scenario.h"
@@ -15,6 +16,12 @@ struct PathValue {
   double progress = 0.0;
   double score = -1.0;
 };
+
+/// Whether two numbers are the same bits (not ==, which equates 0 and -0): a computation
+/// fed the same bits gives the same bits, so its result may be copied instead.
+inline bool SameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof(double)) == 0;
+}
 
 /// How step utilities and a child's value combine into a node's value, for one vehicle with
 /// type gamma. `combine_steps` (default): the score is the discounted mean of the combined

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <tuple>
@@ -196,6 +197,10 @@ struct QlkNodeScratch {
   // [r] partial sums of layer r: [prefix * entries + s], prefix over (own, b_0 .. b_{r-1})
   std::vector<std::vector<PathValue>> layer;
   std::vector<const double*> p;  // [s] the distributions of a layer's entries at the node
+  // [r][s] the first entry of layer r whose partial sums equal entry s's at this node (its
+  // distribution the same bits and its continuation the same): those sums are copied
+  std::vector<std::vector<int>> same_as;
+  std::vector<int> first_profile;  // [s] the first profile of layer 0's entry s, or -1
   // the expected safety, progress and score of each own action, profile-minor
   std::vector<double> eu_safety, eu_progress, eu_score, scores;
 };
@@ -238,6 +243,7 @@ void NestedExpectation(const NodeView& view, int i, const QlkBatch& batch,
     }
   }
   x.layer.resize(std::max(m, 1));
+  x.same_as.resize(std::max(m, 1));
   if (m == 0) {
     // nobody else: the expectation is the value itself
     for (int a = 0; a < count; ++a)
@@ -262,8 +268,28 @@ void NestedExpectation(const NodeView& view, int i, const QlkBatch& batch,
     std::vector<PathValue>& out = x.layer[r];
     out.resize(prefixes * entries);
     const size_t below_entries = r + 1 < m ? batch.source[r + 1].size() : 0;
+    // entries of different types often have the same distribution at a node (no best-case
+    // safety between their types): the same operands give the same sums, so they are copied
+    std::vector<int>& same_as = x.same_as[r];
+    same_as.resize(entries);
+    for (size_t s = 0; s < entries; ++s) {
+      same_as[s] = int(s);
+      for (size_t t = 0; t < s; ++t) {
+        if (same_as[t] != int(t)) continue;
+        if (r + 1 < m && x.same_as[r + 1][size_t(batch.next[r][t])] !=
+                             x.same_as[r + 1][size_t(batch.next[r][s])])
+          continue;
+        if (std::memcmp(x.p[t], x.p[s], sizeof(double) * size_t(c)) != 0) continue;
+        same_as[s] = int(t);
+        break;
+      }
+    }
     for (size_t prefix = 0; prefix < prefixes; ++prefix) {
       for (size_t s = 0; s < entries; ++s) {
+        if (same_as[s] != int(s)) {
+          out[prefix * entries + s] = out[prefix * entries + size_t(same_as[s])];
+          continue;
+        }
         const double* p = x.p[s];
         PathValue acc{0.0, 0.0, 0.0};
         for (int b = 0; b < c; ++b) {
@@ -335,9 +361,22 @@ void SolveQlkNode(const GameTree& tree, const ValueRule& rule, int i, double lam
     }
   }
   x.scores.resize(count);
+  // at the last level, profiles whose expectations were copied from the same entry have the
+  // same scores: their distribution and value are copied too (the same bits)
+  const bool shared = last && !batch.others.empty();
+  if (shared) x.first_profile.assign(batch.source[0].size(), -1);
   for (size_t k = 0; k < K; ++k) {
-    for (int a = 0; a < count; ++a) x.scores[a] = x.eu_score[size_t(a) * K + k];
     double* p = probability[k];
+    if (shared) {
+      int& first = x.first_profile[size_t(x.same_as[0][size_t(batch.entry[k])])];
+      if (first >= 0) {
+        std::copy(probability[first], probability[first] + count, p);
+        value[k] = value[first];
+        continue;
+      }
+      first = int(k);
+    }
+    for (int a = 0; a < count; ++a) x.scores[a] = x.eu_score[size_t(a) * K + k];
     Softmax(x.scores, lambda, p);
     PathValue& v = value[k];
     v = PathValue{0, 0, 0};
