@@ -116,6 +116,20 @@ void RobustSolver::CollectSets(const NodeView& view) {
   }
 }
 
+bool RobustSolver::SameInputs(const RobustSolver& other) const {
+  // the values' safety and progress do not depend on the type (SolveMany writes them from
+  // the same parts), their scores do
+  if (values_.size() != other.values_.size() || set_count_ != other.set_count_) return false;
+  for (size_t e = 0; e < values_.size(); ++e)
+    if (!SameBits(values_[e].score, other.values_[e].score)) return false;
+  for (size_t j = 0; j < sets_.size(); ++j) {
+    if (cells_[j] != other.cells_[j]) return false;
+    for (size_t g = 0; g < set_count_[j]; ++g)
+      if (sets_[j][g] != other.sets_[j][g]) return false;
+  }
+  return true;
+}
+
 void RobustSolver::Respond(const NodeView& view, RobustNode& out) {
   const int n = view.vehicles, i = vehicle_;
   // equation (6), then ties: the value and the reported worst cell come from the first by
@@ -158,9 +172,20 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
                                 view.first[i] + locals.Local(e, i));
       for (auto& s : solvers) parts.WriteFor(s->rule_, &s->values_[e]);
     }
-    for (auto& s : solvers) {
-      s->CollectSets(view);
-      s->Respond(view, s->nodes_.at(last, view.node));
+    for (size_t k = 0; k < solvers.size(); ++k) {
+      RobustSolver& s = *solvers[k];
+      s.CollectSets(view);
+      RobustNode& out = s.nodes_.at(last, view.node);
+      // the previous type's scores and predicted sets, bit for bit: it responded as this one
+      // would, so its response is copied
+      if (k > 0 && s.SameInputs(*solvers[k - 1])) {
+        const RobustNode& previous = solvers[k - 1]->nodes_.at(last, view.node);
+        out.value = previous.value;
+        out.solution = s.solutions_.Store(previous.solution.begin(), previous.solution.size());
+        out.worst_cell = previous.worst_cell;
+        continue;
+      }
+      s.Respond(view, out);
     }
   });
   // the levels above, one solver at a time

@@ -92,6 +92,9 @@ class RobustSolver {
   void CollectSets(const NodeView& view);
   // equation (6) from the sets and values_, into the node's result
   void Respond(const NodeView& view, RobustNode& out);
+  // whether Respond would read the same (values_' scores, the sets and their cells, bit for
+  // bit) as in `other`, a solver of SolveMany's at the same node
+  bool SameInputs(const RobustSolver& other) const;
 
   const SolveSession& session_;
   int vehicle_;
