@@ -315,12 +315,38 @@ void NestedExpectation(const NodeView& view, int i, const QlkBatch& batch,
     }
 }
 
+// the last-level edges' values for vehicle i under `rule` into x.value (LeafEdgeValue's
+// operations: from parts whose type-free half serves every own type)
+void FillLeafValues(const ValueRule& rule, const NodeView& view,
+                    const std::vector<LeafEdgeParts>& parts, QlkNodeScratch& x) {
+  x.value.resize(size_t(view.actions));
+  for (int64_t e = 0; e < view.actions; ++e) parts[size_t(e)].WriteFor(rule, &x.value[size_t(e)]);
+}
+
+// whether two edge-value lists of one node (for two own types) have the same scores bit for
+// bit; their safety and progress do not depend on the type
+bool SameScores(const std::vector<PathValue>& a, const std::vector<PathValue>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t e = 0; e < a.size(); ++e)
+    if (!SameBits(a[e].score, b[e].score)) return false;
+  return true;
+}
+
+// the type-free parts of the last-level edges of `view` for vehicle i
+void FillLeafParts(const GameTree& tree, const ValueRule& any_rule, int i, const NodeView& view,
+                   const LocalIndexTable& locals, std::vector<LeafEdgeParts>* parts) {
+  parts->clear();
+  for (int64_t e = 0; e < view.actions; ++e)
+    parts->emplace_back(tree, any_rule, view.edge_begin + e, i, view.first[i] + locals.Local(e, i));
+}
+
 // Vehicle i's level-1 response at one node for the K profiles of a batch at once.
 // child_value(k, child): the value of the child node reached under profile k (interior
 // levels). Writes each profile's distribution to probability[k] and its value to value[k].
 // At the last level the edge values depend on i's own type alone and the partial sums are
-// shared by the profiles; above it the values depend on the profile, which is then solved
-// alone (a lone batch has the same sums in the same order).
+// shared by the profiles; the caller has written the edges' leaf values to x.value
+// (FillLeafValues). Above it the values depend on the profile, which is then solved alone (a
+// lone batch has the same sums in the same order).
 template <typename ChildValue>
 void SolveQlkNode(const GameTree& tree, const ValueRule& rule, int i, double lambda,
                   const NodeView& view, const QlkBatch& batch, const QlkBatch& lone,
@@ -336,15 +362,12 @@ void SolveQlkNode(const GameTree& tree, const ValueRule& rule, int i, double lam
   x.eu_safety.resize(size_t(count) * K);
   x.eu_progress.resize(size_t(count) * K);
   x.eu_score.resize(size_t(count) * K);
-  x.value.resize(size_t(view.actions));
   if (last) {
     // the leaf's value depends on the own type alone: once for every profile
-    for (int64_t e = 0; e < view.actions; ++e)
-      x.value[size_t(e)] =
-          LeafEdgeValue(tree, rule, view.edge_begin + e, i, view.first[i] + locals.Local(e, i));
     NestedExpectation(view, i, batch, level0, K, x.eu_safety.data(), x.eu_progress.data(),
                       x.eu_score.data(), x);
   } else {
+    x.value.resize(size_t(view.actions));
     const ChildIndex children = MakeChildIndex(tree, view);
     std::vector<std::vector<const QuantalMaxmax*>> one(1);
     for (size_t k = 0; k < K; ++k) {
@@ -395,6 +418,11 @@ struct QlkLevelScratch {
   std::vector<PathValue> here, below;  // [k * nodes + node]
   std::vector<double> probability;     // [k * count + a], last-level distributions
   QlkNodeScratch node;
+  // SolveQlkBatches' last level: each batch's values [b][k * nodes + node], the edges' parts
+  // and the previous own type's leaf values
+  std::vector<std::vector<PathValue>> leaf;
+  std::vector<LeafEdgeParts> parts;
+  std::vector<PathValue> previous;
 };
 
 // the batch structure of a set of profiles' level-0 distributions
@@ -404,51 +432,121 @@ QlkBatch MakeBatch(int n, int i, const std::vector<std::vector<const QuantalMaxm
   return QlkBatch(n, i, keys);
 }
 
-// Solves vehicle i's QLk for several profiles at once: they share i's own type (so the
-// last level's edge values and the partial sums over the others are computed once for all of
-// them) and differ in the others' types.
-// From the profiles' level-0 distributions (level0[k][j], vehicle j's in profile k) and
-// vehicle i's slice offsets, with `scratch` for the levels' values: touches no session, so
-// batches run at once on different scratches (SolveQlkAhead).
+// One own type's batch of vehicle i: profiles that share i's own type (so the last level's
+// edge values and the partial sums over the others are computed once for all of them) and
+// differ in the others' types, given by their level-0 distributions (level0[k][j], vehicle
+// j's in profile k).
+struct QlkBatchInput {
+  const std::vector<std::vector<double>>* profiles;
+  const std::vector<std::vector<const QuantalMaxmax*>>* level0;
+};
+
+// Solves vehicle i's QLk for several batches (own types) at once, each profile as it would be
+// solved alone. The last level node by node for every batch: the edges' type-free parts read
+// once, and a batch whose leaf values at a node are the previous batch's bit for bit, with the
+// same level-0 distributions, copies that batch's values there (the same operands); then the
+// levels above, batch by batch. From vehicle i's slice offsets, with `scratch` for the levels'
+// values: touches no session, so calls run at once on different scratches (SolveQlkAhead).
+std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
+    const GameTree& tree, int i, double lambda, const std::vector<QlkBatchInput>& inputs,
+    const std::shared_ptr<const SliceOffsets>& offsets, QlkLevelScratch& scratch) {
+  const int n = tree.vehicle_count();
+  const int last = tree.levels() - 1;
+  const size_t B = inputs.size();
+  std::vector<ValueRule> rules;
+  std::vector<QlkBatch> batches, lones;
+  std::vector<std::vector<std::unique_ptr<QlkResult>>> out(B);
+  for (const QlkBatchInput& in : inputs) {
+    rules.emplace_back(tree.scenario().game, (*in.profiles)[0][i]);
+    batches.push_back(MakeBatch(n, i, *in.level0));
+    lones.push_back(MakeBatch(n, i, {(*in.level0)[0]}));
+  }
+  // (a batch may copy the previous one's values only where it reads the same distributions)
+  std::vector<char> same_others(B, 0);
+  for (size_t b = 1; b < B; ++b) same_others[b] = *inputs[b].level0 == *inputs[b - 1].level0;
+  for (size_t b = 0; b < B; ++b)
+    for (size_t k = 0; k < inputs[b].profiles->size(); ++k)
+      out[b].push_back(std::make_unique<QlkResult>(offsets));
+  std::vector<double*> probability;
+  std::vector<PathValue> value;
+
+  // the last level, every batch at each node
+  const int64_t leaves = tree.node_count(last);
+  scratch.leaf.resize(std::max(scratch.leaf.size(), B));
+  for (size_t b = 0; b < B; ++b) scratch.leaf[b].resize(size_t(leaves) * inputs[b].profiles->size());
+  QlkNodeScratch& x = scratch.node;
+  for (int64_t node = 0; node < leaves; ++node) {
+    const NodeView view = MakeNodeView(tree, last, node);
+    if (view.actions == 0) {
+      for (size_t b = 0; b < B; ++b)
+        for (size_t k = 0; k < inputs[b].profiles->size(); ++k)
+          scratch.leaf[b][k * leaves + node] = rules[b].DeadEnd();
+      continue;
+    }
+    x.locals.Fit(view);
+    FillLeafParts(tree, rules[0], i, view, x.locals, &scratch.parts);
+    for (size_t b = 0; b < B; ++b) {
+      const size_t K = inputs[b].profiles->size();
+      FillLeafValues(rules[b], view, scratch.parts, x);
+      if (b > 0 && same_others[b] && SameScores(x.value, scratch.previous)) {
+        for (size_t k = 0; k < K; ++k)
+          scratch.leaf[b][k * leaves + node] = scratch.leaf[b - 1][k * leaves + node];
+        continue;
+      }
+      // the last level's distributions are not kept (recomputed when asked)
+      scratch.probability.resize(K * view.count[i]);
+      probability.resize(K);
+      value.resize(K);
+      for (size_t k = 0; k < K; ++k) probability[k] = &scratch.probability[k * view.count[i]];
+      auto no_child = [](size_t, int64_t) { return PathValue{}; };
+      SolveQlkNode(tree, rules[b], i, lambda, view, batches[b], lones[b], *inputs[b].level0,
+                   no_child, x, probability.data(), value.data());
+      for (size_t k = 0; k < K; ++k) scratch.leaf[b][k * leaves + node] = value[k];
+      // (SolveQlkNode leaves x.value as it found it at the last level)
+      std::swap(scratch.previous, x.value);
+    }
+  }
+
+  // the levels above, batch by batch
+  for (size_t b = 0; b < B; ++b) {
+    const size_t K = inputs[b].profiles->size();
+    const std::vector<std::vector<const QuantalMaxmax*>>& level0 = *inputs[b].level0;
+    probability.resize(K);
+    value.resize(K);
+    scratch.below.swap(scratch.leaf[b]);
+    for (int level = last - 1; level >= 0; --level) {
+      const int64_t nodes = tree.node_count(level);
+      scratch.here.resize(size_t(nodes) * K);
+      const int64_t below_nodes = tree.node_count(level + 1);
+      auto child_value = [&](size_t k, int64_t child) -> const PathValue& {
+        return scratch.below[k * below_nodes + child];
+      };
+      for (int64_t node = 0; node < nodes; ++node) {
+        const NodeView view = MakeNodeView(tree, level, node);
+        if (view.actions == 0) {
+          for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = rules[b].DeadEnd();
+          continue;
+        }
+        for (size_t k = 0; k < K; ++k) probability[k] = out[b][k]->probability.at(level, node);
+        SolveQlkNode(tree, rules[b], i, lambda, view, batches[b], lones[b], level0, child_value,
+                     x, probability.data(), value.data());
+        for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = value[k];
+      }
+      std::swap(scratch.here, scratch.below);
+    }
+    // (the buffer back to its batch's slot, keeping its capacity for the next call)
+    scratch.below.swap(scratch.leaf[b]);
+  }
+  return out;
+}
+
+// SolveQlkBatches for one batch
 std::vector<std::unique_ptr<QlkResult>> SolveQlkBatch(
     const GameTree& tree, int i, double lambda, const std::vector<std::vector<double>>& profiles,
     const std::vector<std::vector<const QuantalMaxmax*>>& level0,
     const std::shared_ptr<const SliceOffsets>& offsets, QlkLevelScratch& scratch) {
-  const int n = tree.vehicle_count();
-  const size_t K = profiles.size();
-  const ValueRule rule(tree.scenario().game, profiles[0][i]);
-  std::vector<std::unique_ptr<QlkResult>> out;
-  for (size_t k = 0; k < K; ++k) out.push_back(std::make_unique<QlkResult>(offsets));
-  const QlkBatch batch = MakeBatch(n, i, level0);
-  const QlkBatch lone = MakeBatch(n, i, {level0[0]});
-  std::vector<double*> probability(K);
-  std::vector<PathValue> value(K);
-  for (int level = tree.levels() - 1; level >= 0; --level) {
-    const bool last = level + 1 == tree.levels();
-    const int64_t nodes = tree.node_count(level);
-    std::swap(scratch.here, scratch.below);
-    scratch.here.resize(size_t(nodes) * K);
-    const int64_t below_nodes = last ? 0 : tree.node_count(level + 1);
-    auto child_value = [&](size_t k, int64_t child) -> const PathValue& {
-      return scratch.below[k * below_nodes + child];
-    };
-    for (int64_t node = 0; node < nodes; ++node) {
-      const NodeView view = MakeNodeView(tree, level, node);
-      if (view.actions == 0) {
-        for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = rule.DeadEnd();
-        continue;
-      }
-      // the last level's distributions are not kept (recomputed when asked)
-      if (last) scratch.probability.resize(K * view.count[i]);
-      for (size_t k = 0; k < K; ++k)
-        probability[k] =
-            last ? &scratch.probability[k * view.count[i]] : out[k]->probability.at(level, node);
-      SolveQlkNode(tree, rule, i, lambda, view, batch, lone, level0, child_value, scratch.node,
-                   probability.data(), value.data());
-      for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = value[k];
-    }
-  }
-  return out;
+  return std::move(
+      SolveQlkBatches(tree, i, lambda, {QlkBatchInput{&profiles, &level0}}, offsets, scratch)[0]);
 }
 
 // SolveQlkBatch with the session's level-0 distributions, offsets and scratch
@@ -478,6 +576,10 @@ std::vector<double> LastLevelQlk(SolveSession& session, int i, double lambda,
   const QlkBatch lone = MakeBatch(n, i, level0);
   const ValueRule rule(tree.scenario().game, types[i]);
   QlkNodeScratch scratch;
+  scratch.locals.Fit(view);
+  std::vector<LeafEdgeParts> parts;
+  FillLeafParts(tree, rule, i, view, scratch.locals, &parts);
+  FillLeafValues(rule, view, parts, scratch);
   double* out = p.data();
   PathValue value;
   SolveQlkNode(
@@ -638,16 +740,39 @@ void QlkAhead::Run(int threads, const std::function<bool()>& stop) {
         if (j != b.vehicle)
           b.level0[k][j] = x.level0.by_key.at(std::make_tuple(j, b.profiles[k][j], b.lambda)).get();
   }
-  // the batches, each thread with its own scratch
+  // the batches of one (vehicle, lambda) solved together, in increasing own type (neighbours
+  // are the likeliest to copy each other's values), in as many pieces as keep the threads busy
   const int workers = ThreadCount(threads);
+  std::map<std::pair<int, double>, std::vector<size_t>> groups;
+  for (size_t k = 0; k < x.batches.size(); ++k)
+    groups[{x.batches[k].vehicle, x.batches[k].lambda}].push_back(k);
+  std::vector<std::vector<size_t>> tasks;
+  for (auto& [key, members] : groups) {
+    const int vehicle = key.first;
+    std::sort(members.begin(), members.end(), [&](size_t a, size_t b) {
+      return x.batches[a].profiles[0][vehicle] < x.batches[b].profiles[0][vehicle];
+    });
+    const size_t pieces =
+        workers == 1 ? 1
+                     : std::min(members.size(), (2 * size_t(workers) + groups.size() - 1) /
+                                                    groups.size());
+    for (size_t p = 0; p < pieces; ++p)
+      tasks.emplace_back(members.begin() + members.size() * p / pieces,
+                         members.begin() + members.size() * (p + 1) / pieces);
+  }
+  // each thread with its own scratch
   std::vector<std::unique_ptr<QlkLevelScratch>> scratch;
   for (int w = 0; w < workers; ++w) scratch.push_back(std::make_unique<QlkLevelScratch>(tree));
   ParallelFor(
-      x.batches.size(), workers,
-      [&](size_t k, int worker) {
-        Batch& b = x.batches[k];
-        b.solved = SolveQlkBatch(tree, b.vehicle, b.lambda, b.profiles, b.level0,
-                                 x.offsets_of[b.vehicle], *scratch[size_t(worker)]);
+      tasks.size(), workers,
+      [&](size_t t, int worker) {
+        std::vector<QlkBatchInput> inputs;
+        for (size_t k : tasks[t]) inputs.push_back({&x.batches[k].profiles, &x.batches[k].level0});
+        const Batch& first = x.batches[tasks[t].front()];
+        auto solved = SolveQlkBatches(tree, first.vehicle, first.lambda, inputs,
+                                      x.offsets_of[first.vehicle], *scratch[size_t(worker)]);
+        for (size_t k = 0; k < tasks[t].size(); ++k)
+          x.batches[tasks[t][k]].solved = std::move(solved[k]);
       },
       stop);
 }
