@@ -17,9 +17,10 @@ struct QlkRequest {
 
 /// Solves ahead, on `threads` threads (0: one per core), each request's QLk for every profile
 /// in `profiles` that the session does not hold yet: the level-0 distributions the profiles
-/// need first, then one batch per (request, own type), a thread taking the next batch as it
-/// finishes, each with its own buffers. A batch gives every profile the numbers it has solved
-/// alone (docs/performance.md), so the results are unchanged; the qlk model then finds them.
+/// need first, then one batch per (request, own type), a request's batches solved together in
+/// increasing own type (one task, or a few when more threads than requests would idle), each
+/// thread with its own buffers. A batch gives every profile the numbers it has solved alone
+/// (docs/performance.md), so the results are unchanged; the qlk model then finds them.
 /// The session is looked up and filled on the calling thread only (QlkAhead splits the work
 /// off). When `stop` returns true the remaining work is skipped; finished batches are kept.
 void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& requests,

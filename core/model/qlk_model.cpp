@@ -473,7 +473,8 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
   // the last level, every batch at each node
   const int64_t leaves = tree.node_count(last);
   scratch.leaf.resize(std::max(scratch.leaf.size(), B));
-  for (size_t b = 0; b < B; ++b) scratch.leaf[b].resize(size_t(leaves) * inputs[b].profiles->size());
+  for (size_t b = 0; b < B; ++b)
+    scratch.leaf[b].resize(size_t(leaves) * inputs[b].profiles->size());
   QlkNodeScratch& x = scratch.node;
   for (int64_t node = 0; node < leaves; ++node) {
     const NodeView view = MakeNodeView(tree, last, node);
@@ -528,8 +529,8 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
           continue;
         }
         for (size_t k = 0; k < K; ++k) probability[k] = out[b][k]->probability.at(level, node);
-        SolveQlkNode(tree, rules[b], i, lambda, view, batches[b], lones[b], level0, child_value,
-                     x, probability.data(), value.data());
+        SolveQlkNode(tree, rules[b], i, lambda, view, batches[b], lones[b], level0, child_value, x,
+                     probability.data(), value.data());
         for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = value[k];
       }
       std::swap(scratch.here, scratch.below);
@@ -753,9 +754,9 @@ void QlkAhead::Run(int threads, const std::function<bool()>& stop) {
       return x.batches[a].profiles[0][vehicle] < x.batches[b].profiles[0][vehicle];
     });
     const size_t pieces =
-        workers == 1 ? 1
-                     : std::min(members.size(), (2 * size_t(workers) + groups.size() - 1) /
-                                                    groups.size());
+        workers == 1
+            ? 1
+            : std::min(members.size(), (2 * size_t(workers) + groups.size() - 1) / groups.size());
     for (size_t p = 0; p < pieces; ++p)
       tasks.emplace_back(members.begin() + members.size() * p / pieces,
                          members.begin() + members.size() * (p + 1) / pieces);
