@@ -16,16 +16,6 @@ namespace {
 
 constexpr double kTie = 1e-9;
 
-// whether two lists of the same pairs (one loop wrote both, for two types) have the same
-// scores bit for bit; their safety and progress do not depend on the type
-template <typename Pairs>
-bool SameScores(const Pairs& a, const Pairs& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t k = 0; k < a.size(); ++k)
-    if (!SameBits(a[k].value.score, b[k].value.score)) return false;
-  return true;
-}
-
 using LevelKKey = std::tuple<int, double, decltype(ModelOptions{}.Tuple())>;
 struct LevelKCache {
   explicit LevelKCache(const GameTree&) {}
@@ -265,7 +255,8 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
       LevelKNode& out = s.nodes_.at(last, view.node);
       // a type whose scores are the previous type's bit for bit (no safety at the node lies
       // between the two types) chooses as it did: copied
-      if (k > 0 && SameScores(solvers[k - 1]->pairs_, s.pairs_)) {
+      if (k > 0 && SameScores(solvers[k - 1]->pairs_, s.pairs_,
+                              [](const Pair& p) { return p.value.score; })) {
         const LevelKNode& previous = solvers[k - 1]->nodes_.at(last, view.node);
         out.value = previous.value;
         out.solution = s.solutions_.Store(previous.solution.begin(), previous.solution.size());

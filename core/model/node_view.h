@@ -32,6 +32,11 @@ struct NodeView {
   int64_t WithLocal(int64_t action, int vehicle, int local) const {
     return action + (local - Local(vehicle, action)) * stride[vehicle];
   }
+  /// The action with vehicle `vehicle`'s local index set to 0: adding `local * stride[vehicle]`
+  /// gives WithLocal(action, vehicle, local), with the divisions once for every `local`.
+  int64_t OthersPart(int64_t action, int vehicle) const {
+    return action - Local(vehicle, action) * stride[vehicle];
+  }
 };
 
 /// Every joint action's local indices for views of the same trajectory counts, so hot loops

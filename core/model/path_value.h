@@ -23,6 +23,23 @@ inline bool SameBits(double a, double b) {
   return std::memcmp(&a, &b, sizeof(double)) == 0;
 }
 
+/// The score of a PathValue (SameScores' default).
+struct ScoreOfValue {
+  double operator()(const PathValue& v) const { return v.score; }
+};
+
+/// Whether two lists of one node's edges, written by one loop for two types, have the same
+/// scores bit for bit (`score_of` reads an element's); their safety and progress do not depend
+/// on the type, so equal scores mean equal values, and what is computed from them may be
+/// copied from one type to the other.
+template <typename List, typename ScoreOf = ScoreOfValue>
+bool SameScores(const List& a, const List& b, ScoreOf score_of = {}) {
+  if (a.size() != b.size()) return false;
+  for (size_t k = 0; k < a.size(); ++k)
+    if (!SameBits(score_of(a[k]), score_of(b[k]))) return false;
+  return true;
+}
+
 /// How step utilities and a child's value combine into a node's value, for one vehicle with
 /// type gamma. `combine_steps` (default): the score is the discounted mean of the combined
 /// step utilities (the authors' reading); `combine_means`: the score combines the discounted

@@ -323,15 +323,6 @@ void FillLeafValues(const ValueRule& rule, const NodeView& view,
   for (int64_t e = 0; e < view.actions; ++e) parts[size_t(e)].WriteFor(rule, &x.value[size_t(e)]);
 }
 
-// whether two edge-value lists of one node (for two own types) have the same scores bit for
-// bit; their safety and progress do not depend on the type
-bool SameScores(const std::vector<PathValue>& a, const std::vector<PathValue>& b) {
-  if (a.size() != b.size()) return false;
-  for (size_t e = 0; e < a.size(); ++e)
-    if (!SameBits(a[e].score, b[e].score)) return false;
-  return true;
-}
-
 // the type-free parts of the last-level edges of `view` for vehicle i
 void FillLeafParts(const GameTree& tree, const ValueRule& any_rule, int i, const NodeView& view,
                    const LocalIndexTable& locals, std::vector<LeafEdgeParts>* parts) {

@@ -119,9 +119,7 @@ void RobustSolver::CollectSets(const NodeView& view) {
 bool RobustSolver::SameInputs(const RobustSolver& other) const {
   // the values' safety and progress do not depend on the type (SolveMany writes them from
   // the same parts), their scores do
-  if (values_.size() != other.values_.size() || set_count_ != other.set_count_) return false;
-  for (size_t e = 0; e < values_.size(); ++e)
-    if (!SameBits(values_[e].score, other.values_[e].score)) return false;
+  if (set_count_ != other.set_count_ || !SameScores(values_, other.values_)) return false;
   for (size_t j = 0; j < sets_.size(); ++j) {
     if (cells_[j] != other.cells_[j]) return false;
     for (size_t g = 0; g < set_count_[j]; ++g)

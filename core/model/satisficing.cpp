@@ -38,8 +38,7 @@ void SafetySatisfiedInto(const SubgamePerfect& spne, const NodeView& view, int i
   const int64_t selected = spne.Selected(view.level, view.node);
   if (selected < 0) return;
   const double threshold = std::min(spne.Value(view, i).safety, spne.types()[i]);
-  // the selected action with the own part taken out (WithLocal without a division per action)
-  const int64_t others = selected - int64_t(view.Local(i, selected)) * view.stride[i];
+  const int64_t others = view.OthersPart(selected, i);
   for (int a = 0; a < view.count[i]; ++a) {
     const int64_t e = others + int64_t(a) * view.stride[i];
     if (spne.ActionSafety(view, e, i) >= threshold - kTie) out->push_back(a);
@@ -58,7 +57,7 @@ void ManeuverSatisfiedInto(const SubgamePerfect& spne, const NodeView& view, int
   double other_best = -std::numeric_limits<double>::infinity();
   thread_local std::vector<double> score;
   score.resize(view.count[i]);
-  const int64_t others = selected - int64_t(star) * view.stride[i];
+  const int64_t others = view.OthersPart(selected, i);
   for (int a = 0; a < view.count[i]; ++a) {
     score[a] = spne.ActionValue(view, others + int64_t(a) * view.stride[i], i).score;
     if (trajectories[view.first[i] + a].maneuver != m_star)
