@@ -6,6 +6,7 @@
 #include "core/model/subgame_perfect.h"
 
 #include <algorithm>
+#include <atomic>
 #include <map>
 #include <memory>
 #include <utility>
@@ -178,82 +179,218 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
   const int n = tree_.vehicle_count();
   for (int i = 0; i < n; ++i) rules_.emplace_back(tree_.scenario().game, types_[i]);
   for (int i = 0; i < n; ++i) responses_.push_back(&LeafBestResponsesFor(session, i, rules_[i]));
+  Allocate();
   Solve(session.Cache<SpneLeafScratch>("spne_leaf_scratch").buffer);
 }
 
 SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>& types,
                                std::vector<const LeafBestResponses*> responses, LeafBuffer& buffer)
-    : session_(session), tree_(session.tree()), types_(types), responses_(std::move(responses)) {
-  for (int i = 0; i < tree_.vehicle_count(); ++i)
-    rules_.emplace_back(tree_.scenario().game, types_[i]);
+    : SubgamePerfect(session, types, std::move(responses), Unsolved{}) {
   Solve(buffer);
 }
 
-void SubgamePerfect::Solve(LeafBuffer& buffer) {
+SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>& types,
+                               std::vector<const LeafBestResponses*> responses, Unsolved)
+    : session_(session), tree_(session.tree()), types_(types), responses_(std::move(responses)) {
+  for (int i = 0; i < tree_.vehicle_count(); ++i)
+    rules_.emplace_back(tree_.scenario().game, types_[i]);
+  Allocate();
+}
+
+void SubgamePerfect::Allocate() {
   const int n = tree_.vehicle_count();
   const int levels = tree_.levels();
-  const int last = levels - 1;
   selected_.resize(levels);
   equilibria_.resize(levels);
   values_.resize(levels);
   for (int level = 0; level < levels; ++level) {
     selected_[level].assign(size_t(tree_.node_count(level)), -1);
     equilibria_[level].assign(size_t(tree_.node_count(level)), 0);
-    if (level < last) values_[level].resize(size_t(tree_.node_count(level)) * n);
+    if (level + 1 < levels) values_[level].resize(size_t(tree_.node_count(level)) * n);
   }
-  std::vector<PathValue>& leaf = buffer.values;
-  leaf.resize(size_t(tree_.node_count(last)) * n);
-  leaf_values_ = &leaf;
-  // bottom-up: a node's payoffs need the selected equilibria below it; at the last level the
-  // best-response scores of a node a few ahead are prefetched
-  constexpr int64_t kLeafAhead = 4;
+}
+
+// a best-response score lookup of the node this many ahead is prefetched
+constexpr int64_t kLeafAhead = 4;
+
+void SubgamePerfect::SolveLeafNode(const NodeView& view, NodeScratch& scratch) {
+  const int last = tree_.levels() - 1;
+  selected_[last][size_t(view.node)] = Analyse(view, scratch, false);
+  equilibria_[last][size_t(view.node)] = static_cast<int64_t>(scratch.equilibria_count);
+}
+
+void SubgamePerfect::Solve(LeafBuffer& buffer) {
+  const int n = tree_.vehicle_count();
+  const int last = tree_.levels() - 1;
   NodeScratch scratch;
+  for (int64_t node = 0; node < tree_.node_count(last); ++node) {
+    const NodeView view = MakeNodeView(tree_, last, node);
+    if (view.actions == 0) continue;
+    if (node + kLeafAhead < tree_.node_count(last))
+      for (int i = 0; i < n; ++i) responses_[i]->Prefetch(node + kLeafAhead);
+    SolveLeafNode(view, scratch);
+  }
+  SolveAbove(buffer);
+}
+
+void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
+  const int n = tree_.vehicle_count();
+  const int last = tree_.levels() - 1;
+  const int64_t nodes = tree_.node_count(last);
+  std::vector<PathValue>& leaf = buffer.values;
+  leaf.resize(size_t(nodes) * n);
+  leaf_values_ = &leaf;
   // the last level's selected edges and the vehicles' trajectories in them: their values are
-  // read from the tree's edge arrays after the analysis, prefetched ahead (scattered reads,
-  // a cache miss each otherwise)
+  // read from the tree's edge arrays after, prefetched ahead (scattered reads, a cache miss
+  // each otherwise)
   std::vector<int64_t>& leaf_edge = buffer.edge;
   std::vector<int>& leaf_trajectory = buffer.trajectory;
-  leaf_edge.assign(size_t(tree_.node_count(last)), -1);
-  leaf_trajectory.resize(size_t(tree_.node_count(last)) * n);
-  for (int level = last; level >= 0; --level) {
+  leaf_edge.assign(size_t(nodes), -1);
+  leaf_trajectory.resize(size_t(nodes) * n);
+  for (int64_t node = 0; node < nodes; ++node) {
+    const int64_t selected = selected_[last][size_t(node)];
+    if (selected < 0) {
+      for (int i = 0; i < n; ++i) leaf[size_t(node) * n + i] = rules_[i].DeadEnd();
+      continue;
+    }
+    const NodeView view = MakeNodeView(tree_, last, node);
+    leaf_edge[size_t(node)] = view.edge_begin + selected;
+    for (int i = 0; i < n; ++i) leaf_trajectory[size_t(node) * n + i] = view.Trajectory(i, selected);
+  }
+  // a leaf's value is its edge's
+  constexpr int64_t kAhead = 16;
+  for (int64_t node = 0; node < nodes; ++node) {
+    if (node + kAhead < nodes && leaf_edge[size_t(node + kAhead)] >= 0) {
+      __builtin_prefetch(tree_.safety_row(last, leaf_edge[size_t(node + kAhead)]));
+      __builtin_prefetch(tree_.continuation_safety_row(leaf_edge[size_t(node + kAhead)]));
+    }
+    const int64_t edge = leaf_edge[size_t(node)];
+    if (edge < 0) continue;
+    for (int i = 0; i < n; ++i)
+      leaf[size_t(node) * n + i] =
+          LeafEdgeValue(tree_, rules_[i], edge, i, leaf_trajectory[size_t(node) * n + i]);
+  }
+  // bottom-up: a node's payoffs need the selected equilibria below it
+  NodeScratch scratch;
+  for (int level = last - 1; level >= 0; --level) {
     for (int64_t node = 0; node < tree_.node_count(level); ++node) {
       const NodeView view = MakeNodeView(tree_, level, node);
-      PathValue* value =
-          level == last ? &leaf[size_t(node) * n] : &values_[level][size_t(node) * n];
+      PathValue* value = &values_[level][size_t(node) * n];
       if (view.actions == 0) {
         for (int i = 0; i < n; ++i) value[i] = rules_[i].DeadEnd();
         continue;
       }
-      if (level == last && node + kLeafAhead < tree_.node_count(last))
-        for (int i = 0; i < n; ++i) responses_[i]->Prefetch(node + kLeafAhead);
       const int64_t selected = Analyse(view, scratch, false);
       selected_[level][size_t(node)] = selected;
       equilibria_[level][size_t(node)] = static_cast<int64_t>(scratch.equilibria_count);
-      if (level == last) {
-        leaf_edge[size_t(node)] = view.edge_begin + selected;
-        for (int i = 0; i < n; ++i)
-          leaf_trajectory[size_t(node) * n + i] = view.first[i] + scratch.locals.Local(selected, i);
-        continue;
-      }
       for (int i = 0; i < n; ++i) value[i] = ActionValue(view, selected, i);
-    }
-    if (level != last) continue;
-    // a leaf's value is its edge's
-    constexpr int64_t kAhead = 16;
-    const int64_t nodes = tree_.node_count(last);
-    for (int64_t node = 0; node < nodes; ++node) {
-      if (node + kAhead < nodes && leaf_edge[size_t(node + kAhead)] >= 0) {
-        __builtin_prefetch(tree_.safety_row(last, leaf_edge[size_t(node + kAhead)]));
-        __builtin_prefetch(tree_.continuation_safety_row(leaf_edge[size_t(node + kAhead)]));
-      }
-      const int64_t edge = leaf_edge[size_t(node)];
-      if (edge < 0) continue;
-      for (int i = 0; i < n; ++i)
-        leaf[size_t(node) * n + i] =
-            LeafEdgeValue(tree_, rules_[i], edge, i, leaf_trajectory[size_t(node) * n + i]);
     }
   }
   leaf_values_ = nullptr;
+}
+
+// [SECTION] profiles solved together
+
+namespace {
+
+// whether two best-response tables of one vehicle hold the same bits and scores at a node
+bool SameAtNode(const LeafBestResponses& a, const LeafBestResponses& b, int64_t node) {
+  const size_t words = size_t(a.words);
+  const size_t w = size_t(node) * words;
+  if (!std::equal(&a.bits[w], &a.bits[w] + words, &b.bits[w])) return false;
+  // equal bits: as many scores each
+  const size_t ab = a.score_begin[size_t(node)], bb = b.score_begin[size_t(node)];
+  const size_t count = a.score_begin[size_t(node) + 1] - ab;
+  for (size_t k = 0; k < count; ++k)
+    if (!SameBits(a.scores[ab + k], b.scores[bb + k])) return false;
+  return true;
+}
+
+}  // namespace
+
+bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& profiles,
+                                         int threads, const std::function<bool()>& stop) {
+  if (profiles.empty()) return true;
+  const GameTree& tree = profiles.front()->tree_;
+  const int n = tree.vehicle_count();
+  const int last = tree.levels() - 1;
+  const int64_t nodes = tree.node_count(last);
+  // the distinct tables of each vehicle, and each profile's among them
+  std::array<std::vector<const LeafBestResponses*>, kMaxVehicles> tables;
+  std::vector<std::array<int, kMaxVehicles>> table_of(profiles.size());
+  for (size_t p = 0; p < profiles.size(); ++p)
+    for (int i = 0; i < n; ++i) {
+      const LeafBestResponses* t = profiles[p]->responses_[size_t(i)];
+      auto& list = tables[size_t(i)];
+      const auto at = std::find(list.begin(), list.end(), t);
+      table_of[p][size_t(i)] = static_cast<int>(at - list.begin());
+      if (at == list.end()) list.push_back(t);
+    }
+  // a profile's key at a node: each vehicle's table replaced by the first of its tables that
+  // holds the same there, in mixed radix
+  std::array<size_t, kMaxVehicles> radix{};
+  size_t keys = 1;
+  for (int i = 0; i < n; ++i) {
+    radix[size_t(i)] = keys;
+    keys *= tables[size_t(i)].size();
+  }
+  // a node's analysis reads each vehicle's bits and the scores at them only (where it has an
+  // equilibrium; the fallback reads every score, and is never copied): profiles with the same
+  // key at a node select the same action there, bit for bit
+  constexpr int64_t kChunk = 256;
+  const size_t chunks = size_t((nodes + kChunk - 1) / kChunk);
+  std::atomic<size_t> done{0};
+  ParallelFor(
+      chunks, threads,
+      [&](size_t c, int) {
+        NodeScratch scratch;
+        std::array<std::vector<int>, kMaxVehicles> first_same;
+        for (int i = 0; i < n; ++i) first_same[size_t(i)].resize(tables[size_t(i)].size());
+        std::vector<int> analysed(keys, -1);  // by key: the profile that analysed the node
+        std::vector<size_t> touched;
+        const int64_t end = std::min(nodes, int64_t(c + 1) * kChunk);
+        for (int64_t node = int64_t(c) * kChunk; node < end; ++node) {
+          const NodeView view = MakeNodeView(tree, last, node);
+          if (view.actions == 0) continue;
+          if (node + kLeafAhead < end)
+            for (int i = 0; i < n; ++i)
+              for (const LeafBestResponses* t : tables[size_t(i)]) t->Prefetch(node + kLeafAhead);
+          for (int i = 0; i < n; ++i) {
+            const auto& list = tables[size_t(i)];
+            std::vector<int>& same = first_same[size_t(i)];
+            for (size_t t = 0; t < list.size(); ++t) {
+              same[t] = static_cast<int>(t);
+              for (size_t u = 0; u < t; ++u)
+                if (same[u] == static_cast<int>(u) && SameAtNode(*list[u], *list[t], node)) {
+                  same[t] = static_cast<int>(u);
+                  break;
+                }
+            }
+          }
+          for (size_t p = 0; p < profiles.size(); ++p) {
+            size_t key = 0;
+            for (int i = 0; i < n; ++i)
+              key += size_t(first_same[size_t(i)][size_t(table_of[p][size_t(i)])]) * radix[size_t(i)];
+            SubgamePerfect& profile = *profiles[p];
+            if (analysed[key] >= 0) {
+              const SubgamePerfect& from = *profiles[size_t(analysed[key])];
+              profile.selected_[last][size_t(node)] = from.selected_[last][size_t(node)];
+              profile.equilibria_[last][size_t(node)] = from.equilibria_[last][size_t(node)];
+              continue;
+            }
+            profile.SolveLeafNode(view, scratch);
+            if (scratch.equilibria_count > 0) {
+              analysed[key] = static_cast<int>(p);
+              touched.push_back(key);
+            }
+          }
+          for (size_t key : touched) analysed[key] = -1;
+          touched.clear();
+        }
+        ++done;
+      },
+      stop);
+  return done == chunks;
 }
 
 PathValue SubgamePerfect::LeafValue(int64_t node, int vehicle) const {
@@ -496,16 +633,27 @@ void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double
   for (size_t p = 0; p < todo.size(); ++p)
     for (int i = 0; i < n; ++i)
       responses[p].push_back(tables.by_vehicle_type.at({i, todo[p][i]}).get());
+  // the last level of every profile together, then the levels above profile by profile
   const int workers = ThreadCount(threads);
-  std::vector<SubgamePerfect::LeafBuffer> buffers(static_cast<size_t>(workers));
   std::vector<std::unique_ptr<SubgamePerfect>> solved(todo.size());
+  std::vector<SubgamePerfect*> unsolved;
+  for (size_t p = 0; p < todo.size(); ++p) {
+    // (new: the constructor is private to SubgamePerfect and this friend)
+    solved[p].reset(new SubgamePerfect(session, todo[p], responses[p], SubgamePerfect::Unsolved{}));
+    unsolved.push_back(solved[p].get());
+  }
+  if (!SubgamePerfect::SolveLeavesTogether(unsolved, workers, stop)) return;
+  std::vector<SubgamePerfect::LeafBuffer> buffers(static_cast<size_t>(workers));
+  std::vector<char> finished(todo.size(), 0);
   ParallelFor(
       todo.size(), workers,
       [&](size_t p, int worker) {
-        solved[p] =
-            std::make_unique<SubgamePerfect>(session, todo[p], responses[p], buffers[worker]);
+        solved[p]->SolveAbove(buffers[worker]);
+        finished[p] = 1;
       },
       stop);
+  for (size_t p = 0; p < todo.size(); ++p)
+    if (!finished[p]) solved[p].reset();
   for (size_t p = 0; p < todo.size(); ++p)
     if (solved[p]) cache.by_types.emplace(todo[p], std::move(solved[p]));
 }

@@ -105,8 +105,27 @@ class SubgamePerfect {
                  bool order_all) const;
 
   PathValue LeafValue(int64_t node, int vehicle) const;
-  // backward induction over the whole tree (both constructors)
+  // the tables and buffers sized for the tree, nothing solved (the constructors, and the
+  // profiles solved together)
+  void Allocate();
+  // the analysis of a last-level node: its selected action and number of equilibria stored
+  void SolveLeafNode(const NodeView& view, NodeScratch& scratch);
+  // backward induction over the whole tree (both constructors): every last-level node, then
+  // the rest
   void Solve(LeafBuffer& buffer);
+  // with the last level's selections stored: its values, then the levels above
+  void SolveAbove(LeafBuffer& buffer);
+  // the last level of several profiles node by node, a profile copying the selection of an
+  // earlier one wherever its vehicles' best-response tables hold the same bits and scores;
+  // false when `stop` cut it short (subgame_perfect.cpp, "profiles solved together")
+  static bool SolveLeavesTogether(const std::vector<SubgamePerfect*>& profiles, int threads,
+                                  const std::function<bool()>& stop);
+  friend void SolveEquilibria(SolveSession&, const std::vector<std::vector<double>>&, int,
+                              const std::function<bool()>&);
+  // a profile with its tables allocated and nothing solved (SolveLeavesTogether)
+  struct Unsolved {};
+  SubgamePerfect(SolveSession& session, const std::vector<double>& types,
+                 std::vector<const LeafBestResponses*> responses, Unsolved);
 
   SolveSession& session_;
   const GameTree& tree_;
@@ -125,11 +144,15 @@ const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& 
 
 /// Solves ahead, on `threads` threads (0: one per core), the equilibria of every profile in
 /// `profiles` that the session does not hold yet: first the last level's best-response tables
-/// of each (vehicle, type) they need, then the profiles, a thread taking the next as it
-/// finishes. Each profile is solved as SpneFor would solve it alone, so the results are the
-/// same bit for bit; SpneFor then finds them. The session's caches are looked up and filled on
-/// the calling thread only, and the threads write nothing they share. When `stop` returns
-/// true the remaining work is skipped; the profiles already solved are kept.
+/// of each (vehicle, type) they need, then the last level of all the profiles together, node
+/// by node (a thread taking the next range of nodes; at a node where a profile's vehicles'
+/// tables hold what an earlier profile's hold, and the node has an equilibrium, the earlier
+/// profile's selection is copied), then the levels above, a thread taking the next profile as
+/// it finishes. The results are the same bit for bit as SpneFor solving each profile alone;
+/// SpneFor then finds them. The session's caches are looked up and filled on the calling
+/// thread only, and the threads write nothing they share. When `stop` returns true the
+/// remaining work is skipped; the profiles already solved are kept (none while the last level
+/// is still in hand).
 void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double>>& profiles,
                      int threads = 0, const std::function<bool()>& stop = {});
 

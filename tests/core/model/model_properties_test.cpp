@@ -682,6 +682,26 @@ TEST_CASE("equilibria solved ahead on two threads equal those solved one by one"
     CheckSameEquilibria(tree, SpneFor(partial, combos[k]), SpneFor(alone, combos[k]));
 }
 
+TEST_CASE("every type combination solved together equals each combination solved alone") {
+  // SolveEquilibria analyses the last level of all its profiles node by node, a profile
+  // copying an earlier one's selection where its vehicles' best-response tables agree there;
+  // small games with few actions make such agreements common, and with them nodes without a
+  // pure equilibrium, whose selection reads every score and must never be copied
+  auto rng = Rng(37);
+  int games = 0;
+  for (const Shape& shape : {Shape{2, 1, 2}, Shape{2, 1, 3}, Shape{2, 2, 3}, Shape{3, 1, 2}}) {
+    for (int trial = 0; trial < 60; ++trial, ++games) {
+      const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+      const auto combos = AllTypeCombinations(tree.scenario().game.type_grid, shape.vehicles);
+      SolveSession together(tree), alone(tree);
+      SolveEquilibria(together, combos, 1 + trial % 2);
+      for (const auto& types : combos)
+        CheckSameEquilibria(tree, SpneFor(together, types), SpneFor(alone, types));
+    }
+  }
+  CHECK(games == 240);
+}
+
 TEST_CASE("QLk solved ahead on two threads equals QLk solved profile by profile") {
   // SolveQlkAhead builds the level-0 distributions and one batch per (vehicle, own type) on
   // two threads; every node's distribution must equal a fresh session's, bit for bit
