@@ -88,7 +88,8 @@ struct LeafBestResponses {
     return scores[score_begin[size_t(node)] + rank];
   }
 
-  LeafBestResponses(const GameTree& tree, int i, const ValueRule& rule) {
+  /// Sized for the tree's last level, nothing filled (BuildLeafBestResponses).
+  explicit LeafBestResponses(const GameTree& tree) {
     const int last = tree.levels() - 1;
     int64_t most = 0;
     for (int64_t node = 0; node < tree.node_count(last); ++node)
@@ -99,46 +100,86 @@ struct LeafBestResponses {
     // at most one score per joint action; reserving the bound spares the copies of growth
     // (pages never written are never touched)
     scores.reserve(size_t(tree.edge_count(last)));
-    std::vector<double> score, progress, continuation;
-    LocalIndexTable locals;
-    for (int64_t node = 0; node < tree.node_count(last); ++node) {
-      score_begin[size_t(node)] = scores.size();
-      const NodeView view = MakeNodeView(tree, last, node);
-      if (view.actions == 0) continue;
-      locals.Fit(view);
-      const int count = view.count[i];
-      progress.resize(count);
-      continuation.resize(count);
-      for (int k = 0; k < count; ++k) {
-        progress[k] = tree.progress(i, view.first[i] + k);
-        continuation[k] = tree.continuation_progress(i, view.first[i] + k);
-      }
-      // scores in edge order (the tree's arrays are read front to back)
-      score.resize(size_t(view.actions));
+  }
+};
+
+namespace {
+
+// Fills vehicle i's tables for several own types (tables[t] for rules[t]) in one pass over
+// the last level. At a node where a type's scores are the same bits as an earlier type's, its
+// bits and best-response scores are copied from that type's; the edges' type-free inputs are
+// read once for all of them.
+void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<ValueRule>& rules,
+                            const std::vector<LeafBestResponses*>& tables) {
+  const int last = tree.levels() - 1;
+  const size_t types = rules.size();
+  std::vector<double> progress, continuation, step_safety, cont_safety;
+  std::vector<std::vector<double>> score(types);
+  std::vector<size_t> same(types);  // per type: the first type with the same scores at the node
+  LocalIndexTable locals;
+  for (int64_t node = 0; node < tree.node_count(last); ++node) {
+    for (LeafBestResponses* table : tables) table->score_begin[size_t(node)] = table->scores.size();
+    const NodeView view = MakeNodeView(tree, last, node);
+    if (view.actions == 0) continue;
+    locals.Fit(view);
+    const int count = view.count[i];
+    progress.resize(count);
+    continuation.resize(count);
+    for (int k = 0; k < count; ++k) {
+      progress[k] = tree.progress(i, view.first[i] + k);
+      continuation[k] = tree.continuation_progress(i, view.first[i] + k);
+    }
+    // the edges' safeties in edge order (the tree's arrays are read front to back, once)
+    step_safety.resize(size_t(view.actions));
+    cont_safety.resize(size_t(view.actions));
+    for (int64_t a = 0; a < view.actions; ++a) {
+      step_safety[size_t(a)] = tree.safety(last, view.edge_begin + a, i);
+      cont_safety[size_t(a)] = tree.continuation_safety(view.edge_begin + a, i);
+    }
+    const int64_t stride = view.stride[i];
+    for (size_t t = 0; t < types; ++t) {
+      std::vector<double>& sc = score[t];
+      sc.resize(size_t(view.actions));
       for (int64_t a = 0; a < view.actions; ++a) {
-        const int64_t e = view.edge_begin + a;
         const int k = locals.Local(a, i);
-        score[a] = rule.LeafScore(tree.safety(last, e, i), progress[k],
-                                  tree.continuation_safety(e, i), continuation[k]);
+        sc[size_t(a)] = rules[t].LeafScore(step_safety[size_t(a)], progress[k],
+                                           cont_safety[size_t(a)], continuation[k]);
       }
-      uint64_t* out = &bits[size_t(node) * words];
-      const int64_t stride = view.stride[i];
+      same[t] = t;
+      for (size_t u = 0; u < t; ++u)
+        if (same[u] == u && SameScores(score[u], sc, [](double x) { return x; })) {
+          same[t] = u;
+          break;
+        }
+      LeafBestResponses& table = *tables[t];
+      uint64_t* out = &table.bits[size_t(node) * table.words];
+      if (same[t] != t) {
+        // the same scores: the same best responses
+        const LeafBestResponses& from = *tables[same[t]];
+        const size_t w = size_t(node) * table.words;
+        std::copy(&from.bits[w], &from.bits[w] + table.words, out);
+        table.scores.insert(table.scores.end(), from.scores.begin() + from.score_begin[size_t(node)],
+                            from.scores.end());
+        continue;
+      }
       ForEachOwnGroup(view, i, [&](int64_t base) {
         double best = -1e300;
-        for (int k = 0; k < count; ++k) best = std::max(best, score[base + k * stride]);
+        for (int k = 0; k < count; ++k) best = std::max(best, sc[base + k * stride]);
         // the same test as a zero regret: best - score <= tie
         for (int k = 0; k < count; ++k) {
           const int64_t a = base + k * stride;
-          if (best - score[a] <= kTie) out[a >> 6] |= uint64_t{1} << (a & 63);
+          if (best - sc[a] <= kTie) out[a >> 6] |= uint64_t{1} << (a & 63);
         }
       });
-      for (int w = 0; w < words; ++w)
+      for (int w = 0; w < table.words; ++w)
         for (uint64_t m = out[w]; m != 0; m &= m - 1)
-          scores.push_back(score[int64_t(w) * 64 + __builtin_ctzll(m)]);
+          table.scores.push_back(sc[int64_t(w) * 64 + __builtin_ctzll(m)]);
     }
-    score_begin.back() = scores.size();
   }
-};
+  for (LeafBestResponses* table : tables) table->score_begin.back() = table->scores.size();
+}
+
+}  // namespace
 
 namespace {
 
@@ -151,7 +192,11 @@ const LeafBestResponses& LeafBestResponsesFor(SolveSession& session, int i, cons
   LeafBestResponseCache& cache = session.Cache<LeafBestResponseCache>("spne_leaf_best_responses");
   return *FindOrBuild(session, cache.by_vehicle_type, std::make_pair(i, rule.gamma()),
                       "last-level best responses",
-                      [&] { return std::make_unique<LeafBestResponses>(session.tree(), i, rule); });
+                      [&] {
+                        auto table = std::make_unique<LeafBestResponses>(session.tree());
+                        BuildLeafBestResponses(session.tree(), i, {rule}, {table.get()});
+                        return table;
+                      });
 }
 
 }  // namespace
@@ -606,29 +651,43 @@ void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double
     if (!cache.by_types.count(types) && std::find(todo.begin(), todo.end(), types) == todo.end())
       todo.push_back(types);
   if (todo.empty()) return;
-  std::vector<std::pair<std::pair<int, double>, std::unique_ptr<LeafBestResponses>*>> missing;
-  for (const std::vector<double>& types : todo) {
+  // the tables missing, by vehicle (each type once)
+  std::vector<std::vector<double>> missing(static_cast<size_t>(n));
+  for (const std::vector<double>& types : todo)
     for (int i = 0; i < n; ++i) {
-      auto& slot = tables.by_vehicle_type[{i, types[i]}];
-      if (!slot) {
-        bool listed = false;
-        for (const auto& m : missing) listed |= m.second == &slot;
-        if (!listed) missing.push_back({{i, types[i]}, &slot});
-      }
+      auto& list = missing[size_t(i)];
+      if (!tables.by_vehicle_type[{i, types[i]}] &&
+          std::find(list.begin(), list.end(), types[i]) == list.end())
+        list.push_back(types[i]);
     }
+  // a vehicle's tables in one task, in increasing type (the order does not change them); each
+  // task writes only its own tables, moved into the cache after
+  std::vector<std::vector<std::unique_ptr<LeafBestResponses>>> built(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    std::sort(missing[size_t(i)].begin(), missing[size_t(i)].end());
+    for (size_t t = 0; t < missing[size_t(i)].size(); ++t)
+      built[size_t(i)].push_back(std::make_unique<LeafBestResponses>(tree));
   }
-  // the tables, then the profiles; each task writes only its own slot
+  std::vector<char> filled(size_t(n), 0);
   ParallelFor(
-      missing.size(), threads,
-      [&](size_t k, int) {
-        const auto& [key, slot] = missing[k];
-        *slot = std::make_unique<LeafBestResponses>(tree, key.first,
-                                                    ValueRule(tree.scenario().game, key.second));
+      size_t(n), threads,
+      [&](size_t i, int) {
+        std::vector<ValueRule> rules;
+        std::vector<LeafBestResponses*> out;
+        for (size_t t = 0; t < missing[i].size(); ++t) {
+          rules.emplace_back(tree.scenario().game, missing[i][t]);
+          out.push_back(built[i][t].get());
+        }
+        if (!out.empty()) BuildLeafBestResponses(tree, static_cast<int>(i), rules, out);
+        filled[i] = 1;
       },
       stop);
   // stopped before every table was built: nothing to solve the profiles from
-  for (const auto& m : missing)
-    if (!*m.second) return;
+  for (int i = 0; i < n; ++i)
+    if (!filled[size_t(i)]) return;
+  for (int i = 0; i < n; ++i)
+    for (size_t t = 0; t < missing[size_t(i)].size(); ++t)
+      tables.by_vehicle_type[{i, missing[size_t(i)][t]}] = std::move(built[size_t(i)][t]);
   std::vector<std::vector<const LeafBestResponses*>> responses(todo.size());
   for (size_t p = 0; p < todo.size(); ++p)
     for (int i = 0; i < n; ++i)
