@@ -90,6 +90,10 @@ class ValueRule {
                              : Combine(v.safety, v.progress);
     return v;
   }
+  /// Step(...).safety alone (the same for every type).
+  double StepSafety(double step_safety, double child_safety, int level) const {
+    return Backup(step_safety, child_safety, levels_ - level);
+  }
   /// Step(...).score alone.
   double StepScore(double step_safety, double step_progress, const PathValue& child,
                    int level) const {

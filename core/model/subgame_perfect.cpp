@@ -611,16 +611,39 @@ PathValue SubgamePerfect::ActionValue(int level, int64_t node, int64_t action, i
   return ActionValue(MakeNodeView(tree_, level, node), action, vehicle);
 }
 
+int64_t SubgamePerfect::ChildOf(const NodeView& view, int64_t action) const {
+  // the child's lattice nodes from the vehicles' trajectories
+  std::array<int, kMaxVehicles> members{};
+  for (int i = 0; i < view.vehicles; ++i)
+    members[i] = tree_.lattice(i).child_of(view.Trajectory(i, action));
+  return tree_.NodeOf(view.level + 1, members.data());
+}
+
 PathValue SubgamePerfect::ActionValue(const NodeView& view, int64_t action, int vehicle) const {
   PathValue child;
-  if (view.level + 1 < tree_.levels()) {
-    // the child's lattice nodes from the vehicles' trajectories
-    std::array<int, kMaxVehicles> members{};
-    for (int i = 0; i < view.vehicles; ++i)
-      members[i] = tree_.lattice(i).child_of(view.Trajectory(i, action));
-    child = Value(view.level + 1, tree_.NodeOf(view.level + 1, members.data()), vehicle);
-  }
+  if (view.level + 1 < tree_.levels()) child = Value(view.level + 1, ChildOf(view, action), vehicle);
   return EdgeValue(tree_, rules_[vehicle], view, action, vehicle, child);
+}
+
+double SubgamePerfect::ActionSafety(const NodeView& view, int64_t action, int vehicle) const {
+  const int last = tree_.levels() - 1;
+  const ValueRule& rule = rules_[vehicle];
+  const int64_t edge = view.edge_begin + action;
+  if (view.level == last)
+    return rule.LeafSafety(tree_.safety(last, edge, vehicle),
+                           tree_.continuation_safety(edge, vehicle));
+  // deeper, or while the last level's values are in the buffer: the whole value
+  if (view.level + 1 < last || leaf_values_) return ActionValue(view, action, vehicle).safety;
+  // the child is a last-level node: its value's safety is its selected edge's (Leaf's)
+  const int64_t child = ChildOf(view, action);
+  const int64_t selected = Selected(last, child);
+  double child_safety = rule.DeadEnd().safety;
+  if (selected >= 0) {
+    const int64_t child_edge = tree_.edge_begin(last, child) + selected;
+    child_safety = rule.LeafSafety(tree_.safety(last, child_edge, vehicle),
+                                   tree_.continuation_safety(child_edge, vehicle));
+  }
+  return rule.StepSafety(tree_.safety(view.level, edge, vehicle), child_safety, view.level);
 }
 
 namespace {

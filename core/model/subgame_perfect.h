@@ -74,13 +74,10 @@ class SubgamePerfect {
   PathValue ActionValue(int level, int64_t node, int64_t action, int vehicle) const;
   /// ActionValue at the node of `view`.
   PathValue ActionValue(const NodeView& view, int64_t action, int vehicle) const;
-  /// ActionValue(view, action, vehicle).safety (at the last level without the rest).
-  double ActionSafety(const NodeView& view, int64_t action, int vehicle) const {
-    if (view.level + 1 < tree_.levels()) return ActionValue(view, action, vehicle).safety;
-    const int64_t edge = view.edge_begin + action;
-    return rules_[vehicle].LeafSafety(tree_.safety(view.level, edge, vehicle),
-                                      tree_.continuation_safety(edge, vehicle));
-  }
+  /// ActionValue(view, action, vehicle).safety, bit for bit; at the last level and the one
+  /// above it without the rest (safety does not depend on the type: the child's is read from
+  /// its selected edge, without building the child's view).
+  double ActionSafety(const NodeView& view, int64_t action, int vehicle) const;
   const std::vector<double>& types() const { return types_; }
   const GameTree& tree() const { return tree_; }
 
@@ -105,6 +102,8 @@ class SubgamePerfect {
                  bool order_all) const;
 
   PathValue LeafValue(int64_t node, int vehicle) const;
+  // the child node of joint action `action` at a node above the last level
+  int64_t ChildOf(const NodeView& view, int64_t action) const;
   // the tables and buffers sized for the tree, nothing solved (the constructors, and the
   // profiles solved together)
   void Allocate();

@@ -702,6 +702,28 @@ TEST_CASE("every type combination solved together equals each combination solved
   CHECK(games == 240);
 }
 
+TEST_CASE("an action's safety under the equilibrium is its value's safety, bit for bit") {
+  // ActionSafety reads a last-level child's safety from its selected edge instead of its
+  // value; at every level and action it must be ActionValue's safety exactly
+  auto rng = Rng(41);
+  int compared = 0;
+  for (const Shape& shape : kShapes) {
+    for (int trial = 0; trial < 8; ++trial) {
+      const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+      SolveSession s(tree);
+      const SubgamePerfect& spne = SpneFor(s, RandomTypes(rng, tree));
+      for (int level = 0; level < tree.levels(); ++level)
+        for (int64_t node = 0; node < tree.node_count(level); ++node) {
+          const NodeView view = MakeNodeView(tree, level, node);
+          for (int64_t a = 0; a < view.actions; ++a)
+            for (int i = 0; i < view.vehicles; ++i, ++compared)
+              CHECK(SameBits(spne.ActionSafety(view, a, i), spne.ActionValue(view, a, i).safety));
+        }
+    }
+  }
+  CHECK(compared > 5000);
+}
+
 TEST_CASE("QLk solved ahead on two threads equals QLk solved profile by profile") {
   // SolveQlkAhead builds the level-0 distributions and one batch per (vehicle, own type) on
   // two threads; every node's distribution must equal a fresh session's, bit for bit
