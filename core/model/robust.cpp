@@ -77,7 +77,7 @@ void RobustSolver::SolveNode(int level, int64_t node) {
   Respond(view, out);
 }
 
-void RobustSolver::CollectSets(const NodeView& view) {
+void RobustSolver::CollectSets(const NodeView& view, LeafPredictions* shared) {
   const GameTree& tree = session_.tree();
   const int n = tree.vehicle_count(), i = vehicle_, level = view.level;
   const int types = static_cast<int>(session_.type_grid().size());
@@ -98,10 +98,27 @@ void RobustSolver::CollectSets(const NodeView& view) {
           if (!(masks.masks[m] >> g & 1)) continue;
           // kept above the last level (the beliefs at the children tested them), else computed
           const std::vector<int>* kept = &scratch_;
-          if (level + 1 < tree.levels())
+          if (level + 1 < tree.levels()) {
             kept = &beliefs_->Kept(level, view.node, j, m, g);
-          else
+          } else if (shared) {
+            // another family's prediction from the same input, or this one's, kept for the next
+            const int64_t input = beliefs_->LeafPredictionInput(view, j, m, g);
+            const size_t cell = (size_t(j) * models + m) * types + g;
+            auto& entries = shared->by_cell[cell];
+            size_t& used = shared->used[cell];
+            size_t e = 0;
+            while (e < used && entries[e].input != input) ++e;
+            if (e == used) {
+              if (used == 0) shared->touched.push_back(cell);
+              if (e == entries.size()) entries.emplace_back();
+              entries[e].input = input;
+              beliefs_->PredictInto(view, j, m, g, &entries[e].set);
+              ++used;
+            }
+            kept = &entries[e].set;
+          } else {
             beliefs_->PredictInto(view, j, m, g, &scratch_);
+          }
           const std::vector<int>& p = *kept;
           if (std::find(sets[j].begin(), sets[j].begin() + distinct, p) !=
               sets[j].begin() + distinct)
@@ -162,7 +179,17 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
   auto dead_end = [&](int64_t node) {
     for (auto& s : solvers) s->nodes_.at(last, node).value = s->rule_.DeadEnd();
   };
+  // the other vehicles' predictions at a node, shared by the solvers whose families predict
+  // from the same input
+  LeafPredictions shared_predictions;
+  {
+    const size_t cells = size_t(tree.vehicle_count()) * CellModels().size() *
+                         session.type_grid().size();
+    shared_predictions.by_cell.resize(cells);
+    shared_predictions.used.assign(cells, 0);
+  }
   ForEachLevelNode(tree, last, dead_end, [&](const NodeView& view, const LocalIndexTable& locals) {
+    shared_predictions.Clear();
     for (auto& s : solvers) s->values_.resize(view.actions);
     for (int64_t e = 0; e < view.actions; ++e) {
       // LeafEdgeValue's operations, its type-free parts once
@@ -172,7 +199,7 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
     }
     for (size_t k = 0; k < solvers.size(); ++k) {
       RobustSolver& s = *solvers[k];
-      s.CollectSets(view);
+      s.CollectSets(view, &shared_predictions);
       RobustNode& out = s.nodes_.at(last, view.node);
       // the previous type's scores and predicted sets, bit for bit: it responded as this one
       // would, so its response is copied

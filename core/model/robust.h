@@ -87,9 +87,24 @@ class RobustSolver {
   RobustSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
                const RobustBeliefs& beliefs, bool solve);
   void SolveNode(int level, int64_t node);
+  // one last-level node's predictions, shared by SolveMany's solvers there: by (j, m, g),
+  // each with the input it was computed from (RobustBeliefs::LeafPredictionInput)
+  struct LeafPredictions {
+    struct Entry {
+      int64_t input = 0;
+      std::vector<int> set;
+    };
+    std::vector<std::vector<Entry>> by_cell;  // [(j * models + m) * types + g]
+    std::vector<size_t> used;                 // entries of each cell at this node
+    std::vector<size_t> touched;              // cells with entries at this node
+    void Clear() {
+      for (size_t c : touched) used[c] = 0;
+      touched.clear();
+    }
+  };
   // the distinct predicted sets of the other vehicles' consistent cells at the node (sets_,
-  // set_count_, cells_)
-  void CollectSets(const NodeView& view);
+  // set_count_, cells_); at the last level through `shared` when given
+  void CollectSets(const NodeView& view, LeafPredictions* shared = nullptr);
   // equation (6) from the sets and values_, into the node's result
   void Respond(const NodeView& view, RobustNode& out);
   // whether Respond would read the same (values_' scores, the sets and their cells, bit for

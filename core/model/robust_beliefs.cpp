@@ -146,6 +146,18 @@ void RobustBeliefs::PredictInto(const NodeView& view, int j, int m, int g,
   }
 }
 
+int64_t RobustBeliefs::LeafPredictionInput(const NodeView& view, int j, int m, int g) const {
+  switch (m) {
+    case 0:
+    case 1:
+      return static_cast<int64_t>(options_.step_safety);
+    case 2:
+      return static_cast<int64_t>(reinterpret_cast<intptr_t>(level1_[j][g]));
+    default:
+      return equilibria_[j][g]->Selected(view.level, view.node);
+  }
+}
+
 RobustBeliefs& RobustBeliefsFor(SolveSession& session, double gamma, const ModelOptions& options) {
   struct Families {
     explicit Families(const GameTree&) {}

@@ -47,6 +47,12 @@ class RobustBeliefs {
   /// Predicted actions (local indices, increasing) of j under cell (model m, type index g) at
   /// the node of `view`, written into `out` (after Prepare(j)). A read only.
   void PredictInto(const NodeView& view, int j, int m, int g, std::vector<int>* out) const;
+  /// At the last level, what PredictInto(view, j, m, g) reads besides the node, j and the
+  /// cell: the step-safety reference (ac, nac), the level-1 solver (l1), or the selected joint
+  /// action of the cell's equilibrium at the node (sspe, mspe: at the last level a satisficing
+  /// set depends on that selection and j's type alone). Families whose keys are equal for a
+  /// cell at a node predict the same there (RobustSolver::SolveMany shares the prediction).
+  int64_t LeafPredictionInput(const NodeView& view, int j, int m, int g) const;
   /// The prediction kept by Fill(j) at a node above the last level, for a cell consistent
   /// with j's history there. Throws std::logic_error for one not kept.
   const std::vector<int>& Kept(int level, int64_t node, int j, int m, int g) const;
