@@ -183,8 +183,8 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
   // from the same input
   LeafPredictions shared_predictions;
   {
-    const size_t cells = size_t(tree.vehicle_count()) * CellModels().size() *
-                         session.type_grid().size();
+    const size_t cells =
+        size_t(tree.vehicle_count()) * CellModels().size() * session.type_grid().size();
     shared_predictions.by_cell.resize(cells);
     shared_predictions.used.assign(cells, 0);
   }

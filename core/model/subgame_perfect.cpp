@@ -158,7 +158,8 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
         const LeafBestResponses& from = *tables[same[t]];
         const size_t w = size_t(node) * table.words;
         std::copy(&from.bits[w], &from.bits[w] + table.words, out);
-        table.scores.insert(table.scores.end(), from.scores.begin() + from.score_begin[size_t(node)],
+        table.scores.insert(table.scores.end(),
+                            from.scores.begin() + from.score_begin[size_t(node)],
                             from.scores.end());
         continue;
       }
@@ -191,8 +192,7 @@ struct LeafBestResponseCache {
 const LeafBestResponses& LeafBestResponsesFor(SolveSession& session, int i, const ValueRule& rule) {
   LeafBestResponseCache& cache = session.Cache<LeafBestResponseCache>("spne_leaf_best_responses");
   return *FindOrBuild(session, cache.by_vehicle_type, std::make_pair(i, rule.gamma()),
-                      "last-level best responses",
-                      [&] {
+                      "last-level best responses", [&] {
                         auto table = std::make_unique<LeafBestResponses>(session.tree());
                         BuildLeafBestResponses(session.tree(), i, {rule}, {table.get()});
                         return table;
@@ -300,7 +300,8 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
     }
     const NodeView view = MakeNodeView(tree_, last, node);
     leaf_edge[size_t(node)] = view.edge_begin + selected;
-    for (int i = 0; i < n; ++i) leaf_trajectory[size_t(node) * n + i] = view.Trajectory(i, selected);
+    for (int i = 0; i < n; ++i)
+      leaf_trajectory[size_t(node) * n + i] = view.Trajectory(i, selected);
   }
   // a leaf's value is its edge's
   constexpr int64_t kAhead = 16;
@@ -353,8 +354,8 @@ bool SameAtNode(const LeafBestResponses& a, const LeafBestResponses& b, int64_t 
 
 }  // namespace
 
-bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& profiles,
-                                         int threads, const std::function<bool()>& stop) {
+bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& profiles, int threads,
+                                         const std::function<bool()>& stop) {
   if (profiles.empty()) return true;
   const GameTree& tree = profiles.front()->tree_;
   const int n = tree.vehicle_count();
@@ -415,7 +416,8 @@ bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& pro
           for (size_t p = 0; p < profiles.size(); ++p) {
             size_t key = 0;
             for (int i = 0; i < n; ++i)
-              key += size_t(first_same[size_t(i)][size_t(table_of[p][size_t(i)])]) * radix[size_t(i)];
+              key +=
+                  size_t(first_same[size_t(i)][size_t(table_of[p][size_t(i)])]) * radix[size_t(i)];
             SubgamePerfect& profile = *profiles[p];
             if (analysed[key] >= 0) {
               const SubgamePerfect& from = *profiles[size_t(analysed[key])];
@@ -621,7 +623,8 @@ int64_t SubgamePerfect::ChildOf(const NodeView& view, int64_t action) const {
 
 PathValue SubgamePerfect::ActionValue(const NodeView& view, int64_t action, int vehicle) const {
   PathValue child;
-  if (view.level + 1 < tree_.levels()) child = Value(view.level + 1, ChildOf(view, action), vehicle);
+  if (view.level + 1 < tree_.levels())
+    child = Value(view.level + 1, ChildOf(view, action), vehicle);
   return EdgeValue(tree_, rules_[vehicle], view, action, vehicle, child);
 }
 
