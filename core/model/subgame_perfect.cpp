@@ -65,18 +65,28 @@ PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView&
 // the vehicle's part is a best response to the others' parts (a bit per action): a leaf's
 // payoff depends on the vehicle's own type alone.
 struct LeafBestResponses {
+  using ScorePool = std::vector<double, HugePageAllocator<double>>;
   int words = 0;                                            // 64-bit words per node
   std::vector<uint64_t, HugePageAllocator<uint64_t>> bits;  // [node * words + w]
-  // the scores at the set bits, node by node in increasing action order: an equilibrium's
-  // payoffs are read from here instead of from the tree's scattered edge arrays
-  std::vector<double, HugePageAllocator<double>> scores;
-  std::vector<size_t> score_begin;  // [node + 1]
+  // the scores at the set bits, a node's in increasing action order from score_begin[node]:
+  // an equilibrium's payoffs are read from here instead of from the tree's scattered edge
+  // arrays. The pool is shared by the tables built together (BuildLeafBestResponses): a type
+  // whose scores at a node are an earlier type's points at that one's
+  std::shared_ptr<ScorePool> scores;
+  std::vector<size_t> score_begin;  // [node]
 
+  /// The number of scores of a node (its set bits).
+  size_t ScoreCount(int64_t node) const {
+    size_t count = 0;
+    for (int w = 0; w < words; ++w) count += PopCount(bits[size_t(node) * words + w]);
+    return count;
+  }
   /// Asks the cache for a node's scores ahead of ScoreAt (a profile reads a few per node,
   /// scattered over a segment that a stride prefetcher does not foresee).
   void Prefetch(int64_t node) const {
-    const char* begin = reinterpret_cast<const char*>(scores.data() + score_begin[size_t(node)]);
-    const char* end = reinterpret_cast<const char*>(scores.data() + score_begin[size_t(node) + 1]);
+    const double* first = scores->data() + score_begin[size_t(node)];
+    const char* begin = reinterpret_cast<const char*>(first);
+    const char* end = reinterpret_cast<const char*>(first + ScoreCount(node));
     for (const char* p = begin; p < end; p += 64) __builtin_prefetch(p);
   }
   /// Score of the vehicle at best-responding joint action a of a node.
@@ -85,7 +95,7 @@ struct LeafBestResponses {
     size_t rank = 0;
     for (int64_t k = 0; k < (a >> 6); ++k) rank += PopCount(w[k]);
     rank += PopCount(w[a >> 6] & ((uint64_t{1} << (a & 63)) - 1));
-    return scores[score_begin[size_t(node)] + rank];
+    return (*scores)[score_begin[size_t(node)] + rank];
   }
 
   /// Sized for the tree's last level, nothing filled (BuildLeafBestResponses).
@@ -96,10 +106,7 @@ struct LeafBestResponses {
       most = std::max(most, tree.action_count(last, node));
     words = static_cast<int>((most + 63) / 64);
     bits.assign(size_t(tree.node_count(last)) * words, 0);
-    score_begin.assign(size_t(tree.node_count(last)) + 1, 0);
-    // at most one score per joint action; reserving the bound spares the copies of growth
-    // (pages never written are never touched)
-    scores.reserve(size_t(tree.edge_count(last)));
+    score_begin.assign(size_t(tree.node_count(last)), 0);
   }
 };
 
@@ -116,9 +123,15 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
   std::vector<double> progress, continuation, step_safety, cont_safety;
   std::vector<std::vector<double>> score(types);
   std::vector<size_t> same(types);  // per type: the first type with the same scores at the node
+  // one pool for the tables' scores, a type that copies an earlier one at a node adding
+  // nothing to it; at most one score per joint action and type, but a best response is one
+  // action of a vehicle's few and types copy each other often, so one joint action's worth is
+  // reserved (it grows past that if need be; pages never written are never touched)
+  auto pool = std::make_shared<LeafBestResponses::ScorePool>();
+  pool->reserve(size_t(tree.edge_count(last)));
+  for (LeafBestResponses* table : tables) table->scores = pool;
   LocalIndexTable locals;
   for (int64_t node = 0; node < tree.node_count(last); ++node) {
-    for (LeafBestResponses* table : tables) table->score_begin[size_t(node)] = table->scores.size();
     const NodeView view = MakeNodeView(tree, last, node);
     if (view.actions == 0) continue;
     locals.Fit(view);
@@ -154,15 +167,14 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
       LeafBestResponses& table = *tables[t];
       uint64_t* out = &table.bits[size_t(node) * table.words];
       if (same[t] != t) {
-        // the same scores: the same best responses
+        // the same scores: the same best responses, read from the earlier type's
         const LeafBestResponses& from = *tables[same[t]];
         const size_t w = size_t(node) * table.words;
         std::copy(&from.bits[w], &from.bits[w] + table.words, out);
-        table.scores.insert(table.scores.end(),
-                            from.scores.begin() + from.score_begin[size_t(node)],
-                            from.scores.end());
+        table.score_begin[size_t(node)] = from.score_begin[size_t(node)];
         continue;
       }
+      table.score_begin[size_t(node)] = pool->size();
       ForEachOwnGroup(view, i, [&](int64_t base) {
         double best = -1e300;
         for (int k = 0; k < count; ++k) best = std::max(best, sc[base + k * stride]);
@@ -174,10 +186,9 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
       });
       for (int w = 0; w < table.words; ++w)
         for (uint64_t m = out[w]; m != 0; m &= m - 1)
-          table.scores.push_back(sc[int64_t(w) * 64 + __builtin_ctzll(m)]);
+          pool->push_back(sc[int64_t(w) * 64 + __builtin_ctzll(m)]);
     }
   }
-  for (LeafBestResponses* table : tables) table->score_begin.back() = table->scores.size();
 }
 
 }  // namespace
@@ -344,11 +355,12 @@ bool SameAtNode(const LeafBestResponses& a, const LeafBestResponses& b, int64_t 
   const size_t words = size_t(a.words);
   const size_t w = size_t(node) * words;
   if (!std::equal(&a.bits[w], &a.bits[w] + words, &b.bits[w])) return false;
-  // equal bits: as many scores each
+  // equal bits: as many scores each (the same ones when a table points at the other's)
   const size_t ab = a.score_begin[size_t(node)], bb = b.score_begin[size_t(node)];
-  const size_t count = a.score_begin[size_t(node) + 1] - ab;
+  if (a.scores == b.scores && ab == bb) return true;
+  const size_t count = a.ScoreCount(node);
   for (size_t k = 0; k < count; ++k)
-    if (!SameBits(a.scores[ab + k], b.scores[bb + k])) return false;
+    if (!SameBits((*a.scores)[ab + k], (*b.scores)[bb + k])) return false;
   return true;
 }
 
