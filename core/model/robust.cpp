@@ -259,6 +259,54 @@ void RobustResponseFor(const NodeView& view, int i, const std::vector<PathValue>
     members[k] = set.data();
     sizes[k] = set.size();
   };
+  // the inner operator over the values `each` visits, in its order
+  auto inner_over = [&](auto&& each) {
+    PathValue inner{0, 0,
+                    kInner == RobustInner::kMin ? std::numeric_limits<double>::infinity()
+                                                : -std::numeric_limits<double>::infinity()};
+    PathValue sum{0, 0, 0};
+    int count = 0;
+    each([&](const PathValue& v) {
+      if (kInner == RobustInner::kMean) {
+        sum.safety += v.safety;
+        sum.progress += v.progress;
+        sum.score += v.score;
+        ++count;
+      } else if (kInner == RobustInner::kMax ? v.score > inner.score : v.score < inner.score) {
+        inner = v;
+      }
+    });
+    if (kInner == RobustInner::kMean)
+      inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
+    return inner;
+  };
+  if (other_count == 1 && group_count[others[0]] > 0) {
+    // one other vehicle (two-vehicle games): each of its sets in turn, without the odometers
+    // of the general loop below, which visits the same values in the same order
+    const int j = others[0];
+    const int64_t stride = strides[0];
+    for (int a = 0; a < view.count[i]; ++a) {
+      const int64_t own = int64_t(a) * view.stride[i];
+      PathValue worst{0, 0, std::numeric_limits<double>::infinity()};
+      for (size_t g = 0; g < group_count[j]; ++g) {
+        const std::vector<int>& set = groups[j][g];
+        const PathValue inner = inner_over([&](auto&& visit) {
+          for (int b : set) visit(value[own + b * stride]);
+        });
+        // the inf over cells: keep the first set that attains it
+        if (g == 0 || inner.score < worst.score - kTie) {
+          worst = inner;
+          out.worst_groups[a].fill(-1);
+          out.worst_groups[a][j] = static_cast<int>(g);
+        }
+      }
+      out.worst[a] = worst;
+      best_score = std::max(best_score, worst.score);
+    }
+    for (int a = 0; a < view.count[i]; ++a)
+      if (out.worst[a].score >= best_score - kTie) out.solution.push_back(a);
+    return;
+  }
   for (int a = 0; a < view.count[i]; ++a) {
     const int64_t own = int64_t(a) * view.stride[i];  // WithLocal(0, i, a)
     PathValue worst{0, 0, std::numeric_limits<double>::infinity()};
@@ -267,33 +315,20 @@ void RobustResponseFor(const NodeView& view, int i, const std::vector<PathValue>
     bool have = false;
     while (true) {
       // inner operator over the product of this combination's predicted actions
-      PathValue inner{0, 0,
-                      kInner == RobustInner::kMin ? std::numeric_limits<double>::infinity()
-                                                  : -std::numeric_limits<double>::infinity()};
-      PathValue sum{0, 0, 0};
-      int count = 0;
-      std::array<size_t, kMaxVehicles> pick{};
-      while (true) {
-        int64_t e = own;
-        for (int k = 0; k < other_count; ++k) e += members[k][pick[k]] * strides[k];
-        const PathValue& v = value[e];
-        if (kInner == RobustInner::kMean) {
-          sum.safety += v.safety;
-          sum.progress += v.progress;
-          sum.score += v.score;
-          ++count;
-        } else if (kInner == RobustInner::kMax ? v.score > inner.score : v.score < inner.score) {
-          inner = v;
+      const PathValue inner = inner_over([&](auto&& visit) {
+        std::array<size_t, kMaxVehicles> pick{};
+        while (true) {
+          int64_t e = own;
+          for (int k = 0; k < other_count; ++k) e += members[k][pick[k]] * strides[k];
+          visit(value[e]);
+          int k = 0;
+          for (; k < other_count; ++k) {
+            if (++pick[k] < sizes[k]) break;
+            pick[k] = 0;
+          }
+          if (k == other_count) break;
         }
-        int k = 0;
-        for (; k < other_count; ++k) {
-          if (++pick[k] < sizes[k]) break;
-          pick[k] = 0;
-        }
-        if (k == other_count) break;
-      }
-      if (kInner == RobustInner::kMean)
-        inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
+      });
       // the inf over cells: keep the first combination that attains it
       if (!have || inner.score < worst.score - kTie) {
         worst = inner;

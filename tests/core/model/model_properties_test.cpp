@@ -434,6 +434,73 @@ TEST_CASE("robust with a single cell is the best response to that cell's predict
   }
 }
 
+TEST_CASE("robust over several cells is the best response to the worst of them") {
+  // equation (6) with every other vehicle's distinct predicted sets: the worst over each
+  // combination of one set per other vehicle of the inner operator over its joint actions,
+  // computed here by brute force (two vehicles take the response's one-other path, three the
+  // general one)
+  auto rng = Rng(43);
+  for (int trial = 0; trial < 400; ++trial) {
+    const GameTree tree(RandomGame(rng, 2 + trial % 2, 1, 3));
+    const NodeView view = MakeNodeView(tree, 0, 0);
+    std::vector<PathValue> value(view.actions);
+    for (PathValue& v : value) {
+      v.score = std::round(Uniform(rng, -1.0, 2.0) * 8) / 8;  // with ties
+      v.safety = Uniform(rng, -1.0, 1.0);
+      v.progress = Uniform(rng, 0.0, 1.0);
+    }
+    std::vector<std::vector<std::vector<int>>> groups(view.vehicles);
+    for (int j = 1; j < view.vehicles; ++j) {
+      const int sets = 1 + static_cast<int>(rng() % 4);
+      for (int k = 0; k < sets; ++k) {
+        std::vector<int> set;
+        for (int b = 0; b < view.count[j]; ++b)
+          if (rng() % 2) set.push_back(b);
+        if (set.empty()) set.push_back(static_cast<int>(rng() % view.count[j]));
+        groups[j].push_back(set);
+      }
+    }
+    for (RobustInner inner : {RobustInner::kMax, RobustInner::kMin, RobustInner::kMean}) {
+      const RobustChoice choice = RobustResponse(view, 0, value, groups, inner);
+      std::vector<double> worst(view.count[0], 1e9);
+      for (int a = 0; a < view.count[0]; ++a) {
+        // every combination of one set per other vehicle
+        std::vector<size_t> pick(view.vehicles, 0);
+        while (true) {
+          double best = inner == RobustInner::kMin ? 1e9 : -1e9, sum = 0;
+          int count = 0;
+          for (int64_t e = 0; e < view.actions; ++e) {
+            if (view.Local(0, e) != a) continue;
+            bool in = true;
+            for (int j = 1; j < view.vehicles; ++j) {
+              const std::vector<int>& set = groups[j][pick[j]];
+              in = in && std::count(set.begin(), set.end(), view.Local(j, e)) > 0;
+            }
+            if (!in) continue;
+            best = inner == RobustInner::kMin ? std::min(best, value[e].score)
+                                              : std::max(best, value[e].score);
+            sum += value[e].score;
+            ++count;
+          }
+          worst[a] = std::min(worst[a], inner == RobustInner::kMean ? sum / count : best);
+          int j = 1;
+          for (; j < view.vehicles; ++j) {
+            if (++pick[j] < groups[j].size()) break;
+            pick[j] = 0;
+          }
+          if (j == view.vehicles) break;
+        }
+        CHECK(choice.worst[a].score == doctest::Approx(worst[a]).epsilon(1e-12));
+      }
+      const double top = *std::max_element(worst.begin(), worst.end());
+      std::vector<int> expected;
+      for (int a = 0; a < view.count[0]; ++a)
+        if (worst[a] >= top - 1e-9) expected.push_back(a);
+      CHECK(choice.solution == expected);
+    }
+  }
+}
+
 TEST_CASE("QLk: a distribution that matches an independent computation and sharpens with lambda") {
   // two to four vehicles, one level: the expectation runs over the product of the others'
   // level-0 mixtures, here summed directly over the joint actions with product weights
