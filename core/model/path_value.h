@@ -78,6 +78,23 @@ class ValueRule {
       return Backup(Combine(step_safety, step_progress), Combine(cont_safety, cont_progress), 1);
     return Combine(Backup(step_safety, cont_safety, 1), Backup(step_progress, cont_progress, 1));
   }
+  /// Which of LeafScore's expressions this type takes for an edge, an index in [0, 4): the
+  /// type enters the score only through which of safety and progress each Combine returns.
+  /// Types of one game with the same case get the same LeafScore, bit for bit (LeafScoreOfCase).
+  int LeafScoreCase(double step_safety, double cont_safety) const {
+    if (combine_steps_) return (Progresses(step_safety) ? 1 : 0) | (Progresses(cont_safety) ? 2 : 0);
+    return Progresses(Backup(step_safety, cont_safety, 1)) ? 1 : 0;
+  }
+  /// LeafScore(...) for an edge whose LeafScoreCase is `c`: the same operations on the same
+  /// numbers, so the same bits.
+  double LeafScoreOfCase(int c, double step_safety, double step_progress, double cont_safety,
+                         double cont_progress) const {
+    if (combine_steps_)
+      return Backup(c & 1 ? ProgressTerm(step_progress) : step_safety,
+                    c & 2 ? ProgressTerm(cont_progress) : cont_safety, 1);
+    return c & 1 ? ProgressTerm(Backup(step_progress, cont_progress, 1))
+                 : Backup(step_safety, cont_safety, 1);
+  }
   /// Value of an edge at `level` whose child node has value `child`.
   PathValue Step(double step_safety, double step_progress, const PathValue& child,
                  int level) const {
@@ -105,12 +122,20 @@ class ValueRule {
   /// Value of a joint node without joint actions (a vehicle has no feasible trajectory).
   PathValue DeadEnd() const;
   double gamma() const { return gamma_; }
+  /// Whether the score is the mean of the combined step utilities (`combine_steps`), where
+  /// LeafScore has four cases (LeafScoreCase), each one division; else it combines the means.
+  bool combines_steps() const { return combine_steps_; }
 
  private:
   double Combine(double safety, double progress) const {
     if (lexicographic_) return safety > gamma_ ? 1.0 + progress : safety;
     return safety <= gamma_ ? safety : progress;
   }
+  // whether Combine(safety, .) returns its progress term, and that term
+  bool Progresses(double safety) const {
+    return lexicographic_ ? safety > gamma_ : !(safety <= gamma_);
+  }
+  double ProgressTerm(double progress) const { return lexicographic_ ? 1.0 + progress : progress; }
   // BackupValue(step, child, terms, discount) with its weight looked up
   double Backup(double step, double child, int terms) const {
     return (step + weight_[terms] * child) / (1.0 + weight_[terms]);

@@ -149,15 +149,28 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
       step_safety[size_t(a)] = tree.safety(last, view.edge_begin + a, i);
       cont_safety[size_t(a)] = tree.continuation_safety(view.edge_begin + a, i);
     }
+    // every type's scores; with four types or more (of one game) each of a score's four
+    // cases is computed once and each type takes its own (LeafScoreCase: the same operations,
+    // so the same bits; four divisions that the compiler pairs instead of one per type)
+    for (size_t t = 0; t < types; ++t) score[t].resize(size_t(view.actions));
+    const bool by_case = types >= 4 && rules[0].combines_steps();
+    for (int64_t a = 0; a < view.actions; ++a) {
+      const int k = locals.Local(a, i);
+      const double ss = step_safety[size_t(a)], cs = cont_safety[size_t(a)];
+      if (!by_case) {
+        for (size_t t = 0; t < types; ++t)
+          score[t][size_t(a)] = rules[t].LeafScore(ss, progress[k], cs, continuation[k]);
+        continue;
+      }
+      std::array<double, 4> of_case;
+      for (int c = 0; c < 4; ++c)
+        of_case[size_t(c)] = rules[0].LeafScoreOfCase(c, ss, progress[k], cs, continuation[k]);
+      for (size_t t = 0; t < types; ++t)
+        score[t][size_t(a)] = of_case[size_t(rules[t].LeafScoreCase(ss, cs))];
+    }
     const int64_t stride = view.stride[i];
     for (size_t t = 0; t < types; ++t) {
-      std::vector<double>& sc = score[t];
-      sc.resize(size_t(view.actions));
-      for (int64_t a = 0; a < view.actions; ++a) {
-        const int k = locals.Local(a, i);
-        sc[size_t(a)] = rules[t].LeafScore(step_safety[size_t(a)], progress[k],
-                                           cont_safety[size_t(a)], continuation[k]);
-      }
+      const std::vector<double>& sc = score[t];
       same[t] = t;
       for (size_t u = 0; u < t; ++u)
         if (same[u] == u && SameScores(score[u], sc, [](double x) { return x; })) {

@@ -769,6 +769,39 @@ TEST_CASE("every type combination solved together equals each combination solved
   CHECK(games == 240);
 }
 
+TEST_CASE("a leaf score from its case is LeafScore, bit for bit, in every value mode") {
+  // LeafScoreCase names which of safety and progress each Combine returns; LeafScoreOfCase
+  // computes that expression: the pair must give LeafScore's bits for any type, and types
+  // with the same case the same score, under both aggregations and both value modes, with
+  // safeties on and around the types (the boundaries of Combine's comparison)
+  auto rng = Rng(47);
+  const std::vector<double> grid = {-0.6, -0.2, 0.0, 0.3, 0.8};
+  int compared = 0;
+  for (const auto aggregation : {Aggregation::kLexicographic, Aggregation::kThresholdScalar})
+    for (const auto mode :
+         {GameSettings::ValueMode::kCombineSteps, GameSettings::ValueMode::kCombineMeans}) {
+      GameSettings game;
+      game.aggregation = aggregation;
+      game.value_mode = mode;
+      for (int trial = 0; trial < 2000; ++trial) {
+        auto safety = [&] {
+          return rng() % 3 == 0 ? grid[rng() % grid.size()] : Uniform(rng, -1.0, 1.0);
+        };
+        const double ss = safety(), cs = safety();
+        const double sp = Uniform(rng, 0.0, 1.0), cp = Uniform(rng, 0.0, 1.0);
+        for (double gamma : grid) {
+          const ValueRule rule(game, gamma);
+          const int c = rule.LeafScoreCase(ss, cs);
+          REQUIRE(c >= 0);
+          REQUIRE(c < 4);
+          CHECK(SameBits(rule.LeafScoreOfCase(c, ss, sp, cs, cp), rule.LeafScore(ss, sp, cs, cp)));
+          ++compared;
+        }
+      }
+    }
+  CHECK(compared == 40000);
+}
+
 TEST_CASE("an action's safety under the equilibrium is its value's safety, bit for bit") {
   // ActionSafety reads a last-level child's safety from its selected edge instead of its
   // value; at every level and action it must be ActionValue's safety exactly
