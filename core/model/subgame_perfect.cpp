@@ -112,10 +112,10 @@ struct LeafBestResponses {
 
 namespace {
 
-// Fills vehicle i's tables for several own types (tables[t] for rules[t]) in one pass over
-// the last level. At a node where a type's scores are the same bits as an earlier type's, its
-// bits and best-response scores are copied from that type's; the edges' type-free inputs are
-// read once for all of them.
+// Fills vehicle i's tables for several own types of one game (tables[t] for rules[t]) in one
+// pass over the last level. At a node where a type's scores are the same bits as an earlier
+// type's, its bits are copied from that type's and its scores are that type's (one pool); the
+// edges' type-free inputs are read once for all of them.
 void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<ValueRule>& rules,
                             const std::vector<LeafBestResponses*>& tables) {
   const int last = tree.levels() - 1;
@@ -408,6 +408,13 @@ bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& pro
   // a node's analysis reads each vehicle's bits and the scores at them only (where it has an
   // equilibrium; the fallback reads every score, and is never copied): profiles with the same
   // key at a node select the same action there, bit for bit
+  // (with very many distinct tables, as profiles of many off-grid types would give, the keys
+  // outgrow a small table and the comparisons the analyses they save: every profile analyses
+  // every node then)
+  constexpr size_t kMostKeys = size_t{1} << 16;
+  bool share = true;
+  for (int i = 0; i < n; ++i) share &= tables[size_t(i)].size() <= 64;
+  share &= keys <= kMostKeys;
   constexpr int64_t kChunk = 256;
   const size_t chunks = size_t((nodes + kChunk - 1) / kChunk);
   std::atomic<size_t> done{0};
@@ -417,7 +424,7 @@ bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& pro
         NodeScratch scratch;
         std::array<std::vector<int>, kMaxVehicles> first_same;
         for (int i = 0; i < n; ++i) first_same[size_t(i)].resize(tables[size_t(i)].size());
-        std::vector<int> analysed(keys, -1);  // by key: the profile that analysed the node
+        std::vector<int> analysed(share ? keys : 0, -1);  // by key: the profile that analysed it
         std::vector<size_t> touched;
         const int64_t end = std::min(nodes, int64_t(c + 1) * kChunk);
         for (int64_t node = int64_t(c) * kChunk; node < end; ++node) {
@@ -426,6 +433,10 @@ bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& pro
           if (node + kLeafAhead < end)
             for (int i = 0; i < n; ++i)
               for (const LeafBestResponses* t : tables[size_t(i)]) t->Prefetch(node + kLeafAhead);
+          if (!share) {
+            for (SubgamePerfect* profile : profiles) profile->SolveLeafNode(view, scratch);
+            continue;
+          }
           for (int i = 0; i < n; ++i) {
             const auto& list = tables[size_t(i)];
             std::vector<int>& same = first_same[size_t(i)];

@@ -767,6 +767,21 @@ TEST_CASE("every type combination solved together equals each combination solved
     }
   }
   CHECK(games == 240);
+  // profiles of many distinct off-grid types (too many tables to compare at every node: each
+  // profile analyses every node) give the same equilibria too
+  for (const Shape& shape : {Shape{2, 2, 3}, Shape{3, 1, 2}}) {
+    const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
+    std::vector<std::vector<double>> profiles;
+    for (int k = 0; k < 70; ++k) {
+      std::vector<double> types;
+      for (int i = 0; i < shape.vehicles; ++i) types.push_back(Uniform(rng, -1.0, 1.0));
+      profiles.push_back(types);
+    }
+    SolveSession together(tree), alone(tree);
+    SolveEquilibria(together, profiles, 2);
+    for (const auto& types : profiles)
+      CheckSameEquilibria(tree, SpneFor(together, types), SpneFor(alone, types));
+  }
 }
 
 TEST_CASE("a leaf score from its case is LeafScore, bit for bit, in every value mode") {
