@@ -37,7 +37,8 @@ void SafetySatisfiedInto(const SubgamePerfect& spne, const NodeView& view, int i
   out->clear();
   const int64_t selected = spne.Selected(view.level, view.node);
   if (selected < 0) return;
-  const double threshold = std::min(spne.Value(view, i).safety, spne.types()[i]);
+  // (the selected action's safety is its value's, bit for bit, without the rest of it)
+  const double threshold = std::min(spne.ActionSafety(view, selected, i), spne.types()[i]);
   const int64_t others = view.OthersPart(selected, i);
   for (int a = 0; a < view.count[i]; ++a) {
     const int64_t e = others + int64_t(a) * view.stride[i];
