@@ -143,15 +143,15 @@ const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& 
 
 /// Solves ahead, on `threads` threads (0: one per core), the equilibria of every profile in
 /// `profiles` that the session does not hold yet: first the last level's best-response tables
-/// of each (vehicle, type) they need, then the last level of all the profiles together, node
-/// by node (a thread taking the next range of nodes; at a node where a profile's vehicles'
-/// tables hold what an earlier profile's hold, and the node has an equilibrium, the earlier
-/// profile's selection is copied), then the levels above, a thread taking the next profile as
-/// it finishes. The results are the same bit for bit as SpneFor solving each profile alone;
-/// SpneFor then finds them. The session's caches are looked up and filled on the calling
-/// thread only, and the threads write nothing they share. When `stop` returns true the
-/// remaining work is skipped; the profiles already solved are kept (none while the last level
-/// is still in hand).
+/// they need (one task per vehicle for all its types), then the last level of all the profiles
+/// together, node by node (a thread taking the next range of nodes; at a node where a
+/// profile's vehicles' tables hold what an earlier profile's hold, and the node has an
+/// equilibrium, the earlier profile's selection is copied), then the levels above, a thread
+/// taking the next profile as it finishes. The results are the same bit for bit as SpneFor
+/// solving each profile alone; SpneFor then finds them. The session's caches are looked up and
+/// filled on the calling thread only, and the threads write nothing they share. When `stop`
+/// returns true the remaining work is skipped; the profiles already solved are kept (none
+/// while the last level is still in hand).
 void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double>>& profiles,
                      int threads = 0, const std::function<bool()>& stop = {});
 
