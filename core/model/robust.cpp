@@ -280,73 +280,62 @@ void RobustResponseFor(const NodeView& view, int i, const std::vector<PathValue>
       inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
     return inner;
   };
-  if (other_count == 1 && group_count[others[0]] > 0) {
-    // one other vehicle (two-vehicle games): each of its sets in turn, without the odometers
-    // of the general loop below, which visits the same values in the same order
-    const int j = others[0];
-    const int64_t stride = strides[0];
-    for (int a = 0; a < view.count[i]; ++a) {
-      const int64_t own = int64_t(a) * view.stride[i];
-      PathValue worst{0, 0, std::numeric_limits<double>::infinity()};
-      for (size_t g = 0; g < group_count[j]; ++g) {
-        const std::vector<int>& set = groups[j][g];
-        const PathValue inner = inner_over([&](auto&& visit) {
-          for (int b : set) visit(value[own + b * stride]);
-        });
-        // the inf over cells: keep the first set that attains it
-        if (g == 0 || inner.score < worst.score - kTie) {
-          worst = inner;
-          out.worst_groups[a].fill(-1);
-          out.worst_groups[a][j] = static_cast<int>(g);
-        }
-      }
-      out.worst[a] = worst;
-      best_score = std::max(best_score, worst.score);
-    }
-    for (int a = 0; a < view.count[i]; ++a)
-      if (out.worst[a].score >= best_score - kTie) out.solution.push_back(a);
-    return;
-  }
+  // one other vehicle (two-vehicle games): each of its sets in turn, without the odometers of
+  // the general loop, which visits the same values in the same order
+  const bool one_other = other_count == 1 && group_count[others[0]] > 0;
   for (int a = 0; a < view.count[i]; ++a) {
     const int64_t own = int64_t(a) * view.stride[i];  // WithLocal(0, i, a)
     PathValue worst{0, 0, std::numeric_limits<double>::infinity()};
-    std::array<size_t, kMaxVehicles> combo{};
-    for (int k = 0; k < other_count; ++k) point(k, 0);
     bool have = false;
-    while (true) {
-      // inner operator over the product of this combination's predicted actions
-      const PathValue inner = inner_over([&](auto&& visit) {
-        std::array<size_t, kMaxVehicles> pick{};
-        while (true) {
-          int64_t e = own;
-          for (int k = 0; k < other_count; ++k) e += members[k][pick[k]] * strides[k];
-          visit(value[e]);
-          int k = 0;
-          for (; k < other_count; ++k) {
-            if (++pick[k] < sizes[k]) break;
-            pick[k] = 0;
+    // the inf over cells: keep the first combination that attains it
+    auto consider = [&](const PathValue& inner, const std::array<size_t, kMaxVehicles>& combo) {
+      if (have && !(inner.score < worst.score - kTie)) return;
+      worst = inner;
+      out.worst_groups[a].fill(-1);
+      for (int k = 0; k < other_count; ++k)
+        out.worst_groups[a][others[k]] = static_cast<int>(combo[k]);
+      have = true;
+    };
+    std::array<size_t, kMaxVehicles> combo{};
+    if (one_other) {
+      const int j = others[0];
+      for (combo[0] = 0; combo[0] < group_count[j]; ++combo[0]) {
+        const std::vector<int>& set = groups[j][combo[0]];
+        consider(inner_over([&](auto&& visit) {
+                   for (int b : set) visit(value[own + b * strides[0]]);
+                 }),
+                 combo);
+      }
+    } else {
+      for (int k = 0; k < other_count; ++k) point(k, 0);
+      while (true) {
+        // inner operator over the product of this combination's predicted actions
+        consider(inner_over([&](auto&& visit) {
+                   std::array<size_t, kMaxVehicles> pick{};
+                   while (true) {
+                     int64_t e = own;
+                     for (int k = 0; k < other_count; ++k) e += members[k][pick[k]] * strides[k];
+                     visit(value[e]);
+                     int k = 0;
+                     for (; k < other_count; ++k) {
+                       if (++pick[k] < sizes[k]) break;
+                       pick[k] = 0;
+                     }
+                     if (k == other_count) break;
+                   }
+                 }),
+                 combo);
+        int k = 0;
+        for (; k < other_count; ++k) {
+          if (++combo[k] < group_count[others[k]]) {
+            point(k, combo[k]);
+            break;
           }
-          if (k == other_count) break;
+          combo[k] = 0;
+          point(k, 0);
         }
-      });
-      // the inf over cells: keep the first combination that attains it
-      if (!have || inner.score < worst.score - kTie) {
-        worst = inner;
-        out.worst_groups[a].fill(-1);
-        for (int k = 0; k < other_count; ++k)
-          out.worst_groups[a][others[k]] = static_cast<int>(combo[k]);
-        have = true;
+        if (k == other_count) break;
       }
-      int k = 0;
-      for (; k < other_count; ++k) {
-        if (++combo[k] < group_count[others[k]]) {
-          point(k, combo[k]);
-          break;
-        }
-        combo[k] = 0;
-        point(k, 0);
-      }
-      if (k == other_count) break;
     }
     out.worst[a] = worst;
     best_score = std::max(best_score, worst.score);

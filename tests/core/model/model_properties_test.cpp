@@ -389,56 +389,12 @@ TEST_CASE("beliefs at every node are the parent's cells that explain the observe
   }
 }
 
-TEST_CASE("robust with a single cell is the best response to that cell's predictions") {
-  auto rng = Rng(4);
-  for (int trial = 0; trial < 300; ++trial) {
-    const GameTree tree(RandomGame(rng, 2 + trial % 2, 1, 3));
-    const NodeView view = MakeNodeView(tree, 0, 0);
-    std::vector<PathValue> value(view.actions);
-    for (PathValue& v : value) v.score = std::round(Uniform(rng, -1.0, 2.0) * 8) / 8;  // with ties
-    // one group per other vehicle: a random non-empty subset of its actions
-    std::vector<std::vector<std::vector<int>>> groups(view.vehicles);
-    for (int j = 1; j < view.vehicles; ++j) {
-      std::vector<int> set;
-      for (int b = 0; b < view.count[j]; ++b)
-        if (rng() % 2) set.push_back(b);
-      if (set.empty()) set.push_back(0);
-      groups[j] = {set};
-    }
-    for (RobustInner inner : {RobustInner::kMax, RobustInner::kMin, RobustInner::kMean}) {
-      const RobustChoice choice = RobustResponse(view, 0, value, groups, inner);
-      // the argmax over own a of (max | min | mean) over b in pred(beta) of u(a, b)
-      std::vector<double> score(view.count[0]);
-      for (int a = 0; a < view.count[0]; ++a) {
-        double best = inner == RobustInner::kMin ? 1e9 : -1e9, sum = 0;
-        int count = 0;
-        for (int64_t e = 0; e < view.actions; ++e) {
-          if (view.Local(0, e) != a) continue;
-          bool in = true;
-          for (int j = 1; j < view.vehicles; ++j)
-            in = in && std::count(groups[j][0].begin(), groups[j][0].end(), view.Local(j, e)) > 0;
-          if (!in) continue;
-          best = inner == RobustInner::kMin ? std::min(best, value[e].score)
-                                            : std::max(best, value[e].score);
-          sum += value[e].score;
-          ++count;
-        }
-        score[a] = inner == RobustInner::kMean ? sum / count : best;
-      }
-      const double top = *std::max_element(score.begin(), score.end());
-      std::vector<int> expected;
-      for (int a = 0; a < view.count[0]; ++a)
-        if (score[a] >= top - 1e-9) expected.push_back(a);
-      CHECK(choice.solution == expected);
-    }
-  }
-}
-
-TEST_CASE("robust over several cells is the best response to the worst of them") {
+TEST_CASE("robust is the best response to the worst of its cells' predictions") {
   // equation (6) with every other vehicle's distinct predicted sets: the worst over each
   // combination of one set per other vehicle of the inner operator over its joint actions,
   // computed here by brute force (two vehicles take the response's one-other path, three the
-  // general one)
+  // general one); a third of the trials have a single cell per vehicle, where it is the best
+  // response to that cell's predictions
   auto rng = Rng(43);
   for (int trial = 0; trial < 400; ++trial) {
     const GameTree tree(RandomGame(rng, 2 + trial % 2, 1, 3));
@@ -451,7 +407,7 @@ TEST_CASE("robust over several cells is the best response to the worst of them")
     }
     std::vector<std::vector<std::vector<int>>> groups(view.vehicles);
     for (int j = 1; j < view.vehicles; ++j) {
-      const int sets = 1 + static_cast<int>(rng() % 4);
+      const int sets = trial % 3 == 0 ? 1 : 1 + static_cast<int>(rng() % 4);
       for (int k = 0; k < sets; ++k) {
         std::vector<int> set;
         for (int b = 0; b < view.count[j]; ++b)
