@@ -253,26 +253,35 @@ void GameTree::BuildPairTables() {
   // PairGap, which computes them when asked
   const double far = safety_.SaturationDistance();
   LayOutPairTables();
-  // every level's steps and the last level's continuations, packed per vehicle
-  std::vector<std::vector<PackedSamples>> steps(n, std::vector<PackedSamples>(levels_));
-  std::vector<PackedSamples> continuations(n);
+  // every level's steps and the last level's continuations, packed per vehicle, each distinct
+  // sequence once (many histories reach the same trajectory: on LT a fifth to a half of the
+  // last level's steps and continuations are distinct)
+  std::vector<std::vector<DistinctPackedSamples>> steps(
+      n, std::vector<DistinctPackedSamples>(levels_));
+  std::vector<DistinctPackedSamples> continuations(n);
   ParallelFor(size_t(n), std::max(1, threads_), [&](size_t v, int) {
     const int i = static_cast<int>(v);
     const VehicleLattice& lat = lattices_[i];
+    std::vector<const std::vector<TrajectorySample>*> sequences;
     for (int k = 0; k < levels_; ++k) {
       const int begin = lat.level_trajectory_begin(k), end = begin + lat.level_trajectory_count(k);
-      size_t samples = 0;
-      for (int t = begin; t < end; ++t) samples += lat.trajectories()[t].step.size();
-      steps[i][k].Reserve(end - begin, samples);
-      for (int t = begin; t < end; ++t) steps[i][k].Add(lat.trajectories()[t].step);
+      sequences.clear();
+      for (int t = begin; t < end; ++t) sequences.push_back(&lat.trajectories()[t].step);
+      steps[i][k] = PackDistinct(sequences);
     }
     const int begin = lat.level_trajectory_begin(levels_ - 1),
               end = begin + lat.level_trajectory_count(levels_ - 1);
-    size_t samples = 0;
-    for (int t = begin; t < end; ++t) samples += lat.continuation(t).size();
-    continuations[i].Reserve(end - begin, samples);
-    for (int t = begin; t < end; ++t) continuations[i].Add(lat.continuation(t));
+    sequences.clear();
+    for (int t = begin; t < end; ++t) sequences.push_back(&lat.continuation(t));
+    continuations[i] = PackDistinct(sequences);
   });
+  // a table's cells over the distinct sequences: gap, then u_s
+  struct DistinctTable {
+    const DistinctPackedSamples *a = nullptr, *b = nullptr;
+    std::vector<float> gap, value;  // [row * cols + col], rows and cols the distinct sequences
+    int rows() const { return a->packed.size(); }
+    int cols() const { return b->packed.size(); }
+  };
   for (int k = 0; k < levels_; ++k) {
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
@@ -280,35 +289,57 @@ void GameTree::BuildPairTables() {
         const VehicleDef& vj = scenario_.vehicles[j];
         const bool last = k + 1 == levels_;
         const double radii = CircumRadii(vi, vj);
-        const PairTable& table = pair_tables_[k][PairIndex(i, j, n)];
-        const PairTable& cont = continuation_tables_[PairIndex(i, j, n)];
-        auto fill = [&](const PairTable& t, size_t cell, const BoundedGap& g) {
-          Gaps(t)[cell] = g.far ? kGapNotComputed : static_cast<float>(g.exact.gap);
-          Values(t)[cell] =
-              g.far ? 1.0f : static_cast<float>(safety_(centre ? g.exact.centre : g.exact.gap));
-        };
-        const PackedSamples& step_i = steps[i][k];
-        const PackedSamples& step_j = steps[j][k];
-        // rows are independent: split them over the cores (the result does not depend on how)
-        auto fill_rows = [&, last, radii](int row_begin, int row_end) {
+        std::vector<DistinctTable> distinct(last ? 2 : 1);
+        distinct[0].a = &steps[i][k];
+        distinct[0].b = &steps[j][k];
+        if (last) {
+          distinct[1].a = &continuations[i];
+          distinct[1].b = &continuations[j];
+        }
+        for (DistinctTable& d : distinct) {
+          d.gap.resize(size_t(d.rows()) * d.cols());
+          d.value.resize(d.gap.size());
+        }
+        // rows are independent: split them over the cores (the result does not depend on
+        // how), in blocks taken as the threads come free: near pairs, which cost the exact
+        // distances, cluster in some rows, so equal shares would not take equal time
+        auto fill_rows = [&, radii](DistinctTable& d, int row_begin, int row_end) {
+          const PackedSamples &pa = d.a->packed, &pb = d.b->packed;
           for (int a = row_begin; a < row_end; ++a) {
-            for (int b = 0; b < table.cols; ++b) {
-              const size_t cell = size_t(a) * table.cols + b;
-              fill(table, cell, MinGapPacked(step_i, a, vi, step_j, b, vj, far, centre, radii));
-              if (last)
-                fill(cont, cell,
-                     MinGapPacked(continuations[i], a, vi, continuations[j], b, vj, far, centre,
-                                  radii));
+            for (int b = 0; b < d.cols(); ++b) {
+              const size_t cell = size_t(a) * d.cols() + b;
+              const BoundedGap g = MinGapPacked(pa, a, vi, pb, b, vj, far, centre, radii);
+              d.gap[cell] = g.far ? kGapNotComputed : static_cast<float>(g.exact.gap);
+              d.value[cell] =
+                  g.far ? 1.0f : static_cast<float>(safety_(centre ? g.exact.centre : g.exact.gap));
             }
           }
         };
-        // in blocks of rows taken as the threads come free: near pairs, which cost the
-        // exact distances, cluster in some rows, so equal shares would not take equal time
-        const int threads = std::max(1, std::min<int>(threads_, table.rows / 8));
-        const int blocks = threads == 1 ? 1 : std::min(table.rows, 8 * threads);
-        ParallelFor(size_t(blocks), threads, [&](size_t b, int) {
-          fill_rows(table.rows * int(b) / blocks, table.rows * int(b + 1) / blocks);
+        std::vector<std::pair<DistinctTable*, std::pair<int, int>>> blocks;
+        for (DistinctTable& d : distinct) {
+          const int threads = std::max(1, std::min<int>(threads_, d.rows() / 8));
+          const int count = threads == 1 ? 1 : std::min(d.rows(), 8 * threads);
+          for (int b = 0; b < count; ++b)
+            blocks.push_back({&d, {d.rows() * b / count, d.rows() * (b + 1) / count}});
+        }
+        ParallelFor(blocks.size(), std::max(1, threads_), [&](size_t b, int) {
+          fill_rows(*blocks[b].first, blocks[b].second.first, blocks[b].second.second);
         });
+        // spread to every pair of trajectories: a copy's cell is its distinct sequences'
+        auto spread = [&](const DistinctTable& d, const PairTable& t) {
+          float* gaps = Gaps(t);
+          float* values = Values(t);
+          for (int a = 0; a < t.rows; ++a) {
+            const size_t from = size_t(d.a->index[a]) * d.cols();
+            for (int b = 0; b < t.cols; ++b) {
+              const size_t cell = size_t(a) * t.cols + b;
+              gaps[cell] = d.gap[from + d.b->index[b]];
+              values[cell] = d.value[from + d.b->index[b]];
+            }
+          }
+        };
+        spread(distinct[0], pair_tables_[k][PairIndex(i, j, n)]);
+        if (last) spread(distinct[1], continuation_tables_[PairIndex(i, j, n)]);
       }
     }
   }

@@ -1,6 +1,9 @@
 #include "core/tree/packed_samples.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <unordered_map>
 
 namespace gdch {
 
@@ -39,6 +42,73 @@ void PackedSamples::Add(const std::vector<TrajectorySample>& s) {
     }
     boxes_.push_back(b);
   }
+}
+
+namespace {
+
+// the bits the gap kernel reads from a sample, in the order they are hashed and compared
+constexpr int kReadFields = 4;
+void ReadBits(const TrajectorySample& s, uint64_t* out) {
+  const double fields[kReadFields] = {s.x_m, s.y_m, s.cos_heading, s.sin_heading};
+  std::memcpy(out, fields, sizeof(fields));
+}
+
+// FNV-1a over a sequence's length and the bits the kernel reads
+uint64_t HashOf(const std::vector<TrajectorySample>& seq) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&](uint64_t v) {
+    h ^= v;
+    h *= 1099511628211ull;
+  };
+  mix(seq.size());
+  uint64_t bits[kReadFields];
+  for (const TrajectorySample& s : seq) {
+    ReadBits(s, bits);
+    for (uint64_t b : bits) mix(b);
+  }
+  return h;
+}
+
+bool SameBitsRead(const std::vector<TrajectorySample>& a, const std::vector<TrajectorySample>& b) {
+  if (a.size() != b.size()) return false;
+  uint64_t ba[kReadFields], bb[kReadFields];
+  for (size_t k = 0; k < a.size(); ++k) {
+    ReadBits(a[k], ba);
+    ReadBits(b[k], bb);
+    if (std::memcmp(ba, bb, sizeof(ba)) != 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+DistinctPackedSamples PackDistinct(
+    const std::vector<const std::vector<TrajectorySample>*>& sequences) {
+  DistinctPackedSamples out;
+  out.index.reserve(sequences.size());
+  // the first sequence of each distinct one, by hash (equal hashes compared in full)
+  std::vector<const std::vector<TrajectorySample>*> firsts;
+  std::unordered_multimap<uint64_t, int> by_hash;
+  by_hash.reserve(sequences.size());
+  for (size_t k = 0; k < sequences.size(); ++k) {
+    const std::vector<TrajectorySample>& seq = *sequences[k];
+    const uint64_t h = HashOf(seq);
+    int found = -1;
+    const auto range = by_hash.equal_range(h);
+    for (auto it = range.first; it != range.second && found < 0; ++it)
+      if (SameBitsRead(*firsts[size_t(it->second)], seq)) found = it->second;
+    if (found < 0) {
+      found = static_cast<int>(firsts.size());
+      firsts.push_back(&seq);
+      by_hash.emplace(h, found);
+    }
+    out.index.push_back(found);
+  }
+  size_t samples = 0;
+  for (const auto* seq : firsts) samples += seq->size();
+  out.packed.Reserve(static_cast<int>(firsts.size()), samples);
+  for (const auto* seq : firsts) out.packed.Add(*seq);
+  return out;
 }
 
 }  // namespace gdch

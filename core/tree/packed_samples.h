@@ -49,4 +49,21 @@ class PackedSamples {
   std::vector<ChunkBox> boxes_;
 };
 
+/// Sequences packed once each: the trajectories many histories reach (a vehicle that stands
+/// still, paths that merge) have the same samples bit for bit, and the gap kernel gives the
+/// same results for the same inputs, so a pair table is computed over the distinct sequences
+/// and spread to the copies.
+struct DistinctPackedSamples {
+  /// The distinct sequences, in the order of their first appearance.
+  PackedSamples packed;
+  /// [k] the index in `packed` of the k-th sequence given to PackDistinct.
+  std::vector<int> index;
+};
+
+/// Packs each distinct sequence of `sequences` once. Two sequences are the same when they
+/// have the same number of samples and the same bits of every sample's centre and heading
+/// (cos and sin), the fields the gap kernel reads.
+DistinctPackedSamples PackDistinct(
+    const std::vector<const std::vector<TrajectorySample>*>& sequences);
+
 }  // namespace gdch

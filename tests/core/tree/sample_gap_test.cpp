@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "core/geom/footprint.h"
@@ -110,6 +111,123 @@ TEST_CASE("packed samples: runs and chunk boxes hold the sequence") {
   const BoundedGap g = MinGapPacked(p, 0, VehicleDef{}, p, 1, VehicleDef{}, 7.0, false, 4.8);
   CHECK_FALSE(g.far);
   CHECK(std::isinf(g.exact.gap));
+}
+
+TEST_CASE("distinct packing: equal sequences share one packed copy, any differing bit does not") {
+  std::mt19937_64 rng(11);
+  const auto a = RandomMotion(rng, 12, 10.0);
+  const auto b = RandomMotion(rng, 12, 10.0);
+  // a's copy differing only in what the kernel does not read (time, arc length, speed)
+  auto a_unread = a;
+  for (TrajectorySample& x : a_unread) {
+    x.t_s += 1.0;
+    x.s_m += 3.0;
+    x.v_mps += 0.5;
+    x.heading_rad += 6.283185307179586;
+  }
+  // one bit off in one read field of one sample, each field in turn
+  auto a_x = a, a_y = a, a_cos = a, a_sin = a;
+  a_x[7].x_m = std::nextafter(a_x[7].x_m, 1e9);
+  a_y[0].y_m = std::nextafter(a_y[0].y_m, -1e9);
+  a_cos[11].cos_heading = std::nextafter(a_cos[11].cos_heading, 2.0);
+  a_sin[3].sin_heading = -a_sin[3].sin_heading;
+  // the same samples, one fewer (a prefix is another sequence)
+  const std::vector<TrajectorySample> a_short(a.begin(), a.end() - 1);
+  // -0 and +0 are different bits (the kernel's arithmetic may tell them apart)
+  std::vector<TrajectorySample> zero(3), negative_zero(3);
+  negative_zero[1].y_m = -0.0;
+  const std::vector<TrajectorySample> empty;
+  const std::vector<const std::vector<TrajectorySample>*> sequences = {
+      &a, &b, &a_unread, &a_x, &a, &a_y, &a_cos, &a_sin, &a_short, &zero, &negative_zero,
+      &empty, &b, &zero, &empty};
+  const DistinctPackedSamples d = PackDistinct(sequences);
+  const std::vector<int> expected = {0, 1, 0, 2, 0, 3, 4, 5, 6, 7, 8, 9, 1, 7, 9};
+  CHECK(d.index == expected);
+  REQUIRE(d.packed.size() == 10);
+  // each packed sequence is its first occurrence's samples
+  const std::vector<const std::vector<TrajectorySample>*> firsts = {
+      &a, &b, &a_x, &a_y, &a_cos, &a_sin, &a_short, &zero, &negative_zero, &empty};
+  for (int q = 0; q < d.packed.size(); ++q) {
+    CAPTURE(q);
+    const auto& seq = *firsts[size_t(q)];
+    REQUIRE(d.packed.samples(q) == static_cast<int>(seq.size()));
+    for (size_t k = 0; k < seq.size(); ++k) {
+      CHECK(std::memcmp(&d.packed.x(q)[k], &seq[k].x_m, sizeof(double)) == 0);
+      CHECK(std::memcmp(&d.packed.y(q)[k], &seq[k].y_m, sizeof(double)) == 0);
+      CHECK(d.packed.cos(q)[k] == seq[k].cos_heading);
+      CHECK(d.packed.sin(q)[k] == seq[k].sin_heading);
+    }
+  }
+  // many random sequences with repeats: the index names a bit-equal sequence, and sequences
+  // with different indices differ
+  std::vector<std::vector<TrajectorySample>> pool;
+  for (int k = 0; k < 40; ++k) pool.push_back(RandomMotion(rng, 1 + rng() % 30, 20.0));
+  std::vector<const std::vector<TrajectorySample>*> many;
+  for (int k = 0; k < 500; ++k) many.push_back(&pool[rng() % pool.size()]);
+  const DistinctPackedSamples m = PackDistinct(many);
+  auto same = [](const std::vector<TrajectorySample>& u, const std::vector<TrajectorySample>& v) {
+    if (u.size() != v.size()) return false;
+    for (size_t k = 0; k < u.size(); ++k)
+      if (u[k].x_m != v[k].x_m || u[k].y_m != v[k].y_m || u[k].cos_heading != v[k].cos_heading ||
+          u[k].sin_heading != v[k].sin_heading)
+        return false;
+    return true;
+  };
+  CHECK(m.packed.size() <= 40);
+  for (size_t k = 0; k < many.size(); ++k)
+    for (size_t l = 0; l < k; ++l) CHECK((m.index[k] == m.index[l]) == same(*many[k], *many[l]));
+}
+
+TEST_CASE("tree: every cell of every pair table is its own trajectories' kernel result") {
+  // LT has many repeated trajectories at the last level (a vehicle waiting, paths merging):
+  // the tables are computed over distinct sequences and copied, so check every cell against
+  // the plain kernel on the cell's own trajectories, in both distance kinds
+  for (const SafetyPreset preset : {SafetyPreset::kLogistic, SafetyPreset::kAuthorsErf}) {
+    CAPTURE(static_cast<int>(preset));
+    Scenario s = LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/lt.json");
+    s.game.safety.preset = preset;
+    const GameTree tree(s);
+    const bool centre = tree.safety_curve().distance_kind() == SafetyDistance::kCentreDistance;
+    const VehicleLattice& l0 = tree.lattice(0);
+    const VehicleLattice& l1 = tree.lattice(1);
+    int64_t repeated = 0, cells = 0, wrong_step = 0, wrong_cont = 0, wrong_safety = 0;
+    for (int k = 0; k < tree.levels(); ++k) {
+      const bool last = k + 1 == tree.levels();
+      const int a0 = l0.level_trajectory_begin(k), b0 = l1.level_trajectory_begin(k);
+      for (int a = a0; a < a0 + l0.level_trajectory_count(k); ++a) {
+        // (a trajectory whose step repeats an earlier one's of its level, sample for sample)
+        for (int e = a0; e < a; ++e) {
+          const auto &u = l0.trajectories()[e].step, &v = l0.trajectories()[a].step;
+          bool equal = u.size() == v.size();
+          for (size_t q = 0; equal && q < u.size(); ++q)
+            equal = u[q].x_m == v[q].x_m && u[q].y_m == v[q].y_m &&
+                    u[q].cos_heading == v[q].cos_heading && u[q].sin_heading == v[q].sin_heading;
+          if (equal) {
+            ++repeated;
+            break;
+          }
+        }
+        for (int b = b0; b < b0 + l1.level_trajectory_count(k); ++b) {
+          ++cells;
+          const SampleGap step = MinGapOverSamples(l0.trajectories()[a].step, s.vehicles[0],
+                                                   l1.trajectories()[b].step, s.vehicles[1]);
+          wrong_step += tree.PairGap(k, 0, 1, a, b) != static_cast<float>(step.gap);
+          wrong_safety += tree.PairSafety(k, 0, 1, a, b) !=
+                          static_cast<float>(tree.safety_curve()(centre ? step.centre : step.gap));
+          if (last) {
+            const SampleGap cont = MinGapOverSamples(l0.continuation(a), s.vehicles[0],
+                                                     l1.continuation(b), s.vehicles[1]);
+            wrong_cont += tree.PairContinuationGap(0, 1, a, b) != static_cast<float>(cont.gap);
+          }
+        }
+      }
+    }
+    CHECK(cells > 190000);
+    CHECK(repeated > 100);
+    CHECK(wrong_step == 0);
+    CHECK(wrong_cont == 0);
+    CHECK(wrong_safety == 0);
+  }
 }
 
 TEST_CASE(
