@@ -238,6 +238,21 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
     std::array<const std::vector<char>*, kMaxVehicles> believed{};
     for (int j = 0; j < n; ++j)
       if (j != i) believed[j] = &beliefs.Believed(last, view.node, j);
+    // a node like an earlier one (GameTree::LikeNode) where the same actions of the others
+    // are believed has that one's believed pairs and their values: every type's choice there
+    const int64_t like = tree.LikeNode(last, view.node);
+    bool same_beliefs = like != view.node;
+    for (int j = 0; j < n && same_beliefs; ++j)
+      same_beliefs = j == i || *believed[j] == beliefs.Believed(last, like, j);
+    if (same_beliefs) {
+      for (auto& s : solvers) {
+        const LevelKNode& from = s->nodes_.at(last, like);
+        LevelKNode& out = s->nodes_.at(last, view.node);
+        out.value = from.value;
+        out.solution = from.solution;  // (the solver's own arena: shared, not copied)
+      }
+      return;
+    }
     for (auto& s : solvers) s->pairs_.clear();
     for (int64_t e = 0; e < view.actions; ++e) {
       if (!AllOthersBelieved(believed, locals, e, n, i)) continue;

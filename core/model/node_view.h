@@ -93,6 +93,11 @@ void ForEachLevelNode(const GameTree& tree, int level, DeadEnd dead_end, F f) {
   }
 }
 
+/// The joint nodes of `level`, each first of its kind (GameTree::LikeNode) followed at once by
+/// the nodes like it, in increasing order within each kind: a solver that keeps what it
+/// computed from a node's edges reuses it for the nodes that follow.
+std::vector<int64_t> NodesByLikeness(const GameTree& tree, int level);
+
 /// The joint node of the level above that leads to `node` (level > 0), and the joint action
 /// taken there.
 void ParentOf(const GameTree& tree, int level, int64_t node, int64_t* parent, int64_t* action);

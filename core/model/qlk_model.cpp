@@ -105,6 +105,13 @@ struct QuantalMaxmax {
       for (int64_t node = 0; node < tree.node_count(level); ++node) {
         const NodeView view = MakeNodeView(tree, level, node);
         if (view.actions == 0) continue;
+        // a last-level node like an earlier one (GameTree::LikeNode) has its step safety and
+        // progress: its distribution
+        const int64_t like = tree.LikeNode(level, node);
+        if (level + 1 == tree.levels() && like != node) {
+          std::copy(p.at(level, like), p.at(level, like) + view.count[j], p.at(level, node));
+          continue;
+        }
         if (best_case) {
           const std::vector<float>& best =
               best_case->FilledStepSafety(StepSafetyReference::kBestCase, level, node, j);
@@ -473,6 +480,15 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
       for (size_t b = 0; b < B; ++b)
         for (size_t k = 0; k < inputs[b].profiles->size(); ++k)
           scratch.leaf[b][k * leaves + node] = rules[b].DeadEnd();
+      continue;
+    }
+    // a node like an earlier one has its edges and the others' level-0 distributions (they
+    // are computed from the same numbers): every batch's values there
+    const int64_t like = tree.LikeNode(last, node);
+    if (like != node) {
+      for (size_t b = 0; b < B; ++b)
+        for (size_t k = 0; k < inputs[b].profiles->size(); ++k)
+          scratch.leaf[b][k * leaves + node] = scratch.leaf[b][k * leaves + like];
       continue;
     }
     x.locals.Fit(view);

@@ -103,15 +103,17 @@ void RobustSolver::CollectSets(const NodeView& view, LeafPredictions* shared) {
           } else if (shared) {
             // another family's prediction from the same input, or this one's, kept for the next
             const int64_t input = beliefs_->LeafPredictionInput(view, j, m, g);
+            const int64_t at = RobustBeliefs::PredictsFromNodeAlone(m) ? -1 : view.node;
             const size_t cell = (size_t(j) * models + m) * types + g;
             auto& entries = shared->by_cell[cell];
             size_t& used = shared->used[cell];
             size_t e = 0;
-            while (e < used && entries[e].input != input) ++e;
+            while (e < used && (entries[e].input != input || entries[e].node != at)) ++e;
             if (e == used) {
               if (used == 0) shared->touched.push_back(cell);
               if (e == entries.size()) entries.emplace_back();
               entries[e].input = input;
+              entries[e].node = at;
               beliefs_->PredictInto(view, j, m, g, &entries[e].set);
               ++used;
             }
@@ -179,8 +181,8 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
   auto dead_end = [&](int64_t node) {
     for (auto& s : solvers) s->nodes_.at(last, node).value = s->rule_.DeadEnd();
   };
-  // the other vehicles' predictions at a node, shared by the solvers whose families predict
-  // from the same input
+  // the other vehicles' predictions at nodes like each other, shared by the solvers whose
+  // families predict from the same input
   LeafPredictions shared_predictions;
   {
     const size_t cells =
@@ -188,14 +190,28 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
     shared_predictions.by_cell.resize(cells);
     shared_predictions.used.assign(cells, 0);
   }
-  ForEachLevelNode(tree, last, dead_end, [&](const NodeView& view, const LocalIndexTable& locals) {
-    shared_predictions.Clear();
-    for (auto& s : solvers) s->values_.resize(view.actions);
-    for (int64_t e = 0; e < view.actions; ++e) {
-      // LeafEdgeValue's operations, its type-free parts once
-      const LeafEdgeParts parts(tree, shared, view.edge_begin + e, i,
-                                view.first[i] + locals.Local(e, i));
-      for (auto& s : solvers) parts.WriteFor(s->rule_, &s->values_[e]);
+  // nodes like each other (GameTree::LikeNode) one after another: their edges have the same
+  // values, computed at the first and kept in the solvers' buffers for the others (their
+  // beliefs may differ: each has its own sets and response)
+  int64_t values_of = -1;  // the first node of the kind whose values the buffers hold
+  LocalIndexTable locals;
+  for (const int64_t node : NodesByLikeness(tree, last)) {
+    const NodeView view = MakeNodeView(tree, last, node);
+    if (view.actions == 0) {
+      dead_end(node);
+      continue;
+    }
+    locals.Fit(view);
+    if (tree.LikeNode(last, node) != values_of) {
+      values_of = tree.LikeNode(last, node);
+      shared_predictions.Clear();
+      for (auto& s : solvers) s->values_.resize(view.actions);
+      for (int64_t e = 0; e < view.actions; ++e) {
+        // LeafEdgeValue's operations, its type-free parts once
+        const LeafEdgeParts parts(tree, shared, view.edge_begin + e, i,
+                                  view.first[i] + locals.Local(e, i));
+        for (auto& s : solvers) parts.WriteFor(s->rule_, &s->values_[e]);
+      }
     }
     for (size_t k = 0; k < solvers.size(); ++k) {
       RobustSolver& s = *solvers[k];
@@ -212,7 +228,7 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
       }
       s.Respond(view, out);
     }
-  });
+  }
   // the levels above, one solver at a time
   for (auto& s : solvers)
     for (int level = last - 1; level >= 0; --level)

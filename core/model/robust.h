@@ -87,11 +87,14 @@ class RobustSolver {
   RobustSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
                const RobustBeliefs& beliefs, bool solve);
   void SolveNode(int level, int64_t node);
-  // one last-level node's predictions, shared by SolveMany's solvers there: by (j, m, g),
-  // each with the input it was computed from (RobustBeliefs::LeafPredictionInput)
+  // the predictions at last-level nodes like each other (GameTree::LikeNode), shared by
+  // SolveMany's solvers there: by (j, m, g), each with the input it was computed from
+  // (RobustBeliefs::LeafPredictionInput) and, for a cell whose prediction depends on more than
+  // the node's edges (RobustBeliefs::PredictsFromNodeAlone), the node
   struct LeafPredictions {
     struct Entry {
       int64_t input = 0;
+      int64_t node = -1;
       std::vector<int> set;
     };
     std::vector<std::vector<Entry>> by_cell;  // [(j * models + m) * types + g]

@@ -53,6 +53,12 @@ class RobustBeliefs {
   /// set depends on that selection and j's type alone). Families whose keys are equal for a
   /// cell at a node predict the same there (RobustSolver::SolveMany shares the prediction).
   int64_t LeafPredictionInput(const NodeView& view, int j, int m, int g) const;
+  /// Whether cell model m's prediction at a last-level node is computed from the node's edges
+  /// alone (ac, nac: the step safety; sspe, mspe: the edges and the equilibrium's selection),
+  /// so it is the same, for the same LeafPredictionInput, at every node like it
+  /// (GameTree::LikeNode); l1's is its solver's solution there, which its beliefs on the way to
+  /// the node decide.
+  static bool PredictsFromNodeAlone(int m) { return m != 2; }
   /// The prediction kept by Fill(j) at a node above the last level, for a cell consistent
   /// with j's history there. Throws std::logic_error for one not kept.
   const std::vector<int>& Kept(int level, int64_t node, int j, int m, int g) const;

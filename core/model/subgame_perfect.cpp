@@ -134,6 +134,18 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
   for (int64_t node = 0; node < tree.node_count(last); ++node) {
     const NodeView view = MakeNodeView(tree, last, node);
     if (view.actions == 0) continue;
+    // a node like an earlier one (GameTree::LikeNode) has that one's scores, so its bits: the
+    // tables point at that one's
+    const int64_t like = tree.LikeNode(last, node);
+    if (like != node) {
+      for (LeafBestResponses* table : tables) {
+        const size_t words = size_t(table->words);
+        std::copy(&table->bits[size_t(like) * words], &table->bits[size_t(like + 1) * words],
+                  &table->bits[size_t(node) * words]);
+        table->score_begin[size_t(node)] = table->score_begin[size_t(like)];
+      }
+      continue;
+    }
     locals.Fit(view);
     const int count = view.count[i];
     progress.resize(count);
@@ -295,6 +307,13 @@ void SubgamePerfect::Solve(LeafBuffer& buffer) {
   for (int64_t node = 0; node < tree_.node_count(last); ++node) {
     const NodeView view = MakeNodeView(tree_, last, node);
     if (view.actions == 0) continue;
+    // a node like an earlier one has its tables and scores: its selection
+    const int64_t like = tree_.LikeNode(last, node);
+    if (like != node) {
+      selected_[last][size_t(node)] = selected_[last][size_t(like)];
+      equilibria_[last][size_t(node)] = equilibria_[last][size_t(like)];
+      continue;
+    }
     if (node + kLeafAhead < tree_.node_count(last))
       for (int i = 0; i < n; ++i) responses_[i]->Prefetch(node + kLeafAhead);
     SolveLeafNode(view, scratch);
@@ -428,6 +447,8 @@ bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& pro
         std::vector<size_t> touched;
         const int64_t end = std::min(nodes, int64_t(c + 1) * kChunk);
         for (int64_t node = int64_t(c) * kChunk; node < end; ++node) {
+          // (a node like an earlier one takes its selections after, below)
+          if (tree.LikeNode(last, node) != node) continue;
           const NodeView view = MakeNodeView(tree, last, node);
           if (view.actions == 0) continue;
           if (node + kLeafAhead < end)
@@ -473,7 +494,18 @@ bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& pro
         ++done;
       },
       stop);
-  return done == chunks;
+  if (done != chunks) return false;
+  // a node like an earlier one (GameTree::LikeNode) has the same tables and scores in every
+  // profile: the same selection
+  for (int64_t node = 0; node < nodes; ++node) {
+    const int64_t like = tree.LikeNode(last, node);
+    if (like == node) continue;
+    for (SubgamePerfect* profile : profiles) {
+      profile->selected_[last][size_t(node)] = profile->selected_[last][size_t(like)];
+      profile->equilibria_[last][size_t(node)] = profile->equilibria_[last][size_t(like)];
+    }
+  }
+  return true;
 }
 
 PathValue SubgamePerfect::LeafValue(int64_t node, int vehicle) const {

@@ -1,5 +1,6 @@
 // [SECTION] index
 // - construction and budget
+// - like nodes: lattice nodes whose trajectories are the same in every number
 // - pair tables: footprint gaps computed once per pair of trajectories
 // - edges: per-edge safety from the pair tables
 // - accessors
@@ -9,8 +10,10 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <limits>
+#include <map>
 #include <optional>
 
 #include "core/base/input_error.h"
@@ -36,7 +39,7 @@ int PairIndex(int i, int j, int n) {
 
 // [SECTION] construction and budget
 
-GameTree::GameTree(const Scenario& scenario, int threads)
+GameTree::GameTree(const Scenario& scenario, int threads, LikeNodes like)
     : scenario_(scenario),
       world_(scenario.road),
       game_(scenario.game),
@@ -120,6 +123,7 @@ GameTree::GameTree(const Scenario& scenario, int threads)
     }
   }
 
+  IndexLikeNodes(like == LikeNodes::kNone);
   BuildPairTables();
   BuildEdges();
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -195,6 +199,8 @@ GameTree::GameTree(const SyntheticGame& g)
          t < lat.level_trajectory_begin(last) + lat.level_trajectory_count(last); ++t)
       continuation_progress_[i].push_back(static_cast<float>(g.continuation_progress(i, t)));
   }
+  // (the given utilities are arbitrary per trajectory: no two nodes are alike)
+  IndexLikeNodes(true);
   // pair tables straight from the given utilities
   LayOutPairTables();
   for (int k = 0; k < levels_; ++k) {
@@ -222,6 +228,86 @@ GameTree::GameTree(const SyntheticGame& g)
     }
   }
   BuildEdges();
+}
+
+// [SECTION] like nodes: lattice nodes whose trajectories are the same in every number
+
+namespace {
+
+// the same bits (a double's -0 and +0, or two NaNs, compare as what they are)
+template <typename T>
+bool SameBitsOf(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
+
+bool SameSamples(const std::vector<TrajectorySample>& a, const std::vector<TrajectorySample>& b) {
+  static_assert(sizeof(TrajectorySample) == 9 * sizeof(double), "TrajectorySample is unpadded");
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(TrajectorySample)) == 0);
+}
+
+}  // namespace
+
+void GameTree::IndexLikeNodes(bool identity) {
+  const int n = vehicle_count();
+  like_lattice_node_.assign(n, {});
+  for (int i = 0; i < n; ++i) {
+    const VehicleLattice& lat = lattices_[i];
+    std::vector<int>& like = like_lattice_node_[i];
+    like.resize(lat.nodes().size());
+    for (size_t m = 0; m < like.size(); ++m) like[m] = static_cast<int>(m);
+    if (identity) continue;
+    const int last = levels_ - 1;
+    // every number of a node's trajectories that the tree or a model reads
+    auto same_node = [&](const LatticeNode& a, const LatticeNode& b) {
+      if (a.level != b.level || a.trajectory_count != b.trajectory_count ||
+          !SameBitsOf(a.state.s_m, b.state.s_m) || !SameBitsOf(a.state.v_mps, b.state.v_mps) ||
+          !SameBitsOf(a.state.a_mps2, b.state.a_mps2))
+        return false;
+      for (int k = 0; k < a.trajectory_count; ++k) {
+        const int ta = a.first_trajectory + k, tb = b.first_trajectory + k;
+        const Trajectory& x = lat.trajectories()[ta];
+        const Trajectory& y = lat.trajectories()[tb];
+        if (x.maneuver != y.maneuver || x.aggressive != y.aggressive ||
+            !SameBitsOf(x.target_speed_mps, y.target_speed_mps) ||
+            !SameBitsOf(x.s_start_m, y.s_start_m) ||
+            !SameBitsOf(x.s_transient_end_m, y.s_transient_end_m) ||
+            !SameBitsOf(x.peak_lat_accel_mps2, y.peak_lat_accel_mps2) ||
+            !SameSamples(x.step, y.step) || !SameBitsOf(progress_[i][ta], progress_[i][tb]))
+          return false;
+        if (a.level == last &&
+            (!SameSamples(lat.continuation(ta), lat.continuation(tb)) ||
+             !SameBitsOf(continuation_progress(i, ta), continuation_progress(i, tb))))
+          return false;
+      }
+      return true;
+    };
+    // candidates by level and state, compared in full
+    std::multimap<std::tuple<int, double, double, double>, int> by_state;
+    for (size_t m = 0; m < like.size(); ++m) {
+      const LatticeNode& node = lat.nodes()[m];
+      const auto key =
+          std::make_tuple(node.level, node.state.s_m, node.state.v_mps, node.state.a_mps2);
+      const auto range = by_state.equal_range(key);
+      for (auto it = range.first; it != range.second; ++it)
+        if (same_node(lat.nodes()[size_t(it->second)], node)) {
+          like[m] = it->second;
+          break;
+        }
+      if (like[m] == static_cast<int>(m)) by_state.emplace(key, static_cast<int>(m));
+    }
+  }
+  // a joint node's: its members' like nodes
+  like_node_.assign(levels_, {});
+  std::array<int, kMaxVehicles> members{};
+  for (int k = 0; k < levels_; ++k) {
+    like_node_[k].resize(size_t(node_count_[k]));
+    for (int64_t node = 0; node < node_count_[k]; ++node) {
+      NodeMembers(k, node, members.data());
+      for (int i = 0; i < n; ++i) members[i] = like_lattice_node_[i][members[i]];
+      like_node_[k][size_t(node)] = NodeOf(k, members.data());
+    }
+  }
 }
 
 // [SECTION] pair tables: footprint gaps computed once per pair of trajectories

@@ -51,7 +51,10 @@ class GameTree {
   /// /vehicles/K when a vehicle has no feasible trajectory at the root. The pair tables are
   /// filled on `threads` threads (0: one per core); callers that already run trees in
   /// parallel (sweeps, match rates) pass 1 so the cores are not oversubscribed.
-  explicit GameTree(const Scenario& scenario, int threads = 0);
+  /// `like`: kNone makes every node its own kind (LikeNode), so every model computes at every
+  /// node, as a check that sharing the work of like nodes changes nothing.
+  enum class LikeNodes { kFind, kNone };
+  explicit GameTree(const Scenario& scenario, int threads = 0, LikeNodes like = LikeNodes::kFind);
   /// A tree with the given utilities and no geometry (gaps are reported as 0 where u_s is -1
   /// and 10 m elsewhere).
   explicit GameTree(const SyntheticGame& game);
@@ -83,6 +86,21 @@ class GameTree {
   int64_t Child(int level, int64_t node, int64_t action) const;
   /// Joint node of level k holding these lattice nodes.
   int64_t NodeOf(int level, const int* lattice_nodes) const;
+
+  /// The first lattice node of vehicle i at the same level whose trajectories are this one's
+  /// in every number: the state they start from, every trajectory's samples, continuation,
+  /// progress and the keys that rank them (many histories reach the same state, and a
+  /// vehicle's trajectories depend on its state alone). Itself when it is the first of its
+  /// kind, and always in a synthetic game.
+  int LikeLatticeNode(int vehicle, int lattice_node) const {
+    return like_lattice_node_[vehicle][lattice_node];
+  }
+  /// The joint node of `level` whose members are the LikeLatticeNode of `node`'s: at most
+  /// `node`, itself when every member is the first of its kind. Its joint actions, in the same
+  /// order, have the same trajectories' numbers, so the same step and continuation safety and
+  /// progress for every vehicle, bit for bit: what a model computes at a node from these alone
+  /// (and from beliefs, where they are the same too) it computes alike at both.
+  int64_t LikeNode(int level, int64_t node) const { return like_node_[level][size_t(node)]; }
 
   /// Step safety of vehicle i on an edge of a level, in [-1, 1].
   float safety(int level, int64_t edge, int vehicle) const {
@@ -138,6 +156,8 @@ class GameTree {
   const float* Gaps(const PairTable& t) const { return pair_store_.data() + t.begin; }
   const float* Values(const PairTable& t) const { return pair_store_.data() + t.begin + t.cells(); }
   void Index();
+  // LikeLatticeNode and LikeNode: from the trajectories (or each node itself, `identity`)
+  void IndexLikeNodes(bool identity);
   // sizes every pair table and allocates their common store
   void LayOutPairTables();
   void BuildPairTables();
@@ -155,6 +175,8 @@ class GameTree {
   std::vector<int64_t> node_count_, edge_count_;
   std::vector<std::vector<int64_t>> edge_begin_;           // per level, node_count + 1 entries
   std::vector<std::vector<int>> node_members_;             // per level, [node * n + i]
+  std::vector<std::vector<int>> like_lattice_node_;        // [vehicle][lattice node]
+  std::vector<std::vector<int64_t>> like_node_;            // [level][node]
   std::vector<std::vector<PairTable>> pair_tables_;        // [level][pair]
   std::vector<PairTable> continuation_tables_;             // [pair], last level
   FloatArray pair_store_;                                  // every pair table, one block

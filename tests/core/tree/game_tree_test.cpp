@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "core/base/input_error.h"
 #include "core/geom/footprint.h"
@@ -245,4 +246,73 @@ TEST_CASE("tree summary counts trajectories per vehicle, level and maneuver") {
     CHECK(c.wait + c.proceed == tree.lattice(1).level_trajectory_count(k));
   }
   CHECK(TreeSummaryText(s).find("total joint actions") != std::string::npos);
+}
+
+TEST_CASE("like nodes: an earlier node of the same kind with every edge's numbers bit for bit") {
+  auto same_bits = [](float a, float b) { return std::memcmp(&a, &b, sizeof(float)) == 0; };
+  for (const char* name : {"lt", "ic", "pp"}) {
+    CAPTURE(name);
+    const Scenario s = test::Shipped(name);
+    const GameTree tree(s);
+    const GameTree plain(s, 0, GameTree::LikeNodes::kNone);
+    const int n = tree.vehicle_count();
+    const int last = tree.levels() - 1;
+    int64_t shared = 0, wrong = 0;
+    std::vector<int> ma(n), mb(n);
+    for (int k = 0; k < tree.levels(); ++k) {
+      for (int64_t node = 0; node < tree.node_count(k); ++node) {
+        CHECK(plain.LikeNode(k, node) == node);
+        const int64_t like = tree.LikeNode(k, node);
+        REQUIRE(like <= node);
+        CHECK(tree.LikeNode(k, like) == like);  // the first of its kind
+        if (like == node) continue;
+        ++shared;
+        // the members' like lattice nodes, each starting from the same state
+        tree.NodeMembers(k, node, ma.data());
+        tree.NodeMembers(k, like, mb.data());
+        for (int i = 0; i < n; ++i) {
+          CHECK(tree.LikeLatticeNode(i, ma[i]) == mb[i]);
+          const LatticeNode& a = tree.lattice(i).nodes()[ma[i]];
+          const LatticeNode& b = tree.lattice(i).nodes()[mb[i]];
+          CHECK(a.state.s_m == b.state.s_m);
+          CHECK(a.state.v_mps == b.state.v_mps);
+          REQUIRE(a.trajectory_count == b.trajectory_count);
+          for (int t = 0; t < a.trajectory_count; ++t) {
+            const Trajectory& ta = tree.lattice(i).trajectories()[a.first_trajectory + t];
+            const Trajectory& tb = tree.lattice(i).trajectories()[b.first_trajectory + t];
+            wrong += ta.maneuver != tb.maneuver || ta.target_speed_mps != tb.target_speed_mps ||
+                     !same_bits(tree.progress(i, a.first_trajectory + t),
+                                tree.progress(i, b.first_trajectory + t));
+            if (k == last)
+              wrong += !same_bits(tree.continuation_progress(i, a.first_trajectory + t),
+                                  tree.continuation_progress(i, b.first_trajectory + t));
+          }
+        }
+        // every joint action's safety for every vehicle, the same bits
+        REQUIRE(tree.action_count(k, node) == tree.action_count(k, like));
+        for (int64_t e = 0; e < tree.action_count(k, node); ++e)
+          for (int i = 0; i < n; ++i) {
+            const int64_t ea = tree.edge_begin(k, node) + e, eb = tree.edge_begin(k, like) + e;
+            wrong += !same_bits(tree.safety(k, ea, i), tree.safety(k, eb, i));
+            if (k == last)
+              wrong += !same_bits(tree.continuation_safety(ea, i), tree.continuation_safety(eb, i));
+          }
+      }
+    }
+    CHECK(wrong == 0);
+    // many histories reach the same states on these roads
+    CHECK(shared > tree.node_count(last) / 5);
+  }
+  // a synthetic game's utilities are arbitrary per trajectory: no node is like another
+  SyntheticGame g;
+  g.maneuvers = {{Maneuver::kWait, Maneuver::kProceed}, {Maneuver::kWait, Maneuver::kProceed}};
+  g.levels = 2;
+  g.pair_safety = [](int, int, int, int, int) { return 0.5; };
+  g.continuation_safety = [](int, int, int, int) { return 0.5; };
+  g.progress = [](int, int) { return 0.5; };
+  g.continuation_progress = [](int, int) { return 0.5; };
+  const GameTree synthetic(g);
+  for (int k = 0; k < synthetic.levels(); ++k)
+    for (int64_t node = 0; node < synthetic.node_count(k); ++node)
+      CHECK(synthetic.LikeNode(k, node) == node);
 }
