@@ -147,6 +147,27 @@ bool RobustSolver::SameInputs(const RobustSolver& other) const {
   return true;
 }
 
+void RobustSolver::KeepSetsOfKind() {
+  kind_set_count_ = set_count_;
+  kind_cells_.resize(cells_.size());
+  kind_sets_.resize(sets_.size());
+  for (size_t j = 0; j < sets_.size(); ++j) {
+    kind_cells_[j] = cells_[j];
+    kind_sets_[j].resize(std::max(kind_sets_[j].size(), set_count_[j]));
+    for (size_t g = 0; g < set_count_[j]; ++g) kind_sets_[j][g] = sets_[j][g];
+  }
+}
+
+bool RobustSolver::SameSetsAsKind() const {
+  if (set_count_ != kind_set_count_ || kind_sets_.size() != sets_.size()) return false;
+  for (size_t j = 0; j < sets_.size(); ++j) {
+    if (cells_[j] != kind_cells_[j]) return false;
+    for (size_t g = 0; g < set_count_[j]; ++g)
+      if (sets_[j][g] != kind_sets_[j][g]) return false;
+  }
+  return true;
+}
+
 void RobustSolver::Respond(const NodeView& view, RobustNode& out) {
   const int n = view.vehicles, i = vehicle_;
   // equation (6), then ties: the value and the reported worst cell come from the first by
@@ -213,20 +234,28 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
         for (auto& s : solvers) parts.WriteFor(s->rule_, &s->values_[e]);
       }
     }
+    const bool first_of_kind = tree.LikeNode(last, node) == node;
     for (size_t k = 0; k < solvers.size(); ++k) {
       RobustSolver& s = *solvers[k];
       s.CollectSets(view, &shared_predictions);
       RobustNode& out = s.nodes_.at(last, view.node);
-      // the previous type's scores and predicted sets, bit for bit: it responded as this one
-      // would, so its response is copied
+      if (!first_of_kind && s.SameSetsAsKind()) {
+        // the values and the sets of the kind's first node: its response, copied (its
+        // solution is in this solver's arena, which keeps it: shared)
+        out = s.nodes_.at(last, values_of);
+        continue;
+      }
       if (k > 0 && s.SameInputs(*solvers[k - 1])) {
+        // the previous type's scores and predicted sets, bit for bit: it responded as this
+        // one would, so its response is copied
         const RobustNode& previous = solvers[k - 1]->nodes_.at(last, view.node);
         out.value = previous.value;
         out.solution = s.solutions_.Store(previous.solution.begin(), previous.solution.size());
         out.worst_cell = previous.worst_cell;
-        continue;
+      } else {
+        s.Respond(view, out);
       }
-      s.Respond(view, out);
+      if (first_of_kind) s.KeepSetsOfKind();
     }
   }
   // the levels above, one solver at a time

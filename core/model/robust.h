@@ -113,6 +113,11 @@ class RobustSolver {
   // whether Respond would read the same (values_' scores, the sets and their cells, bit for
   // bit) as in `other`, a solver of SolveMany's at the same node
   bool SameInputs(const RobustSolver& other) const;
+  // SolveMany's last level visits like nodes (GameTree::LikeNode) one after another, their
+  // values computed once: the sets and cells of the kind's first node are kept, and a node of
+  // the kind with the same ones responds as it did
+  void KeepSetsOfKind();
+  bool SameSetsAsKind() const;
 
   const SolveSession& session_;
   int vehicle_;
@@ -129,6 +134,10 @@ class RobustSolver {
   std::vector<std::vector<std::pair<int, int>>> cells_;
   std::vector<PathValue> values_;
   RobustChoice choice_;
+  // (KeepSetsOfKind's copy: each vehicle's first kind_set_count_[j] sets are the kind's)
+  std::array<size_t, kMaxVehicles> kind_set_count_{};
+  std::vector<std::vector<std::pair<int, int>>> kind_cells_;
+  std::vector<std::vector<std::vector<int>>> kind_sets_;
 };
 
 /// The session's solver for (vehicle, gamma, options), built on first use (with the beliefs
