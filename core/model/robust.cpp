@@ -94,8 +94,9 @@ void RobustSolver::CollectSets(const NodeView& view, LeafPredictions* shared) {
     if (j != i) {
       const CellMasks& masks = beliefs_->Beliefs(level, view.node, j);
       for (int m = 0; m < models; ++m) {
-        for (int g = 0; g < types; ++g) {
-          if (!(masks.masks[m] >> g & 1)) continue;
+        // the consistent types, increasing (one per set bit)
+        for (uint64_t bits = masks.masks[m] & AllTypes(types); bits != 0; bits &= bits - 1) {
+          const int g = __builtin_ctzll(bits);
           // kept above the last level (the beliefs at the children tested them), else computed
           const std::vector<int>* kept = &scratch_;
           if (level + 1 < tree.levels()) {

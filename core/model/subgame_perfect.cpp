@@ -346,15 +346,22 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
     for (int i = 0; i < n; ++i)
       leaf_trajectory[size_t(node) * n + i] = view.Trajectory(i, selected);
   }
-  // a leaf's value is its edge's
+  // a leaf's value is its edge's; a node like an earlier one selected the same joint action
+  // of the same numbers (SolveLeavesTogether): that one's value
   constexpr int64_t kAhead = 16;
   for (int64_t node = 0; node < nodes; ++node) {
-    if (node + kAhead < nodes && leaf_edge[size_t(node + kAhead)] >= 0) {
-      __builtin_prefetch(tree_.safety_row(last, leaf_edge[size_t(node + kAhead)]));
-      __builtin_prefetch(tree_.continuation_safety_row(leaf_edge[size_t(node + kAhead)]));
+    const int64_t ahead = node + kAhead;
+    if (ahead < nodes && leaf_edge[size_t(ahead)] >= 0 && tree_.LikeNode(last, ahead) == ahead) {
+      __builtin_prefetch(tree_.safety_row(last, leaf_edge[size_t(ahead)]));
+      __builtin_prefetch(tree_.continuation_safety_row(leaf_edge[size_t(ahead)]));
     }
     const int64_t edge = leaf_edge[size_t(node)];
     if (edge < 0) continue;
+    const int64_t like = tree_.LikeNode(last, node);
+    if (like != node) {
+      std::copy(&leaf[size_t(like) * n], &leaf[size_t(like + 1) * n], &leaf[size_t(node) * n]);
+      continue;
+    }
     for (int i = 0; i < n; ++i)
       leaf[size_t(node) * n + i] =
           LeafEdgeValue(tree_, rules_[i], edge, i, leaf_trajectory[size_t(node) * n + i]);
