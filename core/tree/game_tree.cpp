@@ -340,8 +340,8 @@ void GameTree::BuildPairTables() {
   const double far = safety_.SaturationDistance();
   LayOutPairTables();
   // every level's steps and the last level's continuations, packed per vehicle, each distinct
-  // sequence once (many histories reach the same trajectory: on LT a fifth to a half of the
-  // last level's steps and continuations are distinct)
+  // sequence once (many histories reach the same trajectory: of LT's last-level steps and
+  // continuations a quarter to three quarters per vehicle are distinct)
   std::vector<std::vector<DistinctPackedSamples>> steps(
       n, std::vector<DistinctPackedSamples>(levels_));
   std::vector<DistinctPackedSamples> continuations(n);
