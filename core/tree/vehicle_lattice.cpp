@@ -1,6 +1,10 @@
 #include "core/tree/vehicle_lattice.h"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <map>
 
 #include "core/base/input_error.h"
 
@@ -24,13 +28,50 @@ VehicleLattice::VehicleLattice(const World& world, const VehicleDef& v, const Ga
   nodes_.push_back(LatticeNode{0, VehicleState{v.s0_m, v.speed_mps, v.accel_mps2}, -1, 0, 0});
   level_node_begin_ = {0};
   level_traj_begin_ = {0};
+  // a state reached again (a vehicle that waits, paths that merge) gives the same trajectories
+  // (from node to node the request differs only in the state and the stop point ahead of it):
+  // generated at its first node and copied at the others, each counting that generation's
+  // candidates again (so the report is the same); generated_as names each trajectory's
+  // generated original
+  struct Generated {
+    int first_trajectory = 0;
+    int count = 0;
+    GenerationReport report;
+  };
+  std::map<std::array<uint64_t, 3>, Generated> by_state;  // by the state's bits
+  std::vector<int> generated_as;                          // [trajectory]
   for (int level = 0; level < levels; ++level) {
     const int node_end = static_cast<int>(nodes_.size());
     // trajectories of every node of this level
     for (int n = level_node_begin_[level]; n < node_end; ++n) {
-      rq.state = nodes_[n].state;
-      rq.stop_centre_s_m = world.StopCentreAhead(path_index_, rq.state.s_m, 0.5 * v.length_m);
-      std::vector<Trajectory> set = GenerateTrajectories(rq, &report_);
+      std::array<uint64_t, 3> key{};
+      const double bits[3] = {nodes_[n].state.s_m, nodes_[n].state.v_mps, nodes_[n].state.a_mps2};
+      std::memcpy(key.data(), bits, sizeof(bits));
+      std::vector<Trajectory> set;
+      std::vector<int> origin;
+      const auto seen = by_state.find(key);
+      if (seen != by_state.end()) {
+        const Generated& g = seen->second;
+        set.assign(trajectories_.begin() + g.first_trajectory,
+                   trajectories_.begin() + g.first_trajectory + g.count);
+        for (int k = 0; k < g.count; ++k) origin.push_back(generated_as[g.first_trajectory + k]);
+        report_.candidates += g.report.candidates;
+        report_.dropped_infeasible += g.report.dropped_infeasible;
+        report_.dropped_merged += g.report.dropped_merged;
+      } else {
+        rq.state = nodes_[n].state;
+        rq.stop_centre_s_m = world.StopCentreAhead(path_index_, rq.state.s_m, 0.5 * v.length_m);
+        GenerationReport report;
+        set = GenerateTrajectories(rq, &report);
+        report_.candidates += report.candidates;
+        report_.dropped_infeasible += report.dropped_infeasible;
+        report_.dropped_merged += report.dropped_merged;
+        by_state.emplace(key, Generated{static_cast<int>(trajectories_.size()),
+                                        static_cast<int>(set.size()), report});
+        for (size_t k = 0; k < set.size(); ++k)
+          origin.push_back(static_cast<int>(trajectories_.size() + k));
+      }
+      generated_as.insert(generated_as.end(), origin.begin(), origin.end());
       nodes_[n].first_trajectory = static_cast<int>(trajectories_.size());
       nodes_[n].trajectory_count = static_cast<int>(set.size());
       if (static_cast<long>(trajectories_.size() + set.size()) > max_trajectories)
@@ -52,10 +93,19 @@ VehicleLattice::VehicleLattice(const World& world, const VehicleDef& v, const Ga
       nodes_.push_back(LatticeNode{level + 1, VehicleState{e.s_m, e.v_mps, e.a_mps2}, t, 0, 0});
     }
   }
-  // continuation of the last level: the same profile for another dt_h
+  // continuation of the last level: the same profile for another dt_h (once per generated
+  // trajectory: a copy's is its first last-level copy's)
   const int last = levels - 1;
   const int count = static_cast<int>(std::lround(game.dt_h_s / game.sample_dt_s));
+  std::map<int, int> continued;  // generated trajectory -> its first last-level copy
   for (int t = level_traj_begin_[last]; t < level_traj_begin_[last + 1]; ++t) {
+    const auto first = continued.emplace(generated_as[t], t);
+    if (!first.second) {
+      std::vector<TrajectorySample> copy =
+          continuation_[first.first->second - level_traj_begin_[last]];
+      continuation_.push_back(std::move(copy));
+      continue;
+    }
     const Trajectory& tr = trajectories_[t];
     continuation_.push_back(SampleTrajectory(*rq.path, tr.profile, tr.s_start_m, game.dt_p_s, game.sample_dt_s, count));
   }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <set>
+#include <tuple>
 
 #include "core/base/input_error.h"
 #include "core/geom/footprint.h"
@@ -315,4 +317,68 @@ TEST_CASE("like nodes: an earlier node of the same kind with every edge's number
   for (int k = 0; k < synthetic.levels(); ++k)
     for (int64_t node = 0; node < synthetic.node_count(k); ++node)
       CHECK(synthetic.LikeNode(k, node) == node);
+}
+
+TEST_CASE("every lattice node's trajectories are the generator's for its state, bit for bit") {
+  // the lattice generates a repeated state's trajectories once and copies them (and their
+  // continuations): check every node against a generation of its own, and the summed counts
+  auto same_samples = [](const std::vector<TrajectorySample>& a,
+                         const std::vector<TrajectorySample>& b) {
+    return a.size() == b.size() &&
+           (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(TrajectorySample)) == 0);
+  };
+  for (const char* name : {"lt", "pp", "ic"}) {
+    CAPTURE(name);
+    const Scenario s = test::Shipped(name);
+    const GameTree tree(s);
+    const World& world = tree.world();
+    const GameSettings& game = s.game;
+    int repeated = 0;
+    for (int i = 0; i < tree.vehicle_count(); ++i) {
+      const VehicleLattice& lat = tree.lattice(i);
+      const VehicleDef& v = s.vehicles[i];
+      const PathDef& def = world.road().paths[lat.path_index()];
+      TrajectoryRequest rq;
+      rq.path = &world.path(lat.path_index());
+      rq.proceed_speeds =
+          def.proceed_speed_mps ? *def.proceed_speed_mps : DefaultProceedSpeeds(def.kind);
+      rq.counts = game.trajectories;
+      rq.limits = game.limits;
+      rq.dt_p_s = game.dt_p_s;
+      rq.dt_h_s = game.dt_h_s;
+      rq.sample_dt_s = game.sample_dt_s;
+      rq.stop_window_m = game.stop_window_m;
+      rq.merge_tolerance_m = game.merge_tolerance_m;
+      GenerationReport report;
+      int64_t wrong = 0;
+      std::set<std::tuple<double, double, double>> states;
+      const int last = tree.levels() - 1;
+      for (const LatticeNode& node : lat.nodes()) {
+        repeated += !states.insert({node.state.s_m, node.state.v_mps, node.state.a_mps2}).second;
+        rq.state = node.state;
+        rq.stop_centre_s_m =
+            world.StopCentreAhead(lat.path_index(), node.state.s_m, 0.5 * v.length_m);
+        const std::vector<Trajectory> own = GenerateTrajectories(rq, &report);
+        REQUIRE(static_cast<int>(own.size()) == node.trajectory_count);
+        for (int k = 0; k < node.trajectory_count; ++k) {
+          const Trajectory& t = lat.trajectories()[node.first_trajectory + k];
+          wrong += t.maneuver != own[k].maneuver || t.aggressive != own[k].aggressive ||
+                   t.target_speed_mps != own[k].target_speed_mps ||
+                   t.s_transient_end_m != own[k].s_transient_end_m ||
+                   !same_samples(t.step, own[k].step);
+          if (node.level == last) {
+            const int count = static_cast<int>(std::lround(game.dt_h_s / game.sample_dt_s));
+            wrong += !same_samples(lat.continuation(node.first_trajectory + k),
+                                   SampleTrajectory(*rq.path, own[k].profile, own[k].s_start_m,
+                                                    game.dt_p_s, game.sample_dt_s, count));
+          }
+        }
+      }
+      CHECK(wrong == 0);
+      CHECK(report.candidates == lat.report().candidates);
+      CHECK(report.dropped_infeasible == lat.report().dropped_infeasible);
+      CHECK(report.dropped_merged == lat.report().dropped_merged);
+    }
+    CHECK(repeated > 10);  // states are reached again on these roads
+  }
 }
