@@ -136,16 +136,23 @@ void RobustSolver::CollectSets(const NodeView& view, LeafPredictions* shared) {
   }
 }
 
+bool RobustSolver::SameSets(const std::array<size_t, kMaxVehicles>& set_count,
+                            const std::vector<std::vector<std::pair<int, int>>>& cells,
+                            const std::vector<std::vector<std::vector<int>>>& sets) const {
+  if (set_count_ != set_count || sets.size() != sets_.size()) return false;
+  for (size_t j = 0; j < sets_.size(); ++j) {
+    if (cells_[j] != cells[j]) return false;
+    for (size_t g = 0; g < set_count_[j]; ++g)
+      if (sets_[j][g] != sets[j][g]) return false;
+  }
+  return true;
+}
+
 bool RobustSolver::SameInputs(const RobustSolver& other) const {
   // the values' safety and progress do not depend on the type (SolveMany writes them from
   // the same parts), their scores do
-  if (set_count_ != other.set_count_ || !SameScores(values_, other.values_)) return false;
-  for (size_t j = 0; j < sets_.size(); ++j) {
-    if (cells_[j] != other.cells_[j]) return false;
-    for (size_t g = 0; g < set_count_[j]; ++g)
-      if (sets_[j][g] != other.sets_[j][g]) return false;
-  }
-  return true;
+  return SameScores(values_, other.values_) &&
+         SameSets(other.set_count_, other.cells_, other.sets_);
 }
 
 void RobustSolver::KeepSetsOfKind() {
@@ -157,16 +164,6 @@ void RobustSolver::KeepSetsOfKind() {
     kind_sets_[j].resize(std::max(kind_sets_[j].size(), set_count_[j]));
     for (size_t g = 0; g < set_count_[j]; ++g) kind_sets_[j][g] = sets_[j][g];
   }
-}
-
-bool RobustSolver::SameSetsAsKind() const {
-  if (set_count_ != kind_set_count_ || kind_sets_.size() != sets_.size()) return false;
-  for (size_t j = 0; j < sets_.size(); ++j) {
-    if (cells_[j] != kind_cells_[j]) return false;
-    for (size_t g = 0; g < set_count_[j]; ++g)
-      if (sets_[j][g] != kind_sets_[j][g]) return false;
-  }
-  return true;
 }
 
 void RobustSolver::Respond(const NodeView& view, RobustNode& out) {
@@ -224,8 +221,9 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
       continue;
     }
     locals.Fit(view);
-    if (tree.LikeNode(last, node) != values_of) {
-      values_of = tree.LikeNode(last, node);
+    const int64_t kind = tree.LikeNode(last, node);
+    if (kind != values_of) {
+      values_of = kind;
       shared_predictions.Clear();
       for (auto& s : solvers) s->values_.resize(view.actions);
       for (int64_t e = 0; e < view.actions; ++e) {
@@ -235,12 +233,12 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
         for (auto& s : solvers) parts.WriteFor(s->rule_, &s->values_[e]);
       }
     }
-    const bool first_of_kind = tree.LikeNode(last, node) == node;
+    const bool first_of_kind = kind == node;
     for (size_t k = 0; k < solvers.size(); ++k) {
       RobustSolver& s = *solvers[k];
       s.CollectSets(view, &shared_predictions);
       RobustNode& out = s.nodes_.at(last, view.node);
-      if (!first_of_kind && s.SameSetsAsKind()) {
+      if (!first_of_kind && s.SameSets(s.kind_set_count_, s.kind_cells_, s.kind_sets_)) {
         // the values and the sets of the kind's first node: its response, copied (its
         // solution is in this solver's arena, which keeps it: shared)
         out = s.nodes_.at(last, values_of);

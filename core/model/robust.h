@@ -113,11 +113,14 @@ class RobustSolver {
   // whether Respond would read the same (values_' scores, the sets and their cells, bit for
   // bit) as in `other`, a solver of SolveMany's at the same node
   bool SameInputs(const RobustSolver& other) const;
+  // whether the sets and their cells are these (another solver's, or the kind's kept below)
+  bool SameSets(const std::array<size_t, kMaxVehicles>& set_count,
+                const std::vector<std::vector<std::pair<int, int>>>& cells,
+                const std::vector<std::vector<std::vector<int>>>& sets) const;
   // SolveMany's last level visits like nodes (GameTree::LikeNode) one after another, their
   // values computed once: the sets and cells of the kind's first node are kept, and a node of
   // the kind with the same ones responds as it did
   void KeepSetsOfKind();
-  bool SameSetsAsKind() const;
 
   const SolveSession& session_;
   int vehicle_;

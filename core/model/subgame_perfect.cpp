@@ -310,8 +310,7 @@ void SubgamePerfect::Solve(LeafBuffer& buffer) {
     // a node like an earlier one has its tables and scores: its selection
     const int64_t like = tree_.LikeNode(last, node);
     if (like != node) {
-      selected_[last][size_t(node)] = selected_[last][size_t(like)];
-      equilibria_[last][size_t(node)] = equilibria_[last][size_t(like)];
+      CopyLeafSelection(like, node);
       continue;
     }
     if (node + kLeafAhead < tree_.node_count(last))
@@ -507,10 +506,7 @@ bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& pro
   for (int64_t node = 0; node < nodes; ++node) {
     const int64_t like = tree.LikeNode(last, node);
     if (like == node) continue;
-    for (SubgamePerfect* profile : profiles) {
-      profile->selected_[last][size_t(node)] = profile->selected_[last][size_t(like)];
-      profile->equilibria_[last][size_t(node)] = profile->equilibria_[last][size_t(like)];
-    }
+    for (SubgamePerfect* profile : profiles) profile->CopyLeafSelection(like, node);
   }
   return true;
 }

@@ -109,6 +109,12 @@ class SubgamePerfect {
   void Allocate();
   // the analysis of a last-level node: its selected action and number of equilibria stored
   void SolveLeafNode(const NodeView& view, NodeScratch& scratch);
+  // a last-level node takes the selection of `like`, a node like it (GameTree::LikeNode)
+  void CopyLeafSelection(int64_t like, int64_t node) {
+    const int last = static_cast<int>(selected_.size()) - 1;
+    selected_[last][size_t(node)] = selected_[last][size_t(like)];
+    equilibria_[last][size_t(node)] = equilibria_[last][size_t(like)];
+  }
   // backward induction over the whole tree (both constructors): every last-level node, then
   // the rest
   void Solve(LeafBuffer& buffer);

@@ -126,19 +126,8 @@ void CheckScenario(const Scenario& s) {
   // every vehicle needs at least one feasible trajectory at the root
   for (size_t i = 0; i < s.vehicles.size(); ++i) {
     const VehicleDef& v = s.vehicles[i];
-    const int p = world.PathIndex(v.path);
-    const PathDef& def = s.road.paths[p];
-    TrajectoryRequest rq;
-    rq.path = &world.path(p);
-    rq.state = VehicleState{v.s0_m, v.speed_mps, v.accel_mps2};
-    rq.stop_centre_s_m = world.StopCentreAhead(p, v.s0_m, 0.5 * v.length_m);
-    rq.proceed_speeds = def.proceed_speed_mps ? *def.proceed_speed_mps : DefaultProceedSpeeds(def.kind);
-    rq.counts = g.trajectories;
-    rq.limits = g.limits;
-    rq.dt_p_s = g.dt_p_s;
-    rq.dt_h_s = g.dt_h_s;
-    rq.sample_dt_s = g.sample_dt_s;
-    rq.stop_window_m = g.stop_window_m;
+    const TrajectoryRequest rq =
+        TrajectoryRequestFor(world, v, g, VehicleState{v.s0_m, v.speed_mps, v.accel_mps2});
     GenerationReport report;
     if (GenerateTrajectories(rq, &report).empty()) {
       char buf[300];

@@ -98,6 +98,26 @@ std::vector<TrajectorySample> SampleTrajectory(const Path& path, const SpeedProf
   return out;
 }
 
+TrajectoryRequest TrajectoryRequestFor(const World& world, const VehicleDef& vehicle,
+                                       const GameSettings& game, const VehicleState& state) {
+  const int path = world.PathIndex(vehicle.path);
+  const PathDef& def = world.road().paths[path];
+  TrajectoryRequest rq;
+  rq.path = &world.path(path);
+  rq.state = state;
+  rq.stop_centre_s_m = world.StopCentreAhead(path, state.s_m, 0.5 * vehicle.length_m);
+  rq.proceed_speeds =
+      def.proceed_speed_mps ? *def.proceed_speed_mps : DefaultProceedSpeeds(def.kind);
+  rq.counts = game.trajectories;
+  rq.limits = game.limits;
+  rq.dt_p_s = game.dt_p_s;
+  rq.dt_h_s = game.dt_h_s;
+  rq.sample_dt_s = game.sample_dt_s;
+  rq.stop_window_m = game.stop_window_m;
+  rq.merge_tolerance_m = game.merge_tolerance_m;
+  return rq;
+}
+
 std::vector<Trajectory> GenerateTrajectories(const TrajectoryRequest& rq, GenerationReport* report) {
   GenerationReport local;
   GenerationReport& rep = report ? *report : local;

@@ -6,6 +6,7 @@
 
 #include "core/geom/path.h"
 #include "core/scenario/scenario.h"
+#include "core/scenario/world.h"
 #include "core/traj/trajectory.h"
 
 namespace gdch {
@@ -34,11 +35,24 @@ struct TrajectoryRequest {
   double merge_tolerance_m = 0.0;
 };
 
+/// The request for `vehicle`'s trajectories from `state` on its path in `world`, with the
+/// game's counts, limits, steps and tolerances and the stop point ahead of the state: what
+/// the lattice asks at every node and the scenario check at the root.
+TrajectoryRequest TrajectoryRequestFor(const World& world, const VehicleDef& vehicle,
+                                       const GameSettings& game, const VehicleState& state);
+
 /// Why candidates were dropped, for diagnostics (`gdch tree`).
 struct GenerationReport {
   int candidates = 0;
   int dropped_infeasible = 0;
   int dropped_merged = 0;
+  /// Adds another generation's counts (a lattice sums its nodes').
+  GenerationReport& operator+=(const GenerationReport& o) {
+    candidates += o.candidates;
+    dropped_infeasible += o.dropped_infeasible;
+    dropped_merged += o.dropped_merged;
+    return *this;
+  }
 };
 
 /// The trajectory set T_i(X) of a vehicle at a node: up to counts.wait wait trajectories

@@ -13,17 +13,7 @@ namespace gdch {
 VehicleLattice::VehicleLattice(const World& world, const VehicleDef& v, const GameSettings& game, int levels,
                                long max_trajectories) {
   path_index_ = world.PathIndex(v.path);
-  const PathDef& def = world.road().paths[path_index_];
-  TrajectoryRequest rq;
-  rq.path = &world.path(path_index_);
-  rq.proceed_speeds = def.proceed_speed_mps ? *def.proceed_speed_mps : DefaultProceedSpeeds(def.kind);
-  rq.counts = game.trajectories;
-  rq.limits = game.limits;
-  rq.dt_p_s = game.dt_p_s;
-  rq.dt_h_s = game.dt_h_s;
-  rq.sample_dt_s = game.sample_dt_s;
-  rq.stop_window_m = game.stop_window_m;
-  rq.merge_tolerance_m = game.merge_tolerance_m;
+  const Path& path = world.path(path_index_);
 
   nodes_.push_back(LatticeNode{0, VehicleState{v.s0_m, v.speed_mps, v.accel_mps2}, -1, 0, 0});
   level_node_begin_ = {0};
@@ -55,17 +45,11 @@ VehicleLattice::VehicleLattice(const World& world, const VehicleDef& v, const Ga
         set.assign(trajectories_.begin() + g.first_trajectory,
                    trajectories_.begin() + g.first_trajectory + g.count);
         for (int k = 0; k < g.count; ++k) origin.push_back(generated_as[g.first_trajectory + k]);
-        report_.candidates += g.report.candidates;
-        report_.dropped_infeasible += g.report.dropped_infeasible;
-        report_.dropped_merged += g.report.dropped_merged;
+        report_ += g.report;
       } else {
-        rq.state = nodes_[n].state;
-        rq.stop_centre_s_m = world.StopCentreAhead(path_index_, rq.state.s_m, 0.5 * v.length_m);
         GenerationReport report;
-        set = GenerateTrajectories(rq, &report);
-        report_.candidates += report.candidates;
-        report_.dropped_infeasible += report.dropped_infeasible;
-        report_.dropped_merged += report.dropped_merged;
+        set = GenerateTrajectories(TrajectoryRequestFor(world, v, game, nodes_[n].state), &report);
+        report_ += report;
         by_state.emplace(key, Generated{static_cast<int>(trajectories_.size()),
                                         static_cast<int>(set.size()), report});
         for (size_t k = 0; k < set.size(); ++k)
@@ -107,7 +91,8 @@ VehicleLattice::VehicleLattice(const World& world, const VehicleDef& v, const Ga
       continue;
     }
     const Trajectory& tr = trajectories_[t];
-    continuation_.push_back(SampleTrajectory(*rq.path, tr.profile, tr.s_start_m, game.dt_p_s, game.sample_dt_s, count));
+    continuation_.push_back(
+        SampleTrajectory(path, tr.profile, tr.s_start_m, game.dt_p_s, game.sample_dt_s, count));
   }
   IndexManeuvers();
 }

@@ -336,28 +336,14 @@ TEST_CASE("every lattice node's trajectories are the generator's for its state, 
     int repeated = 0;
     for (int i = 0; i < tree.vehicle_count(); ++i) {
       const VehicleLattice& lat = tree.lattice(i);
-      const VehicleDef& v = s.vehicles[i];
-      const PathDef& def = world.road().paths[lat.path_index()];
-      TrajectoryRequest rq;
-      rq.path = &world.path(lat.path_index());
-      rq.proceed_speeds =
-          def.proceed_speed_mps ? *def.proceed_speed_mps : DefaultProceedSpeeds(def.kind);
-      rq.counts = game.trajectories;
-      rq.limits = game.limits;
-      rq.dt_p_s = game.dt_p_s;
-      rq.dt_h_s = game.dt_h_s;
-      rq.sample_dt_s = game.sample_dt_s;
-      rq.stop_window_m = game.stop_window_m;
-      rq.merge_tolerance_m = game.merge_tolerance_m;
+      const Path& path = world.path(lat.path_index());
       GenerationReport report;
       int64_t wrong = 0;
       std::set<std::tuple<double, double, double>> states;
       const int last = tree.levels() - 1;
       for (const LatticeNode& node : lat.nodes()) {
         repeated += !states.insert({node.state.s_m, node.state.v_mps, node.state.a_mps2}).second;
-        rq.state = node.state;
-        rq.stop_centre_s_m =
-            world.StopCentreAhead(lat.path_index(), node.state.s_m, 0.5 * v.length_m);
+        const TrajectoryRequest rq = TrajectoryRequestFor(world, s.vehicles[i], game, node.state);
         const std::vector<Trajectory> own = GenerateTrajectories(rq, &report);
         REQUIRE(static_cast<int>(own.size()) == node.trajectory_count);
         for (int k = 0; k < node.trajectory_count; ++k) {
@@ -369,7 +355,7 @@ TEST_CASE("every lattice node's trajectories are the generator's for its state, 
           if (node.level == last) {
             const int count = static_cast<int>(std::lround(game.dt_h_s / game.sample_dt_s));
             wrong += !same_samples(lat.continuation(node.first_trajectory + k),
-                                   SampleTrajectory(*rq.path, own[k].profile, own[k].s_start_m,
+                                   SampleTrajectory(path, own[k].profile, own[k].s_start_m,
                                                     game.dt_p_s, game.sample_dt_s, count));
           }
         }
