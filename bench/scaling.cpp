@@ -11,10 +11,10 @@
 
 #include "core/base/input_error.h"
 #include "core/data/text_table.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/scenario_json.h"
 #include "core/model/solve_play.h"
-#include "core/scenario/scenario_check.h"
+#include "core/check/scenario_check.h"
 #include "core/tree/game_tree.h"
 #include "core/tree/tree_budget.h"
 #include "render/canvas.h"

@@ -1,75 +1,107 @@
-# gdch_core: the engine. Pure C++17 with Eigen; nlohmann-json only inside io/.
-add_library(gdch_core STATIC
-  geom/polyline.cpp
-  geom/path.cpp
-  geom/footprint.cpp
-  road/road.cpp
-  road/road_templates.cpp
-  scenario/scenario_templates.cpp
-  scenario/scenario.cpp
-  scenario/scenario_check.cpp
-  scenario/scenario_fields.cpp
-  scenario/world.cpp
-  io/atomic_file.cpp
-  io/json_reader.cpp
-  io/scenario_json.cpp
-  traj/speed_profile.cpp
-  traj/trajectory_generator.cpp
-  utility/safety_curve.cpp
-  utility/combined_utility.cpp
-  tree/vehicle_lattice.cpp
-  tree/tree_budget.cpp
-  tree/game_tree.cpp
-  tree/packed_samples.cpp
-  tree/sample_gap.cpp
-  model/node_view.cpp
-  model/path_value.cpp
-  model/model_options.cpp
-  model/solution.cpp
-  model/model_registry.cpp
-  model/solve_session.cpp
-  model/automaton.cpp
-  model/consistent_cells.cpp
-  model/one_step_response.cpp
-  model/subgame_perfect.cpp
-  model/satisficing.cpp
-  model/level_k_beliefs.cpp
-  model/level_k.cpp
-  model/robust_beliefs.cpp
-  model/robust.cpp
-  model/maxmax_model.cpp
-  model/maxmin_model.cpp
-  model/ac_model.cpp
-  model/nac_model.cpp
-  model/level_k_model.cpp
-  model/qlk_model.cpp
-  model/spne_model.cpp
-  model/sspe_model.cpp
-  model/mspe_model.cpp
-  model/robust_model.cpp
-  model/solve_play.cpp
-  sim/rollout.cpp
-  sim/success_predicate.cpp
-  sim/sweep.cpp
-  io/sweep_files.cpp
-  io/simulation_json.cpp
-  tree/tree_summary.cpp
-  io/tree_summary_json.cpp
-  io/solve_json.cpp
-  io/tree_dump.cpp
-  data/csv_stream.cpp
-  data/text_table.cpp
-  data/recording.cpp
-  data/track_geometry.cpp
-  data/ind_format.cpp
-  data/interaction_format.cpp
-  data/ngsim_format.cpp
-  data/dataset_format.cpp
-  data/observed_play.cpp
-  data/game_extraction.cpp
-  data/match_rate.cpp
-  data/synthetic_traffic.cpp
-  io/match_files.cpp
-)
-target_include_directories(gdch_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gdch_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+# The engine: one static library per module, pure C++17 with Eigen (nlohmann-json only in
+# io/). Each module links exactly the modules below it that it uses; that graph is the
+# architecture (docs/architecture.md) and scripts/check_includes.py, run by the tests, fails
+# on any #include that climbs it. gdch::core is the umbrella over all of them.
+
+# gdch_add_module(NAME SOURCES... [DEPENDS modules...] [PRIVATE_LIBS libs...])
+# Adds the target gdch_NAME over the module's sources and records NAME and its
+# dependencies in the module graph written to the build tree for the include check.
+function(gdch_add_module name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;DEPENDS;PRIVATE_LIBS")
+  set(target gdch_${name})
+  if(arg_SOURCES)
+    add_library(${target} STATIC ${arg_SOURCES})
+    set(scope PUBLIC)
+  else()
+    add_library(${target} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  foreach(dep IN LISTS arg_DEPENDS)
+    target_link_libraries(${target} ${scope} gdch_${dep})
+  endforeach()
+  if(arg_PRIVATE_LIBS)
+    target_link_libraries(${target} PRIVATE ${arg_PRIVATE_LIBS})
+  endif()
+  set_property(GLOBAL APPEND PROPERTY GDCH_MODULES ${name})
+  set_property(GLOBAL PROPERTY GDCH_MODULE_DEPS_${name} "${arg_DEPENDS}")
+endfunction()
+
+# [SECTION] modules, lowest first
+gdch_add_module(base
+  SOURCES base/atomic_file.cpp)
+target_include_directories(gdch_base PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gdch_base PUBLIC Eigen3::Eigen Threads::Threads)
+
+gdch_add_module(geom
+  SOURCES geom/polyline.cpp geom/path.cpp geom/footprint.cpp
+  DEPENDS base)
+
+gdch_add_module(road
+  SOURCES road/road.cpp road/road_templates.cpp
+  DEPENDS geom)
+
+gdch_add_module(scenario
+  SOURCES scenario/scenario.cpp scenario/scenario_fields.cpp scenario/scenario_templates.cpp
+          scenario/world.cpp
+  DEPENDS road)
+
+gdch_add_module(traj
+  SOURCES traj/speed_profile.cpp traj/trajectory_generator.cpp
+  DEPENDS scenario)
+
+gdch_add_module(utility
+  SOURCES utility/safety_curve.cpp utility/combined_utility.cpp
+  DEPENDS scenario)
+
+gdch_add_module(tree
+  SOURCES tree/vehicle_lattice.cpp tree/tree_budget.cpp tree/game_tree.cpp
+          tree/packed_samples.cpp tree/sample_gap.cpp tree/tree_summary.cpp
+  DEPENDS traj utility)
+
+gdch_add_module(model
+  SOURCES model/node_view.cpp model/path_value.cpp model/edge_value.cpp model/model_options.cpp
+          model/solution.cpp model/model_registry.cpp model/solve_session.cpp
+          model/automaton.cpp model/consistent_cells.cpp model/one_step_response.cpp
+          model/subgame_perfect.cpp model/satisficing.cpp model/level_k_beliefs.cpp
+          model/level_k.cpp model/robust_beliefs.cpp model/robust.cpp
+          model/maxmax_model.cpp model/maxmin_model.cpp model/ac_model.cpp
+          model/nac_model.cpp model/level_k_model.cpp model/qlk_model.cpp
+          model/spne_model.cpp model/sspe_model.cpp model/mspe_model.cpp
+          model/robust_model.cpp model/solve_play.cpp
+  DEPENDS tree)
+
+gdch_add_module(check
+  SOURCES check/scenario_check.cpp
+  DEPENDS model)
+
+gdch_add_module(sim
+  SOURCES sim/rollout.cpp sim/success_predicate.cpp sim/sweep.cpp
+  DEPENDS check)
+
+gdch_add_module(data
+  SOURCES data/csv_stream.cpp data/text_table.cpp data/recording.cpp data/track_geometry.cpp
+          data/ind_format.cpp data/interaction_format.cpp data/ngsim_format.cpp
+          data/dataset_format.cpp data/observed_play.cpp data/game_extraction.cpp
+          data/match_rate.cpp data/synthetic_traffic.cpp
+  DEPENDS sim)
+
+gdch_add_module(io
+  SOURCES io/json_reader.cpp io/scenario_json.cpp io/sweep_files.cpp io/simulation_json.cpp
+          io/tree_summary_json.cpp io/solve_json.cpp io/tree_dump.cpp io/match_files.cpp
+  DEPENDS data
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)
+
+# [SECTION] the umbrella
+add_library(gdch_core INTERFACE)
+target_link_libraries(gdch_core INTERFACE gdch_io)
+add_library(gdch::core ALIAS gdch_core)
+
+# [SECTION] the graph, for scripts/check_includes.py (one line per module: NAME: DEPS...)
+get_property(modules GLOBAL PROPERTY GDCH_MODULES)
+set(graph "")
+foreach(m IN LISTS modules)
+  get_property(deps GLOBAL PROPERTY GDCH_MODULE_DEPS_${m})
+  string(REPLACE ";" " " deps "${deps}")
+  string(APPEND graph "${m}: ${deps}\n")
+endforeach()
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/core_modules.txt CONTENT "${graph}")

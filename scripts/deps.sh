@@ -16,6 +16,8 @@ packages=(
   xvfb xauth xdotool ffmpeg
   # xml checks of SVG output in tests
   libxml2-utils python3 parallel
+  # the module graph in docs/architecture/ (scripts/module_graph.sh)
+  graphviz
 )
 
 missing=()

@@ -74,6 +74,12 @@ add_test(NAME cli.data_verbs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_verbs_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.verbs cli.sweep cli.data_verbs PROPERTIES LABELS "cli;long")
 
+# [SECTION] architecture: every #include against the module graph core/CMakeLists.txt
+# declares (and the check itself rejects planted violations)
+add_test(NAME architecture.includes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/architecture/include_check_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/core_modules.txt)
+set_tests_properties(architecture.includes PROPERTIES LABELS "architecture")
+
 # [SECTION] a guard: doctest_discover_tests splits test names at ';' (a CMake list), and the
 # halves then match no test and pass without running anything
 add_test(NAME tests.no_semicolon_in_names

@@ -10,7 +10,7 @@
 #include "core/data/game_extraction.h"
 #include "core/data/observed_play.h"
 #include "core/data/text_table.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/scenario_json.h"
 
 namespace gdch::cli {

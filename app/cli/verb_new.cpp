@@ -6,9 +6,9 @@
 
 #include "app/cli/verbs.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/scenario_json.h"
-#include "core/scenario/scenario_check.h"
+#include "core/check/scenario_check.h"
 #include "core/scenario/scenario_templates.h"
 
 namespace gdch::cli {

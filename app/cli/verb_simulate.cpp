@@ -6,7 +6,7 @@
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/simulation_json.h"
 #include "core/sim/rollout.h"
 #include "core/tree/game_tree.h"

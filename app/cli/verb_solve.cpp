@@ -10,7 +10,7 @@
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/solve_json.h"
 #include "core/io/tree_dump.h"
 #include "core/model/solve_play.h"

@@ -10,7 +10,7 @@
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/sweep_files.h"
 #include "core/model/behaviour_model.h"
 #include "core/sim/sweep.h"

@@ -10,7 +10,7 @@
 #include "core/base/input_error.h"
 #include "core/data/dataset_format.h"
 #include "core/data/synthetic_traffic.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/scenario_json.h"
 
 namespace gdch::cli {

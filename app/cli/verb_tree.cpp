@@ -5,7 +5,7 @@
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/tree_summary_json.h"
 #include "core/tree/game_tree.h"
 #include "core/tree/tree_summary.h"

@@ -5,7 +5,7 @@
 
 #include "core/base/input_error.h"
 #include "core/io/scenario_json.h"
-#include "core/scenario/scenario_check.h"
+#include "core/check/scenario_check.h"
 #include "core/scenario/scenario_fields.h"
 
 namespace gdch::studio {
@@ -122,7 +122,7 @@ std::string AppState::AddVehicle(const std::string& path, double s_m) {
   v.s0_m = std::clamp(s_m, 0.0, world_->path(p).length());
   v.speed_mps = 8.0;
   s.vehicles.push_back(v);
-  // the default lattice depends on the vehicle count (SPEC section 1)
+  // the default lattice depends on the vehicle count (docs/paper-notes.md, "The game")
   s.game.trajectories = DefaultTrajectoryCounts(static_cast<int>(s.vehicles.size()));
   const std::string error = Apply("add " + v.name + " on " + path, "", s);
   if (error.empty()) selected = static_cast<int>(scenario_.vehicles.size()) - 1;

@@ -20,7 +20,7 @@
 #include "app/studio/studio_script.h"
 #include "app/studio/studio_ui.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/scenario_json.h"
 #include "core/scenario/scenario_templates.h"
 #include "render/offscreen_renderer.h"

@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "core/geom/polyline.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "render/canvas.h"
 #include "render/imgui_canvas.h"
 #include "render/offscreen_renderer.h"

@@ -8,7 +8,7 @@
 #include "core/data/ind_format.h"
 #include "core/data/interaction_format.h"
 #include "core/data/ngsim_format.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 
 namespace gdch {
 

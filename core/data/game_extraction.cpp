@@ -12,7 +12,7 @@
 #include "core/data/observed_play.h"
 #include "core/geom/path.h"
 #include "core/geom/polyline.h"
-#include "core/scenario/scenario_check.h"
+#include "core/check/scenario_check.h"
 #include "core/scenario/world.h"
 #include "core/tree/vehicle_lattice.h"
 

@@ -47,7 +47,7 @@ struct ExtractionOptions {
   double path_before_m = 10.0;
   double path_after_m = 80.0;
   double path_spacing_m = 1.0;
-  /// Trajectories per maneuver of the games (SPEC default for two vehicles: 4 + 4).
+  /// Trajectories per maneuver of the games (the default for two vehicles: 4 + 4).
   int wait_trajectories = 4;
   int proceed_trajectories = 4;
   /// How an observed step is mapped to a generated trajectory (observed maneuvers).

@@ -11,7 +11,7 @@
 #include "core/data/observed_play.h"
 #include "core/model/model_options.h"
 #include "core/model/solve_session.h"
-#include "core/scenario/scenario_check.h"
+#include "core/check/scenario_check.h"
 
 namespace gdch {
 

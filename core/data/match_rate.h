@@ -1,4 +1,4 @@
-// Match rate on naturalistic games (SPEC section 4, paper Table 1): how often the observed
+// Match rate on naturalistic games (docs/paper-notes.md, "Evaluation"; the paper's Table 1): how often the observed
 // maneuvers lie in a model's solution for some combination of types.
 #pragma once
 
@@ -12,7 +12,7 @@
 
 namespace gdch {
 
-/// How a game counts (SPEC section 4).
+/// How a game counts (docs/paper-notes.md, "Evaluation").
 enum class MatchCounting {
   /// One type combination must make both vehicles' observed maneuvers lie in their
   /// solutions; the game scores 1 or 0 (gdch's default).

@@ -1,5 +1,5 @@
 // Observed behaviour mapped onto the game: at each decision level the generated trajectory
-// nearest to what the vehicle did (SPEC section 4, the authors' nearest-by-length rule).
+// nearest to what the vehicle did (docs/paper-notes.md, "Evaluation": the authors' nearest-by-length rule).
 #pragma once
 
 #include <vector>

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/data/text_table.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 
 namespace gdch {
 

@@ -11,9 +11,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/json_reader.h"
-#include "core/scenario/scenario_check.h"
+#include "core/check/scenario_check.h"
 
 namespace gdch {
 namespace {

@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 
 namespace gdch {
 namespace {

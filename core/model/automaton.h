@@ -55,7 +55,7 @@ struct ManeuverObservation {
   Maneuver observed = Maneuver::kWait;
 };
 
-/// The closed form of the types consistent with a history at maneuver level (SPEC section 3,
+/// The closed form of the types consistent with a history at maneuver level (docs/paper-notes.md, "Automata",
 /// the paper's Theorem 1 with its AC sign error fixed):
 ///   AC:  max over h[P] of m_W  <  g  <=  min over h[W] of m_W
 ///   NAC: max over h[W] of m_P  <  g  <=  min over h[P] of m_P

@@ -9,7 +9,7 @@
 #include "core/base/parallel_for.h"
 #include "core/model/one_step_response.h"
 #include "core/model/solver_groups.h"
-#include "core/model/subgame_perfect.h"
+#include "core/model/edge_value.h"
 
 namespace gdch {
 namespace {

@@ -20,7 +20,7 @@ enum class StepSafetyReference {
 /// Trajectory-level consistency (Definition 1's trace; default) or maneuver level (Theorem 1).
 enum class BeliefRule { kTrajectory, kManeuver };
 
-/// How a level-k agent responds to the believed actions (SPEC section 3, strategic layer).
+/// How a level-k agent responds to the believed actions (docs/paper-notes.md, "Level-k").
 enum class LevelKResponse {
   kPairs,     // equation (3): argmax over (own, believed) pairs (default)
   kExpected,  // best response to the uniform mixture over the distinct believed actions

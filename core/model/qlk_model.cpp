@@ -15,7 +15,7 @@
 #include "core/model/level_k_beliefs.h"
 #include "core/model/one_step_response.h"
 #include "core/model/solve_play.h"
-#include "core/model/subgame_perfect.h"
+#include "core/model/edge_value.h"
 #include "core/utility/combined_utility.h"
 
 namespace gdch {

@@ -168,7 +168,7 @@ void RobustSolver::KeepSetsOfKind() {
 
 void RobustSolver::Respond(const NodeView& view, RobustNode& out) {
   const int n = view.vehicles, i = vehicle_;
-  // equation (6), then ties: the value and the reported worst cell come from the first by
+  // equation (4), then ties: the value and the reported worst cell come from the first by
   // geometric rank
   RobustChoice& choice = choice_;
   RobustResponseInto(view, i, values_, sets_, set_count_, options_.robust_inner, &choice);

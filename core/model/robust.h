@@ -1,5 +1,5 @@
 // The robust layer: beliefs over other vehicles' (model, type) cells, and the robust
-// response of the paper's equation (6), looking ahead through the tree.
+// response of the paper's equation (4), looking ahead through the tree.
 #pragma once
 
 #include <array>
@@ -14,7 +14,7 @@
 #include "core/model/path_value.h"
 #include "core/model/robust_beliefs.h"
 #include "core/model/solve_session.h"
-#include "core/model/subgame_perfect.h"
+#include "core/model/edge_value.h"
 
 namespace gdch {
 
@@ -108,7 +108,7 @@ class RobustSolver {
   // the distinct predicted sets of the other vehicles' consistent cells at the node (sets_,
   // set_count_, cells_); at the last level through `shared` when given
   void CollectSets(const NodeView& view, LeafPredictions* shared = nullptr);
-  // equation (6) from the sets and values_, into the node's result
+  // equation (4) from the sets and values_, into the node's result
   void Respond(const NodeView& view, RobustNode& out);
   // whether Respond would read the same (values_' scores, the sets and their cells, bit for
   // bit) as in `other`, a solver of SolveMany's at the same node

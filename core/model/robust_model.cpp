@@ -1,4 +1,4 @@
-// robust: the robust response (equation 6) to every (model, type) cell consistent with the history.
+// robust: the robust response (equation 4) to every (model, type) cell consistent with the history.
 #include "core/model/behaviour_model.h"
 #include "core/model/one_step_response.h"
 #include "core/model/robust.h"

@@ -52,13 +52,6 @@ void BestResponseScores(const NodeView& view, const std::vector<double>& score,
 
 }  // namespace
 
-// [SECTION] edge values
-
-PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view,
-                    int64_t action, int i, const PathValue& child) {
-  return EdgeValueOf(tree, rule, view, action, i, view.Trajectory(i, action), child);
-}
-
 // [SECTION] last-level best responses, shared by every type profile
 
 // For one vehicle and own type, at every last-level joint node, the joint actions at which

@@ -1,5 +1,5 @@
 // Subgame-perfect equilibria in pure strategies by backward induction, under complete
-// information (every vehicle's type known), with combined utilities (SPEC section 3).
+// information (every vehicle's type known), with combined utilities (docs/paper-notes.md, "Equilibria").
 #pragma once
 
 #include <array>
@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/model/edge_value.h"
 #include "core/model/path_value.h"
 #include "core/model/solve_session.h"
 
@@ -161,81 +162,12 @@ const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& 
 void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double>>& profiles,
                      int threads = 0, const std::function<bool()>& stop = {});
 
-/// Value of `action` for vehicle i at a node given the children's values (shared by the
-/// backward inductions of every model).
-PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view,
-                    int64_t action, int vehicle, const PathValue& child);
-
-/// Value of a last-level edge (tree-wide index) for vehicle i playing `trajectory` in it: its
-/// step followed by the continuation.
-inline PathValue LeafEdgeValue(const GameTree& tree, const ValueRule& rule, int64_t edge, int i,
-                               int trajectory) {
-  return rule.Leaf(tree.safety(tree.levels() - 1, edge, i), tree.progress(i, trajectory),
-                   tree.continuation_safety(edge, i), tree.continuation_progress(i, trajectory));
-}
-
-/// A last-level edge's utilities for vehicle i and the parts of its value that do not depend
-/// on the type, for solving several types at once: WriteFor(rule) writes LeafEdgeValue(...,
-/// rule, ...) bit for bit (the same operations), with only the score computed per rule.
-struct LeafEdgeParts {
-  double step_safety, step_progress, cont_safety, cont_progress;
-  double safety, progress;  // the backed-up means (ValueRule::LeafSafety, LeafProgress)
-  LeafEdgeParts(const GameTree& tree, const ValueRule& any_rule, int64_t edge, int i,
-                int trajectory)
-      : step_safety(tree.safety(tree.levels() - 1, edge, i)),
-        step_progress(tree.progress(i, trajectory)),
-        cont_safety(tree.continuation_safety(edge, i)),
-        cont_progress(tree.continuation_progress(i, trajectory)),
-        safety(any_rule.LeafSafety(step_safety, cont_safety)),
-        progress(any_rule.LeafProgress(step_progress, cont_progress)) {}
-  /// Writes the edge's value under `rule` into `out` field by field (a PathValue built aside
-  /// and copied whole makes the copy's wide load wait on the narrow store of the fresh score).
-  void WriteFor(const ValueRule& rule, PathValue* out) const {
-    out->safety = safety;
-    out->progress = progress;
-    out->score = rule.LeafScore(step_safety, step_progress, cont_safety, cont_progress);
-  }
-};
-
-/// EdgeValue for vehicle i playing trajectory `trajectory` (lattice-wide) in `action`.
-inline PathValue EdgeValueOf(const GameTree& tree, const ValueRule& rule, const NodeView& view,
-                             int64_t action, int i, int trajectory, const PathValue& child) {
-  const int64_t edge = view.edge_begin + action;
-  if (view.level + 1 == tree.levels()) return LeafEdgeValue(tree, rule, edge, i, trajectory);
-  return rule.Step(tree.safety(view.level, edge, i), tree.progress(i, trajectory), child,
-                   view.level);
-}
-
 inline PathValue SubgamePerfect::Value(const NodeView& view, int vehicle) const {
   if (view.level + 1 < tree_.levels()) return Value(view.level, view.node, vehicle);
   const int64_t selected = Selected(view.level, view.node);
   if (selected < 0) return rules_[vehicle].DeadEnd();
   return EdgeValueOf(tree_, rules_[vehicle], view, selected, vehicle,
                      view.Trajectory(vehicle, selected), PathValue{});
-}
-
-/// EdgeValue with the action's local indices read from a table fitted to `view`.
-inline PathValue EdgeValueAt(const GameTree& tree, const ValueRule& rule, const NodeView& view,
-                             const LocalIndexTable& locals, int64_t action, int i,
-                             const PathValue& child) {
-  return EdgeValueOf(tree, rule, view, action, i, view.first[i] + locals.Local(action, i), child);
-}
-
-/// The child node of `action` from a ChildIndex and a table fitted to `view`.
-inline int64_t ChildAt(const ChildIndex& children, const NodeView& view,
-                       const LocalIndexTable& locals, int64_t action) {
-  int64_t c = 0;
-  for (int i = 0; i < view.vehicles; ++i) c += children.term[i][locals.Local(action, i)];
-  return c;
-}
-
-/// Calls f(base) for every group of joint actions that differ only in vehicle i's part: the
-/// group is base + k * view.stride[i] for k < view.count[i].
-template <typename F>
-void ForEachOwnGroup(const NodeView& view, int i, F f) {
-  const int64_t stride = view.stride[i], block = stride * view.count[i];
-  for (int64_t hi = 0; hi < view.actions; hi += block)
-    for (int64_t lo = 0; lo < stride; ++lo) f(hi + lo);
 }
 
 }  // namespace gdch

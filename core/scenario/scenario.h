@@ -212,7 +212,7 @@ const std::vector<std::string>& KnownModelNames();
 /// The type of `grid` nearest to `gamma` (the first of two equally near); `grid` non-empty.
 double NearestType(const std::vector<double>& grid, double gamma);
 
-/// The default trajectory counts for a game of `vehicle_count` vehicles (SPEC section 1).
+/// The default trajectory counts for a game of `vehicle_count` vehicles (docs/paper-notes.md, "The game").
 TrajectoryCounts DefaultTrajectoryCounts(int vehicle_count);
 
 }  // namespace gdch

@@ -174,7 +174,7 @@ Scenario Build(const std::string& name, const Values& v) {
                     Vehicle(2, "through from the east", "wb_thru_0", a - 30, 10, "ac", 0.0)};
     } else if (name == "lt") {
       s.description = "Unprotected left turn (LT): the left-turner approaches its stop line while an oncoming vehicle "
-                      "drives straight through (SPEC section 4). Distances are from each vehicle's centre to its stop line.";
+                      "drives straight through (the paper's unprotected left turn). Distances are from each vehicle's centre to its stop line.";
       s.vehicles = {Vehicle(1, "left-turner", "nb_left", a - v.at("turner_distance_m"), v.at("turner_speed_mps"), "l1", 0.0),
                     Vehicle(2, "oncoming", "sb_thru_0", a - v.at("oncoming_distance_m"), v.at("oncoming_speed_mps"), "ac", 0.0)};
     } else if (name == "rt") {

@@ -9,7 +9,7 @@
 #include <tuple>
 
 #include "core/base/input_error.h"
-#include "core/scenario/scenario_check.h"
+#include "core/check/scenario_check.h"
 #include "core/scenario/scenario_fields.h"
 #include "core/tree/game_tree.h"
 

@@ -1,4 +1,4 @@
-// Generation of wait and proceed trajectory sets at a node (SPEC section 1).
+// Generation of wait and proceed trajectory sets at a node (docs/paper-notes.md, "The game").
 #pragma once
 
 #include <optional>

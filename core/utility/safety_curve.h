@@ -1,4 +1,4 @@
-// Safety utility u_s in [-1, 1] of a distance between two vehicles (SPEC section 2).
+// Safety utility u_s in [-1, 1] of a distance between two vehicles (docs/paper-notes.md, "Utilities").
 #pragma once
 
 #include "core/scenario/scenario.h"

@@ -4,7 +4,7 @@
 #include <random>
 #include <string>
 
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/scenario_json.h"
 
 namespace gdch::test {

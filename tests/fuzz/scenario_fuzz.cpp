@@ -6,7 +6,7 @@
 
 #include "core/base/input_error.h"
 #include "core/io/scenario_json.h"
-#include "core/scenario/scenario_check.h"
+#include "core/check/scenario_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

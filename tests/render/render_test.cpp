@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/scenario_json.h"
 #include "core/io/sweep_files.h"
 #include "core/tree/game_tree.h"

@@ -9,7 +9,7 @@
 #include "app/studio/studio_script.h"
 #include "app/studio/sweep_job.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/scenario_json.h"
 #include "tests/core/test_util.h"
 

@@ -13,7 +13,7 @@
 #include "core/data/ind_format.h"
 #include "core/data/interaction_format.h"
 #include "core/data/ngsim_format.h"
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "tests/core/test_util.h"
 
 namespace gdch {
@@ -286,7 +286,8 @@ TEST_CASE("dataset fuzz regressions read and extract, or fail with an InputError
           rec = ReadNgsimRecording(in, "n.csv");
         }
         ExtractGames(rec, ExtractionOptions{});
-      } catch (const InputError&) {
+      } catch (const InputError& e) {
+        CHECK_FALSE(e.message().empty());
       }
       ++replayed;
     }

@@ -1,33 +1,32 @@
 #include <doctest/doctest.h>
 
-#include <dirent.h>
-
+#include <filesystem>
 #include <string>
 
+#include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
-#include "core/io/atomic_file.h"
+#include "core/check/scenario_check.h"
 #include "core/io/scenario_json.h"
-#include "core/scenario/scenario_check.h"
 #include "tests/core/test_util.h"
 
+// every scenario file the fuzzers once crashed on is accepted, or refused with an InputError
+// that says what is wrong; the folder must hold some (an empty or moved folder fails)
 TEST_CASE("fuzz regressions load or fail cleanly") {
-  const std::string dir = gdch::test::SourcePath("tests/data/fuzz-regressions");
-  DIR* d = opendir(dir.c_str());
-  REQUIRE(d != nullptr);
+  const std::filesystem::path dir = gdch::test::SourcePath("tests/data/fuzz-regressions");
+  REQUIRE(std::filesystem::is_directory(dir));
   int replayed = 0;
-  while (dirent* e = readdir(d)) {
-    const std::string name = e->d_name;
-    if (name == "." || name == ".." || name == "README.md" || e->d_type == DT_DIR)
-      continue;  // folders: dataset readers
-    CAPTURE(name);
-    const std::string text = gdch::ReadFile(dir + "/" + name);
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.is_directory() || entry.path().extension() != ".json") continue;  // folders: dataset readers
+    CAPTURE(entry.path().string());
+    const std::string text = gdch::ReadFile(entry.path().string());
     try {
       gdch::Scenario s = gdch::ParseScenarioJson(text);
       gdch::CheckScenario(s);
-    } catch (const gdch::InputError&) {
+    } catch (const gdch::InputError& e) {
+      CHECK_FALSE(std::string(e.message()).empty());
     }
     ++replayed;
   }
-  closedir(d);
   MESSAGE(replayed << " fuzz regressions replayed");
+  CHECK(replayed >= 1);
 }

@@ -1,4 +1,4 @@
-// Properties of the models on hundreds of random games (SPEC section 3 and issue 3).
+// Properties of the models on hundreds of random games (docs/paper-notes.md, "Models").
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -390,7 +390,7 @@ TEST_CASE("beliefs at every node are the parent's cells that explain the observe
 }
 
 TEST_CASE("robust is the best response to the worst of its cells' predictions") {
-  // equation (6) with every other vehicle's distinct predicted sets: the worst over each
+  // equation (4) with every other vehicle's distinct predicted sets: the worst over each
   // combination of one set per other vehicle of the inner operator over its joint actions,
   // computed here by brute force (two vehicles take the response's one-other path, three the
   // general one); a third of the trials have a single cell per vehicle, where it is the best

@@ -4,7 +4,7 @@
 
 #include "core/base/input_error.h"
 #include "core/geom/polyline.h"
-#include "core/scenario/scenario_check.h"
+#include "core/check/scenario_check.h"
 #include "core/scenario/scenario_templates.h"
 #include "core/scenario/world.h"
 #include "tests/core/test_util.h"

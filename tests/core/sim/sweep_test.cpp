@@ -3,7 +3,7 @@
 #include <cmath>
 #include <map>
 
-#include "core/io/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "core/io/sweep_files.h"
 #include "core/sim/sweep.h"
 #include "tests/core/test_util.h"

@@ -1,4 +1,4 @@
-// The packed gap kernel against the plain one, and the tree's use of it (issue 9).
+// The packed gap kernel against the plain one, and the tree's use of it.
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -14,7 +14,8 @@ TEST_CASE("progress is the distance share, capped at 1") {
 }
 
 TEST_CASE("lexicographic aggregation ranks safe-enough actions above unsafe ones") {
-  // SPEC's example: a just-unsafe fast action (u_s 0.4) and a safe slow one (u_p 0.1), gamma 0.5
+  // a just-unsafe fast action (u_s 0.4) and a safe slow one (u_p 0.1), gamma 0.5: the
+  // paper's literal form misranks them (docs/paper-notes.md, "Utilities")
   const double just_unsafe = CombinedUtility(0.4, 1.0, 0.5, Aggregation::kLexicographic);
   const double safe_slow = CombinedUtility(0.9, 0.1, 0.5, Aggregation::kLexicographic);
   CHECK(just_unsafe == doctest::Approx(0.4));

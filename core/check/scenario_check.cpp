@@ -1,4 +1,4 @@
-#include "core/scenario/scenario_check.h"
+#include "core/check/scenario_check.h"
 
 #include <cmath>
 #include <cstdio>
