@@ -45,7 +45,7 @@ int64_t SolveAllModelsAllTypes(const GameTree& tree) {
   SolveSession session(tree);
   const auto combos = AllTypeCombinations(tree.scenario().game.type_grid, tree.vehicle_count());
   std::vector<std::vector<VehicleModel>> assignments;
-  for (const std::string& model : ModelRegistry::Builtin().Names())
+  for (const std::string& model : BuiltinModels().Names())
     assignments.push_back(HomogeneousAssignment(tree.scenario(), model));
   return SolveRuns(session, assignments, combos);
 }
@@ -178,7 +178,7 @@ BENCHMARK_CAPTURE(TreeAndAllModels, ic_3veh_2w3p_125types, std::string("ic"))
 // one ModelAllTypes benchmark per registered model and tree, named <tree>_<model>
 const bool kModelBenchmarksRegistered = [] {
   for (const std::string tree : {"lt", "ic"}) {
-    for (const std::string& model : gdch::ModelRegistry::Builtin().Names()) {
+    for (const std::string& model : gdch::BuiltinModels().Names()) {
       auto* b = benchmark::RegisterBenchmark(("ModelAllTypes/" + tree + "_" + model).c_str(),
                                              ModelAllTypes, tree, model);
       b->Unit(benchmark::kMillisecond);

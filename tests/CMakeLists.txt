@@ -24,6 +24,7 @@ add_executable(gdch_core_tests
   core/model/hand_built_games_test.cpp
   core/model/model_properties_test.cpp
   core/model/solver_groups_test.cpp
+  core/model/added_model_test.cpp
   core/sim/rollout_test.cpp
   core/data/dataset_readers_test.cpp
   core/data/game_extraction_test.cpp

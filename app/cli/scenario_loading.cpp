@@ -47,12 +47,7 @@ std::vector<double> ParseTypeList(const std::string& text, int vehicles) {
 std::vector<VehicleModel> AssignmentFromArgs(const Arguments& args, const Scenario& scenario) {
   if (!args.Has("model")) return ScenarioAssignment(scenario);
   const std::string model = args.Value("model");
-  if (!ModelRegistry::Builtin().Find(model)) {
-    std::string names;
-    for (const std::string& m : ModelRegistry::Builtin().Names())
-      names += (names.empty() ? "" : ", ") + m;
-    throw UsageError("--model: unknown model \"" + model + "\" (models: " + names + ")");
-  }
+  RequireModel(BuiltinModels(), model, "--model");
   return HomogeneousAssignment(scenario, model);
 }
 
@@ -64,17 +59,21 @@ std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenari
   return types;
 }
 
+void RequireModel(const ModelRegistry& registry, const std::string& name, const std::string& option,
+                  const char* also) {
+  if (!registry.Find(name))
+    throw UsageError(option + ": unknown model \"" + name + "\" (models: " + registry.NameList() +
+                     (also ? std::string(", ") + also : std::string()) + ")");
+}
+
 std::vector<std::string> ParseModelList(const std::string& text, const std::string& option) {
+  const ModelRegistry registry = BuiltinModels();
+  if (text == "all") return registry.Names();
   std::vector<std::string> models;
   std::stringstream ss(text);
   std::string m;
   while (std::getline(ss, m, ',')) {
-    if (!ModelRegistry::Builtin().Find(m)) {
-      std::string names;
-      for (const std::string& n : ModelRegistry::Builtin().Names())
-        names += (names.empty() ? "" : ", ") + n;
-      throw UsageError(option + ": unknown model \"" + m + "\" (models: " + names + ")");
-    }
+    RequireModel(registry, m, option, "or all");
     models.push_back(m);
   }
   if (models.empty()) throw UsageError(option + ": expected at least one model");

@@ -27,8 +27,13 @@ std::vector<VehicleModel> AssignmentFromArgs(const Arguments& args, const Scenar
 /// --types LIST, or the file's types.
 std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenario);
 
-/// A comma-separated list of model names (for `option`, e.g. "--models"); UsageError for
-/// an unknown name or an empty list.
+/// UsageError naming `option` and listing the registry's models (and `also`, when given, as
+/// one more choice) when `name` is not one of them.
+void RequireModel(const ModelRegistry& registry, const std::string& name, const std::string& option,
+                  const char* also = nullptr);
+
+/// A comma-separated list of model names (for `option`, e.g. "--models"), or "all" for every
+/// built-in model; UsageError for an unknown name or an empty list.
 std::vector<std::string> ParseModelList(const std::string& text, const std::string& option);
 
 }  // namespace gdch::cli

@@ -111,13 +111,9 @@ int RunSolve(const Arguments& args) {
   if (model.empty() || model == "scenario") {
     assignments.push_back({"scenario", ScenarioAssignment(scenario)});
   } else if (model == "all") {
-    for (const std::string& m : ModelRegistry::Builtin().Names()) assignments.push_back({m, HomogeneousAssignment(scenario, m)});
+    for (const std::string& m : BuiltinModels().Names()) assignments.push_back({m, HomogeneousAssignment(scenario, m)});
   } else {
-    if (!ModelRegistry::Builtin().Find(model)) {
-      std::string names;
-      for (const std::string& m : ModelRegistry::Builtin().Names()) names += (names.empty() ? "" : ", ") + m;
-      throw UsageError("--model: unknown model \"" + model + "\" (models: " + names + ", all)");
-    }
+    RequireModel(BuiltinModels(), model, "--model", "all");
     assignments.push_back({model, HomogeneousAssignment(scenario, model)});
   }
   std::vector<std::vector<double>> combos;

@@ -69,9 +69,10 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
   const double frames_per_grid = frame_rate_hz * 0.2;
   if (!(frame_rate_hz > 0.0) || std::fabs(frames_per_grid - std::round(frames_per_grid)) > 1e-9)
     throw std::invalid_argument("SynthesizeTraffic: the frame rate must be a multiple of 5 Hz");
+  const ModelRegistry models = BuiltinModels();
   for (const std::string& m : options.models)
-    if (!ModelRegistry::Builtin().Find(m))
-      throw InputError("--models", "unknown model \"" + m + "\"");
+    if (!models.Find(m))
+      throw InputError("--models", "unknown model \"" + m + "\" (models: " + models.NameList() + ")");
   const Road road = FourWayIntersection(FourWayParams{});
   const World world(road);
   std::mt19937_64 rng(options.seed);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/model/ahead_work.h"
 #include "core/model/model_options.h"
 #include "core/model/solution.h"
 
@@ -37,26 +38,30 @@ class BehaviourModel {
   virtual std::string summary() const = 0;
   /// True when the solution depends on the other vehicles' types (complete information).
   virtual bool complete_information() const { return false; }
-  /// What PrepareRuns may solve ahead for this model, on several threads, before runs at
-  /// many type profiles: the profiles' subgame-perfect equilibria (spne, sspe, mspe read
-  /// them), the vehicle's QLk distributions, its level-k or robust solvers, or nothing.
-  enum class AheadWork { kNone, kEquilibria, kQlk, kLevelK, kRobust };
-  virtual AheadWork ahead_work() const { return AheadWork::kNone; }
+  /// Adds to `plan` what PrepareRuns may solve ahead, on several threads, for vehicle
+  /// `vehicle` playing this model with `options` at the plan's type combinations, before the
+  /// runs (the profiles' equilibria, the vehicle's QLk distributions or its solvers); nothing
+  /// by default. Solving ahead changes no result (ahead_work.h).
+  virtual void PlanAhead(AheadPlan& /*plan*/, int /*vehicle*/, const ModelOptions& /*options*/) const {}
   /// The vehicle's solution at joint node `node` of `level` (the node identifies the history).
   virtual Solution Solve(SolveSession& session, const ModelQuery& query, int level, int64_t node) const = 0;
   /// What the vehicle believes about the others there (belief-forming models only).
   virtual BeliefReport Beliefs(SolveSession&, const ModelQuery&, int, int64_t) const { return {}; }
 };
 
-/// The models by name. Registered explicitly (RegisterBuiltinModels), never by static
-/// initialisers, which a static library would drop.
+/// The models by name: an object the caller builds and owns (BuiltinModels, or its own with
+/// more models registered), passed to the sessions that solve with it. Models are registered
+/// explicitly, never by static initialisers, which a static library would drop.
 class ModelRegistry {
  public:
+  /// Adds a model; its name must be new to the registry (std::invalid_argument otherwise).
   void Register(std::unique_ptr<BehaviourModel> model);
+  /// The model named `name`, or null.
   const BehaviourModel* Find(const std::string& name) const;
+  /// The names in registration order.
   std::vector<std::string> Names() const;
-  /// The registry holding every built-in model.
-  static const ModelRegistry& Builtin();
+  /// The names as one line for messages: "maxmax, maxmin, ...".
+  std::string NameList() const;
 
  private:
   std::vector<std::unique_ptr<BehaviourModel>> models_;
@@ -64,6 +69,8 @@ class ModelRegistry {
 
 /// Adds maxmax, maxmin, ac, nac, l1, qlk, spne, sspe, mspe and robust.
 void RegisterBuiltinModels(ModelRegistry& registry);
+/// A registry holding every built-in model (RegisterBuiltinModels).
+ModelRegistry BuiltinModels();
 
 // one factory per model file
 std::unique_ptr<BehaviourModel> MakeMaxmaxModel();

@@ -289,7 +289,7 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
 
 LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,
                         const ModelOptions& options) {
-  LevelKCache& cache = session.Cache<LevelKCache>("levelk");
+  LevelKCache& cache = session.Cache<LevelKCache>();
   const LevelKKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);
   if (it == cache.solvers.end()) {
@@ -306,7 +306,7 @@ LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,
 
 void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& requests,
                       int threads, const std::function<bool()>& stop) {
-  LevelKCache& cache = session.Cache<LevelKCache>("levelk");
+  LevelKCache& cache = session.Cache<LevelKCache>();
   const int n = session.tree().vehicle_count();
   const std::vector<double>& grid = session.type_grid();
   // the requests and the lower-level solvers their beliefs read, by level, each once

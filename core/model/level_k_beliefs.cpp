@@ -117,7 +117,7 @@ LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const ModelOptions& optio
     explicit Families(const GameTree&) {}
     std::map<decltype(ModelOptions{}.Tuple()), std::unique_ptr<LevelKBeliefs>> by_family;
   };
-  Families& f = session.Cache<Families>("levelk_beliefs");
+  Families& f = session.Cache<Families>();
   const ModelOptions family = LevelKBeliefFamily(options);
   return *FindOrBuild(session, f.by_family, family.Tuple(), "a level-k belief family",
                       [&] { return std::make_unique<LevelKBeliefs>(session, family); });

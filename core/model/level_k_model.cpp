@@ -13,7 +13,9 @@ class LevelKModel : public BehaviourModel {
   std::string summary() const override {
     return "dLk(A) level-1 (option level up to 3): best response to the level-0 automata and types consistent with the history";
   }
-  AheadWork ahead_work() const override { return AheadWork::kLevelK; }
+  void PlanAhead(AheadPlan& plan, int vehicle, const ModelOptions& options) const override {
+    plan.Get<LevelKAheadJob>().Add(vehicle, options, plan.combinations());
+  }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
     const LevelKNode& r = LevelKFor(session, q.vehicle, q.own_type(), q.options).At(level, node);
     return LocalSolution(MakeNodeView(session.tree(), level, node), q.vehicle, r.solution);

@@ -1,8 +1,14 @@
 #include "core/model/behaviour_model.h"
 
+#include <stdexcept>
+
 namespace gdch {
 
-void ModelRegistry::Register(std::unique_ptr<BehaviourModel> model) { models_.push_back(std::move(model)); }
+void ModelRegistry::Register(std::unique_ptr<BehaviourModel> model) {
+  if (Find(model->name()))
+    throw std::invalid_argument("a model named \"" + model->name() + "\" is registered already");
+  models_.push_back(std::move(model));
+}
 
 const BehaviourModel* ModelRegistry::Find(const std::string& name) const {
   for (const auto& m : models_)
@@ -14,6 +20,12 @@ std::vector<std::string> ModelRegistry::Names() const {
   std::vector<std::string> names;
   for (const auto& m : models_) names.push_back(m->name());
   return names;
+}
+
+std::string ModelRegistry::NameList() const {
+  std::string list;
+  for (const auto& m : models_) list += (list.empty() ? "" : ", ") + m->name();
+  return list;
 }
 
 void RegisterBuiltinModels(ModelRegistry& registry) {
@@ -29,12 +41,9 @@ void RegisterBuiltinModels(ModelRegistry& registry) {
   registry.Register(MakeRobustModel());
 }
 
-const ModelRegistry& ModelRegistry::Builtin() {
-  static const ModelRegistry registry = [] {
-    ModelRegistry r;
-    RegisterBuiltinModels(r);
-    return r;
-  }();
+ModelRegistry BuiltinModels() {
+  ModelRegistry registry;
+  RegisterBuiltinModels(registry);
   return registry;
 }
 

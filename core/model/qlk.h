@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/model/ahead_work.h"
 #include "core/model/solve_session.h"
 
 namespace gdch {
@@ -52,6 +53,22 @@ class QlkAhead {
   struct Batch;
   struct State;
   std::unique_ptr<State> state_;
+};
+
+/// The QLk distributions of every vehicle playing qlk solved ahead (SolveQlkAhead), beside
+/// the other jobs where there are threads to spare (QlkAhead).
+class QlkAheadJob : public AheadJob {
+ public:
+  /// Asks for `request` (once, however often it is asked for).
+  void Add(const QlkRequest& request);
+  void Run(SolveSession& session, const std::vector<std::vector<double>>& combinations,
+           int threads, const std::function<bool()>& stop) override;
+  std::unique_ptr<Beside> PrepareBeside(SolveSession& session,
+                                        const std::vector<std::vector<double>>& combinations,
+                                        int threads, const std::function<bool()>& stop) override;
+
+ private:
+  std::vector<QlkRequest> requests_;
 };
 
 }  // namespace gdch

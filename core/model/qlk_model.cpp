@@ -52,7 +52,7 @@ struct SliceOffsetCache {
 };
 
 std::shared_ptr<const SliceOffsets> SliceOffsetsFor(SolveSession& session, int vehicle) {
-  auto& map = session.Cache<SliceOffsetCache>("qlk_slice_offsets").by_vehicle;
+  auto& map = session.Cache<SliceOffsetCache>().by_vehicle;
   return FindOrBuild(session, map, vehicle, "qlk slice offsets", [&] {
     return std::make_shared<const SliceOffsets>(session.tree(), vehicle);
   });
@@ -139,7 +139,7 @@ struct QuantalMaxmaxCache {
 };
 
 const QuantalMaxmax& QuantalMaxmaxFor(SolveSession& session, int j, double gamma, double lambda) {
-  auto& map = session.Cache<QuantalMaxmaxCache>("qlk_level0").by_key;
+  auto& map = session.Cache<QuantalMaxmaxCache>().by_key;
   return *FindOrBuild(session, map, std::make_tuple(j, gamma, lambda), "a qlk level-0 agent", [&] {
     const bool best_decides = BestSafetyDecides(session.tree());
     if (best_decides) session.FillStepSafety(StepSafetyReference::kBestCase, j);
@@ -567,7 +567,7 @@ std::vector<std::unique_ptr<QlkResult>> SolveQlk(SolveSession& session, int i, d
     for (int j = 0; j < n; ++j)
       if (j != i) level0[k][j] = &QuantalMaxmaxFor(session, j, profiles[k][j], lambda);
   return SolveQlkBatch(session.tree(), i, lambda, profiles, level0, SliceOffsetsFor(session, i),
-                       session.Cache<QlkLevelScratch>("qlk_level_scratch"));
+                       session.Cache<QlkLevelScratch>());
 }
 
 // A last-level node's distribution for one profile, as SolveQlk computed it.
@@ -608,7 +608,7 @@ struct QlkCache {
 
 const QlkResult& QlkFor(SolveSession& session, int i, double lambda,
                         const std::vector<double>& types) {
-  QlkCache& cache = session.Cache<QlkCache>("qlk");
+  QlkCache& cache = session.Cache<QlkCache>();
   const auto key = std::make_tuple(i, lambda, types);
   auto it = cache.results.find(key);
   if (it != cache.results.end()) return *it->second;
@@ -670,8 +670,8 @@ QlkAhead::QlkAhead(SolveSession& session, const std::vector<QlkRequest>& request
                    const std::function<bool()>& stop) {
   const GameTree& tree = session.tree();
   const int n = tree.vehicle_count();
-  state_ = std::make_unique<State>(session, session.Cache<QlkCache>("qlk"),
-                                   session.Cache<QuantalMaxmaxCache>("qlk_level0"));
+  state_ = std::make_unique<State>(session, session.Cache<QlkCache>(),
+                                   session.Cache<QuantalMaxmaxCache>());
   state_->best_decides = BestSafetyDecides(tree);
   State& x = *state_;
   // batches: per request and own type, the profiles not solved yet (each once)
@@ -806,6 +806,41 @@ void SolveQlkAhead(SolveSession& session, const std::vector<QlkRequest>& request
   ahead.Commit();
 }
 
+void QlkAheadJob::Add(const QlkRequest& request) {
+  for (const QlkRequest& r : requests_)
+    if (r.vehicle == request.vehicle && r.lambda == request.lambda) return;
+  requests_.push_back(request);
+}
+
+void QlkAheadJob::Run(SolveSession& session, const std::vector<std::vector<double>>& combinations,
+                      int threads, const std::function<bool()>& stop) {
+  SolveQlkAhead(session, requests_, combinations, threads, stop);
+}
+
+namespace {
+
+// QlkAhead's three steps as a job beside the others
+class QlkBeside : public AheadJob::Beside {
+ public:
+  QlkBeside(SolveSession& session, const std::vector<QlkRequest>& requests,
+            const std::vector<std::vector<double>>& combinations, int threads,
+            const std::function<bool()>& stop)
+      : ahead_(session, requests, combinations, threads, stop) {}
+  void Compute(int threads, const std::function<bool()>& stop) override { ahead_.Run(threads, stop); }
+  void Commit() override { ahead_.Commit(); }
+
+ private:
+  QlkAhead ahead_;
+};
+
+}  // namespace
+
+std::unique_ptr<AheadJob::Beside> QlkAheadJob::PrepareBeside(
+    SolveSession& session, const std::vector<std::vector<double>>& combinations, int threads,
+    const std::function<bool()>& stop) {
+  return std::make_unique<QlkBeside>(session, requests_, combinations, threads, stop);
+}
+
 namespace {
 
 class QlkModel : public BehaviourModel {
@@ -817,7 +852,9 @@ class QlkModel : public BehaviourModel {
            "quantal-maxmax level-0 agents";
   }
   bool complete_information() const override { return true; }
-  AheadWork ahead_work() const override { return AheadWork::kQlk; }
+  void PlanAhead(AheadPlan& plan, int vehicle, const ModelOptions& options) const override {
+    plan.Get<QlkAheadJob>().Add({vehicle, options.lambda});
+  }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level,
                  int64_t node) const override {
     const NodeView view = MakeNodeView(session.tree(), level, node);

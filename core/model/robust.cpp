@@ -406,7 +406,7 @@ void RobustResponseInto(const NodeView& view, int i, const std::vector<PathValue
 
 RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,
                         const ModelOptions& options) {
-  RobustCache& cache = session.Cache<RobustCache>("robust");
+  RobustCache& cache = session.Cache<RobustCache>();
   const RobustKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);
   if (it == cache.solvers.end()) {
@@ -425,7 +425,7 @@ RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,
 
 void SolveRobustAhead(SolveSession& session, const std::vector<RobustRequest>& requests,
                       int threads, const std::function<bool()>& stop) {
-  RobustCache& cache = session.Cache<RobustCache>("robust");
+  RobustCache& cache = session.Cache<RobustCache>();
   const int n = session.tree().vehicle_count();
   const std::vector<double>& grid = session.type_grid();
   // the solvers not held yet, each once, and the (beliefs, vehicle) pairs they read

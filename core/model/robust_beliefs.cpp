@@ -163,7 +163,7 @@ RobustBeliefs& RobustBeliefsFor(SolveSession& session, double gamma, const Model
     explicit Families(const GameTree&) {}
     std::map<std::tuple<double, int, int>, std::unique_ptr<RobustBeliefs>> by_family;
   };
-  Families& f = session.Cache<Families>("robust_beliefs");
+  Families& f = session.Cache<Families>();
   const std::tuple<double, int, int> key{gamma, static_cast<int>(options.belief_rule),
                                          static_cast<int>(options.step_safety)};
   return *FindOrBuild(session, f.by_family, key, "a robust belief family",

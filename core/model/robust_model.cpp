@@ -13,7 +13,9 @@ class RobustModel : public BehaviourModel {
   std::string summary() const override {
     return "robust response: argmax over own actions of the worst case over consistent (model, type) cells of others";
   }
-  AheadWork ahead_work() const override { return AheadWork::kRobust; }
+  void PlanAhead(AheadPlan& plan, int vehicle, const ModelOptions& options) const override {
+    plan.Get<RobustAheadJob>().Add(vehicle, options, plan.combinations());
+  }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
     const RobustNode& r = RobustFor(session, q.vehicle, q.own_type(), q.options).At(level, node);
     return LocalSolution(MakeNodeView(session.tree(), level, node), q.vehicle, r.solution);

@@ -11,10 +11,6 @@
 
 #include "core/base/input_error.h"
 #include "core/base/parallel_for.h"
-#include "core/model/level_k.h"
-#include "core/model/qlk.h"
-#include "core/model/robust.h"
-#include "core/model/subgame_perfect.h"
 
 namespace gdch {
 
@@ -255,73 +251,42 @@ size_t SolvePlays(SolveSession& session, const std::vector<PlayRequest>& request
 void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,
                  const std::vector<std::vector<double>>& combinations, int threads,
                  const std::function<bool()>& stop) {
-  bool equilibria = false;
-  std::vector<QlkRequest> qlk;
-  std::vector<LevelKRequest> level_k;
-  std::vector<RobustRequest> robust;
+  AheadPlan plan(combinations);
   for (const std::vector<VehicleModel>& assignment : assignments)
-    for (size_t i = 0; i < assignment.size(); ++i) {
-      const BehaviourModel* model = session.registry().Find(assignment[i].model);
-      if (!model) continue;
-      const int vehicle = static_cast<int>(i);
-      const ModelOptions& options = assignment[i].options;
-      switch (model->ahead_work()) {
-        case BehaviourModel::AheadWork::kEquilibria:
-          equilibria = true;
-          break;
-        case BehaviourModel::AheadWork::kQlk: {
-          const QlkRequest r{vehicle, options.lambda};
-          bool listed = false;
-          for (const QlkRequest& q : qlk) listed |= q.vehicle == r.vehicle && q.lambda == r.lambda;
-          if (!listed) qlk.push_back(r);
-          break;
-        }
-        // one solver per own type the combinations give the vehicle (the solvers dedupe)
-        case BehaviourModel::AheadWork::kLevelK:
-          for (const std::vector<double>& types : combinations)
-            level_k.push_back({vehicle, types[i], options});
-          break;
-        case BehaviourModel::AheadWork::kRobust:
-          for (const std::vector<double>& types : combinations)
-            robust.push_back({vehicle, types[i], options});
-          break;
-        case BehaviourModel::AheadWork::kNone:
-          break;
-      }
-    }
-  auto the_rest = [&] {
-    if (equilibria) SolveEquilibria(session, combinations, threads, stop);
-    if (!level_k.empty()) SolveLevelKAhead(session, level_k, threads, stop);
-    if (!robust.empty()) SolveRobustAhead(session, robust, threads, stop);
-  };
-  if (qlk.empty()) return the_rest();
-  const bool rest = equilibria || !level_k.empty() || !robust.empty();
-  if (!rest || ThreadCount(threads) < 2) {
-    SolveQlkAhead(session, qlk, combinations, threads, stop);
-    return the_rest();
+    for (size_t i = 0; i < assignment.size(); ++i)
+      if (const BehaviourModel* model = session.registry().Find(assignment[i].model))
+        model->PlanAhead(plan, static_cast<int>(i), assignment[i].options);
+  const std::vector<AheadJob*> jobs = plan.jobs();
+  // a job that reads none of the others' results, nor they any of its, runs on a thread of
+  // its own beside them: the tails of their phases, where one of their threads waits for the
+  // other's last task, and the serial stretches between them are filled with its work
+  std::unique_ptr<AheadJob::Beside> beside;
+  size_t beside_job = jobs.size();
+  if (jobs.size() >= 2 && ThreadCount(threads) >= 2)
+    for (size_t k = 0; k < jobs.size() && !beside; ++k)
+      if ((beside = jobs[k]->PrepareBeside(session, combinations, threads, stop))) beside_job = k;
+  if (!beside) {
+    for (AheadJob* job : jobs) job->Run(session, combinations, threads, stop);
+    return;
   }
-  // QLk reads none of the others' results and they none of its, so its work runs on a thread
-  // of its own beside theirs: the tails of their phases, where one of their threads waits for
-  // the other's last task, and the serial stretches between them are filled with QLk's
-  // (the session's QLk slots are reserved here; nothing else touches them meanwhile)
-  QlkAhead ahead(session, qlk, combinations, threads, stop);
-  std::exception_ptr qlk_error;
-  std::thread qlk_thread([&] {
+  std::exception_ptr beside_error;
+  std::thread beside_thread([&] {
     try {
-      ahead.Run(1, stop);
+      beside->Compute(1, stop);
     } catch (...) {
-      qlk_error = std::current_exception();
+      beside_error = std::current_exception();
     }
   });
   try {
-    the_rest();
+    for (size_t k = 0; k < jobs.size(); ++k)
+      if (k != beside_job) jobs[k]->Run(session, combinations, threads, stop);
   } catch (...) {
-    qlk_thread.join();
+    beside_thread.join();
     throw;
   }
-  qlk_thread.join();
-  if (qlk_error) std::rethrow_exception(qlk_error);
-  ahead.Commit();
+  beside_thread.join();
+  if (beside_error) std::rethrow_exception(beside_error);
+  beside->Commit();
 }
 
 std::vector<std::vector<double>> AllTypeCombinations(const std::vector<double>& grid, int vehicles) {

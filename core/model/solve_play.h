@@ -69,16 +69,14 @@ size_t SolvePlays(SolveSession& session, const std::vector<PlayRequest>& request
                   const std::function<bool()>& stop = {});
 
 /// Solves ahead, on `threads` threads (0: one per core), what SolvePlay will ask for every
-/// assignment at every type combination and can be solved in parallel
-/// (BehaviourModel::ahead_work): the combinations' equilibria when some vehicle plays a model
-/// that reads them (SolveEquilibria), the QLk distributions of every vehicle playing qlk
-/// (SolveQlkAhead), and the level-k and robust solvers of every vehicle playing l1 or robust
-/// at each own type the combinations give it (SolveLevelKAhead, SolveRobustAhead). The
-/// results are unchanged; SolvePlay then finds them in the session. With two threads or more,
-/// QLk's part runs on one more thread of its own beside the others (QlkAhead). For
-/// callers that solve many runs on one tree (`gdch solve --types all`); those that already run
-/// games in parallel (sweeps, match rates) do not need it. `stop`, when given, interrupts it (what
-/// was solved is kept).
+/// assignment at every type combination and can be solved in parallel: each vehicle's model
+/// adds its work to a plan (BehaviourModel::PlanAhead; the built-in models ask for the
+/// combinations' equilibria, QLk distributions, level-k and robust solvers), and the plan's
+/// jobs run one after another, with two threads or more one of them (QLk's) beside the
+/// others on a thread of its own (AheadJob::PrepareBeside). The results are unchanged;
+/// SolvePlay then finds them in the session. For callers that solve many runs on one tree
+/// (`gdch solve --types all`); those that already run games in parallel (sweeps, match rates)
+/// do not need it. `stop`, when given, interrupts it (what was solved is kept).
 void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,
                  const std::vector<std::vector<double>>& combinations, int threads = 0,
                  const std::function<bool()>& stop = {});

@@ -12,6 +12,14 @@
 
 namespace gdch {
 
+SolveSession::SolveSession(const GameTree& tree)
+    : SolveSession(tree, std::make_unique<const ModelRegistry>(BuiltinModels())) {}
+
+SolveSession::SolveSession(const GameTree& tree, std::unique_ptr<const ModelRegistry> own)
+    : SolveSession(tree, *own) {
+  own_registry_ = std::move(own);
+}
+
 SolveSession::SolveSession(const GameTree& tree, const ModelRegistry& registry) : tree_(tree), registry_(registry) {
   const int n = tree_.vehicle_count();
   // geometric ranks within each lattice node: maneuver, target speed, where the transient ends

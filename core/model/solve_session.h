@@ -7,6 +7,8 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <typeindex>
+#include <typeinfo>
 #include <vector>
 
 #include "core/model/behaviour_model.h"
@@ -37,8 +39,10 @@ class SessionFrozen : public std::logic_error {
 
 class SolveSession {
  public:
-  explicit SolveSession(const GameTree& tree,
-                        const ModelRegistry& registry = ModelRegistry::Builtin());
+  /// A session over `tree` solving with the caller's `registry`, which must outlive it.
+  SolveSession(const GameTree& tree, const ModelRegistry& registry);
+  /// A session over `tree` with a registry of its own holding the built-in models.
+  explicit SolveSession(const GameTree& tree);
 
   const GameTree& tree() const { return tree_; }
   const ModelRegistry& registry() const { return registry_; }
@@ -75,12 +79,14 @@ class SolveSession {
   /// Vehicle indices by increasing id (the order KeyLess compares them in).
   const std::vector<int>& id_order() const { return id_order_; }
 
-  /// A cache slot owned by the session, created empty on first use.
+  /// The session's slot of type T, created empty (from the tree) on first use: one slot per
+  /// type, the type itself the key, so a model's caches are types of its own.
   template <typename T>
-  T& Cache(const std::string& key) {
+  T& Cache() {
+    const std::type_index key(typeid(T));
     auto it = caches_.find(key);
     if (it == caches_.end()) {
-      RequireWritable("the cache \"" + key + "\"");
+      RequireWritable(std::string("a cache slot (") + typeid(T).name() + ")");
       it = caches_.emplace(key, std::make_unique<Holder<T>>(tree_)).first;
     }
     return static_cast<Holder<T>*>(it->second.get())->value;
@@ -108,17 +114,20 @@ class SolveSession {
     T value;
   };
 
+  // the session owning `own` (the built-in models)
+  SolveSession(const GameTree& tree, std::unique_ptr<const ModelRegistry> own);
   std::vector<float> ComputeStepSafety(StepSafetyReference reference, const NodeView& view,
                                        int vehicle) const;
 
   const GameTree& tree_;
+  std::unique_ptr<const ModelRegistry> own_registry_;  // the built-in models, when its own
   const ModelRegistry& registry_;
   std::vector<std::vector<int>> ranks_;  // [vehicle][trajectory]
   std::vector<int> id_order_;            // vehicle indices by increasing id
   std::array<std::array<std::unique_ptr<NodeTable<std::vector<float>>>, kMaxVehicles>, 3>
       step_safety_;
   std::array<std::array<bool, kMaxVehicles>, 3> step_safety_filled_{};
-  std::map<std::string, std::unique_ptr<HolderBase>> caches_;
+  std::map<std::type_index, std::unique_ptr<HolderBase>> caches_;
   bool frozen_ = false;
 };
 

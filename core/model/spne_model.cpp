@@ -17,7 +17,9 @@ class SpneModel : public BehaviourModel {
            "known types";
   }
   bool complete_information() const override { return true; }
-  AheadWork ahead_work() const override { return AheadWork::kEquilibria; }
+  void PlanAhead(AheadPlan& plan, int, const ModelOptions&) const override {
+    plan.Get<EquilibriaAhead>();
+  }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level,
                  int64_t node) const override {
     const SubgamePerfect& spne = SpneFor(session, q.types);

@@ -12,7 +12,9 @@ class SspeModel : public BehaviourModel {
   std::string layer() const override { return "strategic"; }
   std::string summary() const override { return "safety-satisfied perfect equilibrium: actions at least as safe as min(equilibrium safety, own type) against the others' equilibrium actions"; }
   bool complete_information() const override { return true; }
-  AheadWork ahead_work() const override { return AheadWork::kEquilibria; }
+  void PlanAhead(AheadPlan& plan, int, const ModelOptions&) const override {
+    plan.Get<EquilibriaAhead>();
+  }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
     return LocalSolution(MakeNodeView(session.tree(), level, node), q.vehicle, SafetySatisfied(session, q.types, q.vehicle, level, node));
   }

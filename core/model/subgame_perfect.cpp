@@ -219,7 +219,7 @@ struct LeafBestResponseCache {
 };
 
 const LeafBestResponses& LeafBestResponsesFor(SolveSession& session, int i, const ValueRule& rule) {
-  LeafBestResponseCache& cache = session.Cache<LeafBestResponseCache>("spne_leaf_best_responses");
+  LeafBestResponseCache& cache = session.Cache<LeafBestResponseCache>();
   return *FindOrBuild(session, cache.by_vehicle_type, std::make_pair(i, rule.gamma()),
                       "last-level best responses", [&] {
                         auto table = std::make_unique<LeafBestResponses>(session.tree());
@@ -254,7 +254,7 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
   for (int i = 0; i < n; ++i) rules_.emplace_back(tree_.scenario().game, types_[i]);
   for (int i = 0; i < n; ++i) responses_.push_back(&LeafBestResponsesFor(session, i, rules_[i]));
   Allocate();
-  Solve(session.Cache<SpneLeafScratch>("spne_leaf_scratch").buffer);
+  Solve(session.Cache<SpneLeafScratch>().buffer);
 }
 
 SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>& types,
@@ -724,7 +724,7 @@ struct SpneCache {
 }  // namespace
 
 const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& types) {
-  SpneCache& cache = session.Cache<SpneCache>("spne");
+  SpneCache& cache = session.Cache<SpneCache>();
   return *FindOrBuild(session, cache.by_types, types, "an equilibrium",
                       [&] { return std::make_unique<SubgamePerfect>(session, types); });
 }
@@ -733,8 +733,8 @@ void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double
                      int threads, const std::function<bool()>& stop) {
   const GameTree& tree = session.tree();
   const int n = tree.vehicle_count();
-  SpneCache& cache = session.Cache<SpneCache>("spne");
-  LeafBestResponseCache& tables = session.Cache<LeafBestResponseCache>("spne_leaf_best_responses");
+  SpneCache& cache = session.Cache<SpneCache>();
+  LeafBestResponseCache& tables = session.Cache<LeafBestResponseCache>();
   // the profiles not solved yet, each once, and the best-response tables they lack
   std::vector<std::vector<double>> todo;
   for (const std::vector<double>& types : profiles)

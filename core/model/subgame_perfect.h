@@ -162,6 +162,16 @@ const SubgamePerfect& SpneFor(SolveSession& session, const std::vector<double>& 
 void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double>>& profiles,
                      int threads = 0, const std::function<bool()>& stop = {});
 
+/// The equilibria of every combination solved ahead (SolveEquilibria), for the models that
+/// read them (spne, sspe, mspe).
+class EquilibriaAhead : public AheadJob {
+ public:
+  void Run(SolveSession& session, const std::vector<std::vector<double>>& combinations,
+           int threads, const std::function<bool()>& stop) override {
+    SolveEquilibria(session, combinations, threads, stop);
+  }
+};
+
 inline PathValue SubgamePerfect::Value(const NodeView& view, int vehicle) const {
   if (view.level + 1 < tree_.levels()) return Value(view.level, view.node, vehicle);
   const int64_t selected = Selected(view.level, view.node);

@@ -657,7 +657,7 @@ TEST_CASE("solutions do not depend on the order of vehicles") {
     const GameTree ta(g), tb(r);
     SolveSession sa(ta), sb(tb);
     std::vector<double> types = RandomTypes(rng, ta), reversed(types.rbegin(), types.rend());
-    for (const std::string& model : ModelRegistry::Builtin().Names()) {
+    for (const std::string& model : BuiltinModels().Names()) {
       for (int i = 0; i < n; ++i) {
         CAPTURE(model);
         const Solution a = sa.Solve(model, ModelQuery{i, types, {}}, 0, 0);
@@ -1052,7 +1052,7 @@ void CheckSamePlay(const PlayResult& a, const PlayResult& b) {
 // every built-in model at every type combination of a tree's grid
 std::vector<PlayRequest> EveryModelEveryType(const GameTree& tree) {
   std::vector<PlayRequest> runs;
-  for (const std::string& model : ModelRegistry::Builtin().Names())
+  for (const std::string& model : BuiltinModels().Names())
     for (const auto& types :
          AllTypeCombinations(tree.scenario().game.type_grid, tree.vehicle_count()))
       runs.push_back({HomogeneousAssignment(tree.scenario(), model), types});

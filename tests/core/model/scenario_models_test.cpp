@@ -20,7 +20,7 @@ void CheckScenarioModels(const std::string& name, const std::vector<std::vector<
   const Scenario s = test::Shipped(name);
   const GameTree tree(s);
   SolveSession session(tree);
-  for (const std::string& model : ModelRegistry::Builtin().Names()) {
+  for (const std::string& model : BuiltinModels().Names()) {
     const std::vector<VehicleModel> assignment = HomogeneousAssignment(s, model);
     for (const std::vector<double>& types : combos) {
       CAPTURE(name);
@@ -73,7 +73,7 @@ TEST_CASE("solutions on a real scenario do not depend on the order of vehicles i
   std::swap(swapped.vehicles[0], swapped.vehicles[1]);
   const GameTree a(s), b(swapped);
   SolveSession sa(a), sb(b);
-  for (const std::string& model : ModelRegistry::Builtin().Names()) {
+  for (const std::string& model : BuiltinModels().Names()) {
     for (const std::vector<double>& types : std::vector<std::vector<double>>{{0.5, -0.5}, {-1.0, 1.0}, {0.0, 0.0}}) {
       const std::vector<double> reversed = {types[1], types[0]};
       for (int i = 0; i < 2; ++i) {
@@ -143,7 +143,7 @@ TEST_CASE("sharing the work of like nodes changes no model's solution or beliefs
     const GameTree plain(s, 0, GameTree::LikeNodes::kNone);
     const auto combos = AllTypeCombinations(s.game.type_grid, tree.vehicle_count());
     std::vector<std::vector<VehicleModel>> assignments;
-    for (const std::string& model : ModelRegistry::Builtin().Names())
+    for (const std::string& model : BuiltinModels().Names())
       assignments.push_back(HomogeneousAssignment(s, model));
     SolveSession shared(tree), alone(plain), lazy(tree);
     PrepareRuns(shared, assignments, combos);
