@@ -10,6 +10,7 @@
 #include "core/model/one_step_response.h"
 #include "core/model/solver_groups.h"
 #include "core/model/edge_value.h"
+#include "core/tree/like_nodes.h"
 
 namespace gdch {
 namespace {
@@ -234,25 +235,15 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
   auto dead_end = [&](int64_t node) {
     for (auto& s : solvers) s->nodes_.at(last, node).value = s->rule_.DeadEnd();
   };
-  ForEachLevelNode(tree, last, dead_end, [&](const NodeView& view, const LocalIndexTable& locals) {
+  LocalIndexTable locals;
+  // every type's believed pairs and choice at a node
+  auto choose_at = [&](int64_t node) {
+    const NodeView view = MakeNodeView(tree, last, node);
+    if (view.actions == 0) return dead_end(node);
+    locals.Fit(view);
     std::array<const std::vector<char>*, kMaxVehicles> believed{};
     for (int j = 0; j < n; ++j)
-      if (j != i) believed[j] = &beliefs.Believed(last, view.node, j);
-    // a node like an earlier one (GameTree::LikeNode) where the same actions of the others
-    // are believed has that one's believed pairs and their values: every type's choice there
-    const int64_t like = tree.LikeNode(last, view.node);
-    bool same_beliefs = like != view.node;
-    for (int j = 0; j < n && same_beliefs; ++j)
-      same_beliefs = j == i || *believed[j] == beliefs.Believed(last, like, j);
-    if (same_beliefs) {
-      for (auto& s : solvers) {
-        const LevelKNode& from = s->nodes_.at(last, like);
-        LevelKNode& out = s->nodes_.at(last, view.node);
-        out.value = from.value;
-        out.solution = from.solution;  // (the solver's own arena: shared, not copied)
-      }
-      return;
-    }
+      if (j != i) believed[j] = &beliefs.Believed(last, node, j);
     for (auto& s : solvers) s->pairs_.clear();
     for (int64_t e = 0; e < view.actions; ++e) {
       if (!AllOthersBelieved(believed, locals, e, n, i)) continue;
@@ -267,17 +258,34 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
     }
     for (size_t k = 0; k < solvers.size(); ++k) {
       LevelKSolver& s = *solvers[k];
-      LevelKNode& out = s.nodes_.at(last, view.node);
+      LevelKNode& out = s.nodes_.at(last, node);
       // a type whose scores are the previous type's bit for bit (no safety at the node lies
       // between the two types) chooses as it did: copied
       if (k > 0 && SameScores(solvers[k - 1]->pairs_, s.pairs_,
                               [](const Pair& p) { return p.value.score; })) {
-        const LevelKNode& previous = solvers[k - 1]->nodes_.at(last, view.node);
+        const LevelKNode& previous = solvers[k - 1]->nodes_.at(last, node);
         out.value = previous.value;
         out.solution = s.solutions_.Store(previous.solution.begin(), previous.solution.size());
         continue;
       }
       s.Choose(view, locals, out);
+    }
+  };
+  // a node like an earlier one where the same actions of the others are believed has that
+  // one's believed pairs and their values: every type's choice there, copied
+  auto same_beliefs = [&](int64_t kind, int64_t node) {
+    for (int j = 0; j < n; ++j)
+      if (j != i && beliefs.Believed(last, node, j) != beliefs.Believed(last, kind, j)) return false;
+    return true;
+  };
+  ForEachNodeByKind(tree, last, choose_at, [&](int64_t kind, int64_t node) {
+    if (tree.action_count(last, node) == 0) return dead_end(node);
+    if (!same_beliefs(kind, node)) return choose_at(node);
+    for (auto& s : solvers) {
+      const LevelKNode& from = s->nodes_.at(last, kind);
+      LevelKNode& out = s->nodes_.at(last, node);
+      out.value = from.value;
+      out.solution = from.solution;  // (the solver's own arena: shared, not copied)
     }
   });
   // the levels above, one solver at a time

@@ -77,26 +77,6 @@ inline NodeView MakeNodeView(const GameTree& tree, int level, int64_t node) {
   return v;
 }
 
-/// Over every joint node of `level`: dead_end(node) where it has no joint action, else
-/// f(view, locals) with `locals` (the calling thread's table) fitted to the view.
-template <typename DeadEnd, typename F>
-void ForEachLevelNode(const GameTree& tree, int level, DeadEnd dead_end, F f) {
-  thread_local LocalIndexTable locals;
-  for (int64_t node = 0; node < tree.node_count(level); ++node) {
-    const NodeView view = MakeNodeView(tree, level, node);
-    if (view.actions == 0) {
-      dead_end(node);
-      continue;
-    }
-    locals.Fit(view);
-    f(view, static_cast<const LocalIndexTable&>(locals));
-  }
-}
-
-/// The joint nodes of `level`, each first of its kind (GameTree::LikeNode) followed at once by
-/// the nodes like it, in increasing order within each kind: a solver that keeps what it
-/// computed from a node's edges reuses it for the nodes that follow.
-std::vector<int64_t> NodesByLikeness(const GameTree& tree, int level);
 
 /// The joint node of the level above that leads to `node` (level > 0), and the joint action
 /// taken there.

@@ -16,6 +16,7 @@
 #include "core/model/one_step_response.h"
 #include "core/model/solve_play.h"
 #include "core/model/edge_value.h"
+#include "core/tree/like_nodes.h"
 #include "core/utility/combined_utility.h"
 
 namespace gdch {
@@ -101,35 +102,38 @@ struct QuantalMaxmax {
     const Aggregation agg = tree.scenario().game.aggregation;
     LocalIndexTable locals;
     std::vector<double> u;
-    for (int level = 0; level < tree.levels(); ++level) {
-      for (int64_t node = 0; node < tree.node_count(level); ++node) {
-        const NodeView view = MakeNodeView(tree, level, node);
-        if (view.actions == 0) continue;
-        // a last-level node like an earlier one (GameTree::LikeNode) has its step safety and
-        // progress: its distribution
-        const int64_t like = tree.LikeNode(level, node);
-        if (level + 1 == tree.levels() && like != node) {
-          std::copy(p.at(level, like), p.at(level, like) + view.count[j], p.at(level, node));
-          continue;
+    auto distribution_at = [&](int level, int64_t node) {
+      const NodeView view = MakeNodeView(tree, level, node);
+      if (view.actions == 0) return;
+      if (best_case) {
+        const std::vector<float>& best =
+            best_case->FilledStepSafety(StepSafetyReference::kBestCase, level, node, j);
+        u.resize(view.count[j]);
+        for (int b = 0; b < view.count[j]; ++b)
+          u[b] = CombinedUtility(best[b], tree.progress(j, view.first[j] + b), gamma, agg);
+      } else {
+        locals.Fit(view);
+        u.assign(view.count[j], -1e300);
+        for (int64_t e = 0; e < view.actions; ++e) {
+          const int b = locals.Local(e, j);
+          u[b] = std::max(u[b], CombinedUtility(tree.safety(level, view.edge_begin + e, j),
+                                                tree.progress(j, view.first[j] + b), gamma, agg));
         }
-        if (best_case) {
-          const std::vector<float>& best =
-              best_case->FilledStepSafety(StepSafetyReference::kBestCase, level, node, j);
-          u.resize(view.count[j]);
-          for (int b = 0; b < view.count[j]; ++b)
-            u[b] = CombinedUtility(best[b], tree.progress(j, view.first[j] + b), gamma, agg);
-        } else {
-          locals.Fit(view);
-          u.assign(view.count[j], -1e300);
-          for (int64_t e = 0; e < view.actions; ++e) {
-            const int b = locals.Local(e, j);
-            u[b] = std::max(u[b], CombinedUtility(tree.safety(level, view.edge_begin + e, j),
-                                                  tree.progress(j, view.first[j] + b), gamma, agg));
-          }
-        }
-        Softmax(u, lambda, p.at(level, node));
       }
-    }
+      Softmax(u, lambda, p.at(level, node));
+    };
+    const int last = tree.levels() - 1;
+    for (int level = 0; level < last; ++level)
+      for (int64_t node = 0; node < tree.node_count(level); ++node) distribution_at(level, node);
+    // a last-level node like an earlier one (GameTree::LikeNode) has its step safety and
+    // progress: its distribution
+    ForEachNodeByKind(
+        tree, last, [&](int64_t node) { distribution_at(last, node); },
+        [&](int64_t kind, int64_t node) {
+          const NodeView view = MakeNodeView(tree, last, node);
+          if (view.actions > 0)
+            std::copy(p.at(last, kind), p.at(last, kind) + view.count[j], p.at(last, node));
+        });
   }
 };
 
@@ -474,23 +478,14 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
   for (size_t b = 0; b < B; ++b)
     scratch.leaf[b].resize(size_t(leaves) * inputs[b].profiles->size());
   QlkNodeScratch& x = scratch.node;
-  for (int64_t node = 0; node < leaves; ++node) {
+  auto dead_end = [&](int64_t node) {
+    for (size_t b = 0; b < B; ++b)
+      for (size_t k = 0; k < inputs[b].profiles->size(); ++k)
+        scratch.leaf[b][k * leaves + node] = rules[b].DeadEnd();
+  };
+  auto leaf_values = [&](int64_t node) {
     const NodeView view = MakeNodeView(tree, last, node);
-    if (view.actions == 0) {
-      for (size_t b = 0; b < B; ++b)
-        for (size_t k = 0; k < inputs[b].profiles->size(); ++k)
-          scratch.leaf[b][k * leaves + node] = rules[b].DeadEnd();
-      continue;
-    }
-    // a node like an earlier one has its edges and the others' level-0 distributions (they
-    // are computed from the same numbers): every batch's values there
-    const int64_t like = tree.LikeNode(last, node);
-    if (like != node) {
-      for (size_t b = 0; b < B; ++b)
-        for (size_t k = 0; k < inputs[b].profiles->size(); ++k)
-          scratch.leaf[b][k * leaves + node] = scratch.leaf[b][k * leaves + like];
-      continue;
-    }
+    if (view.actions == 0) return dead_end(node);
     x.locals.Fit(view);
     FillLeafParts(tree, rules[0], i, view, x.locals, &scratch.parts);
     for (size_t b = 0; b < B; ++b) {
@@ -513,7 +508,16 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
       // (SolveQlkNode leaves x.value as it found it at the last level)
       std::swap(scratch.previous, x.value);
     }
-  }
+  };
+  // a node like an earlier one has its edges and the others' level-0 distributions (they
+  // are computed from the same numbers): every batch's values there
+  auto copy_kind = [&](int64_t kind, int64_t node) {
+    if (tree.action_count(last, node) == 0) return dead_end(node);
+    for (size_t b = 0; b < B; ++b)
+      for (size_t k = 0; k < inputs[b].profiles->size(); ++k)
+        scratch.leaf[b][k * leaves + node] = scratch.leaf[b][k * leaves + kind];
+  };
+  ForEachNodeByKind(tree, last, leaf_values, copy_kind);
 
   // the levels above, batch by batch
   for (size_t b = 0; b < B; ++b) {

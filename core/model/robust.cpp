@@ -12,6 +12,7 @@
 #include "core/model/satisficing.h"
 #include "core/model/solver_groups.h"
 #include "core/model/subgame_perfect.h"
+#include "core/tree/like_nodes.h"
 
 namespace gdch {
 namespace {
@@ -214,14 +215,10 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
   // beliefs may differ: each has its own sets and response)
   int64_t values_of = -1;  // the first node of the kind whose values the buffers hold
   LocalIndexTable locals;
-  for (const int64_t node : NodesByLikeness(tree, last)) {
+  VisitByKind(tree, last, [&](int64_t kind, int64_t node) {
     const NodeView view = MakeNodeView(tree, last, node);
-    if (view.actions == 0) {
-      dead_end(node);
-      continue;
-    }
+    if (view.actions == 0) return dead_end(node);
     locals.Fit(view);
-    const int64_t kind = tree.LikeNode(last, node);
     if (kind != values_of) {
       values_of = kind;
       shared_predictions.Clear();
@@ -256,7 +253,7 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
       }
       if (first_of_kind) s.KeepSetsOfKind();
     }
-  }
+  });
   // the levels above, one solver at a time
   for (auto& s : solvers)
     for (int level = last - 1; level >= 0; --level)

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
@@ -9,6 +10,7 @@
 #include "core/geom/footprint.h"
 #include "core/io/scenario_json.h"
 #include "core/tree/game_tree.h"
+#include "core/tree/like_nodes.h"
 #include "core/tree/tree_summary.h"
 #include "core/utility/combined_utility.h"
 #include "tests/core/test_util.h"
@@ -317,6 +319,58 @@ TEST_CASE("like nodes: an earlier node of the same kind with every edge's number
   for (int k = 0; k < synthetic.levels(); ++k)
     for (int64_t node = 0; node < synthetic.node_count(k); ++node)
       CHECK(synthetic.LikeNode(k, node) == node);
+}
+
+TEST_CASE("visiting by kind: every node once, each kind's first before the nodes like it") {
+  for (const char* name : {"lt", "pp", "ic"}) {
+    CAPTURE(name);
+    const GameTree tree(test::Shipped(name));
+    for (int level = 0; level < tree.levels(); ++level) {
+      CAPTURE(level);
+      const int64_t nodes = tree.node_count(level);
+      // in node order: first() exactly at the nodes that are their own kind, like() with it
+      std::vector<int> seen(size_t(nodes), 0);
+      int64_t firsts = 0;
+      ForEachNodeByKind(
+          tree, level,
+          [&](int64_t node) {
+            ++seen[size_t(node)];
+            ++firsts;
+            CHECK(tree.LikeNode(level, node) == node);
+          },
+          [&](int64_t kind, int64_t node) {
+            ++seen[size_t(node)];
+            CHECK(kind < node);
+            CHECK(kind == tree.LikeNode(level, node));
+            CHECK(FirstOfKind(tree, level, kind));
+          });
+      CHECK(std::count(seen.begin(), seen.end(), 1) == nodes);
+      // by kind: a permutation whose kinds are contiguous, each opened by its first node, in
+      // increasing order within a kind
+      const std::vector<int64_t> order = NodesByKind(tree, level);
+      REQUIRE(int64_t(order.size()) == nodes);
+      std::set<int64_t> closed;
+      int64_t kinds = 0, current = -1, previous = -1;
+      VisitByKind(tree, level, [&](int64_t kind, int64_t node) {
+        if (kind != current) {
+          CHECK(kind == node);  // a kind opens with its first node
+          CHECK(closed.insert(kind).second);
+          current = kind;
+          ++kinds;
+        } else {
+          CHECK(node > previous);
+        }
+        previous = node;
+      });
+      CHECK(kinds == firsts);
+      CHECK(std::set<int64_t>(order.begin(), order.end()).size() == size_t(nodes));
+    }
+    // the last level of these trees has like nodes, so the check above is not vacuous
+    const int last = tree.levels() - 1;
+    int64_t like = 0;
+    for (int64_t node = 0; node < tree.node_count(last); ++node) like += !FirstOfKind(tree, last, node);
+    CHECK(like > 0);
+  }
 }
 
 TEST_CASE("every lattice node's trajectories are the generator's for its state, bit for bit") {
