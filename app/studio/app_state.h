@@ -37,6 +37,8 @@ class AppState {
   const Scenario& scenario() const { return scenario_; }
   const World& world() const { return *world_; }
   const std::string& file_path() const { return file_path_; }
+  /// The behaviour models the studio offers (the built-in ones).
+  const ModelRegistry& models() const { return models_; }
   /// True when the scenario differs from what was last saved or opened.
   bool dirty() const { return history_.revision() != saved_revision_; }
   /// Loads a scenario file (InputError/runtime_error on failure, the document unchanged).
@@ -88,6 +90,7 @@ class AppState {
  private:
   /// Makes `s` the document; `world` is its World when the caller already built it.
   void Replace(const Scenario& s, std::unique_ptr<World> world = nullptr);
+  ModelRegistry models_ = BuiltinModels();
   Scenario scenario_;
   std::unique_ptr<World> world_;
   std::string file_path_;

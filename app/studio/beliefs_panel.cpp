@@ -65,7 +65,8 @@ void DrawBeliefsPanel(Studio& studio) {
   for (size_t i = 0; i < r.beliefs.size(); ++i) {
     if (out->assignment[i].model != "robust") continue;
     const RobustNode& rn =
-        RobustFor(*out->session, static_cast<int>(i), out->types[i], out->assignment[i].options)
+        RobustFor(*out->session, static_cast<int>(i), out->types[i],
+                  out->assignment[i].options.As<RobustOptions>())
             .At(r.level, r.node);
     for (size_t j = 0; j < rn.worst_cell.size(); ++j) {
       const auto [m, g] = rn.worst_cell[j];

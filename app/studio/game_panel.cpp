@@ -21,7 +21,7 @@ void DrawGamePanel(Studio& studio) {
   if (ImGui::BeginCombo("model", shown)) {
     if (ImGui::Selectable("scenario (each vehicle its own)", state.cursor.model.empty()))
       state.cursor.model.clear();
-    for (const std::string& m : KnownModelNames())
+    for (const std::string& m : state.models().Names())
       if (ImGui::Selectable(m.c_str(), m == state.cursor.model)) state.cursor.model = m;
     ImGui::EndCombo();
   }

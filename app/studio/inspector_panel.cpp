@@ -95,7 +95,7 @@ void DrawInspectorPanel(Studio& studio) {
   NumberField(studio, "width [m]", base + "/width_m", v.width_m, 0.5, 4.0, "%.2f");
   // behaviour model
   if (ImGui::BeginCombo("model", v.model.c_str())) {
-    for (const std::string& m : KnownModelNames())
+    for (const std::string& m : state.models().Names())
       if (ImGui::Selectable(m.c_str(), m == v.model)) {
         const std::string err = state.SetModel(i, m);
         if (!err.empty()) studio.error = err;
@@ -151,7 +151,8 @@ void DrawInspectorPanel(Studio& studio) {
   }
   // the model's options: every option it takes, blank for the default
   ImGui::Text("options of %s:", v.model.c_str());
-  for (const std::string& key : ModelOptionNames(v.model)) {
+  const BehaviourModel* model = state.models().Find(v.model);
+  for (const std::string& key : model ? model->option_names() : std::vector<std::string>{}) {
     const auto it = v.options.find(key);
     std::string shown;
     if (it != v.options.end()) {

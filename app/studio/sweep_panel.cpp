@@ -18,7 +18,7 @@ void DrawSweepPanel(Studio& studio) {
   const Scenario& s = studio.state.scenario();
   ImGui::Text("%zu sweep axis(es) in the scenario; models:", s.sweep.size());
   // which models the homogeneous populations play
-  for (const std::string& m : KnownModelNames()) {
+  for (const std::string& m : studio.state.models().Names()) {
     bool on = std::find(studio.sweep_options.models.begin(), studio.sweep_options.models.end(),
                         m) != studio.sweep_options.models.end();
     ImGui::SameLine();

@@ -6,7 +6,7 @@
 
 #include "core/base/input_error.h"
 #include "core/geom/footprint.h"
-#include "core/model/model_options.h"
+#include "core/model/solve_play.h"
 #include "core/scenario/scenario_fields.h"
 #include "core/scenario/world.h"
 #include "core/traj/trajectory_generator.h"
@@ -50,7 +50,9 @@ void CheckVehicleRef(const Scenario& s, int id, const std::string& ptr) {
 
 }  // namespace
 
-void CheckScenario(const Scenario& s) {
+void CheckScenario(const Scenario& s) { CheckScenario(s, BuiltinModels()); }
+
+void CheckScenario(const Scenario& s, const ModelRegistry& registry) {
   if (s.vehicles.size() > kMaxVehicles)
     throw InputError("/vehicles", "at most " + std::to_string(kMaxVehicles) + " vehicles are supported, got " +
                                       std::to_string(s.vehicles.size()));
@@ -102,9 +104,8 @@ void CheckScenario(const Scenario& s) {
       throw InputError(ptr + "/accel_mps2", Fmt("expected |accel| at most max_accel_mps2 (%g), got %g", k.max_accel_mps2, v.accel_mps2));
   }
 
-  // model options must be ones the vehicle's model takes
-  for (size_t i = 0; i < s.vehicles.size(); ++i)
-    ParseModelOptions(s.vehicles[i].model, s.vehicles[i].options, "/vehicles/" + std::to_string(i) + "/options");
+  // models the registry holds, with options they take
+  ScenarioAssignment(s, registry);
 
   // no two vehicles may start in contact
   for (size_t i = 0; i < s.vehicles.size(); ++i) {

@@ -104,7 +104,7 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_
   for (const std::string& name : options.models) {
     const BehaviourModel* model = session.registry().Find(name);
     if (!model) throw std::invalid_argument("unknown model \"" + name + "\"");
-    const ModelOptions model_options = ParseModelOptions(name, {}, "");
+    const ModelOptions model_options;  // the model's defaults
     ModelMatch mm;
     mm.model = name;
     mm.vehicle_matched.assign(2, false);

@@ -113,7 +113,7 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
       std::vector<VehicleModel> assignment;
       for (int v = 0; v < 2; ++v) {
         const std::string& model = options.models[Pick(rng, options.models.size())];
-        assignment.push_back({model, ParseModelOptions(model, {}, "")});
+        assignment.push_back({model, ModelOptions{}});  // the model's defaults
       }
       const uint64_t play_seed = rng();
       Scenario scenario;

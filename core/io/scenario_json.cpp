@@ -159,7 +159,8 @@ VehicleDef ReadVehicle(const Json& j, const std::string& ptr) {
   v.accel_mps2 = r.Number("accel_mps2", v.accel_mps2, Bounds::Closed(-10.0, 10.0));
   v.length_m = r.Number("length_m", v.length_m, Bounds{0.0, 30.0, true, false});
   v.width_m = r.Number("width_m", v.width_m, Bounds{0.0, 10.0, true, false});
-  v.model = r.Choice("model", v.model, KnownModelNames());
+  // (the model is resolved when the scenario is checked, against the caller's models)
+  v.model = r.String("model", v.model);
   v.gamma = r.Number("gamma", v.gamma, Bounds::Closed(-1.0, 1.0));
   if (const Json* opts = r.Get("options")) {
     ObjectReader orr(*opts, r.PointerOf("options"));

@@ -4,6 +4,17 @@
 
 namespace gdch {
 
+AutomatonOptions ParseAutomatonOptions(const std::string& model,
+                                       const std::map<std::string, OptionValue>& options,
+                                       const std::string& pointer) {
+  AutomatonOptions o;
+  for (const auto& [key, value] : options) {
+    RequireKnownOption(model, key, pointer, {"step_safety"});
+    o.step_safety = ParseStepSafety(value, pointer + "/" + key);
+  }
+  return o;
+}
+
 ManeuverSafety BestStepSafety(const std::vector<float>& s, const std::vector<Maneuver>& m) {
   ManeuverSafety out;
   for (size_t a = 0; a < s.size(); ++a) {

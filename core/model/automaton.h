@@ -2,6 +2,9 @@
 #pragma once
 
 #include <limits>
+#include <map>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/model/model_options.h"
@@ -10,6 +13,19 @@
 namespace gdch {
 
 enum class Automaton { kAccommodating, kNonAccommodating };
+
+/// The options of ac and nac; the field is the option of the same name (docs/models.md).
+struct AutomatonOptions {
+  StepSafetyReference step_safety = StepSafetyReference::kBestCase;
+
+  /// The fields as a comparable value (cache keys).
+  auto Tuple() const { return std::make_tuple(static_cast<int>(step_safety)); }
+};
+
+/// ac's or nac's options from a vehicle's "options" object (`model` names it in messages).
+AutomatonOptions ParseAutomatonOptions(const std::string& model,
+                                       const std::map<std::string, OptionValue>& options,
+                                       const std::string& pointer);
 
 /// The best step safety among a node's wait and proceed trajectories (m_W, m_P); -infinity
 /// for a maneuver with no trajectory.

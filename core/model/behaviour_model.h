@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +37,12 @@ class BehaviourModel {
   virtual std::string layer() const = 0;
   /// One line for --help and docs.
   virtual std::string summary() const = 0;
+  /// The names of the options it takes in a vehicle's "options" object (none by default).
+  virtual std::vector<std::string> option_names() const { return {}; }
+  /// Its options from a vehicle's "options" object: InputError at `pointer`/NAME for an
+  /// option it does not take (RequireKnownOption) or a bad value. The default takes none.
+  virtual ModelOptions ParseOptions(const std::map<std::string, OptionValue>& options,
+                                    const std::string& pointer) const;
   /// True when the solution depends on the other vehicles' types (complete information).
   virtual bool complete_information() const { return false; }
   /// Adds to `plan` what PrepareRuns may solve ahead, on several threads, for vehicle

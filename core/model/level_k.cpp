@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kTie = 1e-9;
 
-using LevelKKey = std::tuple<int, double, decltype(ModelOptions{}.Tuple())>;
+using LevelKKey = std::tuple<int, double, decltype(LevelKOptions{}.Tuple())>;
 struct LevelKCache {
   explicit LevelKCache(const GameTree&) {}
   std::map<LevelKKey, std::unique_ptr<LevelKSolver>> solvers;
@@ -85,11 +85,11 @@ std::vector<std::string> LevelKCellModels(int level_k) {
 }
 
 LevelKSolver::LevelKSolver(const SolveSession& session, int vehicle, double gamma,
-                           const ModelOptions& options, const LevelKBeliefs& beliefs)
+                           const LevelKOptions& options, const LevelKBeliefs& beliefs)
     : LevelKSolver(session, vehicle, gamma, options, beliefs, /*solve=*/true) {}
 
 LevelKSolver::LevelKSolver(const SolveSession& session, int vehicle, double gamma,
-                           const ModelOptions& options, const LevelKBeliefs& beliefs, bool solve)
+                           const LevelKOptions& options, const LevelKBeliefs& beliefs, bool solve)
     : session_(session),
       vehicle_(vehicle),
       options_(options),
@@ -221,7 +221,7 @@ void LevelKSolver::Choose(const NodeView& view, const LocalIndexTable& locals, L
 
 std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
     const SolveSession& session, int vehicle, const std::vector<double>& gammas,
-    const ModelOptions& options, const LevelKBeliefs& beliefs) {
+    const LevelKOptions& options, const LevelKBeliefs& beliefs) {
   std::vector<std::unique_ptr<LevelKSolver>> solvers;
   for (double gamma : gammas)
     solvers.push_back(std::unique_ptr<LevelKSolver>(
@@ -296,7 +296,7 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
 }
 
 LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,
-                        const ModelOptions& options) {
+                        const LevelKOptions& options) {
   LevelKCache& cache = session.Cache<LevelKCache>();
   const LevelKKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);
@@ -327,7 +327,7 @@ void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& r
     if (cache.solvers.count(key) || !by_level[r.options.level].emplace(key, r).second) continue;
     if (r.options.level <= 1) continue;
     // the same options LevelKBeliefs asks the lower level for
-    ModelOptions lower = LevelKBeliefFamily(r.options);
+    LevelKOptions lower = LevelKBeliefFamily(r.options);
     lower.level = r.options.level - 1;
     for (int j = 0; j < n; ++j)
       if (j != r.vehicle)

@@ -29,14 +29,14 @@ class LevelKSolver {
   /// Solves the tree from `beliefs`, which must be filled (LevelKBeliefs::Fill) for every
   /// other vehicle. Reads the session through its const members only, so several solvers may
   /// be built at once on different threads (SolveLevelKAhead).
-  LevelKSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
+  LevelKSolver(const SolveSession& session, int vehicle, double gamma, const LevelKOptions& options,
                const LevelKBeliefs& beliefs);
   /// Solvers of one vehicle and options for several types, as the constructor would build
   /// them one by one (bit for bit), the last level's believed pairs read once for all.
   static std::vector<std::unique_ptr<LevelKSolver>> SolveMany(const SolveSession& session,
                                                               int vehicle,
                                                               const std::vector<double>& gammas,
-                                                              const ModelOptions& options,
+                                                              const LevelKOptions& options,
                                                               const LevelKBeliefs& beliefs);
   const LevelKNode& At(int level, int64_t node) const { return nodes_.at(level, node); }
   /// The believed actions of another vehicle at a node (flags by local index). They depend on
@@ -50,7 +50,7 @@ class LevelKSolver {
   }
 
  private:
-  LevelKSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
+  LevelKSolver(const SolveSession& session, int vehicle, double gamma, const LevelKOptions& options,
                const LevelKBeliefs& beliefs, bool solve);
   void SolveNode(int level, int64_t node);
   // the node's solution and value from pairs_ (the believed pairs with their values)
@@ -58,7 +58,7 @@ class LevelKSolver {
 
   const SolveSession& session_;
   int vehicle_;
-  ModelOptions options_;
+  LevelKOptions options_;
   ValueRule rule_;
   NodeTable<LevelKNode> nodes_;
   IndexArena solutions_;  // where the nodes' solutions are kept
@@ -75,13 +75,13 @@ class LevelKSolver {
 /// The session's solver for (vehicle, gamma, options), built on first use (with the beliefs
 /// it needs).
 LevelKSolver& LevelKFor(SolveSession& session, int vehicle, double gamma,
-                        const ModelOptions& options);
+                        const LevelKOptions& options);
 
 /// One level-k solver to solve ahead.
 struct LevelKRequest {
   int vehicle = 0;
   double gamma = 0.0;
-  ModelOptions options;
+  LevelKOptions options;
 };
 /// Solves ahead, on `threads` threads (0: one per core), the level-k solvers of every
 /// request the session does not hold yet, and the lower levels' solvers they believe over,
@@ -97,7 +97,7 @@ void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& r
 class LevelKAheadJob : public AheadJob {
  public:
   /// Asks for `vehicle`'s solvers with `options` at its type in each of `combinations`.
-  void Add(int vehicle, const ModelOptions& options,
+  void Add(int vehicle, const LevelKOptions& options,
            const std::vector<std::vector<double>>& combinations) {
     for (const std::vector<double>& types : combinations)
       requests_.push_back({vehicle, types[size_t(vehicle)], options});

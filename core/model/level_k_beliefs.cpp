@@ -11,8 +11,8 @@
 
 namespace gdch {
 
-ModelOptions LevelKBeliefFamily(const ModelOptions& o) {
-  ModelOptions k;
+LevelKOptions LevelKBeliefFamily(const LevelKOptions& o) {
+  LevelKOptions k;
   k.level = o.level;
   k.belief_rule = o.belief_rule;
   k.step_safety = o.step_safety;
@@ -20,7 +20,7 @@ ModelOptions LevelKBeliefFamily(const ModelOptions& o) {
   return k;
 }
 
-LevelKBeliefs::LevelKBeliefs(SolveSession& session, const ModelOptions& options)
+LevelKBeliefs::LevelKBeliefs(SolveSession& session, const LevelKOptions& options)
     : session_(session),
       options_(LevelKBeliefFamily(options)),
       tracker_(session.tree()),
@@ -57,7 +57,7 @@ bool LevelKBeliefs::Consistent(int level, int64_t node, int j, int m, int g, int
     return AutomatonConsistent(a, safety, NodeManeuvers(tree, view, j), grid[g], observed,
                                options_.belief_rule);
   }
-  ModelOptions lower = options_;
+  LevelKOptions lower = options_;
   lower.level = options_.level - 1;
   const LevelKNode& r = LevelKFor(session_, j, grid[g], lower).At(level, node);
   if (options_.belief_rule == BeliefRule::kTrajectory)
@@ -94,7 +94,7 @@ void LevelKBeliefs::ComputeBelieved(int level, int64_t node, int j) {
         for (int x : actions) flags[x] = 1;
       }
     } else if (masks.masks[0] >> g & 1) {
-      ModelOptions lower = options_;
+      LevelKOptions lower = options_;
       lower.level = options_.level - 1;
       for (int x : LevelKFor(session_, j, grid[g], lower).At(level, node).solution) flags[x] = 1;
     }
@@ -112,13 +112,13 @@ bool FillStepSafetyAhead(SolveSession& session,
   return true;
 }
 
-LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const ModelOptions& options) {
+LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const LevelKOptions& options) {
   struct Families {
     explicit Families(const GameTree&) {}
-    std::map<decltype(ModelOptions{}.Tuple()), std::unique_ptr<LevelKBeliefs>> by_family;
+    std::map<decltype(LevelKOptions{}.Tuple()), std::unique_ptr<LevelKBeliefs>> by_family;
   };
   Families& f = session.Cache<Families>();
-  const ModelOptions family = LevelKBeliefFamily(options);
+  const LevelKOptions family = LevelKBeliefFamily(options);
   return *FindOrBuild(session, f.by_family, family.Tuple(), "a level-k belief family",
                       [&] { return std::make_unique<LevelKBeliefs>(session, family); });
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/model/consistent_cells.h"
+#include "core/model/level_k_options.h"
 #include "core/model/solve_session.h"
 
 namespace gdch {
@@ -18,7 +19,7 @@ namespace gdch {
 class LevelKBeliefs {
  public:
   /// The family of a level-k agent with `options` (only the fields the beliefs depend on are read).
-  LevelKBeliefs(SolveSession& session, const ModelOptions& options);
+  LevelKBeliefs(SolveSession& session, const LevelKOptions& options);
 
   /// Computes the beliefs about j at every node, top down; once (later calls return at once).
   /// For level 1 it fills j's step safety first (SolveSession::FillStepSafety) and then writes
@@ -46,14 +47,14 @@ class LevelKBeliefs {
   void ComputeBelieved(int level, int64_t node, int j);
 
   SolveSession& session_;
-  ModelOptions options_;  // the family's fields; the rest default
+  LevelKOptions options_;  // the family's fields; the rest default
   ConsistentCellTracker tracker_;
   std::vector<NodeTable<std::vector<char>>> believed_;  // [vehicle]
   std::vector<char> filled_;                            // [vehicle]
 };
 
 /// The session's belief family of a level-k agent with `options`.
-LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const ModelOptions& options);
+LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const LevelKOptions& options);
 
 /// Fills the step safety of every (reference, vehicle) in `which` on `threads` threads (0: one
 /// per core), one task each (SolveSession::FillStepSafety). True when all were filled (false
@@ -63,6 +64,6 @@ bool FillStepSafetyAhead(SolveSession& session,
                          const std::function<bool()>& stop);
 
 /// The fields of `options` a level-k agent's beliefs depend on (the rest at their defaults).
-ModelOptions LevelKBeliefFamily(const ModelOptions& options);
+LevelKOptions LevelKBeliefFamily(const LevelKOptions& options);
 
 }  // namespace gdch

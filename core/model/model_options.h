@@ -1,9 +1,16 @@
-// Named options of the behaviour models, parsed from a vehicle's "options" object.
+// The options of the behaviour models. Each model has its own plain struct of options with
+// defaults, mapped one-to-one to a vehicle's "options" object in the scenario file
+// (AutomatonOptions, LevelKOptions, QlkOptions, SpneOptions, RobustOptions); ModelOptions
+// carries any model's struct to it, and the model parses its own (BehaviourModel::ParseOptions)
+// with the readers below.
 #pragma once
 
 #include <map>
+#include <memory>
+#include <stdexcept>
 #include <string>
-#include <tuple>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/scenario/scenario.h"
@@ -20,44 +27,53 @@ enum class StepSafetyReference {
 /// Trajectory-level consistency (Definition 1's trace; default) or maneuver level (Theorem 1).
 enum class BeliefRule { kTrajectory, kManeuver };
 
-/// How a level-k agent responds to the believed actions (docs/paper-notes.md, "Level-k").
-enum class LevelKResponse {
-  kPairs,     // equation (3): argmax over (own, believed) pairs (default)
-  kExpected,  // best response to the uniform mixture over the distinct believed actions
-  kUnion,     // union of the best responses to each believed action
-};
+/// One model's options, whichever model's: empty (every option at its model's default) or
+/// holding that model's struct. A model reads its own with As<T>().
+class ModelOptions {
+ public:
+  /// No options given: the model reads its defaults.
+  ModelOptions() = default;
+  /// Holds a model's options struct (any struct with a Tuple() of its fields).
+  template <typename T, typename = decltype(std::declval<const T&>().Tuple())>
+  ModelOptions(const T& options) : held_(std::make_shared<const Held<T>>(options)) {}
 
-/// Which of a vehicle's SPNE actions the `spne` model returns.
-enum class SpneSet { kSelected, kAll };
-
-/// The innermost operator of the robust response over a cell's predicted actions.
-enum class RobustInner { kMax, kMin, kMean };
-
-/// Every model option with its default (docs/models.md). A model reads only its own.
-struct ModelOptions {
-  StepSafetyReference step_safety = StepSafetyReference::kBestCase;
-  BeliefRule belief_rule = BeliefRule::kTrajectory;
-  LevelKResponse response = LevelKResponse::kPairs;
-  int level = 1;
-  double lambda = 1.0;
-  SpneSet spne_set = SpneSet::kSelected;
-  RobustInner robust_inner = RobustInner::kMax;
-
-  /// A stable text form ("level=1,lambda=1,..."), used as a cache key.
-  std::string Key() const;
-  /// The options as a comparable value (cache keys without formatting).
-  auto Tuple() const {
-    return std::make_tuple(static_cast<int>(step_safety), static_cast<int>(belief_rule), static_cast<int>(response), level,
-                           lambda, static_cast<int>(spne_set), static_cast<int>(robust_inner));
+  /// The options as model struct T: the one held, or T's defaults when empty. Throws
+  /// std::logic_error when another model's options are held.
+  template <typename T>
+  T As() const {
+    if (!held_) return T{};
+    const auto* held = dynamic_cast<const Held<T>*>(held_.get());
+    if (!held) throw std::logic_error("model options of one model read as another's");
+    return held->value;
   }
+  /// True when no options are held.
+  bool empty() const { return !held_; }
+
+ private:
+  struct Base {
+    virtual ~Base() = default;
+  };
+  template <typename T>
+  struct Held : Base {
+    explicit Held(const T& v) : value(v) {}
+    T value;
+  };
+  std::shared_ptr<const Base> held_;
 };
 
-/// The option names a model accepts.
-const std::vector<std::string>& ModelOptionNames(const std::string& model);
+// [SECTION] reading a model's "options" object (InputError at the option's JSON pointer)
 
-/// Parses a vehicle's options for `model`. Throws InputError at `pointer`/NAME for an option
-/// the model does not take or a bad value.
-ModelOptions ParseModelOptions(const std::string& model, const std::map<std::string, OptionValue>& options,
-                               const std::string& pointer);
+/// Throws InputError at `pointer`/`key` when `key` is not in `names`, naming `model` and the
+/// options it takes. A model's parser calls it for each key before reading the key's value.
+void RequireKnownOption(const std::string& model, const std::string& key, const std::string& pointer,
+                        const std::vector<std::string>& names);
+/// The index of a named choice; InputError at `where` listing the choices otherwise.
+int OptionChoice(const OptionValue& value, const std::vector<std::string>& choices, const std::string& where);
+/// A number in [lo, hi] (an integer when `integer`); InputError at `where` otherwise.
+double OptionNumber(const OptionValue& value, const std::string& where, double lo, double hi, bool integer);
+/// "best", "worst" or "constant_velocity".
+StepSafetyReference ParseStepSafety(const OptionValue& value, const std::string& where);
+/// "trajectory" or "maneuver".
+BeliefRule ParseBeliefRule(const OptionValue& value, const std::string& where);
 
 }  // namespace gdch

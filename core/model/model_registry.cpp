@@ -4,6 +4,12 @@
 
 namespace gdch {
 
+ModelOptions BehaviourModel::ParseOptions(const std::map<std::string, OptionValue>& options,
+                                          const std::string& pointer) const {
+  for (const auto& entry : options) RequireKnownOption(name(), entry.first, pointer, option_names());
+  return {};
+}
+
 void ModelRegistry::Register(std::unique_ptr<BehaviourModel> model) {
   if (Find(model->name()))
     throw std::invalid_argument("a model named \"" + model->name() + "\" is registered already");

@@ -10,6 +10,11 @@ class NacModel : public BehaviourModel {
   std::string name() const override { return "nac"; }
   std::string layer() const override { return "non-strategic"; }
   std::string summary() const override { return "non-accommodating automaton: proceeds while some proceed trajectory is safe enough for its type, else waits"; }
+  std::vector<std::string> option_names() const override { return {"step_safety"}; }
+  ModelOptions ParseOptions(const std::map<std::string, OptionValue>& options,
+                            const std::string& pointer) const override {
+    return ParseAutomatonOptions(name(), options, pointer);
+  }
   Solution Solve(SolveSession& session, const ModelQuery& query, int level, int64_t node) const override {
     return AutomatonSolution(session, Automaton::kNonAccommodating, query, level, node);
   }

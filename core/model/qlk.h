@@ -3,12 +3,21 @@
 
 #include <functional>
 #include <memory>
+#include <tuple>
 #include <vector>
 
 #include "core/model/ahead_work.h"
 #include "core/model/solve_session.h"
 
 namespace gdch {
+
+/// qlk's options; the field is the option of the same name (docs/models.md).
+struct QlkOptions {
+  double lambda = 1.0;  // the quantal response's precision
+
+  /// The fields as a comparable value (cache keys).
+  auto Tuple() const { return std::make_tuple(lambda); }
+};
 
 /// A vehicle playing QLk with precision `lambda`.
 struct QlkRequest {

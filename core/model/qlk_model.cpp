@@ -856,17 +856,27 @@ class QlkModel : public BehaviourModel {
            "quantal-maxmax level-0 agents";
   }
   bool complete_information() const override { return true; }
+  std::vector<std::string> option_names() const override { return {"lambda"}; }
+  ModelOptions ParseOptions(const std::map<std::string, OptionValue>& options,
+                            const std::string& pointer) const override {
+    QlkOptions o;
+    for (const auto& [key, value] : options) {
+      RequireKnownOption(name(), key, pointer, option_names());
+      o.lambda = OptionNumber(value, pointer + "/" + key, 0.0, 1000.0, false);
+    }
+    return o;
+  }
   void PlanAhead(AheadPlan& plan, int vehicle, const ModelOptions& options) const override {
-    plan.Get<QlkAheadJob>().Add({vehicle, options.lambda});
+    plan.Get<QlkAheadJob>().Add({vehicle, options.As<QlkOptions>().lambda});
   }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level,
                  int64_t node) const override {
     const NodeView view = MakeNodeView(session.tree(), level, node);
-    const QlkResult& result = QlkFor(session, q.vehicle, q.options.lambda, q.types);
+    const QlkResult& result = QlkFor(session, q.vehicle, q.options.As<QlkOptions>().lambda, q.types);
     std::vector<double> recomputed;
     const double* probability = nullptr;
     if (level + 1 == session.tree().levels()) {
-      recomputed = LastLevelQlk(session, q.vehicle, q.options.lambda, q.types, view);
+      recomputed = LastLevelQlk(session, q.vehicle, q.options.As<QlkOptions>().lambda, q.types, view);
       probability = recomputed.data();
     } else {
       probability = result.probability.at(level, node);

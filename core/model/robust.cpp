@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kTie = 1e-9;
 
-using RobustKey = std::tuple<int, double, decltype(ModelOptions{}.Tuple())>;
+using RobustKey = std::tuple<int, double, decltype(RobustOptions{}.Tuple())>;
 struct RobustCache {
   explicit RobustCache(const GameTree&) {}
   std::map<RobustKey, std::unique_ptr<RobustSolver>> solvers;
@@ -28,11 +28,11 @@ struct RobustCache {
 }  // namespace
 
 RobustSolver::RobustSolver(const SolveSession& session, int vehicle, double gamma,
-                           const ModelOptions& options, const RobustBeliefs& beliefs)
+                           const RobustOptions& options, const RobustBeliefs& beliefs)
     : RobustSolver(session, vehicle, gamma, options, beliefs, /*solve=*/true) {}
 
 RobustSolver::RobustSolver(const SolveSession& session, int vehicle, double gamma,
-                           const ModelOptions& options, const RobustBeliefs& beliefs, bool solve)
+                           const RobustOptions& options, const RobustBeliefs& beliefs, bool solve)
     : session_(session),
       vehicle_(vehicle),
       options_(options),
@@ -187,7 +187,7 @@ void RobustSolver::Respond(const NodeView& view, RobustNode& out) {
 
 std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
     const SolveSession& session, int vehicle, const std::vector<double>& gammas,
-    const ModelOptions& options, const std::vector<const RobustBeliefs*>& beliefs) {
+    const RobustOptions& options, const std::vector<const RobustBeliefs*>& beliefs) {
   std::vector<std::unique_ptr<RobustSolver>> solvers;
   for (size_t k = 0; k < gammas.size(); ++k)
     solvers.push_back(std::unique_ptr<RobustSolver>(
@@ -402,7 +402,7 @@ void RobustResponseInto(const NodeView& view, int i, const std::vector<PathValue
 }
 
 RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,
-                        const ModelOptions& options) {
+                        const RobustOptions& options) {
   RobustCache& cache = session.Cache<RobustCache>();
   const RobustKey k{vehicle, gamma, options.Tuple()};
   auto it = cache.solvers.find(k);

@@ -65,14 +65,14 @@ class RobustSolver {
   /// filled (RobustBeliefs::Fill) for every other vehicle. Reads the session and the beliefs
   /// through their const members only, so several solvers may be built at once on different
   /// threads (SolveRobustAhead).
-  RobustSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
+  RobustSolver(const SolveSession& session, int vehicle, double gamma, const RobustOptions& options,
                const RobustBeliefs& beliefs);
   /// Solvers of one vehicle and options for several types (beliefs[k] of gammas[k] and the
   /// options' family, each filled for every other vehicle), as the constructor would build
   /// them one by one (bit for bit), the last level's edges read once for all.
   static std::vector<std::unique_ptr<RobustSolver>> SolveMany(
       const SolveSession& session, int vehicle, const std::vector<double>& gammas,
-      const ModelOptions& options, const std::vector<const RobustBeliefs*>& beliefs);
+      const RobustOptions& options, const std::vector<const RobustBeliefs*>& beliefs);
   const RobustNode& At(int level, int64_t node) const { return nodes_.at(level, node); }
   /// Consistent cells of another vehicle at a node (masks by CellModels()).
   const CellMasks& Beliefs(int level, int64_t node, int other) const {
@@ -84,7 +84,7 @@ class RobustSolver {
   std::vector<int> Predict(int level, int64_t node, int j, int m, int g) const;
 
  private:
-  RobustSolver(const SolveSession& session, int vehicle, double gamma, const ModelOptions& options,
+  RobustSolver(const SolveSession& session, int vehicle, double gamma, const RobustOptions& options,
                const RobustBeliefs& beliefs, bool solve);
   void SolveNode(int level, int64_t node);
   // the predictions at last-level nodes like each other (GameTree::LikeNode), shared by
@@ -124,7 +124,7 @@ class RobustSolver {
 
   const SolveSession& session_;
   int vehicle_;
-  ModelOptions options_;
+  RobustOptions options_;
   ValueRule rule_;
   NodeTable<RobustNode> nodes_;
   IndexArena solutions_;  // where the nodes' solutions are kept
@@ -146,13 +146,13 @@ class RobustSolver {
 /// The session's solver for (vehicle, gamma, options), built on first use (with the beliefs
 /// and the other models it reads).
 RobustSolver& RobustFor(SolveSession& session, int vehicle, double gamma,
-                        const ModelOptions& options);
+                        const RobustOptions& options);
 
 /// One robust solver to solve ahead.
 struct RobustRequest {
   int vehicle = 0;
   double gamma = 0.0;
-  ModelOptions options;
+  RobustOptions options;
 };
 /// Solves ahead, on `threads` threads (0: one per core), the robust solvers of every request
 /// the session does not hold yet, with what they read: the level-1 solvers and equilibria of
@@ -168,7 +168,7 @@ void SolveRobustAhead(SolveSession& session, const std::vector<RobustRequest>& r
 class RobustAheadJob : public AheadJob {
  public:
   /// Asks for `vehicle`'s solvers with `options` at its type in each of `combinations`.
-  void Add(int vehicle, const ModelOptions& options,
+  void Add(int vehicle, const RobustOptions& options,
            const std::vector<std::vector<double>>& combinations) {
     for (const std::vector<double>& types : combinations)
       requests_.push_back({vehicle, types[size_t(vehicle)], options});

@@ -14,8 +14,8 @@
 
 namespace gdch {
 
-ModelOptions RobustLevel1Options(const ModelOptions& o) {
-  ModelOptions l1;
+LevelKOptions RobustLevel1Options(const RobustOptions& o) {
+  LevelKOptions l1;
   l1.belief_rule = o.belief_rule;
   l1.step_safety = o.step_safety;
   return l1;
@@ -32,7 +32,7 @@ const std::vector<std::string>& RobustBeliefs::CellModels() {
   return m;
 }
 
-RobustBeliefs::RobustBeliefs(SolveSession& session, double gamma, const ModelOptions& options)
+RobustBeliefs::RobustBeliefs(SolveSession& session, double gamma, const RobustOptions& options)
     : session_(session),
       gamma_(gamma),
       options_(RobustLevel1Options(options)),
@@ -158,7 +158,7 @@ int64_t RobustBeliefs::LeafPredictionInput(const NodeView& view, int j, int m, i
   }
 }
 
-RobustBeliefs& RobustBeliefsFor(SolveSession& session, double gamma, const ModelOptions& options) {
+RobustBeliefs& RobustBeliefsFor(SolveSession& session, double gamma, const RobustOptions& options) {
   struct Families {
     explicit Families(const GameTree&) {}
     std::map<std::tuple<double, int, int>, std::unique_ptr<RobustBeliefs>> by_family;

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "core/model/consistent_cells.h"
+#include "core/model/level_k_options.h"
+#include "core/model/robust_options.h"
 #include "core/model/solve_session.h"
 
 namespace gdch {
@@ -24,7 +26,7 @@ class SubgamePerfect;
 /// gamma_R.
 class RobustBeliefs {
  public:
-  RobustBeliefs(SolveSession& session, double gamma, const ModelOptions& options);
+  RobustBeliefs(SolveSession& session, double gamma, const RobustOptions& options);
   /// The cell models: ac, nac, l1, sspe, mspe.
   static const std::vector<std::string>& CellModels();
 
@@ -70,7 +72,7 @@ class RobustBeliefs {
 
   SolveSession& session_;
   double gamma_;
-  ModelOptions options_;  // belief rule and step safety; the rest default
+  LevelKOptions options_;  // its l1 cells' options: its belief rule and step safety
   ConsistentCellTracker tracker_;
   std::vector<int64_t> level_offset_;  // first flat node index of each level
   std::vector<std::unordered_map<uint64_t, std::vector<int>>> kept_;  // [j] by KeptKey
@@ -80,10 +82,10 @@ class RobustBeliefs {
 };
 
 /// The session's beliefs of robust agents of type gamma with `options`.
-RobustBeliefs& RobustBeliefsFor(SolveSession& session, double gamma, const ModelOptions& options);
+RobustBeliefs& RobustBeliefsFor(SolveSession& session, double gamma, const RobustOptions& options);
 
 /// The level-1 options of robust's l1 cells (its belief rule and step safety).
-ModelOptions RobustLevel1Options(const ModelOptions& robust_options);
+LevelKOptions RobustLevel1Options(const RobustOptions& robust_options);
 
 /// The profile of the equilibrium cells about j at type index g: j at the grid's g-th type,
 /// every other vehicle at gamma.

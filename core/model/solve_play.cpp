@@ -14,23 +14,43 @@
 
 namespace gdch {
 
-std::vector<VehicleModel> ScenarioAssignment(const Scenario& s) {
+const BehaviourModel& ModelNamed(const ModelRegistry& registry, const std::string& name,
+                                 const std::string& pointer) {
+  const BehaviourModel* model = registry.Find(name);
+  if (!model)
+    throw InputError(pointer, "expected one of " + registry.NameList() + ", got \"" + name + "\"");
+  return *model;
+}
+
+std::vector<VehicleModel> ScenarioAssignment(const Scenario& s, const ModelRegistry& registry) {
   std::vector<VehicleModel> out;
-  for (size_t k = 0; k < s.vehicles.size(); ++k)
-    out.push_back({s.vehicles[k].model, ParseModelOptions(s.vehicles[k].model, s.vehicles[k].options,
-                                                          "/vehicles/" + std::to_string(k) + "/options")});
+  for (size_t k = 0; k < s.vehicles.size(); ++k) {
+    const std::string at = "/vehicles/" + std::to_string(k);
+    const BehaviourModel& model = ModelNamed(registry, s.vehicles[k].model, at + "/model");
+    out.push_back({s.vehicles[k].model, model.ParseOptions(s.vehicles[k].options, at + "/options")});
+  }
   return out;
 }
 
-std::vector<VehicleModel> HomogeneousAssignment(const Scenario& s, const std::string& model) {
+std::vector<VehicleModel> ScenarioAssignment(const Scenario& s) {
+  return ScenarioAssignment(s, BuiltinModels());
+}
+
+std::vector<VehicleModel> HomogeneousAssignment(const Scenario& s, const std::string& model,
+                                                const ModelRegistry& registry) {
   std::vector<VehicleModel> out;
   for (size_t k = 0; k < s.vehicles.size(); ++k) {
     ModelOptions o;
     if (s.vehicles[k].model == model)
-      o = ParseModelOptions(model, s.vehicles[k].options, "/vehicles/" + std::to_string(k) + "/options");
+      o = ModelNamed(registry, model, "/vehicles/" + std::to_string(k) + "/model")
+              .ParseOptions(s.vehicles[k].options, "/vehicles/" + std::to_string(k) + "/options");
     out.push_back({model, o});
   }
   return out;
+}
+
+std::vector<VehicleModel> HomogeneousAssignment(const Scenario& s, const std::string& model) {
+  return HomogeneousAssignment(s, model, BuiltinModels());
 }
 
 std::vector<int> PlayedTrajectories(const Solution& s) {

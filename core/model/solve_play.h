@@ -17,12 +17,24 @@ struct VehicleModel {
   ModelOptions options;
 };
 
-/// The scenario's own assignment (each vehicle's model and options from the file).
-/// Throws InputError for options a model does not take.
+/// The scenario's own assignment (each vehicle's model and options from the file), the
+/// options parsed by the models of `registry`. Throws InputError at /vehicles/K/model for a
+/// model the registry lacks, and at /vehicles/K/options/NAME for options a model does not take.
+std::vector<VehicleModel> ScenarioAssignment(const Scenario& scenario, const ModelRegistry& registry);
+/// ScenarioAssignment with the built-in models.
 std::vector<VehicleModel> ScenarioAssignment(const Scenario& scenario);
 /// Every vehicle plays `model` with its options from the file where that vehicle already
-/// names `model`, else with the defaults (a homogeneous population).
+/// names `model`, else with the defaults (a homogeneous population); InputError as
+/// ScenarioAssignment's.
+std::vector<VehicleModel> HomogeneousAssignment(const Scenario& scenario, const std::string& model,
+                                                const ModelRegistry& registry);
+/// HomogeneousAssignment with the built-in models.
 std::vector<VehicleModel> HomogeneousAssignment(const Scenario& scenario, const std::string& model);
+
+/// The registry's model `name`; InputError at `pointer` listing the registry's models when it
+/// has none of that name.
+const BehaviourModel& ModelNamed(const ModelRegistry& registry, const std::string& name,
+                                 const std::string& pointer);
 
 /// One reached node with every vehicle's solution and beliefs there.
 struct ReachedNode {

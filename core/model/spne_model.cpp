@@ -16,6 +16,16 @@ class SpneModel : public BehaviourModel {
     return "subgame-perfect Nash equilibrium by backward induction with combined utilities and "
            "known types";
   }
+  std::vector<std::string> option_names() const override { return {"spne_set"}; }
+  ModelOptions ParseOptions(const std::map<std::string, OptionValue>& options,
+                            const std::string& pointer) const override {
+    SpneOptions o;
+    for (const auto& [key, value] : options) {
+      RequireKnownOption(name(), key, pointer, option_names());
+      o.spne_set = static_cast<SpneSet>(OptionChoice(value, {"selected", "all"}, pointer + "/" + key));
+    }
+    return o;
+  }
   bool complete_information() const override { return true; }
   void PlanAhead(AheadPlan& plan, int, const ModelOptions&) const override {
     plan.Get<EquilibriaAhead>();
@@ -27,7 +37,7 @@ class SpneModel : public BehaviourModel {
     const NodeView view = MakeNodeView(session.tree(), level, node);
     if (e.selected < 0) return {};
     std::vector<int> locals = {view.Local(q.vehicle, e.selected)};
-    if (q.options.spne_set == SpneSet::kAll)
+    if (q.options.As<SpneOptions>().spne_set == SpneSet::kAll)
       for (int64_t a : e.listed) locals.push_back(view.Local(q.vehicle, a));
     return LocalSolution(view, q.vehicle, locals);
   }

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <tuple>
 #include <vector>
 
 #include "core/model/edge_value.h"
@@ -12,6 +13,17 @@
 #include "core/model/solve_session.h"
 
 namespace gdch {
+
+/// Which of a vehicle's SPNE actions the `spne` model returns.
+enum class SpneSet { kSelected, kAll };
+
+/// spne's options; the field is the option of the same name (docs/models.md).
+struct SpneOptions {
+  SpneSet spne_set = SpneSet::kSelected;
+
+  /// The fields as a comparable value (cache keys).
+  auto Tuple() const { return std::make_tuple(static_cast<int>(spne_set)); }
+};
 
 /// The equilibrium analysis of one joint node's stage game, whose payoffs are each edge's
 /// step value backed up with the selected equilibrium of the subgame it leads to.

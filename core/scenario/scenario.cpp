@@ -40,12 +40,6 @@ const char* SuccessKindName(SuccessKind k) {
   return "none";
 }
 
-const std::vector<std::string>& KnownModelNames() {
-  static const std::vector<std::string> names = {"maxmax", "maxmin", "ac",   "nac",  "l1",
-                                                 "qlk",    "spne",   "sspe", "mspe", "robust"};
-  return names;
-}
-
 TrajectoryCounts DefaultTrajectoryCounts(int vehicle_count) {
   if (vehicle_count >= 3) return {2, 3};
   return {4, 4};

@@ -206,9 +206,6 @@ const char* AggregationName(Aggregation a);
 const char* ValueModeName(GameSettings::ValueMode m);
 const char* SuccessKindName(SuccessKind k);
 
-/// The behaviour model names a vehicle may name (docs/models.md).
-const std::vector<std::string>& KnownModelNames();
-
 /// The type of `grid` nearest to `gamma` (the first of two equally near); `grid` non-empty.
 double NearestType(const std::vector<double>& grid, double gamma);
 

@@ -8,7 +8,10 @@
 #include <map>
 #include <thread>
 
+#include "core/base/input_error.h"
+#include "core/check/scenario_check.h"
 #include "core/model/behaviour_model.h"
+#include "core/model/qlk.h"
 #include "core/model/solve_play.h"
 #include "core/model/solve_session.h"
 #include "tests/core/test_util.h"
@@ -17,8 +20,10 @@ using namespace gdch;
 
 namespace {
 
-// a vehicle's trajectories (lattice-wide) of greatest step progress at a node
-std::vector<int> MostProgressTrajectories(const GameTree& tree, int level, int64_t node, int vehicle) {
+// a vehicle's trajectories (lattice-wide) of greatest step progress at a node, or within
+// `tolerance` of it
+std::vector<int> MostProgressTrajectories(const GameTree& tree, int level, int64_t node, int vehicle,
+                                          double tolerance = 0.0) {
   int members[kMaxVehicles];
   tree.NodeMembers(level, node, members);
   const LatticeNode& ln = tree.lattice(vehicle).nodes()[size_t(members[vehicle])];
@@ -27,9 +32,15 @@ std::vector<int> MostProgressTrajectories(const GameTree& tree, int level, int64
     best = std::max(best, tree.progress(vehicle, ln.first_trajectory + b));
   std::vector<int> out;
   for (int b = 0; b < ln.trajectory_count; ++b)
-    if (tree.progress(vehicle, ln.first_trajectory + b) == best) out.push_back(ln.first_trajectory + b);
+    if (tree.progress(vehicle, ln.first_trajectory + b) >= best - tolerance) out.push_back(ln.first_trajectory + b);
   return out;
 }
+
+// the model's options, its own struct
+struct MostProgressOptions {
+  double tolerance = 0.0;  // [progress units] how far below the greatest progress still counts
+  auto Tuple() const { return std::make_tuple(tolerance); }
+};
 
 // the model's cache: each vehicle's solution at every node it was asked for
 struct MostProgressCache {
@@ -62,11 +73,23 @@ class MostProgressModel : public BehaviourModel {
   std::string name() const override { return "most_progress"; }
   std::string layer() const override { return "non-strategic"; }
   std::string summary() const override { return "the trajectories of greatest step progress"; }
+  std::vector<std::string> option_names() const override { return {"tolerance"}; }
+  ModelOptions ParseOptions(const std::map<std::string, OptionValue>& options,
+                            const std::string& pointer) const override {
+    MostProgressOptions o;
+    for (const auto& [key, value] : options) {
+      RequireKnownOption(name(), key, pointer, option_names());
+      o.tolerance = OptionNumber(value, pointer + "/" + key, 0.0, 1.0, false);
+    }
+    return o;
+  }
   void PlanAhead(AheadPlan& plan, int vehicle, const ModelOptions&) const override {
     std::vector<int>& vehicles = plan.Get<MostProgressAhead>().vehicles;
     if (std::find(vehicles.begin(), vehicles.end(), vehicle) == vehicles.end()) vehicles.push_back(vehicle);
   }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
+    const double tolerance = q.options.As<MostProgressOptions>().tolerance;
+    if (tolerance > 0.0) return Solution::Uniform(MostProgressTrajectories(session.tree(), level, node, q.vehicle, tolerance));
     // (a frozen session refuses the new cache slot or entry: the run is solved again)
     MostProgressCache& cache = session.Cache<MostProgressCache>();
     const auto key = std::make_tuple(q.vehicle, level, node);
@@ -145,4 +168,48 @@ TEST_CASE("an added model plays beside built-in ones and solves ahead through it
                                          [&](size_t k, PlayResult&& r) { again_results[k] = std::move(r); });
   CHECK(solved_again > 0);
   CHECK(again_results.back().nodes.size() == results.back().nodes.size());
+}
+
+TEST_CASE("an added model in a scenario file: named, its options parsed by it, refused elsewhere") {
+  Scenario scenario = test::Shipped("lt");
+  scenario.vehicles[0].model = "most_progress";
+  scenario.vehicles[0].options = {{"tolerance", 0.5}};
+  const ModelRegistry registry = WithMostProgress();
+  CHECK_NOTHROW(CheckScenario(scenario, registry));
+  // the built-in models do not know it: refused at the vehicle's model, listing them
+  try {
+    CheckScenario(scenario);
+    FAIL("an unknown model passed the check");
+  } catch (const InputError& e) {
+    CHECK(e.location() == "/vehicles/0/model");
+    CHECK(e.message() == "expected one of " + BuiltinModels().NameList() + ", got \"most_progress\"");
+  }
+  // its options are its own struct, with what the file gave
+  const std::vector<VehicleModel> assignment = ScenarioAssignment(scenario, registry);
+  CHECK(assignment[0].options.As<MostProgressOptions>().tolerance == 0.5);
+  CHECK_THROWS_AS(assignment[0].options.As<QlkOptions>(), std::logic_error);
+  // an option it does not take, and a value out of its range, at the option's pointer
+  scenario.vehicles[0].options = {{"lambda", 1.0}};
+  try {
+    CheckScenario(scenario, registry);
+    FAIL("an unknown option passed the check");
+  } catch (const InputError& e) {
+    CHECK(e.location() == "/vehicles/0/options/lambda");
+    CHECK(e.message() == "model most_progress takes no option \"lambda\" (its options: tolerance)");
+  }
+  scenario.vehicles[0].options = {{"tolerance", 2.0}};
+  CHECK_THROWS_WITH_AS(CheckScenario(scenario, registry),
+                       "/vehicles/0/options/tolerance: expected a number in [0, 1], got 2", InputError);
+  // played with its option: every trajectory within the tolerance of the greatest progress
+  scenario.vehicles[0].options = {{"tolerance", 0.5}};
+  const GameTree tree(scenario, 1);
+  SolveSession session(tree, registry);
+  const PlayResult play = SolvePlay(session, ScenarioAssignment(scenario, registry), {0.0, 0.0});
+  size_t wider = 0;
+  for (const ReachedNode& r : play.nodes) {
+    const std::vector<int> expected = MostProgressTrajectories(tree, r.level, r.node, 0, 0.5);
+    CHECK(r.solutions[0].trajectories == expected);
+    wider += expected.size() > MostProgressTrajectories(tree, r.level, r.node, 0).size();
+  }
+  CHECK(wider > 0);  // the option changes the answer somewhere
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/model/automaton.h"
 #include "core/model/level_k.h"
 #include "core/model/robust.h"
 #include "core/model/subgame_perfect.h"
@@ -30,7 +31,7 @@ TEST_CASE("chicken: every model by hand") {
   CHECK(spne.At(0, 0).value[1].score == doctest::Approx(2.0));
   CHECK(Root(s, "spne", t00, 0) == V{0});
   CHECK(Root(s, "spne", t00, 1) == V{1});
-  ModelOptions all;
+  SpneOptions all;
   all.spne_set = SpneSet::kAll;
   CHECK(Root(s, "spne", t00, 0, all) == V{0, 1});
 
@@ -49,7 +50,7 @@ TEST_CASE("chicken: every model by hand") {
   CHECK(Root(s, "ac", t00, 0) == V{0});
   CHECK(Root(s, "nac", t00, 0) == V{1});
   CHECK(Root(s, "ac", {1.0, 0.0}, 0) == V{0});  // m_W = 1 >= 1
-  ModelOptions worst;
+  AutomatonOptions worst;
   worst.step_safety = StepSafetyReference::kWorstCase;
   // worst case: the proceed's safety is -1 < 0, so NAC waits
   CHECK(Root(s, "nac", t00, 0, worst) == V{0});
@@ -58,18 +59,18 @@ TEST_CASE("chicken: every model by hand") {
   // pairs (eq. 3): the best pair is (P, W) with 2.0
   CHECK(Root(s, "l1", t00, 0) == V{1});
   // expected: W -> (1.2 + 1.2) / 2, P -> (2.0 - 1) / 2 = 0.5: wait
-  ModelOptions expected;
+  LevelKOptions expected;
   expected.response = LevelKResponse::kExpected;
   CHECK(Root(s, "l1", t00, 0, expected) == V{0});
   // union: the best response to W is P, to P is W
-  ModelOptions uni;
+  LevelKOptions uni;
   uni.response = LevelKResponse::kUnion;
   CHECK(Root(s, "l1", t00, 0, uni) == V{0, 1});
 
   // robust with gamma_R = 0: V2's cells predict {W} (ac), {P} (nac, l1, mspe), {W, P} (sspe):
   // wait is worth 1.2 against all; proceed's worst case is -1 (against {P})
   CHECK(Root(s, "robust", t00, 0) == V{0});
-  ModelOptions mean;
+  RobustOptions mean;
   mean.robust_inner = RobustInner::kMean;
   CHECK(Root(s, "robust", t00, 0, mean) == V{0});
 
@@ -149,7 +150,7 @@ TEST_CASE("3 x 3: equilibria, satisficing sets, automata") {
   CHECK(Root(s, "ac", types, 0) == V{0});
   CHECK(Root(s, "nac", types, 0) == V{1, 2});
   // worst case: W 1, S -1, F -1: NAC(0.5) finds no proceed safe enough and waits
-  ModelOptions worst;
+  AutomatonOptions worst;
   worst.step_safety = StepSafetyReference::kWorstCase;
   CHECK(Root(s, "nac", types, 0, worst) == V{0});
   // maxmin: W 1.1, S -1, F -1
@@ -161,11 +162,11 @@ TEST_CASE("3 x 3: equilibria, satisficing sets, automata") {
   // believed level-0 set is {W, S, F}. Pairs: the best pair is (F, W) at 2.0.
   CHECK(Root(s, "l1", types, 0) == V{2});
   // expected: W 1.1; S (1.5 + 0.3 - 1) / 3 = 0.27; F (2 - 1 - 1) / 3 = 0
-  ModelOptions expected;
+  LevelKOptions expected;
   expected.response = LevelKResponse::kExpected;
   CHECK(Root(s, "l1", types, 0, expected) == V{0});
   // union: against W the best is F; against S and F it is W
-  ModelOptions uni;
+  LevelKOptions uni;
   uni.response = LevelKResponse::kUnion;
   CHECK(Root(s, "l1", types, 0, uni) == V{0, 2});
   // robust (gamma_R 0.5): the ac cells predict {W}, the nac cells {S, F}, l1 {F}. Waiting is

@@ -114,10 +114,12 @@ void CheckSameRobust(const GameTree& tree, int vehicle, const RobustSolver& a,
 template <typename F>
 void ForEachObservedNode(const GameTree& tree, SolveSession& s, F f) {
   for (BeliefRule rule : {BeliefRule::kTrajectory, BeliefRule::kManeuver}) {
-    ModelOptions o;
+    LevelKOptions o;
     o.belief_rule = rule;
+    RobustOptions ro;
+    ro.belief_rule = rule;
     LevelKSolver& l1 = LevelKFor(s, 0, 0.0, o);
-    RobustSolver& robust = RobustFor(s, 0, 0.0, o);
+    RobustSolver& robust = RobustFor(s, 0, 0.0, ro);
     for (int level = 1; level < tree.levels(); ++level) {
       for (int64_t node = 0; node < tree.node_count(level); ++node) {
         int64_t parent = 0, action = 0;
@@ -303,7 +305,7 @@ TEST_CASE("beliefs shrink or stay along every history, except at a recorded rese
     SolveSession s(tree);
     ForEachObservedNode(
         tree, s,
-        [&](const ModelOptions&, LevelKSolver& l1, RobustSolver& robust, int level, int64_t node,
+        [&](const LevelKOptions&, LevelKSolver& l1, RobustSolver& robust, int level, int64_t node,
             int64_t parent, int64_t) {
           const std::pair<const CellMasks*, const CellMasks*> steps[] = {
               {&l1.Beliefs(level, node, 1), &l1.Beliefs(level - 1, parent, 1)},
@@ -334,7 +336,7 @@ TEST_CASE("beliefs at every node are the parent's cells that explain the observe
     const int types = static_cast<int>(grid.size());
     ForEachObservedNode(
         tree, s,
-        [&](const ModelOptions& o, LevelKSolver& l1, RobustSolver& robust, int level, int64_t node,
+        [&](const LevelKOptions& o, LevelKSolver& l1, RobustSolver& robust, int level, int64_t node,
             int64_t parent, int64_t action) {
           const BeliefRule rule = o.belief_rule;
           const NodeView up = MakeNodeView(tree, level - 1, parent);
@@ -469,7 +471,7 @@ TEST_CASE("QLk: a distribution that matches an independent computation and sharp
     const NodeView view = MakeNodeView(tree, 0, 0);
     const int vehicle = static_cast<int>(rng() % vehicles);
     for (double lambda : {0.5, 1.0, 400.0}) {
-      ModelOptions o;
+      QlkOptions o;
       o.lambda = lambda;
       const Solution q = s.Solve("qlk", ModelQuery{vehicle, types, o}, 0, 0);
       double total = 0;
@@ -539,7 +541,7 @@ TEST_CASE("QLk: looking ahead, every node's distribution matches an independent 
     const std::vector<double> types = RandomTypes(rng, tree);
     const int vehicle = static_cast<int>(rng() % vehicles);
     const double lambda = trial % 3 == 0 ? 0.5 : 1.0;
-    ModelOptions o;
+    QlkOptions o;
     o.lambda = lambda;
     auto step = [&](int level, const NodeView& view, int i, int64_t e) {
       return CombinedUtility(tree.safety(level, view.edge_begin + e, i),
@@ -801,7 +803,7 @@ TEST_CASE("QLk solved ahead on two threads equals QLk solved profile by profile"
   auto rng = Rng(31);
   auto compare = [](SolveSession& a, SolveSession& b, const GameTree& tree,
                     const std::vector<double>& types, double lambda) {
-    ModelOptions o;
+    QlkOptions o;
     o.lambda = lambda;
     for (int level = 0; level < tree.levels(); ++level)
       for (int64_t node = 0; node < tree.node_count(level); ++node)
@@ -917,12 +919,15 @@ TEST_CASE("level-k and robust solvers solved ahead on two threads equal those so
   for (const Shape& shape : kShapes) {
     for (int trial = 0; trial < 4; ++trial) {
       const GameTree tree(RandomGame(rng, shape.vehicles, shape.levels, shape.per_node));
-      ModelOptions o;
+      LevelKOptions o;
       o.belief_rule = trial % 2 ? BeliefRule::kManeuver : BeliefRule::kTrajectory;
       o.step_safety = trial / 2 ? StepSafetyReference::kWorstCase : StepSafetyReference::kBestCase;
-      ModelOptions level2 = o;
+      LevelKOptions level2 = o;
       level2.level = 2;
-      ModelOptions mean = o;
+      RobustOptions ro;
+      ro.belief_rule = o.belief_rule;
+      ro.step_safety = o.step_safety;
+      RobustOptions mean = ro;
       mean.robust_inner = RobustInner::kMean;
       const std::vector<double>& grid = tree.scenario().game.type_grid;
       std::vector<LevelKRequest> level_k;
@@ -931,7 +936,7 @@ TEST_CASE("level-k and robust solvers solved ahead on two threads equal those so
         for (int k = 0; k < 3; ++k) {
           const double gamma = grid[rng() % grid.size()];
           level_k.push_back({i, gamma, k == 2 ? level2 : o});
-          robust.push_back({i, gamma, k == 1 ? mean : o});
+          robust.push_back({i, gamma, k == 1 ? mean : ro});
         }
       level_k.push_back(level_k.front());  // a repeat is solved once
       SolveSession ahead(tree), alone(tree);
@@ -1106,8 +1111,9 @@ TEST_CASE("runs solved on two threads equal the runs one after another, handed o
   for (const char* model : {"ac", "nac"})
     for (size_t c = 0; c < 25; c += 6) {
       PlayRequest r{HomogeneousAssignment(lt, model), runs[c].types};
-      for (VehicleModel& v : r.assignment)
-        v.options.step_safety = StepSafetyReference::kConstantVelocity;
+      AutomatonOptions constant_velocity;
+      constant_velocity.step_safety = StepSafetyReference::kConstantVelocity;
+      for (VehicleModel& v : r.assignment) v.options = constant_velocity;
       cv.push_back(r);
     }
   CHECK(check(tree, cv, true, 64) > 0);

@@ -196,7 +196,7 @@ TEST_CASE("robust cells predict alike at like nodes from the same input, except 
     const int types = static_cast<int>(s.game.type_grid.size());
     std::vector<int> at_node, at_like;
     for (double gamma : s.game.type_grid) {
-      const RobustBeliefs& beliefs = RobustBeliefsFor(session, gamma, robust[0].options);
+      const RobustBeliefs& beliefs = RobustBeliefsFor(session, gamma, robust[0].options.As<RobustOptions>());
       for (int64_t node = 0; node < tree.node_count(last); ++node) {
         const int64_t like = tree.LikeNode(last, node);
         if (like == node || tree.action_count(last, node) == 0) continue;

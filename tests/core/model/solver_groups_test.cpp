@@ -32,7 +32,7 @@ std::vector<size_t> Sizes(const std::vector<std::vector<size_t>>& tasks) {
 }
 
 TEST_CASE("solver groups: split until two tasks per thread and largest first") {
-  ModelOptions union_rule;
+  LevelKOptions union_rule;
   union_rule.response = LevelKResponse::kUnion;
   // two vehicles with five types each (LT): 4 tasks on 2 threads, 3 + 2 per vehicle
   std::vector<LevelKRequest> lt;
