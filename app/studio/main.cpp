@@ -96,10 +96,10 @@ void Screenshot(const std::string& path, int width, int height) {
   WriteFileAtomic(path, render::EncodePng(image));
 }
 
-}  // namespace
+// [SECTION] command line and inputs
 
-int main(int argc, char** argv) {
-  Options o;
+// the options from the command line; -1 to go on, else the exit code (usage printed)
+int ParseArguments(int argc, char** argv, Options* o) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](const char* name) -> std::string {
@@ -109,35 +109,38 @@ int main(int argc, char** argv) {
     try {
       if (a == "--help" || a == "-h") return Usage(nullptr);
       if (a == "--screenshot")
-        o.screenshot = value("--screenshot");
+        o->screenshot = value("--screenshot");
       else if (a == "--script")
-        o.script = value("--script");
+        o->script = value("--script");
       else if (a == "--autosave") {
         const std::string v = value("--autosave");
         char* end = nullptr;
-        o.autosave_s = std::strtod(v.c_str(), &end);
-        if (*end || !(o.autosave_s > 0.0)) return Usage("--autosave: expected seconds > 0");
+        o->autosave_s = std::strtod(v.c_str(), &end);
+        if (*end || !(o->autosave_s > 0.0)) return Usage("--autosave: expected seconds > 0");
       } else if (a == "--frames") {
         const std::string v = value("--frames");
         char* end = nullptr;
-        o.frames = static_cast<int>(std::strtol(v.c_str(), &end, 10));
-        if (*end || o.frames < 1) return Usage("--frames: expected a whole number >= 1");
+        o->frames = static_cast<int>(std::strtol(v.c_str(), &end, 10));
+        if (*end || o->frames < 1) return Usage("--frames: expected a whole number >= 1");
       } else if (a.rfind("--", 0) == 0)
         return Usage(("unknown option " + a).c_str());
-      else if (o.file.empty())
-        o.file = a;
+      else if (o->file.empty())
+        o->file = a;
       else
         return Usage(("unexpected argument " + a).c_str());
     } catch (const std::exception& e) {
       return Usage(e.what());
     }
   }
-  // the document and the script, before any window: bad input exits 2 with no window
-  Scenario scenario;
-  std::vector<ScriptAction> script;
+  return -1;
+}
+
+// the document and the script, before any window (bad input exits 2 with no window); -1 to
+// go on, else the exit code
+int LoadInputs(const Options& o, Scenario* scenario, std::vector<ScriptAction>* script) {
   try {
-    scenario = o.file.empty() ? BuildScenarioFromTemplate("lt", {}) : LoadScenarioFile(o.file);
-    if (!o.script.empty()) script = ParseScript(ReadFile(o.script), o.script);
+    *scenario = o.file.empty() ? BuildScenarioFromTemplate("lt", {}) : LoadScenarioFile(o.file);
+    if (!o.script.empty()) *script = ParseScript(ReadFile(o.script), o.script);
   } catch (const InputError& e) {
     std::fprintf(stderr, "gdch-studio: %s%s\n",
                  o.file.empty() || !o.script.empty() ? "" : (o.file + ": ").c_str(), e.what());
@@ -146,13 +149,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "gdch-studio: %s\n", e.what());
     return 2;
   }
-  const bool automated = !o.script.empty() || o.frames > 0 || !o.screenshot.empty();
-  const double autosave_s = o.autosave_s > 0.0 ? o.autosave_s : automated ? 0.0 : 30.0;
+  return -1;
+}
 
-  // the window
+// [SECTION] the window
+
+// an OpenGL 3.3 core window with ImGui on it, its settings in the file `ini` (kept alive by
+// the caller; null: none); null, with the reason on stderr, when there is no display or context
+GLFWwindow* OpenWindow(bool automated, const char* ini) {
   if (!glfwInit()) {
     std::fprintf(stderr, "gdch-studio: cannot initialise GLFW (no display? run under xvfb-run)\n");
-    return 1;
+    return nullptr;
   }
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
@@ -161,19 +168,192 @@ int main(int argc, char** argv) {
   if (!window) {
     std::fprintf(stderr, "gdch-studio: cannot create an OpenGL 3.3 window\n");
     glfwTerminate();
-    return 1;
+    return nullptr;
   }
   glfwMakeContextCurrent(window);
   glfwSwapInterval(automated ? 0 : 1);
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
-  const fs::path config = ConfigDir();
-  const std::string ini = (config / "studio.ini").string();
-  ImGui::GetIO().IniFilename =
-      automated ? nullptr : ini.c_str();  // scripted runs leave settings alone
+  ImGui::GetIO().IniFilename = ini;
   ImGui::StyleColorsLight();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
+  return window;
+}
+
+void CloseWindow(GLFWwindow* window) {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+}
+
+// [SECTION] the frame loop
+
+// One run of the studio's window: the frame loop with script replay, figure export,
+// screenshots, the title and autosave.
+class StudioRun {
+ public:
+  StudioRun(Options& o, Studio& studio, std::vector<ScriptAction> script, GLFWwindow* window,
+            fs::path recovery, double autosave_s)
+      : o_(o), studio_(studio), script_(std::move(script)), window_(window),
+        recovery_(std::move(recovery)), autosave_s_(autosave_s),
+        automated_(!o.script.empty() || o.frames > 0 || !o.screenshot.empty()),
+        last_autosave_(std::chrono::steady_clock::now()) {}
+
+  // the frames until the window closes, the script ends or a quit is asked; the exit code
+  int Run() {
+    while (!glfwWindowShouldClose(window_)) {
+      glfwPollEvents();
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      // one script action per frame, so every action is drawn
+      if (next_action_ < script_.size()) Replay(script_[next_action_++]);
+      studio_.Frame();
+      ImGui::Render();
+      ExportIfAsked();
+      ShowTitle();
+      int w = 0, h = 0;
+      glfwGetFramebufferSize(window_, &w, &h);
+      glViewport(0, 0, w, h);
+      glClearColor(0.93f, 0.93f, 0.92f, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      ++frame_;
+      const bool last = (o_.frames > 0 && frame_ >= o_.frames) ||
+                        (!o_.script.empty() && next_action_ >= script_.size() && o_.frames <= frame_);
+      ScreenshotIfAsked(last, w, h);
+      glfwSwapBuffers(window_);
+      Autosave();
+      if (glfwWindowShouldClose(window_) && !automated_ && studio_.state.dirty()) {
+        glfwSetWindowShouldClose(window_, GLFW_FALSE);  // ask first
+        studio_.confirm_quit = true;
+      }
+      if (studio_.requests.quit || last) break;
+    }
+    return exit_code_;
+  }
+
+ private:
+  // a script failure: reported with its line, the run ends with exit code 1
+  void Fail(const ScriptAction& a, const std::string& message) {
+    std::fprintf(stderr, "gdch-studio: %s: line %d: %s\n", o_.script.c_str(), a.line, message.c_str());
+    exit_code_ = 1;
+    studio_.requests.quit = true;
+  }
+
+  void Replay(const ScriptAction& a) {
+    if (a.verb == "screenshot") {
+      studio_.requests.screenshot_path = a.args[0];
+    } else if (a.verb == "quit") {
+      studio_.requests.quit = true;
+    } else if (a.verb == "open") {
+      studio_.open_panel = a.args[0];
+    } else if (a.verb == "export") {
+      studio_.requests.export_path = a.args[0];
+    } else if (a.verb == "recover") {
+      // what the Recover dialog's Restore does
+      if (studio_.recovery_offer.empty()) return Fail(a, "recover: no recovery file was offered");
+      studio_.state.Reset(LoadScenarioFile(studio_.recovery_offer));
+      studio_.recovery_offer.clear();
+      studio_.fit_pending = true;
+    } else if (a.verb == "frames") {
+      o_.frames = frame_ + std::atoi(a.args[0].c_str());
+    } else {
+      const std::string e = RunScriptAction(studio_.state, a);
+      if (!e.empty()) Fail(a, a.verb + ": " + e);
+    }
+  }
+
+  // a figure export renders into a framebuffer object of the window's context
+  void ExportIfAsked() {
+    if (studio_.requests.export_path.empty()) return;
+    try {
+      studio_.ExportFigure(studio_.requests.export_path, 1600, 1200);
+    } catch (const std::exception& e) {
+      if (!o_.script.empty()) {
+        std::fprintf(stderr, "gdch-studio: export %s: %s\n", studio_.requests.export_path.c_str(),
+                     e.what());
+        exit_code_ = 1;
+        studio_.requests.quit = true;
+      }
+      studio_.error = e.what();
+    }
+    studio_.requests.export_path.clear();
+  }
+
+  // the window title names the document and marks unsaved changes
+  void ShowTitle() {
+    const std::string title =
+        "gdch studio - " +
+        (studio_.state.file_path().empty() ? std::string("(unsaved)") : studio_.state.file_path()) +
+        (studio_.state.dirty() ? " *" : "");
+    if (title == shown_title_) return;
+    glfwSetWindowTitle(window_, title.c_str());
+    shown_title_ = title;
+  }
+
+  void ScreenshotIfAsked(bool last, int w, int h) {
+    if (studio_.requests.screenshot_path.empty() && !(last && !o_.screenshot.empty())) return;
+    const std::string path =
+        studio_.requests.screenshot_path.empty() ? o_.screenshot : studio_.requests.screenshot_path;
+    try {
+      Screenshot(path, w, h);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "gdch-studio: screenshot %s: %s\n", path.c_str(), e.what());
+      exit_code_ = 1;
+    }
+    studio_.requests.screenshot_path.clear();
+  }
+
+  // the recovery file, every autosave_s seconds while there are unsaved changes
+  void Autosave() {
+    if (!(autosave_s_ > 0.0 && studio_.state.dirty() &&
+          studio_.state.history().revision() != autosaved_revision_ &&
+          std::chrono::steady_clock::now() - last_autosave_ >
+              std::chrono::duration<double>(autosave_s_)))
+      return;
+    try {
+      SaveScenarioFile(studio_.state.scenario(), recovery_.string());
+      autosaved_revision_ = studio_.state.history().revision();
+    } catch (const std::exception&) {
+    }
+    last_autosave_ = std::chrono::steady_clock::now();
+  }
+
+  Options& o_;
+  Studio& studio_;
+  const std::vector<ScriptAction> script_;
+  GLFWwindow* const window_;
+  const fs::path recovery_;
+  const double autosave_s_;
+  const bool automated_;
+  int exit_code_ = 0;
+  size_t next_action_ = 0;
+  int frame_ = 0;
+  std::chrono::steady_clock::time_point last_autosave_;
+  long autosaved_revision_ = -1;
+  std::string shown_title_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  if (const int code = ParseArguments(argc, argv, &o); code >= 0) return code;
+  Scenario scenario;
+  std::vector<ScriptAction> script;
+  if (const int code = LoadInputs(o, &scenario, &script); code >= 0) return code;
+  const bool automated = !o.script.empty() || o.frames > 0 || !o.screenshot.empty();
+  const double autosave_s = o.autosave_s > 0.0 ? o.autosave_s : automated ? 0.0 : 30.0;
+
+  const fs::path config = ConfigDir();
+  const std::string ini = (config / "studio.ini").string();
+  // (scripted runs leave settings alone)
+  GLFWwindow* window = OpenWindow(automated, automated ? nullptr : ini.c_str());
+  if (!window) return 1;
 
   Studio studio(scenario);
   // the shipped scenarios: beside the working folder, else in the source tree built from
@@ -191,117 +371,8 @@ int main(int argc, char** argv) {
   std::error_code recovery_ec;
   if (autosave_s > 0.0 && fs::exists(recovery, recovery_ec))
     studio.recovery_offer = recovery.string();
-  int exit_code = 0;
-  size_t next_action = 0;
-  int frame = 0;
-  auto last_autosave = std::chrono::steady_clock::now();
-  long autosaved_revision = -1;
-  std::string shown_title;
-  while (!glfwWindowShouldClose(window)) {
-    glfwPollEvents();
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    // one script action per frame, so every action is drawn
-    if (next_action < script.size()) {
-      const ScriptAction& a = script[next_action++];
-      if (a.verb == "screenshot")
-        studio.requests.screenshot_path = a.args[0];
-      else if (a.verb == "quit")
-        studio.requests.quit = true;
-      else if (a.verb == "open")
-        studio.open_panel = a.args[0];
-      else if (a.verb == "export")
-        studio.requests.export_path = a.args[0];
-      else if (a.verb == "recover") {
-        // what the Recover dialog's Restore does
-        if (studio.recovery_offer.empty()) {
-          std::fprintf(stderr, "gdch-studio: %s: line %d: recover: no recovery file was offered\n",
-                       o.script.c_str(), a.line);
-          exit_code = 1;
-          studio.requests.quit = true;
-        } else {
-          studio.state.Reset(LoadScenarioFile(studio.recovery_offer));
-          studio.recovery_offer.clear();
-          studio.fit_pending = true;
-        }
-      } else if (a.verb == "frames")
-        o.frames = frame + std::atoi(a.args[0].c_str());
-      else {
-        const std::string e = RunScriptAction(studio.state, a);
-        if (!e.empty()) {
-          std::fprintf(stderr, "gdch-studio: %s: line %d: %s: %s\n", o.script.c_str(), a.line,
-                       a.verb.c_str(), e.c_str());
-          exit_code = 1;
-          studio.requests.quit = true;
-        }
-      }
-    }
-    studio.Frame();
-    ImGui::Render();
-    // a figure export renders into a framebuffer object of the window's context
-    if (!studio.requests.export_path.empty()) {
-      try {
-        studio.ExportFigure(studio.requests.export_path, 1600, 1200);
-      } catch (const std::exception& e) {
-        if (!o.script.empty()) {
-          std::fprintf(stderr, "gdch-studio: export %s: %s\n", studio.requests.export_path.c_str(),
-                       e.what());
-          exit_code = 1;
-          studio.requests.quit = true;
-        }
-        studio.error = e.what();
-      }
-      studio.requests.export_path.clear();
-    }
-    // the window title names the document and marks unsaved changes
-    const std::string title =
-        "gdch studio - " +
-        (studio.state.file_path().empty() ? std::string("(unsaved)") : studio.state.file_path()) +
-        (studio.state.dirty() ? " *" : "");
-    if (title != shown_title) {
-      glfwSetWindowTitle(window, title.c_str());
-      shown_title = title;
-    }
-    int w = 0, h = 0;
-    glfwGetFramebufferSize(window, &w, &h);
-    glViewport(0, 0, w, h);
-    glClearColor(0.93f, 0.93f, 0.92f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    ++frame;
-    const bool last = (o.frames > 0 && frame >= o.frames) ||
-                      (!o.script.empty() && next_action >= script.size() && o.frames <= frame);
-    if (!studio.requests.screenshot_path.empty() || (last && !o.screenshot.empty())) {
-      const std::string path =
-          studio.requests.screenshot_path.empty() ? o.screenshot : studio.requests.screenshot_path;
-      try {
-        Screenshot(path, w, h);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "gdch-studio: screenshot %s: %s\n", path.c_str(), e.what());
-        exit_code = 1;
-      }
-      studio.requests.screenshot_path.clear();
-    }
-    glfwSwapBuffers(window);
-    // autosave while there are unsaved changes
-    if (autosave_s > 0.0 && studio.state.dirty() &&
-        studio.state.history().revision() != autosaved_revision &&
-        std::chrono::steady_clock::now() - last_autosave >
-            std::chrono::duration<double>(autosave_s)) {
-      try {
-        SaveScenarioFile(studio.state.scenario(), recovery.string());
-        autosaved_revision = studio.state.history().revision();
-      } catch (const std::exception&) {
-      }
-      last_autosave = std::chrono::steady_clock::now();
-    }
-    if (glfwWindowShouldClose(window) && !automated && studio.state.dirty()) {
-      glfwSetWindowShouldClose(window, GLFW_FALSE);  // ask first
-      studio.confirm_quit = true;
-    }
-    if (studio.requests.quit || last) break;
-  }
+  const int exit_code = StudioRun(o, studio, std::move(script), window, recovery, autosave_s).Run();
+
   // a clean end: settings kept, the recovery file removed
   if (!automated) SaveRecent(config / "recent.txt", studio.recent);
   if (autosave_s > 0.0) {
@@ -310,10 +381,6 @@ int main(int argc, char** argv) {
   }
   studio.state.solve_job().Cancel();
   studio.state.solve_job().Wait();
-  ImGui_ImplOpenGL3_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  glfwDestroyWindow(window);
-  glfwTerminate();
+  CloseWindow(window);
   return exit_code;
 }
