@@ -48,23 +48,17 @@ void CheckVehicleRef(const Scenario& s, int id, const std::string& ptr) {
   if (VehicleIndex(s, id) < 0) throw InputError(ptr, "no vehicle with id " + std::to_string(id));
 }
 
-}  // namespace
-
-void CheckScenario(const Scenario& s) { CheckScenario(s, BuiltinModels()); }
-
-void CheckScenario(const Scenario& s, const ModelRegistry& registry) {
-  if (s.vehicles.size() > kMaxVehicles)
-    throw InputError("/vehicles", "at most " + std::to_string(kMaxVehicles) + " vehicles are supported, got " +
-                                      std::to_string(s.vehicles.size()));
-
-  // ids
+// ids unique within each list
+void CheckIds(const Scenario& s) {
   CheckUnique(s.road.lanes, "/road/lanes", "lane", [](const Lane& l) { return l.id; });
   CheckUnique(s.road.paths, "/road/paths", "path", [](const PathDef& p) { return p.id; });
   CheckUnique(s.road.stop_lines, "/road/stop_lines", "stop line", [](const StopLine& l) { return l.id; });
   CheckUnique(s.road.boxes, "/road/intersection_boxes", "intersection box", [](const IntersectionBox& b) { return b.id; });
   CheckUnique(s.vehicles, "/vehicles", "vehicle", [](const VehicleDef& v) { return std::to_string(v.id); });
+}
 
-  // timing
+// timing: the periods divide each other, the limits are ordered
+void CheckTiming(const Scenario& s) {
   const GameSettings& g = s.game;
   if (!Divides(g.dt_p_s, g.dt_h_s))
     throw InputError("/game/dt_p_s", Fmt("the decision period %g s does not divide the horizon dt_h_s %g s", g.dt_p_s, g.dt_h_s));
@@ -82,11 +76,11 @@ void CheckScenario(const Scenario& s, const ModelRegistry& registry) {
   if (k.normal_lat_accel_mps2 > k.max_lat_accel_mps2)
     throw InputError("/game/limits/normal_lat_accel_mps2",
                      Fmt("expected at most max_lat_accel_mps2 (%g), got %g", k.max_lat_accel_mps2, k.normal_lat_accel_mps2));
+}
 
-  // geometry of the road
-  const World world(s.road);
-
-  // vehicles on their paths
+// vehicles on known paths, within the speed and acceleration limits
+void CheckVehiclesOnPaths(const Scenario& s, const World& world) {
+  const KinematicLimits& k = s.game.limits;
   for (size_t i = 0; i < s.vehicles.size(); ++i) {
     const VehicleDef& v = s.vehicles[i];
     const std::string ptr = "/vehicles/" + std::to_string(i);
@@ -103,11 +97,11 @@ void CheckScenario(const Scenario& s, const ModelRegistry& registry) {
     if (std::abs(v.accel_mps2) > k.max_accel_mps2)
       throw InputError(ptr + "/accel_mps2", Fmt("expected |accel| at most max_accel_mps2 (%g), got %g", k.max_accel_mps2, v.accel_mps2));
   }
+}
 
-  // models the registry holds, with options they take
-  ScenarioAssignment(s, registry);
-
-  // no two vehicles may start in contact
+// no two vehicles may start in contact
+void CheckNoOverlapAtStart(const Scenario& s, const World& world) {
+  const GameSettings& g = s.game;
   for (size_t i = 0; i < s.vehicles.size(); ++i) {
     for (size_t j = i + 1; j < s.vehicles.size(); ++j) {
       const VehicleDef& a = s.vehicles[i];
@@ -123,8 +117,11 @@ void CheckScenario(const Scenario& s, const ModelRegistry& registry) {
       }
     }
   }
+}
 
-  // every vehicle needs at least one feasible trajectory at the root
+// every vehicle needs at least one feasible trajectory at the root
+void CheckFeasibleAtRoot(const Scenario& s, const World& world) {
+  const GameSettings& g = s.game;
   for (size_t i = 0; i < s.vehicles.size(); ++i) {
     const VehicleDef& v = s.vehicles[i];
     const TrajectoryRequest rq =
@@ -139,8 +136,10 @@ void CheckScenario(const Scenario& s, const ModelRegistry& registry) {
       throw InputError("/vehicles/" + std::to_string(i), buf);
     }
   }
+}
 
-  // success predicate
+// the success predicate names vehicles, boxes and lanes of the scenario
+void CheckSuccessPredicate(const Scenario& s) {
   const SuccessPredicate& sp = s.success;
   switch (sp.kind) {
     case SuccessKind::kIntersectionClearance:
@@ -160,8 +159,10 @@ void CheckScenario(const Scenario& s, const ModelRegistry& registry) {
       break;
     case SuccessKind::kNone: break;
   }
+}
 
-  // sweep fields must be settable, with every value in range
+// sweep fields must be settable, with every value in range
+void CheckSweep(const Scenario& s) {
   for (size_t a = 0; a < s.sweep.size(); ++a) {
     const std::string ptr = "/sweep/" + std::to_string(a);
     Scenario probe = s;
@@ -171,14 +172,37 @@ void CheckScenario(const Scenario& s, const ModelRegistry& registry) {
         throw InputError(ptr + (s.sweep[a].from_range ? "/range" : "/values"), error);
     }
   }
+}
 
-  // observed tracks belong to vehicles of the scenario
+// observed tracks belong to vehicles of the scenario
+void CheckObserved(const Scenario& s) {
   if (s.observed) {
     for (size_t t = 0; t < s.observed->tracks.size(); ++t)
       CheckVehicleRef(s, s.observed->tracks[t].vehicle, "/observed/tracks/" + std::to_string(t) + "/vehicle");
     for (size_t m = 0; m < s.observed->maneuvers.size(); ++m)
       CheckVehicleRef(s, s.observed->maneuvers[m].vehicle, "/observed/maneuvers/" + std::to_string(m) + "/vehicle");
   }
+}
+
+}  // namespace
+
+void CheckScenario(const Scenario& s) { CheckScenario(s, BuiltinModels()); }
+
+void CheckScenario(const Scenario& s, const ModelRegistry& registry) {
+  if (s.vehicles.size() > kMaxVehicles)
+    throw InputError("/vehicles", "at most " + std::to_string(kMaxVehicles) + " vehicles are supported, got " +
+                                      std::to_string(s.vehicles.size()));
+  CheckIds(s);
+  CheckTiming(s);
+  const World world(s.road);  // the road's geometry: degenerate lanes and paths throw here
+  CheckVehiclesOnPaths(s, world);
+  // models the registry holds, with options they take
+  ScenarioAssignment(s, registry);
+  CheckNoOverlapAtStart(s, world);
+  CheckFeasibleAtRoot(s, world);
+  CheckSuccessPredicate(s);
+  CheckSweep(s);
+  CheckObserved(s);
 }
 
 }  // namespace gdch
