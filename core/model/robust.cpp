@@ -273,111 +273,137 @@ RobustChoice RobustResponse(const NodeView& view, int i, const std::vector<PathV
 
 namespace {
 
-// RobustResponseInto for one inner operator (a template parameter, so the max and min paths
-// carry no mean's sums and no operator tests in the innermost loop)
+// the inner operator over the values `each` visits, in its order (a template parameter, so
+// the max and min paths carry no mean's sums and no operator tests in the innermost loop)
+template <RobustInner kInner, typename Each>
+PathValue InnerOver(Each&& each) {
+  PathValue inner{0, 0,
+                  kInner == RobustInner::kMin ? std::numeric_limits<double>::infinity()
+                                              : -std::numeric_limits<double>::infinity()};
+  PathValue sum{0, 0, 0};
+  int count = 0;
+  each([&](const PathValue& v) {
+    if (kInner == RobustInner::kMean) {
+      sum.safety += v.safety;
+      sum.progress += v.progress;
+      sum.score += v.score;
+      ++count;
+    } else if (kInner == RobustInner::kMax ? v.score > inner.score : v.score < inner.score) {
+      inner = v;
+    }
+  });
+  if (kInner == RobustInner::kMean)
+    inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
+  return inner;
+}
+
+// The other vehicles' predicted sets at a node, walked cell combination by combination: for
+// one own action, the inner operator over each combination's joint predicted actions.
+class CellCombinations {
+ public:
+  CellCombinations(const NodeView& view, int i,
+                   const std::vector<std::vector<std::vector<int>>>& groups,
+                   const std::array<size_t, kMaxVehicles>& group_count)
+      : groups_(groups), group_count_(group_count) {
+    for (int j = 0; j < view.vehicles; ++j)
+      if (j != i) others_[other_count_++] = j;
+    for (int k = 0; k < other_count_; ++k) strides_[k] = view.stride[others_[k]];
+  }
+  int other_count() const { return other_count_; }
+  int other(int k) const { return others_[k]; }
+
+  // consider(inner, combination) for every combination of the others' sets, in order, the
+  // inner operator taken over value[own + the combination's joint actions]
+  template <RobustInner kInner, typename Consider>
+  void ForEach(const std::vector<PathValue>& value, int64_t own, Consider&& consider) {
+    std::array<size_t, kMaxVehicles> combo{};
+    // one other vehicle (two-vehicle games): each of its sets in turn, without the odometers
+    // of the general loop, which visits the same values in the same order
+    if (other_count_ == 1 && group_count_[others_[0]] > 0) {
+      const int j = others_[0];
+      for (combo[0] = 0; combo[0] < group_count_[j]; ++combo[0]) {
+        const std::vector<int>& set = groups_[j][combo[0]];
+        consider(InnerOver<kInner>([&](auto&& visit) {
+                   for (int b : set) visit(value[own + b * strides_[0]]);
+                 }),
+                 combo);
+      }
+      return;
+    }
+    for (int k = 0; k < other_count_; ++k) Point(k, 0);
+    while (true) {
+      // inner operator over the product of this combination's predicted actions
+      consider(InnerOver<kInner>([&](auto&& visit) {
+                 std::array<size_t, kMaxVehicles> pick{};
+                 while (true) {
+                   int64_t e = own;
+                   for (int k = 0; k < other_count_; ++k) e += members_[k][pick[k]] * strides_[k];
+                   visit(value[e]);
+                   int k = 0;
+                   for (; k < other_count_; ++k) {
+                     if (++pick[k] < sizes_[k]) break;
+                     pick[k] = 0;
+                   }
+                   if (k == other_count_) break;
+                 }
+               }),
+               combo);
+      int k = 0;
+      for (; k < other_count_; ++k) {
+        if (++combo[k] < group_count_[others_[k]]) {
+          Point(k, combo[k]);
+          break;
+        }
+        combo[k] = 0;
+        Point(k, 0);
+      }
+      if (k == other_count_) break;
+    }
+  }
+
+ private:
+  // the current combination's predicted set of the k-th other vehicle
+  void Point(int k, size_t group) {
+    const std::vector<int>& set = groups_[others_[k]][group];
+    members_[k] = set.data();
+    sizes_[k] = set.size();
+  }
+
+  const std::vector<std::vector<std::vector<int>>>& groups_;
+  const std::array<size_t, kMaxVehicles>& group_count_;
+  std::array<int, kMaxVehicles> others_{};
+  int other_count_ = 0;
+  std::array<int64_t, kMaxVehicles> strides_{};
+  // the current combination's predicted sets, one per other vehicle, as pointers and sizes
+  // (re-pointed when the combination moves on)
+  std::array<const int*, kMaxVehicles> members_{};
+  std::array<size_t, kMaxVehicles> sizes_{};
+};
+
+// RobustResponseInto for one inner operator
 template <RobustInner kInner>
 void RobustResponseFor(const NodeView& view, int i, const std::vector<PathValue>& value,
                        const std::vector<std::vector<std::vector<int>>>& groups,
                        const std::array<size_t, kMaxVehicles>& group_count, RobustChoice* choice) {
-  const int n = view.vehicles;
-  std::array<int, kMaxVehicles> others{};
-  int other_count = 0;
-  for (int j = 0; j < n; ++j)
-    if (j != i) others[other_count++] = j;
+  CellCombinations cells(view, i, groups, group_count);
   RobustChoice& out = *choice;
   out.solution.clear();
   out.worst.resize(view.count[i]);
   out.worst_groups.resize(view.count[i]);
   double best_score = -std::numeric_limits<double>::infinity();
-  // the current combination's predicted sets, one per other vehicle, as pointers and sizes
-  // (re-pointed when the combination moves on)
-  std::array<const int*, kMaxVehicles> members{};
-  std::array<size_t, kMaxVehicles> sizes{};
-  std::array<int64_t, kMaxVehicles> strides{};
-  for (int k = 0; k < other_count; ++k) strides[k] = view.stride[others[k]];
-  auto point = [&](int k, size_t group) {
-    const std::vector<int>& set = groups[others[k]][group];
-    members[k] = set.data();
-    sizes[k] = set.size();
-  };
-  // the inner operator over the values `each` visits, in its order
-  auto inner_over = [&](auto&& each) {
-    PathValue inner{0, 0,
-                    kInner == RobustInner::kMin ? std::numeric_limits<double>::infinity()
-                                                : -std::numeric_limits<double>::infinity()};
-    PathValue sum{0, 0, 0};
-    int count = 0;
-    each([&](const PathValue& v) {
-      if (kInner == RobustInner::kMean) {
-        sum.safety += v.safety;
-        sum.progress += v.progress;
-        sum.score += v.score;
-        ++count;
-      } else if (kInner == RobustInner::kMax ? v.score > inner.score : v.score < inner.score) {
-        inner = v;
-      }
-    });
-    if (kInner == RobustInner::kMean)
-      inner = PathValue{sum.safety / count, sum.progress / count, sum.score / count};
-    return inner;
-  };
-  // one other vehicle (two-vehicle games): each of its sets in turn, without the odometers of
-  // the general loop, which visits the same values in the same order
-  const bool one_other = other_count == 1 && group_count[others[0]] > 0;
   for (int a = 0; a < view.count[i]; ++a) {
     const int64_t own = int64_t(a) * view.stride[i];  // WithLocal(0, i, a)
     PathValue worst{0, 0, std::numeric_limits<double>::infinity()};
     bool have = false;
     // the inf over cells: keep the first combination that attains it
-    auto consider = [&](const PathValue& inner, const std::array<size_t, kMaxVehicles>& combo) {
+    cells.ForEach<kInner>(value, own, [&](const PathValue& inner, const std::array<size_t, kMaxVehicles>& combo) {
       if (have && !(inner.score < worst.score - kTie)) return;
       worst = inner;
       out.worst_groups[a].fill(-1);
-      for (int k = 0; k < other_count; ++k)
-        out.worst_groups[a][others[k]] = static_cast<int>(combo[k]);
+      for (int k = 0; k < cells.other_count(); ++k)
+        out.worst_groups[a][cells.other(k)] = static_cast<int>(combo[k]);
       have = true;
-    };
-    std::array<size_t, kMaxVehicles> combo{};
-    if (one_other) {
-      const int j = others[0];
-      for (combo[0] = 0; combo[0] < group_count[j]; ++combo[0]) {
-        const std::vector<int>& set = groups[j][combo[0]];
-        consider(inner_over([&](auto&& visit) {
-                   for (int b : set) visit(value[own + b * strides[0]]);
-                 }),
-                 combo);
-      }
-    } else {
-      for (int k = 0; k < other_count; ++k) point(k, 0);
-      while (true) {
-        // inner operator over the product of this combination's predicted actions
-        consider(inner_over([&](auto&& visit) {
-                   std::array<size_t, kMaxVehicles> pick{};
-                   while (true) {
-                     int64_t e = own;
-                     for (int k = 0; k < other_count; ++k) e += members[k][pick[k]] * strides[k];
-                     visit(value[e]);
-                     int k = 0;
-                     for (; k < other_count; ++k) {
-                       if (++pick[k] < sizes[k]) break;
-                       pick[k] = 0;
-                     }
-                     if (k == other_count) break;
-                   }
-                 }),
-                 combo);
-        int k = 0;
-        for (; k < other_count; ++k) {
-          if (++combo[k] < group_count[others[k]]) {
-            point(k, combo[k]);
-            break;
-          }
-          combo[k] = 0;
-          point(k, 0);
-        }
-        if (k == other_count) break;
-      }
-    }
+    });
     out.worst[a] = worst;
     best_score = std::max(best_score, worst.score);
   }
