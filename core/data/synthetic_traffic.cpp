@@ -60,6 +60,166 @@ Motion Interpolate(const std::vector<Motion>& m, double t) {
 
 }  // namespace
 
+namespace {
+
+// one game's draws, in the order the generator gives them: the kind, the two start distances,
+// the two speeds, the two types, the two models, the seed of its play
+struct GameDraw {
+  SynthTruth truth;
+  GameVehicleSpec spec[2];
+  std::vector<double> types;
+  std::vector<VehicleModel> assignment;
+  uint64_t play_seed = 0;
+};
+
+GameDraw DrawGame(const SynthOptions& options, const World& world, int g, std::mt19937_64& rng) {
+  GameDraw d;
+  d.truth.game = g;
+  d.truth.kind = options.kinds[Pick(rng, options.kinds.size())];
+  const bool lt = d.truth.kind == GameKind::kLeftTurn;
+  const Path& turner_full = world.path(world.PathIndex(lt ? "nb_left" : "nb_right"));
+  const Path& other_full = world.path(world.PathIndex(lt ? "sb_thru_0" : "eb_thru_0"));
+  const std::optional<Conflict> full_conflict =
+      FindConflict(d.truth.kind, turner_full.points(), other_full.points(), options.extraction);
+  if (!full_conflict) throw std::logic_error("SynthesizeTraffic: template paths do not meet");
+  const double s_start[2] = {
+      full_conflict->turner_s_m - Uniform(rng, options.distance_min_m, options.distance_max_m),
+      full_conflict->other_s_m - Uniform(rng, options.distance_min_m, options.distance_max_m)};
+  const Path* full[2] = {&turner_full, &other_full};
+  d.spec[0].speed_mps = Uniform(rng, options.turner_speed_min_mps, options.turner_speed_max_mps);
+  d.spec[1].speed_mps = Uniform(rng, options.other_speed_min_mps, options.other_speed_max_mps);
+  for (int v = 0; v < 2; ++v) {
+    d.spec[v].track_id = 2 * g + 1 + v;
+    d.spec[v].path_points = PathFrom(*full[v], std::max(0.0, s_start[v]));
+    d.spec[v].s0_m = 0.0;
+    d.spec[v].kind = v == 0 ? (lt ? PathKind::kLeftTurn : PathKind::kRightTurn) : PathKind::kThrough;
+  }
+  const std::vector<double>& grid = GameSettings{}.type_grid;
+  d.types = {grid[Pick(rng, grid.size())], grid[Pick(rng, grid.size())]};
+  for (int v = 0; v < 2; ++v) {
+    const std::string& model = options.models[Pick(rng, options.models.size())];
+    d.assignment.push_back({model, ModelOptions{}});  // the model's defaults
+  }
+  d.play_seed = rng();
+  return d;
+}
+
+// both vehicles' dense motion: the played steps from the start, then the drive on to the end
+// of each path
+void PlayedMotion(const GameTree& tree, const Scenario& scenario, const RolloutOutcome& outcome,
+                  const SynthOptions& options, std::vector<Motion> motion[2]) {
+  const World& game_world = tree.world();
+  std::vector<int> members(2);
+  for (int v = 0; v < 2; ++v) {
+    const VehicleDef& d = scenario.vehicles[static_cast<size_t>(v)];
+    const Path& path = game_world.path(game_world.PathIndex(d.path));
+    const PathPose p0 = path.PoseAt(d.s0_m);
+    motion[v].push_back({0.0, p0.position.x(), p0.position.y(), p0.heading_rad, d.speed_mps, d.accel_mps2});
+  }
+  double s_end[2] = {0, 0}, v_end[2] = {0, 0};
+  for (int k = 0; k < tree.levels(); ++k) {
+    tree.ActionMembers(k, outcome.nodes[static_cast<size_t>(k)], outcome.actions[static_cast<size_t>(k)],
+                       members.data());
+    for (int v = 0; v < 2; ++v) {
+      const Trajectory& t = tree.lattice(v).trajectories()[static_cast<size_t>(members[static_cast<size_t>(v)])];
+      for (const TrajectorySample& x : t.step)
+        motion[v].push_back({k * scenario.game.dt_p_s + x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps, x.a_mps2});
+      s_end[v] = t.end().s_m;
+      v_end[v] = t.end().v_mps;
+    }
+  }
+  const double dt = scenario.game.sample_dt_s;
+  for (int v = 0; v < 2; ++v) {
+    const VehicleDef& d = scenario.vehicles[static_cast<size_t>(v)];
+    const Path& path = game_world.path(game_world.PathIndex(d.path));
+    double s = s_end[v], speed = v_end[v], t = motion[v].back().t_s;
+    while (s < path.length()) {
+      const double a = speed < options.drive_on_speed_mps ? options.drive_on_accel_mps2 : 0.0;
+      speed = std::min(options.drive_on_speed_mps, speed + a * dt);
+      s += speed * dt;
+      t += dt;
+      const PathPose p = path.PoseAt(s);
+      motion[v].push_back({t, p.position.x(), p.position.y(), p.heading_rad, speed, a});
+    }
+  }
+}
+
+// the motion sampled on the recording's frame grid from `start_s` on, as two tracks appended
+// to `recording`; the time of the last sample [s]
+double RecordTracks(const std::vector<Motion> motion[2], const GameDraw& draw, const Scenario& scenario,
+                    double start_s, double frame_rate_hz, Recording* recording) {
+  double last_t = start_s;
+  for (int v = 0; v < 2; ++v) {
+    RecordedTrack track;
+    track.id = draw.spec[v].track_id;
+    track.agent_class = "car";
+    track.length_m = scenario.vehicles[static_cast<size_t>(v)].length_m;
+    track.width_m = scenario.vehicles[static_cast<size_t>(v)].width_m;
+    const int64_t first = std::llround(start_s * frame_rate_hz);
+    const int64_t last =
+        static_cast<int64_t>(std::floor((start_s + motion[v].back().t_s) * frame_rate_hz + 1e-9));
+    for (int64_t f = first; f <= last; ++f) {
+      const double t_abs = static_cast<double>(f) / frame_rate_hz;
+      const Motion m = Interpolate(motion[v], t_abs - start_s);
+      track.samples.push_back({t_abs, m.x_m, m.y_m, m.heading_rad, m.speed_mps, m.accel_mps2});
+    }
+    last_t = std::max(last_t, track.samples.back().t_s);
+    recording->tracks.push_back(std::move(track));
+  }
+  return last_t;
+}
+
+// the drawn game played once and recorded from `start_s` on; false when the draw cannot be
+// played (a vehicle without trajectories), with nothing added. `last_t`: its last sample [s]
+bool PlayAndRecord(GameDraw& draw, const SynthOptions& options, double start_s, double frame_rate_hz,
+                   SynthResult* out, double* last_t) {
+  Scenario scenario;
+  try {
+    scenario = InstantiateGame(draw.truth.kind, draw.spec[0], draw.spec[1], options.extraction,
+                               "synthetic game " + std::to_string(draw.truth.game));
+  } catch (const InputError&) {
+    return false;
+  }
+  for (int v = 0; v < 2; ++v) {
+    scenario.vehicles[static_cast<size_t>(v)].model = draw.assignment[static_cast<size_t>(v)].model;
+    scenario.vehicles[static_cast<size_t>(v)].gamma = draw.types[static_cast<size_t>(v)];
+  }
+  std::unique_ptr<GameTree> tree;
+  try {
+    tree = std::make_unique<GameTree>(scenario);
+  } catch (const InputError&) {
+    return false;
+  }
+  // one played outcome
+  SolveSession session(*tree);
+  RolloutOptions ro;
+  ro.mode = ChoiceMode::kSample;
+  ro.samples = 1;
+  ro.seed = draw.play_seed;
+  const SimulationResult sim = Simulate(session, draw.assignment, draw.types, ro);
+  const RolloutOutcome& outcome = sim.outcomes.front();
+  std::vector<Motion> motion[2];
+  PlayedMotion(*tree, scenario, outcome, options, motion);
+  *last_t = RecordTracks(motion, draw, scenario, start_s, frame_rate_hz, &out->recording);
+  SynthTruth& truth = draw.truth;
+  truth.turner_track = draw.spec[0].track_id;
+  truth.other_track = draw.spec[1].track_id;
+  truth.t0_s = start_s;
+  truth.turner_model = draw.assignment[0].model;
+  truth.other_model = draw.assignment[1].model;
+  truth.turner_gamma = draw.types[0];
+  truth.other_gamma = draw.types[1];
+  for (int v = 0; v < 2; ++v) {
+    std::string& letters = v == 0 ? truth.turner_maneuvers : truth.other_maneuvers;
+    for (Maneuver m : outcome.maneuvers[static_cast<size_t>(v)]) letters += m == Maneuver::kWait ? 'W' : 'P';
+  }
+  out->truth.push_back(truth);
+  out->scenarios.push_back(scenario);
+  return true;
+}
+
+}  // namespace
+
 SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
                               const std::function<void(int)>& progress,
                               const std::atomic<bool>* cancel) {
@@ -83,136 +243,10 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
     if (cancel && cancel->load()) break;
     // draw games until one can be played (a draw can leave a vehicle without trajectories)
     for (int attempt = 0;; ++attempt) {
-      if (attempt >= 100)
-        throw std::runtime_error("SynthesizeTraffic: no playable game in 100 draws");
-      SynthTruth truth;
-      truth.game = g;
-      truth.kind = options.kinds[Pick(rng, options.kinds.size())];
-      const bool lt = truth.kind == GameKind::kLeftTurn;
-      const Path& turner_full = world.path(world.PathIndex(lt ? "nb_left" : "nb_right"));
-      const Path& other_full = world.path(world.PathIndex(lt ? "sb_thru_0" : "eb_thru_0"));
-      const std::optional<Conflict> full_conflict =
-          FindConflict(truth.kind, turner_full.points(), other_full.points(), options.extraction);
-      if (!full_conflict) throw std::logic_error("SynthesizeTraffic: template paths do not meet");
-      GameVehicleSpec spec[2];
-      const double s_start[2] = {
-          full_conflict->turner_s_m - Uniform(rng, options.distance_min_m, options.distance_max_m),
-          full_conflict->other_s_m - Uniform(rng, options.distance_min_m, options.distance_max_m)};
-      const Path* full[2] = {&turner_full, &other_full};
-      spec[0].speed_mps = Uniform(rng, options.turner_speed_min_mps, options.turner_speed_max_mps);
-      spec[1].speed_mps = Uniform(rng, options.other_speed_min_mps, options.other_speed_max_mps);
-      for (int v = 0; v < 2; ++v) {
-        spec[v].track_id = 2 * g + 1 + v;
-        spec[v].path_points = PathFrom(*full[v], std::max(0.0, s_start[v]));
-        spec[v].s0_m = 0.0;
-        spec[v].kind =
-            v == 0 ? (lt ? PathKind::kLeftTurn : PathKind::kRightTurn) : PathKind::kThrough;
-      }
-      const std::vector<double>& grid = GameSettings{}.type_grid;
-      std::vector<double> types = {grid[Pick(rng, grid.size())], grid[Pick(rng, grid.size())]};
-      std::vector<VehicleModel> assignment;
-      for (int v = 0; v < 2; ++v) {
-        const std::string& model = options.models[Pick(rng, options.models.size())];
-        assignment.push_back({model, ModelOptions{}});  // the model's defaults
-      }
-      const uint64_t play_seed = rng();
-      Scenario scenario;
-      try {
-        scenario = InstantiateGame(truth.kind, spec[0], spec[1], options.extraction,
-                                   "synthetic game " + std::to_string(g));
-      } catch (const InputError&) {
-        continue;
-      }
-      for (int v = 0; v < 2; ++v) {
-        scenario.vehicles[static_cast<size_t>(v)].model = assignment[static_cast<size_t>(v)].model;
-        scenario.vehicles[static_cast<size_t>(v)].gamma = types[static_cast<size_t>(v)];
-      }
-      std::unique_ptr<GameTree> tree;
-      try {
-        tree = std::make_unique<GameTree>(scenario);
-      } catch (const InputError&) {
-        continue;
-      }
-      // one played outcome
-      SolveSession session(*tree);
-      RolloutOptions ro;
-      ro.mode = ChoiceMode::kSample;
-      ro.samples = 1;
-      ro.seed = play_seed;
-      const SimulationResult sim = Simulate(session, assignment, types, ro);
-      const RolloutOutcome& outcome = sim.outcomes.front();
-      // dense motion: the played steps, then the drive on to the end of the path
-      std::vector<Motion> motion[2];
-      const World& game_world = tree->world();
-      std::vector<int> members(2);
-      for (int v = 0; v < 2; ++v) {
-        const VehicleDef& d = scenario.vehicles[static_cast<size_t>(v)];
-        const Path& path = game_world.path(game_world.PathIndex(d.path));
-        const PathPose p0 = path.PoseAt(d.s0_m);
-        motion[v].push_back(
-            {0.0, p0.position.x(), p0.position.y(), p0.heading_rad, d.speed_mps, d.accel_mps2});
-      }
-      double s_end[2] = {0, 0}, v_end[2] = {0, 0};
-      for (int k = 0; k < tree->levels(); ++k) {
-        tree->ActionMembers(k, outcome.nodes[static_cast<size_t>(k)],
-                            outcome.actions[static_cast<size_t>(k)], members.data());
-        for (int v = 0; v < 2; ++v) {
-          const Trajectory& t =
-              tree->lattice(v).trajectories()[static_cast<size_t>(members[static_cast<size_t>(v)])];
-          for (const TrajectorySample& x : t.step)
-            motion[v].push_back(
-                {k * scenario.game.dt_p_s + x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps, x.a_mps2});
-          s_end[v] = t.end().s_m;
-          v_end[v] = t.end().v_mps;
-        }
-      }
-      const double dt = scenario.game.sample_dt_s;
-      for (int v = 0; v < 2; ++v) {
-        const VehicleDef& d = scenario.vehicles[static_cast<size_t>(v)];
-        const Path& path = game_world.path(game_world.PathIndex(d.path));
-        double s = s_end[v], speed = v_end[v], t = motion[v].back().t_s;
-        while (s < path.length()) {
-          const double a = speed < options.drive_on_speed_mps ? options.drive_on_accel_mps2 : 0.0;
-          speed = std::min(options.drive_on_speed_mps, speed + a * dt);
-          s += speed * dt;
-          t += dt;
-          const PathPose p = path.PoseAt(s);
-          motion[v].push_back({t, p.position.x(), p.position.y(), p.heading_rad, speed, a});
-        }
-      }
-      // sample on the recording's frame grid
+      if (attempt >= 100) throw std::runtime_error("SynthesizeTraffic: no playable game in 100 draws");
+      GameDraw draw = DrawGame(options, world, g, rng);
       double last_t = start_s;
-      for (int v = 0; v < 2; ++v) {
-        RecordedTrack track;
-        track.id = spec[v].track_id;
-        track.agent_class = "car";
-        track.length_m = scenario.vehicles[static_cast<size_t>(v)].length_m;
-        track.width_m = scenario.vehicles[static_cast<size_t>(v)].width_m;
-        const int64_t first = std::llround(start_s * frame_rate_hz);
-        const int64_t last = static_cast<int64_t>(
-            std::floor((start_s + motion[v].back().t_s) * frame_rate_hz + 1e-9));
-        for (int64_t f = first; f <= last; ++f) {
-          const double t_abs = static_cast<double>(f) / frame_rate_hz;
-          const Motion m = Interpolate(motion[v], t_abs - start_s);
-          track.samples.push_back({t_abs, m.x_m, m.y_m, m.heading_rad, m.speed_mps, m.accel_mps2});
-        }
-        last_t = std::max(last_t, track.samples.back().t_s);
-        out.recording.tracks.push_back(std::move(track));
-      }
-      truth.turner_track = spec[0].track_id;
-      truth.other_track = spec[1].track_id;
-      truth.t0_s = start_s;
-      truth.turner_model = assignment[0].model;
-      truth.other_model = assignment[1].model;
-      truth.turner_gamma = types[0];
-      truth.other_gamma = types[1];
-      for (int v = 0; v < 2; ++v) {
-        std::string& letters = v == 0 ? truth.turner_maneuvers : truth.other_maneuvers;
-        for (Maneuver m : outcome.maneuvers[static_cast<size_t>(v)])
-          letters += m == Maneuver::kWait ? 'W' : 'P';
-      }
-      out.truth.push_back(truth);
-      out.scenarios.push_back(scenario);
+      if (!PlayAndRecord(draw, options, start_s, frame_rate_hz, &out, &last_t)) continue;
       // the next game starts after this one's last sample, on the 0.2 s grid
       start_s = std::ceil((last_t + options.gap_s) * 5.0 - 1e-9) / 5.0;
       break;
