@@ -200,160 +200,186 @@ Scenario InstantiateGame(GameKind kind, const GameVehicleSpec& turner, const Gam
   return s;
 }
 
-ExtractionReport ExtractGames(const Recording& recording, const ExtractionOptions& options) {
-  ExtractionReport report;
-  // shapes and paths of every track long enough to classify
-  struct Info {
-    const RecordedTrack* track;
-    TrackShape shape;
-    std::vector<Vec2> points;
-    Path path;  // built once: every pair below reads it
-  };
-  std::vector<Info> infos;
+namespace {
+
+// a track long enough to classify: its shape and its path (built once: every pair reads it)
+struct TrackInfo {
+  const RecordedTrack* track;
+  TrackShape shape;
+  std::vector<Vec2> points;
+  Path path;
+};
+
+// the turning and straight tracks whose path can be built (the others skipped with a reason)
+std::vector<TrackInfo> ClassifiedTracks(const Recording& recording, const ExtractionOptions& options,
+                                        ExtractionReport* report) {
+  std::vector<TrackInfo> infos;
   for (const RecordedTrack& t : recording.tracks) {
-    Info info{&t, ClassifyTrack(t, options.shape), {}, {}};
+    TrackInfo info{&t, ClassifyTrack(t, options.shape), {}, {}};
     if (info.shape.turn == TurnKind::kOther) continue;
     info.points = TrackPolyline(t);
     if (info.points.size() < 2) continue;
     try {
       info.path = Path(info.points);  // a path must be buildable from the track (length, bounds)
     } catch (const std::invalid_argument& e) {
-      report.skipped.push_back("track " + std::to_string(t.id) + ": " + e.what());
+      report->skipped.push_back("track " + std::to_string(t.id) + ": " + e.what());
       continue;
     }
     infos.push_back(std::move(info));
   }
-  for (const Info& turner : infos) {
-    if (turner.shape.turn != TurnKind::kLeft && turner.shape.turn != TurnKind::kRight) continue;
-    ++report.turning_tracks;
-    const GameKind kind =
-        turner.shape.turn == TurnKind::kLeft ? GameKind::kLeftTurn : GameKind::kRightTurn;
-    const Path& turner_path = turner.path;
-    for (const Info& other : infos) {
-      if (&other == &turner || other.shape.turn != TurnKind::kStraight) continue;
-      // direction: oncoming for LT, the traffic merged into for RT
-      const Vec2 reference = kind == GameKind::kLeftTurn ? Vec2(-turner.shape.start_direction)
-                                                         : turner.shape.end_direction;
-      if (AngleBetween(other.shape.start_direction, reference) > options.direction_tolerance_deg)
-        continue;
-      // present together
-      const double begin =
-          std::max(turner.track->samples.front().t_s, other.track->samples.front().t_s);
-      const double end =
-          std::min(turner.track->samples.back().t_s, other.track->samples.back().t_s);
-      if (end - begin < options.dt_p_s) continue;
-      const std::optional<Conflict> conflict = FindConflict(kind, turner.path, other.path, options);
-      if (!conflict) continue;
-      ++report.candidate_pairs;
-      // the start: the first common frame with both within approach_m before the conflict
-      const Path& other_path = other.path;
-      double t0 = -1.0, s_turner = 0.0, s_other = 0.0;
-      bool passed = false;
-      for (const RecordedSample& sample : turner.track->samples) {
-        if (sample.t_s < begin - 1e-9) continue;
-        if (sample.t_s > end - options.dt_p_s + 1e-9) break;
-        Vec2 q;
-        if (!TrackPositionAt(*other.track, sample.t_s, &q)) continue;
-        const double st = turner_path.Project(Vec2(sample.x_m, sample.y_m)),
-                     so = other_path.Project(q);
-        const double dt = conflict->turner_s_m - st, d_o = conflict->other_s_m - so;
-        if (dt <= 0.5 * turner.track->length_m || d_o <= 0.5 * other.track->length_m) {
-          passed = true;
-          break;
-        }
-        if (dt <= options.approach_m && d_o <= options.approach_m) {
-          t0 = sample.t_s;
-          s_turner = st;
-          s_other = so;
-          break;
-        }
-      }
-      char pair[96];
-      std::snprintf(pair, sizeof pair, "tracks %lld and %lld",
-                    static_cast<long long>(turner.track->id),
-                    static_cast<long long>(other.track->id));
-      if (t0 < 0.0) {
-        if (passed)
-          report.skipped.push_back(
-              std::string(pair) +
-              ": a vehicle passed the conflict point before both were within approach_m");
-        continue;
-      }
-      // instantiate with the observed state at t0
-      auto state_at = [&](const RecordedTrack& track, double t, double s,
-                          const std::vector<Vec2>& pts) {
-        GameVehicleSpec g;
-        g.track_id = track.id;
-        g.path_points = pts;
-        g.s0_m = s;
-        const auto it =
-            std::lower_bound(track.samples.begin(), track.samples.end(), t - 1e-9,
-                             [](const RecordedSample& a, double v) { return a.t_s < v; });
-        const RecordedSample& at = it == track.samples.end() ? track.samples.back() : *it;
-        g.speed_mps = at.speed_mps;
-        g.accel_mps2 = recording.records_accel
-                           ? at.accel_mps2
-                           : FittedAcceleration(track, at.t_s, options.accel_fit_half_window_s);
-        g.length_m = track.length_m;
-        g.width_m = track.width_m;
-        return g;
-      };
-      GameVehicleSpec ts = state_at(*turner.track, t0, s_turner, turner.points);
-      ts.kind = kind == GameKind::kLeftTurn ? PathKind::kLeftTurn : PathKind::kRightTurn;
-      GameVehicleSpec os = state_at(*other.track, t0, s_other, other.points);
-      os.kind = PathKind::kThrough;
-      char name[160];
-      std::snprintf(name, sizeof name, "%s %s %s T%lld O%lld t%.2f", recording.dataset.c_str(),
-                    recording.id.c_str(), GameKindName(kind), static_cast<long long>(ts.track_id),
-                    static_cast<long long>(os.track_id), t0);
-      ExtractedGame game;
-      game.kind = kind;
-      game.turner_track = turner.track->id;
-      game.other_track = other.track->id;
-      game.t0_s = t0;
-      try {
-        game.scenario = InstantiateGame(kind, ts, os, options, name);
-        // observed tracks from t0, and the maneuvers they map to
-        Observed obs;
-        obs.source = name;
-        const RecordedTrack* tracks[2] = {turner.track, other.track};
-        for (int v = 0; v < 2; ++v) {
-          ObservedTrack ot;
-          ot.vehicle = v + 1;
-          for (const RecordedSample& rs : tracks[v]->samples)
-            if (rs.t_s >= t0 - 1e-9 && rs.t_s <= t0 + 2.0 * options.dt_h_s + 1e-9)
-              ot.samples.push_back({rs.t_s - t0, rs.x_m, rs.y_m, rs.heading_rad, rs.speed_mps});
-          obs.tracks.push_back(std::move(ot));
-        }
-        const World world(game.scenario.road);
-        const int levels = static_cast<int>(std::lround(options.dt_h_s / options.dt_p_s));
-        for (int v = 0; v < 2; ++v) {
-          const VehicleLattice lattice(world, game.scenario.vehicles[static_cast<size_t>(v)],
-                                       game.scenario.game, levels, 1000000);
-          const ObservedPlay play = ObservedLatticePath(
-              world, lattice, obs.tracks[static_cast<size_t>(v)], options.dt_p_s, options.nearest);
-          obs.maneuvers.push_back({v + 1, play.maneuvers});
-          game.plays[v] = play;
-        }
-        if (obs.maneuvers[0].levels.empty() || obs.maneuvers[1].levels.empty())
-          throw InputError("", "no decision level is observed for both vehicles");
-        game.scenario.observed = std::move(obs);
-      } catch (const InputError& e) {
-        report.skipped.push_back(std::string(pair) + ": " + e.what());
-        continue;
-      } catch (const std::invalid_argument& e) {
-        report.skipped.push_back(std::string(pair) + ": " + e.what());
-        continue;
-      }
-      report.games.push_back(std::move(game));
+  return infos;
+}
+
+// where a game starts: the first common frame with both vehicles within approach_m before the
+// conflict; `passed` when a vehicle reached the conflict point first
+struct GameStart {
+  double t0 = -1.0, s_turner = 0.0, s_other = 0.0;
+  bool passed = false;
+};
+
+GameStart FindGameStart(const TrackInfo& turner, const TrackInfo& other, const Conflict& conflict,
+                        double begin, double end, const ExtractionOptions& options) {
+  GameStart start;
+  for (const RecordedSample& sample : turner.track->samples) {
+    if (sample.t_s < begin - 1e-9) continue;
+    if (sample.t_s > end - options.dt_p_s + 1e-9) break;
+    Vec2 q;
+    if (!TrackPositionAt(*other.track, sample.t_s, &q)) continue;
+    const double st = turner.path.Project(Vec2(sample.x_m, sample.y_m)), so = other.path.Project(q);
+    const double dt = conflict.turner_s_m - st, d_o = conflict.other_s_m - so;
+    if (dt <= 0.5 * turner.track->length_m || d_o <= 0.5 * other.track->length_m) {
+      start.passed = true;
+      break;
+    }
+    if (dt <= options.approach_m && d_o <= options.approach_m) {
+      start.t0 = sample.t_s;
+      start.s_turner = st;
+      start.s_other = so;
+      break;
     }
   }
-  std::sort(report.games.begin(), report.games.end(),
-            [](const ExtractedGame& a, const ExtractedGame& b) {
-              if (a.t0_s != b.t0_s) return a.t0_s < b.t0_s;
-              if (a.turner_track != b.turner_track) return a.turner_track < b.turner_track;
-              return a.other_track < b.other_track;
-            });
+  return start;
+}
+
+// a vehicle of a game as observed at time t, at arc position s of its path `pts`
+GameVehicleSpec ObservedSpec(const Recording& recording, const RecordedTrack& track, double t, double s,
+                             const std::vector<Vec2>& pts, const ExtractionOptions& options) {
+  GameVehicleSpec g;
+  g.track_id = track.id;
+  g.path_points = pts;
+  g.s0_m = s;
+  const auto it = std::lower_bound(track.samples.begin(), track.samples.end(), t - 1e-9,
+                                   [](const RecordedSample& a, double v) { return a.t_s < v; });
+  const RecordedSample& at = it == track.samples.end() ? track.samples.back() : *it;
+  g.speed_mps = at.speed_mps;
+  g.accel_mps2 = recording.records_accel ? at.accel_mps2
+                                         : FittedAcceleration(track, at.t_s, options.accel_fit_half_window_s);
+  g.length_m = track.length_m;
+  g.width_m = track.width_m;
+  return g;
+}
+
+// the game's observed tracks from t0 on and the maneuvers they map to, into its scenario;
+// InputError when no decision level is observed for both vehicles
+void ObserveGame(ExtractedGame& game, const RecordedTrack* tracks[2], const std::string& name,
+                 const ExtractionOptions& options) {
+  const double t0 = game.t0_s;
+  Observed obs;
+  obs.source = name;
+  for (int v = 0; v < 2; ++v) {
+    ObservedTrack ot;
+    ot.vehicle = v + 1;
+    for (const RecordedSample& rs : tracks[v]->samples)
+      if (rs.t_s >= t0 - 1e-9 && rs.t_s <= t0 + 2.0 * options.dt_h_s + 1e-9)
+        ot.samples.push_back({rs.t_s - t0, rs.x_m, rs.y_m, rs.heading_rad, rs.speed_mps});
+    obs.tracks.push_back(std::move(ot));
+  }
+  const World world(game.scenario.road);
+  const int levels = static_cast<int>(std::lround(options.dt_h_s / options.dt_p_s));
+  for (int v = 0; v < 2; ++v) {
+    const VehicleLattice lattice(world, game.scenario.vehicles[static_cast<size_t>(v)], game.scenario.game,
+                                 levels, 1000000);
+    const ObservedPlay play =
+        ObservedLatticePath(world, lattice, obs.tracks[static_cast<size_t>(v)], options.dt_p_s, options.nearest);
+    obs.maneuvers.push_back({v + 1, play.maneuvers});
+    game.plays[v] = play;
+  }
+  if (obs.maneuvers[0].levels.empty() || obs.maneuvers[1].levels.empty())
+    throw InputError("", "no decision level is observed for both vehicles");
+  game.scenario.observed = std::move(obs);
+}
+
+// one (turner, other) pair: a game added to the report, skipped with a reason, or not a
+// candidate (not oncoming or merged into, not present together, no conflict)
+void ExtractPair(const Recording& recording, const TrackInfo& turner, const TrackInfo& other, GameKind kind,
+                 const ExtractionOptions& options, ExtractionReport* report) {
+  // direction: oncoming for LT, the traffic merged into for RT
+  const Vec2 reference =
+      kind == GameKind::kLeftTurn ? Vec2(-turner.shape.start_direction) : turner.shape.end_direction;
+  if (AngleBetween(other.shape.start_direction, reference) > options.direction_tolerance_deg) return;
+  // present together
+  const double begin = std::max(turner.track->samples.front().t_s, other.track->samples.front().t_s);
+  const double end = std::min(turner.track->samples.back().t_s, other.track->samples.back().t_s);
+  if (end - begin < options.dt_p_s) return;
+  const std::optional<Conflict> conflict = FindConflict(kind, turner.path, other.path, options);
+  if (!conflict) return;
+  ++report->candidate_pairs;
+  const GameStart start = FindGameStart(turner, other, *conflict, begin, end, options);
+  char pair[96];
+  std::snprintf(pair, sizeof pair, "tracks %lld and %lld", static_cast<long long>(turner.track->id),
+                static_cast<long long>(other.track->id));
+  if (start.t0 < 0.0) {
+    if (start.passed)
+      report->skipped.push_back(std::string(pair) +
+                                ": a vehicle passed the conflict point before both were within approach_m");
+    return;
+  }
+  // instantiate with the observed state at t0
+  GameVehicleSpec ts = ObservedSpec(recording, *turner.track, start.t0, start.s_turner, turner.points, options);
+  ts.kind = kind == GameKind::kLeftTurn ? PathKind::kLeftTurn : PathKind::kRightTurn;
+  GameVehicleSpec os = ObservedSpec(recording, *other.track, start.t0, start.s_other, other.points, options);
+  os.kind = PathKind::kThrough;
+  char name[160];
+  std::snprintf(name, sizeof name, "%s %s %s T%lld O%lld t%.2f", recording.dataset.c_str(), recording.id.c_str(),
+                GameKindName(kind), static_cast<long long>(ts.track_id), static_cast<long long>(os.track_id),
+                start.t0);
+  ExtractedGame game;
+  game.kind = kind;
+  game.turner_track = turner.track->id;
+  game.other_track = other.track->id;
+  game.t0_s = start.t0;
+  try {
+    game.scenario = InstantiateGame(kind, ts, os, options, name);
+    const RecordedTrack* tracks[2] = {turner.track, other.track};
+    ObserveGame(game, tracks, name, options);
+  } catch (const InputError& e) {
+    report->skipped.push_back(std::string(pair) + ": " + e.what());
+    return;
+  } catch (const std::invalid_argument& e) {
+    report->skipped.push_back(std::string(pair) + ": " + e.what());
+    return;
+  }
+  report->games.push_back(std::move(game));
+}
+
+}  // namespace
+
+ExtractionReport ExtractGames(const Recording& recording, const ExtractionOptions& options) {
+  ExtractionReport report;
+  const std::vector<TrackInfo> infos = ClassifiedTracks(recording, options, &report);
+  for (const TrackInfo& turner : infos) {
+    if (turner.shape.turn != TurnKind::kLeft && turner.shape.turn != TurnKind::kRight) continue;
+    ++report.turning_tracks;
+    const GameKind kind = turner.shape.turn == TurnKind::kLeft ? GameKind::kLeftTurn : GameKind::kRightTurn;
+    for (const TrackInfo& other : infos)
+      if (&other != &turner && other.shape.turn == TurnKind::kStraight)
+        ExtractPair(recording, turner, other, kind, options, &report);
+  }
+  std::sort(report.games.begin(), report.games.end(), [](const ExtractedGame& a, const ExtractedGame& b) {
+    if (a.t0_s != b.t0_s) return a.t0_s < b.t0_s;
+    if (a.turner_track != b.turner_track) return a.turner_track < b.turner_track;
+    return a.other_track < b.other_track;
+  });
   return report;
 }
 
