@@ -97,10 +97,8 @@ LevelKSolver::LevelKSolver(const SolveSession& session, int vehicle, double gamm
       nodes_(session.tree()),
       beliefs_(&beliefs) {
   if (!solve) return;
-  // bottom-up: every node's value needs its children's
-  const GameTree& tree = session.tree();
-  for (int level = tree.levels() - 1; level >= 0; --level)
-    for (int64_t node = 0; node < tree.node_count(level); ++node) SolveNode(level, node);
+  SolveLevelsBottomUp(session.tree(), session.tree().levels(),
+                      [&](int level, int64_t node) { SolveNode(level, node); });
 }
 
 void LevelKSolver::SolveNode(int level, int64_t node) {
@@ -290,8 +288,7 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
   });
   // the levels above, one solver at a time
   for (auto& s : solvers)
-    for (int level = last - 1; level >= 0; --level)
-      for (int64_t node = 0; node < tree.node_count(level); ++node) s->SolveNode(level, node);
+    SolveLevelsBottomUp(tree, last, [&](int level, int64_t node) { s->SolveNode(level, node); });
   return solvers;
 }
 
@@ -368,24 +365,21 @@ void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& r
     // and options with all its types (SolveMany shares their last level)
     std::vector<LevelKRequest> todo;
     for (const auto& [key, r] : level_requests) todo.push_back(r);
-    const std::vector<std::vector<size_t>> groups = GroupForSolveMany(todo, threads);
     std::vector<const LevelKBeliefs*> beliefs;  // looked up here, not on the threads
-    for (const std::vector<size_t>& g : groups)
+    for (const std::vector<size_t>& g : GroupForSolveMany(todo, threads))
       beliefs.push_back(&LevelKBeliefsFor(session, todo[g.front()].options));
-    std::vector<std::vector<std::unique_ptr<LevelKSolver>>> built(groups.size());
     const SolveSession& reader = session;
-    ParallelFor(groups.size(), threads, [&](size_t t, int) {
-      const LevelKRequest& first = todo[groups[t].front()];
-      std::vector<double> gammas;
-      for (size_t r : groups[t]) gammas.push_back(todo[r].gamma);
-      built[t] = LevelKSolver::SolveMany(reader, first.vehicle, gammas, first.options, *beliefs[t]);
-    }, stop);
-    for (size_t t = 0; t < groups.size(); ++t)
-      for (size_t k = 0; k < built[t].size(); ++k) {
-        const LevelKRequest& r = todo[groups[t][k]];
-        cache.solvers.emplace(LevelKKey{r.vehicle, r.gamma, r.options.Tuple()},
-                              std::move(built[t][k]));
-      }
+    BuildSolversInGroups<LevelKSolver>(
+        todo, threads, stop,
+        [&](size_t t, const std::vector<size_t>& group) {
+          std::vector<double> gammas;
+          for (size_t r : group) gammas.push_back(todo[r].gamma);
+          const LevelKRequest& first = todo[group.front()];
+          return LevelKSolver::SolveMany(reader, first.vehicle, gammas, first.options, *beliefs[t]);
+        },
+        [&](const LevelKRequest& r, std::unique_ptr<LevelKSolver> solver) {
+          cache.solvers.emplace(LevelKKey{r.vehicle, r.gamma, r.options.Tuple()}, std::move(solver));
+        });
     if (stop && stop()) return;
   }
 }

@@ -40,9 +40,8 @@ RobustSolver::RobustSolver(const SolveSession& session, int vehicle, double gamm
       nodes_(session.tree()),
       beliefs_(&beliefs) {
   if (!solve) return;
-  const GameTree& tree = session.tree();
-  for (int level = tree.levels() - 1; level >= 0; --level)
-    for (int64_t node = 0; node < tree.node_count(level); ++node) SolveNode(level, node);
+  SolveLevelsBottomUp(session.tree(), session.tree().levels(),
+                      [&](int level, int64_t node) { SolveNode(level, node); });
 }
 
 std::vector<int> RobustSolver::Predict(int level, int64_t node, int j, int m, int g) const {
@@ -256,8 +255,7 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
   });
   // the levels above, one solver at a time
   for (auto& s : solvers)
-    for (int level = last - 1; level >= 0; --level)
-      for (int64_t node = 0; node < tree.node_count(level); ++node) s->SolveNode(level, node);
+    SolveLevelsBottomUp(tree, last, [&](int level, int64_t node) { s->SolveNode(level, node); });
   return solvers;
 }
 
@@ -501,25 +499,22 @@ void SolveRobustAhead(SolveSession& session, const std::vector<RobustRequest>& r
     if (!beliefs->filled(j)) return;
   // then the solvers: one task per vehicle and options with all its types (SolveMany shares
   // their last level's edge reads)
-  const std::vector<std::vector<size_t>> groups = GroupForSolveMany(todo, threads);
-  std::vector<std::vector<std::unique_ptr<RobustSolver>>> built(groups.size());
   const SolveSession& reader = session;
-  ParallelFor(groups.size(), threads, [&](size_t t, int) {
-    const RobustRequest& first = todo[groups[t].front()];
-    std::vector<double> gammas;
-    std::vector<const RobustBeliefs*> beliefs;
-    for (size_t r : groups[t]) {
-      gammas.push_back(todo[r].gamma);
-      beliefs.push_back(todo_beliefs[r]);
-    }
-    built[t] = RobustSolver::SolveMany(reader, first.vehicle, gammas, first.options, beliefs);
-  }, stop);
-  for (size_t t = 0; t < groups.size(); ++t)
-    for (size_t k = 0; k < built[t].size(); ++k) {
-      const RobustRequest& r = todo[groups[t][k]];
-      cache.solvers.emplace(RobustKey{r.vehicle, r.gamma, r.options.Tuple()},
-                            std::move(built[t][k]));
-    }
+  BuildSolversInGroups<RobustSolver>(
+      todo, threads, stop,
+      [&](size_t, const std::vector<size_t>& group) {
+        std::vector<double> gammas;
+        std::vector<const RobustBeliefs*> beliefs;
+        for (size_t r : group) {
+          gammas.push_back(todo[r].gamma);
+          beliefs.push_back(todo_beliefs[r]);
+        }
+        const RobustRequest& first = todo[group.front()];
+        return RobustSolver::SolveMany(reader, first.vehicle, gammas, first.options, beliefs);
+      },
+      [&](const RobustRequest& r, std::unique_ptr<RobustSolver> solver) {
+        cache.solvers.emplace(RobustKey{r.vehicle, r.gamma, r.options.Tuple()}, std::move(solver));
+      });
 }
 
 }  // namespace gdch

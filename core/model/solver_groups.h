@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include "core/base/parallel_for.h"
@@ -50,6 +53,29 @@ std::vector<std::vector<size_t>> GroupForSolveMany(const std::vector<Request>& r
                      return a.size() > b.size();
                    });
   return groups;
+}
+
+/// Builds the solvers of `todo` on `threads` threads, one task per group of GroupForSolveMany:
+/// build(t, group) returns the solvers of group t's requests (SolveMany, in the group's
+/// order), then keep(request, solver) takes each on the calling thread, group by group. A
+/// group `stop` skipped keeps nothing.
+template <typename Solver, typename Request, typename Build, typename Keep>
+void BuildSolversInGroups(const std::vector<Request>& todo, int threads,
+                          const std::function<bool()>& stop, Build build, Keep keep) {
+  const std::vector<std::vector<size_t>> groups = GroupForSolveMany(todo, threads);
+  std::vector<std::vector<std::unique_ptr<Solver>>> built(groups.size());
+  ParallelFor(groups.size(), threads, [&](size_t t, int) { built[t] = build(t, groups[t]); }, stop);
+  for (size_t t = 0; t < groups.size(); ++t)
+    for (size_t k = 0; k < built[t].size(); ++k) keep(todo[groups[t][k]], std::move(built[t][k]));
+}
+
+/// Calls solve(level, node) at every node of the levels below `top_level` and down to the
+/// root, bottom-up (a node's value needs its children's): a solver's backward induction above
+/// what it solved already. With top_level = tree.levels(), the whole tree.
+template <typename Tree, typename Solve>
+void SolveLevelsBottomUp(const Tree& tree, int top_level, Solve solve) {
+  for (int level = top_level - 1; level >= 0; --level)
+    for (int64_t node = 0; node < tree.node_count(level); ++node) solve(level, node);
 }
 
 }  // namespace gdch

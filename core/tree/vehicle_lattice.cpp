@@ -10,14 +10,40 @@
 
 namespace gdch {
 
+// the levels from `root` on: at each node of a level its trajectories (set_of(node)), then
+// one child node per trajectory at the state where its step ends
+template <typename SetOf>
+void VehicleLattice::Expand(const VehicleState& root, int levels, SetOf set_of) {
+  nodes_.push_back(LatticeNode{0, root, -1, 0, 0});
+  level_node_begin_ = {0};
+  level_traj_begin_ = {0};
+  for (int level = 0; level < levels; ++level) {
+    const int node_end = static_cast<int>(nodes_.size());
+    for (int n = level_node_begin_[level]; n < node_end; ++n) {
+      std::vector<Trajectory> set = set_of(n);
+      nodes_[n].first_trajectory = static_cast<int>(trajectories_.size());
+      nodes_[n].trajectory_count = static_cast<int>(set.size());
+      for (Trajectory& t : set) {
+        trajectories_.push_back(std::move(t));
+        traj_node_.push_back(n);
+        traj_child_.push_back(-1);
+      }
+    }
+    level_traj_begin_.push_back(static_cast<int>(trajectories_.size()));
+    level_node_begin_.push_back(node_end);
+    if (level + 1 == levels) break;
+    for (int t = level_traj_begin_[level]; t < level_traj_begin_[level + 1]; ++t) {
+      const TrajectorySample& e = trajectories_[t].end();
+      traj_child_[t] = static_cast<int>(nodes_.size());
+      nodes_.push_back(LatticeNode{level + 1, VehicleState{e.s_m, e.v_mps, e.a_mps2}, t, 0, 0});
+    }
+  }
+}
+
 VehicleLattice::VehicleLattice(const World& world, const VehicleDef& v, const GameSettings& game, int levels,
                                long max_trajectories) {
   path_index_ = world.PathIndex(v.path);
   const Path& path = world.path(path_index_);
-
-  nodes_.push_back(LatticeNode{0, VehicleState{v.s0_m, v.speed_mps, v.accel_mps2}, -1, 0, 0});
-  level_node_begin_ = {0};
-  level_traj_begin_ = {0};
   // a state reached again (a vehicle that waits, paths that merge) gives the same trajectories
   // (from node to node the request differs only in the state and the stop point ahead of it):
   // generated at its first node and copied at the others, each counting that generation's
@@ -30,53 +56,33 @@ VehicleLattice::VehicleLattice(const World& world, const VehicleDef& v, const Ga
   };
   std::map<std::array<uint64_t, 3>, Generated> by_state;  // by the state's bits
   std::vector<int> generated_as;                          // [trajectory]
-  for (int level = 0; level < levels; ++level) {
-    const int node_end = static_cast<int>(nodes_.size());
-    // trajectories of every node of this level
-    for (int n = level_node_begin_[level]; n < node_end; ++n) {
-      std::array<uint64_t, 3> key{};
-      const double bits[3] = {nodes_[n].state.s_m, nodes_[n].state.v_mps, nodes_[n].state.a_mps2};
-      std::memcpy(key.data(), bits, sizeof(bits));
-      std::vector<Trajectory> set;
-      std::vector<int> origin;
-      const auto seen = by_state.find(key);
-      if (seen != by_state.end()) {
-        const Generated& g = seen->second;
-        set.assign(trajectories_.begin() + g.first_trajectory,
-                   trajectories_.begin() + g.first_trajectory + g.count);
-        for (int k = 0; k < g.count; ++k) origin.push_back(generated_as[g.first_trajectory + k]);
-        report_ += g.report;
-      } else {
-        GenerationReport report;
-        set = GenerateTrajectories(TrajectoryRequestFor(world, v, game, nodes_[n].state), &report);
-        report_ += report;
-        by_state.emplace(key, Generated{static_cast<int>(trajectories_.size()),
-                                        static_cast<int>(set.size()), report});
-        for (size_t k = 0; k < set.size(); ++k)
-          origin.push_back(static_cast<int>(trajectories_.size() + k));
+  Expand(VehicleState{v.s0_m, v.speed_mps, v.accel_mps2}, levels, [&](int n) {
+    std::array<uint64_t, 3> key{};
+    const double bits[3] = {nodes_[n].state.s_m, nodes_[n].state.v_mps, nodes_[n].state.a_mps2};
+    std::memcpy(key.data(), bits, sizeof(bits));
+    std::vector<Trajectory> set;
+    const auto seen = by_state.find(key);
+    if (seen != by_state.end()) {
+      const Generated& g = seen->second;
+      set.assign(trajectories_.begin() + g.first_trajectory,
+                 trajectories_.begin() + g.first_trajectory + g.count);
+      for (int k = 0; k < g.count; ++k) {
+        const int original = generated_as[g.first_trajectory + k];
+        generated_as.push_back(original);
       }
-      generated_as.insert(generated_as.end(), origin.begin(), origin.end());
-      nodes_[n].first_trajectory = static_cast<int>(trajectories_.size());
-      nodes_[n].trajectory_count = static_cast<int>(set.size());
-      if (static_cast<long>(trajectories_.size() + set.size()) > max_trajectories)
-        throw ResourceError("vehicle " + std::to_string(v.id) + "'s lattice exceeds " + std::to_string(max_trajectories) +
-                            " trajectories; reduce game.trajectories or the number of levels (dt_h_s / dt_p_s)");
-      for (Trajectory& t : set) {
-        trajectories_.push_back(std::move(t));
-        traj_node_.push_back(n);
-        traj_child_.push_back(-1);
-      }
+      report_ += g.report;
+    } else {
+      GenerationReport report;
+      set = GenerateTrajectories(TrajectoryRequestFor(world, v, game, nodes_[n].state), &report);
+      report_ += report;
+      by_state.emplace(key, Generated{static_cast<int>(trajectories_.size()), static_cast<int>(set.size()), report});
+      for (size_t k = 0; k < set.size(); ++k) generated_as.push_back(static_cast<int>(trajectories_.size() + k));
     }
-    level_traj_begin_.push_back(static_cast<int>(trajectories_.size()));
-    level_node_begin_.push_back(node_end);
-    if (level + 1 == levels) break;
-    // the children: one node per trajectory, at the state where its step ends
-    for (int t = level_traj_begin_[level]; t < level_traj_begin_[level + 1]; ++t) {
-      const TrajectorySample& e = trajectories_[t].end();
-      traj_child_[t] = static_cast<int>(nodes_.size());
-      nodes_.push_back(LatticeNode{level + 1, VehicleState{e.s_m, e.v_mps, e.a_mps2}, t, 0, 0});
-    }
-  }
+    if (static_cast<long>(trajectories_.size() + set.size()) > max_trajectories)
+      throw ResourceError("vehicle " + std::to_string(v.id) + "'s lattice exceeds " + std::to_string(max_trajectories) +
+                          " trajectories; reduce game.trajectories or the number of levels (dt_h_s / dt_p_s)");
+    return set;
+  });
   // continuation of the last level: the same profile for another dt_h (once per generated
   // trajectory: a copy's is its first last-level copy's)
   const int last = levels - 1;
@@ -113,32 +119,17 @@ const std::vector<TrajectorySample>& VehicleLattice::continuation(int trajectory
 namespace gdch {
 
 VehicleLattice::VehicleLattice(const std::vector<Maneuver>& maneuvers, int levels) {
-  nodes_.push_back(LatticeNode{0, VehicleState{}, -1, 0, 0});
-  level_node_begin_ = {0};
-  level_traj_begin_ = {0};
-  for (int level = 0; level < levels; ++level) {
-    const int node_end = static_cast<int>(nodes_.size());
-    for (int n = level_node_begin_[level]; n < node_end; ++n) {
-      nodes_[n].first_trajectory = static_cast<int>(trajectories_.size());
-      nodes_[n].trajectory_count = static_cast<int>(maneuvers.size());
-      for (size_t k = 0; k < maneuvers.size(); ++k) {
-        Trajectory t;
-        t.maneuver = maneuvers[k];
-        t.target_speed_mps = static_cast<double>(k);
-        t.step = {TrajectorySample{}};
-        trajectories_.push_back(t);
-        traj_node_.push_back(n);
-        traj_child_.push_back(-1);
-      }
+  Expand(VehicleState{}, levels, [&](int) {
+    std::vector<Trajectory> set;
+    for (size_t k = 0; k < maneuvers.size(); ++k) {
+      Trajectory t;
+      t.maneuver = maneuvers[k];
+      t.target_speed_mps = static_cast<double>(k);
+      t.step = {TrajectorySample{}};
+      set.push_back(t);
     }
-    level_traj_begin_.push_back(static_cast<int>(trajectories_.size()));
-    level_node_begin_.push_back(node_end);
-    if (level + 1 == levels) break;
-    for (int t = level_traj_begin_[level]; t < level_traj_begin_[level + 1]; ++t) {
-      traj_child_[t] = static_cast<int>(nodes_.size());
-      nodes_.push_back(LatticeNode{level + 1, VehicleState{}, t, 0, 0});
-    }
-  }
+    return set;
+  });
   continuation_.assign(level_traj_begin_[levels] - level_traj_begin_[levels - 1], {TrajectorySample{}});
   IndexManeuvers();
 }

@@ -65,6 +65,9 @@ class VehicleLattice {
   int path_index_ = -1;
   // fills node_maneuvers_ once the nodes and trajectories are in place
   void IndexManeuvers();
+  // the levels from the root: each node's trajectories from set_of(node), then its children
+  template <typename SetOf>
+  void Expand(const VehicleState& root, int levels, SetOf set_of);
 };
 
 }  // namespace gdch
