@@ -66,7 +66,8 @@ gdch_add_module(model
           model/subgame_perfect.cpp model/satisficing.cpp model/level_k_beliefs.cpp
           model/level_k.cpp model/robust_beliefs.cpp model/robust.cpp
           model/maxmax_model.cpp model/maxmin_model.cpp model/ac_model.cpp
-          model/nac_model.cpp model/level_k_model.cpp model/qlk_model.cpp
+          model/nac_model.cpp model/level_k_model.cpp model/qlk_level0.cpp
+          model/qlk_solver.cpp model/qlk_ahead.cpp model/qlk_model.cpp
           model/spne_model.cpp model/sspe_model.cpp model/mspe_model.cpp
           model/robust_model.cpp model/solve_play.cpp
   DEPENDS tree)

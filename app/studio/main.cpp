@@ -19,8 +19,8 @@
 
 #include "app/studio/studio_script.h"
 #include "app/studio/studio_ui.h"
-#include "core/base/input_error.h"
 #include "core/base/atomic_file.h"
+#include "core/base/input_error.h"
 #include "core/io/scenario_json.h"
 #include "core/scenario/scenario_templates.h"
 #include "render/offscreen_renderer.h"
@@ -197,8 +197,12 @@ class StudioRun {
  public:
   StudioRun(Options& o, Studio& studio, std::vector<ScriptAction> script, GLFWwindow* window,
             fs::path recovery, double autosave_s)
-      : o_(o), studio_(studio), script_(std::move(script)), window_(window),
-        recovery_(std::move(recovery)), autosave_s_(autosave_s),
+      : o_(o),
+        studio_(studio),
+        script_(std::move(script)),
+        window_(window),
+        recovery_(std::move(recovery)),
+        autosave_s_(autosave_s),
         automated_(!o.script.empty() || o.frames > 0 || !o.screenshot.empty()),
         last_autosave_(std::chrono::steady_clock::now()) {}
 
@@ -222,8 +226,9 @@ class StudioRun {
       glClear(GL_COLOR_BUFFER_BIT);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       ++frame_;
-      const bool last = (o_.frames > 0 && frame_ >= o_.frames) ||
-                        (!o_.script.empty() && next_action_ >= script_.size() && o_.frames <= frame_);
+      const bool last =
+          (o_.frames > 0 && frame_ >= o_.frames) ||
+          (!o_.script.empty() && next_action_ >= script_.size() && o_.frames <= frame_);
       ScreenshotIfAsked(last, w, h);
       glfwSwapBuffers(window_);
       Autosave();
@@ -239,7 +244,8 @@ class StudioRun {
  private:
   // a script failure: reported with its line, the run ends with exit code 1
   void Fail(const ScriptAction& a, const std::string& message) {
-    std::fprintf(stderr, "gdch-studio: %s: line %d: %s\n", o_.script.c_str(), a.line, message.c_str());
+    std::fprintf(stderr, "gdch-studio: %s: line %d: %s\n", o_.script.c_str(), a.line,
+                 message.c_str());
     exit_code_ = 1;
     studio_.requests.quit = true;
   }

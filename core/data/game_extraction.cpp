@@ -9,10 +9,10 @@
 #include <Eigen/Dense>
 
 #include "core/base/input_error.h"
+#include "core/check/scenario_check.h"
 #include "core/data/observed_play.h"
 #include "core/geom/path.h"
 #include "core/geom/polyline.h"
-#include "core/check/scenario_check.h"
 #include "core/scenario/world.h"
 #include "core/tree/vehicle_lattice.h"
 
@@ -211,7 +211,8 @@ struct TrackInfo {
 };
 
 // the turning and straight tracks whose path can be built (the others skipped with a reason)
-std::vector<TrackInfo> ClassifiedTracks(const Recording& recording, const ExtractionOptions& options,
+std::vector<TrackInfo> ClassifiedTracks(const Recording& recording,
+                                        const ExtractionOptions& options,
                                         ExtractionReport* report) {
   std::vector<TrackInfo> infos;
   for (const RecordedTrack& t : recording.tracks) {
@@ -262,8 +263,9 @@ GameStart FindGameStart(const TrackInfo& turner, const TrackInfo& other, const C
 }
 
 // a vehicle of a game as observed at time t, at arc position s of its path `pts`
-GameVehicleSpec ObservedSpec(const Recording& recording, const RecordedTrack& track, double t, double s,
-                             const std::vector<Vec2>& pts, const ExtractionOptions& options) {
+GameVehicleSpec ObservedSpec(const Recording& recording, const RecordedTrack& track, double t,
+                             double s, const std::vector<Vec2>& pts,
+                             const ExtractionOptions& options) {
   GameVehicleSpec g;
   g.track_id = track.id;
   g.path_points = pts;
@@ -272,8 +274,9 @@ GameVehicleSpec ObservedSpec(const Recording& recording, const RecordedTrack& tr
                                    [](const RecordedSample& a, double v) { return a.t_s < v; });
   const RecordedSample& at = it == track.samples.end() ? track.samples.back() : *it;
   g.speed_mps = at.speed_mps;
-  g.accel_mps2 = recording.records_accel ? at.accel_mps2
-                                         : FittedAcceleration(track, at.t_s, options.accel_fit_half_window_s);
+  g.accel_mps2 = recording.records_accel
+                     ? at.accel_mps2
+                     : FittedAcceleration(track, at.t_s, options.accel_fit_half_window_s);
   g.length_m = track.length_m;
   g.width_m = track.width_m;
   return g;
@@ -297,10 +300,10 @@ void ObserveGame(ExtractedGame& game, const RecordedTrack* tracks[2], const std:
   const World world(game.scenario.road);
   const int levels = static_cast<int>(std::lround(options.dt_h_s / options.dt_p_s));
   for (int v = 0; v < 2; ++v) {
-    const VehicleLattice lattice(world, game.scenario.vehicles[static_cast<size_t>(v)], game.scenario.game,
-                                 levels, 1000000);
-    const ObservedPlay play =
-        ObservedLatticePath(world, lattice, obs.tracks[static_cast<size_t>(v)], options.dt_p_s, options.nearest);
+    const VehicleLattice lattice(world, game.scenario.vehicles[static_cast<size_t>(v)],
+                                 game.scenario.game, levels, 1000000);
+    const ObservedPlay play = ObservedLatticePath(
+        world, lattice, obs.tracks[static_cast<size_t>(v)], options.dt_p_s, options.nearest);
     obs.maneuvers.push_back({v + 1, play.maneuvers});
     game.plays[v] = play;
   }
@@ -311,14 +314,16 @@ void ObserveGame(ExtractedGame& game, const RecordedTrack* tracks[2], const std:
 
 // one (turner, other) pair: a game added to the report, skipped with a reason, or not a
 // candidate (not oncoming or merged into, not present together, no conflict)
-void ExtractPair(const Recording& recording, const TrackInfo& turner, const TrackInfo& other, GameKind kind,
-                 const ExtractionOptions& options, ExtractionReport* report) {
+void ExtractPair(const Recording& recording, const TrackInfo& turner, const TrackInfo& other,
+                 GameKind kind, const ExtractionOptions& options, ExtractionReport* report) {
   // direction: oncoming for LT, the traffic merged into for RT
-  const Vec2 reference =
-      kind == GameKind::kLeftTurn ? Vec2(-turner.shape.start_direction) : turner.shape.end_direction;
-  if (AngleBetween(other.shape.start_direction, reference) > options.direction_tolerance_deg) return;
+  const Vec2 reference = kind == GameKind::kLeftTurn ? Vec2(-turner.shape.start_direction)
+                                                     : turner.shape.end_direction;
+  if (AngleBetween(other.shape.start_direction, reference) > options.direction_tolerance_deg)
+    return;
   // present together
-  const double begin = std::max(turner.track->samples.front().t_s, other.track->samples.front().t_s);
+  const double begin =
+      std::max(turner.track->samples.front().t_s, other.track->samples.front().t_s);
   const double end = std::min(turner.track->samples.back().t_s, other.track->samples.back().t_s);
   if (end - begin < options.dt_p_s) return;
   const std::optional<Conflict> conflict = FindConflict(kind, turner.path, other.path, options);
@@ -330,19 +335,22 @@ void ExtractPair(const Recording& recording, const TrackInfo& turner, const Trac
                 static_cast<long long>(other.track->id));
   if (start.t0 < 0.0) {
     if (start.passed)
-      report->skipped.push_back(std::string(pair) +
-                                ": a vehicle passed the conflict point before both were within approach_m");
+      report->skipped.push_back(
+          std::string(pair) +
+          ": a vehicle passed the conflict point before both were within approach_m");
     return;
   }
   // instantiate with the observed state at t0
-  GameVehicleSpec ts = ObservedSpec(recording, *turner.track, start.t0, start.s_turner, turner.points, options);
+  GameVehicleSpec ts =
+      ObservedSpec(recording, *turner.track, start.t0, start.s_turner, turner.points, options);
   ts.kind = kind == GameKind::kLeftTurn ? PathKind::kLeftTurn : PathKind::kRightTurn;
-  GameVehicleSpec os = ObservedSpec(recording, *other.track, start.t0, start.s_other, other.points, options);
+  GameVehicleSpec os =
+      ObservedSpec(recording, *other.track, start.t0, start.s_other, other.points, options);
   os.kind = PathKind::kThrough;
   char name[160];
-  std::snprintf(name, sizeof name, "%s %s %s T%lld O%lld t%.2f", recording.dataset.c_str(), recording.id.c_str(),
-                GameKindName(kind), static_cast<long long>(ts.track_id), static_cast<long long>(os.track_id),
-                start.t0);
+  std::snprintf(name, sizeof name, "%s %s %s T%lld O%lld t%.2f", recording.dataset.c_str(),
+                recording.id.c_str(), GameKindName(kind), static_cast<long long>(ts.track_id),
+                static_cast<long long>(os.track_id), start.t0);
   ExtractedGame game;
   game.kind = kind;
   game.turner_track = turner.track->id;
@@ -370,16 +378,18 @@ ExtractionReport ExtractGames(const Recording& recording, const ExtractionOption
   for (const TrackInfo& turner : infos) {
     if (turner.shape.turn != TurnKind::kLeft && turner.shape.turn != TurnKind::kRight) continue;
     ++report.turning_tracks;
-    const GameKind kind = turner.shape.turn == TurnKind::kLeft ? GameKind::kLeftTurn : GameKind::kRightTurn;
+    const GameKind kind =
+        turner.shape.turn == TurnKind::kLeft ? GameKind::kLeftTurn : GameKind::kRightTurn;
     for (const TrackInfo& other : infos)
       if (&other != &turner && other.shape.turn == TurnKind::kStraight)
         ExtractPair(recording, turner, other, kind, options, &report);
   }
-  std::sort(report.games.begin(), report.games.end(), [](const ExtractedGame& a, const ExtractedGame& b) {
-    if (a.t0_s != b.t0_s) return a.t0_s < b.t0_s;
-    if (a.turner_track != b.turner_track) return a.turner_track < b.turner_track;
-    return a.other_track < b.other_track;
-  });
+  std::sort(report.games.begin(), report.games.end(),
+            [](const ExtractedGame& a, const ExtractedGame& b) {
+              if (a.t0_s != b.t0_s) return a.t0_s < b.t0_s;
+              if (a.turner_track != b.turner_track) return a.turner_track < b.turner_track;
+              return a.other_track < b.other_track;
+            });
   return report;
 }
 

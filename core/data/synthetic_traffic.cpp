@@ -92,7 +92,8 @@ GameDraw DrawGame(const SynthOptions& options, const World& world, int g, std::m
     d.spec[v].track_id = 2 * g + 1 + v;
     d.spec[v].path_points = PathFrom(*full[v], std::max(0.0, s_start[v]));
     d.spec[v].s0_m = 0.0;
-    d.spec[v].kind = v == 0 ? (lt ? PathKind::kLeftTurn : PathKind::kRightTurn) : PathKind::kThrough;
+    d.spec[v].kind =
+        v == 0 ? (lt ? PathKind::kLeftTurn : PathKind::kRightTurn) : PathKind::kThrough;
   }
   const std::vector<double>& grid = GameSettings{}.type_grid;
   d.types = {grid[Pick(rng, grid.size())], grid[Pick(rng, grid.size())]};
@@ -114,16 +115,19 @@ void PlayedMotion(const GameTree& tree, const Scenario& scenario, const RolloutO
     const VehicleDef& d = scenario.vehicles[static_cast<size_t>(v)];
     const Path& path = game_world.path(game_world.PathIndex(d.path));
     const PathPose p0 = path.PoseAt(d.s0_m);
-    motion[v].push_back({0.0, p0.position.x(), p0.position.y(), p0.heading_rad, d.speed_mps, d.accel_mps2});
+    motion[v].push_back(
+        {0.0, p0.position.x(), p0.position.y(), p0.heading_rad, d.speed_mps, d.accel_mps2});
   }
   double s_end[2] = {0, 0}, v_end[2] = {0, 0};
   for (int k = 0; k < tree.levels(); ++k) {
-    tree.ActionMembers(k, outcome.nodes[static_cast<size_t>(k)], outcome.actions[static_cast<size_t>(k)],
-                       members.data());
+    tree.ActionMembers(k, outcome.nodes[static_cast<size_t>(k)],
+                       outcome.actions[static_cast<size_t>(k)], members.data());
     for (int v = 0; v < 2; ++v) {
-      const Trajectory& t = tree.lattice(v).trajectories()[static_cast<size_t>(members[static_cast<size_t>(v)])];
+      const Trajectory& t =
+          tree.lattice(v).trajectories()[static_cast<size_t>(members[static_cast<size_t>(v)])];
       for (const TrajectorySample& x : t.step)
-        motion[v].push_back({k * scenario.game.dt_p_s + x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps, x.a_mps2});
+        motion[v].push_back(
+            {k * scenario.game.dt_p_s + x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps, x.a_mps2});
       s_end[v] = t.end().s_m;
       v_end[v] = t.end().v_mps;
     }
@@ -146,8 +150,9 @@ void PlayedMotion(const GameTree& tree, const Scenario& scenario, const RolloutO
 
 // the motion sampled on the recording's frame grid from `start_s` on, as two tracks appended
 // to `recording`; the time of the last sample [s]
-double RecordTracks(const std::vector<Motion> motion[2], const GameDraw& draw, const Scenario& scenario,
-                    double start_s, double frame_rate_hz, Recording* recording) {
+double RecordTracks(const std::vector<Motion> motion[2], const GameDraw& draw,
+                    const Scenario& scenario, double start_s, double frame_rate_hz,
+                    Recording* recording) {
   double last_t = start_s;
   for (int v = 0; v < 2; ++v) {
     RecordedTrack track;
@@ -171,8 +176,8 @@ double RecordTracks(const std::vector<Motion> motion[2], const GameDraw& draw, c
 
 // the drawn game played once and recorded from `start_s` on; false when the draw cannot be
 // played (a vehicle without trajectories), with nothing added. `last_t`: its last sample [s]
-bool PlayAndRecord(GameDraw& draw, const SynthOptions& options, double start_s, double frame_rate_hz,
-                   SynthResult* out, double* last_t) {
+bool PlayAndRecord(GameDraw& draw, const SynthOptions& options, double start_s,
+                   double frame_rate_hz, SynthResult* out, double* last_t) {
   Scenario scenario;
   try {
     scenario = InstantiateGame(draw.truth.kind, draw.spec[0], draw.spec[1], options.extraction,
@@ -211,7 +216,8 @@ bool PlayAndRecord(GameDraw& draw, const SynthOptions& options, double start_s, 
   truth.other_gamma = draw.types[1];
   for (int v = 0; v < 2; ++v) {
     std::string& letters = v == 0 ? truth.turner_maneuvers : truth.other_maneuvers;
-    for (Maneuver m : outcome.maneuvers[static_cast<size_t>(v)]) letters += m == Maneuver::kWait ? 'W' : 'P';
+    for (Maneuver m : outcome.maneuvers[static_cast<size_t>(v)])
+      letters += m == Maneuver::kWait ? 'W' : 'P';
   }
   out->truth.push_back(truth);
   out->scenarios.push_back(scenario);
@@ -232,7 +238,8 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
   const ModelRegistry models = BuiltinModels();
   for (const std::string& m : options.models)
     if (!models.Find(m))
-      throw InputError("--models", "unknown model \"" + m + "\" (models: " + models.NameList() + ")");
+      throw InputError("--models",
+                       "unknown model \"" + m + "\" (models: " + models.NameList() + ")");
   const Road road = FourWayIntersection(FourWayParams{});
   const World world(road);
   std::mt19937_64 rng(options.seed);
@@ -243,7 +250,8 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
     if (cancel && cancel->load()) break;
     // draw games until one can be played (a draw can leave a vehicle without trajectories)
     for (int attempt = 0;; ++attempt) {
-      if (attempt >= 100) throw std::runtime_error("SynthesizeTraffic: no playable game in 100 draws");
+      if (attempt >= 100)
+        throw std::runtime_error("SynthesizeTraffic: no playable game in 100 draws");
       GameDraw draw = DrawGame(options, world, g, rng);
       double last_t = start_s;
       if (!PlayAndRecord(draw, options, start_s, frame_rate_hz, &out, &last_t)) continue;

@@ -16,10 +16,13 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-std::string NodeId(int level, int64_t node) { return std::to_string(level) + ":" + std::to_string(node); }
+std::string NodeId(int level, int64_t node) {
+  return std::to_string(level) + ":" + std::to_string(node);
+}
 
 // which runs reached which node, with their solutions there
-using ReachedBy = std::map<std::pair<int, int64_t>, std::vector<std::pair<size_t, const ReachedNode*>>>;
+using ReachedBy =
+    std::map<std::pair<int, int64_t>, std::vector<std::pair<size_t, const ReachedNode*>>>;
 
 // the document's head: the scenario, its vehicles and the runs (without the closing brace)
 std::string DumpHead(const GameTree& tree, const std::vector<SolveRun>& runs, int levels) {
@@ -34,7 +37,11 @@ std::string DumpHead(const GameTree& tree, const std::vector<SolveRun>& runs, in
   head["type_grid"] = s.game.type_grid;
   Json vehicles = Json::array();
   for (const VehicleDef& v : s.vehicles)
-    vehicles.push_back({{"id", v.id}, {"name", v.name}, {"path", v.path}, {"length_m", v.length_m}, {"width_m", v.width_m}});
+    vehicles.push_back({{"id", v.id},
+                        {"name", v.name},
+                        {"path", v.path},
+                        {"length_m", v.length_m},
+                        {"width_m", v.width_m}});
   head["vehicles"] = vehicles;
   Json jruns = Json::array();
   for (const SolveRun& r : runs) {
@@ -49,20 +56,30 @@ std::string DumpHead(const GameTree& tree, const std::vector<SolveRun>& runs, in
 }
 
 // vehicle i's state at a node and its trajectories there with their samples
-void AddVehicle(const GameTree& tree, const NodeView& view, int i, Json* state, Json* trajectories) {
+void AddVehicle(const GameTree& tree, const NodeView& view, int i, Json* state,
+                Json* trajectories) {
   const VehicleLattice& lat = tree.lattice(i);
   const LatticeNode& ln = lat.nodes()[view.member[i]];
   const PathPose pose = tree.world().path(lat.path_index()).PoseAt(ln.state.s_m);
-  state->push_back({{"s_m", ln.state.s_m}, {"v_mps", ln.state.v_mps}, {"a_mps2", ln.state.a_mps2},
-                    {"x_m", pose.position.x()}, {"y_m", pose.position.y()}, {"heading_rad", pose.heading_rad}});
+  state->push_back({{"s_m", ln.state.s_m},
+                    {"v_mps", ln.state.v_mps},
+                    {"a_mps2", ln.state.a_mps2},
+                    {"x_m", pose.position.x()},
+                    {"y_m", pose.position.y()},
+                    {"heading_rad", pose.heading_rad}});
   Json set = Json::array();
   for (int a = 0; a < view.count[i]; ++a) {
     const int t = view.first[i] + a;
     const Trajectory& tr = lat.trajectories()[t];
     Json samples = Json::array();
-    for (const TrajectorySample& x : tr.step) samples.push_back({x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps});
-    set.push_back({{"index", t}, {"maneuver", ManeuverName(tr.maneuver)}, {"aggressive", tr.aggressive},
-                   {"target_speed_mps", tr.target_speed_mps}, {"progress", tree.progress(i, t)}, {"samples", samples}});
+    for (const TrajectorySample& x : tr.step)
+      samples.push_back({x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps});
+    set.push_back({{"index", t},
+                   {"maneuver", ManeuverName(tr.maneuver)},
+                   {"aggressive", tr.aggressive},
+                   {"target_speed_mps", tr.target_speed_mps},
+                   {"progress", tree.progress(i, t)},
+                   {"samples", samples}});
   }
   trajectories->push_back(set);
 }
@@ -79,7 +96,9 @@ Json ActionsJson(const GameTree& tree, const NodeView& view) {
       members.push_back(view.Trajectory(i, a));
       safety.push_back(tree.safety(level, view.edge_begin + a, i));
     }
-    Json ja = {{"members", members}, {"safety", safety}, {"min_gap_m", tree.EdgeMinGap(level, view.node, a)}};
+    Json ja = {{"members", members},
+               {"safety", safety},
+               {"min_gap_m", tree.EdgeMinGap(level, view.node, a)}};
     if (last) {
       Json cont = Json::array();
       for (int i = 0; i < n; ++i) cont.push_back(tree.continuation_safety(view.edge_begin + a, i));
@@ -122,8 +141,11 @@ Json NodeJson(const GameTree& tree, int level, int64_t node, const ReachedBy& re
 class DumpFile {
  public:
   DumpFile(const std::string& path, size_t max_bytes, int levels)
-      : path_(path), tmp_(path + ".tmp-" + std::to_string(::getpid())), max_bytes_(max_bytes),
-        levels_(levels), out_(tmp_, std::ios::binary) {
+      : path_(path),
+        tmp_(path + ".tmp-" + std::to_string(::getpid())),
+        max_bytes_(max_bytes),
+        levels_(levels),
+        out_(tmp_, std::ios::binary) {
     if (!out_) throw std::runtime_error("cannot write " + path);
   }
   void Emit(const std::string& text) {
@@ -133,7 +155,8 @@ class DumpFile {
       std::remove(tmp_.c_str());
       char buf[300];
       std::snprintf(buf, sizeof buf,
-                    "the tree dump would exceed %zu MiB; dump fewer levels with --depth K (the tree has %d levels) or raise "
+                    "the tree dump would exceed %zu MiB; dump fewer levels with --depth K (the "
+                    "tree has %d levels) or raise "
                     "--max-dump-mib",
                     max_bytes_ >> 20, levels_);
       throw ResourceError(buf);
@@ -158,11 +181,13 @@ class DumpFile {
 
 }  // namespace
 
-void DumpTree(const GameTree& tree, const std::vector<SolveRun>& runs, const TreeDumpOptions& options, const std::string& path) {
+void DumpTree(const GameTree& tree, const std::vector<SolveRun>& runs,
+              const TreeDumpOptions& options, const std::string& path) {
   const int levels = options.depth > 0 ? std::min(options.depth, tree.levels()) : tree.levels();
   ReachedBy reached;
   for (size_t r = 0; r < runs.size(); ++r)
-    for (const ReachedNode& node : runs[r].play.nodes) reached[{node.level, node.node}].push_back({r, &node});
+    for (const ReachedNode& node : runs[r].play.nodes)
+      reached[{node.level, node.node}].push_back({r, &node});
   DumpFile out(path, options.max_bytes, tree.levels());
   out.Emit(DumpHead(tree, runs, levels) + ",\"nodes\":[\n");
   bool first = true;

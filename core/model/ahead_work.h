@@ -36,10 +36,9 @@ class AheadJob {
   /// The job split so that it runs beside the others (it reads none of their results and
   /// they none of its), prepared here on the session's thread with `threads` threads; null
   /// for a job that runs in turn (the default).
-  virtual std::unique_ptr<Beside> PrepareBeside(SolveSession& /*session*/,
-                                                const std::vector<std::vector<double>>& /*combinations*/,
-                                                int /*threads*/,
-                                                const std::function<bool()>& /*stop*/) {
+  virtual std::unique_ptr<Beside> PrepareBeside(
+      SolveSession& /*session*/, const std::vector<std::vector<double>>& /*combinations*/,
+      int /*threads*/, const std::function<bool()>& /*stop*/) {
     return nullptr;
   }
 };

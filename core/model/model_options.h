@@ -65,12 +65,14 @@ class ModelOptions {
 
 /// Throws InputError at `pointer`/`key` when `key` is not in `names`, naming `model` and the
 /// options it takes. A model's parser calls it for each key before reading the key's value.
-void RequireKnownOption(const std::string& model, const std::string& key, const std::string& pointer,
-                        const std::vector<std::string>& names);
+void RequireKnownOption(const std::string& model, const std::string& key,
+                        const std::string& pointer, const std::vector<std::string>& names);
 /// The index of a named choice; InputError at `where` listing the choices otherwise.
-int OptionChoice(const OptionValue& value, const std::vector<std::string>& choices, const std::string& where);
+int OptionChoice(const OptionValue& value, const std::vector<std::string>& choices,
+                 const std::string& where);
 /// A number in [lo, hi] (an integer when `integer`); InputError at `where` otherwise.
-double OptionNumber(const OptionValue& value, const std::string& where, double lo, double hi, bool integer);
+double OptionNumber(const OptionValue& value, const std::string& where, double lo, double hi,
+                    bool integer);
 /// "best", "worst" or "constant_velocity".
 StepSafetyReference ParseStepSafety(const OptionValue& value, const std::string& where);
 /// "trajectory" or "maneuver".

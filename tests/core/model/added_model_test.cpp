@@ -22,8 +22,8 @@ namespace {
 
 // a vehicle's trajectories (lattice-wide) of greatest step progress at a node, or within
 // `tolerance` of it
-std::vector<int> MostProgressTrajectories(const GameTree& tree, int level, int64_t node, int vehicle,
-                                          double tolerance = 0.0) {
+std::vector<int> MostProgressTrajectories(const GameTree& tree, int level, int64_t node,
+                                          int vehicle, double tolerance = 0.0) {
   int members[kMaxVehicles];
   tree.NodeMembers(level, node, members);
   const LatticeNode& ln = tree.lattice(vehicle).nodes()[size_t(members[vehicle])];
@@ -32,7 +32,8 @@ std::vector<int> MostProgressTrajectories(const GameTree& tree, int level, int64
     best = std::max(best, tree.progress(vehicle, ln.first_trajectory + b));
   std::vector<int> out;
   for (int b = 0; b < ln.trajectory_count; ++b)
-    if (tree.progress(vehicle, ln.first_trajectory + b) >= best - tolerance) out.push_back(ln.first_trajectory + b);
+    if (tree.progress(vehicle, ln.first_trajectory + b) >= best - tolerance)
+      out.push_back(ln.first_trajectory + b);
   return out;
 }
 
@@ -85,18 +86,23 @@ class MostProgressModel : public BehaviourModel {
   }
   void PlanAhead(AheadPlan& plan, int vehicle, const ModelOptions&) const override {
     std::vector<int>& vehicles = plan.Get<MostProgressAhead>().vehicles;
-    if (std::find(vehicles.begin(), vehicles.end(), vehicle) == vehicles.end()) vehicles.push_back(vehicle);
+    if (std::find(vehicles.begin(), vehicles.end(), vehicle) == vehicles.end())
+      vehicles.push_back(vehicle);
   }
-  Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
+  Solution Solve(SolveSession& session, const ModelQuery& q, int level,
+                 int64_t node) const override {
     const double tolerance = q.options.As<MostProgressOptions>().tolerance;
-    if (tolerance > 0.0) return Solution::Uniform(MostProgressTrajectories(session.tree(), level, node, q.vehicle, tolerance));
+    if (tolerance > 0.0)
+      return Solution::Uniform(
+          MostProgressTrajectories(session.tree(), level, node, q.vehicle, tolerance));
     // (a frozen session refuses the new cache slot or entry: the run is solved again)
     MostProgressCache& cache = session.Cache<MostProgressCache>();
     const auto key = std::make_tuple(q.vehicle, level, node);
     auto it = cache.solutions.find(key);
     if (it != cache.solutions.end()) return it->second;
     session.RequireWritable("a most_progress solution");
-    return cache.solutions[key] = Solution::Uniform(MostProgressTrajectories(session.tree(), level, node, q.vehicle));
+    return cache.solutions[key] =
+               Solution::Uniform(MostProgressTrajectories(session.tree(), level, node, q.vehicle));
   }
 };
 
@@ -125,7 +131,8 @@ TEST_CASE("an added model plays beside built-in ones and solves ahead through it
   const GameTree tree(scenario, 1);
   const ModelRegistry registry = WithMostProgress();
   const std::vector<VehicleModel> assignment = {{"most_progress", {}}, {"maxmax", {}}};
-  const std::vector<std::vector<double>> combinations = AllTypeCombinations(scenario.game.type_grid, 2);
+  const std::vector<std::vector<double>> combinations =
+      AllTypeCombinations(scenario.game.type_grid, 2);
 
   // solved one run at a time: at every reached node vehicle 0 plays its greatest progress
   SolveSession plain(tree, registry);
@@ -135,7 +142,8 @@ TEST_CASE("an added model plays beside built-in ones and solves ahead through it
     CAPTURE(r.level);
     CAPTURE(r.node);
     CHECK(r.solutions[0].trajectories == MostProgressTrajectories(tree, r.level, r.node, 0));
-    CHECK(r.solutions[1].trajectories == plain.Solve("maxmax", ModelQuery{1, {0.0, 0.0}, {}}, r.level, r.node).trajectories);
+    CHECK(r.solutions[1].trajectories ==
+          plain.Solve("maxmax", ModelQuery{1, {0.0, 0.0}, {}}, r.level, r.node).trajectories);
   }
 
   // PrepareRuns runs the model's job once, for every combination, beside the built-in jobs
@@ -158,14 +166,16 @@ TEST_CASE("an added model plays beside built-in ones and solves ahead through it
     REQUIRE(results[k].nodes.size() == expected.nodes.size());
     for (size_t m = 0; m < expected.nodes.size(); ++m)
       for (int i = 0; i < 2; ++i)
-        CHECK(results[k].nodes[m].solutions[i].trajectories == expected.nodes[m].solutions[i].trajectories);
+        CHECK(results[k].nodes[m].solutions[i].trajectories ==
+              expected.nodes[m].solutions[i].trajectories);
   }
 
   // unprepared, a frozen run misses the model's cache and is solved again, correctly
   SolveSession unprepared(tree, registry);
   std::vector<PlayResult> again_results(requests.size());
-  const size_t solved_again = SolvePlays(unprepared, requests, 100000, 2,
-                                         [&](size_t k, PlayResult&& r) { again_results[k] = std::move(r); });
+  const size_t solved_again =
+      SolvePlays(unprepared, requests, 100000, 2,
+                 [&](size_t k, PlayResult&& r) { again_results[k] = std::move(r); });
   CHECK(solved_again > 0);
   CHECK(again_results.back().nodes.size() == results.back().nodes.size());
 }
@@ -182,7 +192,8 @@ TEST_CASE("an added model in a scenario file: named, its options parsed by it, r
     FAIL("an unknown model passed the check");
   } catch (const InputError& e) {
     CHECK(e.location() == "/vehicles/0/model");
-    CHECK(e.message() == "expected one of " + BuiltinModels().NameList() + ", got \"most_progress\"");
+    CHECK(e.message() ==
+          "expected one of " + BuiltinModels().NameList() + ", got \"most_progress\"");
   }
   // its options are its own struct, with what the file gave
   const std::vector<VehicleModel> assignment = ScenarioAssignment(scenario, registry);
@@ -199,7 +210,8 @@ TEST_CASE("an added model in a scenario file: named, its options parsed by it, r
   }
   scenario.vehicles[0].options = {{"tolerance", 2.0}};
   CHECK_THROWS_WITH_AS(CheckScenario(scenario, registry),
-                       "/vehicles/0/options/tolerance: expected a number in [0, 1], got 2", InputError);
+                       "/vehicles/0/options/tolerance: expected a number in [0, 1], got 2",
+                       InputError);
   // played with its option: every trajectory within the tolerance of the greatest progress
   scenario.vehicles[0].options = {{"tolerance", 0.5}};
   const GameTree tree(scenario, 1);

@@ -1,0 +1,90 @@
+// Internal to the qlk model (qlk_*.cpp): the level-0 agents of QLk, quantal maxmax over their
+// best-case combined step utility, and the per-node storage of a vehicle's numbers over its
+// own trajectories that the level-0 and level-1 distributions use.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <tuple>
+#include <vector>
+
+#include "core/model/node_view.h"
+#include "core/model/solve_session.h"
+
+namespace gdch::qlk {
+
+// softmax with precision lambda, shifted by the maximum for numerical safety; writes u.size()
+// probabilities to p
+void Softmax(const std::vector<double>& u, double lambda, double* p);
+
+// Where each joint node's slice of one vehicle's numbers over its own trajectories begins,
+// per level: the same for every profile, so computed once per vehicle and shared.
+struct SliceOffsets {
+  std::vector<std::vector<uint32_t>> begin;  // [level][node + 1]
+  SliceOffsets(const GameTree& tree, int vehicle) {
+    for (int level = 0; level < tree.levels(); ++level) {
+      std::vector<uint32_t> b(size_t(tree.node_count(level)) + 1, 0);
+      for (int64_t node = 0; node < tree.node_count(level); ++node)
+        b[size_t(node) + 1] = b[size_t(node)] + MakeNodeView(tree, level, node).count[vehicle];
+      begin.push_back(std::move(b));
+    }
+  }
+};
+
+struct SliceOffsetCache {
+  explicit SliceOffsetCache(const GameTree&) {}
+  std::map<int, std::shared_ptr<const SliceOffsets>> by_vehicle;
+};
+
+/// The session's SliceOffsets of `vehicle` (computed once).
+std::shared_ptr<const SliceOffsets> SliceOffsetsFor(SolveSession& session, int vehicle);
+
+// Per-joint-node storage of one vehicle's numbers over its own trajectories (local indices):
+// a flat pool per level with each node's slice.
+struct NodeSlices {
+  std::shared_ptr<const SliceOffsets> offsets;
+  std::vector<std::vector<double>> pool;  // [level]
+  /// `skip_last_level`: no storage for the last level (its slices must not be used).
+  explicit NodeSlices(std::shared_ptr<const SliceOffsets> o, bool skip_last_level = false)
+      : offsets(std::move(o)) {
+    for (size_t level = 0; level < offsets->begin.size(); ++level)
+      pool.emplace_back(
+          skip_last_level && level + 1 == offsets->begin.size() ? 0 : offsets->begin[level].back(),
+          0.0);
+  }
+  double* at(int level, int64_t node) { return &pool[level][offsets->begin[level][size_t(node)]]; }
+  const double* at(int level, int64_t node) const {
+    return &pool[level][offsets->begin[level][size_t(node)]];
+  }
+};
+
+// whether a level-0 agent's best case is the combination of its best-case step safety: the
+// lexicographic combination is non-decreasing in the safety, so the best combined utility
+// over the others' joint actions combines the best safety over them, which is the session's
+// best-case step safety (SolveSession::StepSafety; the maximum over the others' joint
+// actions of the least pair safety is the least over the others of each one's best, since
+// they choose independently), the same for every type
+bool BestSafetyDecides(const GameTree& tree);
+
+// The level-0 agent's distribution for vehicle j of type gamma at every node: quantal maxmax
+// over its best-case combined step utility. It depends on (j, gamma, lambda) alone, so every
+// level-1 solver of the session shares it. With the lexicographic combination the best case
+// combines the best-case step safety (BestSafetyDecides), read from `best_case`'s filled rows;
+// the threshold combination is not monotone, so there every joint action is combined
+// (`best_case` null).
+struct QuantalMaxmax {
+  NodeSlices p;
+  QuantalMaxmax(const GameTree& tree, std::shared_ptr<const SliceOffsets> offsets, int j,
+                double gamma, double lambda, const SolveSession* best_case);
+};
+
+struct QuantalMaxmaxCache {
+  explicit QuantalMaxmaxCache(const GameTree&) {}
+  std::map<std::tuple<int, double, double>, std::unique_ptr<QuantalMaxmax>> by_key;
+};
+
+/// The session's level-0 agent of vehicle j for (gamma, lambda), built on first use.
+const QuantalMaxmax& QuantalMaxmaxFor(SolveSession& session, int j, double gamma, double lambda);
+
+}  // namespace gdch::qlk
