@@ -12,8 +12,8 @@
 
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
-#include "core/base/input_error.h"
 #include "core/base/atomic_file.h"
+#include "core/base/input_error.h"
 #include "core/io/sweep_files.h"
 #include "core/model/solve_play.h"
 #include "core/sim/rollout.h"
@@ -166,162 +166,217 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
 
 }  // namespace
 
-int RunRender(const Arguments& args) {
+namespace {
+
+// what to draw and where: --out (its kind from the extension) or --frames, --view, --size
+struct FigureRequest {
+  bool frames = false, svg = false;
+  std::string out, view;
+  int width = 0, height = 0;
+};
+
+FigureRequest ParseFigureRequest(const Arguments& args) {
+  FigureRequest f;
   // --frames writes a folder of PNGs; every other figure goes to --out
-  const bool frames = args.Has("frames");
-  if (!frames && !args.Has("out"))
+  f.frames = args.Has("frames");
+  if (!f.frames && !args.Has("out"))
     throw UsageError("--out OUT.png|OUT.svg (or --frames DIR) is required");
-  const std::string out = args.Value("out", "");
-  const bool svg = out.size() > 4 && out.compare(out.size() - 4, 4, ".svg") == 0;
-  const bool png = out.size() > 4 && out.compare(out.size() - 4, 4, ".png") == 0;
-  if (!out.empty() && !svg && !png)
-    throw UsageError("--out: expected a file ending in .png or .svg, got \"" + out + "\"");
-  const std::string view_name = args.Value("view", "scene");
-  if (view_name != "scene" && view_name != "sweep" && view_name != "utilities" &&
-      view_name != "beliefs" && view_name != "tree")
-    throw UsageError("--view: expected scene, utilities, beliefs, tree or sweep, got \"" +
-                     view_name + "\"");
-  int width = view_name == "sweep" ? 1100 : 1200, height = view_name == "sweep" ? 420 : 900;
+  f.out = args.Value("out", "");
+  f.svg = f.out.size() > 4 && f.out.compare(f.out.size() - 4, 4, ".svg") == 0;
+  const bool png = f.out.size() > 4 && f.out.compare(f.out.size() - 4, 4, ".png") == 0;
+  if (!f.out.empty() && !f.svg && !png)
+    throw UsageError("--out: expected a file ending in .png or .svg, got \"" + f.out + "\"");
+  f.view = args.Value("view", "scene");
+  if (f.view != "scene" && f.view != "sweep" && f.view != "utilities" && f.view != "beliefs" &&
+      f.view != "tree")
+    throw UsageError("--view: expected scene, utilities, beliefs, tree or sweep, got \"" + f.view +
+                     "\"");
+  f.width = f.view == "sweep" ? 1100 : 1200;
+  f.height = f.view == "sweep" ? 420 : 900;
   if (args.Has("size")) {
     const std::string size = args.Value("size");
-    if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 ||
-        width > 8192 || height > 8192)
+    if (std::sscanf(size.c_str(), "%dx%d", &f.width, &f.height) != 2 || f.width < 16 ||
+        f.height < 16 || f.width > 8192 || f.height > 8192)
       throw UsageError("--size: expected WxH with 16 <= W, H <= 8192, got \"" + size + "\"");
   }
-  if (frames && view_name != "scene") throw UsageError("--frames goes with --view scene");
-  if (view_name == "sweep") return RenderSweep(args, out, svg, width, height);
+  if (f.frames && f.view != "scene") throw UsageError("--frames goes with --view scene");
+  return f;
+}
+
+void WriteAndReport(const render::Scene& scene, const FigureRequest& f) {
+  WriteFigure(scene, render::FigureView(f.width, f.height), f.out, f.svg);
+  std::fprintf(stderr, "wrote %s (%dx%d)\n", f.out.c_str(), f.width, f.height);
+}
+
+// The scenario, its tree, the node of --level and --node, and what each vehicle's model
+// (--model, --types) plays there.
+struct NodeFigure {
+  Scenario scenario;
+  std::unique_ptr<GameTree> tree;
+  std::unique_ptr<SolveSession> session;
+  std::vector<VehicleModel> assignment;
+  std::vector<double> types;
+  render::SceneViewOptions view;
+
+  // the index of the vehicle whose id `option` gives, or `fallback` without it
+  int VehicleIndex(const Arguments& args, const char* option, int fallback) const {
+    if (!args.Has(option)) return fallback;
+    const int id = static_cast<int>(args.Number(option, 0));
+    for (size_t i = 0; i < scenario.vehicles.size(); ++i)
+      if (scenario.vehicles[i].id == id) return static_cast<int>(i);
+    throw UsageError(std::string("--") + option + ": no vehicle with id " + std::to_string(id));
+  }
+};
+
+NodeFigure LoadNodeFigure(const Arguments& args) {
   if (args.positional.empty())
     throw UsageError("missing FILE; usage: gdch render FILE ... --out OUT");
   const std::string file = args.positional[0];
-  const Scenario scenario = LoadScenarioForCli(file);
-  const std::unique_ptr<GameTree> tree = BuildTreeForCli(file, scenario);
-  render::SceneViewOptions opts;
-  opts.tree = tree.get();
-  opts.level = static_cast<int>(args.Number("level", 0));
-  if (opts.level < 0 || opts.level >= tree->levels())
-    throw UsageError("--level: expected 0 to " + std::to_string(tree->levels() - 1));
-  opts.node = static_cast<int64_t>(args.Number("node", 0));
-  if (opts.node < 0 || opts.node >= tree->node_count(opts.level))
-    throw UsageError("--node: level " + std::to_string(opts.level) + " has nodes 0 to " +
-                     std::to_string(tree->node_count(opts.level) - 1));
-
+  NodeFigure f;
+  f.scenario = LoadScenarioForCli(file);
+  f.tree = BuildTreeForCli(file, f.scenario);
+  const GameTree& tree = *f.tree;
+  f.view.tree = f.tree.get();
+  f.view.level = static_cast<int>(args.Number("level", 0));
+  if (f.view.level < 0 || f.view.level >= tree.levels())
+    throw UsageError("--level: expected 0 to " + std::to_string(tree.levels() - 1));
+  f.view.node = static_cast<int64_t>(args.Number("node", 0));
+  if (f.view.node < 0 || f.view.node >= tree.node_count(f.view.level))
+    throw UsageError("--node: level " + std::to_string(f.view.level) + " has nodes 0 to " +
+                     std::to_string(tree.node_count(f.view.level) - 1));
   // the trajectories each vehicle's model chooses at the node
-  SolveSession session(*tree);
-  const int n = tree->vehicle_count();
-  const std::vector<VehicleModel> assignment = AssignmentFromArgs(args, scenario);
-  const std::vector<double> types = TypesFromArgs(args, scenario);
-  for (int i = 0; i < n; ++i) {
-    const Solution s = session.Solve(
-        assignment[i].model, ModelQuery{i, types, assignment[i].options}, opts.level, opts.node);
-    opts.chosen.push_back(PlayedTrajectories(s));
+  f.session = std::make_unique<SolveSession>(tree);
+  f.assignment = AssignmentFromArgs(args, f.scenario);
+  f.types = TypesFromArgs(args, f.scenario);
+  for (int i = 0; i < tree.vehicle_count(); ++i) {
+    const Solution s =
+        f.session->Solve(f.assignment[i].model, ModelQuery{i, f.types, f.assignment[i].options},
+                         f.view.level, f.view.node);
+    f.view.chosen.push_back(PlayedTrajectories(s));
   }
-  auto index_of = [&](const char* option, int fallback) {
-    if (!args.Has(option)) return fallback;
-    const int id = static_cast<int>(args.Number(option, 0));
-    for (int i = 0; i < n; ++i)
-      if (scenario.vehicles[i].id == id) return i;
-    throw UsageError(std::string("--") + option + ": no vehicle with id " + std::to_string(id));
-  };
-  if (view_name == "utilities") {
-    if (n < 2) throw UsageError("--view utilities needs two vehicles or more");
-    render::UtilityViewOptions u;
-    u.tree = tree.get();
-    u.level = opts.level;
-    u.node = opts.node;
-    u.row_vehicle = index_of("vehicle", 0);
-    u.column_vehicle = index_of("against", (u.row_vehicle + 1) % n);
-    if (u.column_vehicle == u.row_vehicle)
-      throw UsageError("--against: expected a vehicle other than --vehicle");
-    u.fixed.assign(n, 0);
-    if (args.Has("fix")) {
-      std::vector<int> members(n);
-      tree->NodeMembers(u.level, u.node, members.data());
-      std::stringstream ss(args.Value("fix"));
-      std::string item;
-      while (std::getline(ss, item, ',')) {
-        int id = 0, local = 0;
-        if (std::sscanf(item.c_str(), "%d=%d", &id, &local) != 2)
-          throw UsageError("--fix: expected ID=T[,ID=T...], got \"" + item + "\"");
-        int i = -1;
-        for (int k = 0; k < n; ++k)
-          if (scenario.vehicles[k].id == id) i = k;
-        if (i < 0) throw UsageError("--fix: no vehicle with id " + std::to_string(id));
-        const int count = tree->lattice(i).nodes()[members[i]].trajectory_count;
-        if (local < 0 || local >= count)
-          throw UsageError("--fix: vehicle " + std::to_string(id) + " has trajectories 0 to " +
-                           std::to_string(count - 1) + " at this node");
-        u.fixed[i] = local;
-      }
+  return f;
+}
+
+// --fix ID=T,...: the local trajectory each listed vehicle is held at (0 for the others)
+std::vector<int> ParseFixed(const Arguments& args, const NodeFigure& f) {
+  const GameTree& tree = *f.tree;
+  const int n = tree.vehicle_count();
+  std::vector<int> fixed(n, 0);
+  if (!args.Has("fix")) return fixed;
+  std::vector<int> members(n);
+  tree.NodeMembers(f.view.level, f.view.node, members.data());
+  std::stringstream ss(args.Value("fix"));
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    int id = 0, local = 0;
+    if (std::sscanf(item.c_str(), "%d=%d", &id, &local) != 2)
+      throw UsageError("--fix: expected ID=T[,ID=T...], got \"" + item + "\"");
+    int i = -1;
+    for (int k = 0; k < n; ++k)
+      if (f.scenario.vehicles[k].id == id) i = k;
+    if (i < 0) throw UsageError("--fix: no vehicle with id " + std::to_string(id));
+    const int count = tree.lattice(i).nodes()[members[i]].trajectory_count;
+    if (local < 0 || local >= count)
+      throw UsageError("--fix: vehicle " + std::to_string(id) + " has trajectories 0 to " +
+                       std::to_string(count - 1) + " at this node");
+    fixed[i] = local;
+  }
+  return fixed;
+}
+
+int RenderUtilities(const Arguments& args, const NodeFigure& f, const FigureRequest& fig) {
+  const int n = f.tree->vehicle_count();
+  if (n < 2) throw UsageError("--view utilities needs two vehicles or more");
+  render::UtilityViewOptions u;
+  u.tree = f.tree.get();
+  u.level = f.view.level;
+  u.node = f.view.node;
+  u.row_vehicle = f.VehicleIndex(args, "vehicle", 0);
+  u.column_vehicle = f.VehicleIndex(args, "against", (u.row_vehicle + 1) % n);
+  if (u.column_vehicle == u.row_vehicle)
+    throw UsageError("--against: expected a vehicle other than --vehicle");
+  u.fixed = ParseFixed(args, f);
+  WriteAndReport(render::BuildUtilityMatrix(u, fig.width, fig.height), fig);
+  return kExitOk;
+}
+
+int RenderTreeFigure(NodeFigure& f, const FigureRequest& fig) {
+  const PlayResult play = SolvePlay(*f.session, f.assignment, f.types, 400);
+  const SimulationResult sim = Simulate(*f.session, f.assignment, f.types, RolloutOptions{});
+  render::TreeViewOptions t;
+  t.tree = f.tree.get();
+  for (const ReachedNode& r : play.nodes) t.nodes.push_back({r.level, r.node});
+  if (!sim.outcomes.empty()) t.highlight = sim.outcomes[sim.most_probable].nodes;
+  WriteFigure(render::BuildTreeView(t, fig.width, fig.height),
+              render::FigureView(fig.width, fig.height), fig.out, fig.svg);
+  std::fprintf(stderr, "wrote %s (%dx%d, %zu nodes%s)\n", fig.out.c_str(), fig.width, fig.height,
+               play.nodes.size(), play.truncated ? ", truncated at 400" : "");
+  return kExitOk;
+}
+
+// the beliefs of --vehicle (or the first vehicle that forms any) about --against along `path`
+int RenderBeliefs(const Arguments& args, NodeFigure& f, const RolloutOutcome& path,
+                  const FigureRequest& fig) {
+  SolveSession& session = *f.session;
+  const int n = f.tree->vehicle_count();
+  int observer = -1;
+  if (args.Has("vehicle")) observer = f.VehicleIndex(args, "vehicle", 0);
+  for (int i = 0; i < n && observer < 0; ++i)
+    if (!session.registry()
+             .Find(f.assignment[i].model)
+             ->Beliefs(session, ModelQuery{i, f.types, f.assignment[i].options}, 0, 0)
+             .about.empty())
+      observer = i;
+  if (observer < 0)
+    throw UsageError("no vehicle forms beliefs here; give l1 or robust with --model");
+  const BehaviourModel* model = session.registry().Find(f.assignment[observer].model);
+  const ModelQuery q{observer, f.types, f.assignment[observer].options};
+  if (model->Beliefs(session, q, 0, 0).about.empty())
+    throw UsageError("--vehicle: model " + f.assignment[observer].model +
+                     " forms no beliefs (l1 and robust do)");
+  const int about = f.VehicleIndex(args, "against", (observer + 1) % n);
+  render::BeliefHistory h;
+  h.observer = "V" + std::to_string(f.scenario.vehicles[observer].id) + " (" +
+               f.assignment[observer].model + ")";
+  h.about = "V" + std::to_string(f.scenario.vehicles[about].id);
+  h.type_grid = f.scenario.game.type_grid;
+  h.dt_p_s = f.scenario.game.dt_p_s;
+  for (size_t k = 0; k < path.nodes.size(); ++k) {
+    const BeliefReport report = model->Beliefs(session, q, static_cast<int>(k), path.nodes[k]);
+    for (const VehicleBelief& b : report.about) {
+      if (b.vehicle != about) continue;
+      h.models = b.models;
+      h.masks.push_back(b.masks);
+      h.resets.push_back(b.reset);
     }
-    WriteFigure(render::BuildUtilityMatrix(u, width, height), render::FigureView(width, height),
-                out, svg);
-    std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
-    return kExitOk;
   }
-  if (view_name == "tree") {
-    const PlayResult play = SolvePlay(session, assignment, types, 400);
-    const SimulationResult sim = Simulate(session, assignment, types, RolloutOptions{});
-    render::TreeViewOptions t;
-    t.tree = tree.get();
-    for (const ReachedNode& r : play.nodes) t.nodes.push_back({r.level, r.node});
-    if (!sim.outcomes.empty()) t.highlight = sim.outcomes[sim.most_probable].nodes;
-    WriteFigure(render::BuildTreeView(t, width, height), render::FigureView(width, height), out,
-                svg);
-    std::fprintf(stderr, "wrote %s (%dx%d, %zu nodes%s)\n", out.c_str(), width, height,
-                 play.nodes.size(), play.truncated ? ", truncated at 400" : "");
-    return kExitOk;
-  }
-  if (view_name == "beliefs" || frames) {
+  if (h.masks.empty())
+    throw UsageError("--against: the observer holds no beliefs about that vehicle");
+  WriteAndReport(render::BuildBeliefView(h, fig.width, fig.height), fig);
+  return kExitOk;
+}
+
+}  // namespace
+
+int RunRender(const Arguments& args) {
+  const FigureRequest fig = ParseFigureRequest(args);
+  if (fig.view == "sweep") return RenderSweep(args, fig.out, fig.svg, fig.width, fig.height);
+  NodeFigure f = LoadNodeFigure(args);
+  if (fig.view == "utilities") return RenderUtilities(args, f, fig);
+  if (fig.view == "tree") return RenderTreeFigure(f, fig);
+  if (fig.view == "beliefs" || fig.frames) {
     // the most probable rollout under the assignment
-    const SimulationResult sim = Simulate(session, assignment, types, RolloutOptions{});
+    const SimulationResult sim = Simulate(*f.session, f.assignment, f.types, RolloutOptions{});
     if (sim.outcomes.empty()) throw std::runtime_error("the rollout has no outcome");
     const RolloutOutcome& path = sim.outcomes[sim.most_probable];
-    if (view_name == "beliefs") {
-      int observer = -1;
-      if (args.Has("vehicle")) observer = index_of("vehicle", 0);
-      for (int i = 0; i < n && observer < 0; ++i)
-        if (!session.registry()
-                 .Find(assignment[i].model)
-                 ->Beliefs(session, ModelQuery{i, types, assignment[i].options}, 0, 0)
-                 .about.empty())
-          observer = i;
-      if (observer < 0)
-        throw UsageError("no vehicle forms beliefs here; give l1 or robust with --model");
-      const BehaviourModel* model = session.registry().Find(assignment[observer].model);
-      const ModelQuery q{observer, types, assignment[observer].options};
-      if (model->Beliefs(session, q, 0, 0).about.empty())
-        throw UsageError("--vehicle: model " + assignment[observer].model +
-                         " forms no beliefs (l1 and robust do)");
-      const int about = index_of("against", (observer + 1) % n);
-      render::BeliefHistory h;
-      h.observer = "V" + std::to_string(scenario.vehicles[observer].id) + " (" +
-                   assignment[observer].model + ")";
-      h.about = "V" + std::to_string(scenario.vehicles[about].id);
-      h.type_grid = scenario.game.type_grid;
-      h.dt_p_s = scenario.game.dt_p_s;
-      for (size_t k = 0; k < path.nodes.size(); ++k) {
-        const BeliefReport report = model->Beliefs(session, q, static_cast<int>(k), path.nodes[k]);
-        for (const VehicleBelief& b : report.about) {
-          if (b.vehicle != about) continue;
-          h.models = b.models;
-          h.masks.push_back(b.masks);
-          h.resets.push_back(b.reset);
-        }
-      }
-      if (h.masks.empty())
-        throw UsageError("--against: the observer holds no beliefs about that vehicle");
-      WriteFigure(render::BuildBeliefView(h, width, height), render::FigureView(width, height), out,
-                  svg);
-      std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
-      return kExitOk;
-    }
-    return RenderFrames(*tree, path, args.Value("frames"), width, height);
+    if (fig.view == "beliefs") return RenderBeliefs(args, f, path, fig);
+    return RenderFrames(*f.tree, path, args.Value("frames"), fig.width, fig.height);
   }
-  const render::Scene scene = render::BuildScenarioScene(scenario, tree->world(), opts);
+  const render::Scene scene = render::BuildScenarioScene(f.scenario, f.tree->world(), f.view);
   const render::ViewTransform view =
-      render::ViewTransform::Fit(scene.min, scene.max, width, height);
-  WriteFigure(scene, view, out, svg);
-  std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
+      render::ViewTransform::Fit(scene.min, scene.max, fig.width, fig.height);
+  WriteFigure(scene, view, fig.out, fig.svg);
+  std::fprintf(stderr, "wrote %s (%dx%d)\n", fig.out.c_str(), fig.width, fig.height);
   return kExitOk;
 }
 
