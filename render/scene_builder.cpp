@@ -25,9 +25,11 @@ Vec2 VehicleCentre(const Scenario& s, const World& w, const SceneViewOptions& o,
   return w.path(w.PathIndex(s.vehicles[i].path)).PoseAt(StateS(s, o, i)).position;
 }
 
-Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptions& o) {
-  Scene scene;
-  // [road] lane surfaces as wide strokes along the centrelines, then their edges
+namespace {
+
+// [road] lane surfaces as wide strokes along the centrelines, then their edges, stop lines,
+// boxes and the paths without lanes
+void AddRoad(const Scenario& s, const World& w, Scene& scene) {
   for (const Lane& lane : s.road.lanes) {
     Primitive p;
     p.kind = PrimitiveKind::kPolyline;
@@ -42,13 +44,16 @@ Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptio
   for (const Lane& lane : s.road.lanes) {
     const Path centre(lane.centreline);
     bool in_box = false;
-    for (const IntersectionBox& box : s.road.boxes) in_box |= PointInPolygon(centre.PoseAt(0.5 * centre.length()).position, box.polygon);
+    for (const IntersectionBox& box : s.road.boxes)
+      in_box |= PointInPolygon(centre.PoseAt(0.5 * centre.length()).position, box.polygon);
     if (in_box) continue;
     for (double side : {-0.5, 0.5}) {
       Primitive p;
       for (double x = 0.0;; x = std::min(x + 1.0, centre.length())) {
         const PathPose pose = centre.PoseAt(x);
-        p.points.push_back(pose.position + side * lane.width_m * Vec2(-std::sin(pose.heading_rad), std::cos(pose.heading_rad)));
+        p.points.push_back(pose.position +
+                           side * lane.width_m *
+                               Vec2(-std::sin(pose.heading_rad), std::cos(pose.heading_rad)));
         if (x >= centre.length()) break;
       }
       p.color = kLaneMarking;
@@ -84,8 +89,10 @@ Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptio
     p.tag = "path:" + def.id;
     scene.Add(p);
   }
+}
 
-  // [trails] of a rollout frame
+// [trails] of a rollout frame
+void AddTrails(const Scenario& s, const SceneViewOptions& o, Scene& scene) {
   for (size_t i = 0; i < o.trails.size(); ++i) {
     if (o.trails[i].size() < 2) continue;
     Primitive p;
@@ -95,45 +102,51 @@ Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptio
     p.tag = "trail:" + std::to_string(s.vehicles[i].id);
     scene.Add(p);
   }
+}
 
-  // [trajectories] proceed first, waits on top; chosen ones wider
-  if (o.tree && o.poses.empty()) {
-    std::vector<int> members(o.tree->vehicle_count());
-    o.tree->NodeMembers(o.level, o.node, members.data());
-    for (Maneuver pass : {Maneuver::kProceed, Maneuver::kWait}) {
-      for (int i = 0; i < o.tree->vehicle_count(); ++i) {
-        const VehicleLattice& lat = o.tree->lattice(i);
-        const LatticeNode& ln = lat.nodes()[members[i]];
-        const Path& path = w.path(lat.path_index());
-        for (int t = ln.first_trajectory; t < ln.first_trajectory + ln.trajectory_count; ++t) {
-          const Trajectory& tr = lat.trajectories()[t];
-          if (tr.maneuver != pass) continue;
-          const bool chosen = i < static_cast<int>(o.chosen.size()) &&
-                              std::find(o.chosen[i].begin(), o.chosen[i].end(), t) != o.chosen[i].end();
-          Primitive p;
-          p.points.push_back(path.PoseAt(ln.state.s_m).position);
-          for (const TrajectorySample& x : tr.step) p.points.emplace_back(x.x_m, x.y_m);
-          p.color = pass == Maneuver::kWait ? kWait : kProceed;
-          p.width_px = chosen ? 4.0 : 1.5;
-          p.tag = "trajectory:" + std::to_string(s.vehicles[i].id) + ":" + std::to_string(t) + ":" + ManeuverName(pass);
-          scene.Add(p);
-          Primitive end;
-          end.kind = PrimitiveKind::kDisc;
-          end.points = {p.points.back()};
-          end.color = p.color;
-          end.width_px = chosen ? 4.0 : 2.5;
-          end.tag = "trajectory-end:" + std::to_string(s.vehicles[i].id) + ":" + std::to_string(t);
-          scene.Add(end);
-        }
+// [trajectories] at the node shown, proceed first, waits on top; chosen ones wider
+void AddTrajectories(const Scenario& s, const World& w, const SceneViewOptions& o, Scene& scene) {
+  if (!o.tree || !o.poses.empty()) return;
+  std::vector<int> members(o.tree->vehicle_count());
+  o.tree->NodeMembers(o.level, o.node, members.data());
+  for (Maneuver pass : {Maneuver::kProceed, Maneuver::kWait}) {
+    for (int i = 0; i < o.tree->vehicle_count(); ++i) {
+      const VehicleLattice& lat = o.tree->lattice(i);
+      const LatticeNode& ln = lat.nodes()[members[i]];
+      const Path& path = w.path(lat.path_index());
+      for (int t = ln.first_trajectory; t < ln.first_trajectory + ln.trajectory_count; ++t) {
+        const Trajectory& tr = lat.trajectories()[t];
+        if (tr.maneuver != pass) continue;
+        const bool chosen =
+            i < static_cast<int>(o.chosen.size()) &&
+            std::find(o.chosen[i].begin(), o.chosen[i].end(), t) != o.chosen[i].end();
+        Primitive p;
+        p.points.push_back(path.PoseAt(ln.state.s_m).position);
+        for (const TrajectorySample& x : tr.step) p.points.emplace_back(x.x_m, x.y_m);
+        p.color = pass == Maneuver::kWait ? kWait : kProceed;
+        p.width_px = chosen ? 4.0 : 1.5;
+        p.tag = "trajectory:" + std::to_string(s.vehicles[i].id) + ":" + std::to_string(t) + ":" +
+                ManeuverName(pass);
+        scene.Add(p);
+        Primitive end;
+        end.kind = PrimitiveKind::kDisc;
+        end.points = {p.points.back()};
+        end.color = p.color;
+        end.width_px = chosen ? 4.0 : 2.5;
+        end.tag = "trajectory-end:" + std::to_string(s.vehicles[i].id) + ":" + std::to_string(t);
+        scene.Add(end);
       }
     }
   }
+}
 
-  // [vehicles] footprints last, so that nothing covers them
+// [vehicles] footprints (last, so that nothing covers them), labels and crashes
+void AddVehicles(const Scenario& s, const World& w, const SceneViewOptions& o, Scene& scene) {
   for (size_t i = 0; i < s.vehicles.size(); ++i) {
     const VehicleDef& v = s.vehicles[i];
     const Path& path = w.path(w.PathIndex(v.path));
-    const PathPose pose = i < o.poses.size() ? o.poses[i] : path.PoseAt(StateS(s, o, static_cast<int>(i)));
+    const PathPose pose =
+        i < o.poses.size() ? o.poses[i] : path.PoseAt(StateS(s, o, static_cast<int>(i)));
     const Footprint f{pose.position, pose.heading_rad, v.length_m, v.width_m};
     const auto c = f.Corners();
     Primitive p;
@@ -161,6 +174,16 @@ Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptio
     p.tag = "crash";
     scene.Add(p);
   }
+}
+
+}  // namespace
+
+Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptions& o) {
+  Scene scene;
+  AddRoad(s, w, scene);
+  AddTrails(s, o, scene);
+  AddTrajectories(s, w, o, scene);
+  AddVehicles(s, w, o, scene);
   return scene;
 }
 
