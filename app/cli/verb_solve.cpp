@@ -9,8 +9,8 @@
 #include "app/cli/interrupt.h"
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
-#include "core/base/input_error.h"
 #include "core/base/atomic_file.h"
+#include "core/base/input_error.h"
 #include "core/io/solve_json.h"
 #include "core/io/tree_dump.h"
 #include "core/model/solve_play.h"
@@ -21,21 +21,31 @@ namespace gdch::cli {
 VerbSpec SolveSpec() {
   VerbSpec s;
   s.name = "solve";
-  s.usage = "gdch solve FILE [--model NAME|all] [--types all|LIST] [--json OUT] [--dump-tree OUT.json [--depth K]]";
-  s.summary = "each vehicle's solution set (or distribution) and beliefs at every node reached, per model and type combination";
-  s.options = {{"model", true, "NAME|all", "every vehicle plays NAME (all: each model in turn); default: each vehicle's own model"},
-               {"types", true, "all|LIST", "all combinations of the type grid, or one type per vehicle (0.5,-1); default: the file's"},
-               {"json", true, "OUT", "write the full result as JSON to OUT (- for standard output)"},
-               {"dump-tree", true, "OUT.json", "write the game tree with raw utilities and solution sets (docs/tree-format.md)"},
-               {"depth", true, "K", "with --dump-tree: only the first K levels"},
-               {"max-dump-mib", true, "N", "with --dump-tree: stop past N MiB (default 512)"},
-               {"max-nodes", true, "N", "explore at most N reached nodes per run (default 10000)"},
-               {"verbose", false, "", "print every reached node, not only the root"},
-               {"budget-mib", true, "N", "memory budget for the tree [MiB]"}};
+  s.usage =
+      "gdch solve FILE [--model NAME|all] [--types all|LIST] [--json OUT] [--dump-tree OUT.json "
+      "[--depth K]]";
+  s.summary =
+      "each vehicle's solution set (or distribution) and beliefs at every node reached, per model "
+      "and type combination";
+  s.options = {
+      {"model", true, "NAME|all",
+       "every vehicle plays NAME (all: each model in turn); default: each vehicle's own model"},
+      {"types", true, "all|LIST",
+       "all combinations of the type grid, or one type per vehicle (0.5,-1); default: the file's"},
+      {"json", true, "OUT", "write the full result as JSON to OUT (- for standard output)"},
+      {"dump-tree", true, "OUT.json",
+       "write the game tree with raw utilities and solution sets (docs/tree-format.md)"},
+      {"depth", true, "K", "with --dump-tree: only the first K levels"},
+      {"max-dump-mib", true, "N", "with --dump-tree: stop past N MiB (default 512)"},
+      {"max-nodes", true, "N", "explore at most N reached nodes per run (default 10000)"},
+      {"verbose", false, "", "print every reached node, not only the root"},
+      {"budget-mib", true, "N", "memory budget for the tree [MiB]"}};
   s.min_positional = 1;
   s.max_positional = 1;
-  s.details = "Models: maxmax maxmin ac nac l1 qlk spne sspe mspe robust (docs/models.md).\n"
-              "Ctrl-C stops after the runs in hand (one per core); the runs finished so far are kept in the JSON output, in order.\n";
+  s.details =
+      "Models: maxmax maxmin ac nac l1 qlk spne sspe mspe robust (docs/models.md).\n"
+      "Ctrl-C stops after the runs in hand (one per core); the runs finished so far are kept in "
+      "the JSON output, in order.\n";
   return s;
 }
 
@@ -47,14 +57,16 @@ std::string Describe(const GameTree& tree, int vehicle, const Solution& s) {
   std::string out;
   if (s.mixed) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "P(wait)=%.3f, mode ", s.ManeuverProbability(lat, Maneuver::kWait));
+    std::snprintf(buf, sizeof buf, "P(wait)=%.3f, mode ",
+                  s.ManeuverProbability(lat, Maneuver::kWait));
     out = buf;
   }
   for (Maneuver m : {Maneuver::kWait, Maneuver::kProceed}) {
     std::string ids;
     for (int t : s.mixed ? PlayedTrajectories(s) : s.trajectories)
       if (lat.trajectories()[t].maneuver == m) ids += (ids.empty() ? "" : " ") + std::to_string(t);
-    if (!ids.empty()) out += std::string(out.empty() || s.mixed ? "" : " ") + ManeuverName(m) + "[" + ids + "]";
+    if (!ids.empty())
+      out += std::string(out.empty() || s.mixed ? "" : " ") + ManeuverName(m) + "[" + ids + "]";
   }
   return out.empty() ? "(none)" : out;
 }
@@ -71,11 +83,13 @@ std::string TypesText(const std::vector<double>& types) {
 
 void PrintRun(const GameTree& tree, const SolveRun& run, bool verbose) {
   const Scenario& s = tree.scenario();
-  std::printf("%s, types %s: %zu nodes reached%s\n", run.label.c_str(), TypesText(run.types).c_str(), run.play.nodes.size(),
+  std::printf("%s, types %s: %zu nodes reached%s\n", run.label.c_str(),
+              TypesText(run.types).c_str(), run.play.nodes.size(),
               run.play.truncated ? " (truncated)" : "");
   for (const ReachedNode& node : run.play.nodes) {
     if (!verbose && node.level > 0) break;
-    std::printf("  t=%-4g node %lld\n", node.level * s.game.dt_p_s, static_cast<long long>(node.node));
+    std::printf("  t=%-4g node %lld\n", node.level * s.game.dt_p_s,
+                static_cast<long long>(node.node));
     for (size_t i = 0; i < node.solutions.size(); ++i) {
       std::printf("    V%-3d %-7s %s\n", s.vehicles[i].id, run.assignment[i].model.c_str(),
                   Describe(tree, static_cast<int>(i), node.solutions[i]).c_str());
@@ -90,10 +104,76 @@ void PrintRun(const GameTree& tree, const SolveRun& run, bool verbose) {
           }
           cells += " " + b.models[m] + "{" + types + "}";
         }
-        std::printf("         believes V%d:%s%s\n", s.vehicles[b.vehicle].id, cells.c_str(), b.reset ? " (reset)" : "");
+        std::printf("         believes V%d:%s%s\n", s.vehicles[b.vehicle].id, cells.c_str(),
+                    b.reset ? " (reset)" : "");
       }
     }
   }
+}
+
+// --model: the scenario's own assignment, every model (all) or one, each with its label
+std::vector<std::pair<std::string, std::vector<VehicleModel>>> AssignmentsFromArgs(
+    const Arguments& args, const Scenario& scenario) {
+  std::vector<std::pair<std::string, std::vector<VehicleModel>>> assignments;
+  const std::string model = args.Value("model", "");
+  if (model.empty() || model == "scenario") {
+    assignments.push_back({"scenario", ScenarioAssignment(scenario)});
+  } else if (model == "all") {
+    for (const std::string& m : BuiltinModels().Names())
+      assignments.push_back({m, HomogeneousAssignment(scenario, m)});
+  } else {
+    RequireModel(BuiltinModels(), model, "--model", "all");
+    assignments.push_back({model, HomogeneousAssignment(scenario, model)});
+  }
+  return assignments;
+}
+
+// --types: every combination of the grid (all), one list, or the file's types
+std::vector<std::vector<double>> CombinationsFromArgs(const Arguments& args,
+                                                      const Scenario& scenario) {
+  const int n = static_cast<int>(scenario.vehicles.size());
+  const std::string types = args.Value("types", "");
+  if (types == "all") return AllTypeCombinations(scenario.game.type_grid, n);
+  if (!types.empty()) return {ParseTypeList(types, n)};
+  std::vector<double> own;
+  for (const VehicleDef& v : scenario.vehicles) own.push_back(v.gamma);
+  return {own};
+}
+
+// --json OUT: standard output for "-", else a temporary beside OUT renamed over it when
+// complete (Finish); null stream without --json
+class JsonTarget {
+ public:
+  explicit JsonTarget(const std::string& path) : path_(path), tmp_(path + ".partial") {
+    if (path_ == "-") {
+      out_ = &std::cout;
+    } else if (!path_.empty()) {
+      file_ = std::make_unique<std::ofstream>(tmp_);
+      if (!*file_) throw std::runtime_error("cannot write " + path_);
+      out_ = file_.get();
+    }
+  }
+  std::ostream* stream() const { return out_; }
+  void Finish() {
+    if (!file_) return;
+    file_->close();
+    if (!*file_ || std::rename(tmp_.c_str(), path_.c_str()) != 0)
+      throw std::runtime_error("cannot write " + path_);
+  }
+
+ private:
+  const std::string path_, tmp_;
+  std::unique_ptr<std::ofstream> file_;
+  std::ostream* out_ = nullptr;
+};
+
+// --dump-tree OUT: the tree with the runs' solutions, its first `depth` levels (0: all)
+void DumpTreeOfRuns(const Arguments& args, const GameTree& tree, const std::vector<SolveRun>& runs,
+                    double depth) {
+  TreeDumpOptions opts;
+  opts.depth = static_cast<int>(depth);
+  opts.max_bytes = static_cast<size_t>(args.Number("max-dump-mib", 512) * 1024 * 1024);
+  DumpTree(tree, runs, opts, args.Value("dump-tree"));
 }
 
 }  // namespace
@@ -106,59 +186,33 @@ int RunSolve(const Arguments& args) {
   const int n = static_cast<int>(scenario.vehicles.size());
 
   // which assignments and which type combinations
-  std::vector<std::pair<std::string, std::vector<VehicleModel>>> assignments;
-  const std::string model = args.Value("model", "");
-  if (model.empty() || model == "scenario") {
-    assignments.push_back({"scenario", ScenarioAssignment(scenario)});
-  } else if (model == "all") {
-    for (const std::string& m : BuiltinModels().Names()) assignments.push_back({m, HomogeneousAssignment(scenario, m)});
-  } else {
-    RequireModel(BuiltinModels(), model, "--model", "all");
-    assignments.push_back({model, HomogeneousAssignment(scenario, model)});
-  }
-  std::vector<std::vector<double>> combos;
-  const std::string types = args.Value("types", "");
-  if (types == "all")
-    combos = AllTypeCombinations(scenario.game.type_grid, n);
-  else if (!types.empty())
-    combos.push_back(ParseTypeList(types, n));
-  else {
-    std::vector<double> own;
-    for (const VehicleDef& v : scenario.vehicles) own.push_back(v.gamma);
-    combos.push_back(own);
-  }
+  const std::vector<std::pair<std::string, std::vector<VehicleModel>>> assignments =
+      AssignmentsFromArgs(args, scenario);
+  const std::vector<std::vector<double>> combos = CombinationsFromArgs(args, scenario);
   const double max_nodes = args.Number("max-nodes", 10000);
   if (!(max_nodes >= 1)) throw UsageError("--max-nodes: expected a number >= 1");
   const bool dumping = args.Has("dump-tree");
   if (args.Has("depth") && !dumping) throw UsageError("--depth goes with --dump-tree");
   const double depth = args.Number("depth", 0);
-  if (dumping && args.Has("depth") && !(depth >= 1 && depth == std::floor(depth))) throw UsageError("--depth: expected an integer >= 1");
+  if (dumping && args.Has("depth") && !(depth >= 1 && depth == std::floor(depth)))
+    throw UsageError("--depth: expected an integer >= 1");
 
   const std::unique_ptr<GameTree> tree = BuildTreeForCli(file, scenario);
   SolveSession session(*tree);
 
-  // the JSON goes to a temporary beside its target and is renamed when complete
-  std::unique_ptr<std::ofstream> json_file;
-  std::ostream* json_out = nullptr;
   const std::string json_path = args.Value("json", "");
-  const std::string json_tmp = json_path + ".partial";
-  if (json_path == "-") {
-    json_out = &std::cout;
-  } else if (!json_path.empty()) {
-    json_file = std::make_unique<std::ofstream>(json_tmp);
-    if (!*json_file) throw std::runtime_error("cannot write " + json_path);
-    json_out = json_file.get();
-  }
+  JsonTarget json(json_path);
   std::unique_ptr<SolveJsonWriter> writer;
-  if (json_out) writer = std::make_unique<SolveJsonWriter>(*json_out, *tree);
+  if (json.stream()) writer = std::make_unique<SolveJsonWriter>(*json.stream(), *tree);
 
   const long total = static_cast<long>(assignments.size() * combos.size());
   Progress progress("solving", total);
   const bool text = json_path != "-";
   const bool quiet_runs = total > 20 && !args.Has("verbose");
   if (text)
-    std::printf("%s: %d vehicles, %d levels, %.0f joint actions, tree built in %.2f s\n", file.c_str(), n, tree->levels(),
-                tree->estimate().total_edges, tree->build_seconds());
+    std::printf("%s: %d vehicles, %d levels, %.0f joint actions, tree built in %.2f s\n",
+                file.c_str(), n, tree->levels(), tree->estimate().total_edges,
+                tree->build_seconds());
   // what many runs share and both cores can solve ahead (the combinations' equilibria)
   if (total > 1) {
     std::vector<std::vector<VehicleModel>> plain;
@@ -174,32 +228,30 @@ int RunSolve(const Arguments& args) {
   SolvePlays(
       session, requests, static_cast<size_t>(max_nodes), 0,
       [&](size_t k, PlayResult&& play) {
-        SolveRun run{assignments[k / combos.size()].first, requests[k].assignment, requests[k].types,
-                     std::move(play)};
+        SolveRun run{assignments[k / combos.size()].first, requests[k].assignment,
+                     requests[k].types, std::move(play)};
         if (writer) writer->WriteRun(run);
         if (text && !quiet_runs) PrintRun(*tree, run, args.Has("verbose"));
         if (dumping) kept.push_back(std::move(run));
-        if (quiet_runs) progress.Step(++done);
-        else ++done;
+        if (quiet_runs)
+          progress.Step(++done);
+        else
+          ++done;
       },
       [] { return Interrupted(); });
   if (quiet_runs) progress.Finish();
-  if (text && quiet_runs) std::printf("%ld runs solved; use --json OUT for the solutions or --verbose to print them\n", done);
+  if (text && quiet_runs)
+    std::printf("%ld runs solved; use --json OUT for the solutions or --verbose to print them\n",
+                done);
   if (writer) writer->Finish();
-  if (json_file) {
-    json_file->close();
-    if (!*json_file || std::rename(json_tmp.c_str(), json_path.c_str()) != 0) throw std::runtime_error("cannot write " + json_path);
-  }
+  json.Finish();
   if (Interrupted()) {
-    std::fprintf(stderr, "gdch solve: interrupted after %ld of %ld runs; the finished runs were written\n", done, total);
+    std::fprintf(stderr,
+                 "gdch solve: interrupted after %ld of %ld runs; the finished runs were written\n",
+                 done, total);
     return kExitRuntime;
   }
-  if (dumping) {
-    TreeDumpOptions opts;
-    opts.depth = static_cast<int>(depth);
-    opts.max_bytes = static_cast<size_t>(args.Number("max-dump-mib", 512) * 1024 * 1024);
-    DumpTree(*tree, kept, opts, args.Value("dump-tree"));
-  }
+  if (dumping) DumpTreeOfRuns(args, *tree, kept, depth);
   return kExitOk;
 }
 
