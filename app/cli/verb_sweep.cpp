@@ -9,8 +9,8 @@
 #include "app/cli/interrupt.h"
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
-#include "core/base/input_error.h"
 #include "core/base/atomic_file.h"
+#include "core/base/input_error.h"
 #include "core/io/sweep_files.h"
 #include "core/model/behaviour_model.h"
 #include "core/sim/sweep.h"
@@ -78,22 +78,10 @@ int ParsePositive(const Arguments& args, const char* name, int fallback) {
   return static_cast<int>(v);
 }
 
-}  // namespace
-
-int RunSweep(const Arguments& args) {
-  InstallInterruptHandler();
-  if (!args.Has("out")) throw UsageError("--out DIR is required");
-  SweepOptions o;
-  std::vector<std::pair<std::string, Scenario>> scenarios;
-  for (const std::string& file : args.positional)
-    scenarios.push_back({BaseName(file), LoadScenarioForCli(file)});
-  if (args.Has("models")) o.models = ParseModelList(args.Value("models"), "--models");
-  const std::string population = args.Value("population", "homogeneous");
-  if (population != "homogeneous" && population != "mixed" && population != "both")
-    throw UsageError("--population: expected homogeneous, mixed or both, got \"" + population +
-                     "\"");
-  o.homogeneous = population != "mixed";
-  o.mixed = population != "homogeneous";
+// --types: all (every combination) or one type per vehicle of every scenario
+void ParseSweepTypes(const Arguments& args,
+                     const std::vector<std::pair<std::string, Scenario>>& scenarios,
+                     SweepOptions& o) {
   const std::string types = args.Value("types", "all");
   if (types != "all") {
     o.all_types = false;
@@ -110,6 +98,10 @@ int RunSweep(const Arguments& args) {
         throw UsageError("--types: " + name + " has " + std::to_string(s.vehicles.size()) +
                          " vehicles, got " + std::to_string(o.types.size()) + " types");
   }
+}
+
+// --speeds LO:HI:N: the approach speeds every scenario is swept over instead of its own
+void ParseSweepSpeeds(const Arguments& args, SweepOptions& o) {
   if (args.Has("speeds")) {
     const std::string text = args.Value("speeds");
     double lo = 0, hi = 0, n = 0;
@@ -128,6 +120,10 @@ int RunSweep(const Arguments& args) {
       axis.values.push_back(axis.range_n == 1 ? lo : lo + (hi - lo) * k / (axis.range_n - 1));
     o.speeds = axis;
   }
+}
+
+// --shard K/N: this run's share of the units
+void ParseSweepShard(const Arguments& args, SweepOptions& o) {
   if (args.Has("shard")) {
     const std::string text = args.Value("shard");
     const size_t slash = text.find('/');
@@ -139,6 +135,27 @@ int RunSweep(const Arguments& args) {
     o.shard_index = static_cast<int>(k) - 1;
     o.shard_count = static_cast<int>(n);
   }
+}
+
+}  // namespace
+
+int RunSweep(const Arguments& args) {
+  InstallInterruptHandler();
+  if (!args.Has("out")) throw UsageError("--out DIR is required");
+  SweepOptions o;
+  std::vector<std::pair<std::string, Scenario>> scenarios;
+  for (const std::string& file : args.positional)
+    scenarios.push_back({BaseName(file), LoadScenarioForCli(file)});
+  if (args.Has("models")) o.models = ParseModelList(args.Value("models"), "--models");
+  const std::string population = args.Value("population", "homogeneous");
+  if (population != "homogeneous" && population != "mixed" && population != "both")
+    throw UsageError("--population: expected homogeneous, mixed or both, got \"" + population +
+                     "\"");
+  o.homogeneous = population != "mixed";
+  o.mixed = population != "homogeneous";
+  ParseSweepTypes(args, scenarios, o);
+  ParseSweepSpeeds(args, o);
+  ParseSweepShard(args, o);
   o.threads = ParsePositive(args, "threads", std::max(1u, std::thread::hardware_concurrency()));
   const double seed = args.Number("seed", 1);
   if (!(seed >= 0)) throw UsageError("--seed: expected a whole number >= 0");
