@@ -11,6 +11,166 @@
 
 namespace gdch::studio {
 
+namespace {
+
+// the model x type grid of one belief, its consistent cells filled
+void CellTable(const VehicleBelief& b, size_t observer, const std::vector<double>& grid) {
+  const size_t i = observer;
+  // the model x type grid, consistent cells filled
+  if (ImGui::BeginTable(("cells" + std::to_string(i) + "_" + std::to_string(b.vehicle)).c_str(),
+                        static_cast<int>(grid.size()) + 1,
+                        ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextDisabled("model \\ type");
+    for (double g : grid) {
+      ImGui::TableNextColumn();
+      ImGui::Text("%.2f", g);
+    }
+    for (size_t m = 0; m < b.models.size(); ++m) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%s", b.models[m].c_str());
+      for (size_t t = 0; t < grid.size(); ++t) {
+        ImGui::TableNextColumn();
+        const bool consistent = (b.masks[m] >> t) & 1u;
+        if (consistent)
+          ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, IM_COL32(90, 160, 90, 255));
+        ImGui::Text(consistent ? "yes" : " ");
+      }
+    }
+    ImGui::EndTable();
+  }
+}
+
+// for robust vehicles: which believed cell of each other vehicle set the worst case
+void WorstCells(const SolveOutput& out, const ReachedNode& r) {
+  const Scenario& s = out.scenario;
+  const std::vector<double>& grid = s.game.type_grid;
+  for (size_t i = 0; i < r.beliefs.size(); ++i) {
+    if (out.assignment[i].model != "robust") continue;
+    const RobustNode& rn = RobustFor(*out.session, static_cast<int>(i), out.types[i],
+                                     out.assignment[i].options.As<RobustOptions>())
+                               .At(r.level, r.node);
+    for (size_t j = 0; j < rn.worst_cell.size(); ++j) {
+      const auto [m, g] = rn.worst_cell[j];
+      if (m < 0 || g < 0) continue;
+      ImGui::Text("%s's worst case about %s: the cell (%s, type %.2f)", s.vehicles[i].name.c_str(),
+                  s.vehicles[j].name.c_str(),
+                  RobustSolver::CellModels()[static_cast<size_t>(m)].c_str(),
+                  grid[static_cast<size_t>(g)]);
+    }
+  }
+}
+
+// how one belief (picked by studio.belief_pick) evolved from the root to the cursor
+void BeliefHistoryFigure(Studio& studio, const SolveOutput& out, const ReachedNode& r) {
+  const Scenario& s = out.scenario;
+  int& pick = studio.belief_pick;
+  std::vector<std::pair<int, int>> pairs;  // (observer, about)
+  for (size_t i = 0; i < r.beliefs.size(); ++i)
+    for (const VehicleBelief& b : r.beliefs[i].about)
+      pairs.push_back({static_cast<int>(i), b.vehicle});
+  pick = std::clamp(pick, 0, static_cast<int>(pairs.size()) - 1);
+  auto label = [&](const std::pair<int, int>& p) {
+    return s.vehicles[static_cast<size_t>(p.first)].name + " about " +
+           s.vehicles[static_cast<size_t>(p.second)].name;
+  };
+  if (ImGui::BeginCombo("belief", label(pairs[static_cast<size_t>(pick)]).c_str())) {
+    for (size_t k = 0; k < pairs.size(); ++k)
+      if (ImGui::Selectable(label(pairs[k]).c_str(), static_cast<int>(k) == pick))
+        pick = static_cast<int>(k);
+    ImGui::EndCombo();
+  }
+  const auto [observer, about] = pairs[static_cast<size_t>(pick)];
+  render::BeliefHistory history;
+  history.observer = s.vehicles[static_cast<size_t>(observer)].name + " (" +
+                     out.assignment[static_cast<size_t>(observer)].model + ")";
+  history.about = s.vehicles[static_cast<size_t>(about)].name;
+  history.type_grid = s.game.type_grid;
+  history.dt_p_s = s.game.dt_p_s;
+  for (int64_t node : studio.state.PathToCursor()) {
+    const int idx = out.Find(static_cast<int>(history.masks.size()), node);
+    if (idx < 0) break;
+    for (const VehicleBelief& b :
+         out.play.nodes[static_cast<size_t>(idx)].beliefs[static_cast<size_t>(observer)].about)
+      if (b.vehicle == about) {
+        history.models = b.models;
+        history.masks.push_back(b.masks);
+        history.resets.push_back(b.reset);
+      }
+  }
+  if (!history.masks.empty()) {
+    const int w = std::max(300, static_cast<int>(ImGui::GetContentRegionAvail().x)), h = 220;
+    DrawFigure(render::BuildBeliefView(history, w, h), w, h, nullptr);
+  }
+}
+
+// the values the choices rest on: each trajectory's step safety against the others' best and
+// worst case (what the automata and maxmax/maxmin compare) and its step progress
+void ValuesAtNode(const SolveOutput& out, const ReachedNode& r) {
+  const Scenario& s = out.scenario;
+  const GameTree& tree = *out.tree;
+  std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
+  tree.NodeMembers(r.level, r.node, members.data());
+  for (int i = 0; i < tree.vehicle_count(); ++i) {
+    const LatticeNode& n =
+        tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
+    const std::vector<float>& best =
+        out.session->StepSafety(StepSafetyReference::kBestCase, r.level, r.node, i);
+    const std::vector<float>& worst =
+        out.session->StepSafety(StepSafetyReference::kWorstCase, r.level, r.node, i);
+    ImGui::Text("%s (%s, type %.2f)", s.vehicles[static_cast<size_t>(i)].name.c_str(),
+                out.assignment[static_cast<size_t>(i)].model.c_str(),
+                out.types[static_cast<size_t>(i)]);
+    if (ImGui::BeginTable(("values" + std::to_string(i)).c_str(), 6,
+                          ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+      for (const char* h : {"trajectory", "maneuver", "target m/s", "u_s best", "u_s worst", "u_p"})
+        ImGui::TableSetupColumn(h);
+      ImGui::TableHeadersRow();
+      for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t) {
+        const Trajectory& tr = tree.lattice(i).trajectories()[static_cast<size_t>(t)];
+        const size_t local = static_cast<size_t>(t - n.first_trajectory);
+        ImGui::TableNextRow();
+        if (r.solutions[static_cast<size_t>(i)].Contains(t))
+          ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(200, 235, 200, 255));
+        ImGui::TableNextColumn();
+        ImGui::Text("%d", t);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(ManeuverName(tr.maneuver));
+        ImGui::TableNextColumn();
+        ImGui::Text("%.1f", tr.target_speed_mps);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.3f", local < best.size() ? best[local] : 0.0f);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.3f", local < worst.size() ? worst[local] : 0.0f);
+        ImGui::TableNextColumn();
+        ImGui::Text("%.3f", tree.progress(i, t));
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::TextDisabled("green rows: in the vehicle's solution");
+}
+
+// what each vehicle chose, with its probability
+void Choices(const Scenario& s, const ReachedNode& r) {
+  for (size_t i = 0; i < r.solutions.size(); ++i) {
+    const Solution& sol = r.solutions[i];
+    std::string text;
+    for (size_t j = 0; j < sol.trajectories.size(); ++j) {
+      if (sol.mixed && sol.probabilities[j] < 1e-3) continue;
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%s%d (p %.2f)", text.empty() ? "" : ", ", sol.trajectories[j],
+                    sol.probabilities[j]);
+      text += buf;
+    }
+    ImGui::TextWrapped("%s chose %s", s.vehicles[i].name.c_str(), text.c_str());
+  }
+}
+
+}  // namespace
+
 void DrawBeliefsPanel(Studio& studio) {
   if (!ImGui::Begin("Beliefs")) {
     ImGui::End();
@@ -25,7 +185,6 @@ void DrawBeliefsPanel(Studio& studio) {
   }
   const ReachedNode& r = out->play.nodes[static_cast<size_t>(k)];
   const Scenario& s = out->scenario;
-  const std::vector<double>& grid = s.game.type_grid;
   bool any = false;
   for (size_t i = 0; i < r.beliefs.size(); ++i) {
     for (const VehicleBelief& b : r.beliefs[i].about) {
@@ -34,152 +193,17 @@ void DrawBeliefsPanel(Studio& studio) {
                   out->assignment[i].model.c_str(),
                   s.vehicles[static_cast<size_t>(b.vehicle)].name.c_str(),
                   b.reset ? "  [reset: nothing stayed consistent]" : "");
-      // the model x type grid, consistent cells filled
-      if (ImGui::BeginTable(("cells" + std::to_string(i) + "_" + std::to_string(b.vehicle)).c_str(),
-                            static_cast<int>(grid.size()) + 1,
-                            ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
-        ImGui::TextDisabled("model \\ type");
-        for (double g : grid) {
-          ImGui::TableNextColumn();
-          ImGui::Text("%.2f", g);
-        }
-        for (size_t m = 0; m < b.models.size(); ++m) {
-          ImGui::TableNextRow();
-          ImGui::TableNextColumn();
-          ImGui::Text("%s", b.models[m].c_str());
-          for (size_t t = 0; t < grid.size(); ++t) {
-            ImGui::TableNextColumn();
-            const bool consistent = (b.masks[m] >> t) & 1u;
-            if (consistent)
-              ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, IM_COL32(90, 160, 90, 255));
-            ImGui::Text(consistent ? "yes" : " ");
-          }
-        }
-        ImGui::EndTable();
-      }
+      CellTable(b, i, s.game.type_grid);
     }
   }
-  // for robust vehicles: which believed cell of each other vehicle set the worst case
-  for (size_t i = 0; i < r.beliefs.size(); ++i) {
-    if (out->assignment[i].model != "robust") continue;
-    const RobustNode& rn =
-        RobustFor(*out->session, static_cast<int>(i), out->types[i],
-                  out->assignment[i].options.As<RobustOptions>())
-            .At(r.level, r.node);
-    for (size_t j = 0; j < rn.worst_cell.size(); ++j) {
-      const auto [m, g] = rn.worst_cell[j];
-      if (m < 0 || g < 0) continue;
-      ImGui::Text("%s's worst case about %s: the cell (%s, type %.2f)", s.vehicles[i].name.c_str(),
-                  s.vehicles[j].name.c_str(),
-                  RobustSolver::CellModels()[static_cast<size_t>(m)].c_str(),
-                  grid[static_cast<size_t>(g)]);
-    }
-  }
+  WorstCells(*out, r);
   if (!any) ImGui::TextDisabled("no belief-forming vehicle (l1, robust) at this node");
-  // how one belief evolved from the root to here (render/belief_view)
   if (any &&
-      ImGui::CollapsingHeader("Over the levels to this node", ImGuiTreeNodeFlags_DefaultOpen)) {
-    static int pick = 0;
-    std::vector<std::pair<int, int>> pairs;  // (observer, about)
-    for (size_t i = 0; i < r.beliefs.size(); ++i)
-      for (const VehicleBelief& b : r.beliefs[i].about)
-        pairs.push_back({static_cast<int>(i), b.vehicle});
-    pick = std::clamp(pick, 0, static_cast<int>(pairs.size()) - 1);
-    auto label = [&](const std::pair<int, int>& p) {
-      return s.vehicles[static_cast<size_t>(p.first)].name + " about " +
-             s.vehicles[static_cast<size_t>(p.second)].name;
-    };
-    if (ImGui::BeginCombo("belief", label(pairs[static_cast<size_t>(pick)]).c_str())) {
-      for (size_t k = 0; k < pairs.size(); ++k)
-        if (ImGui::Selectable(label(pairs[k]).c_str(), static_cast<int>(k) == pick))
-          pick = static_cast<int>(k);
-      ImGui::EndCombo();
-    }
-    const auto [observer, about] = pairs[static_cast<size_t>(pick)];
-    render::BeliefHistory history;
-    history.observer = s.vehicles[static_cast<size_t>(observer)].name + " (" +
-                       out->assignment[static_cast<size_t>(observer)].model + ")";
-    history.about = s.vehicles[static_cast<size_t>(about)].name;
-    history.type_grid = grid;
-    history.dt_p_s = s.game.dt_p_s;
-    for (int64_t node : studio.state.PathToCursor()) {
-      const int idx = out->Find(static_cast<int>(history.masks.size()), node);
-      if (idx < 0) break;
-      for (const VehicleBelief& b :
-           out->play.nodes[static_cast<size_t>(idx)].beliefs[static_cast<size_t>(observer)].about)
-        if (b.vehicle == about) {
-          history.models = b.models;
-          history.masks.push_back(b.masks);
-          history.resets.push_back(b.reset);
-        }
-    }
-    if (!history.masks.empty()) {
-      const int w = std::max(300, static_cast<int>(ImGui::GetContentRegionAvail().x)), h = 220;
-      DrawFigure(render::BuildBeliefView(history, w, h), w, h, nullptr);
-    }
-  }
+      ImGui::CollapsingHeader("Over the levels to this node", ImGuiTreeNodeFlags_DefaultOpen))
+    BeliefHistoryFigure(studio, *out, r);
   ImGui::Separator();
-  // the values the choices rest on: each trajectory's step safety against the others' best
-  // and worst case (what the automata and maxmax/maxmin compare) and its step progress
-  if (ImGui::CollapsingHeader("Values at this node")) {
-    const GameTree& tree = *out->tree;
-    std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
-    tree.NodeMembers(r.level, r.node, members.data());
-    for (int i = 0; i < tree.vehicle_count(); ++i) {
-      const LatticeNode& n =
-          tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
-      const std::vector<float>& best =
-          out->session->StepSafety(StepSafetyReference::kBestCase, r.level, r.node, i);
-      const std::vector<float>& worst =
-          out->session->StepSafety(StepSafetyReference::kWorstCase, r.level, r.node, i);
-      ImGui::Text("%s (%s, type %.2f)", s.vehicles[static_cast<size_t>(i)].name.c_str(),
-                  out->assignment[static_cast<size_t>(i)].model.c_str(),
-                  out->types[static_cast<size_t>(i)]);
-      if (ImGui::BeginTable(("values" + std::to_string(i)).c_str(), 6,
-                            ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
-        for (const char* h :
-             {"trajectory", "maneuver", "target m/s", "u_s best", "u_s worst", "u_p"})
-          ImGui::TableSetupColumn(h);
-        ImGui::TableHeadersRow();
-        for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t) {
-          const Trajectory& tr = tree.lattice(i).trajectories()[static_cast<size_t>(t)];
-          const size_t local = static_cast<size_t>(t - n.first_trajectory);
-          ImGui::TableNextRow();
-          if (r.solutions[static_cast<size_t>(i)].Contains(t))
-            ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(200, 235, 200, 255));
-          ImGui::TableNextColumn();
-          ImGui::Text("%d", t);
-          ImGui::TableNextColumn();
-          ImGui::TextUnformatted(ManeuverName(tr.maneuver));
-          ImGui::TableNextColumn();
-          ImGui::Text("%.1f", tr.target_speed_mps);
-          ImGui::TableNextColumn();
-          ImGui::Text("%.3f", local < best.size() ? best[local] : 0.0f);
-          ImGui::TableNextColumn();
-          ImGui::Text("%.3f", local < worst.size() ? worst[local] : 0.0f);
-          ImGui::TableNextColumn();
-          ImGui::Text("%.3f", tree.progress(i, t));
-        }
-        ImGui::EndTable();
-      }
-    }
-    ImGui::TextDisabled("green rows: in the vehicle's solution");
-  }
-  // what each vehicle chose, with its probability
-  for (size_t i = 0; i < r.solutions.size(); ++i) {
-    const Solution& sol = r.solutions[i];
-    std::string text;
-    for (size_t j = 0; j < sol.trajectories.size(); ++j) {
-      if (sol.mixed && sol.probabilities[j] < 1e-3) continue;
-      char buf[48];
-      std::snprintf(buf, sizeof buf, "%s%d (p %.2f)", text.empty() ? "" : ", ", sol.trajectories[j],
-                    sol.probabilities[j]);
-      text += buf;
-    }
-    ImGui::TextWrapped("%s chose %s", s.vehicles[i].name.c_str(), text.c_str());
-  }
+  if (ImGui::CollapsingHeader("Values at this node")) ValuesAtNode(*out, r);
+  Choices(s, r);
   ImGui::End();
 }
 

@@ -57,7 +57,7 @@ void TemplateSection(Studio& studio) {
 
 void LaneSection(Studio& studio) {
   const Scenario& s = studio.state.scenario();
-  static int lane = 0;
+  int& lane = studio.road_lane;
   if (s.road.lanes.empty()) {
     ImGui::TextDisabled("no lanes (paths are explicit polylines)");
     return;
@@ -112,7 +112,7 @@ void LaneSection(Studio& studio) {
 
 void PathSection(Studio& studio) {
   const Scenario& s = studio.state.scenario();
-  static int path = 0;
+  int& path = studio.road_path;
   if (s.road.paths.empty()) return;
   path = std::clamp(path, 0, static_cast<int>(s.road.paths.size()) - 1);
   if (ImGui::BeginCombo("path", s.road.paths[static_cast<size_t>(path)].id.c_str())) {

@@ -77,6 +77,9 @@ class Studio {
   }
   /// The utilities panel's row and column vehicles.
   int utility_row = 0, utility_column = 1;
+  /// The belief whose history the Beliefs panel draws (index into the node's beliefs), and
+  /// the lane and path the Road panel edits.
+  int belief_pick = 0, road_lane = 0, road_path = 0;
   /// The sweep of the open scenario.
   SweepJob sweep_job;
   SweepOptions sweep_options;
