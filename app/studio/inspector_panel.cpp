@@ -22,16 +22,10 @@ void NumberField(Studio& studio, const char* label, const std::string& pointer, 
   if (ImGui::IsItemDeactivatedAfterEdit()) studio.state.SealHistory();
 }
 
-}  // namespace
-
-void DrawInspectorPanel(Studio& studio) {
+// the vehicles, with Add and Delete
+void VehicleList(Studio& studio) {
   AppState& state = studio.state;
-  if (!ImGui::Begin("Inspector")) {
-    ImGui::End();
-    return;
-  }
   const Scenario& s = state.scenario();
-  // vehicle list
   for (size_t k = 0; k < s.vehicles.size(); ++k) {
     char label[96];
     std::snprintf(label, sizeof label, "%s (id %d, %s, gamma %.2f)", s.vehicles[k].name.c_str(),
@@ -55,13 +49,12 @@ void DrawInspectorPanel(Studio& studio) {
     if (!e.empty()) studio.error = e;
   }
   ImGui::EndDisabled();
-  ImGui::Separator();
-  if (state.selected < 0 || state.selected >= static_cast<int>(s.vehicles.size())) {
-    ImGui::TextDisabled("select a vehicle on the canvas or in the list");
-    ImGui::End();
-    return;
-  }
-  const int i = state.selected;
+}
+
+// the selected vehicle's name, path, position, motion and size
+void VehicleFields(Studio& studio, int i) {
+  AppState& state = studio.state;
+  const Scenario& s = state.scenario();
   const VehicleDef& v = s.vehicles[static_cast<size_t>(i)];
   const std::string base = "/vehicles/" + std::to_string(i);
   ImGui::Text("%s on path %s", v.name.c_str(), v.path.c_str());
@@ -93,7 +86,12 @@ void DrawInspectorPanel(Studio& studio) {
               -s.game.limits.max_accel_mps2, s.game.limits.max_accel_mps2, "%.2f");
   NumberField(studio, "length [m]", base + "/length_m", v.length_m, 1.0, 25.0, "%.2f");
   NumberField(studio, "width [m]", base + "/width_m", v.width_m, 0.5, 4.0, "%.2f");
-  // behaviour model
+}
+
+// its behaviour model and its type, which snaps to the grid
+void ModelAndType(Studio& studio, int i) {
+  AppState& state = studio.state;
+  const VehicleDef& v = state.scenario().vehicles[static_cast<size_t>(i)];
   if (ImGui::BeginCombo("model", v.model.c_str())) {
     for (const std::string& m : state.models().Names())
       if (ImGui::Selectable(m.c_str(), m == v.model)) {
@@ -109,47 +107,56 @@ void DrawInspectorPanel(Studio& studio) {
     if (!err.empty()) studio.error = err;
   }
   if (ImGui::IsItemDeactivatedAfterEdit()) state.SealHistory();
-  // the type grid, editable as a list
-  {
-    std::string text;
-    for (double g : s.game.type_grid) {
-      char b[32];
-      std::snprintf(b, sizeof b, "%s%g", text.empty() ? "" : ", ", g);
-      text += b;
-    }
-    char grid[256];
-    std::snprintf(grid, sizeof grid, "%s", text.c_str());
-    if (ImGui::InputText("type grid", grid, sizeof grid, ImGuiInputTextFlags_EnterReturnsTrue)) {
-      std::vector<double> values;
-      std::string item;
-      bool ok = true;
-      for (const char* c = grid;; ++c) {
-        if (*c == ',' || *c == 0) {
-          char* end = nullptr;
-          const double v = std::strtod(item.c_str(), &end);
-          if (item.find_first_not_of(" ") == std::string::npos ||
-              (end && *end && std::string(end).find_first_not_of(" ") != std::string::npos))
-            ok = false;
-          values.push_back(v);
-          item.clear();
-          if (*c == 0) break;
-        } else {
-          item += *c;
-        }
-      }
-      if (!ok) {
-        studio.error =
-            "type grid: expected numbers separated by commas, got \"" + std::string(grid) + "\"";
-      } else {
-        Scenario e = s;
-        e.game.type_grid = values;
-        const std::string err = state.Apply("type grid", "", e);
-        if (!err.empty()) studio.error = err;
-      }
-    }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("increasing types in [-1, 1], Enter to apply");
+}
+
+// the type grid, editable as a list
+void TypeGrid(Studio& studio) {
+  AppState& state = studio.state;
+  const Scenario& s = state.scenario();
+  std::string text;
+  for (double g : s.game.type_grid) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%s%g", text.empty() ? "" : ", ", g);
+    text += b;
   }
-  // the model's options: every option it takes, blank for the default
+  char grid[256];
+  std::snprintf(grid, sizeof grid, "%s", text.c_str());
+  if (ImGui::InputText("type grid", grid, sizeof grid, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    std::vector<double> values;
+    std::string item;
+    bool ok = true;
+    for (const char* c = grid;; ++c) {
+      if (*c == ',' || *c == 0) {
+        char* end = nullptr;
+        const double v = std::strtod(item.c_str(), &end);
+        if (item.find_first_not_of(" ") == std::string::npos ||
+            (end && *end && std::string(end).find_first_not_of(" ") != std::string::npos))
+          ok = false;
+        values.push_back(v);
+        item.clear();
+        if (*c == 0) break;
+      } else {
+        item += *c;
+      }
+    }
+    if (!ok) {
+      studio.error =
+          "type grid: expected numbers separated by commas, got \"" + std::string(grid) + "\"";
+    } else {
+      Scenario e = s;
+      e.game.type_grid = values;
+      const std::string err = state.Apply("type grid", "", e);
+      if (!err.empty()) studio.error = err;
+    }
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("increasing types in [-1, 1], Enter to apply");
+}
+
+// the model's options: every option it takes, blank for the default
+void ModelOptionFields(Studio& studio, int i) {
+  AppState& state = studio.state;
+  const Scenario& s = state.scenario();
+  const VehicleDef& v = s.vehicles[static_cast<size_t>(i)];
   ImGui::Text("options of %s:", v.model.c_str());
   const BehaviourModel* model = state.models().Find(v.model);
   for (const std::string& key : model ? model->option_names() : std::vector<std::string>{}) {
@@ -187,6 +194,29 @@ void DrawInspectorPanel(Studio& studio) {
       if (!err.empty()) studio.error = err;
     }
   }
+}
+
+}  // namespace
+
+void DrawInspectorPanel(Studio& studio) {
+  AppState& state = studio.state;
+  if (!ImGui::Begin("Inspector")) {
+    ImGui::End();
+    return;
+  }
+  const Scenario& s = state.scenario();
+  VehicleList(studio);
+  ImGui::Separator();
+  if (state.selected < 0 || state.selected >= static_cast<int>(s.vehicles.size())) {
+    ImGui::TextDisabled("select a vehicle on the canvas or in the list");
+    ImGui::End();
+    return;
+  }
+  const int i = state.selected;
+  VehicleFields(studio, i);
+  ModelAndType(studio, i);
+  TypeGrid(studio);
+  ModelOptionFields(studio, i);
   ImGui::End();
 }
 
