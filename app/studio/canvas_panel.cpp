@@ -64,14 +64,8 @@ void TrajectoryTooltip(const Studio& studio, const render::ViewTransform& screen
   ImGui::EndTooltip();
 }
 
-}  // namespace
-
-void DrawCanvasPanel(Studio& studio) {
-  AppState& state = studio.state;
-  if (!ImGui::Begin("Scene")) {
-    ImGui::End();
-    return;
-  }
+// the toolbar above the canvas: candidates, Fit and what a click does now
+void CanvasToolbar(Studio& studio) {
   ImGui::Checkbox("candidates", &studio.show_candidates);
   ImGui::SameLine();
   if (ImGui::Button("Fit (F)")) studio.fit_pending = true;
@@ -81,21 +75,28 @@ void DrawCanvasPanel(Studio& studio) {
                        studio.add_path.c_str());
   else
     ImGui::TextDisabled("drag: pan / move vehicle, wheel: zoom");
+}
 
-  const ImVec2 origin = ImGui::GetCursorScreenPos();
-  ImVec2 avail = ImGui::GetContentRegionAvail();
-  avail.x = std::max(avail.x, 50.0f);
-  avail.y = std::max(avail.y, 50.0f);
-  ImGui::InvisibleButton("canvas", avail,
-                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
-  const bool hovered = ImGui::IsItemHovered();
+// one frame's canvas: where it is on screen, the view from world to pixels, the scene's
+// options at the cursor and the mouse in pixels and metres
+struct CanvasFrame {
+  ImVec2 origin, avail;
+  bool hovered = false;
+  render::ViewTransform screen;
+  render::SceneViewOptions options;
+  Vec2 mouse, mouse_world;
+};
+
+// the scene at the cursor, the road's handles when editing it, the selection ring
+void DrawCanvasScene(Studio& studio, CanvasFrame& f) {
+  AppState& state = studio.state;
+  const ImVec2 origin = f.origin, avail = f.avail;
   ImDrawList* list = ImGui::GetWindowDrawList();
   list->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y),
                       IM_COL32(245, 245, 240, 255));
   list->PushClipRect(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), true);
-
-  // the scene at the cursor
-  render::SceneViewOptions options = studio.SceneOptions();
+  f.options = studio.SceneOptions();
+  const render::SceneViewOptions& options = f.options;
   const render::Scene scene = render::BuildScenarioScene(state.scenario(), state.world(), options);
   if (studio.fit_pending) {
     studio.view = render::ViewTransform::Fit(scene.min, scene.max, static_cast<int>(avail.x),
@@ -104,7 +105,8 @@ void DrawCanvasPanel(Studio& studio) {
   }
   studio.view.width_px = static_cast<int>(avail.x);
   studio.view.height_px = static_cast<int>(avail.y);
-  const render::ViewTransform screen = OnScreen(studio.view, origin, avail.y);
+  f.screen = OnScreen(studio.view, origin, avail.y);
+  const render::ViewTransform& screen = f.screen;
   render::ImGuiCanvas canvas(list);
   render::DrawScene(scene, screen, canvas);
   if (studio.edit_road)
@@ -121,20 +123,27 @@ void DrawCanvasPanel(Studio& studio) {
                     IM_COL32(255, 170, 0, 255), 24, 2.5f);
   }
   list->PopClipRect();
+}
 
-  // input: zoom around the cursor, pan, select, drag, add
+// the wheel zooms around the cursor: the world point under it stays fixed
+void Zoom(Studio& studio, const CanvasFrame& f) {
   const ImGuiIO& io = ImGui::GetIO();
-  const Vec2 mouse(io.MousePos.x, io.MousePos.y);
-  const Vec2 mouse_world = screen.ToWorld(mouse);
-  if (hovered && io.MouseWheel != 0.0f) {
-    const double factor = std::pow(1.15, io.MouseWheel);
-    studio.view.scale_px_per_m *= factor;
-    // keep the world point under the cursor fixed
-    const render::ViewTransform after = OnScreen(studio.view, origin, avail.y);
-    const Vec2 moved = after.ToPixel(mouse_world) - mouse;
-    studio.view.offset_px.x() -= moved.x();
-    studio.view.offset_px.y() += moved.y();
-  }
+  if (!(f.hovered && io.MouseWheel != 0.0f)) return;
+  const double factor = std::pow(1.15, io.MouseWheel);
+  studio.view.scale_px_per_m *= factor;
+  const render::ViewTransform after = OnScreen(studio.view, f.origin, f.avail.y);
+  const Vec2 moved = after.ToPixel(f.mouse_world) - f.mouse;
+  studio.view.offset_px.x() -= moved.x();
+  studio.view.offset_px.y() += moved.y();
+}
+
+// road editing: a click picks the lane point under the cursor (within 7 px), a drag moves it
+void DragRoadPoint(Studio& studio, const CanvasFrame& f) {
+  AppState& state = studio.state;
+  const bool hovered = f.hovered;
+  const render::ViewTransform& screen = f.screen;
+  const Vec2& mouse = f.mouse;
+  const Vec2& mouse_world = f.mouse_world;
   if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && studio.edit_road) {
     // the lane point under the cursor (within 7 px)
     studio.dragged_lane = studio.dragged_point = -1;
@@ -163,6 +172,14 @@ void DrawCanvasPanel(Studio& studio) {
     studio.dragged_lane = studio.dragged_point = -1;
     state.SealHistory();
   }
+}
+
+// a click adds a vehicle (in add mode) or selects the nearest vehicle within reach
+void ClickOnCanvas(Studio& studio, const CanvasFrame& f) {
+  AppState& state = studio.state;
+  const bool hovered = f.hovered;
+  const render::SceneViewOptions& options = f.options;
+  const Vec2& mouse_world = f.mouse_world;
   if (studio.dragged_lane < 0 && hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
     if (studio.adding_vehicle) {
       const int p = state.world().PathIndex(studio.add_path);
@@ -191,6 +208,14 @@ void DrawCanvasPanel(Studio& studio) {
       studio.dragging = hit;
     }
   }
+}
+
+// a drag moves the selected vehicle along its path, or pans the view
+void DragVehicleOrPan(Studio& studio, const CanvasFrame& f) {
+  AppState& state = studio.state;
+  const ImGuiIO& io = ImGui::GetIO();
+  const bool hovered = f.hovered;
+  const Vec2& mouse_world = f.mouse_world;
   if (studio.dragging >= 0 && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
     // snap to the path: the arc position of the mouse's nearest path point
     const VehicleDef& v = state.scenario().vehicles[static_cast<size_t>(studio.dragging)];
@@ -208,7 +233,34 @@ void DrawCanvasPanel(Studio& studio) {
     studio.dragging = -1;
     state.SealHistory();
   }
-  if (hovered && studio.dragging < 0) TrajectoryTooltip(studio, screen, mouse);
+}
+
+}  // namespace
+
+void DrawCanvasPanel(Studio& studio) {
+  if (!ImGui::Begin("Scene")) {
+    ImGui::End();
+    return;
+  }
+  CanvasToolbar(studio);
+  CanvasFrame f;
+  f.origin = ImGui::GetCursorScreenPos();
+  f.avail = ImGui::GetContentRegionAvail();
+  f.avail.x = std::max(f.avail.x, 50.0f);
+  f.avail.y = std::max(f.avail.y, 50.0f);
+  ImGui::InvisibleButton("canvas", f.avail,
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+  f.hovered = ImGui::IsItemHovered();
+  DrawCanvasScene(studio, f);
+  // input: zoom around the cursor, pan, select, drag, add
+  const ImGuiIO& io = ImGui::GetIO();
+  f.mouse = Vec2(io.MousePos.x, io.MousePos.y);
+  f.mouse_world = f.screen.ToWorld(f.mouse);
+  Zoom(studio, f);
+  DragRoadPoint(studio, f);
+  ClickOnCanvas(studio, f);
+  DragVehicleOrPan(studio, f);
+  if (f.hovered && studio.dragging < 0) TrajectoryTooltip(studio, f.screen, f.mouse);
   ImGui::End();
 }
 
