@@ -8,14 +8,11 @@
 
 namespace gdch::studio {
 
-void DrawGamePanel(Studio& studio) {
-  AppState& state = studio.state;
-  if (!ImGui::Begin("Game")) {
-    ImGui::End();
-    return;
-  }
+namespace {
+
+// the model every vehicle plays ("scenario": each its own) and the type combination
+void ModelAndTypes(AppState& state) {
   const Scenario& s = state.scenario();
-  // the model every vehicle plays ("scenario": each its own)
   const char* shown =
       state.cursor.model.empty() ? "scenario (each vehicle its own)" : state.cursor.model.c_str();
   if (ImGui::BeginCombo("model", shown)) {
@@ -37,7 +34,11 @@ void DrawGamePanel(Studio& studio) {
     }
   }
   if (changed) state.cursor.types = types;
-  // solve, with progress and cancel; the window stays live meanwhile
+}
+
+// solve, with progress and cancel; the window stays live meanwhile
+void SolveControls(Studio& studio) {
+  AppState& state = studio.state;
   SolveJob& job = state.solve_job();
   if (job.running()) {
     ImGui::Text("%s...", job.phase().c_str());
@@ -50,17 +51,13 @@ void DrawGamePanel(Studio& studio) {
     if (!job.error().empty())
       ImGui::TextColored(ImVec4(0.9f, 0.2f, 0.2f, 1), "%s", job.error().c_str());
   }
-  const SolveOutput* out = state.Solved();
-  if (!out) {
-    ImGui::TextDisabled(job.output() ? "the scenario changed since the last solve: solve again"
-                                     : "not solved yet");
-    ImGui::End();
-    return;
-  }
-  const GameTree& tree = *out->tree;
-  ImGui::Text("tree %d levels, %lld leaf joint actions; solved in %.2f s", tree.levels(),
-              static_cast<long long>(tree.edge_count(tree.levels() - 1)), out->seconds);
-  // step back and forth along the played branch
+}
+
+// step back and forth along the played branch; the timeline scrubs over the levels and
+// plays through them
+void Stepping(Studio& studio, const GameTree& tree) {
+  AppState& state = studio.state;
+  const Scenario& s = state.scenario();
   ImGui::BeginDisabled(state.cursor.level == 0);
   if (ImGui::ArrowButton("back", ImGuiDir_Left)) state.Step(-1);
   ImGui::EndDisabled();
@@ -87,20 +84,25 @@ void DrawGamePanel(Studio& studio) {
       if (!state.Step(1)) studio.playing = false;
     }
   }
-  // each vehicle's solution at the cursor, by maneuver
-  const int k = out->Find(state.cursor.level, state.cursor.node);
+}
+
+// each vehicle's solution at the cursor, by maneuver
+void SolutionsAtCursor(const AppState& state, const SolveOutput& out) {
+  const Scenario& s = state.scenario();
+  const GameTree& tree = *out.tree;
+  const int k = out.Find(state.cursor.level, state.cursor.node);
   ImGui::Separator();
   if (k < 0) {
     ImGui::TextDisabled("this node is not on a played branch");
   } else {
-    const ReachedNode& r = out->play.nodes[static_cast<size_t>(k)];
+    const ReachedNode& r = out.play.nodes[static_cast<size_t>(k)];
     std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
     tree.NodeMembers(r.level, r.node, members.data());
     for (int i = 0; i < tree.vehicle_count(); ++i) {
       const VehicleLattice& lat = tree.lattice(i);
       const LatticeNode& n = lat.nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
       ImGui::Text("%s (%s):", s.vehicles[static_cast<size_t>(i)].name.c_str(),
-                  out->assignment[static_cast<size_t>(i)].model.c_str());
+                  out.assignment[static_cast<size_t>(i)].model.c_str());
       for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t) {
         const Trajectory& tr = lat.trajectories()[static_cast<size_t>(t)];
         const bool chosen = r.solutions[static_cast<size_t>(i)].Contains(t);
@@ -112,6 +114,31 @@ void DrawGamePanel(Studio& studio) {
     }
     ImGui::TextDisabled("* chosen; W wait, P proceed with target speed [m/s]");
   }
+}
+
+}  // namespace
+
+void DrawGamePanel(Studio& studio) {
+  AppState& state = studio.state;
+  if (!ImGui::Begin("Game")) {
+    ImGui::End();
+    return;
+  }
+  ModelAndTypes(state);
+  SolveControls(studio);
+  const SolveOutput* out = state.Solved();
+  if (!out) {
+    ImGui::TextDisabled(state.solve_job().output()
+                            ? "the scenario changed since the last solve: solve again"
+                            : "not solved yet");
+    ImGui::End();
+    return;
+  }
+  const GameTree& tree = *out->tree;
+  ImGui::Text("tree %d levels, %lld leaf joint actions; solved in %.2f s", tree.levels(),
+              static_cast<long long>(tree.edge_count(tree.levels() - 1)), out->seconds);
+  Stepping(studio, tree);
+  SolutionsAtCursor(state, *out);
   ImGui::End();
 }
 
