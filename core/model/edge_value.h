@@ -12,11 +12,6 @@
 
 namespace gdch {
 
-/// Value of `action` for vehicle i at a node given the children's values (shared by the
-/// backward inductions of every model).
-PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view,
-                    int64_t action, int vehicle, const PathValue& child);
-
 /// Value of a last-level edge (tree-wide index) for vehicle i playing `trajectory` in it: its
 /// step followed by the continuation.
 inline PathValue LeafEdgeValue(const GameTree& tree, const ValueRule& rule, int64_t edge, int i,
@@ -55,6 +50,13 @@ inline PathValue EdgeValueOf(const GameTree& tree, const ValueRule& rule, const 
   if (view.level + 1 == tree.levels()) return LeafEdgeValue(tree, rule, edge, i, trajectory);
   return rule.Step(tree.safety(view.level, edge, i), tree.progress(i, trajectory), child,
                    view.level);
+}
+
+/// Value of `action` for vehicle i at a node given the children's values (shared by the
+/// backward inductions of every model).
+inline PathValue EdgeValue(const GameTree& tree, const ValueRule& rule, const NodeView& view,
+                           int64_t action, int i, const PathValue& child) {
+  return EdgeValueOf(tree, rule, view, action, i, view.Trajectory(i, action), child);
 }
 
 /// EdgeValue with the action's local indices read from a table fitted to `view`.

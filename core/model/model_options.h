@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/type_tag.h"
 #include "core/scenario/scenario.h"
 
 namespace gdch {
@@ -35,16 +36,16 @@ class ModelOptions {
   ModelOptions() = default;
   /// Holds a model's options struct (any struct with a Tuple() of its fields).
   template <typename T, typename = decltype(std::declval<const T&>().Tuple())>
-  ModelOptions(const T& options) : held_(std::make_shared<const Held<T>>(options)) {}
+  ModelOptions(const T& options)
+      : held_(std::make_shared<const Held<T>>(options)), tag_(TypeTag<T>()) {}
 
   /// The options as model struct T: the one held, or T's defaults when empty. Throws
   /// std::logic_error when another model's options are held.
   template <typename T>
   T As() const {
     if (!held_) return T{};
-    const auto* held = dynamic_cast<const Held<T>*>(held_.get());
-    if (!held) throw std::logic_error("model options of one model read as another's");
-    return held->value;
+    if (tag_ != TypeTag<T>()) throw std::logic_error("model options of one model read as another's");
+    return static_cast<const Held<T>*>(held_.get())->value;
   }
   /// True when no options are held.
   bool empty() const { return !held_; }
@@ -59,6 +60,7 @@ class ModelOptions {
     T value;
   };
   std::shared_ptr<const Base> held_;
+  const void* tag_ = nullptr;  // TypeTag of the held struct
 };
 
 // [SECTION] reading a model's "options" object (InputError at the option's JSON pointer)

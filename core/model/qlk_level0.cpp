@@ -8,16 +8,6 @@
 
 namespace gdch::qlk {
 
-// softmax with precision lambda, shifted by the maximum for numerical safety; writes u.size()
-// probabilities to p
-void Softmax(const std::vector<double>& u, double lambda, double* p) {
-  if (u.empty()) return;
-  double top = u[0];
-  for (double x : u) top = std::max(top, x);
-  double sum = 0.0;
-  for (size_t k = 0; k < u.size(); ++k) sum += p[k] = std::exp(lambda * (u[k] - top));
-  for (size_t k = 0; k < u.size(); ++k) p[k] /= sum;
-}
 
 // Where each joint node's slice of one vehicle's numbers over its own trajectories begins,
 

@@ -7,10 +7,11 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <typeindex>
 #include <typeinfo>
+#include <utility>
 #include <vector>
 
+#include "core/base/type_tag.h"
 #include "core/model/behaviour_model.h"
 #include "core/model/node_view.h"
 #include "core/tree/game_tree.h"
@@ -83,13 +84,13 @@ class SolveSession {
   /// type, the type itself the key, so a model's caches are types of its own.
   template <typename T>
   T& Cache() {
-    const std::type_index key(typeid(T));
-    auto it = caches_.find(key);
-    if (it == caches_.end()) {
-      RequireWritable(std::string("a cache slot (") + typeid(T).name() + ")");
-      it = caches_.emplace(key, std::make_unique<Holder<T>>(tree_)).first;
-    }
-    return static_cast<Holder<T>*>(it->second.get())->value;
+    // (a handful of slots, looked up on every solve: a short scan of addresses)
+    const void* key = TypeTag<T>();
+    for (const auto& [k, holder] : caches_)
+      if (k == key) return static_cast<Holder<T>*>(holder.get())->value;
+    RequireWritable(std::string("a cache slot (") + typeid(T).name() + ")");
+    caches_.emplace_back(key, std::make_unique<Holder<T>>(tree_));
+    return static_cast<Holder<T>*>(caches_.back().second.get())->value;
   }
 
   /// Frozen, the session only reads: every path that would compute and keep something it
@@ -127,7 +128,7 @@ class SolveSession {
   std::array<std::array<std::unique_ptr<NodeTable<std::vector<float>>>, kMaxVehicles>, 3>
       step_safety_;
   std::array<std::array<bool, kMaxVehicles>, 3> step_safety_filled_{};
-  std::map<std::type_index, std::unique_ptr<HolderBase>> caches_;
+  std::vector<std::pair<const void*, std::unique_ptr<HolderBase>>> caches_;  // by TypeTag
   bool frozen_ = false;
 };
 

@@ -106,81 +106,6 @@ struct LeafBestResponses {
 
 namespace {
 
-// Every type's last-level scores of vehicle i at one node, into score[t] by joint action: the
-// edges' type-free inputs read once for all types.
-class LeafScores {
- public:
-  LeafScores(const GameTree& tree, int i, const std::vector<ValueRule>& rules)
-      : tree_(tree), i_(i), rules_(rules), score(rules.size()) {}
-
-  void At(const NodeView& view, const LocalIndexTable& locals) {
-    const int last = tree_.levels() - 1;
-    const int count = view.count[i_];
-    progress_.resize(count);
-    continuation_.resize(count);
-    for (int k = 0; k < count; ++k) {
-      progress_[k] = tree_.progress(i_, view.first[i_] + k);
-      continuation_[k] = tree_.continuation_progress(i_, view.first[i_] + k);
-    }
-    // the edges' safeties in edge order (the tree's arrays are read front to back, once)
-    step_safety_.resize(size_t(view.actions));
-    cont_safety_.resize(size_t(view.actions));
-    for (int64_t a = 0; a < view.actions; ++a) {
-      step_safety_[size_t(a)] = tree_.safety(last, view.edge_begin + a, i_);
-      cont_safety_[size_t(a)] = tree_.continuation_safety(view.edge_begin + a, i_);
-    }
-    // with four types or more (of one game) each of a score's four cases is computed once and
-    // each type takes its own (LeafScoreCase: the same operations, so the same bits; four
-    // divisions that the compiler pairs instead of one per type)
-    const size_t types = rules_.size();
-    for (size_t t = 0; t < types; ++t) score[t].resize(size_t(view.actions));
-    const bool by_case = types >= 4 && rules_[0].combines_steps();
-    for (int64_t a = 0; a < view.actions; ++a) {
-      const int k = locals.Local(a, i_);
-      const double ss = step_safety_[size_t(a)], cs = cont_safety_[size_t(a)];
-      if (!by_case) {
-        for (size_t t = 0; t < types; ++t)
-          score[t][size_t(a)] = rules_[t].LeafScore(ss, progress_[k], cs, continuation_[k]);
-        continue;
-      }
-      std::array<double, 4> of_case;
-      for (int c = 0; c < 4; ++c)
-        of_case[size_t(c)] = rules_[0].LeafScoreOfCase(c, ss, progress_[k], cs, continuation_[k]);
-      for (size_t t = 0; t < types; ++t)
-        score[t][size_t(a)] = of_case[size_t(rules_[t].LeafScoreCase(ss, cs))];
-    }
-  }
-
- private:
-  const GameTree& tree_;
-  const int i_;
-  const std::vector<ValueRule>& rules_;
-  std::vector<double> progress_, continuation_, step_safety_, cont_safety_;
-
- public:
-  std::vector<std::vector<double>> score;  // [type][joint action]
-};
-
-// Writes one type's best-response bits at a node from its scores `sc`, and appends the scores
-// at those bits to the pool.
-void WriteBestResponses(const NodeView& view, int i, const std::vector<double>& sc,
-                        uint64_t* out, LeafBestResponses::ScorePool& pool, int words) {
-  const int count = view.count[i];
-  const int64_t stride = view.stride[i];
-  ForEachOwnGroup(view, i, [&](int64_t base) {
-    double best = -1e300;
-    for (int k = 0; k < count; ++k) best = std::max(best, sc[base + k * stride]);
-    // the same test as a zero regret: best - score <= tie
-    for (int k = 0; k < count; ++k) {
-      const int64_t a = base + k * stride;
-      if (best - sc[a] <= kTie) out[a >> 6] |= uint64_t{1} << (a & 63);
-    }
-  });
-  for (int w = 0; w < words; ++w)
-    for (uint64_t m = out[w]; m != 0; m &= m - 1)
-      pool.push_back(sc[int64_t(w) * 64 + __builtin_ctzll(m)]);
-}
-
 // Fills vehicle i's tables for several own types of one game (tables[t] for rules[t]) in one
 // pass over the last level. At a node where a type's scores are the same bits as an earlier
 // type's, its bits are copied from that type's and its scores are that type's (one pool); the
@@ -189,7 +114,8 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
                             const std::vector<LeafBestResponses*>& tables) {
   const int last = tree.levels() - 1;
   const size_t types = rules.size();
-  LeafScores scores(tree, i, rules);
+  std::vector<double> progress, continuation, step_safety, cont_safety;
+  std::vector<std::vector<double>> score(types);
   std::vector<size_t> same(types);  // per type: the first type with the same scores at the node
   // one pool for the tables' scores, a type that copies an earlier one at a node adding
   // nothing to it; at most one score per joint action and type, but a best response is one
@@ -203,12 +129,45 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
     const NodeView view = MakeNodeView(tree, last, node);
     if (view.actions == 0) return;
     locals.Fit(view);
-    scores.At(view, locals);
+    const int count = view.count[i];
+    progress.resize(count);
+    continuation.resize(count);
+    for (int k = 0; k < count; ++k) {
+      progress[k] = tree.progress(i, view.first[i] + k);
+      continuation[k] = tree.continuation_progress(i, view.first[i] + k);
+    }
+    // the edges' safeties in edge order (the tree's arrays are read front to back, once)
+    step_safety.resize(size_t(view.actions));
+    cont_safety.resize(size_t(view.actions));
+    for (int64_t a = 0; a < view.actions; ++a) {
+      step_safety[size_t(a)] = tree.safety(last, view.edge_begin + a, i);
+      cont_safety[size_t(a)] = tree.continuation_safety(view.edge_begin + a, i);
+    }
+    // every type's scores; with four types or more (of one game) each of a score's four
+    // cases is computed once and each type takes its own (LeafScoreCase: the same operations,
+    // so the same bits; four divisions that the compiler pairs instead of one per type)
+    for (size_t t = 0; t < types; ++t) score[t].resize(size_t(view.actions));
+    const bool by_case = types >= 4 && rules[0].combines_steps();
+    for (int64_t a = 0; a < view.actions; ++a) {
+      const int k = locals.Local(a, i);
+      const double ss = step_safety[size_t(a)], cs = cont_safety[size_t(a)];
+      if (!by_case) {
+        for (size_t t = 0; t < types; ++t)
+          score[t][size_t(a)] = rules[t].LeafScore(ss, progress[k], cs, continuation[k]);
+        continue;
+      }
+      std::array<double, 4> of_case;
+      for (int c = 0; c < 4; ++c)
+        of_case[size_t(c)] = rules[0].LeafScoreOfCase(c, ss, progress[k], cs, continuation[k]);
+      for (size_t t = 0; t < types; ++t)
+        score[t][size_t(a)] = of_case[size_t(rules[t].LeafScoreCase(ss, cs))];
+    }
+    const int64_t stride = view.stride[i];
     for (size_t t = 0; t < types; ++t) {
-      const std::vector<double>& sc = scores.score[t];
+      const std::vector<double>& sc = score[t];
       same[t] = t;
       for (size_t u = 0; u < t; ++u)
-        if (same[u] == u && SameScores(scores.score[u], sc, [](double x) { return x; })) {
+        if (same[u] == u && SameScores(score[u], sc, [](double x) { return x; })) {
           same[t] = u;
           break;
         }
@@ -223,7 +182,18 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
         continue;
       }
       table.score_begin[size_t(node)] = pool->size();
-      WriteBestResponses(view, i, sc, out, *pool, table.words);
+      ForEachOwnGroup(view, i, [&](int64_t base) {
+        double best = -1e300;
+        for (int k = 0; k < count; ++k) best = std::max(best, sc[base + k * stride]);
+        // the same test as a zero regret: best - score <= tie
+        for (int k = 0; k < count; ++k) {
+          const int64_t a = base + k * stride;
+          if (best - sc[a] <= kTie) out[a >> 6] |= uint64_t{1} << (a & 63);
+        }
+      });
+      for (int w = 0; w < table.words; ++w)
+        for (uint64_t m = out[w]; m != 0; m &= m - 1)
+          pool->push_back(sc[int64_t(w) * 64 + __builtin_ctzll(m)]);
     }
   };
   // a node like an earlier one (GameTree::LikeNode) has that one's scores, so its bits: the
@@ -369,29 +339,26 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
       leaf_trajectory[size_t(node) * n + i] = view.Trajectory(i, selected);
   }
   // a leaf's value is its edge's; a node like an earlier one selected the same joint action
-  // of the same numbers (SolveLeavesTogether): that one's value
+  // of the same numbers (SolveLeavesTogether): that one's value (a plain loop with the
+  // prefetch ahead: the visiting helpers' lambdas measured slower here)
   constexpr int64_t kAhead = 16;
-  auto prefetch_ahead = [&](int64_t node) {
+  for (int64_t node = 0; node < nodes; ++node) {
     const int64_t ahead = node + kAhead;
     if (ahead < nodes && leaf_edge[size_t(ahead)] >= 0 && FirstOfKind(tree_, last, ahead)) {
       __builtin_prefetch(tree_.safety_row(last, leaf_edge[size_t(ahead)]));
       __builtin_prefetch(tree_.continuation_safety_row(leaf_edge[size_t(ahead)]));
     }
-  };
-  auto leaf_value = [&](int64_t node) {
-    prefetch_ahead(node);
     const int64_t edge = leaf_edge[size_t(node)];
-    if (edge < 0) return;
+    if (edge < 0) continue;
+    const int64_t like = tree_.LikeNode(last, node);
+    if (like != node) {
+      std::copy(&leaf[size_t(like) * n], &leaf[size_t(like + 1) * n], &leaf[size_t(node) * n]);
+      continue;
+    }
     for (int i = 0; i < n; ++i)
       leaf[size_t(node) * n + i] =
           LeafEdgeValue(tree_, rules_[i], edge, i, leaf_trajectory[size_t(node) * n + i]);
-  };
-  auto copy_kind = [&](int64_t kind, int64_t node) {
-    prefetch_ahead(node);
-    if (leaf_edge[size_t(node)] < 0) return;
-    std::copy(&leaf[size_t(kind) * n], &leaf[size_t(kind + 1) * n], &leaf[size_t(node) * n]);
-  };
-  ForEachNodeByKind(tree_, last, leaf_value, copy_kind);
+  }
   // bottom-up: a node's payoffs need the selected equilibria below it
   NodeScratch scratch;
   for (int level = last - 1; level >= 0; --level) {
