@@ -75,4 +75,26 @@ class AheadPlan {
   std::vector<std::pair<std::type_index, std::unique_ptr<AheadJob>>> jobs_;
 };
 
+/// The solvers of every vehicle playing a model, at each own type the combinations give it,
+/// solved ahead by `SolveAhead` (SolveLevelKAhead, SolveRobustAhead); `Request` has the
+/// vehicle, its own type `gamma` and the model's `options`.
+template <typename Request, void (*SolveAhead)(SolveSession&, const std::vector<Request>&, int,
+                                              const std::function<bool()>&)>
+class SolversAheadJob : public AheadJob {
+ public:
+  /// Asks for `vehicle`'s solvers with `options` at its type in each of `combinations`.
+  void Add(int vehicle, const decltype(Request::options)& options,
+           const std::vector<std::vector<double>>& combinations) {
+    for (const std::vector<double>& types : combinations)
+      requests_.push_back({vehicle, types[size_t(vehicle)], options});
+  }
+  void Run(SolveSession& session, const std::vector<std::vector<double>>&, int threads,
+           const std::function<bool()>& stop) override {
+    SolveAhead(session, requests_, threads, stop);
+  }
+
+ private:
+  std::vector<Request> requests_;  // (the solvers dedupe repeated requests)
+};
+
 }  // namespace gdch

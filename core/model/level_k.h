@@ -92,24 +92,8 @@ struct LevelKRequest {
 void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& requests,
                       int threads = 0, const std::function<bool()>& stop = {});
 
-/// The level-k solvers of every vehicle playing l1, at each own type the combinations give
-/// it, solved ahead (SolveLevelKAhead).
-class LevelKAheadJob : public AheadJob {
- public:
-  /// Asks for `vehicle`'s solvers with `options` at its type in each of `combinations`.
-  void Add(int vehicle, const LevelKOptions& options,
-           const std::vector<std::vector<double>>& combinations) {
-    for (const std::vector<double>& types : combinations)
-      requests_.push_back({vehicle, types[size_t(vehicle)], options});
-  }
-  void Run(SolveSession& session, const std::vector<std::vector<double>>&, int threads,
-           const std::function<bool()>& stop) override {
-    SolveLevelKAhead(session, requests_, threads, stop);
-  }
-
- private:
-  std::vector<LevelKRequest> requests_;  // (the solvers dedupe repeated requests)
-};
+/// The level-k solvers of every vehicle playing l1 solved ahead.
+using LevelKAheadJob = SolversAheadJob<LevelKRequest, &SolveLevelKAhead>;
 
 /// The level-k-1 (k > 1) or automaton (k = 1) cell names a level-k agent believes over.
 std::vector<std::string> LevelKCellModels(int level_k);

@@ -163,23 +163,7 @@ struct RobustRequest {
 void SolveRobustAhead(SolveSession& session, const std::vector<RobustRequest>& requests,
                       int threads = 0, const std::function<bool()>& stop = {});
 
-/// The robust solvers of every vehicle playing robust, at each own type the combinations
-/// give it, solved ahead (SolveRobustAhead).
-class RobustAheadJob : public AheadJob {
- public:
-  /// Asks for `vehicle`'s solvers with `options` at its type in each of `combinations`.
-  void Add(int vehicle, const RobustOptions& options,
-           const std::vector<std::vector<double>>& combinations) {
-    for (const std::vector<double>& types : combinations)
-      requests_.push_back({vehicle, types[size_t(vehicle)], options});
-  }
-  void Run(SolveSession& session, const std::vector<std::vector<double>>&, int threads,
-           const std::function<bool()>& stop) override {
-    SolveRobustAhead(session, requests_, threads, stop);
-  }
-
- private:
-  std::vector<RobustRequest> requests_;  // (the solvers dedupe repeated requests)
-};
+/// The robust solvers of every vehicle playing robust solved ahead.
+using RobustAheadJob = SolversAheadJob<RobustRequest, &SolveRobustAhead>;
 
 }  // namespace gdch
