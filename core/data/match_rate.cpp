@@ -8,10 +8,10 @@
 
 #include "core/base/input_error.h"
 #include "core/base/parallel_for.h"
+#include "core/check/scenario_check.h"
 #include "core/data/observed_play.h"
 #include "core/model/model_options.h"
 #include "core/model/solve_session.h"
-#include "core/check/scenario_check.h"
 
 namespace gdch {
 
@@ -75,6 +75,74 @@ bool ParseMatchCounting(const std::string& name, MatchCounting* counting) {
   return true;
 }
 
+namespace {
+
+// matches[v][a][b]: vehicle v's observed maneuvers lie in the model's solution under types
+// (grid[a], grid[b]); a model of incomplete information is solved once per own type
+using MatchTable = std::vector<std::vector<std::vector<bool>>>;
+
+MatchTable MatchesOverTypes(SolveSession& session, const BehaviourModel& model,
+                            const ObservedJointPlay& joint, const std::vector<double>& grid,
+                            double mixed_threshold) {
+  const ModelOptions model_options;  // the model's defaults
+  const std::string& name = model.name();
+  const size_t n = grid.size();
+  MatchTable matches(2, std::vector<std::vector<bool>>(n, std::vector<bool>(n)));
+  for (int v = 0; v < 2; ++v) {
+    if (!model.complete_information()) {
+      // the solution reads only the own type: one solve per own type
+      for (size_t g = 0; g < n; ++g) {
+        const bool ok = VehicleMatches(session, name, model_options, joint, v, {grid[g], grid[g]},
+                                       mixed_threshold);
+        for (size_t h = 0; h < n; ++h) matches[v][v == 0 ? g : h][v == 0 ? h : g] = ok;
+      }
+    } else {
+      for (size_t a = 0; a < n; ++a)
+        for (size_t b = 0; b < n; ++b)
+          matches[v][a][b] = VehicleMatches(session, name, model_options, joint, v,
+                                            {grid[a], grid[b]}, mixed_threshold);
+    }
+  }
+  return matches;
+}
+
+// the model's score on the game, counted as the options say, and each vehicle's mean
+// matched type
+ModelMatch CountMatches(const std::string& name, const MatchTable& matches,
+                        const std::vector<double>& grid, MatchCounting counting) {
+  ModelMatch mm;
+  mm.model = name;
+  mm.vehicle_matched.assign(2, false);
+  mm.mean_matched_type.assign(2, std::numeric_limits<double>::quiet_NaN());
+  const size_t n = grid.size();
+  std::vector<double> types[2];
+  for (size_t a = 0; a < n; ++a)
+    for (size_t b = 0; b < n; ++b) {
+      const bool both = matches[0][a][b] && matches[1][a][b];
+      if (both) ++mm.matching_combinations;
+      if (counting == MatchCounting::kGame) {
+        if (both) {
+          types[0].push_back(grid[a]);
+          types[1].push_back(grid[b]);
+        }
+      } else {
+        if (matches[0][a][b]) types[0].push_back(grid[a]);
+        if (matches[1][a][b]) types[1].push_back(grid[b]);
+      }
+    }
+  for (int v = 0; v < 2; ++v) {
+    mm.vehicle_matched[static_cast<size_t>(v)] = !types[v].empty();
+    mm.mean_matched_type[static_cast<size_t>(v)] = Mean(types[v]);
+  }
+  if (counting == MatchCounting::kGame)
+    mm.score = mm.matching_combinations > 0 ? 1.0 : 0.0;
+  else
+    mm.score = 0.5 * (mm.vehicle_matched[0] ? 1 : 0) + 0.5 * (mm.vehicle_matched[1] ? 1 : 0);
+  return mm;
+}
+
+}  // namespace
+
 GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_threads) {
   const std::optional<GameKind> kind = GameKindOf(game);
   if (!kind)
@@ -104,55 +172,9 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_
   for (const std::string& name : options.models) {
     const BehaviourModel* model = session.registry().Find(name);
     if (!model) throw std::invalid_argument("unknown model \"" + name + "\"");
-    const ModelOptions model_options;  // the model's defaults
-    ModelMatch mm;
-    mm.model = name;
-    mm.vehicle_matched.assign(2, false);
-    mm.mean_matched_type.assign(2, std::numeric_limits<double>::quiet_NaN());
-    // matches[v][a][b]: vehicle v matches under types (grid[a], grid[b])
-    const size_t n = grid.size();
-    std::vector<std::vector<std::vector<bool>>> matches(
-        2, std::vector<std::vector<bool>>(n, std::vector<bool>(n)));
-    for (int v = 0; v < 2; ++v) {
-      if (!model->complete_information()) {
-        // the solution reads only the own type: one solve per own type
-        for (size_t g = 0; g < n; ++g) {
-          const bool ok = VehicleMatches(session, name, model_options, joint, v, {grid[g], grid[g]},
-                                         options.mixed_threshold);
-          for (size_t h = 0; h < n; ++h) matches[v][v == 0 ? g : h][v == 0 ? h : g] = ok;
-        }
-      } else {
-        for (size_t a = 0; a < n; ++a)
-          for (size_t b = 0; b < n; ++b)
-            matches[v][a][b] = VehicleMatches(session, name, model_options, joint, v,
-                                              {grid[a], grid[b]}, options.mixed_threshold);
-      }
-    }
-    // count as the options say
-    std::vector<double> types[2];
-    for (size_t a = 0; a < n; ++a)
-      for (size_t b = 0; b < n; ++b) {
-        const bool both = matches[0][a][b] && matches[1][a][b];
-        if (both) ++mm.matching_combinations;
-        if (options.counting == MatchCounting::kGame) {
-          if (both) {
-            types[0].push_back(grid[a]);
-            types[1].push_back(grid[b]);
-          }
-        } else {
-          if (matches[0][a][b]) types[0].push_back(grid[a]);
-          if (matches[1][a][b]) types[1].push_back(grid[b]);
-        }
-      }
-    for (int v = 0; v < 2; ++v) {
-      mm.vehicle_matched[static_cast<size_t>(v)] = !types[v].empty();
-      mm.mean_matched_type[static_cast<size_t>(v)] = Mean(types[v]);
-    }
-    if (options.counting == MatchCounting::kGame)
-      mm.score = mm.matching_combinations > 0 ? 1.0 : 0.0;
-    else
-      mm.score = 0.5 * (mm.vehicle_matched[0] ? 1 : 0) + 0.5 * (mm.vehicle_matched[1] ? 1 : 0);
-    out.models.push_back(std::move(mm));
+    const MatchTable matches =
+        MatchesOverTypes(session, *model, joint, grid, options.mixed_threshold);
+    out.models.push_back(CountMatches(name, matches, grid, options.counting));
   }
   return out;
 }
