@@ -47,9 +47,19 @@ GameTree::GameTree(const Scenario& scenario, int threads, LikeNodes like)
   const auto t0 = std::chrono::steady_clock::now();
   threads_ = ThreadCount(threads);
   levels_ = static_cast<int>(std::lround(game_.dt_h_s / game_.dt_p_s));
+  BuildLattices();
+  CheckSizeAgainstBudget();
+  Index();
+  ComputeProgress();
+  IndexLikeNodes(like == LikeNodes::kNone);
+  BuildPairTables();
+  BuildEdges();
+  build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void GameTree::BuildLattices() {
   const int n = static_cast<int>(scenario_.vehicles.size());
   const double budget_bytes = game_.memory_budget_mib * 1024.0 * 1024.0;
-
   // the vehicles' own lattices are small (sum over levels of per-node counts to the level);
   // they give the exact size of the joint tree before it is expanded
   const long max_traj = static_cast<long>(std::min(budget_bytes / 1200.0, 5e7));
@@ -68,7 +78,6 @@ GameTree::GameTree(const Scenario& scenario, int threads, LikeNodes like)
     if (failed[i]) std::rethrow_exception(failed[i]);
     lattices_.push_back(std::move(*built[i]));
   }
-
   for (int i = 0; i < n; ++i) {
     if (lattices_[i].nodes()[0].trajectory_count == 0) {
       const GenerationReport& r = lattices_[i].report();
@@ -80,8 +89,11 @@ GameTree::GameTree(const Scenario& scenario, int threads, LikeNodes like)
                            "acceleration, or relax game.limits");
     }
   }
+}
 
+void GameTree::CheckSizeAgainstBudget() {
   // exact counts from the lattices
+  const int n = vehicle_count();
   TreeSizeEstimate exact;
   exact.exact = true;
   exact.levels = levels_;
@@ -99,12 +111,13 @@ GameTree::GameTree(const Scenario& scenario, int threads, LikeNodes like)
   }
   exact.bytes = TreeBytes(n, exact.edges_per_level, traj);
   estimate_ = exact;
-  if (exact.bytes > budget_bytes)
+  if (exact.bytes > game_.memory_budget_mib * 1024.0 * 1024.0)
     throw ResourceError(exact.RefusalMessage(game_.memory_budget_mib));
+}
 
-  Index();
-
+void GameTree::ComputeProgress() {
   // progress per trajectory, normalised by the path's length share of one step
+  const int n = vehicle_count();
   progress_.resize(n);
   continuation_progress_.resize(n);
   const double step_share = game_.dt_p_s / game_.dt_h_s;
@@ -122,11 +135,6 @@ GameTree::GameTree(const Scenario& scenario, int threads, LikeNodes like)
       continuation_progress_[i].push_back(static_cast<float>(ProgressUtility(covered, length)));
     }
   }
-
-  IndexLikeNodes(like == LikeNodes::kNone);
-  BuildPairTables();
-  BuildEdges();
-  build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void GameTree::Index() {

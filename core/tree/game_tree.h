@@ -155,7 +155,13 @@ class GameTree {
   float* Values(const PairTable& t) { return pair_store_.data() + t.begin + t.cells(); }
   const float* Gaps(const PairTable& t) const { return pair_store_.data() + t.begin; }
   const float* Values(const PairTable& t) const { return pair_store_.data() + t.begin + t.cells(); }
+  // the construction's steps, in order: each vehicle's lattice (InputError for a vehicle
+  // without a feasible trajectory at the root), the exact size against the budget
+  // (ResourceError), the numbering, the progress of every trajectory
+  void BuildLattices();
+  void CheckSizeAgainstBudget();
   void Index();
+  void ComputeProgress();
   // LikeLatticeNode and LikeNode: from the trajectories (or each node itself, `identity`)
   void IndexLikeNodes(bool identity);
   // sizes every pair table and allocates their common store
