@@ -14,8 +14,7 @@ namespace gdch::studio {
 namespace {
 
 // the model x type grid of one belief, its consistent cells filled
-void CellTable(const VehicleBelief& b, size_t observer, const std::vector<double>& grid) {
-  const size_t i = observer;
+void CellTable(const VehicleBelief& b, size_t i, const std::vector<double>& grid) {
   // the model x type grid, consistent cells filled
   if (ImGui::BeginTable(("cells" + std::to_string(i) + "_" + std::to_string(b.vehicle)).c_str(),
                         static_cast<int>(grid.size()) + 1,

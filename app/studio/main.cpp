@@ -44,7 +44,7 @@ int Usage(const char* message) {
       "usage: gdch-studio [FILE] [--screenshot OUT.png] [--frames N] [--script FILE] [--autosave "
       "S]\n"
       "  FILE              a scenario to open (default: the lt template)\n"
-      "  --screenshot OUT  write a PNG of the window after the last frame and quit\n"
+      "  --screenshot OUT  write a PNG of the window after the last frame (alone: the 5th) and quit\n"
       "  --frames N        run N frames, then quit\n"
       "  --script FILE     replay UI actions (docs/studio.md) one per frame, then quit\n"
       "  --autosave S      write the recovery file every S seconds while there are unsaved\n"
@@ -132,6 +132,8 @@ int ParseArguments(int argc, char** argv, Options* o) {
       return Usage(e.what());
     }
   }
+  // a screenshot alone (no --frames, no script) is taken once the first frames are drawn
+  if (!o->screenshot.empty() && o->frames < 0 && o->script.empty()) o->frames = 5;
   return -1;
 }
 

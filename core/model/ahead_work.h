@@ -4,9 +4,10 @@
 
 #include <functional>
 #include <memory>
-#include <typeindex>
 #include <utility>
 #include <vector>
+
+#include "core/base/type_tag.h"
 
 namespace gdch {
 
@@ -56,7 +57,7 @@ class AheadPlan {
   /// The plan's job of kind Job, created (default-constructed) when first asked for.
   template <typename Job>
   Job& Get() {
-    const std::type_index key(typeid(Job));
+    const void* key = TypeTag<Job>();
     for (auto& [k, job] : jobs_)
       if (k == key) return static_cast<Job&>(*job);
     jobs_.emplace_back(key, std::make_unique<Job>());
@@ -72,14 +73,14 @@ class AheadPlan {
 
  private:
   const std::vector<std::vector<double>>& combinations_;
-  std::vector<std::pair<std::type_index, std::unique_ptr<AheadJob>>> jobs_;
+  std::vector<std::pair<const void*, std::unique_ptr<AheadJob>>> jobs_;  // by TypeTag
 };
 
 /// The solvers of every vehicle playing a model, at each own type the combinations give it,
 /// solved ahead by `SolveAhead` (SolveLevelKAhead, SolveRobustAhead); `Request` has the
 /// vehicle, its own type `gamma` and the model's `options`.
 template <typename Request, void (*SolveAhead)(SolveSession&, const std::vector<Request>&, int,
-                                              const std::function<bool()>&)>
+                                               const std::function<bool()>&)>
 class SolversAheadJob : public AheadJob {
  public:
   /// Asks for `vehicle`'s solvers with `options` at its type in each of `combinations`.

@@ -120,4 +120,9 @@ xvfb-run -a "$studio" "$root/scenarios/lt.json" --script "$tmp/nothing.script" -
 check "recover without a recovery file fails" test $? -eq 1
 check "and says so" grep -q "no recovery file was offered" "$tmp/nothing.txt"
 
+# --screenshot alone takes the shot after the first frames and quits (a hung run fails here)
+timeout 60 xvfb-run -a -s "-screen 0 1600x1000x24" "$studio" "$root/scenarios/ic.json" --screenshot "$tmp/alone.png" 2>"$tmp/alone.txt"
+check "--screenshot alone exits 0 (stderr: $(head -c 200 "$tmp/alone.txt"))" test $? -eq 0
+check "--screenshot alone writes the PNG" test -s "$tmp/alone.png"
+
 finish "studio end to end"
