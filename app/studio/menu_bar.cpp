@@ -162,36 +162,44 @@ void DrawMenuBar(Studio& studio) {
   ImGui::EndMainMenuBar();
 }
 
-void DrawDialogs(Studio& studio) {
-  // path dialogs: a text field with the path (no native dialog on a bare X server)
-  auto path_dialog = [&](bool* open, const char* title, const char* action, auto on_accept) {
-    if (*open) {
-      ImGui::OpenPopup(title);
-      *open = false;
-      std::snprintf(studio.path_buffer, sizeof studio.path_buffer, "%s",
-                    studio.state.file_path().c_str());
+namespace {
+
+// a path dialog: a text field with the path (no native dialog on a bare X server)
+template <typename OnAccept>
+void PathDialog(Studio& studio, bool* open, const char* title, const char* action,
+                OnAccept on_accept) {
+  if (*open) {
+    ImGui::OpenPopup(title);
+    *open = false;
+    std::snprintf(studio.path_buffer, sizeof studio.path_buffer, "%s",
+                  studio.state.file_path().c_str());
+  }
+  if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::SetNextItemWidth(480);
+    const bool enter = ImGui::InputText("path", studio.path_buffer, sizeof studio.path_buffer,
+                                        ImGuiInputTextFlags_EnterReturnsTrue);
+    FileBrowser(studio.path_buffer, sizeof studio.path_buffer);
+    if (ImGui::Button(action) || enter) {
+      on_accept(std::string(studio.path_buffer));
+      ImGui::CloseCurrentPopup();
     }
-    if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-      ImGui::SetNextItemWidth(480);
-      const bool enter = ImGui::InputText("path", studio.path_buffer, sizeof studio.path_buffer,
-                                          ImGuiInputTextFlags_EnterReturnsTrue);
-      FileBrowser(studio.path_buffer, sizeof studio.path_buffer);
-      if (ImGui::Button(action) || enter) {
-        on_accept(std::string(studio.path_buffer));
-        ImGui::CloseCurrentPopup();
-      }
-      ImGui::SameLine();
-      if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
-      ImGui::EndPopup();
-    }
-  };
-  path_dialog(&studio.open_dialog, "Open scenario", "Open",
-              [&](const std::string& p) { OpenFile(studio, p); });
-  path_dialog(&studio.save_as_dialog, "Save scenario as", "Save",
-              [&](const std::string& p) { SaveFile(studio, p); });
-  path_dialog(&studio.export_dialog, "Export figure (.svg or .png)", "Export",
-              [&](const std::string& p) { studio.requests.export_path = p; });
-  // errors
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+void PathDialogs(Studio& studio) {
+  PathDialog(studio, &studio.open_dialog, "Open scenario", "Open",
+             [&](const std::string& p) { OpenFile(studio, p); });
+  PathDialog(studio, &studio.save_as_dialog, "Save scenario as", "Save",
+             [&](const std::string& p) { SaveFile(studio, p); });
+  PathDialog(studio, &studio.export_dialog, "Export figure (.svg or .png)", "Export",
+             [&](const std::string& p) { studio.requests.export_path = p; });
+}
+
+// the last error, until acknowledged
+void ErrorDialog(Studio& studio) {
   if (!studio.error.empty()) ImGui::OpenPopup("Error");
   if (ImGui::BeginPopupModal("Error", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::PushTextWrapPos(520);
@@ -203,7 +211,10 @@ void DrawDialogs(Studio& studio) {
     }
     ImGui::EndPopup();
   }
-  // quitting with unsaved changes asks
+}
+
+// quitting with unsaved changes asks
+void QuitDialog(Studio& studio) {
   if (studio.confirm_quit) {
     studio.confirm_quit = false;
     if (studio.state.dirty())
@@ -231,7 +242,10 @@ void DrawDialogs(Studio& studio) {
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
-  // a recovery file from a session that did not end cleanly
+}
+
+// a recovery file from a session that did not end cleanly
+void RecoveryDialog(Studio& studio) {
   if (!studio.recovery_offer.empty()) ImGui::OpenPopup("Recover");
   if (ImGui::BeginPopupModal("Recover", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("An autosaved scenario from a session that did not end cleanly exists:\n%s",
@@ -254,6 +268,15 @@ void DrawDialogs(Studio& studio) {
     }
     ImGui::EndPopup();
   }
+}
+
+}  // namespace
+
+void DrawDialogs(Studio& studio) {
+  PathDialogs(studio);
+  ErrorDialog(studio);
+  QuitDialog(studio);
+  RecoveryDialog(studio);
 }
 
 void HandleShortcuts(Studio& studio) {

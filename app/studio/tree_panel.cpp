@@ -12,7 +12,58 @@ namespace gdch::studio {
 
 namespace {
 
-void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
+// a joint action as "(t0,t1,...)", vehicle by vehicle
+std::string MemberList(const std::vector<int>& members) {
+  std::string text = "(";
+  for (size_t i = 0; i < members.size(); ++i) text += (i ? "," : "") + std::to_string(members[i]);
+  return text + ")";
+}
+
+// every compared model's chosen sets at the node, a line per model
+void ComparedChoices(const Studio& studio, const SolveOutput& out, int index) {
+  const auto& here = out.compared[static_cast<size_t>(index)];
+  for (size_t m = 0; m < here.size(); ++m) {
+    std::string text;
+    for (size_t i = 0; i < here[m].size(); ++i) {
+      text += (i ? "  " : "") + studio.state.scenario().vehicles[i].name + " {";
+      for (size_t t = 0; t < here[m][i].size(); ++t)
+        text += (t ? "," : "") + std::to_string(here[m][i][t]);
+      text += "}";
+    }
+    ImGui::TextDisabled("  %-7s %s", out.compared_models[m].c_str(), text.c_str());
+  }
+}
+
+// which compared models also play the joint action `members` at the node
+void ModelsAlsoChoosing(const SolveOutput& out, int index, const std::vector<int>& members) {
+  std::string models;
+  const auto& here = out.compared[static_cast<size_t>(index)];
+  for (size_t m = 0; m < here.size(); ++m) {
+    bool all = true;
+    for (size_t i = 0; i < here[m].size() && all; ++i)
+      all = std::find(here[m][i].begin(), here[m][i].end(), members[i]) != here[m][i].end();
+    if (all) models += (models.empty() ? "" : ",") + out.compared_models[m];
+  }
+  ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.8f, 1), "  branch also chosen by: %s",
+                     models.empty() ? "(no other model)" : models.c_str());
+}
+
+// the joint action as a selectable line: clicking draws it on the canvas from this node
+void JointActionSelectable(Studio& studio, const ReachedNode& r, int index, int64_t a,
+                           const std::vector<int>& members) {
+  const std::string label = "joint action " + std::to_string(a) + " " + MemberList(members) +
+                            "##a" + std::to_string(index) + "_" + std::to_string(a);
+  const bool picked = studio.state.cursor.level == r.level && studio.state.cursor.node == r.node &&
+                      studio.picked_action == members;
+  if (ImGui::Selectable(label.c_str(), picked)) {
+    studio.state.cursor.level = r.level;
+    studio.state.cursor.node = r.node;
+    studio.PickAction(members);
+  }
+}
+
+// the node's tree line; returns whether it is open
+bool NodeLine(Studio& studio, const SolveOutput& out, int index) {
   const ReachedNode& r = out.play.nodes[static_cast<size_t>(index)];
   const GameTree& tree = *out.tree;
   char label[128];
@@ -29,21 +80,39 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
     studio.state.cursor.node = r.node;
     studio.picked_action.clear();
   }
-  if (!open) return;
-  // every model's choice here, when compared
-  if (!out.compared.empty()) {
-    const auto& here = out.compared[static_cast<size_t>(index)];
-    for (size_t m = 0; m < here.size(); ++m) {
-      std::string text;
-      for (size_t i = 0; i < here[m].size(); ++i) {
-        text += (i ? "  " : "") + studio.state.scenario().vehicles[i].name + " {";
-        for (size_t t = 0; t < here[m][i].size(); ++t)
-          text += (t ? "," : "") + std::to_string(here[m][i][t]);
-        text += "}";
-      }
-      ImGui::TextDisabled("  %-7s %s", out.compared_models[m].c_str(), text.c_str());
-    }
+  return open;
+}
+
+void NodeOutline(Studio& studio, const SolveOutput& out, int index);
+
+// the reached children through this node's played actions, each under its joint action
+void ReachedChildren(Studio& studio, const SolveOutput& out, int index) {
+  const ReachedNode& r = out.play.nodes[static_cast<size_t>(index)];
+  const GameTree& tree = *out.tree;
+  std::vector<std::set<int>> played_sets;
+  for (const Solution& sol : r.solutions) {
+    const std::vector<int> p = PlayedTrajectories(sol);
+    played_sets.emplace_back(p.begin(), p.end());
   }
+  std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
+  for (int64_t a = 0; a < tree.action_count(r.level, r.node); ++a) {
+    tree.ActionMembers(r.level, r.node, a, members.data());
+    bool played = true;
+    for (size_t i = 0; i < r.solutions.size() && played; ++i)
+      played = played_sets[i].count(members[i]) > 0;
+    if (!played) continue;
+    const int c = out.Find(r.level + 1, tree.Child(r.level, r.node, a));
+    if (c < 0) continue;
+    JointActionSelectable(studio, r, index, a, members);
+    if (!out.compared.empty()) ModelsAlsoChoosing(out, index, members);
+    NodeOutline(studio, out, c);
+  }
+}
+
+void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
+  if (!NodeLine(studio, out, index)) return;
+  const ReachedNode& r = out.play.nodes[static_cast<size_t>(index)];
+  if (!out.compared.empty()) ComparedChoices(studio, out, index);
   // the chosen sets, then the reached children
   for (size_t i = 0; i < r.solutions.size(); ++i) {
     std::string chosen;
@@ -52,52 +121,7 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
     ImGui::BulletText("%s plays {%s}", studio.state.scenario().vehicles[i].name.c_str(),
                       chosen.c_str());
   }
-  if (r.level + 1 < tree.levels()) {
-    std::vector<std::set<int>> played_sets;
-    for (const Solution& sol : r.solutions) {
-      const std::vector<int> p = PlayedTrajectories(sol);
-      played_sets.emplace_back(p.begin(), p.end());
-    }
-    for (int64_t a = 0; a < tree.action_count(r.level, r.node); ++a) {
-      // only children reached through this node's played actions
-      std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
-      tree.ActionMembers(r.level, r.node, a, members.data());
-      bool played = true;
-      for (size_t i = 0; i < r.solutions.size() && played; ++i)
-        played = played_sets[i].count(members[i]) > 0;
-      if (!played) continue;
-      const int c = out.Find(r.level + 1, tree.Child(r.level, r.node, a));
-      if (c < 0) continue;
-      // the joint action itself: click to draw it on the canvas from this node
-      {
-        std::string label = "joint action " + std::to_string(a) + " (";
-        for (size_t i = 0; i < members.size(); ++i)
-          label += (i ? "," : "") + std::to_string(members[i]);
-        label += ")##a" + std::to_string(index) + "_" + std::to_string(a);
-        const bool picked = studio.state.cursor.level == r.level &&
-                            studio.state.cursor.node == r.node && studio.picked_action == members;
-        if (ImGui::Selectable(label.c_str(), picked)) {
-          studio.state.cursor.level = r.level;
-          studio.state.cursor.node = r.node;
-          studio.PickAction(members);
-        }
-      }
-      // which compared models also play this joint action
-      if (!out.compared.empty()) {
-        std::string models;
-        const auto& here = out.compared[static_cast<size_t>(index)];
-        for (size_t m = 0; m < here.size(); ++m) {
-          bool all = true;
-          for (size_t i = 0; i < here[m].size() && all; ++i)
-            all = std::find(here[m][i].begin(), here[m][i].end(), members[i]) != here[m][i].end();
-          if (all) models += (models.empty() ? "" : ",") + out.compared_models[m];
-        }
-        ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.8f, 1), "  branch also chosen by: %s",
-                           models.empty() ? "(no other model)" : models.c_str());
-      }
-      NodeOutline(studio, out, c);
-    }
-  }
+  if (r.level + 1 < out.tree->levels()) ReachedChildren(studio, out, index);
   ImGui::TreePop();
 }
 

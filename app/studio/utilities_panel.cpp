@@ -9,6 +9,57 @@
 
 namespace gdch::studio {
 
+namespace {
+
+// a combo of the scenario's vehicles by name
+void VehicleCombo(const char* label, const Scenario& s, int* v) {
+  if (ImGui::BeginCombo(label, s.vehicles[static_cast<size_t>(*v)].name.c_str())) {
+    for (int i = 0; i < static_cast<int>(s.vehicles.size()); ++i)
+      if (ImGui::Selectable(s.vehicles[static_cast<size_t>(i)].name.c_str(), i == *v)) *v = i;
+    ImGui::EndCombo();
+  }
+}
+
+// the joint action of the cell (row, column): those two vehicles' local trajectories, every
+// other vehicle at its first trajectory of the node
+std::vector<int> CellJointAction(const GameTree& tree, const render::UtilityViewOptions& o, int row,
+                                 int column) {
+  const int n = tree.vehicle_count();
+  std::vector<int> members(static_cast<size_t>(n));
+  tree.NodeMembers(o.level, o.node, members.data());
+  std::vector<int> action(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i)
+    action[static_cast<size_t>(i)] =
+        tree.lattice(i)
+            .nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])]
+            .first_trajectory;
+  action[static_cast<size_t>(o.row_vehicle)] += row;
+  action[static_cast<size_t>(o.column_vehicle)] += column;
+  return action;
+}
+
+// the two trajectories of a cell, both vehicles' step safety and their gap
+void CellTooltip(const GameTree& tree, const Scenario& s, const render::UtilityViewOptions& o,
+                 const std::vector<int>& action) {
+  const int ra = action[static_cast<size_t>(o.row_vehicle)];
+  const int ca = action[static_cast<size_t>(o.column_vehicle)];
+  const Trajectory& a = tree.lattice(o.row_vehicle).trajectories()[static_cast<size_t>(ra)];
+  const Trajectory& b = tree.lattice(o.column_vehicle).trajectories()[static_cast<size_t>(ca)];
+  const char* row_name = s.vehicles[static_cast<size_t>(o.row_vehicle)].name.c_str();
+  const char* column_name = s.vehicles[static_cast<size_t>(o.column_vehicle)].name.c_str();
+  ImGui::BeginTooltip();
+  ImGui::Text("%s %s %.1f m/s  x  %s %s %.1f m/s", row_name, ManeuverName(a.maneuver),
+              a.target_speed_mps, column_name, ManeuverName(b.maneuver), b.target_speed_mps);
+  ImGui::Text("u_s of %s: %.3f, of %s: %.3f; gap %.2f m", row_name,
+              tree.PairSafety(o.level, o.row_vehicle, o.column_vehicle, ra, ca), column_name,
+              tree.PairSafety(o.level, o.column_vehicle, o.row_vehicle, ca, ra),
+              tree.PairGap(o.level, o.row_vehicle, o.column_vehicle, ra, ca));
+  ImGui::TextDisabled("click: show on the canvas");
+  ImGui::EndTooltip();
+}
+
+}  // namespace
+
 void DrawUtilitiesPanel(Studio& studio) {
   if (!ImGui::Begin("Utilities")) {
     ImGui::End();
@@ -28,18 +79,11 @@ void DrawUtilitiesPanel(Studio& studio) {
   if (studio.utility_column == studio.utility_row)
     studio.utility_column = (studio.utility_row + 1) % n;
   // which vehicles are rows and columns
-  auto vehicle_combo = [&](const char* label, int* v) {
-    if (ImGui::BeginCombo(label, s.vehicles[static_cast<size_t>(*v)].name.c_str())) {
-      for (int i = 0; i < n; ++i)
-        if (ImGui::Selectable(s.vehicles[static_cast<size_t>(i)].name.c_str(), i == *v)) *v = i;
-      ImGui::EndCombo();
-    }
-  };
   ImGui::SetNextItemWidth(140);
-  vehicle_combo("rows", &studio.utility_row);
+  VehicleCombo("rows", s, &studio.utility_row);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(140);
-  vehicle_combo("columns", &studio.utility_column);
+  VehicleCombo("columns", s, &studio.utility_column);
   ImGui::TextDisabled("cells: the row vehicle's step safety u_s (raw, before types)");
   render::UtilityViewOptions o;
   o.tree = &tree;
@@ -56,43 +100,8 @@ void DrawUtilitiesPanel(Studio& studio) {
   const std::string tag = hovered ? TagAt(scene, mouse) : "";
   int row = -1, column = -1;
   if (tag.rfind("cell:", 0) == 0 && std::sscanf(tag.c_str(), "cell:%d:%d", &row, &column) == 2) {
-    // the joint action with these two local trajectories (the others at 0)
-    std::vector<int> members(static_cast<size_t>(n));
-    tree.NodeMembers(o.level, o.node, members.data());
-    std::vector<int> action(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i)
-      action[static_cast<size_t>(i)] =
-          tree.lattice(i)
-              .nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])]
-              .first_trajectory;
-    action[static_cast<size_t>(o.row_vehicle)] += row;
-    action[static_cast<size_t>(o.column_vehicle)] += column;
-    const Trajectory& a =
-        tree.lattice(o.row_vehicle)
-            .trajectories()[static_cast<size_t>(action[static_cast<size_t>(o.row_vehicle)])];
-    const Trajectory& b =
-        tree.lattice(o.column_vehicle)
-            .trajectories()[static_cast<size_t>(action[static_cast<size_t>(o.column_vehicle)])];
-    ImGui::BeginTooltip();
-    ImGui::Text("%s %s %.1f m/s  x  %s %s %.1f m/s",
-                s.vehicles[static_cast<size_t>(o.row_vehicle)].name.c_str(),
-                ManeuverName(a.maneuver), a.target_speed_mps,
-                s.vehicles[static_cast<size_t>(o.column_vehicle)].name.c_str(),
-                ManeuverName(b.maneuver), b.target_speed_mps);
-    ImGui::Text("u_s of %s: %.3f, of %s: %.3f; gap %.2f m",
-                s.vehicles[static_cast<size_t>(o.row_vehicle)].name.c_str(),
-                tree.PairSafety(o.level, o.row_vehicle, o.column_vehicle,
-                                action[static_cast<size_t>(o.row_vehicle)],
-                                action[static_cast<size_t>(o.column_vehicle)]),
-                s.vehicles[static_cast<size_t>(o.column_vehicle)].name.c_str(),
-                tree.PairSafety(o.level, o.column_vehicle, o.row_vehicle,
-                                action[static_cast<size_t>(o.column_vehicle)],
-                                action[static_cast<size_t>(o.row_vehicle)]),
-                tree.PairGap(o.level, o.row_vehicle, o.column_vehicle,
-                             action[static_cast<size_t>(o.row_vehicle)],
-                             action[static_cast<size_t>(o.column_vehicle)]));
-    ImGui::TextDisabled("click: show on the canvas");
-    ImGui::EndTooltip();
+    const std::vector<int> action = CellJointAction(tree, o, row, column);
+    CellTooltip(tree, s, o, action);
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) studio.PickAction(action);
   }
   if (!studio.picked_action.empty()) {

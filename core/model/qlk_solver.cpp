@@ -254,6 +254,45 @@ QlkBatch MakeBatch(int n, int i, const std::vector<std::vector<const QuantalMaxm
 
 }  // namespace
 
+namespace {
+
+// one batch's levels above the last, bottom up from its last-level values `leaf` (given back
+// as it was, keeping its capacity); each node's distributions into `out`
+void SolveQlkLevelsAbove(const GameTree& tree, int i, double lambda, const ValueRule& rule,
+                         const QlkBatch& batch, const QlkBatch& lone,
+                         const std::vector<std::vector<const QuantalMaxmax*>>& level0,
+                         std::vector<PathValue>& leaf,
+                         std::vector<std::unique_ptr<QlkResult>>& out, QlkLevelScratch& scratch) {
+  const size_t K = out.size();
+  std::vector<double*> probability(K);
+  std::vector<PathValue> value(K);
+  QlkNodeScratch& x = scratch.node;
+  scratch.below.swap(leaf);
+  for (int level = tree.levels() - 2; level >= 0; --level) {
+    const int64_t nodes = tree.node_count(level);
+    scratch.here.resize(size_t(nodes) * K);
+    const int64_t below_nodes = tree.node_count(level + 1);
+    auto child_value = [&](size_t k, int64_t child) -> const PathValue& {
+      return scratch.below[k * below_nodes + child];
+    };
+    for (int64_t node = 0; node < nodes; ++node) {
+      const NodeView view = MakeNodeView(tree, level, node);
+      if (view.actions == 0) {
+        for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = rule.DeadEnd();
+        continue;
+      }
+      for (size_t k = 0; k < K; ++k) probability[k] = out[k]->probability.at(level, node);
+      SolveQlkNode(tree, rule, i, lambda, view, batch, lone, level0, child_value, x,
+                   probability.data(), value.data());
+      for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = value[k];
+    }
+    std::swap(scratch.here, scratch.below);
+  }
+  scratch.below.swap(leaf);
+}
+
+}  // namespace
+
 // Solves vehicle i's QLk for several batches (own types) at once, each profile as it would be
 // solved alone. The last level node by node for every batch: the edges' type-free parts read
 // once, and a batch whose leaf values at a node are the previous batch's bit for bit, with the
@@ -331,35 +370,9 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
   ForEachNodeByKind(tree, last, leaf_values, copy_kind);
 
   // the levels above, batch by batch
-  for (size_t b = 0; b < B; ++b) {
-    const size_t K = inputs[b].profiles->size();
-    const std::vector<std::vector<const QuantalMaxmax*>>& level0 = *inputs[b].level0;
-    probability.resize(K);
-    value.resize(K);
-    scratch.below.swap(scratch.leaf[b]);
-    for (int level = last - 1; level >= 0; --level) {
-      const int64_t nodes = tree.node_count(level);
-      scratch.here.resize(size_t(nodes) * K);
-      const int64_t below_nodes = tree.node_count(level + 1);
-      auto child_value = [&](size_t k, int64_t child) -> const PathValue& {
-        return scratch.below[k * below_nodes + child];
-      };
-      for (int64_t node = 0; node < nodes; ++node) {
-        const NodeView view = MakeNodeView(tree, level, node);
-        if (view.actions == 0) {
-          for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = rules[b].DeadEnd();
-          continue;
-        }
-        for (size_t k = 0; k < K; ++k) probability[k] = out[b][k]->probability.at(level, node);
-        SolveQlkNode(tree, rules[b], i, lambda, view, batches[b], lones[b], level0, child_value, x,
-                     probability.data(), value.data());
-        for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = value[k];
-      }
-      std::swap(scratch.here, scratch.below);
-    }
-    // (the buffer back to its batch's slot, keeping its capacity for the next call)
-    scratch.below.swap(scratch.leaf[b]);
-  }
+  for (size_t b = 0; b < B; ++b)
+    SolveQlkLevelsAbove(tree, i, lambda, rules[b], batches[b], lones[b], *inputs[b].level0,
+                        scratch.leaf[b], out[b], scratch);
   return out;
 }
 

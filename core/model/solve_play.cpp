@@ -181,6 +181,87 @@ class FrozenScope {
   SolveSession& session_;
 };
 
+// the runs' results handed over in order. The thread that solved run `next` hands it over,
+// once every run before it has been, so results are freed on the thread that allocated them
+// (freeing on another thread contends for the allocator's locks, which cost more than the
+// runs here). A run that missed or failed holds the rest back until the threads are done.
+class InOrderHandOver {
+ public:
+  InOrderHandOver(size_t runs, const std::function<void(size_t, PlayResult&&)>& done)
+      : slots_(runs), done_(done) {}
+
+  // solves run k on a worker thread of a frozen session, then waits for its turn
+  void SolveOnWorker(SolveSession& session, const PlayRequest& r, size_t k, size_t max_nodes) {
+    Slot& slot = slots_[k];
+    try {
+      slot.result = SolvePlay(session, r.assignment, r.types, max_nodes);
+      slot.state = kSolved;
+    } catch (const SessionFrozen&) {
+      slot.state = kMissed;
+    } catch (...) {
+      slot.error = std::current_exception();
+      slot.state = kFailed;
+    }
+    std::unique_lock<std::mutex> lock(turn_mutex_);
+    turn_.wait(lock, [&] { return next_ == k || held_; });
+    if (held_ || slot.state != kSolved) {
+      held_ = true;  // handed over after the threads, in order
+    } else {
+      try {
+        HandOver(k);
+      } catch (...) {
+        held_ = true;
+        turn_.notify_all();
+        throw;
+      }
+      ++next_;
+    }
+    turn_.notify_all();
+  }
+
+  // after the threads, the rest in order: a run that missed something solved again here,
+  // writable; a failed run's error rethrown; a run never started (stopped) ends the hand-over.
+  // Returns how many runs were solved again.
+  size_t Finish(SolveSession& session, const std::vector<PlayRequest>& requests,
+                size_t max_nodes) {
+    size_t solved_again = 0;
+    for (; next_ < slots_.size(); ++next_) {
+      Slot& slot = slots_[next_];
+      if (slot.state == kPending) break;
+      if (slot.state == kFailed) std::rethrow_exception(slot.error);
+      if (slot.state == kMissed) {
+        const PlayRequest& r = requests[next_];
+        slot.result = SolvePlay(session, r.assignment, r.types, max_nodes);
+        ++solved_again;
+      }
+      HandOver(next_);
+    }
+    return solved_again;
+  }
+
+ private:
+  enum State { kPending, kSolved, kMissed, kFailed };
+  // each run's slot, written by the thread that ran it
+  struct Slot {
+    PlayResult result;
+    std::exception_ptr error;
+    State state = kPending;
+  };
+
+  // hands run k's result over and frees it here, on the thread handing it over
+  void HandOver(size_t k) {
+    done_(k, std::move(slots_[k].result));
+    slots_[k].result = PlayResult{};
+  }
+
+  std::vector<Slot> slots_;
+  const std::function<void(size_t, PlayResult&&)>& done_;
+  std::mutex turn_mutex_;
+  std::condition_variable turn_;
+  size_t next_ = 0;
+  bool held_ = false;  // a run before next_ missed or failed, or done threw: the rest wait
+};
+
 }  // namespace
 
 size_t SolvePlays(SolveSession& session, const std::vector<PlayRequest>& requests,
@@ -196,76 +277,15 @@ size_t SolvePlays(SolveSession& session, const std::vector<PlayRequest>& request
     }
     return 0;
   }
-  // each run's slot, written by the thread that ran it
-  enum State { kPending, kSolved, kMissed, kFailed };
-  struct Slot {
-    PlayResult result;
-    std::exception_ptr error;
-    State state = kPending;
-  };
-  std::vector<Slot> slots(requests.size());
-  // hands run k's result over and frees it here, on the thread handing it over
-  auto hand_over = [&](size_t k) {
-    done(k, std::move(slots[k].result));
-    slots[k].result = PlayResult{};
-  };
-  // the hand-over: the thread that solved run `next` hands it over, once every run before it
-  // has been, so results are freed on the thread that allocated them (freeing on another
-  // thread contends for the allocator's locks, which cost more than the runs here). A run
-  // that missed or failed holds the rest back until the threads are done.
-  std::mutex turn_mutex;
-  std::condition_variable turn;
-  size_t next = 0;
-  bool held = false;  // a run before `next` missed or failed, or done threw: the rest wait
+  InOrderHandOver hand_over(requests.size(), done);
   {
     const FrozenScope frozen(session);
     ParallelFor(
         requests.size(), workers,
-        [&](size_t k, int) {
-          const PlayRequest& r = requests[k];
-          Slot& slot = slots[k];
-          try {
-            slot.result = SolvePlay(session, r.assignment, r.types, max_nodes);
-            slot.state = kSolved;
-          } catch (const SessionFrozen&) {
-            slot.state = kMissed;
-          } catch (...) {
-            slot.error = std::current_exception();
-            slot.state = kFailed;
-          }
-          std::unique_lock<std::mutex> lock(turn_mutex);
-          turn.wait(lock, [&] { return next == k || held; });
-          if (held || slot.state != kSolved) {
-            held = true;  // handed over after the threads, in order
-          } else {
-            try {
-              hand_over(k);
-            } catch (...) {
-              held = true;
-              turn.notify_all();
-              throw;
-            }
-            ++next;
-          }
-          turn.notify_all();
-        },
+        [&](size_t k, int) { hand_over.SolveOnWorker(session, requests[k], k, max_nodes); },
         stop);
   }
-  // the rest in order: a run that missed something solved again here, writable; a failed
-  // run's error rethrown; a run never started (stopped) ends the hand-over
-  size_t solved_again = 0;
-  for (; next < slots.size(); ++next) {
-    Slot& slot = slots[next];
-    if (slot.state == kPending) break;
-    if (slot.state == kFailed) std::rethrow_exception(slot.error);
-    if (slot.state == kMissed) {
-      const PlayRequest& r = requests[next];
-      slot.result = SolvePlay(session, r.assignment, r.types, max_nodes);
-      ++solved_again;
-    }
-    hand_over(next);
-  }
-  return solved_again;
+  return hand_over.Finish(session, requests, max_nodes);
 }
 
 void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,

@@ -157,89 +157,103 @@ std::string Fmt(const char* format, double a) {
   return buf;
 }
 
+// the four_way and t_junction templates and the paper's LT, RT and IC scenarios
+void BuildIntersection(const std::string& name, const Values& v, Scenario& s) {
+  const FourWayParams p = FourWayFrom(v);
+  s.road = name == "t_junction" ? TJunction(p) : FourWayIntersection(p);
+  const double a = p.approach_length_m;
+  if (name == "four_way") {
+    s.description = "Four-way intersection from the four_way template.";
+    s.vehicles = {Vehicle(1, "left-turner", "nb_left", a - 10, 5, "l1", 0.0),
+                  Vehicle(2, "oncoming", "sb_thru_0", a - 30, 10, "ac", 0.0)};
+  } else if (name == "t_junction") {
+    s.description = "T-junction from the t_junction template.";
+    s.vehicles = {Vehicle(1, "stem left-turner", "nb_left", a - 10, 4, "l1", 0.0),
+                  Vehicle(2, "through from the east", "wb_thru_0", a - 30, 10, "ac", 0.0)};
+  } else if (name == "lt") {
+    s.description = "Unprotected left turn (LT): the left-turner approaches its stop line while an oncoming vehicle "
+                    "drives straight through (the paper's unprotected left turn). Distances are from each vehicle's centre to its stop line.";
+    s.vehicles = {Vehicle(1, "left-turner", "nb_left", a - v.at("turner_distance_m"), v.at("turner_speed_mps"), "l1", 0.0),
+                  Vehicle(2, "oncoming", "sb_thru_0", a - v.at("oncoming_distance_m"), v.at("oncoming_speed_mps"), "ac", 0.0)};
+  } else if (name == "rt") {
+    s.description = "Right turn (RT): the right-turner and an oncoming left-turner both enter the eastbound exit lane.";
+    s.vehicles = {Vehicle(1, "right-turner", "nb_right", a - v.at("turner_distance_m"), v.at("turner_speed_mps"), "l1", 0.0),
+                  Vehicle(2, "oncoming left-turner", "sb_left", a - v.at("oncoming_distance_m"), v.at("oncoming_speed_mps"), "ac", 0.0)};
+  } else {
+    s.description = "Intersection clearance (IC): the light has just turned yellow; the left-turner is already inside the "
+                    "box and must clear it while two oncoming vehicles, in adjacent lanes, speed through or stop.";
+    s.vehicles = {Vehicle(1, "left-turner", "nb_left", a + v.at("turner_inside_m"), v.at("turner_speed_mps"), "l1", 0.0),
+                  Vehicle(2, "oncoming inner", "sb_thru_0", a - v.at("oncoming1_distance_m"), v.at("oncoming1_speed_mps"), "l1", 0.0),
+                  Vehicle(3, "oncoming outer", "sb_thru_1", a - v.at("oncoming2_distance_m"), v.at("oncoming2_speed_mps"), "l1", 0.0)};
+    s.success.kind = SuccessKind::kIntersectionClearance;
+    s.success.turning_vehicle = 1;
+    s.success.box = "box";
+    const double v1 = v.at("oncoming1_speed_mps"), v2 = v.at("oncoming2_speed_mps");
+    s.sweep = {Range("/vehicles/1/speed_mps", std::max(0.0, v1 - 2), v1 + 2, 3),
+               Range("/vehicles/2/speed_mps", std::max(0.0, v2 - 2), v2 + 2, 3)};
+  }
+}
+
+// the merge_turn_lane template and the paper's MBI scenario
+void BuildMerge(const std::string& name, const Values& v, Scenario& s) {
+  const MergeTurnLaneParams p = MergeFrom(v);
+  s.road = MergeTurnLane(p);
+  const double a = p.approach_length_m;
+  // the generic template places the pair just before the lane change, within the approach
+  const double dist = name == "mbi" ? v.at("merging_distance_m") : std::min(p.merge_start_m + 5.0, a - 7.0);
+  const double behind = name == "mbi" ? v.at("on_lane_behind_m") : 5.0;
+  const double v_merge = name == "mbi" ? v.at("merging_speed_mps") : 7.0;
+  const double v_on = name == "mbi" ? v.at("on_lane_speed_mps") : 8.0;
+  if (dist + 1.0 > a) throw InputError("--merging_distance_m", Fmt("must be less than approach_length_m - 1 (%g)", a - 1.0));
+  if (dist + behind + 1.0 > a) throw InputError("--on_lane_behind_m", Fmt("puts the on-lane vehicle before the start of its lane (at most %g)", a - dist - 1.0));
+  s.description = name == "mbi"
+                      ? "Merge before intersection (MBI): a left-turner in the through lane merges into the turn lane ahead "
+                        "of the on-lane vehicle. Success: the on-lane vehicle lets it merge."
+                      : "Merge ahead of a turn lane from the merge_turn_lane template.";
+  s.vehicles = {Vehicle(1, "merging", "merge", a - dist, v_merge, "l1", 0.0),
+                Vehicle(2, "on-lane", "turn_left", a - dist - behind, v_on, "l1", 0.0)};
+  if (name == "mbi") {
+    s.success.kind = SuccessKind::kMergeBeforeIntersection;
+    s.success.merging_vehicle = 1;
+    s.success.on_lane_vehicle = 2;
+    s.success.lane = "turn";
+    s.sweep = {Range("/vehicles/0/speed_mps", std::max(0.0, v_merge - 2), v_merge + 2, 3),
+               Range("/vehicles/1/speed_mps", std::max(0.0, v_on - 2), v_on + 2, 3)};
+  }
+}
+
+// the parking_strip template and the paper's PP scenario
+void BuildParking(const std::string& name, const Values& v, Scenario& s) {
+  const ParkingStripParams p = ParkingFrom(v);
+  s.road = ParkingStrip(p);
+  const double pos = name == "pp" ? v.at("parked_position_m") : 2.0;
+  const double behind = name == "pp" ? v.at("approaching_behind_m") : std::min(30.0, p.approach_length_m + pos);
+  const double speed = name == "pp" ? v.at("approaching_speed_mps") : 10.0;
+  if (behind > p.approach_length_m + pos)
+    throw InputError("--approaching_behind_m", Fmt("puts the approaching vehicle before the start of the travel lane (at most %g)", p.approach_length_m + pos));
+  s.description = name == "pp"
+                      ? "Parking pullout (PP): a parked vehicle pulls out of the strip while a vehicle approaches from "
+                        "behind in the same direction. Success: the parked vehicle waits for it to pass."
+                      : "Travel lane with a parking strip from the parking_strip template.";
+  s.vehicles = {Vehicle(1, "parked", "pullout", pos, 0.0, "l1", 0.0),
+                Vehicle(2, "approaching", "travel", p.approach_length_m + pos - behind, speed, "l1", 0.0)};
+  if (name == "pp") {
+    s.success.kind = SuccessKind::kParkingPullout;
+    s.success.parked_vehicle = 1;
+    s.success.approaching_vehicle = 2;
+    s.sweep = {Range("/vehicles/1/speed_mps", std::max(0.0, speed - 4), speed + 4, 5)};
+  }
+}
+
 Scenario Build(const std::string& name, const Values& v) {
   Scenario s;
   s.name = name;
-  if (name == "four_way" || name == "t_junction" || name == "lt" || name == "rt" || name == "ic") {
-    const FourWayParams p = FourWayFrom(v);
-    s.road = name == "t_junction" ? TJunction(p) : FourWayIntersection(p);
-    const double a = p.approach_length_m;
-    if (name == "four_way") {
-      s.description = "Four-way intersection from the four_way template.";
-      s.vehicles = {Vehicle(1, "left-turner", "nb_left", a - 10, 5, "l1", 0.0),
-                    Vehicle(2, "oncoming", "sb_thru_0", a - 30, 10, "ac", 0.0)};
-    } else if (name == "t_junction") {
-      s.description = "T-junction from the t_junction template.";
-      s.vehicles = {Vehicle(1, "stem left-turner", "nb_left", a - 10, 4, "l1", 0.0),
-                    Vehicle(2, "through from the east", "wb_thru_0", a - 30, 10, "ac", 0.0)};
-    } else if (name == "lt") {
-      s.description = "Unprotected left turn (LT): the left-turner approaches its stop line while an oncoming vehicle "
-                      "drives straight through (the paper's unprotected left turn). Distances are from each vehicle's centre to its stop line.";
-      s.vehicles = {Vehicle(1, "left-turner", "nb_left", a - v.at("turner_distance_m"), v.at("turner_speed_mps"), "l1", 0.0),
-                    Vehicle(2, "oncoming", "sb_thru_0", a - v.at("oncoming_distance_m"), v.at("oncoming_speed_mps"), "ac", 0.0)};
-    } else if (name == "rt") {
-      s.description = "Right turn (RT): the right-turner and an oncoming left-turner both enter the eastbound exit lane.";
-      s.vehicles = {Vehicle(1, "right-turner", "nb_right", a - v.at("turner_distance_m"), v.at("turner_speed_mps"), "l1", 0.0),
-                    Vehicle(2, "oncoming left-turner", "sb_left", a - v.at("oncoming_distance_m"), v.at("oncoming_speed_mps"), "ac", 0.0)};
-    } else {
-      s.description = "Intersection clearance (IC): the light has just turned yellow; the left-turner is already inside the "
-                      "box and must clear it while two oncoming vehicles, in adjacent lanes, speed through or stop.";
-      s.vehicles = {Vehicle(1, "left-turner", "nb_left", a + v.at("turner_inside_m"), v.at("turner_speed_mps"), "l1", 0.0),
-                    Vehicle(2, "oncoming inner", "sb_thru_0", a - v.at("oncoming1_distance_m"), v.at("oncoming1_speed_mps"), "l1", 0.0),
-                    Vehicle(3, "oncoming outer", "sb_thru_1", a - v.at("oncoming2_distance_m"), v.at("oncoming2_speed_mps"), "l1", 0.0)};
-      s.success.kind = SuccessKind::kIntersectionClearance;
-      s.success.turning_vehicle = 1;
-      s.success.box = "box";
-      const double v1 = v.at("oncoming1_speed_mps"), v2 = v.at("oncoming2_speed_mps");
-      s.sweep = {Range("/vehicles/1/speed_mps", std::max(0.0, v1 - 2), v1 + 2, 3),
-                 Range("/vehicles/2/speed_mps", std::max(0.0, v2 - 2), v2 + 2, 3)};
-    }
-  } else if (name == "merge_turn_lane" || name == "mbi") {
-    const MergeTurnLaneParams p = MergeFrom(v);
-    s.road = MergeTurnLane(p);
-    const double a = p.approach_length_m;
-    // the generic template places the pair just before the lane change, within the approach
-    const double dist = name == "mbi" ? v.at("merging_distance_m") : std::min(p.merge_start_m + 5.0, a - 7.0);
-    const double behind = name == "mbi" ? v.at("on_lane_behind_m") : 5.0;
-    const double v_merge = name == "mbi" ? v.at("merging_speed_mps") : 7.0;
-    const double v_on = name == "mbi" ? v.at("on_lane_speed_mps") : 8.0;
-    if (dist + 1.0 > a) throw InputError("--merging_distance_m", Fmt("must be less than approach_length_m - 1 (%g)", a - 1.0));
-    if (dist + behind + 1.0 > a) throw InputError("--on_lane_behind_m", Fmt("puts the on-lane vehicle before the start of its lane (at most %g)", a - dist - 1.0));
-    s.description = name == "mbi"
-                        ? "Merge before intersection (MBI): a left-turner in the through lane merges into the turn lane ahead "
-                          "of the on-lane vehicle. Success: the on-lane vehicle lets it merge."
-                        : "Merge ahead of a turn lane from the merge_turn_lane template.";
-    s.vehicles = {Vehicle(1, "merging", "merge", a - dist, v_merge, "l1", 0.0),
-                  Vehicle(2, "on-lane", "turn_left", a - dist - behind, v_on, "l1", 0.0)};
-    if (name == "mbi") {
-      s.success.kind = SuccessKind::kMergeBeforeIntersection;
-      s.success.merging_vehicle = 1;
-      s.success.on_lane_vehicle = 2;
-      s.success.lane = "turn";
-      s.sweep = {Range("/vehicles/0/speed_mps", std::max(0.0, v_merge - 2), v_merge + 2, 3),
-                 Range("/vehicles/1/speed_mps", std::max(0.0, v_on - 2), v_on + 2, 3)};
-    }
-  } else if (name == "parking_strip" || name == "pp") {
-    const ParkingStripParams p = ParkingFrom(v);
-    s.road = ParkingStrip(p);
-    const double pos = name == "pp" ? v.at("parked_position_m") : 2.0;
-    const double behind = name == "pp" ? v.at("approaching_behind_m") : std::min(30.0, p.approach_length_m + pos);
-    const double speed = name == "pp" ? v.at("approaching_speed_mps") : 10.0;
-    if (behind > p.approach_length_m + pos)
-      throw InputError("--approaching_behind_m", Fmt("puts the approaching vehicle before the start of the travel lane (at most %g)", p.approach_length_m + pos));
-    s.description = name == "pp"
-                        ? "Parking pullout (PP): a parked vehicle pulls out of the strip while a vehicle approaches from "
-                          "behind in the same direction. Success: the parked vehicle waits for it to pass."
-                        : "Travel lane with a parking strip from the parking_strip template.";
-    s.vehicles = {Vehicle(1, "parked", "pullout", pos, 0.0, "l1", 0.0),
-                  Vehicle(2, "approaching", "travel", p.approach_length_m + pos - behind, speed, "l1", 0.0)};
-    if (name == "pp") {
-      s.success.kind = SuccessKind::kParkingPullout;
-      s.success.parked_vehicle = 1;
-      s.success.approaching_vehicle = 2;
-      s.sweep = {Range("/vehicles/1/speed_mps", std::max(0.0, speed - 4), speed + 4, 5)};
-    }
-  }
+  if (name == "four_way" || name == "t_junction" || name == "lt" || name == "rt" || name == "ic")
+    BuildIntersection(name, v, s);
+  else if (name == "merge_turn_lane" || name == "mbi")
+    BuildMerge(name, v, s);
+  else if (name == "parking_strip" || name == "pp")
+    BuildParking(name, v, s);
   s.game.trajectories = DefaultTrajectoryCounts(static_cast<int>(s.vehicles.size()));
   return s;
 }

@@ -340,6 +340,109 @@ void GameTree::LayOutPairTables() {
   pair_store_.resize(floats);
 }
 
+namespace {
+
+// every vehicle's steps at each level and its last-level continuations, packed, each
+// distinct sequence once (many histories reach the same trajectory: of LT's last-level steps
+// and continuations a quarter to three quarters per vehicle are distinct)
+struct DistinctSequences {
+  std::vector<std::vector<DistinctPackedSamples>> steps;  // [vehicle][level]
+  std::vector<DistinctPackedSamples> continuations;       // [vehicle]
+};
+
+DistinctSequences PackDistinctSequences(const std::vector<VehicleLattice>& lattices, int levels,
+                                        int threads) {
+  const size_t n = lattices.size();
+  DistinctSequences out;
+  out.steps.assign(n, std::vector<DistinctPackedSamples>(levels));
+  out.continuations.resize(n);
+  ParallelFor(n, std::max(1, threads), [&](size_t i, int) {
+    const VehicleLattice& lat = lattices[i];
+    std::vector<const std::vector<TrajectorySample>*> sequences;
+    for (int k = 0; k < levels; ++k) {
+      const int begin = lat.level_trajectory_begin(k), end = begin + lat.level_trajectory_count(k);
+      sequences.clear();
+      for (int t = begin; t < end; ++t) sequences.push_back(&lat.trajectories()[t].step);
+      out.steps[i][k] = PackDistinct(sequences);
+    }
+    const int begin = lat.level_trajectory_begin(levels - 1),
+              end = begin + lat.level_trajectory_count(levels - 1);
+    sequences.clear();
+    for (int t = begin; t < end; ++t) sequences.push_back(&lat.continuation(t));
+    out.continuations[i] = PackDistinct(sequences);
+  });
+  return out;
+}
+
+// a table's cells over the distinct sequences: gap, then u_s
+struct DistinctTable {
+  const DistinctPackedSamples *a = nullptr, *b = nullptr;
+  std::vector<float> gap, value;  // [row * cols + col], rows and cols the distinct sequences
+  int rows() const { return a->packed.size(); }
+  int cols() const { return b->packed.size(); }
+};
+
+// what a pair's cells are computed with: the two vehicles, the safety curve, and the
+// distance beyond which u_s = 1 exactly
+struct PairCellRule {
+  const VehicleDef& vi;
+  const VehicleDef& vj;
+  const SafetyCurve& safety;
+  double far_m;
+  bool centre;
+  double radii_m;
+};
+
+void FillRows(const PairCellRule& rule, DistinctTable& d, int row_begin, int row_end) {
+  const PackedSamples &pa = d.a->packed, &pb = d.b->packed;
+  for (int a = row_begin; a < row_end; ++a) {
+    for (int b = 0; b < d.cols(); ++b) {
+      const size_t cell = size_t(a) * d.cols() + b;
+      const BoundedGap g =
+          MinGapPacked(pa, a, rule.vi, pb, b, rule.vj, rule.far_m, rule.centre, rule.radii_m);
+      d.gap[cell] = g.far ? kGapNotComputed : static_cast<float>(g.exact.gap);
+      d.value[cell] = g.far ? 1.0f
+                            : static_cast<float>(
+                                  rule.safety(rule.centre ? g.exact.centre : g.exact.gap));
+    }
+  }
+}
+
+// the distinct tables' cells. Rows are independent: split over the cores (the result does
+// not depend on how), in blocks taken as the threads come free: near pairs, which cost the
+// exact distances, cluster in some rows, so equal shares would not take equal time
+void FillDistinctTables(const PairCellRule& rule, std::vector<DistinctTable>& distinct,
+                        int threads) {
+  for (DistinctTable& d : distinct) {
+    d.gap.resize(size_t(d.rows()) * d.cols());
+    d.value.resize(d.gap.size());
+  }
+  std::vector<std::pair<DistinctTable*, std::pair<int, int>>> blocks;
+  for (DistinctTable& d : distinct) {
+    const int used = std::max(1, std::min<int>(threads, d.rows() / 8));
+    const int count = used == 1 ? 1 : std::min(d.rows(), 8 * used);
+    for (int b = 0; b < count; ++b)
+      blocks.push_back({&d, {d.rows() * b / count, d.rows() * (b + 1) / count}});
+  }
+  ParallelFor(blocks.size(), std::max(1, threads), [&](size_t b, int) {
+    FillRows(rule, *blocks[b].first, blocks[b].second.first, blocks[b].second.second);
+  });
+}
+
+// spread to every pair of trajectories: a copy's cell is its distinct sequences'
+void SpreadDistinct(const DistinctTable& d, int rows, int cols, float* gaps, float* values) {
+  for (int a = 0; a < rows; ++a) {
+    const size_t from = size_t(d.a->index[a]) * d.cols();
+    for (int b = 0; b < cols; ++b) {
+      const size_t cell = size_t(a) * cols + b;
+      gaps[cell] = d.gap[from + d.b->index[b]];
+      values[cell] = d.value[from + d.b->index[b]];
+    }
+  }
+}
+
+}  // namespace
+
 void GameTree::BuildPairTables() {
   const int n = vehicle_count();
   const bool centre = safety_.distance_kind() == SafetyDistance::kCentreDistance;
@@ -347,93 +450,29 @@ void GameTree::BuildPairTables() {
   // PairGap, which computes them when asked
   const double far = safety_.SaturationDistance();
   LayOutPairTables();
-  // every level's steps and the last level's continuations, packed per vehicle, each distinct
-  // sequence once (many histories reach the same trajectory: of LT's last-level steps and
-  // continuations a quarter to three quarters per vehicle are distinct)
-  std::vector<std::vector<DistinctPackedSamples>> steps(
-      n, std::vector<DistinctPackedSamples>(levels_));
-  std::vector<DistinctPackedSamples> continuations(n);
-  ParallelFor(size_t(n), std::max(1, threads_), [&](size_t v, int) {
-    const int i = static_cast<int>(v);
-    const VehicleLattice& lat = lattices_[i];
-    std::vector<const std::vector<TrajectorySample>*> sequences;
-    for (int k = 0; k < levels_; ++k) {
-      const int begin = lat.level_trajectory_begin(k), end = begin + lat.level_trajectory_count(k);
-      sequences.clear();
-      for (int t = begin; t < end; ++t) sequences.push_back(&lat.trajectories()[t].step);
-      steps[i][k] = PackDistinct(sequences);
-    }
-    const int begin = lat.level_trajectory_begin(levels_ - 1),
-              end = begin + lat.level_trajectory_count(levels_ - 1);
-    sequences.clear();
-    for (int t = begin; t < end; ++t) sequences.push_back(&lat.continuation(t));
-    continuations[i] = PackDistinct(sequences);
-  });
-  // a table's cells over the distinct sequences: gap, then u_s
-  struct DistinctTable {
-    const DistinctPackedSamples *a = nullptr, *b = nullptr;
-    std::vector<float> gap, value;  // [row * cols + col], rows and cols the distinct sequences
-    int rows() const { return a->packed.size(); }
-    int cols() const { return b->packed.size(); }
-  };
+  const DistinctSequences sequences = PackDistinctSequences(lattices_, levels_, threads_);
   for (int k = 0; k < levels_; ++k) {
+    const bool last = k + 1 == levels_;
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
         const VehicleDef& vi = scenario_.vehicles[i];
         const VehicleDef& vj = scenario_.vehicles[j];
-        const bool last = k + 1 == levels_;
-        const double radii = CircumRadii(vi, vj);
+        const PairCellRule rule{vi, vj, safety_, far, centre, CircumRadii(vi, vj)};
         std::vector<DistinctTable> distinct(last ? 2 : 1);
-        distinct[0].a = &steps[i][k];
-        distinct[0].b = &steps[j][k];
+        distinct[0].a = &sequences.steps[i][k];
+        distinct[0].b = &sequences.steps[j][k];
         if (last) {
-          distinct[1].a = &continuations[i];
-          distinct[1].b = &continuations[j];
+          distinct[1].a = &sequences.continuations[i];
+          distinct[1].b = &sequences.continuations[j];
         }
-        for (DistinctTable& d : distinct) {
-          d.gap.resize(size_t(d.rows()) * d.cols());
-          d.value.resize(d.gap.size());
+        FillDistinctTables(rule, distinct, threads_);
+        const PairTable& step = pair_tables_[k][PairIndex(i, j, n)];
+        SpreadDistinct(distinct[0], step.rows, step.cols, Gaps(step), Values(step));
+        if (last) {
+          const PairTable& continuation = continuation_tables_[PairIndex(i, j, n)];
+          SpreadDistinct(distinct[1], continuation.rows, continuation.cols, Gaps(continuation),
+                         Values(continuation));
         }
-        // rows are independent: split them over the cores (the result does not depend on
-        // how), in blocks taken as the threads come free: near pairs, which cost the exact
-        // distances, cluster in some rows, so equal shares would not take equal time
-        auto fill_rows = [&, radii](DistinctTable& d, int row_begin, int row_end) {
-          const PackedSamples &pa = d.a->packed, &pb = d.b->packed;
-          for (int a = row_begin; a < row_end; ++a) {
-            for (int b = 0; b < d.cols(); ++b) {
-              const size_t cell = size_t(a) * d.cols() + b;
-              const BoundedGap g = MinGapPacked(pa, a, vi, pb, b, vj, far, centre, radii);
-              d.gap[cell] = g.far ? kGapNotComputed : static_cast<float>(g.exact.gap);
-              d.value[cell] =
-                  g.far ? 1.0f : static_cast<float>(safety_(centre ? g.exact.centre : g.exact.gap));
-            }
-          }
-        };
-        std::vector<std::pair<DistinctTable*, std::pair<int, int>>> blocks;
-        for (DistinctTable& d : distinct) {
-          const int threads = std::max(1, std::min<int>(threads_, d.rows() / 8));
-          const int count = threads == 1 ? 1 : std::min(d.rows(), 8 * threads);
-          for (int b = 0; b < count; ++b)
-            blocks.push_back({&d, {d.rows() * b / count, d.rows() * (b + 1) / count}});
-        }
-        ParallelFor(blocks.size(), std::max(1, threads_), [&](size_t b, int) {
-          fill_rows(*blocks[b].first, blocks[b].second.first, blocks[b].second.second);
-        });
-        // spread to every pair of trajectories: a copy's cell is its distinct sequences'
-        auto spread = [&](const DistinctTable& d, const PairTable& t) {
-          float* gaps = Gaps(t);
-          float* values = Values(t);
-          for (int a = 0; a < t.rows; ++a) {
-            const size_t from = size_t(d.a->index[a]) * d.cols();
-            for (int b = 0; b < t.cols; ++b) {
-              const size_t cell = size_t(a) * t.cols + b;
-              gaps[cell] = d.gap[from + d.b->index[b]];
-              values[cell] = d.value[from + d.b->index[b]];
-            }
-          }
-        };
-        spread(distinct[0], pair_tables_[k][PairIndex(i, j, n)]);
-        if (last) spread(distinct[1], continuation_tables_[PairIndex(i, j, n)]);
       }
     }
   }
