@@ -11,6 +11,7 @@ add_library(gdch_cli STATIC
   cli/verb_render.cpp
   cli/interrupt.cpp
   cli/data_arguments.cpp
+  cli/output_folder.cpp
   cli/verb_extract.cpp
   cli/verb_match.cpp
   cli/verb_synth.cpp

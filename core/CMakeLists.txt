@@ -28,7 +28,7 @@ endfunction()
 
 # [SECTION] modules, lowest first
 gdch_add_module(base
-  SOURCES base/atomic_file.cpp)
+  SOURCES base/atomic_file.cpp base/printable_text.cpp)
 target_include_directories(gdch_base PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gdch_base PUBLIC Eigen3::Eigen Threads::Threads)
 
@@ -81,7 +81,8 @@ gdch_add_module(sim
   DEPENDS check)
 
 gdch_add_module(data
-  SOURCES data/csv_stream.cpp data/text_table.cpp data/recording.cpp data/track_geometry.cpp
+  SOURCES data/csv_stream.cpp data/text_table.cpp data/recording.cpp data/row_checks.cpp
+          data/track_geometry.cpp
           data/ind_format.cpp data/interaction_format.cpp data/ngsim_format.cpp
           data/dataset_format.cpp data/observed_play.cpp data/game_extraction.cpp
           data/match_rate.cpp data/synthetic_traffic.cpp
@@ -90,6 +91,7 @@ gdch_add_module(data
 gdch_add_module(io
   SOURCES io/json_reader.cpp io/scenario_json.cpp io/sweep_files.cpp io/simulation_json.cpp
           io/tree_summary_json.cpp io/solve_json.cpp io/tree_dump.cpp io/match_files.cpp
+          io/extraction_files.cpp
   DEPENDS data
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 

@@ -70,7 +70,10 @@ add_test(NAME cli.verbs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/verbs_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.bad_input_corpus PROPERTIES LABELS "cli")
+add_test(NAME cli.bad_recordings_corpus
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_recordings_corpus.sh $<TARGET_FILE:gdch>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data/bad-recordings)
+set_tests_properties(cli.bad_input_corpus cli.bad_recordings_corpus PROPERTIES LABELS "cli")
 add_test(NAME cli.data_verbs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_verbs_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.verbs cli.sweep cli.data_verbs PROPERTIES LABELS "cli;long")

@@ -21,6 +21,15 @@ std::string Arguments::Value(const std::string& name, const std::string& fallbac
   return it == values.end() ? fallback : it->second;
 }
 
+int Arguments::Threads() const {
+  if (!Has("threads")) return 0;
+  const double v = Number("threads", 0);
+  if (!(v >= 1 && v <= 1024) || v != static_cast<int>(v))
+    throw UsageError("--threads: expected a whole number in [1, 1024], got \"" + Value("threads") +
+                     "\"");
+  return static_cast<int>(v);
+}
+
 double Arguments::Number(const std::string& name, double fallback) const {
   auto it = values.find(name);
   if (it == values.end()) return fallback;

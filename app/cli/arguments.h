@@ -50,6 +50,8 @@ struct Arguments {
   std::string Value(const std::string& name, const std::string& fallback = "") const;
   /// The option's value as a number; UsageError if it is not one.
   double Number(const std::string& name, double fallback) const;
+  /// --threads N: a whole number >= 1, or 0 (one per core) when absent; UsageError otherwise.
+  int Threads() const;
 };
 
 /// Parses argv of a verb (after the verb name). Throws UsageError.

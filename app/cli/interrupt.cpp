@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 
@@ -48,7 +49,11 @@ Progress::Progress(const char* what, long total)
 void Progress::Step(long done) {
   const int percent = total_ > 0 ? static_cast<int>(100 * done / total_) : 100;
   if (percent == last_percent_) return;
+  // into a file or pipe: a line at most every few seconds, and the last one
+  const auto now = std::chrono::steady_clock::now();
+  if (!tty_ && last_percent_ >= 0 && done < total_ && now - last_line_ < kPlainLinePeriod) return;
   last_percent_ = percent;
+  last_line_ = now;
   if (tty_) {
     const int width = 30, filled = width * percent / 100;
     std::fprintf(stderr, "\r%s [%.*s%*s] %3d%% (%ld/%ld)", what_, filled,

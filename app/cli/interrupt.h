@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <thread>
 
 namespace gdch::cli {
@@ -27,8 +28,8 @@ class CancelOnInterrupt {
   std::thread watcher_;
 };
 
-/// A progress line on stderr: redrawn in place on a terminal, one plain line per percent
-/// otherwise.
+/// A progress line on stderr: redrawn in place on a terminal at each percent; into a file or
+/// pipe a plain line at most every 5 s, and one when the job is done.
 class Progress {
  public:
   Progress(const char* what, long total);
@@ -38,7 +39,9 @@ class Progress {
  private:
   const char* what_;
   long total_;
+  static constexpr std::chrono::seconds kPlainLinePeriod{5};
   int last_percent_ = -1;
+  std::chrono::steady_clock::time_point last_line_;
   bool tty_;
 };
 

@@ -5,6 +5,7 @@
 
 #include "app/cli/verbs.h"
 #include "core/base/input_error.h"
+#include "core/base/printable_text.h"
 
 namespace gdch::cli {
 
@@ -19,7 +20,8 @@ const std::vector<Verb>& Verbs() {
 }
 
 int ReportError(const std::string& prefix, const std::exception& e) {
-  std::fprintf(stderr, "%s: %s\n", prefix.c_str(), e.what());
+  // (a message may quote bytes of a file that is not text: never raw to the terminal)
+  std::fprintf(stderr, "%s: %s\n", prefix.c_str(), PrintableText(e.what()).c_str());
   if (dynamic_cast<const InputError*>(&e) || dynamic_cast<const UsageError*>(&e))
     return kExitBadInput;
   return kExitRuntime;

@@ -1,16 +1,21 @@
-// gdch extract: LT and RT games from recorded traffic, as scenario files plus an index.
+// gdch extract: LT and RT games from recorded traffic, as scenario files plus an index and
+// the candidate pairs that are not games, with their reasons.
 #include <cstdio>
-#include <filesystem>
+#include <map>
+#include <sstream>
 
 #include "app/cli/data_arguments.h"
 #include "app/cli/interrupt.h"
+#include "app/cli/output_folder.h"
 #include "app/cli/verbs.h"
+#include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
 #include "core/data/dataset_format.h"
 #include "core/data/game_extraction.h"
-#include "core/data/observed_play.h"
-#include "core/data/text_table.h"
-#include "core/base/atomic_file.h"
+#include "core/data/ind_format.h"
+#include "core/data/interaction_format.h"
+#include "core/data/row_checks.h"
+#include "core/io/extraction_files.h"
 #include "core/io/scenario_json.h"
 
 namespace gdch::cli {
@@ -19,69 +24,132 @@ VerbSpec ExtractSpec() {
   VerbSpec s;
   s.name = "extract";
   s.usage =
-      "gdch extract DATA --format ind|interaction|ngsim --out DIR [--approach M] [--dt-p S] "
-      "[--dt-h S]";
+      "gdch extract DATA --format ind|interaction|ngsim --out DIR [--locations LIST] "
+      "[--threads N] [--approach M] [--dt-p S] [--dt-h S]";
   s.summary =
       "find unprotected left-turn and right-turn games in recorded traffic; one scenario file per "
       "game";
-  s.options = {{"format", true, "FORMAT", "ind (levelX: inD, rounD, exiD), interaction or ngsim"},
-               {"out", true, "DIR", "folder for games/*.json and index.csv (created)"}};
+  s.options = {
+      {"format", true, "FORMAT", "ind (levelX: inD, rounD, exiD), interaction or ngsim"},
+      {"out", true, "DIR", "folder for games/*.json, index.csv and skipped.csv (created)"},
+      {"locations", true, "LIST",
+       "only the recordings of these locations (comma-separated; the location column)"},
+      {"threads", true, "N", "threads (default: one per core)"}};
   for (const OptionSpec& o : ExtractionOptionSpecs()) s.options.push_back(o);
   s.min_positional = 1;
   s.max_positional = 1;
   s.details =
-      "DATA is a track file or a folder of them (XX_tracks.csv with its meta files for ind,\n"
-      "vehicle_tracks_*.csv for interaction, *.csv or *.txt for ngsim). The rule that decides\n"
-      "turning, oncoming and the start of a game is in docs/data.md. Ctrl-C stops after the\n"
-      "recording in hand; the games written so far stay, with their index (exit 1).\n";
+      "DATA is a track file or a folder searched with its subfolders, laid out as the datasets\n"
+      "publish them: XX_tracks.csv with its meta files (ind, the data/ folder),\n"
+      "vehicle_tracks_*.csv (interaction, recorded_trackfiles/<location>/), *.csv or *.txt with a\n"
+      "Vehicle_ID column (ngsim). Every recording is read and checked before anything is\n"
+      "written: a bad file refuses the run (exit 2) and leaves no output folder. The rule that\n"
+      "decides turning, oncoming and the start of a game, and the files written, are in\n"
+      "docs/data.md. Ctrl-C stops after the recording in hand; the games written so far stay,\n"
+      "with their index (exit 1).\n";
   return s;
 }
+
+namespace {
+
+// what the readers skipped and found odd over every recording, for the summary
+struct ReadingTally {
+  std::map<std::string, int64_t> skipped_rows_by_class, warnings;
+  void Add(const Recording& rec) {
+    for (const auto& [name, rows] : rec.skipped_rows_by_class) skipped_rows_by_class[name] += rows;
+    for (const auto& [kind, count] : rec.warnings) warnings[kind] += count;
+  }
+};
+
+std::string Thousands(int64_t n) {
+  std::string digits = std::to_string(n), out;
+  for (size_t k = 0; k < digits.size(); ++k) {
+    if (k > 0 && (digits.size() - k) % 3 == 0) out += ',';
+    out += digits[k];
+  }
+  return out;
+}
+
+const std::vector<std::string>& KnownClasses(DatasetFormat format) {
+  static const std::vector<std::string> ngsim = {"motorcycle", "auto", "truck"};
+  return format == DatasetFormat::kInd           ? IndVehicleClasses()
+         : format == DatasetFormat::kInteraction ? InteractionVehicleTypes()
+                                                 : ngsim;
+}
+
+void PrintTally(const ReadingTally& tally, DatasetFormat format) {
+  const char* column = format == DatasetFormat::kInteraction ? "agent_type" : "class";
+  for (const auto& [name, rows] : tally.skipped_rows_by_class)
+    std::fprintf(stderr, "skipped %s rows of %s '%s' (known: %s)\n", Thousands(rows).c_str(),
+                 column, name.c_str(), ClassList(KnownClasses(format)).c_str());
+  for (const auto& [kind, count] : tally.warnings)
+    std::fprintf(stderr, "warning: %s rows with %s\n", Thousands(count).c_str(), kind.c_str());
+}
+
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  if (out.empty()) throw UsageError("--locations: expected a comma-separated list of locations");
+  return out;
+}
+
+// the recordings to extract from, each read and checked once: a bad one refuses the run
+std::vector<RecordingSource> CheckedSources(const Arguments& args, DatasetFormat format,
+                                            ReadingTally* tally) {
+  std::vector<RecordingSource> sources = FindRecordings(args.positional[0], format);
+  if (args.Has("locations")) sources = SelectLocations(sources, SplitList(args.Value("locations")));
+  for (const RecordingSource& source : sources) tally->Add(ReadRecording(source));
+  return sources;
+}
+
+}  // namespace
 
 int RunExtract(const Arguments& args) {
   InstallInterruptHandler();
   const DatasetFormat format = FormatFromArgs(args);
   if (!args.Has("out")) throw UsageError("--out DIR is required");
   const ExtractionOptions options = ExtractionFromArgs(args);
-  const std::string out = args.Value("out");
-  const std::vector<RecordingSource> sources = FindRecordings(args.positional[0], format);
-  std::filesystem::create_directories(out + "/games");
-  TextTable index({"game", "file", "dataset", "recording", "kind", "turner_track", "other_track",
-                   "t0_s", "levels", "turner_maneuvers", "other_maneuvers"});
-  size_t games = 0, skipped = 0;
+  const int threads = args.Threads();
+  ReadingTally tally;
+  const std::vector<RecordingSource> sources = CheckedSources(args, format, &tally);
+  OutputFolder out(args.Value("out"));
+  out.Create("games");
+  ExtractionTables tables;
   Progress progress("extract", static_cast<long>(sources.size()));
   bool interrupted = false;
-  for (size_t r = 0; r < sources.size(); ++r) {
-    if (Interrupted()) {
-      interrupted = true;
-      break;
+  try {
+    for (size_t r = 0; r < sources.size(); ++r) {
+      if (Interrupted()) {
+        interrupted = true;
+        break;
+      }
+      const Recording rec = ReadRecording(sources[r]);
+      const ExtractionReport report = ExtractGames(rec, options, threads);
+      for (const ExtractedGame& g : report.games) {
+        const std::string file = "games/" + GameId(rec, g) + ".json";
+        SaveScenarioFile(g.scenario, out.path() + "/" + file);
+        tables.AddGame(rec, g, file);
+      }
+      tables.AddSkipped(rec, report);
+      progress.Step(static_cast<long>(r + 1));
     }
-    const Recording rec = ReadRecording(sources[r]);
-    const ExtractionReport report = ExtractGames(rec, options);
-    skipped += report.skipped.size();
-    for (const ExtractedGame& g : report.games) {
-      const std::string stem = rec.id + "_" + GameKindName(g.kind) + "_T" +
-                               std::to_string(g.turner_track) + "_O" +
-                               std::to_string(g.other_track);
-      const std::string file = "games/" + stem + ".json";
-      SaveScenarioFile(g.scenario, out + "/" + file);
-      const Observed& obs = *g.scenario.observed;
-      char t0[32];
-      std::snprintf(t0, sizeof t0, "%.3f", g.t0_s);
-      index.Row(
-          {stem, file, rec.dataset, rec.id, GameKindName(g.kind), std::to_string(g.turner_track),
-           std::to_string(g.other_track), t0,
-           std::to_string(std::min(obs.maneuvers[0].levels.size(), obs.maneuvers[1].levels.size())),
-           ManeuverLetters(g.plays[0]), ManeuverLetters(g.plays[1])});
-      ++games;
-    }
-    progress.Step(static_cast<long>(r + 1));
+  } catch (const InputError&) {
+    out.RemoveCreated();  // (a file changed since it was checked: refused all the same)
+    throw;
   }
   progress.Finish();
-  WriteFileAtomic(out + "/index.csv", index.str());
-  std::fprintf(
-      stderr,
-      "%s%zu games from %zu recording(s) written to %s (index.csv); %zu candidate pairs skipped\n",
-      interrupted ? "interrupted: " : "", games, sources.size(), out.c_str(), skipped);
+  WriteFileAtomic(out.path() + "/index.csv", tables.IndexCsv());
+  WriteFileAtomic(out.path() + "/skipped.csv", tables.SkippedCsv());
+  PrintTally(tally, format);
+  std::fprintf(stderr,
+               "%s%zu games from %zu recording(s) written to %s (index.csv); %zu of %zu candidate "
+               "pairs skipped (skipped.csv): %s\n",
+               interrupted ? "interrupted: " : "", tables.games(), sources.size(),
+               out.path().c_str(), tables.candidate_pairs() - tables.games(),
+               tables.candidate_pairs(), tables.SkippedSummary().c_str());
   return interrupted ? kExitRuntime : kExitOk;
 }
 

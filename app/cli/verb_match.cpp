@@ -78,9 +78,7 @@ int RunMatch(const Arguments& args) {
                      "\"");
   if (args.Has("nearest") && !ParseNearestRule(args.Value("nearest"), &o.nearest))
     throw UsageError("--nearest: expected rms or length, got \"" + args.Value("nearest") + "\"");
-  const double threads = args.Number("threads", 0);
-  if (threads < 0 || threads != static_cast<int>(threads))
-    throw UsageError("--threads: expected a whole number >= 1");
+  const int threads = args.Threads();
   // the games: extracted now from a recording, or read from files
   std::vector<Scenario> games;
   if (args.Has("format")) {
@@ -88,7 +86,7 @@ int RunMatch(const Arguments& args) {
     const ExtractionOptions extraction = ExtractionFromArgs(args);
     for (const RecordingSource& src : FindRecordings(args.positional[0], format)) {
       const Recording rec = ReadRecording(src);
-      for (ExtractedGame& g : ExtractGames(rec, extraction).games)
+      for (ExtractedGame& g : ExtractGames(rec, extraction, threads).games)
         games.push_back(std::move(g.scenario));
     }
   } else {
@@ -111,7 +109,7 @@ int RunMatch(const Arguments& args) {
     CancelOnInterrupt watcher(&cancel);
     Progress progress("match", static_cast<long>(games.size()));
     run = MatchGames(
-        games, o, static_cast<int>(threads),
+        games, o, threads,
         [&](size_t done) { progress.Step(static_cast<long>(done)); }, &cancel);
     progress.Finish();
   }
@@ -120,9 +118,10 @@ int RunMatch(const Arguments& args) {
   const std::vector<MatchTableRow> rows = SummarizeMatches(run.results, o.models);
   std::fputs(MatchMarkdown(rows).c_str(), stdout);
   if (args.Has("out")) WriteMatchFiles(args.Value("out"), run.results, o.models, o.counting);
-  std::fprintf(stderr, "%s%zu of %zu games matched (%s counting)%s\n",
+  // (processed: every model solved on the game and compared with the observed play)
+  std::fprintf(stderr, "%sprocessed %zu of %zu games, %zu failed (%s counting)%s\n",
                run.cancelled ? "interrupted: " : "", run.results.size(), games.size(),
-               MatchCountingName(o.counting),
+               run.errors.size(), MatchCountingName(o.counting),
                args.Has("out") ? (", files in " + args.Value("out")).c_str() : "");
   if (run.cancelled) return kExitRuntime;
   return run.errors.empty() ? kExitOk : kExitRuntime;

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 
+#include "app/cli/output_folder.h"
 #include "app/cli/verbs.h"
 #include "core/base/input_error.h"
 #include "core/base/atomic_file.h"
@@ -54,6 +55,7 @@ int RunNew(const Arguments& args) {
   struct stat st;
   if (!args.Has("force") && ::stat(out.c_str(), &st) == 0)
     throw UsageError(out + " exists; pass --force to overwrite it");
+  CreateParentFolder(out);
   SaveScenarioFile(scenario, out);
   std::fprintf(stderr, "wrote %s (template %s, %zu vehicles)\n", out.c_str(), args.Value("template").c_str(),
                scenario.vehicles.size());

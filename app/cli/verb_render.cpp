@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/cli/scenario_loading.h"
+#include "app/cli/output_folder.h"
 #include "app/cli/verbs.h"
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
@@ -73,6 +74,7 @@ namespace {
 
 void WriteFigure(const render::Scene& scene, const render::ViewTransform& view,
                  const std::string& out, bool svg) {
+  CreateParentFolder(out);
   if (svg) {
     render::SvgCanvas canvas(view.width_px, view.height_px, render::kBackground);
     render::DrawScene(scene, view, canvas);
@@ -107,8 +109,7 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
                  int width, int height) {
   const Scenario& s = tree.scenario();
   const int n = tree.vehicle_count();
-  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST)
-    throw std::runtime_error("cannot create " + dir + ": " + std::strerror(errno));
+  OutputFolder(dir).Create();
   // every vehicle's motion: the start, then the played steps' samples
   std::vector<std::vector<PathPose>> motion(n);
   std::vector<int> traj(n);

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "app/cli/scenario_loading.h"
+#include "app/cli/output_folder.h"
 #include "app/cli/verbs.h"
 #include "core/base/input_error.h"
 #include "core/base/atomic_file.h"
@@ -55,6 +56,7 @@ int RunSimulate(const Arguments& args) {
     std::fputs(SimulationToJson(*tree, assignment, types, r, ro.seed).c_str(), stdout);
     return kExitOk;
   }
+  if (!json_path.empty()) CreateParentFolder(json_path);
   if (!json_path.empty()) WriteFileAtomic(json_path, SimulationToJson(*tree, assignment, types, r, ro.seed));
   std::printf("%s: %s, %zu outcomes%s\n", file.c_str(), r.mode == ChoiceMode::kEnumerate ? "enumerated" : "sampled",
               r.outcomes.size(), r.fell_back ? " (enumeration exceeded --max-outcomes)" : "");

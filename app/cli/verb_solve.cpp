@@ -8,6 +8,7 @@
 
 #include "app/cli/interrupt.h"
 #include "app/cli/scenario_loading.h"
+#include "app/cli/output_folder.h"
 #include "app/cli/verbs.h"
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
@@ -148,6 +149,7 @@ class JsonTarget {
     if (path_ == "-") {
       out_ = &std::cout;
     } else if (!path_.empty()) {
+      CreateParentFolder(path_);
       file_ = std::make_unique<std::ofstream>(tmp_);
       if (!*file_) throw std::runtime_error("cannot write " + path_);
       out_ = file_.get();

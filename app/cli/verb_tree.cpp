@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "app/cli/scenario_loading.h"
+#include "app/cli/output_folder.h"
 #include "app/cli/verbs.h"
 #include "core/base/input_error.h"
 #include "core/base/atomic_file.h"
@@ -37,10 +38,12 @@ int RunTree(const Arguments& args) {
   const std::unique_ptr<GameTree> tree = BuildTreeForCli(file, scenario);
   const TreeSummary summary = SummarizeTree(*tree);
   const std::string text = args.Has("json") ? TreeSummaryToJson(summary) : TreeSummaryText(summary);
-  if (args.Has("out"))
+  if (args.Has("out")) {
+    CreateParentFolder(args.Value("out"));
     WriteFileAtomic(args.Value("out"), text);
-  else
+  } else {
     std::fputs(text.c_str(), stdout);
+  }
   return kExitOk;
 }
 

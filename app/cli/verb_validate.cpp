@@ -5,6 +5,7 @@
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
 #include "core/base/input_error.h"
+#include "core/base/printable_text.h"
 
 namespace gdch::cli {
 
@@ -30,7 +31,7 @@ int RunValidate(const Arguments& args) {
         std::printf("%s: ok (%zu vehicles, %zu paths, %ld decision levels)\n", file.c_str(), s.vehicles.size(),
                     s.road.paths.size(), std::lround(s.game.dt_h_s / s.game.dt_p_s));
     } catch (const InputError& e) {
-      std::fprintf(stderr, "%s\n", e.what());
+      std::fprintf(stderr, "%s\n", PrintableText(e.what()).c_str());
       status = kExitBadInput;
     }
   }

@@ -19,6 +19,7 @@
 
 #include "app/studio/studio_script.h"
 #include "app/studio/studio_ui.h"
+#include "core/base/printable_text.h"
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
 #include "core/io/scenario_json.h"
@@ -145,10 +146,11 @@ int LoadInputs(const Options& o, Scenario* scenario, std::vector<ScriptAction>* 
     if (!o.script.empty()) *script = ParseScript(ReadFile(o.script), o.script);
   } catch (const InputError& e) {
     std::fprintf(stderr, "gdch-studio: %s%s\n",
-                 o.file.empty() || !o.script.empty() ? "" : (o.file + ": ").c_str(), e.what());
+                 o.file.empty() || !o.script.empty() ? "" : (o.file + ": ").c_str(),
+                 PrintableText(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "gdch-studio: %s\n", e.what());
+    std::fprintf(stderr, "gdch-studio: %s\n", PrintableText(e.what()).c_str());
     return 2;
   }
   return -1;

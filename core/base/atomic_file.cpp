@@ -12,6 +12,27 @@
 
 namespace gdch {
 
+namespace {
+
+// the rename is durable only once the folder's entry is on disk: the folder is flushed too
+void SyncFolderOf(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const std::string folder =
+      slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0)
+    throw std::runtime_error("cannot open the folder of " + path + " to flush it: " +
+                             std::strerror(errno));
+  const int synced = ::fsync(fd);
+  const int error = errno;
+  ::close(fd);
+  // (a file system that cannot flush folders says EINVAL: there is nothing more to do)
+  if (synced != 0 && error != EINVAL)
+    throw std::runtime_error("cannot flush the folder of " + path + ": " + std::strerror(error));
+}
+
+}  // namespace
+
 void WriteFileAtomic(const std::string& path, const std::string& contents) {
   // the temporary lives beside the target so that rename() stays within one file system
   std::string tmp = path + ".tmp-XXXXXX";
@@ -42,6 +63,7 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
     ::unlink(tmp.c_str());
     throw std::runtime_error("cannot replace " + path + ": " + why);
   }
+  SyncFolderOf(path);
 }
 
 std::string ReadFile(const std::string& path) {

@@ -57,8 +57,15 @@ int CsvStream::Find(std::string_view name) const {
 int CsvStream::Require(std::string_view name) const {
   const int c = Find(name);
   if (c >= 0) return c;
+  // (the header of a file that is not a table can be a megabyte: the first names only)
   std::string have;
-  for (const std::string& h : header_) have += (have.empty() ? "" : ", ") + h;
+  for (const std::string& h : header_) {
+    if (have.size() > 200) {
+      have += ", ...";
+      break;
+    }
+    have += (have.empty() ? "" : ", ") + (h.size() > 40 ? h.substr(0, 40) + "..." : h);
+  }
   throw InputError(source_ + ": line 1",
                    "missing column '" + std::string(name) + "' (the header has: " + have + ")");
 }
@@ -122,6 +129,7 @@ void CsvStream::Split() {
 
 bool CsvStream::Next() {
   if (!ReadLine()) return false;
+  ++rows_;
   Split();
   if (fields_.size() != header_.size())
     FailRow("expected " + std::to_string(header_.size()) + " fields as in the header, found " +

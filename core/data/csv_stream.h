@@ -36,6 +36,8 @@ class CsvStream {
   bool Next();
   /// 1-based line number of the current row.
   int64_t line() const { return line_; }
+  /// Data rows read so far (the header not counted).
+  int64_t rows() const { return rows_; }
   /// The raw text of field `column` of the current row.
   std::string_view Text(int column) const { return fields_[static_cast<size_t>(column)]; }
   /// Field `column` as a finite number; throws InputError "FILE: line L, column C (NAME):
@@ -59,6 +61,7 @@ class CsvStream {
   std::string text_;
   std::vector<std::string_view> fields_;
   int64_t line_ = 0;
+  int64_t rows_ = 0;
   bool whitespace_ = false;
 };
 

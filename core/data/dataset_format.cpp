@@ -55,50 +55,130 @@ bool ParseDatasetFormat(const std::string& name, DatasetFormat* format) {
   return false;
 }
 
+namespace {
+
+// the name of the folder holding `file`, made absolute first so that "." has one
+std::string HoldingFolderName(const fs::path& file) {
+  std::error_code ec;
+  fs::path holder = fs::absolute(file, ec).parent_path();
+  while (!holder.empty() && (holder.filename() == "." || holder.filename().empty()) &&
+         holder != holder.root_path())
+    holder = holder.parent_path();
+  return holder.filename().string();
+}
+
+// NGSIM files have no fixed name: those whose header names Vehicle_ID
+bool HasNgsimHeader(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string header;
+  std::getline(in, header);
+  return header.find("Vehicle_ID") != std::string::npos;
+}
+
+// hidden folders (INTERACTION ships a .TestScenarioForScripts/) are not recordings
+bool InHiddenFolder(const fs::path& relative) {
+  for (const fs::path& part : relative.parent_path())
+    if (!part.empty() && part.string()[0] == '.' && part != "." && part != "..") return true;
+  return false;
+}
+
+}  // namespace
+
 std::vector<RecordingSource> FindRecordings(const std::string& path, DatasetFormat format) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path, "no such file or folder");
   std::vector<RecordingSource> found;
   if (!fs::is_directory(path, ec)) {
-    found.push_back({format, path});
-    return found;
-  }
-  for (const fs::directory_entry& e : fs::directory_iterator(path, ec)) {
-    const std::string name = e.path().filename().string();
-    if (!e.is_regular_file(ec) || !IsTrackFile(name, format)) continue;
-    // NGSIM files have no fixed name: keep those whose header names Vehicle_ID
-    if (format == DatasetFormat::kNgsim) {
-      std::ifstream in(e.path(), std::ios::binary);
-      std::string header;
-      std::getline(in, header);
-      if (header.find("Vehicle_ID") == std::string::npos) continue;
+    found.push_back({format, path, HoldingFolderName(path)});
+  } else {
+    const fs::path root(path);
+    for (auto it = fs::recursive_directory_iterator(
+             root, fs::directory_options::skip_permission_denied, ec);
+         it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      if (ec) throw InputError(path, "cannot search the folder: " + ec.message());
+      const fs::path relative = it->path().lexically_relative(root);
+      const std::string name = it->path().filename().string();
+      if (!it->is_regular_file(ec) || !IsTrackFile(name, format) || InHiddenFolder(relative))
+        continue;
+      if (format == DatasetFormat::kNgsim && !HasNgsimHeader(it->path())) continue;
+      const fs::path folder = relative.parent_path();
+      found.push_back({format, it->path().string(),
+                       folder.empty() ? HoldingFolderName(it->path()) : folder.generic_string()});
     }
-    found.push_back({format, e.path().string()});
   }
   std::sort(found.begin(), found.end(), [](const RecordingSource& a, const RecordingSource& b) {
     return a.tracks_path < b.tracks_path;
   });
+  // inD names its location in the recording meta file
+  if (format == DatasetFormat::kInd)
+    for (RecordingSource& source : found) {
+      const std::string location = IndLocationOf(source.tracks_path);
+      if (!location.empty()) source.location = location;
+    }
   if (found.empty()) {
     const char* what = format == DatasetFormat::kInd ? "XX_tracks.csv"
                        : format == DatasetFormat::kInteraction
                            ? "vehicle_tracks_*.csv"
                            : "*.csv or *.txt with a Vehicle_ID column";
     throw InputError(path, std::string("no ") + DatasetFormatName(format) +
-                               " recording here (looked for " + what + ")");
+                               " recording here or in its subfolders (looked for " + what + ")");
   }
   return found;
 }
 
+std::string FlatName(const std::string& text) {
+  std::string out = text;
+  for (char& c : out)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+          c == '.' || c == '_' || c == '-'))
+      c = '-';
+  return out;
+}
+
+std::vector<RecordingSource> SelectLocations(const std::vector<RecordingSource>& sources,
+                                             const std::vector<std::string>& locations) {
+  std::vector<std::string> known;
+  for (const RecordingSource& s : sources)
+    if (std::find(known.begin(), known.end(), s.location) == known.end())
+      known.push_back(s.location);
+  auto matches = [](const std::string& wanted, const std::string& location) {
+    return wanted == location || wanted == FlatName(location);
+  };
+  for (const std::string& wanted : locations) {
+    bool any = false;
+    for (const std::string& k : known) any = any || matches(wanted, k);
+    if (!any) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError("--locations", "no recording of location \"" + wanted +
+                                          "\" (locations found: " + list + ")");
+    }
+  }
+  std::vector<RecordingSource> selected;
+  for (const RecordingSource& s : sources)
+    for (const std::string& wanted : locations)
+      if (matches(wanted, s.location)) {
+        selected.push_back(s);
+        break;
+      }
+  return selected;
+}
+
 Recording ReadRecording(const RecordingSource& source) {
+  Recording rec;
   switch (source.format) {
     case DatasetFormat::kInd:
-      return ReadIndRecording(source.tracks_path);
+      rec = ReadIndRecording(source.tracks_path);
+      break;
     case DatasetFormat::kInteraction:
-      return ReadInteractionRecording(source.tracks_path);
+      rec = ReadInteractionRecording(source.tracks_path);
+      break;
     case DatasetFormat::kNgsim:
-      return ReadNgsimRecording(source.tracks_path);
+      rec = ReadNgsimRecording(source.tracks_path);
+      break;
   }
-  throw InputError(source.tracks_path, "unknown format");
+  if (rec.location.empty()) rec.location = source.location;
+  return rec;
 }
 
 std::vector<std::string> WriteRecording(const Recording& recording, DatasetFormat format,

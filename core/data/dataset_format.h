@@ -21,14 +21,31 @@ bool ParseDatasetFormat(const std::string& name, DatasetFormat* format);
 struct RecordingSource {
   DatasetFormat format = DatasetFormat::kInd;
   std::string tracks_path;
+  /// Where it was recorded: for inD the recording meta file's locationId; for the others
+  /// the folder holding the file, relative to the folder searched ("DR_USA_Intersection_EP0"
+  /// under INTERACTION's recorded_trackfiles/), or that folder's own name for a file directly
+  /// in it (or given itself).
+  std::string location;
 };
 
-/// The recordings under `path`: a track file itself, or a folder searched (not
-/// recursively) for XX_tracks.csv (inD), vehicle_tracks_*.csv (INTERACTION) or *.csv and
-/// *.txt (NGSIM), in name order. Throws InputError when there is none or `path` is missing.
+/// The recordings under `path`: a track file itself, or a folder searched recursively (hidden
+/// folders skipped) for XX_tracks.csv (inD, as in its data/ folder), vehicle_tracks_*.csv
+/// (INTERACTION, as in recorded_trackfiles/<location>/) or *.csv and *.txt with a Vehicle_ID
+/// column (NGSIM, per-location files), in path order. Throws InputError when there is none or
+/// `path` is missing.
 std::vector<RecordingSource> FindRecordings(const std::string& path, DatasetFormat format);
 
-/// Reads one recording (the readers of ind_format.h, interaction_format.h, ngsim_format.h).
+/// The sources whose location is one of `locations` (a location's name or its FlatName);
+/// throws InputError naming the locations found when one of `locations` is none of them.
+std::vector<RecordingSource> SelectLocations(const std::vector<RecordingSource>& sources,
+                                             const std::vector<std::string>& locations);
+
+/// `text` as one file-name-safe word: every character other than a letter, digit, '.', '_'
+/// or '-' becomes '-' ("Lankershim/0830am" -> "Lankershim-0830am").
+std::string FlatName(const std::string& text);
+
+/// Reads one recording (the readers of ind_format.h, interaction_format.h, ngsim_format.h);
+/// its location is the source's unless the reader found one in the files.
 Recording ReadRecording(const RecordingSource& source);
 
 /// Writes `recording` in `format` into folder `dir` (created if missing), every file

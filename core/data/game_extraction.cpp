@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include "core/base/input_error.h"
+#include "core/base/parallel_for.h"
 #include "core/check/scenario_check.h"
 #include "core/data/observed_play.h"
 #include "core/geom/path.h"
@@ -223,7 +224,12 @@ std::vector<TrackInfo> ClassifiedTracks(const Recording& recording,
     try {
       info.path = Path(info.points);  // a path must be buildable from the track (length, bounds)
     } catch (const std::invalid_argument& e) {
-      report->skipped.push_back("track " + std::to_string(t.id) + ": " + e.what());
+      SkippedPair skip;
+      skip.kind = info.shape.turn == TurnKind::kRight ? GameKind::kRightTurn : GameKind::kLeftTurn;
+      (info.shape.turn == TurnKind::kStraight ? skip.other_track : skip.turner_track) = t.id;
+      skip.reason = SkipReason::kPathNotBuilt;
+      skip.detail = e.what();
+      report->skipped.push_back(std::move(skip));
       continue;
     }
     infos.push_back(std::move(info));
@@ -312,34 +318,29 @@ void ObserveGame(ExtractedGame& game, const RecordedTrack* tracks[2], const std:
   game.scenario.observed = std::move(obs);
 }
 
-// one (turner, other) pair: a game added to the report, skipped with a reason, or not a
-// candidate (not oncoming or merged into, not present together, no conflict)
+// one (turner, other) pair: a game added to the report, or skipped with the reason
 void ExtractPair(const Recording& recording, const TrackInfo& turner, const TrackInfo& other,
                  GameKind kind, const ExtractionOptions& options, ExtractionReport* report) {
+  ++report->candidate_pairs;
+  auto skip = [&](SkipReason reason, const std::string& detail = "") {
+    report->skipped.push_back({kind, turner.track->id, other.track->id, reason, detail});
+  };
   // direction: oncoming for LT, the traffic merged into for RT
   const Vec2 reference = kind == GameKind::kLeftTurn ? Vec2(-turner.shape.start_direction)
                                                      : turner.shape.end_direction;
   if (AngleBetween(other.shape.start_direction, reference) > options.direction_tolerance_deg)
-    return;
+    return skip(kind == GameKind::kLeftTurn ? SkipReason::kNotOncoming
+                                            : SkipReason::kNotMergedInto);
   // present together
   const double begin =
       std::max(turner.track->samples.front().t_s, other.track->samples.front().t_s);
   const double end = std::min(turner.track->samples.back().t_s, other.track->samples.back().t_s);
-  if (end - begin < options.dt_p_s) return;
+  if (end - begin < options.dt_p_s) return skip(SkipReason::kNoTimeOverlap);
   const std::optional<Conflict> conflict = FindConflict(kind, turner.path, other.path, options);
-  if (!conflict) return;
-  ++report->candidate_pairs;
+  if (!conflict) return skip(SkipReason::kNoConflict);
   const GameStart start = FindGameStart(turner, other, *conflict, begin, end, options);
-  char pair[96];
-  std::snprintf(pair, sizeof pair, "tracks %lld and %lld", static_cast<long long>(turner.track->id),
-                static_cast<long long>(other.track->id));
-  if (start.t0 < 0.0) {
-    if (start.passed)
-      report->skipped.push_back(
-          std::string(pair) +
-          ": a vehicle passed the conflict point before both were within approach_m");
-    return;
-  }
+  if (start.t0 < 0.0)
+    return skip(start.passed ? SkipReason::kPassedConflict : SkipReason::kNeverWithinApproach);
   // instantiate with the observed state at t0
   GameVehicleSpec ts =
       ObservedSpec(recording, *turner.track, start.t0, start.s_turner, turner.points, options);
@@ -347,8 +348,9 @@ void ExtractPair(const Recording& recording, const TrackInfo& turner, const Trac
   GameVehicleSpec os =
       ObservedSpec(recording, *other.track, start.t0, start.s_other, other.points, options);
   os.kind = PathKind::kThrough;
-  char name[160];
-  std::snprintf(name, sizeof name, "%s %s %s T%lld O%lld t%.2f", recording.dataset.c_str(),
+  char name[256];
+  std::snprintf(name, sizeof name, "%s %s%s%s %s T%lld O%lld t%.2f", recording.dataset.c_str(),
+                recording.location.c_str(), recording.location.empty() ? "" : " ",
                 recording.id.c_str(), GameKindName(kind), static_cast<long long>(ts.track_id),
                 static_cast<long long>(os.track_id), start.t0);
   ExtractedGame game;
@@ -356,33 +358,82 @@ void ExtractPair(const Recording& recording, const TrackInfo& turner, const Trac
   game.turner_track = turner.track->id;
   game.other_track = other.track->id;
   game.t0_s = start.t0;
+  // (what cannot be built from these tracks is a reason; any other failure propagates)
   try {
     game.scenario = InstantiateGame(kind, ts, os, options, name);
+  } catch (const InputError& e) {
+    return skip(SkipReason::kNotInstantiable, e.what());
+  } catch (const std::invalid_argument& e) {
+    return skip(SkipReason::kNotInstantiable, e.what());
+  }
+  try {
     const RecordedTrack* tracks[2] = {turner.track, other.track};
     ObserveGame(game, tracks, name, options);
   } catch (const InputError& e) {
-    report->skipped.push_back(std::string(pair) + ": " + e.what());
-    return;
+    return skip(SkipReason::kNotObserved, e.what());
   } catch (const std::invalid_argument& e) {
-    report->skipped.push_back(std::string(pair) + ": " + e.what());
-    return;
+    return skip(SkipReason::kNotObserved, e.what());
   }
   report->games.push_back(std::move(game));
 }
 
 }  // namespace
 
-ExtractionReport ExtractGames(const Recording& recording, const ExtractionOptions& options) {
+const char* SkipReasonName(SkipReason reason) {
+  switch (reason) {
+    case SkipReason::kPathNotBuilt:
+      return "path_not_built";
+    case SkipReason::kNotOncoming:
+      return "not_oncoming";
+    case SkipReason::kNotMergedInto:
+      return "not_merged_into";
+    case SkipReason::kNoTimeOverlap:
+      return "no_time_overlap";
+    case SkipReason::kNoConflict:
+      return "no_conflict";
+    case SkipReason::kPassedConflict:
+      return "passed_conflict";
+    case SkipReason::kNeverWithinApproach:
+      return "never_within_approach";
+    case SkipReason::kNotInstantiable:
+      return "not_instantiable";
+    case SkipReason::kNotObserved:
+      return "not_observed";
+  }
+  return "unknown";
+}
+
+const std::vector<SkipReason>& AllSkipReasons() {
+  static const std::vector<SkipReason> reasons = {
+      SkipReason::kPathNotBuilt,   SkipReason::kNotOncoming,         SkipReason::kNotMergedInto,
+      SkipReason::kNoTimeOverlap,  SkipReason::kNoConflict,          SkipReason::kPassedConflict,
+      SkipReason::kNeverWithinApproach, SkipReason::kNotInstantiable, SkipReason::kNotObserved};
+  return reasons;
+}
+
+ExtractionReport ExtractGames(const Recording& recording, const ExtractionOptions& options,
+                              int threads) {
   ExtractionReport report;
   const std::vector<TrackInfo> infos = ClassifiedTracks(recording, options, &report);
-  for (const TrackInfo& turner : infos) {
-    if (turner.shape.turn != TurnKind::kLeft && turner.shape.turn != TurnKind::kRight) continue;
-    ++report.turning_tracks;
+  std::vector<const TrackInfo*> turners;
+  for (const TrackInfo& t : infos)
+    if (t.shape.turn == TurnKind::kLeft || t.shape.turn == TurnKind::kRight) turners.push_back(&t);
+  report.turning_tracks = static_cast<int>(turners.size());
+  // each turner's pairs on a thread of their own, merged in turner order (the same report
+  // on any number of threads)
+  std::vector<ExtractionReport> parts(turners.size());
+  ParallelFor(turners.size(), threads, [&](size_t k, int) {
+    const TrackInfo& turner = *turners[k];
     const GameKind kind =
         turner.shape.turn == TurnKind::kLeft ? GameKind::kLeftTurn : GameKind::kRightTurn;
     for (const TrackInfo& other : infos)
       if (&other != &turner && other.shape.turn == TurnKind::kStraight)
-        ExtractPair(recording, turner, other, kind, options, &report);
+        ExtractPair(recording, turner, other, kind, options, &parts[k]);
+  });
+  for (ExtractionReport& part : parts) {
+    report.candidate_pairs += part.candidate_pairs;
+    for (ExtractedGame& g : part.games) report.games.push_back(std::move(g));
+    for (SkippedPair& p : part.skipped) report.skipped.push_back(std::move(p));
   }
   std::sort(report.games.begin(), report.games.end(),
             [](const ExtractedGame& a, const ExtractedGame& b) {

@@ -111,15 +111,46 @@ struct ExtractedGame {
   ObservedPlay plays[2];
 };
 
-/// Every LT and RT game of a recording, in order of start time (then track ids). Games
-/// whose instantiation fails (a vehicle already past the conflict, no feasible trajectory
-/// at the root) are skipped and counted in `skipped` with the reason.
+/// Why a candidate pair (a turning track and a straight one) was not made a game.
+enum class SkipReason {
+  kPathNotBuilt,         // a track's path could not be built (the track is in no pair)
+  kNotOncoming,          // LT: the straight track does not come from the opposite direction
+  kNotMergedInto,        // RT: the straight track is not the traffic the turner merges into
+  kNoTimeOverlap,        // not present together for one decision period
+  kNoConflict,           // the paths do not cross (LT) or merge (RT)
+  kPassedConflict,       // a vehicle reached the conflict point before both were near it
+  kNeverWithinApproach,  // never both within approach_m of the conflict point together
+  kNotInstantiable,      // the game could not be built (no feasible trajectory, ...)
+  kNotObserved,          // no decision level is observed for both vehicles
+};
+/// The reason's name in skipped.csv: "path_not_built", "not_oncoming", "not_merged_into",
+/// "no_time_overlap", "no_conflict", "passed_conflict", "never_within_approach",
+/// "not_instantiable", "not_observed".
+const char* SkipReasonName(SkipReason reason);
+/// Every reason, in the order above.
+const std::vector<SkipReason>& AllSkipReasons();
+
+/// A candidate pair that is not a game, and why. For kPathNotBuilt the one track is
+/// `turner_track` (a turning track) or `other_track` (a straight one), the other -1.
+struct SkippedPair {
+  GameKind kind = GameKind::kLeftTurn;
+  int64_t turner_track = -1, other_track = -1;
+  SkipReason reason = SkipReason::kNoConflict;
+  /// What failed, in words ("" when the reason says it all).
+  std::string detail;
+};
+
+/// Every LT and RT game of a recording, in order of start time (then track ids). Every
+/// candidate pair, a turning track with each straight one, is a game or is in `skipped`
+/// with its reason (in the order the pairs were tried).
 struct ExtractionReport {
   std::vector<ExtractedGame> games;
   int turning_tracks = 0;
   int candidate_pairs = 0;
-  std::vector<std::string> skipped;
+  std::vector<SkippedPair> skipped;
 };
-ExtractionReport ExtractGames(const Recording& recording, const ExtractionOptions& options);
+/// On `threads` threads (0: one per core); the report is the same on any number.
+ExtractionReport ExtractGames(const Recording& recording, const ExtractionOptions& options,
+                              int threads = 1);
 
 }  // namespace gdch

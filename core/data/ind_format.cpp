@@ -8,6 +8,7 @@
 
 #include "core/base/input_error.h"
 #include "core/data/csv_stream.h"
+#include "core/data/row_checks.h"
 #include "core/data/text_table.h"
 
 namespace gdch {
@@ -31,10 +32,13 @@ struct TrackMeta {
 
 }  // namespace
 
-bool IsIndVehicleClass(const std::string& name) {
-  return name == "car" || name == "van" || name == "truck" || name == "bus" ||
-         name == "truck_bus" || name == "trailer" || name == "motorcycle";
+const std::vector<std::string>& IndVehicleClasses() {
+  static const std::vector<std::string> classes = {"car",       "van",     "truck",     "bus",
+                                                   "truck_bus", "trailer", "motorcycle"};
+  return classes;
 }
+
+bool IsIndVehicleClass(const std::string& name) { return IsKnownClass(name, IndVehicleClasses()); }
 
 Recording ReadIndRecording(std::istream& recording_meta, const std::string& recording_meta_name,
                            std::istream& tracks_meta, const std::string& tracks_meta_name,
@@ -45,8 +49,10 @@ Recording ReadIndRecording(std::istream& recording_meta, const std::string& reco
   {
     CsvStream meta(recording_meta, recording_meta_name);
     const int c_id = meta.Require("recordingId"), c_rate = meta.Require("frameRate");
+    const int c_location = meta.Find("locationId");
     if (!meta.Next()) throw InputError(recording_meta_name, "no recording row after the header");
     rec.id = std::string(meta.Text(c_id));
+    if (c_location >= 0) rec.location = std::string(meta.Text(c_location));
     rec.frame_rate_hz = meta.Number(c_rate);
     if (!(rec.frame_rate_hz > 0.0 && rec.frame_rate_hz <= 1000.0))
       meta.Fail(c_rate,
@@ -59,15 +65,16 @@ Recording ReadIndRecording(std::istream& recording_meta, const std::string& reco
     CsvStream meta(tracks_meta, tracks_meta_name);
     const int c_track = meta.Require("trackId"), c_class = meta.Require("class");
     const int c_w = meta.Require("width"), c_l = meta.Require("length");
+    const RowChecks check(meta, rec);
     while (meta.Next()) {
       const int64_t id = meta.Integer(c_track);
       TrackMeta m;
       m.agent_class = std::string(meta.Text(c_class));
-      m.width_m = meta.Number(c_w);
-      m.length_m = meta.Number(c_l);
-      if (IsIndVehicleClass(m.agent_class) && !(m.width_m > 0.0 && m.length_m > 0.0))
-        meta.FailRow("a vehicle needs a positive width and length, found " +
-                     std::string(meta.Text(c_w)) + " x " + std::string(meta.Text(c_l)) + " m");
+      // (pedestrians and cyclists have no footprint in the format: read for vehicles only)
+      if (IsIndVehicleClass(m.agent_class)) {
+        m.width_m = check.Width(c_w);
+        m.length_m = check.Length(c_l);
+      }
       if (!metas.emplace(id, m).second)
         meta.Fail(c_track, "track " + std::to_string(id) + " is listed twice");
     }
@@ -78,6 +85,7 @@ Recording ReadIndRecording(std::istream& recording_meta, const std::string& reco
   const int c_x = in.Require("xCenter"), c_y = in.Require("yCenter"), c_h = in.Require("heading");
   const int c_vx = in.Require("xVelocity"), c_vy = in.Require("yVelocity");
   const int c_lon_a = in.Find("lonAcceleration");
+  const RowChecks check(in, rec);
   std::unordered_map<int64_t, size_t> index;
   std::unordered_map<int64_t, bool> skipped;
   while (in.Next()) {
@@ -85,8 +93,10 @@ Recording ReadIndRecording(std::istream& recording_meta, const std::string& reco
     const auto meta = metas.find(id);
     if (meta == metas.end())
       in.Fail(c_track, "track " + std::to_string(id) + " is not in " + tracks_meta_name);
+    const int64_t frame = check.Frame(c_frame);
     if (!IsIndVehicleClass(meta->second.agent_class)) {
       skipped[id] = true;
+      ++rec.skipped_rows_by_class[meta->second.agent_class];
       continue;
     }
     auto [it, added] = index.emplace(id, rec.tracks.size());
@@ -98,17 +108,16 @@ Recording ReadIndRecording(std::istream& recording_meta, const std::string& reco
       t.width_m = meta->second.width_m;
       rec.tracks.push_back(std::move(t));
     }
-    const int64_t frame = in.Integer(c_frame);
-    if (frame < 0) in.Fail(c_frame, "expected a frame number >= 0, found " + std::to_string(frame));
     RecordedSample s;
     s.t_s = static_cast<double>(frame) / rec.frame_rate_hz;
-    s.x_m = in.Number(c_x);
-    s.y_m = in.Number(c_y);
-    s.heading_rad = in.Number(c_h) * kPi / 180.0;
-    s.speed_mps = std::hypot(in.Number(c_vx), in.Number(c_vy));
-    s.accel_mps2 = c_lon_a >= 0 ? in.Number(c_lon_a) : 0.0;
+    s.x_m = check.Coordinate(c_x);
+    s.y_m = check.Coordinate(c_y);
+    s.heading_rad = check.Heading(c_h, 360.0) * kPi / 180.0;
+    s.speed_mps = check.CheckSpeed(std::hypot(check.Velocity(c_vx), check.Velocity(c_vy)), c_vx);
+    s.accel_mps2 = c_lon_a >= 0 ? check.Acceleration(c_lon_a) : 0.0;
     rec.tracks[it->second].samples.push_back(s);
   }
+  RequireRows(in);
   rec.skipped_tracks = static_cast<int64_t>(skipped.size());
   FinalizeRecording(&rec, tracks_name);
   return rec;
@@ -127,6 +136,19 @@ Recording ReadIndRecording(const std::string& tracks_path) {
                      "cannot open file (inD needs XX_tracksMeta.csv beside XX_tracks.csv)");
   if (!c) throw InputError(tracks_path, "cannot open file");
   return ReadIndRecording(a, rec_meta, b, tracks_meta, c, tracks_path);
+}
+
+std::string IndLocationOf(const std::string& tracks_path) {
+  try {
+    std::ifstream file(Sibling(tracks_path, "recordingMeta.csv"), std::ios::binary);
+    if (!file) return "";
+    CsvStream meta(file, tracks_path);
+    const int c_location = meta.Find("locationId");
+    if (c_location < 0 || !meta.Next()) return "";
+    return std::string(meta.Text(c_location));
+  } catch (const InputError&) {
+    return "";  // (reading the recording reports what is wrong with the file)
+  }
 }
 
 std::vector<std::string> IndFiles(const Recording& rec) {

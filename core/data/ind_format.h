@@ -5,6 +5,7 @@
 
 #include <istream>
 #include <string>
+#include <vector>
 
 #include "core/data/recording.h"
 
@@ -21,10 +22,16 @@ Recording ReadIndRecording(std::istream& recording_meta, const std::string& reco
 /// are the XX_tracksMeta.csv and XX_recordingMeta.csv beside it.
 Recording ReadIndRecording(const std::string& tracks_path);
 
+/// The locationId of the recording meta file beside `tracks_path`; "" when the file or the
+/// column is missing or unreadable (reading the recording then says why).
+std::string IndLocationOf(const std::string& tracks_path);
+
 /// The three files' contents for a recording: [recordingMeta, tracksMeta, tracks].
 std::vector<std::string> IndFiles(const Recording& recording);
 
-/// True for the class names the reader keeps.
+/// The classes the reader keeps (lower case; matched without case).
+const std::vector<std::string>& IndVehicleClasses();
+/// True for the class names the reader keeps (any case).
 bool IsIndVehicleClass(const std::string& name);
 
 }  // namespace gdch

@@ -7,17 +7,21 @@
 
 #include "core/base/input_error.h"
 #include "core/data/csv_stream.h"
+#include "core/data/row_checks.h"
 #include "core/data/text_table.h"
 
 namespace gdch {
 
 namespace {
 
-bool IsVehicleType(std::string_view t) {
-  return t == "car" || t == "truck" || t == "bus" || t == "motorcycle";
-}
+constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
+
+const std::vector<std::string>& InteractionVehicleTypes() {
+  static const std::vector<std::string> types = {"car", "truck", "bus", "motorcycle"};
+  return types;
+}
 
 Recording ReadInteractionRecording(std::istream& stream, const std::string& name) {
   Recording rec;
@@ -26,41 +30,56 @@ Recording ReadInteractionRecording(std::istream& stream, const std::string& name
   rec.frame_rate_hz = 10.0;
   rec.records_accel = false;
   CsvStream in(stream, name);
-  const int c_track = in.Require("track_id"), c_time = in.Require("timestamp_ms"),
-            c_type = in.Require("agent_type");
+  const int c_track = in.Require("track_id"), c_frame = in.Require("frame_id"),
+            c_time = in.Require("timestamp_ms"), c_type = in.Require("agent_type");
   const int c_x = in.Require("x"), c_y = in.Require("y"), c_vx = in.Require("vx"),
             c_vy = in.Require("vy");
   const int c_psi = in.Require("psi_rad"), c_l = in.Require("length"), c_w = in.Require("width");
+  const RowChecks check(in, rec);
   std::unordered_map<int64_t, size_t> index;
   std::unordered_set<int64_t> skipped;
+  bool have_grid = false;
+  double grid_offset_ms = 0.0;
   while (in.Next()) {
     const int64_t id = in.Integer(c_track);
+    const int64_t frame = check.Frame(c_frame);
+    const int64_t ms = in.Integer(c_time);
+    if (ms < 0) in.Fail(c_time, "expected a time >= 0 ms, found " + std::to_string(ms));
+    CheckFrameGrid(in, c_frame, frame, static_cast<double>(ms), 100.0, &have_grid,
+                   &grid_offset_ms);
     const std::string_view type = in.Text(c_type);
-    if (!IsVehicleType(type)) {
+    if (!IsKnownClass(type, InteractionVehicleTypes())) {
       skipped.insert(id);
+      ++rec.skipped_rows_by_class[std::string(type)];
       continue;
     }
+    // every row's footprint is checked; the track keeps its first row's
+    const double length_m = check.Length(c_l), width_m = check.Width(c_w);
     auto [it, added] = index.emplace(id, rec.tracks.size());
     if (added) {
       RecordedTrack t;
       t.id = id;
       t.agent_class = std::string(type);
-      t.length_m = in.Number(c_l);
-      t.width_m = in.Number(c_w);
-      if (!(t.length_m > 0.0))
-        in.Fail(c_l, "expected a positive vehicle length [m], found " + std::string(in.Text(c_l)));
-      if (!(t.width_m > 0.0))
-        in.Fail(c_w, "expected a positive vehicle width [m], found " + std::string(in.Text(c_w)));
+      t.length_m = length_m;
+      t.width_m = width_m;
       rec.tracks.push_back(std::move(t));
+    } else {
+      const RecordedTrack& t = rec.tracks[it->second];
+      if (length_m != t.length_m || width_m != t.width_m)
+        check.Warn("footprint changes within a track");
+      if (LowerAscii(type) != LowerAscii(t.agent_class))
+        in.Fail(c_type, "track " + std::to_string(id) + " was '" + t.agent_class +
+                            "' on an earlier row, found " + std::string(type));
     }
     RecordedSample s;
-    s.t_s = in.Number(c_time) / 1000.0;
-    s.x_m = in.Number(c_x);
-    s.y_m = in.Number(c_y);
-    s.speed_mps = std::hypot(in.Number(c_vx), in.Number(c_vy));
-    s.heading_rad = in.Number(c_psi);
+    s.t_s = static_cast<double>(ms) / 1000.0;
+    s.x_m = check.Coordinate(c_x);
+    s.y_m = check.Coordinate(c_y);
+    s.speed_mps = check.CheckSpeed(std::hypot(check.Velocity(c_vx), check.Velocity(c_vy)), c_vx);
+    s.heading_rad = check.Heading(c_psi, 2.0 * kPi);
     rec.tracks[it->second].samples.push_back(s);
   }
+  RequireRows(in);
   rec.skipped_tracks = static_cast<int64_t>(skipped.size());
   FinalizeRecording(&rec, name);
   // the format records no acceleration: from the speeds

@@ -8,6 +8,7 @@
 
 #include "core/base/input_error.h"
 #include "core/data/csv_stream.h"
+#include "core/data/row_checks.h"
 #include "core/data/text_table.h"
 #include "core/data/track_geometry.h"
 
@@ -40,47 +41,55 @@ Recording ReadNgsimRecording(std::istream& stream, const std::string& name) {
   rec.id = FileStem(name);
   rec.frame_rate_hz = 10.0;
   CsvStream in(stream, name);
-  const int c_id = in.Require("Vehicle_ID"), c_time = in.Require("Global_Time");
+  const int c_id = in.Require("Vehicle_ID"), c_frame = in.Require("Frame_ID"),
+            c_time = in.Require("Global_Time");
   const int c_x = in.Require("Local_X"), c_y = in.Require("Local_Y");
   const int c_l = in.Require("v_Length"), c_w = in.Require("v_Width"),
             c_class = in.Require("v_Class");
   const int c_v = in.Require("v_Vel"), c_a = in.Require("v_Acc");
+  const RowChecks check(in, rec);
   std::unordered_map<int64_t, size_t> index;
   int64_t earliest_ms = std::numeric_limits<int64_t>::max();
   std::vector<std::vector<int64_t>> times_ms;  // per track, kept exact until the epoch is known
+  bool have_grid = false;
+  double grid_offset_ms = 0.0;
   while (in.Next()) {
     const int64_t id = in.Integer(c_id);
+    const int64_t frame = check.Frame(c_frame);
+    const int64_t ms = in.Integer(c_time);
+    CheckFrameGrid(in, c_frame, frame, static_cast<double>(ms), 100.0, &have_grid,
+                   &grid_offset_ms);
     const int64_t v_class = in.Integer(c_class);
     const char* class_name = ClassName(v_class);
     if (!class_name)
       in.Fail(c_class, "expected v_Class 1 (motorcycle), 2 (auto) or 3 (truck), found " +
                            std::to_string(v_class));
+    // every row's footprint is checked; the track keeps its first row's
+    const double length_m = check.Length(c_l, kMetresPerFoot),
+                 width_m = check.Width(c_w, kMetresPerFoot);
     auto [it, added] = index.emplace(id, rec.tracks.size());
     if (added) {
       RecordedTrack t;
       t.id = id;
       t.agent_class = class_name;
-      t.length_m = in.Number(c_l) * kMetresPerFoot;
-      t.width_m = in.Number(c_w) * kMetresPerFoot;
-      if (!(t.length_m > 0.0))
-        in.Fail(c_l, "expected a positive vehicle length [ft], found " + std::string(in.Text(c_l)));
-      if (!(t.width_m > 0.0))
-        in.Fail(c_w, "expected a positive vehicle width [ft], found " + std::string(in.Text(c_w)));
+      t.length_m = length_m;
+      t.width_m = width_m;
       rec.tracks.push_back(std::move(t));
       times_ms.emplace_back();
+    } else if (length_m != rec.tracks[it->second].length_m ||
+               width_m != rec.tracks[it->second].width_m) {
+      check.Warn("footprint changes within a track");
     }
-    const int64_t ms = in.Integer(c_time);
     earliest_ms = std::min(earliest_ms, ms);
     RecordedSample s;
-    s.x_m = in.Number(c_x) * kMetresPerFoot;
-    s.y_m = in.Number(c_y) * kMetresPerFoot;
-    s.speed_mps = in.Number(c_v) * kMetresPerFoot;
-    if (s.speed_mps < 0.0)
-      in.Fail(c_v, "expected a speed >= 0 [ft/s], found " + std::string(in.Text(c_v)));
-    s.accel_mps2 = in.Number(c_a) * kMetresPerFoot;
+    s.x_m = check.Coordinate(c_x, kMetresPerFoot);
+    s.y_m = check.Coordinate(c_y, kMetresPerFoot);
+    s.speed_mps = check.Speed(c_v, kMetresPerFoot);
+    s.accel_mps2 = check.Acceleration(c_a, kMetresPerFoot);
     rec.tracks[it->second].samples.push_back(s);
     times_ms[it->second].push_back(ms);
   }
+  RequireRows(in);
   for (size_t k = 0; k < rec.tracks.size(); ++k)
     for (size_t i = 0; i < rec.tracks[k].samples.size(); ++i)
       rec.tracks[k].samples[i].t_s = static_cast<double>(times_ms[k][i] - earliest_ms) / 1000.0;

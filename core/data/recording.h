@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -41,14 +42,21 @@ struct Recording {
   std::string dataset;
   /// The dataset's recording id or file stem.
   std::string id;
+  /// Where it was recorded: inD's locationId, else the folder the file lies in (see
+  /// RecordingSource::location). Empty when unknown.
+  std::string location;
   /// Frames per second of the source [Hz].
   double frame_rate_hz = 0.0;
   /// False when the format records no acceleration (INTERACTION): the samples' accel_mps2
   /// is then a finite difference and extraction estimates it by a local fit instead.
   bool records_accel = true;
-  /// Motor vehicles only: the readers skip pedestrians and cyclists (counted here).
+  /// Motor vehicles only: the readers skip pedestrians, cyclists and any class they do not
+  /// know, counting the tracks and, by class as written, the rows.
   std::vector<RecordedTrack> tracks;
   int64_t skipped_tracks = 0;
+  std::map<std::string, int64_t> skipped_rows_by_class;
+  /// Values possible but implausible at an intersection, counted by kind (row_checks.h).
+  std::map<std::string, int64_t> warnings;
 };
 
 /// Puts every track's samples in time order and checks them: two samples of one track at

@@ -16,6 +16,16 @@ void TextTable::Row(const std::vector<std::string>& fields) {
   out_ << '\n';
 }
 
+std::string TextTable::Quoted(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
 std::string TextTable::Num(double value) {
   if (value == 0.0) return "0";  // also folds -0
   char buf[64];

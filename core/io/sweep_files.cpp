@@ -1,11 +1,13 @@
 #include "core/io/sweep_files.h"
 
+#include <filesystem>
 #include <sys/stat.h>
 
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -170,7 +172,11 @@ std::string SummaryJson(const std::vector<SummaryRow>& summary) {
 }
 
 void WriteSweepFiles(const std::string& dir, const std::vector<SweepRow>& rows) {
-  if (::mkdir(dir.c_str(), 0755) != 0 && errno != EEXIST) throw std::runtime_error("cannot create " + dir + ": " + std::strerror(errno));
+  // (with its parents, as `mkdir -p`)
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw std::runtime_error("cannot create " + dir + ": " + (ec ? ec.message() : "a file of that name is in the way"));
   const std::vector<SummaryRow> summary = Summarize(rows);
   WriteFileAtomic(dir + "/runs.csv", RunsCsv(rows));
   WriteFileAtomic(dir + "/summary.csv", SummaryCsv(summary));

@@ -32,10 +32,10 @@ for f in match.csv match.json match.md games.csv; do check "match $f equal for 1
 "$gdch" extract "$tmp/ind" --format ind --out "$tmp/ind-games-again" >/dev/null 2>&1
 check "extract is deterministic" diff -r -q "$tmp/ind-games" "$tmp/ind-games-again"
 # straight from a recording, and with the authors' counting
-expect 0 "12 of 12 games matched \(vehicle counting\)" "$gdch" match "$tmp/interaction" --format interaction --models ac --counting vehicle
+expect 0 "processed 12 of 12 games, 0 failed \(vehicle counting\)" "$gdch" match "$tmp/interaction" --format interaction --models ac --counting vehicle
 # the same games from a folder of json files (no index.csv)
 mkdir -p "$tmp/loose" && cp "$tmp/ngsim-games/games/"*.json "$tmp/loose/"
-expect 0 "12 of 12 games matched" "$gdch" match "$tmp/loose" --models nac
+expect 0 "processed 12 of 12 games, 0 failed" "$gdch" match "$tmp/loose" --models nac
 
 # bad input: exit 2 and a message naming what is wrong
 expect 2 "--format ind\|interaction\|ngsim is required" "$gdch" extract "$tmp/ind" --out "$tmp/x"

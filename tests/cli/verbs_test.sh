@@ -36,7 +36,10 @@ expect 2 "gdch new: --lanes_per_direction: expected an integer in \[1, 3\], got 
 expect 2 "gdch new: --lanes: unknown parameter of template four_way" "$gdch" new --template four_way --lanes 2 --out "$tmp/b.json"
 expect 2 'gdch new: --lane_width_m: expected a number, got "wide"' "$gdch" new --template four_way --lane_width_m wide --out "$tmp/b.json"
 expect 2 "gdch new: --out FILE is required" "$gdch" new --template four_way
-expect 1 "cannot create a temporary file beside" "$gdch" new --template four_way --out "$tmp/no/such/dir.json"
+# --out creates missing folders, as mkdir -p; a file where a folder must go is a runtime failure
+expect 0 "wrote $tmp/new/sub/lt.json" "$gdch" new --template four_way --out "$tmp/new/sub/lt.json"
+check "new created the folders of --out" test -s "$tmp/new/sub/lt.json"
+expect 1 "cannot create the folder $tmp/new/sub/lt.json: " "$gdch" new --template four_way --out "$tmp/new/sub/lt.json/x.json"
 [[ ! -e "$tmp/b.json" ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: a refused new wrote a file"; }
 
 # tree

@@ -97,7 +97,7 @@ TEST_CASE("inD reader: malformed files name file, line, column and what was expe
   CHECK(ErrorOf([] {
           ReadIndText(kIndRecMeta, "recordingId,trackId,width,length,class\n3,1,-1.8,4.5,car\n",
                       kIndHeader);
-        }) == "tm.csv: line 2: a vehicle needs a positive width and length, found -1.8 x 4.5 m");
+        }) == "tm.csv: line 2, column 3 (width): expected a vehicle width in [0.3, 5] m, found -1.8");
   CHECK(ErrorOf([] {
           ReadIndText(kIndRecMeta, kIndTracksMeta, std::string(kIndHeader) + "3,1,0,1,nan,0,1,0\n");
         }) == "t.csv: line 2, column 5 (yCenter): expected a finite number, found 'nan'");
@@ -133,7 +133,7 @@ TEST_CASE("INTERACTION reader: milliseconds, radians, agent types") {
       "track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width\n1,1,100,car,0,0,0,"
       "0,0,0,1.8\n");
   CHECK(ErrorOf([&] { ReadInteractionRecording(zero, "v.csv"); }) ==
-        "v.csv: line 2, column 10 (length): expected a positive vehicle length [m], found 0");
+        "v.csv: line 2, column 10 (length): expected a vehicle length in [0.5, 30] m, found 0");
 }
 
 TEST_CASE("NGSIM reader: feet, feet per second and milliseconds to SI, heading from motion") {
@@ -158,15 +158,15 @@ TEST_CASE("NGSIM reader: feet, feet per second and milliseconds to SI, heading f
   CHECK(truck.agent_class == "truck");
   CHECK(truck.length_m == doctest::Approx(40.0 * 0.3048));
   std::istringstream bad_class(
-      "Vehicle_ID,Global_Time,Local_X,Local_Y,v_Length,v_Width,v_Class,v_Vel,v_Acc\n1,0,0,0,15,6,7,"
-      "0,0\n");
+      "Vehicle_ID,Frame_ID,Global_Time,Local_X,Local_Y,v_Length,v_Width,v_Class,v_Vel,v_Acc\n1,1,"
+      "100,0,0,15,6,7,0,0\n");
   CHECK(ErrorOf([&] { ReadNgsimRecording(bad_class, "n.csv"); }) ==
-        "n.csv: line 2, column 7 (v_Class): expected v_Class 1 (motorcycle), 2 (auto) or 3 "
+        "n.csv: line 2, column 8 (v_Class): expected v_Class 1 (motorcycle), 2 (auto) or 3 "
         "(truck), found 7");
   // the original whitespace-separated release reads the same
   std::istringstream spaced(
-      "Vehicle_ID Global_Time Local_X Local_Y v_Length v_Width v_Class v_Vel v_Acc\n"
-      "1   0  10.0 20.0 15 6 2 10 0\n1 100 10.0 21.0 15 6 2 10 0\n");
+      "Vehicle_ID Frame_ID Global_Time Local_X Local_Y v_Length v_Width v_Class v_Vel v_Acc\n"
+      "1 0   0  10.0 20.0 15 6 2 10 0\n1 1 100 10.0 21.0 15 6 2 10 0\n");
   const Recording r2 = ReadNgsimRecording(spaced, "s.txt");
   REQUIRE(r2.tracks.size() == 1);
   CHECK(r2.tracks[0].samples[1].y_m == doctest::Approx(21.0 * 0.3048));

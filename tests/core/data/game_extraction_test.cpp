@@ -3,6 +3,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "core/data/game_extraction.h"
 #include "core/data/track_geometry.h"
@@ -129,27 +131,101 @@ TEST_CASE("a right turn in front of crossing traffic is one RT game") {
   CHECK(report.games[0].turner_track == 21);
 }
 
-TEST_CASE("pairs that are not games") {
+// the one skipped pair of a recording, or a failed check naming what was found
+SkipReason OnlySkipReason(const Recording& rec, const ExtractionOptions& options = {}) {
+  const ExtractionReport report = ExtractGames(rec, options);
+  CHECK(report.games.empty());
+  REQUIRE(report.skipped.size() == 1);
+  INFO("detail: " << report.skipped[0].detail);
+  return report.skipped[0].reason;
+}
+
+TEST_CASE("pairs that are not games, each with its reason") {
   const Recording straight = WithTracks({Drive(1, Line({1.75, -40}, {1.75, 60}), 8, 0, 12),
                                          Drive(2, Line({-1.75, 40}, {-1.75, -60}), 8, 0, 12)});
-  CHECK(ExtractGames(straight, ExtractionOptions{}).games.empty());
+  const ExtractionReport none = ExtractGames(straight, ExtractionOptions{});
+  CHECK(none.games.empty());
+  CHECK(none.candidate_pairs == 0);  // no turner: no candidate pair
+  CHECK(none.skipped.empty());
   // a left-turner with a car behind it, same direction: not oncoming
-  const Recording following = WithTracks(
-      {Drive(3, LeftTurnPath(), 6, 0, 14), Drive(4, Line({1.75, -60}, {1.75, 60}), 8, 0, 14)});
-  CHECK(ExtractGames(following, ExtractionOptions{}).games.empty());
+  CHECK(OnlySkipReason(WithTracks({Drive(3, LeftTurnPath(), 6, 0, 14),
+                                   Drive(4, Line({1.75, -60}, {1.75, 60}), 8, 0, 14)})) ==
+        SkipReason::kNotOncoming);
+  // a right-turner and a car coming the other way along the road it turns into
+  std::vector<Vec2> right = LeftTurnPath();
+  for (Vec2& p : right) p.x() = -p.x();
+  CHECK(OnlySkipReason(WithTracks({Drive(21, right, 5, 0, 16),
+                                   Drive(22, Line({60, 6}, {-40, 6}), 9, 0, 11)})) ==
+        SkipReason::kNotMergedInto);
   // the oncoming car comes a minute later: never present together
-  const Recording later = WithTracks(
-      {Drive(5, LeftTurnPath(), 6, 0, 14), Drive(6, Line({-1.75, 40}, {-1.75, -60}), 8, 60, 12)});
-  CHECK(ExtractGames(later, ExtractionOptions{}).games.empty());
+  CHECK(OnlySkipReason(WithTracks({Drive(5, LeftTurnPath(), 6, 0, 14),
+                                   Drive(6, Line({-1.75, 40}, {-1.75, -60}), 8, 60, 12)})) ==
+        SkipReason::kNoTimeOverlap);
+  // an oncoming car far to the west: the paths never cross
+  CHECK(OnlySkipReason(WithTracks({Drive(9, LeftTurnPath(), 6, 0, 14),
+                                   Drive(10, Line({-80, 40}, {-80, -60}), 8, 0, 12)})) ==
+        SkipReason::kNoConflict);
   // the oncoming car is through the conflict before the turner comes within approach_m
   ExtractionOptions tight;
   tight.approach_m = 15;
-  const Recording passed = WithTracks(
-      {Drive(7, LeftTurnPath(), 6, 0, 14), Drive(8, Line({-1.75, 10}, {-1.75, -60}), 8, 0, 8)});
-  const ExtractionReport report = ExtractGames(passed, tight);
-  CHECK(report.games.empty());
-  REQUIRE(report.skipped.size() == 1);
-  CHECK(report.skipped[0].find("passed the conflict point") != std::string::npos);
+  CHECK(OnlySkipReason(WithTracks({Drive(7, LeftTurnPath(), 6, 0, 14),
+                                   Drive(8, Line({-1.75, 10}, {-1.75, -60}), 8, 0, 8)}),
+                       tight) == SkipReason::kPassedConflict);
+  // the oncoming car passes the crossing in its last two seconds, the slow turner still far
+  // away: the window for a start ends before either comes near
+  CHECK(OnlySkipReason(WithTracks({Drive(11, LeftTurnPath(), 1.5, 0, 80),
+                                   Drive(12, Line({-1.75, 40}, {-1.75, -6}), 8, 0, 5.7)}),
+                       tight) == SkipReason::kNeverWithinApproach);
+  // a horizon of 30 s is 15 decision levels, more than a game supports: no game can be built
+  ExtractionOptions long_horizon;
+  long_horizon.dt_h_s = 30;
+  CHECK(OnlySkipReason(WithTracks({Drive(13, LeftTurnPath(), 6, 0, 14),
+                                   Drive(14, Line({-1.75, 40}, {-1.75, -60}), 8, 0, 12)}),
+                       long_horizon) == SkipReason::kNotInstantiable);
+  // the oncoming car sampled half a frame off the turner's clock: the game's start is between
+  // its samples, so its play from the start is not observed
+  CHECK(OnlySkipReason(WithTracks({Drive(17, LeftTurnPath(), 6, 0, 14),
+                                   Drive(18, Line({-1.75, 40}, {-1.75, -60}), 8, 0.05, 12)})) ==
+        SkipReason::kNotObserved);
+  // a track over 100 km long has no path: that track is in no pair
+  const Recording too_long = WithTracks({Drive(15, LeftTurnPath(), 6, 0, 14),
+                                         Drive(16, Line({-1.75, 40}, {-1.75, -100100}), 70, 0,
+                                               1431)});
+  const ExtractionReport long_report = ExtractGames(too_long, ExtractionOptions{});
+  REQUIRE(long_report.skipped.size() == 1);
+  CHECK(long_report.skipped[0].reason == SkipReason::kPathNotBuilt);
+  CHECK(long_report.skipped[0].other_track == 16);
+  CHECK(long_report.skipped[0].turner_track == -1);
+  CHECK(long_report.candidate_pairs == 0);
+  // every reason has its own name
+  std::set<std::string> names;
+  for (SkipReason r : AllSkipReasons()) names.insert(SkipReasonName(r));
+  CHECK(names.size() == AllSkipReasons().size());
+  CHECK(names.count("never_within_approach") == 1);
+}
+
+TEST_CASE("extraction on two threads gives the report of one") {
+  const Recording rec = WithTracks(
+      {Drive(1, LeftTurnPath(), 6, 0, 14), Drive(2, Line({-1.75, 40}, {-1.75, -60}), 8, 0, 12),
+       Drive(3, LeftTurnPath(), 5, 3, 16), Drive(4, Line({-1.75, 60}, {-1.75, -60}), 9, 2, 13),
+       Drive(5, Line({1.75, -60}, {1.75, 60}), 8, 0, 14)});
+  const ExtractionReport one = ExtractGames(rec, ExtractionOptions{}, 1);
+  const ExtractionReport two = ExtractGames(rec, ExtractionOptions{}, 2);
+  CHECK(one.games.size() >= 2);
+  REQUIRE(one.games.size() == two.games.size());
+  for (size_t k = 0; k < one.games.size(); ++k) {
+    CHECK(one.games[k].turner_track == two.games[k].turner_track);
+    CHECK(one.games[k].other_track == two.games[k].other_track);
+    CHECK(one.games[k].t0_s == two.games[k].t0_s);
+  }
+  REQUIRE(one.skipped.size() == two.skipped.size());
+  for (size_t k = 0; k < one.skipped.size(); ++k) {
+    CHECK(one.skipped[k].turner_track == two.skipped[k].turner_track);
+    CHECK(one.skipped[k].other_track == two.skipped[k].other_track);
+    CHECK(one.skipped[k].reason == two.skipped[k].reason);
+  }
+  CHECK(one.candidate_pairs == two.candidate_pairs);
+  CHECK(one.candidate_pairs == static_cast<int>(one.games.size() + one.skipped.size()));
 }
 
 TEST_CASE("FittedAcceleration is the slope of the local quadratic") {
