@@ -25,8 +25,9 @@ cp -n tests/data/fuzz-regressions/*.json build-fuzz/corpus/scenario/ 2>/dev/null
 # -rss_limit_mb bounds memory; -timeout flags inputs that take over 10 s (a hang)
 common=(-timeout=10 -rss_limit_mb=4096 -print_final_stats=1)
 build-fuzz/tests/fuzz/scenario_fuzz build-fuzz/corpus/scenario "${scenario_limit[@]}" "${common[@]}" -max_len=65536 \
-  -artifact_prefix=build-fuzz/crashes/scenario-
-# dataset readers: seeds are the fixtures and a small synthetic recording of each format
+  -dict=tests/fuzz/scenario.dict -artifact_prefix=build-fuzz/crashes/scenario-
+# dataset readers: seeds are the fixtures and the bad-recording corpus of each format (its
+# files share names, so each is copied under its case's name)
 for format in ind interaction ngsim; do
   corpus=build-fuzz/corpus/$format
   mkdir -p "$corpus"
@@ -36,6 +37,13 @@ for format in ind interaction ngsim; do
     ngsim) cp -n tests/data/datasets/ngsim/*.csv "$corpus/" ;;
   esac
   cp -n tests/data/fuzz-regressions/$format/* "$corpus/" 2>/dev/null || true
+  case $format in ind) prefix=d ;; interaction) prefix=i ;; ngsim) prefix=n ;; esac
+  for case_dir in tests/data/bad-recordings/$prefix-*/; do
+    name=$(basename "$case_dir")
+    for f in "$case_dir"*tracks*.csv "$case_dir"trajectories*.csv; do
+      [[ -f "$f" && "$f" != *Meta.csv ]] && cp -n "$f" "$corpus/bad-$name.csv"
+    done
+  done
   build-fuzz/tests/fuzz/${format}_fuzz "$corpus" "${data_limit[@]}" "${common[@]}" -max_len=16384 \
-    -artifact_prefix=build-fuzz/crashes/$format-
+    -dict=tests/fuzz/$format.dict -artifact_prefix=build-fuzz/crashes/$format-
 done

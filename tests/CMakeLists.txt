@@ -7,6 +7,7 @@ add_executable(gdch_core_tests
   core/base/huge_page_allocator_test.cpp
   core/base/parallel_for_test.cpp
   core/base/index_arena_test.cpp
+  core/base/printable_text_test.cpp
   core/geom/polyline_test.cpp
   core/geom/path_test.cpp
   core/geom/footprint_test.cpp
@@ -28,6 +29,7 @@ add_executable(gdch_core_tests
   core/sim/rollout_test.cpp
   core/data/dataset_readers_test.cpp
   core/data/game_extraction_test.cpp
+  core/data/row_checks_test.cpp
   core/data/match_rate_test.cpp
 )
 target_link_libraries(gdch_core_tests PRIVATE gdch_core doctest::doctest)

@@ -1,6 +1,12 @@
 #include "app/cli/data_arguments.h"
 
 #include <cmath>
+#include <cstdio>
+
+#include "core/base/printable_text.h"
+#include "core/data/ind_format.h"
+#include "core/data/interaction_format.h"
+#include "core/data/row_checks.h"
 
 namespace gdch::cli {
 
@@ -36,6 +42,40 @@ ExtractionOptions ExtractionFromArgs(const Arguments& args) {
   o.wait_trajectories = static_cast<int>(wait);
   o.proceed_trajectories = static_cast<int>(proceed);
   return o;
+}
+
+void ReadingTally::Add(const Recording& rec) {
+  for (const auto& [name, rows] : rec.skipped_rows_by_class) skipped_rows_by_class[name] += rows;
+  for (const auto& [kind, count] : rec.warnings) warnings[kind] += count;
+}
+
+namespace {
+
+std::string Thousands(int64_t n) {
+  std::string digits = std::to_string(n), out;
+  for (size_t k = 0; k < digits.size(); ++k) {
+    if (k > 0 && (digits.size() - k) % 3 == 0) out += ',';
+    out += digits[k];
+  }
+  return out;
+}
+
+const std::vector<std::string>& KnownClasses(DatasetFormat format) {
+  static const std::vector<std::string> ngsim = {"motorcycle", "auto", "truck"};
+  return format == DatasetFormat::kInd           ? IndVehicleClasses()
+         : format == DatasetFormat::kInteraction ? InteractionVehicleTypes()
+                                                 : ngsim;
+}
+
+}  // namespace
+
+void ReadingTally::Print(DatasetFormat format) const {
+  const char* column = format == DatasetFormat::kInteraction ? "agent_type" : "class";
+  for (const auto& [name, rows] : skipped_rows_by_class)
+    std::fprintf(stderr, "skipped %s rows of %s '%s' (known: %s)\n", Thousands(rows).c_str(),
+                 column, PrintableText(name).c_str(), ClassList(KnownClasses(format)).c_str());
+  for (const auto& [kind, count] : warnings)
+    std::fprintf(stderr, "warning: %s rows with %s\n", Thousands(count).c_str(), kind.c_str());
 }
 
 std::vector<OptionSpec> ExtractionOptionSpecs() {

@@ -1,6 +1,11 @@
 // Command-line options shared by the data verbs (extract, match, synth).
 #pragma once
 
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
 #include "app/cli/arguments.h"
 #include "core/data/dataset_format.h"
 #include "core/data/game_extraction.h"
@@ -13,5 +18,14 @@ DatasetFormat FormatFromArgs(const Arguments& args);
 ExtractionOptions ExtractionFromArgs(const Arguments& args);
 /// The option specs of ExtractionFromArgs, for a verb's VerbSpec.
 std::vector<OptionSpec> ExtractionOptionSpecs();
+
+/// What the readers skipped and found odd over the recordings a verb read, for its summary.
+struct ReadingTally {
+  std::map<std::string, int64_t> skipped_rows_by_class, warnings;
+  void Add(const Recording& recording);
+  /// "skipped 1,204 rows of agent_type 'pedestrian/bicycle' (known: ...)" per class and
+  /// "warning: 3 rows with speed above 40 m/s" per kind, on stderr.
+  void Print(DatasetFormat format) const;
+};
 
 }  // namespace gdch::cli

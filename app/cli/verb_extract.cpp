@@ -1,7 +1,6 @@
 // gdch extract: LT and RT games from recorded traffic, as scenario files plus an index and
 // the candidate pairs that are not games, with their reasons.
 #include <cstdio>
-#include <map>
 #include <sstream>
 
 #include "app/cli/data_arguments.h"
@@ -12,9 +11,6 @@
 #include "core/base/input_error.h"
 #include "core/data/dataset_format.h"
 #include "core/data/game_extraction.h"
-#include "core/data/ind_format.h"
-#include "core/data/interaction_format.h"
-#include "core/data/row_checks.h"
 #include "core/io/extraction_files.h"
 #include "core/io/scenario_json.h"
 
@@ -51,40 +47,6 @@ VerbSpec ExtractSpec() {
 }
 
 namespace {
-
-// what the readers skipped and found odd over every recording, for the summary
-struct ReadingTally {
-  std::map<std::string, int64_t> skipped_rows_by_class, warnings;
-  void Add(const Recording& rec) {
-    for (const auto& [name, rows] : rec.skipped_rows_by_class) skipped_rows_by_class[name] += rows;
-    for (const auto& [kind, count] : rec.warnings) warnings[kind] += count;
-  }
-};
-
-std::string Thousands(int64_t n) {
-  std::string digits = std::to_string(n), out;
-  for (size_t k = 0; k < digits.size(); ++k) {
-    if (k > 0 && (digits.size() - k) % 3 == 0) out += ',';
-    out += digits[k];
-  }
-  return out;
-}
-
-const std::vector<std::string>& KnownClasses(DatasetFormat format) {
-  static const std::vector<std::string> ngsim = {"motorcycle", "auto", "truck"};
-  return format == DatasetFormat::kInd           ? IndVehicleClasses()
-         : format == DatasetFormat::kInteraction ? InteractionVehicleTypes()
-                                                 : ngsim;
-}
-
-void PrintTally(const ReadingTally& tally, DatasetFormat format) {
-  const char* column = format == DatasetFormat::kInteraction ? "agent_type" : "class";
-  for (const auto& [name, rows] : tally.skipped_rows_by_class)
-    std::fprintf(stderr, "skipped %s rows of %s '%s' (known: %s)\n", Thousands(rows).c_str(),
-                 column, name.c_str(), ClassList(KnownClasses(format)).c_str());
-  for (const auto& [kind, count] : tally.warnings)
-    std::fprintf(stderr, "warning: %s rows with %s\n", Thousands(count).c_str(), kind.c_str());
-}
 
 std::vector<std::string> SplitList(const std::string& text) {
   std::vector<std::string> out;
@@ -143,7 +105,7 @@ int RunExtract(const Arguments& args) {
   progress.Finish();
   WriteFileAtomic(out.path() + "/index.csv", tables.IndexCsv());
   WriteFileAtomic(out.path() + "/skipped.csv", tables.SkippedCsv());
-  PrintTally(tally, format);
+  tally.Print(format);
   std::fprintf(stderr,
                "%s%zu games from %zu recording(s) written to %s (index.csv); %zu of %zu candidate "
                "pairs skipped (skipped.csv): %s\n",

@@ -84,11 +84,14 @@ int RunMatch(const Arguments& args) {
   if (args.Has("format")) {
     const DatasetFormat format = FormatFromArgs(args);
     const ExtractionOptions extraction = ExtractionFromArgs(args);
+    ReadingTally tally;
     for (const RecordingSource& src : FindRecordings(args.positional[0], format)) {
       const Recording rec = ReadRecording(src);
+      tally.Add(rec);
       for (ExtractedGame& g : ExtractGames(rec, extraction, threads).games)
         games.push_back(std::move(g.scenario));
     }
+    tally.Print(format);
   } else {
     for (const std::string& file : GameFiles(args.positional[0])) {
       Scenario s = LoadScenarioForCli(file);

@@ -82,6 +82,30 @@ bool InHiddenFolder(const fs::path& relative) {
   return false;
 }
 
+// the locations of recordings found under one root: their folders relative to it, less the
+// leading folders all share (recorded_trackfiles/ of INTERACTION); a recording directly in
+// the root (or in the one folder all share) keeps the name of the folder holding it
+void NameLocations(const std::vector<fs::path>& folders, std::vector<RecordingSource>* found) {
+  std::vector<std::vector<std::string>> parts;
+  for (const fs::path& f : folders) {
+    parts.emplace_back();
+    for (const fs::path& p : f) parts.back().push_back(p.string());
+  }
+  size_t common = 0;
+  while (!parts.empty() && std::all_of(parts.begin(), parts.end(), [&](const auto& p) {
+    return p.size() > common && p[common] == parts[0][common];
+  }))
+    ++common;
+  for (size_t k = 0; k < parts.size(); ++k) {
+    const std::vector<std::string>& p = parts[k];
+    if (p.empty()) continue;  // (the holding folder's name, set already)
+    std::string location;
+    for (size_t c = std::min(common, p.size() - 1); c < p.size(); ++c)
+      location += (location.empty() ? "" : "/") + p[c];
+    (*found)[k].location = location;
+  }
+}
+
 }  // namespace
 
 std::vector<RecordingSource> FindRecordings(const std::string& path, DatasetFormat format) {
@@ -92,6 +116,7 @@ std::vector<RecordingSource> FindRecordings(const std::string& path, DatasetForm
     found.push_back({format, path, HoldingFolderName(path)});
   } else {
     const fs::path root(path);
+    std::vector<fs::path> folders;  // each recording's folder relative to the root
     for (auto it = fs::recursive_directory_iterator(
              root, fs::directory_options::skip_permission_denied, ec);
          it != fs::recursive_directory_iterator(); it.increment(ec)) {
@@ -101,10 +126,10 @@ std::vector<RecordingSource> FindRecordings(const std::string& path, DatasetForm
       if (!it->is_regular_file(ec) || !IsTrackFile(name, format) || InHiddenFolder(relative))
         continue;
       if (format == DatasetFormat::kNgsim && !HasNgsimHeader(it->path())) continue;
-      const fs::path folder = relative.parent_path();
-      found.push_back({format, it->path().string(),
-                       folder.empty() ? HoldingFolderName(it->path()) : folder.generic_string()});
+      found.push_back({format, it->path().string(), HoldingFolderName(it->path())});
+      folders.push_back(relative.parent_path());
     }
+    NameLocations(folders, &found);
   }
   std::sort(found.begin(), found.end(), [](const RecordingSource& a, const RecordingSource& b) {
     return a.tracks_path < b.tracks_path;

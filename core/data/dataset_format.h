@@ -22,9 +22,10 @@ struct RecordingSource {
   DatasetFormat format = DatasetFormat::kInd;
   std::string tracks_path;
   /// Where it was recorded: for inD the recording meta file's locationId; for the others
-  /// the folder holding the file, relative to the folder searched ("DR_USA_Intersection_EP0"
-  /// under INTERACTION's recorded_trackfiles/), or that folder's own name for a file directly
-  /// in it (or given itself).
+  /// the folder holding the file, relative to the folder searched and less the leading
+  /// folders every recording found shares ("DR_USA_Intersection_EP0" from INTERACTION's root,
+  /// whose recordings all lie in recorded_trackfiles/<location>/), or the holding folder's
+  /// own name when nothing else is left (a file given itself, or alone in the root).
   std::string location;
 };
 

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "core/base/atomic_file.h"
+#include "core/io/json_duplicate_keys.h"
 #include "core/io/json_reader.h"
 #include "core/check/scenario_check.h"
 
@@ -490,6 +491,7 @@ Scenario ParseScenarioJson(const std::string& text) {
   } catch (const Json::exception& e) {
     throw InputError("", std::string("malformed JSON: ") + e.what());
   }
+  io::RejectDuplicateKeys(text);
   ObjectReader r(root, "");
   Scenario s;
   s.schema_version = io::ExpectInteger(r.Require("schema_version"), "/schema_version", 1, 1000000);

@@ -33,15 +33,76 @@ for f in match.csv match.json match.md games.csv; do check "match $f equal for 1
 check "extract is deterministic" diff -r -q "$tmp/ind-games" "$tmp/ind-games-again"
 # straight from a recording, and with the authors' counting
 expect 0 "processed 12 of 12 games, 0 failed \(vehicle counting\)" "$gdch" match "$tmp/interaction" --format interaction --models ac --counting vehicle
+# progress into a file: the first line and the last, not a line per game
+"$gdch" match "$tmp/ind-games" --models ac 2>"$tmp/progress.txt" >/dev/null
+check "progress into a file prints at most a line every 5 s ($(grep -c '^match: ' "$tmp/progress.txt") lines for 12 games)" test "$(grep -c '^match: ' "$tmp/progress.txt")" -le 2
+check "the last progress line says done" grep -q '^match: 100% (12/12)' "$tmp/progress.txt"
+# --models all: every registered model
+expect 0 "processed 12 of 12 games, 0 failed" "$gdch" match "$tmp/ind-games" --models all
 # the same games from a folder of json files (no index.csv)
 mkdir -p "$tmp/loose" && cp "$tmp/ngsim-games/games/"*.json "$tmp/loose/"
 expect 0 "processed 12 of 12 games, 0 failed" "$gdch" match "$tmp/loose" --models nac
+
+# the datasets' published folder layouts, searched recursively (small synthetic recordings,
+# no dataset rows): INTERACTION's recorded_trackfiles/<location>/, inD's data/, NGSIM's
+# per-location files; the same file name at two locations gives distinct game ids
+"$gdch" synth --format interaction --games 3 --seed 7 --models ac --out "$tmp/syn-i" 2>/dev/null
+"$gdch" synth --format interaction --games 4 --seed 8 --models nac --out "$tmp/syn-i2" 2>/dev/null
+layout="$tmp/INTERACTION-Dataset/recorded_trackfiles"
+mkdir -p "$layout/DR_USA_Intersection_EP0" "$layout/DR_USA_Intersection_MA" "$layout/.TestScenarioForScripts" "$tmp/INTERACTION-Dataset/maps"
+cp "$tmp/syn-i/vehicle_tracks_000.csv" "$layout/DR_USA_Intersection_EP0/"
+cp "$tmp/syn-i2/vehicle_tracks_000.csv" "$layout/DR_USA_Intersection_MA/"
+cp "$tmp/syn-i2/vehicle_tracks_000.csv" "$layout/.TestScenarioForScripts/vehicle_tracks_999.csv"
+echo "not a track file" >"$tmp/INTERACTION-Dataset/maps/DR_USA_Intersection_EP0.osm"
+expect 0 "7 games from 2 recording\(s\)" "$gdch" extract "$tmp/INTERACTION-Dataset" --format interaction --out "$tmp/layout-i"
+check "interaction index: both locations, one column" test "$(cut -d, -f4 "$tmp/layout-i/index.csv" | sort -u | tr '\n' ' ')" = "DR_USA_Intersection_EP0 DR_USA_Intersection_MA location "
+check "interaction game ids are unique across locations" test "$(tail -n +2 "$tmp/layout-i/index.csv" | cut -d, -f1 | sort -u | wc -l)" -eq 7
+check "interaction game files carry the location" test -f "$tmp/layout-i/games/DR_USA_Intersection_MA_vehicle_tracks_000_$(awk -F, '$4 == "DR_USA_Intersection_MA" {print $6 "_T" $7 "_O" $8; exit}' "$tmp/layout-i/index.csv").json"
+expect 0 "4 games from 1 recording\(s\)" "$gdch" extract "$tmp/INTERACTION-Dataset" --format interaction --locations DR_USA_Intersection_MA --out "$tmp/layout-i-ma"
+expect 2 'no recording of location "Nowhere" \(locations found: DR_USA_Intersection_EP0, DR_USA_Intersection_MA\)' "$gdch" extract "$tmp/INTERACTION-Dataset" --format interaction --locations Nowhere --out "$tmp/layout-none/x"
+check "a refused --locations leaves no output folder" test ! -e "$tmp/layout-none"
+# the same games on one and two threads
+"$gdch" extract "$tmp/INTERACTION-Dataset" --format interaction --threads 1 --out "$tmp/layout-i-t1" 2>/dev/null
+check "extract --threads 1 writes what two threads write" diff -r -q "$tmp/layout-i" "$tmp/layout-i-t1"
+expect 2 '--threads: expected a whole number in \[1, 1024\], got "0"' "$gdch" extract "$tmp/INTERACTION-Dataset" --format interaction --threads 0 --out "$tmp/x"
+# skipped.csv: every candidate pair that is not a game, with its reason
+check "skipped.csv header" test "$(head -1 "$tmp/layout-i/skipped.csv")" = "dataset,location,recording,kind,turner_track,other_track,reason,detail"
+pairs=$("$gdch" extract "$tmp/INTERACTION-Dataset" --format interaction --out "$tmp/layout-i-again" 2>&1 | grep -oE "[0-9]+ of [0-9]+ candidate pairs skipped")
+check "skipped.csv holds every skipped pair ($pairs)" test "$(($(wc -l <"$tmp/layout-i/skipped.csv") - 1))" -eq "$(cut -d' ' -f1 <<<"$pairs")"
+check "candidate pairs = games + skipped" test "$(cut -d' ' -f3 <<<"$pairs")" -eq $((7 + $(cut -d' ' -f1 <<<"$pairs")))
+check "skipped.csv reasons are known names" test -z "$(tail -n +2 "$tmp/layout-i/skipped.csv" | cut -d, -f7 | grep -vxE 'path_not_built|not_oncoming|not_merged_into|no_time_overlap|no_conflict|passed_conflict|never_within_approach|not_instantiable|not_observed')"
+# inD: data/XX_tracks.csv with its meta files, the location from the recording meta file
+mkdir -p "$tmp/inD-dataset/data"
+for k in 1 2; do
+  "$gdch" synth --format ind --games 3 --seed $((10 + k)) --models ac --out "$tmp/syn-d$k" 2>/dev/null
+  for f in tracks tracksMeta recordingMeta; do
+    sed -e "s/^01,/0$k,/" "$tmp/syn-d$k/01_$f.csv" >"$tmp/inD-dataset/data/0${k}_$f.csv"
+  done
+  # the location: recordingId,locationId,... of the one row
+  sed -i -e "2s/^0$k,0,/0$k,$((k + 2)),/" "$tmp/inD-dataset/data/0${k}_recordingMeta.csv"
+done
+expect 0 "6 games from 2 recording\(s\)" "$gdch" extract "$tmp/inD-dataset" --format ind --out "$tmp/layout-d"
+check "inD locations from the recording meta files" test "$(tail -n +2 "$tmp/layout-d/index.csv" | cut -d, -f4 | sort -u | tr '\n' ' ')" = "3 4 "
+expect 0 "3 games from 1 recording\(s\)" "$gdch" extract "$tmp/inD-dataset" --format ind --locations 4 --out "$tmp/layout-d4"
+# NGSIM: a file per location
+mkdir -p "$tmp/NGSIM/Lankershim" "$tmp/NGSIM/Peachtree/data"
+"$gdch" synth --format ngsim --games 3 --seed 21 --models ac --out "$tmp/syn-n1" 2>/dev/null
+"$gdch" synth --format ngsim --games 2 --seed 22 --models ac --out "$tmp/syn-n2" 2>/dev/null
+cp "$tmp/syn-n1/trajectories-synthetic.csv" "$tmp/NGSIM/Lankershim/trajectories-0830am-0845am.csv"
+cp "$tmp/syn-n2/trajectories-synthetic.csv" "$tmp/NGSIM/Peachtree/data/trajectories-0400pm-0415pm.csv"
+cp "$tmp/syn-n1/ground_truth.csv" "$tmp/NGSIM/Lankershim/"  # a csv without Vehicle_ID: not a recording
+expect 0 "5 games from 2 recording\(s\)" "$gdch" extract "$tmp/NGSIM" --format ngsim --out "$tmp/layout-n"
+check "NGSIM locations are the folders under the root" test "$(tail -n +2 "$tmp/layout-n/index.csv" | cut -d, -f4 | sort -u | tr '\n' ' ')" = "Lankershim Peachtree/data "
+check "NGSIM ids flatten the nested location" test -n "$(ls "$tmp/layout-n/games/" | grep '^Peachtree-data_trajectories-0400pm-0415pm_')"
+# what the readers skip is reported by class; a class in another case is read
+printf 'track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width\n1,1,100,Car,1.0,2.0,3,4,0.9,4.5,1.8\n1,2,200,Car,1.3,2.4,3,4,0.9,4.5,1.8\n2,1,100,pedestrian/bicycle,5.0,2.0,1,0,0,1,1\n2,2,200,pedestrian/bicycle,5.1,2.0,1,0,0,1,1\n' >"$tmp/vehicle_tracks_010.csv"
+expect 0 "skipped 2 rows of agent_type 'pedestrian/bicycle' \(known: car, truck, bus, motorcycle\)" "$gdch" extract "$tmp/vehicle_tracks_010.csv" --format interaction --out "$tmp/classes"
 
 # bad input: exit 2 and a message naming what is wrong
 expect 2 "--format ind\|interaction\|ngsim is required" "$gdch" extract "$tmp/ind" --out "$tmp/x"
 expect 2 '--format: expected ind, interaction or ngsim, got "csv"' "$gdch" extract "$tmp/ind" --format csv --out "$tmp/x"
 expect 2 "no such file or folder" "$gdch" extract "$tmp/none" --format ind --out "$tmp/x"
-expect 2 "no interaction recording here" "$gdch" extract "$tmp/ind" --format interaction --out "$tmp/x"
+expect 2 "no interaction recording here or in its subfolders" "$gdch" extract "$tmp/ind" --format interaction --out "$tmp/x"
 expect 2 "the decision period must divide the horizon, got 4 and 6" "$gdch" extract "$tmp/ind" --format ind --dt-p 4 --out "$tmp/x"
 expect 2 '--models: unknown model "lk9"' "$gdch" match "$tmp/ind-games" --models lk9
 expect 2 '--counting: expected game or vehicle, got "half"' "$gdch" match "$tmp/ind-games" --counting half

@@ -49,6 +49,10 @@ rows=$(($(wc -l <"$tmp/int/runs.csv" 2>/dev/null || echo 1) - 1))
 [[ $rc -eq 1 ]] && grep -q "interrupted; [0-9]* finished rows written" "$tmp/int.err" && [[ $rows -gt 0 && $rows -lt 625 ]] && ok ||
   bad "interrupted sweep: exit $rc, $rows rows: $(cat "$tmp/int.err" | tail -1)"
 
+# --out under folders that do not exist yet: created with their parents
+"$gdch" sweep "$root/scenarios/pp.json" --speeds 8:8:1 --models l1 --out "$tmp/deep/study/one" 2>/dev/null &&
+  [[ -s "$tmp/deep/study/one/runs.csv" ]] && ok || bad "sweep --out with missing parents"
+
 # the Slurm wrapper parses (no Slurm here)
 bash -n "$root/scripts/slurm-sweep.sh" && ok || bad "slurm-sweep.sh syntax"
 

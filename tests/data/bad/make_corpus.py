@@ -9,7 +9,8 @@ and expected.tsv (name TAB expected). Run it after changing the cases; commit it
 import copy, json, os
 
 here = os.path.dirname(os.path.abspath(__file__))
-base = json.load(open(os.path.join(here, "..", "good", "crossing.json")))
+base_text = open(os.path.join(here, "..", "good", "crossing.json")).read()
+base = json.loads(base_text)
 
 def setp(pointer, value):
     def edit(d):
@@ -47,6 +48,10 @@ cases = [
   ("syntax-bare-word", '{"schema_version": one}\n', "line 1, column 20: malformed JSON: syntax error while parsing value - invalid literal; last read: '\"schema_version\": o'"),
   ("syntax-number-overflow", '{"schema_version": 1,\n "name": 2e999}\n', "line 2, column 10: malformed JSON: number out of range: 2e999"),
   ("root-array", "[1, 2]\n", "/: expected an object, got an array"),
+  # repeated keys: the parser keeps the last, so they are refused with both places
+  ("duplicate-key-root", base_text.replace('  "name": "crossing",\n', '  "name": "crossing",\n  "name": "crossing again",\n'), "line 4, column 3: key \"name\" appears twice in the root object (first at line 3, column 3)"),
+  ("duplicate-key-vehicle", base_text.replace('"speed_mps": 9, "model": "ac"', '"speed_mps": 9, "model": "ac", "speed_mps": 12'), "line 19, column 92: key \"speed_mps\" appears twice in /vehicles/1 (first at line 19, column 61)"),
+  ("duplicate-key-game", base_text.replace('"game": {"dt_p_s": 2,', '"game": {"dt_p_s": 2, "dt_p_s": 3,'), "line 21, column 25: key \"dt_p_s\" appears twice in /game (first at line 21, column 12)"),
   # root
   ("missing-schema-version", delp("/schema_version"), "/: missing required key \"schema_version\""),
   ("future-schema-version", setp("/schema_version", 2), "/schema_version: unsupported schema version 2 (this gdch reads version 1)"),
