@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <vector>
 
 #include "core/base/input_error.h"
 #include "core/base/atomic_file.h"
@@ -115,6 +116,15 @@ TEST_CASE("saves are atomic: a failed save leaves the old file intact") {
   CHECK_THROWS_WITH_AS(WriteFileAtomic(dir + "/missing/x.json", "{}"), doctest::Contains("No such file or directory"),
                        std::runtime_error);
   CHECK(ReadFile(path) == before);
+  // a bare file name goes into the working folder, which is flushed after the rename as any
+  // other folder is
+  std::vector<char> cwd(4096);
+  REQUIRE(::getcwd(cwd.data(), cwd.size()) != nullptr);
+  REQUIRE(::chdir(dir.c_str()) == 0);
+  WriteFileAtomic("bare.json", "{}");
+  REQUIRE(::chdir(cwd.data()) == 0);
+  CHECK(ReadFile(dir + "/bare.json") == "{}");
+  std::remove((dir + "/bare.json").c_str());
   // no temporaries are left behind
   SaveScenarioFile(test::Shipped("ic"), path);
   CHECK(ParseScenarioJson(ReadFile(path)).vehicles.size() == 3);
