@@ -79,7 +79,8 @@ int RunExtract(const Arguments& args) {
   const std::vector<RecordingSource> sources = CheckedSources(args, format, &tally);
   OutputFolder out(args.Value("out"));
   out.Create("games");
-  ExtractionTables tables;
+  AtomicFileWriter skipped(out.path() + "/skipped.csv");
+  ExtractionTables tables(skipped.stream());
   Progress progress("extract", static_cast<long>(sources.size()));
   bool interrupted = false;
   try {
@@ -89,13 +90,14 @@ int RunExtract(const Arguments& args) {
         break;
       }
       const Recording rec = ReadRecording(sources[r]);
-      const ExtractionReport report = ExtractGames(rec, options, threads);
+      const ExtractionReport report = ExtractGames(
+          rec, options, threads, [&](const ExtractionReport& part) { tables.AddSkipped(rec, part); });
       for (const ExtractedGame& g : report.games) {
         const std::string file = "games/" + GameId(rec, g) + ".json";
         SaveScenarioFile(g.scenario, out.path() + "/" + file);
         tables.AddGame(rec, g, file);
       }
-      tables.AddSkipped(rec, report);
+      tables.AddCandidates(report);
       progress.Step(static_cast<long>(r + 1));
     }
   } catch (const InputError&) {
@@ -104,14 +106,16 @@ int RunExtract(const Arguments& args) {
   }
   progress.Finish();
   WriteFileAtomic(out.path() + "/index.csv", tables.IndexCsv());
-  WriteFileAtomic(out.path() + "/skipped.csv", tables.SkippedCsv());
+  skipped.Commit();
   tally.Print(format);
   std::fprintf(stderr,
-               "%s%zu games from %zu recording(s) written to %s (index.csv); %zu of %zu candidate "
-               "pairs skipped (skipped.csv): %s\n",
+               "%s%zu games from %zu recording(s) written to %s (index.csv); %lld of %lld "
+               "candidate pairs skipped (skipped.csv): %s\n",
                interrupted ? "interrupted: " : "", tables.games(), sources.size(),
-               out.path().c_str(), tables.candidate_pairs() - tables.games(),
-               tables.candidate_pairs(), tables.SkippedSummary().c_str());
+               out.path().c_str(),
+               static_cast<long long>(tables.candidate_pairs()) -
+                   static_cast<long long>(tables.games()),
+               static_cast<long long>(tables.candidate_pairs()), tables.SkippedSummary().c_str());
   return interrupted ? kExitRuntime : kExitOk;
 }
 

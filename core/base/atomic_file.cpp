@@ -5,10 +5,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace gdch {
 
@@ -64,6 +66,44 @@ void WriteFileAtomic(const std::string& path, const std::string& contents) {
     throw std::runtime_error("cannot replace " + path + ": " + why);
   }
   SyncFolderOf(path);
+}
+
+AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
+  tmp_ = path_ + ".tmp-XXXXXX";
+  const int fd = mkstemp(tmp_.data());
+  if (fd < 0)
+    throw std::runtime_error("cannot create a temporary file beside " + path_ + ": " +
+                             std::strerror(errno));
+  ::close(fd);
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  if (!out_) {
+    ::unlink(tmp_.c_str());
+    throw std::runtime_error("cannot write " + path_);
+  }
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (committed_) return;
+  out_.close();
+  ::unlink(tmp_.c_str());
+}
+
+void AtomicFileWriter::Commit() {
+  out_.close();
+  if (out_.fail()) throw std::runtime_error("cannot write " + path_);
+  // fsync through a descriptor of its own: it flushes the file, whichever descriptor wrote it
+  const int fd = ::open(tmp_.c_str(), O_RDONLY);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    const std::string why = std::strerror(errno);
+    if (fd >= 0) ::close(fd);
+    throw std::runtime_error("cannot flush " + path_ + ": " + why);
+  }
+  ::close(fd);
+  ::chmod(tmp_.c_str(), 0644);
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
+    throw std::runtime_error("cannot replace " + path_ + ": " + std::strerror(errno));
+  committed_ = true;
+  SyncFolderOf(path_);
 }
 
 std::string ReadFile(const std::string& path) {

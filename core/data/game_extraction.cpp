@@ -228,8 +228,9 @@ std::vector<TrackInfo> ClassifiedTracks(const Recording& recording,
       skip.kind = info.shape.turn == TurnKind::kRight ? GameKind::kRightTurn : GameKind::kLeftTurn;
       (info.shape.turn == TurnKind::kStraight ? skip.other_track : skip.turner_track) = t.id;
       skip.reason = SkipReason::kPathNotBuilt;
-      skip.detail = e.what();
-      report->skipped.push_back(std::move(skip));
+      skip.detail = static_cast<int32_t>(report->details.size());
+      report->details.push_back(e.what());
+      report->skipped.push_back(skip);
       continue;
     }
     infos.push_back(std::move(info));
@@ -322,8 +323,13 @@ void ObserveGame(ExtractedGame& game, const RecordedTrack* tracks[2], const std:
 void ExtractPair(const Recording& recording, const TrackInfo& turner, const TrackInfo& other,
                  GameKind kind, const ExtractionOptions& options, ExtractionReport* report) {
   ++report->candidate_pairs;
-  auto skip = [&](SkipReason reason, const std::string& detail = "") {
-    report->skipped.push_back({kind, turner.track->id, other.track->id, reason, detail});
+  auto skip = [&](SkipReason reason, const char* detail = nullptr) {
+    int32_t index = -1;
+    if (detail) {
+      index = static_cast<int32_t>(report->details.size());
+      report->details.push_back(detail);
+    }
+    report->skipped.push_back({turner.track->id, other.track->id, kind, reason, index});
   };
   // direction: oncoming for LT, the traffic merged into for RT
   const Vec2 reference = kind == GameKind::kLeftTurn ? Vec2(-turner.shape.start_direction)
@@ -379,6 +385,11 @@ void ExtractPair(const Recording& recording, const TrackInfo& turner, const Trac
 
 }  // namespace
 
+const std::string& ExtractionReport::Detail(const SkippedPair& pair) const {
+  static const std::string none;
+  return pair.detail < 0 ? none : details[static_cast<size_t>(pair.detail)];
+}
+
 const char* SkipReasonName(SkipReason reason) {
   switch (reason) {
     case SkipReason::kPathNotBuilt:
@@ -411,29 +422,60 @@ const std::vector<SkipReason>& AllSkipReasons() {
   return reasons;
 }
 
+namespace {
+
+// a part's games, details and skipped pairs appended to `report` (its detail indices moved)
+void MergePart(ExtractionReport&& part, ExtractionReport* report) {
+  report->candidate_pairs += part.candidate_pairs;
+  for (ExtractedGame& g : part.games) report->games.push_back(std::move(g));
+  const int32_t offset = static_cast<int32_t>(report->details.size());
+  for (std::string& d : part.details) report->details.push_back(std::move(d));
+  for (SkippedPair p : part.skipped) {
+    if (p.detail >= 0) p.detail += offset;
+    report->skipped.push_back(p);
+  }
+}
+
+// turners taken together: enough to keep both threads busy, few enough that their skipped
+// pairs stay small before they are handed on
+constexpr size_t kTurnersPerChunk = 64;
+
+}  // namespace
+
 ExtractionReport ExtractGames(const Recording& recording, const ExtractionOptions& options,
-                              int threads) {
+                              int threads, const SkippedSink& on_skipped) {
   ExtractionReport report;
   const std::vector<TrackInfo> infos = ClassifiedTracks(recording, options, &report);
   std::vector<const TrackInfo*> turners;
   for (const TrackInfo& t : infos)
     if (t.shape.turn == TurnKind::kLeft || t.shape.turn == TurnKind::kRight) turners.push_back(&t);
   report.turning_tracks = static_cast<int>(turners.size());
-  // each turner's pairs on a thread of their own, merged in turner order (the same report
-  // on any number of threads)
-  std::vector<ExtractionReport> parts(turners.size());
-  ParallelFor(turners.size(), threads, [&](size_t k, int) {
-    const TrackInfo& turner = *turners[k];
-    const GameKind kind =
-        turner.shape.turn == TurnKind::kLeft ? GameKind::kLeftTurn : GameKind::kRightTurn;
-    for (const TrackInfo& other : infos)
-      if (&other != &turner && other.shape.turn == TurnKind::kStraight)
-        ExtractPair(recording, turner, other, kind, options, &parts[k]);
-  });
-  for (ExtractionReport& part : parts) {
-    report.candidate_pairs += part.candidate_pairs;
-    for (ExtractedGame& g : part.games) report.games.push_back(std::move(g));
-    for (SkippedPair& p : part.skipped) report.skipped.push_back(std::move(p));
+  // a chunk of turners at a time, each turner's pairs on a thread of their own, merged in
+  // turner order (the same report on any number of threads)
+  for (size_t begin = 0; begin < turners.size(); begin += kTurnersPerChunk) {
+    const size_t end = std::min(turners.size(), begin + kTurnersPerChunk);
+    std::vector<ExtractionReport> parts(end - begin);
+    ParallelFor(end - begin, threads, [&](size_t k, int) {
+      const TrackInfo& turner = *turners[begin + k];
+      const GameKind kind =
+          turner.shape.turn == TurnKind::kLeft ? GameKind::kLeftTurn : GameKind::kRightTurn;
+      for (const TrackInfo& other : infos)
+        if (&other != &turner && other.shape.turn == TurnKind::kStraight)
+          ExtractPair(recording, turner, other, kind, options, &parts[k]);
+    });
+    for (ExtractionReport& part : parts) MergePart(std::move(part), &report);
+    // skipped pairs handed on as they come: a recording of n tracks has up to n^2 / 4
+    if (on_skipped) {
+      on_skipped(report);
+      report.skipped.clear();
+      report.details.clear();
+    }
+  }
+  // (tracks without a path, when no turner came to hand them on)
+  if (on_skipped && !report.skipped.empty()) {
+    on_skipped(report);
+    report.skipped.clear();
+    report.details.clear();
   }
   std::sort(report.games.begin(), report.games.end(),
             [](const ExtractedGame& a, const ExtractedGame& b) {

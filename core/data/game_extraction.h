@@ -3,6 +3,8 @@
 // (docs/data.md states the rule).
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,7 +17,7 @@
 
 namespace gdch {
 
-enum class GameKind { kLeftTurn, kRightTurn };
+enum class GameKind : uint8_t { kLeftTurn, kRightTurn };
 /// "LT" and "RT".
 const char* GameKindName(GameKind kind);
 /// The kind of a game scenario: from its first vehicle's path kind; nullopt for a scenario
@@ -112,7 +114,7 @@ struct ExtractedGame {
 };
 
 /// Why a candidate pair (a turning track and a straight one) was not made a game.
-enum class SkipReason {
+enum class SkipReason : uint8_t {
   kPathNotBuilt,         // a track's path could not be built (the track is in no pair)
   kNotOncoming,          // LT: the straight track does not come from the opposite direction
   kNotMergedInto,        // RT: the straight track is not the traffic the turner merges into
@@ -130,14 +132,16 @@ const char* SkipReasonName(SkipReason reason);
 /// Every reason, in the order above.
 const std::vector<SkipReason>& AllSkipReasons();
 
-/// A candidate pair that is not a game, and why. For kPathNotBuilt the one track is
-/// `turner_track` (a turning track) or `other_track` (a straight one), the other -1.
+/// A candidate pair that is not a game, and why (24 bytes: a recording of n tracks has up to
+/// n^2 / 4 of them). For kPathNotBuilt the one track is `turner_track` (a turning track) or
+/// `other_track` (a straight one), the other -1.
 struct SkippedPair {
-  GameKind kind = GameKind::kLeftTurn;
   int64_t turner_track = -1, other_track = -1;
+  GameKind kind = GameKind::kLeftTurn;
   SkipReason reason = SkipReason::kNoConflict;
-  /// What failed, in words ("" when the reason says it all).
-  std::string detail;
+  /// What failed, in words: an index into ExtractionReport::details, -1 when the reason says
+  /// it all.
+  int32_t detail = -1;
 };
 
 /// Every LT and RT game of a recording, in order of start time (then track ids). Every
@@ -146,11 +150,20 @@ struct SkippedPair {
 struct ExtractionReport {
   std::vector<ExtractedGame> games;
   int turning_tracks = 0;
-  int candidate_pairs = 0;
+  int64_t candidate_pairs = 0;
   std::vector<SkippedPair> skipped;
+  std::vector<std::string> details;
+  /// The pair's detail ("" when it has none).
+  const std::string& Detail(const SkippedPair& pair) const;
 };
-/// On `threads` threads (0: one per core); the report is the same on any number.
+/// Takes the skipped pairs found so far (in `report.skipped` and `report.details`), which
+/// ExtractGames then drops: memory stays bounded however many pairs a recording has.
+using SkippedSink = std::function<void(const ExtractionReport& report)>;
+
+/// On `threads` threads (0: one per core); the report is the same on any number. With
+/// `on_skipped`, the skipped pairs go to it in order, a few turners' pairs at a time, and the
+/// returned report holds none.
 ExtractionReport ExtractGames(const Recording& recording, const ExtractionOptions& options,
-                              int threads = 1);
+                              int threads = 1, const SkippedSink& on_skipped = {});
 
 }  // namespace gdch

@@ -17,11 +17,22 @@ std::string GameId(const Recording& recording, const ExtractedGame& game) {
   return FlatName(recording.location.empty() ? stem : recording.location + "_" + stem);
 }
 
-ExtractionTables::ExtractionTables()
+namespace {
+
+void WriteRow(std::ostream& out, const std::vector<std::string>& fields) {
+  for (size_t c = 0; c < fields.size(); ++c) out << (c ? "," : "") << fields[c];
+  out << '\n';
+}
+
+}  // namespace
+
+ExtractionTables::ExtractionTables(std::ostream& skipped)
     : index_({"game", "file", "dataset", "location", "recording", "kind", "turner_track",
               "other_track", "t0_s", "levels", "turner_maneuvers", "other_maneuvers"}),
-      skipped_({"dataset", "location", "recording", "kind", "turner_track", "other_track",
-                "reason", "detail"}) {}
+      skipped_(skipped) {
+  WriteRow(skipped_, {"dataset", "location", "recording", "kind", "turner_track", "other_track",
+                      "reason", "detail"});
+}
 
 void ExtractionTables::AddGame(const Recording& recording, const ExtractedGame& g,
                                const std::string& file) {
@@ -37,12 +48,13 @@ void ExtractionTables::AddGame(const Recording& recording, const ExtractedGame& 
 }
 
 void ExtractionTables::AddSkipped(const Recording& recording, const ExtractionReport& report) {
-  candidate_pairs_ += static_cast<size_t>(report.candidate_pairs);
   auto track = [](int64_t id) { return id < 0 ? std::string() : std::to_string(id); };
+  const std::string location = TextTable::Quoted(recording.location);
+  const std::string id = TextTable::Quoted(recording.id);
   for (const SkippedPair& p : report.skipped) {
-    skipped_.Row({recording.dataset, TextTable::Quoted(recording.location),
-                  TextTable::Quoted(recording.id), GameKindName(p.kind), track(p.turner_track),
-                  track(p.other_track), SkipReasonName(p.reason), TextTable::Quoted(p.detail)});
+    WriteRow(skipped_, {recording.dataset, location, id, GameKindName(p.kind),
+                        track(p.turner_track), track(p.other_track), SkipReasonName(p.reason),
+                        TextTable::Quoted(report.Detail(p))});
     ++by_reason_[SkipReasonName(p.reason)];
   }
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <map>
+#include <ostream>
 #include <string>
 
 #include "core/data/game_extraction.h"
@@ -18,26 +19,32 @@ namespace gdch {
 std::string GameId(const Recording& recording, const ExtractedGame& game);
 
 /// index.csv and skipped.csv, built recording by recording, with the counts of the summary.
+/// skipped.csv's rows go to a stream as they come (a recording of n tracks has up to n^2 / 4
+/// candidate pairs); the index is kept (a row per game).
 class ExtractionTables {
  public:
-  ExtractionTables();
+  /// Writes skipped.csv's header to `skipped` at once, its rows with each AddSkipped.
+  explicit ExtractionTables(std::ostream& skipped);
   /// A game written to `file` (relative to the output folder).
   void AddGame(const Recording& recording, const ExtractedGame& game, const std::string& file);
-  /// Every skipped pair of a recording's report.
+  /// The skipped pairs of (part of) a recording's report.
   void AddSkipped(const Recording& recording, const ExtractionReport& report);
+  /// A recording's count of candidate pairs (its report, once ExtractGames is done).
+  void AddCandidates(const ExtractionReport& report) { candidate_pairs_ += report.candidate_pairs; }
 
   std::string IndexCsv() const { return index_.str(); }
-  std::string SkippedCsv() const { return skipped_.str(); }
   size_t games() const { return games_; }
-  size_t candidate_pairs() const { return candidate_pairs_; }
+  int64_t candidate_pairs() const { return candidate_pairs_; }
   /// Skipped pairs by reason (SkipReasonName), reasons with none left out.
   const std::map<std::string, size_t>& skipped_by_reason() const { return by_reason_; }
   /// "412 no_conflict, 37 not_oncoming, ..." (most first), or "none".
   std::string SkippedSummary() const;
 
  private:
-  TextTable index_, skipped_;
-  size_t games_ = 0, candidate_pairs_ = 0;
+  TextTable index_;
+  std::ostream& skipped_;
+  size_t games_ = 0;
+  int64_t candidate_pairs_ = 0;
   std::map<std::string, size_t> by_reason_;
 };
 

@@ -136,7 +136,7 @@ SkipReason OnlySkipReason(const Recording& rec, const ExtractionOptions& options
   const ExtractionReport report = ExtractGames(rec, options);
   CHECK(report.games.empty());
   REQUIRE(report.skipped.size() == 1);
-  INFO("detail: " << report.skipped[0].detail);
+  INFO("detail: " << report.Detail(report.skipped[0]));
   return report.skipped[0].reason;
 }
 
@@ -225,7 +225,59 @@ TEST_CASE("extraction on two threads gives the report of one") {
     CHECK(one.skipped[k].reason == two.skipped[k].reason);
   }
   CHECK(one.candidate_pairs == two.candidate_pairs);
-  CHECK(one.candidate_pairs == static_cast<int>(one.games.size() + one.skipped.size()));
+  CHECK(one.candidate_pairs == static_cast<int64_t>(one.games.size() + one.skipped.size()));
+  // handed on as they come: the same pairs in the same order, none kept in the report
+  std::vector<SkippedPair> streamed;
+  const ExtractionReport sunk =
+      ExtractGames(rec, ExtractionOptions{}, 2, [&](const ExtractionReport& part) {
+        for (const SkippedPair& p : part.skipped) streamed.push_back(p);
+      });
+  CHECK(sunk.skipped.empty());
+  CHECK(sunk.games.size() == one.games.size());
+  REQUIRE(streamed.size() == one.skipped.size());
+  for (size_t k = 0; k < streamed.size(); ++k) {
+    CHECK(streamed[k].turner_track == one.skipped[k].turner_track);
+    CHECK(streamed[k].other_track == one.skipped[k].other_track);
+    CHECK(streamed[k].reason == one.skipped[k].reason);
+  }
+}
+
+TEST_CASE("more turners than one chunk: the same games and skipped pairs on any threads") {
+  std::vector<RecordedTrack> tracks;
+  for (int k = 0; k < 70; ++k) tracks.push_back(Drive(100 + k, LeftTurnPath(), 6, 20.0 * k, 14));
+  tracks.push_back(Drive(1, Line({-1.75, 40}, {-1.75, -60}), 8, 0, 12));
+  tracks.push_back(Drive(2, Line({-1.75, 60}, {-1.75, -60}), 9, 400, 13));
+  const Recording rec = WithTracks(tracks);
+  const ExtractionReport one = ExtractGames(rec, ExtractionOptions{}, 1);
+  std::vector<SkippedPair> streamed;
+  const ExtractionReport two = ExtractGames(rec, ExtractionOptions{}, 2, [&](const auto& part) {
+    for (const SkippedPair& p : part.skipped) streamed.push_back(p);
+  });
+  CHECK(one.turning_tracks == 70);
+  CHECK(one.candidate_pairs == 140);
+  CHECK(one.games.size() == 2);  // turner 100 with car 1 at t = 0, turner 120 with car 2 at 400
+  REQUIRE(two.games.size() == one.games.size());
+  for (size_t k = 0; k < one.games.size(); ++k)
+    CHECK(two.games[k].turner_track == one.games[k].turner_track);
+  REQUIRE(streamed.size() == one.skipped.size());
+  CHECK(streamed.size() == 138);
+  for (size_t k = 0; k < streamed.size(); ++k) {
+    CHECK(streamed[k].turner_track == one.skipped[k].turner_track);
+    CHECK(streamed[k].other_track == one.skipped[k].other_track);
+  }
+}
+
+TEST_CASE("a track without a path is handed on even when no turner is there to carry it") {
+  const Recording rec =
+      WithTracks({Drive(16, Line({-1.75, 40}, {-1.75, -100100}), 70, 0, 1431)});
+  std::vector<std::string> details;
+  const ExtractionReport report =
+      ExtractGames(rec, ExtractionOptions{}, 1, [&](const ExtractionReport& part) {
+        for (const SkippedPair& p : part.skipped) details.push_back(part.Detail(p));
+      });
+  REQUIRE(details.size() == 1);
+  CHECK(!details[0].empty());
+  CHECK(report.skipped.empty());
 }
 
 TEST_CASE("FittedAcceleration is the slope of the local quadratic") {
