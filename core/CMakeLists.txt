@@ -28,7 +28,7 @@ endfunction()
 
 # [SECTION] modules, lowest first
 gdch_add_module(base
-  SOURCES base/atomic_file.cpp base/printable_text.cpp)
+  SOURCES base/atomic_file.cpp base/bootstrap.cpp base/printable_text.cpp)
 target_include_directories(gdch_base PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gdch_base PUBLIC Eigen3::Eigen Threads::Threads)
 

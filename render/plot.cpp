@@ -91,6 +91,14 @@ Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int heigh
         for (const Vec2& q : s.points) pts.push_back(map(q.x(), q.y()));
         scene.Add(MakeLine(pts, s.color, 2.0, "line:" + p.title + ":" + s.label));
       }
+      for (size_t k = 0; k < s.x_intervals.size() && k < s.points.size(); ++k) {
+        const Vec2 a = map(s.x_intervals[k].x(), s.points[k].y());
+        const Vec2 b = map(s.x_intervals[k].y(), s.points[k].y());
+        const std::string tag = "errorbar:" + p.title + ":" + s.label;
+        scene.Add(MakeLine({a, b}, s.color, 1.5, tag));
+        scene.Add(MakeLine({a - Vec2(0, 4), a + Vec2(0, 4)}, s.color, 1.5, tag));
+        scene.Add(MakeLine({b - Vec2(0, 4), b + Vec2(0, 4)}, s.color, 1.5, tag));
+      }
       for (const Vec2& q : s.points) {
         Primitive dot;
         dot.kind = PrimitiveKind::kDisc;
@@ -144,7 +152,8 @@ std::vector<PlotPanel> SweepPanels(const std::vector<SummaryRow>& rows) {
           p.series.push_back({models[m],
                               VehicleColor(static_cast<int>(m)),
                               {Vec2(r.mean_success, r.sd_success)},
-                              false});
+                              false,
+                              {Vec2(r.success_ci_low, r.success_ci_high)}});
     panels.push_back(p);
   }
   return panels;

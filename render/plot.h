@@ -15,6 +15,9 @@ struct PlotSeries {
   Color color;
   std::vector<Vec2> points;  // data coordinates
   bool line = false;         // connect the points; otherwise a scatter
+  /// Horizontal error bars: for each point its x interval [low, high] (data coordinates),
+  /// drawn with end caps; empty for none.
+  std::vector<Vec2> x_intervals;
 };
 
 struct PlotPanel {
@@ -24,11 +27,13 @@ struct PlotPanel {
 };
 
 /// Panels side by side in a figure of width x height pixels, one legend for all series
-/// labels. Tags: "axes:PANEL", "tick:...", "point:PANEL:LABEL", "line:PANEL:LABEL", "legend:LABEL".
+/// labels. Tags: "axes:PANEL", "tick:...", "point:PANEL:LABEL", "line:PANEL:LABEL",
+/// "errorbar:PANEL:LABEL", "legend:LABEL".
 Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width_px, int height_px);
 
 /// The paper's Fig. 4 from a sweep summary: one panel per scenario, each model's mean
-/// success (x) against its SD across type combinations (y), a colour per population.
+/// success (x) against its SD across type combinations (y), a colour per population, the
+/// success rate's 95 % bootstrap interval as a horizontal error bar.
 std::vector<PlotPanel> SweepPanels(const std::vector<SummaryRow>& rows);
 
 /// The view that draws a figure scene one unit to one pixel.

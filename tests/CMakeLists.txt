@@ -8,6 +8,7 @@ add_executable(gdch_core_tests
   core/base/parallel_for_test.cpp
   core/base/index_arena_test.cpp
   core/base/printable_text_test.cpp
+  core/base/bootstrap_test.cpp
   core/geom/polyline_test.cpp
   core/geom/path_test.cpp
   core/geom/footprint_test.cpp

@@ -6,6 +6,7 @@
 #include <optional>
 #include <thread>
 
+#include "core/base/bootstrap.h"
 #include "core/base/input_error.h"
 #include "core/base/parallel_for.h"
 #include "core/check/scenario_check.h"
@@ -216,6 +217,12 @@ MatchRun MatchGames(const std::vector<Scenario>& games, const MatchOptions& opti
   return run;
 }
 
+namespace {
+
+constexpr int kMatchBootstrapResamples = 2000;
+
+}  // namespace
+
 std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& results,
                                             const std::vector<std::string>& models) {
   std::vector<MatchTableRow> rows;
@@ -224,13 +231,14 @@ std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& result
       MatchTableRow row;
       row.model = model;
       row.kind = kind;
-      std::vector<double> all, role[2];
+      std::vector<double> all, role[2], scores;
       for (const GameMatch& g : results) {
         if (g.kind != kind) continue;
         for (const ModelMatch& m : g.models) {
           if (m.model != model) continue;
           ++row.games;
           row.score += m.score;
+          scores.push_back(m.score);
           for (int v = 0; v < 2; ++v)
             if (m.vehicle_matched[static_cast<size_t>(v)]) {
               all.push_back(m.mean_matched_type[static_cast<size_t>(v)]);
@@ -239,6 +247,11 @@ std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& result
         }
       }
       row.rate = row.games ? row.score / row.games : std::numeric_limits<double>::quiet_NaN();
+      // over the games, seeded from what the interval is of
+      std::mt19937_64 rng(SeedFromText(model + "\n" + GameKindName(kind)));
+      const ConfidenceInterval ci = BootstrapMeanInterval(scores, rng, kMatchBootstrapResamples);
+      row.rate_ci_low = row.games ? ci.low : std::numeric_limits<double>::quiet_NaN();
+      row.rate_ci_high = row.games ? ci.high : std::numeric_limits<double>::quiet_NaN();
       row.mean_matched_type = Mean(all);
       row.mean_matched_type_turner = Mean(role[0]);
       row.mean_matched_type_other = Mean(role[1]);

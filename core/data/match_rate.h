@@ -83,6 +83,10 @@ struct MatchTableRow {
   int games = 0;
   double score = 0.0;
   double rate = 0.0;
+  /// The rate's 95 % percentile bootstrap interval, resampling the games with replacement
+  /// (2,000 resamples, seeded from the model and kind: BootstrapMeanInterval,
+  /// core/base/bootstrap.h); NaN with no game.
+  double rate_ci_low = 0.0, rate_ci_high = 0.0;
   /// Mean of the matched vehicles' mean matched types (NaN when nothing matched), and per
   /// role (turner, other).
   double mean_matched_type = 0.0;

@@ -39,7 +39,7 @@ class DuplicateKeyScanner {
         continue;
       }
       if (c == '{' || c == '[') Open(c == '{');
-      if (c == '}' || c == ']') stack_.pop_back();
+      if ((c == '}' || c == ']') && !stack_.empty()) stack_.pop_back();
       if (c == ',' && !stack_.empty() && !stack_.back().object) ++stack_.back().index;
       Advance();
     }
@@ -65,10 +65,11 @@ class DuplicateKeyScanner {
     const Position start = here_;
     const size_t begin = at_;
     Advance();  // the opening quote
-    while (text_[at_] != '"') {
-      if (text_[at_] == '\\') Advance();
+    while (at_ < text_.size() && text_[at_] != '"') {
+      if (text_[at_] == '\\' && at_ + 1 < text_.size()) Advance();
       Advance();
     }
+    if (at_ >= text_.size()) return;  // (never in text the parser accepted; nothing to check)
     Advance();  // the closing quote
     size_t next = at_;
     while (next < text_.size() && (text_[next] == ' ' || text_[next] == '\t' ||

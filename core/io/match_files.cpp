@@ -30,12 +30,14 @@ nlohmann::json NumOrNull(double v) {
 }  // namespace
 
 std::string MatchCsv(const std::vector<MatchTableRow>& rows) {
-  TextTable t({"model", "kind", "games", "score", "match_rate", "mean_matched_type",
-               "mean_matched_type_turner", "mean_matched_type_other"});
+  TextTable t({"model", "kind", "games", "score", "match_rate", "match_rate_ci_low",
+               "match_rate_ci_high", "mean_matched_type", "mean_matched_type_turner",
+               "mean_matched_type_other"});
   for (const MatchTableRow& r : rows)
     t.Row({r.model, GameKindName(r.kind), std::to_string(r.games), TextTable::Num(r.score),
-           NumOrEmpty(r.rate), NumOrEmpty(r.mean_matched_type),
-           NumOrEmpty(r.mean_matched_type_turner), NumOrEmpty(r.mean_matched_type_other)});
+           NumOrEmpty(r.rate), NumOrEmpty(r.rate_ci_low), NumOrEmpty(r.rate_ci_high),
+           NumOrEmpty(r.mean_matched_type), NumOrEmpty(r.mean_matched_type_turner),
+           NumOrEmpty(r.mean_matched_type_other)});
   return t.str();
 }
 
@@ -51,6 +53,7 @@ std::string MatchJson(const std::vector<MatchTableRow>& rows, MatchCounting coun
                             {"games", r.games},
                             {"score", r.score},
                             {"match_rate", NumOrNull(r.rate)},
+                            {"match_rate_ci", {NumOrNull(r.rate_ci_low), NumOrNull(r.rate_ci_high)}},
                             {"mean_matched_type", NumOrNull(r.mean_matched_type)},
                             {"mean_matched_type_turner", NumOrNull(r.mean_matched_type_turner)},
                             {"mean_matched_type_other", NumOrNull(r.mean_matched_type_other)}});
@@ -64,15 +67,16 @@ std::string MatchMarkdown(const std::vector<MatchTableRow>& rows) {
     if (models.empty() || models.back() != r.model) models.push_back(r.model);
     (r.kind == GameKind::kLeftTurn ? lt : rt) = r.games;
   }
-  std::string out = "| model | LT rate (" + std::to_string(lt) +
-                    " games) | LT mean type | RT rate (" + std::to_string(rt) +
+  std::string out = "| model | LT rate [95 % CI] (" + std::to_string(lt) +
+                    " games) | LT mean type | RT rate [95 % CI] (" + std::to_string(rt) +
                     " games) | RT mean type |\n|---|---:|---:|---:|---:|\n";
   for (const std::string& m : models) {
     std::string cells[4] = {"-", "-", "-", "-"};
     for (const MatchTableRow& r : rows) {
       if (r.model != m) continue;
       const int base = r.kind == GameKind::kLeftTurn ? 0 : 2;
-      cells[base] = Fixed(r.rate);
+      cells[base] = Fixed(r.rate) +
+                    (std::isfinite(r.rate) ? " [" + Fixed(r.rate_ci_low) + ", " + Fixed(r.rate_ci_high) + "]" : "");
       cells[base + 1] = Fixed(r.mean_matched_type);
     }
     out += "| " + m + " | " + cells[0] + " | " + cells[1] + " | " + cells[2] + " | " + cells[3] +

@@ -475,6 +475,10 @@ Json ObservedJson(const Observed& o) {
 // [SECTION] root
 
 Scenario ParseScenarioJson(const std::string& text) {
+  // the parser takes a NUL byte for the end of the text: what follows would pass unread
+  const size_t nul = text.find('\0');
+  if (nul != std::string::npos)
+    throw InputError(LineColumn(text, nul), "malformed JSON: a NUL byte (not a text file?)");
   Json root;
   try {
     root = Json::parse(text);

@@ -20,7 +20,9 @@ namespace {
 
 const char* kRunsHeader =
     "scenario,state,state_values,population,types,mode,outcomes,success,crash,expected_min_gap_m,min_gap_m,maneuvers";
-const char* kSummaryHeader = "scenario,population,mean_success,sd_success,crash_rate,count";
+const char* kSummaryHeader =
+    "scenario,population,mean_success,sd_success,crash_rate,count,success_ci_low,success_ci_high,"
+    "crash_ci_low,crash_ci_high";
 
 std::string Num(double v) {
   char buf[32];
@@ -140,13 +142,14 @@ std::string SummaryCsv(const std::vector<SummaryRow>& summary) {
   std::string out = std::string(kSummaryHeader) + "\n";
   for (const SummaryRow& s : summary)
     out += Quote(s.scenario) + "," + Quote(s.population) + "," + Num(s.mean_success) + "," + Num(s.sd_success) + "," +
-           Num(s.crash_rate) + "," + std::to_string(s.count) + "\n";
+           Num(s.crash_rate) + "," + std::to_string(s.count) + "," + Num(s.success_ci_low) + "," +
+           Num(s.success_ci_high) + "," + Num(s.crash_ci_low) + "," + Num(s.crash_ci_high) + "\n";
   return out;
 }
 
 std::vector<SummaryRow> ParseSummaryCsv(const std::string& text, const std::string& file) {
   std::vector<SummaryRow> rows;
-  ReadCsv(text, file, kSummaryHeader, 6, [&](const std::vector<std::string>& f, const std::string& where) {
+  ReadCsv(text, file, kSummaryHeader, 10, [&](const std::vector<std::string>& f, const std::string& where) {
     SummaryRow r;
     r.scenario = f[0];
     r.population = f[1];
@@ -154,6 +157,10 @@ std::vector<SummaryRow> ParseSummaryCsv(const std::string& text, const std::stri
     r.sd_success = ParseDouble(f[3], where + ", column 4");
     r.crash_rate = ParseDouble(f[4], where + ", column 5");
     r.count = static_cast<int64_t>(ParseDouble(f[5], where + ", column 6"));
+    r.success_ci_low = ParseDouble(f[6], where + ", column 7");
+    r.success_ci_high = ParseDouble(f[7], where + ", column 8");
+    r.crash_ci_low = ParseDouble(f[8], where + ", column 9");
+    r.crash_ci_high = ParseDouble(f[9], where + ", column 10");
     rows.push_back(r);
   });
   return rows;
@@ -167,7 +174,9 @@ std::string SummaryJson(const std::vector<SummaryRow>& summary) {
                  {"mean_success", s.mean_success},
                  {"sd_success", s.sd_success},
                  {"crash_rate", s.crash_rate},
-                 {"count", s.count}});
+                 {"count", s.count},
+                 {"success_ci", {s.success_ci_low, s.success_ci_high}},
+                 {"crash_ci", {s.crash_ci_low, s.crash_ci_high}}});
   return j.dump(2) + "\n";
 }
 

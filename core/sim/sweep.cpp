@@ -1,5 +1,7 @@
 #include "core/sim/sweep.h"
 
+#include "core/base/bootstrap.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +10,7 @@
 #include <thread>
 #include <tuple>
 
+#include "core/base/bootstrap.h"
 #include "core/base/input_error.h"
 #include "core/check/scenario_check.h"
 #include "core/scenario/scenario_fields.h"
@@ -166,15 +169,44 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& all_units, const Sw
   return rows;
 }
 
+namespace {
+
+// the cells a summary's intervals resample: each (type combination, initial state) of one
+// (scenario, population), its rows' mean success and crash
+struct SummaryCells {
+  std::map<std::pair<std::vector<double>, int>, std::pair<double, double>> sums;
+  std::map<std::pair<std::vector<double>, int>, int64_t> counts;
+  void Add(const SweepRow& r) {
+    auto& sum = sums[{r.types, r.state}];
+    sum.first += r.success;
+    sum.second += r.crash;
+    ++counts[{r.types, r.state}];
+  }
+  // the cells' mean success and mean crash, in cell order
+  void Means(std::vector<double>* success, std::vector<double>* crash) const {
+    for (const auto& [cell, sum] : sums) {
+      const double n = static_cast<double>(counts.at(cell));
+      success->push_back(sum.first / n);
+      crash->push_back(sum.second / n);
+    }
+  }
+};
+
+constexpr int kBootstrapResamples = 2000;
+
+}  // namespace
+
 std::vector<SummaryRow> Summarize(const std::vector<SweepRow>& rows) {
   // (scenario, population) -> types -> successes
   std::map<std::pair<std::string, std::string>, std::map<std::vector<double>, std::vector<double>>> groups;
   std::map<std::pair<std::string, std::string>, std::pair<double, int64_t>> crash;
+  std::map<std::pair<std::string, std::string>, SummaryCells> cells;
   for (const SweepRow& r : rows) {
     groups[{r.scenario, r.population}][r.types].push_back(r.success);
     auto& c = crash[{r.scenario, r.population}];
     c.first += r.crash;
     c.second += 1;
+    cells[{r.scenario, r.population}].Add(r);
   }
   std::vector<SummaryRow> out;
   for (const auto& [key, by_types] : groups) {
@@ -200,6 +232,16 @@ std::vector<SummaryRow> Summarize(const std::vector<SweepRow>& rows) {
     for (double x : per_types) var += (x - mean_t) * (x - mean_t);
     s.sd_success = std::sqrt(var / per_types.size());
     s.crash_rate = crash[key].first / crash[key].second;
+    // the intervals: seeded from what they are of, the same however the rows were run
+    std::vector<double> cell_success, cell_crash;
+    cells[key].Means(&cell_success, &cell_crash);
+    std::mt19937_64 rng(SeedFromText(key.first + "\n" + key.second));
+    const ConfidenceInterval success = BootstrapMeanInterval(cell_success, rng, kBootstrapResamples);
+    const ConfidenceInterval crashes = BootstrapMeanInterval(cell_crash, rng, kBootstrapResamples);
+    s.success_ci_low = success.low;
+    s.success_ci_high = success.high;
+    s.crash_ci_low = crashes.low;
+    s.crash_ci_high = crashes.high;
     out.push_back(s);
   }
   return out;

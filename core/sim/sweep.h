@@ -74,7 +74,10 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& units, const SweepO
 void SortRows(std::vector<SweepRow>& rows);
 
 /// Per scenario and population: mean success over states and types, the standard deviation
-/// across type combinations of the per-combination mean success, mean crash probability, rows.
+/// across type combinations of the per-combination mean success, mean crash probability, rows;
+/// and 95 % percentile bootstrap intervals of the success and crash rates, resampling the
+/// (type combination, initial state) cells with replacement (2,000 resamples, seeded from the
+/// scenario and population: BootstrapMeanInterval, core/base/bootstrap.h).
 struct SummaryRow {
   std::string scenario;
   std::string population;
@@ -82,6 +85,8 @@ struct SummaryRow {
   double sd_success = 0.0;
   double crash_rate = 0.0;
   int64_t count = 0;
+  double success_ci_low = 0.0, success_ci_high = 0.0;
+  double crash_ci_low = 0.0, crash_ci_high = 0.0;
 };
 std::vector<SummaryRow> Summarize(const std::vector<SweepRow>& rows);
 

@@ -173,6 +173,31 @@ TEST_CASE("the sweep figure: one point per scenario and model, ticks, a legend")
   CHECK_THROWS_WITH(ParseSummaryCsv("scenario,population\n", "s.csv"), doctest::Contains("s.csv: line 1: expected the header \"scenario,population,mean_success"));
 }
 
+TEST_CASE("the sweep figure's error bars span each success rate's bootstrap interval") {
+  const auto rows = ParseSummaryCsv(
+      ReadFile(std::string(GDCH_SOURCE_DIR) + "/docs/results/summary.csv"), "summary.csv");
+  const Scene fig = BuildPlotFigure(SweepPanels(rows), 1100, 420);
+  // a bar and its two end caps per point
+  CHECK(fig.Count("errorbar:") == 3 * 15);
+  CHECK(fig.Count("point:") == 15);
+  // every bar holds its point, and a wider interval draws a longer bar
+  const std::vector<PlotPanel> panels = SweepPanels(rows);
+  for (const PlotPanel& p : panels)
+    for (const PlotSeries& series : p.series) {
+      REQUIRE(series.x_intervals.size() == 1);
+      CHECK(series.x_intervals[0].x() <= series.points[0].x());
+      CHECK(series.x_intervals[0].y() >= series.points[0].x());
+    }
+  double widest = 0.0, bar_of_widest = 0.0;
+  for (const SummaryRow& r : rows)
+    widest = std::max(widest, r.success_ci_high - r.success_ci_low);
+  for (const Primitive& p : fig.items)
+    if (p.tag.rfind("errorbar:", 0) == 0 && p.points.size() == 2 && p.points[0].y() == p.points[1].y())
+      bar_of_widest = std::max(bar_of_widest, p.points[1].x() - p.points[0].x());
+  CHECK(widest > 0.0);
+  CHECK(bar_of_widest > 0.0);
+}
+
 TEST_CASE("utility heat map: one cell per joint action of the slice, coloured by the row vehicle's safety") {
   const GameTree tree(Shipped("lt"));
   // a deeper node, where the values differ

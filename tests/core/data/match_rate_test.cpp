@@ -47,10 +47,17 @@ TEST_CASE("SummarizeMatches: rates and mean matched types by hand") {
   CHECK(rows[1].rate == doctest::Approx(0.5));
   CHECK(rows[1].mean_matched_type == doctest::Approx(0.25));
   CHECK(std::isnan(rows[1].mean_matched_type_other));
-  // the Markdown table: rates and types with two decimals, "-" where nothing matched
+  // the intervals over games: LT scores 1, 0, 1 resample to k/3 with k ~ Binomial(3, 2/3),
+  // P(k = 0) = 1/27 > 0.025 and P(k <= 2) = 19/27 < 0.975: [0, 1]; one RT game: its score
+  CHECK(rows[0].rate_ci_low == 0.0);
+  CHECK(rows[0].rate_ci_high == 1.0);
+  CHECK(rows[1].rate_ci_low == 0.5);
+  CHECK(rows[1].rate_ci_high == 0.5);
+  // the Markdown table: rates with their intervals and types with two decimals, "-" where
+  // nothing matched
   const std::string md = MatchMarkdown(rows);
-  CHECK(md.find("| x | 0.67 | 0.25 | 0.50 | 0.25 |") != std::string::npos);
-  CHECK(md.find("LT rate (3 games)") != std::string::npos);
+  CHECK(md.find("| x | 0.67 [0.00, 1.00] | 0.25 | 0.50 [0.50, 0.50] | 0.25 |") != std::string::npos);
+  CHECK(md.find("LT rate [95 % CI] (3 games)") != std::string::npos);
 }
 
 TEST_CASE("MatchCounting names") {

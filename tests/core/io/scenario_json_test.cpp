@@ -5,10 +5,12 @@
 
 #include <cstdio>
 #include <fstream>
+#include <random>
 #include <vector>
 
 #include "core/base/input_error.h"
 #include "core/base/atomic_file.h"
+#include "core/io/json_duplicate_keys.h"
 #include "core/io/scenario_json.h"
 #include "core/check/scenario_check.h"
 #include "core/scenario/scenario_templates.h"
@@ -130,4 +132,21 @@ TEST_CASE("saves are atomic: a failed save leaves the old file intact") {
   CHECK(ParseScenarioJson(ReadFile(path)).vehicles.size() == 3);
   std::remove(path.c_str());
   CHECK(::rmdir(dir.c_str()) == 0);
+}
+
+TEST_CASE("the duplicate-key scan reads nothing past the text, whatever the bytes") {
+  // the scan runs on text the parser accepted; here on arbitrary bytes too (sanitizers watch)
+  std::mt19937_64 rng(23);
+  const std::string alphabet = "{}[]\":,\\ a1\n";
+  for (int round = 0; round < 2000; ++round) {
+    std::string text(1 + rng() % 40, ' ');
+    for (char& c : text) c = alphabet[rng() % alphabet.size()];
+    try {
+      io::RejectDuplicateKeys(text);
+    } catch (const InputError&) {
+    }
+  }
+  CHECK_THROWS_WITH(io::RejectDuplicateKeys("{\"a\": [1, {\"b\": 1, \"b\": 2}]}"),
+                    "line 1, column 20: key \"b\" appears twice in /a/1 (first at line 1, column 12)");
+  CHECK_NOTHROW(io::RejectDuplicateKeys("{\"a\": {\"b\": 1}, \"c\": {\"b\": 2}, \"a\\\"\": 3}"));
 }

@@ -48,6 +48,7 @@ cases = [
   ("syntax-bare-word", '{"schema_version": one}\n', "line 1, column 20: malformed JSON: syntax error while parsing value - invalid literal; last read: '\"schema_version\": o'"),
   ("syntax-number-overflow", '{"schema_version": 1,\n "name": 2e999}\n', "line 2, column 10: malformed JSON: number out of range: 2e999"),
   ("root-array", "[1, 2]\n", "/: expected an object, got an array"),
+  ("syntax-nul-byte", '{"schema_version": 1}\n\0{"ignored": true}\n', "line 2, column 1: malformed JSON: a NUL byte (not a text file?)"),
   # repeated keys: the parser keeps the last, so they are refused with both places
   ("duplicate-key-root", base_text.replace('  "name": "crossing",\n', '  "name": "crossing",\n  "name": "crossing again",\n'), "line 4, column 3: key \"name\" appears twice in the root object (first at line 3, column 3)"),
   ("duplicate-key-vehicle", base_text.replace('"speed_mps": 9, "model": "ac"', '"speed_mps": 9, "model": "ac", "speed_mps": 12'), "line 19, column 92: key \"speed_mps\" appears twice in /vehicles/1 (first at line 19, column 61)"),
