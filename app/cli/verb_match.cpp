@@ -20,8 +20,8 @@ VerbSpec MatchSpec() {
   VerbSpec s;
   s.name = "match";
   s.usage =
-      "gdch match GAMES-DIR|DATA [--format FORMAT] [--models LIST] [--counting game|vehicle] "
-      "[--out DIR]";
+      "gdch match GAMES-DIR|DATA [--format FORMAT] [--models LIST] "
+      "[--counting game|vehicle|decision] [--ambiguous lenient|strict|drop] [--out DIR]";
   s.summary = "how often observed maneuvers lie in each model's solution (per model, LT and RT)";
   s.options = {
       {"format", true, "FORMAT",
@@ -29,8 +29,11 @@ VerbSpec MatchSpec() {
       {"models", true, "LIST",
        "models to evaluate (default ac,nac,maxmax,l1,sspe,mspe,qlk,robust)"},
       {"counting", true, "HOW",
-       "game (default: one type combination must fit both vehicles) or vehicle (the authors': each "
-       "vehicle half a game)"},
+       "game (default: one type combination must fit both vehicles), vehicle (the authors': each "
+       "vehicle half a game) or decision (each level of each vehicle an observation)"},
+      {"ambiguous", true, "RULE",
+       "a level whose nearest trajectories hold both maneuvers: lenient (default: either "
+       "matches), strict (only the one taken as observed) or drop (no observation)"},
       {"threads", true, "N", "worker threads (default: all cores)"},
       {"out", true, "DIR", "write match.csv, match.json, match.md and games.csv here (created)"}};
   for (const OptionSpec& o : ExtractionOptionSpecs()) s.options.push_back(o);
@@ -74,8 +77,11 @@ int RunMatch(const Arguments& args) {
   MatchOptions o;
   if (args.Has("models")) o.models = ParseModelList(args.Value("models"), "--models");
   if (args.Has("counting") && !ParseMatchCounting(args.Value("counting"), &o.counting))
-    throw UsageError("--counting: expected game or vehicle, got \"" + args.Value("counting") +
-                     "\"");
+    throw UsageError("--counting: expected game, vehicle or decision, got \"" +
+                     args.Value("counting") + "\"");
+  if (args.Has("ambiguous") && !ParseAmbiguityRule(args.Value("ambiguous"), &o.ambiguity))
+    throw UsageError("--ambiguous: expected lenient, strict or drop, got \"" +
+                     args.Value("ambiguous") + "\"");
   if (args.Has("nearest") && !ParseNearestRule(args.Value("nearest"), &o.nearest))
     throw UsageError("--nearest: expected rms or length, got \"" + args.Value("nearest") + "\"");
   const int threads = args.Threads();
@@ -120,7 +126,14 @@ int RunMatch(const Arguments& args) {
     std::fprintf(stderr, "gdch match: skipped %s\n", e.c_str());
   const std::vector<MatchTableRow> rows = SummarizeMatches(run.results, o.models);
   std::fputs(MatchMarkdown(rows).c_str(), stdout);
-  if (args.Has("out")) WriteMatchFiles(args.Value("out"), run.results, o.models, o.counting);
+  if (args.Has("out")) WriteMatchFiles(args.Value("out"), run.results, o);
+  const AmbiguityShares shares = AmbiguityOf(run.results);
+  std::fprintf(stderr, "ambiguous: %.1f %% of games, %.1f %% of levels (%s rule)%s\n",
+               100.0 * shares.games, 100.0 * shares.levels, AmbiguityRuleName(o.ambiguity),
+               shares.dropped ? (", " + std::to_string(shares.dropped) +
+                                 " games dropped: a vehicle with no unambiguous level")
+                                    .c_str()
+                              : "");
   // (processed: every model solved on the game and compared with the observed play)
   std::fprintf(stderr, "%sprocessed %zu of %zu games, %zu failed (%s counting)%s\n",
                run.cancelled ? "interrupted: " : "", run.results.size(), games.size(),

@@ -18,29 +18,54 @@ namespace gdch {
 
 namespace {
 
-// does the vehicle's solution at every observed level hold its observed maneuver?
-bool VehicleMatches(SolveSession& session, const std::string& model,
-                    const ModelOptions& model_options, const ObservedJointPlay& joint, int vehicle,
-                    const std::vector<double>& types, double threshold) {
+using LevelOutcomes = std::vector<LevelOutcome>;
+constexpr LevelOutcome kMiss = LevelOutcome::kMiss, kHit = LevelOutcome::kHit,
+                       kNoObservation = LevelOutcome::kNoObservation;
+
+// the maneuvers (wait, proceed) that match vehicle `play`'s observation at level k under the
+// ambiguity rule; false when the level is no observation (an ambiguous level dropped)
+bool AllowedManeuvers(const VehicleLattice& lattice, const ObservedPlay& play, int k,
+                      AmbiguityRule rule, bool allowed[2]) {
+  allowed[0] = allowed[1] = false;
+  const bool ambiguous = play.ambiguous[static_cast<size_t>(k)];
+  if (ambiguous && rule == AmbiguityRule::kDrop) return false;
+  if (ambiguous && rule == AmbiguityRule::kStrict) {
+    allowed[play.maneuvers[static_cast<size_t>(k)] == Maneuver::kWait ? 0 : 1] = true;
+    return true;
+  }
+  // the maneuvers the observation is consistent with (both at an ambiguous level)
+  for (int t : play.candidates[static_cast<size_t>(k)])
+    allowed[lattice.trajectories()[static_cast<size_t>(t)].maneuver == Maneuver::kWait ? 0 : 1] =
+        true;
+  return true;
+}
+
+// does the vehicle's solution at each observed level hold its observed maneuver? With
+// `every_level` false the levels after the first miss are not solved (left as misses)
+LevelOutcomes VehicleOutcomes(SolveSession& session, const std::string& model,
+                              const ModelOptions& model_options, const ObservedJointPlay& joint,
+                              int vehicle, const std::vector<double>& types,
+                              const MatchOptions& options, bool every_level) {
   const VehicleLattice& lattice = session.tree().lattice(vehicle);
   ModelQuery query;
   query.vehicle = vehicle;
   query.types = types;
   query.options = model_options;
+  LevelOutcomes out(static_cast<size_t>(joint.levels()), kMiss);
+  const ObservedPlay& play = joint.plays[static_cast<size_t>(vehicle)];
   for (int k = 0; k < joint.levels(); ++k) {
-    const ObservedPlay& play = joint.plays[static_cast<size_t>(vehicle)];
-    // the maneuvers the observation is consistent with (both at an ambiguous level)
-    bool allowed[2] = {false, false};
-    for (int t : play.candidates[static_cast<size_t>(k)])
-      allowed[lattice.trajectories()[static_cast<size_t>(t)].maneuver == Maneuver::kWait ? 0 : 1] =
-          true;
+    bool allowed[2];
+    if (!AllowedManeuvers(lattice, play, k, options.ambiguity, allowed)) {
+      out[static_cast<size_t>(k)] = kNoObservation;
+      continue;
+    }
     const Solution sol = session.Solve(model, query, k, joint.nodes[static_cast<size_t>(k)]);
     bool ok = false;
     if (sol.mixed) {
       for (int m = 0; m < 2; ++m)
         if (allowed[m] &&
             sol.ManeuverProbability(lattice, m == 0 ? Maneuver::kWait : Maneuver::kProceed) >=
-                threshold - 1e-12)
+                options.mixed_threshold - 1e-12)
           ok = true;
     } else {
       for (int t : sol.trajectories)
@@ -48,8 +73,16 @@ bool VehicleMatches(SolveSession& session, const std::string& model,
                                                                                                : 1])
           ok = true;
     }
-    if (!ok) return false;
+    out[static_cast<size_t>(k)] = ok ? kHit : kMiss;
+    if (!ok && !every_level) break;
   }
+  return out;
+}
+
+// every observed level a hit (the levels that are no observation left out)
+bool AllHit(const LevelOutcomes& levels) {
+  for (LevelOutcome o : levels)
+    if (o == kMiss) return false;
   return true;
 }
 
@@ -63,54 +96,114 @@ double Mean(const std::vector<double>& v) {
 }  // namespace
 
 const char* MatchCountingName(MatchCounting counting) {
-  return counting == MatchCounting::kGame ? "game" : "vehicle";
+  switch (counting) {
+    case MatchCounting::kGame:
+      return "game";
+    case MatchCounting::kVehicle:
+      return "vehicle";
+    case MatchCounting::kDecision:
+      return "decision";
+  }
+  return "game";
 }
 
 bool ParseMatchCounting(const std::string& name, MatchCounting* counting) {
-  if (name == "game")
-    *counting = MatchCounting::kGame;
-  else if (name == "vehicle")
-    *counting = MatchCounting::kVehicle;
-  else
-    return false;
-  return true;
+  for (MatchCounting c : {MatchCounting::kGame, MatchCounting::kVehicle, MatchCounting::kDecision})
+    if (name == MatchCountingName(c)) {
+      *counting = c;
+      return true;
+    }
+  return false;
+}
+
+const char* AmbiguityRuleName(AmbiguityRule rule) {
+  switch (rule) {
+    case AmbiguityRule::kLenient:
+      return "lenient";
+    case AmbiguityRule::kStrict:
+      return "strict";
+    case AmbiguityRule::kDrop:
+      return "drop";
+  }
+  return "lenient";
+}
+
+bool ParseAmbiguityRule(const std::string& name, AmbiguityRule* rule) {
+  for (AmbiguityRule r : {AmbiguityRule::kLenient, AmbiguityRule::kStrict, AmbiguityRule::kDrop})
+    if (name == AmbiguityRuleName(r)) {
+      *rule = r;
+      return true;
+    }
+  return false;
 }
 
 namespace {
 
-// matches[v][a][b]: vehicle v's observed maneuvers lie in the model's solution under types
-// (grid[a], grid[b]); a model of incomplete information is solved once per own type
-using MatchTable = std::vector<std::vector<std::vector<bool>>>;
+// a model of incomplete information is solved once per own type
+using MatchTable = OutcomeTable;
 
 MatchTable MatchesOverTypes(SolveSession& session, const BehaviourModel& model,
                             const ObservedJointPlay& joint, const std::vector<double>& grid,
-                            double mixed_threshold) {
+                            const MatchOptions& options) {
   const ModelOptions model_options;  // the model's defaults
   const std::string& name = model.name();
   const size_t n = grid.size();
-  MatchTable matches(2, std::vector<std::vector<bool>>(n, std::vector<bool>(n)));
+  const bool every_level = options.counting == MatchCounting::kDecision;
+  MatchTable matches(2, std::vector<std::vector<LevelOutcomes>>(n, std::vector<LevelOutcomes>(n)));
   for (int v = 0; v < 2; ++v) {
     if (!model.complete_information()) {
       // the solution reads only the own type: one solve per own type
       for (size_t g = 0; g < n; ++g) {
-        const bool ok = VehicleMatches(session, name, model_options, joint, v, {grid[g], grid[g]},
-                                       mixed_threshold);
-        for (size_t h = 0; h < n; ++h) matches[v][v == 0 ? g : h][v == 0 ? h : g] = ok;
+        const LevelOutcomes o = VehicleOutcomes(session, name, model_options, joint, v,
+                                                {grid[g], grid[g]}, options, every_level);
+        for (size_t h = 0; h < n; ++h) matches[v][v == 0 ? g : h][v == 0 ? h : g] = o;
       }
     } else {
       for (size_t a = 0; a < n; ++a)
         for (size_t b = 0; b < n; ++b)
-          matches[v][a][b] = VehicleMatches(session, name, model_options, joint, v,
-                                            {grid[a], grid[b]}, mixed_threshold);
+          matches[v][a][b] = VehicleOutcomes(session, name, model_options, joint, v,
+                                             {grid[a], grid[b]}, options, every_level);
     }
   }
   return matches;
 }
 
+// kDecision: each observation matched by some combination; the share matched, and each
+// vehicle's mean over its matched observations of the mean own type matching them
+void CountDecisions(const MatchTable& matches, const std::vector<double>& grid, int levels,
+                    ModelMatch* mm) {
+  const size_t n = grid.size();
+  int observations = 0, matched = 0;
+  for (int v = 0; v < 2; ++v) {
+    std::vector<double> level_types;
+    bool all = true;
+    for (int k = 0; k < levels; ++k) {
+      if (matches[v][0][0][static_cast<size_t>(k)] == kNoObservation) continue;
+      ++observations;
+      std::vector<double> types;
+      for (size_t a = 0; a < n; ++a)
+        for (size_t b = 0; b < n; ++b)
+          if (matches[v][a][b][static_cast<size_t>(k)] == kHit) types.push_back(grid[v == 0 ? a : b]);
+      if (types.empty()) {
+        all = false;
+        continue;
+      }
+      ++matched;
+      level_types.push_back(Mean(types));
+    }
+    mm->vehicle_matched[static_cast<size_t>(v)] = all;
+    mm->mean_matched_type[static_cast<size_t>(v)] = Mean(level_types);
+  }
+  mm->score = observations > 0 ? static_cast<double>(matched) / observations : 0.0;
+}
+
 // the model's score on the game, counted as the options say, and each vehicle's mean
 // matched type
-ModelMatch CountMatches(const std::string& name, const MatchTable& matches,
-                        const std::vector<double>& grid, MatchCounting counting) {
+}  // namespace
+
+ModelMatch CountModelMatch(const std::string& name, const OutcomeTable& matches,
+                           const std::vector<double>& grid, MatchCounting counting) {
+  const int levels = grid.empty() ? 0 : static_cast<int>(matches[0][0][0].size());
   ModelMatch mm;
   mm.model = name;
   mm.vehicle_matched.assign(2, false);
@@ -119,7 +212,8 @@ ModelMatch CountMatches(const std::string& name, const MatchTable& matches,
   std::vector<double> types[2];
   for (size_t a = 0; a < n; ++a)
     for (size_t b = 0; b < n; ++b) {
-      const bool both = matches[0][a][b] && matches[1][a][b];
+      const bool first = AllHit(matches[0][a][b]), second = AllHit(matches[1][a][b]);
+      const bool both = first && second;
       if (both) ++mm.matching_combinations;
       if (counting == MatchCounting::kGame) {
         if (both) {
@@ -127,10 +221,14 @@ ModelMatch CountMatches(const std::string& name, const MatchTable& matches,
           types[1].push_back(grid[b]);
         }
       } else {
-        if (matches[0][a][b]) types[0].push_back(grid[a]);
-        if (matches[1][a][b]) types[1].push_back(grid[b]);
+        if (first) types[0].push_back(grid[a]);
+        if (second) types[1].push_back(grid[b]);
       }
     }
+  if (counting == MatchCounting::kDecision) {
+    CountDecisions(matches, grid, levels, &mm);
+    return mm;
+  }
   for (int v = 0; v < 2; ++v) {
     mm.vehicle_matched[static_cast<size_t>(v)] = !types[v].empty();
     mm.mean_matched_type[static_cast<size_t>(v)] = Mean(types[v]);
@@ -141,8 +239,6 @@ ModelMatch CountMatches(const std::string& name, const MatchTable& matches,
     mm.score = 0.5 * (mm.vehicle_matched[0] ? 1 : 0) + 0.5 * (mm.vehicle_matched[1] ? 1 : 0);
   return mm;
 }
-
-}  // namespace
 
 GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_threads) {
   const std::optional<GameKind> kind = GameKindOf(game);
@@ -169,13 +265,24 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_
     letters.resize(static_cast<size_t>(joint.levels()));
     out.observed += std::to_string(game.vehicles[static_cast<size_t>(v)].id) + ":" + letters;
   }
+  // the observations, and whether the ambiguity rule leaves each vehicle some
+  for (int v = 0; v < 2; ++v) {
+    int kept = 0;
+    for (int k = 0; k < joint.levels(); ++k) {
+      const bool ambiguous = joint.plays[static_cast<size_t>(v)].ambiguous[static_cast<size_t>(k)];
+      ++out.observations;
+      out.ambiguous_levels += ambiguous ? 1 : 0;
+      kept += ambiguous && options.ambiguity == AmbiguityRule::kDrop ? 0 : 1;
+    }
+    if (kept == 0) out.dropped = true;
+  }
+  if (out.dropped) return out;
   const std::vector<double>& grid = game.game.type_grid;
   for (const std::string& name : options.models) {
     const BehaviourModel* model = session.registry().Find(name);
     if (!model) throw std::invalid_argument("unknown model \"" + name + "\"");
-    const MatchTable matches =
-        MatchesOverTypes(session, *model, joint, grid, options.mixed_threshold);
-    out.models.push_back(CountMatches(name, matches, grid, options.counting));
+    const MatchTable matches = MatchesOverTypes(session, *model, joint, grid, options);
+    out.models.push_back(CountModelMatch(name, matches, grid, options.counting));
   }
   return out;
 }
@@ -215,6 +322,21 @@ MatchRun MatchGames(const std::vector<Scenario>& games, const MatchOptions& opti
     if (!errors[k].empty()) run.errors.push_back(errors[k]);
   }
   return run;
+}
+
+AmbiguityShares AmbiguityOf(const std::vector<GameMatch>& results) {
+  AmbiguityShares out;
+  size_t games_with = 0;
+  int64_t levels = 0, ambiguous = 0;
+  for (const GameMatch& g : results) {
+    games_with += g.ambiguous_levels > 0 ? 1 : 0;
+    levels += g.observations;
+    ambiguous += g.ambiguous_levels;
+    out.dropped += g.dropped ? 1 : 0;
+  }
+  out.games = results.empty() ? 0.0 : static_cast<double>(games_with) / results.size();
+  out.levels = levels == 0 ? 0.0 : static_cast<double>(ambiguous) / levels;
+  return out;
 }
 
 namespace {

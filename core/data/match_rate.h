@@ -20,14 +20,34 @@ enum class MatchCounting {
   /// The authors' counting: each vehicle scores 1/2 when some combination makes its own
   /// observed maneuvers lie in its solution.
   kVehicle,
+  /// Every decision level of every vehicle is an observation of its own: it matches when
+  /// some combination makes that level's observed maneuver lie in the vehicle's solution
+  /// there; the game scores the share of its observations that match.
+  kDecision,
 };
+/// "game", "vehicle", "decision".
 const char* MatchCountingName(MatchCounting counting);
 bool ParseMatchCounting(const std::string& name, MatchCounting* counting);
+
+/// What an ambiguous level (the nearest trajectories hold both maneuvers) counts as.
+enum class AmbiguityRule {
+  /// Either maneuver matches (gdch's default: the observation cannot tell them apart).
+  kLenient,
+  /// Only the maneuver of the trajectory taken as observed (the nearest, ties broken by the
+  /// continuation) matches.
+  kStrict,
+  /// The level is no observation; a game with a vehicle left without any is left out.
+  kDrop,
+};
+/// "lenient", "strict", "drop".
+const char* AmbiguityRuleName(AmbiguityRule rule);
+bool ParseAmbiguityRule(const std::string& name, AmbiguityRule* rule);
 
 struct MatchOptions {
   /// Models to evaluate (each with its default options, every vehicle playing it).
   std::vector<std::string> models = {"ac", "nac", "maxmax", "l1", "sspe", "mspe", "qlk", "robust"};
   MatchCounting counting = MatchCounting::kGame;
+  AmbiguityRule ambiguity = AmbiguityRule::kLenient;
   /// A mixed solution (QLk) matches a level when the observed maneuver's probability is at
   /// least this.
   double mixed_threshold = 0.5;
@@ -38,10 +58,12 @@ struct MatchOptions {
 /// One model on one game.
 struct ModelMatch {
   std::string model;
-  /// 1 or 0 (kGame); 0, 0.5 or 1 (kVehicle).
+  /// 1 or 0 (kGame); 0, 0.5 or 1 (kVehicle); the share of matched observations (kDecision).
   double score = 0.0;
-  /// Per vehicle: whether it matched, and the mean of its own type over the combinations
-  /// that matched (for kGame those where the whole game matched).
+  /// Per vehicle: whether it matched (kDecision: every one of its observations, each by
+  /// some combination), and the mean of its own type over the combinations that matched
+  /// (kGame: those where the whole game matched; kDecision: the mean over its matched
+  /// observations of the mean over the combinations matching each).
   std::vector<bool> vehicle_matched;
   std::vector<double> mean_matched_type;
   /// Number of type combinations under which the whole game matched.
@@ -55,8 +77,30 @@ struct GameMatch {
   /// Decision levels observed for both vehicles.
   int levels = 0;
   std::string observed;  // e.g. "1:WPP 2:PPP"
+  /// Observed (vehicle, level) pairs, and how many of them are ambiguous.
+  int observations = 0;
+  int ambiguous_levels = 0;
+  /// True when the ambiguity rule `drop` left a vehicle without any observation: the game
+  /// is left out of the table (`models` is empty).
+  bool dropped = false;
   std::vector<ModelMatch> models;
 };
+
+/// One vehicle's outcome at one observed level under one type combination.
+enum class LevelOutcome : char {
+  kMiss,           // the solution there does not hold the observed maneuver
+  kHit,            // it does
+  kNoObservation,  // the level is no observation (an ambiguous level, rule `drop`)
+};
+/// outcomes[v][a][b][k]: vehicle v (0 the turner) at level k under types (grid[a], grid[b]).
+/// For `game` and `vehicle` counting the levels after a vehicle's first miss may be left as
+/// misses unsolved.
+using OutcomeTable = std::vector<std::vector<std::vector<std::vector<LevelOutcome>>>>;
+/// A model's score on a game from its outcome table, counted as `counting` says (the
+/// levels that are no observation left out), with each vehicle's matched flag and mean
+/// matched type.
+ModelMatch CountModelMatch(const std::string& model, const OutcomeTable& outcomes,
+                           const std::vector<double>& grid, MatchCounting counting);
 
 /// Matches one game (a scenario with an `observed` block); its tree is built on
 /// `tree_threads` threads (0: one per core). Throws InputError for a scenario that is not a
@@ -75,6 +119,15 @@ struct MatchRun {
 };
 MatchRun MatchGames(const std::vector<Scenario>& games, const MatchOptions& options, int threads,
                     const std::function<void(size_t)>& progress, const std::atomic<bool>* cancel);
+
+/// How ambiguous the observations of matched games are: the share of games with an ambiguous
+/// level, the share of (vehicle, level) observations that are ambiguous, and the games the
+/// rule `drop` left out.
+struct AmbiguityShares {
+  double games = 0.0, levels = 0.0;
+  size_t dropped = 0;
+};
+AmbiguityShares AmbiguityOf(const std::vector<GameMatch>& results);
 
 /// A row of the match table: one model on one kind of game.
 struct MatchTableRow {

@@ -41,11 +41,16 @@ std::string MatchCsv(const std::vector<MatchTableRow>& rows) {
   return t.str();
 }
 
-std::string MatchJson(const std::vector<MatchTableRow>& rows, MatchCounting counting,
-                      size_t games_total) {
+std::string MatchJson(const std::vector<MatchTableRow>& rows, const MatchOptions& options,
+                      const std::vector<GameMatch>& results) {
+  const AmbiguityShares shares = AmbiguityOf(results);
   nlohmann::json root;
-  root["counting"] = MatchCountingName(counting);
-  root["games"] = games_total;
+  root["counting"] = MatchCountingName(options.counting);
+  root["ambiguity"] = AmbiguityRuleName(options.ambiguity);
+  root["games"] = results.size();
+  root["ambiguous_games_share"] = shares.games;
+  root["ambiguous_levels_share"] = shares.levels;
+  root["dropped_games"] = shares.dropped;
   root["rows"] = nlohmann::json::array();
   for (const MatchTableRow& r : rows)
     root["rows"].push_back({{"model", r.model},
@@ -92,11 +97,13 @@ std::string MatchGamesCsv(const std::vector<GameMatch>& results) {
       if (c == ',' || c == '\n' || c == '\r') c = ' ';
     return s;
   };
-  TextTable t({"game", "kind", "levels", "observed", "model", "score", "turner_matched",
-               "other_matched", "matching_combinations", "turner_mean_type", "other_mean_type"});
+  TextTable t({"game", "kind", "levels", "ambiguous_levels", "observed", "model", "score",
+               "turner_matched", "other_matched", "matching_combinations", "turner_mean_type",
+               "other_mean_type"});
   for (const GameMatch& g : results)
     for (const ModelMatch& m : g.models)
-      t.Row({clean(g.game), GameKindName(g.kind), std::to_string(g.levels), g.observed, m.model,
+      t.Row({clean(g.game), GameKindName(g.kind), std::to_string(g.levels),
+             std::to_string(g.ambiguous_levels), g.observed, m.model,
              TextTable::Num(m.score), m.vehicle_matched[0] ? "1" : "0",
              m.vehicle_matched[1] ? "1" : "0", std::to_string(m.matching_combinations),
              NumOrEmpty(m.mean_matched_type[0]), NumOrEmpty(m.mean_matched_type[1])});
@@ -104,11 +111,11 @@ std::string MatchGamesCsv(const std::vector<GameMatch>& results) {
 }
 
 void WriteMatchFiles(const std::string& dir, const std::vector<GameMatch>& results,
-                     const std::vector<std::string>& models, MatchCounting counting) {
+                     const MatchOptions& options) {
   std::filesystem::create_directories(dir);
-  const std::vector<MatchTableRow> rows = SummarizeMatches(results, models);
+  const std::vector<MatchTableRow> rows = SummarizeMatches(results, options.models);
   WriteFileAtomic(dir + "/match.csv", MatchCsv(rows));
-  WriteFileAtomic(dir + "/match.json", MatchJson(rows, counting, results.size()));
+  WriteFileAtomic(dir + "/match.json", MatchJson(rows, options, results));
   WriteFileAtomic(dir + "/match.md", MatchMarkdown(rows));
   WriteFileAtomic(dir + "/games.csv", MatchGamesCsv(results));
 }

@@ -10,9 +10,10 @@
 namespace gdch {
 
 std::string MatchCsv(const std::vector<MatchTableRow>& rows);
-/// `counting` and `games_total` are recorded beside the rows.
-std::string MatchJson(const std::vector<MatchTableRow>& rows, MatchCounting counting,
-                      size_t games_total);
+/// The counting, the ambiguity rule, the number of games and the ambiguity shares are
+/// recorded beside the rows.
+std::string MatchJson(const std::vector<MatchTableRow>& rows, const MatchOptions& options,
+                      const std::vector<GameMatch>& results);
 /// Models as rows; for LT and RT the match rate and the mean matched type (two decimals);
 /// the number of games in the header.
 std::string MatchMarkdown(const std::vector<MatchTableRow>& rows);
@@ -20,6 +21,6 @@ std::string MatchGamesCsv(const std::vector<GameMatch>& results);
 
 /// Writes the four files into `dir` (created), each atomically.
 void WriteMatchFiles(const std::string& dir, const std::vector<GameMatch>& results,
-                     const std::vector<std::string>& models, MatchCounting counting);
+                     const MatchOptions& options);
 
 }  // namespace gdch

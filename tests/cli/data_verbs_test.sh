@@ -37,6 +37,11 @@ expect 0 "processed 12 of 12 games, 0 failed \(vehicle counting\)" "$gdch" match
 "$gdch" match "$tmp/ind-games" --models ac 2>"$tmp/progress.txt" >/dev/null
 check "progress into a file prints at most a line every 5 s ($(grep -c '^match: ' "$tmp/progress.txt") lines for 12 games)" test "$(grep -c '^match: ' "$tmp/progress.txt")" -le 2
 check "the last progress line says done" grep -q '^match: 100% (12/12)' "$tmp/progress.txt"
+# counting each decision, and the ambiguity rules
+expect 0 "processed 12 of 12 games, 0 failed \(decision counting\)" "$gdch" match "$tmp/ind-games" --models ac --counting decision
+expect 0 "ambiguous: [0-9.]+ % of games, [0-9.]+ % of levels \(drop rule\)" "$gdch" match "$tmp/ind-games" --models ac --ambiguous drop --out "$tmp/match-drop"
+check "match.json records the ambiguity rule" grep -q '"ambiguity": "drop"' "$tmp/match-drop/match.json"
+expect 2 '--ambiguous: expected lenient, strict or drop, got "loose"' "$gdch" match "$tmp/ind-games" --ambiguous loose
 # --models all: every registered model
 expect 0 "processed 12 of 12 games, 0 failed" "$gdch" match "$tmp/ind-games" --models all
 # the same games from a folder of json files (no index.csv)
@@ -105,7 +110,7 @@ expect 2 "no such file or folder" "$gdch" extract "$tmp/none" --format ind --out
 expect 2 "no interaction recording here or in its subfolders" "$gdch" extract "$tmp/ind" --format interaction --out "$tmp/x"
 expect 2 "the decision period must divide the horizon, got 4 and 6" "$gdch" extract "$tmp/ind" --format ind --dt-p 4 --out "$tmp/x"
 expect 2 '--models: unknown model "lk9"' "$gdch" match "$tmp/ind-games" --models lk9
-expect 2 '--counting: expected game or vehicle, got "half"' "$gdch" match "$tmp/ind-games" --counting half
+expect 2 '--counting: expected game, vehicle or decision, got "half"' "$gdch" match "$tmp/ind-games" --counting half
 expect 2 "--games: expected a whole number" "$gdch" synth --format ind --games -3 --out "$tmp/x"
 expect 2 '--kinds: expected lt, rt or lt,rt, got "uturn"' "$gdch" synth --format ind --kinds uturn --out "$tmp/x"
 expect 2 "not a naturalistic game: no observed block" "$gdch" match "$root/scenarios/lt.json"
