@@ -34,6 +34,8 @@ VerbSpec MatchSpec() {
       {"ambiguous", true, "RULE",
        "a level whose nearest trajectories hold both maneuvers: lenient (default: either "
        "matches), strict (only the one taken as observed) or drop (no observation)"},
+      {"one-game-per-vehicle", false, "",
+       "keep one game per turner, its first (a turner meets up to several vehicles)"},
       {"threads", true, "N", "worker threads (default: all cores)"},
       {"out", true, "DIR", "write match.csv, match.json, match.md and games.csv here (created)"}};
   for (const OptionSpec& o : ExtractionOptionSpecs()) s.options.push_back(o);
@@ -112,6 +114,13 @@ int RunMatch(const Arguments& args) {
     }
   }
   if (games.empty()) throw InputError(args.positional[0], "no games found");
+  if (args.Has("one-game-per-vehicle")) {
+    std::vector<Scenario> kept;
+    for (size_t k : OneGamePerTurner(games)) kept.push_back(std::move(games[k]));
+    std::fprintf(stderr, "one game per turner: %zu of %zu games kept\n", kept.size(),
+                 games.size());
+    games = std::move(kept);
+  }
   std::atomic<bool> cancel{false};
   MatchRun run;
   {

@@ -4,6 +4,7 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "core/base/bootstrap.h"
@@ -322,6 +323,22 @@ MatchRun MatchGames(const std::vector<Scenario>& games, const MatchOptions& opti
     if (!errors[k].empty()) run.errors.push_back(errors[k]);
   }
   return run;
+}
+
+std::vector<size_t> OneGamePerTurner(const std::vector<Scenario>& games) {
+  std::set<std::string> seen;
+  std::vector<size_t> kept;
+  for (size_t k = 0; k < games.size(); ++k) {
+    const std::string source = games[k].observed ? games[k].observed->source : games[k].name;
+    // "... KIND T<turner> O<other> t<start>": the turner is everything before " O"
+    const size_t other = source.rfind(" O");
+    const size_t turner = source.rfind(" T", other);
+    const std::string key = other != std::string::npos && turner != std::string::npos
+                                ? source.substr(0, other)
+                                : source + "#" + std::to_string(k);
+    if (seen.insert(key).second) kept.push_back(k);
+  }
+  return kept;
 }
 
 AmbiguityShares AmbiguityOf(const std::vector<GameMatch>& results) {

@@ -120,6 +120,14 @@ struct MatchRun {
 MatchRun MatchGames(const std::vector<Scenario>& games, const MatchOptions& options, int threads,
                     const std::function<void(size_t)>& progress, const std::atomic<bool>* cancel);
 
+/// The games to keep with one game per turner (a turner can meet several oncoming or crossing
+/// vehicles, so appear in several games): the indices of each turner's first game in
+/// `games`' order (gdch extract orders a recording's games by start time, so the earliest).
+/// The turner is named by the game's observed source up to its other track ("interaction
+/// DR_USA_Intersection_EP0 vehicle_tracks_000 LT T12", as gdch extract writes it); a game
+/// whose source is not in that form is its own turner.
+std::vector<size_t> OneGamePerTurner(const std::vector<Scenario>& games);
+
 /// How ambiguous the observations of matched games are: the share of games with an ambiguous
 /// level, the share of (vehicle, level) observations that are ambiguous, and the games the
 /// rule `drop` left out.

@@ -42,6 +42,8 @@ expect 0 "processed 12 of 12 games, 0 failed \(decision counting\)" "$gdch" matc
 expect 0 "ambiguous: [0-9.]+ % of games, [0-9.]+ % of levels \(drop rule\)" "$gdch" match "$tmp/ind-games" --models ac --ambiguous drop --out "$tmp/match-drop"
 check "match.json records the ambiguity rule" grep -q '"ambiguity": "drop"' "$tmp/match-drop/match.json"
 expect 2 '--ambiguous: expected lenient, strict or drop, got "loose"' "$gdch" match "$tmp/ind-games" --ambiguous loose
+# one game per turner (every synthetic turner meets one car)
+expect 0 "one game per turner: 12 of 12 games kept" "$gdch" match "$tmp/ind-games" --models ac --one-game-per-vehicle
 # --models all: every registered model
 expect 0 "processed 12 of 12 games, 0 failed" "$gdch" match "$tmp/ind-games" --models all
 # the same games from a folder of json files (no index.csv)

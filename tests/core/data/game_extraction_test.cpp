@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/data/game_extraction.h"
+#include "core/data/match_rate.h"
 #include "core/data/track_geometry.h"
 
 namespace gdch {
@@ -290,6 +291,37 @@ TEST_CASE("FittedAcceleration is the slope of the local quadratic") {
   // at the first sample the window is one-sided; the fit is still exact for a quadratic
   CHECK(FittedAcceleration(t, 0.0, 0.5) == doctest::Approx(2.0));
   CHECK(FittedAcceleration(t, 10.0, 0.5) == 0.0);  // no samples there
+}
+
+}  // namespace
+}  // namespace gdch
+
+namespace gdch {
+namespace {
+
+TEST_CASE("one game per turner: a turner meeting two oncoming cars keeps its first game") {
+  // turner 1 turns left; car 2 comes at once, car 3 a little later: two games of turner 1
+  const Recording rec =
+      WithTracks({Drive(1, LeftTurnPath(), 4, 0, 30), Drive(2, Line({-1.75, 40}, {-1.75, -60}), 8, 0, 12),
+                  Drive(3, Line({-1.75, 50}, {-1.75, -60}), 8, 1.5, 14),
+                  Drive(4, LeftTurnPath(), 6, 40, 14), Drive(5, Line({-1.75, 40}, {-1.75, -60}), 8, 40, 12)});
+  const ExtractionReport report = ExtractGames(rec, ExtractionOptions{});
+  std::vector<Scenario> games;
+  for (const ExtractedGame& g : report.games) games.push_back(g.scenario);
+  int of_turner_1 = 0;
+  for (const ExtractedGame& g : report.games) of_turner_1 += g.turner_track == 1 ? 1 : 0;
+  REQUIRE(of_turner_1 == 2);
+  REQUIRE(games.size() == 3);
+  const std::vector<size_t> kept = OneGamePerTurner(games);
+  REQUIRE(kept.size() == 2);
+  CHECK(report.games[kept[0]].turner_track == 1);
+  CHECK(report.games[kept[0]].other_track == 2);  // the earlier start
+  CHECK(report.games[kept[1]].turner_track == 4);
+  // games whose source names no tracks are each their own turner
+  std::vector<Scenario> loose(2);
+  loose[0].name = "a";
+  loose[1].name = "a";
+  CHECK(OneGamePerTurner(loose).size() == 2);
 }
 
 }  // namespace
