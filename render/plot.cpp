@@ -44,6 +44,37 @@ ViewTransform FigureView(int width_px, int height_px) {
   return v;
 }
 
+namespace {
+
+// a series' line, error bars and points in a panel, `map` taking data to figure coordinates
+template <typename Map>
+void AddSeries(Scene& scene, const PlotSeries& s, const PlotPanel& p, Map map) {
+  if (s.line && s.points.size() > 1) {
+    std::vector<Vec2> pts;
+    for (const Vec2& q : s.points) pts.push_back(map(q.x(), q.y()));
+    scene.Add(MakeLine(pts, s.color, 2.0, "line:" + p.title + ":" + s.label));
+  }
+  for (size_t k = 0; k < s.x_intervals.size() && k < s.points.size(); ++k) {
+    const Vec2 a = map(s.x_intervals[k].x(), s.points[k].y());
+    const Vec2 b = map(s.x_intervals[k].y(), s.points[k].y());
+    const std::string tag = "errorbar:" + p.title + ":" + s.label;
+    scene.Add(MakeLine({a, b}, s.color, 1.5, tag));
+    scene.Add(MakeLine({a - Vec2(0, 4), a + Vec2(0, 4)}, s.color, 1.5, tag));
+    scene.Add(MakeLine({b - Vec2(0, 4), b + Vec2(0, 4)}, s.color, 1.5, tag));
+  }
+  for (const Vec2& q : s.points) {
+    Primitive dot;
+    dot.kind = PrimitiveKind::kDisc;
+    dot.points = {map(q.x(), q.y())};
+    dot.color = s.color;
+    dot.width_px = 6.0;
+    dot.tag = "point:" + p.title + ":" + s.label;
+    scene.Add(dot);
+  }
+}
+
+}  // namespace
+
 Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int height) {
   Scene scene;
   scene.Include(Vec2(0, 0));
@@ -86,28 +117,7 @@ Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int heigh
       if (std::find_if(legend.begin(), legend.end(),
                        [&](const auto& e) { return e.first == s.label; }) == legend.end())
         legend.push_back({s.label, s.color});
-      if (s.line && s.points.size() > 1) {
-        std::vector<Vec2> pts;
-        for (const Vec2& q : s.points) pts.push_back(map(q.x(), q.y()));
-        scene.Add(MakeLine(pts, s.color, 2.0, "line:" + p.title + ":" + s.label));
-      }
-      for (size_t k = 0; k < s.x_intervals.size() && k < s.points.size(); ++k) {
-        const Vec2 a = map(s.x_intervals[k].x(), s.points[k].y());
-        const Vec2 b = map(s.x_intervals[k].y(), s.points[k].y());
-        const std::string tag = "errorbar:" + p.title + ":" + s.label;
-        scene.Add(MakeLine({a, b}, s.color, 1.5, tag));
-        scene.Add(MakeLine({a - Vec2(0, 4), a + Vec2(0, 4)}, s.color, 1.5, tag));
-        scene.Add(MakeLine({b - Vec2(0, 4), b + Vec2(0, 4)}, s.color, 1.5, tag));
-      }
-      for (const Vec2& q : s.points) {
-        Primitive dot;
-        dot.kind = PrimitiveKind::kDisc;
-        dot.points = {map(q.x(), q.y())};
-        dot.color = s.color;
-        dot.width_px = 6.0;
-        dot.tag = "point:" + p.title + ":" + s.label;
-        scene.Add(dot);
-      }
+      AddSeries(scene, s, p, map);
     }
   }
   // one legend for every panel

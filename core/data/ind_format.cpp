@@ -40,45 +40,56 @@ const std::vector<std::string>& IndVehicleClasses() {
 
 bool IsIndVehicleClass(const std::string& name) { return IsKnownClass(name, IndVehicleClasses()); }
 
+namespace {
+
+// the recording meta file: one row with the id, the location and the frame rate
+void ReadRecordingMeta(std::istream& stream, const std::string& name, Recording* rec) {
+  CsvStream meta(stream, name);
+  const int c_id = meta.Require("recordingId"), c_rate = meta.Require("frameRate");
+  const int c_location = meta.Find("locationId");
+  if (!meta.Next()) throw InputError(name, "no recording row after the header");
+  rec->id = std::string(meta.Text(c_id));
+  if (c_location >= 0) rec->location = std::string(meta.Text(c_location));
+  rec->frame_rate_hz = meta.Number(c_rate);
+  if (!(rec->frame_rate_hz > 0.0 && rec->frame_rate_hz <= 1000.0))
+    meta.Fail(c_rate,
+              "expected a frame rate in (0, 1000] Hz, found " + std::string(meta.Text(c_rate)));
+  if (meta.Next()) meta.FailRow("expected one recording row, found another");
+}
+
+// the tracks meta file: class and footprint of every track
+std::unordered_map<int64_t, TrackMeta> ReadTracksMeta(std::istream& stream,
+                                                      const std::string& name, Recording& rec) {
+  std::unordered_map<int64_t, TrackMeta> metas;
+  CsvStream meta(stream, name);
+  const int c_track = meta.Require("trackId"), c_class = meta.Require("class");
+  const int c_w = meta.Require("width"), c_l = meta.Require("length");
+  const RowChecks check(meta, rec);
+  while (meta.Next()) {
+    const int64_t id = meta.Integer(c_track);
+    TrackMeta m;
+    m.agent_class = std::string(meta.Text(c_class));
+    // (pedestrians and cyclists have no footprint in the format: read for vehicles only)
+    if (IsIndVehicleClass(m.agent_class)) {
+      m.width_m = check.Width(c_w);
+      m.length_m = check.Length(c_l);
+    }
+    if (!metas.emplace(id, m).second)
+      meta.Fail(c_track, "track " + std::to_string(id) + " is listed twice");
+  }
+  return metas;
+}
+
+}  // namespace
+
 Recording ReadIndRecording(std::istream& recording_meta, const std::string& recording_meta_name,
                            std::istream& tracks_meta, const std::string& tracks_meta_name,
                            std::istream& tracks, const std::string& tracks_name) {
   Recording rec;
   rec.dataset = "ind";
-  // recording meta: one row with the frame rate
-  {
-    CsvStream meta(recording_meta, recording_meta_name);
-    const int c_id = meta.Require("recordingId"), c_rate = meta.Require("frameRate");
-    const int c_location = meta.Find("locationId");
-    if (!meta.Next()) throw InputError(recording_meta_name, "no recording row after the header");
-    rec.id = std::string(meta.Text(c_id));
-    if (c_location >= 0) rec.location = std::string(meta.Text(c_location));
-    rec.frame_rate_hz = meta.Number(c_rate);
-    if (!(rec.frame_rate_hz > 0.0 && rec.frame_rate_hz <= 1000.0))
-      meta.Fail(c_rate,
-                "expected a frame rate in (0, 1000] Hz, found " + std::string(meta.Text(c_rate)));
-    if (meta.Next()) meta.FailRow("expected one recording row, found another");
-  }
-  // tracks meta: class and footprint of every track
-  std::unordered_map<int64_t, TrackMeta> metas;
-  {
-    CsvStream meta(tracks_meta, tracks_meta_name);
-    const int c_track = meta.Require("trackId"), c_class = meta.Require("class");
-    const int c_w = meta.Require("width"), c_l = meta.Require("length");
-    const RowChecks check(meta, rec);
-    while (meta.Next()) {
-      const int64_t id = meta.Integer(c_track);
-      TrackMeta m;
-      m.agent_class = std::string(meta.Text(c_class));
-      // (pedestrians and cyclists have no footprint in the format: read for vehicles only)
-      if (IsIndVehicleClass(m.agent_class)) {
-        m.width_m = check.Width(c_w);
-        m.length_m = check.Length(c_l);
-      }
-      if (!metas.emplace(id, m).second)
-        meta.Fail(c_track, "track " + std::to_string(id) + " is listed twice");
-    }
-  }
+  ReadRecordingMeta(recording_meta, recording_meta_name, &rec);
+  const std::unordered_map<int64_t, TrackMeta> metas =
+      ReadTracksMeta(tracks_meta, tracks_meta_name, rec);
   // tracks: one row per track and frame
   CsvStream in(tracks, tracks_name);
   const int c_track = in.Require("trackId"), c_frame = in.Require("frame");

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/base/atomic_file.h"
+#include "core/base/input_error.h"
 #include "core/io/scenario_json.h"
 
 namespace gdch::test {
@@ -20,6 +21,17 @@ inline std::mt19937_64 Rng(uint64_t seed = 20221) { return std::mt19937_64(seed)
 
 inline double Uniform(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+
+/// The message of the InputError `f` throws ("" when it throws none).
+template <typename F>
+std::string ErrorOf(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace gdch::test

@@ -25,16 +25,7 @@ std::string Fixture(const std::string& name) {
   return test::SourcePath("tests/data/datasets/" + name);
 }
 
-// the message of the InputError `f` throws ("" when it throws none)
-template <typename F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;
 
 Recording ReadIndText(const std::string& rec_meta, const std::string& tracks_meta,
                       const std::string& tracks) {

@@ -11,19 +11,12 @@
 #include "core/data/ngsim_format.h"
 #include "core/data/row_checks.h"
 #include "core/data/text_table.h"
+#include "tests/core/test_util.h"
 
 namespace gdch {
 namespace {
 
-template <typename F>
-std::string ErrorOf(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::ErrorOf;
 
 const char* kHead = "track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width\n";
 
