@@ -58,13 +58,21 @@ std::vector<std::string> SplitList(const std::string& text) {
   return out;
 }
 
-// the recordings to extract from, each read and checked once: a bad one refuses the run
-std::vector<RecordingSource> CheckedSources(const Arguments& args, DatasetFormat format,
-                                            ReadingTally* tally) {
-  std::vector<RecordingSource> sources = FindRecordings(args.positional[0], format);
-  if (args.Has("locations")) sources = SelectLocations(sources, SplitList(args.Value("locations")));
-  for (const RecordingSource& source : sources) tally->Add(ReadRecording(source));
-  return sources;
+// the recordings to extract from, each read and checked once: a bad one refuses the run.
+// False when Ctrl-C stopped the check (nothing is written then)
+bool CheckSources(const Arguments& args, DatasetFormat format,
+                  std::vector<RecordingSource>* sources, ReadingTally* tally) {
+  *sources = FindRecordings(args.positional[0], format);
+  if (args.Has("locations"))
+    *sources = SelectLocations(*sources, SplitList(args.Value("locations")));
+  Progress progress("check", static_cast<long>(sources->size()));
+  for (size_t r = 0; r < sources->size(); ++r) {
+    if (Interrupted()) return false;
+    tally->Add(ReadRecording((*sources)[r]));
+    progress.Step(static_cast<long>(r + 1));
+  }
+  progress.Finish();
+  return true;
 }
 
 }  // namespace
@@ -76,7 +84,11 @@ int RunExtract(const Arguments& args) {
   const ExtractionOptions options = ExtractionFromArgs(args);
   const int threads = args.Threads();
   ReadingTally tally;
-  const std::vector<RecordingSource> sources = CheckedSources(args, format, &tally);
+  std::vector<RecordingSource> sources;
+  if (!CheckSources(args, format, &sources, &tally)) {
+    std::fprintf(stderr, "interrupted while checking the recordings: nothing written\n");
+    return kExitRuntime;
+  }
   OutputFolder out(args.Value("out"));
   out.Create("games");
   AtomicFileWriter skipped(out.path() + "/skipped.csv");
