@@ -105,6 +105,20 @@ check "NGSIM ids flatten the nested location" test -n "$(ls "$tmp/layout-n/games
 printf 'track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width\n1,1,100,Car,1.0,2.0,3,4,0.9,4.5,1.8\n1,2,200,Car,1.3,2.4,3,4,0.9,4.5,1.8\n2,1,100,pedestrian/bicycle,5.0,2.0,1,0,0,1,1\n2,2,200,pedestrian/bicycle,5.1,2.0,1,0,0,1,1\n' >"$tmp/vehicle_tracks_010.csv"
 expect 0 "skipped 2 rows of agent_type 'pedestrian/bicycle' \(known: car, truck, bus, motorcycle\)" "$gdch" extract "$tmp/vehicle_tracks_010.csv" --format interaction --out "$tmp/classes"
 
+# Ctrl-C during the extraction keeps the recordings finished, with their index and skipped pairs
+for k in $(seq 1 40); do mkdir -p "$tmp/many/loc$k"; cp "$tmp/syn-i2/vehicle_tracks_000.csv" "$tmp/many/loc$k/"; done
+"$gdch" extract "$tmp/many" --format interaction --threads 1 --out "$tmp/many-games" 2>"$tmp/many.err" &
+pid=$!
+for _ in $(seq 600); do grep -q "^extract: " "$tmp/many.err" 2>/dev/null && break; sleep 0.05; done
+kill -INT $pid
+wait $pid
+rc=$?
+games=$(($(wc -l <"$tmp/many-games/index.csv" 2>/dev/null || echo 1) - 1))
+check "interrupted extract exits 1 ($rc) and says so" test $rc -eq 1 -a -n "$(grep '^interrupted: ' "$tmp/many.err")"
+check "interrupted extract keeps the finished recordings' games ($games of 160)" test $games -gt 0 -a $games -lt 160
+check "interrupted extract wrote skipped.csv" test -s "$tmp/many-games/skipped.csv"
+check "every game in the index was written" test "$(ls "$tmp/many-games/games" | wc -l)" -eq $games
+
 # bad input: exit 2 and a message naming what is wrong
 expect 2 "--format ind\|interaction\|ngsim is required" "$gdch" extract "$tmp/ind" --out "$tmp/x"
 expect 2 '--format: expected ind, interaction or ngsim, got "csv"' "$gdch" extract "$tmp/ind" --format csv --out "$tmp/x"
