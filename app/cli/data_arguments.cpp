@@ -34,6 +34,11 @@ ExtractionOptions ExtractionFromArgs(const Arguments& args) {
   if (std::fabs(levels - std::round(levels)) > 1e-9)
     throw UsageError("--dt-p, --dt-h: the decision period must divide the horizon, got " +
                      args.Value("dt-p", "2") + " and " + args.Value("dt-h", "6"));
+  if (std::round(levels) > kMaxDecisionLevels)
+    throw UsageError("--dt-p, --dt-h: the games would have " +
+                     std::to_string(static_cast<int>(std::round(levels))) +
+                     " decision levels; at most " + std::to_string(kMaxDecisionLevels) +
+                     " are supported");
   if (wait < 1 || wait > 16 || wait != static_cast<int>(wait) || proceed < 1 || proceed > 16 ||
       proceed != static_cast<int>(proceed))
     throw UsageError("--wait, --proceed: expected whole numbers in [1, 16]");

@@ -73,7 +73,7 @@ void CheckTiming(const Scenario& s) {
     throw InputError("/game/sample_dt_s",
                      Fmt("the sample step %g s does not divide the decision period dt_p_s %g s",
                          g.sample_dt_s, g.dt_p_s));
-  if (std::round(g.dt_h_s / g.dt_p_s) > 12)
+  if (std::round(g.dt_h_s / g.dt_p_s) > kMaxDecisionLevels)
     throw InputError("/game/dt_p_s",
                      Fmt("the game has %g decision levels; at most 12 are supported",
                          std::round(g.dt_h_s / g.dt_p_s)));

@@ -15,6 +15,8 @@ namespace gdch {
 
 /// Current scenario-file schema version.
 inline constexpr int kScenarioSchemaVersion = 1;
+/// Decision levels a game may have (dt_h / dt_p): the tree grows exponentially with them.
+inline constexpr int kMaxDecisionLevels = 12;
 
 /// Most vehicles a scenario may hold (the joint tree grows as a product over vehicles).
 inline constexpr int kMaxVehicles = 8;

@@ -125,6 +125,7 @@ expect 2 '--format: expected ind, interaction or ngsim, got "csv"' "$gdch" extra
 expect 2 "no such file or folder" "$gdch" extract "$tmp/none" --format ind --out "$tmp/x"
 expect 2 "no interaction recording here or in its subfolders" "$gdch" extract "$tmp/ind" --format interaction --out "$tmp/x"
 expect 2 "the decision period must divide the horizon, got 4 and 6" "$gdch" extract "$tmp/ind" --format ind --dt-p 4 --out "$tmp/x"
+expect 2 "the games would have 30 decision levels; at most 12 are supported" "$gdch" extract "$tmp/ind" --format ind --dt-p 2 --dt-h 60 --out "$tmp/x"
 expect 2 '--models: unknown model "lk9"' "$gdch" match "$tmp/ind-games" --models lk9
 expect 2 '--counting: expected game, vehicle or decision, got "half"' "$gdch" match "$tmp/ind-games" --counting half
 expect 2 "--games: expected a whole number" "$gdch" synth --format ind --games -3 --out "$tmp/x"
