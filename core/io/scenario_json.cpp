@@ -240,9 +240,12 @@ GameSettings ReadGame(const Json* j, const std::string& ptr, int vehicle_count) 
   g.aggregation = r.Choice("aggregation", "lexicographic", {"lexicographic", "threshold_scalar"}) == "lexicographic"
                       ? Aggregation::kLexicographic
                       : Aggregation::kThresholdScalar;
-  g.value_mode = r.Choice("value", "combine_steps", {"combine_steps", "combine_means"}) == "combine_steps"
-                     ? GameSettings::ValueMode::kCombineSteps
-                     : GameSettings::ValueMode::kCombineMeans;
+  {
+    const std::string value = r.Choice("value", "combine_steps", {"combine_steps", "combine_means", "authors_recursive"});
+    g.value_mode = value == "combine_steps"   ? GameSettings::ValueMode::kCombineSteps
+                   : value == "combine_means" ? GameSettings::ValueMode::kCombineMeans
+                                              : GameSettings::ValueMode::kAuthorsRecursive;
+  }
   g.crash_gap_m = r.Number("crash_gap_m", g.crash_gap_m, Bounds::NonNegative());
   g.merge_tolerance_m = r.Number("merge_tolerance_m", g.merge_tolerance_m, Bounds::Closed(0.0, 10.0));
   g.stop_window_m = r.Number("stop_window_m", g.stop_window_m, Bounds{0.0, 500.0, true, false});

@@ -42,8 +42,9 @@ bool SameScores(const List& a, const List& b, ScoreOf score_of = {}) {
 
 /// How step utilities and a child's value combine into a node's value, for one vehicle with
 /// type gamma. `combine_steps` (default): the score is the discounted mean of the combined
-/// step utilities (the authors' reading); `combine_means`: the score combines the discounted
-/// means of safety and progress once. Safety and progress are tracked either way.
+/// step utilities; `combine_means`: the score combines the discounted means of safety and
+/// progress once; `authors_recursive`: combined per step, each step averaged with its
+/// child's value (the authors' code). Safety and progress are tracked either way.
 ///
 /// The backup weights are computed once per rule, so the inline paths below cost a few
 /// multiplications; they give exactly BackupValue's results (the same operations in the same

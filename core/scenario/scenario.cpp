@@ -23,7 +23,15 @@ const char* AggregationName(Aggregation a) {
 }
 
 const char* ValueModeName(GameSettings::ValueMode m) {
-  return m == GameSettings::ValueMode::kCombineSteps ? "combine_steps" : "combine_means";
+  switch (m) {
+    case GameSettings::ValueMode::kCombineSteps:
+      return "combine_steps";
+    case GameSettings::ValueMode::kCombineMeans:
+      return "combine_means";
+    case GameSettings::ValueMode::kAuthorsRecursive:
+      return "authors_recursive";
+  }
+  return "combine_steps";
 }
 
 const char* SuccessKindName(SuccessKind k) {

@@ -111,7 +111,11 @@ struct GameSettings {
   /// Value over the horizon (docs/models.md): combine safety and progress per step, then
   /// take the discounted mean (default, the authors' reading), or take the discounted means of
   /// safety and progress and combine them once.
-  enum class ValueMode { kCombineSteps, kCombineMeans };
+  /// combine_steps: the discounted mean of the combined step utilities; combine_means: the
+  /// discounted means of safety and progress, combined once; authors_recursive: combined
+  /// per step, each step averaged with its child's value, (u + delta V_child) / (1 + delta)
+  /// (the authors' code: three levels weigh 1/2, 1/4, 1/8 and the continuation 1/8).
+  enum class ValueMode { kCombineSteps, kCombineMeans, kAuthorsRecursive };
   ValueMode value_mode = ValueMode::kCombineSteps;
   /// A footprint gap at or below this is a crash [m].
   double crash_gap_m = 0.1;
