@@ -38,15 +38,13 @@ Recording ReadInteractionRecording(std::istream& stream, const std::string& name
   const RowChecks check(in, rec);
   std::unordered_map<int64_t, size_t> index;
   std::unordered_set<int64_t> skipped;
-  bool have_grid = false;
-  double grid_offset_ms = 0.0;
+  FrameGrid grid(100.0);  // 10 Hz
   while (in.Next()) {
     const int64_t id = in.Integer(c_track);
     const int64_t frame = check.Frame(c_frame);
     const int64_t ms = in.Integer(c_time);
     if (ms < 0) in.Fail(c_time, "expected a time >= 0 ms, found " + std::to_string(ms));
-    CheckFrameGrid(in, c_frame, frame, static_cast<double>(ms), 100.0, &have_grid,
-                   &grid_offset_ms);
+    grid.Check(in, c_frame, frame, static_cast<double>(ms));
     const std::string_view type = in.Text(c_type);
     if (!IsKnownClass(type, InteractionVehicleTypes())) {
       skipped.insert(id);
@@ -67,7 +65,7 @@ Recording ReadInteractionRecording(std::istream& stream, const std::string& name
       const RecordedTrack& t = rec.tracks[it->second];
       if (length_m != t.length_m || width_m != t.width_m)
         check.Warn("footprint changes within a track");
-      if (LowerAscii(type) != LowerAscii(t.agent_class))
+      if (!EqualsIgnoringCase(type, t.agent_class))
         in.Fail(c_type, "track " + std::to_string(id) + " was '" + t.agent_class +
                             "' on an earlier row, found " + std::string(type));
     }

@@ -51,14 +51,12 @@ Recording ReadNgsimRecording(std::istream& stream, const std::string& name) {
   std::unordered_map<int64_t, size_t> index;
   int64_t earliest_ms = std::numeric_limits<int64_t>::max();
   std::vector<std::vector<int64_t>> times_ms;  // per track, kept exact until the epoch is known
-  bool have_grid = false;
-  double grid_offset_ms = 0.0;
+  FrameGrid grid(100.0);  // 10 Hz
   while (in.Next()) {
     const int64_t id = in.Integer(c_id);
     const int64_t frame = check.Frame(c_frame);
     const int64_t ms = in.Integer(c_time);
-    CheckFrameGrid(in, c_frame, frame, static_cast<double>(ms), 100.0, &have_grid,
-                   &grid_offset_ms);
+    grid.Check(in, c_frame, frame, static_cast<double>(ms));
     const int64_t v_class = in.Integer(c_class);
     const char* class_name = ClassName(v_class);
     if (!class_name)

@@ -83,17 +83,17 @@ int64_t RowChecks::Frame(int column) const {
 
 void RowChecks::Warn(const std::string& kind) const { ++recording_.warnings[kind]; }
 
-std::string LowerAscii(std::string_view text) {
-  std::string out(text);
-  for (char& c : out)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return out;
+bool EqualsIgnoringCase(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  const auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
+  for (size_t k = 0; k < a.size(); ++k)
+    if (lower(a[k]) != lower(b[k])) return false;
+  return true;
 }
 
 bool IsKnownClass(std::string_view name, const std::vector<std::string>& known) {
-  const std::string lower = LowerAscii(name);
   for (const std::string& k : known)
-    if (lower == k) return true;
+    if (EqualsIgnoringCase(name, k)) return true;
   return false;
 }
 
@@ -108,20 +108,18 @@ void RequireRows(const CsvStream& in) {
     throw InputError(in.source(), "no rows after the header (an empty recording)");
 }
 
-void CheckFrameGrid(const CsvStream& in, int frame_column, int64_t frame, double time_ms,
-                    double period_ms, bool* have_first, double* first_offset_ms) {
-  const double offset = time_ms - static_cast<double>(frame) * period_ms;
-  if (!*have_first) {
-    *have_first = true;
-    *first_offset_ms = offset;
+void FrameGrid::Check(const CsvStream& in, int frame_column, int64_t frame, double time_ms) {
+  const double offset = time_ms - static_cast<double>(frame) * period_ms_;
+  if (!set_) {
+    set_ = true;
+    offset_ms_ = offset;
     return;
   }
   // (half a millisecond: the timestamps are whole milliseconds)
-  if (std::fabs(offset - *first_offset_ms) > 0.5)
+  if (std::fabs(offset - offset_ms_) > 0.5)
     in.Fail(frame_column, "frame " + std::to_string(frame) + " at " + Shown(time_ms) +
-                              " ms is off the file's grid of one frame per " + Shown(period_ms) +
-                              " ms (its first row puts frame 0 at " + Shown(*first_offset_ms) +
-                              " ms)");
+                              " ms is off the file's grid of one frame per " + Shown(period_ms_) +
+                              " ms (its first row puts frame 0 at " + Shown(offset_ms_) + " ms)");
 }
 
 }  // namespace gdch

@@ -64,9 +64,9 @@ class RowChecks {
   Recording& recording_;
 };
 
-/// Lower-case ASCII copy (class names are matched without case, as the datasets' own tools
-/// compare them).
-std::string LowerAscii(std::string_view text);
+/// True when `a` and `b` are equal ignoring ASCII case (class names are matched without
+/// case, as the datasets' own tools compare them); allocates nothing, as it runs per row.
+bool EqualsIgnoringCase(std::string_view a, std::string_view b);
 
 /// True when `name` (any case) is one of `known` (lower case).
 bool IsKnownClass(std::string_view name, const std::vector<std::string>& known);
@@ -78,10 +78,19 @@ std::string ClassList(const std::vector<std::string>& known);
 /// only a header).
 void RequireRows(const CsvStream& in);
 
-/// Checks that frame `frame` at time `time_ms` keeps the offset time - frame * period of the
-/// file's first row (every row on one grid at the recording's rate); `first` holds that
-/// offset once set. Fails at `frame_column` otherwise.
-void CheckFrameGrid(const CsvStream& in, int frame_column, int64_t frame, double time_ms,
-                    double period_ms, bool* have_first, double* first_offset_ms);
+/// The grid a file's frames lie on: every row keeps the first row's offset between its time
+/// and frame x period (one grid at the recording's rate).
+class FrameGrid {
+ public:
+  explicit FrameGrid(double period_ms) : period_ms_(period_ms) {}
+  /// Checks frame `frame` at `time_ms` against the grid (set by the first row); fails at
+  /// `frame_column` of `in`'s current row otherwise.
+  void Check(const CsvStream& in, int frame_column, int64_t frame, double time_ms);
+
+ private:
+  double period_ms_;
+  bool set_ = false;
+  double offset_ms_ = 0.0;  // time - frame * period of the first row
+};
 
 }  // namespace gdch

@@ -188,14 +188,18 @@ TEST_CASE("the sweep figure's error bars span each success rate's bootstrap inte
       CHECK(series.x_intervals[0].x() <= series.points[0].x());
       CHECK(series.x_intervals[0].y() >= series.points[0].x());
     }
-  double widest = 0.0, bar_of_widest = 0.0;
-  for (const SummaryRow& r : rows)
-    widest = std::max(widest, r.success_ci_high - r.success_ci_low);
-  for (const Primitive& p : fig.items)
-    if (p.tag.rfind("errorbar:", 0) == 0 && p.points.size() == 2 && p.points[0].y() == p.points[1].y())
-      bar_of_widest = std::max(bar_of_widest, p.points[1].x() - p.points[0].x());
-  CHECK(widest > 0.0);
-  CHECK(bar_of_widest > 0.0);
+  // each horizontal bar spans its interval in figure pixels: the panels are the same width,
+  // so a bar's length over its interval's width is one scale for every bar
+  std::vector<double> scales;
+  size_t row = 0;
+  for (const Primitive& p : fig.items) {
+    if (p.tag.rfind("errorbar:", 0) != 0 || p.points[0].y() != p.points[1].y()) continue;
+    const SummaryRow& r = rows[row++];
+    if (r.success_ci_high - r.success_ci_low > 1e-6)
+      scales.push_back((p.points[1].x() - p.points[0].x()) / (r.success_ci_high - r.success_ci_low));
+  }
+  REQUIRE(scales.size() >= 5);
+  for (double s : scales) CHECK(s == doctest::Approx(scales[0]).epsilon(1e-6));
 }
 
 TEST_CASE("utility heat map: one cell per joint action of the slice, coloured by the row vehicle's safety") {
