@@ -26,7 +26,8 @@ std::string TreeSummaryToJson(const TreeSummary& s) {
                         {"levels", levels},
                         {"candidates", v.candidates},
                         {"dropped_infeasible", v.dropped_infeasible},
-                        {"dropped_merged", v.dropped_merged}});
+                        {"dropped_merged", v.dropped_merged},
+                        {"capped_for_curve", v.capped_for_curve}});
   }
   j["vehicles"] = vehicles;
   j["build_seconds"] = s.build_seconds;

@@ -29,6 +29,8 @@ struct Trajectory {
   Maneuver maneuver = Maneuver::kProceed;
   /// False when it stays within the normal accel/jerk/lateral limits.
   bool aggressive = false;
+  /// Proceed: the target was lowered to the curve speed of the path ahead.
+  bool capped_for_curve = false;
   /// Proceed: the target speed; wait: 0 [m/s].
   double target_speed_mps = 0.0;
   /// Arc position of the node's state and where the transient ends [m]; for a wait

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gdch {
 namespace {
@@ -82,7 +83,19 @@ bool NearDuplicate(const std::vector<Trajectory>& kept, const Trajectory& t, dou
   return false;
 }
 
+// the arc length a profile covers over the span the limits are checked on [m]
+double CheckedDistance(const TrajectoryRequest& rq, const SpeedProfile& profile) {
+  return profile.At(std::max(profile.transient_duration_s(), rq.dt_h_s)).s_m;
+}
+
 }  // namespace
+
+double CurveSpeedCap(const Path& path, double s0_m, double s1_m, double max_lat_accel_mps2) {
+  const double kappa = path.MaxAbsCurvature(s0_m, s1_m);
+  if (kappa <= 0.0) return std::numeric_limits<double>::infinity();
+  // a hair below the limit, so that the check of the capped profile cannot fail on rounding
+  return std::sqrt(max_lat_accel_mps2 / kappa) * (1.0 - 1e-9);
+}
 
 std::vector<TrajectorySample> SampleTrajectory(const Path& path, const SpeedProfile& profile, double s_start_m,
                                                double t0_s, double sample_dt_s, int count) {
@@ -126,24 +139,33 @@ std::vector<Trajectory> GenerateTrajectories(const TrajectoryRequest& rq, Genera
   const VehicleState& x = rq.state;
   const bool at_rest = x.v_mps < 0.05 && std::abs(x.a_mps2) < 0.05;
 
-  auto consider = [&](Maneuver m, double target, const SpeedProfile& profile, const SpeedProfile* fallback) {
-    ++rep.candidates;
-    Trajectory t;
-    if (!Realise(rq, m, target, profile, &t) && !(fallback && Realise(rq, m, target, *fallback, &t))) {
-      ++rep.dropped_infeasible;
-      return;
-    }
+  auto keep = [&](Trajectory&& t) {
     if (NearDuplicate(out, t, rq.merge_tolerance_m)) {
       ++rep.dropped_merged;
       return;
     }
     out.push_back(std::move(t));
   };
+  auto consider = [&](Maneuver m, double target, const SpeedProfile& profile) {
+    ++rep.candidates;
+    Trajectory t;
+    if (!Realise(rq, m, target, profile, &t)) {
+      ++rep.dropped_infeasible;
+      return;
+    }
+    keep(std::move(t));
+  };
+  // a proceed target: the normal style if feasible, else the strong one
+  auto realise_proceed = [&](double target, Trajectory* t) {
+    const SpeedProfile normal = SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, target, lim.normal_accel_mps2, lim.normal_jerk_mps3);
+    const SpeedProfile strong = SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, target, lim.max_accel_mps2, lim.max_jerk_mps3);
+    return Realise(rq, Maneuver::kProceed, target, normal, t) || Realise(rq, Maneuver::kProceed, target, strong, t);
+  };
 
   // wait: come to rest, the gentlest at the stop point (or the far end of the stop window)
   if (rq.counts.wait > 0) {
     if (at_rest) {
-      consider(Maneuver::kWait, 0.0, SpeedProfile(0.0, 0.0, {}, /*stop_at_zero=*/true), nullptr);
+      consider(Maneuver::kWait, 0.0, SpeedProfile(0.0, 0.0, {}, /*stop_at_zero=*/true));
     } else {
       const double d_min = StopDistance(x, lim.max_accel_mps2, lim.max_jerk_mps3);
       // the far end of the window: the stop point when it can be reached, else past d_min
@@ -153,7 +175,7 @@ std::vector<Trajectory> GenerateTrajectories(const TrajectoryRequest& rq, Genera
       const int w = rq.counts.wait;
       for (int k = 0; k < w; ++k) {
         const double d = w == 1 ? d_hi : d_hi - (d_hi - d_lo) * k / (w - 1);
-        consider(Maneuver::kWait, 0.0, StopProfile(x, d, lim), nullptr);
+        consider(Maneuver::kWait, 0.0, StopProfile(x, d, lim));
       }
     }
   }
@@ -172,10 +194,32 @@ std::vector<Trajectory> GenerateTrajectories(const TrajectoryRequest& rq, Genera
           if (std::abs(targets[k] - x.v_mps) < std::abs(targets[nearest] - x.v_mps)) nearest = k;
         targets[nearest] = x.v_mps;
       }
+      std::vector<double> tried;
       for (double vt : targets) {
+        ++rep.candidates;
+        tried.push_back(vt);
+        Trajectory t;
+        if (realise_proceed(vt, &t)) {
+          keep(std::move(t));
+          continue;
+        }
+        // too fast for a curve ahead: slow for it, as a driver does, rather than drop the target
         const SpeedProfile normal = SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, vt, lim.normal_accel_mps2, lim.normal_jerk_mps3);
-        const SpeedProfile strong = SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, vt, lim.max_accel_mps2, lim.max_jerk_mps3);
-        consider(Maneuver::kProceed, vt, normal, &strong);
+        const double cap = CurveSpeedCap(*rq.path, x.s_m, x.s_m + CheckedDistance(rq, normal), lim.max_lat_accel_mps2);
+        if (!(cap < vt) || cap < lo || !realise_proceed(cap, &t)) {
+          ++rep.dropped_infeasible;
+          continue;
+        }
+        bool repeated = false;
+        for (double v : tried) repeated |= std::abs(v - cap) < 1e-6;
+        if (repeated) {
+          ++rep.dropped_merged;
+          continue;
+        }
+        tried.push_back(cap);
+        t.capped_for_curve = true;
+        ++rep.capped_for_curve;
+        keep(std::move(t));
       }
     }
   }

@@ -46,11 +46,14 @@ struct GenerationReport {
   int candidates = 0;
   int dropped_infeasible = 0;
   int dropped_merged = 0;
+  /// Proceed targets lowered to the curve speed of the path ahead (kept, not dropped).
+  int capped_for_curve = 0;
   /// Adds another generation's counts (a lattice sums its nodes').
   GenerationReport& operator+=(const GenerationReport& o) {
     candidates += o.candidates;
     dropped_infeasible += o.dropped_infeasible;
     dropped_merged += o.dropped_merged;
+    capped_for_curve += o.capped_for_curve;
     return *this;
   }
 };
@@ -60,8 +63,16 @@ struct GenerationReport {
 /// to counts.proceed proceed trajectories (target speeds spread over the proceed range, the
 /// nearest snapped to the current speed). Every kinematic limit is checked over the profile
 /// until max(transient end, dt_h); infeasible candidates are dropped, never clipped. A
-/// vehicle at rest has a single wait trajectory (it stays at rest).
+/// proceed target that the lateral limit forbids on the path ahead slows for the curve
+/// instead: it is lowered to the curve speed sqrt(max_lat_accel / |kappa|max) of the
+/// stretch the original profile covers (CurveSpeedCap), kept if that profile is feasible,
+/// and dropped as a duplicate when an earlier target already has that speed. A vehicle at
+/// rest has a single wait trajectory (it stays at rest).
 std::vector<Trajectory> GenerateTrajectories(const TrajectoryRequest& request, GenerationReport* report = nullptr);
+
+/// The speed [m/s] that keeps v^2 |kappa| within `max_lat_accel_mps2` over arc positions
+/// [s0_m, s1_m] of `path`; infinity on a straight stretch.
+double CurveSpeedCap(const Path& path, double s0_m, double s1_m, double max_lat_accel_mps2);
 
 /// Samples `trajectory` at t = t0 + k * sample_dt for k = 1..count (positions from the path;
 /// beyond the profile's transient the final speed holds).

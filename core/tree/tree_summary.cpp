@@ -21,6 +21,7 @@ TreeSummary SummarizeTree(const GameTree& tree) {
     v.candidates = lat.report().candidates;
     v.dropped_infeasible = lat.report().dropped_infeasible;
     v.dropped_merged = lat.report().dropped_merged;
+    v.capped_for_curve = lat.report().capped_for_curve;
     for (int k = 0; k < tree.levels(); ++k) {
       LevelTrajectoryCounts c;
       c.nodes = lat.level_node_count(k);
@@ -69,8 +70,8 @@ std::string TreeSummaryText(const TreeSummary& s) {
                     c.aggressive, c.nodes);
       out += buf;
     }
-    std::snprintf(buf, sizeof buf, "         candidates %d, dropped as infeasible %d, merged %d\n", v.candidates,
-                  v.dropped_infeasible, v.dropped_merged);
+    std::snprintf(buf, sizeof buf, "         candidates %d, capped for a curve %d, dropped as infeasible %d, merged %d\n",
+                  v.candidates, v.capped_for_curve, v.dropped_infeasible, v.dropped_merged);
     out += buf;
   }
   std::snprintf(buf, sizeof buf, "\nbuild time: %.3f s, memory: %.2f MiB (estimated %.2f MiB, budget %.0f MiB)\n",

@@ -26,6 +26,8 @@ struct VehicleTreeSummary {
   int candidates = 0;
   int dropped_infeasible = 0;
   int dropped_merged = 0;
+  /// Proceed targets lowered to the curve speed of the path ahead.
+  int capped_for_curve = 0;
 };
 
 struct TreeSummary {

@@ -61,8 +61,9 @@ expect 2 'gdch solve: --model: unknown model "level9"' "$gdch" solve "$root/scen
 expect 2 "gdch solve: --depth goes with --dump-tree" "$gdch" solve "$root/scenarios/lt.json" --depth 2
 "$gdch" solve "$root/scenarios/lt.json" --model all --types 0,0 --json "$tmp/s.json" >/dev/null && json_ok "$tmp/s.json" \
   && [[ $(grep -o '"label":' "$tmp/s.json" | wc -l) -eq 10 ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: solve --json"; }
+# two levels of LT: the root and its 64 children (4 wait + 4 proceed for each vehicle)
 "$gdch" solve "$root/scenarios/lt.json" --dump-tree "$tmp/d.json" --depth 2 >/dev/null && json_ok "$tmp/d.json" \
-  && [[ $(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(len(d["nodes"]), d["dumped_levels"])' "$tmp/d.json") == "57 2" ]] \
+  && [[ $(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(len(d["nodes"]), d["dumped_levels"])' "$tmp/d.json") == "65 2" ]] \
   && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: solve --dump-tree --depth 2"; }
 expect 1 "the tree dump would exceed 1 MiB; dump fewer levels with --depth K" "$gdch" solve "$root/scenarios/lt.json" --dump-tree "$tmp/big.json" --max-dump-mib 1
 [[ ! -e "$tmp/big.json" ]] && ! ls "$tmp"/big.json.tmp* >/dev/null 2>&1 && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: a refused dump left a file"; }

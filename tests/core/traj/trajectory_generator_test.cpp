@@ -124,21 +124,78 @@ TEST_CASE("proceed targets spread over the range, the nearest snapped to the cur
   CHECK(targets[3] == doctest::Approx(18.0));
 }
 
-TEST_CASE("infeasible candidates on a tight curve are dropped, not clipped") {
+namespace {
+
+// a straight approach of 30 m, then a quarter circle of radius 12 m
+Path TightCurve() {
   std::vector<Vec2> pts = {{0, -30}};
   for (int k = 0; k <= 45; ++k) {
     const double a = M_PI / 2 * k / 45.0;
     pts.emplace_back(-12 + 12 * std::cos(a), 12 * std::sin(a));
   }
-  const Path path(pts);
+  return Path(pts);
+}
+
+}  // namespace
+
+TEST_CASE("proceed targets too fast for a curve ahead slow for it instead of being dropped") {
+  const Path path = TightCurve();
   TrajectoryRequest rq = StraightRequest(path, 25.0, 5.0, 0.0);
   rq.proceed_speeds = {0.5, 12.0};
   GenerationReport report;
   const auto set = GenerateTrajectories(rq, &report);
-  // on a radius of 12 m the lateral limit 5.6 m/s^2 allows sqrt(5.6 * 12) = 8.2 m/s
-  for (const Trajectory& t : set) CHECK(t.target_speed_mps <= std::sqrt(5.6 * 12.0) + 0.2);
-  CHECK(report.dropped_infeasible >= 1);
-  CHECK(report.candidates == report.dropped_infeasible + static_cast<int>(set.size()));
+  // targets 0.5, 5 (snapped to v0), 8.17 and 12 m/s; the arc's curve speed is
+  // sqrt(5.6 m/s^2 / kappa) with kappa = 1/12 m (a little more where the smoothing bends the
+  // entry), so 12 m/s is lowered to about 8.2 m/s; 8.17 is just below and kept as it is
+  const double curve_speed = CurveSpeedCap(path, 25.0, 80.0, rq.limits.max_lat_accel_mps2);
+  CHECK(curve_speed == doctest::Approx(std::sqrt(5.6 * 12.0)).epsilon(0.05));
+  std::vector<double> proceed_targets;
+  for (const Trajectory& t : set) {
+    CheckLimits(rq, t, std::max(t.profile.transient_duration_s(), rq.dt_h_s));
+    if (t.maneuver != Maneuver::kProceed) continue;
+    proceed_targets.push_back(t.target_speed_mps);
+    CHECK(t.target_speed_mps <= curve_speed + 1e-9);
+    CHECK(t.capped_for_curve == (t.target_speed_mps == curve_speed));
+  }
+  CHECK(report.candidates == report.dropped_infeasible + report.dropped_merged + static_cast<int>(set.size()));
+  CHECK(report.capped_for_curve >= 1);
+  CHECK(proceed_targets.size() + report.dropped_infeasible + report.dropped_merged >= 4);
+  // with the cap no target of this request is lost: the tightest lateral check passes at every one
+  CHECK(report.dropped_infeasible == 0);
+}
+
+TEST_CASE("targets that cap to the same curve speed are kept once") {
+  const Path path = TightCurve();
+  TrajectoryRequest rq = StraightRequest(path, 25.0, 5.0, 0.0);
+  rq.proceed_speeds = {0.5, 20.0};
+  rq.counts = {0, 6};
+  GenerationReport report;
+  const auto set = GenerateTrajectories(rq, &report);
+  // targets 0.5, 4.4 (snapped to 5), 8.3, 12.2, 16.1, 20: the last four exceed the curve
+  // speed (8.17 m/s) and cap to it, the first of them kept and three merged into it
+  int capped = 0;
+  for (const Trajectory& t : set) capped += t.capped_for_curve;
+  CHECK(set.size() == 3);
+  CHECK(capped == 1);
+  CHECK(report.capped_for_curve == 1);
+  CHECK(report.dropped_merged == 3);
+}
+
+TEST_CASE("a target below the proceed range after capping is dropped") {
+  const Path path = TightCurve();
+  TrajectoryRequest rq = StraightRequest(path, 25.0, 5.0, 0.0);
+  rq.proceed_speeds = {9.0, 12.0};  // every target above the curve speed, and so is the range
+  rq.counts = {0, 2};
+  GenerationReport report;
+  const auto set = GenerateTrajectories(rq, &report);
+  CHECK(set.empty());
+  CHECK(report.dropped_infeasible == 2);
+  CHECK(report.capped_for_curve == 0);
+}
+
+TEST_CASE("the curve speed is infinite on a straight stretch") {
+  const Path path({{0, 0}, {400, 0}});
+  CHECK(std::isinf(CurveSpeedCap(path, 0.0, 100.0, 5.6)));
 }
 
 TEST_CASE("merging near-identical trajectories keeps the first of each cluster") {

@@ -422,3 +422,34 @@ TEST_CASE("every lattice node's trajectories are the generator's for its state, 
     CHECK(repeated > 10);  // states are reached again on these roads
   }
 }
+
+TEST_CASE("every shipped scenario keeps a proceed trajectory wherever a curve lies ahead") {
+  // a target too fast for a turn slows for it, so no node on a curved path loses every
+  // proceed trajectory to the lateral limit; every kept trajectory respects that limit
+  for (const char* name : {"lt", "rt", "pp", "mbi", "ic"}) {
+    CAPTURE(name);
+    const Scenario s = test::Shipped(name);
+    const GameTree tree(s);
+    int capped = 0;
+    for (int i = 0; i < tree.vehicle_count(); ++i) {
+      const VehicleLattice& lat = tree.lattice(i);
+      const Path& path = tree.world().path(lat.path_index());
+      const bool curved = path.MaxAbsCurvature(0.0, path.length()) > 1e-3;
+      capped += lat.report().capped_for_curve;
+      for (const LatticeNode& node : lat.nodes()) {
+        int proceed = 0;
+        for (int k = node.first_trajectory; k < node.first_trajectory + node.trajectory_count; ++k) {
+          const Trajectory& t = lat.trajectories()[k];
+          proceed += t.maneuver == Maneuver::kProceed;
+          CHECK(t.peak_lat_accel_mps2 <= s.game.limits.max_lat_accel_mps2 + 1e-9);
+          CHECK(t.profile.peak_abs_accel_mps2() <= s.game.limits.max_accel_mps2 + 1e-6);
+          CHECK(t.profile.peak_abs_jerk_mps3() <= s.game.limits.max_jerk_mps3 + 1e-6);
+        }
+        if (curved) CHECK(proceed > 0);
+      }
+    }
+    // the turning scenarios' lattices hold capped targets, the straight ones none
+    const std::string n = name;
+    CHECK((capped > 0) == (n == "lt" || n == "rt" || n == "mbi"));
+  }
+}
