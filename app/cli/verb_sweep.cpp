@@ -23,9 +23,9 @@ VerbSpec SweepSpec() {
   s.usage =
       "gdch sweep FILE... --out DIR [--speeds LO:HI:N] [--models LIST] [--types all|LIST] "
       "[--threads N] [--shard K/N]";
-  s.summary = "every initial state x type combination x model: runs.csv, summary.csv, summary.json";
+  s.summary = "every initial state x type combination x model: runs.csv, summary.csv, summary.json, states.csv";
   s.options = {
-      {"out", true, "DIR", "folder for runs.csv, summary.csv and summary.json (created)"},
+      {"out", true, "DIR", "folder for runs.csv, summary.csv, summary.json and states.csv (created)"},
       {"speeds", true, "LO:HI:N",
        "replace every speed axis of the scenarios' sweeps by N speeds from LO to HI"},
       {"models", true, "LIST",
@@ -198,7 +198,7 @@ int RunSweep(const Arguments& args) {
                  args.Value("out").c_str());
     return kExitRuntime;
   }
-  std::fprintf(stderr, "wrote %zu rows to %s/runs.csv, summary.csv, summary.json\n", rows.size(),
+  std::fprintf(stderr, "wrote %zu rows to %s/runs.csv, summary.csv, summary.json, states.csv\n", rows.size(),
                args.Value("out").c_str());
   return kExitOk;
 }

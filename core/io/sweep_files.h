@@ -1,4 +1,5 @@
-// The files of a sweep: runs.csv (one row per rollout), summary.csv and summary.json.
+// The files of a sweep: runs.csv (one row per rollout), summary.csv, summary.json and
+// states.csv (one row per initial state and population).
 #pragma once
 
 #include <string>
@@ -18,8 +19,10 @@ std::string SummaryCsv(const std::vector<SummaryRow>& summary);
 /// Parses summary.csv text; throws InputError "FILE: line L[, column C]: ..." when malformed.
 std::vector<SummaryRow> ParseSummaryCsv(const std::string& text, const std::string& file);
 std::string SummaryJson(const std::vector<SummaryRow>& summary);
+/// states.csv text: a row per scenario, initial state and population (SummarizeStates).
+std::string StatesCsv(const std::vector<StateSummaryRow>& states);
 
-/// Writes runs.csv, summary.csv and summary.json into `dir` (created if missing), atomically.
+/// Writes runs.csv, summary.csv, summary.json and states.csv into `dir` (created if missing), atomically.
 void WriteSweepFiles(const std::string& dir, const std::vector<SweepRow>& rows);
 
 }  // namespace gdch

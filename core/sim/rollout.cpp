@@ -5,7 +5,7 @@
 #include <limits>
 #include <random>
 
-#include "core/geom/footprint.h"
+#include "core/sim/step_crash.h"
 #include "core/sim/success_predicate.h"
 
 namespace gdch {
@@ -141,26 +141,15 @@ void EvaluateOutcome(const GameTree& tree, RolloutOutcome* o) {
         motion.samples[i].push_back(x);
       }
     }
-    for (int i = 0; i < n; ++i) {
-      for (int j = i + 1; j < n; ++j) {
-        const double gap = tree.PairGap(level, i, j, traj[i], traj[j]);
-        o->min_gap_m = std::min(o->min_gap_m, gap);
-        if (gap > s.game.crash_gap_m || o->crash) continue;
-        // the first sample of this step where the pair is within the crash gap
-        const auto& a = tree.lattice(i).trajectories()[traj[i]].step;
-        const auto& b = tree.lattice(j).trajectories()[traj[j]].step;
-        for (size_t k = 0; k < std::min(a.size(), b.size()); ++k) {
-          const Footprint fa{Vec2(a[k].x_m, a[k].y_m), a[k].heading_rad, s.vehicles[i].length_m, s.vehicles[i].width_m};
-          const Footprint fb{Vec2(b[k].x_m, b[k].y_m), b[k].heading_rad, s.vehicles[j].length_m, s.vehicles[j].width_m};
-          if (FootprintGap(fa, fb) <= s.game.crash_gap_m) {
-            o->crash = true;
-            o->crash_time_s = level * s.game.dt_p_s + a[k].t_s;
-            o->crash_a = i;
-            o->crash_b = j;
-            break;
-          }
-        }
-      }
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) o->min_gap_m = std::min<double>(o->min_gap_m, tree.PairGap(level, i, j, traj[i], traj[j]));
+    if (o->crash) continue;
+    const StepCrash crash = FirstCrashInStep(tree, level, traj.data());
+    if (crash.crash) {
+      o->crash = true;
+      o->crash_time_s = level * s.game.dt_p_s + crash.time_in_step_s;
+      o->crash_a = crash.a;
+      o->crash_b = crash.b;
     }
   }
   if (n < 2) o->min_gap_m = 0.0;

@@ -1,7 +1,5 @@
 #include "core/sim/sweep.h"
 
-#include "core/base/bootstrap.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -125,6 +123,7 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& all_units, const Sw
         // one tree and one session per initial state, shared by every model and type combination
         const GameTree tree(u.instance, options.threads > 1 ? 1 : 0);
         SolveSession session(tree);
+        const EscapePath escape = FindEscapePath(tree);
         const auto populations = Populations(u.instance, options);
         const auto combos = Combos(u.instance, options);
         for (size_t p = 0; p < populations.size(); ++p) {
@@ -145,6 +144,8 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& all_units, const Sw
             row.crash = r.crash_probability;
             row.expected_min_gap_m = r.expected_min_gap_m;
             row.min_gap_m = r.min_gap_m;
+            row.avoidable = escape.avoidable;
+            row.best_min_gap_m = escape.min_gap_m;
             row.maneuvers = r.outcomes.empty() ? "" : ManeuverText(u.instance, r.outcomes[r.most_probable]);
             std::lock_guard<std::mutex> g(lock);
             rows.push_back(std::move(row));
@@ -172,27 +173,55 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& all_units, const Sw
 namespace {
 
 // the cells a summary's intervals resample: each (type combination, initial state) of one
-// (scenario, population), its rows' mean success and crash
+// (scenario, population), its rows' mean success and crash, and whether its state is avoidable
 struct SummaryCells {
-  std::map<std::pair<std::vector<double>, int>, std::pair<double, double>> sums;
-  std::map<std::pair<std::vector<double>, int>, int64_t> counts;
+  struct Cell {
+    double success = 0.0, crash = 0.0;
+    int64_t count = 0;
+    bool avoidable = true;
+  };
+  std::map<std::pair<std::vector<double>, int>, Cell> cells;
   void Add(const SweepRow& r) {
-    auto& sum = sums[{r.types, r.state}];
-    sum.first += r.success;
-    sum.second += r.crash;
-    ++counts[{r.types, r.state}];
+    Cell& c = cells[{r.types, r.state}];
+    c.success += r.success;
+    c.crash += r.crash;
+    c.avoidable = r.avoidable;
+    ++c.count;
   }
-  // the cells' mean success and mean crash, in cell order
-  void Means(std::vector<double>* success, std::vector<double>* crash) const {
-    for (const auto& [cell, sum] : sums) {
-      const double n = static_cast<double>(counts.at(cell));
-      success->push_back(sum.first / n);
-      crash->push_back(sum.second / n);
+  // the cells' mean success and mean crash, in cell order (only avoidable states' cells)
+  void Means(bool avoidable_only, std::vector<double>* success, std::vector<double>* crash) const {
+    for (const auto& [key, c] : cells) {
+      if (avoidable_only && !c.avoidable) continue;
+      success->push_back(c.success / static_cast<double>(c.count));
+      crash->push_back(c.crash / static_cast<double>(c.count));
     }
   }
 };
 
 constexpr int kBootstrapResamples = 2000;
+
+double Mean(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  return v.empty() ? std::nan("") : sum / static_cast<double>(v.size());
+}
+
+// the avoidable states' columns and the state counts of a summary row
+void SummarizeAvoidable(const SummaryCells& cells, std::mt19937_64& rng, SummaryRow* s) {
+  std::map<int, bool> states;
+  for (const auto& [key, c] : cells.cells) states[key.second] = c.avoidable;
+  s->states = static_cast<int>(states.size());
+  for (const auto& [state, avoidable] : states) s->unavoidable_states += !avoidable;
+  std::vector<double> success, crash;
+  cells.Means(true, &success, &crash);
+  s->success_avoidable = Mean(success);
+  s->crash_rate_avoidable = Mean(crash);
+  s->crash_avoidable_ci_low = s->crash_avoidable_ci_high = std::nan("");
+  if (crash.empty()) return;
+  const ConfidenceInterval ci = BootstrapMeanInterval(crash, rng, kBootstrapResamples);
+  s->crash_avoidable_ci_low = ci.low;
+  s->crash_avoidable_ci_high = ci.high;
+}
 
 }  // namespace
 
@@ -234,7 +263,7 @@ std::vector<SummaryRow> Summarize(const std::vector<SweepRow>& rows) {
     s.crash_rate = crash[key].first / crash[key].second;
     // the intervals: seeded from what they are of, the same however the rows were run
     std::vector<double> cell_success, cell_crash;
-    cells[key].Means(&cell_success, &cell_crash);
+    cells[key].Means(false, &cell_success, &cell_crash);
     std::mt19937_64 rng(SeedFromText(key.first + "\n" + key.second));
     const ConfidenceInterval success = BootstrapMeanInterval(cell_success, rng, kBootstrapResamples);
     const ConfidenceInterval crashes = BootstrapMeanInterval(cell_crash, rng, kBootstrapResamples);
@@ -242,6 +271,30 @@ std::vector<SummaryRow> Summarize(const std::vector<SweepRow>& rows) {
     s.success_ci_high = success.high;
     s.crash_ci_low = crashes.low;
     s.crash_ci_high = crashes.high;
+    SummarizeAvoidable(cells[key], rng, &s);
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<StateSummaryRow> SummarizeStates(const std::vector<SweepRow>& rows) {
+  std::map<std::tuple<std::string, int, std::string>, StateSummaryRow> by_state;
+  for (const SweepRow& r : rows) {
+    StateSummaryRow& s = by_state[{r.scenario, r.state, r.population}];
+    s.scenario = r.scenario;
+    s.state = r.state;
+    s.state_values = r.state_values;
+    s.population = r.population;
+    s.avoidable = r.avoidable;
+    s.best_min_gap_m = r.best_min_gap_m;
+    s.mean_success += r.success;
+    s.crash_rate += r.crash;
+    ++s.count;
+  }
+  std::vector<StateSummaryRow> out;
+  for (auto& [key, s] : by_state) {
+    s.mean_success /= static_cast<double>(s.count);
+    s.crash_rate /= static_cast<double>(s.count);
     out.push_back(s);
   }
   return out;

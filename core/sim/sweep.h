@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/escape_path.h"
 #include "core/sim/rollout.h"
 
 namespace gdch {
@@ -44,6 +45,10 @@ struct SweepRow {
   double crash = 0.0;
   double expected_min_gap_m = 0.0;
   double min_gap_m = 0.0;
+  /// The initial state's escape (FindEscapePath, the same for every rollout of the state):
+  /// whether some joint path of its tree is crash-free, and that best path's smallest gap [m].
+  bool avoidable = true;
+  double best_min_gap_m = 0.0;
   std::string maneuvers;  // of the most probable outcome
 };
 
@@ -77,7 +82,9 @@ void SortRows(std::vector<SweepRow>& rows);
 /// across type combinations of the per-combination mean success, mean crash probability, rows;
 /// and 95 % percentile bootstrap intervals of the success and crash rates, resampling the
 /// (type combination, initial state) cells with replacement (2,000 resamples, seeded from the
-/// scenario and population: BootstrapMeanInterval, core/base/bootstrap.h).
+/// scenario and population: BootstrapMeanInterval, core/base/bootstrap.h). The same over the
+/// avoidable initial states only (SweepRow::avoidable): the crashes a model could have
+/// escaped; NaN when no state is avoidable.
 struct SummaryRow {
   std::string scenario;
   std::string population;
@@ -87,7 +94,25 @@ struct SummaryRow {
   int64_t count = 0;
   double success_ci_low = 0.0, success_ci_high = 0.0;
   double crash_ci_low = 0.0, crash_ci_high = 0.0;
+  /// Initial states, and those where every joint path crashes.
+  int states = 0, unavoidable_states = 0;
+  double success_avoidable = 0.0, crash_rate_avoidable = 0.0;
+  double crash_avoidable_ci_low = 0.0, crash_avoidable_ci_high = 0.0;
 };
 std::vector<SummaryRow> Summarize(const std::vector<SweepRow>& rows);
+
+/// Per scenario, initial state and population: the state's escape and the mean success and
+/// crash over its type combinations (states.csv).
+struct StateSummaryRow {
+  std::string scenario;
+  int state = 0;
+  std::string state_values;
+  std::string population;
+  bool avoidable = true;
+  double best_min_gap_m = 0.0;
+  double mean_success = 0.0, crash_rate = 0.0;
+  int64_t count = 0;
+};
+std::vector<StateSummaryRow> SummarizeStates(const std::vector<SweepRow>& rows);
 
 }  // namespace gdch

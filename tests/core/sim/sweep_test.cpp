@@ -129,11 +129,78 @@ TEST_CASE("runs.csv errors name the file, line and column") {
                     doctest::Contains("a/runs.csv: line 1: expected the header \"scenario,state,"));
   const std::string header =
       "scenario,state,state_values,population,types,mode,outcomes,success,crash,expected_min_gap_m,"
-      "min_gap_m,maneuvers\n";
-  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x,l1,0;0,enumerated,3,high,0,1,1,m\n", "r.csv"),
+      "min_gap_m,avoidable,best_min_gap_m,maneuvers\n";
+  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x,l1,0;0,enumerated,3,high,0,1,1,1,2,m\n", "r.csv"),
                     "r.csv: line 2, column 8: expected a number, got \"high\"");
+  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x,l1,0;0,enumerated,3,1,0,1,1,yes,2,m\n", "r.csv"),
+                    "r.csv: line 2, column 12: expected 0 or 1, got \"yes\"");
   CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x\n", "r.csv"),
-                    "r.csv: line 2: expected 12 fields, got 3");
+                    "r.csv: line 2: expected 14 fields, got 3");
   CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,\"x,l1\n", "r.csv"),
                     "r.csv: line 2: unterminated quoted field");
+}
+
+TEST_CASE("unavoidable states are counted apart, and the avoidable crash rate leaves them out") {
+  // two crossing roads, both vehicles held at 12 m/s: 30 m from the crossing each, they
+  // must collide (state 0); with the second vehicle 80 m out it passes behind (state 1)
+  Scenario s;
+  PathDef a, b;
+  a.id = "east";
+  a.points = {{0, 0}, {300, 0}};
+  a.proceed_speed_mps = SpeedRange{12, 12};
+  b = a;
+  b.id = "north";
+  b.points = {{40, -100}, {40, 300}};
+  s.road.paths = {a, b};
+  VehicleDef v;
+  v.id = 1;
+  v.path = "east";
+  v.s0_m = 10;
+  v.speed_mps = 12;
+  v.model = "ac";
+  s.vehicles = {v, v};
+  s.vehicles[1].id = 2;
+  s.vehicles[1].path = "north";
+  s.vehicles[1].s0_m = 70;
+  s.game.trajectories = {0, 1};
+  SweepAxis axis;
+  axis.field = "/vehicles/1/s0_m";
+  axis.values = {70.0, 20.0};
+  s.sweep = {axis};
+  SweepOptions o;
+  o.models = {"l1", "robust"};
+  const auto rows = RunSweep(PlanSweep({{"x", s}}, o), o, nullptr, nullptr);
+  REQUIRE(rows.size() == 2 * 2 * 25);
+  for (const SweepRow& r : rows) {
+    CHECK(r.avoidable == (r.state == 1));
+    CHECK(r.crash == (r.state == 0 ? 1.0 : 0.0));  // one trajectory each: the play is forced
+  }
+  for (const SummaryRow& sum : Summarize(rows)) {
+    CHECK(sum.states == 2);
+    CHECK(sum.unavoidable_states == 1);
+    CHECK(sum.crash_rate == doctest::Approx(0.5));
+    CHECK(sum.crash_rate_avoidable == 0.0);
+    CHECK(sum.success_avoidable == 1.0);  // no success predicate: success is no crash
+    CHECK(sum.crash_avoidable_ci_low == 0.0);
+    CHECK(sum.crash_avoidable_ci_high == 0.0);
+  }
+  const auto states = SummarizeStates(rows);
+  REQUIRE(states.size() == 4);  // two states x two models
+  for (const StateSummaryRow& st : states) {
+    CHECK(st.count == 25);
+    CHECK(st.avoidable == (st.state == 1));
+    CHECK(st.crash_rate == (st.state == 0 ? 1.0 : 0.0));
+    if (st.state == 0) CHECK(st.best_min_gap_m <= s.game.crash_gap_m);
+    if (st.state == 1) CHECK(st.best_min_gap_m > 1.0);
+  }
+  // summary.csv keeps the new columns through a round trip; a scenario with every state
+  // unavoidable has empty avoidable cells (NaN)
+  const auto parsed = ParseSummaryCsv(SummaryCsv(Summarize(rows)), "summary.csv");
+  CHECK(parsed[0].unavoidable_states == 1);
+  std::vector<SweepRow> only_crashes;
+  for (const SweepRow& r : rows)
+    if (r.state == 0) only_crashes.push_back(r);
+  const std::string text = SummaryCsv(Summarize(only_crashes));
+  CHECK(text.find(",1,1,,,,\n") != std::string::npos);
+  CHECK(std::isnan(ParseSummaryCsv(text, "summary.csv")[0].crash_rate_avoidable));
 }
