@@ -61,7 +61,7 @@ gdch_add_module(tree
 
 gdch_add_module(model
   SOURCES model/node_view.cpp model/path_value.cpp model/model_options.cpp
-          model/solution.cpp model/model_registry.cpp model/solve_session.cpp
+          model/solution.cpp model/model_registry.cpp model/model_spec.cpp model/solve_session.cpp
           model/automaton.cpp model/consistent_cells.cpp model/one_step_response.cpp
           model/subgame_perfect.cpp model/satisficing.cpp model/level_k_beliefs.cpp
           model/level_k.cpp model/robust_beliefs.cpp model/robust.cpp

@@ -5,6 +5,7 @@
 #include "app/cli/arguments.h"
 #include "core/base/input_error.h"
 #include "core/io/scenario_json.h"
+#include "core/model/model_spec.h"
 
 namespace gdch::cli {
 
@@ -73,7 +74,12 @@ std::vector<std::string> ParseModelList(const std::string& text, const std::stri
   std::stringstream ss(text);
   std::string m;
   while (std::getline(ss, m, ',')) {
-    RequireModel(registry, m, option, "or all");
+    RequireModel(registry, m.substr(0, m.find(':')), option, "or all");
+    try {
+      ParseModelSpec(m, registry, option);  // options, as in "qlk:lambda=0.5"
+    } catch (const InputError& e) {
+      throw UsageError(e.what());
+    }
     models.push_back(m);
   }
   if (models.empty()) throw UsageError(option + ": expected at least one model");

@@ -32,8 +32,9 @@ std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenari
 void RequireModel(const ModelRegistry& registry, const std::string& name, const std::string& option,
                   const char* also = nullptr);
 
-/// A comma-separated list of model names (for `option`, e.g. "--models"), or "all" for every
-/// built-in model; UsageError for an unknown name or an empty list.
+/// A comma-separated list of models (for `option`, e.g. "--models"), each a name with
+/// optional options ("qlk:lambda=0.5", ParseModelSpec), or "all" for every built-in model;
+/// UsageError for an unknown name or option, or an empty list.
 std::vector<std::string> ParseModelList(const std::string& text, const std::string& option);
 
 }  // namespace gdch::cli

@@ -1,3 +1,4 @@
+#include "core/model/model_spec.h"
 #include "core/data/match_rate.h"
 
 #include <cmath>
@@ -143,10 +144,9 @@ namespace {
 // a model of incomplete information is solved once per own type
 using MatchTable = OutcomeTable;
 
-MatchTable MatchesOverTypes(SolveSession& session, const BehaviourModel& model,
+MatchTable MatchesOverTypes(SolveSession& session, const BehaviourModel& model, const ModelOptions& model_options,
                             const ObservedJointPlay& joint, const std::vector<double>& grid,
                             const MatchOptions& options) {
-  const ModelOptions model_options;  // the model's defaults
   const std::string& name = model.name();
   const size_t n = grid.size();
   const bool every_level = options.counting == MatchCounting::kDecision;
@@ -280,9 +280,9 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_
   if (out.dropped) return out;
   const std::vector<double>& grid = game.game.type_grid;
   for (const std::string& name : options.models) {
-    const BehaviourModel* model = session.registry().Find(name);
-    if (!model) throw std::invalid_argument("unknown model \"" + name + "\"");
-    const MatchTable matches = MatchesOverTypes(session, *model, joint, grid, options);
+    const ModelSpec spec = ParseModelSpec(name, session.registry(), "--models");
+    const MatchTable matches =
+        MatchesOverTypes(session, *session.registry().Find(spec.model), spec.options, joint, grid, options);
     out.models.push_back(CountModelMatch(name, matches, grid, options.counting));
   }
   return out;

@@ -44,7 +44,8 @@ const char* AmbiguityRuleName(AmbiguityRule rule);
 bool ParseAmbiguityRule(const std::string& name, AmbiguityRule* rule);
 
 struct MatchOptions {
-  /// Models to evaluate (each with its default options, every vehicle playing it).
+  /// Models to evaluate, every vehicle playing it: a name (the model's default options) or a
+  /// name with options ("qlk:lambda=0.5", ParseModelSpec), which is also the table's label.
   std::vector<std::string> models = {"ac", "nac", "maxmax", "l1", "sspe", "mspe", "qlk", "robust"};
   MatchCounting counting = MatchCounting::kGame;
   AmbiguityRule ambiguity = AmbiguityRule::kLenient;

@@ -11,6 +11,7 @@
 #include "core/base/bootstrap.h"
 #include "core/base/input_error.h"
 #include "core/check/scenario_check.h"
+#include "core/model/model_spec.h"
 #include "core/scenario/scenario_fields.h"
 #include "core/tree/game_tree.h"
 
@@ -32,8 +33,17 @@ std::string Number(double v) {
 
 std::vector<std::pair<std::string, std::vector<VehicleModel>>> Populations(const Scenario& s, const SweepOptions& o) {
   std::vector<std::pair<std::string, std::vector<VehicleModel>>> out;
-  if (o.homogeneous)
-    for (const std::string& m : o.models) out.push_back({m, HomogeneousAssignment(s, m)});
+  if (o.homogeneous) {
+    const ModelRegistry registry = BuiltinModels();
+    for (const std::string& m : o.models) {
+      // "qlk:lambda=0.5" plays those options; a bare name each vehicle's own from the file
+      const ModelSpec spec = ParseModelSpec(m, registry, "--models");
+      if (spec.options.empty())
+        out.push_back({m, HomogeneousAssignment(s, spec.model, registry)});
+      else
+        out.push_back({m, std::vector<VehicleModel>(s.vehicles.size(), VehicleModel{spec.model, spec.options})});
+    }
+  }
   if (o.mixed) out.push_back({"mixed", ScenarioAssignment(s)});
   return out;
 }

@@ -15,7 +15,8 @@ namespace gdch {
 
 /// What a sweep runs.
 struct SweepOptions {
-  /// Homogeneous populations: every vehicle plays each of these models in turn.
+  /// Homogeneous populations: every vehicle plays each of these models in turn (a name, or a
+  /// name with options as ParseModelSpec reads it: "qlk:lambda=0.5").
   std::vector<std::string> models = {"l1", "sspe", "mspe", "qlk", "robust"};
   /// Also (or only) run the scenario's own mixed population, labelled "mixed".
   bool mixed = false;
