@@ -84,6 +84,11 @@ add_test(NAME cli.data_verbs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_verbs_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.verbs cli.sweep cli.data_verbs PROPERTIES LABELS "cli;long")
 
+# [SECTION] scripts: the paper's evidence in its small mode (the full study is scripts/reproduce.sh)
+add_test(NAME scripts.reproduce_small
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/reproduce_test.sh $<TARGET_FILE:gdch> ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts.reproduce_small PROPERTIES LABELS "study")
+
 # [SECTION] architecture: every #include against the module graph core/CMakeLists.txt
 # declares (and the check itself rejects planted violations)
 add_test(NAME architecture.includes

@@ -60,6 +60,13 @@ std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenari
   return types;
 }
 
+PlayRule PlayFromArgs(const Arguments& args) {
+  const std::string play = args.Value("play", "uniform");
+  if (play != "uniform" && play != "selected")
+    throw UsageError("--play: expected uniform or selected, got \"" + play + "\"");
+  return play == "uniform" ? PlayRule::kUniform : PlayRule::kSelected;
+}
+
 void RequireModel(const ModelRegistry& registry, const std::string& name, const std::string& option,
                   const char* also) {
   if (!registry.Find(name))

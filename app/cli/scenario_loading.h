@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/cli/arguments.h"
+#include "core/sim/rollout.h"
 #include "core/model/solve_play.h"
 #include "core/scenario/scenario.h"
 #include "core/tree/game_tree.h"
@@ -26,6 +27,9 @@ std::vector<double> ParseTypeList(const std::string& text, int vehicles);
 std::vector<VehicleModel> AssignmentFromArgs(const Arguments& args, const Scenario& scenario);
 /// --types LIST, or the file's types.
 std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenario);
+
+/// --play uniform|selected (default uniform); UsageError for another value.
+PlayRule PlayFromArgs(const Arguments& args);
 
 /// UsageError naming `option` and listing the registry's models (and `also`, when given, as
 /// one more choice) when `name` is not one of them.

@@ -17,11 +17,12 @@ namespace gdch::cli {
 VerbSpec SimulateSpec() {
   VerbSpec s;
   s.name = "simulate";
-  s.usage = "gdch simulate FILE [--seed S] [--json OUT] [--choice enumerate|sample] [--model NAME] [--types LIST]";
+  s.usage = "gdch simulate FILE [--seed S] [--json OUT] [--choice enumerate|sample] [--play uniform|selected] [--model NAME] [--types LIST]";
   s.summary = "play the game forward: outcomes with crash, minimum gap, maneuvers per level and the success predicate";
   s.options = {{"seed", true, "S", "seed of the sampling generator (default 1)"},
                {"json", true, "OUT", "write every outcome as JSON to OUT (- for standard output)"},
                {"choice", true, "MODE", "enumerate (default: every outcome with its weight) or sample"},
+               {"play", true, "RULE", "uniform (default: every member of a solution with its probability) or selected (each model's one representative choice)"},
                {"samples", true, "N", "outcomes drawn when sampling (default 200)"},
                {"max-outcomes", true, "N", "enumeration falls back to sampling past N outcomes (default 20000)"},
                {"model", true, "NAME", "every vehicle plays NAME (default: each vehicle's own model)"},
@@ -43,6 +44,7 @@ int RunSimulate(const Arguments& args) {
   const std::string choice = args.Value("choice", "enumerate");
   if (choice != "enumerate" && choice != "sample") throw UsageError("--choice: expected enumerate or sample, got \"" + choice + "\"");
   ro.mode = choice == "enumerate" ? ChoiceMode::kEnumerate : ChoiceMode::kSample;
+  ro.play = PlayFromArgs(args);
   ro.samples = static_cast<int>(args.Number("samples", 200));
   ro.max_outcomes = static_cast<int64_t>(args.Number("max-outcomes", 20000));
   if (ro.samples < 1 || ro.max_outcomes < 1) throw UsageError("--samples and --max-outcomes take numbers >= 1");

@@ -37,6 +37,7 @@ VerbSpec SweepSpec() {
       {"shard", true, "K/N", "run only shard K of N (1 <= K <= N); combine shards with gdch merge"},
       {"seed", true, "S", "seed for sampled rollouts (default 1)"},
       {"choice", true, "MODE", "enumerate (default) or sample"},
+      {"play", true, "RULE", "uniform (default: every member of a solution with its probability) or selected (each model's one representative choice)"},
       {"samples", true, "N", "outcomes drawn when sampling (default 200)"},
       {"max-outcomes", true, "N",
        "enumeration falls back to sampling past N outcomes (default 20000)"}};
@@ -164,6 +165,7 @@ int RunSweep(const Arguments& args) {
   if (choice != "enumerate" && choice != "sample")
     throw UsageError("--choice: expected enumerate or sample, got \"" + choice + "\"");
   o.rollout.mode = choice == "enumerate" ? ChoiceMode::kEnumerate : ChoiceMode::kSample;
+  o.rollout.play = PlayFromArgs(args);
   o.rollout.samples = ParsePositive(args, "samples", 200);
   o.rollout.max_outcomes = ParsePositive(args, "max-outcomes", 20000);
 

@@ -52,6 +52,13 @@ class BehaviourModel {
   virtual void PlanAhead(AheadPlan& /*plan*/, int /*vehicle*/, const ModelOptions& /*options*/) const {}
   /// The vehicle's solution at joint node `node` of `level` (the node identifies the history).
   virtual Solution Solve(SolveSession& session, const ModelQuery& query, int level, int64_t node) const = 0;
+  /// The one trajectory (lattice-wide index) the vehicle plays where a single choice is
+  /// asked for (`--play selected`), given its `solution` at the node: by default the most
+  /// probable member (a set's members are equally probable), ties to the smallest geometric
+  /// key (SolveSession::TrajectoryRank); -1 for an empty solution. The satisficing
+  /// equilibria return the selected equilibrium's action.
+  virtual int Selected(SolveSession& session, const ModelQuery& query, int level, int64_t node,
+                       const Solution& solution) const;
   /// What the vehicle believes about the others there (belief-forming models only).
   virtual BeliefReport Beliefs(SolveSession&, const ModelQuery&, int, int64_t) const { return {}; }
 };

@@ -1,8 +1,27 @@
 #include "core/model/behaviour_model.h"
 
+#include "core/model/solve_session.h"
+
 #include <stdexcept>
 
 namespace gdch {
+
+int BehaviourModel::Selected(SolveSession& session, const ModelQuery& query, int, int64_t,
+                             const Solution& solution) const {
+  int best = -1;
+  for (size_t k = 0; k < solution.trajectories.size(); ++k) {
+    const int t = solution.trajectories[k];
+    if (best < 0) {
+      best = static_cast<int>(k);
+      continue;
+    }
+    const double p = solution.probabilities[k], q = solution.probabilities[static_cast<size_t>(best)];
+    const int rank = session.TrajectoryRank(query.vehicle, t);
+    const int best_rank = session.TrajectoryRank(query.vehicle, solution.trajectories[static_cast<size_t>(best)]);
+    if (p > q + 1e-12 || (p >= q - 1e-12 && rank < best_rank)) best = static_cast<int>(k);
+  }
+  return best < 0 ? -1 : solution.trajectories[static_cast<size_t>(best)];
+}
 
 ModelOptions BehaviourModel::ParseOptions(const std::map<std::string, OptionValue>& options,
                                           const std::string& pointer) const {

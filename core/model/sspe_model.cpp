@@ -2,6 +2,7 @@
 #include "core/model/behaviour_model.h"
 #include "core/model/one_step_response.h"
 #include "core/model/satisficing.h"
+#include "core/model/solve_session.h"
 
 namespace gdch {
 namespace {
@@ -14,6 +15,13 @@ class SspeModel : public BehaviourModel {
   bool complete_information() const override { return true; }
   void PlanAhead(AheadPlan& plan, int, const ModelOptions&) const override {
     plan.Get<EquilibriaAhead>();
+  }
+  // the selected subgame-perfect equilibrium's action, always a member of the set
+  int Selected(SolveSession& session, const ModelQuery& q, int level, int64_t node, const Solution&) const override {
+    ModelQuery spne = q;
+    spne.options = ModelOptions{};  // spne's defaults: the selected equilibrium alone
+    const Solution s = session.Solve("spne", spne, level, node);
+    return s.trajectories.empty() ? -1 : s.trajectories.front();
   }
   Solution Solve(SolveSession& session, const ModelQuery& q, int level, int64_t node) const override {
     return LocalSolution(MakeNodeView(session.tree(), level, node), q.vehicle, SafetySatisfied(session, q.types, q.vehicle, level, node));

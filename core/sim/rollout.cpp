@@ -18,12 +18,21 @@ struct Choices {
 };
 
 std::vector<Choices> NodeChoices(SolveSession& session, const std::vector<VehicleModel>& assignment,
-                                 const std::vector<double>& types, int level, int64_t node) {
+                                 const std::vector<double>& types, PlayRule play, int level, int64_t node) {
   const NodeView view = MakeNodeView(session.tree(), level, node);
   std::vector<Choices> out(view.vehicles);
   for (int i = 0; i < view.vehicles; ++i) {
     const BehaviourModel* model = session.registry().Find(assignment[i].model);
-    const Solution s = model->Solve(session, ModelQuery{i, types, assignment[i].options}, level, node);
+    const ModelQuery query{i, types, assignment[i].options};
+    const Solution s = model->Solve(session, query, level, node);
+    if (play == PlayRule::kSelected) {
+      const int t = model->Selected(session, query, level, node, s);
+      if (t >= 0) {
+        out[i].local.push_back(t - view.first[i]);
+        out[i].probability.push_back(1.0);
+      }
+      continue;
+    }
     for (size_t k = 0; k < s.trajectories.size(); ++k) {
       if (s.probabilities[k] <= 0.0) continue;
       out[i].local.push_back(s.trajectories[k] - view.first[i]);
@@ -42,10 +51,10 @@ uint64_t Mix(uint64_t x) {
 
 // depth-first enumeration; false when the outcome budget ran out
 bool Enumerate(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
-               int level, int64_t node, double weight, RolloutOutcome& path, int64_t budget, std::vector<RolloutOutcome>& out) {
+               PlayRule play, int level, int64_t node, double weight, RolloutOutcome& path, int64_t budget, std::vector<RolloutOutcome>& out) {
   const GameTree& tree = session.tree();
   const NodeView view = MakeNodeView(tree, level, node);
-  const std::vector<Choices> choices = NodeChoices(session, assignment, types, level, node);
+  const std::vector<Choices> choices = NodeChoices(session, assignment, types, play, level, node);
   bool empty = view.actions == 0;
   for (const Choices& c : choices) empty |= c.local.empty();
   if (empty) {
@@ -75,7 +84,7 @@ bool Enumerate(SolveSession& session, const std::vector<VehicleModel>& assignmen
         out.push_back(std::move(o));
       }
     } else {
-      ok = Enumerate(session, assignment, types, level + 1, tree.Child(level, node, action), w, path, budget, out);
+      ok = Enumerate(session, assignment, types, play, level + 1, tree.Child(level, node, action), w, path, budget, out);
     }
     path.nodes.pop_back();
     path.actions.pop_back();
@@ -90,13 +99,13 @@ bool Enumerate(SolveSession& session, const std::vector<VehicleModel>& assignmen
 }
 
 RolloutOutcome SampleOne(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
-                         std::mt19937_64& rng) {
+                         PlayRule play, std::mt19937_64& rng) {
   const GameTree& tree = session.tree();
   RolloutOutcome o;
   int64_t node = 0;
   for (int level = 0; level < tree.levels(); ++level) {
     const NodeView view = MakeNodeView(tree, level, node);
-    const std::vector<Choices> choices = NodeChoices(session, assignment, types, level, node);
+    const std::vector<Choices> choices = NodeChoices(session, assignment, types, play, level, node);
     bool empty = view.actions == 0;
     for (const Choices& c : choices) empty |= c.local.empty();
     if (empty) break;
@@ -164,7 +173,7 @@ SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>
   r.mode = options.mode;
   if (options.mode == ChoiceMode::kEnumerate) {
     RolloutOutcome path;
-    if (!Enumerate(session, assignment, types, 0, 0, 1.0, path, options.max_outcomes, r.outcomes)) {
+    if (!Enumerate(session, assignment, types, options.play, 0, 0, 1.0, path, options.max_outcomes, r.outcomes)) {
       r.outcomes.clear();
       r.mode = ChoiceMode::kSample;
       r.fell_back = true;
@@ -173,7 +182,7 @@ SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>
   if (r.mode == ChoiceMode::kSample) {
     for (int k = 0; k < options.samples; ++k) {
       std::mt19937_64 rng(Mix(options.seed ^ Mix(static_cast<uint64_t>(k))));
-      RolloutOutcome o = SampleOne(session, assignment, types, rng);
+      RolloutOutcome o = SampleOne(session, assignment, types, options.play, rng);
       o.weight = 1.0 / options.samples;
       r.outcomes.push_back(std::move(o));
     }

@@ -15,7 +15,14 @@ enum class ChoiceMode {
   kSample,     // `samples` outcomes drawn with the seeded generator, each of weight 1/samples
 };
 
+/// What a vehicle plays from its model's solution at a node.
+enum class PlayRule {
+  kUniform,   // every member with its probability: uniform over a set, QLk's distribution
+  kSelected,  // the model's one representative choice (BehaviourModel::Selected)
+};
+
 struct RolloutOptions {
+  PlayRule play = PlayRule::kUniform;
   ChoiceMode mode = ChoiceMode::kEnumerate;
   uint64_t seed = 1;
   /// Enumeration stops and falls back to sampling past this many outcomes.

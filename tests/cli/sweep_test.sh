@@ -19,6 +19,10 @@ out=$("$gdch" simulate "$root/scenarios/lt.json" 2>&1) && grep -q "enumerated, [
   "$gdch" simulate "$root/scenarios/mbi.json" --choice sample --samples 50 --seed 3 --json "$tmp/b.json" >/dev/null &&
   cmp -s "$tmp/a.json" "$tmp/b.json" && grep -q '"mode": "sampled"' "$tmp/a.json" && ok || bad "simulate is not deterministic for a seed"
 out=$("$gdch" simulate "$root/scenarios/lt.json" --choice maybe 2>&1); [[ $? -eq 2 ]] && grep -q "expected enumerate or sample" <<<"$out" && ok || bad "simulate --choice maybe"
+out=$("$gdch" simulate "$root/scenarios/lt.json" --model sspe --types -1,-1 --play selected 2>&1) && grep -q "enumerated, 1 outcomes" <<<"$out" && ok || bad "simulate --play selected: $out"
+out=$("$gdch" simulate "$root/scenarios/lt.json" --play first 2>&1); [[ $? -eq 2 ]] && grep -q "expected uniform or selected" <<<"$out" && ok || bad "simulate --play first: $out"
+"$gdch" sweep "$root/scenarios/mbi.json" --speeds 8:8:1 --models l1,qlk --play selected --out "$tmp/sel" 2>/dev/null &&
+  [[ $(awk -F, 'NR > 1 && $7 != 1' "$tmp/sel/runs.csv" | wc -l) -eq 0 ]] && ok || bad "sweep --play selected: rows with more than one outcome"
 
 # the same seed with one and two threads: identical files
 "$gdch" "${study[@]}" --threads 1 --out "$tmp/t1" 2>/dev/null && "$gdch" "${study[@]}" --threads 2 --out "$tmp/t2" 2>/dev/null || bad "sweep failed"

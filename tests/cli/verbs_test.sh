@@ -74,7 +74,7 @@ expect 0 "wrote $tmp/r.svg" "$gdch" render "$root/scenarios/lt.json" --model rob
 xmllint --noout "$tmp/r.svg" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: render SVG does not parse"; }
 expect 2 "gdch render: --out: expected a file ending in .png or .svg" "$gdch" render "$root/scenarios/lt.json" --out "$tmp/r.gif"
 expect 2 "gdch render: --size: expected WxH" "$gdch" render "$root/scenarios/lt.json" --size big --out "$tmp/r.png"
-expect 0 "wrote $tmp/f.svg" "$gdch" render --view sweep --summary "$root/docs/results/summary.csv" --out "$tmp/f.svg"
+expect 0 "wrote $tmp/f.svg" "$gdch" render --view sweep --summary "$root/docs/results/critical/summary.csv" --out "$tmp/f.svg"
 [[ $(grep -o 'class="point"' "$tmp/f.svg" | wc -l) -eq 15 ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: sweep figure points"; }
 expect 0 "wrote $tmp/u.png" env -u DISPLAY "$gdch" render "$root/scenarios/ic.json" --view utilities --vehicle 1 --against 3 --out "$tmp/u.png"
 expect 0 "wrote $tmp/b.svg" "$gdch" render "$root/scenarios/lt.json" --view beliefs --model robust --out "$tmp/b.svg"

@@ -147,7 +147,7 @@ TEST_CASE("ear clipping fills non-convex polygons completely") {
 }
 
 TEST_CASE("the sweep figure: one point per scenario and model, ticks, a legend") {
-  const std::string text = ReadFile(std::string(GDCH_SOURCE_DIR) + "/docs/results/summary.csv");
+  const std::string text = ReadFile(std::string(GDCH_SOURCE_DIR) + "/docs/results/critical/summary.csv");
   const auto rows = ParseSummaryCsv(text, "summary.csv");
   REQUIRE(rows.size() == 15);
   std::vector<PlotPanel> panels(3);
@@ -155,7 +155,7 @@ TEST_CASE("the sweep figure: one point per scenario and model, ticks, a legend")
   for (int k = 0; k < 3; ++k) {
     panels[k].title = names[k];
     for (const SummaryRow& r : rows)
-      if (r.scenario == names[k]) panels[k].series.push_back({r.population, kProceed, {Vec2(r.mean_success, r.sd_success)}, false});
+      if (r.scenario == names[k]) panels[k].series.push_back({r.population, kProceed, {Vec2(r.mean_success, r.sd_success)}, false, {}});
   }
   const Scene fig = BuildPlotFigure(panels, 1100, 420);
   CHECK(fig.Count("point:") == 15);
@@ -175,7 +175,7 @@ TEST_CASE("the sweep figure: one point per scenario and model, ticks, a legend")
 
 TEST_CASE("the sweep figure's error bars span each success rate's bootstrap interval") {
   const auto rows = ParseSummaryCsv(
-      ReadFile(std::string(GDCH_SOURCE_DIR) + "/docs/results/summary.csv"), "summary.csv");
+      ReadFile(std::string(GDCH_SOURCE_DIR) + "/docs/results/critical/summary.csv"), "summary.csv");
   const Scene fig = BuildPlotFigure(SweepPanels(rows), 1100, 420);
   // a bar and its two end caps per point
   CHECK(fig.Count("errorbar:") == 3 * 15);

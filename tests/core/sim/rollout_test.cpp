@@ -108,6 +108,59 @@ TEST_CASE("enumerated weights are the products of uniform choices, sampling is s
   CHECK(f.outcomes.size() == 7);
 }
 
+TEST_CASE("--play selected plays each model's one representative choice") {
+  Scenario s = Crossing(2, 2);
+  const GameTree tree(s);
+  SolveSession session(tree);
+  const ModelRegistry& registry = session.registry();
+  RolloutOptions selected;
+  selected.play = PlayRule::kSelected;
+  for (const char* model : {"ac", "nac", "maxmax", "l1", "sspe", "mspe", "qlk", "robust"}) {
+    CAPTURE(model);
+    for (const std::vector<double>& types : {std::vector<double>{-1.0, -1.0}, {0.5, 0.0}, {1.0, 1.0}}) {
+      const auto assignment = HomogeneousAssignment(s, model);
+      const SimulationResult r = Simulate(session, assignment, types, selected);
+      REQUIRE(r.outcomes.size() == 1);  // one choice per vehicle and level: one path
+      const RolloutOutcome& o = r.outcomes[0];
+      CHECK(o.weight == 1.0);
+      // the selected path is one of the paths the uniform play enumerates
+      bool among = false;
+      for (const RolloutOutcome& u : Simulate(session, assignment, types, {}).outcomes) among |= u.actions == o.actions;
+      CHECK(among);
+      // at every level each vehicle's trajectory is, independently of BehaviourModel::Selected:
+      // the selected equilibrium's action for the satisficing equilibria; else the member of
+      // largest probability, ties to the smallest geometric rank
+      for (size_t k = 0; k < o.actions.size(); ++k) {
+        const int level = static_cast<int>(k);
+        int played[2];
+        tree.ActionMembers(level, o.nodes[k], o.actions[k], played);
+        for (int i = 0; i < 2; ++i) {
+          const ModelQuery q{i, types, assignment[i].options};
+          const Solution sol = registry.Find(model)->Solve(session, q, level, o.nodes[k]);
+          int expected = -1;
+          const std::string m = model;
+          if (m == "sspe" || m == "mspe") {
+            expected = session.Solve("spne", ModelQuery{i, types, {}}, level, o.nodes[k]).trajectories.front();
+            CHECK(sol.Contains(expected));
+          } else {
+            double best_p = -1.0;
+            for (size_t j = 0; j < sol.trajectories.size(); ++j) {
+              const int t = sol.trajectories[j];
+              const double p = sol.probabilities[j];
+              if (p > best_p + 1e-12 ||
+                  (std::abs(p - best_p) <= 1e-12 && session.TrajectoryRank(i, t) < session.TrajectoryRank(i, expected))) {
+                best_p = std::max(best_p, p);
+                expected = t;
+              }
+            }
+          }
+          CHECK(played[i] == expected);
+        }
+      }
+    }
+  }
+}
+
 namespace {
 
 // a motion where each vehicle holds one pose from t = 0.1 to 6 s, except as overridden

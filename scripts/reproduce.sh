@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# Reruns the paper's evidence and writes it, beside the paper's numbers, to docs/results/:
+#   1. the critical-scenario study (IC, MBI, PP: every initial state x type combination x
+#      model) and Fig. 4;
+#   2. synthetic drivers of every model matched by every model (the confusion matrix);
+#   3. Table 1 on a synthetic AC/NAC population under every counting mode and ambiguity rule;
+#   4. with --data, Table 1 on a folder of recordings.
+# Every number in the generated tables comes from these runs (scripts/paper_tables.py); the
+# paper's own are in docs/paper-numbers.json. Deterministic: every run is seeded.
+#
+# usage: scripts/reproduce.sh [--small] [--out DIR] [--threads N] [--data DIR --format F]
+#   --small        a few states and games (what CI runs; the numbers mean nothing)
+#   --out DIR      where to write (default docs/results)
+#   --threads N    worker threads (default: all cores)
+#   --data DIR     also Table 1 on these recordings (never committed when their terms forbid)
+#   --format F     the recordings' format: interaction, ind or ngsim
+set -euo pipefail
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+gdch=${GDCH:-$root/build/app/gdch}
+python=/usr/bin/python3
+out=$root/docs/results
+small=0
+threads=$(nproc)
+data=""
+format=""
+
+usage() {
+  sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//' >&2
+  exit 2
+}
+while [[ $# -gt 0 ]]; do
+  case $1 in
+    --small) small=1 ;;
+    --out) out=${2:?--out needs a folder}; shift ;;
+    --threads) threads=${2:?--threads needs a number}; shift ;;
+    --data) data=${2:?--data needs a folder}; shift ;;
+    --format) format=${2:?--format needs interaction, ind or ngsim}; shift ;;
+    --help|-h) usage ;;
+    *) echo "reproduce.sh: unknown argument $1" >&2; usage ;;
+  esac
+  shift
+done
+[[ -x $gdch ]] || { echo "reproduce.sh: $gdch is not built; run scripts/build.sh first" >&2; exit 2; }
+if [[ -n $data && -z $format ]]; then echo "reproduce.sh: --data needs --format interaction|ind|ngsim" >&2; exit 2; fi
+if [[ -n $data && ! -d $data ]]; then echo "reproduce.sh: --data $data: not a folder" >&2; exit 2; fi
+
+# the models the paper compares, and the drivers of the confusion matrix
+drivers=(ac nac maxmax maxmin l1 spne sspe mspe qlk robust)
+matchers=ac,nac,maxmax,maxmin,l1,spne,sspe,mspe,qlk,qlk:lambda=0.5,qlk:lambda=20,robust
+if [[ $small -eq 1 ]]; then
+  sweep_args=(--speeds 10:10:1 --models l1,robust)
+  driver_games=6
+  population_games=10
+  drivers=(ac l1)
+else
+  sweep_args=(--models l1,sspe,mspe,qlk,robust)
+  driver_games=150
+  population_games=300
+fi
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+mkdir -p "$out"
+# what this run writes is written afresh (results of recordings stay unless --data is given)
+rm -rf "$out/critical" "$out/confusion" "$out/table1-synthetic"
+[[ -n $data ]] && rm -rf "$out/table1-data"
+start=$SECONDS
+step() { echo "== [$(( SECONDS - start )) s] $*" >&2; }
+
+# a match run keeps its table (match.csv, match.json, match.md); games.csv stays in $work
+match_into() {
+  local games=$1 dest=$2
+  shift 2
+  "$gdch" match "$games" --threads "$threads" --out "$work/match" "$@" >/dev/null
+  mkdir -p "$dest"
+  cp "$work/match/match.csv" "$work/match/match.json" "$work/match/match.md" "$dest/"
+}
+
+step "critical scenarios: gdch sweep ${sweep_args[*]}"
+"$gdch" sweep "$root/scenarios/ic.json" "$root/scenarios/mbi.json" "$root/scenarios/pp.json" \
+  --threads "$threads" --out "$out/critical" "${sweep_args[@]}"
+"$gdch" render --view sweep --summary "$out/critical/summary.csv" --out "$out/fig4.png" >&2
+"$gdch" render --view sweep --summary "$out/critical/summary.csv" --out "$out/fig4.svg" >&2
+
+step "synthetic drivers of every model, matched by every model (${driver_games} games each)"
+for m in "${drivers[@]}"; do
+  step "  drivers: $m"
+  "$gdch" synth --format interaction --games "$driver_games" --seed 1 --models "$m" --out "$work/synth-$m" >/dev/null
+  "$gdch" extract "$work/synth-$m" --format interaction --threads "$threads" --out "$work/games-$m" >/dev/null
+  match_into "$work/games-$m" "$out/confusion/$m" --models "$matchers" --ambiguous strict
+done
+
+step "Table 1 on a synthetic AC/NAC population (${population_games} games)"
+"$gdch" synth --format interaction --games "$population_games" --seed 2 --models ac,nac --out "$work/synth-acnac" >/dev/null
+"$gdch" extract "$work/synth-acnac" --format interaction --threads "$threads" --out "$work/games-acnac" >/dev/null
+for counting in game vehicle decision; do
+  for rule in lenient strict drop; do
+    step "  --counting $counting --ambiguous $rule"
+    match_into "$work/games-acnac" "$out/table1-synthetic/$counting-$rule" --models "$matchers" \
+      --counting "$counting" --ambiguous "$rule"
+  done
+done
+
+if [[ -n $data ]]; then
+  step "Table 1 on $data ($format)"
+  "$gdch" extract "$data" --format "$format" --threads "$threads" --out "$work/games-data" >/dev/null
+  for counting in game vehicle decision; do
+    for rule in lenient strict drop; do
+      step "  --counting $counting --ambiguous $rule"
+      match_into "$work/games-data" "$out/table1-data/$counting-$rule" --models "$matchers" \
+        --counting "$counting" --ambiguous "$rule"
+    done
+  done
+  step "  --one-game-per-vehicle"
+  match_into "$work/games-data" "$out/table1-data/game-lenient-one-per-vehicle" --models "$matchers" --one-game-per-vehicle
+fi
+
+step "tables and verdicts"
+"$python" "$root/scripts/paper_tables.py" "$out" --paper "$root/docs/paper-numbers.json"
+step "done: $out"

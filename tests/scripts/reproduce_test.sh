@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# scripts/reproduce.sh --small: every table and figure is written, generated from the runs
+# (the tables' numbers are the runs' own), the paper's numbers stand beside them, every
+# finding has a verdict, and two runs write the same files.
+set -uo pipefail
+gdch=$1
+root=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+
+GDCH=$gdch "$root/scripts/reproduce.sh" --small --threads 2 --out "$tmp/a" 2>"$tmp/a.log" || bad "reproduce.sh --small failed: $(tail -5 "$tmp/a.log")"
+for f in critical.md critical.csv states.md confusion.md confusion.csv table1-synthetic.md table1-synthetic.csv \
+         verdicts.md fig4.png fig4.svg critical/summary.csv critical/states.csv critical/runs.csv; do
+  [[ -s $tmp/a/$f ]] && ok || bad "$f missing or empty"
+done
+grep -q "^== \[[0-9]* s\] critical scenarios" "$tmp/a.log" && ok || bad "no progress shown"
+
+# the critical table's rates are summary.csv's, not copied: compare every row
+/usr/bin/python3 - "$tmp/a" <<'PY' && ok || bad "critical.csv does not carry summary.csv's numbers"
+import csv, sys
+d = sys.argv[1]
+summary = {(r["scenario"], r["population"]): r for r in csv.DictReader(open(d + "/critical/summary.csv"))}
+table = list(csv.DictReader(open(d + "/critical.csv")))
+assert len(table) == len(summary) == 6, (len(table), len(summary))
+for r in table:
+    s = summary[(r["scenario"], r["model"])]
+    for k in ("mean_success", "crash_rate", "crash_rate_avoidable", "sd_success"):
+        assert r[k] == s[k], (k, r[k], s[k])
+# the paper's MBI crash rates stand beside ours
+mbi = {r["model"]: r["paper_crash_rate"] for r in table if r["scenario"] == "mbi"}
+assert mbi == {"l1": "0.052", "robust": "0.053"}, mbi
+PY
+
+# the confusion matrix: the drivers' own model on the diagonal, every matcher a column
+grep -q "| ac (6 games) | \*\*" "$tmp/a/confusion.md" && ok || bad "confusion.md has no ac row with its diagonal marked"
+[[ $(head -1 "$tmp/a/confusion.md" | grep -o "|" | wc -l) -eq 14 ]] && ok || bad "confusion.md does not have 12 model columns"
+# Table 1 under the nine counting x ambiguity modes, the paper's rows beside
+[[ $(grep -c '^### ' "$tmp/a/table1-synthetic.md") -eq 9 ]] && ok || bad "table1-synthetic.md does not show nine modes"
+grep -q "| dLk(A) (l1) | .* | 0.553 (0.19) | 0.654 (0.30) | 0.513 (0.51) | 0.532 (-0.40) |" "$tmp/a/table1-synthetic.md" && ok ||
+  bad "table1-synthetic.md lacks the paper's dLk(A) row"
+# a verdict for every finding the run can judge
+for finding in "MBI crash rate of dLk(A)" "No crashes in PP" "No crashes in IC" "Drivers of ac are matched by ac" \
+               "AC + NAC = 1"; do
+  grep -q "| $finding.* | \(agrees\|\*\*differs\*\*\) |" "$tmp/a/verdicts.md" && ok || bad "no verdict on \"$finding\""
+done
+
+# deterministic: a second run writes the same tables
+GDCH=$gdch "$root/scripts/reproduce.sh" --small --threads 1 --out "$tmp/b" 2>/dev/null || bad "second run failed"
+for f in critical.csv confusion.csv table1-synthetic.csv verdicts.md critical/runs.csv fig4.svg; do
+  cmp -s "$tmp/a/$f" "$tmp/b/$f" && ok || bad "$f differs between two runs"
+done
+
+# bad use exits 2 with a message
+out=$("$root/scripts/reproduce.sh" --data "$tmp/none" --format interaction 2>&1); [[ $? -eq 2 ]] && grep -q "not a folder" <<<"$out" && ok || bad "--data of a missing folder: $out"
+out=$("$root/scripts/reproduce.sh" --data "$tmp" 2>&1); [[ $? -eq 2 ]] && grep -q "needs --format" <<<"$out" && ok || bad "--data without --format: $out"
+out=$("$root/scripts/reproduce.sh" --frobnicate 2>&1); [[ $? -eq 2 ]] && grep -q "unknown argument" <<<"$out" && ok || bad "unknown argument: $out"
+
+echo "reproduce: $pass passed, $fail failed"
+[[ $fail -eq 0 ]]
