@@ -53,26 +53,38 @@ def name(model):
 
 def critical(out, paper, verdicts):
     summary = read_csv(os.path.join(out, "critical", "summary.csv"))
+    selected_path = os.path.join(out, "critical-selected", "summary.csv")
+    selected = {(r["scenario"], r["population"]): r for r in read_csv(selected_path)} if os.path.exists(selected_path) else {}
     paper_crash = paper["critical"]["crash_rate"]
     header = ["scenario", "model", "mean_success", "success_ci_low", "success_ci_high", "sd_success",
               "crash_rate", "crash_ci_low", "crash_ci_high", "crash_rate_avoidable", "crash_avoidable_ci_low",
-              "crash_avoidable_ci_high", "states", "unavoidable_states", "rollouts", "paper_crash_rate"]
+              "crash_avoidable_ci_high", "states", "unavoidable_states", "rollouts", "paper_crash_rate",
+              "selected_mean_success", "selected_success_ci_low", "selected_success_ci_high", "selected_crash_rate",
+              "selected_crash_ci_low", "selected_crash_ci_high"]
     rows, md = [], []
+    md.append("Uniform play: every member of a solution with its probability. Selected play: each model's one "
+              "representative choice (`--play selected`).\n")
     md.append("| scenario | model | mean success [95 % CI] | SD across types | crash rate [95 % CI] | "
-              "crash rate, avoidable states [95 % CI] | unavoidable states | paper's crash rate | rollouts |")
-    md.append("|---|---|---|---|---|---|---|---|---|")
+              "crash rate, avoidable states [95 % CI] | unavoidable states | paper's crash rate | "
+              "selected play: success / crash | rollouts |")
+    md.append("|---|---|---|---|---|---|---|---|---|---|")
     for r in summary:
         p = paper_crash.get(r["scenario"], {}).get(r["population"])
+        sel = selected.get((r["scenario"], r["population"]))
+        sel_cols = ["", "", "", "", "", ""] if not sel else [
+            sel["mean_success"], sel["success_ci_low"], sel["success_ci_high"], sel["crash_rate"], sel["crash_ci_low"],
+            sel["crash_ci_high"]]
         rows.append([r["scenario"], r["population"], r["mean_success"], r["success_ci_low"], r["success_ci_high"],
                      r["sd_success"], r["crash_rate"], r["crash_ci_low"], r["crash_ci_high"],
                      r["crash_rate_avoidable"], r["crash_avoidable_ci_low"], r["crash_avoidable_ci_high"],
-                     r["states"], r["unavoidable_states"], r["count"], "" if p is None else p])
-        md.append("| %s | %s | %s | %s | %s | %s | %s of %s | %s | %s |" % (
+                     r["states"], r["unavoidable_states"], r["count"], "" if p is None else p] + sel_cols)
+        md.append("| %s | %s | %s | %s | %s | %s | %s of %s | %s | %s | %s |" % (
             r["scenario"].upper(), name(r["population"]),
             interval(r["mean_success"], r["success_ci_low"], r["success_ci_high"]), num(r["sd_success"]),
             interval(r["crash_rate"], r["crash_ci_low"], r["crash_ci_high"]),
             interval(opt(r["crash_rate_avoidable"]), r["crash_avoidable_ci_low"], r["crash_avoidable_ci_high"]),
-            r["unavoidable_states"], r["states"], "–" if p is None else num(p), r["count"]))
+            r["unavoidable_states"], r["states"], "–" if p is None else num(p),
+            "–" if not sel else "%s / %s" % (num(sel["mean_success"]), num(sel["crash_rate"])), r["count"]))
     write_csv(os.path.join(out, "critical.csv"), header, rows)
     with open(os.path.join(out, "critical.md"), "w") as f:
         f.write("\n".join(md) + "\n")
@@ -178,38 +190,60 @@ def pooled(rows):
     return (score / games if games else None), games
 
 
-def confusion(out, verdicts):
-    root = os.path.join(out, "confusion")
-    drivers = sorted(d for d in os.listdir(root) if os.path.isfile(os.path.join(root, d, "match.csv")))
-    table, models = {}, []
-    long_rows = []
-    for d in drivers:
-        for r in read_csv(os.path.join(root, d, "match.csv")):
-            table.setdefault(d, {}).setdefault(r["model"], []).append(r)
+def confusion_matrix(root):
+    """{driver label: {model: [match.csv rows]}}, the drivers in folder order, the models in column order."""
+    table, models, drivers = {}, [], []
+    for folder in sorted(os.listdir(root)):
+        path = os.path.join(root, folder)
+        if not os.path.isfile(os.path.join(path, "match.csv")):
+            continue
+        with open(os.path.join(path, "driver.txt")) as f:
+            driver = f.read().strip()
+        drivers.append(driver)
+        for r in read_csv(os.path.join(path, "match.csv")):
+            table.setdefault(driver, {}).setdefault(r["model"], []).append(r)
             if r["model"] not in models:
                 models.append(r["model"])
-            long_rows.append([d, r["model"], r["kind"], r["games"], r["score"], r["match_rate"],
-                              r["match_rate_ci_low"], r["match_rate_ci_high"]])
-    write_csv(os.path.join(out, "confusion.csv"),
-              ["driver_model", "model", "kind", "games", "score", "match_rate", "match_rate_ci_low", "match_rate_ci_high"],
-              long_rows)
-    md = ["| drivers ↓ matched by → | " + " | ".join(name(m) for m in models) + " |",
-          "|---|" + "---:|" * len(models)]
-    for d in drivers:
-        cells = []
-        for m in models:
-            rate, _ = pooled(table[d].get(m, []))
-            text = num(rate, 2)
-            cells.append("**%s**" % text if m == d else text)
-        md.append("| %s (%d games) | %s |" % (name(d), pooled(table[d][models[0]])[1], " | ".join(cells)))
-    with open(os.path.join(out, "confusion.md"), "w") as f:
-        f.write("\n".join(md) + "\n")
-    for d in drivers:
-        if d not in table[d]:
+    return table, drivers, models
+
+
+def confusion(out, verdicts):
+    long_rows, md, diagonal = [], [], {}
+    for rule in ("strict", "lenient"):
+        root = os.path.join(out, "confusion", rule)
+        if not os.path.isdir(root):
             continue
-        rate, games = pooled(table[d][d])
+        table, drivers, models = confusion_matrix(root)
+        for d in drivers:
+            for m in models:
+                for r in table[d].get(m, []):
+                    long_rows.append([rule, d, m, r["kind"], r["games"], r["score"], r["match_rate"],
+                                      r["match_rate_ci_low"], r["match_rate_ci_high"]])
+        md.append("### `--ambiguous %s`\n" % rule)
+        md.append("| drivers ↓ matched by → | " + " | ".join(name(m) for m in models) + " |")
+        md.append("|---|" + "---:|" * len(models))
+        for d in drivers:
+            cells = []
+            for m in models:
+                rate, _ = pooled(table[d].get(m, []))
+                cells.append("**%s**" % num(rate, 2) if m == d else num(rate, 2))
+            md.append("| %s (%d games) | %s |" % (name(d), pooled(table[d][models[0]])[1], " | ".join(cells)))
+            if d in table[d]:
+                diagonal.setdefault(d, {})[rule] = pooled(table[d][d])
+        md.append("")
+    write_csv(os.path.join(out, "confusion.csv"),
+              ["ambiguous", "driver_model", "model", "kind", "games", "score", "match_rate", "match_rate_ci_low",
+               "match_rate_ci_high"], long_rows)
+    with open(os.path.join(out, "confusion.md"), "w") as f:
+        f.write("LT and RT games pooled; the diagonal (bold) is the drivers' own model.\n\n" + "\n".join(md))
+    for d, rules in diagonal.items():
+        if "strict" not in rules:
+            continue
+        rate, games = rules["strict"]
+        lenient = rules.get("lenient", (None, 0))[0]
         verdicts.append(("Drivers of %s are matched by %s (≥ 0.95, strict ambiguity)" % (name(d), name(d)),
-                         rate is not None and rate >= 0.95, "%s of %d games" % (num(rate), games)))
+                         rate is not None and rate >= 0.95,
+                         "%s of %d games (lenient ambiguity: %s)" % (num(rate), games, num(lenient))))
 
 
 def table1(out, folder, paper, verdicts, label):

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Reruns the paper's evidence and writes it, beside the paper's numbers, to docs/results/:
 #   1. the critical-scenario study (IC, MBI, PP: every initial state x type combination x
-#      model) and Fig. 4;
+#      model), each solution played uniformly and as its model's selected choice, and Fig. 4;
 #   2. synthetic drivers of every model matched by every model (the confusion matrix);
 #   3. Table 1 on a synthetic AC/NAC population under every counting mode and ambiguity rule;
 #   4. with --data, Table 1 on a folder of recordings.
@@ -45,14 +45,15 @@ done
 if [[ -n $data && -z $format ]]; then echo "reproduce.sh: --data needs --format interaction|ind|ngsim" >&2; exit 2; fi
 if [[ -n $data && ! -d $data ]]; then echo "reproduce.sh: --data $data: not a folder" >&2; exit 2; fi
 
-# the models the paper compares, and the drivers of the confusion matrix
-drivers=(ac nac maxmax maxmin l1 spne sspe mspe qlk robust)
+# the models the paper compares, and the drivers of the confusion matrix (QLk also at a
+# sharp precision: at lambda = 1 its distribution is nearly uniform)
+drivers=(ac nac maxmax maxmin l1 spne sspe mspe qlk qlk:lambda=20 robust)
 matchers=ac,nac,maxmax,maxmin,l1,spne,sspe,mspe,qlk,qlk:lambda=0.5,qlk:lambda=20,robust
 if [[ $small -eq 1 ]]; then
   sweep_args=(--speeds 10:10:1 --models l1,robust)
   driver_games=6
   population_games=10
-  drivers=(ac l1)
+  drivers=(ac qlk:lambda=20)
 else
   sweep_args=(--models l1,sspe,mspe,qlk,robust)
   driver_games=150
@@ -63,7 +64,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"
 # what this run writes is written afresh (results of recordings stay unless --data is given)
-rm -rf "$out/critical" "$out/confusion" "$out/table1-synthetic"
+rm -rf "$out/critical" "$out/critical-selected" "$out/confusion" "$out/table1-synthetic"
 [[ -n $data ]] && rm -rf "$out/table1-data"
 start=$SECONDS
 step() { echo "== [$(( SECONDS - start )) s] $*" >&2; }
@@ -80,15 +81,22 @@ match_into() {
 step "critical scenarios: gdch sweep ${sweep_args[*]}"
 "$gdch" sweep "$root/scenarios/ic.json" "$root/scenarios/mbi.json" "$root/scenarios/pp.json" \
   --threads "$threads" --out "$out/critical" "${sweep_args[@]}"
+step "critical scenarios, each model's selected choice: --play selected"
+"$gdch" sweep "$root/scenarios/ic.json" "$root/scenarios/mbi.json" "$root/scenarios/pp.json" \
+  --threads "$threads" --out "$out/critical-selected" --play selected "${sweep_args[@]}"
 "$gdch" render --view sweep --summary "$out/critical/summary.csv" --out "$out/fig4.png" >&2
 "$gdch" render --view sweep --summary "$out/critical/summary.csv" --out "$out/fig4.svg" >&2
 
 step "synthetic drivers of every model, matched by every model (${driver_games} games each)"
 for m in "${drivers[@]}"; do
   step "  drivers: $m"
-  "$gdch" synth --format interaction --games "$driver_games" --seed 1 --models "$m" --out "$work/synth-$m" >/dev/null
-  "$gdch" extract "$work/synth-$m" --format interaction --threads "$threads" --out "$work/games-$m" >/dev/null
-  match_into "$work/games-$m" "$out/confusion/$m" --models "$matchers" --ambiguous strict
+  folder=${m//[:=]/-}  # qlk:lambda=20 -> qlk-lambda-20
+  "$gdch" synth --format interaction --games "$driver_games" --seed 1 --models "$m" --out "$work/synth-$folder" >/dev/null
+  "$gdch" extract "$work/synth-$folder" --format interaction --threads "$threads" --out "$work/games-$folder" >/dev/null
+  for rule in strict lenient; do
+    match_into "$work/games-$folder" "$out/confusion/$rule/$folder" --models "$matchers" --ambiguous "$rule"
+    echo "$m" >"$out/confusion/$rule/$folder/driver.txt"
+  done
 done
 
 step "Table 1 on a synthetic AC/NAC population (${population_games} games)"

@@ -241,6 +241,22 @@ ModelMatch CountModelMatch(const std::string& name, const OutcomeTable& matches,
   return mm;
 }
 
+double ModerateScore(const OutcomeTable& matches, const std::vector<double>& grid, MatchCounting counting) {
+  std::vector<size_t> keep;
+  std::vector<double> moderate;
+  for (size_t k = 0; k < grid.size(); ++k)
+    if (std::fabs(grid[k]) <= kModerateType + 1e-12) {
+      keep.push_back(k);
+      moderate.push_back(grid[k]);
+    }
+  if (keep.empty()) return 0.0;
+  OutcomeTable cut(2, std::vector<std::vector<std::vector<LevelOutcome>>>(keep.size(), std::vector<std::vector<LevelOutcome>>(keep.size())));
+  for (int v = 0; v < 2; ++v)
+    for (size_t a = 0; a < keep.size(); ++a)
+      for (size_t b = 0; b < keep.size(); ++b) cut[v][a][b] = matches[v][keep[a]][keep[b]];
+  return CountModelMatch("", cut, moderate, counting).score;
+}
+
 GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_threads) {
   const std::optional<GameKind> kind = GameKindOf(game);
   if (!kind)
@@ -283,7 +299,9 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_
     const ModelSpec spec = ParseModelSpec(name, session.registry(), "--models");
     const MatchTable matches =
         MatchesOverTypes(session, *session.registry().Find(spec.model), spec.options, joint, grid, options);
-    out.models.push_back(CountModelMatch(name, matches, grid, options.counting));
+    ModelMatch mm = CountModelMatch(name, matches, grid, options.counting);
+    mm.moderate_score = ModerateScore(matches, grid, options.counting);
+    out.models.push_back(std::move(mm));
   }
   return out;
 }
@@ -370,7 +388,7 @@ std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& result
       MatchTableRow row;
       row.model = model;
       row.kind = kind;
-      std::vector<double> all, role[2], scores;
+      std::vector<double> all, role[2], scores, moderate;
       for (const GameMatch& g : results) {
         if (g.kind != kind) continue;
         for (const ModelMatch& m : g.models) {
@@ -378,6 +396,7 @@ std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& result
           ++row.games;
           row.score += m.score;
           scores.push_back(m.score);
+          moderate.push_back(m.moderate_score);
           for (int v = 0; v < 2; ++v)
             if (m.vehicle_matched[static_cast<size_t>(v)]) {
               all.push_back(m.mean_matched_type[static_cast<size_t>(v)]);
@@ -391,6 +410,10 @@ std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& result
       const ConfidenceInterval ci = BootstrapMeanInterval(scores, rng, kMatchBootstrapResamples);
       row.rate_ci_low = row.games ? ci.low : std::numeric_limits<double>::quiet_NaN();
       row.rate_ci_high = row.games ? ci.high : std::numeric_limits<double>::quiet_NaN();
+      const ConfidenceInterval mci = BootstrapMeanInterval(moderate, rng, kMatchBootstrapResamples);
+      row.moderate_rate = row.games ? Mean(moderate) : std::numeric_limits<double>::quiet_NaN();
+      row.moderate_ci_low = row.games ? mci.low : std::numeric_limits<double>::quiet_NaN();
+      row.moderate_ci_high = row.games ? mci.high : std::numeric_limits<double>::quiet_NaN();
       row.mean_matched_type = Mean(all);
       row.mean_matched_type_turner = Mean(role[0]);
       row.mean_matched_type_other = Mean(role[1]);

@@ -69,7 +69,14 @@ struct ModelMatch {
   std::vector<double> mean_matched_type;
   /// Number of type combinations under which the whole game matched.
   int matching_combinations = 0;
+  /// The score counted over the moderate types only: combinations where every vehicle's type
+  /// is within kModerateType of 0 (the paper's argument against SSPE's low types).
+  double moderate_score = 0.0;
 };
+
+/// |gamma| at most this is a moderate type ([-0.5, 0.5], the paper's "moderate safety
+/// aspiration").
+inline constexpr double kModerateType = 0.5;
 
 /// One game's result for every model.
 struct GameMatch {
@@ -102,6 +109,10 @@ using OutcomeTable = std::vector<std::vector<std::vector<std::vector<LevelOutcom
 /// matched type.
 ModelMatch CountModelMatch(const std::string& model, const OutcomeTable& outcomes,
                            const std::vector<double>& grid, MatchCounting counting);
+
+/// The score CountModelMatch gives when the grid holds only the moderate types (|gamma| <=
+/// kModerateType): the outcome table cut to those rows and columns; 0 when there are none.
+double ModerateScore(const OutcomeTable& outcomes, const std::vector<double>& grid, MatchCounting counting);
 
 /// Matches one game (a scenario with an `observed` block); its tree is built on
 /// `tree_threads` threads (0: one per core). Throws InputError for a scenario that is not a
@@ -154,6 +165,9 @@ struct MatchTableRow {
   double mean_matched_type = 0.0;
   double mean_matched_type_turner = 0.0;
   double mean_matched_type_other = 0.0;
+  /// The rate over moderate types only (ModelMatch::moderate_score), with its interval.
+  double moderate_rate = 0.0;
+  double moderate_ci_low = 0.0, moderate_ci_high = 0.0;
 };
 std::vector<MatchTableRow> SummarizeMatches(const std::vector<GameMatch>& results,
                                             const std::vector<std::string>& models);

@@ -9,6 +9,7 @@
 #include "core/data/text_table.h"
 #include "core/geom/path.h"
 #include "core/model/model_options.h"
+#include "core/model/model_spec.h"
 #include "core/road/road_templates.h"
 #include "core/scenario/world.h"
 #include "core/sim/rollout.h"
@@ -69,6 +70,7 @@ struct GameDraw {
   GameVehicleSpec spec[2];
   std::vector<double> types;
   std::vector<VehicleModel> assignment;
+  std::vector<ModelSpec> specs;  // as named: the label and the raw options
   uint64_t play_seed = 0;
 };
 
@@ -99,7 +101,8 @@ GameDraw DrawGame(const SynthOptions& options, const World& world, int g, std::m
   d.types = {grid[Pick(rng, grid.size())], grid[Pick(rng, grid.size())]};
   for (int v = 0; v < 2; ++v) {
     const std::string& model = options.models[Pick(rng, options.models.size())];
-    d.assignment.push_back({model, ModelOptions{}});  // the model's defaults
+    d.specs.push_back(ParseModelSpec(model, BuiltinModels(), "--models"));
+    d.assignment.push_back({d.specs.back().model, d.specs.back().options});
   }
   d.play_seed = rng();
   return d;
@@ -187,6 +190,7 @@ bool PlayAndRecord(GameDraw& draw, const SynthOptions& options, double start_s,
   }
   for (int v = 0; v < 2; ++v) {
     scenario.vehicles[static_cast<size_t>(v)].model = draw.assignment[static_cast<size_t>(v)].model;
+    scenario.vehicles[static_cast<size_t>(v)].options = draw.specs[static_cast<size_t>(v)].option_values;
     scenario.vehicles[static_cast<size_t>(v)].gamma = draw.types[static_cast<size_t>(v)];
   }
   std::unique_ptr<GameTree> tree;
@@ -210,8 +214,8 @@ bool PlayAndRecord(GameDraw& draw, const SynthOptions& options, double start_s,
   truth.turner_track = draw.spec[0].track_id;
   truth.other_track = draw.spec[1].track_id;
   truth.t0_s = start_s;
-  truth.turner_model = draw.assignment[0].model;
-  truth.other_model = draw.assignment[1].model;
+  truth.turner_model = draw.specs[0].label;
+  truth.other_model = draw.specs[1].label;
   truth.turner_gamma = draw.types[0];
   truth.other_gamma = draw.types[1];
   for (int v = 0; v < 2; ++v) {
@@ -236,10 +240,7 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
   if (!(frame_rate_hz > 0.0) || std::fabs(frames_per_grid - std::round(frames_per_grid)) > 1e-9)
     throw std::invalid_argument("SynthesizeTraffic: the frame rate must be a multiple of 5 Hz");
   const ModelRegistry models = BuiltinModels();
-  for (const std::string& m : options.models)
-    if (!models.Find(m))
-      throw InputError("--models",
-                       "unknown model \"" + m + "\" (models: " + models.NameList() + ")");
+  for (const std::string& m : options.models) ParseModelSpec(m, models, "--models");
   const Road road = FourWayIntersection(FourWayParams{});
   const World world(road);
   std::mt19937_64 rng(options.seed);

@@ -18,8 +18,9 @@ namespace gdch {
 struct SynthOptions {
   int games = 100;
   uint64_t seed = 1;
-  /// Each vehicle's model is drawn uniformly from these (default options); each type
-  /// uniformly from the game's type grid.
+  /// Each vehicle's model is drawn uniformly from these (a name with its default options, or
+  /// with options: "qlk:lambda=20", ParseModelSpec); each type uniformly from the game's
+  /// type grid.
   std::vector<std::string> models = {"ac"};
   /// The kinds of game drawn, uniformly.
   std::vector<GameKind> kinds = {GameKind::kLeftTurn, GameKind::kRightTurn};

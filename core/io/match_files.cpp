@@ -32,12 +32,14 @@ nlohmann::json NumOrNull(double v) {
 std::string MatchCsv(const std::vector<MatchTableRow>& rows) {
   TextTable t({"model", "kind", "games", "score", "match_rate", "match_rate_ci_low",
                "match_rate_ci_high", "mean_matched_type", "mean_matched_type_turner",
-               "mean_matched_type_other"});
+               "mean_matched_type_other", "moderate_rate", "moderate_rate_ci_low",
+               "moderate_rate_ci_high"});
   for (const MatchTableRow& r : rows)
     t.Row({r.model, GameKindName(r.kind), std::to_string(r.games), TextTable::Num(r.score),
            NumOrEmpty(r.rate), NumOrEmpty(r.rate_ci_low), NumOrEmpty(r.rate_ci_high),
            NumOrEmpty(r.mean_matched_type), NumOrEmpty(r.mean_matched_type_turner),
-           NumOrEmpty(r.mean_matched_type_other)});
+           NumOrEmpty(r.mean_matched_type_other), NumOrEmpty(r.moderate_rate),
+           NumOrEmpty(r.moderate_ci_low), NumOrEmpty(r.moderate_ci_high)});
   return t.str();
 }
 
@@ -61,7 +63,9 @@ std::string MatchJson(const std::vector<MatchTableRow>& rows, const MatchOptions
                             {"match_rate_ci", {NumOrNull(r.rate_ci_low), NumOrNull(r.rate_ci_high)}},
                             {"mean_matched_type", NumOrNull(r.mean_matched_type)},
                             {"mean_matched_type_turner", NumOrNull(r.mean_matched_type_turner)},
-                            {"mean_matched_type_other", NumOrNull(r.mean_matched_type_other)}});
+                            {"mean_matched_type_other", NumOrNull(r.mean_matched_type_other)},
+                            {"moderate_rate", NumOrNull(r.moderate_rate)},
+                            {"moderate_rate_ci", {NumOrNull(r.moderate_ci_low), NumOrNull(r.moderate_ci_high)}}});
   return root.dump(2) + "\n";
 }
 
@@ -73,21 +77,25 @@ std::string MatchMarkdown(const std::vector<MatchTableRow>& rows) {
     (r.kind == GameKind::kLeftTurn ? lt : rt) = r.games;
   }
   std::string out = "| model | LT rate [95 % CI] (" + std::to_string(lt) +
-                    " games) | LT mean type | RT rate [95 % CI] (" + std::to_string(rt) +
-                    " games) | RT mean type |\n|---|---:|---:|---:|---:|\n";
+                    " games) | LT mean type | LT moderate types | RT rate [95 % CI] (" + std::to_string(rt) +
+                    " games) | RT mean type | RT moderate types |\n|---|---:|---:|---:|---:|---:|---:|\n";
+  auto with_interval = [](double v, double lo, double hi) {
+    return Fixed(v) + (std::isfinite(v) ? " [" + Fixed(lo) + ", " + Fixed(hi) + "]" : "");
+  };
   for (const std::string& m : models) {
-    std::string cells[4] = {"-", "-", "-", "-"};
+    std::string cells[6] = {"-", "-", "-", "-", "-", "-"};
     for (const MatchTableRow& r : rows) {
       if (r.model != m) continue;
-      const int base = r.kind == GameKind::kLeftTurn ? 0 : 2;
-      cells[base] = Fixed(r.rate) +
-                    (std::isfinite(r.rate) ? " [" + Fixed(r.rate_ci_low) + ", " + Fixed(r.rate_ci_high) + "]" : "");
+      const int base = r.kind == GameKind::kLeftTurn ? 0 : 3;
+      cells[base] = with_interval(r.rate, r.rate_ci_low, r.rate_ci_high);
       cells[base + 1] = Fixed(r.mean_matched_type);
+      cells[base + 2] = with_interval(r.moderate_rate, r.moderate_ci_low, r.moderate_ci_high);
     }
-    out += "| " + m + " | " + cells[0] + " | " + cells[1] + " | " + cells[2] + " | " + cells[3] +
-           " |\n";
+    out += "| " + m;
+    for (const std::string& c : cells) out += " | " + c;
+    out += " |\n";
   }
-  return out;
+  return out + "\nModerate types: every vehicle's type within [-0.5, 0.5]. SSPE at type -1 admits every action by its definition.\n";
 }
 
 std::string MatchGamesCsv(const std::vector<GameMatch>& results) {

@@ -30,7 +30,7 @@ ModelSpec ParseModelSpec(const std::string& text, const ModelRegistry& registry,
   const BehaviourModel* model = registry.Find(spec.model);
   if (!model)
     throw InputError(where, "unknown model \"" + spec.model + "\" (models: " + registry.NameList() + ")");
-  std::map<std::string, OptionValue> options;
+  std::map<std::string, OptionValue>& options = spec.option_values;
   std::string option;
   while (std::getline(parts, option, ':')) {
     const size_t eq = option.find('=');

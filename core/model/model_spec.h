@@ -1,6 +1,7 @@
 // A model named with options on a command line: "qlk:lambda=0.5", "l1:response=expected".
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "core/model/behaviour_model.h"
@@ -13,6 +14,8 @@ struct ModelSpec {
   std::string label;
   std::string model;
   ModelOptions options;  // empty when the text names none
+  /// The options as a vehicle's "options" object would hold them.
+  std::map<std::string, OptionValue> option_values;
 };
 
 /// Parses "NAME" or "NAME:OPTION=VALUE[:OPTION=VALUE...]". A value is a number when it

@@ -14,7 +14,8 @@ bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 
 GDCH=$gdch "$root/scripts/reproduce.sh" --small --threads 2 --out "$tmp/a" 2>"$tmp/a.log" || bad "reproduce.sh --small failed: $(tail -5 "$tmp/a.log")"
 for f in critical.md critical.csv states.md confusion.md confusion.csv table1-synthetic.md table1-synthetic.csv \
-         verdicts.md fig4.png fig4.svg critical/summary.csv critical/states.csv critical/runs.csv; do
+         verdicts.md fig4.png fig4.svg critical/summary.csv critical/states.csv critical/runs.csv \
+         critical-selected/summary.csv confusion/strict/ac/match.csv confusion/lenient/qlk-lambda-20/match.csv; do
   [[ -s $tmp/a/$f ]] && ok || bad "$f missing or empty"
 done
 grep -q "^== \[[0-9]* s\] critical scenarios" "$tmp/a.log" && ok || bad "no progress shown"
@@ -26,10 +27,12 @@ d = sys.argv[1]
 summary = {(r["scenario"], r["population"]): r for r in csv.DictReader(open(d + "/critical/summary.csv"))}
 table = list(csv.DictReader(open(d + "/critical.csv")))
 assert len(table) == len(summary) == 6, (len(table), len(summary))
+selected = {(r["scenario"], r["population"]): r for r in csv.DictReader(open(d + "/critical-selected/summary.csv"))}
 for r in table:
     s = summary[(r["scenario"], r["model"])]
     for k in ("mean_success", "crash_rate", "crash_rate_avoidable", "sd_success"):
         assert r[k] == s[k], (k, r[k], s[k])
+    assert r["selected_mean_success"] == selected[(r["scenario"], r["model"])]["mean_success"]
 # the paper's MBI crash rates stand beside ours
 mbi = {r["model"]: r["paper_crash_rate"] for r in table if r["scenario"] == "mbi"}
 assert mbi == {"l1": "0.052", "robust": "0.053"}, mbi
@@ -37,7 +40,9 @@ PY
 
 # the confusion matrix: the drivers' own model on the diagonal, every matcher a column
 grep -q "| ac (6 games) | \*\*" "$tmp/a/confusion.md" && ok || bad "confusion.md has no ac row with its diagonal marked"
-[[ $(head -1 "$tmp/a/confusion.md" | grep -o "|" | wc -l) -eq 14 ]] && ok || bad "confusion.md does not have 12 model columns"
+[[ $(grep -c "^| drivers" "$tmp/a/confusion.md") -eq 2 ]] && ok || bad "confusion.md does not show the strict and lenient matrices"
+[[ $(grep -m1 "^| drivers" "$tmp/a/confusion.md" | grep -o "|" | wc -l) -eq 14 ]] && ok || bad "confusion.md does not have 12 model columns"
+grep -q "| QLk (λ = 20) (6 games) | .*\*\*" "$tmp/a/confusion.md" && ok || bad "confusion.md has no row of drivers named with options"
 # Table 1 under the nine counting x ambiguity modes, the paper's rows beside
 [[ $(grep -c '^### ' "$tmp/a/table1-synthetic.md") -eq 9 ]] && ok || bad "table1-synthetic.md does not show nine modes"
 grep -q "| dLk(A) (l1) | .* | 0.553 (0.19) | 0.654 (0.30) | 0.513 (0.51) | 0.532 (-0.40) |" "$tmp/a/table1-synthetic.md" && ok ||
@@ -45,7 +50,7 @@ grep -q "| dLk(A) (l1) | .* | 0.553 (0.19) | 0.654 (0.30) | 0.513 (0.51) | 0.532
 # a verdict for every finding the run can judge
 for finding in "MBI crash rate of dLk(A)" "No crashes in PP" "No crashes in IC" "Drivers of ac are matched by ac" \
                "AC + NAC = 1"; do
-  grep -q "| $finding.* | \(agrees\|\*\*differs\*\*\) |" "$tmp/a/verdicts.md" && ok || bad "no verdict on \"$finding\""
+  grep -q "$finding.* | \(agrees\|\*\*differs\*\*\) |" "$tmp/a/verdicts.md" && ok || bad "no verdict on \"$finding\""
 done
 
 # deterministic: a second run writes the same tables

@@ -29,12 +29,15 @@ GameMatch Game(GameKind kind, std::vector<ModelMatch> models) {
 
 TEST_CASE("SummarizeMatches: rates and mean matched types by hand") {
   // three LT games, one RT game; model "x"
-  const std::vector<GameMatch> results = {
+  std::vector<GameMatch> results = {
       Game(GameKind::kLeftTurn, {Result("x", 1, true, true, -0.5, 0.5)}),
       Game(GameKind::kLeftTurn, {Result("x", 0, false, false, 0, 0)}),
       Game(GameKind::kLeftTurn, {Result("x", 1, true, true, 1.0, 0.0)}),
       Game(GameKind::kRightTurn, {Result("x", 0.5, true, false, 0.25, 0)}),
   };
+  // the first LT game matches among moderate types too, the third only with a type 1.0
+  results[0].models[0].moderate_score = 1.0;
+  results[3].models[0].moderate_score = 0.5;
   const std::vector<MatchTableRow> rows = SummarizeMatches(results, {"x"});
   REQUIRE(rows.size() == 2);
   CHECK(rows[0].kind == GameKind::kLeftTurn);
@@ -56,8 +59,11 @@ TEST_CASE("SummarizeMatches: rates and mean matched types by hand") {
   CHECK(rows[1].rate_ci_high == 0.5);
   // the Markdown table: rates with their intervals and types with two decimals, "-" where
   // nothing matched
+  CHECK(rows[0].moderate_rate == doctest::Approx(1.0 / 3.0));
+  CHECK(rows[1].moderate_rate == 0.5);
   const std::string md = MatchMarkdown(rows);
-  CHECK(md.find("| x | 0.67 [0.00, 1.00] | 0.25 | 0.50 [0.50, 0.50] | 0.25 |") != std::string::npos);
+  CHECK(md.find("| x | 0.67 [0.00, 1.00] | 0.25 | 0.33 [0.00, 1.00] | 0.50 [0.50, 0.50] | 0.25 | 0.50 [0.50, 0.50] |") !=
+        std::string::npos);
   CHECK(md.find("LT rate [95 % CI] (3 games)") != std::string::npos);
 }
 
@@ -117,6 +123,31 @@ TEST_CASE("the three countings on a hand-made outcome table") {
   CHECK(decision.vehicle_matched[1]);
   CHECK(decision.mean_matched_type[0] == doctest::Approx(-0.5));
   CHECK(decision.mean_matched_type[1] == doctest::Approx(1.0 / 3.0));
+}
+
+TEST_CASE("the moderate-type score counts only combinations of types within [-0.5, 0.5]") {
+  const std::vector<double> grid = {-1, 0, 0.5};
+  // turner x other types on a 3 x 3 grid, one level each; (a, b) row-major
+  auto table = [](std::vector<LevelOutcome> turner, std::vector<LevelOutcome> other) {
+    OutcomeTable t(2, std::vector<std::vector<std::vector<LevelOutcome>>>(3, std::vector<std::vector<LevelOutcome>>(3)));
+    for (int k = 0; k < 9; ++k) {
+      t[0][k / 3][k % 3] = {turner[static_cast<size_t>(k)]};
+      t[1][k / 3][k % 3] = {other[static_cast<size_t>(k)]};
+    }
+    return t;
+  };
+  // both hit only at (-1, -1): a match, but not among moderate types
+  const OutcomeTable low = table({H, M, M, M, M, M, M, M, M}, {H, M, M, M, M, M, M, M, M});
+  CHECK(CountModelMatch("x", low, grid, MatchCounting::kGame).score == 1.0);
+  CHECK(ModerateScore(low, grid, MatchCounting::kGame) == 0.0);
+  // both hit at (0, 0.5): moderate too
+  const OutcomeTable mid = table({M, M, M, M, M, H, M, M, M}, {M, M, M, M, M, H, M, M, M});
+  CHECK(ModerateScore(mid, grid, MatchCounting::kGame) == 1.0);
+  // vehicle counting: the turner hits at (0, -1) (own type moderate, the other's not: left
+  // out), the other at (0.5, 0) (both moderate): 1/2
+  const OutcomeTable split = table({M, M, M, H, M, M, M, M, M}, {M, M, M, M, M, M, M, H, M});
+  CHECK(CountModelMatch("x", split, grid, MatchCounting::kVehicle).score == 1.0);
+  CHECK(ModerateScore(split, grid, MatchCounting::kVehicle) == 0.5);
 }
 
 TEST_CASE("a level that is no observation is left out of every counting") {
