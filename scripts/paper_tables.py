@@ -254,7 +254,8 @@ def table1(out, folder, paper, verdicts, label):
     prow = paper["table1"]["rows"]
     long_rows, md = [], []
     md.append("Each rate with its 95 % bootstrap interval over games and, in parentheses, the mean matched type; "
-              "the paper's WMA and inD rates beside (its mean types in parentheses).\n")
+              "then the rate over moderate types only (every type within [-0.5, 0.5]; SSPE at type -1 admits every "
+              "action by its definition); the paper's WMA and inD rates beside (its mean types in parentheses).\n")
     for mode in modes:
         meta = json.load(open(os.path.join(root, mode, "match.json")))
         rows = read_csv(os.path.join(root, mode, "match.csv"))
@@ -264,23 +265,25 @@ def table1(out, folder, paper, verdicts, label):
             p = prow.get(r["model"])
             col = 0 if r["kind"] == "LT" else 1
             long_rows.append([mode, r["model"], r["kind"], r["games"], r["match_rate"], r["match_rate_ci_low"],
-                              r["match_rate_ci_high"], r["mean_matched_type"],
+                              r["match_rate_ci_high"], r["mean_matched_type"], r["moderate_rate"],
                               "" if not p else p["rate"][col], "" if not p else p["rate"][col + 2]])
         md.append("### %s: `--counting %s --ambiguous %s`%s\n" % (
             label, *mode.split("-")[:2], " (one game per turner)" if mode.endswith("one-per-vehicle") else ""))
         md.append("%d games; %s of the games and %s of the decision levels are ambiguous; %d games dropped.\n" % (
             meta["games"], num(meta["ambiguous_games_share"], 2), num(meta["ambiguous_levels_share"], 2), meta["dropped_games"]))
-        md.append("| model | LT | RT | paper WMA LT | paper WMA RT | paper inD LT | paper inD RT |")
-        md.append("|---|---|---|---|---|---|---|")
+        md.append("| model | LT | LT, moderate types | RT | RT, moderate types | paper WMA LT | paper WMA RT | "
+                  "paper inD LT | paper inD RT |")
+        md.append("|---|---|---|---|---|---|---|---|---|")
         for model, kinds in per.items():
             cells = []
             for k in ("LT", "RT"):
                 r = kinds.get(k)
                 cells.append("–" if not r else "%s (%s)" % (interval(r["match_rate"], r["match_rate_ci_low"], r["match_rate_ci_high"]),
                                                            num(opt(r["mean_matched_type"]), 2)))
+                cells.append("–" if not r else num(opt(r["moderate_rate"])))
             p = prow.get(model)
             pc = ["–"] * 4 if not p else ["%s (%s)" % (num(p["rate"][c]), num(p["mean_type"][c], 2)) for c in (0, 1, 2, 3)]
-            md.append("| %s | %s | %s | %s |" % (name(model), cells[0], cells[1], " | ".join(pc)))
+            md.append("| %s | %s | %s |" % (name(model), " | ".join(cells), " | ".join(pc)))
         if "ac" in per and "nac" in per:
             sums = {k: float(per["ac"][k]["match_rate"]) + float(per["nac"][k]["match_rate"]) for k in ("LT", "RT") if k in per["ac"]}
             md.append("\nAC + NAC: " + ", ".join("%s %s" % (k, num(v)) for k, v in sums.items()) + " (the paper: 1 in every column).\n")
@@ -288,7 +291,7 @@ def table1(out, folder, paper, verdicts, label):
                              ", ".join("%s %s" % (k, num(v)) for k, v in sums.items())))
     write_csv(os.path.join(out, folder + ".csv"),
               ["mode", "model", "kind", "games", "match_rate", "match_rate_ci_low", "match_rate_ci_high",
-               "mean_matched_type", "paper_wma_rate", "paper_ind_rate"], long_rows)
+               "mean_matched_type", "moderate_rate", "paper_wma_rate", "paper_ind_rate"], long_rows)
     with open(os.path.join(out, folder + ".md"), "w") as f:
         f.write("\n".join(md) + "\n")
 

@@ -182,6 +182,9 @@ Road MergeTurnLane(const MergeTurnLaneParams& p) {
   Append(merge.points, turn_conn);
   Append(merge.points, Line({x_turn - R, y_exit}, {x_turn - R - p.exit_length_m, y_exit}));
   merge.kind = PathKind::kLeftTurn;
+  // waiting means holding back in the through lane, before the lane change: the merging
+  // vehicle lets the on-lane one pass and can merge behind it later
+  merge.stop_s_m = p.approach_length_m - p.merge_start_m;
   road.paths.push_back(merge);
 
   PathDef through;

@@ -34,7 +34,8 @@ Road TJunction(const FourWayParams& p);
 
 /// A two-lane northbound approach to an intersection: a left-turn lane "turn" (inner) and a
 /// through lane "through" (outer). Paths: "turn_left" (turn lane, then a left turn), "merge"
-/// (starts in the through lane, changes into the turn lane, then turns left), "through".
+/// (starts in the through lane, changes into the turn lane, then turns left; its wait
+/// trajectories stop before the lane change starts), "through".
 /// The stop line "stop" is at y = 0; the box "box" lies beyond it.
 struct MergeTurnLaneParams {
   double lane_width_m = 3.5;

@@ -47,6 +47,13 @@ std::vector<TemplateParam> With(std::vector<TemplateParam> base, const std::vect
   return base;
 }
 
+// the list with one parameter's default changed
+std::vector<TemplateParam> Defaulting(std::vector<TemplateParam> list, const std::string& name, double value) {
+  for (TemplateParam& p : list)
+    if (p.name == name) p.default_value = value;
+  return list;
+}
+
 // [SECTION] template list
 
 const std::vector<ScenarioTemplate>& Templates() {
@@ -77,7 +84,9 @@ const std::vector<ScenarioTemplate>& Templates() {
                                            {"oncoming2_distance_m", 38, 5, 45, false, "second oncoming vehicle before its stop line [m]"},
                                            {"oncoming2_speed_mps", 11, 0, 20, false, "second oncoming vehicle's speed [m/s]"}})});
     t.push_back({"mbi", "merge before intersection (MBI): a left-turner in the wrong lane merges ahead of the on-lane vehicle",
-                 With(MergeParamList(), {{"merging_distance_m", 50, 20, 75, false, "merging vehicle's centre before the stop line [m]"},
+                 // the lane change 25 m ahead of the merging vehicle: room to stop before it
+                 With(Defaulting(MergeParamList(), "merge_start_m", 35),
+                      {{"merging_distance_m", 60, 20, 75, false, "merging vehicle's centre before the stop line [m]"},
                                          {"merging_speed_mps", 7, 0, 12, false, "merging vehicle's speed [m/s]"},
                                          {"on_lane_behind_m", 5, 0, 30, false, "on-lane vehicle's centre behind the merging one's [m]"},
                                          {"on_lane_speed_mps", 8, 0, 15, false, "on-lane vehicle's speed [m/s]"}})});
