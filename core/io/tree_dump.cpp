@@ -4,11 +4,14 @@
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "core/base/input_error.h"
+#include "core/io/scenario_json.h"
 #include "core/model/node_view.h"
+#include "core/scenario/world.h"
 
 namespace gdch {
 
@@ -35,13 +38,20 @@ std::string DumpHead(const GameTree& tree, const std::vector<SolveRun>& runs, in
   head["dt_p_s"] = s.game.dt_p_s;
   head["sample_dt_s"] = s.game.sample_dt_s;
   head["type_grid"] = s.game.type_grid;
+  // every game setting a model reads (steps, discount, aggregation, value rule, safety
+  // curve, lattice counts, stop window, ...), as the scenario file states them
+  head["game"] = Json::parse(ScenarioToJson(s))["game"];
   Json vehicles = Json::array();
-  for (const VehicleDef& v : s.vehicles)
+  for (size_t k = 0; k < s.vehicles.size(); ++k) {
+    const VehicleDef& v = s.vehicles[k];
+    const PathDef& path = tree.world().road().paths[static_cast<size_t>(tree.world().PathIndex(v.path))];
     vehicles.push_back({{"id", v.id},
                         {"name", v.name},
                         {"path", v.path},
                         {"length_m", v.length_m},
-                        {"width_m", v.width_m}});
+                        {"width_m", v.width_m},
+                        {"progress_length_m", ProgressLength(path, s.game.progress)}});
+  }
   head["vehicles"] = vehicles;
   Json jruns = Json::array();
   for (const SolveRun& r : runs) {
@@ -74,12 +84,19 @@ void AddVehicle(const GameTree& tree, const NodeView& view, int i, Json* state,
     Json samples = Json::array();
     for (const TrajectorySample& x : tr.step)
       samples.push_back({x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps});
-    set.push_back({{"index", t},
-                   {"maneuver", ManeuverName(tr.maneuver)},
-                   {"aggressive", tr.aggressive},
-                   {"target_speed_mps", tr.target_speed_mps},
-                   {"progress", tree.progress(i, t)},
-                   {"samples", samples}});
+    Json jt = {{"index", t},
+               {"maneuver", ManeuverName(tr.maneuver)},
+               {"aggressive", tr.aggressive},
+               {"target_speed_mps", tr.target_speed_mps},
+               {"capped_for_curve", tr.capped_for_curve},
+               // the profile: where and when the speed transient ends (a wait comes to rest there)
+               {"s_transient_end_m", tr.s_transient_end_m},
+               {"transient_s", tr.profile.transient_duration_s()},
+               {"peak_lat_accel_mps2", tr.peak_lat_accel_mps2},
+               {"progress", tree.progress(i, t)}};
+    if (view.level + 1 == tree.levels()) jt["continuation_progress"] = tree.continuation_progress(i, t);
+    jt["samples"] = samples;
+    set.push_back(jt);
   }
   trajectories->push_back(set);
 }
@@ -103,6 +120,12 @@ Json ActionsJson(const GameTree& tree, const NodeView& view) {
       Json cont = Json::array();
       for (int i = 0; i < n; ++i) cont.push_back(tree.continuation_safety(view.edge_begin + a, i));
       ja["continuation_safety"] = cont;
+      // the smallest footprint gap over the continuation, of any pair [m]
+      float gap = std::numeric_limits<float>::infinity();
+      for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j)
+          gap = std::min(gap, tree.PairContinuationGap(i, j, view.Trajectory(i, a), view.Trajectory(j, a)));
+      ja["continuation_min_gap_m"] = n > 1 ? Json(gap) : Json(nullptr);
     } else {
       ja["child"] = NodeId(level + 1, tree.Child(level, view.node, a));
     }

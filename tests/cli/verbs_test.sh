@@ -65,6 +65,19 @@ expect 2 "gdch solve: --depth goes with --dump-tree" "$gdch" solve "$root/scenar
 "$gdch" solve "$root/scenarios/lt.json" --dump-tree "$tmp/d.json" --depth 2 >/dev/null && json_ok "$tmp/d.json" \
   && [[ $(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(len(d["nodes"]), d["dumped_levels"])' "$tmp/d.json") == "65 2" ]] \
   && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: solve --dump-tree --depth 2"; }
+# the full dump carries what a model reads: the file's game settings, progress lengths, each
+# last-level trajectory's continuation progress and each last-level action's continuation gap
+"$gdch" solve "$root/scenarios/mbi.json" --dump-tree "$tmp/full.json" >/dev/null && python3 - "$tmp/full.json" "$root/scenarios/mbi.json" <<'PY' \
+  && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: the tree dump's settings and continuation inputs"; }
+import json, sys
+d, s = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert d["game"] == s["game"], "game settings differ from the file's"
+assert all(v["progress_length_m"] > 0 for v in d["vehicles"])
+last = [n for n in d["nodes"] if n["level"] == d["levels"] - 1]
+assert last and all("continuation_progress" in t for n in last for ts in n["trajectories"] for t in ts)
+assert all(a["continuation_min_gap_m"] >= 0 for n in last for a in n["actions"])
+assert not any("continuation_progress" in t for n in d["nodes"] if n["level"] == 0 for ts in n["trajectories"] for t in ts)
+PY
 expect 1 "the tree dump would exceed 1 MiB; dump fewer levels with --depth K" "$gdch" solve "$root/scenarios/lt.json" --dump-tree "$tmp/big.json" --max-dump-mib 1
 [[ ! -e "$tmp/big.json" ]] && ! ls "$tmp"/big.json.tmp* >/dev/null 2>&1 && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: a refused dump left a file"; }
 # render, with no display
