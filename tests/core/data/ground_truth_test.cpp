@@ -116,6 +116,39 @@ TEST_CASE("200 games of NAC drivers: nac matches at >= 0.95, ac measurably less"
   CHECK(Rate(halves.results, "nac") >= nac);
 }
 
+TEST_CASE("on a mixed AC/NAC population only vehicle counting with strict ambiguity gives AC + NAC near 1") {
+  // the paper's AC and NAC rates sum to 1 in every column of its Table 1; which counting
+  // gives that on drivers who are all AC or NAC? game counting needs one type pair to fit
+  // both vehicles with the same model (a mixed pair fits neither: the sum falls short);
+  // decision counting lets each level be fitted by either (levels where both automata act
+  // alike count twice: above 1); vehicle counting scores each vehicle by its own automaton,
+  // and strict ambiguity keeps a level from fitting both
+  SynthOptions o;
+  o.games = 150;
+  o.seed = 2;
+  o.models = {"ac", "nac"};
+  const Recovered r = WriteReadExtract(o, DatasetFormat::kInteraction);
+  MatchOptions mo;
+  mo.models = {"ac", "nac"};
+  auto sum = [&](MatchCounting counting, AmbiguityRule rule) {
+    mo.counting = counting;
+    mo.ambiguity = rule;
+    const MatchRun run = MatchGames(Scenarios(r.games), mo, 0, {}, nullptr);
+    REQUIRE(run.errors.empty());
+    return Rate(run.results, "ac") + Rate(run.results, "nac");
+  };
+  const double vehicle_strict = sum(MatchCounting::kVehicle, AmbiguityRule::kStrict);
+  const double vehicle_lenient = sum(MatchCounting::kVehicle, AmbiguityRule::kLenient);
+  const double game_strict = sum(MatchCounting::kGame, AmbiguityRule::kStrict);
+  const double decision_strict = sum(MatchCounting::kDecision, AmbiguityRule::kStrict);
+  MESSAGE("AC + NAC: vehicle/strict " << vehicle_strict << ", vehicle/lenient " << vehicle_lenient << ", game/strict "
+                                      << game_strict << ", decision/strict " << decision_strict);
+  CHECK(vehicle_strict == doctest::Approx(1.0).epsilon(0.05));
+  CHECK(vehicle_lenient > vehicle_strict);  // an ambiguous level fits both automata
+  CHECK(game_strict < 0.8);
+  CHECK(decision_strict > 1.2);
+}
+
 TEST_CASE("all three formats give the same games") {
   SynthOptions o;
   o.games = 30;
