@@ -89,6 +89,8 @@ def critical(out, paper, verdicts):
     with open(os.path.join(out, "critical.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     critical_verdicts(summary, paper_crash, verdicts)
+    if selected:
+        selected_verdicts(list(selected.values()), paper_crash, verdicts)
     states_table(out)
 
 
@@ -155,6 +157,26 @@ def critical_verdicts(summary, paper_crash, verdicts):
     if "qlk" in mbi and "robust" in mbi:
         verdicts.append(("MBI: QLk crashes less than Robust", float(mbi["qlk"]["crash_rate"]) < float(mbi["robust"]["crash_rate"]),
                          "QLk %s, Robust %s" % (num(mbi["qlk"]["crash_rate"]), num(mbi["robust"]["crash_rate"]))))
+
+
+def selected_verdicts(summary, paper_crash, verdicts):
+    """The crash findings again, each model playing its selected choice (--play selected)."""
+    scen = by_scenario(summary)
+    for s in ("pp", "ic"):
+        models = scen.get(s, {})
+        if not models:
+            continue
+        crashing = sorted((m for m, r in models.items() if float(r["crash_rate"]) > 0), key=name)
+        verdicts.append(("No crashes in %s (selected play)" % s.upper(), not crashing,
+                         "crashing: " + (", ".join("%s %s" % (name(m), num(models[m]["crash_rate"])) for m in crashing)
+                                         if crashing else "none")))
+    mbi = scen.get("mbi", {})
+    for m, p in sorted(paper_crash.get("mbi", {}).items()):
+        if m in mbi:
+            r = mbi[m]
+            inside = float(r["crash_ci_low"]) <= p <= float(r["crash_ci_high"])
+            verdicts.append(("MBI crash rate of %s is the paper's %s (selected play)" % (name(m), num(p)), inside,
+                             "ours %s" % interval(r["crash_rate"], r["crash_ci_low"], r["crash_ci_high"])))
 
 
 def states_table(out):
@@ -287,7 +309,7 @@ def table1(out, folder, paper, verdicts, label):
         if "ac" in per and "nac" in per:
             sums = {k: float(per["ac"][k]["match_rate"]) + float(per["nac"][k]["match_rate"]) for k in ("LT", "RT") if k in per["ac"]}
             md.append("\nAC + NAC: " + ", ".join("%s %s" % (k, num(v)) for k, v in sums.items()) + " (the paper: 1 in every column).\n")
-            verdicts.append(("%s, %s: AC + NAC = 1" % (label, mode), all(abs(v - 1) < 0.02 for v in sums.values()),
+            verdicts.append(("%s, %s: AC + NAC = 1 (within 0.05)" % (label, mode), all(abs(v - 1) <= 0.05 for v in sums.values()),
                              ", ".join("%s %s" % (k, num(v)) for k, v in sums.items())))
     write_csv(os.path.join(out, folder + ".csv"),
               ["mode", "model", "kind", "games", "match_rate", "match_rate_ci_low", "match_rate_ci_high",

@@ -53,11 +53,19 @@ for finding in "MBI crash rate of dLk(A)" "No crashes in PP" "No crashes in IC" 
   grep -q "$finding.* | \(agrees\|\*\*differs\*\*\) |" "$tmp/a/verdicts.md" && ok || bad "no verdict on \"$finding\""
 done
 
-# deterministic: a second run writes the same tables
-GDCH=$gdch "$root/scripts/reproduce.sh" --small --threads 1 --out "$tmp/b" 2>/dev/null || bad "second run failed"
-for f in critical.csv confusion.csv table1-synthetic.csv verdicts.md critical/runs.csv fig4.svg; do
+# deterministic: a second run writes the same tables; given recordings, it adds their Table 1
+"$gdch" synth --format interaction --games 8 --seed 5 --models ac,l1 --out "$tmp/rec" >/dev/null 2>&1 || bad "synth failed"
+GDCH=$gdch "$root/scripts/reproduce.sh" --small --threads 1 --out "$tmp/b" --data "$tmp/rec" --format interaction 2>/dev/null ||
+  bad "second run (with --data) failed"
+[[ $(grep -c '^### ' "$tmp/b/table1-data.md") -eq 10 ]] && ok || bad "table1-data.md does not show nine modes and one game per turner"
+[[ ! -e $tmp/a/table1-data.md ]] && ok || bad "a run without --data wrote recordings' tables"
+for f in critical.csv confusion.csv table1-synthetic.csv critical/runs.csv fig4.svg; do
   cmp -s "$tmp/a/$f" "$tmp/b/$f" && ok || bad "$f differs between two runs"
 done
+# the verdicts too, but for the recordings' (the second run only) and the count
+mine() { grep -v -e "^| Recordings" -e " agree\.$" "$1"; }
+cmp -s <(mine "$tmp/a/verdicts.md") <(mine "$tmp/b/verdicts.md") && ok || bad "verdicts.md differs between two runs"
+grep -q "^| Recordings, game-lenient: AC + NAC" "$tmp/b/verdicts.md" && ok || bad "no verdict on the recordings"
 
 # bad use exits 2 with a message
 out=$("$root/scripts/reproduce.sh" --data "$tmp/none" --format interaction 2>&1); [[ $? -eq 2 ]] && grep -q "not a folder" <<<"$out" && ok || bad "--data of a missing folder: $out"
