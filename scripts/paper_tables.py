@@ -318,6 +318,28 @@ def table1(out, folder, paper, verdicts, label):
         f.write("\n".join(md) + "\n")
 
 
+def causes(out, folder, label):
+    """One table of what moves a rate: the default (game counting, lenient ambiguity), then
+    one change at a time: strict ambiguity, vehicle or decision counting, moderate types."""
+    root = os.path.join(out, folder)
+    if not os.path.isdir(os.path.join(root, "game-lenient")):
+        return []
+    def rates(mode, key="match_rate"):
+        path = os.path.join(root, mode, "match.csv")
+        return {(r["model"], r["kind"]): r[key] for r in read_csv(path)} if os.path.exists(path) else {}
+    base, strict, vehicle, decision = (rates(m) for m in ("game-lenient", "game-strict", "vehicle-lenient",
+                                                           "decision-lenient"))
+    moderate = rates("game-lenient", "moderate_rate")
+    lines = ["### %s\n" % label,
+             "| model | kind | game counting, lenient (default) | strict ambiguity | vehicle counting | "
+             "decision counting | moderate types only |", "|---|---|---:|---:|---:|---:|---:|"]
+    for (model, kind), rate in base.items():
+        lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (
+            name(model), kind, num(rate), num(strict.get((model, kind))), num(vehicle.get((model, kind))),
+            num(decision.get((model, kind))), num(opt(moderate.get((model, kind))))))
+    return lines + [""]
+
+
 # [SECTION] verdicts
 
 def write_verdicts(out, verdicts):
@@ -342,6 +364,11 @@ def main(argv):
     confusion(out, verdicts)
     table1(out, "table1-synthetic", paper, verdicts, "Synthetic AC/NAC drivers")
     table1(out, "table1-data", paper, verdicts, "Recordings")
+    lines = causes(out, "table1-synthetic", "Synthetic AC/NAC drivers") + causes(out, "table1-data", "Recordings")
+    with open(os.path.join(out, "causes.md"), "w") as f:
+        f.write("Each match rate under gdch's defaults and with one choice changed at a time: how much of a rate "
+                "comes from reading ambiguous levels leniently, from the counting, and from the freedom of very low "
+                "or very high types.\n\n" + "\n".join(lines))
     write_verdicts(out, verdicts)
     return 0
 

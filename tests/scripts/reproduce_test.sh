@@ -13,7 +13,7 @@ ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 
 GDCH=$gdch "$root/scripts/reproduce.sh" --small --threads 2 --out "$tmp/a" 2>"$tmp/a.log" || bad "reproduce.sh --small failed: $(tail -5 "$tmp/a.log")"
-for f in critical.md critical.csv states.md confusion.md confusion.csv table1-synthetic.md table1-synthetic.csv \
+for f in critical.md critical.csv states.md confusion.md confusion.csv table1-synthetic.md table1-synthetic.csv causes.md \
          verdicts.md fig4.png fig4.svg critical/summary.csv critical/states.csv critical/runs.csv \
          critical-selected/summary.csv confusion/strict/ac/match.csv confusion/lenient/qlk-lambda-20/match.csv; do
   [[ -s $tmp/a/$f ]] && ok || bad "$f missing or empty"
