@@ -74,7 +74,8 @@ struct GameDraw {
   uint64_t play_seed = 0;
 };
 
-GameDraw DrawGame(const SynthOptions& options, const World& world, int g, std::mt19937_64& rng) {
+GameDraw DrawGame(const SynthOptions& options, const std::vector<ModelSpec>& models, const World& world, int g,
+                  std::mt19937_64& rng) {
   GameDraw d;
   d.truth.game = g;
   d.truth.kind = options.kinds[Pick(rng, options.kinds.size())];
@@ -100,8 +101,7 @@ GameDraw DrawGame(const SynthOptions& options, const World& world, int g, std::m
   const std::vector<double>& grid = GameSettings{}.type_grid;
   d.types = {grid[Pick(rng, grid.size())], grid[Pick(rng, grid.size())]};
   for (int v = 0; v < 2; ++v) {
-    const std::string& model = options.models[Pick(rng, options.models.size())];
-    d.specs.push_back(ParseModelSpec(model, BuiltinModels(), "--models"));
+    d.specs.push_back(models[Pick(rng, models.size())]);
     d.assignment.push_back({d.specs.back().model, d.specs.back().options});
   }
   d.play_seed = rng();
@@ -240,7 +240,8 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
   if (!(frame_rate_hz > 0.0) || std::fabs(frames_per_grid - std::round(frames_per_grid)) > 1e-9)
     throw std::invalid_argument("SynthesizeTraffic: the frame rate must be a multiple of 5 Hz");
   const ModelRegistry models = BuiltinModels();
-  for (const std::string& m : options.models) ParseModelSpec(m, models, "--models");
+  std::vector<ModelSpec> specs;
+  for (const std::string& m : options.models) specs.push_back(ParseModelSpec(m, models, "--models"));
   const Road road = FourWayIntersection(FourWayParams{});
   const World world(road);
   std::mt19937_64 rng(options.seed);
@@ -253,7 +254,7 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
     for (int attempt = 0;; ++attempt) {
       if (attempt >= 100)
         throw std::runtime_error("SynthesizeTraffic: no playable game in 100 draws");
-      GameDraw draw = DrawGame(options, world, g, rng);
+      GameDraw draw = DrawGame(options, specs, world, g, rng);
       double last_t = start_s;
       if (!PlayAndRecord(draw, options, start_s, frame_rate_hz, &out, &last_t)) continue;
       // the next game starts after this one's last sample, on the 0.2 s grid

@@ -1,8 +1,8 @@
 #include "core/model/behaviour_model.h"
 
-#include "core/model/solve_session.h"
-
 #include <stdexcept>
+
+#include "core/model/solve_session.h"
 
 namespace gdch {
 
