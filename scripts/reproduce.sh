@@ -25,9 +25,14 @@ threads=$(nproc)
 data=""
 format=""
 
+# the header above as help: on stdout with exit 0 for --help, on stderr with exit 2 after a mistake
 usage() {
-  sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//' >&2
-  exit 2
+  if [[ $1 -eq 0 ]]; then
+    sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'
+  else
+    sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//' >&2
+  fi
+  exit "$1"
 }
 while [[ $# -gt 0 ]]; do
   case $1 in
@@ -36,8 +41,8 @@ while [[ $# -gt 0 ]]; do
     --threads) threads=${2:?--threads needs a number}; shift ;;
     --data) data=${2:?--data needs a folder}; shift ;;
     --format) format=${2:?--format needs interaction, ind or ngsim}; shift ;;
-    --help|-h) usage ;;
-    *) echo "reproduce.sh: unknown argument $1" >&2; usage ;;
+    --help|-h) usage 0 ;;
+    *) echo "reproduce.sh: unknown argument $1" >&2; usage 2 ;;
   esac
   shift
 done

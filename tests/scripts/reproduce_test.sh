@@ -71,6 +71,7 @@ grep -q "^| Recordings, game-lenient: AC + NAC" "$tmp/b/verdicts.md" && ok || ba
 out=$("$root/scripts/reproduce.sh" --data "$tmp/none" --format interaction 2>&1); [[ $? -eq 2 ]] && grep -q "not a folder" <<<"$out" && ok || bad "--data of a missing folder: $out"
 out=$("$root/scripts/reproduce.sh" --data "$tmp" 2>&1); [[ $? -eq 2 ]] && grep -q "needs --format" <<<"$out" && ok || bad "--data without --format: $out"
 out=$("$root/scripts/reproduce.sh" --frobnicate 2>&1); [[ $? -eq 2 ]] && grep -q "unknown argument" <<<"$out" && ok || bad "unknown argument: $out"
+out=$("$root/scripts/reproduce.sh" --help 2>/dev/null); [[ $? -eq 0 ]] && grep -q "^usage: scripts/reproduce.sh" <<<"$out" && ok || bad "--help: $out"
 
 echo "reproduce: $pass passed, $fail failed"
 [[ $fail -eq 0 ]]
