@@ -88,10 +88,34 @@ def critical(out, paper, verdicts):
     write_csv(os.path.join(out, "critical.csv"), header, rows)
     with open(os.path.join(out, "critical.md"), "w") as f:
         f.write("\n".join(md) + "\n")
+    qlk_precision(out, summary)
     critical_verdicts(summary, paper_crash, verdicts)
     if selected:
         selected_verdicts(list(selected.values()), paper_crash, verdicts)
     states_table(out)
+
+
+def qlk_precision(out, summary):
+    """QLk's success and crash at each precision: lambda 1 from the study, the others from critical-qlk."""
+    path = os.path.join(out, "critical-qlk", "summary.csv")
+    if not os.path.exists(path):
+        return
+    rows = [r for r in summary if r["population"] == "qlk" and r["scenario"] in ("mbi", "pp")] + read_csv(path)
+    rows.sort(key=lambda r: (r["scenario"], r["population"]))
+    md = ["QLk at the paper's two precisions (λ = 1, the study's `qlk`, and λ = 0.5) and a sharp one (λ = 20), "
+          "uniform play.\n", "| scenario | model | mean success [95 % CI] | SD across types | crash rate [95 % CI] |",
+          "|---|---|---|---|---|"]
+    for r in rows:
+        md.append("| %s | %s | %s | %s | %s |" % (
+            r["scenario"].upper(), name(r["population"]), interval(r["mean_success"], r["success_ci_low"], r["success_ci_high"]),
+            num(r["sd_success"]), interval(r["crash_rate"], r["crash_ci_low"], r["crash_ci_high"])))
+    write_csv(os.path.join(out, "qlk-precision.csv"),
+              ["scenario", "model", "mean_success", "success_ci_low", "success_ci_high", "sd_success", "crash_rate",
+               "crash_ci_low", "crash_ci_high"],
+              [[r["scenario"], r["population"], r["mean_success"], r["success_ci_low"], r["success_ci_high"],
+                r["sd_success"], r["crash_rate"], r["crash_ci_low"], r["crash_ci_high"]] for r in rows])
+    with open(os.path.join(out, "qlk-precision.md"), "w") as f:
+        f.write("\n".join(md) + "\n")
 
 
 def by_scenario(summary):

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reruns the paper's evidence and writes it, beside the paper's numbers, to docs/results/:
 #   1. the critical-scenario study (IC, MBI, PP: every initial state x type combination x
-#      model), each solution played uniformly and as its model's selected choice, and Fig. 4;
+#      model), each solution played uniformly and as its model's selected choice, QLk's
+#      precision varied on MBI and PP, and Fig. 4;
 #   2. synthetic drivers of every model matched by every model (the confusion matrix);
 #   3. Table 1 on a synthetic AC/NAC population under every counting mode and ambiguity rule;
 #   4. with --data, Table 1 on a folder of recordings.
@@ -56,11 +57,13 @@ drivers=(ac nac maxmax maxmin l1 spne sspe mspe qlk qlk:lambda=20 robust)
 matchers=ac,nac,maxmax,maxmin,l1,spne,sspe,mspe,qlk,qlk:lambda=0.5,qlk:lambda=20,robust
 if [[ $small -eq 1 ]]; then
   sweep_args=(--speeds 10:10:1 --models l1,robust)
+  qlk_args=(--speeds 10:10:1)
   driver_games=6
   population_games=10
   drivers=(ac qlk:lambda=20)
 else
   sweep_args=(--models l1,sspe,mspe,qlk,robust)
+  qlk_args=()
   driver_games=150
   population_games=300
 fi
@@ -69,7 +72,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"
 # what this run writes is written afresh (results of recordings stay unless --data is given)
-rm -rf "$out/critical" "$out/critical-selected" "$out/confusion" "$out/table1-synthetic"
+rm -rf "$out/critical" "$out/critical-selected" "$out/critical-qlk" "$out/confusion" "$out/table1-synthetic"
 [[ -n $data ]] && rm -rf "$out/table1-data"
 start=$SECONDS
 step() { echo "== [$(( SECONDS - start )) s] $*" >&2; }
@@ -89,6 +92,9 @@ step "critical scenarios: gdch sweep ${sweep_args[*]}"
 step "critical scenarios, each model's selected choice: --play selected"
 "$gdch" sweep "$root/scenarios/ic.json" "$root/scenarios/mbi.json" "$root/scenarios/pp.json" \
   --threads "$threads" --out "$out/critical-selected" --play selected "${sweep_args[@]}"
+step "QLk's precision on MBI and PP: lambda 0.5 and 20 (lambda 1 is the study's qlk)"
+"$gdch" sweep "$root/scenarios/mbi.json" "$root/scenarios/pp.json" --threads "$threads" --out "$out/critical-qlk" \
+  --models qlk:lambda=0.5,qlk:lambda=20 "${qlk_args[@]}"
 "$gdch" render --view sweep --summary "$out/critical/summary.csv" --out "$out/fig4.png" >&2
 "$gdch" render --view sweep --summary "$out/critical/summary.csv" --out "$out/fig4.svg" >&2
 

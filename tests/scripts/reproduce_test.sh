@@ -15,7 +15,8 @@ bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 GDCH=$gdch "$root/scripts/reproduce.sh" --small --threads 2 --out "$tmp/a" 2>"$tmp/a.log" || bad "reproduce.sh --small failed: $(tail -5 "$tmp/a.log")"
 for f in critical.md critical.csv states.md confusion.md confusion.csv table1-synthetic.md table1-synthetic.csv causes.md \
          verdicts.md fig4.png fig4.svg critical/summary.csv critical/states.csv critical/runs.csv \
-         critical-selected/summary.csv confusion/strict/ac/match.csv confusion/lenient/qlk-lambda-20/match.csv; do
+         critical-selected/summary.csv confusion/strict/ac/match.csv confusion/lenient/qlk-lambda-20/match.csv \
+         qlk-precision.md qlk-precision.csv critical-qlk/summary.csv; do
   [[ -s $tmp/a/$f ]] && ok || bad "$f missing or empty"
 done
 grep -q "^== \[[0-9]* s\] critical scenarios" "$tmp/a.log" && ok || bad "no progress shown"
@@ -38,6 +39,8 @@ mbi = {r["model"]: r["paper_crash_rate"] for r in table if r["scenario"] == "mbi
 assert mbi == {"l1": "0.052", "robust": "0.053"}, mbi
 PY
 
+# QLk's precision on MBI and PP: 0.5 and 20 (and 1, the study's qlk, which the small mode does not run)
+[[ $(grep -c "^| \(MBI\|PP\) | QLk (λ = \(0.5\|20\))" "$tmp/a/qlk-precision.md") -eq 4 ]] && ok || bad "qlk-precision.md lacks a precision"
 # the confusion matrix: the drivers' own model on the diagonal, every matcher a column
 grep -q "| ac (6 games) | \*\*" "$tmp/a/confusion.md" && ok || bad "confusion.md has no ac row with its diagonal marked"
 [[ $(grep -c "^| drivers" "$tmp/a/confusion.md") -eq 2 ]] && ok || bad "confusion.md does not show the strict and lenient matrices"
