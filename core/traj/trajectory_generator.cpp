@@ -131,99 +131,121 @@ TrajectoryRequest TrajectoryRequestFor(const World& world, const VehicleDef& veh
   return rq;
 }
 
-std::vector<Trajectory> GenerateTrajectories(const TrajectoryRequest& rq, GenerationReport* report) {
-  GenerationReport local;
-  GenerationReport& rep = report ? *report : local;
-  std::vector<Trajectory> out;
-  const KinematicLimits& lim = rq.limits;
-  const VehicleState& x = rq.state;
-  const bool at_rest = x.v_mps < 0.05 && std::abs(x.a_mps2) < 0.05;
+namespace {
 
-  auto keep = [&](Trajectory&& t) {
+// the trajectories of one node as they are generated, and the report's counts
+struct TrajectorySet {
+  const TrajectoryRequest& rq;
+  GenerationReport& rep;
+  std::vector<Trajectory> out;
+
+  // keeps a feasible trajectory unless it merges into an earlier one
+  void Keep(Trajectory&& t) {
     if (NearDuplicate(out, t, rq.merge_tolerance_m)) {
       ++rep.dropped_merged;
       return;
     }
     out.push_back(std::move(t));
-  };
-  auto consider = [&](Maneuver m, double target, const SpeedProfile& profile) {
+  }
+  // a candidate: kept when feasible, else counted as dropped
+  void Consider(Maneuver m, double target, const SpeedProfile& profile) {
     ++rep.candidates;
     Trajectory t;
     if (!Realise(rq, m, target, profile, &t)) {
       ++rep.dropped_infeasible;
       return;
     }
-    keep(std::move(t));
-  };
+    Keep(std::move(t));
+  }
   // a proceed target: the normal style if feasible, else the strong one
-  auto realise_proceed = [&](double target, Trajectory* t) {
+  bool RealiseProceed(double target, Trajectory* t) const {
+    const VehicleState& x = rq.state;
+    const KinematicLimits& lim = rq.limits;
     const SpeedProfile normal = SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, target, lim.normal_accel_mps2, lim.normal_jerk_mps3);
     const SpeedProfile strong = SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, target, lim.max_accel_mps2, lim.max_jerk_mps3);
     return Realise(rq, Maneuver::kProceed, target, normal, t) || Realise(rq, Maneuver::kProceed, target, strong, t);
-  };
-
-  // wait: come to rest, the gentlest at the stop point (or the far end of the stop window)
-  if (rq.counts.wait > 0) {
-    if (at_rest) {
-      consider(Maneuver::kWait, 0.0, SpeedProfile(0.0, 0.0, {}, /*stop_at_zero=*/true));
-    } else {
-      const double d_min = StopDistance(x, lim.max_accel_mps2, lim.max_jerk_mps3);
-      // the far end of the window: the stop point when it can be reached, else past d_min
-      const bool stop_reachable = rq.stop_centre_s_m && *rq.stop_centre_s_m - x.s_m >= d_min;
-      const double d_hi = stop_reachable ? *rq.stop_centre_s_m - x.s_m : d_min + rq.stop_window_m;
-      const double d_lo = std::max(d_min, d_hi - rq.stop_window_m);
-      const int w = rq.counts.wait;
-      for (int k = 0; k < w; ++k) {
-        const double d = w == 1 ? d_hi : d_hi - (d_hi - d_lo) * k / (w - 1);
-        consider(Maneuver::kWait, 0.0, StopProfile(x, d, lim));
-      }
-    }
   }
+};
 
-  // proceed: target speeds spread over the path's range, the nearest one snapped to v0
-  if (rq.counts.proceed > 0) {
-    const double lo = std::max(0.0, rq.proceed_speeds.min_mps);
-    const double hi = std::min(rq.proceed_speeds.max_mps, lim.max_speed_mps);
-    if (hi >= lo) {
-      const int p = rq.counts.proceed;
-      std::vector<double> targets;
-      for (int k = 0; k < p; ++k) targets.push_back(p == 1 ? std::clamp(x.v_mps, lo, hi) : lo + (hi - lo) * k / (p - 1));
-      if (p > 1 && x.v_mps >= lo && x.v_mps <= hi) {
-        size_t nearest = 0;
-        for (size_t k = 1; k < targets.size(); ++k)
-          if (std::abs(targets[k] - x.v_mps) < std::abs(targets[nearest] - x.v_mps)) nearest = k;
-        targets[nearest] = x.v_mps;
-      }
-      std::vector<double> tried;
-      for (double vt : targets) {
-        ++rep.candidates;
-        tried.push_back(vt);
-        Trajectory t;
-        if (realise_proceed(vt, &t)) {
-          keep(std::move(t));
-          continue;
-        }
-        // too fast for a curve ahead: slow for it, as a driver does, rather than drop the target
-        const SpeedProfile normal = SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, vt, lim.normal_accel_mps2, lim.normal_jerk_mps3);
-        const double cap = CurveSpeedCap(*rq.path, x.s_m, x.s_m + CheckedDistance(rq, normal), lim.max_lat_accel_mps2);
-        if (!(cap < vt) || cap < lo || !realise_proceed(cap, &t)) {
-          ++rep.dropped_infeasible;
-          continue;
-        }
-        bool repeated = false;
-        for (double v : tried) repeated |= std::abs(v - cap) < 1e-6;
-        if (repeated) {
-          ++rep.dropped_merged;
-          continue;
-        }
-        tried.push_back(cap);
-        t.capped_for_curve = true;
-        ++rep.capped_for_curve;
-        keep(std::move(t));
-      }
-    }
+// wait: come to rest, the gentlest at the stop point (or the far end of the stop window)
+void AddWaits(TrajectorySet& set) {
+  const TrajectoryRequest& rq = set.rq;
+  const VehicleState& x = rq.state;
+  if (x.v_mps < 0.05 && std::abs(x.a_mps2) < 0.05) {
+    set.Consider(Maneuver::kWait, 0.0, SpeedProfile(0.0, 0.0, {}, /*stop_at_zero=*/true));
+    return;
   }
-  return out;
+  const KinematicLimits& lim = rq.limits;
+  const double d_min = StopDistance(x, lim.max_accel_mps2, lim.max_jerk_mps3);
+  // the far end of the window: the stop point when it can be reached, else past d_min
+  const bool stop_reachable = rq.stop_centre_s_m && *rq.stop_centre_s_m - x.s_m >= d_min;
+  const double d_hi = stop_reachable ? *rq.stop_centre_s_m - x.s_m : d_min + rq.stop_window_m;
+  const double d_lo = std::max(d_min, d_hi - rq.stop_window_m);
+  const int w = rq.counts.wait;
+  for (int k = 0; k < w; ++k) {
+    const double d = w == 1 ? d_hi : d_hi - (d_hi - d_lo) * k / (w - 1);
+    set.Consider(Maneuver::kWait, 0.0, StopProfile(x, d, lim));
+  }
+}
+
+// target speeds spread over [lo, hi], the nearest one snapped to the current speed
+std::vector<double> ProceedTargets(int p, double lo, double hi, double v0) {
+  std::vector<double> targets;
+  for (int k = 0; k < p; ++k) targets.push_back(p == 1 ? std::clamp(v0, lo, hi) : lo + (hi - lo) * k / (p - 1));
+  if (p > 1 && v0 >= lo && v0 <= hi) {
+    size_t nearest = 0;
+    for (size_t k = 1; k < targets.size(); ++k)
+      if (std::abs(targets[k] - v0) < std::abs(targets[nearest] - v0)) nearest = k;
+    targets[nearest] = v0;
+  }
+  return targets;
+}
+
+// proceed: each target, lowered to the curve speed ahead when the lateral limit forbids it
+void AddProceeds(TrajectorySet& set) {
+  const TrajectoryRequest& rq = set.rq;
+  const VehicleState& x = rq.state;
+  const KinematicLimits& lim = rq.limits;
+  const double lo = std::max(0.0, rq.proceed_speeds.min_mps);
+  const double hi = std::min(rq.proceed_speeds.max_mps, lim.max_speed_mps);
+  if (hi < lo) return;
+  std::vector<double> tried;
+  for (double vt : ProceedTargets(rq.counts.proceed, lo, hi, x.v_mps)) {
+    ++set.rep.candidates;
+    tried.push_back(vt);
+    Trajectory t;
+    if (set.RealiseProceed(vt, &t)) {
+      set.Keep(std::move(t));
+      continue;
+    }
+    // too fast for a curve ahead: slow for it, as a driver does, rather than drop the target
+    const SpeedProfile normal = SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, vt, lim.normal_accel_mps2, lim.normal_jerk_mps3);
+    const double cap = CurveSpeedCap(*rq.path, x.s_m, x.s_m + CheckedDistance(rq, normal), lim.max_lat_accel_mps2);
+    if (!(cap < vt) || cap < lo || !set.RealiseProceed(cap, &t)) {
+      ++set.rep.dropped_infeasible;
+      continue;
+    }
+    bool repeated = false;
+    for (double v : tried) repeated |= std::abs(v - cap) < 1e-6;
+    if (repeated) {
+      ++set.rep.dropped_merged;
+      continue;
+    }
+    tried.push_back(cap);
+    t.capped_for_curve = true;
+    ++set.rep.capped_for_curve;
+    set.Keep(std::move(t));
+  }
+}
+
+}  // namespace
+
+std::vector<Trajectory> GenerateTrajectories(const TrajectoryRequest& rq, GenerationReport* report) {
+  GenerationReport local;
+  TrajectorySet set{rq, report ? *report : local, {}};
+  if (rq.counts.wait > 0) AddWaits(set);
+  if (rq.counts.proceed > 0) AddProceeds(set);
+  return std::move(set.out);
 }
 
 }  // namespace gdch
