@@ -86,6 +86,17 @@ match_into() {
   cp "$work/match/match.csv" "$work/match/match.json" "$work/match/match.md" "$dest/"
 }
 
+# Table 1 of a games folder under every counting mode and ambiguity rule, into DEST/COUNTING-RULE
+table1_modes() {
+  local games=$1 dest=$2 counting rule
+  for counting in game vehicle decision; do
+    for rule in lenient strict drop; do
+      step "  --counting $counting --ambiguous $rule"
+      match_into "$games" "$dest/$counting-$rule" --models "$matchers" --counting "$counting" --ambiguous "$rule"
+    done
+  done
+}
+
 step "critical scenarios: gdch sweep ${sweep_args[*]}"
 "$gdch" sweep "$root/scenarios/ic.json" "$root/scenarios/mbi.json" "$root/scenarios/pp.json" \
   --threads "$threads" --out "$out/critical" "${sweep_args[@]}"
@@ -113,24 +124,12 @@ done
 step "Table 1 on a synthetic AC/NAC population (${population_games} games)"
 "$gdch" synth --format interaction --games "$population_games" --seed 2 --models ac,nac --out "$work/synth-acnac" >/dev/null
 "$gdch" extract "$work/synth-acnac" --format interaction --threads "$threads" --out "$work/games-acnac" >/dev/null
-for counting in game vehicle decision; do
-  for rule in lenient strict drop; do
-    step "  --counting $counting --ambiguous $rule"
-    match_into "$work/games-acnac" "$out/table1-synthetic/$counting-$rule" --models "$matchers" \
-      --counting "$counting" --ambiguous "$rule"
-  done
-done
+table1_modes "$work/games-acnac" "$out/table1-synthetic"
 
 if [[ -n $data ]]; then
   step "Table 1 on $data ($format)"
   "$gdch" extract "$data" --format "$format" --threads "$threads" --out "$work/games-data" >/dev/null
-  for counting in game vehicle decision; do
-    for rule in lenient strict drop; do
-      step "  --counting $counting --ambiguous $rule"
-      match_into "$work/games-data" "$out/table1-data/$counting-$rule" --models "$matchers" \
-        --counting "$counting" --ambiguous "$rule"
-    done
-  done
+  table1_modes "$work/games-data" "$out/table1-data"
   step "  --one-game-per-vehicle"
   match_into "$work/games-data" "$out/table1-data/game-lenient-one-per-vehicle" --models "$matchers" --one-game-per-vehicle
 fi

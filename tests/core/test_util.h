@@ -23,6 +23,31 @@ inline double Uniform(std::mt19937_64& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
 }
 
+/// Two vehicles on straight roads crossing at (40, 0), both 30 m from the crossing at
+/// 12 m/s, with `wait` and `proceed` trajectories per maneuver.
+inline Scenario Crossing(int wait, int proceed) {
+  Scenario s;
+  PathDef a, b;
+  a.id = "east";
+  a.points = {{0, 0}, {300, 0}};
+  b.id = "north";
+  b.points = {{40, -60}, {40, 300}};
+  s.road.paths = {a, b};
+  VehicleDef v1;
+  v1.id = 1;
+  v1.path = "east";
+  v1.s0_m = 10;
+  v1.speed_mps = 12;
+  v1.model = "ac";
+  VehicleDef v2 = v1;
+  v2.id = 2;
+  v2.path = "north";
+  v2.s0_m = 30;
+  s.vehicles = {v1, v2};
+  s.game.trajectories = {wait, proceed};
+  return s;
+}
+
 /// The message of the InputError `f` throws ("" when it throws none).
 template <typename F>
 std::string ErrorOf(F f) {

@@ -13,30 +13,6 @@ using namespace gdch;
 
 namespace {
 
-// two vehicles on straight roads crossing at (40, 0), both 30 m from the crossing at 12 m/s
-Scenario Crossing(int wait, int proceed) {
-  Scenario s;
-  PathDef a, b;
-  a.id = "east";
-  a.points = {{0, 0}, {300, 0}};
-  b.id = "north";
-  b.points = {{40, -60}, {40, 300}};
-  s.road.paths = {a, b};
-  VehicleDef v1;
-  v1.id = 1;
-  v1.path = "east";
-  v1.s0_m = 10;
-  v1.speed_mps = 12;
-  v1.model = "ac";
-  VehicleDef v2 = v1;
-  v2.id = 2;
-  v2.path = "north";
-  v2.s0_m = 30;
-  s.vehicles = {v1, v2};
-  s.game.trajectories = {wait, proceed};
-  return s;
-}
-
 // every joint path of the tree, evaluated as a rollout evaluates it (brute force)
 void EveryPath(const GameTree& tree, int level, int64_t node, RolloutOutcome& path, std::vector<RolloutOutcome>& out) {
   if (level == tree.levels() || tree.action_count(level, node) == 0) {
@@ -58,7 +34,7 @@ void EveryPath(const GameTree& tree, int level, int64_t node, RolloutOutcome& pa
 
 TEST_CASE("a state where every joint path crashes is unavoidable") {
   // one trajectory each, keep 12 m/s: both reach the crossing at t = 30 / 12 = 2.5 s
-  Scenario s = Crossing(0, 1);
+  Scenario s = test::Crossing(0, 1);
   s.road.paths[0].proceed_speed_mps = SpeedRange{12, 12};
   s.road.paths[1].proceed_speed_mps = SpeedRange{12, 12};
   const GameTree tree(s);
@@ -75,7 +51,7 @@ TEST_CASE("a state where every joint path crashes is unavoidable") {
 
 TEST_CASE("a state with an escape is avoidable, and its path is crash-free") {
   // the through lanes' targets span 5 to 18 m/s: one vehicle can pass first
-  const Scenario s = Crossing(2, 2);
+  const Scenario s = test::Crossing(2, 2);
   const GameTree tree(s);
   const EscapePath escape = FindEscapePath(tree);
   CHECK(escape.avoidable);
@@ -94,7 +70,7 @@ TEST_CASE("the escape path is the best of every joint path (brute force on rando
   int avoidable = 0, unavoidable = 0;
   for (int trial = 0; trial < 24; ++trial) {
     CAPTURE(trial);
-    Scenario s = Crossing(2, 2);
+    Scenario s = test::Crossing(2, 2);
     s.vehicles[0].s0_m = test::Uniform(rng, 5.0, 30.0);
     s.vehicles[1].s0_m = test::Uniform(rng, 25.0, 50.0);
     s.vehicles[0].speed_mps = test::Uniform(rng, 8.0, 16.0);

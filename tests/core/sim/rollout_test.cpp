@@ -9,37 +9,9 @@
 
 using namespace gdch;
 
-namespace {
-
-// two vehicles on straight roads crossing at (40, 0), both 30 m from the crossing at 12 m/s
-Scenario Crossing(int wait, int proceed) {
-  Scenario s;
-  PathDef a, b;
-  a.id = "east";
-  a.points = {{0, 0}, {300, 0}};
-  b.id = "north";
-  b.points = {{40, -60}, {40, 300}};
-  s.road.paths = {a, b};
-  VehicleDef v1, v2;
-  v1.id = 1;
-  v1.path = "east";
-  v1.s0_m = 10;
-  v1.speed_mps = 12;
-  v1.model = "ac";
-  v2 = v1;
-  v2.id = 2;
-  v2.path = "north";
-  v2.s0_m = 30;
-  s.vehicles = {v1, v2};
-  s.game.trajectories = {wait, proceed};
-  return s;
-}
-
-}  // namespace
-
 TEST_CASE("two vehicles that must crash") {
   // only one trajectory each: keep 12 m/s; both reach the crossing at t = 30 / 12 = 2.5 s
-  Scenario s = Crossing(0, 1);
+  Scenario s = test::Crossing(0, 1);
   s.road.paths[0].proceed_speed_mps = SpeedRange{12, 12};
   s.road.paths[1].proceed_speed_mps = SpeedRange{12, 12};
   const GameTree tree(s);
@@ -59,7 +31,7 @@ TEST_CASE("two vehicles that must crash") {
 }
 
 TEST_CASE("two vehicles that cannot meet") {
-  Scenario s = Crossing(2, 2);
+  Scenario s = test::Crossing(2, 2);
   s.road.paths[1].points = {{0, 100}, {300, 100}};  // a parallel road 100 m away
   s.vehicles[1].s0_m = 10;
   const GameTree tree(s);
@@ -76,7 +48,7 @@ TEST_CASE("two vehicles that cannot meet") {
 }
 
 TEST_CASE("enumerated weights are the products of uniform choices, sampling is seeded") {
-  Scenario s = Crossing(2, 2);
+  Scenario s = test::Crossing(2, 2);
   const GameTree tree(s);
   SolveSession session(tree);
   // sspe with low types: set-valued choices at every level
@@ -109,7 +81,7 @@ TEST_CASE("enumerated weights are the products of uniform choices, sampling is s
 }
 
 TEST_CASE("--play selected plays each model's one representative choice") {
-  Scenario s = Crossing(2, 2);
+  Scenario s = test::Crossing(2, 2);
   const GameTree tree(s);
   SolveSession session(tree);
   const ModelRegistry& registry = session.registry();
