@@ -179,6 +179,15 @@ GLFWwindow* OpenWindow(bool automated, const char* ini) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = ini;
+  // the interface font from assets/ (a scalable font keeps decimal points and small labels
+  // legible); the built-in bitmap font if it is missing
+  const std::string font = std::string(GDCH_ASSETS_DIR) + "/fonts/DejaVuSans.ttf";
+  if (std::FILE* f = std::fopen(font.c_str(), "rb")) {
+    std::fclose(f);
+    ImGui::GetIO().Fonts->AddFontFromFileTTF(font.c_str(), 15.0f);
+  } else {
+    std::fprintf(stderr, "gdch-studio: %s not found; using the built-in font\n", font.c_str());
+  }
   ImGui::StyleColorsLight();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
