@@ -45,17 +45,40 @@ double StepError(const Trajectory& tr, const std::vector<double>& advance, Neare
   return std::sqrt(sum / static_cast<double>(std::max<size_t>(1, n)));
 }
 
+// the RMS difference of a last-level trajectory's continuation (its profile for dt_h after
+// the step) from the observed advance after the step, over the samples the track covers
+double ContinuationError(const VehicleLattice& lattice, int trajectory, const std::vector<double>& advance) {
+  const std::vector<TrajectorySample>& c = lattice.continuation(trajectory);
+  const double s_end = lattice.trajectories()[static_cast<size_t>(trajectory)].end().s_m;
+  double sum = 0.0;
+  const size_t n = std::min(c.size(), advance.size());
+  for (size_t i = 0; i < n; ++i) {
+    const double d = (c[i].s_m - s_end) - advance[i];
+    sum += d * d;
+  }
+  return std::sqrt(sum / static_cast<double>(std::max<size_t>(1, n)));
+}
+
+// what the track shows: its advance over each observed step, and over the continuation
+// after the last level (empty when the track ends before it or a level is unobserved)
+struct ObservedAdvances {
+  std::vector<std::vector<double>> steps;
+  std::vector<double> after_last;
+};
+
 // the best fit below a node: at each level only trajectories within the tie tolerance of
 // that level's nearest are considered, and among them the one whose continuation fits
 // the rest of the track best (so a tie between equivalent steps is broken by what the
-// vehicle did next). `budget` bounds the search; when it runs out the nearest is taken.
+// vehicle did next; after the last level, by the trajectory's own continuation against the
+// track). `budget` bounds the search; when it runs out the nearest is taken.
 struct Fit {
   double total = 0.0;
   std::vector<int> path;
 };
 
-Fit BestFit(const VehicleLattice& lattice, const std::vector<std::vector<double>>& advances,
-            NearestRule rule, int node, int level, int* budget) {
+Fit BestFit(const VehicleLattice& lattice, const ObservedAdvances& observed, NearestRule rule, int node, int level,
+            int* budget) {
+  const std::vector<std::vector<double>>& advances = observed.steps;
   Fit fit;
   if (node < 0 || level >= static_cast<int>(advances.size())) return fit;
   const LatticeNode& n = lattice.nodes()[static_cast<size_t>(node)];
@@ -72,8 +95,11 @@ Fit BestFit(const VehicleLattice& lattice, const std::vector<std::vector<double>
     const double e = errors[static_cast<size_t>(t - n.first_trajectory)];
     if (e > best + kObservedTieTolerance_m) continue;
     Fit below;
-    if (--*budget > 0)
-      below = BestFit(lattice, advances, rule, lattice.child_of(t), level + 1, budget);
+    if (level + 1 == lattice.levels()) {
+      if (!observed.after_last.empty()) below.total = ContinuationError(lattice, t, observed.after_last);
+    } else if (--*budget > 0) {
+      below = BestFit(lattice, observed, rule, lattice.child_of(t), level + 1, budget);
+    }
     const double total = e + below.total;
     if (total < fit.total) {
       fit.total = total;
@@ -99,24 +125,37 @@ ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& latti
   // measured from the track's own position at the step's start
   const std::vector<TrajectorySample>& ref =
       lattice.trajectories()[static_cast<size_t>(root_node.first_trajectory)].step;
-  std::vector<std::vector<double>> advances;
+  ObservedAdvances observed;
+  std::vector<std::vector<double>>& advances = observed.steps;
   double s_prev = path.ProjectNear(p, root_node.state.s_m, 30.0);
+  // the advance from s_prev at the given times after t_k, as far as the track reaches (and,
+  // `within_path`, as far as the path: a projection past its end sticks there); s_prev moves
+  // to the last position reached
+  auto advance_at = [&](double t_k, const std::vector<TrajectorySample>& times, bool within_path) {
+    std::vector<double> advance;
+    double s_run = s_prev;
+    for (const TrajectorySample& x : times) {
+      Vec2 q;
+      if (!PositionAt(track, t_k + x.t_s, &q)) break;
+      s_run = path.ProjectNear(q, s_run, 30.0);
+      if (within_path && s_run >= path.length()) break;
+      advance.push_back(s_run - s_prev);
+    }
+    s_prev = s_run;
+    return advance;
+  };
   for (int k = 0; k < lattice.levels(); ++k) {
     const double t_k = k * dt_p_s;
     if (!PositionAt(track, t_k + dt_p_s, &p)) break;
-    std::vector<double> advance(ref.size());
-    double s_run = s_prev;
-    for (size_t i = 0; i < ref.size(); ++i) {
-      Vec2 q;
-      PositionAt(track, t_k + ref[i].t_s, &q);
-      s_run = path.ProjectNear(q, s_run, 30.0);
-      advance[i] = s_run - s_prev;
-    }
-    s_prev = s_run;
-    advances.push_back(std::move(advance));
+    advances.push_back(advance_at(t_k, ref, false));
   }
+  // the continuation's sample times are every last-level trajectory's
+  const int last = lattice.levels() - 1;
+  if (static_cast<int>(advances.size()) == lattice.levels() && lattice.level_trajectory_count(last) > 0)
+    observed.after_last =
+        advance_at(last * dt_p_s, lattice.continuation(lattice.level_trajectory_begin(last)), true);
   int budget = 20000;
-  play.trajectories = BestFit(lattice, advances, rule, root, 0, &budget).path;
+  play.trajectories = BestFit(lattice, observed, rule, root, 0, &budget).path;
   // per level: the maneuver, and the trajectories the observation cannot tell apart
   for (size_t k = 0; k < play.trajectories.size(); ++k) {
     const int t = play.trajectories[k];

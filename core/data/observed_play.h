@@ -43,7 +43,10 @@ bool ParseNearestRule(const std::string& name, NearestRule* rule);
 /// is the nearest (by `rule`) to what the track does along the path from k dt_p to
 /// (k + 1) dt_p, positions measured from the track's own position at k dt_p. Trajectories
 /// within kObservedTieTolerance_m of the nearest count as equally near; among them the one
-/// whose continuation fits the later levels best is taken (then the lower index).
+/// whose continuation fits the later levels best is taken (then the lower index). At the
+/// last level the continuation is the trajectory's own (its profile for dt_h after the step,
+/// VehicleLattice::continuation), compared with what the track does after the step as far as
+/// the track and the path reach.
 ObservedPlay ObservedLatticePath(const World& world, const VehicleLattice& lattice,
                                  const ObservedTrack& track, double dt_p_s,
                                  NearestRule rule = NearestRule::kPositionRms);

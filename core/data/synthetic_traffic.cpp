@@ -108,8 +108,8 @@ GameDraw DrawGame(const SynthOptions& options, const std::vector<ModelSpec>& mod
   return d;
 }
 
-// both vehicles' dense motion: the played steps from the start, then the drive on to the end
-// of each path
+// both vehicles' dense motion: the played steps from the start, the last step's continuation,
+// then the drive on to the end of each path
 void PlayedMotion(const GameTree& tree, const Scenario& scenario, const RolloutOutcome& outcome,
                   const SynthOptions& options, std::vector<Motion> motion[2]) {
   const World& game_world = tree.world();
@@ -133,6 +133,14 @@ void PlayedMotion(const GameTree& tree, const Scenario& scenario, const RolloutO
             {k * scenario.game.dt_p_s + x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps, x.a_mps2});
       s_end[v] = t.end().s_m;
       v_end[v] = t.end().v_mps;
+      if (k + 1 < tree.levels()) continue;
+      // after the last level the driver keeps to its trajectory for the continuation the
+      // game valued it by (dt_h), as a driver holds a decision until its next one
+      for (const TrajectorySample& x : tree.lattice(v).continuation(members[static_cast<size_t>(v)])) {
+        motion[v].push_back({k * scenario.game.dt_p_s + x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps, x.a_mps2});
+        s_end[v] = x.s_m;
+        v_end[v] = x.v_mps;
+      }
     }
   }
   const double dt = scenario.game.sample_dt_s;
@@ -242,7 +250,12 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
   const ModelRegistry models = BuiltinModels();
   std::vector<ModelSpec> specs;
   for (const std::string& m : options.models) specs.push_back(ParseModelSpec(m, models, "--models"));
-  const Road road = FourWayIntersection(FourWayParams{});
+  // exits as long as an extracted game's path (which reaches path_after_m past the conflict,
+  // inside the box): the game played and the game extracted from its tracks then have the
+  // same paths, so the same trajectories
+  FourWayParams layout;
+  layout.exit_length_m = std::max(layout.exit_length_m, options.extraction.path_after_m);
+  const Road road = FourWayIntersection(layout);
   const World world(road);
   std::mt19937_64 rng(options.seed);
   SynthResult out;

@@ -30,8 +30,8 @@ struct SynthOptions {
   double turner_speed_min_mps = 2.0, turner_speed_max_mps = 10.0;
   double other_speed_min_mps = 5.0, other_speed_max_mps = 14.0;
   double distance_min_m = 14.0, distance_max_m = 36.0;
-  /// After the horizon each vehicle drives on to the end of its path, accelerating at
-  /// this rate to this speed [m/s^2, m/s].
+  /// After the game each vehicle follows its last trajectory's continuation for dt_h, then
+  /// drives on to the end of its path, accelerating at this rate to this speed [m/s^2, m/s].
   double drive_on_accel_mps2 = 1.5;
   double drive_on_speed_mps = 9.0;
   /// Idle time between one game's last sample and the next game's start [s].

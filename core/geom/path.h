@@ -21,8 +21,10 @@ struct PathSmoothing {
   int chaikin_iterations = 3;
   /// Spacing of the internal resampled polyline [m].
   double resample_spacing_m = 0.5;
-  /// Half-width of the moving average applied to the curvature estimate [samples].
-  int curvature_window = 2;
+  /// Half-width of the moving average applied to the curvature estimate [samples]: ±2 m at
+  /// the default spacing, wide enough to flatten the ripple of paths built from recorded
+  /// positions (docs/engine.md).
+  int curvature_window = 4;
 };
 
 /// Bounds on path geometry: inputs beyond them are refused rather than approximated.

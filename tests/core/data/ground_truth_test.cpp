@@ -116,6 +116,30 @@ TEST_CASE("200 games of NAC drivers: nac matches at >= 0.95, ac measurably less"
   CHECK(Rate(halves.results, "nac") >= nac);
 }
 
+// the confusion matrix's diagonal as scripts/reproduce.sh draws it (150 games, seed 1,
+// INTERACTION format): drivers of each set-valued model are matched by their own model at
+// >= 0.95 even when an ambiguous level counts only the maneuver taken as observed (QLk is
+// left out: its rule P >= 0.5 does not recover a nearly uniform distribution's choices)
+TEST_CASE("drivers of every set-valued model are matched by it at >= 0.95 under strict ambiguity") {
+  for (const std::string model : {"ac", "nac", "maxmax", "maxmin", "l1", "spne", "sspe", "mspe", "robust"}) {
+    CAPTURE(model);
+    SynthOptions o;
+    o.games = 150;
+    o.seed = 1;
+    o.models = {model};
+    const Recovered r = WriteReadExtract(o, DatasetFormat::kInteraction);
+    REQUIRE(r.games.size() == r.truth.size());
+    MatchOptions mo;
+    mo.models = {model};
+    mo.ambiguity = AmbiguityRule::kStrict;
+    const MatchRun run = MatchGames(Scenarios(r.games), mo, 0, {}, nullptr);
+    REQUIRE(run.results.size() == 150);
+    const double rate = Rate(run.results, model);
+    MESSAGE(model << " drivers, strict: " << rate);
+    CHECK(rate >= 0.95);
+  }
+}
+
 TEST_CASE("on a mixed AC/NAC population only vehicle counting with strict ambiguity gives AC + NAC near 1") {
   // the paper's AC and NAC rates sum to 1 in every column of its Table 1; which counting
   // gives that on drivers who are all AC or NAC? game counting needs one type pair to fit

@@ -171,14 +171,26 @@ TEST_CASE("targets that cap to the same curve speed are kept once") {
   rq.counts = {0, 6};
   GenerationReport report;
   const auto set = GenerateTrajectories(rq, &report);
-  // targets 0.5, 4.4 (snapped to 5), 8.3, 12.2, 16.1, 20: the last four exceed the curve
-  // speed (8.17 m/s) and cap to it, the first of them kept and three merged into it
+  // targets 0.5, 4.4 (snapped to 5), 8.3, 12.2, 16.1, 20. The curve speed of the stretch
+  // ahead is sqrt(5.6 * 12) = 8.20 m/s (a little less where the smoothing bends the entry);
+  // 8.3 passes the lateral check as it is (its peak lateral acceleration stays within the
+  // limit on the stretch it covers); the last three fail it and cap to the curve speed, the
+  // first of them kept and two merged into it
+  const double curve_speed = CurveSpeedCap(path, 25.0, 80.0, rq.limits.max_lat_accel_mps2);
+  CHECK(curve_speed == doctest::Approx(std::sqrt(5.6 * 12.0)).epsilon(0.01));
+  std::vector<double> targets;
   int capped = 0;
-  for (const Trajectory& t : set) capped += t.capped_for_curve;
-  CHECK(set.size() == 3);
+  for (const Trajectory& t : set) {
+    capped += t.capped_for_curve;
+    targets.push_back(t.target_speed_mps);
+  }
+  REQUIRE(set.size() == 4);
+  CHECK(targets[2] == doctest::Approx(8.3));
+  CHECK(set[2].peak_lat_accel_mps2 <= rq.limits.max_lat_accel_mps2);
+  CHECK(targets[3] == curve_speed);
   CHECK(capped == 1);
   CHECK(report.capped_for_curve == 1);
-  CHECK(report.dropped_merged == 3);
+  CHECK(report.dropped_merged == 2);
 }
 
 TEST_CASE("a target below the proceed range after capping is dropped") {
