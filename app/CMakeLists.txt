@@ -29,6 +29,8 @@ add_library(gdch_studio_core STATIC
   studio/app_state.cpp
   studio/studio_script.cpp
   studio/sweep_job.cpp
+  studio/document_guard.cpp
+  studio/layout.cpp
 )
 target_link_libraries(gdch_studio_core PUBLIC gdch_core)
 target_include_directories(gdch_studio_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -62,13 +62,18 @@ target_compile_definitions(gdch_render_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_
 doctest_discover_tests(gdch_render_tests TEST_PREFIX "render: " PROPERTIES LABELS "render" ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 
 # [SECTION] studio: the editing model without a window, and end to end under Xvfb
-add_executable(gdch_studio_tests core/test_main.cpp studio/app_state_test.cpp)
+add_executable(gdch_studio_tests core/test_main.cpp studio/app_state_test.cpp studio/document_guard_test.cpp
+               studio/layout_test.cpp)
 target_link_libraries(gdch_studio_tests PRIVATE gdch_studio_core doctest::doctest)
 target_compile_definitions(gdch_studio_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(gdch_studio_tests TEST_PREFIX "studio: " PROPERTIES LABELS "studio")
 add_test(NAME studio.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studio/end_to_end_test.sh $<TARGET_FILE:gdch-studio> ${PROJECT_SOURCE_DIR})
 set_tests_properties(studio.end_to_end PROPERTIES LABELS "studio;long")
+# keys and clicks from xdotool into a real window: serial, so no other window races them
+add_test(NAME studio.window
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studio/window_test.sh $<TARGET_FILE:gdch-studio> ${PROJECT_SOURCE_DIR})
+set_tests_properties(studio.window PROPERTIES LABELS "studio;long;window" RUN_SERIAL TRUE)
 
 # [SECTION] command line
 add_test(NAME cli.bad_input_corpus

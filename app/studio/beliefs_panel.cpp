@@ -171,15 +171,10 @@ void Choices(const Scenario& s, const ReachedNode& r) {
 }  // namespace
 
 void DrawBeliefsPanel(Studio& studio) {
-  if (!ImGui::Begin("Beliefs")) {
-    ImGui::End();
-    return;
-  }
   const SolveOutput* out = studio.state.Solved();
   const int k = out ? out->Find(studio.state.cursor.level, studio.state.cursor.node) : -1;
   if (k < 0) {
     ImGui::TextDisabled(out ? "the cursor node is not on a played branch" : "solve to see beliefs");
-    ImGui::End();
     return;
   }
   const ReachedNode& r = out->play.nodes[static_cast<size_t>(k)];
@@ -203,7 +198,6 @@ void DrawBeliefsPanel(Studio& studio) {
   ImGui::Separator();
   if (ImGui::CollapsingHeader("Values at this node")) ValuesAtNode(*out, r);
   Choices(s, r);
-  ImGui::End();
 }
 
 }  // namespace gdch::studio

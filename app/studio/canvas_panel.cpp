@@ -238,10 +238,6 @@ void DragVehicleOrPan(Studio& studio, const CanvasFrame& f) {
 }  // namespace
 
 void DrawCanvasPanel(Studio& studio) {
-  if (!ImGui::Begin("Scene")) {
-    ImGui::End();
-    return;
-  }
   CanvasToolbar(studio);
   CanvasFrame f;
   f.origin = ImGui::GetCursorScreenPos();
@@ -261,7 +257,6 @@ void DrawCanvasPanel(Studio& studio) {
   ClickOnCanvas(studio, f);
   DragVehicleOrPan(studio, f);
   if (f.hovered && studio.dragging < 0) TrajectoryTooltip(studio, f.screen, f.mouse);
-  ImGui::End();
 }
 
 }  // namespace gdch::studio

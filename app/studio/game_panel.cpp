@@ -120,10 +120,6 @@ void SolutionsAtCursor(const AppState& state, const SolveOutput& out) {
 
 void DrawGamePanel(Studio& studio) {
   AppState& state = studio.state;
-  if (!ImGui::Begin("Game")) {
-    ImGui::End();
-    return;
-  }
   ModelAndTypes(state);
   SolveControls(studio);
   const SolveOutput* out = state.Solved();
@@ -131,7 +127,6 @@ void DrawGamePanel(Studio& studio) {
     ImGui::TextDisabled(state.solve_job().output()
                             ? "the scenario changed since the last solve: solve again"
                             : "not solved yet");
-    ImGui::End();
     return;
   }
   const GameTree& tree = *out->tree;
@@ -139,7 +134,6 @@ void DrawGamePanel(Studio& studio) {
               static_cast<long long>(tree.edge_count(tree.levels() - 1)), out->seconds);
   Stepping(studio, tree);
   SolutionsAtCursor(state, *out);
-  ImGui::End();
 }
 
 }  // namespace gdch::studio

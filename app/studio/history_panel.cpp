@@ -6,10 +6,6 @@
 namespace gdch::studio {
 
 void DrawHistoryPanel(Studio& studio) {
-  if (!ImGui::Begin("History")) {
-    ImGui::End();
-    return;
-  }
   const std::vector<std::string> done = studio.state.history().DoneLabels();
   const std::vector<std::string> undone = studio.state.history().UndoneLabels();
   if (ImGui::Selectable("(opened)", done.empty())) {
@@ -24,7 +20,6 @@ void DrawHistoryPanel(Studio& studio) {
       for (size_t j = 0; j <= k; ++j) studio.state.Redo();
     ImGui::PopStyleColor();
   }
-  ImGui::End();
 }
 
 }  // namespace gdch::studio

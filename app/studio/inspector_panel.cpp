@@ -200,16 +200,11 @@ void ModelOptionFields(Studio& studio, int i) {
 
 void DrawInspectorPanel(Studio& studio) {
   AppState& state = studio.state;
-  if (!ImGui::Begin("Inspector")) {
-    ImGui::End();
-    return;
-  }
   const Scenario& s = state.scenario();
   VehicleList(studio);
   ImGui::Separator();
   if (state.selected < 0 || state.selected >= static_cast<int>(s.vehicles.size())) {
     ImGui::TextDisabled("select a vehicle on the canvas or in the list");
-    ImGui::End();
     return;
   }
   const int i = state.selected;
@@ -217,7 +212,6 @@ void DrawInspectorPanel(Studio& studio) {
   ModelAndType(studio, i);
   TypeGrid(studio);
   ModelOptionFields(studio, i);
-  ImGui::End();
 }
 
 }  // namespace gdch::studio

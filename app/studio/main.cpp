@@ -9,11 +9,13 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -64,13 +66,27 @@ fs::path ConfigDir() {
   return dir;
 }
 
+// a settings file, written atomically; a failure loses only the setting, said on stderr
+void SaveText(const fs::path& file, const std::string& text) {
+  try {
+    WriteFileAtomic(file.string(), text);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "gdch-studio: cannot save %s: %s\n", file.string().c_str(), e.what());
+  }
+}
+
+// a settings file's text ("" when it does not exist)
+std::string ReadText(const fs::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 void SaveRecent(const fs::path& file, const std::vector<std::string>& recent) {
   std::string text;
   for (const std::string& r : recent) text += r + "\n";
-  try {
-    WriteFileAtomic(file.string(), text);
-  } catch (const std::exception&) {
-  }
+  SaveText(file, text);
 }
 
 std::vector<std::string> LoadRecent(const fs::path& file) {
@@ -168,7 +184,12 @@ GLFWwindow* OpenWindow(bool automated, const char* ini) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  GLFWwindow* window = glfwCreateWindow(1400, 900, "gdch studio", nullptr, nullptr);
+  // the window opens at the size of the screen's work area (what panels and task bars leave)
+  int x = 0, y = 0, width = 1400, height = 900;
+  if (GLFWmonitor* monitor = glfwGetPrimaryMonitor()) glfwGetMonitorWorkarea(monitor, &x, &y, &width, &height);
+  width = std::max(width, 800);
+  height = std::max(height, 600);
+  GLFWwindow* window = glfwCreateWindow(width, height, "gdch studio", nullptr, nullptr);
   if (!window) {
     std::fprintf(stderr, "gdch-studio: cannot create an OpenGL 3.3 window\n");
     glfwTerminate();
@@ -222,7 +243,11 @@ class StudioRun {
   // the frames until the window closes, the script ends or a quit is asked; the exit code
   int Run() {
     while (!glfwWindowShouldClose(window_)) {
-      glfwPollEvents();
+      // scripted frames run flat out; a user's at most 60 a second, without spinning a core
+      if (interactive_)
+        glfwWaitEventsTimeout(1.0 / 60.0);
+      else
+        glfwPollEvents();
       ImGui_ImplOpenGL3_NewFrame();
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
@@ -239,15 +264,14 @@ class StudioRun {
       glClear(GL_COLOR_BUFFER_BIT);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       ++frame_;
-      const bool last =
-          (o_.frames > 0 && frame_ >= o_.frames) ||
-          (!o_.script.empty() && next_action_ >= script_.size() && o_.frames <= frame_);
+      const bool last = !interactive_ && ((o_.frames > 0 && frame_ >= o_.frames) ||
+                                          (!o_.script.empty() && next_action_ >= script_.size() && o_.frames <= frame_));
       ScreenshotIfAsked(last, w, h);
       glfwSwapBuffers(window_);
       Autosave();
-      if (glfwWindowShouldClose(window_) && !automated_ && studio_.state.dirty()) {
+      if (glfwWindowShouldClose(window_) && (!automated_ || interactive_) && studio_.state.dirty()) {
         glfwSetWindowShouldClose(window_, GLFW_FALSE);  // ask first
-        studio_.confirm_quit = true;
+        studio_.RequestDocumentAction({DocumentAction::Kind::kQuit, ""});
       }
       if (studio_.requests.quit || last) break;
     }
@@ -278,6 +302,10 @@ class StudioRun {
       studio_.state.Reset(LoadScenarioFile(studio_.recovery_offer));
       studio_.recovery_offer.clear();
       studio_.fit_pending = true;
+    } else if (a.verb == "interactive") {
+      // the rest is the user's: the run goes on after the script, and closing with unsaved
+      // edits asks, as in a session without a script
+      interactive_ = true;
     } else if (a.verb == "frames") {
       o_.frames = frame_ + std::atoi(a.args[0].c_str());
     } else {
@@ -291,6 +319,7 @@ class StudioRun {
     if (studio_.requests.export_path.empty()) return;
     try {
       studio_.ExportFigure(studio_.requests.export_path, 1600, 1200);
+      studio_.Notify("exported " + studio_.requests.export_path);
     } catch (const std::exception& e) {
       if (!o_.script.empty()) {
         std::fprintf(stderr, "gdch-studio: export %s: %s\n", studio_.requests.export_path.c_str(),
@@ -349,6 +378,7 @@ class StudioRun {
   const fs::path recovery_;
   const double autosave_s_;
   const bool automated_;
+  bool interactive_ = false;  // a script's `interactive` handed the window to the user
   int exit_code_ = 0;
   size_t next_action_ = 0;
   int frame_ = 0;
@@ -366,12 +396,16 @@ int main(int argc, char** argv) {
   std::vector<ScriptAction> script;
   if (const int code = LoadInputs(o, &scenario, &script); code >= 0) return code;
   const bool automated = !o.script.empty() || o.frames > 0 || !o.screenshot.empty();
+  // a script that hands the window to the user (`interactive`) makes a user's session: its
+  // settings are read and kept
+  const bool user_settings =
+      !automated || std::any_of(script.begin(), script.end(), [](const ScriptAction& a) { return a.verb == "interactive"; });
   const double autosave_s = o.autosave_s > 0.0 ? o.autosave_s : automated ? 0.0 : 30.0;
 
   const fs::path config = ConfigDir();
   const std::string ini = (config / "studio.ini").string();
   // (scripted runs leave settings alone)
-  GLFWwindow* window = OpenWindow(automated, automated ? nullptr : ini.c_str());
+  GLFWwindow* window = OpenWindow(automated, user_settings ? ini.c_str() : nullptr);
   if (!window) return 1;
 
   Studio studio(scenario);
@@ -382,7 +416,11 @@ int main(int argc, char** argv) {
     studio.AddRecent(o.file);
   }
   const fs::path recovery = config / "recovery.json";
-  if (!automated) {
+  if (user_settings) {
+    // the saved layout, its selected tabs in front; a broken or older file: the default
+    studio.layout = Layout::Parse(ReadText(config / "layout.txt"));
+    for (const std::string& tab : studio.layout.selected)
+      if (!tab.empty() && studio.layout.visible(tab)) studio.layout.Show(tab);
     studio.recent = LoadRecent(config / "recent.txt");
     if (!o.file.empty()) studio.AddRecent(o.file);
   }
@@ -393,7 +431,10 @@ int main(int argc, char** argv) {
   const int exit_code = StudioRun(o, studio, std::move(script), window, recovery, autosave_s).Run();
 
   // a clean end: settings kept, the recovery file removed
-  if (!automated) SaveRecent(config / "recent.txt", studio.recent);
+  if (user_settings) {
+    SaveRecent(config / "recent.txt", studio.recent);
+    SaveText(config / "layout.txt", studio.layout.Serialize());
+  }
   if (autosave_s > 0.0) {
     std::error_code ec;
     fs::remove(recovery, ec);

@@ -1,5 +1,5 @@
 // The menu bar (File, Edit, Game, View) with the shortcuts shown, the file dialogs, the
-// error dialog, the quit confirmation and the recovery offer; and the keyboard shortcuts.
+// error dialog, the unsaved-changes question and the recovery offer; and the keyboard shortcuts.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>  // key codes only: io.KeysDown is indexed by GLFW key (1.86)
 #include <imgui.h>
@@ -17,35 +17,25 @@ namespace gdch::studio {
 
 namespace {
 
-void OpenFile(Studio& studio, const std::string& path) {
-  try {
-    studio.state.Open(path);
-    studio.template_name.clear();
-    studio.AddRecent(path);
-    studio.fit_pending = true;
-  } catch (const std::exception& e) {
-    studio.error = e.what();
-  }
-}
-
-void SaveFile(Studio& studio, const std::string& path) {
+// true when saved; a failure shows in the error dialog
+bool SaveFile(Studio& studio, const std::string& path) {
   try {
     studio.state.Save(path);
     studio.AddRecent(studio.state.file_path());
+    return true;
   } catch (const std::exception& e) {
     studio.error = std::string("save failed, the file on disk is unchanged: ") + e.what();
+    return false;
   }
 }
 
-void FromTemplate(Studio& studio, const ScenarioTemplate& t) {
-  try {
-    studio.state.Reset(BuildScenarioFromTemplate(t.name, {}));
-    studio.template_name = t.name;
-    studio.template_values.clear();
-    studio.fit_pending = true;
-  } catch (const std::exception& e) {
-    studio.error = e.what();
-  }
+// a new document: the first template with its default parameters
+void NewDocument(Studio& studio) {
+  studio.RequestDocumentAction({DocumentAction::Kind::kNewFromTemplate, ScenarioTemplates().front().name});
+}
+
+void OpenFile(Studio& studio, const std::string& path) {
+  studio.RequestDocumentAction({DocumentAction::Kind::kOpen, path});
 }
 
 // a folder browser under the path field: folders (click to enter) and the .json files of
@@ -87,9 +77,11 @@ void DrawMenuBar(Studio& studio) {
   AppState& state = studio.state;
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New", "Ctrl+N")) NewDocument(studio);
     if (ImGui::BeginMenu("New from template")) {
       for (const ScenarioTemplate& t : ScenarioTemplates())
-        if (ImGui::MenuItem(t.name.c_str())) FromTemplate(studio, t);
+        if (ImGui::MenuItem(t.name.c_str()))
+          studio.RequestDocumentAction({DocumentAction::Kind::kNewFromTemplate, t.name});
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Shipped scenarios")) {
@@ -126,7 +118,7 @@ void DrawMenuBar(Studio& studio) {
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) studio.save_as_dialog = true;
     if (ImGui::MenuItem("Export figure (SVG/PNG)...", "Ctrl+E")) studio.export_dialog = true;
     ImGui::Separator();
-    if (ImGui::MenuItem("Quit", "Ctrl+Q")) studio.confirm_quit = true;
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) studio.RequestDocumentAction({DocumentAction::Kind::kQuit, ""});
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -151,12 +143,26 @@ void DrawMenuBar(Studio& studio) {
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Fit to scene", "F")) studio.fit_pending = true;
     ImGui::MenuItem("Candidate trajectories", "C", &studio.show_candidates);
+    ImGui::Separator();
+    // every panel, shown or hidden (a tab's close button hides it too)
+    for (const PanelSlot& p : std::vector<PanelSlot>(studio.layout.panels())) {
+      bool shown = p.visible;
+      if (ImGui::MenuItem(p.name.c_str(), nullptr, &shown)) {
+        if (shown)
+          studio.layout.Show(p.name);
+        else
+          studio.layout.SetVisible(p.name, false);
+      }
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Reset layout")) studio.layout = Layout();
     ImGui::EndMenu();
   }
-  // the document and its state on the right
+  // the document and its state on the right, or a confirmation for a few seconds
+  const bool notice = !studio.notice.empty() && ImGui::GetTime() < studio.notice_until_s;
   const std::string title =
-      (state.file_path().empty() ? std::string("(unsaved)") : state.file_path()) +
-      (state.dirty() ? " *" : "");
+      notice ? studio.notice
+             : (state.file_path().empty() ? std::string("(unsaved)") : state.file_path()) + (state.dirty() ? " *" : "");
   ImGui::SameLine(ImGui::GetWindowWidth() - ImGui::CalcTextSize(title.c_str()).x - 20);
   ImGui::TextUnformatted(title.c_str());
   ImGui::EndMainMenuBar();
@@ -165,16 +171,17 @@ void DrawMenuBar(Studio& studio) {
 namespace {
 
 // a path dialog: a text field with the path (no native dialog on a bare X server)
-template <typename OnAccept>
-void PathDialog(Studio& studio, bool* open, const char* title, const char* action,
-                OnAccept on_accept) {
+// the path field starts with `proposed` and has the keyboard: type a path, Enter accepts
+template <typename OnAccept, typename OnCancel>
+void PathDialog(Studio& studio, bool* open, const char* title, const char* action, const std::string& proposed,
+                OnAccept on_accept, OnCancel on_cancel) {
   if (*open) {
     ImGui::OpenPopup(title);
     *open = false;
-    std::snprintf(studio.path_buffer, sizeof studio.path_buffer, "%s",
-                  studio.state.file_path().c_str());
+    std::snprintf(studio.path_buffer, sizeof studio.path_buffer, "%s", proposed.c_str());
   }
   if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(480);
     const bool enter = ImGui::InputText("path", studio.path_buffer, sizeof studio.path_buffer,
                                         ImGuiInputTextFlags_EnterReturnsTrue);
@@ -184,18 +191,36 @@ void PathDialog(Studio& studio, bool* open, const char* title, const char* actio
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel")) {
+      on_cancel();
+      ImGui::CloseCurrentPopup();
+    }
     ImGui::EndPopup();
   }
 }
 
 void PathDialogs(Studio& studio) {
-  PathDialog(studio, &studio.open_dialog, "Open scenario", "Open",
-             [&](const std::string& p) { OpenFile(studio, p); });
-  PathDialog(studio, &studio.save_as_dialog, "Save scenario as", "Save",
-             [&](const std::string& p) { SaveFile(studio, p); });
-  PathDialog(studio, &studio.export_dialog, "Export figure (.svg or .png)", "Export",
-             [&](const std::string& p) { studio.requests.export_path = p; });
+  auto nothing = [] {};
+  PathDialog(studio, &studio.open_dialog, "Open scenario", "Open", studio.state.file_path(),
+             [&](const std::string& p) { OpenFile(studio, p); }, nothing);
+  // a Save As that answers the unsaved-changes question runs the waiting action once saved;
+  // cancelled, it drops the action (the edits stay)
+  PathDialog(
+      studio, &studio.save_as_dialog, "Save scenario as", "Save", studio.state.file_path(),
+      [&](const std::string& p) {
+        const bool saved = SaveFile(studio, p);
+        if (!studio.save_as_for_guard) return;
+        studio.save_as_for_guard = false;
+        if (!saved) return;  // the question comes back with the error
+        if (auto a = studio.guard.Saved()) studio.RunDocumentAction(*a);
+      },
+      [&] {
+        if (!studio.save_as_for_guard) return;
+        studio.save_as_for_guard = false;
+        studio.guard.Cancel();
+      });
+  PathDialog(studio, &studio.export_dialog, "Export figure (.png or .svg)", "Export",
+             studio.ProposedExportPath(), [&](const std::string& p) { studio.requests.export_path = p; }, nothing);
 }
 
 // the last error, until acknowledged
@@ -213,33 +238,34 @@ void ErrorDialog(Studio& studio) {
   }
 }
 
-// quitting with unsaved changes asks
-void QuitDialog(Studio& studio) {
-  if (studio.confirm_quit) {
-    studio.confirm_quit = false;
-    if (studio.state.dirty())
-      ImGui::OpenPopup("Unsaved changes");
-    else
-      studio.requests.quit = true;
-  }
+// an action that replaces or closes the document, asked while there are unsaved edits
+void UnsavedChangesDialog(Studio& studio) {
+  if (studio.guard.asking() && !ImGui::IsPopupOpen("Unsaved changes") && !studio.save_as_for_guard)
+    ImGui::OpenPopup("Unsaved changes");
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::Text("The scenario has unsaved changes.");
-    if (ImGui::Button("Save and quit")) {
-      if (studio.state.file_path().empty())
+    const std::string what = studio.guard.pending() ? studio.guard.pending()->Describe() : "continue";
+    ImGui::Text("The scenario has unsaved changes. Save them before you %s?", what.c_str());
+    ImGui::TextDisabled("Enter: save, D: discard, Esc: cancel");
+    const auto key = [](int glfw_key) { return ImGui::IsKeyPressed(glfw_key, false); };
+    if (ImGui::Button("Save") || key(GLFW_KEY_ENTER) || key(GLFW_KEY_KP_ENTER)) {
+      if (studio.state.file_path().empty()) {
+        studio.save_as_for_guard = true;  // Save As answers; its save runs the action
         studio.save_as_dialog = true;
-      else {
-        SaveFile(studio, "");
-        studio.requests.quit = studio.error.empty();
+      } else if (SaveFile(studio, "")) {
+        if (auto a = studio.guard.Saved()) studio.RunDocumentAction(*a);
       }
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Discard and quit")) {
-      studio.requests.quit = true;
+    if (ImGui::Button("Discard") || key(GLFW_KEY_D)) {
+      if (auto a = studio.guard.Discard()) studio.RunDocumentAction(*a);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || key(GLFW_KEY_ESCAPE)) {
+      studio.guard.Cancel();
+      ImGui::CloseCurrentPopup();
+    }
     ImGui::EndPopup();
   }
 }
@@ -251,13 +277,7 @@ void RecoveryDialog(Studio& studio) {
     ImGui::Text("An autosaved scenario from a session that did not end cleanly exists:\n%s",
                 studio.recovery_offer.c_str());
     if (ImGui::Button("Restore")) {
-      try {
-        Scenario s = LoadScenarioFile(studio.recovery_offer);
-        studio.state.Reset(s);
-        studio.fit_pending = true;
-      } catch (const std::exception& e) {
-        studio.error = e.what();
-      }
+      studio.RequestDocumentAction({DocumentAction::Kind::kRestore, studio.recovery_offer});
       studio.recovery_offer.clear();
       ImGui::CloseCurrentPopup();
     }
@@ -275,7 +295,7 @@ void RecoveryDialog(Studio& studio) {
 void DrawDialogs(Studio& studio) {
   PathDialogs(studio);
   ErrorDialog(studio);
-  QuitDialog(studio);
+  UnsavedChangesDialog(studio);
   RecoveryDialog(studio);
 }
 
@@ -297,8 +317,9 @@ void HandleShortcuts(Studio& studio) {
       SaveFile(studio, "");
   }
   if (ctrl && pressed(GLFW_KEY_O)) studio.open_dialog = true;
+  if (ctrl && pressed(GLFW_KEY_N)) NewDocument(studio);
   if (ctrl && pressed(GLFW_KEY_E)) studio.export_dialog = true;
-  if (ctrl && pressed(GLFW_KEY_Q)) studio.confirm_quit = true;
+  if (ctrl && pressed(GLFW_KEY_Q)) studio.RequestDocumentAction({DocumentAction::Kind::kQuit, ""});
   if (ctrl) return;
   if (pressed(GLFW_KEY_F5) && !state.solve_job().running()) state.StartSolve();
   if (pressed(GLFW_KEY_ESCAPE)) {

@@ -163,15 +163,10 @@ void PathSection(Studio& studio) {
 }  // namespace
 
 void DrawRoadPanel(Studio& studio) {
-  if (!ImGui::Begin("Road")) {
-    ImGui::End();
-    return;
-  }
   ImGui::Checkbox("Edit road on the canvas (drag lane points)", &studio.edit_road);
   if (ImGui::CollapsingHeader("Template", ImGuiTreeNodeFlags_DefaultOpen)) TemplateSection(studio);
   if (ImGui::CollapsingHeader("Lanes", ImGuiTreeNodeFlags_DefaultOpen)) LaneSection(studio);
   if (ImGui::CollapsingHeader("Paths", ImGuiTreeNodeFlags_DefaultOpen)) PathSection(studio);
-  ImGui::End();
 }
 
 }  // namespace gdch::studio

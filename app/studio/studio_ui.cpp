@@ -3,6 +3,8 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <functional>
 
 #include "core/geom/polyline.h"
 #include "core/base/atomic_file.h"
@@ -16,70 +18,95 @@ namespace gdch::studio {
 
 Studio::Studio(Scenario scenario) : state(std::move(scenario)) {}
 
+namespace {
+
+// the windows of the fixed layout: placed every frame, never moved, collapsed or saved
+constexpr ImGuiWindowFlags kFixedWindow = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
+                                          ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoTitleBar |
+                                          ImGuiWindowFlags_NoSavedSettings |
+                                          ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+void Place(const LayoutRect& r) {
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(r.w, r.h), ImGuiCond_Always);
+}
+
+// the panel functions by name
+void DrawPanel(Studio& studio, const std::string& name) {
+  static const std::pair<const char*, void (*)(Studio&)> kPanels[] = {
+      {"Inspector", DrawInspectorPanel}, {"Game", DrawGamePanel},         {"Road", DrawRoadPanel},
+      {"Tree", DrawTreePanel},           {"Beliefs", DrawBeliefsPanel},   {"History", DrawHistoryPanel},
+      {"Utilities", DrawUtilitiesPanel}, {"Sweep", DrawSweepPanel}};
+  for (const auto& p : kPanels)
+    if (name == p.first) p.second(studio);
+}
+
+// an area: a window with a tab bar of its visible panels; a tab's close button hides it
+// (View shows it again)
+void DrawArea(Studio& studio, const char* id, const LayoutRect& rect, PanelArea area) {
+  const std::vector<std::string> panels = studio.layout.VisibleIn(area);
+  if (panels.empty() || rect.w <= 0 || rect.h <= 0) return;
+  Place(rect);
+  if (ImGui::Begin(id, nullptr, kFixedWindow) && ImGui::BeginTabBar(id, ImGuiTabBarFlags_FittingPolicyScroll)) {
+    const std::string select = studio.layout.TakeSelectRequest(area);
+    for (const std::string& name : panels) {
+      bool open = true;
+      const ImGuiTabItemFlags flags = name == select ? ImGuiTabItemFlags_SetSelected : 0;
+      if (ImGui::BeginTabItem(name.c_str(), &open, flags)) {
+        studio.layout.selected[area == PanelArea::kSide ? 0 : 1] = name;
+        ImGui::BeginChild("content");
+        DrawPanel(studio, name);
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+      }
+      if (!open) studio.layout.SetVisible(name, false);
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::End();
+}
+
+// a splitter: a strip that moves its boundary while dragged
+void DrawSplitter(const char* id, const LayoutRect& r, bool vertical, const std::function<void(float)>& drag) {
+  if (r.w <= 0 || r.h <= 0) return;
+  Place(r);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::Begin(id, nullptr, kFixedWindow | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoScrollbar);
+  ImGui::InvisibleButton("grab", ImVec2(r.w, r.h));
+  if (ImGui::IsItemHovered() || ImGui::IsItemActive())
+    ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
+  if (ImGui::IsItemActive()) drag(vertical ? ImGui::GetIO().MouseDelta.x : ImGui::GetIO().MouseDelta.y);
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
+}  // namespace
+
 void Studio::Frame() {
   state.solve_job().Poll();
   // keep the shown solution current: a changed document, model or type combination
   // starts a solve (the previous one is cancelled)
   if (auto_solve && state.SolveKey() != state.started_solve_key()) state.StartSolve();
-  // a panel asked for by name opens in front
-  auto Expand = [&](const char* name) {
-    if (open_panel != name) return;
-    ImGui::SetNextWindowCollapsed(false, ImGuiCond_Always);
-    ImGui::SetNextWindowFocus();
-  };
+  if (!open_panel.empty()) layout.Show(open_panel);  // the script's `open`
+  open_panel.clear();
   HandleShortcuts(*this);
   DrawMenuBar(*this);
-  // a fixed layout (ImGui 1.86 has no docking): canvas in the middle, inspector and game
-  // on the right, tree and beliefs below; windows can still be moved and resized
+  // the fixed layout fills the window: the Scene, the side and bottom tab areas, splitters
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  const float top = ImGui::GetFrameHeight(), right_w = std::max(300.0f, size.x * 0.28f),
-              bottom_h = std::max(180.0f, size.y * 0.3f);
-  ImGui::SetNextWindowPos(ImVec2(0, top), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(size.x - right_w, size.y - top - bottom_h),
-                           ImGuiCond_FirstUseEver);
-  Expand("Scene");
-  DrawCanvasPanel(*this);
-  ImGui::SetNextWindowPos(ImVec2(size.x - right_w, top), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(right_w, (size.y - top) * 0.5f), ImGuiCond_FirstUseEver);
-  Expand("Inspector");
-  DrawInspectorPanel(*this);
-  ImGui::SetNextWindowPos(ImVec2(size.x - right_w, top + (size.y - top) * 0.5f),
-                          ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(right_w, (size.y - top) * 0.5f), ImGuiCond_FirstUseEver);
-  Expand("Game");
-  DrawGamePanel(*this);
-  ImGui::SetNextWindowPos(ImVec2(0, size.y - bottom_h), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2((size.x - right_w) * 0.4f, bottom_h), ImGuiCond_FirstUseEver);
-  Expand("Tree");
-  DrawTreePanel(*this);
-  ImGui::SetNextWindowPos(ImVec2((size.x - right_w) * 0.4f, size.y - bottom_h),
-                          ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2((size.x - right_w) * 0.35f, bottom_h), ImGuiCond_FirstUseEver);
-  Expand("Beliefs");
-  DrawBeliefsPanel(*this);
-  ImGui::SetNextWindowPos(ImVec2((size.x - right_w) * 0.75f, size.y - bottom_h),
-                          ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2((size.x - right_w) * 0.25f, bottom_h), ImGuiCond_FirstUseEver);
-  Expand("History");
-  DrawHistoryPanel(*this);
-  // the secondary panels start collapsed over the canvas
-  ImGui::SetNextWindowPos(ImVec2(40, top + 60), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(520, 460), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
-  Expand("Utilities");
-  DrawUtilitiesPanel(*this);
-  ImGui::SetNextWindowPos(ImVec2(60, top + 90), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(640, 460), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
-  Expand("Sweep");
-  DrawSweepPanel(*this);
-  ImGui::SetNextWindowPos(ImVec2(80, top + 120), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(420, 460), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowCollapsed(true, ImGuiCond_FirstUseEver);
-  Expand("Road");
-  DrawRoadPanel(*this);
+  const float top = ImGui::GetFrameHeight();
+  const LayoutRects r = layout.Arrange(size.x, size.y, top);
+  Place(r.scene);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(4, 4));
+  if (ImGui::Begin("Scene", nullptr, kFixedWindow)) DrawCanvasPanel(*this);
+  ImGui::End();
+  ImGui::PopStyleVar();
+  DrawArea(*this, "side", r.side, PanelArea::kSide);
+  DrawArea(*this, "bottom", r.bottom, PanelArea::kBottom);
+  DrawSplitter("##side splitter", r.side_splitter, true,
+               [&](float d) { layout.DragSideSplitter(d, size.x); });
+  DrawSplitter("##bottom splitter", r.bottom_splitter, false,
+               [&](float d) { layout.DragBottomSplitter(d, size.y - top); });
   DrawDialogs(*this);
-  open_panel.clear();
 }
 
 render::SceneViewOptions Studio::SceneOptions() const {
@@ -114,6 +141,37 @@ void Studio::AddRecent(const std::string& path) {
   recent.erase(std::remove(recent.begin(), recent.end(), path), recent.end());
   recent.insert(recent.begin(), path);
   if (recent.size() > 10) recent.resize(10);
+}
+
+void Studio::Notify(const std::string& text) {
+  notice = text;
+  notice_until_s = ImGui::GetTime() + 5.0;
+}
+
+std::string Studio::ProposedExportPath() const {
+  const std::filesystem::path file(state.file_path());
+  const std::string stem = file.empty() ? std::string("scenario") : file.stem().string();
+  return (file.parent_path() / (stem + "-scene.png")).string();
+}
+
+void Studio::RequestDocumentAction(DocumentAction action) {
+  if (std::optional<DocumentAction> now = guard.Request(state.dirty(), std::move(action))) RunDocumentAction(*now);
+}
+
+void Studio::RunDocumentAction(const DocumentAction& action) {
+  try {
+    if (CarryOut(state, action)) {
+      requests.quit = true;
+      return;
+    }
+  } catch (const std::exception& e) {
+    error = e.what();
+    return;
+  }
+  fit_pending = true;
+  template_values.clear();
+  template_name = action.kind == DocumentAction::Kind::kNewFromTemplate ? action.argument : "";
+  if (action.kind == DocumentAction::Kind::kOpen) AddRecent(action.argument);
 }
 
 void Studio::ExportFigure(const std::string& path, int width_px, int height_px) const {

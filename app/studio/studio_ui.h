@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "app/studio/app_state.h"
+#include "app/studio/document_guard.h"
+#include "app/studio/layout.h"
 #include "app/studio/sweep_job.h"
 #include "render/scene.h"
 #include "render/scene_builder.h"
@@ -50,16 +52,29 @@ class Studio {
   /// Timeline playback over the horizon [s] (negative: not playing).
   double play_time_s = -1.0;
   bool playing = false;
-  /// A panel to expand and focus in the next frame (script action `open`).
+  /// Where the panels are, which show and which tabs are selected (View menu, splitters).
+  Layout layout;
+  /// A panel to show and select in the next frame (script action `open`).
   std::string open_panel;
   /// The last error to show in the error dialog ("" none).
   std::string error;
+  /// A confirmation shown in the menu bar for a few seconds ("exported ...").
+  std::string notice;
+  double notice_until_s = 0.0;  // ImGui time [s]
+  void Notify(const std::string& text);
+  /// What the export dialog proposes: `<scenario>-scene.png` beside the scenario file (in the
+  /// working folder for an unsaved document).
+  std::string ProposedExportPath() const;
   /// File dialog state.
   bool open_dialog = false, save_as_dialog = false, export_dialog = false;
   char path_buffer[1024] = {0};
-  /// Recent files (most recent first) and the quit confirmation.
+  /// Recent files (most recent first).
   std::vector<std::string> recent;
-  bool confirm_quit = false;
+  /// Actions that replace or close the document wait here for Save / Discard / Cancel while
+  /// there are unsaved edits (RequestDocumentAction).
+  DocumentGuard guard;
+  /// The Save As dialog was opened to answer the guard's Save: its save runs the action.
+  bool save_as_for_guard = false;
   /// An offered recovery file ("" none).
   std::string recovery_offer;
 
@@ -94,13 +109,20 @@ class Studio {
   render::SceneViewOptions SceneOptions() const;
   /// Records a file in the recent list.
   void AddRecent(const std::string& path);
+  /// Runs `action` now when the document has no unsaved edits, else asks first (the
+  /// "Unsaved changes" dialog answers through `guard`).
+  void RequestDocumentAction(DocumentAction action);
+  /// Carries out an action the guard released: opens, starts from a template, restores or
+  /// asks the window layer to quit; a failure shows in the error dialog.
+  void RunDocumentAction(const DocumentAction& action);
   /// Writes the canvas's scene, fitted to width x height, as SVG (render/'s SVG canvas) or
   /// PNG (render/'s off-screen renderer in the current GL context, into a framebuffer
   /// object). The format follows the extension.
   void ExportFigure(const std::string& path, int width_px, int height_px) const;
 };
 
-// [SECTION] panels, one file each
+// [SECTION] panels, one file each: each draws its contents into the area's current tab
+// (the Scene into its own window); Studio::Frame draws the windows and tab bars
 void DrawMenuBar(Studio& studio);
 void DrawCanvasPanel(Studio& studio);
 void DrawInspectorPanel(Studio& studio);

@@ -10,10 +10,6 @@
 namespace gdch::studio {
 
 void DrawSweepPanel(Studio& studio) {
-  if (!ImGui::Begin("Sweep")) {
-    ImGui::End();
-    return;
-  }
   SweepJob& job = studio.sweep_job;
   const Scenario& s = studio.state.scenario();
   ImGui::Text("%zu sweep axis(es) in the scenario; models:", s.sweep.size());
@@ -79,7 +75,6 @@ void DrawSweepPanel(Studio& studio) {
               h = std::max(220, static_cast<int>(avail.y));
     DrawFigure(render::BuildPlotFigure(render::SweepPanels(summary), w, h), w, h, nullptr);
   }
-  ImGui::End();
 }
 
 }  // namespace gdch::studio

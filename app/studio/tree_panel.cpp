@@ -128,10 +128,6 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
 }  // namespace
 
 void DrawTreePanel(Studio& studio) {
-  if (!ImGui::Begin("Tree")) {
-    ImGui::End();
-    return;
-  }
   const SolveOutput* out = studio.state.Solved();
   if (!out) {
     ImGui::TextDisabled("solve to see the tree (F5)");
@@ -148,7 +144,6 @@ void DrawTreePanel(Studio& studio) {
     ImGui::Separator();
     if (!out->play.nodes.empty()) NodeOutline(studio, *out, 0);
   }
-  ImGui::End();
 }
 
 }  // namespace gdch::studio

@@ -61,14 +61,9 @@ void CellTooltip(const GameTree& tree, const Scenario& s, const render::UtilityV
 }  // namespace
 
 void DrawUtilitiesPanel(Studio& studio) {
-  if (!ImGui::Begin("Utilities")) {
-    ImGui::End();
-    return;
-  }
   const SolveOutput* out = studio.state.Solved();
   if (!out || out->tree->vehicle_count() < 2) {
     ImGui::TextDisabled(out ? "needs two vehicles or more" : "solve to see the utilities (F5)");
-    ImGui::End();
     return;
   }
   const GameTree& tree = *out->tree;
@@ -107,7 +102,6 @@ void DrawUtilitiesPanel(Studio& studio) {
   if (!studio.picked_action.empty()) {
     if (ImGui::Button("Show the solution again")) studio.picked_action.clear();
   }
-  ImGui::End();
 }
 
 }  // namespace gdch::studio

@@ -1,0 +1,78 @@
+// The studio's fixed arrangement (ImGui 1.86 has no docking): the Scene fills what a side
+// area (right) and a bottom area leave, each area a tab bar of panels, the areas resized by
+// splitters. Which panels show, where the splitters are and which tabs are selected persist
+// as text; a text from an older or broken file falls back to the default. No ImGui here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gdch::studio {
+
+/// A rectangle in window pixels, y down.
+struct LayoutRect {
+  float x = 0, y = 0, w = 0, h = 0;
+};
+
+enum class PanelArea { kSide, kBottom };
+
+/// One panel: its name (the tab's label), where it lives and whether it shows.
+struct PanelSlot {
+  std::string name;
+  PanelArea area = PanelArea::kSide;
+  bool visible = true;
+};
+
+/// Where the Scene and the two areas are this frame (an area with no visible panel has zero
+/// size and the Scene takes its room).
+struct LayoutRects {
+  LayoutRect scene, side, bottom;
+  /// The splitters' grab strips: between Scene and side, and above the bottom area.
+  LayoutRect side_splitter, bottom_splitter;
+};
+
+class Layout {
+ public:
+  /// Width of a splitter's strip [px].
+  static constexpr float kSplitter_px = 6.0f;
+  /// The default: Inspector, Game and Road at the side; Tree, Beliefs, History, Utilities
+  /// and Sweep at the bottom; every panel shown; the side 30 % of the width, the bottom 30 %
+  /// of the height.
+  Layout();
+  /// The layout a text describes; the default when the text is empty, of another version or
+  /// broken in any line (an unknown panel, a fraction out of range).
+  static Layout Parse(const std::string& text);
+  std::string Serialize() const;
+
+  /// The rectangles for a window of `width` x `height` px whose top `top` px are the menu
+  /// bar. Fractions are clamped so that the Scene and each shown area keep a usable size.
+  LayoutRects Arrange(float width, float height, float top) const;
+
+  const std::vector<PanelSlot>& panels() const { return panels_; }
+  /// The panels of an area in tab order, visible ones only.
+  std::vector<std::string> VisibleIn(PanelArea area) const;
+  bool visible(const std::string& panel) const;
+  /// Shows or hides a panel (an unknown name does nothing).
+  void SetVisible(const std::string& panel, bool visible);
+  /// Shows a panel and selects its tab (the caller's tab bar reads and clears the request).
+  void Show(const std::string& panel);
+  /// The tab a bar should select this frame ("" none), cleared once read.
+  std::string TakeSelectRequest(PanelArea area);
+  /// The selected tab of each area, as the tab bar reports it (kept in the saved layout).
+  std::string selected[2];
+
+  /// Splitter positions: the side area's share of the width, the bottom's of the height
+  /// below the menu bar.
+  float side_fraction = 0.30f;
+  float bottom_fraction = 0.30f;
+  /// Moves a splitter by a mouse drag of `delta_px` (positive: right / down) in a window of
+  /// the given size.
+  void DragSideSplitter(float delta_px, float width);
+  void DragBottomSplitter(float delta_px, float height_below_menu);
+
+ private:
+  std::vector<PanelSlot> panels_;
+  std::string select_request_[2];
+};
+
+}  // namespace gdch::studio
