@@ -13,6 +13,7 @@ add_library(gdch_render STATIC
   svg_canvas.cpp
   imgui_canvas.cpp
   scene_builder.cpp
+  scene_overlay.cpp
   plot.cpp
   utility_view.cpp
   belief_view.cpp

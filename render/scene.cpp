@@ -13,6 +13,19 @@ void Scene::Add(Primitive p) {
   items.push_back(std::move(p));
 }
 
+void Scene::AddFocus(Primitive p) {
+  if (p.kind != PrimitiveKind::kText)
+    for (const Vec2& q : p.points) {
+      focus_min = focus_min.cwiseMin(q);
+      focus_max = focus_max.cwiseMax(q);
+    }
+  Add(std::move(p));
+}
+
+void Scene::Append(const Scene& other) {
+  items.insert(items.end(), other.items.begin(), other.items.end());
+}
+
 int Scene::Count(const std::string& prefix) const {
   int n = 0;
   for (const Primitive& p : items) n += p.tag.rfind(prefix, 0) == 0 ? 1 : 0;

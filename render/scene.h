@@ -34,15 +34,24 @@ struct Primitive {
   std::string tag;
 };
 
-/// A scene: primitives in drawing order, and the world bounds it covers.
+/// A scene: primitives in drawing order, the world bounds it covers, and the bounds of what
+/// matters in it (the vehicles, their trajectories and trails, and the conflict areas).
 struct Scene {
   std::vector<Primitive> items;
   Vec2 min = Vec2(1e300, 1e300);
   Vec2 max = Vec2(-1e300, -1e300);
+  Vec2 focus_min = Vec2(1e300, 1e300);
+  Vec2 focus_max = Vec2(-1e300, -1e300);
 
   void Add(Primitive p);
+  /// Adds a primitive that is part of what matters: its points grow the focus bounds too.
+  void AddFocus(Primitive p);
   /// Grows the bounds without drawing.
   void Include(const Vec2& p);
+  /// True when something grew the focus bounds.
+  bool has_focus() const { return focus_min.x() <= focus_max.x(); }
+  /// Appends another scene's primitives (drawn after this one's), bounds unchanged.
+  void Append(const Scene& other);
   /// Number of primitives whose tag starts with `prefix`.
   int Count(const std::string& prefix) const;
 };

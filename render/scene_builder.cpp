@@ -77,7 +77,7 @@ void AddRoad(const Scenario& s, const World& w, Scene& scene) {
     p.color = kBoxOutline;
     p.width_px = 1.5;
     p.tag = "box:" + box.id;
-    scene.Add(p);
+    scene.AddFocus(p);  // the conflict area
   }
   // paths without lanes (explicit polylines) are drawn as thin guides
   for (const PathDef& def : s.road.paths) {
@@ -100,7 +100,7 @@ void AddTrails(const Scenario& s, const SceneViewOptions& o, Scene& scene) {
     p.color = VehicleColor(static_cast<int>(i));
     p.width_px = 2.0;
     p.tag = "trail:" + std::to_string(s.vehicles[i].id);
-    scene.Add(p);
+    scene.AddFocus(p);
   }
 }
 
@@ -127,7 +127,7 @@ void AddTrajectories(const Scenario& s, const World& w, const SceneViewOptions& 
         p.width_px = chosen ? 4.0 : 1.5;
         p.tag = "trajectory:" + std::to_string(s.vehicles[i].id) + ":" + std::to_string(t) + ":" +
                 ManeuverName(pass);
-        scene.Add(p);
+        scene.AddFocus(p);
         Primitive end;
         end.kind = PrimitiveKind::kDisc;
         end.points = {p.points.back()};
@@ -154,7 +154,7 @@ void AddVehicles(const Scenario& s, const World& w, const SceneViewOptions& o, S
     p.points.assign(c.begin(), c.end());
     p.color = VehicleColor(static_cast<int>(i));
     p.tag = "vehicle:" + std::to_string(v.id);
-    scene.Add(p);
+    scene.AddFocus(p);
     if (o.labels) {
       Primitive label;
       label.kind = PrimitiveKind::kText;
@@ -172,11 +172,29 @@ void AddVehicles(const Scenario& s, const World& w, const SceneViewOptions& o, S
     p.color = kCrash;
     p.width_px = 7.0;
     p.tag = "crash";
-    scene.Add(p);
+    scene.AddFocus(p);
   }
 }
 
 }  // namespace
+
+const char* FitTargetName(FitTarget fit) { return fit == FitTarget::kRoad ? "road" : "vehicles"; }
+
+bool ParseFitTarget(const std::string& name, FitTarget* fit) {
+  for (FitTarget f : {FitTarget::kRoad, FitTarget::kVehicles})
+    if (name == FitTargetName(f)) {
+      *fit = f;
+      return true;
+    }
+  return false;
+}
+
+ViewTransform FitView(const Scene& scene, FitTarget fit, int width_px, int height_px, double margin_m) {
+  if (fit == FitTarget::kRoad || !scene.has_focus())
+    return ViewTransform::Fit(scene.min, scene.max, width_px, height_px);
+  const Vec2 margin(margin_m, margin_m);
+  return ViewTransform::Fit(scene.focus_min - margin, scene.focus_max + margin, width_px, height_px);
+}
 
 Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptions& o) {
   Scene scene;

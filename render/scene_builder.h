@@ -1,11 +1,13 @@
 // Scenes built from core's data.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/scenario/world.h"
 #include "core/tree/game_tree.h"
 #include "render/scene.h"
+#include "render/view_transform.h"
 
 namespace gdch::render {
 
@@ -33,6 +35,16 @@ struct SceneViewOptions {
 /// maneuver (proceed under wait; chosen ones wider, with an end marker). Tags: "lane:ID",
 /// "stop:ID", "box:ID", "trajectory:VEHICLE:T:wait|proceed", "vehicle:ID", "label:ID".
 Scene BuildScenarioScene(const Scenario& scenario, const World& world, const SceneViewOptions& options);
+
+/// What a view frames: the whole road, or what matters (the scene's focus: the vehicles,
+/// their candidate trajectories and trails, and the intersection boxes, with a margin).
+enum class FitTarget { kRoad, kVehicles };
+/// "road", "vehicles".
+const char* FitTargetName(FitTarget fit);
+bool ParseFitTarget(const std::string& name, FitTarget* fit);
+/// The view of `scene` for a width_px x height_px image: kVehicles frames its focus grown by
+/// `margin_m` on every side (the whole scene when it has no focus), kRoad its whole bounds.
+ViewTransform FitView(const Scene& scene, FitTarget fit, int width_px, int height_px, double margin_m = 8.0);
 
 /// Where vehicle i's footprint centre is in the scene's state [m].
 Vec2 VehicleCentre(const Scenario& scenario, const World& world, const SceneViewOptions& options, int vehicle);

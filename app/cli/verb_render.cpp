@@ -23,6 +23,7 @@
 #include "render/palette.h"
 #include "render/plot.h"
 #include "render/scene_builder.h"
+#include "render/scene_overlay.h"
 #include "render/svg_canvas.h"
 #include "render/tree_view.h"
 #include "render/utility_view.h"
@@ -63,6 +64,9 @@ VerbSpec RenderSpec() {
        "own model)"},
       {"types", true, "LIST",
        "types for the chosen trajectories, one per vehicle (default: the file's)"},
+      {"fit", true, "WHAT",
+       "scene: vehicles (default: the vehicles, their trajectories and the intersection, with a margin) or road (the "
+       "whole road)"},
       {"size", true, "WxH", "image size in pixels (default 1200x900)"},
       {"out", true, "OUT", "OUT.png or OUT.svg"}};
   s.min_positional = 0;
@@ -105,8 +109,8 @@ int RenderSweep(const Arguments& args, const std::string& out, bool svg, int wid
 }
 
 // one PNG per sample time of the played path, and an MP4 when ffmpeg is installed
-int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::string& dir,
-                 int width, int height) {
+int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::string& dir, int width, int height,
+                 render::FitTarget fit) {
   const Scenario& s = tree.scenario();
   const int n = tree.vehicle_count();
   OutputFolder(dir).Create();
@@ -123,10 +127,15 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
       for (const TrajectorySample& x : tree.lattice(i).trajectories()[traj[i]].step)
         motion[i].push_back(PathPose{Vec2(x.x_m, x.y_m), x.heading_rad, 0.0});
   }
+  // one view for every frame: it frames the whole motion
   render::SceneViewOptions base;
-  const render::Scene whole = render::BuildScenarioScene(s, tree.world(), base);
+  base.trails.resize(n);
+  for (int i = 0; i < n; ++i)
+    for (const PathPose& p : motion[i]) base.trails[i].push_back(p.position);
   const render::ViewTransform view =
-      render::ViewTransform::Fit(whole.min, whole.max, width, height);
+      render::FitView(render::BuildScenarioScene(s, tree.world(), base), fit, width, height);
+  render::OverlayOptions overlay = render::ScenarioOverlay(s, 0.0);
+  overlay.trajectories = false;  // frames draw the motion, not the candidates
   render::OffscreenRenderer renderer;
   const size_t frames = motion[0].size();
   const int crash_frame =
@@ -144,9 +153,10 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
                                  motion[path.crash_b][crash_frame].position));
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%04zu.png", f);
-    WriteFileAtomic(dir + name, render::EncodePng(
-                                    renderer.Render(render::BuildScenarioScene(s, tree.world(), o),
-                                                    view, render::kBackground)));
+    render::Scene scene = render::BuildScenarioScene(s, tree.world(), o);
+    overlay.time_s = static_cast<double>(f) * s.game.sample_dt_s;
+    scene.Append(render::BuildOverlay(view, overlay));
+    WriteFileAtomic(dir + name, render::EncodePng(renderer.Render(scene, view, render::kBackground)));
   }
   std::fprintf(stderr, "wrote %zu frames to %s (%s)\n", frames, dir.c_str(),
                ManeuverText(s, path).c_str());
@@ -174,6 +184,7 @@ struct FigureRequest {
   bool frames = false, svg = false;
   std::string out, view;
   int width = 0, height = 0;
+  render::FitTarget fit = render::FitTarget::kVehicles;
 };
 
 FigureRequest ParseFigureRequest(const Arguments& args) {
@@ -201,6 +212,9 @@ FigureRequest ParseFigureRequest(const Arguments& args) {
       throw UsageError("--size: expected WxH with 16 <= W, H <= 8192, got \"" + size + "\"");
   }
   if (f.frames && f.view != "scene") throw UsageError("--frames goes with --view scene");
+  if (args.Has("fit") && !render::ParseFitTarget(args.Value("fit"), &f.fit))
+    throw UsageError("--fit: expected vehicles or road, got \"" + args.Value("fit") + "\"");
+  if (args.Has("fit") && f.view != "scene") throw UsageError("--fit goes with --view scene");
   return f;
 }
 
@@ -371,11 +385,11 @@ int RunRender(const Arguments& args) {
     if (sim.outcomes.empty()) throw std::runtime_error("the rollout has no outcome");
     const RolloutOutcome& path = sim.outcomes[sim.most_probable];
     if (fig.view == "beliefs") return RenderBeliefs(args, f, path, fig);
-    return RenderFrames(*f.tree, path, args.Value("frames"), fig.width, fig.height);
+    return RenderFrames(*f.tree, path, args.Value("frames"), fig.width, fig.height, fig.fit);
   }
-  const render::Scene scene = render::BuildScenarioScene(f.scenario, f.tree->world(), f.view);
-  const render::ViewTransform view =
-      render::ViewTransform::Fit(scene.min, scene.max, fig.width, fig.height);
+  render::Scene scene = render::BuildScenarioScene(f.scenario, f.tree->world(), f.view);
+  const render::ViewTransform view = render::FitView(scene, fig.fit, fig.width, fig.height);
+  scene.Append(render::BuildOverlay(view, render::ScenarioOverlay(f.scenario, f.view.level * f.scenario.game.dt_p_s)));
   WriteFigure(scene, view, fig.out, fig.svg);
   std::fprintf(stderr, "wrote %s (%dx%d)\n", fig.out.c_str(), fig.width, fig.height);
   return kExitOk;

@@ -68,7 +68,13 @@ void TrajectoryTooltip(const Studio& studio, const render::ViewTransform& screen
 void CanvasToolbar(Studio& studio) {
   ImGui::Checkbox("candidates", &studio.show_candidates);
   ImGui::SameLine();
-  if (ImGui::Button("Fit (F)")) studio.fit_pending = true;
+  if (ImGui::Button("Fit (F)")) studio.FitTo(render::FitTarget::kVehicles);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("frame the vehicles, their trajectories and the intersection");
+  ImGui::SameLine();
+  if (ImGui::Button("Road")) studio.FitTo(render::FitTarget::kRoad);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("frame the whole road");
+  ImGui::SameLine();
+  ImGui::Checkbox("legend", &studio.show_legend);
   ImGui::SameLine();
   if (studio.adding_vehicle)
     ImGui::TextColored(ImVec4(1, 0.8f, 0.2f, 1), "click on path %s to add a vehicle (Esc cancels)",
@@ -99,8 +105,7 @@ void DrawCanvasScene(Studio& studio, CanvasFrame& f) {
   const render::SceneViewOptions& options = f.options;
   const render::Scene scene = render::BuildScenarioScene(state.scenario(), state.world(), options);
   if (studio.fit_pending) {
-    studio.view = render::ViewTransform::Fit(scene.min, scene.max, static_cast<int>(avail.x),
-                                             static_cast<int>(avail.y));
+    studio.view = render::FitView(scene, studio.fit, static_cast<int>(avail.x), static_cast<int>(avail.y));
     studio.fit_pending = false;
   }
   studio.view.width_px = static_cast<int>(avail.x);
@@ -109,6 +114,9 @@ void DrawCanvasScene(Studio& studio, CanvasFrame& f) {
   const render::ViewTransform& screen = f.screen;
   render::ImGuiCanvas canvas(list);
   render::DrawScene(scene, screen, canvas);
+  // the legend, the scale bar and the time, placed in the canvas's own pixels
+  if (studio.show_legend)
+    render::DrawScene(render::BuildOverlay(studio.view, studio.Overlay()), screen, canvas);
   if (studio.edit_road)
     for (const Lane& lane : state.scenario().road.lanes)
       for (const Vec2& p : lane.centreline) {

@@ -141,7 +141,9 @@ void DrawMenuBar(Studio& studio) {
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
-    if (ImGui::MenuItem("Fit to scene", "F")) studio.fit_pending = true;
+    if (ImGui::MenuItem("Fit to vehicles", "F")) studio.FitTo(render::FitTarget::kVehicles);
+    if (ImGui::MenuItem("Fit to road")) studio.FitTo(render::FitTarget::kRoad);
+    ImGui::MenuItem("Legend and scale bar", nullptr, &studio.show_legend);
     ImGui::MenuItem("Candidate trajectories", "C", &studio.show_candidates);
     ImGui::Separator();
     // every panel, shown or hidden (a tab's close button hides it too)
@@ -328,7 +330,7 @@ void HandleShortcuts(Studio& studio) {
   }
   if (pressed(GLFW_KEY_RIGHT)) state.Step(1);
   if (pressed(GLFW_KEY_LEFT)) state.Step(-1);
-  if (pressed(GLFW_KEY_F)) studio.fit_pending = true;
+  if (pressed(GLFW_KEY_F)) studio.FitTo(render::FitTarget::kVehicles);
   if (pressed(GLFW_KEY_C)) studio.show_candidates = !studio.show_candidates;
   if (pressed(GLFW_KEY_DELETE) && state.selected >= 0) {
     const std::string e = state.DeleteVehicle(state.selected);

@@ -174,11 +174,18 @@ void Studio::RunDocumentAction(const DocumentAction& action) {
   if (action.kind == DocumentAction::Kind::kOpen) AddRecent(action.argument);
 }
 
+render::OverlayOptions Studio::Overlay() const {
+  const double t = playing && play_time_s >= 0 ? play_time_s : state.cursor.level * state.scenario().game.dt_p_s;
+  render::OverlayOptions o = render::ScenarioOverlay(state.scenario(), t);
+  o.trajectories = show_candidates;
+  return o;
+}
+
 void Studio::ExportFigure(const std::string& path, int width_px, int height_px) const {
-  const render::Scene scene =
-      render::BuildScenarioScene(state.scenario(), state.world(), SceneOptions());
-  const render::ViewTransform fit =
-      render::ViewTransform::Fit(scene.min, scene.max, width_px, height_px);
+  render::Scene scene = render::BuildScenarioScene(state.scenario(), state.world(), SceneOptions());
+  // what the canvas frames (vehicles or road), at the export's size, with its legend
+  const render::ViewTransform fit = render::FitView(scene, this->fit, width_px, height_px);
+  if (show_legend) scene.Append(render::BuildOverlay(fit, Overlay()));
   const render::Color white{255, 255, 255, 255};
   if (path.size() > 4 && path.compare(path.size() - 4, 4, ".png") == 0) {
     // in the window's own GL context: a second (EGL) context beside a GLX window is not

@@ -13,6 +13,7 @@
 #include "app/studio/sweep_job.h"
 #include "render/scene.h"
 #include "render/scene_builder.h"
+#include "render/scene_overlay.h"
 #include "render/view_transform.h"
 
 namespace gdch::studio {
@@ -37,6 +38,17 @@ class Studio {
   /// The canvas transform [px per m, offsets]; refit when `fit_pending`.
   render::ViewTransform view;
   bool fit_pending = true;
+  /// What a fit frames (F: the vehicles, their trajectories and the intersection; Road).
+  render::FitTarget fit = render::FitTarget::kVehicles;
+  void FitTo(render::FitTarget target) {
+    fit = target;
+    fit_pending = true;
+  }
+  /// The legend, scale bar and time over the canvas (and in exports).
+  bool show_legend = true;
+  /// The overlay at the cursor: the vehicles' names and colours, the time of the level (or
+  /// of the timeline while it plays).
+  render::OverlayOptions Overlay() const;
   /// Re-solve whenever the document, the shown model or the types change (the result shows
   /// as soon as it is ready; an edit during a solve restarts it).
   bool auto_solve = true;

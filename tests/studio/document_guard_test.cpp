@@ -102,7 +102,7 @@ TEST_CASE("Discard runs the waiting action: each replaces the document as it say
   }
 }
 
-TEST_CASE("Save runs the waiting action once the save succeeded; a failed save keeps it waiting") {
+TEST_CASE("Save runs the waiting action once the save succeeded, a failed save keeps it waiting") {
   const std::string path = (std::filesystem::temp_directory_path() / "gdch_guard_saved.json").string();
   std::filesystem::remove(path);
   AppState s = EditedLeftTurn();
@@ -135,7 +135,7 @@ TEST_CASE("a failed open leaves the document and its edits as they were") {
   CHECK(s.file_path() == test::SourcePath("scenarios/lt.json"));
 }
 
-TEST_CASE("a second request while one waits replaces it; the question names the action") {
+TEST_CASE("a second request while one waits replaces it, and the question names the action") {
   DocumentGuard guard;
   guard.Request(true, {Kind::kOpen, "/x/pp.json"});
   CHECK(guard.pending()->Describe() == "open pp.json");

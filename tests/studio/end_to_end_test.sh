@@ -84,6 +84,22 @@ assert len(colours) > 50, len(colours)
 top = max(colours, key=colours.get)
 assert sum(top) > 600, top
 print("distinct colours:", len(colours))
+# the canvas explains itself: its legend (top left of the Scene, below the toolbar) draws the
+# wait colour (render/palette kWait) on white, and its scale bar (bottom left) is a dark bar
+# of at least 40 px in the palette's text colour
+def pixel(x, y):
+    return tuple(rows[y][4 * x:4 * x + 3])
+legend = [(x, y) for y in range(40, 200) for x in range(0, 200) if pixel(x, y) == (214, 96, 0)]
+assert len(legend) > 20, len(legend)
+def longest_dark_run(y):
+    best = run = 0
+    for x in range(0, 400):
+        run = run + 1 if pixel(x, y) == (30, 30, 30) else 0
+        best = max(best, run)
+    return best
+bar = max(longest_dark_run(y) for y in range(500, 660))
+assert bar >= 40, bar
+print("legend pixels:", len(legend), "scale bar:", bar, "px")
 PY
 
 # bad input: a broken script or scenario exits 2 before any window opens

@@ -61,7 +61,7 @@ TEST_CASE("splitters move their boundary and stop at 12 % and 70 %") {
   CHECK(layout.bottom_fraction == doctest::Approx(0.12f));
 }
 
-TEST_CASE("a saved layout round-trips; an older, broken or foreign one gives the default") {
+TEST_CASE("a saved layout round-trips, an older, broken or foreign one gives the default") {
   Layout layout;
   layout.side_fraction = 0.25f;
   layout.bottom_fraction = 0.4f;

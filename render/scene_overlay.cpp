@@ -1,0 +1,151 @@
+#include "render/scene_overlay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "render/palette.h"
+
+namespace gdch::render {
+
+namespace {
+
+// the overlay's own primitives, given in pixels and stored in the view's world coordinates
+class PixelPainter {
+ public:
+  PixelPainter(const ViewTransform& view, Scene* scene) : view_(view), scene_(scene) {}
+  void Box(double x0, double y0, double x1, double y1, Color fill, Color edge, const std::string& tag) {
+    Primitive p;
+    p.kind = PrimitiveKind::kPolygon;
+    p.points = {W(x0, y0), W(x1, y0), W(x1, y1), W(x0, y1)};
+    p.color = fill;
+    p.tag = tag;
+    scene_->items.push_back(p);
+    p.kind = PrimitiveKind::kPolyline;
+    p.closed = true;
+    p.color = edge;
+    p.width_px = 1.0;
+    scene_->items.push_back(p);
+  }
+  void Line(double x0, double y0, double x1, double y1, Color c, double width_px, const std::string& tag) {
+    Primitive p;
+    p.points = {W(x0, y0), W(x1, y1)};
+    p.color = c;
+    p.width_px = width_px;
+    p.tag = tag;
+    scene_->items.push_back(p);
+  }
+  void Text(double x, double y, const std::string& text, double size_px, const std::string& tag) {
+    Primitive p;
+    p.kind = PrimitiveKind::kText;
+    p.points = {W(x, y)};
+    p.text = text;
+    p.text_size_px = size_px;
+    p.color = kText;
+    p.tag = tag;
+    scene_->items.push_back(p);
+  }
+
+ private:
+  Vec2 W(double x, double y) const { return view_.ToWorld(Vec2(x, y)); }
+  const ViewTransform& view_;
+  Scene* scene_;
+};
+
+// a text's width at a size, for laying out boxes (a sans-serif's average advance)
+double TextWidth(const std::string& text, double size_px) { return 0.55 * size_px * static_cast<double>(text.size()); }
+
+constexpr Color kPanel{255, 255, 255, 225};
+constexpr Color kPanelEdge{170, 170, 170, 255};
+
+void Legend(PixelPainter& paint, const OverlayOptions& o) {
+  struct Row {
+    std::string label, tag;
+    Color color;
+    double width_px;
+    bool swatch;  // a filled square (vehicles) instead of a line
+  };
+  std::vector<Row> rows;
+  if (o.trajectories) {
+    rows.push_back({"wait", "legend:wait", kWait, 3.0, false});
+    rows.push_back({"proceed", "legend:proceed", kProceed, 3.0, false});
+    rows.push_back({"chosen", "legend:chosen", kText, 4.0, false});
+    rows.push_back({"candidate", "legend:candidate", kText, 1.5, false});
+  }
+  for (size_t i = 0; i < o.vehicles.size(); ++i)
+    rows.push_back({o.vehicles[i], "legend:vehicle:" + std::to_string(i), VehicleColor(static_cast<int>(i)), 0.0, true});
+  if (rows.empty()) return;
+  const double s = o.text_size_px, row_h = 1.5 * s, pad = 0.6 * s, key_w = 2.2 * s;
+  double text_w = 0.0;
+  for (const Row& r : rows) text_w = std::max(text_w, TextWidth(r.label, s));
+  const double x0 = 10.0, y0 = 10.0;
+  paint.Box(x0, y0, x0 + 2 * pad + key_w + 0.5 * s + text_w, y0 + 2 * pad + row_h * static_cast<double>(rows.size()),
+            kPanel, kPanelEdge, "legend");
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const Row& r = rows[k];
+    const double y = y0 + pad + row_h * static_cast<double>(k), mid = y + 0.5 * row_h, kx = x0 + pad;
+    if (r.swatch)
+      paint.Box(kx + 0.5 * s, mid - 0.4 * s, kx + key_w - 0.5 * s, mid + 0.4 * s, r.color, r.color, r.tag);
+    else
+      paint.Line(kx, mid, kx + key_w, mid, r.color, r.width_px, r.tag);
+    paint.Text(kx + key_w + 0.5 * s, mid - 0.5 * s, r.label, s, r.tag + ":label");
+  }
+}
+
+void ScaleBar(PixelPainter& paint, const ViewTransform& view, double size_px) {
+  // at most a fifth of the width
+  const double length_m = ScaleBarLength_m(0.2 * view.width_px / view.scale_px_per_m);
+  if (length_m <= 0) return;
+  const double len_px = length_m * view.scale_px_per_m, x0 = 12.0, y = view.height_px - 14.0;
+  const std::string label = LengthLabel(length_m);
+  paint.Box(x0 - 6, y - 1.9 * size_px, x0 + std::max(len_px, TextWidth(label, size_px)) + 6, y + 8, kPanel, kPanelEdge,
+            "scalebar");
+  paint.Line(x0, y, x0 + len_px, y, kText, 3.0, "scalebar");
+  paint.Line(x0, y - 5, x0, y + 3, kText, 1.5, "scalebar");
+  paint.Line(x0 + len_px, y - 5, x0 + len_px, y + 3, kText, 1.5, "scalebar");
+  paint.Text(x0, y - 1.6 * size_px, label, size_px, "scalebar:label");
+}
+
+}  // namespace
+
+double ScaleBarLength_m(double max_m) {
+  if (!(max_m > 0) || !std::isfinite(max_m)) return 0.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(max_m)));
+  for (double f : {5.0, 2.0, 1.0})
+    if (f * decade <= max_m * (1 + 1e-12)) return f * decade;
+  return decade;
+}
+
+std::string LengthLabel(double length_m) {
+  char buf[32];
+  if (length_m >= 1000.0)
+    std::snprintf(buf, sizeof buf, "%g km", length_m / 1000.0);
+  else
+    std::snprintf(buf, sizeof buf, "%g m", length_m);
+  return buf;
+}
+
+OverlayOptions ScenarioOverlay(const Scenario& scenario, double time_s) {
+  OverlayOptions o;
+  for (const VehicleDef& v : scenario.vehicles)
+    o.vehicles.push_back("V" + std::to_string(v.id) + (v.name.empty() ? "" : " " + v.name));
+  o.time_s = time_s;
+  return o;
+}
+
+Scene BuildOverlay(const ViewTransform& view, const OverlayOptions& o) {
+  Scene scene;
+  PixelPainter paint(view, &scene);
+  if (o.legend) Legend(paint, o);
+  if (o.scale_bar) ScaleBar(paint, view, o.text_size_px);
+  if (o.time_s >= 0) {
+    char t[32];
+    std::snprintf(t, sizeof t, "t = %.1f s", o.time_s);
+    const double w = TextWidth(t, o.text_size_px);
+    paint.Box(view.width_px - w - 22, 10, view.width_px - 10, 10 + 1.8 * o.text_size_px, kPanel, kPanelEdge, "time");
+    paint.Text(view.width_px - w - 16, 10 + 0.4 * o.text_size_px, t, o.text_size_px, "time:label");
+  }
+  return scene;
+}
+
+}  // namespace gdch::render

@@ -1,0 +1,139 @@
+// Figures that explain themselves and frame what matters: the legend, the scale bar, the
+// time, and the fit to the vehicles.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+#include "core/io/scenario_json.h"
+#include "core/scenario/world.h"
+#include "render/palette.h"
+#include "render/scene_builder.h"
+#include "render/scene_overlay.h"
+
+using namespace gdch;
+using namespace gdch::render;
+
+namespace {
+
+Scenario Shipped(const std::string& name) {
+  return LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/" + name + ".json");
+}
+
+// the pixel bounding box of every primitive whose tag starts with `prefix`
+struct Box {
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  double w() const { return x1 - x0; }
+  double h() const { return y1 - y0; }
+};
+Box PixelBox(const Scene& scene, const ViewTransform& view, const std::string& prefix) {
+  Box b;
+  for (const Primitive& p : scene.items)
+    if (p.tag.rfind(prefix, 0) == 0)
+      for (const Vec2& q : p.points) {
+        const Vec2 px = view.ToPixel(q);
+        b.x0 = std::min(b.x0, px.x());
+        b.y0 = std::min(b.y0, px.y());
+        b.x1 = std::max(b.x1, px.x());
+        b.y1 = std::max(b.y1, px.y());
+      }
+  return b;
+}
+
+const Primitive* Tagged(const Scene& scene, const std::string& tag) {
+  for (const Primitive& p : scene.items)
+    if (p.tag == tag) return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("the scale bar is the largest 1, 2 or 5 times a power of ten that fits, labelled in m or km") {
+  CHECK(ScaleBarLength_m(37.0) == 20.0);
+  CHECK(ScaleBarLength_m(10.0) == 10.0);
+  CHECK(ScaleBarLength_m(9.99) == 5.0);
+  CHECK(ScaleBarLength_m(0.3) == doctest::Approx(0.2));
+  CHECK(ScaleBarLength_m(5400.0) == 5000.0);
+  CHECK(ScaleBarLength_m(0.0) == 0.0);
+  CHECK(ScaleBarLength_m(-3.0) == 0.0);
+  CHECK(LengthLabel(20.0) == "20 m");
+  CHECK(LengthLabel(0.5) == "0.5 m");
+  CHECK(LengthLabel(2000.0) == "2 km");
+}
+
+TEST_CASE("the overlay: a legend at the top left, a scale bar of the right length at the bottom left, the time") {
+  // 4 px per m on 800 x 600: a fifth of the width is 40 m, so the bar is 20 m = 80 px
+  ViewTransform view;
+  view.width_px = 800;
+  view.height_px = 600;
+  view.scale_px_per_m = 4.0;
+  view.offset_px = Vec2(123, -45);
+  OverlayOptions o;
+  o.vehicles = {"V1 left-turner", "V2 oncoming"};
+  o.time_s = 2.0;
+  const Scene overlay = BuildOverlay(view, o);
+  for (const char* tag : {"legend:wait", "legend:proceed", "legend:chosen", "legend:candidate", "legend:vehicle:0",
+                          "legend:vehicle:1"})
+    CHECK(Tagged(overlay, tag) != nullptr);
+  CHECK(Tagged(overlay, "legend:wait")->color == kWait);
+  CHECK(Tagged(overlay, "legend:proceed")->color == kProceed);
+  CHECK(Tagged(overlay, "legend:vehicle:1")->color == VehicleColor(1));
+  CHECK(Tagged(overlay, "legend:chosen")->width_px > Tagged(overlay, "legend:candidate")->width_px);
+  CHECK(Tagged(overlay, "legend:vehicle:0:label")->text == "V1 left-turner");
+  const Box legend = PixelBox(overlay, view, "legend");
+  CHECK(legend.x0 == doctest::Approx(10.0));
+  CHECK(legend.y0 == doctest::Approx(10.0));
+  // the bar: its first line runs 80 px along the bottom left
+  const Primitive* bar = Tagged(overlay, "scalebar");
+  REQUIRE(bar != nullptr);
+  const Primitive* line = nullptr;
+  for (const Primitive& p : overlay.items)
+    if (p.tag == "scalebar" && p.kind == PrimitiveKind::kPolyline && p.points.size() == 2 && p.width_px == 3.0)
+      line = &p;
+  REQUIRE(line != nullptr);
+  const Vec2 a = view.ToPixel(line->points[0]), b = view.ToPixel(line->points[1]);
+  CHECK(b.x() - a.x() == doctest::Approx(80.0));
+  CHECK(a.y() == doctest::Approx(586.0));
+  CHECK(Tagged(overlay, "scalebar:label")->text == "20 m");
+  CHECK(Tagged(overlay, "time:label")->text == "t = 2.0 s");
+  // what is turned off is not drawn
+  o.legend = false;
+  o.time_s = -1.0;
+  const Scene bare = BuildOverlay(view, o);
+  CHECK(bare.Count("legend") == 0);
+  CHECK(bare.Count("time") == 0);
+  CHECK(bare.Count("scalebar") > 0);
+}
+
+TEST_CASE("fitting to the vehicles frames them and their trajectories, far larger than the road fit does") {
+  for (const char* name : {"pp", "lt", "ic", "mbi"}) {
+    CAPTURE(name);
+    const Scenario s = Shipped(name);
+    const World world(s.road);
+    SceneViewOptions options;
+    const Scene scene = BuildScenarioScene(s, world, options);
+    REQUIRE(scene.has_focus());
+    const ViewTransform road = FitView(scene, FitTarget::kRoad, 1200, 900);
+    const ViewTransform vehicles = FitView(scene, FitTarget::kVehicles, 1200, 900);
+    // every vehicle inside the image, with the margin around the focus
+    const Box v = PixelBox(scene, vehicles, "vehicle:");
+    CHECK(v.x0 >= 0);
+    CHECK(v.y0 >= 0);
+    CHECK(v.x1 <= 1200);
+    CHECK(v.y1 <= 900);
+    CHECK(vehicles.scale_px_per_m >= road.scale_px_per_m);
+    // the focus (with its 8 m margin) spans the image in one direction, up to the 20 px border
+    const double focus_w = (scene.focus_max.x() - scene.focus_min.x() + 16.0) * vehicles.scale_px_per_m;
+    const double focus_h = (scene.focus_max.y() - scene.focus_min.y() + 16.0) * vehicles.scale_px_per_m;
+    CHECK(std::max(focus_w / 1160.0, focus_h / 860.0) == doctest::Approx(1.0).epsilon(1e-6));
+  }
+  // PP is a long straight road: framing its two vehicles magnifies them many times
+  const Scenario pp = Shipped("pp");
+  const World world(pp.road);
+  const Scene scene = BuildScenarioScene(pp, world, SceneViewOptions{});
+  CHECK(FitView(scene, FitTarget::kVehicles, 1200, 900).scale_px_per_m >
+        4.0 * FitView(scene, FitTarget::kRoad, 1200, 900).scale_px_per_m);
+  FitTarget fit = FitTarget::kRoad;
+  CHECK(ParseFitTarget("vehicles", &fit));
+  CHECK(fit == FitTarget::kVehicles);
+  CHECK_FALSE(ParseFitTarget("everything", &fit));
+}
