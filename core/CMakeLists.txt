@@ -46,7 +46,7 @@ gdch_add_module(scenario
   DEPENDS road)
 
 gdch_add_module(traj
-  SOURCES traj/speed_profile.cpp traj/trajectory_generator.cpp
+  SOURCES traj/speed_profile.cpp traj/trajectory_generator.cpp traj/trajectory_name.cpp
   DEPENDS scenario)
 
 gdch_add_module(utility

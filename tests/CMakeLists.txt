@@ -14,6 +14,7 @@ add_executable(gdch_core_tests
   core/geom/footprint_test.cpp
   core/traj/speed_profile_test.cpp
   core/traj/trajectory_generator_test.cpp
+  core/traj/trajectory_name_test.cpp
   core/utility/safety_curve_test.cpp
   core/utility/combined_utility_test.cpp
   core/io/scenario_json_test.cpp

@@ -11,6 +11,7 @@
 #include "app/cli/output_folder.h"
 #include "app/cli/verbs.h"
 #include "core/base/atomic_file.h"
+#include "core/traj/trajectory_name.h"
 #include "core/base/input_error.h"
 #include "core/io/solve_json.h"
 #include "core/io/tree_dump.h"
@@ -52,23 +53,18 @@ VerbSpec SolveSpec() {
 
 namespace {
 
-// "wait[3 4] proceed[7]" or, for a distribution, "P(wait)=0.42, mode proceed[7]"
+// "W#3 W#4 P5.5#7" (TrajectoryName) or, for a distribution, "P(wait)=0.42, mode P5.5#7"
 std::string Describe(const GameTree& tree, int vehicle, const Solution& s) {
   const VehicleLattice& lat = tree.lattice(vehicle);
   std::string out;
   if (s.mixed) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "P(wait)=%.3f, mode ",
-                  s.ManeuverProbability(lat, Maneuver::kWait));
+    std::snprintf(buf, sizeof buf, "P(wait)=%.3f, mode", s.ManeuverProbability(lat, Maneuver::kWait));
     out = buf;
   }
-  for (Maneuver m : {Maneuver::kWait, Maneuver::kProceed}) {
-    std::string ids;
+  for (Maneuver m : {Maneuver::kWait, Maneuver::kProceed})
     for (int t : s.mixed ? PlayedTrajectories(s) : s.trajectories)
-      if (lat.trajectories()[t].maneuver == m) ids += (ids.empty() ? "" : " ") + std::to_string(t);
-    if (!ids.empty())
-      out += std::string(out.empty() || s.mixed ? "" : " ") + ManeuverName(m) + "[" + ids + "]";
-  }
+      if (lat.trajectories()[t].maneuver == m) out += (out.empty() ? "" : " ") + TrajectoryName(lat.trajectories()[t], t);
   return out.empty() ? "(none)" : out;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "app/studio/studio_ui.h"
+#include "core/traj/trajectory_name.h"
 #include "core/model/robust.h"
 #include "render/belief_view.h"
 
@@ -124,7 +125,7 @@ void ValuesAtNode(const SolveOutput& out, const ReachedNode& r) {
                 out.types[static_cast<size_t>(i)]);
     if (ImGui::BeginTable(("values" + std::to_string(i)).c_str(), 6,
                           ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
-      for (const char* h : {"trajectory", "maneuver", "target m/s", "u_s best", "u_s worst", "u_p"})
+      for (const char* h : {"trajectory", "maneuver", "target [m/s]", "u_s best", "u_s worst", "u_p"})
         ImGui::TableSetupColumn(h);
       ImGui::TableHeadersRow();
       for (int t = n.first_trajectory; t < n.first_trajectory + n.trajectory_count; ++t) {
@@ -134,7 +135,7 @@ void ValuesAtNode(const SolveOutput& out, const ReachedNode& r) {
         if (r.solutions[static_cast<size_t>(i)].Contains(t))
           ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, IM_COL32(200, 235, 200, 255));
         ImGui::TableNextColumn();
-        ImGui::Text("%d", t);
+        ImGui::TextUnformatted(TrajectoryName(tr, t).c_str());
         ImGui::TableNextColumn();
         ImGui::TextUnformatted(ManeuverName(tr.maneuver));
         ImGui::TableNextColumn();
@@ -153,16 +154,17 @@ void ValuesAtNode(const SolveOutput& out, const ReachedNode& r) {
 }
 
 // what each vehicle chose, with its probability
-void Choices(const Scenario& s, const ReachedNode& r) {
+void Choices(const Scenario& s, const GameTree& tree, const ReachedNode& r) {
   for (size_t i = 0; i < r.solutions.size(); ++i) {
     const Solution& sol = r.solutions[i];
     std::string text;
     for (size_t j = 0; j < sol.trajectories.size(); ++j) {
       if (sol.mixed && sol.probabilities[j] < 1e-3) continue;
-      char buf[48];
-      std::snprintf(buf, sizeof buf, "%s%d (p %.2f)", text.empty() ? "" : ", ", sol.trajectories[j],
-                    sol.probabilities[j]);
-      text += buf;
+      const int t = sol.trajectories[j];
+      char p[32];
+      std::snprintf(p, sizeof p, " (p %.2f)", sol.probabilities[j]);
+      text += (text.empty() ? "" : ", ") +
+              TrajectoryName(tree.lattice(static_cast<int>(i)).trajectories()[static_cast<size_t>(t)], t) + p;
     }
     ImGui::TextWrapped("%s chose %s", s.vehicles[i].name.c_str(), text.c_str());
   }
@@ -197,7 +199,7 @@ void DrawBeliefsPanel(Studio& studio) {
     BeliefHistoryFigure(studio, *out, r);
   ImGui::Separator();
   if (ImGui::CollapsingHeader("Values at this node")) ValuesAtNode(*out, r);
-  Choices(s, r);
+  Choices(s, *out->tree, r);
 }
 
 }  // namespace gdch::studio

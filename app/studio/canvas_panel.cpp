@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "app/studio/studio_ui.h"
+#include "core/traj/trajectory_name.h"
 #include "render/canvas.h"
 #include "render/imgui_canvas.h"
 
@@ -53,10 +54,8 @@ void TrajectoryTooltip(const Studio& studio, const render::ViewTransform& screen
   const std::vector<float>& safety = out->session->StepSafety(
       StepSafetyReference::kBestCase, studio.state.cursor.level, studio.state.cursor.node, best_v);
   ImGui::BeginTooltip();
-  ImGui::Text("%s, trajectory %d",
-              studio.state.scenario().vehicles[static_cast<size_t>(best_v)].name.c_str(), best_t);
-  ImGui::Text("maneuver %s%s, target %.1f m/s", ManeuverName(tr.maneuver),
-              tr.aggressive ? " (aggressive)" : "", tr.target_speed_mps);
+  ImGui::Text("%s %s", studio.state.scenario().vehicles[static_cast<size_t>(best_v)].name.c_str(),
+              TrajectoryDescription(tr, best_t).c_str());
   ImGui::Text("step length %.1f m, ends at %.1f m/s", tr.step_length_m(), tr.end().v_mps);
   ImGui::Text("safety u_s %.3f (best case), progress u_p %.3f",
               local < static_cast<int>(safety.size()) ? safety[static_cast<size_t>(local)] : 0.0f,

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/studio/studio_ui.h"
+#include "core/traj/trajectory_name.h"
 
 namespace gdch::studio {
 
@@ -107,12 +108,12 @@ void SolutionsAtCursor(const AppState& state, const SolveOutput& out) {
         const Trajectory& tr = lat.trajectories()[static_cast<size_t>(t)];
         const bool chosen = r.solutions[static_cast<size_t>(i)].Contains(t);
         ImGui::SameLine();
-        ImGui::TextColored(chosen ? ImVec4(0.1f, 0.6f, 0.1f, 1) : ImVec4(0.5f, 0.5f, 0.5f, 1),
-                           "%c%.0f%s", tr.maneuver == Maneuver::kWait ? 'W' : 'P',
-                           tr.target_speed_mps, chosen ? "*" : "");
+        ImGui::TextColored(chosen ? ImVec4(0.1f, 0.6f, 0.1f, 1) : ImVec4(0.5f, 0.5f, 0.5f, 1), "%s%s",
+                           TrajectoryName(tr, t).c_str(), chosen ? "*" : "");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", TrajectoryDescription(tr, t).c_str());
       }
     }
-    ImGui::TextDisabled("* chosen; W wait, P proceed with target speed [m/s]");
+    ImGui::TextDisabled("* chosen; W wait, P proceed with its target speed [m/s], #index in the lattice");
   }
 }
 

@@ -7,15 +7,26 @@
 #include <set>
 
 #include "app/studio/studio_ui.h"
+#include "core/traj/trajectory_name.h"
 
 namespace gdch::studio {
 
 namespace {
 
-// a joint action as "(t0,t1,...)", vehicle by vehicle
-std::string MemberList(const std::vector<int>& members) {
+// vehicle i's trajectories by name, "P5.5#403, W#401"
+std::string Names(const GameTree& tree, size_t vehicle, const std::vector<int>& trajectories) {
+  std::string text;
+  for (size_t k = 0; k < trajectories.size(); ++k)
+    text += (k ? ", " : "") +
+            TrajectoryName(tree.lattice(static_cast<int>(vehicle)).trajectories()[static_cast<size_t>(trajectories[k])],
+                           trajectories[k]);
+  return text;
+}
+
+// a joint action as "(P5.5#403, W#12)", vehicle by vehicle
+std::string MemberList(const GameTree& tree, const std::vector<int>& members) {
   std::string text = "(";
-  for (size_t i = 0; i < members.size(); ++i) text += (i ? "," : "") + std::to_string(members[i]);
+  for (size_t i = 0; i < members.size(); ++i) text += (i ? ", " : "") + Names(tree, i, {members[i]});
   return text + ")";
 }
 
@@ -25,10 +36,7 @@ void ComparedChoices(const Studio& studio, const SolveOutput& out, int index) {
   for (size_t m = 0; m < here.size(); ++m) {
     std::string text;
     for (size_t i = 0; i < here[m].size(); ++i) {
-      text += (i ? "  " : "") + studio.state.scenario().vehicles[i].name + " {";
-      for (size_t t = 0; t < here[m][i].size(); ++t)
-        text += (t ? "," : "") + std::to_string(here[m][i][t]);
-      text += "}";
+      text += (i ? "  " : "") + studio.state.scenario().vehicles[i].name + " {" + Names(*out.tree, i, here[m][i]) + "}";
     }
     ImGui::TextDisabled("  %-7s %s", out.compared_models[m].c_str(), text.c_str());
   }
@@ -51,7 +59,7 @@ void ModelsAlsoChoosing(const SolveOutput& out, int index, const std::vector<int
 // the joint action as a selectable line: clicking draws it on the canvas from this node
 void JointActionSelectable(Studio& studio, const ReachedNode& r, int index, int64_t a,
                            const std::vector<int>& members) {
-  const std::string label = "joint action " + std::to_string(a) + " " + MemberList(members) +
+  const std::string label = "joint action " + std::to_string(a) + " " + MemberList(*studio.state.Solved()->tree, members) +
                             "##a" + std::to_string(index) + "_" + std::to_string(a);
   const bool picked = studio.state.cursor.level == r.level && studio.state.cursor.node == r.node &&
                       studio.picked_action == members;
@@ -115,9 +123,7 @@ void NodeOutline(Studio& studio, const SolveOutput& out, int index) {
   if (!out.compared.empty()) ComparedChoices(studio, out, index);
   // the chosen sets, then the reached children
   for (size_t i = 0; i < r.solutions.size(); ++i) {
-    std::string chosen;
-    for (int t : PlayedTrajectories(r.solutions[i]))
-      chosen += (chosen.empty() ? "" : ",") + std::to_string(t);
+    const std::string chosen = Names(*out.tree, i, PlayedTrajectories(r.solutions[i]));
     ImGui::BulletText("%s plays {%s}", studio.state.scenario().vehicles[i].name.c_str(),
                       chosen.c_str());
   }
