@@ -31,6 +31,7 @@ add_library(gdch_studio_core STATIC
   studio/sweep_job.cpp
   studio/document_guard.cpp
   studio/layout.cpp
+  studio/user_messages.cpp
 )
 target_link_libraries(gdch_studio_core PUBLIC gdch_core)
 target_include_directories(gdch_studio_core PUBLIC ${PROJECT_SOURCE_DIR})

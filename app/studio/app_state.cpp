@@ -1,8 +1,10 @@
 #include "app/studio/app_state.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
+#include "app/studio/user_messages.h"
 #include "core/base/input_error.h"
 #include "core/io/scenario_json.h"
 #include "core/check/scenario_check.h"
@@ -59,7 +61,7 @@ std::string AppState::Apply(const std::string& label, const std::string& merge_k
     CheckScenario(edited);
     world = std::make_unique<World>(edited.road);
   } catch (const std::exception& e) {
-    return e.what();
+    return InUserTerms(edited, e.what());
   }
   EditCommand c{label, merge_key, scenario_, edited};
   Replace(edited, std::move(world));
@@ -71,7 +73,7 @@ std::string AppState::SetNumber(const std::string& pointer, double value,
                                 const std::string& merge_key) {
   Scenario s = scenario_;
   std::string error;
-  if (!SetNumericField(s, pointer, value, &error)) return pointer + ": " + error;
+  if (!SetNumericField(s, pointer, value, &error)) return InUserTerms(scenario_, pointer + ": " + error);
   char label[160];
   std::snprintf(label, sizeof label, "set %s = %g", pointer.c_str(), value);
   return Apply(label, merge_key.empty() ? "" : merge_key, s);
@@ -132,10 +134,28 @@ std::string AppState::AddVehicle(const std::string& path, double s_m) {
 std::string AppState::DeleteVehicle(int vehicle) {
   if (vehicle < 0 || vehicle >= static_cast<int>(scenario_.vehicles.size()))
     return "no vehicle " + std::to_string(vehicle);
+  // a vehicle still named elsewhere is not deleted: say where, so the user can change it
+  const std::vector<std::string> refs = VehicleReferences(scenario_, vehicle);
+  if (!refs.empty()) {
+    std::string where;
+    for (size_t k = 0; k < refs.size(); ++k) where += (k ? (k + 1 == refs.size() ? " and " : ", ") : "") + refs[k];
+    return InUserTerms(scenario_, "/vehicles/" + std::to_string(vehicle) + ": ") + "cannot be deleted while " + where +
+           (refs.size() > 1 ? " name it" : " names it") +
+           "; point them at another vehicle (or remove them) in the scenario file first";
+  }
   Scenario s = scenario_;
   const std::string name = s.vehicles[static_cast<size_t>(vehicle)].name;
   s.vehicles.erase(s.vehicles.begin() + vehicle);
   if (s.vehicles.empty()) return "a scenario needs a vehicle";
+  // sweep axes of the vehicles after it keep naming the same vehicles
+  for (SweepAxis& axis : s.sweep) {
+    const std::string prefix = "/vehicles/";
+    if (axis.field.rfind(prefix, 0) != 0) continue;
+    char* end = nullptr;
+    const long k = std::strtol(axis.field.c_str() + prefix.size(), &end, 10);
+    if (end != axis.field.c_str() + prefix.size() && k > vehicle)
+      axis.field = prefix + std::to_string(k - 1) + end;
+  }
   const std::string error = Apply("delete " + name, "", s);
   if (error.empty()) selected = -1;
   return error;

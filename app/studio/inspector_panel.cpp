@@ -5,21 +5,29 @@
 #include <cstdlib>
 
 #include "app/studio/studio_ui.h"
+#include "app/studio/user_messages.h"
 #include "core/model/model_options.h"
 
 namespace gdch::studio {
 
 namespace {
 
-// a numeric field bound to a JSON pointer; a drag merges into one edit per field
+// a numeric field bound to a JSON pointer: type a value (Enter applies it) or step with - and
+// +; the tooltip gives the range. A value outside it is refused in the field's own words
+// (NumberFieldRefusal) before it reaches the document; steps merge into one edit per field.
 void NumberField(Studio& studio, const char* label, const std::string& pointer, double value,
                  double lo, double hi, const char* format) {
   double v = value;
-  if (ImGui::DragScalar(label, ImGuiDataType_Double, &v, 0.05f, &lo, &hi, format)) {
-    const std::string e = studio.state.SetNumber(pointer, v, "field:" + pointer);
+  const double step = hi - lo > 20.0 ? 0.5 : 0.1, step_fast = 10.0 * step;
+  if (ImGui::InputScalar(label, ImGuiDataType_Double, &v, &step, &step_fast, format,
+                         ImGuiInputTextFlags_EnterReturnsTrue)) {
+    const std::string refusal = NumberFieldRefusal(label, v, lo, hi);
+    const std::string e = refusal.empty() ? studio.state.SetNumber(pointer, v, "field:" + pointer) : refusal;
     if (!e.empty()) studio.error = e;
   }
-  if (ImGui::IsItemDeactivatedAfterEdit()) studio.state.SealHistory();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s: from %g to %g; type a value and press Enter, or step with - and +", label, lo, hi);
+  if (ImGui::IsItemDeactivated()) studio.state.SealHistory();
 }
 
 // the vehicles, with Add and Delete

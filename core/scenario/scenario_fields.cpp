@@ -64,7 +64,8 @@ bool SetNumericField(Scenario& scenario, const std::string& pointer, double valu
   const bool below = ref.lo_open ? !(value > ref.lo) : !(value >= ref.lo);
   if (below || !(value <= ref.hi)) {
     char buf[128];
-    std::snprintf(buf, sizeof buf, "value %g is out of range for %s", value, pointer.c_str());
+    std::snprintf(buf, sizeof buf, "%g is out of range for %s: expected %s%g, %g]", value, pointer.c_str(),
+                  ref.lo_open ? "(" : "[", ref.lo, ref.hi);
     if (error) *error = buf;
     return false;
   }

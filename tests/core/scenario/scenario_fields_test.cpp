@@ -16,7 +16,7 @@ TEST_CASE("numeric fields by JSON pointer") {
   CHECK(SetNumericField(s, "/game/discount", 0.9, &error));
   CHECK(s.game.discount == 0.9);
   CHECK_FALSE(SetNumericField(s, "/vehicles/0/gamma", 1.5, &error));
-  CHECK(error == "value 1.5 is out of range for /vehicles/0/gamma");
+  CHECK(error == "1.5 is out of range for /vehicles/0/gamma: expected [-1, 1]");
   CHECK_FALSE(SetNumericField(s, "/vehicles/9/gamma", 0.5, &error));
   CHECK(error == "no vehicle at index 9 (the scenario has 2)");
   CHECK_FALSE(SetNumericField(s, "/vehicles/x/gamma", 0.5, &error));

@@ -132,7 +132,7 @@ cases = [
   ("success-unknown-box", setp("/success", {"kind": "intersection_clearance", "turning_vehicle": 1, "box": "square"}), "/success/box: no intersection box with id \"square\""),
   ("success-same-vehicles", setp("/success", {"kind": "parking_pullout", "parked_vehicle": 1, "approaching_vehicle": 1}), "/success/approaching_vehicle: expected a vehicle other than the parked vehicle"),
   ("sweep-unknown-field", setp("/sweep", [{"field": "/vehicles/0/colour", "values": [1]}]), "/sweep/0/values: vehicle field \"colour\" is not a settable number (settable: s0_m, speed_mps, accel_mps2, length_m, width_m, gamma)"),
-  ("sweep-out-of-range", setp("/sweep", [{"field": "/vehicles/0/gamma", "range": [0, 2, 3]}]), "/sweep/0/range: value 2 is out of range for /vehicles/0/gamma"),
+  ("sweep-out-of-range", setp("/sweep", [{"field": "/vehicles/0/gamma", "range": [0, 2, 3]}]), "/sweep/0/range: 2 is out of range for /vehicles/0/gamma: expected [-1, 1]"),
   ("sweep-bad-range", setp("/sweep", [{"field": "/vehicles/0/speed_mps", "range": [5, 10]}]), "/sweep/0/range: expected [lo, hi, n], got an array"),
   ("sweep-vehicle-index", setp("/sweep", [{"field": "/vehicles/5/speed_mps", "values": [3]}]), "/sweep/0/values: no vehicle at index 5 (the scenario has 2)"),
   ("observed-bad-maneuver", setp("/observed", {"maneuvers": [{"vehicle": 1, "levels": ["wait", "go"]}]}), "/observed/maneuvers/0/levels/1: expected \"wait\" or \"proceed\", got \"go\""),
