@@ -219,39 +219,39 @@ std::vector<int64_t> AppState::PathToCursor() const {
   return path;
 }
 
+int AppState::FirstReachedChild() const {
+  const SolveOutput* out = Solved();
+  if (!out) return -1;
+  const GameTree& tree = *out->tree;
+  if (cursor.level + 1 >= tree.levels() || out->Find(cursor.level, cursor.node) < 0) return -1;
+  const size_t n = static_cast<size_t>(tree.vehicle_count());
+  std::vector<int> here(n), child(n);
+  tree.NodeMembers(cursor.level, cursor.node, here.data());
+  for (size_t k = 0; k < out->play.nodes.size(); ++k) {
+    const ReachedNode& r = out->play.nodes[k];
+    if (r.level != cursor.level + 1) continue;
+    // a child of the cursor node: its lattice nodes' parents lead from the cursor's
+    tree.NodeMembers(r.level, r.node, child.data());
+    bool is_child = true;
+    for (size_t i = 0; i < n && is_child; ++i) {
+      const LatticeNode& c = tree.lattice(static_cast<int>(i)).nodes()[static_cast<size_t>(child[i])];
+      is_child = tree.lattice(static_cast<int>(i)).node_of(c.parent_trajectory) == here[i];
+    }
+    if (is_child) return static_cast<int>(k);
+  }
+  return -1;
+}
+
 bool AppState::Step(int steps) {
   const SolveOutput* out = Solved();
   if (!out) return false;
   const GameTree& tree = *out->tree;
   while (steps != 0) {
     if (steps > 0) {
-      if (cursor.level + 1 >= tree.levels()) return false;
-      // the first reached child of this node
-      const int here = out->Find(cursor.level, cursor.node);
-      if (here < 0) return false;
-      bool moved = false;
-      for (const ReachedNode& r : out->play.nodes) {
-        if (r.level != cursor.level + 1) continue;
-        std::vector<int> parent_members(static_cast<size_t>(tree.vehicle_count()));
-        // a child of the cursor node: its lattice nodes' parents lead from the cursor's
-        tree.NodeMembers(r.level, r.node, parent_members.data());
-        bool child = true;
-        std::vector<int> here_members(static_cast<size_t>(tree.vehicle_count()));
-        tree.NodeMembers(cursor.level, cursor.node, here_members.data());
-        for (int i = 0; i < tree.vehicle_count() && child; ++i) {
-          const LatticeNode& n =
-              tree.lattice(i).nodes()[static_cast<size_t>(parent_members[static_cast<size_t>(i)])];
-          child =
-              tree.lattice(i).node_of(n.parent_trajectory) == here_members[static_cast<size_t>(i)];
-        }
-        if (child) {
-          cursor.level = r.level;
-          cursor.node = r.node;
-          moved = true;
-          break;
-        }
-      }
-      if (!moved) return false;
+      const int child = FirstReachedChild();
+      if (child < 0) return false;
+      cursor.level = out->play.nodes[static_cast<size_t>(child)].level;
+      cursor.node = out->play.nodes[static_cast<size_t>(child)].node;
       --steps;
     } else {
       if (cursor.level == 0) return false;
@@ -268,6 +268,98 @@ bool AppState::Step(int steps) {
     }
   }
   return true;
+}
+
+std::vector<int> AppState::StepTrajectories() const {
+  const SolveOutput* out = Solved();
+  if (!out) return {};
+  const GameTree& tree = *out->tree;
+  const size_t n = static_cast<size_t>(tree.vehicle_count());
+  std::vector<int> members(n), out_trajectories(n, -1);
+  const int child = FirstReachedChild();
+  if (child >= 0) {
+    const ReachedNode& r = out->play.nodes[static_cast<size_t>(child)];
+    tree.NodeMembers(r.level, r.node, members.data());
+    for (size_t i = 0; i < n; ++i)
+      out_trajectories[i] = tree.lattice(static_cast<int>(i)).nodes()[static_cast<size_t>(members[i])].parent_trajectory;
+    return out_trajectories;
+  }
+  // the last level, or a node off the played branches: each vehicle's first played member,
+  // else its node's first trajectory
+  tree.NodeMembers(cursor.level, cursor.node, members.data());
+  const int k = out->Find(cursor.level, cursor.node);
+  for (size_t i = 0; i < n; ++i) {
+    const LatticeNode& ln = tree.lattice(static_cast<int>(i)).nodes()[static_cast<size_t>(members[i])];
+    std::vector<int> played;
+    if (k >= 0) played = PlayedTrajectories(out->play.nodes[static_cast<size_t>(k)].solutions[i]);
+    out_trajectories[i] = !played.empty() ? played.front() : ln.trajectory_count > 0 ? ln.first_trajectory : -1;
+  }
+  return out_trajectories;
+}
+
+namespace {
+
+// a vehicle `t_s` into a trajectory from its node's pose: the node's pose at 0, then linear
+// between the trajectory's samples (every sample_dt), its last sample after the step
+PathPose PoseAlong(const Trajectory& tr, const PathPose& start, double t_s) {
+  const std::vector<TrajectorySample>& x = tr.step;
+  if (x.empty() || t_s <= 0.0) return start;
+  if (t_s >= x.back().t_s) return {Vec2(x.back().x_m, x.back().y_m), x.back().heading_rad, 0.0};
+  size_t k = 0;
+  while (x[k].t_s < t_s) ++k;
+  const Vec2 a = k == 0 ? start.position : Vec2(x[k - 1].x_m, x[k - 1].y_m);
+  const double ta = k == 0 ? 0.0 : x[k - 1].t_s, ha = k == 0 ? start.heading_rad : x[k - 1].heading_rad;
+  const double w = (t_s - ta) / (x[k].t_s - ta);
+  const double dh = std::remainder(x[k].heading_rad - ha, 2.0 * M_PI);
+  return {a + w * (Vec2(x[k].x_m, x[k].y_m) - a), ha + w * dh, 0.0};
+}
+
+}  // namespace
+
+std::vector<PathPose> AppState::PosesWithinStep(double within_s) const {
+  const SolveOutput* out = Solved();
+  if (!out) return {};
+  const GameTree& tree = *out->tree;
+  const std::vector<int> step = StepTrajectories();
+  std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
+  tree.NodeMembers(cursor.level, cursor.node, members.data());
+  std::vector<PathPose> poses;
+  for (int i = 0; i < tree.vehicle_count(); ++i) {
+    const VehicleLattice& lat = tree.lattice(i);
+    const Path& path = tree.world().path(lat.path_index());
+    const PathPose start = path.PoseAt(lat.nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])].state.s_m);
+    const int t = step[static_cast<size_t>(i)];
+    poses.push_back(t < 0 ? start : PoseAlong(lat.trajectories()[static_cast<size_t>(t)], start, within_s));
+  }
+  return poses;
+}
+
+std::vector<std::vector<Vec2>> AppState::DrivenTrails(double within_s) const {
+  const SolveOutput* out = Solved();
+  if (!out) return {};
+  const GameTree& tree = *out->tree;
+  std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
+  tree.NodeMembers(cursor.level, cursor.node, members.data());
+  const std::vector<PathPose> now = PosesWithinStep(within_s);
+  std::vector<std::vector<Vec2>> trails(static_cast<size_t>(tree.vehicle_count()));
+  for (int i = 0; i < tree.vehicle_count(); ++i) {
+    const VehicleLattice& lat = tree.lattice(i);
+    // the trajectories that led to the cursor, last first
+    std::vector<int> taken;
+    for (int n = members[static_cast<size_t>(i)]; lat.nodes()[static_cast<size_t>(n)].parent_trajectory >= 0;
+         n = lat.node_of(taken.back()))
+      taken.push_back(lat.nodes()[static_cast<size_t>(n)].parent_trajectory);
+    std::vector<Vec2>& trail = trails[static_cast<size_t>(i)];
+    trail.push_back(tree.world().path(lat.path_index()).PoseAt(lat.nodes()[static_cast<size_t>(lat.level_node_begin(0))].state.s_m).position);
+    for (auto t = taken.rbegin(); t != taken.rend(); ++t)
+      for (const TrajectorySample& x : lat.trajectories()[static_cast<size_t>(*t)].step) trail.emplace_back(x.x_m, x.y_m);
+    const int step = StepTrajectories()[static_cast<size_t>(i)];
+    if (step >= 0)
+      for (const TrajectorySample& x : lat.trajectories()[static_cast<size_t>(step)].step)
+        if (x.t_s < within_s) trail.emplace_back(x.x_m, x.y_m);
+    trail.push_back(now[static_cast<size_t>(i)].position);
+  }
+  return trails;
 }
 
 }  // namespace gdch::studio

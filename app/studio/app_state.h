@@ -86,8 +86,21 @@ class AppState {
   std::vector<int64_t> PathToCursor() const;
   /// The types the cursor uses (its own or the vehicles' gammas).
   std::vector<double> CursorTypes() const;
+  /// Each vehicle's trajectory (lattice-wide) from the cursor node on: the one to the child
+  /// Step(1) moves to; at the last level, or off the played branches, its solution's first
+  /// played member. Empty when not solved.
+  std::vector<int> StepTrajectories() const;
+  /// Where each vehicle is `within_s` [s] into the cursor's step (0: the node's state; then
+  /// linear between its step trajectory's samples; past dt_p, the step's end). Empty when
+  /// not solved.
+  std::vector<PathPose> PosesWithinStep(double within_s) const;
+  /// Each vehicle's driven path from the start through the cursor node to `within_s` into
+  /// its step [m].
+  std::vector<std::vector<Vec2>> DrivenTrails(double within_s) const;
 
  private:
+  /// The index in the play's reached nodes of the cursor's first reached child (-1: none).
+  int FirstReachedChild() const;
   /// Makes `s` the document; `world` is its World when the caller already built it.
   void Replace(const Scenario& s, std::unique_ptr<World> world = nullptr);
   ModelRegistry models_ = BuiltinModels();

@@ -2,6 +2,8 @@
 // the timeline, and each vehicle's chosen set at the cursor.
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "app/studio/studio_ui.h"
@@ -19,8 +21,10 @@ void ModelAndTypes(AppState& state) {
   if (ImGui::BeginCombo("model", shown)) {
     if (ImGui::Selectable("scenario (each vehicle its own)", state.cursor.model.empty()))
       state.cursor.model.clear();
-    for (const std::string& m : state.models().Names())
+    for (const std::string& m : state.models().Names()) {
       if (ImGui::Selectable(m.c_str(), m == state.cursor.model)) state.cursor.model = m;
+      ModelTooltip(state.models(), m);
+    }
     ImGui::EndCombo();
   }
   // the type combination
@@ -54,8 +58,7 @@ void SolveControls(Studio& studio) {
   }
 }
 
-// step back and forth along the played branch; the timeline scrubs over the levels and
-// plays through them
+// step back and forth along the played branch; the timeline scrubs in seconds and plays
 void Stepping(Studio& studio, const GameTree& tree) {
   AppState& state = studio.state;
   const Scenario& s = state.scenario();
@@ -69,21 +72,22 @@ void Stepping(Studio& studio, const GameTree& tree) {
   ImGui::BeginDisabled(state.cursor.level + 1 >= tree.levels());
   if (ImGui::ArrowButton("forward", ImGuiDir_Right)) state.Step(1);
   ImGui::EndDisabled();
-  // the timeline: scrub over the levels, play steps through them
-  int level = state.cursor.level;
-  if (ImGui::SliderInt("timeline", &level, 0, tree.levels() - 1))
-    state.Step(level - state.cursor.level);
+  // the timeline in seconds over the played branch: the vehicles move within each step
+  const double dt_p = s.game.dt_p_s, end_s = tree.levels() * dt_p;
+  float t = static_cast<float>(studio.ShownTime());
+  if (ImGui::SliderFloat("time [s]", &t, 0.0f, static_cast<float>(end_s), "%.1f s")) {
+    studio.playing = false;
+    studio.ShowTime(t);
+  }
   ImGui::SameLine();
   if (ImGui::Button(studio.playing ? "Pause" : "Play")) {
+    if (!studio.playing && studio.ShownTime() >= end_s - 1e-9) studio.ShowTime(0.0);  // from the start again
     studio.playing = !studio.playing;
-    studio.play_time_s = 0.0;
   }
   if (studio.playing) {
-    studio.play_time_s += ImGui::GetIO().DeltaTime;
-    if (studio.play_time_s >= 1.0) {
-      studio.play_time_s = 0.0;
-      if (!state.Step(1)) studio.playing = false;
-    }
+    const double next = studio.ShownTime() + ImGui::GetIO().DeltaTime;
+    if (next >= end_s) studio.playing = false;
+    studio.ShowTime(std::min(next, end_s));
   }
 }
 

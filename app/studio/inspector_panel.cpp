@@ -102,12 +102,16 @@ void ModelAndType(Studio& studio, int i) {
   const VehicleDef& v = state.scenario().vehicles[static_cast<size_t>(i)];
   if (ImGui::BeginCombo("model", v.model.c_str())) {
     for (const std::string& m : state.models().Names())
+    {
       if (ImGui::Selectable(m.c_str(), m == v.model)) {
         const std::string err = state.SetModel(i, m);
         if (!err.empty()) studio.error = err;
       }
+      ModelTooltip(state.models(), m);
+    }
     ImGui::EndCombo();
   }
+  ModelTooltip(state.models(), v.model);
   // the type snaps to the grid
   float gamma = static_cast<float>(v.gamma);
   if (ImGui::SliderFloat("gamma (type)", &gamma, -1.0f, 1.0f, "%.2f")) {

@@ -302,6 +302,9 @@ class StudioRun {
       studio_.state.Reset(LoadScenarioFile(studio_.recovery_offer));
       studio_.recovery_offer.clear();
       studio_.fit_pending = true;
+    } else if (a.verb == "time") {
+      // what the timeline does: the played branch at that time, vehicles within the step
+      if (!studio_.ShowTime(std::atof(a.args[0].c_str()))) return Fail(a, "time: solve first");
     } else if (a.verb == "interactive") {
       // the rest is the user's: the run goes on after the script, and closing with unsaved
       // edits asks, as in a session without a script

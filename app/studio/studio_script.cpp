@@ -16,7 +16,7 @@ const std::map<std::string, int>& Arity() {
       {"select", 1},     {"set", 2},    {"move", 2}, {"model", 2}, {"gamma", 2},  {"add", 2},
       {"delete", 1},     {"undo", 0},   {"redo", 0}, {"solve", 0}, {"step", 1},   {"save", 1},
       {"screenshot", 1}, {"frames", 1}, {"quit", 0}, {"open", 1},  {"export", 1}, {"recover", 0},
-      {"interactive", 0}};
+      {"interactive", 0}, {"time", 1}};
   return arity;
 }
 
@@ -66,6 +66,7 @@ std::vector<ScriptAction> ParseScript(const std::string& text, const std::string
       if (!ToNumber(a.args[k], &v))
         throw InputError(where, a.verb + ": expected a number, got \"" + a.args[k] + "\"");
     };
+    if (a.verb == "time") number_at(0);
     if (a.verb == "select" || a.verb == "delete" || a.verb == "step" || a.verb == "frames")
       number_at(0);
     if (a.verb == "set" || a.verb == "add") number_at(1);

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 
@@ -122,6 +123,12 @@ render::SceneViewOptions Studio::SceneOptions() const {
     }
   const SolveOutput* out = state.Solved();
   if (!out) return o;
+  // within a step: the vehicles where they are by then, and the paths they drove
+  if (WithinStep() > 0.0) {
+    o.poses = state.PosesWithinStep(WithinStep());
+    o.trails = state.DrivenTrails(WithinStep());
+    return o;
+  }
   o.tree = out->tree.get();
   o.level = state.cursor.level;
   o.node = state.cursor.node;
@@ -141,6 +148,22 @@ void Studio::AddRecent(const std::string& path) {
   recent.erase(std::remove(recent.begin(), recent.end(), path), recent.end());
   recent.insert(recent.begin(), path);
   if (recent.size() > 10) recent.resize(10);
+}
+
+void ModelTooltip(const ModelRegistry& models, const std::string& name) {
+  if (!ImGui::IsItemHovered()) return;
+  if (const BehaviourModel* m = models.Find(name))
+    ImGui::SetTooltip("%s (%s): %s", name.c_str(), m->layer().c_str(), m->summary().c_str());
+}
+
+bool Studio::ShowTime(double t_s) {
+  const SolveOutput* out = state.Solved();
+  if (!out) return false;
+  const double dt_p = state.scenario().game.dt_p_s;
+  const int level = std::min(out->tree->levels() - 1, static_cast<int>(std::floor(t_s / dt_p + 1e-9)));
+  state.Step(level - state.cursor.level);
+  SetWithinStep(std::clamp(t_s - state.cursor.level * dt_p, 0.0, dt_p));
+  return true;
 }
 
 void Studio::Notify(const std::string& text) {
@@ -175,9 +198,8 @@ void Studio::RunDocumentAction(const DocumentAction& action) {
 }
 
 render::OverlayOptions Studio::Overlay() const {
-  const double t = playing && play_time_s >= 0 ? play_time_s : state.cursor.level * state.scenario().game.dt_p_s;
-  render::OverlayOptions o = render::ScenarioOverlay(state.scenario(), t);
-  o.trajectories = show_candidates;
+  render::OverlayOptions o = render::ScenarioOverlay(state.scenario(), ShownTime());
+  o.trajectories = show_candidates && WithinStep() <= 0.0;
   return o;
 }
 

@@ -61,9 +61,25 @@ class Studio {
   std::string add_path;
   /// Drag in progress (vehicle index) and pan in progress.
   int dragging = -1;
-  /// Timeline playback over the horizon [s] (negative: not playing).
-  double play_time_s = -1.0;
+  /// The timeline: how far into the cursor's step the vehicles are drawn [s] (0: at the
+  /// node, with its candidate trajectories), for the node it was set at; Play advances it in
+  /// real time through the played branch.
   bool playing = false;
+  void SetWithinStep(double within_s) {
+    within_s_ = within_s;
+    within_level_ = state.cursor.level;
+    within_node_ = state.cursor.node;
+  }
+  /// The time into the cursor's step; 0 once the cursor moved by other means (arrows, tree).
+  double WithinStep() const {
+    return state.cursor.level == within_level_ && state.cursor.node == within_node_ ? within_s_ : 0.0;
+  }
+  /// Moves the cursor along the played branch to the level of `t_s` [s] and the vehicles
+  /// into its step (past the last reached node they stay at its step's end); false when not
+  /// solved.
+  bool ShowTime(double t_s);
+  /// The time of what the canvas shows: the cursor's level x dt_p plus the time into its step.
+  double ShownTime() const { return state.cursor.level * state.scenario().game.dt_p_s + WithinStep(); }
   /// Where the panels are, which show and which tabs are selected (View menu, splitters).
   Layout layout;
   /// A panel to show and select in the next frame (script action `open`).
@@ -131,6 +147,11 @@ class Studio {
   /// PNG (render/'s off-screen renderer in the current GL context, into a framebuffer
   /// object). The format follows the extension.
   void ExportFigure(const std::string& path, int width_px, int height_px) const;
+
+ private:
+  double within_s_ = 0.0;
+  int within_level_ = -1;
+  int64_t within_node_ = -1;
 };
 
 // [SECTION] panels, one file each: each draws its contents into the area's current tab
@@ -146,6 +167,9 @@ void DrawUtilitiesPanel(Studio& studio);
 void DrawSweepPanel(Studio& studio);
 void DrawRoadPanel(Studio& studio);
 
+/// The model's one-line description (its layer and summary) as the tooltip of the last item
+/// while it is hovered.
+void ModelTooltip(const ModelRegistry& models, const std::string& name);
 /// Draws a figure scene (figure pixels, y up, w x h) at the cursor as an item; returns the
 /// figure pixel under the mouse (y up) and whether the item is hovered.
 bool DrawFigure(const render::Scene& scene, int width_px, int height_px, Vec2* mouse_px);

@@ -252,3 +252,52 @@ TEST_CASE("scripts: parsing errors name the line, actions edit, solve, step and 
 
 }  // namespace
 }  // namespace gdch::studio
+
+namespace gdch::studio {
+
+TEST_CASE("the timeline moves vehicles within a step: node state at 0, samples between, the child at dt_p") {
+  AppState s(test::Shipped("lt"));
+  CHECK(s.PosesWithinStep(1.0).empty());  // not solved
+  s.StartSolve();
+  s.solve_job().Wait();
+  const SolveOutput* out = s.Solved();
+  REQUIRE(out);
+  const GameTree& tree = *out->tree;
+  const double dt_p = s.scenario().game.dt_p_s, dt = s.scenario().game.sample_dt_s;
+  const std::vector<int> step = s.StepTrajectories();
+  REQUIRE(step.size() == 2);
+  for (int i = 0; i < 2; ++i) {
+    CAPTURE(i);
+    const Trajectory& tr = tree.lattice(i).trajectories()[static_cast<size_t>(step[static_cast<size_t>(i)])];
+    const Path& path = tree.world().path(tree.lattice(i).path_index());
+    // 0: where the vehicle starts
+    const PathPose start = path.PoseAt(s.scenario().vehicles[static_cast<size_t>(i)].s0_m);
+    CHECK((s.PosesWithinStep(0.0)[static_cast<size_t>(i)].position - start.position).norm() < 1e-9);
+    // on a sample: the sample; halfway between two: their midpoint
+    const TrajectorySample& a = tr.step[4];
+    const TrajectorySample& b = tr.step[5];
+    CHECK((s.PosesWithinStep(a.t_s)[static_cast<size_t>(i)].position - Vec2(a.x_m, a.y_m)).norm() < 1e-9);
+    const Vec2 mid = s.PosesWithinStep(a.t_s + 0.5 * dt)[static_cast<size_t>(i)].position;
+    CHECK((mid - 0.5 * (Vec2(a.x_m, a.y_m) + Vec2(b.x_m, b.y_m))).norm() < 1e-9);
+    // dt_p: the step's end, where the child node starts
+    CHECK((s.PosesWithinStep(dt_p)[static_cast<size_t>(i)].position - Vec2(tr.end().x_m, tr.end().y_m)).norm() < 1e-9);
+  }
+  // the step trajectories lead to the child Step(1) moves to; the trail there starts at the start
+  const std::vector<PathPose> at_end = s.PosesWithinStep(dt_p);
+  REQUIRE(s.Step(1));
+  const std::vector<PathPose> at_child = s.PosesWithinStep(0.0);
+  for (int i = 0; i < 2; ++i)
+    CHECK((at_end[static_cast<size_t>(i)].position - at_child[static_cast<size_t>(i)].position).norm() < 1e-9);
+  const std::vector<std::vector<Vec2>> trails = s.DrivenTrails(0.5 * dt_p);
+  for (int i = 0; i < 2; ++i) {
+    const Path& path = tree.world().path(tree.lattice(i).path_index());
+    CHECK((trails[static_cast<size_t>(i)].front() - path.PoseAt(s.scenario().vehicles[static_cast<size_t>(i)].s0_m).position)
+              .norm() < 1e-9);
+    CHECK((trails[static_cast<size_t>(i)].back() - s.PosesWithinStep(0.5 * dt_p)[static_cast<size_t>(i)].position).norm() <
+          1e-9);
+    // one step of samples, half of the next, and the ends
+    CHECK(trails[static_cast<size_t>(i)].size() >= tree.lattice(i).trajectories()[0].step.size() + 2);
+  }
+}
+
+}  // namespace gdch::studio
