@@ -117,13 +117,15 @@ void AddTrajectories(const Scenario& s, const World& w, const SceneViewOptions& 
       for (int t = ln.first_trajectory; t < ln.first_trajectory + ln.trajectory_count; ++t) {
         const Trajectory& tr = lat.trajectories()[t];
         if (tr.maneuver != pass) continue;
+        const bool has_chosen = i < static_cast<int>(o.chosen.size()) && !o.chosen[i].empty();
         const bool chosen =
-            i < static_cast<int>(o.chosen.size()) &&
-            std::find(o.chosen[i].begin(), o.chosen[i].end(), t) != o.chosen[i].end();
+            has_chosen && std::find(o.chosen[i].begin(), o.chosen[i].end(), t) != o.chosen[i].end();
         Primitive p;
         p.points.push_back(path.PoseAt(ln.state.s_m).position);
         for (const TrajectorySample& x : tr.step) p.points.emplace_back(x.x_m, x.y_m);
         p.color = pass == Maneuver::kWait ? kWait : kProceed;
+        // the chosen bold, the other candidates faint beside them
+        if (has_chosen && !chosen) p.color.a = kFaintAlpha;
         p.width_px = chosen ? 4.0 : 1.5;
         p.tag = "trajectory:" + std::to_string(s.vehicles[i].id) + ":" + std::to_string(t) + ":" +
                 ManeuverName(pass);
@@ -132,7 +134,7 @@ void AddTrajectories(const Scenario& s, const World& w, const SceneViewOptions& 
         end.kind = PrimitiveKind::kDisc;
         end.points = {p.points.back()};
         end.color = p.color;
-        end.width_px = chosen ? 4.0 : 2.5;
+        end.width_px = chosen ? 4.5 : 2.0;
         end.tag = "trajectory-end:" + std::to_string(s.vehicles[i].id) + ":" + std::to_string(t);
         scene.Add(end);
       }
@@ -159,7 +161,7 @@ void AddVehicles(const Scenario& s, const World& w, const SceneViewOptions& o, S
       Primitive label;
       label.kind = PrimitiveKind::kText;
       label.points = {pose.position + Vec2(0.5 * v.length_m + 0.5, 0.5 * v.length_m + 0.5)};
-      label.text = "V" + std::to_string(v.id);
+      label.text = "V" + std::to_string(v.id) + (v.name.empty() ? "" : " " + v.name);
       label.color = kText;
       label.tag = "label:" + std::to_string(v.id);
       scene.Add(label);

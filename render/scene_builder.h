@@ -32,7 +32,8 @@ struct SceneViewOptions {
 
 /// The road (lane surfaces, edges, stop lines, intersection boxes), the vehicles as oriented
 /// footprints with labels, and each vehicle's candidate trajectories at the node coloured by
-/// maneuver (proceed under wait; chosen ones wider, with an end marker). Tags: "lane:ID",
+/// maneuver (proceed under wait; chosen ones wider, the others then faint; each with an end
+/// marker); labels "V<id> <name>". Tags: "lane:ID",
 /// "stop:ID", "box:ID", "trajectory:VEHICLE:T:wait|proceed", "vehicle:ID", "label:ID".
 Scene BuildScenarioScene(const Scenario& scenario, const World& world, const SceneViewOptions& options);
 

@@ -116,6 +116,18 @@ void DrawCanvasScene(Studio& studio, CanvasFrame& f) {
   // the legend, the scale bar and the time, placed in the canvas's own pixels
   if (studio.show_legend)
     render::DrawScene(render::BuildOverlay(studio.view, studio.Overlay()), screen, canvas);
+  // adding a vehicle: the path it will be placed on, highlighted under the cursor's click
+  if (studio.adding_vehicle) {
+    const int p = state.world().PathIndex(studio.add_path);
+    if (p >= 0) {
+      std::vector<ImVec2> pts;
+      for (const Vec2& q : state.world().path(p).points()) {
+        const Vec2 px = screen.ToPixel(q);
+        pts.emplace_back(static_cast<float>(px.x()), static_cast<float>(px.y()));
+      }
+      list->AddPolyline(pts.data(), static_cast<int>(pts.size()), IM_COL32(255, 190, 0, 200), 0, 6.0f);
+    }
+  }
   if (studio.edit_road)
     for (const Lane& lane : state.scenario().road.lanes)
       for (const Vec2& p : lane.centreline) {
