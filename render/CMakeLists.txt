@@ -27,3 +27,5 @@ add_library(gdch_render STATIC
 set_source_files_properties(${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=all")
 target_include_directories(gdch_render PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
 target_link_libraries(gdch_render PUBLIC gdch_core ${IMGUI_LIBRARY} stb OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})
+# the interface font of assets/ (AssetFontPath; $GDCH_ASSETS_DIR overrides it)
+target_compile_definitions(gdch_render PRIVATE GDCH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")

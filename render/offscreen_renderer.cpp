@@ -1,5 +1,8 @@
 #include "render/offscreen_renderer.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 #define GL_GLEXT_PROTOTYPES
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -70,7 +73,13 @@ struct KeepImGuiContext {
 
 }  // namespace
 
-OffscreenRenderer::OffscreenRenderer(Context context) : state_(std::make_unique<State>()) {
+std::string AssetFontPath() {
+  const char* dir = std::getenv("GDCH_ASSETS_DIR");
+  return std::string(dir && *dir ? dir : GDCH_ASSETS_DIR) + "/fonts/DejaVuSans.ttf";
+}
+
+OffscreenRenderer::OffscreenRenderer(Context context, const std::string& font_path)
+    : state_(std::make_unique<State>()) {
   State& s = *state_;
   s.own_egl = context == Context::kOwnEgl;
   if (s.own_egl) OpenEglContext(s);
@@ -78,6 +87,11 @@ OffscreenRenderer::OffscreenRenderer(Context context) : state_(std::make_unique<
   s.imgui = ImGui::CreateContext();
   ImGui::SetCurrentContext(s.imgui);
   ImGui::GetIO().IniFilename = nullptr;
+  // the studio's font, rasterised large enough that figure text scales down cleanly
+  if (std::FILE* f = std::fopen(font_path.c_str(), "rb")) {
+    std::fclose(f);
+    ImGui::GetIO().Fonts->AddFontFromFileTTF(font_path.c_str(), 26.0f);
+  }
   ImGui::GetIO().DisplaySize = ImVec2(64, 64);
   if (!ImGui_ImplOpenGL3_Init("#version 330 core"))
     throw std::runtime_error("Dear ImGui's OpenGL 3 backend failed to start");

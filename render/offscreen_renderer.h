@@ -23,6 +23,10 @@ struct Image {
   }
 };
 
+/// The interface font (DejaVu Sans, assets/fonts/): under $GDCH_ASSETS_DIR when that is
+/// set, else under the assets/ folder the build was configured from.
+std::string AssetFontPath();
+
 class OffscreenRenderer {
  public:
   /// Which OpenGL context draws.
@@ -33,7 +37,10 @@ class OffscreenRenderer {
   /// With kOwnEgl, opens an EGL display and a 3.3 core context; throws std::runtime_error
   /// with a clear message when no EGL display can be opened. With kCurrent, a 3.3 core
   /// context must be current and stay current while the renderer is used.
-  explicit OffscreenRenderer(Context context = Context::kOwnEgl);
+  /// Text is set in the TrueType font at `font_path` (default: the interface font of assets/,
+  /// AssetFontPath), the same as the studio's; Dear ImGui's built-in bitmap font when the
+  /// file cannot be read.
+  explicit OffscreenRenderer(Context context = Context::kOwnEgl, const std::string& font_path = AssetFontPath());
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;

@@ -202,7 +202,7 @@ GLFWwindow* OpenWindow(bool automated, const char* ini) {
   ImGui::GetIO().IniFilename = ini;
   // the interface font from assets/ (a scalable font keeps decimal points and small labels
   // legible); the built-in bitmap font if it is missing
-  const std::string font = std::string(GDCH_ASSETS_DIR) + "/fonts/DejaVuSans.ttf";
+  const std::string font = render::AssetFontPath();
   if (std::FILE* f = std::fopen(font.c_str(), "rb")) {
     std::fclose(f);
     ImGui::GetIO().Fonts->AddFontFromFileTTF(font.c_str(), 15.0f);
