@@ -14,6 +14,7 @@ add_library(gdch_render STATIC
   imgui_canvas.cpp
   scene_builder.cpp
   scene_overlay.cpp
+  publication.cpp
   plot.cpp
   utility_view.cpp
   belief_view.cpp

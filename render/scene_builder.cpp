@@ -191,11 +191,11 @@ bool ParseFitTarget(const std::string& name, FitTarget* fit) {
   return false;
 }
 
-ViewTransform FitView(const Scene& scene, FitTarget fit, int width_px, int height_px, double margin_m) {
+ViewTransform FitView(const Scene& scene, FitTarget fit, int width_px, int height_px, double margin_m, double left_px) {
   if (fit == FitTarget::kRoad || !scene.has_focus())
-    return ViewTransform::Fit(scene.min, scene.max, width_px, height_px);
+    return ViewTransform::FitRightOf(scene.min, scene.max, width_px, height_px, left_px);
   const Vec2 margin(margin_m, margin_m);
-  return ViewTransform::Fit(scene.focus_min - margin, scene.focus_max + margin, width_px, height_px);
+  return ViewTransform::FitRightOf(scene.focus_min - margin, scene.focus_max + margin, width_px, height_px, left_px);
 }
 
 Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptions& o) {

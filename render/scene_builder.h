@@ -45,7 +45,9 @@ const char* FitTargetName(FitTarget fit);
 bool ParseFitTarget(const std::string& name, FitTarget* fit);
 /// The view of `scene` for a width_px x height_px image: kVehicles frames its focus grown by
 /// `margin_m` on every side (the whole scene when it has no focus), kRoad its whole bounds.
-ViewTransform FitView(const Scene& scene, FitTarget fit, int width_px, int height_px, double margin_m = 8.0);
+/// `left_px` keeps a column at the left free (a legend's, LegendWidth_px) when fitting.
+ViewTransform FitView(const Scene& scene, FitTarget fit, int width_px, int height_px, double margin_m = 8.0,
+                      double left_px = 0.0);
 
 /// Where vehicle i's footprint centre is in the scene's state [m].
 Vec2 VehicleCentre(const Scenario& scenario, const World& world, const SceneViewOptions& options, int vehicle);

@@ -58,13 +58,14 @@ double TextWidth(const std::string& text, double size_px) { return 0.55 * size_p
 constexpr Color kPanel{255, 255, 255, 225};
 constexpr Color kPanelEdge{170, 170, 170, 255};
 
-void Legend(PixelPainter& paint, const OverlayOptions& o) {
-  struct Row {
-    std::string label, tag;
-    Color color;
-    double width_px;
-    bool swatch;  // a filled square (vehicles) instead of a line
-  };
+struct Row {
+  std::string label, tag;
+  Color color;
+  double width_px;
+  bool swatch;  // a filled square (vehicles) instead of a line
+};
+
+std::vector<Row> LegendRows(const OverlayOptions& o) {
   std::vector<Row> rows;
   if (o.trajectories) {
     rows.push_back({"wait", "legend:wait", kWait, 3.0, false});
@@ -74,13 +75,25 @@ void Legend(PixelPainter& paint, const OverlayOptions& o) {
   }
   for (size_t i = 0; i < o.vehicles.size(); ++i)
     rows.push_back({o.vehicles[i], "legend:vehicle:" + std::to_string(i), VehicleColor(static_cast<int>(i)), 0.0, true});
-  if (rows.empty()) return;
-  const double s = o.text_size_px, row_h = 1.5 * s, pad = 0.6 * s, key_w = 2.2 * s;
+  return rows;
+}
+
+// the legend box's width [px]
+double LegendBoxWidth(const std::vector<Row>& rows, double s) {
   double text_w = 0.0;
   for (const Row& r : rows) text_w = std::max(text_w, TextWidth(r.label, s));
-  const double x0 = 10.0, y0 = 10.0;
-  paint.Box(x0, y0, x0 + 2 * pad + key_w + 0.5 * s + text_w, y0 + 2 * pad + row_h * static_cast<double>(rows.size()),
-            kPanel, kPanelEdge, "legend");
+  return 2 * 0.6 * s + 2.2 * s + 0.5 * s + text_w;
+}
+
+constexpr double kEdge_px = 10.0;  // the overlay's distance from the image's edges
+
+void Legend(PixelPainter& paint, const OverlayOptions& o) {
+  const std::vector<Row> rows = LegendRows(o);
+  if (rows.empty()) return;
+  const double s = o.text_size_px, row_h = 1.5 * s, pad = 0.6 * s, key_w = 2.2 * s;
+  const double x0 = kEdge_px, y0 = kEdge_px;
+  paint.Box(x0, y0, x0 + LegendBoxWidth(rows, s), y0 + 2 * pad + row_h * static_cast<double>(rows.size()), kPanel,
+            kPanelEdge, "legend");
   for (size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
     const double y = y0 + pad + row_h * static_cast<double>(k), mid = y + 0.5 * row_h, kx = x0 + pad;
@@ -107,6 +120,12 @@ void ScaleBar(PixelPainter& paint, const ViewTransform& view, double size_px) {
 }
 
 }  // namespace
+
+double LegendWidth_px(const OverlayOptions& o) {
+  if (!o.legend) return 0.0;
+  const std::vector<Row> rows = LegendRows(o);
+  return rows.empty() ? 0.0 : kEdge_px + LegendBoxWidth(rows, o.text_size_px);
+}
 
 double ScaleBarLength_m(double max_m) {
   if (!(max_m > 0) || !std::isfinite(max_m)) return 0.0;

@@ -36,6 +36,9 @@ Scene BuildOverlay(const ViewTransform& view, const OverlayOptions& options);
 /// when it has no name) and the time, `time_s` (negative: none).
 OverlayOptions ScenarioOverlay(const Scenario& scenario, double time_s);
 
+/// The width the legend takes from the left edge, its margin included [px] (0 without one).
+double LegendWidth_px(const OverlayOptions& options);
+
 /// The scale bar's length: the largest of 1, 2 and 5 times a power of ten that is at most
 /// `max_m` [m] (0 when max_m <= 0).
 double ScaleBarLength_m(double max_m);

@@ -22,6 +22,7 @@
 #include "render/offscreen_renderer.h"
 #include "render/palette.h"
 #include "render/plot.h"
+#include "render/publication.h"
 #include "render/scene_builder.h"
 #include "render/scene_overlay.h"
 #include "render/svg_canvas.h"
@@ -67,7 +68,11 @@ VerbSpec RenderSpec() {
       {"fit", true, "WHAT",
        "scene: vehicles (default: the vehicles, their trajectories and the intersection, with a margin) or road (the "
        "whole road)"},
-      {"size", true, "WxH", "image size in pixels (default 1200x900)"},
+      {"size", true, "WxH", "image size in pixels (default 1200x900; with --preset publication, its aspect)"},
+      {"preset", true, "NAME",
+       "screen (default) or publication: white, --width-cm wide at 300 dpi, laid out as a 480 px wide figure and "
+       "drawn denser (text prints at 6 to 6.5 pt)"},
+      {"width-cm", true, "CM", "with --preset publication: the printed width (default 8.5, one column)"},
       {"out", true, "OUT", "OUT.png or OUT.svg"}};
   s.min_positional = 0;
   s.max_positional = 1;
@@ -76,21 +81,40 @@ VerbSpec RenderSpec() {
 
 namespace {
 
-void WriteFigure(const render::Scene& scene, const render::ViewTransform& view,
-                 const std::string& out, bool svg) {
-  CreateParentFolder(out);
-  if (svg) {
-    render::SvgCanvas canvas(view.width_px, view.height_px, render::kBackground);
+// what to draw and where: --out (its kind from the extension) or --frames, --view, --size
+struct FigureRequest {
+  bool frames = false, svg = false;
+  std::string out, view;
+  int width = 0, height = 0;
+  render::FitTarget fit = render::FitTarget::kVehicles;
+  /// The figure is laid out on width x height and drawn this many times denser (publication).
+  double magnification = 1.0;
+  render::Color background = render::kBackground;
+  /// Text size of the scene overlay [layout px].
+  double overlay_text_px = 13.0;
+};
+
+// the figure through `view` (laid out at the request's size), magnified and on the
+// request's background, as SVG or PNG
+void WriteFigure(const render::Scene& scene, const render::ViewTransform& layout_view, const FigureRequest& f,
+                 const std::string& note = "") {
+  CreateParentFolder(f.out);
+  const render::ViewTransform view = layout_view.Magnified(f.magnification);
+  if (f.svg) {
+    render::SvgCanvas canvas(view.width_px, view.height_px, f.background);
     render::DrawScene(scene, view, canvas);
-    WriteFileAtomic(out, canvas.Finish());
+    WriteFileAtomic(f.out, canvas.Finish());
   } else {
     render::OffscreenRenderer renderer;
-    WriteFileAtomic(out, render::EncodePng(renderer.Render(scene, view, render::kBackground)));
+    WriteFileAtomic(f.out, render::EncodePng(renderer.Render(scene, view, f.background)));
   }
+  std::fprintf(stderr, "wrote %s (%dx%d%s)\n", f.out.c_str(), view.width_px, view.height_px,
+               note.empty() ? "" : (", " + note).c_str());
 }
 
 // the paper's Fig. 4: per scenario, each model's mean success (x) against its SD across types (y)
-int RenderSweep(const Arguments& args, const std::string& out, bool svg, int width, int height) {
+int RenderSweep(const Arguments& args, const FigureRequest& fig) {
+  const int width = fig.width, height = fig.height;
   if (!args.Has("summary")) throw UsageError("--view sweep needs --summary SUMMARY.csv");
   const std::string file = args.Value("summary");
   std::string text;
@@ -102,9 +126,7 @@ int RenderSweep(const Arguments& args, const std::string& out, bool svg, int wid
   const std::vector<SummaryRow> rows = ParseSummaryCsv(text, file);
   if (rows.empty()) throw InputError(file, "no rows to plot");
   const std::vector<render::PlotPanel> panels = render::SweepPanels(rows);
-  WriteFigure(render::BuildPlotFigure(panels, width, height), render::FigureView(width, height),
-              out, svg);
-  std::fprintf(stderr, "wrote %s (%dx%d)\n", out.c_str(), width, height);
+  WriteFigure(render::BuildPlotFigure(panels, width, height), render::FigureView(width, height), fig);
   return kExitOk;
 }
 
@@ -132,10 +154,10 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
   base.trails.resize(n);
   for (int i = 0; i < n; ++i)
     for (const PathPose& p : motion[i]) base.trails[i].push_back(p.position);
-  const render::ViewTransform view =
-      render::FitView(render::BuildScenarioScene(s, tree.world(), base), fit, width, height);
   render::OverlayOptions overlay = render::ScenarioOverlay(s, 0.0);
   overlay.trajectories = false;  // frames draw the motion, not the candidates
+  const render::ViewTransform view = render::FitView(render::BuildScenarioScene(s, tree.world(), base), fit, width,
+                                                     height, 8.0, render::LegendWidth_px(overlay));
   render::OffscreenRenderer renderer;
   const size_t frames = motion[0].size();
   const int crash_frame =
@@ -179,13 +201,6 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
 
 namespace {
 
-// what to draw and where: --out (its kind from the extension) or --frames, --view, --size
-struct FigureRequest {
-  bool frames = false, svg = false;
-  std::string out, view;
-  int width = 0, height = 0;
-  render::FitTarget fit = render::FitTarget::kVehicles;
-};
 
 FigureRequest ParseFigureRequest(const Arguments& args) {
   FigureRequest f;
@@ -212,6 +227,27 @@ FigureRequest ParseFigureRequest(const Arguments& args) {
       throw UsageError("--size: expected WxH with 16 <= W, H <= 8192, got \"" + size + "\"");
   }
   if (f.frames && f.view != "scene") throw UsageError("--frames goes with --view scene");
+  const std::string preset = args.Value("preset", "screen");
+  if (preset != "screen" && preset != "publication")
+    throw UsageError("--preset: expected screen or publication, got \"" + preset + "\"");
+  if (args.Has("width-cm") && preset != "publication") throw UsageError("--width-cm goes with --preset publication");
+  if (preset == "publication") {
+    if (f.frames) throw UsageError("--preset publication goes with --out, not --frames");
+    double cm = 8.5;
+    if (args.Has("width-cm") && !ParseNumber(args.Value("width-cm"), &cm))
+      throw UsageError("--width-cm: expected a number, got \"" + args.Value("width-cm") + "\"");
+    render::PrintSize p;
+    try {
+      p = render::PublicationSize(cm, static_cast<double>(f.height) / f.width);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--preset publication: ") + e.what());
+    }
+    f.width = p.layout_width_px;
+    f.height = p.layout_height_px;
+    f.magnification = p.magnification;
+    f.background = render::kPublicationBackground;
+    f.overlay_text_px = 12.0;
+  }
   if (args.Has("fit") && !render::ParseFitTarget(args.Value("fit"), &f.fit))
     throw UsageError("--fit: expected vehicles or road, got \"" + args.Value("fit") + "\"");
   if (args.Has("fit") && f.view != "scene") throw UsageError("--fit goes with --view scene");
@@ -219,8 +255,7 @@ FigureRequest ParseFigureRequest(const Arguments& args) {
 }
 
 void WriteAndReport(const render::Scene& scene, const FigureRequest& f) {
-  WriteFigure(scene, render::FigureView(f.width, f.height), f.out, f.svg);
-  std::fprintf(stderr, "wrote %s (%dx%d)\n", f.out.c_str(), f.width, f.height);
+  WriteFigure(scene, render::FigureView(f.width, f.height), f);
 }
 
 // The scenario, its tree, the node of --level and --node, and what each vehicle's model
@@ -322,10 +357,8 @@ int RenderTreeFigure(NodeFigure& f, const FigureRequest& fig) {
   t.tree = f.tree.get();
   for (const ReachedNode& r : play.nodes) t.nodes.push_back({r.level, r.node});
   if (!sim.outcomes.empty()) t.highlight = sim.outcomes[sim.most_probable].nodes;
-  WriteFigure(render::BuildTreeView(t, fig.width, fig.height),
-              render::FigureView(fig.width, fig.height), fig.out, fig.svg);
-  std::fprintf(stderr, "wrote %s (%dx%d, %zu nodes%s)\n", fig.out.c_str(), fig.width, fig.height,
-               play.nodes.size(), play.truncated ? ", truncated at 400" : "");
+  WriteFigure(render::BuildTreeView(t, fig.width, fig.height), render::FigureView(fig.width, fig.height), fig,
+              std::to_string(play.nodes.size()) + " nodes" + (play.truncated ? ", truncated at 400" : ""));
   return kExitOk;
 }
 
@@ -375,7 +408,7 @@ int RenderBeliefs(const Arguments& args, NodeFigure& f, const RolloutOutcome& pa
 
 int RunRender(const Arguments& args) {
   const FigureRequest fig = ParseFigureRequest(args);
-  if (fig.view == "sweep") return RenderSweep(args, fig.out, fig.svg, fig.width, fig.height);
+  if (fig.view == "sweep") return RenderSweep(args, fig);
   NodeFigure f = LoadNodeFigure(args);
   if (fig.view == "utilities") return RenderUtilities(args, f, fig);
   if (fig.view == "tree") return RenderTreeFigure(f, fig);
@@ -388,10 +421,13 @@ int RunRender(const Arguments& args) {
     return RenderFrames(*f.tree, path, args.Value("frames"), fig.width, fig.height, fig.fit);
   }
   render::Scene scene = render::BuildScenarioScene(f.scenario, f.tree->world(), f.view);
-  const render::ViewTransform view = render::FitView(scene, fig.fit, fig.width, fig.height);
-  scene.Append(render::BuildOverlay(view, render::ScenarioOverlay(f.scenario, f.view.level * f.scenario.game.dt_p_s)));
-  WriteFigure(scene, view, fig.out, fig.svg);
-  std::fprintf(stderr, "wrote %s (%dx%d)\n", fig.out.c_str(), fig.width, fig.height);
+  render::OverlayOptions overlay = render::ScenarioOverlay(f.scenario, f.view.level * f.scenario.game.dt_p_s);
+  overlay.text_size_px = fig.overlay_text_px;
+  // the scene right of the legend's column, so that the legend covers none of it
+  const render::ViewTransform view =
+      render::FitView(scene, fig.fit, fig.width, fig.height, 8.0, render::LegendWidth_px(overlay));
+  scene.Append(render::BuildOverlay(view, overlay));
+  WriteFigure(scene, view, fig);
   return kExitOk;
 }
 

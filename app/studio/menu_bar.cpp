@@ -174,9 +174,9 @@ namespace {
 
 // a path dialog: a text field with the path (no native dialog on a bare X server)
 // the path field starts with `proposed` and has the keyboard: type a path, Enter accepts
-template <typename OnAccept, typename OnCancel>
+template <typename OnAccept, typename OnCancel, typename Extra>
 void PathDialog(Studio& studio, bool* open, const char* title, const char* action, const std::string& proposed,
-                OnAccept on_accept, OnCancel on_cancel) {
+                OnAccept on_accept, OnCancel on_cancel, Extra extra) {
   if (*open) {
     ImGui::OpenPopup(title);
     *open = false;
@@ -188,6 +188,7 @@ void PathDialog(Studio& studio, bool* open, const char* title, const char* actio
     const bool enter = ImGui::InputText("path", studio.path_buffer, sizeof studio.path_buffer,
                                         ImGuiInputTextFlags_EnterReturnsTrue);
     FileBrowser(studio.path_buffer, sizeof studio.path_buffer);
+    extra();
     if (ImGui::Button(action) || enter) {
       on_accept(std::string(studio.path_buffer));
       ImGui::CloseCurrentPopup();
@@ -204,7 +205,7 @@ void PathDialog(Studio& studio, bool* open, const char* title, const char* actio
 void PathDialogs(Studio& studio) {
   auto nothing = [] {};
   PathDialog(studio, &studio.open_dialog, "Open scenario", "Open", studio.state.file_path(),
-             [&](const std::string& p) { OpenFile(studio, p); }, nothing);
+             [&](const std::string& p) { OpenFile(studio, p); }, nothing, nothing);
   // a Save As that answers the unsaved-changes question runs the waiting action once saved;
   // cancelled, it drops the action (the edits stay)
   PathDialog(
@@ -220,9 +221,11 @@ void PathDialogs(Studio& studio) {
         if (!studio.save_as_for_guard) return;
         studio.save_as_for_guard = false;
         studio.guard.Cancel();
-      });
+      },
+      nothing);
   PathDialog(studio, &studio.export_dialog, "Export figure (.png or .svg)", "Export",
-             studio.ProposedExportPath(), [&](const std::string& p) { studio.requests.export_path = p; }, nothing);
+             studio.ProposedExportPath(), [&](const std::string& p) { studio.requests.export_path = p; }, nothing,
+             [&] { ImGui::Checkbox("publication: 8.5 cm wide at 300 dpi (else 1600 x 1200 px)", &studio.export_publication); });
 }
 
 // the last error, until acknowledged

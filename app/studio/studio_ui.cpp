@@ -13,6 +13,7 @@
 #include "render/imgui_canvas.h"
 #include "render/offscreen_renderer.h"
 #include "render/plot.h"
+#include "render/publication.h"
 #include "render/svg_canvas.h"
 
 namespace gdch::studio {
@@ -205,22 +206,33 @@ render::OverlayOptions Studio::Overlay() const {
 
 void Studio::ExportFigure(const std::string& path, int width_px, int height_px) const {
   render::Scene scene = render::BuildScenarioScene(state.scenario(), state.world(), SceneOptions());
+  // publication: laid out small, drawn denser to 8.5 cm at 300 dpi
+  double magnification = 1.0;
+  render::OverlayOptions overlay = Overlay();
+  if (export_publication) {
+    const render::PrintSize print = render::PublicationSize(8.5);
+    width_px = print.layout_width_px;
+    height_px = print.layout_height_px;
+    magnification = print.magnification;
+    overlay.text_size_px = 12.0;
+  }
   // what the canvas frames (vehicles or road), at the export's size, with its legend
-  const render::ViewTransform fit = render::FitView(scene, this->fit, width_px, height_px);
-  if (show_legend) scene.Append(render::BuildOverlay(fit, Overlay()));
+  const render::ViewTransform layout = render::FitView(scene, this->fit, width_px, height_px, 8.0,
+                                                       show_legend ? render::LegendWidth_px(overlay) : 0.0);
+  if (show_legend) scene.Append(render::BuildOverlay(layout, overlay));
+  const render::ViewTransform view = layout.Magnified(magnification);
   const render::Color white{255, 255, 255, 255};
   if (path.size() > 4 && path.compare(path.size() - 4, 4, ".png") == 0) {
     // in the window's own GL context: a second (EGL) context beside a GLX window is not
     // available everywhere (Mesa under Xvfb refuses a surfaceless EGL context then)
     render::OffscreenRenderer renderer(render::OffscreenRenderer::Context::kCurrent);
-    WriteFileAtomic(path, render::EncodePng(renderer.Render(scene, fit, white)));
+    WriteFileAtomic(path, render::EncodePng(renderer.Render(scene, view, white)));
     return;
   }
   if (path.size() < 4 || path.compare(path.size() - 4, 4, ".svg") != 0)
-    throw std::runtime_error("export: expected a file name ending in .svg or .png, got \"" + path +
-                             "\"");
-  render::SvgCanvas svg(width_px, height_px, white);
-  render::DrawScene(scene, fit, svg);
+    throw std::runtime_error("export: expected a file name ending in .svg or .png, got \"" + path + "\"");
+  render::SvgCanvas svg(view.width_px, view.height_px, white);
+  render::DrawScene(scene, view, svg);
   WriteFileAtomic(path, svg.Finish());
 }
 

@@ -95,6 +95,9 @@ class Studio {
   std::string ProposedExportPath() const;
   /// File dialog state.
   bool open_dialog = false, save_as_dialog = false, export_dialog = false;
+  /// Export as a publication figure (8.5 cm at 300 dpi, render/publication.h) instead of
+  /// 1600 x 1200.
+  bool export_publication = false;
   char path_buffer[1024] = {0};
   /// Recent files (most recent first).
   std::vector<std::string> recent;
@@ -143,9 +146,9 @@ class Studio {
   /// Carries out an action the guard released: opens, starts from a template, restores or
   /// asks the window layer to quit; a failure shows in the error dialog.
   void RunDocumentAction(const DocumentAction& action);
-  /// Writes the canvas's scene, fitted to width x height, as SVG (render/'s SVG canvas) or
-  /// PNG (render/'s off-screen renderer in the current GL context, into a framebuffer
-  /// object). The format follows the extension.
+  /// Writes the canvas's scene, fitted to width x height (or the publication size), as SVG
+  /// (render/'s SVG canvas) or PNG (render/'s off-screen renderer in the current GL context,
+  /// into a framebuffer object), with its legend. The format follows the extension.
   void ExportFigure(const std::string& path, int width_px, int height_px) const;
 
  private:

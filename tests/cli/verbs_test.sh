@@ -87,6 +87,14 @@ expect 0 "wrote $tmp/r.svg" "$gdch" render "$root/scenarios/lt.json" --model rob
 xmllint --noout "$tmp/r.svg" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: render SVG does not parse"; }
 expect 2 "gdch render: --out: expected a file ending in .png or .svg" "$gdch" render "$root/scenarios/lt.json" --out "$tmp/r.gif"
 expect 2 "gdch render: --size: expected WxH" "$gdch" render "$root/scenarios/lt.json" --size big --out "$tmp/r.png"
+# a publication figure: 8.5 cm at 300 dpi is 1004 px wide, 3:4 by default, or the aspect of --size
+expect 0 "wrote $tmp/p.png \(1004x753\)" env -u DISPLAY "$gdch" render "$root/scenarios/ic.json" --preset publication --out "$tmp/p.png"
+expect 0 "wrote $tmp/p.svg \(2008x1004\)" "$gdch" render --view sweep --summary "$root/docs/results/critical/summary.csv" --preset publication --width-cm 17 --size 1000x500 --out "$tmp/p.svg"
+grep -q 'fill="rgb(255,255,255)"' "$tmp/p.svg" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: a publication SVG has no white background"; }
+expect 2 "gdch render: --preset publication: the width must be 1 to 50 cm" "$gdch" render "$root/scenarios/ic.json" --preset publication --width-cm 0.2 --out "$tmp/p.png"
+expect 2 "gdch render: --width-cm goes with --preset publication" "$gdch" render "$root/scenarios/ic.json" --width-cm 5 --out "$tmp/p.png"
+expect 2 "gdch render: --preset: expected screen or publication" "$gdch" render "$root/scenarios/ic.json" --preset poster --out "$tmp/p.png"
+expect 2 "gdch render: --fit: expected vehicles or road" "$gdch" render "$root/scenarios/ic.json" --fit all --out "$tmp/p.png"
 expect 0 "wrote $tmp/f.svg" "$gdch" render --view sweep --summary "$root/docs/results/critical/summary.csv" --out "$tmp/f.svg"
 [[ $(grep -o 'class="point"' "$tmp/f.svg" | wc -l) -eq 15 ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: sweep figure points"; }
 expect 0 "wrote $tmp/u.png" env -u DISPLAY "$gdch" render "$root/scenarios/ic.json" --view utilities --vehicle 1 --against 3 --out "$tmp/u.png"

@@ -7,6 +7,7 @@
 #include "core/io/scenario_json.h"
 #include "core/scenario/world.h"
 #include "render/palette.h"
+#include "render/publication.h"
 #include "render/scene_builder.h"
 #include "render/scene_overlay.h"
 
@@ -136,4 +137,43 @@ TEST_CASE("fitting to the vehicles frames them and their trajectories, far large
   CHECK(ParseFitTarget("vehicles", &fit));
   CHECK(fit == FitTarget::kVehicles);
   CHECK_FALSE(ParseFitTarget("everything", &fit));
+}
+
+TEST_CASE("a publication figure: 8.5 cm at 300 dpi laid out on 480 px and drawn 2.09 times denser") {
+  const PrintSize p = PublicationSize(8.5);
+  CHECK(p.image_width_px == 1004);  // 8.5 / 2.54 * 300 = 1003.9
+  CHECK(p.image_height_px == 753);
+  CHECK(p.layout_width_px == 480);
+  CHECK(p.layout_height_px == 360);
+  CHECK(p.magnification == doctest::Approx(1004.0 / 480.0));
+  CHECK_THROWS_AS(PublicationSize(0.5), std::invalid_argument);
+  CHECK_THROWS_AS(PublicationSize(8.5, 20.0), std::invalid_argument);
+  // magnifying a view scales positions, the world scale and the pixel sizes alike
+  ViewTransform v;
+  v.width_px = 480;
+  v.height_px = 360;
+  v.scale_px_per_m = 3.0;
+  v.offset_px = Vec2(40, 25);
+  const ViewTransform m = v.Magnified(2.0);
+  CHECK(m.width_px == 960);
+  CHECK(m.height_px == 720);
+  CHECK(m.pixel_scale == 2.0);
+  const Vec2 q(7.0, -4.0);
+  CHECK((m.ToPixel(q) - 2.0 * v.ToPixel(q)).norm() < 1e-9);
+}
+
+TEST_CASE("a fit that keeps the legend's column free puts every vehicle right of it") {
+  const Scenario s = Shipped("ic");
+  const World world(s.road);
+  const Scene scene = BuildScenarioScene(s, world, SceneViewOptions{});
+  const OverlayOptions o = ScenarioOverlay(s, 0.0);
+  const double legend = LegendWidth_px(o);
+  CHECK(legend > 100.0);  // "V3 oncoming outer" and its swatch
+  const ViewTransform view = FitView(scene, FitTarget::kVehicles, 1200, 900, 8.0, legend);
+  const Box v = PixelBox(scene, view, "vehicle:");
+  CHECK(v.x0 >= legend);
+  CHECK(v.x1 <= 1200);
+  OverlayOptions none = o;
+  none.legend = false;
+  CHECK(LegendWidth_px(none) == 0.0);
 }
