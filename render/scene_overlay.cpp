@@ -87,11 +87,13 @@ double LegendBoxWidth(const std::vector<Row>& rows, double s) {
 
 constexpr double kEdge_px = 10.0;  // the overlay's distance from the image's edges
 
-void Legend(PixelPainter& paint, const OverlayOptions& o) {
+// `k`: the view's pixel scale, by which the canvas enlarges text and lines (the layout
+// grows with it; the primitives keep their unscaled sizes)
+void Legend(PixelPainter& paint, const OverlayOptions& o, double k) {
   const std::vector<Row> rows = LegendRows(o);
   if (rows.empty()) return;
-  const double s = o.text_size_px, row_h = 1.5 * s, pad = 0.6 * s, key_w = 2.2 * s;
-  const double x0 = kEdge_px, y0 = kEdge_px;
+  const double s = k * o.text_size_px, row_h = 1.5 * s, pad = 0.6 * s, key_w = 2.2 * s;
+  const double x0 = k * kEdge_px, y0 = k * kEdge_px;
   paint.Box(x0, y0, x0 + LegendBoxWidth(rows, s), y0 + 2 * pad + row_h * static_cast<double>(rows.size()), kPanel,
             kPanelEdge, "legend");
   for (size_t k = 0; k < rows.size(); ++k) {
@@ -101,30 +103,31 @@ void Legend(PixelPainter& paint, const OverlayOptions& o) {
       paint.Box(kx + 0.5 * s, mid - 0.4 * s, kx + key_w - 0.5 * s, mid + 0.4 * s, r.color, r.color, r.tag);
     else
       paint.Line(kx, mid, kx + key_w, mid, r.color, r.width_px, r.tag);
-    paint.Text(kx + key_w + 0.5 * s, mid - 0.5 * s, r.label, s, r.tag + ":label");
+    paint.Text(kx + key_w + 0.5 * s, mid - 0.5 * s, r.label, o.text_size_px, r.tag + ":label");
   }
 }
 
-void ScaleBar(PixelPainter& paint, const ViewTransform& view, double size_px) {
+void ScaleBar(PixelPainter& paint, const ViewTransform& view, double text_px) {
+  const double k = view.pixel_scale, size_px = k * text_px;
   // at most a fifth of the width
   const double length_m = ScaleBarLength_m(0.2 * view.width_px / view.scale_px_per_m);
   if (length_m <= 0) return;
-  const double len_px = length_m * view.scale_px_per_m, x0 = 12.0, y = view.height_px - 14.0;
+  const double len_px = length_m * view.scale_px_per_m, x0 = 12.0 * k, y = view.height_px - 14.0 * k;
   const std::string label = LengthLabel(length_m);
-  paint.Box(x0 - 6, y - 1.9 * size_px, x0 + std::max(len_px, TextWidth(label, size_px)) + 6, y + 8, kPanel, kPanelEdge,
-            "scalebar");
+  paint.Box(x0 - 6 * k, y - 1.9 * size_px, x0 + std::max(len_px, TextWidth(label, size_px)) + 6 * k, y + 8 * k, kPanel,
+            kPanelEdge, "scalebar");
   paint.Line(x0, y, x0 + len_px, y, kText, 3.0, "scalebar");
-  paint.Line(x0, y - 5, x0, y + 3, kText, 1.5, "scalebar");
-  paint.Line(x0 + len_px, y - 5, x0 + len_px, y + 3, kText, 1.5, "scalebar");
-  paint.Text(x0, y - 1.6 * size_px, label, size_px, "scalebar:label");
+  paint.Line(x0, y - 5 * k, x0, y + 3 * k, kText, 1.5, "scalebar");
+  paint.Line(x0 + len_px, y - 5 * k, x0 + len_px, y + 3 * k, kText, 1.5, "scalebar");
+  paint.Text(x0, y - 1.6 * size_px, label, text_px, "scalebar:label");
 }
 
 }  // namespace
 
-double LegendWidth_px(const OverlayOptions& o) {
+double LegendWidth_px(const OverlayOptions& o, double pixel_scale) {
   if (!o.legend) return 0.0;
   const std::vector<Row> rows = LegendRows(o);
-  return rows.empty() ? 0.0 : kEdge_px + LegendBoxWidth(rows, o.text_size_px);
+  return rows.empty() ? 0.0 : pixel_scale * (kEdge_px + LegendBoxWidth(rows, o.text_size_px));
 }
 
 double ScaleBarLength_m(double max_m) {
@@ -155,14 +158,15 @@ OverlayOptions ScenarioOverlay(const Scenario& scenario, double time_s) {
 Scene BuildOverlay(const ViewTransform& view, const OverlayOptions& o) {
   Scene scene;
   PixelPainter paint(view, &scene);
-  if (o.legend) Legend(paint, o);
+  const double k = view.pixel_scale;
+  if (o.legend) Legend(paint, o, k);
   if (o.scale_bar) ScaleBar(paint, view, o.text_size_px);
   if (o.time_s >= 0) {
     char t[32];
     std::snprintf(t, sizeof t, "t = %.1f s", o.time_s);
-    const double w = TextWidth(t, o.text_size_px);
-    paint.Box(view.width_px - w - 22, 10, view.width_px - 10, 10 + 1.8 * o.text_size_px, kPanel, kPanelEdge, "time");
-    paint.Text(view.width_px - w - 16, 10 + 0.4 * o.text_size_px, t, o.text_size_px, "time:label");
+    const double s = k * o.text_size_px, w = TextWidth(t, s), e = k * kEdge_px;
+    paint.Box(view.width_px - w - e - 1.2 * s, e, view.width_px - e, e + 1.8 * s, kPanel, kPanelEdge, "time");
+    paint.Text(view.width_px - w - e - 0.6 * s, e + 0.4 * s, t, o.text_size_px, "time:label");
   }
   return scene;
 }

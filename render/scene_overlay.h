@@ -27,7 +27,8 @@ struct OverlayOptions {
   double text_size_px = 13.0;
 };
 
-/// The legend (top left), scale bar (bottom left) and time (top right) of `view`. Tags:
+/// The legend (top left), scale bar (bottom left) and time (top right) of `view`, laid out
+/// for its pixel scale (text and lines grow with it). Tags:
 /// "legend", "legend:wait", "legend:proceed", "legend:chosen", "legend:candidate",
 /// "legend:vehicle:N", "scalebar", "scalebar:label", "time".
 Scene BuildOverlay(const ViewTransform& view, const OverlayOptions& options);
@@ -36,8 +37,9 @@ Scene BuildOverlay(const ViewTransform& view, const OverlayOptions& options);
 /// when it has no name) and the time, `time_s` (negative: none).
 OverlayOptions ScenarioOverlay(const Scenario& scenario, double time_s);
 
-/// The width the legend takes from the left edge, its margin included [px] (0 without one).
-double LegendWidth_px(const OverlayOptions& options);
+/// The width the legend takes from the left edge, its margin included [px] (0 without one),
+/// on a view of that pixel scale.
+double LegendWidth_px(const OverlayOptions& options, double pixel_scale = 1.0);
 
 /// The scale bar's length: the largest of 1, 2 and 5 times a power of ten that is at most
 /// `max_m` [m] (0 when max_m <= 0).

@@ -104,8 +104,10 @@ void DrawCanvasScene(Studio& studio, CanvasFrame& f) {
   const render::SceneViewOptions& options = f.options;
   const render::Scene scene = render::BuildScenarioScene(state.scenario(), state.world(), options);
   if (studio.fit_pending) {
+    const double ui_scale = studio.view.pixel_scale;  // the canvas's text and lines, as the interface's
     studio.view = render::FitView(scene, studio.fit, static_cast<int>(avail.x), static_cast<int>(avail.y), 8.0,
-                                  studio.show_legend ? render::LegendWidth_px(studio.Overlay()) : 0.0);
+                                  studio.show_legend ? render::LegendWidth_px(studio.Overlay(), ui_scale) : 0.0);
+    studio.view.pixel_scale = ui_scale;
     studio.fit_pending = false;
   }
   studio.view.width_px = static_cast<int>(avail.x);

@@ -45,6 +45,11 @@ Layout Layout::Parse(const std::string& text) {
       if (!ParseFraction(value, &out.side_fraction)) return Layout();
     } else if (key == "bottom_fraction") {
       if (!ParseFraction(value, &out.bottom_fraction)) return Layout();
+    } else if (key == "ui_scale") {
+      char* end = nullptr;
+      const double v = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || *end || !(v >= kMinUiScale && v <= kMaxUiScale)) return Layout();
+      out.ui_scale = static_cast<float>(v);
     } else if (key == "hidden") {
       if (std::none_of(out.panels_.begin(), out.panels_.end(), [&](const PanelSlot& p) { return p.name == value; }))
         return Layout();
@@ -63,6 +68,7 @@ std::string Layout::Serialize() const {
   out << kHeader << "\n"
       << "side_fraction=" << side_fraction << "\n"
       << "bottom_fraction=" << bottom_fraction << "\n";
+  if (ui_scale > 0.0f) out << "ui_scale=" << ui_scale << "\n";
   for (const PanelSlot& p : panels_)
     if (!p.visible) out << "hidden=" << p.name << "\n";
   if (!selected[0].empty()) out << "side_tab=" << selected[0] << "\n";

@@ -61,6 +61,11 @@ class Layout {
   /// The selected tab of each area, as the tab bar reports it (kept in the saved layout).
   std::string selected[2];
 
+  /// The interface's size: text and widgets scaled by this (View > Text size), 0.75 to 2.5;
+  /// 0 until chosen (the studio then starts at the monitor's content scale).
+  float ui_scale = 0.0f;
+  static constexpr float kMinUiScale = 0.75f, kMaxUiScale = 2.5f;
+
   /// Splitter positions: the side area's share of the width, the bottom's of the height
   /// below the menu bar.
   float side_fraction = 0.30f;

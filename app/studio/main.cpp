@@ -200,15 +200,11 @@ GLFWwindow* OpenWindow(bool automated, const char* ini) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = ini;
-  // the interface font from assets/ (a scalable font keeps decimal points and small labels
-  // legible); the built-in bitmap font if it is missing
   const std::string font = render::AssetFontPath();
-  if (std::FILE* f = std::fopen(font.c_str(), "rb")) {
+  if (std::FILE* f = std::fopen(font.c_str(), "rb"))
     std::fclose(f);
-    ImGui::GetIO().Fonts->AddFontFromFileTTF(font.c_str(), 15.0f);
-  } else {
+  else
     std::fprintf(stderr, "gdch-studio: %s not found; using the built-in font\n", font.c_str());
-  }
   ImGui::StyleColorsLight();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
@@ -243,6 +239,7 @@ class StudioRun {
   // the frames until the window closes, the script ends or a quit is asked; the exit code
   int Run() {
     while (!glfwWindowShouldClose(window_)) {
+      ApplyUiScale();
       // scripted frames run flat out; a user's at most 60 a second, without spinning a core
       if (interactive_)
         glfwWaitEventsTimeout(1.0 / 60.0);
@@ -336,6 +333,38 @@ class StudioRun {
   }
 
   // the window title names the document and marks unsaved changes
+  // the interface at the chosen text size (first: the monitor's content scale): the font
+  // rasterised at that size, widgets scaled alike, the canvas's text and lines too
+  void ApplyUiScale() {
+    Layout& layout = studio_.layout;
+    if (layout.ui_scale <= 0.0f) {
+      float x = 1.0f, y = 1.0f;
+      glfwGetWindowContentScale(window_, &x, &y);
+      layout.ui_scale = std::clamp(std::max(x, y), Layout::kMinUiScale, Layout::kMaxUiScale);
+    }
+    if (layout.ui_scale == applied_scale_) return;
+    applied_scale_ = layout.ui_scale;
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    const std::string font = render::AssetFontPath();
+    std::FILE* f = std::fopen(font.c_str(), "rb");
+    if (f) {
+      std::fclose(f);
+      io.Fonts->AddFontFromFileTTF(font.c_str(), 15.0f * applied_scale_);
+    } else {
+      ImFontConfig config;
+      config.SizePixels = 13.0f * applied_scale_;
+      io.Fonts->AddFontDefault(&config);
+    }
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    ImGuiStyle style;
+    ImGui::StyleColorsLight(&style);
+    style.ScaleAllSizes(applied_scale_);
+    ImGui::GetStyle() = style;
+    studio_.view.pixel_scale = applied_scale_;
+  }
+
   void ShowTitle() {
     const std::string title =
         "gdch studio - " +
@@ -382,6 +411,7 @@ class StudioRun {
   const double autosave_s_;
   const bool automated_;
   bool interactive_ = false;  // a script's `interactive` handed the window to the user
+  float applied_scale_ = -1.0f;
   int exit_code_ = 0;
   size_t next_action_ = 0;
   int frame_ = 0;

@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -156,8 +157,21 @@ void DrawMenuBar(Studio& studio) {
           studio.layout.SetVisible(p.name, false);
       }
     }
+    if (ImGui::BeginMenu("Text size")) {
+      for (const float scale : {0.85f, 1.0f, 1.25f, 1.5f, 2.0f}) {
+        char label[16];
+        std::snprintf(label, sizeof label, "%.0f %%", 100.0f * scale);
+        if (ImGui::MenuItem(label, nullptr, std::abs(studio.layout.ui_scale - scale) < 0.01f))
+          studio.layout.ui_scale = scale;
+      }
+      ImGui::EndMenu();
+    }
     ImGui::Separator();
-    if (ImGui::MenuItem("Reset layout")) studio.layout = Layout();
+    if (ImGui::MenuItem("Reset layout")) {
+      const float scale = studio.layout.ui_scale;  // the text size is not part of the layout
+      studio.layout = Layout();
+      studio.layout.ui_scale = scale;
+    }
     ImGui::EndMenu();
   }
   // the document and its state on the right, or a confirmation for a few seconds

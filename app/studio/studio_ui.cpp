@@ -57,7 +57,10 @@ void DrawArea(Studio& studio, const char* id, const LayoutRect& rect, PanelArea 
       if (ImGui::BeginTabItem(name.c_str(), &open, flags)) {
         studio.layout.selected[area == PanelArea::kSide ? 0 : 1] = name;
         ImGui::BeginChild("content");
+        // fields leave their labels 9 em, at any text size
+        ImGui::PushItemWidth(-9.0f * ImGui::GetFontSize());
         DrawPanel(studio, name);
+        ImGui::PopItemWidth();
         ImGui::EndChild();
         ImGui::EndTabItem();
       }

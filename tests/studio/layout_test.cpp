@@ -68,7 +68,10 @@ TEST_CASE("a saved layout round-trips, an older, broken or foreign one gives the
   layout.SetVisible("Beliefs", false);
   layout.selected[0] = "Game";
   layout.selected[1] = "Sweep";
+  layout.ui_scale = 1.25f;
   const Layout back = Layout::Parse(layout.Serialize());
+  CHECK(back.ui_scale == doctest::Approx(1.25f));
+  CHECK(Layout::Parse("gdch-studio layout 1\n").ui_scale == 0.0f);  // unset: the monitor's scale
   CHECK(back.side_fraction == doctest::Approx(0.25f));
   CHECK(back.bottom_fraction == doctest::Approx(0.4f));
   CHECK_FALSE(back.visible("Beliefs"));
@@ -84,7 +87,8 @@ TEST_CASE("a saved layout round-trips, an older, broken or foreign one gives the
                                   std::string("gdch-studio layout 1\nhidden=Nowhere\n"),
                                   std::string("gdch-studio layout 1\nside_fraction=2\n"),
                                   std::string("gdch-studio layout 1\nside_fraction=abc\n"),
-                                  std::string("gdch-studio layout 1\nno equals sign\n")}) {
+                                  std::string("gdch-studio layout 1\nno equals sign\n"),
+                                  std::string("gdch-studio layout 1\nui_scale=9\n")}) {
     CAPTURE(text);
     CHECK(Layout::Parse(text).Serialize() == defaults);
   }
