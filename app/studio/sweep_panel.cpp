@@ -13,11 +13,19 @@ void DrawSweepPanel(Studio& studio) {
   SweepJob& job = studio.sweep_job;
   const Scenario& s = studio.state.scenario();
   ImGui::Text("%zu sweep axis(es) in the scenario; models:", s.sweep.size());
-  // which models the homogeneous populations play
+  // which models the homogeneous populations play: check boxes that wrap at the panel's edge
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  bool first = true;
   for (const std::string& m : studio.state.models().Names()) {
     bool on = std::find(studio.sweep_options.models.begin(), studio.sweep_options.models.end(),
                         m) != studio.sweep_options.models.end();
-    ImGui::SameLine();
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float w = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(m.c_str()).x;
+    if (!first) {
+      ImGui::SameLine();
+      if (ImGui::GetCursorScreenPos().x + w > right) ImGui::NewLine();
+    }
+    first = false;
     if (ImGui::Checkbox(m.c_str(), &on)) {
       auto& ms = studio.sweep_options.models;
       if (on)
