@@ -63,7 +63,7 @@ bool SetNumericField(Scenario& scenario, const std::string& pointer, double valu
   if (!Resolve(scenario, pointer, &ref, error)) return false;
   const bool below = ref.lo_open ? !(value > ref.lo) : !(value >= ref.lo);
   if (below || !(value <= ref.hi)) {
-    char buf[128];
+    char buf[256];
     std::snprintf(buf, sizeof buf, "%g is out of range for %s: expected %s%g, %g]", value, pointer.c_str(),
                   ref.lo_open ? "(" : "[", ref.lo, ref.hi);
     if (error) *error = buf;
