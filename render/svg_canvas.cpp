@@ -76,7 +76,7 @@ void SvgCanvas::Disc(const Vec2& p, double r, Color c) {
 
 void SvgCanvas::Text(const Vec2& p, const std::string& text, Color c, double size) {
   char buf[128];
-  std::snprintf(buf, sizeof buf, " x=\"%.2f\" y=\"%.2f\" font-size=\"%.1f\" font-family=\"sans-serif\"", p.x(), p.y() + size * 0.8, size);
+  std::snprintf(buf, sizeof buf, " x=\"%.2f\" y=\"%.2f\" font-size=\"%.1f\" font-family=\"DejaVu Sans, Verdana, sans-serif\"", p.x(), p.y() + size * 0.8, size);
   out_ += "<text" + Attributes() + buf + " fill=\"" + Rgb(c) + "\">" + Escape(text) + "</text>\n";
 }
 

@@ -19,7 +19,7 @@ void CellTable(const VehicleBelief& b, size_t i, const std::vector<double>& grid
   // the model x type grid, consistent cells filled
   if (ImGui::BeginTable(("cells" + std::to_string(i) + "_" + std::to_string(b.vehicle)).c_str(),
                         static_cast<int>(grid.size()) + 1,
-                        ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
+                        ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchSame)) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
     ImGui::TextDisabled("model \\ type");
@@ -101,7 +101,10 @@ void BeliefHistoryFigure(Studio& studio, const SolveOutput& out, const ReachedNo
       }
   }
   if (!history.masks.empty()) {
-    const int w = std::max(300, static_cast<int>(ImGui::GetContentRegionAvail().x)), h = 220;
+    // the chart takes the panel's width and, within limits, its height
+    const ImVec2 avail = ImGui::GetContentRegionAvail();
+    const int w = std::max(300, static_cast<int>(avail.x));
+    const int h = std::clamp(static_cast<int>(0.6f * avail.y), 200, 600);
     DrawFigure(render::BuildBeliefView(history, w, h), w, h, nullptr);
   }
 }
