@@ -46,7 +46,14 @@ void SolveControls(Studio& studio) {
   AppState& state = studio.state;
   SolveJob& job = state.solve_job();
   if (job.running()) {
-    ImGui::Text("%s...", job.phase().c_str());
+    // the phase, how far it is where that can be counted, and the time so far
+    const double f = job.progress();
+    char label[96];
+    if (f >= 0)
+      std::snprintf(label, sizeof label, "%s: %.0f %% (%.1f s)", job.phase().c_str(), 100.0 * f, job.elapsed_s());
+    else
+      std::snprintf(label, sizeof label, "%s... (%.1f s)", job.phase().c_str(), job.elapsed_s());
+    ImGui::ProgressBar(f >= 0 ? static_cast<float>(f) : 0.0f, ImVec2(-90, 0), label);
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) job.Cancel();
   } else {

@@ -1,5 +1,6 @@
 #include "app/studio/solve_job.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace gdch::studio {
@@ -38,6 +39,13 @@ void SolveJob::Wait() {
   Poll();
 }
 
+double SolveJob::elapsed_s() const {
+  if (!running_) return 0.0;
+  const int64_t now =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return 1e-9 * static_cast<double>(now - started_ns_.load());
+}
+
 std::string SolveJob::phase() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return phase_;
@@ -56,6 +64,8 @@ void SolveJob::Poll() {
 void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> types, std::string key,
                    bool compare_models) {
   const auto start = std::chrono::steady_clock::now();
+  started_ns_ = std::chrono::duration_cast<std::chrono::nanoseconds>(start.time_since_epoch()).count();
+  progress_ = -1.0;
   auto out = std::make_unique<SolveOutput>();
   try {
     // the tree: pair tables over every trajectory pair (the longest phase)
@@ -92,10 +102,13 @@ void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> typ
       }
       out->compared_models = out->session->registry().Names();
       out->compared.assign(out->play.nodes.size(), {});
+      const double total = static_cast<double>(out->compared_models.size() * out->play.nodes.size());
+      double done = 0.0;
       for (const std::string& m : out->compared_models) {
         const std::vector<VehicleModel> assignment = HomogeneousAssignment(out->scenario, m);
         for (size_t k = 0; k < out->play.nodes.size(); ++k) {
           if (cancel_) throw std::runtime_error("cancelled");
+          progress_ = done++ / std::max(1.0, total);
           std::vector<std::vector<int>> per_vehicle;
           for (size_t i = 0; i < assignment.size(); ++i) {
             ModelQuery q;

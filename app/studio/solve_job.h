@@ -50,8 +50,13 @@ class SolveJob {
   /// Blocks until the worker is idle.
   void Wait();
   bool running() const { return running_.load(); }
-  /// "building tree", "solving", "" when idle.
+  /// "building tree", "solving", "comparing models", "" when idle.
   std::string phase() const;
+  /// How far the phase is, in [0, 1], where it can be counted (comparing models); -1 where
+  /// it cannot.
+  double progress() const { return progress_.load(); }
+  /// Seconds since the solve under way started (0 when idle).
+  double elapsed_s() const;
   /// The last error ("" when none).
   std::string error() const;
   /// The latest finished output (nullptr before the first).
@@ -65,6 +70,8 @@ class SolveJob {
   std::thread worker_;
   std::atomic<bool> running_{false};
   std::atomic<bool> cancel_{false};
+  std::atomic<double> progress_{-1.0};
+  std::atomic<int64_t> started_ns_{0};
   mutable std::mutex mutex_;
   std::string phase_, error_;
   std::unique_ptr<SolveOutput> pending_, output_;
