@@ -57,4 +57,6 @@ target_include_directories(gdch_studio_ui PRIVATE $<TARGET_PROPERTY:glfw,INTERFA
 add_executable(gdch-studio studio/main.cpp ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp)
 set_source_files_properties(${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=all")
 target_link_libraries(gdch-studio PRIVATE gdch_studio_ui glfw)
-target_compile_definitions(gdch-studio PRIVATE GDCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+target_compile_definitions(gdch-studio PRIVATE GDCH_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+                                               GDCH_INSTALLED_SCENARIOS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gdch/scenarios")
+install(TARGETS gdch gdch-studio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -29,7 +29,12 @@ endfunction()
 # [SECTION] modules, lowest first
 gdch_add_module(base
   SOURCES base/atomic_file.cpp base/bootstrap.cpp base/printable_text.cpp)
-target_include_directories(gdch_base PUBLIC ${PROJECT_SOURCE_DIR})
+# headers by their path from the project root ("core/base/..."), also when installed; the
+# generated version header beside them in the build tree
+configure_file(base/version.h.in ${PROJECT_BINARY_DIR}/include/core/base/version.h @ONLY)
+target_include_directories(gdch_base PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                            $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gdch>)
 target_link_libraries(gdch_base PUBLIC Eigen3::Eigen Threads::Threads)
 
 gdch_add_module(geom
@@ -99,6 +104,20 @@ gdch_add_module(io
 add_library(gdch_core INTERFACE)
 target_link_libraries(gdch_core INTERFACE gdch_io)
 add_library(gdch::core ALIAS gdch_core)
+
+# [SECTION] install: every module (exported as gdch::NAME, the umbrella as gdch::core) and
+# every header, by its path from the project root, under include/gdch/
+get_property(modules GLOBAL PROPERTY GDCH_MODULES)
+set(installed gdch_core)
+foreach(m IN LISTS modules)
+  set_target_properties(gdch_${m} PROPERTIES EXPORT_NAME ${m})
+  list(APPEND installed gdch_${m})
+endforeach()
+set_target_properties(gdch_core PROPERTIES EXPORT_NAME core)
+install(TARGETS ${installed} EXPORT gdchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gdch/core
+        FILES_MATCHING PATTERN "*.h")
+install(FILES ${PROJECT_BINARY_DIR}/include/core/base/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gdch/core/base)
 
 # [SECTION] the graph, for scripts/check_includes.py (one line per module: NAME: DEPS...)
 get_property(modules GLOBAL PROPERTY GDCH_MODULES)

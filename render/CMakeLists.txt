@@ -26,7 +26,15 @@ add_library(gdch_render STATIC
 # indexes past a function-pointer array (reported by UBSan in imgui_impl_opengl3_loader.h), so
 # it is built without the sanitizers (docs/reliability.md)
 set_source_files_properties(${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp PROPERTIES COMPILE_OPTIONS "-w;-fno-sanitize=all")
-target_include_directories(gdch_render PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
+target_include_directories(gdch_render PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gdch>)
 target_link_libraries(gdch_render PUBLIC gdch_core ${IMGUI_LIBRARY} stb OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})
-# the interface font of assets/ (AssetFontPath; $GDCH_ASSETS_DIR overrides it)
-target_compile_definitions(gdch_render PRIVATE GDCH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+# the interface font of assets/ (AssetFontPath): $GDCH_ASSETS_DIR, else the source tree's, else
+# the installed copy
+target_compile_definitions(gdch_render PRIVATE GDCH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
+                           GDCH_INSTALLED_ASSETS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gdch/assets")
+
+set_target_properties(gdch_render PROPERTIES EXPORT_NAME render)
+install(TARGETS gdch_render EXPORT gdchTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gdch/render
+        FILES_MATCHING PATTERN "*.h")

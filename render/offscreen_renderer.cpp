@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #define GL_GLEXT_PROTOTYPES
 #include <EGL/egl.h>
@@ -73,10 +74,36 @@ struct KeepImGuiContext {
 
 }  // namespace
 
-std::string AssetFontPath() {
-  const char* dir = std::getenv("GDCH_ASSETS_DIR");
-  return std::string(dir && *dir ? dir : GDCH_ASSETS_DIR) + "/fonts/DejaVuSans.ttf";
+namespace {
+
+bool Readable(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f) std::fclose(f);
+  return f != nullptr;
 }
+
+// the running program's folder ("" when the system does not say)
+std::string ProgramFolder() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string() : exe.parent_path().string();
+}
+
+}  // namespace
+
+std::string AssetsDir() {
+  if (const char* dir = std::getenv("GDCH_ASSETS_DIR"); dir && *dir) return dir;
+  const std::string font = "/fonts/DejaVuSans.ttf";
+  // an installed program's share/gdch/assets beside its bin/, wherever the prefix was moved;
+  // else the source tree a build was configured from; else the configured install prefix
+  const std::string program = ProgramFolder();
+  if (!program.empty() && Readable(program + "/../share/gdch/assets" + font))
+    return std::filesystem::weakly_canonical(program + "/../share/gdch/assets").string();
+  if (Readable(GDCH_ASSETS_DIR + font)) return GDCH_ASSETS_DIR;
+  return GDCH_INSTALLED_ASSETS_DIR;
+}
+
+std::string AssetFontPath() { return AssetsDir() + "/fonts/DejaVuSans.ttf"; }
 
 OffscreenRenderer::OffscreenRenderer(Context context, const std::string& font_path)
     : state_(std::make_unique<State>()) {

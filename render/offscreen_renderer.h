@@ -23,8 +23,11 @@ struct Image {
   }
 };
 
-/// The interface font (DejaVu Sans, assets/fonts/): under $GDCH_ASSETS_DIR when that is
-/// set, else under the assets/ folder the build was configured from.
+/// The folder of gdch's assets: $GDCH_ASSETS_DIR when set; else an installed program's
+/// ../share/gdch/assets beside its bin/ (so a moved prefix still finds them); else the
+/// source tree's assets/ the build was configured from; else the configured install path.
+std::string AssetsDir();
+/// The interface font there (DejaVu Sans, fonts/DejaVuSans.ttf).
 std::string AssetFontPath();
 
 class OffscreenRenderer {

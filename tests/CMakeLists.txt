@@ -71,6 +71,10 @@ doctest_discover_tests(gdch_studio_tests TEST_PREFIX "studio: " PROPERTIES LABEL
 add_test(NAME studio.end_to_end
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studio/end_to_end_test.sh $<TARGET_FILE:gdch-studio> ${PROJECT_SOURCE_DIR})
 set_tests_properties(studio.end_to_end PROPERTIES LABELS "studio;long")
+# the installed package and an outside project built against it (long: it builds a project)
+add_test(NAME install.package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.package PROPERTIES LABELS "long")
 # keys and clicks from xdotool into a real window: serial, so no other window races them
 add_test(NAME studio.window
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/studio/window_test.sh $<TARGET_FILE:gdch-studio> ${PROJECT_SOURCE_DIR})

@@ -6,6 +6,8 @@
 #include "app/cli/verbs.h"
 #include "core/base/input_error.h"
 #include "core/base/printable_text.h"
+#include "core/base/version.h"
+#include "render/offscreen_renderer.h"
 
 namespace gdch::cli {
 
@@ -60,7 +62,7 @@ int main(int argc, char** argv) {
     }
   }
   if (args[0] == "--version") {
-    std::printf("gdch 0.1.0\n");
+    std::printf("gdch %s\nassets: %s\n", GDCH_VERSION_STRING, gdch::render::AssetsDir().c_str());
     return kExitOk;
   }
   for (const Verb& v : Verbs()) {

@@ -442,8 +442,9 @@ int main(int argc, char** argv) {
   if (!window) return 1;
 
   Studio studio(scenario);
-  // the shipped scenarios: beside the working folder, else in the source tree built from
-  studio.scenario_dirs = {"scenarios", GDCH_SCENARIOS_DIR};
+  // the shipped scenarios: beside the working folder, else in the source tree built from,
+  // else the installed ones
+  studio.scenario_dirs = {"scenarios", GDCH_SCENARIOS_DIR, GDCH_INSTALLED_SCENARIOS_DIR};
   if (!o.file.empty()) {
     studio.state.Open(o.file);
     studio.AddRecent(o.file);

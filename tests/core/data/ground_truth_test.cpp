@@ -5,6 +5,8 @@
 #include <cctype>
 #include <filesystem>
 
+#include <unistd.h>
+
 #include "core/data/dataset_format.h"
 #include "core/data/game_extraction.h"
 #include "core/data/match_rate.h"
@@ -23,8 +25,9 @@ Recovered WriteReadExtract(const SynthOptions& options, DatasetFormat format) {
   const double rate = format == DatasetFormat::kInd ? 25.0 : 10.0;
   SynthResult synth = SynthesizeTraffic(options, rate);
   synth.recording.id = "gt";
+  // a folder of this process's own: ctest runs the test cases as parallel processes
   const std::string dir = (std::filesystem::temp_directory_path() /
-                           ("gdch_gt_" + std::string(DatasetFormatName(format))))
+                           ("gdch_gt_" + std::string(DatasetFormatName(format)) + "_" + std::to_string(::getpid())))
                               .string();
   std::filesystem::remove_all(dir);
   WriteRecording(synth.recording, format, dir);
