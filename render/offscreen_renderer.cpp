@@ -105,6 +105,8 @@ std::string AssetsDir() {
 
 std::string AssetFontPath() { return AssetsDir() + "/fonts/DejaVuSans.ttf"; }
 
+std::string AssetMonoFontPath() { return AssetsDir() + "/fonts/DejaVuSansMono.ttf"; }
+
 OffscreenRenderer::OffscreenRenderer(Context context, const std::string& font_path)
     : state_(std::make_unique<State>()) {
   State& s = *state_;

@@ -29,6 +29,8 @@ struct Image {
 std::string AssetsDir();
 /// The interface font there (DejaVu Sans, fonts/DejaVuSans.ttf).
 std::string AssetFontPath();
+/// Its monospaced face (DejaVu Sans Mono, fonts/DejaVuSansMono.ttf).
+std::string AssetMonoFontPath();
 
 class OffscreenRenderer {
  public:

@@ -155,6 +155,29 @@ OverlayOptions ScenarioOverlay(const Scenario& scenario, double time_s) {
   return o;
 }
 
+Scene BuildGrid(const ViewTransform& view, double spacing_m) {
+  Scene scene;
+  if (spacing_m <= 0) spacing_m = ScaleBarLength_m(0.2 * view.width_px / view.scale_px_per_m);
+  if (!(spacing_m > 0)) return scene;
+  // the world rectangle the view shows (y up in the world)
+  const Vec2 a = view.ToWorld(Vec2(0, view.height_px)), b = view.ToWorld(Vec2(view.width_px, 0));
+  const double lines = (b.x() - a.x()) / spacing_m + (b.y() - a.y()) / spacing_m;
+  if (!(lines < 400)) return scene;  // too dense to draw or read
+  Primitive p;
+  p.color = Color{150, 150, 150, 70};
+  p.width_px = 1.0;
+  p.tag = "grid";
+  for (double x = std::ceil(a.x() / spacing_m) * spacing_m; x <= b.x(); x += spacing_m) {
+    p.points = {Vec2(x, a.y()), Vec2(x, b.y())};
+    scene.items.push_back(p);
+  }
+  for (double y = std::ceil(a.y() / spacing_m) * spacing_m; y <= b.y(); y += spacing_m) {
+    p.points = {Vec2(a.x(), y), Vec2(b.x(), y)};
+    scene.items.push_back(p);
+  }
+  return scene;
+}
+
 Scene BuildOverlay(const ViewTransform& view, const OverlayOptions& o) {
   Scene scene;
   PixelPainter paint(view, &scene);

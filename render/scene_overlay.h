@@ -37,6 +37,10 @@ Scene BuildOverlay(const ViewTransform& view, const OverlayOptions& options);
 /// when it has no name) and the time, `time_s` (negative: none).
 OverlayOptions ScenarioOverlay(const Scenario& scenario, double time_s);
 
+/// A metric grid under a scene: thin lines every `spacing_m` (<= 0: the scale bar's length)
+/// across what `view` shows, tag "grid".
+Scene BuildGrid(const ViewTransform& view, double spacing_m = 0.0);
+
 /// The width the legend takes from the left edge, its margin included [px] (0 without one),
 /// on a view of that pixel scale.
 double LegendWidth_px(const OverlayOptions& options, double pixel_scale = 1.0);

@@ -126,6 +126,7 @@ void ValuesAtNode(const SolveOutput& out, const ReachedNode& r) {
     ImGui::Text("%s (%s, type %.2f)", s.vehicles[static_cast<size_t>(i)].name.c_str(),
                 out.assignment[static_cast<size_t>(i)].model.c_str(),
                 out.types[static_cast<size_t>(i)]);
+    PushMonospace();  // the numbers' columns align
     if (ImGui::BeginTable(("values" + std::to_string(i)).c_str(), 6,
                           ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit)) {
       for (const char* h : {"trajectory", "maneuver", "target [m/s]", "u_s best", "u_s worst", "u_p"})
@@ -152,6 +153,7 @@ void ValuesAtNode(const SolveOutput& out, const ReachedNode& r) {
       }
       ImGui::EndTable();
     }
+    PopMonospace();
   }
   ImGui::TextDisabled("green rows: in the vehicle's solution");
 }

@@ -115,6 +115,7 @@ void DrawCanvasScene(Studio& studio, CanvasFrame& f) {
   f.screen = OnScreen(studio.view, origin, avail.y);
   const render::ViewTransform& screen = f.screen;
   render::ImGuiCanvas canvas(list);
+  if (studio.show_grid) render::DrawScene(render::BuildGrid(studio.view), screen, canvas);  // under the scene
   render::DrawScene(scene, screen, canvas);
   // the legend, the scale bar and the time, placed in the canvas's own pixels
   if (studio.show_legend)

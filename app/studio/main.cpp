@@ -351,6 +351,12 @@ class StudioRun {
     if (f) {
       std::fclose(f);
       io.Fonts->AddFontFromFileTTF(font.c_str(), 15.0f * applied_scale_);
+      // the second font: the monospaced face for tables (PushMonospace), when it is there
+      const std::string mono = render::AssetMonoFontPath();
+      if (std::FILE* m = std::fopen(mono.c_str(), "rb")) {
+        std::fclose(m);
+        io.Fonts->AddFontFromFileTTF(mono.c_str(), 14.0f * applied_scale_);
+      }
     } else {
       ImFontConfig config;
       config.SizePixels = 13.0f * applied_scale_;
@@ -360,6 +366,8 @@ class StudioRun {
     ImGui_ImplOpenGL3_CreateFontsTexture();
     ImGuiStyle style;
     ImGui::StyleColorsLight(&style);
+    // framed fields and check boxes: white on the light panels would hide them
+    style.FrameBorderSize = 1.0f;
     style.ScaleAllSizes(applied_scale_);
     ImGui::GetStyle() = style;
     studio_.view.pixel_scale = applied_scale_;

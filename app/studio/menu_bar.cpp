@@ -145,6 +145,7 @@ void DrawMenuBar(Studio& studio) {
     if (ImGui::MenuItem("Fit to vehicles", "F")) studio.FitTo(render::FitTarget::kVehicles);
     if (ImGui::MenuItem("Fit to road")) studio.FitTo(render::FitTarget::kRoad);
     ImGui::MenuItem("Legend and scale bar", nullptr, &studio.show_legend);
+    ImGui::MenuItem("Grid", "G", &studio.show_grid);
     ImGui::MenuItem("Candidate trajectories", "C", &studio.show_candidates);
     ImGui::Separator();
     // every panel, shown or hidden (a tab's close button hides it too)
@@ -349,6 +350,7 @@ void HandleShortcuts(Studio& studio) {
   if (pressed(GLFW_KEY_LEFT)) state.Step(-1);
   if (pressed(GLFW_KEY_F)) studio.FitTo(render::FitTarget::kVehicles);
   if (pressed(GLFW_KEY_C)) studio.show_candidates = !studio.show_candidates;
+  if (pressed(GLFW_KEY_G)) studio.show_grid = !studio.show_grid;
   if (pressed(GLFW_KEY_DELETE) && state.selected >= 0) {
     const std::string e = state.DeleteVehicle(state.selected);
     if (!e.empty()) studio.error = e;

@@ -154,6 +154,13 @@ void Studio::AddRecent(const std::string& path) {
   if (recent.size() > 10) recent.resize(10);
 }
 
+void PushMonospace() {
+  ImFontAtlas* fonts = ImGui::GetIO().Fonts;
+  ImGui::PushFont(fonts->Fonts.Size > 1 ? fonts->Fonts[1] : ImGui::GetFont());
+}
+
+void PopMonospace() { ImGui::PopFont(); }
+
 void ModelTooltip(const ModelRegistry& models, const std::string& name) {
   if (!ImGui::IsItemHovered()) return;
   if (const BehaviourModel* m = models.Find(name))

@@ -46,6 +46,8 @@ class Studio {
   }
   /// The legend, scale bar and time over the canvas (and in exports).
   bool show_legend = true;
+  /// A metric grid under the canvas's scene, one line per scale bar length.
+  bool show_grid = false;
   /// The overlay at the cursor: the vehicles' names and colours, the time of the level (or
   /// of the timeline while it plays).
   render::OverlayOptions Overlay() const;
@@ -170,6 +172,10 @@ void DrawUtilitiesPanel(Studio& studio);
 void DrawSweepPanel(Studio& studio);
 void DrawRoadPanel(Studio& studio);
 
+/// Tables of numbers and trajectory names in the monospaced face (the second font of the
+/// atlas, when loaded), so that their columns align; PopMonospace after.
+void PushMonospace();
+void PopMonospace();
 /// The model's one-line description (its layer and summary) as the tooltip of the last item
 /// while it is hovered.
 void ModelTooltip(const ModelRegistry& models, const std::string& name);

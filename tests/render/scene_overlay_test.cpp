@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/io/scenario_json.h"
 #include "core/scenario/world.h"
@@ -176,4 +177,23 @@ TEST_CASE("a fit that keeps the legend's column free puts every vehicle right of
   OverlayOptions none = o;
   none.legend = false;
   CHECK(LegendWidth_px(none) == 0.0);
+}
+
+TEST_CASE("the grid: a line every scale bar length across the view, none when too dense") {
+  // 800 x 600 px at 4 px/m from the origin: x 0 to 200 m, y 0 to 150 m; the scale bar (and the
+  // grid) is 20 m, so x = 0, 20, ..., 200 (11 lines) and y = 0, 20, ..., 140 (8 lines)
+  ViewTransform view;
+  view.width_px = 800;
+  view.height_px = 600;
+  view.scale_px_per_m = 4.0;
+  const Scene grid = BuildGrid(view);
+  CHECK(grid.Count("grid") == 19);
+  for (const Primitive& p : grid.items) {
+    REQUIRE(p.points.size() == 2);
+    const bool vertical = p.points[0].x() == p.points[1].x();
+    const double at = vertical ? p.points[0].x() : p.points[0].y();
+    CHECK(std::fmod(at + 1e-9, 20.0) == doctest::Approx(0.0).epsilon(1e-6));
+  }
+  CHECK(BuildGrid(view, 5.0).Count("grid") == 41 + 31);
+  CHECK(BuildGrid(view, 0.1).Count("grid") == 0);  // 3,500 lines: not drawn
 }
