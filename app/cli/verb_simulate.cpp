@@ -9,6 +9,7 @@
 #include "core/base/input_error.h"
 #include "core/base/atomic_file.h"
 #include "core/io/simulation_json.h"
+#include "core/io/trajectories_csv.h"
 #include "core/sim/rollout.h"
 #include "core/tree/game_tree.h"
 
@@ -17,7 +18,7 @@ namespace gdch::cli {
 VerbSpec SimulateSpec() {
   VerbSpec s;
   s.name = "simulate";
-  s.usage = "gdch simulate FILE [--seed S] [--json OUT] [--choice enumerate|sample] [--play uniform|selected] [--model NAME] [--types LIST]";
+  s.usage = "gdch simulate FILE [--seed S] [--json OUT] [--trajectories OUT.csv [--all-outcomes]] [--choice enumerate|sample] [--play uniform|selected] [--model NAME] [--types LIST]";
   s.summary = "play the game forward: outcomes with crash, minimum gap, maneuvers per level and the success predicate";
   s.options = {{"seed", true, "S", "seed of the sampling generator (default 1)"},
                {"json", true, "OUT", "write every outcome as JSON to OUT (- for standard output)"},
@@ -27,7 +28,10 @@ VerbSpec SimulateSpec() {
                {"max-outcomes", true, "N", "enumeration falls back to sampling past N outcomes (default 20000)"},
                {"model", true, "NAME", "every vehicle plays NAME (default: each vehicle's own model)"},
                {"types", true, "LIST", "one type per vehicle, 0.5,-1 (default: the file's)"},
-               {"budget-mib", true, "N", "memory budget for the tree [MiB]"}};
+               {"budget-mib", true, "N", "memory budget for the tree [MiB]"},
+               {"trajectories", true, "OUT.csv",
+                "write the most probable outcome's motion, one row per vehicle and 0.1 s sample (docs/sweep-format.md)"},
+               {"all-outcomes", false, "", "with --trajectories: every outcome's motion, each with its weight"}};
   s.min_positional = 1;
   s.max_positional = 1;
   return s;
@@ -48,6 +52,11 @@ int RunSimulate(const Arguments& args) {
   ro.samples = static_cast<int>(args.Number("samples", 200));
   ro.max_outcomes = static_cast<int64_t>(args.Number("max-outcomes", 20000));
   if (ro.samples < 1 || ro.max_outcomes < 1) throw UsageError("--samples and --max-outcomes take numbers >= 1");
+  const std::string trajectories_path = args.Value("trajectories", "");
+  if (args.Has("all-outcomes") && trajectories_path.empty()) throw UsageError("--all-outcomes goes with --trajectories OUT.csv");
+  if (!trajectories_path.empty() &&
+      (trajectories_path.size() < 5 || trajectories_path.compare(trajectories_path.size() - 4, 4, ".csv") != 0))
+    throw UsageError("--trajectories: expected a file ending in .csv, got \"" + trajectories_path + "\"");
   const std::vector<VehicleModel> assignment = AssignmentFromArgs(args, scenario);
   const std::vector<double> types = TypesFromArgs(args, scenario);
   const std::unique_ptr<GameTree> tree = BuildTreeForCli(file, scenario);
@@ -60,6 +69,13 @@ int RunSimulate(const Arguments& args) {
   }
   if (!json_path.empty()) CreateParentFolder(json_path);
   if (!json_path.empty()) WriteFileAtomic(json_path, SimulationToJson(*tree, assignment, types, r, ro.seed));
+  if (!trajectories_path.empty()) {
+    CreateParentFolder(trajectories_path);
+    const std::string label = scenario.name.empty() ? file : scenario.name;
+    WriteFileAtomic(trajectories_path,
+                    TrajectoriesCsv(*tree, r, args.Has("all-outcomes") ? OutcomeSelection::kAll : OutcomeSelection::kMostProbable,
+                                    label));
+  }
   std::printf("%s: %s, %zu outcomes%s\n", file.c_str(), r.mode == ChoiceMode::kEnumerate ? "enumerated" : "sampled",
               r.outcomes.size(), r.fell_back ? " (enumeration exceeded --max-outcomes)" : "");
   std::printf("success probability %.4f, crash probability %.4f, minimum gap %.2f m (expected %.2f m)\n", r.success_probability,

@@ -20,6 +20,32 @@ out=$("$gdch" simulate "$root/scenarios/lt.json" 2>&1) && grep -q "enumerated, [
   cmp -s "$tmp/a.json" "$tmp/b.json" && grep -q '"mode": "sampled"' "$tmp/a.json" && ok || bad "simulate is not deterministic for a seed"
 out=$("$gdch" simulate "$root/scenarios/lt.json" --choice maybe 2>&1); [[ $? -eq 2 ]] && grep -q "expected enumerate or sample" <<<"$out" && ok || bad "simulate --choice maybe"
 out=$("$gdch" simulate "$root/scenarios/lt.json" --model sspe --types -1,-1 --play selected 2>&1) && grep -q "enumerated, 1 outcomes" <<<"$out" && ok || bad "simulate --play selected: $out"
+# the motion as a tidy table: LT's two vehicles from t = 0 to the 6 s horizon every 0.1 s
+"$gdch" simulate "$root/scenarios/lt.json" --trajectories "$tmp/tr/most.csv" >/dev/null &&
+  "$gdch" simulate "$root/scenarios/lt.json" --choice sample --samples 5 --seed 2 --trajectories "$tmp/tr/all.csv" --all-outcomes >/dev/null &&
+  python3 - "$tmp/tr/most.csv" "$tmp/tr/all.csv" "$root/scenarios/lt.json" <<'PY' && ok || bad "simulate --trajectories"
+import csv, json, math, sys
+most = list(csv.DictReader(open(sys.argv[1])))
+assert list(most[0].keys()) == ["scenario", "outcome", "weight", "vehicle", "t_s", "x_m", "y_m", "heading_rad", "speed_mps"]
+assert len(most) == 2 * 61, len(most)
+assert len({r["outcome"] for r in most}) == 1
+scenario = json.load(open(sys.argv[3]))
+for v in scenario["vehicles"]:
+    rows = [r for r in most if r["vehicle"] == str(v["id"])]
+    times = [float(r["t_s"]) for r in rows]
+    assert all(abs(t - 0.1 * k) < 1e-9 for k, t in enumerate(times)), times[:5]
+    assert float(rows[0]["speed_mps"]) == v["speed_mps"]
+    # consecutive samples are as far apart as the speed allows over 0.1 s
+    for a, b in zip(rows, rows[1:]):
+        step = math.hypot(float(b["x_m"]) - float(a["x_m"]), float(b["y_m"]) - float(a["y_m"]))
+        assert step <= 0.1 * max(float(a["speed_mps"]), float(b["speed_mps"])) + 0.05, (a, b)
+every = list(csv.DictReader(open(sys.argv[2])))
+outcomes = {r["outcome"] for r in every}
+assert len(every) == len(outcomes) * 2 * 61, (len(every), len(outcomes))
+assert abs(sum(float(next(r for r in every if r["outcome"] == o)["weight"]) for o in outcomes) - 1.0) < 1e-9
+PY
+out=$("$gdch" simulate "$root/scenarios/lt.json" --all-outcomes 2>&1); [[ $? -eq 2 ]] && grep -q "all-outcomes goes with --trajectories" <<<"$out" && ok || bad "simulate --all-outcomes alone: $out"
+out=$("$gdch" simulate "$root/scenarios/lt.json" --trajectories "$tmp/t.txt" 2>&1); [[ $? -eq 2 ]] && grep -q "expected a file ending in .csv" <<<"$out" && ok || bad "simulate --trajectories t.txt: $out"
 out=$("$gdch" simulate "$root/scenarios/lt.json" --play first 2>&1); [[ $? -eq 2 ]] && grep -q "expected uniform or selected" <<<"$out" && ok || bad "simulate --play first: $out"
 "$gdch" sweep "$root/scenarios/mbi.json" --speeds 8:8:1 --models l1,qlk --play selected --out "$tmp/sel" 2>/dev/null &&
   [[ $(awk -F, 'NR > 1 && $7 != 1' "$tmp/sel/runs.csv" | wc -l) -eq 0 ]] && ok || bad "sweep --play selected: rows with more than one outcome"
