@@ -36,7 +36,8 @@ VerbSpec SolveSpec() {
        "all combinations of the type grid, or one type per vehicle (0.5,-1); default: the file's"},
       {"json", true, "OUT", "write the full result as JSON to OUT (- for standard output)"},
       {"dump-tree", true, "OUT.json",
-       "write the game tree with raw utilities and solution sets (docs/tree-format.md)"},
+       "write the game tree with raw utilities and solution sets (docs/tree-format.md); OUT.jsonl: as JSON Lines, "
+       "the head then one node per line"},
       {"depth", true, "K", "with --dump-tree: only the first K levels"},
       {"max-dump-mib", true, "N", "with --dump-tree: stop past N MiB (default 512)"},
       {"max-nodes", true, "N", "explore at most N reached nodes per run (default 10000)"},
@@ -171,7 +172,9 @@ void DumpTreeOfRuns(const Arguments& args, const GameTree& tree, const std::vect
   TreeDumpOptions opts;
   opts.depth = static_cast<int>(depth);
   opts.max_bytes = static_cast<size_t>(args.Number("max-dump-mib", 512) * 1024 * 1024);
-  DumpTree(tree, runs, opts, args.Value("dump-tree"));
+  const std::string path = args.Value("dump-tree");
+  opts.json_lines = path.size() > 6 && path.compare(path.size() - 6, 6, ".jsonl") == 0;
+  DumpTree(tree, runs, opts, path);
 }
 
 }  // namespace

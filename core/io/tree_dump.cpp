@@ -212,14 +212,16 @@ void DumpTree(const GameTree& tree, const std::vector<SolveRun>& runs,
     for (const ReachedNode& node : runs[r].play.nodes)
       reached[{node.level, node.node}].push_back({r, &node});
   DumpFile out(path, options.max_bytes, tree.levels());
-  out.Emit(DumpHead(tree, runs, levels) + ",\"nodes\":[\n");
+  // one document {head..., "nodes": [...]}, or JSON Lines: the head, then a node per line
+  out.Emit(DumpHead(tree, runs, levels) + (options.json_lines ? "}\n" : ",\"nodes\":[\n"));
   bool first = true;
   for (int level = 0; level < levels; ++level)
     for (int64_t node = 0; node < tree.node_count(level); ++node) {
-      out.Emit(std::string(first ? "" : ",\n") + NodeJson(tree, level, node, reached).dump());
+      const std::string text = NodeJson(tree, level, node, reached).dump();
+      out.Emit(options.json_lines ? text + "\n" : std::string(first ? "" : ",\n") + text);
       first = false;
     }
-  out.Emit("\n]}\n");
+  if (!options.json_lines) out.Emit("\n]}\n");
   out.Finish();
 }
 

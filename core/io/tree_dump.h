@@ -15,6 +15,9 @@ struct TreeDumpOptions {
   int depth = 0;
   /// The dump stops with ResourceError (and leaves no file) past this size [bytes].
   size_t max_bytes = size_t{512} << 20;
+  /// JSON Lines instead of one document: the head (everything but the nodes) on the first
+  /// line, then one node per line, for readers that stream.
+  bool json_lines = false;
 };
 
 /// Writes the tree to `path` (atomically: a temporary file renamed at the end). Each node

@@ -65,6 +65,17 @@ expect 2 "gdch solve: --depth goes with --dump-tree" "$gdch" solve "$root/scenar
 "$gdch" solve "$root/scenarios/lt.json" --dump-tree "$tmp/d.json" --depth 2 >/dev/null && json_ok "$tmp/d.json" \
   && [[ $(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(len(d["nodes"]), d["dumped_levels"])' "$tmp/d.json") == "65 2" ]] \
   && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: solve --dump-tree --depth 2"; }
+# the same dump as JSON Lines: the head on the first line, then one node per line, equal to the document's
+"$gdch" solve "$root/scenarios/lt.json" --dump-tree "$tmp/d.jsonl" --depth 2 >/dev/null && python3 - "$tmp/d.json" "$tmp/d.jsonl" <<'PY' \
+  && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: solve --dump-tree OUT.jsonl"; }
+import json, sys
+doc = json.load(open(sys.argv[1]))
+lines = open(sys.argv[2]).read().splitlines()
+assert len(lines) == 1 + 65, len(lines)
+nodes = doc.pop("nodes")
+assert json.loads(lines[0]) == doc
+assert [json.loads(l) for l in lines[1:]] == nodes
+PY
 # the full dump carries what a model reads: the file's game settings, progress lengths, each
 # last-level trajectory's continuation progress and each last-level action's continuation gap
 "$gdch" solve "$root/scenarios/mbi.json" --dump-tree "$tmp/full.json" >/dev/null && python3 - "$tmp/full.json" "$root/scenarios/mbi.json" <<'PY' \
