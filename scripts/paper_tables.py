@@ -205,6 +205,10 @@ def selected_verdicts(summary, paper_crash, verdicts):
 
 def states_table(out):
     rows = read_csv(os.path.join(out, "critical", "states.csv"))
+    # the swept fields of each initial state, in the sweep's order (state_values.csv)
+    values = {}
+    for v in read_csv(os.path.join(out, "critical", "state_values.csv")):
+        values.setdefault((v["scenario"], int(v["state"])), []).append((v["field"], v["value"]))
     models = sorted({r["population"] for r in rows})
     states = {}
     for r in rows:
@@ -216,8 +220,8 @@ def states_table(out):
           "|---|---:|---|---|---:|" + "---|" * len(models)]
     for (s, k), cells in sorted(states.items()):
         r = cells["r"]
-        # "/vehicles/1/speed_mps=10" as "#1 10": the file's vehicle index and its speed
-        speeds = ", ".join("#%s %s" % (v.split("/")[2], v.split("=")[1]) for v in r["state_values"].split(";") if v)
+        # "/vehicles/1/speed_mps" = 10 as "#1 10": the file's vehicle index and its speed
+        speeds = ", ".join("#%s %s" % (field.split("/")[2], value) for field, value in values.get((s, k), []))
         md.append("| %s | %d | %s | %s | %s | %s |" % (
             s.upper(), k, speeds + " m/s" if speeds else "–",
             "yes" if r["avoidable"] == "1" else "**no**", num(r["best_min_gap_m"], 2),

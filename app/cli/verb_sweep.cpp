@@ -200,7 +200,7 @@ int RunSweep(const Arguments& args) {
                  args.Value("out").c_str());
     return kExitRuntime;
   }
-  std::fprintf(stderr, "wrote %zu rows to %s/runs.csv, summary.csv, summary.json, states.csv\n", rows.size(),
+  std::fprintf(stderr, "wrote %zu rows to %s/runs.csv, runs_vehicles.csv, state_values.csv, summary.csv, summary.json, states.csv\n", rows.size(),
                args.Value("out").c_str());
   return kExitOk;
 }
@@ -209,14 +209,16 @@ int RunMerge(const Arguments& args) {
   if (!args.Has("out")) throw UsageError("--out DIR is required");
   std::vector<SweepRow> rows;
   for (const std::string& dir : args.positional) {
-    const std::string file = dir + "/runs.csv";
-    std::string text;
-    try {
-      text = ReadFile(file);
-    } catch (const std::exception& e) {
-      throw InputError(file, e.what());
-    }
-    for (SweepRow& r : ParseRunsCsv(text, file)) rows.push_back(std::move(r));
+    auto read = [&](const std::string& name) {
+      const std::string file = dir + "/" + name;
+      try {
+        return ReadFile(file);
+      } catch (const std::exception& e) {
+        throw InputError(file, e.what());
+      }
+    };
+    const std::string runs = read("runs.csv"), vehicles = read("runs_vehicles.csv"), values = read("state_values.csv");
+    for (SweepRow& r : ParseRunTables(runs, vehicles, values, dir)) rows.push_back(std::move(r));
   }
   SortRows(rows);
   for (size_t k = 1; k < rows.size(); ++k) {

@@ -12,6 +12,8 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <set>
+#include <map>
 
 #include "core/base/input_error.h"
 #include "core/base/atomic_file.h"
@@ -20,14 +22,15 @@ namespace gdch {
 namespace {
 
 const char* kRunsHeader =
-    "scenario,state,state_values,population,types,mode,outcomes,success,crash,expected_min_gap_m,min_gap_m,"
-    "avoidable,best_min_gap_m,maneuvers";
+    "run,scenario,state,population,mode,outcomes,success,crash,expected_min_gap_m,min_gap_m,avoidable,"
+    "best_min_gap_m";
+const char* kRunVehiclesHeader = "run,vehicle,model,type,maneuvers";
+const char* kStateValuesHeader = "scenario,state,field,value";
 const char* kSummaryHeader =
     "scenario,population,mean_success,sd_success,crash_rate,count,success_ci_low,success_ci_high,"
     "crash_ci_low,crash_ci_high,states,unavoidable_states,success_avoidable,crash_rate_avoidable,"
     "crash_avoidable_ci_low,crash_avoidable_ci_high";
-const char* kStatesHeader =
-    "scenario,state,state_values,population,avoidable,best_min_gap_m,mean_success,crash_rate,count";
+const char* kStatesHeader = "scenario,state,population,avoidable,best_min_gap_m,mean_success,crash_rate,count";
 
 std::string Num(double v) {
   char buf[32];
@@ -120,41 +123,91 @@ void ReadCsv(const std::string& text, const std::string& file, const std::string
 
 std::string RunsCsv(const std::vector<SweepRow>& rows) {
   std::string out = std::string(kRunsHeader) + "\n";
-  for (const SweepRow& r : rows) {
-    std::string types;
-    for (size_t k = 0; k < r.types.size(); ++k) types += (k ? ";" : "") + Num(r.types[k]);
-    out += Quote(r.scenario) + "," + std::to_string(r.state) + "," + Quote(r.state_values) + "," + Quote(r.population) + "," +
-           types + "," + r.mode + "," + std::to_string(r.outcomes) + "," + Num(r.success) + "," + Num(r.crash) + "," +
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const SweepRow& r = rows[k];
+    out += std::to_string(k) + "," + Quote(r.scenario) + "," + std::to_string(r.state) + "," + Quote(r.population) + "," +
+           r.mode + "," + std::to_string(r.outcomes) + "," + Num(r.success) + "," + Num(r.crash) + "," +
            Num(r.expected_min_gap_m) + "," + Num(r.min_gap_m) + "," + (r.avoidable ? "1" : "0") + "," +
-           Num(r.best_min_gap_m) + "," + Quote(r.maneuvers) + "\n";
+           Num(r.best_min_gap_m) + "\n";
   }
   return out;
 }
 
-std::vector<SweepRow> ParseRunsCsv(const std::string& text, const std::string& file) {
+std::string RunVehiclesCsv(const std::vector<SweepRow>& rows) {
+  std::string out = std::string(kRunVehiclesHeader) + "\n";
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const SweepRow& r = rows[k];
+    for (size_t i = 0; i < r.types.size(); ++i)
+      out += std::to_string(k) + "," + (i < r.vehicle_ids.size() ? std::to_string(r.vehicle_ids[i]) : "") + "," +
+             Quote(i < r.models.size() ? r.models[i] : "") + "," + Num(r.types[i]) + "," +
+             (i < r.maneuvers.size() ? r.maneuvers[i] : "") + "\n";
+  }
+  return out;
+}
+
+std::string StateValuesCsv(const std::vector<SweepRow>& rows) {
+  std::string out = std::string(kStateValuesHeader) + "\n";
+  std::set<std::pair<std::string, int>> seen;
+  for (const SweepRow& r : rows) {
+    if (!seen.insert({r.scenario, r.state}).second) continue;
+    // "FIELD=VALUE;..." -> a row per field, the value as the sweep wrote it
+    std::stringstream in(r.state_values);
+    std::string item;
+    while (std::getline(in, item, ';')) {
+      const size_t eq = item.rfind('=');
+      if (eq == std::string::npos) continue;
+      out += Quote(r.scenario) + "," + std::to_string(r.state) + "," + Quote(item.substr(0, eq)) + "," + item.substr(eq + 1) +
+             "\n";
+    }
+  }
+  return out;
+}
+
+std::vector<SweepRow> ParseRunTables(const std::string& runs, const std::string& vehicles, const std::string& state_values,
+                                     const std::string& dir) {
+  const std::string runs_file = dir + "/runs.csv", vehicles_file = dir + "/runs_vehicles.csv",
+                    values_file = dir + "/state_values.csv";
   std::vector<SweepRow> rows;
-  ReadCsv(text, file, kRunsHeader, 14, [&](const std::vector<std::string>& f, const std::string& where) {
+  ReadCsv(runs, runs_file, kRunsHeader, 12, [&](const std::vector<std::string>& f, const std::string& where) {
+    if (ParseDouble(f[0], where + ", column 1") != static_cast<double>(rows.size()))
+      throw InputError(where + ", column 1", "expected run " + std::to_string(rows.size()) + " (runs are numbered in order)");
     SweepRow r;
-    r.scenario = f[0];
-    r.state = static_cast<int>(ParseDouble(f[1], where + ", column 2"));
-    r.state_values = f[2];
+    r.scenario = f[1];
+    r.state = static_cast<int>(ParseDouble(f[2], where + ", column 3"));
     r.population = f[3];
-    std::stringstream ts(f[4]);
-    std::string t;
-    while (std::getline(ts, t, ';')) r.types.push_back(ParseDouble(t, where + ", column 5"));
-    r.mode = f[5];
+    r.mode = f[4];
     if (r.mode != "enumerated" && r.mode != "sampled")
-      throw InputError(where + ", column 6", "expected enumerated or sampled, got \"" + r.mode + "\"");
-    r.outcomes = static_cast<int64_t>(ParseDouble(f[6], where + ", column 7"));
-    r.success = ParseDouble(f[7], where + ", column 8");
-    r.crash = ParseDouble(f[8], where + ", column 9");
-    r.expected_min_gap_m = ParseDouble(f[9], where + ", column 10");
-    r.min_gap_m = ParseDouble(f[10], where + ", column 11");
-    r.avoidable = ParseFlag(f[11], where + ", column 12");
-    r.best_min_gap_m = ParseDouble(f[12], where + ", column 13");
-    r.maneuvers = f[13];
+      throw InputError(where + ", column 5", "expected enumerated or sampled, got \"" + r.mode + "\"");
+    r.outcomes = static_cast<int64_t>(ParseDouble(f[5], where + ", column 6"));
+    r.success = ParseDouble(f[6], where + ", column 7");
+    r.crash = ParseDouble(f[7], where + ", column 8");
+    r.expected_min_gap_m = ParseDouble(f[8], where + ", column 9");
+    r.min_gap_m = ParseDouble(f[9], where + ", column 10");
+    r.avoidable = ParseFlag(f[10], where + ", column 11");
+    r.best_min_gap_m = ParseDouble(f[11], where + ", column 12");
     rows.push_back(std::move(r));
   });
+  ReadCsv(vehicles, vehicles_file, kRunVehiclesHeader, 5, [&](const std::vector<std::string>& f, const std::string& where) {
+    const double run = ParseDouble(f[0], where + ", column 1");
+    if (!(run >= 0 && run < static_cast<double>(rows.size())) || run != std::floor(run))
+      throw InputError(where + ", column 1", "no run " + f[0] + " in " + runs_file);
+    SweepRow& r = rows[static_cast<size_t>(run)];
+    r.vehicle_ids.push_back(static_cast<int>(ParseDouble(f[1], where + ", column 2")));
+    r.models.push_back(f[2]);
+    r.types.push_back(ParseDouble(f[3], where + ", column 4"));
+    r.maneuvers.push_back(f[4]);
+  });
+  std::map<std::pair<std::string, int>, std::string> values;
+  ReadCsv(state_values, values_file, kStateValuesHeader, 4, [&](const std::vector<std::string>& f, const std::string& where) {
+    std::string& v = values[{f[0], static_cast<int>(ParseDouble(f[1], where + ", column 2"))}];
+    ParseDouble(f[3], where + ", column 4");
+    v += (v.empty() ? "" : ";") + f[2] + "=" + f[3];
+  });
+  for (SweepRow& r : rows) {
+    if (r.types.empty()) throw InputError(vehicles_file, "run of " + r.scenario + " state " + std::to_string(r.state) + " has no vehicles");
+    const auto it = values.find({r.scenario, r.state});
+    if (it != values.end()) r.state_values = it->second;
+  }
   return rows;
 }
 
@@ -222,7 +275,7 @@ std::string SummaryJson(const std::vector<SummaryRow>& summary) {
 std::string StatesCsv(const std::vector<StateSummaryRow>& states) {
   std::string out = std::string(kStatesHeader) + "\n";
   for (const StateSummaryRow& s : states)
-    out += Quote(s.scenario) + "," + std::to_string(s.state) + "," + Quote(s.state_values) + "," + Quote(s.population) +
+    out += Quote(s.scenario) + "," + std::to_string(s.state) + "," + Quote(s.population) +
            "," + (s.avoidable ? "1" : "0") + "," + Num(s.best_min_gap_m) + "," + Num(s.mean_success) + "," +
            Num(s.crash_rate) + "," + std::to_string(s.count) + "\n";
   return out;
@@ -236,6 +289,8 @@ void WriteSweepFiles(const std::string& dir, const std::vector<SweepRow>& rows) 
     throw std::runtime_error("cannot create " + dir + ": " + (ec ? ec.message() : "a file of that name is in the way"));
   const std::vector<SummaryRow> summary = Summarize(rows);
   WriteFileAtomic(dir + "/runs.csv", RunsCsv(rows));
+  WriteFileAtomic(dir + "/runs_vehicles.csv", RunVehiclesCsv(rows));
+  WriteFileAtomic(dir + "/state_values.csv", StateValuesCsv(rows));
   WriteFileAtomic(dir + "/summary.csv", SummaryCsv(summary));
   WriteFileAtomic(dir + "/summary.json", SummaryJson(summary));
   WriteFileAtomic(dir + "/states.csv", StatesCsv(SummarizeStates(rows)));

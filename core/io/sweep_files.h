@@ -1,5 +1,6 @@
-// The files of a sweep: runs.csv (one row per rollout), summary.csv, summary.json and
-// states.csv (one row per initial state and population).
+// The files of a sweep: runs.csv (one row per rollout), runs_vehicles.csv (per rollout and
+// vehicle), state_values.csv (per swept field of each initial state), summary.csv,
+// summary.json and states.csv (one row per initial state and population).
 #pragma once
 
 #include <string>
@@ -9,11 +10,18 @@
 
 namespace gdch {
 
-/// runs.csv text: a header and one row per rollout, numbers with 17 significant digits so
-/// that reading them back gives the same doubles.
+/// The rollout tables, tidy (one value per cell), numbers with 17 significant digits so that
+/// reading them back gives the same doubles (docs/sweep-format.md):
+/// runs.csv, one row per rollout, numbered by `run` in order;
 std::string RunsCsv(const std::vector<SweepRow>& rows);
-/// Parses runs.csv text; throws InputError "FILE: line L: ..." on a malformed file.
-std::vector<SweepRow> ParseRunsCsv(const std::string& text, const std::string& file);
+/// runs_vehicles.csv, one row per rollout and vehicle (its id, model, type, maneuvers);
+std::string RunVehiclesCsv(const std::vector<SweepRow>& rows);
+/// state_values.csv, one row per swept field of each (scenario, initial state).
+std::string StateValuesCsv(const std::vector<SweepRow>& rows);
+/// The rows those three texts describe (read from the folder `dir`, named in messages);
+/// throws InputError "DIR/FILE: line L[, column C]: ..." on a malformed table.
+std::vector<SweepRow> ParseRunTables(const std::string& runs, const std::string& vehicles, const std::string& state_values,
+                                     const std::string& dir);
 
 std::string SummaryCsv(const std::vector<SummaryRow>& summary);
 /// Parses summary.csv text; throws InputError "FILE: line L[, column C]: ..." when malformed.
@@ -22,7 +30,8 @@ std::string SummaryJson(const std::vector<SummaryRow>& summary);
 /// states.csv text: a row per scenario, initial state and population (SummarizeStates).
 std::string StatesCsv(const std::vector<StateSummaryRow>& states);
 
-/// Writes runs.csv, summary.csv, summary.json and states.csv into `dir` (created if missing), atomically.
+/// Writes runs.csv, runs_vehicles.csv, state_values.csv, summary.csv, summary.json and
+/// states.csv into `dir` (created if missing), each atomically.
 void WriteSweepFiles(const std::string& dir, const std::vector<SweepRow>& rows);
 
 }  // namespace gdch

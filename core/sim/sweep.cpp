@@ -156,7 +156,14 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& all_units, const Sw
             row.min_gap_m = r.min_gap_m;
             row.avoidable = escape.avoidable;
             row.best_min_gap_m = escape.min_gap_m;
-            row.maneuvers = r.outcomes.empty() ? "" : ManeuverText(u.instance, r.outcomes[r.most_probable]);
+            for (size_t i = 0; i < u.instance.vehicles.size(); ++i) {
+              row.vehicle_ids.push_back(u.instance.vehicles[i].id);
+              row.models.push_back(populations[p].second[i].model);
+              std::string letters;
+              if (!r.outcomes.empty())
+                for (Maneuver m : r.outcomes[r.most_probable].maneuvers[i]) letters += m == Maneuver::kWait ? 'W' : 'P';
+              row.maneuvers.push_back(letters);
+            }
             std::lock_guard<std::mutex> g(lock);
             rows.push_back(std::move(row));
             ++done;

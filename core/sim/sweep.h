@@ -50,7 +50,11 @@ struct SweepRow {
   /// whether some joint path of its tree is crash-free, and that best path's smallest gap [m].
   bool avoidable = true;
   double best_min_gap_m = 0.0;
-  std::string maneuvers;  // of the most probable outcome
+  /// Per vehicle (scenario order): its id, the model it played, and its maneuvers in the
+  /// most probable outcome ("WPP", one letter per level; "" when there is no outcome).
+  std::vector<int> vehicle_ids;
+  std::vector<std::string> models;
+  std::vector<std::string> maneuvers;
 };
 
 /// One (scenario, initial state): a tree is built once for it and serves every rollout.

@@ -48,11 +48,11 @@ out=$("$gdch" simulate "$root/scenarios/lt.json" --all-outcomes 2>&1); [[ $? -eq
 out=$("$gdch" simulate "$root/scenarios/lt.json" --trajectories "$tmp/t.txt" 2>&1); [[ $? -eq 2 ]] && grep -q "expected a file ending in .csv" <<<"$out" && ok || bad "simulate --trajectories t.txt: $out"
 out=$("$gdch" simulate "$root/scenarios/lt.json" --play first 2>&1); [[ $? -eq 2 ]] && grep -q "expected uniform or selected" <<<"$out" && ok || bad "simulate --play first: $out"
 "$gdch" sweep "$root/scenarios/mbi.json" --speeds 8:8:1 --models l1,qlk --play selected --out "$tmp/sel" 2>/dev/null &&
-  [[ $(awk -F, 'NR > 1 && $7 != 1' "$tmp/sel/runs.csv" | wc -l) -eq 0 ]] && ok || bad "sweep --play selected: rows with more than one outcome"
+  [[ $(awk -F, 'NR > 1 && $6 != 1' "$tmp/sel/runs.csv" | wc -l) -eq 0 ]] && ok || bad "sweep --play selected: rows with more than one outcome"
 
 # the same seed with one and two threads: identical files
 "$gdch" "${study[@]}" --threads 1 --out "$tmp/t1" 2>/dev/null && "$gdch" "${study[@]}" --threads 2 --out "$tmp/t2" 2>/dev/null || bad "sweep failed"
-for f in runs.csv summary.csv summary.json states.csv; do
+for f in runs.csv runs_vehicles.csv state_values.csv summary.csv summary.json states.csv; do
   [[ $(sha256sum <"$tmp/t1/$f") == $(sha256sum <"$tmp/t2/$f") ]] && ok || bad "$f differs between thread counts"
 done
 [[ $(wc -l <"$tmp/t1/runs.csv") -eq $((1 + 2 * 3 * 25)) ]] && ok || bad "runs.csv has $(wc -l <"$tmp/t1/runs.csv") lines"
@@ -60,7 +60,7 @@ done
 # shards through GNU parallel, merged: byte for byte the unsharded output
 parallel --will-cite --jobs 2 "$gdch" "${study[@]}" --threads 1 --shard {}/3 --out "$tmp/shard-{}" ::: 1 2 3 2>/dev/null || bad "parallel shards failed"
 "$gdch" merge "$tmp/shard-1" "$tmp/shard-2" "$tmp/shard-3" --out "$tmp/merged" 2>/dev/null || bad "merge failed"
-for f in runs.csv summary.csv summary.json states.csv; do
+for f in runs.csv runs_vehicles.csv state_values.csv summary.csv summary.json states.csv; do
   cmp -s "$tmp/t1/$f" "$tmp/merged/$f" && ok || bad "merged $f differs from the unsharded run"
 done
 out=$("$gdch" merge "$tmp/shard-1" "$tmp/shard-1" --out "$tmp/twice" 2>&1); [[ $? -eq 2 ]] && grep -q "appears twice" <<<"$out" && ok || bad "merge of a shard twice: $out"

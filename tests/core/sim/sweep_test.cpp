@@ -1,7 +1,9 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "core/base/atomic_file.h"
 #include "core/io/sweep_files.h"
@@ -48,11 +50,16 @@ TEST_CASE("the sweep plan is the product of the axes, the first slowest") {
   CHECK(replaced[3].state_values == "/vehicles/1/speed_mps=6;/vehicles/2/speed_mps=6");
 }
 
+// the three rollout tables of `rows`, read back
+std::vector<SweepRow> WrittenAndRead(const std::vector<SweepRow>& rows) {
+  return ParseRunTables(RunsCsv(rows), RunVehiclesCsv(rows), StateValuesCsv(rows), "sweep");
+}
+
 TEST_CASE("summary equals a recomputation from runs.csv") {
   const SweepOptions o = SmallOptions();
   const auto rows = RunSweep(PlanSweep(PpAndMbi(), o), o, nullptr, nullptr);
   CHECK(rows.size() == 2 * 3 * 25 * 2);
-  const std::vector<SweepRow> parsed = ParseRunsCsv(RunsCsv(rows), "runs.csv");
+  const std::vector<SweepRow> parsed = WrittenAndRead(rows);
   REQUIRE(parsed.size() == rows.size());
   // independently: mean over rows, SD over the per-type-combination means, mean crash
   std::map<std::pair<std::string, std::string>,
@@ -85,8 +92,40 @@ TEST_CASE("summary equals a recomputation from runs.csv") {
     CHECK(s.sd_success == doctest::Approx(std::sqrt(var / types.size())));
     CHECK(s.crash_rate == doctest::Approx(totals[{s.scenario, s.population}].second / n));
   }
-  // reading runs.csv back gives the same text
+  // reading the tables back gives the same rows and the same text
   CHECK(RunsCsv(parsed) == RunsCsv(rows));
+  CHECK(RunVehiclesCsv(parsed) == RunVehiclesCsv(rows));
+  CHECK(StateValuesCsv(parsed) == StateValuesCsv(rows));
+  for (size_t k = 0; k < rows.size(); ++k) {
+    CAPTURE(k);
+    CHECK(parsed[k].state_values == rows[k].state_values);
+    CHECK(parsed[k].types == rows[k].types);
+    CHECK(parsed[k].vehicle_ids == rows[k].vehicle_ids);
+    CHECK(parsed[k].models == rows[k].models);
+    CHECK(parsed[k].maneuvers == rows[k].maneuvers);
+  }
+}
+
+TEST_CASE("the rollout tables are tidy: scalar cells, a row per rollout and vehicle, a row per swept field") {
+  const SweepOptions o = SmallOptions();
+  const auto rows = RunSweep(PlanSweep(PpAndMbi(), o), o, nullptr, nullptr);
+  const std::string runs = RunsCsv(rows), vehicles = RunVehiclesCsv(rows), values = StateValuesCsv(rows);
+  // no packed cells: no ';' or '=' anywhere, and every line has the header's field count
+  for (const std::string* t : {&runs, &vehicles, &values}) {
+    CHECK(t->find(';') == std::string::npos);
+    CHECK(t->find('=') == std::string::npos);
+  }
+  // PP and MBI have two vehicles each: two vehicle rows per rollout, their maneuvers a letter
+  // per level
+  CHECK(std::count(vehicles.begin(), vehicles.end(), '\n') == static_cast<long>(1 + 2 * rows.size()));
+  CHECK(rows.front().maneuvers.size() == 2);
+  for (const std::string& m : rows.front().maneuvers) CHECK(m.find_first_not_of("WP") == std::string::npos);
+  // each (scenario, state) once per swept field
+  std::set<std::pair<std::string, int>> states;
+  size_t fields = 0;
+  for (const SweepRow& r : rows)
+    if (states.insert({r.scenario, r.state}).second) fields += std::count(r.state_values.begin(), r.state_values.end(), '=');
+  CHECK(std::count(values.begin(), values.end(), '\n') == static_cast<long>(1 + fields));
 }
 
 TEST_CASE("shards merged equal one unsharded run, thread counts do not change the output") {
@@ -105,7 +144,7 @@ TEST_CASE("shards merged equal one unsharded run, thread counts do not change th
   }
   SortRows(merged);
   CHECK(RunsCsv(merged) == one);
-  CHECK(SummaryCsv(Summarize(merged)) == SummaryCsv(Summarize(ParseRunsCsv(one, "runs.csv"))));
+  CHECK(SummaryCsv(Summarize(merged)) == SummaryCsv(Summarize(WrittenAndRead(RunSweep(units, o, nullptr, nullptr)))));
 }
 
 TEST_CASE("a cancelled sweep keeps its finished rows") {
@@ -125,19 +164,33 @@ TEST_CASE("a cancelled sweep keeps its finished rows") {
 }
 
 TEST_CASE("runs.csv errors name the file, line and column") {
-  CHECK_THROWS_WITH(ParseRunsCsv("nonsense\n", "a/runs.csv"),
-                    doctest::Contains("a/runs.csv: line 1: expected the header \"scenario,state,"));
+  const std::string vehicles = "run,vehicle,model,type,maneuvers\n0,1,l1,0,PP\n", values = "scenario,state,field,value\n";
+  CHECK_THROWS_WITH(ParseRunTables("nonsense\n", vehicles, values, "a"),
+                    doctest::Contains("a/runs.csv: line 1: expected the header \"run,scenario,state,"));
   const std::string header =
-      "scenario,state,state_values,population,types,mode,outcomes,success,crash,expected_min_gap_m,"
-      "min_gap_m,avoidable,best_min_gap_m,maneuvers\n";
-  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x,l1,0;0,enumerated,3,high,0,1,1,1,2,m\n", "r.csv"),
-                    "r.csv: line 2, column 8: expected a number, got \"high\"");
-  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x,l1,0;0,enumerated,3,1,0,1,1,yes,2,m\n", "r.csv"),
-                    "r.csv: line 2, column 12: expected 0 or 1, got \"yes\"");
-  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,x\n", "r.csv"),
-                    "r.csv: line 2: expected 14 fields, got 3");
-  CHECK_THROWS_WITH(ParseRunsCsv(header + "pp,0,\"x,l1\n", "r.csv"),
-                    "r.csv: line 2: unterminated quoted field");
+      "run,scenario,state,population,mode,outcomes,success,crash,expected_min_gap_m,min_gap_m,avoidable,"
+      "best_min_gap_m\n";
+  CHECK_THROWS_WITH(ParseRunTables(header + "0,pp,0,l1,enumerated,3,high,0,1,1,1,2\n", vehicles, values, "r"),
+                    "r/runs.csv: line 2, column 7: expected a number, got \"high\"");
+  CHECK_THROWS_WITH(ParseRunTables(header + "0,pp,0,l1,enumerated,3,1,0,1,1,yes,2\n", vehicles, values, "r"),
+                    "r/runs.csv: line 2, column 11: expected 0 or 1, got \"yes\"");
+  CHECK_THROWS_WITH(ParseRunTables(header + "0,pp,0\n", vehicles, values, "r"), "r/runs.csv: line 2: expected 12 fields, got 3");
+  CHECK_THROWS_WITH(ParseRunTables(header + "0,pp,\"x,l1\n", vehicles, values, "r"), "r/runs.csv: line 2: unterminated quoted field");
+  CHECK_THROWS_WITH(ParseRunTables(header + "3,pp,0,l1,enumerated,3,1,0,1,1,1,2\n", vehicles, values, "r"),
+                    "r/runs.csv: line 2, column 1: expected run 0 (runs are numbered in order)");
+  const std::string run = header + "0,pp,0,l1,enumerated,3,1,0,1,1,1,2\n";
+  CHECK_THROWS_WITH(ParseRunTables(run, "run,vehicle,model,type,maneuvers\n5,1,l1,0,PP\n", values, "r"),
+                    "r/runs_vehicles.csv: line 2, column 1: no run 5 in r/runs.csv");
+  CHECK_THROWS_WITH(ParseRunTables(run, "run,vehicle,model,type,maneuvers\n", values, "r"),
+                    doctest::Contains("r/runs_vehicles.csv: run of pp state 0 has no vehicles"));
+  CHECK_THROWS_WITH(ParseRunTables(run, vehicles, values + "pp,0,/vehicles/0/speed_mps,fast\n", "r"),
+                    "r/state_values.csv: line 2, column 4: expected a number, got \"fast\"");
+  // a well-formed one reads back
+  const std::vector<SweepRow> ok = ParseRunTables(run, vehicles, values + "pp,0,/vehicles/0/speed_mps,8\n", "r");
+  REQUIRE(ok.size() == 1);
+  CHECK(ok[0].state_values == "/vehicles/0/speed_mps=8");
+  CHECK(ok[0].types == std::vector<double>{0.0});
+  CHECK(ok[0].maneuvers == std::vector<std::string>{"PP"});
 }
 
 TEST_CASE("unavoidable states are counted apart, and the avoidable crash rate leaves them out") {
