@@ -20,6 +20,7 @@ add_library(gdch_render STATIC
   belief_view.cpp
   tree_view.cpp
   offscreen_renderer.cpp
+  assets.cpp
   ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp
 )
 # the backend is the package's code: its warnings are not ours, and its bundled GL loader
@@ -29,7 +30,7 @@ set_source_files_properties(${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp PROPERT
 target_include_directories(gdch_render PUBLIC ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends
                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gdch>)
 target_link_libraries(gdch_render PUBLIC gdch_core ${IMGUI_LIBRARY} stb OpenGL::OpenGL OpenGL::EGL ${CMAKE_DL_LIBS})
-# the interface font of assets/ (AssetFontPath): $GDCH_ASSETS_DIR, else the source tree's, else
+# the assets folder (render/assets.h): $GDCH_ASSETS_DIR, else the source tree's, else
 # the installed copy
 target_compile_definitions(gdch_render PRIVATE GDCH_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets"
                            GDCH_INSTALLED_ASSETS_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gdch/assets")

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 
 #define GL_GLEXT_PROTOTYPES
 #include <EGL/egl.h>
@@ -18,6 +17,7 @@
 
 #include <stdexcept>
 
+#include "render/assets.h"
 #include "render/imgui_canvas.h"
 
 namespace gdch::render {
@@ -74,39 +74,6 @@ struct KeepImGuiContext {
 
 }  // namespace
 
-namespace {
-
-bool Readable(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f) std::fclose(f);
-  return f != nullptr;
-}
-
-// the running program's folder ("" when the system does not say)
-std::string ProgramFolder() {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string() : exe.parent_path().string();
-}
-
-}  // namespace
-
-std::string AssetsDir() {
-  if (const char* dir = std::getenv("GDCH_ASSETS_DIR"); dir && *dir) return dir;
-  const std::string font = "/fonts/DejaVuSans.ttf";
-  // an installed program's share/gdch/assets beside its bin/, wherever the prefix was moved;
-  // else the source tree a build was configured from; else the configured install prefix
-  const std::string program = ProgramFolder();
-  if (!program.empty() && Readable(program + "/../share/gdch/assets" + font))
-    return std::filesystem::weakly_canonical(program + "/../share/gdch/assets").string();
-  if (Readable(GDCH_ASSETS_DIR + font)) return GDCH_ASSETS_DIR;
-  return GDCH_INSTALLED_ASSETS_DIR;
-}
-
-std::string AssetFontPath() { return AssetsDir() + "/fonts/DejaVuSans.ttf"; }
-
-std::string AssetMonoFontPath() { return AssetsDir() + "/fonts/DejaVuSansMono.ttf"; }
-
 OffscreenRenderer::OffscreenRenderer(Context context, const std::string& font_path)
     : state_(std::make_unique<State>()) {
   State& s = *state_;
@@ -117,10 +84,7 @@ OffscreenRenderer::OffscreenRenderer(Context context, const std::string& font_pa
   ImGui::SetCurrentContext(s.imgui);
   ImGui::GetIO().IniFilename = nullptr;
   // the studio's font, rasterised large enough that figure text scales down cleanly
-  if (std::FILE* f = std::fopen(font_path.c_str(), "rb")) {
-    std::fclose(f);
-    ImGui::GetIO().Fonts->AddFontFromFileTTF(font_path.c_str(), 26.0f);
-  }
+  if (FileReadable(font_path)) ImGui::GetIO().Fonts->AddFontFromFileTTF(font_path.c_str(), 26.0f);
   ImGui::GetIO().DisplaySize = ImVec2(64, 64);
   if (!ImGui_ImplOpenGL3_Init("#version 330 core"))
     throw std::runtime_error("Dear ImGui's OpenGL 3 backend failed to start");

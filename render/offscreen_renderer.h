@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "render/assets.h"
 #include "render/scene.h"
 #include "render/view_transform.h"
 
@@ -22,15 +23,6 @@ struct Image {
     return Color{rgba[k], rgba[k + 1], rgba[k + 2], rgba[k + 3]};
   }
 };
-
-/// The folder of gdch's assets: $GDCH_ASSETS_DIR when set; else an installed program's
-/// ../share/gdch/assets beside its bin/ (so a moved prefix still finds them); else the
-/// source tree's assets/ the build was configured from; else the configured install path.
-std::string AssetsDir();
-/// The interface font there (DejaVu Sans, fonts/DejaVuSans.ttf).
-std::string AssetFontPath();
-/// Its monospaced face (DejaVu Sans Mono, fonts/DejaVuSansMono.ttf).
-std::string AssetMonoFontPath();
 
 class OffscreenRenderer {
  public:

@@ -7,7 +7,7 @@
 #include "core/base/input_error.h"
 #include "core/base/printable_text.h"
 #include "core/base/version.h"
-#include "render/offscreen_renderer.h"
+#include "render/assets.h"
 
 namespace gdch::cli {
 

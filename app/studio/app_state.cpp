@@ -1,7 +1,6 @@
 #include "app/studio/app_state.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "app/studio/user_messages.h"
@@ -149,12 +148,9 @@ std::string AppState::DeleteVehicle(int vehicle) {
   if (s.vehicles.empty()) return "a scenario needs a vehicle";
   // sweep axes of the vehicles after it keep naming the same vehicles
   for (SweepAxis& axis : s.sweep) {
-    const std::string prefix = "/vehicles/";
-    if (axis.field.rfind(prefix, 0) != 0) continue;
-    char* end = nullptr;
-    const long k = std::strtol(axis.field.c_str() + prefix.size(), &end, 10);
-    if (end != axis.field.c_str() + prefix.size() && k > vehicle)
-      axis.field = prefix + std::to_string(k - 1) + end;
+    std::string rest;
+    const int k = VehicleIndexOf(axis.field, &rest);
+    if (k > vehicle) axis.field = "/vehicles/" + std::to_string(k - 1) + (rest.empty() ? "" : "/" + rest);
   }
   const std::string error = Apply("delete " + name, "", s);
   if (error.empty()) selected = -1;
@@ -341,6 +337,7 @@ std::vector<std::vector<Vec2>> AppState::DrivenTrails(double within_s) const {
   std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
   tree.NodeMembers(cursor.level, cursor.node, members.data());
   const std::vector<PathPose> now = PosesWithinStep(within_s);
+  const std::vector<int> step = StepTrajectories();
   std::vector<std::vector<Vec2>> trails(static_cast<size_t>(tree.vehicle_count()));
   for (int i = 0; i < tree.vehicle_count(); ++i) {
     const VehicleLattice& lat = tree.lattice(i);
@@ -353,9 +350,9 @@ std::vector<std::vector<Vec2>> AppState::DrivenTrails(double within_s) const {
     trail.push_back(tree.world().path(lat.path_index()).PoseAt(lat.nodes()[static_cast<size_t>(lat.level_node_begin(0))].state.s_m).position);
     for (auto t = taken.rbegin(); t != taken.rend(); ++t)
       for (const TrajectorySample& x : lat.trajectories()[static_cast<size_t>(*t)].step) trail.emplace_back(x.x_m, x.y_m);
-    const int step = StepTrajectories()[static_cast<size_t>(i)];
-    if (step >= 0)
-      for (const TrajectorySample& x : lat.trajectories()[static_cast<size_t>(step)].step)
+    const int t = step[static_cast<size_t>(i)];
+    if (t >= 0)
+      for (const TrajectorySample& x : lat.trajectories()[static_cast<size_t>(t)].step)
         if (x.t_s < within_s) trail.emplace_back(x.x_m, x.y_m);
     trail.push_back(now[static_cast<size_t>(i)].position);
   }

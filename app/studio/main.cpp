@@ -26,6 +26,7 @@
 #include "core/base/input_error.h"
 #include "core/io/scenario_json.h"
 #include "core/scenario/scenario_templates.h"
+#include "render/assets.h"
 #include "render/offscreen_renderer.h"
 
 namespace fs = std::filesystem;
@@ -200,11 +201,8 @@ GLFWwindow* OpenWindow(bool automated, const char* ini) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = ini;
-  const std::string font = render::AssetFontPath();
-  if (std::FILE* f = std::fopen(font.c_str(), "rb"))
-    std::fclose(f);
-  else
-    std::fprintf(stderr, "gdch-studio: %s not found; using the built-in font\n", font.c_str());
+  if (!render::FileReadable(render::AssetFontPath()))
+    std::fprintf(stderr, "gdch-studio: %s not found; using the built-in font\n", render::AssetFontPath().c_str());
   ImGui::StyleColorsLight();
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
@@ -346,17 +344,11 @@ class StudioRun {
     applied_scale_ = layout.ui_scale;
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
-    const std::string font = render::AssetFontPath();
-    std::FILE* f = std::fopen(font.c_str(), "rb");
-    if (f) {
-      std::fclose(f);
+    const std::string font = render::AssetFontPath(), mono = render::AssetMonoFontPath();
+    if (render::FileReadable(font)) {
       io.Fonts->AddFontFromFileTTF(font.c_str(), 15.0f * applied_scale_);
       // the second font: the monospaced face for tables (PushMonospace), when it is there
-      const std::string mono = render::AssetMonoFontPath();
-      if (std::FILE* m = std::fopen(mono.c_str(), "rb")) {
-        std::fclose(m);
-        io.Fonts->AddFontFromFileTTF(mono.c_str(), 14.0f * applied_scale_);
-      }
+      if (render::FileReadable(mono)) io.Fonts->AddFontFromFileTTF(mono.c_str(), 14.0f * applied_scale_);
     } else {
       ImFontConfig config;
       config.SizePixels = 13.0f * applied_scale_;

@@ -25,7 +25,8 @@ std::string VehicleWords(const Scenario& s, size_t index) {
   return "V" + std::to_string(v.id) + (v.name.empty() ? "" : " (" + v.name + ")");
 }
 
-// the index N of a pointer "/vehicles/N/..." (-1 when it is not one)
+}  // namespace
+
 int VehicleIndexOf(const std::string& pointer, std::string* rest) {
   const std::string prefix = "/vehicles/";
   if (pointer.rfind(prefix, 0) != 0) return -1;
@@ -35,8 +36,6 @@ int VehicleIndexOf(const std::string& pointer, std::string* rest) {
   if (rest) *rest = *end == '/' ? std::string(end + 1) : std::string();
   return static_cast<int>(n);
 }
-
-}  // namespace
 
 std::string NumberFieldRefusal(const std::string& field, double value, double lo, double hi) {
   if (value >= lo && value <= hi) return "";

@@ -20,6 +20,10 @@ std::string NumberFieldRefusal(const std::string& field, double value, double lo
 /// "/road/...: " the road. A message without a pointer is returned as it is.
 std::string InUserTerms(const Scenario& scenario, const std::string& message);
 
+/// The index N of a JSON pointer "/vehicles/N/..." (-1 when it is not one); `rest` (when
+/// given) receives what follows "/vehicles/N/" ("speed_mps", "" for "/vehicles/N").
+int VehicleIndexOf(const std::string& pointer, std::string* rest);
+
 /// Where vehicle `index` is named besides its own entry: the success condition's roles and
 /// the sweep axes whose field is one of its ("the success condition (turning vehicle)",
 /// "sweep axis 2 (/vehicles/0/s0_m)").

@@ -2,7 +2,7 @@
 # The studio driven as a user drives it: a real window under Xvfb, keys and clicks from
 # xdotool, the screen grabbed with ffmpeg. Unsaved edits survive New and Quit (Cancel keeps
 # them), Discard replaces the document, a panel hidden from the View menu stays hidden in the
-# next session until View > Reset layout, and Export through its dialog writes the proposed
+# next start until View > Reset layout, and Export through its dialog writes the proposed
 # file. Run serially (ctest RUN_SERIAL): keystrokes must not race other windows.
 # Usage: window_test.sh STUDIO ROOT   (runs itself under xvfb-run when there is no display)
 set -u
@@ -67,7 +67,7 @@ ended() {
 cp "$root/scenarios/lt.json" "$tmp/doc.json"
 cp "$tmp/doc.json" "$tmp/original.json"
 
-# [SECTION] session 1: an unsaved edit survives New and Quit; the Inspector hidden; Export
+# [SECTION] first start: an unsaved edit survives New and Quit; the Inspector hidden; Export
 printf 'move 1 14.5\ninteractive\n' >"$tmp/edit.script"
 start "$tmp/edit.script"
 check "the edit marks the title" title_matches 'doc\.json \*$'
@@ -99,7 +99,7 @@ check "Quit with nothing unsaved ends at once" ended
 check "the saved file holds the edit" grep -q '"s0_m": 14.5' "$tmp/doc.json"
 check "the layout is saved with the Inspector hidden" grep -qx 'hidden=Inspector' "$tmp/config/gdch/layout.txt"
 
-# [SECTION] session 2: the layout as left; Discard replaces the document
+# [SECTION] second start: the layout as left; Discard replaces the document
 cp "$tmp/doc.json" "$tmp/saved.json"
 printf 'move 1 16\ninteractive\n' >"$tmp/edit2.script"
 start "$tmp/edit2.script"
@@ -112,7 +112,7 @@ key ctrl+q
 check "Quit ends at once (the new document has no edits)" ended
 check "the hidden Inspector came back hidden and stays so" grep -qx 'hidden=Inspector' "$tmp/config/gdch/layout.txt"
 
-# [SECTION] session 3: View > Reset layout
+# [SECTION] third start: View > Reset layout
 printf 'interactive\n' >"$tmp/idle.script"
 start "$tmp/idle.script"
 click "${view_menu[@]}"

@@ -1,0 +1,19 @@
+// Where gdch's run-time files are: the assets folder and its fonts.
+#pragma once
+
+#include <string>
+
+namespace gdch::render {
+
+/// The folder of gdch's assets: $GDCH_ASSETS_DIR when set; else an installed program's
+/// ../share/gdch/assets beside its bin/ (so a moved prefix still finds them); else the
+/// source tree's assets/ the build was configured from; else the configured install path.
+std::string AssetsDir();
+/// The interface font there (DejaVu Sans, fonts/DejaVuSans.ttf).
+std::string AssetFontPath();
+/// Its monospaced face (DejaVu Sans Mono, fonts/DejaVuSansMono.ttf).
+std::string AssetMonoFontPath();
+/// True when `path` can be opened for reading.
+bool FileReadable(const std::string& path);
+
+}  // namespace gdch::render
