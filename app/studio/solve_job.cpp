@@ -21,6 +21,7 @@ void SolveJob::Start(const Scenario& scenario, const std::string& model,
   Cancel();
   Wait();
   cancel_ = false;
+  progress_ = -1.0;
   running_ = true;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -70,11 +71,14 @@ void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> typ
   try {
     // the tree: pair tables over every trajectory pair (the longest phase)
     out->scenario = scenario;
-    out->tree = std::make_unique<GameTree>(out->scenario);
+    progress_ = 0.0;
+    out->tree = std::make_unique<GameTree>(out->scenario, 0, GameTree::LikeNodes::kFind,
+                                           [this](double f) { progress_ = f; });
     if (cancel_) throw std::runtime_error("cancelled");
     {
       std::lock_guard<std::mutex> lock(mutex_);
       phase_ = "solving";
+      progress_ = 0.0;
     }
     // every vehicle's solution along the played branches
     out->session = std::make_unique<SolveSession>(*out->tree);
@@ -87,7 +91,8 @@ void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> typ
     if (compare_models)
       for (const std::string& m : out->session->registry().Names())
         ahead.push_back(HomogeneousAssignment(out->scenario, m));
-    PrepareRuns(*out->session, ahead, {out->types}, 0, [this] { return cancel_.load(); });
+    PrepareRuns(*out->session, ahead, {out->types}, 0, [this] { return cancel_.load(); },
+                [this](double f) { progress_ = f; });
     if (cancel_) throw std::runtime_error("cancelled");
     out->play = SolvePlay(*out->session, out->assignment, out->types, 2000);
     for (size_t k = 0; k < out->play.nodes.size(); ++k)

@@ -52,8 +52,8 @@ class SolveJob {
   bool running() const { return running_.load(); }
   /// "building tree", "solving", "comparing models", "" when idle.
   std::string phase() const;
-  /// How far the phase is, in [0, 1], where it can be counted (comparing models); -1 where
-  /// it cannot.
+  /// How far the phase is, in [0, 1]: the tree's cells and edges built, the solvers' jobs
+  /// done, the models compared; -1 before the first phase starts.
   double progress() const { return progress_.load(); }
   /// Seconds since the solve under way started (0 when idle).
   double elapsed_s() const;

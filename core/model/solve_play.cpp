@@ -290,13 +290,19 @@ size_t SolvePlays(SolveSession& session, const std::vector<PlayRequest>& request
 
 void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,
                  const std::vector<std::vector<double>>& combinations, int threads,
-                 const std::function<bool()>& stop) {
+                 const std::function<bool()>& stop, const std::function<void(double)>& progress) {
   AheadPlan plan(combinations);
   for (const std::vector<VehicleModel>& assignment : assignments)
     for (size_t i = 0; i < assignment.size(); ++i)
       if (const BehaviourModel* model = session.registry().Find(assignment[i].model))
         model->PlanAhead(plan, static_cast<int>(i), assignment[i].options);
   const std::vector<AheadJob*> jobs = plan.jobs();
+  size_t done = 0;
+  const auto job_done = [&] {
+    ++done;
+    if (progress) progress(double(done) / double(std::max<size_t>(1, jobs.size())));
+  };
+  if (progress) progress(jobs.empty() ? 1.0 : 0.0);
   // a job that reads none of the others' results, nor they any of its, runs on a thread of
   // its own beside them: the tails of their phases, where one of their threads waits for the
   // other's last task, and the serial stretches between them are filled with its work
@@ -306,7 +312,10 @@ void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleMod
     for (size_t k = 0; k < jobs.size() && !beside; ++k)
       if ((beside = jobs[k]->PrepareBeside(session, combinations, threads, stop))) beside_job = k;
   if (!beside) {
-    for (AheadJob* job : jobs) job->Run(session, combinations, threads, stop);
+    for (AheadJob* job : jobs) {
+      job->Run(session, combinations, threads, stop);
+      job_done();
+    }
     return;
   }
   std::exception_ptr beside_error;
@@ -319,7 +328,10 @@ void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleMod
   });
   try {
     for (size_t k = 0; k < jobs.size(); ++k)
-      if (k != beside_job) jobs[k]->Run(session, combinations, threads, stop);
+      if (k != beside_job) {
+        jobs[k]->Run(session, combinations, threads, stop);
+        job_done();
+      }
   } catch (...) {
     beside_thread.join();
     throw;
@@ -327,6 +339,7 @@ void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleMod
   beside_thread.join();
   if (beside_error) std::rethrow_exception(beside_error);
   beside->Commit();
+  job_done();
 }
 
 std::vector<std::vector<double>> AllTypeCombinations(const std::vector<double>& grid, int vehicles) {

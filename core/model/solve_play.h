@@ -88,10 +88,13 @@ size_t SolvePlays(SolveSession& session, const std::vector<PlayRequest>& request
 /// others on a thread of its own (AheadJob::PrepareBeside). The results are unchanged;
 /// SolvePlay then finds them in the session. For callers that solve many runs on one tree
 /// (`gdch solve --types all`); those that already run games in parallel (sweeps, match rates)
-/// do not need it. `stop`, when given, interrupts it (what was solved is kept).
+/// do not need it. `stop`, when given, interrupts it (what was solved is kept). `progress`,
+/// when given, is called on the calling thread with the share of the plan's jobs done, in
+/// [0, 1], after each job (1 at the end).
 void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,
                  const std::vector<std::vector<double>>& combinations, int threads = 0,
-                 const std::function<bool()>& stop = {});
+                 const std::function<bool()>& stop = {},
+                 const std::function<void(double)>& progress = {});
 
 /// The trajectories a vehicle is taken to play from a solution: all members of a set, the
 /// most probable ones of a distribution.

@@ -14,6 +14,7 @@
 #include <exception>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <optional>
 
 #include "core/base/input_error.h"
@@ -39,13 +40,15 @@ int PairIndex(int i, int j, int n) {
 
 // [SECTION] construction and budget
 
-GameTree::GameTree(const Scenario& scenario, int threads, LikeNodes like)
+GameTree::GameTree(const Scenario& scenario, int threads, LikeNodes like,
+                   const std::function<void(double)>& progress)
     : scenario_(scenario),
       world_(scenario.road),
       game_(scenario.game),
       safety_(scenario.game.safety, scenario.game.crash_gap_m) {
   const auto t0 = std::chrono::steady_clock::now();
   threads_ = ThreadCount(threads);
+  if (progress) build_progress_ = &progress;
   levels_ = static_cast<int>(std::lround(game_.dt_h_s / game_.dt_p_s));
   BuildLattices();
   CheckSizeAgainstBudget();
@@ -54,6 +57,8 @@ GameTree::GameTree(const Scenario& scenario, int threads, LikeNodes like)
   IndexLikeNodes(like == LikeNodes::kNone);
   BuildPairTables();
   BuildEdges();
+  if (build_progress_) (*build_progress_)(1.0);
+  build_progress_ = nullptr;
   build_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -408,11 +413,32 @@ void FillRows(const PairCellRule& rule, DistinctTable& d, int row_begin, int row
   }
 }
 
+// the share of a build done, reported to its observer one call at a time: the pair tables'
+// cells take the build from kTablesFrom to kEdgesFrom, the edges the rest
+constexpr double kTablesFrom = 0.02, kEdgesFrom = 0.9;
+class BuildProgress {
+ public:
+  BuildProgress(const std::function<void(double)>* observer, double from, double to, int64_t total)
+      : observer_(observer), from_(from), to_(to), total_(std::max<int64_t>(1, total)) {}
+  void Add(int64_t work) {
+    if (!observer_) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ += work;
+    (*observer_)(from_ + (to_ - from_) * std::min(1.0, double(done_) / double(total_)));
+  }
+
+ private:
+  const std::function<void(double)>* observer_;
+  double from_, to_;
+  int64_t total_, done_ = 0;
+  std::mutex mutex_;
+};
+
 // the distinct tables' cells. Rows are independent: split over the cores (the result does
 // not depend on how), in blocks taken as the threads come free: near pairs, which cost the
 // exact distances, cluster in some rows, so equal shares would not take equal time
 void FillDistinctTables(const PairCellRule& rule, std::vector<DistinctTable>& distinct,
-                        int threads) {
+                        int threads, BuildProgress& progress) {
   for (DistinctTable& d : distinct) {
     d.gap.resize(size_t(d.rows()) * d.cols());
     d.value.resize(d.gap.size());
@@ -426,6 +452,7 @@ void FillDistinctTables(const PairCellRule& rule, std::vector<DistinctTable>& di
   }
   ParallelFor(blocks.size(), std::max(1, threads), [&](size_t b, int) {
     FillRows(rule, *blocks[b].first, blocks[b].second.first, blocks[b].second.second);
+    progress.Add(int64_t(blocks[b].second.second - blocks[b].second.first) * blocks[b].first->cols());
   });
 }
 
@@ -451,6 +478,16 @@ void GameTree::BuildPairTables() {
   const double far = safety_.SaturationDistance();
   LayOutPairTables();
   const DistinctSequences sequences = PackDistinctSequences(lattices_, levels_, threads_);
+  int64_t cells = 0;
+  for (int k = 0; k < levels_; ++k)
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j) {
+        cells += int64_t(sequences.steps[i][k].packed.size()) * sequences.steps[j][k].packed.size();
+        if (k + 1 == levels_)
+          cells += int64_t(sequences.continuations[i].packed.size()) * sequences.continuations[j].packed.size();
+      }
+  BuildProgress progress(build_progress_, kTablesFrom, kEdgesFrom, cells);
+  if (build_progress_) (*build_progress_)(kTablesFrom);
   for (int k = 0; k < levels_; ++k) {
     const bool last = k + 1 == levels_;
     for (int i = 0; i < n; ++i) {
@@ -465,7 +502,7 @@ void GameTree::BuildPairTables() {
           distinct[1].a = &sequences.continuations[i];
           distinct[1].b = &sequences.continuations[j];
         }
-        FillDistinctTables(rule, distinct, threads_);
+        FillDistinctTables(rule, distinct, threads_, progress);
         const PairTable& step = pair_tables_[k][PairIndex(i, j, n)];
         SpreadDistinct(distinct[0], step.rows, step.cols, Gaps(step), Values(step));
         if (last) {
@@ -483,6 +520,9 @@ void GameTree::BuildPairTables() {
 void GameTree::BuildEdges() {
   const int n = vehicle_count();
   safety_edges_.resize(levels_);
+  int64_t edges = 0;
+  for (int k = 0; k < levels_; ++k) edges += edge_count_[k];
+  BuildProgress progress(build_progress_, kEdgesFrom, 1.0, edges);
   for (int k = 0; k < levels_; ++k) {
     const bool last = k + 1 == levels_;
     // unwritten until the blocks below write every edge (each thread touches its own pages)
@@ -494,7 +534,9 @@ void GameTree::BuildEdges() {
     const int workers = std::max(1, threads_);
     const int blocks = nodes < 64 ? 1 : 4 * workers;
     ParallelFor(size_t(blocks), workers, [&](size_t b, int) {
-      BuildEdgeBlock(k, nodes * int64_t(b) / blocks, nodes * int64_t(b + 1) / blocks);
+      const int64_t begin = nodes * int64_t(b) / blocks, end = nodes * int64_t(b + 1) / blocks;
+      BuildEdgeBlock(k, begin, end);
+      progress.Add(edge_begin_[k][end] - edge_begin_[k][begin]);
     });
   }
 }

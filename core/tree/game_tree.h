@@ -53,8 +53,12 @@ class GameTree {
   /// parallel (sweeps, match rates) pass 1 so the cores are not oversubscribed.
   /// `like`: kNone makes every node its own kind (LikeNode), so every model computes at every
   /// node, as a check that sharing the work of like nodes changes nothing.
+  /// `progress`, when given, is called with the fraction built so far, in [0, 1], as the
+  /// pair tables and edges fill (by count of cells and edges done; from the building threads,
+  /// one call at a time, so it must not touch the tree).
   enum class LikeNodes { kFind, kNone };
-  explicit GameTree(const Scenario& scenario, int threads = 0, LikeNodes like = LikeNodes::kFind);
+  explicit GameTree(const Scenario& scenario, int threads = 0, LikeNodes like = LikeNodes::kFind,
+                    const std::function<void(double)>& progress = {});
   /// A tree with the given utilities and no geometry (gaps are reported as 0 where u_s is -1
   /// and 10 m elsewhere).
   explicit GameTree(const SyntheticGame& game);
@@ -177,6 +181,8 @@ class GameTree {
   SafetyCurve safety_;
   int levels_ = 0;
   int threads_ = 0;
+  // the build's progress observer (set during construction only)
+  const std::function<void(double)>* build_progress_ = nullptr;
   std::vector<VehicleLattice> lattices_;
   std::vector<int64_t> node_count_, edge_count_;
   std::vector<std::vector<int64_t>> edge_begin_;           // per level, node_count + 1 entries

@@ -991,6 +991,18 @@ TEST_CASE("level-k and robust solvers solved ahead on two threads equal those so
   // solving ahead again finds everything held
   PrepareRuns(ahead, {HomogeneousAssignment(lt, "l1")}, combos, 2);
   CHECK(&LevelKFor(ahead, 1, lt.game.type_grid[2], {}) == held);
+  // the progress of a plan of several jobs (every model: level-k, robust, QLk, equilibria),
+  // one beside the others: 0 first, then a rise per job to 1
+  std::vector<std::vector<VehicleModel>> every;
+  for (const std::string& m : ahead.registry().Names()) every.push_back(HomogeneousAssignment(lt, m));
+  SolveSession reported(tree);
+  std::vector<double> seen;
+  PrepareRuns(reported, every, combos, 2, {}, [&](double f) { seen.push_back(f); });
+  REQUIRE(seen.size() >= 4);
+  CHECK(seen.front() == 0.0);
+  CHECK(seen.back() == 1.0);
+  CHECK(std::is_sorted(seen.begin(), seen.end()));
+  CHECK(std::adjacent_find(seen.begin(), seen.end()) == seen.end());
 }
 
 TEST_CASE("solutions do not depend on what the session solved before (shared per-type caches)") {

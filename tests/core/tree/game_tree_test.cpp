@@ -154,6 +154,31 @@ TEST_CASE("raw utilities equal an independent recomputation from the trajectorie
   }
 }
 
+TEST_CASE("the build reports its progress rising to 1, and the tree is the same without it") {
+  for (const char* name : {"lt", "ic"}) {
+    CAPTURE(name);
+    const Scenario s = test::Shipped(name);
+    std::vector<double> seen;
+    const GameTree observed(s, 2, GameTree::LikeNodes::kFind, [&](double f) { seen.push_back(f); });
+    const GameTree plain(s, 2);
+    // one call per block of pair-table rows and of edges: many, rising, ending at 1
+    REQUIRE(seen.size() > 10);
+    CHECK(std::is_sorted(seen.begin(), seen.end()));
+    CHECK(seen.front() >= 0.0);
+    CHECK(seen.back() == 1.0);
+    // both reach the middle of the range: the tables' share and the edges' share are reported
+    CHECK(std::count_if(seen.begin(), seen.end(), [](double f) { return f > 0.1 && f < 0.9; }) > 0);
+    CHECK(std::count_if(seen.begin(), seen.end(), [](double f) { return f > 0.9 && f < 1.0; }) > 0);
+    int64_t differ = 0;
+    for (int k = 0; k < plain.levels(); ++k) {
+      REQUIRE(observed.edge_count(k) == plain.edge_count(k));
+      for (int64_t e = 0; e < plain.edge_count(k); ++e)
+        for (int i = 0; i < plain.vehicle_count(); ++i) differ += observed.safety(k, e, i) != plain.safety(k, e, i);
+    }
+    CHECK(differ == 0);
+  }
+}
+
 TEST_CASE("progress is the step length over the step's share of the normalisation length") {
   const Scenario s = test::Shipped("lt");
   const GameTree tree(s);
