@@ -89,9 +89,9 @@ void WritePlot(const std::string& path, const std::string& title, const std::str
   memory.title = title + ": tree memory";
   memory.x_label = x_label;
   memory.y_label = "MiB";
-  render::PlotSeries tree{"tree build", render::VehicleColor(0), {}, true, {}},
-      solve{"5 models, 1 type combination", render::VehicleColor(1), {}, true, {}},
-      mib{"tree arrays", render::VehicleColor(2), {}, true, {}};
+  render::PlotSeries tree{"tree build", render::Palette().Vehicle(0), {}, true, {}},
+      solve{"5 models, 1 type combination", render::Palette().Vehicle(1), {}, true, {}},
+      mib{"tree arrays", render::Palette().Vehicle(2), {}, true, {}};
   double x_min = 1e300, x_max = -1e300, t_max = 0.01, m_max = 1;
   for (const Point& p : points) {
     if (p.factor != factor || p.refused) continue;

@@ -39,4 +39,8 @@ std::string AssetFontPath() { return AssetsDir() + "/fonts/DejaVuSans.ttf"; }
 
 std::string AssetMonoFontPath() { return AssetsDir() + "/fonts/DejaVuSansMono.ttf"; }
 
+std::string AssetPalettePath() { return AssetsDir() + "/palette.txt"; }
+
+std::string AssetDefaultLayoutPath() { return AssetsDir() + "/layout-default.txt"; }
+
 }  // namespace gdch::render

@@ -13,6 +13,10 @@ std::string AssetsDir();
 std::string AssetFontPath();
 /// Its monospaced face (DejaVu Sans Mono, fonts/DejaVuSansMono.ttf).
 std::string AssetMonoFontPath();
+/// The colours of scene figures (palette.txt; render/palette.h reads it).
+std::string AssetPalettePath();
+/// The studio's default arrangement of panels (layout-default.txt).
+std::string AssetDefaultLayoutPath();
 /// True when `path` can be opened for reading.
 bool FileReadable(const std::string& path);
 

@@ -42,7 +42,7 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
       if (h.resets[k]) scene.Add(MakeText(Vec2(x - 18, height - top + 10), "reset", 12, "reset:" + std::to_string(k)));
       for (int m = 0; m < models; ++m) {
         const double xm = x + (m == 0 ? -14.0 : 14.0) * (models > 1 ? 1 : 0);
-        const Color c = VehicleColor(m == 0 ? 0 : 2);
+        const Color c = Palette().Vehicle(m == 0 ? 0 : 2);
         int lo = -1, hi = -1;
         for (int g = 0; g < types; ++g) {
           if (!(h.masks[k][m] >> g & 1)) continue;
@@ -84,7 +84,7 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
         Primitive r;
         r.kind = PrimitiveKind::kPolygon;
         r.points = {{x, y1 - cell + 1}, {x + cell - 1, y1 - cell + 1}, {x + cell - 1, y1}, {x, y1}};
-        r.color = on ? VehicleColor(0) : Color{230, 230, 230, 255};
+        r.color = on ? Palette().Vehicle(0) : Color{230, 230, 230, 255};
         r.tag = on ? "belief:" + std::to_string(k) + ":" + h.models[m] + ":" + Num(h.type_grid[g]) : "empty";
         scene.Add(r);
       }

@@ -76,6 +76,7 @@ void AddSeries(Scene& scene, const PlotSeries& s, const PlotPanel& p, Map map) {
 }  // namespace
 
 Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int height) {
+  const Palette colors;  // charts keep the built-in colours
   Scene scene;
   scene.Include(Vec2(0, 0));
   scene.Include(Vec2(width, height));
@@ -94,17 +95,17 @@ Scene BuildPlotFigure(const std::vector<PlotPanel>& panels, int width, int heigh
     // frame, ticks and labels
     Primitive frame =
         MakeLine({{x0, y0}, {x0 + panel_w, y0}, {x0 + panel_w, y0 + panel_h}, {x0, y0 + panel_h}},
-                 kText, 1.0, "axes:" + p.title);
+                 colors.text, 1.0, "axes:" + p.title);
     frame.closed = true;
     scene.Add(frame);
     for (double t : NiceTicks(p.x_min, p.x_max, 6)) {
       const Vec2 a = map(t, p.y_min);
-      scene.Add(MakeLine({a, a - Vec2(0, 5)}, kText, 1.0, "tick:" + p.title + ":x"));
+      scene.Add(MakeLine({a, a - Vec2(0, 5)}, colors.text, 1.0, "tick:" + p.title + ":x"));
       scene.Add(MakeText(a - Vec2(8, 8), Format(t), 12, "ticklabel:" + p.title));
     }
     for (double t : NiceTicks(p.y_min, p.y_max, 6)) {
       const Vec2 a = map(p.x_min, t);
-      scene.Add(MakeLine({a, a - Vec2(5, 0)}, kText, 1.0, "tick:" + p.title + ":y"));
+      scene.Add(MakeLine({a, a - Vec2(5, 0)}, colors.text, 1.0, "tick:" + p.title + ":y"));
       scene.Add(MakeText(a - Vec2(38, -6), Format(t), 12, "ticklabel:" + p.title));
     }
     scene.Add(MakeText(Vec2(x0 + 0.5 * panel_w - 4.0 * p.title.size(), y0 + panel_h + 25), p.title,
@@ -160,7 +161,7 @@ std::vector<PlotPanel> SweepPanels(const std::vector<SummaryRow>& rows) {
       for (const SummaryRow& r : rows)
         if (r.scenario == sc && r.population == models[m])
           p.series.push_back({models[m],
-                              VehicleColor(static_cast<int>(m)),
+                              Palette().Vehicle(static_cast<int>(m)),
                               {Vec2(r.mean_success, r.sd_success)},
                               false,
                               {Vec2(r.success_ci_low, r.success_ci_high)}});

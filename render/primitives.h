@@ -9,7 +9,8 @@
 
 namespace gdch::render {
 
-inline Primitive MakeText(const Vec2& at, const std::string& text, double size_px, const std::string& tag, Color color = kText) {
+inline Primitive MakeText(const Vec2& at, const std::string& text, double size_px, const std::string& tag,
+                          Color color = Palette().text) {
   Primitive p;
   p.kind = PrimitiveKind::kText;
   p.points = {at};

@@ -29,12 +29,12 @@ namespace {
 
 // [road] lane surfaces as wide strokes along the centrelines, then their edges, stop lines,
 // boxes and the paths without lanes
-void AddRoad(const Scenario& s, const World& w, Scene& scene) {
+void AddRoad(const Scenario& s, const World& w, const Palette& colors, Scene& scene) {
   for (const Lane& lane : s.road.lanes) {
     Primitive p;
     p.kind = PrimitiveKind::kPolyline;
     p.points = lane.centreline;
-    p.color = kLaneSurface;
+    p.color = colors.lane_surface;
     p.width_m = lane.width_m;
     p.tag = "lane:" + lane.id;
     scene.Add(p);
@@ -56,7 +56,7 @@ void AddRoad(const Scenario& s, const World& w, Scene& scene) {
                                Vec2(-std::sin(pose.heading_rad), std::cos(pose.heading_rad)));
         if (x >= centre.length()) break;
       }
-      p.color = kLaneMarking;
+      p.color = colors.lane_marking;
       p.width_px = 1.0;
       p.tag = "marking:" + lane.id;
       scene.Add(p);
@@ -65,7 +65,7 @@ void AddRoad(const Scenario& s, const World& w, Scene& scene) {
   for (const StopLine& line : s.road.stop_lines) {
     Primitive p;
     p.points = {line.from, line.to};
-    p.color = kStopLine;
+    p.color = colors.stop_line;
     p.width_px = 3.0;
     p.tag = "stop:" + line.id;
     scene.Add(p);
@@ -74,7 +74,7 @@ void AddRoad(const Scenario& s, const World& w, Scene& scene) {
     Primitive p;
     p.points = box.polygon;
     p.closed = true;
-    p.color = kBoxOutline;
+    p.color = colors.box_outline;
     p.width_px = 1.5;
     p.tag = "box:" + box.id;
     scene.AddFocus(p);  // the conflict area
@@ -84,7 +84,7 @@ void AddRoad(const Scenario& s, const World& w, Scene& scene) {
     if (def.points.empty()) continue;
     Primitive p;
     p.points = w.path(w.PathIndex(def.id)).points();
-    p.color = Color{150, 150, 150, 255};
+    p.color = colors.path_guide;
     p.width_px = 1.0;
     p.tag = "path:" + def.id;
     scene.Add(p);
@@ -97,7 +97,7 @@ void AddTrails(const Scenario& s, const SceneViewOptions& o, Scene& scene) {
     if (o.trails[i].size() < 2) continue;
     Primitive p;
     p.points = o.trails[i];
-    p.color = VehicleColor(static_cast<int>(i));
+    p.color = o.palette.Vehicle(static_cast<int>(i));
     p.width_px = 2.0;
     p.tag = "trail:" + std::to_string(s.vehicles[i].id);
     scene.AddFocus(p);
@@ -123,9 +123,9 @@ void AddTrajectories(const Scenario& s, const World& w, const SceneViewOptions& 
         Primitive p;
         p.points.push_back(path.PoseAt(ln.state.s_m).position);
         for (const TrajectorySample& x : tr.step) p.points.emplace_back(x.x_m, x.y_m);
-        p.color = pass == Maneuver::kWait ? kWait : kProceed;
+        p.color = pass == Maneuver::kWait ? o.palette.wait : o.palette.proceed;
         // the chosen bold, the other candidates faint beside them
-        if (has_chosen && !chosen) p.color.a = kFaintAlpha;
+        if (has_chosen && !chosen) p.color.a = o.palette.faint_alpha;
         p.width_px = chosen ? 4.0 : 1.5;
         p.tag = "trajectory:" + std::to_string(s.vehicles[i].id) + ":" + std::to_string(t) + ":" +
                 ManeuverName(pass);
@@ -154,7 +154,7 @@ void AddVehicles(const Scenario& s, const World& w, const SceneViewOptions& o, S
     Primitive p;
     p.kind = PrimitiveKind::kPolygon;
     p.points.assign(c.begin(), c.end());
-    p.color = VehicleColor(static_cast<int>(i));
+    p.color = o.palette.Vehicle(static_cast<int>(i));
     p.tag = "vehicle:" + std::to_string(v.id);
     scene.AddFocus(p);
     if (o.labels) {
@@ -162,7 +162,7 @@ void AddVehicles(const Scenario& s, const World& w, const SceneViewOptions& o, S
       label.kind = PrimitiveKind::kText;
       label.points = {pose.position + Vec2(0.5 * v.length_m + 0.5, 0.5 * v.length_m + 0.5)};
       label.text = "V" + std::to_string(v.id) + (v.name.empty() ? "" : " " + v.name);
-      label.color = kText;
+      label.color = o.palette.text;
       label.tag = "label:" + std::to_string(v.id);
       scene.Add(label);
     }
@@ -171,7 +171,7 @@ void AddVehicles(const Scenario& s, const World& w, const SceneViewOptions& o, S
     Primitive p;
     p.kind = PrimitiveKind::kDisc;
     p.points = {c};
-    p.color = kCrash;
+    p.color = o.palette.crash;
     p.width_px = 7.0;
     p.tag = "crash";
     scene.AddFocus(p);
@@ -200,7 +200,7 @@ ViewTransform FitView(const Scene& scene, FitTarget fit, int width_px, int heigh
 
 Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptions& o) {
   Scene scene;
-  AddRoad(s, w, scene);
+  AddRoad(s, w, o.palette, scene);
   AddTrails(s, o, scene);
   AddTrajectories(s, w, o, scene);
   AddVehicles(s, w, o, scene);

@@ -6,6 +6,7 @@
 
 #include "core/scenario/world.h"
 #include "core/tree/game_tree.h"
+#include "render/palette.h"
 #include "render/scene.h"
 #include "render/view_transform.h"
 
@@ -28,6 +29,8 @@ struct SceneViewOptions {
   std::vector<std::vector<Vec2>> trails;
   /// Crash points, drawn on top (tag "crash").
   std::vector<Vec2> crashes;
+  /// The colours.
+  Palette palette;
 };
 
 /// The road (lane surfaces, edges, stop lines, intersection boxes), the vehicles as oriented

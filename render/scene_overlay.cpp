@@ -13,7 +13,9 @@ namespace {
 // the overlay's own primitives, given in pixels and stored in the view's world coordinates
 class PixelPainter {
  public:
-  PixelPainter(const ViewTransform& view, Scene* scene) : view_(view), scene_(scene) {}
+  PixelPainter(const ViewTransform& view, const Palette& palette, Scene* scene)
+      : view_(view), palette_(palette), scene_(scene) {}
+  const Palette& palette() const { return palette_; }
   void Box(double x0, double y0, double x1, double y1, Color fill, Color edge, const std::string& tag) {
     Primitive p;
     p.kind = PrimitiveKind::kPolygon;
@@ -41,7 +43,7 @@ class PixelPainter {
     p.points = {W(x, y)};
     p.text = text;
     p.text_size_px = size_px;
-    p.color = kText;
+    p.color = palette_.text;
     p.tag = tag;
     scene_->items.push_back(p);
   }
@@ -49,14 +51,12 @@ class PixelPainter {
  private:
   Vec2 W(double x, double y) const { return view_.ToWorld(Vec2(x, y)); }
   const ViewTransform& view_;
+  const Palette& palette_;
   Scene* scene_;
 };
 
 // a text's width at a size, for laying out boxes (a sans-serif's average advance)
 double TextWidth(const std::string& text, double size_px) { return 0.55 * size_px * static_cast<double>(text.size()); }
-
-constexpr Color kPanel{255, 255, 255, 225};
-constexpr Color kPanelEdge{170, 170, 170, 255};
 
 struct Row {
   std::string label, tag;
@@ -68,13 +68,14 @@ struct Row {
 std::vector<Row> LegendRows(const OverlayOptions& o) {
   std::vector<Row> rows;
   if (o.trajectories) {
-    rows.push_back({"wait", "legend:wait", kWait, 3.0, false});
-    rows.push_back({"proceed", "legend:proceed", kProceed, 3.0, false});
-    rows.push_back({"chosen", "legend:chosen", kText, 4.0, false});
-    rows.push_back({"candidate", "legend:candidate", kText, 1.5, false});
+    const Palette& c = o.palette;
+    rows.push_back({"wait", "legend:wait", c.wait, 3.0, false});
+    rows.push_back({"proceed", "legend:proceed", c.proceed, 3.0, false});
+    rows.push_back({"chosen", "legend:chosen", c.text, 4.0, false});
+    rows.push_back({"candidate", "legend:candidate", c.text, 1.5, false});
   }
   for (size_t i = 0; i < o.vehicles.size(); ++i)
-    rows.push_back({o.vehicles[i], "legend:vehicle:" + std::to_string(i), VehicleColor(static_cast<int>(i)), 0.0, true});
+    rows.push_back({o.vehicles[i], "legend:vehicle:" + std::to_string(i), o.palette.Vehicle(static_cast<int>(i)), 0.0, true});
   return rows;
 }
 
@@ -94,8 +95,8 @@ void Legend(PixelPainter& paint, const OverlayOptions& o, double k) {
   if (rows.empty()) return;
   const double s = k * o.text_size_px, row_h = 1.5 * s, pad = 0.6 * s, key_w = 2.2 * s;
   const double x0 = k * kEdge_px, y0 = k * kEdge_px;
-  paint.Box(x0, y0, x0 + LegendBoxWidth(rows, s), y0 + 2 * pad + row_h * static_cast<double>(rows.size()), kPanel,
-            kPanelEdge, "legend");
+  paint.Box(x0, y0, x0 + LegendBoxWidth(rows, s), y0 + 2 * pad + row_h * static_cast<double>(rows.size()),
+            o.palette.panel, o.palette.panel_edge, "legend");
   for (size_t k = 0; k < rows.size(); ++k) {
     const Row& r = rows[k];
     const double y = y0 + pad + row_h * static_cast<double>(k), mid = y + 0.5 * row_h, kx = x0 + pad;
@@ -114,11 +115,12 @@ void ScaleBar(PixelPainter& paint, const ViewTransform& view, double text_px) {
   if (length_m <= 0) return;
   const double len_px = length_m * view.scale_px_per_m, x0 = 12.0 * k, y = view.height_px - 14.0 * k;
   const std::string label = LengthLabel(length_m);
-  paint.Box(x0 - 6 * k, y - 1.9 * size_px, x0 + std::max(len_px, TextWidth(label, size_px)) + 6 * k, y + 8 * k, kPanel,
-            kPanelEdge, "scalebar");
-  paint.Line(x0, y, x0 + len_px, y, kText, 3.0, "scalebar");
-  paint.Line(x0, y - 5 * k, x0, y + 3 * k, kText, 1.5, "scalebar");
-  paint.Line(x0 + len_px, y - 5 * k, x0 + len_px, y + 3 * k, kText, 1.5, "scalebar");
+  const Palette& c = paint.palette();
+  paint.Box(x0 - 6 * k, y - 1.9 * size_px, x0 + std::max(len_px, TextWidth(label, size_px)) + 6 * k, y + 8 * k,
+            c.panel, c.panel_edge, "scalebar");
+  paint.Line(x0, y, x0 + len_px, y, c.text, 3.0, "scalebar");
+  paint.Line(x0, y - 5 * k, x0, y + 3 * k, c.text, 1.5, "scalebar");
+  paint.Line(x0 + len_px, y - 5 * k, x0 + len_px, y + 3 * k, c.text, 1.5, "scalebar");
   paint.Text(x0, y - 1.6 * size_px, label, text_px, "scalebar:label");
 }
 
@@ -155,7 +157,7 @@ OverlayOptions ScenarioOverlay(const Scenario& scenario, double time_s) {
   return o;
 }
 
-Scene BuildGrid(const ViewTransform& view, double spacing_m) {
+Scene BuildGrid(const ViewTransform& view, double spacing_m, const Palette& palette) {
   Scene scene;
   if (spacing_m <= 0) spacing_m = ScaleBarLength_m(0.2 * view.width_px / view.scale_px_per_m);
   if (!(spacing_m > 0)) return scene;
@@ -164,7 +166,7 @@ Scene BuildGrid(const ViewTransform& view, double spacing_m) {
   const double lines = (b.x() - a.x()) / spacing_m + (b.y() - a.y()) / spacing_m;
   if (!(lines < 400)) return scene;  // too dense to draw or read
   Primitive p;
-  p.color = Color{150, 150, 150, 70};
+  p.color = palette.grid;
   p.width_px = 1.0;
   p.tag = "grid";
   for (double x = std::ceil(a.x() / spacing_m) * spacing_m; x <= b.x(); x += spacing_m) {
@@ -180,7 +182,7 @@ Scene BuildGrid(const ViewTransform& view, double spacing_m) {
 
 Scene BuildOverlay(const ViewTransform& view, const OverlayOptions& o) {
   Scene scene;
-  PixelPainter paint(view, &scene);
+  PixelPainter paint(view, o.palette, &scene);
   const double k = view.pixel_scale;
   if (o.legend) Legend(paint, o, k);
   if (o.scale_bar) ScaleBar(paint, view, o.text_size_px);
@@ -188,7 +190,8 @@ Scene BuildOverlay(const ViewTransform& view, const OverlayOptions& o) {
     char t[32];
     std::snprintf(t, sizeof t, "t = %.1f s", o.time_s);
     const double s = k * o.text_size_px, w = TextWidth(t, s), e = k * kEdge_px;
-    paint.Box(view.width_px - w - e - 1.2 * s, e, view.width_px - e, e + 1.8 * s, kPanel, kPanelEdge, "time");
+    paint.Box(view.width_px - w - e - 1.2 * s, e, view.width_px - e, e + 1.8 * s, o.palette.panel,
+              o.palette.panel_edge, "time");
     paint.Text(view.width_px - w - e - 0.6 * s, e + 0.4 * s, t, o.text_size_px, "time:label");
   }
   return scene;

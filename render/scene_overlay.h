@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/scenario/scenario.h"
+#include "render/palette.h"
 #include "render/scene.h"
 #include "render/view_transform.h"
 
@@ -18,13 +19,15 @@ struct OverlayOptions {
   bool scale_bar = true;
   /// Legend rows for the trajectories (wait, proceed, chosen, candidate).
   bool trajectories = true;
-  /// One legend row per vehicle, in vehicle order (its colour is VehicleColor(index)):
+  /// One legend row per vehicle, in vehicle order (its colour is palette.Vehicle(index)):
   /// "V1 left-turner".
   std::vector<std::string> vehicles;
   /// Shown at the top right as "t = 2.0 s" when >= 0 [s].
   double time_s = -1.0;
   /// Text height [px]; everything else scales with it.
   double text_size_px = 13.0;
+  /// The colours (the scene's, so that the legend's swatches match it).
+  Palette palette;
 };
 
 /// The legend (top left), scale bar (bottom left) and time (top right) of `view`, laid out
@@ -38,8 +41,8 @@ Scene BuildOverlay(const ViewTransform& view, const OverlayOptions& options);
 OverlayOptions ScenarioOverlay(const Scenario& scenario, double time_s);
 
 /// A metric grid under a scene: thin lines every `spacing_m` (<= 0: the scale bar's length)
-/// across what `view` shows, tag "grid".
-Scene BuildGrid(const ViewTransform& view, double spacing_m = 0.0);
+/// across what `view` shows, tag "grid", in the palette's grid colour.
+Scene BuildGrid(const ViewTransform& view, double spacing_m = 0.0, const Palette& palette = Palette());
 
 /// The width the legend takes from the left edge, its margin included [px] (0 without one),
 /// on a view of that pixel scale.

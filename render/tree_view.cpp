@@ -39,13 +39,13 @@ Scene BuildTreeView(const TreeViewOptions& o, int width, int height) {
     auto up = at.find({level - 1, parent});
     if (up == at.end()) continue;
     const bool on_path = highlighted(level, node) && highlighted(level - 1, parent);
-    scene.Add(MakeLine({up->second, pos}, on_path ? kWait : Color{170, 170, 170, 255}, on_path ? 3.0 : 1.0,
+    scene.Add(MakeLine({up->second, pos}, on_path ? Palette().wait : Color{170, 170, 170, 255}, on_path ? 3.0 : 1.0,
                        "edge:" + std::to_string(level - 1) + ":" + std::to_string(parent) + ":" + std::to_string(node)));
   }
   for (const auto& [key, pos] : at) {
     const auto [level, node] = key;
     const bool on_path = highlighted(level, node);
-    scene.Add(MakeDisc(pos, on_path ? 6.0 : 4.0, on_path ? kWait : kProceed, "node:" + std::to_string(level) + ":" + std::to_string(node)));
+    scene.Add(MakeDisc(pos, on_path ? 6.0 : 4.0, on_path ? Palette().wait : Palette().proceed, "node:" + std::to_string(level) + ":" + std::to_string(node)));
   }
   return scene;
 }

@@ -73,6 +73,9 @@ VerbSpec RenderSpec() {
        "screen (default) or publication: white, --width-cm wide at 300 dpi, laid out as a 480 px wide figure and "
        "drawn denser (text prints at 6 to 6.5 pt)"},
       {"width-cm", true, "CM", "with --preset publication: the printed width (default 8.5, one column)"},
+      {"palette", true, "FILE",
+       "scene: the colours, a palette text like the assets' palette.txt (default: that file, else the built-in "
+       "colours)"},
       {"out", true, "OUT", "OUT.png or OUT.svg"}};
   s.min_positional = 0;
   s.max_positional = 1;
@@ -89,7 +92,9 @@ struct FigureRequest {
   render::FitTarget fit = render::FitTarget::kVehicles;
   /// The figure is laid out on width x height and drawn this many times denser (publication).
   double magnification = 1.0;
-  render::Color background = render::kBackground;
+  /// The scene's colours; the figure's background is the palette's, or white in print.
+  render::Palette palette;
+  render::Color background = render::Palette().background;
   /// Text size of the scene overlay [layout px].
   double overlay_text_px = 13.0;
 };
@@ -131,8 +136,8 @@ int RenderSweep(const Arguments& args, const FigureRequest& fig) {
 }
 
 // one PNG per sample time of the played path, and an MP4 when ffmpeg is installed
-int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::string& dir, int width, int height,
-                 render::FitTarget fit) {
+int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::string& dir, const FigureRequest& fig) {
+  const int width = fig.width, height = fig.height;
   const Scenario& s = tree.scenario();
   const int n = tree.vehicle_count();
   OutputFolder(dir).Create();
@@ -151,12 +156,14 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
   }
   // one view for every frame: it frames the whole motion
   render::SceneViewOptions base;
+  base.palette = fig.palette;
   base.trails.resize(n);
   for (int i = 0; i < n; ++i)
     for (const PathPose& p : motion[i]) base.trails[i].push_back(p.position);
   render::OverlayOptions overlay = render::ScenarioOverlay(s, 0.0);
   overlay.trajectories = false;  // frames draw the motion, not the candidates
-  const render::ViewTransform view = render::FitView(render::BuildScenarioScene(s, tree.world(), base), fit, width,
+  overlay.palette = fig.palette;
+  const render::ViewTransform view = render::FitView(render::BuildScenarioScene(s, tree.world(), base), fig.fit, width,
                                                      height, 8.0, render::LegendWidth_px(overlay));
   render::OffscreenRenderer renderer;
   const size_t frames = motion[0].size();
@@ -164,6 +171,7 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
       path.crash ? static_cast<int>(std::lround(path.crash_time_s / s.game.sample_dt_s)) : -1;
   for (size_t f = 0; f < frames; ++f) {
     render::SceneViewOptions o;
+    o.palette = fig.palette;
     o.trails.resize(n);
     for (int i = 0; i < n; ++i) {
       o.poses.push_back(motion[i][f]);
@@ -178,7 +186,7 @@ int RenderFrames(const GameTree& tree, const RolloutOutcome& path, const std::st
     render::Scene scene = render::BuildScenarioScene(s, tree.world(), o);
     overlay.time_s = static_cast<double>(f) * s.game.sample_dt_s;
     scene.Append(render::BuildOverlay(view, overlay));
-    WriteFileAtomic(dir + name, render::EncodePng(renderer.Render(scene, view, render::kBackground)));
+    WriteFileAtomic(dir + name, render::EncodePng(renderer.Render(scene, view, fig.background)));
   }
   std::fprintf(stderr, "wrote %zu frames to %s (%s)\n", frames, dir.c_str(),
                ManeuverText(s, path).c_str());
@@ -248,6 +256,16 @@ FigureRequest ParseFigureRequest(const Arguments& args) {
     f.background = render::kPublicationBackground;
     f.overlay_text_px = 12.0;
   }
+  if (args.Has("palette")) {
+    if (f.view != "scene") throw UsageError("--palette goes with --view scene");
+    std::string error;
+    if (!render::LoadPaletteFile(args.Value("palette"), &f.palette, &error)) throw InputError("", error);
+  } else {
+    std::string warning;
+    f.palette = render::AssetPalette(&warning);
+    if (!warning.empty()) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  }
+  if (preset != "publication") f.background = f.palette.background;
   if (args.Has("fit") && !render::ParseFitTarget(args.Value("fit"), &f.fit))
     throw UsageError("--fit: expected vehicles or road, got \"" + args.Value("fit") + "\"");
   if (args.Has("fit") && f.view != "scene") throw UsageError("--fit goes with --view scene");
@@ -418,11 +436,13 @@ int RunRender(const Arguments& args) {
     if (sim.outcomes.empty()) throw std::runtime_error("the rollout has no outcome");
     const RolloutOutcome& path = sim.outcomes[sim.most_probable];
     if (fig.view == "beliefs") return RenderBeliefs(args, f, path, fig);
-    return RenderFrames(*f.tree, path, args.Value("frames"), fig.width, fig.height, fig.fit);
+    return RenderFrames(*f.tree, path, args.Value("frames"), fig);
   }
+  f.view.palette = fig.palette;
   render::Scene scene = render::BuildScenarioScene(f.scenario, f.tree->world(), f.view);
   render::OverlayOptions overlay = render::ScenarioOverlay(f.scenario, f.view.level * f.scenario.game.dt_p_s);
   overlay.text_size_px = fig.overlay_text_px;
+  overlay.palette = fig.palette;
   // the scene right of the legend's column, so that the legend covers none of it
   const render::ViewTransform view =
       render::FitView(scene, fig.fit, fig.width, fig.height, 8.0, render::LegendWidth_px(overlay));

@@ -97,8 +97,8 @@ void DrawCanvasScene(Studio& studio, CanvasFrame& f) {
   AppState& state = studio.state;
   const ImVec2 origin = f.origin, avail = f.avail;
   ImDrawList* list = ImGui::GetWindowDrawList();
-  list->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y),
-                      IM_COL32(245, 245, 240, 255));
+  const render::Color bg = studio.palette.background;
+  list->AddRectFilled(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), IM_COL32(bg.r, bg.g, bg.b, bg.a));
   list->PushClipRect(origin, ImVec2(origin.x + avail.x, origin.y + avail.y), true);
   f.options = studio.SceneOptions();
   const render::SceneViewOptions& options = f.options;
@@ -115,7 +115,7 @@ void DrawCanvasScene(Studio& studio, CanvasFrame& f) {
   f.screen = OnScreen(studio.view, origin, avail.y);
   const render::ViewTransform& screen = f.screen;
   render::ImGuiCanvas canvas(list);
-  if (studio.show_grid) render::DrawScene(render::BuildGrid(studio.view), screen, canvas);  // under the scene
+  if (studio.show_grid) render::DrawScene(render::BuildGrid(studio.view, 0.0, studio.palette), screen, canvas);  // under the scene
   render::DrawScene(scene, screen, canvas);
   // the legend, the scale bar and the time, placed in the canvas's own pixels
   if (studio.show_legend)

@@ -31,42 +31,100 @@ Layout::Layout() {
     panels_.push_back({p, PanelArea::kBottom, true});
 }
 
-Layout Layout::Parse(const std::string& text) {
-  Layout out;
+namespace {
+
+// "A,B,C" -> {A, B, C} (an empty list for "")
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(item);
+  return out;
+}
+
+// the areas' panels from `side=` and `bottom=` lists: every known panel exactly once
+bool ArrangePanels(const std::vector<PanelSlot>& known, const std::vector<std::string> lists[2],
+                   std::vector<PanelSlot>* out) {
+  std::vector<PanelSlot> arranged;
+  for (int a = 0; a < 2; ++a)
+    for (const std::string& name : lists[a]) {
+      const auto it = std::find_if(known.begin(), known.end(), [&](const PanelSlot& p) { return p.name == name; });
+      const bool twice = std::any_of(arranged.begin(), arranged.end(), [&](const PanelSlot& p) { return p.name == name; });
+      if (it == known.end() || twice) return false;
+      arranged.push_back({name, a == 0 ? PanelArea::kSide : PanelArea::kBottom, it->visible});
+    }
+  if (arranged.size() != known.size()) return false;
+  *out = arranged;
+  return true;
+}
+
+}  // namespace
+
+bool Layout::TryParse(const std::string& text, const Layout& base, Layout* result) {
+  Layout out = base;
+  for (PanelSlot& p : out.panels_) p.visible = true;  // hidden= lines say which are not
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || line != kHeader) return Layout();
+  if (!std::getline(in, line) || line != kHeader) return false;
+  std::vector<std::string> lists[2];
+  bool listed[2] = {false, false};
+  std::vector<std::string> hidden;
   while (std::getline(in, line)) {
-    if (line.empty()) continue;
+    if (line.empty() || line[0] == '#') continue;
     const size_t eq = line.find('=');
-    if (eq == std::string::npos) return Layout();
+    if (eq == std::string::npos) return false;
     const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
     if (key == "side_fraction") {
-      if (!ParseFraction(value, &out.side_fraction)) return Layout();
+      if (!ParseFraction(value, &out.side_fraction)) return false;
     } else if (key == "bottom_fraction") {
-      if (!ParseFraction(value, &out.bottom_fraction)) return Layout();
+      if (!ParseFraction(value, &out.bottom_fraction)) return false;
     } else if (key == "ui_scale") {
       char* end = nullptr;
       const double v = std::strtod(value.c_str(), &end);
-      if (end == value.c_str() || *end || !(v >= kMinUiScale && v <= kMaxUiScale)) return Layout();
+      if (end == value.c_str() || *end || !(v >= kMinUiScale && v <= kMaxUiScale)) return false;
       out.ui_scale = static_cast<float>(v);
+    } else if (key == "side" || key == "bottom") {
+      const int a = key == "side" ? 0 : 1;
+      if (listed[a]) return false;
+      listed[a] = true;
+      lists[a] = SplitList(value);
     } else if (key == "hidden") {
       if (std::none_of(out.panels_.begin(), out.panels_.end(), [&](const PanelSlot& p) { return p.name == value; }))
-        return Layout();
-      out.SetVisible(value, false);
+        return false;
+      hidden.push_back(value);
     } else if (key == "side_tab" || key == "bottom_tab") {
       out.selected[key == "side_tab" ? 0 : 1] = value;
     } else {
-      return Layout();
+      return false;
     }
   }
-  return out;
+  if (listed[0] != listed[1]) return false;
+  if (listed[0] && !ArrangePanels(out.panels_, lists, &out.panels_)) return false;
+  // every panel the text does not hide shows
+  for (const std::string& name : hidden) out.SetVisible(name, false);
+  *result = out;
+  return true;
+}
+
+Layout Layout::Parse(const std::string& text, const Layout& fallback) {
+  Layout out;
+  return TryParse(text, fallback, &out) ? out : fallback;
 }
 
 std::string Layout::Serialize() const {
   std::ostringstream out;
-  out << kHeader << "\n"
-      << "side_fraction=" << side_fraction << "\n"
+  out << kHeader << "\n";
+  for (PanelArea area : {PanelArea::kSide, PanelArea::kBottom}) {
+    out << (area == PanelArea::kSide ? "side=" : "bottom=");
+    const char* sep = "";
+    for (const PanelSlot& p : panels_)
+      if (p.area == area) {
+        out << sep << p.name;
+        sep = ",";
+      }
+    out << "\n";
+  }
+  out << "side_fraction=" << side_fraction << "\n"
       << "bottom_fraction=" << bottom_fraction << "\n";
   if (ui_scale > 0.0f) out << "ui_scale=" << ui_scale << "\n";
   for (const PanelSlot& p : panels_)
@@ -117,6 +175,26 @@ void Layout::Show(const std::string& panel) {
       p.visible = true;
       select_request_[AreaIndex(p.area)] = panel;
     }
+}
+
+void Layout::MoveToOtherArea(const std::string& panel) {
+  const auto it = std::find_if(panels_.begin(), panels_.end(), [&](const PanelSlot& p) { return p.name == panel; });
+  if (it == panels_.end()) return;
+  PanelSlot moved = *it;
+  panels_.erase(it);
+  moved.area = moved.area == PanelArea::kSide ? PanelArea::kBottom : PanelArea::kSide;
+  // after the last panel of its new area, so that it is that area's last tab
+  auto at = panels_.end();
+  for (auto p = panels_.begin(); p != panels_.end(); ++p)
+    if (p->area == moved.area) at = p + 1;
+  panels_.insert(at, moved);
+  Show(panel);
+}
+
+PanelArea Layout::AreaOf(const std::string& panel) const {
+  for (const PanelSlot& p : panels_)
+    if (p.name == panel) return p.area;
+  return PanelArea::kSide;
 }
 
 std::string Layout::TakeSelectRequest(PanelArea area) {

@@ -1,7 +1,9 @@
 // The studio's fixed arrangement (ImGui 1.86 has no docking): the Scene fills what a side
 // area (right) and a bottom area leave, each area a tab bar of panels, the areas resized by
-// splitters. Which panels show, where the splitters are and which tabs are selected persist
-// as text; a text from an older or broken file falls back to the default. No ImGui here.
+// splitters. Which area holds which panels in which order, which show, where the splitters
+// are and which tabs are selected persist as text (the default is shipped the same way, as
+// assets/layout-default.txt); a text from an older or broken file falls back to the default.
+// No ImGui here.
 #pragma once
 
 #include <string>
@@ -35,13 +37,20 @@ class Layout {
  public:
   /// Width of a splitter's strip [px].
   static constexpr float kSplitter_px = 6.0f;
-  /// The default: Inspector, Game and Road at the side; Tree, Beliefs, History, Utilities
-  /// and Sweep at the bottom; every panel shown; the side 30 % of the width, the bottom 30 %
-  /// of the height.
+  /// The built-in default: Inspector, Game and Road at the side; Tree, Beliefs, History,
+  /// Utilities and Sweep at the bottom; every panel shown; the side 30 % of the width, the
+  /// bottom 30 % of the height.
   Layout();
-  /// The layout a text describes; the default when the text is empty, of another version or
-  /// broken in any line (an unknown panel, a fraction out of range).
-  static Layout Parse(const std::string& text);
+  /// The layout a text describes; `fallback` when the text is empty, of another version or
+  /// broken in any line (an unknown panel, a panel listed twice or not at all, a fraction out
+  /// of range). Lines: `side=P,...` and `bottom=P,...` (the areas' panels in tab order; both
+  /// or neither), `hidden=P` (every panel not named shows), `side_fraction=F`, `bottom_fraction=F`, `side_tab=P`,
+  /// `bottom_tab=P`, `ui_scale=S`, comments after `#`; the other settings a text leaves
+  /// out are `fallback`'s.
+  static Layout Parse(const std::string& text, const Layout& fallback = Layout());
+  /// Parse's reading: true with `out` when the text is a layout (what it leaves out taken
+  /// from `base`), false when it is empty, of another version or broken.
+  static bool TryParse(const std::string& text, const Layout& base, Layout* out);
   std::string Serialize() const;
 
   /// The rectangles for a window of `width` x `height` px whose top `top` px are the menu
@@ -56,6 +65,10 @@ class Layout {
   void SetVisible(const std::string& panel, bool visible);
   /// Shows a panel and selects its tab (the caller's tab bar reads and clears the request).
   void Show(const std::string& panel);
+  /// Moves a panel to the end of the other area's tabs, shown and selected there.
+  void MoveToOtherArea(const std::string& panel);
+  /// The area a panel is in (kSide for an unknown name).
+  PanelArea AreaOf(const std::string& panel) const;
   /// The tab a bar should select this frame ("" none), cleared once read.
   std::string TakeSelectRequest(PanelArea area);
   /// The selected tab of each area, as the tab bar reports it (kept in the saved layout).

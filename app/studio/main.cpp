@@ -28,6 +28,7 @@
 #include "core/scenario/scenario_templates.h"
 #include "render/assets.h"
 #include "render/offscreen_renderer.h"
+#include "render/palette.h"
 
 namespace fs = std::filesystem;
 using namespace gdch;
@@ -442,6 +443,16 @@ int main(int argc, char** argv) {
   if (!window) return 1;
 
   Studio studio(scenario);
+  std::string palette_warning;
+  studio.palette = render::AssetPalette(&palette_warning);
+  if (!palette_warning.empty()) std::fprintf(stderr, "gdch-studio: %s\n", palette_warning.c_str());
+  // the default arrangement as shipped (a broken file: the built-in one, said on stderr)
+  const std::string default_layout = render::AssetDefaultLayoutPath();
+  if (render::FileReadable(default_layout)) {
+    if (!Layout::TryParse(ReadText(default_layout), Layout(), &studio.default_layout))
+      std::fprintf(stderr, "gdch-studio: %s is not a layout; using the built-in one\n", default_layout.c_str());
+  }
+  studio.layout = studio.default_layout;
   // the shipped scenarios: beside the working folder, else in the source tree built from,
   // else the installed ones
   studio.scenario_dirs = {"scenarios", GDCH_SCENARIOS_DIR, GDCH_INSTALLED_SCENARIOS_DIR};
@@ -452,7 +463,7 @@ int main(int argc, char** argv) {
   const fs::path recovery = config / "recovery.json";
   if (user_settings) {
     // the saved layout, its selected tabs in front; a broken or older file: the default
-    studio.layout = Layout::Parse(ReadText(config / "layout.txt"));
+    studio.layout = Layout::Parse(ReadText(config / "layout.txt"), studio.default_layout);
     for (const std::string& tab : studio.layout.selected)
       if (!tab.empty() && studio.layout.visible(tab)) studio.layout.Show(tab);
     studio.recent = LoadRecent(config / "recent.txt");

@@ -170,7 +170,7 @@ void DrawMenuBar(Studio& studio) {
     ImGui::Separator();
     if (ImGui::MenuItem("Reset layout")) {
       const float scale = studio.layout.ui_scale;  // the text size is not part of the layout
-      studio.layout = Layout();
+      studio.layout = studio.default_layout;
       studio.layout.ui_scale = scale;
     }
     ImGui::EndMenu();

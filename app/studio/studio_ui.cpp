@@ -44,17 +44,25 @@ void DrawPanel(Studio& studio, const std::string& name) {
 }
 
 // an area: a window with a tab bar of its visible panels; a tab's close button hides it
-// (View shows it again)
+// (View shows it again), its context menu moves it to the other area
 void DrawArea(Studio& studio, const char* id, const LayoutRect& rect, PanelArea area) {
   const std::vector<std::string> panels = studio.layout.VisibleIn(area);
   if (panels.empty() || rect.w <= 0 || rect.h <= 0) return;
   Place(rect);
   if (ImGui::Begin(id, nullptr, kFixedWindow) && ImGui::BeginTabBar(id, ImGuiTabBarFlags_FittingPolicyScroll)) {
     const std::string select = studio.layout.TakeSelectRequest(area);
+    std::string move;
     for (const std::string& name : panels) {
       bool open = true;
       const ImGuiTabItemFlags flags = name == select ? ImGuiTabItemFlags_SetSelected : 0;
-      if (ImGui::BeginTabItem(name.c_str(), &open, flags)) {
+      const bool shown = ImGui::BeginTabItem(name.c_str(), &open, flags);
+      if (ImGui::BeginPopupContextItem()) {
+        if (ImGui::MenuItem(area == PanelArea::kSide ? "Move to the bottom area" : "Move to the side area"))
+          move = name;
+        if (ImGui::MenuItem("Hide")) open = false;
+        ImGui::EndPopup();
+      }
+      if (shown) {
         studio.layout.selected[area == PanelArea::kSide ? 0 : 1] = name;
         ImGui::BeginChild("content");
         // fields leave their labels 9 em, at any text size
@@ -66,6 +74,7 @@ void DrawArea(Studio& studio, const char* id, const LayoutRect& rect, PanelArea 
       }
       if (!open) studio.layout.SetVisible(name, false);
     }
+    if (!move.empty()) studio.layout.MoveToOtherArea(move);
     ImGui::EndTabBar();
   }
   ImGui::End();
@@ -116,6 +125,7 @@ void Studio::Frame() {
 
 render::SceneViewOptions Studio::SceneOptions() const {
   render::SceneViewOptions o;
+  o.palette = palette;
   // a naturalistic game: the observed tracks under the vehicles, from the start on
   if (state.scenario().observed)
     for (const VehicleDef& v : state.scenario().vehicles) {
@@ -210,6 +220,7 @@ void Studio::RunDocumentAction(const DocumentAction& action) {
 
 render::OverlayOptions Studio::Overlay() const {
   render::OverlayOptions o = render::ScenarioOverlay(state.scenario(), ShownTime());
+  o.palette = palette;
   o.trajectories = show_candidates && WithinStep() <= 0.0;
   return o;
 }
@@ -231,17 +242,18 @@ void Studio::ExportFigure(const std::string& path, int width_px, int height_px) 
                                                        show_legend ? render::LegendWidth_px(overlay) : 0.0);
   if (show_legend) scene.Append(render::BuildOverlay(layout, overlay));
   const render::ViewTransform view = layout.Magnified(magnification);
-  const render::Color white{255, 255, 255, 255};
+  // on the canvas's background, or white in print
+  const render::Color background = export_publication ? render::kPublicationBackground : palette.background;
   if (path.size() > 4 && path.compare(path.size() - 4, 4, ".png") == 0) {
     // in the window's own GL context: a second (EGL) context beside a GLX window is not
     // available everywhere (Mesa under Xvfb refuses a surfaceless EGL context then)
     render::OffscreenRenderer renderer(render::OffscreenRenderer::Context::kCurrent);
-    WriteFileAtomic(path, render::EncodePng(renderer.Render(scene, view, white)));
+    WriteFileAtomic(path, render::EncodePng(renderer.Render(scene, view, background)));
     return;
   }
   if (path.size() < 4 || path.compare(path.size() - 4, 4, ".svg") != 0)
     throw std::runtime_error("export: expected a file name ending in .svg or .png, got \"" + path + "\"");
-  render::SvgCanvas svg(view.width_px, view.height_px, white);
+  render::SvgCanvas svg(view.width_px, view.height_px, background);
   render::DrawScene(scene, view, svg);
   WriteFileAtomic(path, svg.Finish());
 }

@@ -11,6 +11,7 @@
 #include "app/studio/document_guard.h"
 #include "app/studio/layout.h"
 #include "app/studio/sweep_job.h"
+#include "render/palette.h"
 #include "render/scene.h"
 #include "render/scene_builder.h"
 #include "render/scene_overlay.h"
@@ -48,6 +49,8 @@ class Studio {
   bool show_legend = true;
   /// A metric grid under the canvas's scene, one line per scale bar length.
   bool show_grid = false;
+  /// The scene's colours (the assets' palette.txt, read at start).
+  render::Palette palette;
   /// The overlay at the cursor: the vehicles' names and colours, the time of the level (or
   /// of the timeline while it plays).
   render::OverlayOptions Overlay() const;
@@ -84,6 +87,8 @@ class Studio {
   double ShownTime() const { return state.cursor.level * state.scenario().game.dt_p_s + WithinStep(); }
   /// Where the panels are, which show and which tabs are selected (View menu, splitters).
   Layout layout;
+  /// What View > Reset layout returns to: the assets' layout-default.txt, else the built-in.
+  Layout default_layout;
   /// A panel to show and select in the next frame (script action `open`).
   std::string open_panel;
   /// The last error to show in the error dialog ("" none).

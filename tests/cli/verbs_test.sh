@@ -106,6 +106,13 @@ expect 2 "gdch render: --preset publication: the width must be 1 to 50 cm" "$gdc
 expect 2 "gdch render: --width-cm goes with --preset publication" "$gdch" render "$root/scenarios/ic.json" --width-cm 5 --out "$tmp/p.png"
 expect 2 "gdch render: --preset: expected screen or publication" "$gdch" render "$root/scenarios/ic.json" --preset poster --out "$tmp/p.png"
 expect 2 "gdch render: --fit: expected vehicles or road" "$gdch" render "$root/scenarios/ic.json" --fit all --out "$tmp/p.png"
+# --palette: the scene in another palette's colours; a broken palette names its file and line
+printf 'wait = #ff00ff\nproceed = #ff00ff\n' > "$tmp/magenta.txt"
+expect 0 "wrote $tmp/m.svg" "$gdch" render "$root/scenarios/lt.json" --palette "$tmp/magenta.txt" --out "$tmp/m.svg"
+grep -q 'stroke="rgb(255,0,255)"' "$tmp/m.svg" && ! grep -q 'stroke="rgb(214,96,0)"' "$tmp/m.svg" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: render --palette did not recolour the trajectories"; }
+printf 'wait = #ff00ff\nlane = #ffffff\n' > "$tmp/broken.txt"
+expect 2 "gdch render: $tmp/broken.txt:2: unknown name \"lane\"" "$gdch" render "$root/scenarios/lt.json" --palette "$tmp/broken.txt" --out "$tmp/m.svg"
+expect 2 "gdch render: --palette goes with --view scene" "$gdch" render "$root/scenarios/lt.json" --view tree --palette "$tmp/magenta.txt" --out "$tmp/m.svg"
 expect 0 "wrote $tmp/f.svg" "$gdch" render --view sweep --summary "$root/docs/results/critical/summary.csv" --out "$tmp/f.svg"
 [[ $(grep -o 'class="point"' "$tmp/f.svg" | wc -l) -eq 15 ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: sweep figure points"; }
 expect 0 "wrote $tmp/u.png" env -u DISPLAY "$gdch" render "$root/scenarios/ic.json" --view utilities --vehicle 1 --against 3 --out "$tmp/u.png"

@@ -16,6 +16,7 @@ for f in bin/gdch bin/gdch-studio lib/libgdch_base.a lib/libgdch_io.a lib/libgdc
   lib/cmake/gdch/gdchConfig.cmake lib/cmake/gdch/gdchConfigVersion.cmake lib/cmake/gdch/gdchTargets.cmake \
   include/gdch/core/tree/game_tree.h include/gdch/core/base/version.h include/gdch/render/scene.h \
   share/gdch/assets/fonts/DejaVuSans.ttf share/gdch/assets/fonts/DejaVuSans-LICENSE.txt \
+  share/gdch/assets/palette.txt share/gdch/assets/layout-default.txt \
   share/gdch/scenarios/lt.json; do
   check "installed $f" test -s "$prefix/$f"
 done

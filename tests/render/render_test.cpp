@@ -52,7 +52,7 @@ Rendered RenderScenario(OffscreenRenderer& renderer, const GameTree& tree, int w
   Rendered r;
   r.scene = BuildScenarioScene(tree.scenario(), tree.world(), o);
   r.view = ViewTransform::Fit(r.scene.min, r.scene.max, width, height);
-  r.image = renderer.Render(r.scene, r.view, kBackground);
+  r.image = renderer.Render(r.scene, r.view, Palette().background);
   return r;
 }
 
@@ -71,25 +71,25 @@ TEST_CASE("every shipped scenario renders off-screen: size, content, vehicle and
     // the background is not all there is
     int other = 0;
     for (int y = 0; y < r.image.height; y += 3)
-      for (int x = 0; x < r.image.width; x += 3) other += r.image.At(x, y) == kBackground ? 0 : 1;
+      for (int x = 0; x < r.image.width; x += 3) other += r.image.At(x, y) == Palette().background ? 0 : 1;
     CHECK(other > 300);  // of ~70,000 samples; the parking strip is long and thin
     // the colour at the projected centre of each vehicle is that vehicle's colour
     SceneViewOptions o;
     o.tree = &tree;
     for (int i = 0; i < tree.vehicle_count(); ++i) {
       const Vec2 c = r.view.ToPixel(VehicleCentre(s, tree.world(), o, i));
-      CHECK(r.image.At(static_cast<int>(c.x()), static_cast<int>(c.y())) == VehicleColor(i));
+      CHECK(r.image.At(static_cast<int>(c.x()), static_cast<int>(c.y())) == Palette().Vehicle(i));
     }
     // a wait trajectory's end marker, away from every vehicle, carries the wait colour
     bool probed = false;
     for (const Primitive& p : r.scene.items) {
-      if (p.kind != PrimitiveKind::kDisc || p.color != kWait) continue;
+      if (p.kind != PrimitiveKind::kDisc || p.color != Palette().wait) continue;
       bool clear = true;
       for (int i = 0; i < tree.vehicle_count(); ++i)
         clear = clear && (VehicleCentre(s, tree.world(), o, i) - p.points[0]).norm() > 4.0;
       if (!clear) continue;
       const Vec2 c = r.view.ToPixel(p.points[0]);
-      CHECK(r.image.At(static_cast<int>(std::lround(c.x())), static_cast<int>(std::lround(c.y()))) == kWait);
+      CHECK(r.image.At(static_cast<int>(std::lround(c.x())), static_cast<int>(std::lround(c.y()))) == Palette().wait);
       probed = true;
       break;
     }
@@ -115,7 +115,7 @@ TEST_CASE("SVG export: valid XML with one element per vehicle and per trajectory
     SceneViewOptions o;
     o.tree = &tree;
     const Scene scene = BuildScenarioScene(s, tree.world(), o);
-    SvgCanvas canvas(800, 600, kBackground);
+    SvgCanvas canvas(800, 600, Palette().background);
     DrawScene(scene, ViewTransform::Fit(scene.min, scene.max, 800, 600), canvas);
     const std::string svg = canvas.Finish();
     const std::string path = "/tmp/gdch-render-test-" + std::string(name) + ".svg";
@@ -155,7 +155,7 @@ TEST_CASE("the sweep figure: one point per scenario and model, ticks, a legend")
   for (int k = 0; k < 3; ++k) {
     panels[k].title = names[k];
     for (const SummaryRow& r : rows)
-      if (r.scenario == names[k]) panels[k].series.push_back({r.population, kProceed, {Vec2(r.mean_success, r.sd_success)}, false, {}});
+      if (r.scenario == names[k]) panels[k].series.push_back({r.population, Palette().proceed, {Vec2(r.mean_success, r.sd_success)}, false, {}});
   }
   const Scene fig = BuildPlotFigure(panels, 1100, 420);
   CHECK(fig.Count("point:") == 15);
@@ -163,12 +163,12 @@ TEST_CASE("the sweep figure: one point per scenario and model, ticks, a legend")
   CHECK(fig.Count("axes:") == 3);
   CHECK(NiceTicks(0, 1, 6) == std::vector<double>{0, 0.2, 0.4, 0.6000000000000001, 0.8, 1});
   OffscreenRenderer renderer;
-  const Image image = renderer.Render(fig, FigureView(1100, 420), kBackground);
+  const Image image = renderer.Render(fig, FigureView(1100, 420), Palette().background);
   // a data point's centre carries its colour
   for (const Primitive& p : fig.items) {
     if (p.tag.rfind("point:", 0) != 0) continue;
     const Vec2 c = FigureView(1100, 420).ToPixel(p.points[0]);
-    CHECK(image.At(static_cast<int>(std::lround(c.x())), static_cast<int>(std::lround(c.y()))) == kProceed);
+    CHECK(image.At(static_cast<int>(std::lround(c.x())), static_cast<int>(std::lround(c.y()))) == Palette().proceed);
   }
   CHECK_THROWS_WITH(ParseSummaryCsv("scenario,population\n", "s.csv"), doctest::Contains("s.csv: line 1: expected the header \"scenario,population,mean_success"));
 }
@@ -215,7 +215,7 @@ TEST_CASE("utility heat map: one cell per joint action of the slice, coloured by
   const int rows = tree.lattice(0).nodes()[members[0]].trajectory_count, cols = tree.lattice(1).nodes()[members[1]].trajectory_count;
   CHECK(scene.Count("cell:") == rows * cols);
   OffscreenRenderer renderer;
-  const Image image = renderer.Render(scene, FigureView(800, 600), kBackground);
+  const Image image = renderer.Render(scene, FigureView(800, 600), Palette().background);
   for (const Primitive& p : scene.items) {
     if (p.tag.rfind("cell:", 0) != 0) continue;
     int r = 0, c = 0;

@@ -76,9 +76,9 @@ TEST_CASE("the overlay: a legend at the top left, a scale bar of the right lengt
   for (const char* tag : {"legend:wait", "legend:proceed", "legend:chosen", "legend:candidate", "legend:vehicle:0",
                           "legend:vehicle:1"})
     CHECK(Tagged(overlay, tag) != nullptr);
-  CHECK(Tagged(overlay, "legend:wait")->color == kWait);
-  CHECK(Tagged(overlay, "legend:proceed")->color == kProceed);
-  CHECK(Tagged(overlay, "legend:vehicle:1")->color == VehicleColor(1));
+  CHECK(Tagged(overlay, "legend:wait")->color == Palette().wait);
+  CHECK(Tagged(overlay, "legend:proceed")->color == Palette().proceed);
+  CHECK(Tagged(overlay, "legend:vehicle:1")->color == Palette().Vehicle(1));
   CHECK(Tagged(overlay, "legend:chosen")->width_px > Tagged(overlay, "legend:candidate")->width_px);
   CHECK(Tagged(overlay, "legend:vehicle:0:label")->text == "V1 left-turner");
   const Box legend = PixelBox(overlay, view, "legend");

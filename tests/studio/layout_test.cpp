@@ -3,6 +3,9 @@
 // an older or broken one falls back to the default.
 #include <doctest/doctest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "app/studio/layout.h"
 
 namespace gdch::studio {
@@ -92,6 +95,54 @@ TEST_CASE("a saved layout round-trips, an older, broken or foreign one gives the
     CAPTURE(text);
     CHECK(Layout::Parse(text).Serialize() == defaults);
   }
+}
+
+}  // namespace gdch::studio
+
+namespace gdch::studio {
+
+TEST_CASE("the areas' panels and their order round-trip, a panel moves to the other area") {
+  Layout layout;
+  layout.MoveToOtherArea("Beliefs");
+  CHECK(layout.AreaOf("Beliefs") == PanelArea::kSide);
+  CHECK(layout.VisibleIn(PanelArea::kSide) == std::vector<std::string>{"Inspector", "Game", "Road", "Beliefs"});
+  CHECK(layout.VisibleIn(PanelArea::kBottom) == std::vector<std::string>{"Tree", "History", "Utilities", "Sweep"});
+  CHECK(layout.TakeSelectRequest(PanelArea::kSide) == "Beliefs");  // moved to the front of its new area
+  layout.SetVisible("Road", false);
+  layout.MoveToOtherArea("Road");  // a hidden panel moved shows
+  CHECK(layout.visible("Road"));
+  CHECK(layout.VisibleIn(PanelArea::kBottom).back() == "Road");
+  const Layout back = Layout::Parse(layout.Serialize());
+  CHECK(back.VisibleIn(PanelArea::kSide) == layout.VisibleIn(PanelArea::kSide));
+  CHECK(back.VisibleIn(PanelArea::kBottom) == layout.VisibleIn(PanelArea::kBottom));
+  CHECK(back.Serialize() == layout.Serialize());
+  // area lists that are not every panel exactly once, or only one of the two: the fallback
+  const std::string head = "gdch-studio layout 1\n";
+  for (const std::string& lists :
+       {std::string("side=Inspector,Game\nbottom=Tree,Beliefs,History,Utilities,Sweep\n"),         // Road missing
+        std::string("side=Inspector,Game,Road,Tree\nbottom=Tree,Beliefs,History,Utilities,Sweep\n"),  // Tree twice
+        std::string("side=Inspector,Game,Road,Map\nbottom=Tree,Beliefs,History,Utilities,Sweep\n"),   // unknown
+        std::string("side=Inspector,Game,Road\n"),                                                   // bottom missing
+        std::string("side=Inspector,Game,Road\nside=Inspector\nbottom=Tree\n")}) {
+    CAPTURE(lists);
+    Layout out;
+    CHECK_FALSE(Layout::TryParse(head + lists, Layout(), &out));
+    CHECK(Layout::Parse(head + lists, layout).Serialize() == layout.Serialize());
+  }
+  // what a text leaves out is the fallback's: here the arrangement, not the visibility
+  const Layout partial = Layout::Parse(head + "side_fraction=0.5\n", layout);
+  CHECK(partial.VisibleIn(PanelArea::kSide) == layout.VisibleIn(PanelArea::kSide));
+  CHECK(partial.side_fraction == doctest::Approx(0.5f));
+}
+
+TEST_CASE("the shipped default layout (assets/layout-default.txt) is the built-in default") {
+  std::ifstream in(std::string(GDCH_SOURCE_DIR) + "/assets/layout-default.txt");
+  REQUIRE(in);
+  std::ostringstream text;
+  text << in.rdbuf();
+  Layout shipped;
+  REQUIRE(Layout::TryParse(text.str(), Layout(), &shipped));
+  CHECK(shipped.Serialize() == Layout().Serialize());
 }
 
 }  // namespace gdch::studio
