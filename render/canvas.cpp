@@ -15,7 +15,7 @@ void DrawScene(const Scene& scene, const ViewTransform& view, Canvas& canvas) {
         break;
       case PrimitiveKind::kPolygon: canvas.Polygon(px, p.color); break;
       case PrimitiveKind::kDisc: canvas.Disc(px[0], p.width_px * view.pixel_scale, p.color); break;
-      case PrimitiveKind::kText: canvas.Text(px[0], p.text, p.color, p.text_size_px * view.pixel_scale); break;
+      case PrimitiveKind::kText: canvas.Text(px[0], p.text, p.color, p.text_size_px * view.pixel_scale, p.align_right); break;
     }
     canvas.End();
   }

@@ -16,7 +16,9 @@ class Canvas {
   /// A filled simple polygon (convex or not).
   virtual void Polygon(const std::vector<Vec2>& px, Color color) = 0;
   virtual void Disc(const Vec2& centre_px, double radius_px, Color color) = 0;
-  virtual void Text(const Vec2& anchor_px, const std::string& text, Color color, double size_px) = 0;
+  /// Text whose top left (or, `align_right`, top right) is at the anchor.
+  virtual void Text(const Vec2& anchor_px, const std::string& text, Color color, double size_px,
+                    bool align_right) = 0;
   /// Called around each primitive (the SVG backend groups and tags elements with it).
   virtual void Begin(const Primitive&) {}
   virtual void End() {}

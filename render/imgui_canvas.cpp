@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 namespace gdch::render {
@@ -90,8 +91,10 @@ void ImGuiCanvas::Polygon(const std::vector<Vec2>& px, Color color) {
 
 void ImGuiCanvas::Disc(const Vec2& c, double r, Color color) { list_->AddCircleFilled(V(c), static_cast<float>(r), Col(color), 16); }
 
-void ImGuiCanvas::Text(const Vec2& p, const std::string& text, Color color, double size) {
-  list_->AddText(ImGui::GetFont(), static_cast<float>(size), V(p), Col(color), text.c_str());
+void ImGuiCanvas::Text(const Vec2& p, const std::string& text, Color color, double size, bool align_right) {
+  ImVec2 at = V(p);
+  if (align_right) at.x -= ImGui::GetFont()->CalcTextSizeA(static_cast<float>(size), FLT_MAX, 0.0f, text.c_str()).x;
+  list_->AddText(ImGui::GetFont(), static_cast<float>(size), at, Col(color), text.c_str());
 }
 
 }  // namespace gdch::render

@@ -14,7 +14,7 @@ class ImGuiCanvas : public Canvas {
   /// Non-convex polygons are filled by ear-clipping triangulation (ImGui fills convex only).
   void Polygon(const std::vector<Vec2>& px, Color color) override;
   void Disc(const Vec2& centre_px, double radius_px, Color color) override;
-  void Text(const Vec2& anchor_px, const std::string& text, Color color, double size_px) override;
+  void Text(const Vec2& anchor_px, const std::string& text, Color color, double size_px, bool align_right) override;
 
  private:
   ImDrawList* list_;

@@ -13,12 +13,15 @@ void Scene::Add(Primitive p) {
   items.push_back(std::move(p));
 }
 
+void Scene::IncludeFocus(const Vec2& p) {
+  focus_min = focus_min.cwiseMin(p);
+  focus_max = focus_max.cwiseMax(p);
+  Include(p);
+}
+
 void Scene::AddFocus(Primitive p) {
   if (p.kind != PrimitiveKind::kText)
-    for (const Vec2& q : p.points) {
-      focus_min = focus_min.cwiseMin(q);
-      focus_max = focus_max.cwiseMax(q);
-    }
+    for (const Vec2& q : p.points) IncludeFocus(q);
   Add(std::move(p));
 }
 

@@ -31,6 +31,8 @@ struct Primitive {
   bool closed = false;        // polylines
   std::string text;
   double text_size_px = 13.0;
+  /// Text: the anchor is the text's top right (else its top left).
+  bool align_right = false;
   std::string tag;
 };
 
@@ -48,6 +50,8 @@ struct Scene {
   void AddFocus(Primitive p);
   /// Grows the bounds without drawing.
   void Include(const Vec2& p);
+  /// Grows the focus bounds (and the bounds) without drawing.
+  void IncludeFocus(const Vec2& p);
   /// True when something grew the focus bounds.
   bool has_focus() const { return focus_min.x() <= focus_max.x(); }
   /// Appends another scene's primitives (drawn after this one's), bounds unchanged.

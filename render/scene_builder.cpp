@@ -77,7 +77,7 @@ void AddRoad(const Scenario& s, const World& w, const Palette& colors, Scene& sc
     p.color = colors.box_outline;
     p.width_px = 1.5;
     p.tag = "box:" + box.id;
-    scene.AddFocus(p);  // the conflict area
+    scene.Add(p);  // in the focus when the vehicles are near it (AddNearBoxesToFocus)
   }
   // paths without lanes (explicit polylines) are drawn as thin guides
   for (const PathDef& def : s.road.paths) {
@@ -142,13 +142,31 @@ void AddTrajectories(const Scenario& s, const World& w, const SceneViewOptions& 
   }
 }
 
+// whether vehicle i's label goes on its left: it reads rightwards from the vehicle unless
+// another vehicle beside it (level with it, within the length of a label) is closer on the
+// right than any on the left, where the text would run over that vehicle
+bool LabelOnLeft(const Scenario& s, const std::vector<PathPose>& poses, size_t i) {
+  constexpr double kLabelReach_m = 14.0;  // a label's width at the default fit, about
+  double right = 1e300, left = 1e300;
+  for (size_t j = 0; j < poses.size(); ++j) {
+    if (j == i) continue;
+    const Vec2 d = poses[j].position - poses[i].position;
+    if (std::abs(d.y()) > 0.5 * (s.vehicles[i].length_m + s.vehicles[j].length_m) + 2.0) continue;
+    (d.x() > 0 ? right : left) = std::min(d.x() > 0 ? right : left, std::abs(d.x()));
+  }
+  return right < kLabelReach_m && left > right;
+}
+
 // [vehicles] footprints (last, so that nothing covers them), labels and crashes
 void AddVehicles(const Scenario& s, const World& w, const SceneViewOptions& o, Scene& scene) {
+  std::vector<PathPose> poses;
+  for (size_t i = 0; i < s.vehicles.size(); ++i)
+    poses.push_back(i < o.poses.size()
+                        ? o.poses[i]
+                        : w.path(w.PathIndex(s.vehicles[i].path)).PoseAt(StateS(s, o, static_cast<int>(i))));
   for (size_t i = 0; i < s.vehicles.size(); ++i) {
     const VehicleDef& v = s.vehicles[i];
-    const Path& path = w.path(w.PathIndex(v.path));
-    const PathPose pose =
-        i < o.poses.size() ? o.poses[i] : path.PoseAt(StateS(s, o, static_cast<int>(i)));
+    const PathPose& pose = poses[i];
     const Footprint f{pose.position, pose.heading_rad, v.length_m, v.width_m};
     const auto c = f.Corners();
     Primitive p;
@@ -160,7 +178,9 @@ void AddVehicles(const Scenario& s, const World& w, const SceneViewOptions& o, S
     if (o.labels) {
       Primitive label;
       label.kind = PrimitiveKind::kText;
-      label.points = {pose.position + Vec2(0.5 * v.length_m + 0.5, 0.5 * v.length_m + 0.5)};
+      const double off = 0.5 * v.length_m + 0.5;
+      label.align_right = LabelOnLeft(s, poses, i);
+      label.points = {pose.position + Vec2(label.align_right ? -off : off, off)};
       label.text = "V" + std::to_string(v.id) + (v.name.empty() ? "" : " " + v.name);
       label.color = o.palette.text;
       label.tag = "label:" + std::to_string(v.id);
@@ -175,6 +195,34 @@ void AddVehicles(const Scenario& s, const World& w, const SceneViewOptions& o, S
     p.width_px = 7.0;
     p.tag = "crash";
     scene.AddFocus(p);
+  }
+}
+
+// the intersection boxes near what matters join the focus: a box that a vehicle, a candidate
+// trajectory or a trail reaches into or comes within kNearBox_m of is the conflict area the
+// figure is about; a box farther on (the next intersection down the road) is not
+constexpr double kNearBox_m = 10.0;
+
+double DistanceToPolygon(const Vec2& p, const std::vector<Vec2>& polygon) {
+  if (PointInPolygon(p, polygon)) return 0.0;
+  double d = 1e300;
+  for (size_t k = 0; k < polygon.size(); ++k)
+    d = std::min(d, PointSegmentDistance(p, polygon[k], polygon[(k + 1) % polygon.size()]));
+  return d;
+}
+
+void AddNearBoxesToFocus(const Scenario& s, Scene& scene) {
+  std::vector<const Primitive*> matters;
+  for (const Primitive& p : scene.items)
+    for (const char* prefix : {"vehicle:", "trajectory:", "trail:", "crash"})
+      if (p.tag.rfind(prefix, 0) == 0) matters.push_back(&p);
+  for (const IntersectionBox& box : s.road.boxes) {
+    bool near = false;
+    for (const Primitive* p : matters)
+      for (size_t k = 0; k < p->points.size() && !near; ++k)
+        near = DistanceToPolygon(p->points[k], box.polygon) <= kNearBox_m;
+    if (near)
+      for (const Vec2& q : box.polygon) scene.IncludeFocus(q);
   }
 }
 
@@ -204,6 +252,7 @@ Scene BuildScenarioScene(const Scenario& s, const World& w, const SceneViewOptio
   AddTrails(s, o, scene);
   AddTrajectories(s, w, o, scene);
   AddVehicles(s, w, o, scene);
+  AddNearBoxesToFocus(s, scene);
   return scene;
 }
 

@@ -36,7 +36,9 @@ struct SceneViewOptions {
 /// The road (lane surfaces, edges, stop lines, intersection boxes), the vehicles as oriented
 /// footprints with labels, and each vehicle's candidate trajectories at the node coloured by
 /// maneuver (proceed under wait; chosen ones wider, the others then faint; each with an end
-/// marker); labels "V<id> <name>". Tags: "lane:ID",
+/// marker); labels "V<id> <name>" at the upper right of each vehicle, or its upper left
+/// (right-aligned) when another vehicle beside it is nearer on the right. Intersection boxes
+/// join the focus when something of it comes within 10 m of them. Tags: "lane:ID",
 /// "stop:ID", "box:ID", "trajectory:VEHICLE:T:wait|proceed", "vehicle:ID", "label:ID".
 Scene BuildScenarioScene(const Scenario& scenario, const World& world, const SceneViewOptions& options);
 

@@ -74,9 +74,10 @@ void SvgCanvas::Disc(const Vec2& p, double r, Color c) {
   out_ += "<circle" + Attributes() + buf + " fill=\"" + Rgb(c) + "\"" + Opacity(c, "fill") + "/>\n";
 }
 
-void SvgCanvas::Text(const Vec2& p, const std::string& text, Color c, double size) {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, " x=\"%.2f\" y=\"%.2f\" font-size=\"%.1f\" font-family=\"DejaVu Sans, Verdana, sans-serif\"", p.x(), p.y() + size * 0.8, size);
+void SvgCanvas::Text(const Vec2& p, const std::string& text, Color c, double size, bool align_right) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, " x=\"%.2f\" y=\"%.2f\" font-size=\"%.1f\" font-family=\"DejaVu Sans, Verdana, sans-serif\"%s",
+                p.x(), p.y() + size * 0.8, size, align_right ? " text-anchor=\"end\"" : "");
   out_ += "<text" + Attributes() + buf + " fill=\"" + Rgb(c) + "\">" + Escape(text) + "</text>\n";
 }
 

@@ -14,7 +14,7 @@ class SvgCanvas : public Canvas {
   void Polyline(const std::vector<Vec2>& px, Color color, double width_px, bool closed) override;
   void Polygon(const std::vector<Vec2>& px, Color color) override;
   void Disc(const Vec2& centre_px, double radius_px, Color color) override;
-  void Text(const Vec2& anchor_px, const std::string& text, Color color, double size_px) override;
+  void Text(const Vec2& anchor_px, const std::string& text, Color color, double size_px, bool align_right) override;
   void Begin(const Primitive& p) override { tag_ = p.tag; }
   void End() override { tag_.clear(); }
   /// The finished document.

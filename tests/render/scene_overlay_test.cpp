@@ -7,6 +7,8 @@
 
 #include "core/io/scenario_json.h"
 #include "core/scenario/world.h"
+#include "core/tree/game_tree.h"
+#include "render/offscreen_renderer.h"
 #include "render/palette.h"
 #include "render/publication.h"
 #include "render/scene_builder.h"
@@ -138,6 +140,66 @@ TEST_CASE("fitting to the vehicles frames them and their trajectories, far large
   CHECK(ParseFitTarget("vehicles", &fit));
   CHECK(fit == FitTarget::kVehicles);
   CHECK_FALSE(ParseFitTarget("everything", &fit));
+}
+
+TEST_CASE("the focus takes in the intersection boxes the vehicles come near, not the ones farther on") {
+  // with the candidate trajectories of the start: LT's turner reaches its box, MBI's box is
+  // some 40 m past the end of every step, IC's turner is inside its box
+  for (const auto& [name, box_in_focus] : {std::pair<const char*, bool>{"lt", true}, {"ic", true}, {"mbi", false}}) {
+    CAPTURE(name);
+    const Scenario s = Shipped(name);
+    REQUIRE(!s.road.boxes.empty());
+    const GameTree tree(s);
+    SceneViewOptions options;
+    options.tree = &tree;
+    const Scene scene = BuildScenarioScene(s, tree.world(), options);
+    bool inside = true;
+    for (const Vec2& q : s.road.boxes[0].polygon)
+      inside &= q.x() >= scene.focus_min.x() - 1e-9 && q.x() <= scene.focus_max.x() + 1e-9 &&
+                q.y() >= scene.focus_min.y() - 1e-9 && q.y() <= scene.focus_max.y() + 1e-9;
+    CHECK(inside == box_in_focus);
+  }
+}
+
+TEST_CASE("a vehicle's label goes to its left when another vehicle beside it is nearer on the right") {
+  // MBI: the merging V1 drives in the right lane level with V2 in the left one
+  const Scenario s = Shipped("mbi");
+  const World world(s.road);
+  const Scene scene = BuildScenarioScene(s, world, SceneViewOptions{});
+  const auto label = [&](int id) -> const Primitive& {
+    for (const Primitive& p : scene.items)
+      if (p.tag == "label:" + std::to_string(id)) return p;
+    FAIL("no label");
+    return scene.items[0];
+  };
+  const Vec2 v1 = VehicleCentre(s, world, SceneViewOptions{}, 0), v2 = VehicleCentre(s, world, SceneViewOptions{}, 1);
+  REQUIRE(v1.x() > v2.x());
+  CHECK_FALSE(label(1).align_right);
+  CHECK(label(1).points[0].x() > v1.x());
+  CHECK(label(2).align_right);  // its text ends left of V2, away from V1
+  CHECK(label(2).points[0].x() < v2.x());
+  // drawn so: in the PNG, V2's label's text ends left of V2's footprint
+  const ViewTransform view = FitView(scene, FitTarget::kVehicles, 800, 600);
+  OffscreenRenderer renderer;
+  const Image image = renderer.Render(scene, view, Palette().background);
+  const Vec2 anchor = view.ToPixel(label(2).points[0]);
+  const Box footprint = PixelBox(scene, view, "vehicle:2");
+  int text_px = 0, past_anchor = 0;
+  for (int y = static_cast<int>(anchor.y()); y < static_cast<int>(anchor.y()) + 14; ++y)
+    for (int x = 0; x < static_cast<int>(footprint.x0); ++x) {
+      const Color c = image.At(x, y);
+      if (c.r < 120 && c.g < 120 && c.b < 120) {
+        ++text_px;
+        past_anchor += x > anchor.x() + 1;
+      }
+    }
+  CHECK(text_px > 20);
+  CHECK(past_anchor == 0);
+  // alone on their sides of the road (IC's oncoming pair is a car length apart): rightwards
+  const Scenario ic = Shipped("ic");
+  const Scene ic_scene = BuildScenarioScene(ic, World(ic.road), SceneViewOptions{});
+  for (const Primitive& p : ic_scene.items)
+    if (p.tag.rfind("label:", 0) == 0) CHECK_FALSE(p.align_right);
 }
 
 TEST_CASE("a publication figure: 8.5 cm at 300 dpi laid out on 480 px and drawn 2.09 times denser") {
