@@ -7,6 +7,7 @@
 
 #include "app/studio/studio_ui.h"
 #include "core/traj/trajectory_name.h"
+#include "core/model/level_k_beliefs.h"
 #include "core/model/robust.h"
 #include "render/belief_view.h"
 
@@ -40,6 +41,32 @@ void CellTable(const VehicleBelief& b, size_t i, const std::vector<double>& grid
       }
     }
     ImGui::EndTable();
+  }
+}
+
+// a level-k vehicle (k >= 2) about another: its belief, then what the level-(k-1) vehicle it
+// believes in believes about it, and so on down to level 1, one header per level
+void LevelChain(const SolveOutput& out, const ReachedNode& r, size_t i, const VehicleBelief& b) {
+  const Scenario& s = out.scenario;
+  const LevelKOptions options = out.assignment[i].options.As<LevelKOptions>();
+  const std::vector<BeliefLevel> chain =
+      LevelKBeliefChain(*out.session, options, static_cast<int>(i), b.vehicle, r.level, r.node);
+  for (const BeliefLevel& step : chain) {
+    const std::string& holder = s.vehicles[static_cast<size_t>(step.holder)].name;
+    const std::string& subject = s.vehicles[static_cast<size_t>(step.belief.vehicle)].name;
+    char title[256];
+    if (step.level_k == options.level)
+      std::snprintf(title, sizeof title, "reasoning level %d: %s believes %s is one of these%s###chain%zu_%d_%d", step.level_k,
+                    holder.c_str(), subject.c_str(), step.belief.reset ? " [reset]" : "", i, b.vehicle, step.level_k);
+    else
+      std::snprintf(title, sizeof title, "reasoning level %d: what a level-%d %s believes about %s%s###chain%zu_%d_%d",
+                    step.level_k, step.level_k, holder.c_str(), subject.c_str(), step.belief.reset ? " [reset]" : "",
+                    i, b.vehicle, step.level_k);
+    ImGui::SetNextItemOpen(step.level_k == options.level, ImGuiCond_Once);
+    if (ImGui::TreeNode(title)) {
+      CellTable(step.belief, i * 8 + static_cast<size_t>(step.level_k), s.game.type_grid);
+      ImGui::TreePop();
+    }
   }
 }
 
@@ -190,11 +217,18 @@ void DrawBeliefsPanel(Studio& studio) {
   for (size_t i = 0; i < r.beliefs.size(); ++i) {
     for (const VehicleBelief& b : r.beliefs[i].about) {
       any = true;
-      ImGui::Text("%s (%s) about %s%s", s.vehicles[i].name.c_str(),
-                  out->assignment[i].model.c_str(),
+      const bool chained =
+          out->assignment[i].model == "l1" && out->assignment[i].options.As<LevelKOptions>().level >= 2;
+      const std::string model =
+          chained ? "l1, level " + std::to_string(out->assignment[i].options.As<LevelKOptions>().level)
+                  : out->assignment[i].model;
+      ImGui::Text("%s (%s) about %s%s", s.vehicles[i].name.c_str(), model.c_str(),
                   s.vehicles[static_cast<size_t>(b.vehicle)].name.c_str(),
                   b.reset ? "  [reset: nothing stayed consistent]" : "");
-      CellTable(b, i, s.game.type_grid);
+      if (chained)
+        LevelChain(*out, r, i, b);  // grouped by reasoning level
+      else
+        CellTable(b, i, s.game.type_grid);
     }
   }
   WorstCells(*out, r);

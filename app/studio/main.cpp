@@ -39,6 +39,9 @@ namespace {
 struct Options {
   std::string file, screenshot, script;
   int frames = -1;  // run this many frames, then quit (with --screenshot: shot of the last)
+  // --screenshot alone: the shot waits for the first solve to finish (at most kSolveWait_s)
+  bool shot_after_solve = false;
+  static constexpr double kSolveWait_s = 120.0;
   double autosave_s = -1.0;  // -1: 30 s interactively, off in automated runs
 };
 
@@ -49,7 +52,9 @@ int Usage(const char* message) {
       "usage: gdch-studio [FILE] [--screenshot OUT.png] [--frames N] [--script FILE] [--autosave "
       "S]\n"
       "  FILE              a scenario to open (default: the lt template)\n"
-      "  --screenshot OUT  write a PNG of the window after the last frame (alone: the 5th) and quit\n"
+      "  --screenshot OUT  write a PNG of the window after the last frame and quit (alone: once\n"
+      "                    the document is solved, at most 120 s, or at the 5th frame without\n"
+      "                    a solve)\n"
       "  --frames N        run N frames, then quit\n"
       "  --script FILE     replay UI actions (docs/studio.md) one per frame, then quit\n"
       "  --autosave S      write the recovery file every S seconds while there are unsaved\n"
@@ -151,8 +156,12 @@ int ParseArguments(int argc, char** argv, Options* o) {
       return Usage(e.what());
     }
   }
-  // a screenshot alone (no --frames, no script) is taken once the first frames are drawn
-  if (!o->screenshot.empty() && o->frames < 0 && o->script.empty()) o->frames = 5;
+  // a screenshot alone (no --frames, no script) is taken once the first frames are drawn and
+  // the solve they started has finished, so that it shows the solved picture
+  if (!o->screenshot.empty() && o->frames < 0 && o->script.empty()) {
+    o->frames = 5;
+    o->shot_after_solve = true;
+  }
   return -1;
 }
 
@@ -260,7 +269,7 @@ class StudioRun {
       glClear(GL_COLOR_BUFFER_BIT);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       ++frame_;
-      const bool last = !interactive_ && ((o_.frames > 0 && frame_ >= o_.frames) ||
+      const bool last = !interactive_ && ((o_.frames > 0 && frame_ >= o_.frames && SolveSettled()) ||
                                           (!o_.script.empty() && next_action_ >= script_.size() && o_.frames <= frame_));
       ScreenshotIfAsked(last, w, h);
       glfwSwapBuffers(window_);
@@ -376,6 +385,20 @@ class StudioRun {
     shown_title_ = title;
   }
 
+  // with a screenshot alone: true once no solve has run for two frames (the solved picture
+  // drawn) or the wait is over; always true otherwise
+  bool SolveSettled() {
+    if (!o_.shot_after_solve) return true;
+    idle_frames_ = studio_.state.solve_job().running() ? 0 : idle_frames_ + 1;
+    const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    if (waited_s > Options::kSolveWait_s) {
+      std::fprintf(stderr, "gdch-studio: the solve is still running after %.0f s; the screenshot shows it unfinished\n",
+                   waited_s);
+      return true;
+    }
+    return idle_frames_ >= 2;
+  }
+
   void ScreenshotIfAsked(bool last, int w, int h) {
     if (studio_.requests.screenshot_path.empty() && !(last && !o_.screenshot.empty())) return;
     const std::string path =
@@ -416,6 +439,8 @@ class StudioRun {
   int exit_code_ = 0;
   size_t next_action_ = 0;
   int frame_ = 0;
+  int idle_frames_ = 0;
+  const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::chrono::steady_clock::time_point last_autosave_;
   long autosaved_revision_ = -1;
   std::string shown_title_;

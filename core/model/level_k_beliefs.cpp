@@ -112,6 +112,20 @@ bool FillStepSafetyAhead(SolveSession& session,
   return true;
 }
 
+std::vector<BeliefLevel> LevelKBeliefChain(SolveSession& session, const LevelKOptions& options, int observer,
+                                           int about, int level, int64_t node) {
+  std::vector<BeliefLevel> chain;
+  for (int k = options.level, holder = observer, subject = about; k >= 1; --k, std::swap(holder, subject)) {
+    LevelKOptions at = options;
+    at.level = k;
+    LevelKBeliefs& family = LevelKBeliefsFor(session, at);
+    family.Fill(subject);
+    const CellMasks& m = family.Beliefs(level, node, subject);
+    chain.push_back({k, holder, VehicleBelief{subject, LevelKCellModels(k), m.masks.ToVector(), m.reset}});
+  }
+  return chain;
+}
+
 LevelKBeliefs& LevelKBeliefsFor(SolveSession& session, const LevelKOptions& options) {
   struct Families {
     explicit Families(const GameTree&) {}

@@ -9,6 +9,7 @@
 
 #include "core/model/consistent_cells.h"
 #include "core/model/level_k_options.h"
+#include "core/model/solution.h"
 #include "core/model/solve_session.h"
 
 namespace gdch {
@@ -65,5 +66,25 @@ bool FillStepSafetyAhead(SolveSession& session,
 
 /// The fields of `options` a level-k agent's beliefs depend on (the rest at their defaults).
 LevelKOptions LevelKBeliefFamily(const LevelKOptions& options);
+
+/// One level of what a level-k agent's belief rests on.
+struct BeliefLevel {
+  /// The reasoning level of the agent holding this belief (k down to 1).
+  int level_k = 1;
+  /// The vehicle index of that agent.
+  int holder = 0;
+  /// Its consistent cells about the other vehicle of the pair (models l<level_k - 1>, or ac
+  /// and nac at level 1).
+  VehicleBelief belief;
+};
+
+/// A level-k observer's belief about `about` at a node, level by level down to level 1 (k
+/// entries): first the observer's own (which level-(k-1) types of `about` are consistent with
+/// the history), then what a level-(k-1) `about` believes about the observer, then what a
+/// level-(k-2) observer believes about `about`, alternating. Each is its family's beliefs,
+/// the same for every type of the holder (LevelKBeliefs), filled when missing: call it on the
+/// session's thread.
+std::vector<BeliefLevel> LevelKBeliefChain(SolveSession& session, const LevelKOptions& options, int observer,
+                                           int about, int level, int64_t node);
 
 }  // namespace gdch

@@ -141,4 +141,24 @@ timeout 60 xvfb-run -a -s "-screen 0 1600x1000x24" "$studio" "$root/scenarios/ic
 check "--screenshot alone exits 0 (stderr: $(head -c 200 "$tmp/alone.txt"))" test $? -eq 0
 check "--screenshot alone writes the PNG" test -s "$tmp/alone.png"
 
+# level-3 reasoners: the Beliefs panel groups each belief by reasoning level (3, 2, 1)
+python3 - "$root/scenarios/lt.json" "$tmp/lt3.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+for v in s["vehicles"]:
+    v["model"], v["options"] = "l1", {"level": 3}
+json.dump(s, open(sys.argv[2], "w"))
+PY
+cat >"$tmp/levels.script" <<SCRIPT
+solve
+step 0
+open Beliefs
+frames 3
+screenshot $tmp/levels.png
+quit
+SCRIPT
+timeout 60 xvfb-run -a -s "-screen 0 1600x1000x24" "$studio" "$tmp/lt3.json" --script "$tmp/levels.script" 2>"$tmp/levels.txt"
+check "the Beliefs panel of level-3 reasoners draws (stderr: $(head -c 200 "$tmp/levels.txt"))" test $? -eq 0
+check "and its screenshot is written" test -s "$tmp/levels.png"
+
 finish "studio end to end"

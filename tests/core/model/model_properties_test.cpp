@@ -323,6 +323,42 @@ TEST_CASE("beliefs shrink or stay along every history, except at a recorded rese
   }
 }
 
+TEST_CASE("a level-3 belief chain: the observer's belief, then the believed level-2's, then level-1's") {
+  // at every node of random two-vehicle games: entry 0 is the level-3 solver's own belief,
+  // entry 1 what a level-2 solver of the other vehicle believes about the observer, entry 2
+  // what a level-1 solver of the observer believes about the other
+  auto rng = Rng(29);
+  for (int trial = 0; trial < 12; ++trial) {
+    const GameTree tree(RandomGame(rng, 2, 3, 2));
+    SolveSession s(tree);
+    LevelKOptions o3;
+    o3.level = 3;
+    LevelKOptions o2 = o3, o1 = o3;
+    o2.level = 2;
+    o1.level = 1;
+    const double g = tree.scenario().game.type_grid[trial % tree.scenario().game.type_grid.size()];
+    LevelKSolver& l3 = LevelKFor(s, 0, g, o3);
+    LevelKSolver& l2 = LevelKFor(s, 1, g, o2);
+    LevelKSolver& l1 = LevelKFor(s, 0, g, o1);
+    for (int level = 0; level < tree.levels(); ++level)
+      for (int64_t node = 0; node < tree.node_count(level); ++node) {
+        const std::vector<BeliefLevel> chain = LevelKBeliefChain(s, o3, 0, 1, level, node);
+        REQUIRE(chain.size() == 3);
+        const LevelKSolver* solvers[] = {&l3, &l2, &l1};
+        for (int d = 0; d < 3; ++d) {
+          CAPTURE(d);
+          const int holder = d % 2 == 0 ? 0 : 1, subject = 1 - holder;
+          CHECK(chain[d].level_k == 3 - d);
+          CHECK(chain[d].holder == holder);
+          CHECK(chain[d].belief.vehicle == subject);
+          CHECK(chain[d].belief.models == LevelKCellModels(3 - d));
+          CHECK(chain[d].belief.masks == solvers[d]->Beliefs(level, node, subject).masks.ToVector());
+          CHECK(chain[d].belief.reset == solvers[d]->Beliefs(level, node, subject).reset);
+        }
+      }
+  }
+}
+
 TEST_CASE("beliefs at every node are the parent's cells that explain the observed action") {
   // the definition applied node by node, against the trackers (which share one computation
   // among the siblings reached with the same action of the observed vehicle)
