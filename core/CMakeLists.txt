@@ -100,9 +100,14 @@ gdch_add_module(io
   DEPENDS data
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 
+# the public API (core/api/gdch.h): the whole path in a few calls, over every module
+gdch_add_module(api
+  SOURCES api/gdch.cpp
+  DEPENDS io)
+
 # [SECTION] the umbrella
 add_library(gdch_core INTERFACE)
-target_link_libraries(gdch_core INTERFACE gdch_io)
+target_link_libraries(gdch_core INTERFACE gdch_api)
 add_library(gdch::core ALIAS gdch_core)
 
 # [SECTION] install: every module (exported as gdch::NAME, the umbrella as gdch::core) and

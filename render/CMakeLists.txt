@@ -20,6 +20,7 @@ add_library(gdch_render STATIC
   belief_view.cpp
   tree_view.cpp
   offscreen_renderer.cpp
+  figure.cpp
   assets.cpp
   ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp
 )

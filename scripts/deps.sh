@@ -18,6 +18,9 @@ packages=(
   libxml2-utils python3 parallel
   # the module graph in docs/architecture/ (scripts/module_graph.sh)
   graphviz
+  # the Python module, its tests and examples (against Debian's /usr/bin/python3)
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-pandas python3-matplotlib
+  python3-dask python3-distributed
 )
 
 missing=()

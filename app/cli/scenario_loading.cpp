@@ -3,20 +3,14 @@
 #include <sstream>
 
 #include "app/cli/arguments.h"
+#include "core/api/gdch.h"
 #include "core/base/input_error.h"
 #include "core/io/scenario_json.h"
 #include "core/model/model_spec.h"
 
 namespace gdch::cli {
 
-Scenario LoadScenarioForCli(const std::string& path) {
-  try {
-    return LoadScenarioFile(path);
-  } catch (const InputError& e) {
-    // prefix the file so the message reads "FILE: /pointer: message"
-    throw InputError(path + (e.location().empty() ? "" : ": " + e.location()), e.message());
-  }
-}
+Scenario LoadScenarioForCli(const std::string& path) { return LoadScenario(path); }
 
 std::unique_ptr<GameTree> BuildTreeForCli(const std::string& path, const Scenario& scenario) {
   try {

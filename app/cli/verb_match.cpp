@@ -1,20 +1,16 @@
 // gdch match: match rate of behaviour models on naturalistic games (paper Table 1).
 #include <cstdio>
-#include <filesystem>
 
 #include "app/cli/data_arguments.h"
 #include "app/cli/interrupt.h"
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
+#include "core/api/gdch.h"
 #include "core/base/input_error.h"
-#include "core/data/csv_stream.h"
 #include "core/data/match_rate.h"
 #include "core/io/match_files.h"
-#include "core/io/scenario_json.h"
 
 namespace gdch::cli {
-
-namespace fs = std::filesystem;
 
 VerbSpec MatchSpec() {
   VerbSpec s;
@@ -48,32 +44,6 @@ VerbSpec MatchSpec() {
   return s;
 }
 
-namespace {
-
-// the game files of a folder: those index.csv lists, else every *.json
-std::vector<std::string> GameFiles(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw InputError(path, "no such file or folder");
-  if (!fs::is_directory(path, ec)) return {path};
-  std::vector<std::string> files;
-  const std::string index = (fs::path(path) / "index.csv").string();
-  if (fs::exists(index, ec)) {
-    const auto csv = CsvStream::Open(index);
-    const int c_file = csv->Require("file");
-    while (csv->Next()) files.push_back((fs::path(path) / std::string(csv->Text(c_file))).string());
-    return files;
-  }
-  for (const fs::directory_entry& e : fs::directory_iterator(path, ec))
-    if (e.path().extension() == ".json") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
-  if (files.empty())
-    throw InputError(path,
-                     "no games here (expected index.csv from gdch extract, or *.json game files)");
-  return files;
-}
-
-}  // namespace
-
 int RunMatch(const Arguments& args) {
   InstallInterruptHandler();
   MatchOptions o;
@@ -101,17 +71,7 @@ int RunMatch(const Arguments& args) {
     }
     tally.Print(format);
   } else {
-    for (const std::string& file : GameFiles(args.positional[0])) {
-      Scenario s = LoadScenarioForCli(file);
-      if (!s.observed)
-        throw InputError(file + ": /observed", "not a naturalistic game: no observed block");
-      if (!GameKindOf(s))
-        throw InputError(
-            file + ": /vehicles",
-            "not a turn game: expected two vehicles, the first on a left_turn or right_turn path");
-      s.name = fs::path(file).stem().string();
-      games.push_back(std::move(s));
-    }
+    games = LoadGames(args.positional[0]);
   }
   if (games.empty()) throw InputError(args.positional[0], "no games found");
   if (args.Has("one-game-per-vehicle")) {

@@ -19,6 +19,7 @@
 #include "core/model/solve_play.h"
 #include "core/sim/rollout.h"
 #include "render/belief_view.h"
+#include "render/figure.h"
 #include "render/offscreen_renderer.h"
 #include "render/palette.h"
 #include "render/plot.h"
@@ -97,6 +98,10 @@ struct FigureRequest {
   render::Color background = render::Palette().background;
   /// Text size of the scene overlay [layout px].
   double overlay_text_px = 13.0;
+  /// --preset publication, --width-cm, and --size as given (a scene figure lays itself out).
+  bool publication = false;
+  double width_cm = 8.5;
+  int asked_width = 0, asked_height = 0;
 };
 
 // the figure through `view` (laid out at the request's size), magnified and on the
@@ -239,6 +244,8 @@ FigureRequest ParseFigureRequest(const Arguments& args) {
   if (preset != "screen" && preset != "publication")
     throw UsageError("--preset: expected screen or publication, got \"" + preset + "\"");
   if (args.Has("width-cm") && preset != "publication") throw UsageError("--width-cm goes with --preset publication");
+  f.asked_width = f.width;
+  f.asked_height = f.height;
   if (preset == "publication") {
     if (f.frames) throw UsageError("--preset publication goes with --out, not --frames");
     double cm = 8.5;
@@ -250,6 +257,8 @@ FigureRequest ParseFigureRequest(const Arguments& args) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("--preset publication: ") + e.what());
     }
+    f.publication = true;
+    f.width_cm = cm;
     f.width = p.layout_width_px;
     f.height = p.layout_height_px;
     f.magnification = p.magnification;
@@ -280,8 +289,9 @@ void WriteAndReport(const render::Scene& scene, const FigureRequest& f) {
 // (--model, --types) plays there.
 struct NodeFigure {
   Scenario scenario;
-  std::unique_ptr<GameTree> tree;
-  std::unique_ptr<SolveSession> session;
+  std::unique_ptr<Game> game;
+  const GameTree* tree = nullptr;
+  SolveSession* session = nullptr;
   std::vector<VehicleModel> assignment;
   std::vector<double> types;
   render::SceneViewOptions view;
@@ -302,9 +312,11 @@ NodeFigure LoadNodeFigure(const Arguments& args) {
   const std::string file = args.positional[0];
   NodeFigure f;
   f.scenario = LoadScenarioForCli(file);
-  f.tree = BuildTreeForCli(file, f.scenario);
+  f.game = std::make_unique<Game>(f.scenario, file);
+  f.tree = &f.game->tree();
+  f.session = &f.game->session();
   const GameTree& tree = *f.tree;
-  f.view.tree = f.tree.get();
+  f.view.tree = f.tree;
   f.view.level = static_cast<int>(args.Number("level", 0));
   if (f.view.level < 0 || f.view.level >= tree.levels())
     throw UsageError("--level: expected 0 to " + std::to_string(tree.levels() - 1));
@@ -312,16 +324,9 @@ NodeFigure LoadNodeFigure(const Arguments& args) {
   if (f.view.node < 0 || f.view.node >= tree.node_count(f.view.level))
     throw UsageError("--node: level " + std::to_string(f.view.level) + " has nodes 0 to " +
                      std::to_string(tree.node_count(f.view.level) - 1));
-  // the trajectories each vehicle's model chooses at the node
-  f.session = std::make_unique<SolveSession>(tree);
+  // what each vehicle plays (the scene figure emphasises its choices at the node)
   f.assignment = AssignmentFromArgs(args, f.scenario);
   f.types = TypesFromArgs(args, f.scenario);
-  for (int i = 0; i < tree.vehicle_count(); ++i) {
-    const Solution s =
-        f.session->Solve(f.assignment[i].model, ModelQuery{i, f.types, f.assignment[i].options},
-                         f.view.level, f.view.node);
-    f.view.chosen.push_back(PlayedTrajectories(s));
-  }
   return f;
 }
 
@@ -356,7 +361,7 @@ int RenderUtilities(const Arguments& args, const NodeFigure& f, const FigureRequ
   const int n = f.tree->vehicle_count();
   if (n < 2) throw UsageError("--view utilities needs two vehicles or more");
   render::UtilityViewOptions u;
-  u.tree = f.tree.get();
+  u.tree = f.tree;
   u.level = f.view.level;
   u.node = f.view.node;
   u.row_vehicle = f.VehicleIndex(args, "vehicle", 0);
@@ -372,7 +377,7 @@ int RenderTreeFigure(NodeFigure& f, const FigureRequest& fig) {
   const PlayResult play = SolvePlay(*f.session, f.assignment, f.types, 400);
   const SimulationResult sim = Simulate(*f.session, f.assignment, f.types, RolloutOptions{});
   render::TreeViewOptions t;
-  t.tree = f.tree.get();
+  t.tree = f.tree;
   for (const ReachedNode& r : play.nodes) t.nodes.push_back({r.level, r.node});
   if (!sim.outcomes.empty()) t.highlight = sim.outcomes[sim.most_probable].nodes;
   WriteFigure(render::BuildTreeView(t, fig.width, fig.height), render::FigureView(fig.width, fig.height), fig,
@@ -438,16 +443,23 @@ int RunRender(const Arguments& args) {
     if (fig.view == "beliefs") return RenderBeliefs(args, f, path, fig);
     return RenderFrames(*f.tree, path, args.Value("frames"), fig);
   }
-  f.view.palette = fig.palette;
-  render::Scene scene = render::BuildScenarioScene(f.scenario, f.tree->world(), f.view);
-  render::OverlayOptions overlay = render::ScenarioOverlay(f.scenario, f.view.level * f.scenario.game.dt_p_s);
-  overlay.text_size_px = fig.overlay_text_px;
-  overlay.palette = fig.palette;
-  // the scene right of the legend's column, so that the legend covers none of it
-  const render::ViewTransform view =
-      render::FitView(scene, fig.fit, fig.width, fig.height, 8.0, render::LegendWidth_px(overlay));
-  scene.Append(render::BuildOverlay(view, overlay));
-  WriteFigure(scene, view, fig);
+  // the scene: what the library's figure call draws (the same bytes as gdch.render's)
+  render::SceneFigureOptions o;
+  o.width_px = fig.asked_width;
+  o.height_px = fig.asked_height;
+  o.level = f.view.level;
+  o.node = f.view.node;
+  o.model = args.Value("model", "");
+  o.types = f.types;
+  o.fit = fig.fit;
+  o.publication = fig.publication;
+  o.width_cm = fig.width_cm;
+  o.palette = fig.palette;
+  const render::FigureBytes figure =
+      render::RenderSceneFigure(*f.game, o, fig.svg ? render::FigureFormat::kSvg : render::FigureFormat::kPng);
+  CreateParentFolder(fig.out);
+  WriteFileAtomic(fig.out, figure.bytes);
+  std::fprintf(stderr, "wrote %s (%dx%d)\n", fig.out.c_str(), figure.width_px, figure.height_px);
   return kExitOk;
 }
 

@@ -9,6 +9,7 @@
 #include "app/cli/interrupt.h"
 #include "app/cli/scenario_loading.h"
 #include "app/cli/verbs.h"
+#include "core/api/gdch.h"
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
 #include "core/io/sweep_files.h"
@@ -207,29 +208,8 @@ int RunSweep(const Arguments& args) {
 
 int RunMerge(const Arguments& args) {
   if (!args.Has("out")) throw UsageError("--out DIR is required");
-  std::vector<SweepRow> rows;
-  for (const std::string& dir : args.positional) {
-    auto read = [&](const std::string& name) {
-      const std::string file = dir + "/" + name;
-      try {
-        return ReadFile(file);
-      } catch (const std::exception& e) {
-        throw InputError(file, e.what());
-      }
-    };
-    const std::string runs = read("runs.csv"), vehicles = read("runs_vehicles.csv"), values = read("state_values.csv");
-    for (SweepRow& r : ParseRunTables(runs, vehicles, values, dir)) rows.push_back(std::move(r));
-  }
-  SortRows(rows);
-  for (size_t k = 1; k < rows.size(); ++k) {
-    const SweepRow& a = rows[k - 1];
-    const SweepRow& b = rows[k];
-    if (a.scenario == b.scenario && a.state == b.state && a.population == b.population &&
-        a.types == b.types)
-      throw InputError("", "the same rollout (" + a.scenario + " state " + std::to_string(a.state) +
-                               ", " + a.population + ") appears twice; were the shards run twice?");
-  }
-  WriteSweepFiles(args.Value("out"), rows);
+  const std::vector<SweepRow> rows = MergeSweeps(args.positional);
+  WriteSweep(args.Value("out"), rows);
   std::fprintf(stderr, "merged %zu rows into %s\n", rows.size(), args.Value("out").c_str());
   return kExitOk;
 }
