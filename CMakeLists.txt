@@ -13,11 +13,16 @@ option(GDCH_BUILD_RENDER "Build the renderer (ImGui, OpenGL/EGL); off: the engin
 option(GDCH_BUILD_APPS "Build the gdch CLI and the studio (needs the renderer and GLFW)" ON)
 option(GDCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GDCH_FUZZ "Build the libFuzzer targets (clang only; implies the sanitizers)" OFF)
+# the Python module (pybind11): AUTO builds it when pybind11 and Python's headers are found
+set(GDCH_BUILD_PYTHON AUTO CACHE STRING "Build the Python module: ON, OFF or AUTO")
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# position-independent everywhere: the libraries link into the Python module (a shared
+# object) as they are, and the CLI runs the same code
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -51,6 +56,10 @@ if(GDCH_BUILD_APPS AND NOT GDCH_FUZZ)
 endif()
 if(GDCH_BUILD_BENCHMARKS AND GDCH_BUILD_APPS AND NOT GDCH_FUZZ)
   add_subdirectory(bench)
+endif()
+# (not with the sanitizers: an ASan-built extension does not load into an uninstrumented python)
+if(NOT GDCH_BUILD_PYTHON STREQUAL "OFF" AND GDCH_BUILD_RENDER AND NOT GDCH_SANITIZE AND NOT GDCH_FUZZ)
+  add_subdirectory(python)
 endif()
 
 # [SECTION] tests (they cover the whole product, so they need every layer)

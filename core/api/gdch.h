@@ -106,7 +106,7 @@ void WriteSweep(const std::string& folder, const std::vector<SweepRow>& rows);
 // [SECTION] recorded traffic
 
 /// The games of every recording under `path` in `format` (ExtractGames on each recording,
-/// read and checked first: InputError for a bad file).
+/// read and checked first: InputError for a bad file), in recording order.
 std::vector<ExtractedGame> ExtractGamesFrom(const std::string& path, DatasetFormat format,
                                            const ExtractionOptions& options = {}, int threads = 0);
 /// The naturalistic games of a folder written by `gdch extract` (its index.csv, else every

@@ -204,6 +204,21 @@ SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>
   return r;
 }
 
+std::vector<TrackSample> OutcomeMotion(const GameTree& tree, const RolloutOutcome& o, int vehicle) {
+  const double dt_p = tree.scenario().game.dt_p_s;
+  const VehicleLattice& lat = tree.lattice(vehicle);
+  const LatticeNode& root = lat.nodes()[static_cast<size_t>(lat.level_node_begin(0))];
+  const PathPose start = tree.world().path(lat.path_index()).PoseAt(root.state.s_m);
+  std::vector<TrackSample> out{{0.0, start.position.x(), start.position.y(), start.heading_rad, root.state.v_mps}};
+  std::vector<int> members(static_cast<size_t>(tree.vehicle_count()));
+  for (size_t k = 0; k < o.actions.size(); ++k) {
+    tree.ActionMembers(static_cast<int>(k), o.nodes[k], o.actions[k], members.data());
+    for (const TrajectorySample& x : lat.trajectories()[static_cast<size_t>(members[static_cast<size_t>(vehicle)])].step)
+      out.push_back({static_cast<double>(k) * dt_p + x.t_s, x.x_m, x.y_m, x.heading_rad, x.v_mps});
+  }
+  return out;
+}
+
 std::string ManeuverText(const Scenario& s, const RolloutOutcome& o) {
   std::string out;
   for (size_t i = 0; i < o.maneuvers.size(); ++i) {

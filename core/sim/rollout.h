@@ -71,6 +71,10 @@ SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>
 /// Crash, minimum gap and success of a path of joint actions (exposed for tests).
 void EvaluateOutcome(const GameTree& tree, RolloutOutcome* outcome);
 
+/// Vehicle i's motion on an outcome: its initial state (t = 0), then the samples of every
+/// played step, t from the start [s] (level k's samples at k dt_p + their own time).
+std::vector<TrackSample> OutcomeMotion(const GameTree& tree, const RolloutOutcome& outcome, int vehicle);
+
 /// Maneuvers as text, "1:WWP 2:PPP" (vehicle id, one letter per level).
 std::string ManeuverText(const Scenario& scenario, const RolloutOutcome& outcome);
 
