@@ -57,6 +57,7 @@ endif()
 if(GDCH_BUILD_BENCHMARKS AND GDCH_BUILD_APPS AND NOT GDCH_FUZZ)
   add_subdirectory(bench)
 endif()
+
 # (not with the sanitizers: an ASan-built extension does not load into an uninstrumented python)
 if(NOT GDCH_BUILD_PYTHON STREQUAL "OFF" AND GDCH_BUILD_RENDER AND NOT GDCH_SANITIZE AND NOT GDCH_FUZZ)
   add_subdirectory(python)

@@ -118,3 +118,13 @@ if(TARGET gdch_bench)
   add_test(NAME bench.runs COMMAND gdch_bench --benchmark_filter=Kernel|Exact|TreeBuild/lt --benchmark_min_time=0.01)
   set_tests_properties(bench.runs PROPERTIES LABELS "bench")
 endif()
+
+# [SECTION] python: the module's pytest suite and its examples, against the CLI (not built
+# with the sanitizers; label python)
+if(TARGET gdch_python)
+  set(python_env "PYTHONPATH=${GDCH_PYTHON_PACKAGE_PARENT}" "GDCH_CLI=$<TARGET_FILE:gdch>"
+      "GDCH_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
+  add_test(NAME python.pytest
+           COMMAND ${GDCH_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES LABELS "python;long" ENVIRONMENT "${python_env}")
+endif()

@@ -76,7 +76,7 @@ class Game {
   /// Every vehicle's solution and beliefs at each node reached from the root when every
   /// vehicle plays its solution (breadth first, at most `max_nodes`). `model` and `types` as
   /// AssignModels and TypesFor read them.
-  PlayResult Solve(const std::string& model, const std::vector<double>& types, size_t max_nodes = 2000);
+  PlayResult Solve(const std::string& model, const std::vector<double>& types, size_t max_nodes = 10000);
   /// The game played forward: outcomes with their weights, crash and success probabilities.
   SimulationResult Simulate(const std::string& model, const std::vector<double>& types,
                             const RolloutOptions& options = {});

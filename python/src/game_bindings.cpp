@@ -284,7 +284,7 @@ void BindGame(py::module_& m) {
       data->play = tree->game.Solve(model, types, max_nodes);
     }
     return PySolve{data};
-  }, py::arg("tree"), py::arg("model") = "", py::arg("types") = std::vector<double>{}, py::arg("max_nodes") = 2000,
+  }, py::arg("tree"), py::arg("model") = "", py::arg("types") = std::vector<double>{}, py::arg("max_nodes") = 10000,
      "Every vehicle's solution and beliefs at the nodes reached from the root when each plays its solution. "
      "model: \"\" each vehicle its own, else every vehicle this one (\"qlk:lambda=0.5\" with options); "
      "types: one per vehicle, default the file's.");

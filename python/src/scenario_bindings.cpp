@@ -57,17 +57,22 @@ void BindGameSettings(py::module_& m) {
           [](GameSettings& g, int n) { g.trajectories.proceed = n; }, "Proceed trajectories per vehicle and node.");
 }
 
+// a field's error, located at its pointer unless the message names it already
+InputError FieldError(const std::string& pointer, const std::string& error) {
+  return InputError(error.find(pointer) == std::string::npos ? pointer : "", error);
+}
+
 // a numeric field by JSON pointer: ValueError naming the field and its range
 double GetField(const Scenario& s, const std::string& pointer) {
   double value = 0.0;
   std::string error;
-  if (!GetNumericField(s, pointer, &value, &error)) throw InputError("", error);  // (it names the field)
+  if (!GetNumericField(s, pointer, &value, &error)) throw FieldError(pointer, error);
   return value;
 }
 
 void SetField(Scenario& s, const std::string& pointer, double value) {
   std::string error;
-  if (!SetNumericField(s, pointer, value, &error)) throw InputError("", error);
+  if (!SetNumericField(s, pointer, value, &error)) throw FieldError(pointer, error);
 }
 
 void BindScenarioClass(py::module_& m) {
