@@ -33,11 +33,11 @@ pybind11_add_module(gdch_python MODULE
   src/render_bindings.cpp)
 target_link_libraries(gdch_python PRIVATE gdch_core gdch_render)
 set_target_properties(gdch_python PROPERTIES OUTPUT_NAME _gdch LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-# the pure-Python part and the stubs beside the extension, copied on every build
+# the pure-Python part and the stubs beside the extension (copied again whenever one changes:
+# configure_file makes the build re-run cmake then)
 set(package_files __init__.py __init__.pyi _gdch.pyi py.typed)
 foreach(f IN LISTS package_files)
-  add_custom_command(TARGET gdch_python POST_BUILD
-                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/gdch/${f} ${package_dir}/${f})
+  configure_file(gdch/${f} ${package_dir}/${f} COPYONLY)
 endforeach()
 set(GDCH_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the interpreter the module is built for")
 set(GDCH_PYTHON_PACKAGE_PARENT ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "PYTHONPATH for the built module")

@@ -220,6 +220,10 @@ void BindSimulation(py::module_& m) {
       .def_property_readonly("min_gap_m", [](const PyOutcome& o) { return o.at().min_gap_m; },
                              "Smallest footprint gap between any two vehicles [m].")
       .def_property_readonly("success", [](const PyOutcome& o) { return o.at().success; })
+      .def_property_readonly("nodes", [](const PyOutcome& o) { return o.at().nodes; },
+                             "The joint node at every level (SolveResult.find(level, node) gives its solutions and beliefs).")
+      .def_property_readonly("actions", [](const PyOutcome& o) { return o.at().actions; },
+                             "The joint action played at every level.")
       .def_property_readonly("maneuvers", [](const PyOutcome& o) {
         py::dict d;
         const auto& v = o.sim->tree->game.scenario().vehicles;
