@@ -5,9 +5,11 @@
 
 namespace gdch::render {
 
-/// The folder of gdch's assets: $GDCH_ASSETS_DIR when set; else an installed program's
-/// ../share/gdch/assets beside its bin/ (so a moved prefix still finds them); else the
-/// source tree's assets/ the build was configured from; else the configured install path.
+/// The folder of gdch's assets: $GDCH_ASSETS_DIR when set; else the share/gdch/assets of the
+/// prefix an installed binary is in (a program's ../share/gdch/assets beside its bin/, the
+/// Python module's four folders up from lib/python3/dist-packages/gdch/), so that a moved
+/// prefix still finds them; else the source tree's assets/ the build was configured from;
+/// else the configured install path.
 std::string AssetsDir();
 /// The interface font there (DejaVu Sans, fonts/DejaVuSans.ttf).
 std::string AssetFontPath();

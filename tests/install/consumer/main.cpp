@@ -1,36 +1,38 @@
-// Embeds the engine: loads a scenario, builds its game tree and solves a model at the root.
-// Prints "VERSION JOINT_ACTIONS MODEL: TRAJECTORY NAMES..." for the install test to compare
-// with the CLI's.
+// Embeds gdch through its public API: loads a scenario, builds its game, solves a model and
+// plays the game forward, then draws the start as an SVG figure.
+// Usage: consumer SCENARIO.json MODEL FIGURE.svg
+// Prints "VERSION JOINT_ACTIONS MODEL: ROOT TRAJECTORIES..." and "success P crash Q".
 #include <cstdio>
+#include <fstream>
 
-#include "core/base/input_error.h"
-#include "core/base/version.h"
-#include "core/io/scenario_json.h"
-#include "core/model/solve_session.h"
+#include "core/api/gdch.h"
 #include "core/traj/trajectory_name.h"
-#include "core/tree/game_tree.h"
+#include "render/figure.h"
 
 int main(int argc, char** argv) {
-  if (argc != 3) {
-    std::fprintf(stderr, "usage: consumer SCENARIO.json MODEL\n");
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: consumer SCENARIO.json MODEL FIGURE.svg\n");
     return 2;
   }
   try {
-    const gdch::Scenario scenario = gdch::LoadScenarioFile(argv[1]);
-    const gdch::GameTree tree(scenario);
+    const gdch::Scenario scenario = gdch::LoadScenario(argv[1]);  // "FILE: /pointer: message"
+    gdch::Game game(scenario, argv[1]);                               // the tree, built once
     long long actions = 0;
-    for (int k = 0; k < tree.levels(); ++k) actions += tree.edge_count(k);
-    gdch::SolveSession session(tree);
+    for (int k = 0; k < game.tree().levels(); ++k) actions += game.tree().edge_count(k);
+    // every vehicle plays MODEL at the file's types; the root's solutions, by name
+    const gdch::PlayResult play = game.Solve(argv[2], {});
     std::printf("%s %lld %s:", GDCH_VERSION_STRING, actions, argv[2]);
-    for (int i = 0; i < tree.vehicle_count(); ++i) {
-      gdch::ModelQuery query;
-      query.vehicle = i;
-      for (const gdch::VehicleDef& v : scenario.vehicles) query.types.push_back(v.gamma);
-      const gdch::Solution s = session.Solve(argv[2], query, 0, 0);
-      for (int t : s.trajectories)
-        std::printf(" %s", gdch::TrajectoryName(tree.lattice(i).trajectories()[static_cast<size_t>(t)], t).c_str());
-    }
-    std::printf("\n");
+    for (size_t i = 0; i < play.nodes[0].solutions.size(); ++i)
+      for (int t : play.nodes[0].solutions[i].trajectories)
+        std::printf(" %s", gdch::TrajectoryName(game.tree().lattice(static_cast<int>(i)).trajectories()[t], t).c_str());
+    // the game played forward (every outcome, weighted)
+    const gdch::SimulationResult sim = game.Simulate(argv[2], {});
+    std::printf("\nsuccess %.4f crash %.4f\n", sim.success_probability, sim.crash_probability);
+    // the start drawn with MODEL's choices emphasised
+    gdch::render::SceneFigureOptions figure;
+    figure.model = argv[2];
+    std::ofstream(argv[3], std::ios::binary)
+        << gdch::render::RenderSceneFigure(game, figure, gdch::render::FigureFormat::kSvg).bytes;
   } catch (const gdch::InputError& e) {
     std::fprintf(stderr, "consumer: %s\n", e.what());
     return 2;
