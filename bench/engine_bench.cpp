@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/api/gdch.h"
 #include "core/geom/footprint.h"
 #include "core/io/scenario_json.h"
 #include "core/model/solve_play.h"
@@ -165,6 +166,26 @@ void CentreDistanceBound(benchmark::State& state) {
       static_cast<double>(ax.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// the public API's solve for every model and type combination on a prebuilt tree, one call
+// each, one after another (what a Python loop over gdch.solve does; bench/python_solve.py
+// times that loop against this one): a fresh Game per iteration, its build not timed
+void ApiSolveLoop(benchmark::State& state) {
+  const Scenario s = Load("lt");
+  const auto combos = AllTypeCombinations(s.game.type_grid, static_cast<int>(s.vehicles.size()));
+  const std::vector<std::string> models = ModelNames();
+  int64_t reached = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    Game game(s, "lt");
+    state.ResumeTiming();
+    reached = 0;
+    for (const std::string& m : models)
+      for (const auto& types : combos) reached += static_cast<int64_t>(game.Solve(m, types).nodes.size());
+    benchmark::DoNotOptimize(reached);
+  }
+  state.counters["reached_nodes"] = static_cast<double>(reached);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(TreeBuild, lt_2veh_4w4p, std::string("lt"))->Unit(benchmark::kMillisecond);
@@ -187,6 +208,7 @@ const bool kModelBenchmarksRegistered = [] {
   }
   return true;
 }();
+BENCHMARK(ApiSolveLoop)->Unit(benchmark::kMillisecond);
 BENCHMARK(CriticalScenarioSweep)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(FootprintGapKernel);
 BENCHMARK_CAPTURE(BoundedGapKernel, near_pair, 3.0);

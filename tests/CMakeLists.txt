@@ -127,4 +127,9 @@ if(TARGET gdch_python)
   add_test(NAME python.pytest
            COMMAND ${GDCH_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.pytest PROPERTIES LABELS "python;long" ENVIRONMENT "${python_env}")
+  if(TARGET gdch_bench)  # the Python-against-C++ benchmark runs (scripts/bench.sh measures)
+    add_test(NAME python.bench_runs
+             COMMAND ${GDCH_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/bench/python_solve.py $<TARGET_FILE:gdch_bench> --rounds 1)
+    set_tests_properties(python.bench_runs PROPERTIES LABELS "python;bench" ENVIRONMENT "${python_env}")
+  endif()
 endif()
