@@ -23,7 +23,7 @@ VerbSpec SweepSpec() {
   s.name = "sweep";
   s.usage =
       "gdch sweep FILE... --out DIR [--speeds LO:HI:N] [--models LIST] [--types all|LIST] "
-      "[--threads N] [--shard K/N]";
+      "[--threads N] [--shard K/N] [--trajectories]";
   s.summary = "every initial state x type combination x model: runs.csv, summary.csv, summary.json, states.csv";
   s.options = {
       {"out", true, "DIR", "folder for runs.csv, summary.csv, summary.json and states.csv (created)"},
@@ -41,7 +41,9 @@ VerbSpec SweepSpec() {
       {"play", true, "RULE", "uniform (default: every member of a solution with its probability) or selected (each model's one representative choice)"},
       {"samples", true, "N", "outcomes drawn when sampling (default 200)"},
       {"max-outcomes", true, "N",
-       "enumeration falls back to sampling past N outcomes (default 20000)"}};
+       "enumeration falls back to sampling past N outcomes (default 20000)"},
+      {"trajectories", false, "",
+       "also write trajectories.csv: each rollout's most probable outcome, every vehicle's samples"}};
   s.min_positional = 1;
   s.max_positional = -1;
   s.details =
@@ -169,6 +171,7 @@ int RunSweep(const Arguments& args) {
   o.rollout.play = PlayFromArgs(args);
   o.rollout.samples = ParsePositive(args, "samples", 200);
   o.rollout.max_outcomes = ParsePositive(args, "max-outcomes", 20000);
+  o.trajectories = args.Has("trajectories");
 
   const std::vector<SweepUnit> units = PlanSweep(scenarios, o);
   std::atomic<bool> cancel{false};
@@ -201,8 +204,8 @@ int RunSweep(const Arguments& args) {
                  args.Value("out").c_str());
     return kExitRuntime;
   }
-  std::fprintf(stderr, "wrote %zu rows to %s/runs.csv, runs_vehicles.csv, state_values.csv, summary.csv, summary.json, states.csv\n", rows.size(),
-               args.Value("out").c_str());
+  std::fprintf(stderr, "wrote %zu rows to %s/runs.csv, runs_vehicles.csv, state_values.csv, summary.csv, summary.json, states.csv%s\n",
+               rows.size(), args.Value("out").c_str(), o.trajectories ? ", trajectories.csv" : "");
   return kExitOk;
 }
 

@@ -119,6 +119,7 @@ std::vector<SweepRow> Sweep(const std::vector<std::pair<std::string, Scenario>>&
 
 std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& folders) {
   std::vector<SweepRow> rows;
+  bool with_motion = false;
   for (const std::string& dir : folders) {
     const auto read = [&](const std::string& name) {
       const std::string file = dir + "/" + name;
@@ -129,7 +130,16 @@ std::vector<SweepRow> MergeSweeps(const std::vector<std::string>& folders) {
       }
     };
     const std::string runs = read("runs.csv"), vehicles = read("runs_vehicles.csv"), values = read("state_values.csv");
-    for (SweepRow& r : ParseRunTables(runs, vehicles, values, dir)) rows.push_back(std::move(r));
+    std::vector<SweepRow> shard = ParseRunTables(runs, vehicles, values, dir);
+    // the motion too, when the shards kept it (all of them, or none)
+    std::error_code ec;
+    const bool motion = std::filesystem::exists(dir + "/trajectories.csv", ec);
+    if (dir != folders.front() && motion != with_motion)
+      throw InputError(dir, std::string(motion ? "has" : "has no") + " trajectories.csv, unlike " + folders.front() +
+                                "; run every shard with or without --trajectories");
+    with_motion = motion;
+    if (motion) ParseSweepTrajectories(read("trajectories.csv"), dir, &shard);
+    for (SweepRow& r : shard) rows.push_back(std::move(r));
   }
   SortRows(rows);
   for (size_t k = 1; k < rows.size(); ++k) {

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +27,7 @@ const char* kRunsHeader =
     "best_min_gap_m";
 const char* kRunVehiclesHeader = "run,vehicle,model,type,maneuvers";
 const char* kStateValuesHeader = "scenario,state,field,value";
+const char* kTrajectoriesHeader = "run,outcome,weight,vehicle,t_s,x_m,y_m,heading_rad,speed_mps";
 const char* kSummaryHeader =
     "scenario,population,mean_success,sd_success,crash_rate,count,success_ci_low,success_ci_high,"
     "crash_ci_low,crash_ci_high,states,unavoidable_states,success_avoidable,crash_rate_avoidable,"
@@ -211,6 +213,41 @@ std::vector<SweepRow> ParseRunTables(const std::string& runs, const std::string&
   return rows;
 }
 
+std::string SweepTrajectoriesCsv(const std::vector<SweepRow>& rows) {
+  std::string out = std::string(kTrajectoriesHeader) + "\n";
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const SweepRow& r = rows[k];
+    for (size_t i = 0; i < r.motion.size(); ++i)
+      for (const TrackSample& x : r.motion[i])
+        out += std::to_string(k) + "," + std::to_string(r.motion_outcome) + "," + Num(r.motion_weight) + "," +
+               std::to_string(r.vehicle_ids[i]) + "," + Num(x.t_s) + "," + Num(x.x_m) + "," + Num(x.y_m) + "," +
+               Num(x.heading_rad) + "," + Num(x.speed_mps) + "\n";
+  }
+  return out;
+}
+
+void ParseSweepTrajectories(const std::string& text, const std::string& dir, std::vector<SweepRow>* rows) {
+  const std::string file = dir + "/trajectories.csv";
+  ReadCsv(text, file, kTrajectoriesHeader, 9, [&](const std::vector<std::string>& f, const std::string& where) {
+    const double run = ParseDouble(f[0], where + ", column 1");
+    if (!(run >= 0 && run < static_cast<double>(rows->size())) || run != std::floor(run))
+      throw InputError(where + ", column 1", "no run " + f[0] + " in " + dir + "/runs.csv");
+    SweepRow& r = (*rows)[static_cast<size_t>(run)];
+    const int vehicle = static_cast<int>(ParseDouble(f[3], where + ", column 4"));
+    const auto id = std::find(r.vehicle_ids.begin(), r.vehicle_ids.end(), vehicle);
+    if (id == r.vehicle_ids.end())
+      throw InputError(where + ", column 4", "run " + f[0] + " has no vehicle " + f[3]);
+    const size_t i = static_cast<size_t>(id - r.vehicle_ids.begin());
+    // a vehicle's samples come together, in scenario order: a new vehicle starts its list
+    if (r.motion.size() <= i) r.motion.resize(i + 1);
+    r.motion_outcome = static_cast<int64_t>(ParseDouble(f[1], where + ", column 2"));
+    r.motion_weight = ParseDouble(f[2], where + ", column 3");
+    r.motion[i].push_back({ParseDouble(f[4], where + ", column 5"), ParseDouble(f[5], where + ", column 6"),
+                           ParseDouble(f[6], where + ", column 7"), ParseDouble(f[7], where + ", column 8"),
+                           ParseDouble(f[8], where + ", column 9")});
+  });
+}
+
 std::string SummaryCsv(const std::vector<SummaryRow>& summary) {
   std::string out = std::string(kSummaryHeader) + "\n";
   for (const SummaryRow& s : summary)
@@ -294,6 +331,11 @@ void WriteSweepFiles(const std::string& dir, const std::vector<SweepRow>& rows) 
   WriteFileAtomic(dir + "/summary.csv", SummaryCsv(summary));
   WriteFileAtomic(dir + "/summary.json", SummaryJson(summary));
   WriteFileAtomic(dir + "/states.csv", StatesCsv(SummarizeStates(rows)));
+  const bool motion = std::any_of(rows.begin(), rows.end(), [](const SweepRow& r) { return !r.motion.empty(); });
+  if (motion)
+    WriteFileAtomic(dir + "/trajectories.csv", SweepTrajectoriesCsv(rows));
+  else
+    std::filesystem::remove(dir + "/trajectories.csv", ec);  // not this sweep's
 }
 
 }  // namespace gdch

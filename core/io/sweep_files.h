@@ -23,6 +23,14 @@ std::string StateValuesCsv(const std::vector<SweepRow>& rows);
 std::vector<SweepRow> ParseRunTables(const std::string& runs, const std::string& vehicles, const std::string& state_values,
                                      const std::string& dir);
 
+/// trajectories.csv: each rollout's most probable outcome's motion (rows with SweepRow::motion),
+/// one row per vehicle and sample: run, outcome, weight, vehicle, t_s, x_m, y_m, heading_rad,
+/// speed_mps.
+std::string SweepTrajectoriesCsv(const std::vector<SweepRow>& rows);
+/// Reads trajectories.csv text (of the folder `dir`) back into the rows ParseRunTables read
+/// from the same folder; InputError "DIR/trajectories.csv: line L, column C: ..." when malformed.
+void ParseSweepTrajectories(const std::string& text, const std::string& dir, std::vector<SweepRow>* rows);
+
 std::string SummaryCsv(const std::vector<SummaryRow>& summary);
 /// Parses summary.csv text; throws InputError "FILE: line L[, column C]: ..." when malformed.
 std::vector<SummaryRow> ParseSummaryCsv(const std::string& text, const std::string& file);
@@ -31,7 +39,8 @@ std::string SummaryJson(const std::vector<SummaryRow>& summary);
 std::string StatesCsv(const std::vector<StateSummaryRow>& states);
 
 /// Writes runs.csv, runs_vehicles.csv, state_values.csv, summary.csv, summary.json and
-/// states.csv into `dir` (created if missing), each atomically.
+/// states.csv into `dir` (created if missing), each atomically; and trajectories.csv when any
+/// row holds motion (a trajectories.csv of an earlier sweep there is removed otherwise).
 void WriteSweepFiles(const std::string& dir, const std::vector<SweepRow>& rows);
 
 }  // namespace gdch

@@ -163,6 +163,12 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& all_units, const Sw
               if (!r.outcomes.empty())
                 for (Maneuver m : r.outcomes[r.most_probable].maneuvers[i]) letters += m == Maneuver::kWait ? 'W' : 'P';
               row.maneuvers.push_back(letters);
+              if (options.trajectories && !r.outcomes.empty())
+                row.motion.push_back(OutcomeMotion(tree, r.outcomes[r.most_probable], static_cast<int>(i)));
+            }
+            if (options.trajectories && !r.outcomes.empty()) {
+              row.motion_outcome = static_cast<int64_t>(r.most_probable);
+              row.motion_weight = r.outcomes[r.most_probable].weight;
             }
             std::lock_guard<std::mutex> g(lock);
             rows.push_back(std::move(row));

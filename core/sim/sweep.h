@@ -31,6 +31,8 @@ struct SweepOptions {
   int shard_index = 0;
   int shard_count = 1;
   int threads = 1;
+  /// Keep each rollout's most probable outcome's motion (SweepRow::motion; trajectories.csv).
+  bool trajectories = false;
 };
 
 /// One rollout's result: a row of runs.csv.
@@ -55,6 +57,12 @@ struct SweepRow {
   std::vector<int> vehicle_ids;
   std::vector<std::string> models;
   std::vector<std::string> maneuvers;
+  /// With SweepOptions::trajectories: the most probable outcome (its index in the rollout's
+  /// outcomes and its weight) and each vehicle's motion on it (OutcomeMotion, scenario
+  /// order); empty otherwise, and when the rollout has no outcome.
+  int64_t motion_outcome = -1;
+  double motion_weight = 0.0;
+  std::vector<std::vector<TrackSample>> motion;
 };
 
 /// One (scenario, initial state): a tree is built once for it and serves every rollout.

@@ -112,22 +112,23 @@ def _scenario_list(scenarios):
 
 def sweep(scenarios, models=None, types=None, population="homogeneous", speeds=None, threads=1,
           seed=1, mode="enumerate", samples=200, max_outcomes=20000, play="uniform", shard=None,
-          out=None):
+          out=None, trajectories=False):
     """Every initial state of the scenarios' sweep axes x type combination x model (gdch sweep).
 
     scenarios: paths, Scenarios or (name, scenario) pairs. models: names or specs
     ("qlk:lambda=0.5"; default l1, sspe, mspe, qlk, robust; "all"). types: None for every
     combination, else one type per vehicle. population: homogeneous, mixed or both.
     speeds: (lo, hi, n) replaces every speed axis. shard: (k, n), this run's share.
-    out: a folder to write the six files into. Returns a SweepResult (read_table(r.runs_csv())
-    gives a DataFrame).
+    out: a folder to write the six files into. trajectories: keep each rollout's most probable
+    outcome's motion (trajectories_csv(), and trajectories.csv in out). Returns a SweepResult
+    (read_table(r.runs_csv()) gives a DataFrame).
     """
     named = _scenario_list(scenarios)
     if models == "all" or models == ["all"]:
         models = list(_gdch.models())
     result = _gdch._sweep(named, list(models or []), list(types or []), population,
                           list(speeds or []), int(threads), int(seed), mode, int(samples),
-                          int(max_outcomes), play, list(shard or []))
+                          int(max_outcomes), play, list(shard or []), bool(trajectories))
     if out is not None:
         result.write(_os.fspath(out))
     if result.interrupted:

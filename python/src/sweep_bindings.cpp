@@ -26,8 +26,9 @@ SweepOptions ParseSweepOptions(const std::vector<std::pair<std::string, Scenario
                                const std::vector<std::string>& models, const std::vector<double>& types,
                                const std::string& population, const std::vector<double>& speeds, int threads,
                                uint64_t seed, const std::string& mode, int samples, int64_t max_outcomes,
-                               const std::string& play, const std::vector<int>& shard) {
+                               const std::string& play, const std::vector<int>& shard, bool trajectories) {
   SweepOptions o;
+  o.trajectories = trajectories;
   if (!models.empty()) {
     const ModelRegistry registry = BuiltinModels();
     for (const std::string& m : models) ParseModelSpec(m, registry, "models");
@@ -92,15 +93,17 @@ void BindSweep(py::module_& m) {
       .def("state_values_csv", [](const PySweep& s) { return StateValuesCsv(s.rows); }, "state_values.csv: per swept field.")
       .def("summary_csv", [](const PySweep& s) { return SummaryCsv(Summarize(s.rows)); }, "summary.csv: per scenario and population.")
       .def("summary_json", [](const PySweep& s) { return SummaryJson(Summarize(s.rows)); })
+      .def("trajectories_csv", [](const PySweep& s) { return SweepTrajectoriesCsv(s.rows); },
+           "trajectories.csv: each rollout's most probable outcome's motion (a sweep run with trajectories=True).")
       .def("states_csv", [](const PySweep& s) { return StatesCsv(SummarizeStates(s.rows)); }, "states.csv: per initial state.")
       .def("write", [](const PySweep& s, const std::string& folder) { WriteSweep(folder, s.rows); }, py::arg("folder"),
            "Writes the six files of gdch sweep into folder (created).");
   m.def("_sweep", [](const std::vector<std::pair<std::string, Scenario>>& scenarios, const std::vector<std::string>& models,
                      const std::vector<double>& types, const std::string& population, const std::vector<double>& speeds,
                      int threads, uint64_t seed, const std::string& mode, int samples, int64_t max_outcomes,
-                     const std::string& play, const std::vector<int>& shard) {
+                     const std::string& play, const std::vector<int>& shard, bool trajectories) {
     const SweepOptions o = ParseSweepOptions(scenarios, models, types, population, speeds, threads, seed, mode, samples,
-                                             max_outcomes, play, shard);
+                                             max_outcomes, play, shard, trajectories);
     for (const auto& [name, s] : scenarios) ValidateScenario(s, name);
     PySweep out;
     std::atomic<bool> cancel{false};

@@ -65,6 +65,18 @@ for f in runs.csv runs_vehicles.csv state_values.csv summary.csv summary.json st
 done
 out=$("$gdch" merge "$tmp/shard-1" "$tmp/shard-1" --out "$tmp/twice" 2>&1); [[ $? -eq 2 ]] && grep -q "appears twice" <<<"$out" && ok || bad "merge of a shard twice: $out"
 out=$("$gdch" merge "$tmp/nothing" --out "$tmp/x" 2>&1); [[ $? -eq 2 ]] && grep -q "nothing/runs.csv: cannot read" <<<"$out" && ok || bad "merge of a missing folder: $out"
+# --trajectories: each rollout's most probable outcome's motion, its shards merged byte for byte
+"$gdch" "${study[@]}" --threads 2 --trajectories --out "$tmp/tw" 2>/dev/null || bad "sweep --trajectories failed"
+[[ $(head -1 "$tmp/tw/trajectories.csv") == "run,outcome,weight,vehicle,t_s,x_m,y_m,heading_rad,speed_mps" ]] && ok || bad "trajectories.csv header"
+# (every rollout: 2 vehicles x (1 + 3 levels x 20 samples) rows)
+[[ $(wc -l <"$tmp/tw/trajectories.csv") -eq $((1 + 2 * 3 * 25 * 2 * 61)) ]] && ok || bad "trajectories.csv has $(wc -l <"$tmp/tw/trajectories.csv") lines"
+cmp -s "$tmp/tw/runs.csv" "$tmp/t1/runs.csv" && ok || bad "--trajectories changed runs.csv"
+for k in 1 2; do "$gdch" "${study[@]}" --threads 1 --trajectories --shard $k/2 --out "$tmp/tshard-$k" 2>/dev/null; done
+"$gdch" merge "$tmp/tshard-1" "$tmp/tshard-2" --out "$tmp/tmerged" 2>/dev/null || bad "merge with trajectories failed"
+cmp -s "$tmp/tw/trajectories.csv" "$tmp/tmerged/trajectories.csv" && ok || bad "merged trajectories.csv differs from the unsharded run"
+out=$("$gdch" merge "$tmp/tshard-1" "$tmp/shard-2" --out "$tmp/x" 2>&1); [[ $? -eq 2 ]] && grep -q "has no trajectories.csv" <<<"$out" && ok || bad "merge of shards with and without trajectories: $out"
+"$gdch" "${study[@]}" --threads 2 --out "$tmp/tw" 2>/dev/null
+[[ ! -e "$tmp/tw/trajectories.csv" ]] && ok || bad "a sweep without --trajectories left an earlier trajectories.csv"
 out=$("$gdch" "${study[@]}" --shard 4/3 --out "$tmp/x" 2>&1); [[ $? -eq 2 ]] && grep -q "expected K/N with 1 <= K <= N" <<<"$out" && ok || bad "--shard 4/3: $out"
 out=$("$gdch" sweep "$root/scenarios/lt.json" --speeds 5:9:3 --out "$tmp/x" 2>&1); [[ $? -eq 2 ]] && grep -q "lt has no speed axis" <<<"$out" && ok || bad "--speeds on lt: $out"
 

@@ -66,3 +66,15 @@ def test_wrong_sweep_arguments_raise_value_error():
         gdch.sweep(scenario_path("pp"), shard=(4, 3))
     with pytest.raises(ValueError, match="population"):
         gdch.sweep(scenario_path("pp"), population="everyone")
+
+
+def test_trajectories_of_a_sweep_equal_the_cli_file(cli, tmp_path):
+    code, _, err = cli("sweep", scenario_path("pp"), "--models", "ac,qlk", "--types", "0,0.5", "--trajectories",
+                       "--out", tmp_path / "cli")
+    assert code == 0, err
+    r = gdch.sweep(scenario_path("pp"), models=["ac", "qlk"], types=[0, 0.5], trajectories=True, out=tmp_path / "py")
+    assert (tmp_path / "py" / "trajectories.csv").read_bytes() == (tmp_path / "cli" / "trajectories.csv").read_bytes()
+    table = gdch.read_table(r.trajectories_csv())
+    assert list(table.columns) == ["run", "outcome", "weight", "vehicle", "t_s", "x_m", "y_m", "heading_rad", "speed_mps"]
+    assert set(table["run"]) == set(range(len(r)))
+    assert gdch.sweep(scenario_path("pp"), models=["ac"], types=[0, 0]).trajectories_csv().count("\n") == 1
