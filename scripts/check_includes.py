@@ -6,8 +6,9 @@ Usage: scripts/check_includes.py GRAPH [--root DIR]
 GRAPH is the module graph the build writes (build/core_modules.txt, one line per core
 module: "NAME: DEPENDENCIES..."), so the graph is declared once, in core/CMakeLists.txt.
 The rules (docs/architecture.md):
-  - the layers run app -> render -> core: core includes neither render/ nor app/, render
-    not app/;
+  - the layers run app -> render -> core: core includes neither render/ nor app/ nor
+    python/, render not app/ nor python/; the Python module (python/) sits beside app, over
+    render and core, and includes no app/;
   - inside core, a file of module M includes only headers of M and of the modules M links,
     directly or through others; every folder of core/ is a declared module;
   - core uses no OpenGL, EGL, GLFW or ImGui header; render no GLFW header; nlohmann-json
@@ -74,6 +75,8 @@ def check_file(path, text, graph, layer, module):
             head = target.split("/")[0]
             if head == "app" and layer != "app":
                 yield number, f"{layer}/ may not include app/ ({target}); the layers run app -> render -> core"
+            elif head == "python" and layer in ("core", "render"):
+                yield number, f"{layer}/ may not include python/ ({target}); the Python module sits over render and core"
             elif head == "render" and layer == "core":
                 yield number, f"core/ may not include render/ ({target}); the layers run app -> render -> core"
             elif head == "core" and layer == "core":
@@ -87,8 +90,8 @@ def check_file(path, text, graph, layer, module):
         else:
             if layer == "core" and target.startswith(GL_HEADERS):
                 yield number, f"core/ uses no OpenGL, EGL, GLFW or ImGui header (<{target}>)"
-            if layer == "render" and target.startswith("GLFW/"):
-                yield number, f"render/ never touches GLFW (<{target}>)"
+            if layer in ("render", "python") and target.startswith("GLFW/"):
+                yield number, f"{layer}/ never touches GLFW (<{target}>)"
             if target.startswith("nlohmann/") and not (layer == "core" and module == "io"):
                 yield number, f"nlohmann-json is used only in core/io/ (<{target}>)"
 
@@ -112,7 +115,7 @@ def main():
         if os.path.isdir(os.path.join(core_dir, folder)) and folder not in graph:
             print(f"core/{folder}: a folder of core that is not a declared module (core/CMakeLists.txt)")
             problems += 1
-    for layer in ("core", "render", "app"):
+    for layer in ("core", "render", "app", "python"):
         for path in sources(args.root, layer):
             parts = path.split(os.sep)
             module = parts[1] if layer == "core" and len(parts) > 2 else None

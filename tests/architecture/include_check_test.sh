@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The include check passes on this tree and fails, naming the file and line, on copies of it
 # with one forbidden include planted each: upward inside core, core -> render, render -> app,
-# nlohmann-json outside io, and an undeclared folder of core.
+# python -> app, render -> python, GLFW in render or python, nlohmann-json outside io, and an
+# undeclared folder of core.
 # Usage: include_check_test.sh SOURCE_DIR GRAPH
 set -uo pipefail
 src=$1
@@ -19,7 +20,7 @@ fi
 # plant LINE into FILE of a fresh copy; expect exit 1 and a message naming FILE and MESSAGE
 expect_rejected() {
   local file=$1 line=$2 message=$3
-  rm -rf "$tmp/tree" && mkdir -p "$tmp/tree" && cp -r "$src/core" "$src/render" "$src/app" "$tmp/tree/"
+  rm -rf "$tmp/tree" && mkdir -p "$tmp/tree" && cp -r "$src/core" "$src/render" "$src/app" "$src/python" "$tmp/tree/"
   mkdir -p "$(dirname "$tmp/tree/$file")"
   echo "$line" >>"$tmp/tree/$file"
   local out rc
@@ -44,9 +45,12 @@ expect_rejected render/scene.cpp '#include <GLFW/glfw3.h>' "render/ never touche
 expect_rejected core/model/solution.cpp '#include <nlohmann/json.hpp>' "nlohmann-json is used only in core/io/"
 expect_rejected core/geom/vec2.h '#include <imgui.h>' "core/ uses no OpenGL"
 expect_rejected core/model/solution.cpp '#include "core/nowhere/x.h"' "not in a declared core module"
+expect_rejected python/src/module.cpp '#include "app/cli/arguments.h"' "python/ may not include app/"
+expect_rejected render/scene.cpp '#include "python/src/bindings.h"' "render/ may not include python/"
+expect_rejected python/src/module.cpp '#include <GLFW/glfw3.h>' "python/ never touches GLFW"
 
 # an undeclared folder of core
-rm -rf "$tmp/tree" && mkdir -p "$tmp/tree" && cp -r "$src/core" "$src/render" "$src/app" "$tmp/tree/"
+rm -rf "$tmp/tree" && mkdir -p "$tmp/tree" && cp -r "$src/core" "$src/render" "$src/app" "$src/python" "$tmp/tree/"
 mkdir -p "$tmp/tree/core/extra" && echo '#pragma once' >"$tmp/tree/core/extra/x.h"
 if $check "$graph" --root "$tmp/tree" >/dev/null 2>&1; then
   echo "FAIL: an undeclared folder core/extra passes"
