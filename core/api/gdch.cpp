@@ -85,10 +85,11 @@ std::vector<double> TypesFor(const Scenario& scenario, const std::vector<double>
 
 // [SECTION] one scenario's game
 
-Game::Game(const Scenario& scenario, const std::string& source, int threads) {
+Game::Game(const Scenario& scenario, const std::string& source, int threads,
+           const std::function<void(double)>& progress) {
   ValidateScenario(scenario, source);
   try {
-    tree_ = std::make_unique<GameTree>(scenario, threads);
+    tree_ = std::make_unique<GameTree>(scenario, threads, GameTree::LikeNodes::kFind, progress);
   } catch (const InputError& e) {
     throw Located(source, e);
   } catch (const ResourceError& e) {

@@ -64,7 +64,9 @@ class Game {
  public:
   /// Checks the scenario and builds its tree on `threads` threads (0: one per core).
   /// InputError located "SOURCE: /pointer"; ResourceError over game.memory_budget_mib.
-  explicit Game(const Scenario& scenario, const std::string& source = "scenario", int threads = 0);
+  /// `progress` as GameTree's (the share built; an exception it throws abandons the build).
+  explicit Game(const Scenario& scenario, const std::string& source = "scenario", int threads = 0,
+                const std::function<void(double)>& progress = {});
   ~Game();
   Game(const Game&) = delete;
   Game& operator=(const Game&) = delete;

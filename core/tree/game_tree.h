@@ -55,7 +55,8 @@ class GameTree {
   /// node, as a check that sharing the work of like nodes changes nothing.
   /// `progress`, when given, is called with the fraction built so far, in [0, 1], as the
   /// pair tables and edges fill (by count of cells and edges done; from the building threads,
-  /// one call at a time, so it must not touch the tree).
+  /// one call at a time, so it must not touch the tree). An exception it throws abandons the
+  /// build: the constructor rethrows it once the building threads have stopped.
   enum class LikeNodes { kFind, kNone };
   explicit GameTree(const Scenario& scenario, int threads = 0, LikeNodes like = LikeNodes::kFind,
                     const std::function<void(double)>& progress = {});

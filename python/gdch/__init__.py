@@ -11,9 +11,9 @@ The engine of the gdch CLI and studio as a Python module:
     png = gdch.render(t, format="png")           # a figure's bytes
 
 Wrong input raises ValueError with the CLI's message ("FILE: /json/pointer: message");
-a tree over its memory budget raises gdch.ResourceError. Long calls release the GIL; sweep,
-match and extract stop on Ctrl-C between units (a KeyboardInterrupt follows; a sweep given
-`out` writes the rows it finished first); tree, solve and simulate finish their call first.
+a tree over its memory budget raises gdch.ResourceError. Calls release the GIL; tree, sweep,
+match and extract stop on Ctrl-C (a KeyboardInterrupt follows; a sweep given `out` writes the
+rows it finished first); solve, simulate and render finish their call first.
 docs/python.md documents every call.
 """
 import csv as _csv

@@ -274,11 +274,16 @@ void BindGame(py::module_& m) {
   BindSimulation(m);
   m.def("tree", [](const Scenario& s, int threads, const std::string& source) {
     TreePtr tree;
-    RunInterruptible([&] { tree = std::make_shared<PyTree>(s, source, threads); });
+    std::atomic<bool> cancel{false};
+    // Ctrl-C abandons the build: the next progress report throws (KeyboardInterrupt follows)
+    const auto progress = [&](double) {
+      if (cancel.load()) throw std::runtime_error("the tree's build was interrupted");
+    };
+    RunInterruptible([&] { tree = std::make_shared<PyTree>(s, source, threads, progress); }, &cancel);
     return tree;
   }, py::arg("scenario"), py::arg("threads") = 0, py::arg("source") = "scenario",
      "Checks the scenario and builds its game tree (threads: 0 one per core). ValueError \"SOURCE: /pointer: message\"; "
-     "gdch.ResourceError over game.memory_budget_mib. Ctrl-C is seen when the build ends.");
+     "gdch.ResourceError over game.memory_budget_mib. Ctrl-C abandons the build (KeyboardInterrupt).");
   m.def("solve", [](const TreePtr& tree, const std::string& model, const std::vector<double>& types, size_t max_nodes) {
     auto data = std::make_shared<SolveData>();
     data->tree = tree;

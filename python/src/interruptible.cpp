@@ -32,7 +32,8 @@ void RunInterruptible(const std::function<void()>& work, std::atomic<bool>* canc
     }
     done.get();
   }
-  if (failure) {
+  // an interrupt wins over what the work threw on seeing it cancelled
+  if (failure && !signalled) {
     PyErr_Clear();
     std::rethrow_exception(failure);
   }

@@ -11,7 +11,8 @@ namespace gdch::python {
 
 /// Runs `work` on a worker thread with the GIL released. On Ctrl-C (a pending Python signal)
 /// it sets `*cancel` (when given) so that work that checks it stops early, waits for `work`
-/// to return and raises KeyboardInterrupt; or, when `interrupted` is given, returns normally
+/// to return (what it throws then, seeing the cancel, is dropped) and raises
+/// KeyboardInterrupt; or, when `interrupted` is given, returns normally
 /// with `*interrupted` set (the interrupt consumed), so that the caller keeps what finished
 /// and raises KeyboardInterrupt itself. An exception `work` throws is rethrown here. Call
 /// with the GIL held.

@@ -11,7 +11,9 @@
 namespace gdch::python {
 
 struct PyTree {
-  PyTree(const Scenario& scenario, const std::string& source, int threads) : game(scenario, source, threads) {}
+  PyTree(const Scenario& scenario, const std::string& source, int threads,
+         const std::function<void(double)>& progress = {})
+      : game(scenario, source, threads, progress) {}
   Game game;
   std::mutex lock;
 };

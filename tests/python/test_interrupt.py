@@ -57,3 +57,27 @@ def test_ctrl_c_stops_a_sweep_and_keeps_the_finished_rows(tmp_path):
     assert len(rows) > 1  # the header and the rows finished before Ctrl-C
     # fewer than the whole sweep: (9 mbi states + 1 ic state) x 25 or 125 type combinations x 3 models
     assert len(rows) - 1 < (9 * 25 + 125) * 3
+
+
+def test_ctrl_c_abandons_a_tree_build():
+    # LT at four levels with 5 + 5 trajectories a node: a build of seconds (87 M joint actions)
+    script = textwrap.dedent(f"""
+        import sys, time, gdch
+        s = gdch.load({scenario_path('lt')!r})
+        s.game.dt_h_s, s.game.wait_trajectories, s.game.proceed_trajectories = 8.0, 5, 5
+        print("started", flush=True)
+        try:
+            gdch.tree(s)
+        except KeyboardInterrupt:
+            print("interrupted", flush=True)
+            sys.exit(3)
+        print("built", flush=True)
+    """)
+    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True, env=ENV)
+    assert p.stdout.readline().strip() == "started"
+    time.sleep(0.8)
+    signalled = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert p.returncode == 3 and out.strip() == "interrupted", out
+    assert time.monotonic() - signalled < 2.0  # abandoned, not finished (the whole build takes seconds)
