@@ -25,6 +25,7 @@ message(STATUS "gdch: the Python module for ${Python3_EXECUTABLE} (${Python3_VER
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/gdch)
 pybind11_add_module(gdch_python MODULE
   src/module.cpp
+  src/arguments.cpp
   src/interruptible.cpp
   src/scenario_bindings.cpp
   src/game_bindings.cpp

@@ -10,6 +10,7 @@
 #include "core/api/gdch.h"
 #include "core/io/trajectories_csv.h"
 #include "core/traj/trajectory_name.h"
+#include "python/src/arguments.h"
 #include "python/src/bindings.h"
 #include "python/src/interruptible.h"
 #include "python/src/py_tree.h"
@@ -112,23 +113,6 @@ py::array_t<double> Motion(const PyOutcome& o, int vehicle) {
     v(k, 4) = motion[k].speed_mps;
   }
   return a;
-}
-
-RolloutOptions ParseRollout(const std::string& mode, int samples, uint64_t seed, const std::string& play,
-                            int64_t max_outcomes) {
-  RolloutOptions o;
-  if (mode != "enumerate" && mode != "sample")
-    throw InputError("mode", "expected \"enumerate\" or \"sample\", got \"" + mode + "\"");
-  if (play != "uniform" && play != "selected")
-    throw InputError("play", "expected \"uniform\" or \"selected\", got \"" + play + "\"");
-  if (samples < 1) throw InputError("samples", "expected at least 1");
-  if (max_outcomes < 1) throw InputError("max_outcomes", "expected at least 1");
-  o.mode = mode == "enumerate" ? ChoiceMode::kEnumerate : ChoiceMode::kSample;
-  o.play = play == "uniform" ? PlayRule::kUniform : PlayRule::kSelected;
-  o.samples = samples;
-  o.seed = seed;
-  o.max_outcomes = max_outcomes;
-  return o;
 }
 
 // [SECTION] the classes
@@ -302,7 +286,7 @@ void BindGame(py::module_& m) {
     auto sim = std::make_shared<PySimulation>();
     sim->tree = tree;
     sim->model = model;
-    const RolloutOptions options = ParseRollout(mode, samples, seed, play, max_outcomes);
+    const RolloutOptions options = ParseRolloutOptions(mode, samples, seed, play, max_outcomes);
     {
       py::gil_scoped_release release;
       const std::lock_guard<std::mutex> hold(tree->lock);

@@ -10,6 +10,7 @@
 #include "core/api/gdch.h"
 #include "core/io/sweep_files.h"
 #include "core/model/model_spec.h"
+#include "python/src/arguments.h"
 #include "python/src/bindings.h"
 #include "python/src/interruptible.h"
 
@@ -69,16 +70,7 @@ SweepOptions ParseSweepOptions(const std::vector<std::pair<std::string, Scenario
   }
   if (threads < 1) throw InputError("threads", "expected at least 1");
   o.threads = threads;
-  if (mode != "enumerate" && mode != "sample")
-    throw InputError("mode", "expected \"enumerate\" or \"sample\", got \"" + mode + "\"");
-  if (play != "uniform" && play != "selected")
-    throw InputError("play", "expected \"uniform\" or \"selected\", got \"" + play + "\"");
-  if (samples < 1 || max_outcomes < 1) throw InputError("samples", "expected samples and max_outcomes >= 1");
-  o.rollout.seed = seed;
-  o.rollout.mode = mode == "enumerate" ? ChoiceMode::kEnumerate : ChoiceMode::kSample;
-  o.rollout.play = play == "uniform" ? PlayRule::kUniform : PlayRule::kSelected;
-  o.rollout.samples = samples;
-  o.rollout.max_outcomes = max_outcomes;
+  o.rollout = ParseRolloutOptions(mode, samples, seed, play, max_outcomes);
   return o;
 }
 
