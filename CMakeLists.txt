@@ -41,6 +41,7 @@ endif()
 # [SECTION] dependencies (Debian packages only, see scripts/deps.sh)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(pugixml 1.11 REQUIRED)
 find_package(Threads REQUIRED)
 
 if(NOT GDCH_BUILD_RENDER)

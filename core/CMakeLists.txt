@@ -90,8 +90,9 @@ gdch_add_module(data
           data/track_geometry.cpp
           data/ind_format.cpp data/interaction_format.cpp data/ngsim_format.cpp
           data/dataset_format.cpp data/observed_play.cpp data/game_extraction.cpp
-          data/match_rate.cpp data/synthetic_traffic.cpp
-  DEPENDS sim)
+          data/match_rate.cpp data/synthetic_traffic.cpp data/commonroad_format.cpp
+  DEPENDS sim
+  PRIVATE_LIBS pugixml::pugixml)
 
 gdch_add_module(io
   SOURCES io/json_reader.cpp io/scenario_json.cpp io/sweep_files.cpp io/simulation_json.cpp

@@ -12,6 +12,8 @@ packages=(
   libimgui-dev libglfw3-dev
   libgl-dev libegl-dev libopengl-dev libgl1-mesa-dri libegl-mesa0
   libbenchmark-dev
+  # CommonRoad XML (core/data/commonroad_format.cpp)
+  libpugixml-dev
   # headless GUI tests and figure sequences
   xvfb xauth xdotool ffmpeg
   # xml checks of SVG output in tests

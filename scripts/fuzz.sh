@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS
-# (default 60) on its seed corpus: the scenario loader and the inD, INTERACTION and NGSIM
-# readers. A crash is saved under build-fuzz/crashes/TARGET-*; copy it into
+# (default 60) on its seed corpus: the scenario loader and the inD, INTERACTION, NGSIM and
+# CommonRoad readers. A crash is saved under build-fuzz/crashes/TARGET-*; copy it into
 # tests/data/fuzz-regressions/ (scenario) or tests/data/fuzz-regressions/FORMAT/ so the
 # regular suite replays it.
 # Usage: scripts/fuzz.sh [SECONDS]   run each target for SECONDS (default 60)
@@ -18,7 +18,7 @@ else
 fi
 scripts/deps.sh
 CXX=clang++ CC=clang cmake -S . -B build-fuzz -DGDCH_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target scenario_fuzz ind_fuzz interaction_fuzz ngsim_fuzz
+cmake --build build-fuzz -j"$(nproc)" --target scenario_fuzz ind_fuzz interaction_fuzz ngsim_fuzz commonroad_fuzz
 mkdir -p build-fuzz/corpus/scenario build-fuzz/crashes
 cp -n tests/data/good/*.json tests/data/bad/*.json scenarios/*.json build-fuzz/corpus/scenario/ 2>/dev/null || true
 cp -n tests/data/fuzz-regressions/*.json build-fuzz/corpus/scenario/ 2>/dev/null || true
@@ -28,16 +28,17 @@ build-fuzz/tests/fuzz/scenario_fuzz build-fuzz/corpus/scenario "${scenario_limit
   -dict=tests/fuzz/scenario.dict -artifact_prefix=build-fuzz/crashes/scenario-
 # dataset readers: seeds are the fixtures and the bad-recording corpus of each format (its
 # files share names, so each is copied under its case's name)
-for format in ind interaction ngsim; do
+for format in ind interaction ngsim commonroad; do
   corpus=build-fuzz/corpus/$format
   mkdir -p "$corpus"
   case $format in
     ind) cp -n tests/data/datasets/ind/*_tracks.csv "$corpus/" ;;
     interaction) cp -n tests/data/datasets/interaction/*.csv "$corpus/" ;;
     ngsim) cp -n tests/data/datasets/ngsim/*.csv "$corpus/" ;;
+    commonroad) cp -n tests/fuzz/commonroad-seed.xml "$corpus/" ;;
   esac
   cp -n tests/data/fuzz-regressions/$format/* "$corpus/" 2>/dev/null || true
-  case $format in ind) prefix=d ;; interaction) prefix=i ;; ngsim) prefix=n ;; esac
+  case $format in ind) prefix=d ;; interaction) prefix=i ;; ngsim) prefix=n ;; commonroad) prefix=c ;; esac
   for case_dir in tests/data/bad-recordings/$prefix-*/; do
     name=$(basename "$case_dir")
     for f in "$case_dir"*tracks*.csv "$case_dir"trajectories*.csv; do

@@ -37,6 +37,7 @@ add_executable(gdch_core_tests
   core/data/row_checks_test.cpp
   core/data/match_rate_test.cpp
   core/data/observed_play_test.cpp
+  core/data/commonroad_format_test.cpp
 )
 target_link_libraries(gdch_core_tests PRIVATE gdch_core doctest::doctest)
 target_compile_definitions(gdch_core_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

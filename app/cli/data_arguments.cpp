@@ -11,10 +11,10 @@
 namespace gdch::cli {
 
 DatasetFormat FormatFromArgs(const Arguments& args) {
-  if (!args.Has("format")) throw UsageError("--format ind|interaction|ngsim is required");
+  if (!args.Has("format")) throw UsageError("--format ind|interaction|ngsim|commonroad is required");
   DatasetFormat f;
   if (!ParseDatasetFormat(args.Value("format"), &f))
-    throw UsageError("--format: expected ind, interaction or ngsim, got \"" + args.Value("format") +
+    throw UsageError("--format: expected ind, interaction, ngsim or commonroad, got \"" + args.Value("format") +
                      "\"");
   return f;
 }

@@ -12,7 +12,7 @@
 
 namespace gdch::cli {
 
-/// --format ind|interaction|ngsim (required); UsageError otherwise.
+/// --format ind|interaction|ngsim|commonroad (required); UsageError otherwise.
 DatasetFormat FormatFromArgs(const Arguments& args);
 /// --approach, --dt-p, --dt-h, --wait, --proceed over the extraction defaults.
 ExtractionOptions ExtractionFromArgs(const Arguments& args);

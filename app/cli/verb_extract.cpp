@@ -20,13 +20,13 @@ VerbSpec ExtractSpec() {
   VerbSpec s;
   s.name = "extract";
   s.usage =
-      "gdch extract DATA --format ind|interaction|ngsim --out DIR [--locations LIST] "
+      "gdch extract DATA --format ind|interaction|ngsim|commonroad --out DIR [--locations LIST] "
       "[--threads N] [--approach M] [--dt-p S] [--dt-h S]";
   s.summary =
       "find unprotected left-turn and right-turn games in recorded traffic; one scenario file per "
       "game";
   s.options = {
-      {"format", true, "FORMAT", "ind (levelX: inD, rounD, exiD), interaction or ngsim"},
+      {"format", true, "FORMAT", "ind (levelX: inD, rounD, exiD), interaction, ngsim or commonroad (2020a, 2018b)"},
       {"out", true, "DIR", "folder for games/*.json, index.csv and skipped.csv (created)"},
       {"locations", true, "LIST",
        "only the recordings of these locations (comma-separated; the location column)"},
@@ -38,7 +38,8 @@ VerbSpec ExtractSpec() {
       "DATA is a track file or a folder searched with its subfolders, laid out as the datasets\n"
       "publish them: XX_tracks.csv with its meta files (ind, the data/ folder),\n"
       "vehicle_tracks_*.csv (interaction, recorded_trackfiles/<location>/), *.csv or *.txt with a\n"
-      "Vehicle_ID column (ngsim). Every recording is read and checked before anything is\n"
+      "Vehicle_ID column (ngsim), *.xml CommonRoad scenarios (commonroad: each dynamic obstacle of a\n"
+      "vehicle type with its trajectory is a track). Every recording is read and checked before anything is\n"
       "written: a bad file refuses the run (exit 2) and leaves no output folder. The rule that\n"
       "decides turning, oncoming and the start of a game, and the files written, are in\n"
       "docs/data.md. Ctrl-C stops after the recording in hand; the games written so far stay,\n"

@@ -42,6 +42,8 @@ VerbSpec SynthSpec() {
 int RunSynth(const Arguments& args) {
   InstallInterruptHandler();
   const DatasetFormat format = FormatFromArgs(args);
+  if (format == DatasetFormat::kCommonRoad)
+    throw UsageError("--format: commonroad recordings are read, not written; synth writes ind, interaction or ngsim");
   if (!args.Has("out")) throw UsageError("--out DIR is required");
   SynthOptions o;
   const double games = args.Number("games", o.games), seed = args.Number("seed", 1);

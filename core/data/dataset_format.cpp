@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/base/input_error.h"
+#include "core/data/commonroad_format.h"
 #include "core/data/ind_format.h"
 #include "core/data/interaction_format.h"
 #include "core/data/ngsim_format.h"
@@ -28,6 +29,8 @@ bool IsTrackFile(const std::string& name, DatasetFormat format) {
       return name.rfind("vehicle_tracks_", 0) == 0 && EndsWith(name, ".csv");
     case DatasetFormat::kNgsim:
       return EndsWith(name, ".csv") || EndsWith(name, ".txt");
+    case DatasetFormat::kCommonRoad:
+      return EndsWith(name, ".xml");
   }
   return false;
 }
@@ -42,12 +45,15 @@ const char* DatasetFormatName(DatasetFormat format) {
       return "interaction";
     case DatasetFormat::kNgsim:
       return "ngsim";
+    case DatasetFormat::kCommonRoad:
+      return "commonroad";
   }
   return "ind";
 }
 
 bool ParseDatasetFormat(const std::string& name, DatasetFormat* format) {
-  for (DatasetFormat f : {DatasetFormat::kInd, DatasetFormat::kInteraction, DatasetFormat::kNgsim})
+  for (DatasetFormat f : {DatasetFormat::kInd, DatasetFormat::kInteraction, DatasetFormat::kNgsim,
+                          DatasetFormat::kCommonRoad})
     if (name == DatasetFormatName(f)) {
       *format = f;
       return true;
@@ -126,6 +132,7 @@ std::vector<RecordingSource> FindRecordings(const std::string& path, DatasetForm
       if (!it->is_regular_file(ec) || !IsTrackFile(name, format) || InHiddenFolder(relative))
         continue;
       if (format == DatasetFormat::kNgsim && !HasNgsimHeader(it->path())) continue;
+      if (format == DatasetFormat::kCommonRoad && !IsCommonRoadFile(it->path().string())) continue;
       found.push_back({format, it->path().string(), HoldingFolderName(it->path())});
       folders.push_back(relative.parent_path());
     }
@@ -142,9 +149,9 @@ std::vector<RecordingSource> FindRecordings(const std::string& path, DatasetForm
     }
   if (found.empty()) {
     const char* what = format == DatasetFormat::kInd ? "XX_tracks.csv"
-                       : format == DatasetFormat::kInteraction
-                           ? "vehicle_tracks_*.csv"
-                           : "*.csv or *.txt with a Vehicle_ID column";
+                       : format == DatasetFormat::kInteraction ? "vehicle_tracks_*.csv"
+                       : format == DatasetFormat::kNgsim       ? "*.csv or *.txt with a Vehicle_ID column"
+                                                               : "*.xml with a <commonRoad> root";
     throw InputError(path, std::string("no ") + DatasetFormatName(format) +
                                " recording here or in its subfolders (looked for " + what + ")");
   }
@@ -201,6 +208,9 @@ Recording ReadRecording(const RecordingSource& source) {
     case DatasetFormat::kNgsim:
       rec = ReadNgsimRecording(source.tracks_path);
       break;
+    case DatasetFormat::kCommonRoad:
+      rec = ReadCommonRoadRecordingFile(source.tracks_path);
+      break;
   }
   if (rec.location.empty()) rec.location = source.location;
   return rec;
@@ -208,6 +218,8 @@ Recording ReadRecording(const RecordingSource& source) {
 
 std::vector<std::string> WriteRecording(const Recording& recording, DatasetFormat format,
                                         const std::string& dir) {
+  if (format == DatasetFormat::kCommonRoad)
+    throw InputError("--format", "commonroad recordings are read, not written (use ind, interaction or ngsim)");
   fs::create_directories(dir);
   std::vector<std::pair<std::string, std::string>> files;
   switch (format) {
@@ -229,6 +241,8 @@ std::vector<std::string> WriteRecording(const Recording& recording, DatasetForma
     case DatasetFormat::kNgsim:
       files = {{(fs::path(dir) / (recording.id + ".csv")).string(), NgsimFile(recording)}};
       break;
+    case DatasetFormat::kCommonRoad:
+      break;  // (refused above)
   }
   std::vector<std::string> written;
   for (const auto& [path, text] : files) {

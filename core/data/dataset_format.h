@@ -8,10 +8,11 @@
 
 namespace gdch {
 
-/// levelX drone data (inD, rounD, exiD), the INTERACTION dataset, NGSIM arterials.
-enum class DatasetFormat { kInd, kInteraction, kNgsim };
+/// levelX drone data (inD, rounD, exiD), the INTERACTION dataset, NGSIM arterials, CommonRoad
+/// scenarios with recorded obstacles (read only).
+enum class DatasetFormat { kInd, kInteraction, kNgsim, kCommonRoad };
 
-/// "ind", "interaction", "ngsim".
+/// "ind", "interaction", "ngsim", "commonroad".
 const char* DatasetFormatName(DatasetFormat format);
 /// Parses a format name; false when unknown.
 bool ParseDatasetFormat(const std::string& name, DatasetFormat* format);
@@ -31,8 +32,8 @@ struct RecordingSource {
 
 /// The recordings under `path`: a track file itself, or a folder searched recursively (hidden
 /// folders skipped) for XX_tracks.csv (inD, as in its data/ folder), vehicle_tracks_*.csv
-/// (INTERACTION, as in recorded_trackfiles/<location>/) or *.csv and *.txt with a Vehicle_ID
-/// column (NGSIM, per-location files), in path order. Throws InputError when there is none or
+/// (INTERACTION, as in recorded_trackfiles/<location>/), *.csv and *.txt with a Vehicle_ID
+/// column (NGSIM, per-location files) or *.xml whose root is <commonRoad>, in path order. Throws InputError when there is none or
 /// `path` is missing.
 std::vector<RecordingSource> FindRecordings(const std::string& path, DatasetFormat format);
 
@@ -45,13 +46,15 @@ std::vector<RecordingSource> SelectLocations(const std::vector<RecordingSource>&
 /// or '-' becomes '-' ("Lankershim/0830am" -> "Lankershim-0830am").
 std::string FlatName(const std::string& text);
 
-/// Reads one recording (the readers of ind_format.h, interaction_format.h, ngsim_format.h);
+/// Reads one recording (the readers of ind_format.h, interaction_format.h, ngsim_format.h,
+/// commonroad_format.h);
 /// its location is the source's unless the reader found one in the files.
 Recording ReadRecording(const RecordingSource& source);
 
 /// Writes `recording` in `format` into folder `dir` (created if missing), every file
 /// atomically; returns the paths written. Samples must lie on the frame grid of
-/// recording.frame_rate_hz (t = frame / rate); NGSIM always writes 10 Hz.
+/// recording.frame_rate_hz (t = frame / rate); NGSIM always writes 10 Hz. CommonRoad is not
+/// written (InputError).
 std::vector<std::string> WriteRecording(const Recording& recording, DatasetFormat format,
                                         const std::string& dir);
 

@@ -38,7 +38,7 @@ struct RecordedTrack {
 
 /// One recording: the tracks of one file set of a dataset.
 struct Recording {
-  /// "ind", "interaction" or "ngsim".
+  /// "ind", "interaction", "ngsim" or "commonroad".
   std::string dataset;
   /// The dataset's recording id or file stem.
   std::string id;

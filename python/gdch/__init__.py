@@ -146,7 +146,7 @@ def merge(folders, out=None):
 
 
 def extract(path, format, threads=0, approach_m=40.0):
-    """The turn games of every recording under path (format: ind, interaction or ngsim), as Scenarios."""
+    """The turn games of every recording under path (format: ind, interaction, ngsim or commonroad), as Scenarios."""
     return _gdch._extract(_os.fspath(path), format, int(threads), float(approach_m))
 
 

@@ -46,7 +46,7 @@ void BindData(py::module_& m) {
   m.def("_extract", [](const std::string& path, const std::string& format, int threads, double approach_m) {
     DatasetFormat f;
     if (!ParseDatasetFormat(format, &f))
-      throw InputError("format", "expected \"ind\", \"interaction\" or \"ngsim\", got \"" + format + "\"");
+      throw InputError("format", "expected \"ind\", \"interaction\", \"ngsim\" or \"commonroad\", got \"" + format + "\"");
     ExtractionOptions o;
     o.approach_m = approach_m;
     std::vector<Scenario> games;

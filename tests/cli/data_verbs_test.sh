@@ -119,9 +119,17 @@ check "interrupted extract keeps the finished recordings' games ($games of 160)"
 check "interrupted extract wrote skipped.csv" test -s "$tmp/many-games/skipped.csv"
 check "every game in the index was written" test "$(ls "$tmp/many-games/games" | wc -l)" -eq $games
 
+# CommonRoad recordings (the two shipped scenarios): read, extracted, every pair with its reason
+expect 0 "0 games from 2 recording\(s\) written to $tmp/cr .* 14 of 14 candidate pairs skipped \(skipped.csv\): 14 not_merged_into" \
+  "$gdch" extract "$root/tests/data/commonroad" --format commonroad --out "$tmp/cr"
+check "skipped.csv lists the 14 pairs" test "$(($(wc -l <"$tmp/cr/skipped.csv") - 1))" -eq 14
+printf '<commonRoad commonRoadVersion="2020a" timeStepSize="0.1">\n<dynamicObstacle id="1"><type>car</type>\n</commonRoad>\n' >"$tmp/broken.xml"
+expect 2 "broken.xml: line 3: malformed XML" "$gdch" extract "$tmp/broken.xml" --format commonroad --out "$tmp/x"
+expect 2 "commonroad recordings are read, not written" "$gdch" synth --format commonroad --games 2 --out "$tmp/x"
+
 # bad input: exit 2 and a message naming what is wrong
-expect 2 "--format ind\|interaction\|ngsim is required" "$gdch" extract "$tmp/ind" --out "$tmp/x"
-expect 2 '--format: expected ind, interaction or ngsim, got "csv"' "$gdch" extract "$tmp/ind" --format csv --out "$tmp/x"
+expect 2 "--format ind\|interaction\|ngsim\|commonroad is required" "$gdch" extract "$tmp/ind" --out "$tmp/x"
+expect 2 '--format: expected ind, interaction, ngsim or commonroad, got "csv"' "$gdch" extract "$tmp/ind" --format csv --out "$tmp/x"
 expect 2 "no such file or folder" "$gdch" extract "$tmp/none" --format ind --out "$tmp/x"
 expect 2 "no interaction recording here or in its subfolders" "$gdch" extract "$tmp/ind" --format interaction --out "$tmp/x"
 expect 2 "the decision period must divide the horizon, got 4 and 6" "$gdch" extract "$tmp/ind" --format ind --dt-p 4 --out "$tmp/x"

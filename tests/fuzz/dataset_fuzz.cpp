@@ -1,13 +1,14 @@
 // libFuzzer targets for the dataset readers: a track file must read or be rejected with
 // InputError; anything else (another exception, a crash, a sanitizer report, a hang) is a
-// bug. One source, three targets, chosen by GDCH_FUZZ_FORMAT at compile time; the inD
-// target fuzzes the tracks file beside fixed meta files.
+// bug. One source, four targets, chosen by GDCH_FUZZ_FORMAT at compile time; the inD
+// target fuzzes the tracks file beside fixed meta files, the CommonRoad target the XML.
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
 #include <string>
 
 #include "core/base/input_error.h"
+#include "core/data/commonroad_format.h"
 #include "core/data/game_extraction.h"
 #include "core/data/ind_format.h"
 #include "core/data/interaction_format.h"
@@ -24,8 +25,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const gdch::Recording rec = gdch::ReadIndRecording(meta, "m", tracks_meta, "tm", in, "t");
 #elif GDCH_FUZZ_FORMAT == 1
     const gdch::Recording rec = gdch::ReadInteractionRecording(in, "vehicle_tracks_000.csv");
-#else
+#elif GDCH_FUZZ_FORMAT == 2
     const gdch::Recording rec = gdch::ReadNgsimRecording(in, "ngsim.csv");
+#else
+    const gdch::Recording rec = gdch::ReadCommonRoadRecording(in.str(), "commonroad.xml");
 #endif
     // whatever was read, extraction must handle it
     gdch::ExtractGames(rec, gdch::ExtractionOptions{});

@@ -56,7 +56,7 @@ def test_match_of_games_in_memory_and_wrong_options(recording):
     assert len(gdch.match(games, models=["ac"], one_game_per_vehicle=True)) <= len(games)
     with pytest.raises(ValueError, match="counting"):
         gdch.match(games, counting="often")
-    with pytest.raises(ValueError, match='format: expected "ind", "interaction" or "ngsim"'):
+    with pytest.raises(ValueError, match='format: expected "ind", "interaction", "ngsim" or "commonroad"'):
         gdch.extract(recording / "rec", "highd")
     with pytest.raises(ValueError, match="no such file or folder"):
         gdch.load_games(str(recording / "nowhere"))
