@@ -31,5 +31,7 @@ check() {
 
 finish() {
   echo "$1: $pass passed, $fail failed"
+  # (under xvfb_once.sh: the result for the outer run, which xvfb-run's status cannot carry)
+  if [[ -n "${GDCH_TEST_STATUS:-}" ]]; then [[ $fail -eq 0 ]] && echo 0 >"$GDCH_TEST_STATUS" || echo 1 >"$GDCH_TEST_STATUS"; fi
   [[ $fail -eq 0 ]]
 }

@@ -4,6 +4,7 @@
 set -u
 studio=$1
 root=$2
+source "$(dirname "$0")/xvfb_once.sh" 1400x900 "$0" "$@"
 source "$(dirname "$0")/../cli/test_lib.sh"
 export XDG_CONFIG_HOME=$tmp/config  # never touch the user's settings
 
@@ -23,7 +24,7 @@ export $tmp/figure.png
 screenshot $tmp/shot.png
 quit
 SCRIPT
-xvfb-run -a -s "-screen 0 1400x900x24" "$studio" "$root/scenarios/lt.json" --script "$tmp/edit.script" 2>"$tmp/err.txt"
+"$studio" "$root/scenarios/lt.json" --script "$tmp/edit.script" 2>"$tmp/err.txt"
 rc=$?
 check "studio exits 0 (stderr: $(head -c 300 "$tmp/err.txt"))" test $rc -eq 0
 check "saved file written" test -s "$tmp/saved.json"
@@ -85,7 +86,7 @@ top = max(colours, key=colours.get)
 assert sum(top) > 600, top
 print("distinct colours:", len(colours))
 # the canvas explains itself: its legend (top left of the Scene, below the toolbar) draws the
-# wait colour (render/palette kWait) on white, and its scale bar (bottom left) is a dark bar
+# wait colour (render/palette.h, Palette::wait) on white, and its scale bar (bottom left) is a dark bar
 # of at least 40 px in the palette's text colour
 def pixel(x, y):
     return tuple(rows[y][4 * x:4 * x + 3])
@@ -112,32 +113,32 @@ check "bad scenario exits 2" test $? -eq 2
 check "bad scenario message names the field" grep -q "speed-negative.json: /vehicles/1/speed_mps: expected a number in \[0, 60\], got -3" "$tmp/bad2.txt"
 # a script action that fails exits 1 and says which line
 printf 'select 7\n' >"$tmp/fails.script"
-xvfb-run -a "$studio" "$root/scenarios/lt.json" --script "$tmp/fails.script" 2>"$tmp/fails.txt"
+"$studio" "$root/scenarios/lt.json" --script "$tmp/fails.script" 2>"$tmp/fails.txt"
 check "failing action exits 1" test $? -eq 1
 check "failing action names the line" grep -q "fails.script: line 1: select: no vehicle with id 7" "$tmp/fails.txt"
 # no edit is lost: a session killed with unsaved changes leaves a recovery file, and the
 # next session offers it back
 printf 'move 1 16.5\nframes 100000\n' >"$tmp/crash.script"
-xvfb-run -a "$studio" "$root/scenarios/lt.json" --script "$tmp/crash.script" --autosave 0.2 2>/dev/null &
+"$studio" "$root/scenarios/lt.json" --script "$tmp/crash.script" --autosave 0.2 2>/dev/null &
 runner=$!
 recovery=$XDG_CONFIG_HOME/gdch/recovery.json
 for _ in $(seq 100); do [[ -s $recovery ]] && break; sleep 0.1; done
-pkill -KILL -f "^$studio .*crash.script"  # the studio only: xvfb-run then stops its server
+pkill -KILL -f "^$studio .*crash.script"
 wait $runner 2>/dev/null
 check "a recovery file is written while there are unsaved changes" test -s "$recovery"
 check "the recovery file holds the edit" grep -q '"s0_m": 16.5' "$recovery"
 printf 'recover\nsave %s\nquit\n' "$tmp/recovered.json" >"$tmp/recover.script"
-xvfb-run -a "$studio" "$root/scenarios/pp.json" --script "$tmp/recover.script" --autosave 30 2>"$tmp/recover.txt"
+"$studio" "$root/scenarios/pp.json" --script "$tmp/recover.script" --autosave 30 2>"$tmp/recover.txt"
 check "recovering exits 0 ($(head -c 200 "$tmp/recover.txt"))" test $? -eq 0
 check "the recovered scenario is the edited one" grep -q '"s0_m": 16.5' "$tmp/recovered.json"
 check "a clean exit removes the recovery file" test ! -e "$recovery"
 printf 'recover\n' >"$tmp/nothing.script"
-xvfb-run -a "$studio" "$root/scenarios/lt.json" --script "$tmp/nothing.script" --autosave 30 2>"$tmp/nothing.txt"
+"$studio" "$root/scenarios/lt.json" --script "$tmp/nothing.script" --autosave 30 2>"$tmp/nothing.txt"
 check "recover without a recovery file fails" test $? -eq 1
 check "and says so" grep -q "no recovery file was offered" "$tmp/nothing.txt"
 
 # --screenshot alone takes the shot after the first frames and quits (a hung run fails here)
-timeout 60 xvfb-run -a -s "-screen 0 1600x1000x24" "$studio" "$root/scenarios/ic.json" --screenshot "$tmp/alone.png" 2>"$tmp/alone.txt"
+timeout 60 "$studio" "$root/scenarios/ic.json" --screenshot "$tmp/alone.png" 2>"$tmp/alone.txt"
 check "--screenshot alone exits 0 (stderr: $(head -c 200 "$tmp/alone.txt"))" test $? -eq 0
 check "--screenshot alone writes the PNG" test -s "$tmp/alone.png"
 
@@ -157,7 +158,7 @@ frames 3
 screenshot $tmp/levels.png
 quit
 SCRIPT
-timeout 60 xvfb-run -a -s "-screen 0 1600x1000x24" "$studio" "$tmp/lt3.json" --script "$tmp/levels.script" 2>"$tmp/levels.txt"
+timeout 60 "$studio" "$tmp/lt3.json" --script "$tmp/levels.script" 2>"$tmp/levels.txt"
 check "the Beliefs panel of level-3 reasoners draws (stderr: $(head -c 200 "$tmp/levels.txt"))" test $? -eq 0
 check "and its screenshot is written" test -s "$tmp/levels.png"
 

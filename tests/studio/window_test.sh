@@ -8,9 +8,7 @@
 set -u
 studio=$1
 root=$2
-if [[ -z "${DISPLAY:-}" ]]; then
-  exec xvfb-run -a -s "-screen 0 1400x900x24" bash "$0" "$@"
-fi
+source "$(dirname "$0")/xvfb_once.sh" 1400x900 "$0" "$@"
 source "$(dirname "$0")/../cli/test_lib.sh"
 export XDG_CONFIG_HOME=$tmp/config  # never touch the user's settings
 
