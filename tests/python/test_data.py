@@ -62,3 +62,11 @@ def test_match_of_games_in_memory_and_wrong_options(recording):
         gdch.load_games(str(recording / "nowhere"))
     with pytest.raises(ValueError, match="no games"):
         gdch.match([])
+
+
+def test_commonroad_recordings_read_as_a_dataset(root):
+    # the two shipped CommonRoad scenarios (4 and 6 s of NGSIM traffic) hold no game
+    assert gdch.extract(os.path.join(root, "tests", "data", "commonroad"), "commonroad") == []
+    broken = os.path.join(root, "tests", "data", "commonroad", "README.md")
+    with pytest.raises(ValueError, match="not a CommonRoad file|malformed XML"):
+        gdch.extract(broken, "commonroad")
