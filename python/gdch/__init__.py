@@ -192,3 +192,14 @@ def read_table(csv_text):
         rows = list(_csv.reader(_io.StringIO(csv_text)))
         return {name: [r[k] for r in rows[1:]] for k, name in enumerate(rows[0])} if rows else {}
     return pandas.read_csv(_io.StringIO(csv_text))
+
+
+# the tables as DataFrames, beside their CSV text (read_table: a dict of columns without pandas)
+SweepResult.runs = property(lambda self: read_table(self.runs_csv()), doc="runs.csv as a table")
+SweepResult.vehicles = property(lambda self: read_table(self.vehicles_csv()), doc="runs_vehicles.csv as a table")
+SweepResult.state_values = property(lambda self: read_table(self.state_values_csv()), doc="state_values.csv as a table")
+SweepResult.summary = property(lambda self: read_table(self.summary_csv()), doc="summary.csv as a table")
+SweepResult.states = property(lambda self: read_table(self.states_csv()), doc="states.csv as a table")
+SweepResult.trajectories = property(lambda self: read_table(self.trajectories_csv()), doc="trajectories.csv as a table")
+MatchResult.table = property(lambda self: read_table(self.table_csv()), doc="match.csv as a table")
+MatchResult.games = property(lambda self: read_table(self.games_csv()), doc="games.csv as a table")

@@ -1,5 +1,5 @@
 # Type stubs of gdch's extension module (editors complete and check names with them).
-from typing import Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy
 import numpy.typing
@@ -158,6 +158,13 @@ class Simulation:
 
 class SweepResult:
     interrupted: bool
+    # DataFrames of the tables below (set by the package, gdch/__init__.py)
+    runs: Any
+    vehicles: Any
+    state_values: Any
+    summary: Any
+    states: Any
+    trajectories: Any
     def __len__(self) -> int: ...
     def runs_csv(self) -> str: ...
     def vehicles_csv(self) -> str: ...
@@ -170,6 +177,8 @@ class SweepResult:
 
 class MatchResult:
     interrupted: bool
+    table: Any
+    games: Any
     @property
     def errors(self) -> List[str]: ...
     def __len__(self) -> int: ...

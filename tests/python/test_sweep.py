@@ -35,6 +35,7 @@ def test_tables_read_into_pandas_one_value_per_cell():
     r = gdch.sweep(scenario_path("pp"), models=["ac"], types=[0, 0])
     runs = gdch.read_table(r.runs_csv())
     assert isinstance(runs, pandas.DataFrame)
+    assert r.runs.equals(runs) and r.summary.shape[0] == 1 and len(r.states) == 5
     assert list(runs.columns) == ["run", "scenario", "state", "population", "mode", "outcomes", "success", "crash",
                                   "expected_min_gap_m", "min_gap_m", "avoidable", "best_min_gap_m"]
     assert len(runs) == 5 and runs["success"].dtype.kind == "f" and (runs["population"] == "ac").all()
