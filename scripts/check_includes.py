@@ -12,7 +12,7 @@ The rules (docs/architecture.md):
   - inside core, a file of module M includes only headers of M and of the modules M links,
     directly or through others; every folder of core/ is a declared module;
   - core uses no OpenGL, EGL, GLFW or ImGui header; render no GLFW header; nlohmann-json
-    appears only in core/io/.
+    appears only in core/io/, pugixml only in core/data/ and core/io/.
 Prints one line per violation (FILE:LINE: message) and exits 1 when there is any, 0 when
 there is none, 2 on bad usage or an unreadable graph.
 """
@@ -94,6 +94,8 @@ def check_file(path, text, graph, layer, module):
                 yield number, f"{layer}/ never touches GLFW (<{target}>)"
             if target.startswith("nlohmann/") and not (layer == "core" and module == "io"):
                 yield number, f"nlohmann-json is used only in core/io/ (<{target}>)"
+            if target.startswith("pugixml") and not (layer == "core" and module in ("data", "io")):
+                yield number, f"pugixml is used only in core/data/ and core/io/ (<{target}>)"
 
 
 def main():

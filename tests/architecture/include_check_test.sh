@@ -43,6 +43,7 @@ expect_rejected core/tree/game_tree.h '#include "render/scene.h"' "core/ may not
 expect_rejected render/scene.cpp '#include "app/cli/arguments.h"' "render/ may not include app/"
 expect_rejected render/scene.cpp '#include <GLFW/glfw3.h>' "render/ never touches GLFW"
 expect_rejected core/model/solution.cpp '#include <nlohmann/json.hpp>' "nlohmann-json is used only in core/io/"
+expect_rejected render/scene.cpp '#include <pugixml.hpp>' "pugixml is used only in core/data/ and core/io/"
 expect_rejected core/geom/vec2.h '#include <imgui.h>' "core/ uses no OpenGL"
 expect_rejected core/model/solution.cpp '#include "core/nowhere/x.h"' "not in a declared core module"
 expect_rejected python/src/module.cpp '#include "app/cli/arguments.h"' "python/ may not include app/"
