@@ -7,6 +7,7 @@ add_library(gdch_cli STATIC
   cli/verb_tree.cpp
   cli/verb_solve.cpp
   cli/verb_simulate.cpp
+  cli/verb_export.cpp
   cli/verb_sweep.cpp
   cli/verb_render.cpp
   cli/interrupt.cpp

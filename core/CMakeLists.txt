@@ -98,6 +98,7 @@ gdch_add_module(io
   SOURCES io/json_reader.cpp io/scenario_json.cpp io/sweep_files.cpp io/simulation_json.cpp
           io/tree_summary_json.cpp io/solve_json.cpp io/tree_dump.cpp io/match_files.cpp
           io/extraction_files.cpp io/json_duplicate_keys.cpp io/trajectories_csv.cpp
+          io/openscenario_export.cpp
   DEPENDS data
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 

@@ -20,6 +20,7 @@ add_executable(gdch_core_tests
   core/io/scenario_json_test.cpp
   core/io/bad_input_corpus_test.cpp
   core/io/fuzz_regressions_test.cpp
+  core/io/openscenario_export_test.cpp
   core/scenario/scenario_templates_test.cpp
   core/scenario/scenario_fields_test.cpp
   core/tree/game_tree_test.cpp
@@ -39,7 +40,7 @@ add_executable(gdch_core_tests
   core/data/observed_play_test.cpp
   core/data/commonroad_format_test.cpp
 )
-target_link_libraries(gdch_core_tests PRIVATE gdch_core doctest::doctest)
+target_link_libraries(gdch_core_tests PRIVATE gdch_core doctest::doctest pugixml::pugixml)
 target_compile_definitions(gdch_core_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(gdch_core_tests PROPERTIES LABELS "core")
 

@@ -36,6 +36,8 @@ VerbSpec SynthSpec();
 int RunSynth(const Arguments& args);
 VerbSpec RenderSpec();
 int RunRender(const Arguments& args);
+VerbSpec ExportSpec();
+int RunExport(const Arguments& args);
 
 /// Every verb, in the order `gdch --help` lists them (registered explicitly here).
 const std::vector<Verb>& Verbs();

@@ -9,7 +9,7 @@ source "$(dirname "$0")/test_lib.sh"
 expect 0 "verbs:" "$gdch" --help
 expect 2 "usage: gdch VERB" "$gdch"
 expect 2 'unknown verb "frobnicate"' "$gdch" frobnicate
-for verb in new validate tree solve simulate sweep merge extract match synth render; do
+for verb in new validate tree solve simulate sweep merge extract match synth render export; do
   expect 0 "^usage: gdch $verb" "$gdch" $verb --help
 done
 expect 2 "gdch tree: unknown option --colour" "$gdch" tree "$root/scenarios/lt.json" --colour
@@ -106,6 +106,16 @@ expect 2 "gdch render: --preset publication: the width must be 1 to 50 cm" "$gdc
 expect 2 "gdch render: --width-cm goes with --preset publication" "$gdch" render "$root/scenarios/ic.json" --width-cm 5 --out "$tmp/p.png"
 expect 2 "gdch render: --preset: expected screen or publication" "$gdch" render "$root/scenarios/ic.json" --preset poster --out "$tmp/p.png"
 expect 2 "gdch render: --fit: expected vehicles or road" "$gdch" render "$root/scenarios/ic.json" --fit all --out "$tmp/p.png"
+# export: every shipped scenario's played game as OpenSCENARIO 1.2, valid against the schema
+for s in lt rt ic mbi pp; do
+  expect 0 "wrote $tmp/$s.xosc \(outcome" "$gdch" export "$root/scenarios/$s.json" --format xosc --out "$tmp/$s.xosc"
+  xmllint --noout --schema "$root/tests/data/schemas/OpenSCENARIO-1.2.xsd" "$tmp/$s.xosc" 2>/dev/null && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: $s.xosc does not validate against OpenSCENARIO 1.2"; }
+done
+expect 0 "wrote $tmp/o.xosc \(outcome 2 of" "$gdch" export "$root/scenarios/lt.json" --format xosc --model sspe --outcome 2 --out "$tmp/o.xosc"
+expect 2 "gdch export: --format: expected xosc, got \"xodr\"" "$gdch" export "$root/scenarios/lt.json" --format xodr --out "$tmp/x.xodr"
+expect 2 "gdch export: --outcome: expected 0 to" "$gdch" export "$root/scenarios/lt.json" --format xosc --outcome 999999 --out "$tmp/x.xosc"
+expect 2 "gdch export: --out OUT.xosc is required" "$gdch" export "$root/scenarios/lt.json" --format xosc
+
 # --palette: the scene in another palette's colours; a broken palette names its file and line
 printf 'wait = #ff00ff\nproceed = #ff00ff\n' > "$tmp/magenta.txt"
 expect 0 "wrote $tmp/m.svg" "$gdch" render "$root/scenarios/lt.json" --palette "$tmp/magenta.txt" --out "$tmp/m.svg"
