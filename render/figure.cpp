@@ -33,27 +33,22 @@ SceneViewOptions NodeView(Game& game, const SceneFigureOptions& o) {
 
 }  // namespace
 
-FigureBytes RenderSceneFigure(Game& game, const SceneFigureOptions& o, FigureFormat format) {
-  const Scenario& s = game.scenario();
-  int width = o.width_px, height = o.height_px;
-  double magnification = 1.0, text_px = 13.0;
-  Color background = o.palette.background;
-  if (o.publication) {
-    const PrintSize p = PublicationSize(o.width_cm, static_cast<double>(height) / width);
+FigureBytes DrawSceneFigure(Scene scene, const OverlayOptions* overlay, const FigureFrame& frame, Color background,
+                            FigureFormat format, OffscreenRenderer::Context context) {
+  int width = frame.width_px, height = frame.height_px;
+  double magnification = 1.0;
+  OverlayOptions shown = overlay ? *overlay : OverlayOptions();
+  if (frame.publication) {
+    const PrintSize p = PublicationSize(frame.width_cm, static_cast<double>(height) / width);
     width = p.layout_width_px;
     height = p.layout_height_px;
     magnification = p.magnification;
     background = kPublicationBackground;
-    text_px = 12.0;
+    shown.text_size_px = 12.0;
   }
-  const SceneViewOptions view_options = NodeView(game, o);
-  Scene scene = BuildScenarioScene(s, game.tree().world(), view_options);
-  OverlayOptions overlay = ScenarioOverlay(s, o.level * s.game.dt_p_s);
-  overlay.text_size_px = text_px;
-  overlay.palette = o.palette;
   // the scene right of the legend's column, so that the legend covers none of it
-  const ViewTransform layout = FitView(scene, o.fit, width, height, 8.0, LegendWidth_px(overlay));
-  scene.Append(BuildOverlay(layout, overlay));
+  const ViewTransform layout = FitView(scene, frame.fit, width, height, 8.0, overlay ? LegendWidth_px(shown) : 0.0);
+  if (overlay) scene.Append(BuildOverlay(layout, shown));
   const ViewTransform view = layout.Magnified(magnification);
   FigureBytes out;
   out.width_px = view.width_px;
@@ -63,10 +58,24 @@ FigureBytes RenderSceneFigure(Game& game, const SceneFigureOptions& o, FigureFor
     DrawScene(scene, view, canvas);
     out.bytes = canvas.Finish();
   } else {
-    OffscreenRenderer renderer;
+    OffscreenRenderer renderer(context);
     out.bytes = EncodePng(renderer.Render(scene, view, background));
   }
   return out;
+}
+
+FigureBytes RenderSceneFigure(Game& game, const SceneFigureOptions& o, FigureFormat format) {
+  const Scenario& s = game.scenario();
+  const Scene scene = BuildScenarioScene(s, game.tree().world(), NodeView(game, o));
+  OverlayOptions overlay = ScenarioOverlay(s, o.level * s.game.dt_p_s);
+  overlay.palette = o.palette;
+  FigureFrame frame;
+  frame.width_px = o.width_px;
+  frame.height_px = o.height_px;
+  frame.fit = o.fit;
+  frame.publication = o.publication;
+  frame.width_cm = o.width_cm;
+  return DrawSceneFigure(scene, &overlay, frame, o.palette.background, format);
 }
 
 }  // namespace gdch::render

@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "core/api/gdch.h"
+#include "render/offscreen_renderer.h"
 #include "render/palette.h"
 #include "render/scene_builder.h"
+#include "render/scene_overlay.h"
 
 namespace gdch::render {
 
@@ -40,6 +42,26 @@ struct FigureBytes {
   std::string bytes;
   int width_px = 0, height_px = 0;
 };
+
+/// How a scene figure is framed and sized.
+struct FigureFrame {
+  /// The image [px] (in print, only its aspect counts).
+  int width_px = 1200, height_px = 900;
+  FitTarget fit = FitTarget::kVehicles;
+  /// Print: `width_cm` wide at 300 dpi, laid out as a 480 px figure and drawn denser
+  /// (PublicationSize), the overlay's text at 12 px, on white.
+  bool publication = false;
+  double width_cm = 8.5;
+};
+
+/// `scene` framed by `frame` (the legend's column left free when there is an overlay), with
+/// `overlay` over it when given, on `background` (white in print), as PNG (drawn by an
+/// OffscreenRenderer in `context`) or SVG. What every scene figure goes through: the CLI's,
+/// the Python module's and the studio's export. Throws std::invalid_argument for a print
+/// size out of range (PublicationSize).
+FigureBytes DrawSceneFigure(Scene scene, const OverlayOptions* overlay, const FigureFrame& frame, Color background,
+                            FigureFormat format,
+                            OffscreenRenderer::Context context = OffscreenRenderer::Context::kOwnEgl);
 
 /// The scene of `game` at the node of `options`, as PNG or SVG. InputError at "level" or
 /// "node" for a node the tree does not have, at "model"/"types" as AssignModels and TypesFor;

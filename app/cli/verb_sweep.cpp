@@ -115,14 +115,7 @@ void ParseSweepSpeeds(const Arguments& args, SweepOptions& o) {
         n < 1 || n != static_cast<int>(n) || hi < lo || lo < 0)
       throw UsageError("--speeds: expected LO:HI:N with 0 <= LO <= HI and N >= 1, got \"" + text +
                        "\"");
-    SweepAxis axis;
-    axis.from_range = true;
-    axis.range_lo = lo;
-    axis.range_hi = hi;
-    axis.range_n = static_cast<int>(n);
-    for (int k = 0; k < axis.range_n; ++k)
-      axis.values.push_back(axis.range_n == 1 ? lo : lo + (hi - lo) * k / (axis.range_n - 1));
-    o.speeds = axis;
+    o.speeds = RangeAxis("", lo, hi, static_cast<int>(n));  // (PlanSweep puts it on each speed field)
   }
 }
 

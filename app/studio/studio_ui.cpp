@@ -10,11 +10,10 @@
 #include "core/geom/polyline.h"
 #include "core/base/atomic_file.h"
 #include "render/canvas.h"
+#include "render/figure.h"
 #include "render/imgui_canvas.h"
 #include "render/offscreen_renderer.h"
 #include "render/plot.h"
-#include "render/publication.h"
-#include "render/svg_canvas.h"
 
 namespace gdch::studio {
 
@@ -226,36 +225,26 @@ render::OverlayOptions Studio::Overlay() const {
 }
 
 void Studio::ExportFigure(const std::string& path, int width_px, int height_px) const {
-  render::Scene scene = render::BuildScenarioScene(state.scenario(), state.world(), SceneOptions());
-  // publication: laid out small, drawn denser to 8.5 cm at 300 dpi
-  double magnification = 1.0;
-  render::OverlayOptions overlay = Overlay();
-  if (export_publication) {
-    const render::PrintSize print = render::PublicationSize(8.5);
-    width_px = print.layout_width_px;
-    height_px = print.layout_height_px;
-    magnification = print.magnification;
-    overlay.text_size_px = 12.0;
-  }
-  // what the canvas frames (vehicles or road), at the export's size, with its legend
-  const render::ViewTransform layout = render::FitView(scene, this->fit, width_px, height_px, 8.0,
-                                                       show_legend ? render::LegendWidth_px(overlay) : 0.0);
-  if (show_legend) scene.Append(render::BuildOverlay(layout, overlay));
-  const render::ViewTransform view = layout.Magnified(magnification);
-  // on the canvas's background, or white in print
-  const render::Color background = export_publication ? render::kPublicationBackground : palette.background;
-  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".png") == 0) {
-    // in the window's own GL context: a second (EGL) context beside a GLX window is not
-    // available everywhere (Mesa under Xvfb refuses a surfaceless EGL context then)
-    render::OffscreenRenderer renderer(render::OffscreenRenderer::Context::kCurrent);
-    WriteFileAtomic(path, render::EncodePng(renderer.Render(scene, view, background)));
-    return;
-  }
-  if (path.size() < 4 || path.compare(path.size() - 4, 4, ".svg") != 0)
+  const auto ends_with = [&](const char* tail) {
+    return path.size() > 4 && path.compare(path.size() - 4, 4, tail) == 0;
+  };
+  if (!ends_with(".png") && !ends_with(".svg"))
     throw std::runtime_error("export: expected a file name ending in .svg or .png, got \"" + path + "\"");
-  render::SvgCanvas svg(view.width_px, view.height_px, background);
-  render::DrawScene(scene, view, svg);
-  WriteFileAtomic(path, svg.Finish());
+  // what the canvas frames (vehicles or road), at the export's size (publication: 8.5 cm at
+  // 300 dpi), with its legend when the canvas shows one
+  render::FigureFrame frame;
+  frame.width_px = width_px;
+  frame.height_px = height_px;
+  frame.fit = this->fit;
+  frame.publication = export_publication;
+  const render::OverlayOptions overlay = Overlay();
+  // a PNG in the window's own GL context: a second (EGL) context beside a GLX window is not
+  // available everywhere (Mesa under Xvfb refuses a surfaceless EGL context then)
+  const render::FigureBytes figure = render::DrawSceneFigure(
+      render::BuildScenarioScene(state.scenario(), state.world(), SceneOptions()), show_legend ? &overlay : nullptr,
+      frame, palette.background, ends_with(".png") ? render::FigureFormat::kPng : render::FigureFormat::kSvg,
+      render::OffscreenRenderer::Context::kCurrent);
+  WriteFileAtomic(path, figure.bytes);
 }
 
 bool DrawFigure(const render::Scene& scene, int width_px, int height_px, Vec2* mouse_px) {

@@ -1,20 +1,16 @@
 #include "core/io/openscenario_export.h"
 
-#include <cstdio>
 #include <stdexcept>
 
 #include "core/base/version.h"
+#include "core/data/text_table.h"
 
 namespace gdch {
 
 namespace {
 
-// a number as the shortest text that reads back as the same double
-std::string Num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+// numbers as the shortest text that reads back as the same double
+std::string Num(double v) { return TextTable::Num(v); }
 
 std::string Escaped(const std::string& text) {
   std::string out;

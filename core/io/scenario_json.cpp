@@ -289,14 +289,12 @@ SweepAxis ReadSweepAxis(const Json& j, const std::string& ptr) {
   if (range) {
     const std::string p = r.PointerOf("range");
     if (!range->is_array() || range->size() != 3) throw InputError(p, "expected [lo, hi, n], got " + io::Describe(*range));
-    axis.from_range = true;
-    axis.range_lo = io::ExpectNumber((*range)[0], JoinPointer(p, size_t{0}), Bounds::Any());
-    axis.range_hi = io::ExpectNumber((*range)[1], JoinPointer(p, size_t{1}), Bounds::Any());
-    axis.range_n = io::ExpectInteger((*range)[2], JoinPointer(p, size_t{2}), 1, 10000);
-    if (axis.range_hi < axis.range_lo) throw InputError(p, "expected lo <= hi, got " + io::Describe(*range));
-    for (int k = 0; k < axis.range_n; ++k)
-      axis.values.push_back(axis.range_n == 1 ? axis.range_lo
-                                              : axis.range_lo + (axis.range_hi - axis.range_lo) * k / (axis.range_n - 1));
+    const double lo = io::ExpectNumber((*range)[0], JoinPointer(p, size_t{0}), Bounds::Any());
+    const double hi = io::ExpectNumber((*range)[1], JoinPointer(p, size_t{1}), Bounds::Any());
+    const int n = static_cast<int>(io::ExpectInteger((*range)[2], JoinPointer(p, size_t{2}), 1, 10000));
+    if (hi < lo) throw InputError(p, "expected lo <= hi, got " + io::Describe(*range));
+    const std::string field = axis.field;
+    axis = RangeAxis(field, lo, hi, n);
   } else {
     const std::string p = r.PointerOf("values");
     io::ExpectArray(*values, p);

@@ -10,6 +10,17 @@ const VehicleDef* Scenario::FindVehicle(int id) const {
   return nullptr;
 }
 
+SweepAxis RangeAxis(const std::string& field, double lo, double hi, int n) {
+  SweepAxis a;
+  a.field = field;
+  a.from_range = true;
+  a.range_lo = lo;
+  a.range_hi = hi;
+  a.range_n = n;
+  for (int k = 0; k < n; ++k) a.values.push_back(n == 1 ? lo : lo + (hi - lo) * k / (n - 1));
+  return a;
+}
+
 const char* ManeuverName(Maneuver m) {
   return m == Maneuver::kWait ? "wait" : "proceed";
 }

@@ -158,6 +158,10 @@ struct SweepAxis {
   int range_n = 0;
 };
 
+/// The axis of `field` over `n` >= 1 values evenly spaced from `lo` to `hi` (`lo` alone when n
+/// is 1), marked as that range.
+SweepAxis RangeAxis(const std::string& field, double lo, double hi, int n);
+
 /// Maneuver names shared by trajectories and observations.
 enum class Maneuver { kWait, kProceed };
 

@@ -149,17 +149,6 @@ VehicleDef Vehicle(int id, const std::string& name, const std::string& path, dou
   return v;
 }
 
-SweepAxis Range(const std::string& field, double lo, double hi, int n) {
-  SweepAxis a;
-  a.field = field;
-  a.from_range = true;
-  a.range_lo = lo;
-  a.range_hi = hi;
-  a.range_n = n;
-  for (int k = 0; k < n; ++k) a.values.push_back(n == 1 ? lo : lo + (hi - lo) * k / (n - 1));
-  return a;
-}
-
 std::string Fmt(const char* format, double a) {
   char buf[160];
   std::snprintf(buf, sizeof buf, format, a);
@@ -198,8 +187,8 @@ void BuildIntersection(const std::string& name, const Values& v, Scenario& s) {
     s.success.turning_vehicle = 1;
     s.success.box = "box";
     const double v1 = v.at("oncoming1_speed_mps"), v2 = v.at("oncoming2_speed_mps");
-    s.sweep = {Range("/vehicles/1/speed_mps", std::max(0.0, v1 - 2), v1 + 2, 3),
-               Range("/vehicles/2/speed_mps", std::max(0.0, v2 - 2), v2 + 2, 3)};
+    s.sweep = {RangeAxis("/vehicles/1/speed_mps", std::max(0.0, v1 - 2), v1 + 2, 3),
+               RangeAxis("/vehicles/2/speed_mps", std::max(0.0, v2 - 2), v2 + 2, 3)};
   }
 }
 
@@ -226,8 +215,8 @@ void BuildMerge(const std::string& name, const Values& v, Scenario& s) {
     s.success.merging_vehicle = 1;
     s.success.on_lane_vehicle = 2;
     s.success.lane = "turn";
-    s.sweep = {Range("/vehicles/0/speed_mps", std::max(0.0, v_merge - 2), v_merge + 2, 3),
-               Range("/vehicles/1/speed_mps", std::max(0.0, v_on - 2), v_on + 2, 3)};
+    s.sweep = {RangeAxis("/vehicles/0/speed_mps", std::max(0.0, v_merge - 2), v_merge + 2, 3),
+               RangeAxis("/vehicles/1/speed_mps", std::max(0.0, v_on - 2), v_on + 2, 3)};
   }
 }
 
@@ -250,7 +239,7 @@ void BuildParking(const std::string& name, const Values& v, Scenario& s) {
     s.success.kind = SuccessKind::kParkingPullout;
     s.success.parked_vehicle = 1;
     s.success.approaching_vehicle = 2;
-    s.sweep = {Range("/vehicles/1/speed_mps", std::max(0.0, speed - 4), speed + 4, 5)};
+    s.sweep = {RangeAxis("/vehicles/1/speed_mps", std::max(0.0, speed - 4), speed + 4, 5)};
   }
 }
 

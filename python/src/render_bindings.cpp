@@ -34,6 +34,8 @@ void BindRender(py::module_& m) {
       if (!render::LoadPaletteFile(palette_path, &o.palette, &error)) throw InputError("", error);
     } else {
       o.palette = render::AssetPalette(&error);
+      // a broken assets palette: the built-in colours, said as the CLI says it on stderr
+      if (!error.empty() && PyErr_WarnEx(PyExc_RuntimeWarning, error.c_str(), 1) != 0) throw py::error_already_set();
     }
     render::FigureBytes figure;
     {

@@ -53,14 +53,7 @@ SweepOptions ParseSweepOptions(const std::vector<std::pair<std::string, Scenario
     if (speeds.size() != 3 || !(speeds[0] >= 0 && speeds[1] >= speeds[0] && speeds[2] >= 1) ||
         speeds[2] != static_cast<int>(speeds[2]))
       throw InputError("speeds", "expected (lo, hi, n) with 0 <= lo <= hi and a whole n >= 1");
-    SweepAxis axis;
-    axis.from_range = true;
-    axis.range_lo = speeds[0];
-    axis.range_hi = speeds[1];
-    axis.range_n = static_cast<int>(speeds[2]);
-    for (int k = 0; k < axis.range_n; ++k)
-      axis.values.push_back(axis.range_n == 1 ? speeds[0] : speeds[0] + (speeds[1] - speeds[0]) * k / (axis.range_n - 1));
-    o.speeds = axis;
+    o.speeds = RangeAxis("", speeds[0], speeds[1], static_cast<int>(speeds[2]));
   }
   if (!shard.empty()) {
     if (shard.size() != 2 || shard[1] < 1 || shard[0] < 1 || shard[0] > shard[1])

@@ -57,3 +57,20 @@ def test_wrong_figure_arguments_raise_value_error():
         gdch.render(t, width=4)
     with pytest.raises(ValueError, match="width_cm"):
         gdch.render(t, publication=True, width_cm=0.1)
+
+
+def test_a_broken_assets_palette_warns_and_draws_in_the_built_in_colours(tmp_path):
+    import os
+    import subprocess
+    import sys
+    (tmp_path / "palette.txt").write_text("wiat = #ff00ff\n")
+    script = ("import warnings, gdch\n"
+              "with warnings.catch_warnings(record=True) as w:\n"
+              "    warnings.simplefilter('always')\n"
+              f"    svg = gdch.render({scenario_path('lt')!r}, format='svg')\n"
+              "print(w[0].category.__name__, w[0].message)\n"
+              "print(b'stroke=\"rgb(214,96,0)\"' in svg)\n")
+    env = dict(os.environ, GDCH_ASSETS_DIR=str(tmp_path))
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env).stdout
+    assert out.splitlines()[0].startswith("RuntimeWarning " + str(tmp_path / "palette.txt") + ":1: unknown name")
+    assert out.splitlines()[1] == "True"
