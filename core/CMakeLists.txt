@@ -38,11 +38,11 @@ target_include_directories(gdch_base PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_D
 target_link_libraries(gdch_base PUBLIC Eigen3::Eigen Threads::Threads)
 
 gdch_add_module(geom
-  SOURCES geom/polyline.cpp geom/path.cpp geom/footprint.cpp
+  SOURCES geom/polyline.cpp geom/path.cpp geom/footprint.cpp geom/plan_curve.cpp
   DEPENDS base)
 
 gdch_add_module(road
-  SOURCES road/road.cpp road/road_templates.cpp
+  SOURCES road/road.cpp road/road_templates.cpp road/lane_graph.cpp
   DEPENDS geom)
 
 gdch_add_module(scenario
@@ -98,7 +98,7 @@ gdch_add_module(io
   SOURCES io/json_reader.cpp io/scenario_json.cpp io/sweep_files.cpp io/simulation_json.cpp
           io/tree_summary_json.cpp io/solve_json.cpp io/tree_dump.cpp io/match_files.cpp
           io/extraction_files.cpp io/json_duplicate_keys.cpp io/trajectories_csv.cpp
-          io/openscenario_export.cpp
+          io/xml_text.cpp io/openscenario_export.cpp io/opendrive_export.cpp io/commonroad_export.cpp
   DEPENDS data
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 

@@ -12,6 +12,8 @@ add_executable(gdch_core_tests
   core/geom/polyline_test.cpp
   core/geom/path_test.cpp
   core/geom/footprint_test.cpp
+  core/geom/plan_curve_test.cpp
+  core/road/lane_graph_test.cpp
   core/traj/speed_profile_test.cpp
   core/traj/trajectory_generator_test.cpp
   core/traj/trajectory_name_test.cpp
@@ -21,6 +23,7 @@ add_executable(gdch_core_tests
   core/io/bad_input_corpus_test.cpp
   core/io/fuzz_regressions_test.cpp
   core/io/openscenario_export_test.cpp
+  core/io/opendrive_export_test.cpp
   core/scenario/scenario_templates_test.cpp
   core/scenario/scenario_fields_test.cpp
   core/tree/game_tree_test.cpp

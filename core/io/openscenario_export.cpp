@@ -3,31 +3,14 @@
 #include <stdexcept>
 
 #include "core/base/version.h"
-#include "core/data/text_table.h"
+#include "core/io/xml_text.h"
 
 namespace gdch {
 
 namespace {
 
-// numbers as the shortest text that reads back as the same double
-std::string Num(double v) { return TextTable::Num(v); }
-
-std::string Escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string WorldPosition(const TrackSample& s) {
-  return "<Position><WorldPosition x=\"" + Num(s.x_m) + "\" y=\"" + Num(s.y_m) + "\" z=\"0\" h=\"" + Num(s.heading_rad) +
+  return "<Position><WorldPosition x=\"" + XmlNumber(s.x_m) + "\" y=\"" + XmlNumber(s.y_m) + "\" z=\"0\" h=\"" + XmlNumber(s.heading_rad) +
          "\"/></Position>";
 }
 
@@ -35,7 +18,7 @@ std::string WorldPosition(const TrackSample& s) {
 std::string TimeTrigger(const char* element, const std::string& name, double t_s, const std::string& indent) {
   return indent + "<" + element + "><ConditionGroup><Condition name=\"" + name +
          "\" delay=\"0\" conditionEdge=\"" + (t_s > 0 ? "rising" : "none") +
-         "\"><ByValueCondition><SimulationTimeCondition value=\"" + Num(t_s) +
+         "\"><ByValueCondition><SimulationTimeCondition value=\"" + XmlNumber(t_s) +
          "\" rule=\"greaterOrEqual\"/></ByValueCondition></Condition></ConditionGroup></" + element + ">\n";
 }
 
@@ -46,8 +29,8 @@ std::string EntityName(const VehicleDef& v) { return "V" + std::to_string(v.id);
 // a nominal axle (OpenSCENARIO requires two; gdch's vehicles have none): 0.6 m wheels,
 // the track 85 % of the width, `position_x` from the footprint's centre [m]
 std::string Axle(const char* element, double max_steering_rad, double position_x_m, double width_m) {
-  return std::string("<") + element + " maxSteering=\"" + Num(max_steering_rad) + "\" wheelDiameter=\"0.6\" trackWidth=\"" +
-         Num(0.85 * width_m) + "\" positionX=\"" + Num(position_x_m) + "\" positionZ=\"0.3\"/>";
+  return std::string("<") + element + " maxSteering=\"" + XmlNumber(max_steering_rad) + "\" wheelDiameter=\"0.6\" trackWidth=\"" +
+         XmlNumber(0.85 * width_m) + "\" positionX=\"" + XmlNumber(position_x_m) + "\" positionZ=\"0.3\"/>";
 }
 
 std::string Entities(const Scenario& s) {
@@ -55,15 +38,15 @@ std::string Entities(const Scenario& s) {
   std::string out = "  <Entities>\n";
   for (const VehicleDef& v : s.vehicles) {
     out += "    <ScenarioObject name=\"" + EntityName(v) + "\">\n"
-           "      <Vehicle name=\"" + Escaped(v.name.empty() ? EntityName(v) : v.name) + "\" vehicleCategory=\"car\">\n"
-           "        <BoundingBox><Center x=\"0\" y=\"0\" z=\"0.75\"/><Dimensions width=\"" + Num(v.width_m) +
-           "\" length=\"" + Num(v.length_m) + "\" height=\"1.5\"/></BoundingBox>\n"
-           "        <Performance maxSpeed=\"" + Num(lim.max_speed_mps) + "\" maxAcceleration=\"" + Num(lim.max_accel_mps2) +
-           "\" maxDeceleration=\"" + Num(lim.max_accel_mps2) + "\"/>\n"
+           "      <Vehicle name=\"" + XmlEscaped(v.name.empty() ? EntityName(v) : v.name) + "\" vehicleCategory=\"car\">\n"
+           "        <BoundingBox><Center x=\"0\" y=\"0\" z=\"0.75\"/><Dimensions width=\"" + XmlNumber(v.width_m) +
+           "\" length=\"" + XmlNumber(v.length_m) + "\" height=\"1.5\"/></BoundingBox>\n"
+           "        <Performance maxSpeed=\"" + XmlNumber(lim.max_speed_mps) + "\" maxAcceleration=\"" + XmlNumber(lim.max_accel_mps2) +
+           "\" maxDeceleration=\"" + XmlNumber(lim.max_accel_mps2) + "\"/>\n"
            "        <Axles>" + Axle("FrontAxle", 0.5, 0.3 * v.length_m, v.width_m) +
            Axle("RearAxle", 0.0, -0.3 * v.length_m, v.width_m) + "</Axles>\n"
-           "        <Properties><Property name=\"gdch:model\" value=\"" + Escaped(v.model) +
-           "\"/><Property name=\"gdch:gamma\" value=\"" + Num(v.gamma) + "\"/></Properties>\n"
+           "        <Properties><Property name=\"gdch:model\" value=\"" + XmlEscaped(v.model) +
+           "\"/><Property name=\"gdch:gamma\" value=\"" + XmlNumber(v.gamma) + "\"/></Properties>\n"
            "      </Vehicle>\n"
            "    </ScenarioObject>\n";
   }
@@ -79,7 +62,7 @@ std::string ManeuverGroup(const VehicleDef& v, const std::vector<TrackSample>& m
                     "              <Action name=\"" + name + " trajectory\"><PrivateAction><RoutingAction><FollowTrajectoryAction>\n"
                     "                <Trajectory name=\"" + name + " played\" closed=\"false\"><Shape><Polyline>\n";
   for (const TrackSample& x : motion)
-    out += "                  <Vertex time=\"" + Num(x.t_s) + "\">" + WorldPosition(x) + "</Vertex>\n";
+    out += "                  <Vertex time=\"" + XmlNumber(x.t_s) + "\">" + WorldPosition(x) + "</Vertex>\n";
   out += "                </Polyline></Shape></Trajectory>\n"
          "                <TimeReference><Timing domainAbsoluteRelative=\"absolute\" scale=\"1\" offset=\"0\"/></TimeReference>\n"
          "                <TrajectoryFollowingMode followingMode=\"position\"/>\n"
@@ -94,7 +77,7 @@ std::string ManeuverGroup(const VehicleDef& v, const std::vector<TrackSample>& m
 }  // namespace
 
 std::string OpenScenarioXml(const GameTree& tree, const SimulationResult& result, size_t outcome,
-                            const std::string& date) {
+                            const std::string& date, const std::string& road_file) {
   if (outcome >= result.outcomes.size())
     throw std::out_of_range("outcome " + std::to_string(outcome) + " of " + std::to_string(result.outcomes.size()));
   const Scenario& s = tree.scenario();
@@ -102,11 +85,13 @@ std::string OpenScenarioXml(const GameTree& tree, const SimulationResult& result
   std::vector<std::vector<TrackSample>> motion;
   for (int i = 0; i < tree.vehicle_count(); ++i) motion.push_back(OutcomeMotion(tree, o, i));
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<OpenSCENARIO>\n";
-  out += "  <FileHeader revMajor=\"1\" revMinor=\"2\" date=\"" + Escaped(date) + "\" description=\"" +
-         Escaped(s.name + ": outcome " + std::to_string(outcome) + " (weight " + Num(o.weight) + ") " +
+  out += "  <FileHeader revMajor=\"1\" revMinor=\"2\" date=\"" + XmlEscaped(date) + "\" description=\"" +
+         XmlEscaped(s.name + ": outcome " + std::to_string(outcome) + " (weight " + XmlNumber(o.weight) + ") " +
                  ManeuverText(s, o) + (o.crash ? ", crash" : "")) +
          "\" author=\"gdch " GDCH_VERSION_STRING "\"/>\n";
-  out += "  <CatalogLocations/>\n  <RoadNetwork/>\n";
+  out += "  <CatalogLocations/>\n";
+  out += road_file.empty() ? "  <RoadNetwork/>\n"
+                           : "  <RoadNetwork><LogicFile filepath=\"" + XmlEscaped(road_file) + "\"/></RoadNetwork>\n";
   out += Entities(s);
   out += "  <Storyboard>\n    <Init><Actions>\n";
   for (size_t i = 0; i < s.vehicles.size(); ++i)

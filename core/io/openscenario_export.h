@@ -17,9 +17,10 @@ namespace gdch {
 /// FollowTrajectoryAction (a Polyline of timed vertices: the initial state, then every
 /// 0.1 s sample of the played steps, absolute timing, position following mode); the
 /// storyboard stops at the horizon. `date` is the FileHeader's ISO 8601 date-time. The road
-/// network is left empty (no OpenDRIVE file is written yet). Throws std::out_of_range for an
-/// outcome the result does not have.
+/// network's LogicFile is `road_file` (the OpenDRIVE file of the road, as a path relative to
+/// the OpenSCENARIO file), or left empty when `road_file` is empty. Throws std::out_of_range
+/// for an outcome the result does not have.
 std::string OpenScenarioXml(const GameTree& tree, const SimulationResult& result, size_t outcome,
-                            const std::string& date);
+                            const std::string& date, const std::string& road_file = "");
 
 }  // namespace gdch

@@ -106,15 +106,36 @@ expect 2 "gdch render: --preset publication: the width must be 1 to 50 cm" "$gdc
 expect 2 "gdch render: --width-cm goes with --preset publication" "$gdch" render "$root/scenarios/ic.json" --width-cm 5 --out "$tmp/p.png"
 expect 2 "gdch render: --preset: expected screen or publication" "$gdch" render "$root/scenarios/ic.json" --preset poster --out "$tmp/p.png"
 expect 2 "gdch render: --fit: expected vehicles or road" "$gdch" render "$root/scenarios/ic.json" --fit all --out "$tmp/p.png"
-# export: every shipped scenario's played game as OpenSCENARIO 1.2, valid against the schema
+# export: every shipped scenario's played game as OpenSCENARIO 1.2 and its road as OpenDRIVE
+# 1.6 beside it, both valid against their schemas, the road referenced by the scenario
+xsd_osc="$root/tests/data/schemas/OpenSCENARIO-1.2.xsd"
+# (an absolute path: the OpenDRIVE files include each other, and libxml2 loads one twice under
+# two spellings of its path)
+xsd_odr="$(cd "$root" && pwd)/tests/data/schemas/opendrive-1.6/opendrive_16_core.xsd"
+xsd_cr="$root/tests/data/schemas/commonroad-2020a.xsd"
+valid() {  # valid SCHEMA FILE WHAT
+  xmllint --noout --schema "$1" "$2" 2>/dev/null && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: $2 does not validate against $3"; }
+}
 for s in lt rt ic mbi pp; do
-  expect 0 "wrote $tmp/$s.xosc \(outcome" "$gdch" export "$root/scenarios/$s.json" --format xosc --out "$tmp/$s.xosc"
-  xmllint --noout --schema "$root/tests/data/schemas/OpenSCENARIO-1.2.xsd" "$tmp/$s.xosc" 2>/dev/null && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: $s.xosc does not validate against OpenSCENARIO 1.2"; }
+  expect 0 "wrote $tmp/$s.xosc \(outcome .* and its road $tmp/$s.xodr" "$gdch" export "$root/scenarios/$s.json" --format xosc --out "$tmp/$s.xosc"
+  valid "$xsd_osc" "$tmp/$s.xosc" "OpenSCENARIO 1.2"
+  valid "$xsd_odr" "$tmp/$s.xodr" "OpenDRIVE 1.6"
+  grep -q "<LogicFile filepath=\"$s.xodr\"/>" "$tmp/$s.xosc" && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: $s.xosc does not reference $s.xodr"; }
+  expect 0 "wrote $tmp/$s.cr.xml \(outcome" "$gdch" export "$root/scenarios/$s.json" --format commonroad --out "$tmp/$s.cr.xml"
+  valid "$xsd_cr" "$tmp/$s.cr.xml" "CommonRoad 2020a"
+done
+# every template with its default parameters, road alone
+for t in $("$gdch" new --list | grep -E '^[a-z_]+$'); do
+  "$gdch" new --template "$t" --out "$tmp/template-$t.json" --force 2>/dev/null
+  expect 0 "wrote $tmp/template-$t.xodr \([0-9]+ lanes\)" "$gdch" export "$tmp/template-$t.json" --format xodr --out "$tmp/template-$t.xodr"
+  valid "$xsd_odr" "$tmp/template-$t.xodr" "OpenDRIVE 1.6"
 done
 expect 0 "wrote $tmp/o.xosc \(outcome 2 of" "$gdch" export "$root/scenarios/lt.json" --format xosc --model sspe --outcome 2 --out "$tmp/o.xosc"
-expect 2 "gdch export: --format: expected xosc, got \"xodr\"" "$gdch" export "$root/scenarios/lt.json" --format xodr --out "$tmp/x.xodr"
+expect 2 "gdch export: --format: expected xosc, xodr or commonroad, got \"osc\"" "$gdch" export "$root/scenarios/lt.json" --format osc --out "$tmp/x.xosc"
+expect 2 "gdch export: --model applies to --format xosc and commonroad only" "$gdch" export "$root/scenarios/lt.json" --format xodr --model sspe --out "$tmp/x.xodr"
+expect 2 "gdch export: --out: the OpenSCENARIO file must not end in .xodr" "$gdch" export "$root/scenarios/lt.json" --format xosc --out "$tmp/x.xodr"
 expect 2 "gdch export: --outcome: expected 0 to" "$gdch" export "$root/scenarios/lt.json" --format xosc --outcome 999999 --out "$tmp/x.xosc"
-expect 2 "gdch export: --out OUT.xosc is required" "$gdch" export "$root/scenarios/lt.json" --format xosc
+expect 2 "gdch export: --out OUT is required" "$gdch" export "$root/scenarios/lt.json" --format xosc
 
 # --palette: the scene in another palette's colours; a broken palette names its file and line
 printf 'wait = #ff00ff\nproceed = #ff00ff\n' > "$tmp/magenta.txt"

@@ -1,0 +1,73 @@
+#include "core/road/lane_graph.h"
+
+#include <functional>
+#include <numeric>
+
+#include "core/geom/polyline.h"
+
+namespace gdch {
+
+namespace {
+
+bool Joins(const Lane& from, const Lane& to) {
+  return from.centreline.size() >= 2 && to.centreline.size() >= 2 &&
+         (from.centreline.back() - to.centreline.front()).norm() <= kLaneJoinTolerance_m;
+}
+
+}  // namespace
+
+LaneGraph BuildLaneGraph(const Road& road) {
+  const int n = static_cast<int>(road.lanes.size());
+  LaneGraph g;
+  g.successors.assign(n, {});
+  g.predecessors.assign(n, {});
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b)
+      if (a != b && Joins(road.lanes[a], road.lanes[b])) {
+        g.successors[a].push_back(b);
+        g.predecessors[b].push_back(a);
+      }
+  // a connector starts at a fork (one of several successors) or ends at a merge
+  g.connector.assign(n, false);
+  for (int i = 0; i < n; ++i) {
+    for (int p : g.predecessors[i])
+      if (g.successors[p].size() > 1) g.connector[i] = true;
+    for (int s : g.successors[i])
+      if (g.predecessors[s].size() > 1) g.connector[i] = true;
+  }
+  // junctions: connectors joined through a shared neighbour (union-find)
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<int(int)> root = [&](int i) { return parent[i] == i ? i : parent[i] = root(parent[i]); };
+  for (int i = 0; i < n; ++i) {
+    if (!g.connector[i]) continue;
+    for (const std::vector<int>* side : {&g.predecessors[i], &g.successors[i]})
+      for (int neighbour : *side) {
+        const std::vector<int>& shared = side == &g.predecessors[i] ? g.successors[neighbour] : g.predecessors[neighbour];
+        for (int j : shared)
+          if (g.connector[j]) parent[root(j)] = root(i);
+      }
+  }
+  // and connectors inside one intersection box
+  for (const IntersectionBox& box : road.boxes) {
+    int first = -1;
+    for (int i = 0; i < n; ++i) {
+      if (!g.connector[i]) continue;
+      const std::vector<Vec2>& c = road.lanes[i].centreline;
+      if (!PointInPolygon(c[c.size() / 2], box.polygon)) continue;
+      if (first < 0) first = i;
+      else parent[root(i)] = root(first);
+    }
+  }
+  g.junction.assign(n, -1);
+  std::vector<int> id_of_root(n, -1);
+  for (int i = 0; i < n; ++i) {
+    if (!g.connector[i]) continue;
+    int& id = id_of_root[root(i)];
+    if (id < 0) id = g.junction_count++;
+    g.junction[i] = id;
+  }
+  return g;
+}
+
+}  // namespace gdch
