@@ -8,6 +8,7 @@ add_library(gdch_cli STATIC
   cli/verb_solve.cpp
   cli/verb_simulate.cpp
   cli/verb_export.cpp
+  cli/verb_import.cpp
   cli/verb_sweep.cpp
   cli/verb_render.cpp
   cli/interrupt.cpp

@@ -42,6 +42,7 @@ add_executable(gdch_core_tests
   core/data/match_rate_test.cpp
   core/data/observed_play_test.cpp
   core/data/commonroad_format_test.cpp
+  core/data/commonroad_import_test.cpp
 )
 target_link_libraries(gdch_core_tests PRIVATE gdch_core doctest::doctest pugixml::pugixml)
 target_compile_definitions(gdch_core_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,7 +16,7 @@ const std::vector<Verb>& Verbs() {
       {NewSpec, RunNew},     {ValidateSpec, RunValidate}, {TreeSpec, RunTree},
       {SolveSpec, RunSolve}, {SimulateSpec, RunSimulate}, {SweepSpec, RunSweep},
       {MergeSpec, RunMerge}, {ExtractSpec, RunExtract},   {MatchSpec, RunMatch},
-      {SynthSpec, RunSynth}, {RenderSpec, RunRender},   {ExportSpec, RunExport},
+      {SynthSpec, RunSynth}, {RenderSpec, RunRender},   {ExportSpec, RunExport}, {ImportSpec, RunImport},
   };
   return verbs;
 }

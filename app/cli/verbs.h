@@ -38,6 +38,8 @@ VerbSpec RenderSpec();
 int RunRender(const Arguments& args);
 VerbSpec ExportSpec();
 int RunExport(const Arguments& args);
+VerbSpec ImportSpec();
+int RunImport(const Arguments& args);
 
 /// Every verb, in the order `gdch --help` lists them (registered explicitly here).
 const std::vector<Verb>& Verbs();

@@ -10,69 +10,11 @@
 #include <sstream>
 
 #include "core/base/input_error.h"
+#include "core/data/xml_place.h"
 
 namespace gdch {
 
 namespace {
-
-// [SECTION] locating errors: the element's line and its path from the root
-
-class XmlPlace {
- public:
-  XmlPlace(const std::string& text, std::string name) : text_(text), name_(std::move(name)) {}
-
-  // "NAME: line L: /commonRoad/dynamicObstacle[@id='7']/initialState/velocity"
-  std::string Of(const pugi::xml_node& node) const {
-    return name_ + ": line " + std::to_string(Line(node.offset_debug())) + ": " + Path(node);
-  }
-  std::string name() const { return name_; }
-  int Line(ptrdiff_t offset) const {
-    if (offset < 0) return 1;
-    const size_t end = std::min(text_.size(), static_cast<size_t>(offset));
-    return 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<ptrdiff_t>(end), '\n'));
-  }
-
- private:
-  static std::string Path(pugi::xml_node node) {
-    std::string path;
-    for (; node && node.type() == pugi::node_element; node = node.parent()) {
-      std::string step = node.name();
-      if (const pugi::xml_attribute id = node.attribute("id")) step += "[@id='" + std::string(id.value()) + "']";
-      path = "/" + step + path;
-    }
-    return path;
-  }
-  const std::string& text_;
-  std::string name_;
-};
-
-// the child `name` of `node`; InputError naming where it is missing
-pugi::xml_node Child(const XmlPlace& at, const pugi::xml_node& node, const char* name) {
-  const pugi::xml_node c = node.child(name);
-  if (!c) throw InputError(at.Of(node), std::string("missing <") + name + ">");
-  return c;
-}
-
-// a finite number in the element's text
-double Number(const XmlPlace& at, const pugi::xml_node& node) {
-  const std::string text = node.text().get();
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  const char* tail = end;
-  while (tail && *tail && std::isspace(static_cast<unsigned char>(*tail))) ++tail;
-  const bool blank_tail = tail && *tail == '\0';
-  if (text.empty() || end == text.c_str() || !blank_tail || !std::isfinite(v))
-    throw InputError(at.Of(node), "expected a finite number, found \"" + text + "\"");
-  return v;
-}
-
-// <exact>v</exact> of a state's value (an interval is not an observation gdch can use)
-double Exact(const XmlPlace& at, const pugi::xml_node& value) {
-  if (const pugi::xml_node e = value.child("exact")) return Number(at, e);
-  if (value.child("intervalStart"))
-    throw InputError(at.Of(value), "an interval; gdch reads exact values only");
-  throw InputError(at.Of(value), "missing <exact>");
-}
 
 // [SECTION] obstacles
 
@@ -82,19 +24,19 @@ bool IsVehicleType(const std::string& type) {
 
 RecordedSample ReadState(const XmlPlace& at, const pugi::xml_node& state, double dt_s, bool* has_accel) {
   RecordedSample s;
-  const pugi::xml_node position = Child(at, state, "position");
+  const pugi::xml_node position = XmlChild(at, state, "position");
   const pugi::xml_node point = position.child("point");
   if (!point) throw InputError(at.Of(position), "expected an exact <point>; a position given as a shape is not supported");
-  s.x_m = Number(at, Child(at, point, "x"));
-  s.y_m = Number(at, Child(at, point, "y"));
-  s.heading_rad = Exact(at, Child(at, state, "orientation"));
-  const double step = Exact(at, Child(at, state, "time"));
+  s.x_m = XmlNumberIn(at, XmlChild(at, point, "x"));
+  s.y_m = XmlNumberIn(at, XmlChild(at, point, "y"));
+  s.heading_rad = XmlExactIn(at, XmlChild(at, state, "orientation"));
+  const double step = XmlExactIn(at, XmlChild(at, state, "time"));
   if (step != std::floor(step) || step < 0)
     throw InputError(at.Of(state.child("time")), "expected a whole time step >= 0, found " + std::to_string(step));
   s.t_s = step * dt_s;
-  s.speed_mps = Exact(at, Child(at, state, "velocity"));
+  s.speed_mps = XmlExactIn(at, XmlChild(at, state, "velocity"));
   if (const pugi::xml_node a = state.child("acceleration"))
-    s.accel_mps2 = Exact(at, a);
+    s.accel_mps2 = XmlExactIn(at, a);
   else
     *has_accel = false;
   return s;
@@ -102,20 +44,17 @@ RecordedSample ReadState(const XmlPlace& at, const pugi::xml_node& state, double
 
 RecordedTrack ReadVehicle(const XmlPlace& at, const pugi::xml_node& obstacle, double dt_s, bool* has_accel) {
   RecordedTrack track;
-  const pugi::xml_attribute id = obstacle.attribute("id");
-  char* end = nullptr;
-  track.id = std::strtoll(id.value(), &end, 10);
-  if (!id || end == id.value() || *end) throw InputError(at.Of(obstacle), "expected a whole number id");
-  track.agent_class = Child(at, obstacle, "type").text().get();
-  const pugi::xml_node shape = Child(at, obstacle, "shape");
+  track.id = XmlWholeAttribute(at, obstacle, "id");
+  track.agent_class = XmlChild(at, obstacle, "type").text().get();
+  const pugi::xml_node shape = XmlChild(at, obstacle, "shape");
   const pugi::xml_node rect = shape.child("rectangle");
   if (!rect || std::distance(shape.children().begin(), shape.children().end()) != 1)
     throw InputError(at.Of(shape), "expected one <rectangle>; other shapes cannot be a vehicle's footprint");
-  track.length_m = Number(at, Child(at, rect, "length"));
-  track.width_m = Number(at, Child(at, rect, "width"));
+  track.length_m = XmlNumberIn(at, XmlChild(at, rect, "length"));
+  track.width_m = XmlNumberIn(at, XmlChild(at, rect, "width"));
   if (!(track.length_m > 0) || !(track.width_m > 0))
     throw InputError(at.Of(rect), "expected a positive length and width");
-  track.samples.push_back(ReadState(at, Child(at, obstacle, "initialState"), dt_s, has_accel));
+  track.samples.push_back(ReadState(at, XmlChild(at, obstacle, "initialState"), dt_s, has_accel));
   if (const pugi::xml_node trajectory = obstacle.child("trajectory"))
     for (const pugi::xml_node& state : trajectory.children("state"))
       track.samples.push_back(ReadState(at, state, dt_s, has_accel));
@@ -135,9 +74,7 @@ bool IsCommonRoadFile(const std::string& path) {
 Recording ReadCommonRoadRecording(const std::string& text, const std::string& name) {
   const XmlPlace at(text, name);
   pugi::xml_document doc;
-  const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
-  if (!parsed)
-    throw InputError(name + ": line " + std::to_string(at.Line(parsed.offset)), std::string("malformed XML: ") + parsed.description());
+  ParseXml(at, text, &doc);
   const pugi::xml_node root = doc.child("commonRoad");
   if (!root) throw InputError(name + ": line 1", "not a CommonRoad file: expected the root element <commonRoad>");
   const std::string version = root.attribute("commonRoadVersion").value();
@@ -159,7 +96,7 @@ Recording ReadCommonRoadRecording(const std::string& text, const std::string& na
     const bool dynamic = tag == "dynamicObstacle" ||
                          (tag == "obstacle" && std::string(o.child("role").text().get()) == "dynamic");
     if (!dynamic) continue;
-    const std::string type = Child(at, o, "type").text().get();
+    const std::string type = XmlChild(at, o, "type").text().get();
     if (!IsVehicleType(type)) {
       // (a pedestrian or bicycle: counted, as every reader counts what it skips)
       ++rec.skipped_tracks;

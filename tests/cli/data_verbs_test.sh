@@ -125,6 +125,22 @@ expect 0 "0 games from 2 recording\(s\) written to $tmp/cr .* 14 of 14 candidate
 check "skipped.csv lists the 14 pairs" test "$(($(wc -l <"$tmp/cr/skipped.csv") - 1))" -eq 14
 printf '<commonRoad commonRoadVersion="2020a" timeStepSize="0.1">\n<dynamicObstacle id="1"><type>car</type>\n</commonRoad>\n' >"$tmp/broken.xml"
 expect 2 "broken.xml: line 3: malformed XML" "$gdch" extract "$tmp/broken.xml" --format commonroad --out "$tmp/x"
+
+# CommonRoad import: a recorded intersection around a point; an export imported again plays
+lanker="$root/tests/data/commonroad/USA_Lanker-1_1_T-1.xml"
+expect 0 "wrote $tmp/lanker.json \(91 lanes, 3 vehicles; left out: 0 not vehicles, 0 without a state at the time, 21 too far" \
+  "$gdch" import "$lanker" --format commonroad --near 0,0 --radius-m 7 --out "$tmp/lanker.json"
+expect 0 "ok \(3 vehicles, 3 paths" "$gdch" validate "$tmp/lanker.json"
+expect 2 "lanker.json exists; pass --force" "$gdch" import "$lanker" --format commonroad --near 0,0 --radius-m 7 --out "$tmp/lanker.json"
+expect 2 "24 vehicles chosen; gdch plays at most 8" "$gdch" import "$lanker" --format commonroad --out "$tmp/all.json"
+expect 2 "gdch import: --near and --radius-m go together" "$gdch" import "$lanker" --format commonroad --near 0,0 --out "$tmp/x.json"
+expect 2 "gdch import: --vehicles: expected whole ids >= 1" "$gdch" import "$lanker" --format commonroad --vehicles 1.5 --out "$tmp/x.json"
+expect 2 "gdch import: --format: expected commonroad, got \"xosc\"" "$gdch" import "$lanker" --format xosc --out "$tmp/x.json"
+expect 2 "broken.xml: line 3: malformed XML" "$gdch" import "$tmp/broken.xml" --format commonroad --out "$tmp/x.json"
+check "a refused import writes nothing" test ! -e "$tmp/x.json"
+expect 0 "wrote $tmp/lt.cr.xml" "$gdch" export "$root/scenarios/lt.json" --format commonroad --out "$tmp/lt.cr.xml"
+expect 0 "wrote $tmp/lt.back.json \(20 lanes, 2 vehicles" "$gdch" import "$tmp/lt.cr.xml" --format commonroad --out "$tmp/lt.back.json"
+expect 0 "outcomes" "$gdch" simulate "$tmp/lt.back.json"
 expect 2 "commonroad recordings are read, not written" "$gdch" synth --format commonroad --games 2 --out "$tmp/x"
 
 # bad input: exit 2 and a message naming what is wrong

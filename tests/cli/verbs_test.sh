@@ -9,7 +9,7 @@ source "$(dirname "$0")/test_lib.sh"
 expect 0 "verbs:" "$gdch" --help
 expect 2 "usage: gdch VERB" "$gdch"
 expect 2 'unknown verb "frobnicate"' "$gdch" frobnicate
-for verb in new validate tree solve simulate sweep merge extract match synth render export; do
+for verb in new validate tree solve simulate sweep merge extract match synth render export import; do
   expect 0 "^usage: gdch $verb" "$gdch" $verb --help
 done
 expect 2 "gdch tree: unknown option --colour" "$gdch" tree "$root/scenarios/lt.json" --colour

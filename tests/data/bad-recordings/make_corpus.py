@@ -130,6 +130,55 @@ CASES = [
      "(truck), found 9"),
 ]
 
+C_HEAD = ('<?xml version="1.0" encoding="UTF-8"?>\n'
+          '<commonRoad commonRoadVersion="2020a" benchmarkID="ZAM_Bad-1_1_T-1" date="2026-12-24" author="gdch"'
+          ' affiliation="gdch" source="hand-written" timeStepSize="0.1">\n'
+          '  <lanelet id="1">\n'
+          '    <leftBound><point><x>0</x><y>1.75</y></point><point><x>50</x><y>1.75</y></point></leftBound>\n'
+          '    <rightBound><point><x>0</x><y>-1.75</y></point><point><x>50</x><y>-1.75</y></point></rightBound>\n'
+          '    <laneletType>urban</laneletType>\n'
+          '  </lanelet>\n')
+
+def c_state(element, x, step, velocity="8", orientation="<exact>0</exact>", time=None):
+    time = time if time is not None else "<exact>%d</exact>" % step
+    return ("<%s><position><point><x>%s</x><y>0</y></point></position><orientation>%s</orientation>"
+            "<time>%s</time><velocity><exact>%s</exact></velocity></%s>"
+            % (element, x, orientation, time, velocity, element))
+
+def commonroad(shape="<rectangle><length>4.5</length><width>1.8</width></rectangle>", initial=None,
+               second=None, head=C_HEAD, kind="car"):
+    """A CommonRoad 2020a file of one lanelet and one obstacle (id 7) with two states, one per
+    line from line 8 on."""
+    initial = initial if initial is not None else c_state("initialState", "5", 0)
+    second = second if second is not None else c_state("state", "5.8", 1)
+    return {"scenario.xml": head + '  <dynamicObstacle id="7">\n'
+            "    <type>%s</type>\n    <shape>%s</shape>\n    %s\n    <trajectory>\n      %s\n"
+            "    </trajectory>\n  </dynamicObstacle>\n</commonRoad>\n" % (kind, shape, initial, second)}
+
+C_OBST = "/commonRoad/dynamicObstacle[@id='7']"
+CASES += [
+    ("c-malformed", "commonroad", {"scenario.xml": C_HEAD + "  <dynamicObstacle id=\"7\">\n    <type>car</type\n"},
+     "FILE: line 9: malformed XML: Error parsing end element tag"),
+    ("c-not-commonroad", "commonroad", {"scenario.xml": '<?xml version="1.0"?>\n<OpenSCENARIO>\n</OpenSCENARIO>\n'},
+     "FILE: line 1: not a CommonRoad file: expected the root element <commonRoad>"),
+    ("c-version-unknown", "commonroad", commonroad(head=C_HEAD.replace('"2020a"', '"2017a"')),
+     "FILE: line 2: /commonRoad: commonRoadVersion \"2017a\": gdch reads 2020a and 2018b"),
+    ("c-velocity-nan", "commonroad", commonroad(second=c_state("state", "5.8", 1, velocity="nan")),
+     "FILE: line 13: " + C_OBST + "/trajectory/state/velocity/exact: expected a finite number, found \"nan\""),
+    ("c-length-zero", "commonroad", commonroad(shape="<rectangle><length>0</length><width>1.8</width></rectangle>"),
+     "FILE: line 10: " + C_OBST + "/shape/rectangle: expected a positive length and width"),
+    ("c-shape-circle", "commonroad", commonroad(shape="<circle><radius>2</radius></circle>"),
+     "FILE: line 10: " + C_OBST + "/shape: expected one <rectangle>; other shapes cannot be a vehicle's footprint"),
+    ("c-orientation-missing", "commonroad",
+     commonroad(initial=c_state("initialState", "5", 0).replace("<orientation><exact>0</exact></orientation>", "")),
+     "FILE: line 11: " + C_OBST + "/initialState: missing <orientation>"),
+    ("c-time-interval", "commonroad",
+     commonroad(second=c_state("state", "5.8", 1, time="<intervalStart>1</intervalStart><intervalEnd>2</intervalEnd>")),
+     "FILE: line 13: " + C_OBST + "/trajectory/state/time: an interval; gdch reads exact values only"),
+    ("c-time-twice", "commonroad", commonroad(second=c_state("state", "5.8", 0)),
+     "FILE: track 7: two samples at the same time 0.000000 s"),
+]
+
 def main():
     for entry in os.listdir(here):
         path = os.path.join(here, entry)
