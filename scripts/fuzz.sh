@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS
-# (default 60) on its seed corpus: the scenario loader and the inD, INTERACTION, NGSIM and
-# CommonRoad readers. A crash is saved under build-fuzz/crashes/TARGET-*; copy it into
+# (default 60) on its seed corpus: the scenario loader, the inD, INTERACTION, NGSIM and
+# CommonRoad readers, and the CommonRoad import. A crash is saved under build-fuzz/crashes/TARGET-*; copy it into
 # tests/data/fuzz-regressions/ (scenario) or tests/data/fuzz-regressions/FORMAT/ so the
 # regular suite replays it.
 # Usage: scripts/fuzz.sh [SECONDS]   run each target for SECONDS (default 60)
@@ -18,7 +18,8 @@ else
 fi
 scripts/deps.sh
 CXX=clang++ CC=clang cmake -S . -B build-fuzz -DGDCH_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target scenario_fuzz ind_fuzz interaction_fuzz ngsim_fuzz commonroad_fuzz
+cmake --build build-fuzz -j"$(nproc)" --target scenario_fuzz ind_fuzz interaction_fuzz ngsim_fuzz commonroad_fuzz \
+  commonroad_import_fuzz
 mkdir -p build-fuzz/corpus/scenario build-fuzz/crashes
 cp -n tests/data/good/*.json tests/data/bad/*.json scenarios/*.json build-fuzz/corpus/scenario/ 2>/dev/null || true
 cp -n tests/data/fuzz-regressions/*.json build-fuzz/corpus/scenario/ 2>/dev/null || true
@@ -44,7 +45,15 @@ for format in ind interaction ngsim commonroad; do
     for f in "$case_dir"*tracks*.csv "$case_dir"trajectories*.csv; do
       [[ -f "$f" && "$f" != *Meta.csv ]] && cp -n "$f" "$corpus/bad-$name.csv"
     done
+    [[ -f "${case_dir}scenario.xml" ]] && cp -n "${case_dir}scenario.xml" "$corpus/bad-$name.xml"
   done
   build-fuzz/tests/fuzz/${format}_fuzz "$corpus" "${data_limit[@]}" "${common[@]}" -max_len=16384 \
     -dict=tests/fuzz/$format.dict -artifact_prefix=build-fuzz/crashes/$format-
 done
+# the CommonRoad import: seeded with the reader's corpus and the hand-written import fixture
+corpus=build-fuzz/corpus/commonroad_import
+mkdir -p "$corpus"
+cp -n build-fuzz/corpus/commonroad/* tests/fuzz/commonroad-import-seed.xml "$corpus/"
+cp -n tests/data/fuzz-regressions/commonroad_import/* "$corpus/" 2>/dev/null || true
+build-fuzz/tests/fuzz/commonroad_import_fuzz "$corpus" "${data_limit[@]}" "${common[@]}" -max_len=16384 \
+  -dict=tests/fuzz/commonroad.dict -artifact_prefix=build-fuzz/crashes/commonroad_import-

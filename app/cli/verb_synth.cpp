@@ -1,4 +1,5 @@
 // gdch synth: synthetic intersection traffic with known drivers, in a dataset's format.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -11,6 +12,9 @@
 #include "core/data/dataset_format.h"
 #include "core/data/synthetic_traffic.h"
 #include "core/base/atomic_file.h"
+#include "core/base/version.h"
+#include "core/data/text_table.h"
+#include "core/io/commonroad_export.h"
 #include "core/io/scenario_json.h"
 
 namespace gdch::cli {
@@ -19,13 +23,14 @@ VerbSpec SynthSpec() {
   VerbSpec s;
   s.name = "synth";
   s.usage =
-      "gdch synth --format ind|interaction|ngsim --games N --seed S --out DIR [--models LIST] "
+      "gdch synth --format ind|interaction|ngsim|commonroad --games N --seed S --out DIR [--models LIST] "
       "[--kinds lt,rt]";
   s.summary =
       "write a recording of simulated intersection traffic whose drivers follow known models and "
       "types";
   s.options = {
-      {"format", true, "FORMAT", "ind (25 Hz), interaction (10 Hz) or ngsim (10 Hz, feet)"},
+      {"format", true, "FORMAT",
+       "ind (25 Hz), interaction (10 Hz), ngsim (10 Hz, feet) or commonroad (10 Hz, 2020a, one file per game)"},
       {"games", true, "N", "number of games (default 100)"},
       {"seed", true, "S", "seed of the generator (default 1)"},
       {"out", true, "DIR", "folder for the recording and ground_truth.csv (created)"},
@@ -39,11 +44,47 @@ VerbSpec SynthSpec() {
   return s;
 }
 
+namespace {
+
+// one CommonRoad 2020a file per game (the format starts every obstacle at step 0): the game's
+// two tracks from the later of their first samples to the earlier of their last, on the game's
+// road; games.csv gives each file's game and the recording time of its step 0
+std::vector<std::string> WriteCommonRoadGames(const SynthResult& result, const std::string& out) {
+  std::filesystem::create_directories(out);
+  std::vector<std::string> files;
+  TextTable index({"game", "file", "from_s", "to_s"});
+  for (size_t g = 0; g < result.truth.size(); ++g) {
+    const SynthTruth& t = result.truth[g];
+    double from = -INFINITY, to = INFINITY;
+    for (const RecordedTrack& track : result.recording.tracks)
+      if (track.id == t.turner_track || track.id == t.other_track) {
+        from = std::max(from, track.samples.front().t_s);
+        to = std::min(to, track.samples.back().t_s);
+      }
+    CommonRoadHeader header;
+    char id[64];
+    std::snprintf(id, sizeof id, "ZAM_Synth-1_%zu_T-1", g + 1);
+    header.benchmark_id = id;
+    header.author = header.affiliation = "gdch " GDCH_VERSION_STRING;
+    header.source = "gdch synth, game " + std::to_string(t.game);
+    header.time_step_s = 1.0 / result.recording.frame_rate_hz;
+    const std::string file = out + "/" + id + ".xml";
+    WriteFileAtomic(file, CommonRoadXml(result.road,
+                                        RecordedObstacles(result.recording, {t.turner_track, t.other_track}, from, to),
+                                        header));
+    index.Row({std::to_string(t.game), std::string(id) + ".xml", TextTable::Num(from), TextTable::Num(to)});
+    files.push_back(file);
+  }
+  WriteFileAtomic(out + "/games.csv", index.str());
+  files.push_back(out + "/games.csv");
+  return files;
+}
+
+}  // namespace
+
 int RunSynth(const Arguments& args) {
   InstallInterruptHandler();
   const DatasetFormat format = FormatFromArgs(args);
-  if (format == DatasetFormat::kCommonRoad)
-    throw UsageError("--format: commonroad recordings are read, not written; synth writes ind, interaction or ngsim");
   if (!args.Has("out")) throw UsageError("--out DIR is required");
   SynthOptions o;
   const double games = args.Number("games", o.games), seed = args.Number("seed", 1);
@@ -83,7 +124,8 @@ int RunSynth(const Arguments& args) {
                         : format == DatasetFormat::kInteraction ? "vehicle_tracks_000"
                                                                 : "trajectories-synthetic";
   const std::string out = args.Value("out");
-  const std::vector<std::string> files = WriteRecording(result.recording, format, out);
+  const std::vector<std::string> files = format == DatasetFormat::kCommonRoad ? WriteCommonRoadGames(result, out)
+                                                                             : WriteRecording(result.recording, format, out);
   WriteFileAtomic(out + "/ground_truth.csv", SynthTruthCsv(result.truth));
   std::filesystem::create_directories(out + "/truth");
   for (size_t g = 0; g < result.scenarios.size(); ++g) {

@@ -34,11 +34,18 @@ struct RawLanelet {
   std::vector<std::pair<int64_t, pugi::xml_node>> successors, predecessors;
 };
 
+// a point's x and y, within the engine's bounds on coordinates
+Vec2 ReadPoint(const XmlPlace& at, const pugi::xml_node& point) {
+  const Vec2 p(XmlNumberIn(at, XmlChild(at, point, "x")), XmlNumberIn(at, XmlChild(at, point, "y")));
+  if (std::abs(p.x()) > kMaxCoordinate_m || std::abs(p.y()) > kMaxCoordinate_m)
+    throw InputError(at.Of(point), "a coordinate beyond 1000 km from the origin");
+  return p;
+}
+
 std::vector<Vec2> BoundPoints(const XmlPlace& at, const pugi::xml_node& lanelet, const char* element) {
   const pugi::xml_node bound = XmlChild(at, lanelet, element);
   std::vector<Vec2> pts;
-  for (const pugi::xml_node& p : bound.children("point"))
-    pts.emplace_back(XmlNumberIn(at, XmlChild(at, p, "x")), XmlNumberIn(at, XmlChild(at, p, "y")));
+  for (const pugi::xml_node& p : bound.children("point")) pts.push_back(ReadPoint(at, p));
   pts = RemoveNearDuplicatePoints(pts, 1e-6);
   if (pts.size() < 2) throw InputError(at.Of(bound), "expected at least two distinct points");
   return pts;
@@ -127,7 +134,7 @@ void ReadStates(const XmlPlace& at, RawObstacle* o) {
     const pugi::xml_node point = XmlChild(at, state, "position").child("point");
     if (!point) throw InputError(at.Of(state.child("position")), "expected an exact <point>");
     StateAt s;
-    s.position = Vec2(XmlNumberIn(at, XmlChild(at, point, "x")), XmlNumberIn(at, XmlChild(at, point, "y")));
+    s.position = ReadPoint(at, point);
     s.heading_rad = XmlExactIn(at, XmlChild(at, state, "orientation"));
     s.speed_mps = XmlExactIn(at, XmlChild(at, state, "velocity"));
     if (s.speed_mps < 0) throw InputError(at.Of(state.child("velocity")), "expected a speed >= 0");
@@ -327,8 +334,7 @@ Scenario ImportCommonRoad(const std::string& text, const std::string& name, cons
     const pugi::xml_node stop = l.node.child("stopLine");
     if (!stop) continue;
     std::vector<Vec2> pts;
-    for (const pugi::xml_node& p : stop.children("point"))
-      pts.emplace_back(XmlNumberIn(at, XmlChild(at, p, "x")), XmlNumberIn(at, XmlChild(at, p, "y")));
+    for (const pugi::xml_node& p : stop.children("point")) pts.push_back(ReadPoint(at, p));
     if (pts.size() != 2) continue;  // (a stop line given by the lanelet's end alone)
     const bool known = std::any_of(s.road.stop_lines.begin(), s.road.stop_lines.end(), [&](const StopLine& x) {
       return (x.from - pts[0]).norm() < 1e-9 && (x.to - pts[1]).norm() < 1e-9;
@@ -347,7 +353,13 @@ Scenario ImportCommonRoad(const std::string& text, const std::string& name, cons
     def.id = "v" + std::to_string(o->id);
     for (int i : PathLanes(lanelets, index, start, later, at, *o)) def.lanes.push_back(lanelets[i].lane.id);
     const std::vector<Vec2> polyline = PathPolyline(s.road, def, "/road/paths/" + std::to_string(s.road.paths.size()));
-    const Path path(polyline);
+    // (a path the engine cannot take, too short or too long, is refused with the obstacle)
+    Path path;
+    try {
+      path = Path(polyline);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(at.Of(o->node), "obstacle " + std::to_string(o->id) + ": its path " + e.what());
+    }
     v.s0_m = path.Project(start.position);
     const PathPose pose = path.PoseAt(v.s0_m);
     report->largest_offset_m = std::max(report->largest_offset_m, (pose.position - start.position).norm());

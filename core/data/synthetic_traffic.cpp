@@ -259,6 +259,7 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
   const World world(road);
   std::mt19937_64 rng(options.seed);
   SynthResult out;
+  out.road = road;
   out.recording.frame_rate_hz = frame_rate_hz;
   double start_s = 1.0;  // the first game starts 1 s into the recording
   for (int g = 0; g < options.games; ++g) {

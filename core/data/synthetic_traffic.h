@@ -56,6 +56,8 @@ struct SynthResult {
   std::vector<SynthTruth> truth;
   /// The game each truth row played, exactly as the drivers saw it (models and types set).
   std::vector<Scenario> scenarios;
+  /// The four-way intersection every game drives through.
+  Road road;
 };
 
 /// Simulates `options.games` games one after another in time and samples every vehicle at

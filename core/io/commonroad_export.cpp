@@ -151,4 +151,32 @@ std::vector<CommonRoadObstacle> PlayedObstacles(const GameTree& tree, const Simu
   return out;
 }
 
+std::vector<CommonRoadObstacle> RecordedObstacles(const Recording& recording, const std::vector<int64_t>& track_ids,
+                                                  double from_s, double to_s) {
+  const double dt_s = 1.0 / recording.frame_rate_hz;
+  std::vector<CommonRoadObstacle> out;
+  for (int64_t id : track_ids) {
+    const auto track = std::find_if(recording.tracks.begin(), recording.tracks.end(),
+                                    [&](const RecordedTrack& t) { return t.id == id; });
+    if (track == recording.tracks.end()) throw std::invalid_argument("no track " + std::to_string(id));
+    CommonRoadObstacle o;
+    o.id = id;
+    const std::string& c = track->agent_class;
+    o.type = c == "truck" || c == "bus" ? c : "car";
+    o.length_m = track->length_m;
+    o.width_m = track->width_m;
+    for (const RecordedSample& r : track->samples) {
+      if (r.t_s < from_s - 1e-9 || r.t_s > to_s + 1e-9) continue;
+      const double step = (r.t_s - from_s) / dt_s;
+      if (std::abs(step - std::round(step)) > 1e-6 || std::llround(step) != static_cast<long long>(o.states.size()))
+        throw std::invalid_argument("track " + std::to_string(id) + ": a sample off the frame grid or missing at " +
+                                    std::to_string(r.t_s) + " s");
+      o.states.push_back({r.t_s - from_s, r.x_m, r.y_m, r.heading_rad, r.speed_mps});
+    }
+    if (o.states.empty()) throw std::invalid_argument("track " + std::to_string(id) + " has no sample at " + std::to_string(from_s) + " s");
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
 }  // namespace gdch

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/data/recording.h"
 #include "core/road/road.h"
 #include "core/sim/rollout.h"
 #include "core/tree/game_tree.h"
@@ -55,6 +56,15 @@ std::string CommonRoadXml(const Road& road, const std::vector<CommonRoadObstacle
 /// motion (OutcomeMotion) at the scenario's sample step. Throws std::out_of_range for an
 /// outcome the result does not have.
 std::vector<CommonRoadObstacle> PlayedObstacles(const GameTree& tree, const SimulationResult& result, size_t outcome);
+
+/// The tracks `track_ids` of `recording` from time `from_s` to `to_s` [s] as obstacles at the
+/// recording's frame step (each track's samples in the window, the first at step 0: CommonRoad
+/// 2020a starts every obstacle at step 0, so every track must have a sample at from_s). Types
+/// car, truck or bus from the track's class (car when the class is none of them). Throws
+/// std::invalid_argument for an unknown track, a track without a sample at from_s, or samples
+/// off the frame grid.
+std::vector<CommonRoadObstacle> RecordedObstacles(const Recording& recording, const std::vector<int64_t>& track_ids,
+                                                  double from_s, double to_s);
 
 /// A benchmark id for a name: "ZAM_" + its letters and digits (at most 40) + "-1_1_T-1".
 std::string CommonRoadBenchmarkId(const std::string& name);

@@ -141,7 +141,20 @@ check "a refused import writes nothing" test ! -e "$tmp/x.json"
 expect 0 "wrote $tmp/lt.cr.xml" "$gdch" export "$root/scenarios/lt.json" --format commonroad --out "$tmp/lt.cr.xml"
 expect 0 "wrote $tmp/lt.back.json \(20 lanes, 2 vehicles" "$gdch" import "$tmp/lt.cr.xml" --format commonroad --out "$tmp/lt.back.json"
 expect 0 "outcomes" "$gdch" simulate "$tmp/lt.back.json"
-expect 2 "commonroad recordings are read, not written" "$gdch" synth --format commonroad --games 2 --out "$tmp/x"
+# synthetic traffic as CommonRoad (a file per game, valid 2020a): extraction finds every game
+# again, with its tracks, its start (the file's step 0 is games.csv's from_s) and maneuvers
+# (a lower-case letter is a maneuver extraction calls ambiguous)
+expect 0 "6 games, 12 tracks written to $tmp/syn-cr" "$gdch" synth --format commonroad --games 6 --seed 3 --out "$tmp/syn-cr"
+for f in "$tmp"/syn-cr/*.xml; do
+  xmllint --noout --schema "$root/tests/data/schemas/commonroad-2020a.xsd" "$f" 2>/dev/null && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: $f does not validate against CommonRoad 2020a"; }
+done
+expect 0 "6 games from 6 recording\(s\)" "$gdch" extract "$tmp/syn-cr" --format commonroad --out "$tmp/syn-cr-x"
+found=$(awk -F, 'FNR == 1 { file++; next }
+  file == 1 { from[$1] = $3 }
+  file == 2 { truth[$1] = $2 "," $3 "," $4 "," $5 "," $8 "," $11 }
+  file == 3 { split($5, id, "_"); g = id[3] - 1; if (truth[g] == $6 "," $7 "," $8 "," ($9 + from[g]) "," toupper($11) "," toupper($12)) n++ }
+  END { print n + 0 }' "$tmp/syn-cr/games.csv" "$tmp/syn-cr/ground_truth.csv" "$tmp/syn-cr-x/index.csv")
+check "every synthetic game found again in CommonRoad, as played (found $found of 6)" test "$found" -eq 6
 
 # bad input: exit 2 and a message naming what is wrong
 expect 2 "--format ind\|interaction\|ngsim\|commonroad is required" "$gdch" extract "$tmp/ind" --out "$tmp/x"

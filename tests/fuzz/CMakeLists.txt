@@ -11,3 +11,7 @@ foreach(index RANGE 3)
   target_link_libraries(${format}_fuzz PRIVATE gdch_core)
   target_link_options(${format}_fuzz PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+add_executable(commonroad_import_fuzz commonroad_import_fuzz.cpp)
+target_link_libraries(commonroad_import_fuzz PRIVATE gdch_core)
+target_link_options(commonroad_import_fuzz PRIVATE -fsanitize=fuzzer)

@@ -6,6 +6,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
 #include "core/check/scenario_check.h"
+#include "core/data/commonroad_import.h"
 #include "core/io/scenario_json.h"
 #include "tests/core/test_util.h"
 
@@ -28,5 +29,30 @@ TEST_CASE("fuzz regressions load or fail cleanly") {
     ++replayed;
   }
   MESSAGE(replayed << " fuzz regressions replayed");
+  CHECK(replayed >= 1);
+}
+
+// every CommonRoad file the import's fuzzer once crashed on imports, or is refused with an
+// InputError that says what is wrong
+TEST_CASE("fuzz regressions of the CommonRoad import import or fail cleanly") {
+  const std::filesystem::path dir = gdch::test::SourcePath("tests/data/fuzz-regressions/commonroad_import");
+  REQUIRE(std::filesystem::is_directory(dir));
+  int replayed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    CAPTURE(entry.path().string());
+    const std::string text = gdch::ReadFile(entry.path().string());
+    gdch::CommonRoadImportOptions near;
+    near.time_s = 0.1;
+    near.near = gdch::Vec2(0, 0);
+    near.radius_m = 30.0;
+    for (const gdch::CommonRoadImportOptions& options : {gdch::CommonRoadImportOptions{}, near}) {
+      try {
+        gdch::CheckScenario(gdch::ImportCommonRoad(text, entry.path().string(), options));
+      } catch (const gdch::InputError& e) {
+        CHECK_FALSE(std::string(e.message()).empty());
+      }
+    }
+    ++replayed;
+  }
   CHECK(replayed >= 1);
 }
