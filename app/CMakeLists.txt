@@ -32,6 +32,7 @@ add_library(gdch_studio_core STATIC
   studio/studio_script.cpp
   studio/sweep_job.cpp
   studio/document_guard.cpp
+  studio/document_exchange.cpp
   studio/layout.cpp
   studio/user_messages.cpp
 )

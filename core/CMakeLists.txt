@@ -99,6 +99,7 @@ gdch_add_module(io
           io/tree_summary_json.cpp io/solve_json.cpp io/tree_dump.cpp io/match_files.cpp
           io/extraction_files.cpp io/json_duplicate_keys.cpp io/trajectories_csv.cpp
           io/xml_text.cpp io/openscenario_export.cpp io/opendrive_export.cpp io/commonroad_export.cpp
+          io/exchange_files.cpp
   DEPENDS data
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 

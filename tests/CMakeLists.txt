@@ -71,8 +71,8 @@ doctest_discover_tests(gdch_render_tests TEST_PREFIX "render: " PROPERTIES LABEL
 
 # [SECTION] studio: the editing model without a window, and end to end under Xvfb
 add_executable(gdch_studio_tests core/test_main.cpp studio/app_state_test.cpp studio/document_guard_test.cpp
-               studio/layout_test.cpp studio/user_messages_test.cpp)
-target_link_libraries(gdch_studio_tests PRIVATE gdch_studio_core doctest::doctest)
+               studio/layout_test.cpp studio/user_messages_test.cpp studio/document_exchange_test.cpp)
+target_link_libraries(gdch_studio_tests PRIVATE gdch_studio_core doctest::doctest pugixml::pugixml)
 target_compile_definitions(gdch_studio_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 doctest_discover_tests(gdch_studio_tests TEST_PREFIX "studio: " PROPERTIES LABELS "studio")
 add_test(NAME studio.end_to_end

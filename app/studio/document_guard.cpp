@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/check/scenario_check.h"
 #include "core/io/scenario_json.h"
 #include "core/scenario/scenario_templates.h"
 
@@ -15,6 +16,8 @@ std::string DocumentAction::Describe() const {
       return "open " + std::filesystem::path(argument).filename().string();
     case Kind::kRestore:
       return "restore the autosaved scenario";
+    case Kind::kImport:
+      return "import " + std::filesystem::path(argument).filename().string();
     case Kind::kQuit:
       return "quit";
   }
@@ -48,6 +51,12 @@ bool CarryOut(AppState& state, const DocumentAction& action) {
     case DocumentAction::Kind::kRestore:
       state.Reset(LoadScenarioFile(action.argument));
       return false;
+    case DocumentAction::Kind::kImport: {
+      const Scenario imported = ImportCommonRoadFile(action.argument, action.import_options);
+      CheckScenario(imported);
+      state.Reset(imported);
+      return false;
+    }
     case DocumentAction::Kind::kQuit:
       return true;
   }

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "app/studio/app_state.h"
+#include "core/data/commonroad_import.h"
 
 namespace gdch::studio {
 
@@ -16,10 +17,13 @@ struct DocumentAction {
     kNewFromTemplate,  // argument: the template's name
     kOpen,             // argument: the file (Open, Open recent, Shipped scenarios)
     kRestore,          // argument: the recovery file
+    kImport,           // argument: a CommonRoad file, imported with `import_options`
     kQuit,             // also closing the window
   };
   Kind kind = Kind::kQuit;
   std::string argument;
+  /// kImport: which obstacles become vehicles, and when.
+  CommonRoadImportOptions import_options;
   /// What the question names: "open pp.json", "start a new left_turn scenario", "quit".
   std::string Describe() const;
 };
@@ -49,7 +53,8 @@ class DocumentGuard {
 };
 
 /// Carries out a released action on the document: Open (the file), New from template (a new
-/// unsaved document), Restore (the recovery file's scenario as an unsaved document); Quit
+/// unsaved document), Restore (the recovery file's scenario as an unsaved document), Import
+/// (the CommonRoad file's scenario, checked, as an unsaved document); Quit
 /// changes nothing. Returns true for Quit. Throws InputError/runtime_error when the file or
 /// template cannot be loaded, the document unchanged.
 bool CarryOut(AppState& state, const DocumentAction& action);

@@ -9,8 +9,12 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
+#include <vector>
 
+#include "app/studio/document_exchange.h"
 #include "app/studio/studio_ui.h"
+#include "core/io/exchange_files.h"
 #include "core/io/scenario_json.h"
 #include "core/scenario/scenario_templates.h"
 
@@ -39,9 +43,9 @@ void OpenFile(Studio& studio, const std::string& path) {
   studio.RequestDocumentAction({DocumentAction::Kind::kOpen, path});
 }
 
-// a folder browser under the path field: folders (click to enter) and the .json files of
-// the folder of the path (click to pick)
-void FileBrowser(char* buffer, size_t size) {
+// a folder browser under the path field: folders (click to enter) and the files of the
+// folder of the path with one of `extensions` (click to pick)
+void FileBrowser(char* buffer, size_t size, const std::vector<std::string>& extensions = {".json"}) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::path current(buffer[0] ? buffer : ".");
@@ -55,7 +59,7 @@ void FileBrowser(char* buffer, size_t size) {
     if (e.path().filename().string().rfind('.', 0) == 0) continue;  // hidden
     if (e.is_directory(ec))
       folders.push_back(e);
-    else if (e.path().extension() == ".json")
+    else if (std::find(extensions.begin(), extensions.end(), e.path().extension().string()) != extensions.end())
       files.push_back(e);
   }
   auto by_name = [](const fs::directory_entry& a, const fs::directory_entry& b) {
@@ -118,6 +122,10 @@ void DrawMenuBar(Studio& studio) {
     }
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) studio.save_as_dialog = true;
     if (ImGui::MenuItem("Export figure (SVG/PNG)...", "Ctrl+E")) studio.export_dialog = true;
+    ImGui::Separator();
+    if (ImGui::MenuItem("Import CommonRoad...")) studio.import_dialog = true;
+    if (ImGui::MenuItem("Export played game (OpenSCENARIO, OpenDRIVE, CommonRoad)..."))
+      studio.exchange_dialog = true;
     ImGui::Separator();
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) studio.RequestDocumentAction({DocumentAction::Kind::kQuit, ""});
     ImGui::EndMenu();
@@ -191,7 +199,8 @@ namespace {
 // the path field starts with `proposed` and has the keyboard: type a path, Enter accepts
 template <typename OnAccept, typename OnCancel, typename Extra>
 void PathDialog(Studio& studio, bool* open, const char* title, const char* action, const std::string& proposed,
-                OnAccept on_accept, OnCancel on_cancel, Extra extra) {
+                OnAccept on_accept, OnCancel on_cancel, Extra extra,
+                const std::vector<std::string>& extensions = {".json"}) {
   if (*open) {
     ImGui::OpenPopup(title);
     *open = false;
@@ -202,7 +211,7 @@ void PathDialog(Studio& studio, bool* open, const char* title, const char* actio
     ImGui::SetNextItemWidth(480);
     const bool enter = ImGui::InputText("path", studio.path_buffer, sizeof studio.path_buffer,
                                         ImGuiInputTextFlags_EnterReturnsTrue);
-    FileBrowser(studio.path_buffer, sizeof studio.path_buffer);
+    FileBrowser(studio.path_buffer, sizeof studio.path_buffer, extensions);
     extra();
     if (ImGui::Button(action) || enter) {
       on_accept(std::string(studio.path_buffer));
@@ -215,6 +224,39 @@ void PathDialog(Studio& studio, bool* open, const char* title, const char* actio
     }
     ImGui::EndPopup();
   }
+}
+
+// the import's choices from the dialog's fields; `error` says what is wrong with them
+CommonRoadImportOptions ImportChoices(const Studio& studio, std::string* error) {
+  CommonRoadImportOptions o;
+  std::stringstream ids(studio.import_vehicles);
+  std::string item;
+  while (std::getline(ids, item, ',')) {
+    char* end = nullptr;
+    const long long id = std::strtoll(item.c_str(), &end, 10);
+    if (item.empty() || *end || id < 1) {
+      *error = "obstacle ids: expected whole numbers >= 1 separated by commas, got \"" + std::string(studio.import_vehicles) + "\"";
+      return o;
+    }
+    o.vehicles.push_back(id);
+  }
+  o.time_s = studio.import_time_s;
+  if (studio.import_radius_m > 0 && o.vehicles.empty()) {
+    o.near = Vec2(studio.import_near[0], studio.import_near[1]);
+    o.radius_m = studio.import_radius_m;
+  }
+  return o;
+}
+
+void ImportChoicesFields(Studio& studio) {
+  ImGui::SetNextItemWidth(240);
+  ImGui::InputText("obstacle ids (empty: all present)", studio.import_vehicles, sizeof studio.import_vehicles);
+  ImGui::SetNextItemWidth(240);
+  ImGui::InputFloat("time [s]", &studio.import_time_s, 0.1f, 1.0f, "%.1f");
+  ImGui::SetNextItemWidth(240);
+  ImGui::InputFloat2("near x, y [m]", studio.import_near, "%.1f");
+  ImGui::SetNextItemWidth(240);
+  ImGui::InputFloat("radius [m] (0: none)", &studio.import_radius_m, 1.0f, 10.0f, "%.1f");
 }
 
 void PathDialogs(Studio& studio) {
@@ -241,6 +283,28 @@ void PathDialogs(Studio& studio) {
   PathDialog(studio, &studio.export_dialog, "Export figure (.png or .svg)", "Export",
              studio.ProposedExportPath(), [&](const std::string& p) { studio.requests.export_path = p; }, nothing,
              [&] { ImGui::Checkbox("publication: 8.5 cm wide at 300 dpi (else 1600 x 1200 px)", &studio.export_publication); });
+  PathDialog(
+      studio, &studio.import_dialog, "Import CommonRoad (.xml)", "Import", "",
+      [&](const std::string& p) {
+        DocumentAction a{DocumentAction::Kind::kImport, p};
+        std::string error;
+        a.import_options = ImportChoices(studio, &error);
+        if (!error.empty()) studio.error = error;
+        else studio.RequestDocumentAction(a);
+      },
+      nothing, [&] { ImportChoicesFields(studio); }, {".xml"});
+  PathDialog(
+      studio, &studio.exchange_dialog, "Export played game (.xosc with .xodr, .xodr, or .xml for CommonRoad)",
+      "Export", WithExtension(studio.ProposedExportPath(), ".xosc"),
+      [&](const std::string& p) {
+        try {
+          studio.Notify(ExportDocument(studio.state, p));
+        } catch (const std::exception& e) {
+          studio.error = e.what();
+        }
+      },
+      nothing, [] { ImGui::TextDisabled("the most probable outcome, as the Game panel's model and types play it"); },
+      {".xosc", ".xodr", ".xml"});
 }
 
 // the last error, until acknowledged

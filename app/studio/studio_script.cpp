@@ -4,6 +4,8 @@
 #include <map>
 #include <sstream>
 
+#include "app/studio/document_exchange.h"
+#include "app/studio/document_guard.h"
 #include "core/base/input_error.h"
 
 namespace gdch::studio {
@@ -16,7 +18,7 @@ const std::map<std::string, int>& Arity() {
       {"select", 1},     {"set", 2},    {"move", 2}, {"model", 2}, {"gamma", 2},  {"add", 2},
       {"delete", 1},     {"undo", 0},   {"redo", 0}, {"solve", 0}, {"step", 1},   {"save", 1},
       {"screenshot", 1}, {"frames", 1}, {"quit", 0}, {"open", 1},  {"export", 1}, {"recover", 0},
-      {"interactive", 0}, {"time", 1}};
+      {"interactive", 0}, {"time", 1}, {"import", 1}, {"exchange", 1}};
   return arity;
 }
 
@@ -125,6 +127,11 @@ std::string RunScriptAction(AppState& state, const ScriptAction& a) {
                std::to_string(state.cursor.level);
     } else if (a.verb == "save") {
       state.Save(a.args[0]);
+    } else if (a.verb == "import") {
+      // what File > Import CommonRoad does with its default choice (every vehicle at step 0)
+      CarryOut(state, {DocumentAction::Kind::kImport, a.args[0]});
+    } else if (a.verb == "exchange") {
+      ExportDocument(state, a.args[0]);
     }
   } catch (const std::exception& e) {
     return e.what();

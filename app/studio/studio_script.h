@@ -2,7 +2,9 @@
 // (`gdch-studio --script FILE`). One action per line; '#' starts a comment:
 //   select ID | set POINTER VALUE | move ID S_M | model ID NAME | gamma ID GAMMA |
 //   add PATH S_M | delete ID | undo | redo | solve | step N | save PATH |
-//   screenshot PATH | export PATH.svg|PATH.png | frames N | open PANEL | recover | quit
+//   screenshot PATH | export PATH.svg|PATH.png | frames N | open PANEL | recover | quit |
+//   import FILE.xml (CommonRoad, as File > Import) | exchange PATH.xosc|PATH.xodr|PATH.xml
+//   (File > Export played game)
 // (open expands a panel: Scene, Inspector, Game, Tree, Beliefs, History, Utilities,
 // Sweep, Road.)
 // Vehicles are named by id, as in the scenario file.

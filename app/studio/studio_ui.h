@@ -102,6 +102,12 @@ class Studio {
   std::string ProposedExportPath() const;
   /// File dialog state.
   bool open_dialog = false, save_as_dialog = false, export_dialog = false;
+  /// File > Import CommonRoad and File > Export played game (OpenSCENARIO, OpenDRIVE,
+  /// CommonRoad), and the import's choices: obstacle ids ("12,40"; empty: all present), the
+  /// time [s], and a point with a radius [m] (radius 0: no radius).
+  bool import_dialog = false, exchange_dialog = false;
+  char import_vehicles[256] = {0};
+  float import_time_s = 0.0f, import_near[2] = {0.0f, 0.0f}, import_radius_m = 0.0f;
   /// Export as a publication figure (8.5 cm at 300 dpi, render/publication.h) instead of
   /// 1600 x 1200.
   bool export_publication = false;
