@@ -18,10 +18,6 @@ namespace {
 
 // [SECTION] obstacles
 
-bool IsVehicleType(const std::string& type) {
-  return type == "car" || type == "truck" || type == "bus" || type == "taxi" || type == "priorityVehicle";
-}
-
 RecordedSample ReadState(const XmlPlace& at, const pugi::xml_node& state, double dt_s, bool* has_accel) {
   RecordedSample s;
   const pugi::xml_node position = XmlChild(at, state, "position");
@@ -74,17 +70,9 @@ bool IsCommonRoadFile(const std::string& path) {
 Recording ReadCommonRoadRecording(const std::string& text, const std::string& name) {
   const XmlPlace at(text, name);
   pugi::xml_document doc;
-  ParseXml(at, text, &doc);
-  const pugi::xml_node root = doc.child("commonRoad");
-  if (!root) throw InputError(name + ": line 1", "not a CommonRoad file: expected the root element <commonRoad>");
-  const std::string version = root.attribute("commonRoadVersion").value();
-  if (version != "2020a" && version != "2018b")
-    throw InputError(at.Of(root), "commonRoadVersion \"" + version + "\": gdch reads 2020a and 2018b");
-  const pugi::xml_attribute step = root.attribute("timeStepSize");
-  char* end = nullptr;
-  const double dt_s = std::strtod(step.value(), &end);
-  if (!step || end == step.value() || *end || !(dt_s > 0) || !std::isfinite(dt_s))
-    throw InputError(at.Of(root), "expected a positive timeStepSize, found \"" + std::string(step.value()) + "\"");
+  const CommonRoadRoot cr = ReadCommonRoadRoot(at, text, &doc);
+  const pugi::xml_node root = cr.node;
+  const double dt_s = cr.time_step_s;
   Recording rec;
   rec.dataset = "commonroad";
   rec.id = root.attribute("benchmarkID") ? root.attribute("benchmarkID").value() : FileStem(name);
@@ -92,12 +80,9 @@ Recording ReadCommonRoadRecording(const std::string& text, const std::string& na
   rec.frame_rate_hz = 1.0 / dt_s;
   bool has_accel = true;
   for (const pugi::xml_node& o : root.children()) {
-    const std::string tag = o.name();
-    const bool dynamic = tag == "dynamicObstacle" ||
-                         (tag == "obstacle" && std::string(o.child("role").text().get()) == "dynamic");
-    if (!dynamic) continue;
+    if (!IsCommonRoadDynamicObstacle(o)) continue;
     const std::string type = XmlChild(at, o, "type").text().get();
-    if (!IsVehicleType(type)) {
+    if (!IsCommonRoadVehicleType(type)) {
       // (a pedestrian or bicycle: counted, as every reader counts what it skips)
       ++rec.skipped_tracks;
       rec.skipped_rows_by_class[type] += 1 + static_cast<int64_t>(std::distance(

@@ -108,10 +108,6 @@ struct RawObstacle {
   std::map<int64_t, StateAt> states;  // by time step
 };
 
-bool IsVehicleType(const std::string& type) {
-  return type == "car" || type == "truck" || type == "bus" || type == "taxi" || type == "priorityVehicle";
-}
-
 int64_t Step(const XmlPlace& at, const pugi::xml_node& state) {
   const pugi::xml_node time = XmlChild(at, state, "time");
   const double step = XmlExactIn(at, time);
@@ -239,7 +235,7 @@ std::vector<RawObstacle*> Choose(std::vector<RawObstacle>& all, const CommonRoad
     for (int64_t id : options.vehicles) {
       auto it = std::find_if(all.begin(), all.end(), [&](const RawObstacle& o) { return o.id == id; });
       if (it == all.end()) throw InputError(at.name(), "--vehicles: no dynamic obstacle has the id " + std::to_string(id));
-      if (!IsVehicleType(it->type))
+      if (!IsCommonRoadVehicleType(it->type))
         throw InputError(at.Of(it->node), "obstacle " + std::to_string(id) + " is a " + it->type +
                                               "; gdch's vehicles are cars, trucks and buses");
       ReadStates(at, &*it);
@@ -253,7 +249,7 @@ std::vector<RawObstacle*> Choose(std::vector<RawObstacle>& all, const CommonRoad
     return kept;
   }
   for (RawObstacle& o : all) {
-    if (!IsVehicleType(o.type)) {
+    if (!IsCommonRoadVehicleType(o.type)) {
       ++report->not_vehicles;
       continue;
     }
@@ -281,17 +277,10 @@ Scenario ImportCommonRoad(const std::string& text, const std::string& name, cons
   *report = {};
   const XmlPlace at(text, name);
   pugi::xml_document doc;
-  ParseXml(at, text, &doc);
-  const pugi::xml_node root = doc.child("commonRoad");
-  if (!root) throw InputError(name + ": line 1", "not a CommonRoad file: expected the root element <commonRoad>");
-  const std::string version = root.attribute("commonRoadVersion").value();
-  if (version != "2020a" && version != "2018b")
-    throw InputError(at.Of(root), "commonRoadVersion \"" + version + "\": gdch reads 2020a and 2018b");
-  const pugi::xml_attribute step_attr = root.attribute("timeStepSize");
-  char* end = nullptr;
-  const double dt_s = std::strtod(step_attr.value(), &end);
-  if (!step_attr || end == step_attr.value() || *end || !(dt_s > 0) || !std::isfinite(dt_s))
-    throw InputError(at.Of(root), "expected a positive timeStepSize, found \"" + std::string(step_attr.value()) + "\"");
+  const CommonRoadRoot cr = ReadCommonRoadRoot(at, text, &doc);
+  const pugi::xml_node root = cr.node;
+  const std::string& version = cr.version;
+  const double dt_s = cr.time_step_s;
   const double steps = options.time_s / dt_s;
   if (!(options.time_s >= 0) || std::abs(steps - std::round(steps)) > 1e-6)
     throw InputError(name, "--time-s " + std::to_string(options.time_s) + " is not a time step of " + std::to_string(dt_s) + " s");
@@ -313,11 +302,8 @@ Scenario ImportCommonRoad(const std::string& text, const std::string& name, cons
 
   // obstacles
   std::vector<RawObstacle> all;
-  for (const pugi::xml_node& o : root.children()) {
-    const std::string tag = o.name();
-    if (tag == "dynamicObstacle" || (tag == "obstacle" && std::string(o.child("role").text().get()) == "dynamic"))
-      all.push_back(ReadObstacle(at, o));
-  }
+  for (const pugi::xml_node& o : root.children())
+    if (IsCommonRoadDynamicObstacle(o)) all.push_back(ReadObstacle(at, o));
   const std::vector<RawObstacle*> kept = Choose(all, options, step, at, report);
   if (kept.empty()) throw InputError(name, "no vehicle obstacle has a state at the time chosen (and lies within the radius)");
   if (kept.size() > static_cast<size_t>(kMaxVehicles))
