@@ -65,7 +65,8 @@ std::string Lanelet(const Road& road, const LaneGraph& g, size_t i, int64_t firs
 // [SECTION] obstacles and the planning problem
 
 std::string State(const char* element, const TrackSample& s, int step, const std::string& indent) {
-  return indent + "<" + element + "><position>" + Point(Vec2(s.x_m, s.y_m)) + "</position>" + Exact("orientation", s.heading_rad) + "<time><exact>" + std::to_string(step) + "</exact></time>" +
+  return indent + "<" + element + "><position>" + Point(Vec2(s.x_m, s.y_m)) + "</position>" +
+         Exact("orientation", s.heading_rad) + "<time><exact>" + std::to_string(step) + "</exact></time>" +
          Exact("velocity", s.speed_mps) + "</" + element + ">\n";
 }
 

@@ -8,6 +8,7 @@
 #include "core/io/commonroad_export.h"
 #include "core/io/opendrive_export.h"
 #include "core/io/openscenario_export.h"
+#include "core/road/lane_graph.h"
 
 namespace gdch {
 
@@ -68,20 +69,20 @@ std::vector<std::string> WritePlayedGame(const GameTree& tree, const SimulationR
     header.author = header.affiliation = "gdch " GDCH_VERSION_STRING;
     header.source = "gdch export of " + source + ", outcome " + std::to_string(outcome);
     header.time_step_s = s.game.sample_dt_s;
-    WriteFileAtomic(out, CommonRoadXml(s.road, PlayedObstacles(tree, sim, outcome), header));
+    WriteFileAtomic(out, CommonRoadXml(WithPathLanes(s.road), PlayedObstacles(tree, sim, outcome), header));
     return {out};
   }
   if (format != ExchangeFormat::kOpenScenario) throw std::invalid_argument("a played game is written as xosc or commonroad");
   const std::string road_out = WithExtension(out, ".xodr");
   if (road_out == out) throw std::invalid_argument("the OpenSCENARIO file must not end in .xodr");
   const std::string xosc = OpenScenarioXml(tree, sim, outcome, date, BaseName(road_out));
-  WriteFileAtomic(road_out, OpenDriveXml(s.road, s.name, date));
+  WriteFileAtomic(road_out, OpenDriveXml(WithPathLanes(s.road), s.name, date));
   WriteFileAtomic(out, xosc);
   return {out, road_out};
 }
 
 void WriteRoadFile(const Road& road, const std::string& name, const std::string& out) {
-  WriteFileAtomic(out, OpenDriveXml(road, name, NowUtc()));
+  WriteFileAtomic(out, OpenDriveXml(WithPathLanes(road), name, NowUtc()));
 }
 
 }  // namespace gdch

@@ -16,6 +16,14 @@ bool Joins(const Lane& from, const Lane& to) {
 
 }  // namespace
 
+Road WithPathLanes(const Road& road, double width_m) {
+  if (!road.lanes.empty()) return road;
+  Road out = road;
+  for (const PathDef& p : road.paths)
+    if (p.points.size() >= 2) out.lanes.push_back({p.id, p.points, width_m});
+  return out;
+}
+
 LaneGraph BuildLaneGraph(const Road& road) {
   const int n = static_cast<int>(road.lanes.size());
   LaneGraph g;

@@ -28,6 +28,11 @@ struct LaneGraph {
   int junction_count = 0;
 };
 
+/// `road` itself when it has lanes; else (a game extracted from recorded traffic, whose
+/// vehicles drive on explicit paths) the road with each path as a lane of the same id,
+/// `width_m` wide, for the formats that need lanes.
+Road WithPathLanes(const Road& road, double width_m = 3.5);
+
 /// The graph of `road`'s lanes (lanes with fewer than two points join nothing).
 LaneGraph BuildLaneGraph(const Road& road);
 

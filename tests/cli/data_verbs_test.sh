@@ -118,6 +118,12 @@ check "interrupted extract exits 1 ($rc) and says so" test $rc -eq 1 -a -n "$(gr
 check "interrupted extract keeps the finished recordings' games ($games of 160)" test $games -gt 0 -a $games -lt 160
 check "interrupted extract wrote skipped.csv" test -s "$tmp/many-games/skipped.csv"
 check "every game in the index was written" test "$(ls "$tmp/many-games/games" | wc -l)" -eq $games
+# an extracted game (paths, no lanes) exports with its paths as lanes, valid against the schemas
+game=$(ls "$tmp"/many-games/games/*.json | head -1)
+expect 0 "and its road $tmp/game.xodr" "$gdch" export "$game" --format xosc --out "$tmp/game.xosc"
+xmllint --noout --schema "$(cd "$root" && pwd)/tests/data/schemas/opendrive-1.6/opendrive_16_core.xsd" "$tmp/game.xodr" 2>/dev/null && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: an extracted game's road does not validate"; }
+expect 0 "wrote $tmp/game.xml" "$gdch" export "$game" --format commonroad --out "$tmp/game.xml"
+xmllint --noout --schema "$root/tests/data/schemas/commonroad-2020a.xsd" "$tmp/game.xml" 2>/dev/null && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: an extracted game's CommonRoad export does not validate"; }
 
 # CommonRoad recordings (the two shipped scenarios): read, extracted, every pair with its reason
 expect 0 "0 games from 2 recording\(s\) written to $tmp/cr .* 14 of 14 candidate pairs skipped \(skipped.csv\): 14 not_merged_into" \

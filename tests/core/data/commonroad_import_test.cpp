@@ -11,6 +11,7 @@
 #include "core/geom/path.h"
 #include "core/io/commonroad_export.h"
 #include "core/io/scenario_json.h"
+#include "core/io/xml_text.h"
 #include "core/model/solve_play.h"
 
 using namespace gdch;
@@ -171,4 +172,18 @@ TEST_CASE("CommonRoad import: what cannot be a vehicle or a road is refused with
   std::string nine;
   for (int i = 1; i <= 9; ++i) nine += Obstacle(10 + i, "car", 4.0 + 5 * i, 0);
   CHECK(ErrorOf(File(nine)) == "f.xml: 9 vehicles chosen; gdch plays at most 8: choose with --vehicles or a smaller --radius-m");
+}
+
+TEST_CASE("XmlDecimal: xs:decimal text, no exponent and at most 24 digits, as the number") {
+  for (double v : {0.0, 1.75, -63.25, 1e-9 * -9.17215725593223397, 1.6e-10, 123456.789012345, -0.1, 3e-16}) {
+    CAPTURE(v);
+    const std::string text = XmlDecimal(v);
+    CHECK(text.find_first_of("eE") == std::string::npos);
+    int digits = 0;
+    for (char c : text) digits += c >= '0' && c <= '9';
+    CHECK(digits <= 24);
+    CHECK(std::abs(std::stod(text) - v) <= 5.1e-16 + 1e-15 * std::abs(v));  // (15 decimals)
+  }
+  CHECK(XmlDecimal(1.75) == "1.75");
+  CHECK(XmlDecimal(-9.172157e-9) == "-0.000000009172157");
 }
