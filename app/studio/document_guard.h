@@ -20,6 +20,9 @@ struct DocumentAction {
     kImport,           // argument: a CommonRoad file, imported with `import_options`
     kQuit,             // also closing the window
   };
+  DocumentAction() = default;
+  DocumentAction(Kind kind_, std::string argument_, CommonRoadImportOptions import_options_ = {})
+      : kind(kind_), argument(std::move(argument_)), import_options(std::move(import_options_)) {}
   Kind kind = Kind::kQuit;
   std::string argument;
   /// kImport: which obstacles become vehicles, and when.

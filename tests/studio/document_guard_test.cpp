@@ -1,5 +1,6 @@
 // The unsaved-changes flow of every action that replaces or closes the document (New from
-// template, Open / Open recent / Shipped scenarios, Restore, Quit and closing the window),
+// template, Open / Open recent / Shipped scenarios, Restore, Import CommonRoad, Quit and closing
+// the window),
 // through the guard and AppState, without a window.
 #include <doctest/doctest.h>
 
@@ -22,6 +23,7 @@ std::vector<DocumentAction> EveryAction() {
   return {{Kind::kNewFromTemplate, ScenarioTemplates().front().name},
           {Kind::kOpen, pp},
           {Kind::kRestore, pp},
+          {Kind::kImport, test::SourcePath("tests/fuzz/commonroad-import-seed.xml")},
           {Kind::kQuit, ""}};
 }
 
@@ -93,6 +95,11 @@ TEST_CASE("Discard runs the waiting action: each replaces the document as it say
       case Kind::kRestore:  // the recovery file's scenario, not yet saved anywhere
         CHECK(s.file_path().empty());
         CHECK(s.scenario().name == LoadScenarioFile(pp).name);
+        break;
+      case Kind::kImport:  // the CommonRoad file's scenario, a new unnamed document
+        CHECK(s.file_path().empty());
+        CHECK(s.scenario().road.lanes.size() == 3);
+        CHECK(s.scenario().vehicles.size() == 2);
         break;
       case Kind::kQuit:  // the window layer quits; the document is left as it was
         CHECK(s.dirty());

@@ -27,6 +27,13 @@ PathPose StartPose(const Scenario& s, const VehicleDef& v) {
   return Path(PathPolyline(s.road, *def, "")).PoseAt(v.s0_m);
 }
 
+// the options that keep exactly these obstacles
+CommonRoadImportOptions Only(std::vector<int64_t> ids) {
+  CommonRoadImportOptions o;
+  o.vehicles = std::move(ids);
+  return o;
+}
+
 std::string ErrorOf(const std::string& xml, const CommonRoadImportOptions& options = {}) {
   try {
     ImportCommonRoad(xml, "f.xml", options);
@@ -140,7 +147,7 @@ TEST_CASE("CommonRoad import: the recorded intersections, by radius and by id") 
 TEST_CASE("CommonRoad import: what cannot be a vehicle or a road is refused with its element") {
   const std::string car = Obstacle(7, "car", 5, 0);
   CHECK(ImportCommonRoad(File(car), "f.xml", {}).vehicles.size() == 1);
-  CHECK(ErrorOf(File(Obstacle(7, "pedestrian", 5, 0)), {{7}}) ==
+  CHECK(ErrorOf(File(Obstacle(7, "pedestrian", 5, 0)), Only({7})) ==
         "f.xml: line 7: /commonRoad/dynamicObstacle[@id='7']: obstacle 7 is a pedestrian; gdch's vehicles are cars, "
         "trucks and buses");
   CHECK(ErrorOf(File(Obstacle(7, "pedestrian", 5, 0))) ==
@@ -148,7 +155,7 @@ TEST_CASE("CommonRoad import: what cannot be a vehicle or a road is refused with
   CHECK(ErrorOf(File(Obstacle(7, "car", 5, 0, "<circle><radius>2</radius></circle>"))) ==
         "f.xml: line 9: /commonRoad/dynamicObstacle[@id='7']/shape: obstacle 7: expected one <rectangle>; other shapes "
         "cannot be a vehicle's footprint");
-  CHECK(ErrorOf(File(car), {{8}}) == "f.xml: --vehicles: no dynamic obstacle has the id 8");
+  CHECK(ErrorOf(File(car), Only({8})) == "f.xml: --vehicles: no dynamic obstacle has the id 8");
   CHECK(ErrorOf(File(Obstacle(7, "car", 5, M_PI))).find("obstacle 7 at (5.00, 0.30), heading 180 deg: no lanelet within 2 m runs its way") !=
         std::string::npos);
   CHECK(ErrorOf(File(car, "    <successor ref=\"99\"/>\n")) ==
