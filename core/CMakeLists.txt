@@ -90,7 +90,7 @@ gdch_add_module(data
           data/track_geometry.cpp
           data/ind_format.cpp data/interaction_format.cpp data/ngsim_format.cpp
           data/dataset_format.cpp data/observed_play.cpp data/game_extraction.cpp
-          data/match_rate.cpp data/synthetic_traffic.cpp data/xml_place.cpp data/commonroad_format.cpp data/commonroad_import.cpp
+          data/match_rate.cpp data/synthetic_traffic.cpp data/xml_place.cpp data/commonroad_elements.cpp data/commonroad_format.cpp data/commonroad_import.cpp
   DEPENDS sim
   PRIVATE_LIBS pugixml::pugixml)
 

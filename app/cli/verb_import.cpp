@@ -8,7 +8,6 @@
 #include "app/cli/output_folder.h"
 #include "app/cli/verbs.h"
 #include "core/api/gdch.h"
-#include "core/base/input_error.h"
 #include "core/data/commonroad_import.h"
 
 namespace gdch::cli {
@@ -89,11 +88,6 @@ int RunImport(const Arguments& args) {
   if (!args.Has("force") && ::stat(out.c_str(), &st) == 0) throw UsageError(out + " exists; pass --force to overwrite it");
   CommonRoadImportReport report;
   const Scenario scenario = ImportCommonRoadFile(file, options, &report);
-  try {
-    ValidateScenario(scenario, out);
-  } catch (const InputError& e) {
-    throw InputError(file, std::string("the imported scenario cannot be played: ") + e.what());
-  }
   CreateParentFolder(out);
   SaveScenario(scenario, out);
   std::fprintf(stderr, "wrote %s (%zu lanes, %zu vehicles; left out: %d not vehicles, %d without a state at the time, %d too far; "

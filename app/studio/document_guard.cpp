@@ -2,7 +2,6 @@
 
 #include <filesystem>
 
-#include "core/check/scenario_check.h"
 #include "core/io/scenario_json.h"
 #include "core/scenario/scenario_templates.h"
 
@@ -51,12 +50,9 @@ bool CarryOut(AppState& state, const DocumentAction& action) {
     case DocumentAction::Kind::kRestore:
       state.Reset(LoadScenarioFile(action.argument));
       return false;
-    case DocumentAction::Kind::kImport: {
-      const Scenario imported = ImportCommonRoadFile(action.argument, action.import_options);
-      CheckScenario(imported);
-      state.Reset(imported);
+    case DocumentAction::Kind::kImport:
+      state.Reset(ImportCommonRoadFile(action.argument, action.import_options));
       return false;
-    }
     case DocumentAction::Kind::kQuit:
       return true;
   }

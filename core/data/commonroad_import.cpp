@@ -3,16 +3,14 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "core/base/input_error.h"
-#include "core/data/xml_place.h"
+#include "core/check/scenario_check.h"
+#include "core/data/commonroad_elements.h"
 #include "core/geom/path.h"
 #include "core/geom/polyline.h"
-#include "core/data/recording.h"
 
 namespace gdch {
 
@@ -34,41 +32,13 @@ struct RawLanelet {
   std::vector<std::pair<int64_t, pugi::xml_node>> successors, predecessors;
 };
 
-// a point's x and y, within the engine's bounds on coordinates
-Vec2 ReadPoint(const XmlPlace& at, const pugi::xml_node& point) {
-  const Vec2 p(XmlNumberIn(at, XmlChild(at, point, "x")), XmlNumberIn(at, XmlChild(at, point, "y")));
-  if (std::abs(p.x()) > kMaxCoordinate_m || std::abs(p.y()) > kMaxCoordinate_m)
-    throw InputError(at.Of(point), "a coordinate beyond 1000 km from the origin");
-  return p;
-}
-
 std::vector<Vec2> BoundPoints(const XmlPlace& at, const pugi::xml_node& lanelet, const char* element) {
   const pugi::xml_node bound = XmlChild(at, lanelet, element);
   std::vector<Vec2> pts;
-  for (const pugi::xml_node& p : bound.children("point")) pts.push_back(ReadPoint(at, p));
+  for (const pugi::xml_node& p : bound.children("point")) pts.push_back(ReadCommonRoadPoint(at, p));
   pts = RemoveNearDuplicatePoints(pts, 1e-6);
   if (pts.size() < 2) throw InputError(at.Of(bound), "expected at least two distinct points");
   return pts;
-}
-
-// `pts` at n points evenly spaced by arc length
-std::vector<Vec2> ResampleCount(const std::vector<Vec2>& pts, size_t n) {
-  if (pts.size() == n) return pts;
-  const double total = PolylineLength(pts);
-  std::vector<Vec2> out;
-  size_t seg = 0;
-  double seg_start = 0.0;
-  for (size_t k = 0; k < n; ++k) {
-    const double s = total * static_cast<double>(k) / static_cast<double>(n - 1);
-    while (seg + 2 < pts.size() && seg_start + (pts[seg + 1] - pts[seg]).norm() < s) {
-      seg_start += (pts[seg + 1] - pts[seg]).norm();
-      ++seg;
-    }
-    const double len = (pts[seg + 1] - pts[seg]).norm();
-    const double u = len > 0 ? std::clamp((s - seg_start) / len, 0.0, 1.0) : 0.0;
-    out.push_back(pts[seg] + u * (pts[seg + 1] - pts[seg]));
-  }
-  return out;
 }
 
 RawLanelet ReadLanelet(const XmlPlace& at, const pugi::xml_node& node) {
@@ -96,25 +66,13 @@ RawLanelet ReadLanelet(const XmlPlace& at, const pugi::xml_node& node) {
 
 // [SECTION] obstacles
 
-struct StateAt {
-  Vec2 position = Vec2::Zero();
-  double heading_rad = 0.0, speed_mps = 0.0, accel_mps2 = 0.0;
-};
-
 struct RawObstacle {
   int64_t id = 0;
   pugi::xml_node node;
   std::string type;
-  std::map<int64_t, StateAt> states;  // by time step
+  // read (ReadCommonRoadVehicle) only for the vehicles considered
+  RecordedTrack track;
 };
-
-int64_t Step(const XmlPlace& at, const pugi::xml_node& state) {
-  const pugi::xml_node time = XmlChild(at, state, "time");
-  const double step = XmlExactIn(at, time);
-  if (step != std::floor(step) || step < 0 || step > 1e9)
-    throw InputError(at.Of(time), "expected a whole time step >= 0");
-  return static_cast<int64_t>(step);
-}
 
 RawObstacle ReadObstacle(const XmlPlace& at, const pugi::xml_node& node) {
   RawObstacle o;
@@ -124,32 +82,11 @@ RawObstacle ReadObstacle(const XmlPlace& at, const pugi::xml_node& node) {
   return o;
 }
 
-// the states, read only for the obstacles kept
-void ReadStates(const XmlPlace& at, RawObstacle* o) {
-  const auto read = [&](const pugi::xml_node& state) {
-    const pugi::xml_node point = XmlChild(at, state, "position").child("point");
-    if (!point) throw InputError(at.Of(state.child("position")), "expected an exact <point>");
-    StateAt s;
-    s.position = ReadPoint(at, point);
-    s.heading_rad = XmlExactIn(at, XmlChild(at, state, "orientation"));
-    s.speed_mps = XmlExactIn(at, XmlChild(at, state, "velocity"));
-    if (s.speed_mps < 0) throw InputError(at.Of(state.child("velocity")), "expected a speed >= 0");
-    if (const pugi::xml_node a = state.child("acceleration")) s.accel_mps2 = XmlExactIn(at, a);
-    o->states[Step(at, state)] = s;
-  };
-  read(XmlChild(at, o->node, "initialState"));
-  for (const pugi::xml_node& state : o->node.child("trajectory").children("state")) read(state);
-}
-
-void ReadSize(const XmlPlace& at, const RawObstacle& o, VehicleDef* v) {
-  const pugi::xml_node shape = XmlChild(at, o.node, "shape");
-  const pugi::xml_node rect = shape.child("rectangle");
-  if (!rect || std::distance(shape.children().begin(), shape.children().end()) != 1)
-    throw InputError(at.Of(shape), "obstacle " + std::to_string(o.id) +
-                                       ": expected one <rectangle>; other shapes cannot be a vehicle's footprint");
-  v->length_m = XmlNumberIn(at, XmlChild(at, rect, "length"));
-  v->width_m = XmlNumberIn(at, XmlChild(at, rect, "width"));
-  if (!(v->length_m > 0) || !(v->width_m > 0)) throw InputError(at.Of(rect), "expected a positive length and width");
+// the sample at time step `step`, or null
+const RecordedSample* SampleAt(const RecordedTrack& track, int64_t step, double dt_s) {
+  for (const RecordedSample& r : track.samples)
+    if (std::llround(r.t_s / dt_s) == step) return &r;
+  return nullptr;
 }
 
 // [SECTION] paths
@@ -170,20 +107,15 @@ double NearestOnLane(const Lane& lane, const Vec2& p, double* direction_rad) {
 
 double AngleBetween(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * M_PI)); }
 
-double DistanceToLane(const Lane& lane, const Vec2& p) {
-  double ignored = 0.0;
-  return NearestOnLane(lane, p, &ignored);
-}
-
 // the lanelets a vehicle's path runs through: the nearest running its way, then successors
 std::vector<int> PathLanes(const std::vector<RawLanelet>& lanelets, const std::map<int64_t, int>& index,
-                           const StateAt& start, const std::vector<Vec2>& later, const XmlPlace& at,
+                           const RecordedSample& start, const std::vector<Vec2>& later, const XmlPlace& at,
                            const RawObstacle& o) {
   int first = -1;
   double first_d = INFINITY;
   for (size_t i = 0; i < lanelets.size(); ++i) {
     double direction = 0.0;
-    const double d = NearestOnLane(lanelets[i].lane, start.position, &direction);
+    const double d = NearestOnLane(lanelets[i].lane, Vec2(start.x_m, start.y_m), &direction);
     if (d <= 0.5 * lanelets[i].lane.width_m + kLaneMargin_m && AngleBetween(direction, start.heading_rad) <= kHeadingMatch_rad &&
         d < first_d)
       first = static_cast<int>(i), first_d = d;
@@ -191,7 +123,7 @@ std::vector<int> PathLanes(const std::vector<RawLanelet>& lanelets, const std::m
   if (first < 0) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "obstacle %lld at (%.2f, %.2f), heading %.0f deg: no lanelet within %.0f m runs its way",
-                  static_cast<long long>(o.id), start.position.x(), start.position.y(), start.heading_rad * 180 / M_PI,
+                  static_cast<long long>(o.id), start.x_m, start.y_m, start.heading_rad * 180 / M_PI,
                   kLaneMargin_m);
     throw InputError(at.Of(o.node), buf);
   }
@@ -208,7 +140,7 @@ std::vector<int> PathLanes(const std::vector<RawLanelet>& lanelets, const std::m
       if (seen.count(i) || gap > 1.0) continue;
       // the successor nearest the vehicle's later positions (the first when it has none)
       double d = later.empty() ? 0.0 : INFINITY;
-      for (const Vec2& p : later) d = std::min(d, DistanceToLane(lanelets[i].lane, p));
+      for (const Vec2& p : later) d = std::min(d, PointPolylineDistance(p, lanelets[i].lane.centreline));
       if (next < 0 || d < next_d) next = i, next_d = d;
     }
     if (next < 0) break;
@@ -229,7 +161,8 @@ PathKind KindOf(double s0_m, const Path& path) {
 // [SECTION] choosing the obstacles
 
 std::vector<RawObstacle*> Choose(std::vector<RawObstacle>& all, const CommonRoadImportOptions& options, int64_t step,
-                                 const XmlPlace& at, CommonRoadImportReport* report) {
+                                 double dt_s, const XmlPlace& at, CommonRoadImportReport* report) {
+  bool has_accel = true;  // (unused: a missing acceleration imports as 0)
   std::vector<RawObstacle*> kept;
   if (!options.vehicles.empty()) {
     for (int64_t id : options.vehicles) {
@@ -238,12 +171,16 @@ std::vector<RawObstacle*> Choose(std::vector<RawObstacle>& all, const CommonRoad
       if (!IsCommonRoadVehicleType(it->type))
         throw InputError(at.Of(it->node), "obstacle " + std::to_string(id) + " is a " + it->type +
                                               "; gdch's vehicles are cars, trucks and buses");
-      ReadStates(at, &*it);
-      if (!it->states.count(step))
+      it->track = ReadCommonRoadVehicle(at, it->node, dt_s, &has_accel);
+      if (!SampleAt(it->track, step, dt_s)) {
+        const auto [first, last] = std::minmax_element(
+            it->track.samples.begin(), it->track.samples.end(),
+            [](const RecordedSample& a, const RecordedSample& b) { return a.t_s < b.t_s; });
         throw InputError(at.Of(it->node), "obstacle " + std::to_string(id) + " has no state at time step " +
                                               std::to_string(step) + "; its states run from step " +
-                                              std::to_string(it->states.begin()->first) + " to " +
-                                              std::to_string(it->states.rbegin()->first));
+                                              std::to_string(std::llround(first->t_s / dt_s)) + " to " +
+                                              std::to_string(std::llround(last->t_s / dt_s)));
+      }
       kept.push_back(&*it);
     }
     return kept;
@@ -253,13 +190,13 @@ std::vector<RawObstacle*> Choose(std::vector<RawObstacle>& all, const CommonRoad
       ++report->not_vehicles;
       continue;
     }
-    ReadStates(at, &o);
-    const auto here = o.states.find(step);
-    if (here == o.states.end()) {
+    o.track = ReadCommonRoadVehicle(at, o.node, dt_s, &has_accel);
+    const RecordedSample* here = SampleAt(o.track, step, dt_s);
+    if (!here) {
       ++report->absent;
       continue;
     }
-    if (options.near && (here->second.position - *options.near).norm() > options.radius_m) {
+    if (options.near && (Vec2(here->x_m, here->y_m) - *options.near).norm() > options.radius_m) {
       ++report->too_far;
       continue;
     }
@@ -304,7 +241,7 @@ Scenario ImportCommonRoad(const std::string& text, const std::string& name, cons
   std::vector<RawObstacle> all;
   for (const pugi::xml_node& o : root.children())
     if (IsCommonRoadDynamicObstacle(o)) all.push_back(ReadObstacle(at, o));
-  const std::vector<RawObstacle*> kept = Choose(all, options, step, at, report);
+  const std::vector<RawObstacle*> kept = Choose(all, options, step, dt_s, at, report);
   if (kept.empty()) throw InputError(name, "no vehicle obstacle has a state at the time chosen (and lies within the radius)");
   if (kept.size() > static_cast<size_t>(kMaxVehicles))
     throw InputError(name, std::to_string(kept.size()) + " vehicles chosen; gdch plays at most " +
@@ -320,7 +257,7 @@ Scenario ImportCommonRoad(const std::string& text, const std::string& name, cons
     const pugi::xml_node stop = l.node.child("stopLine");
     if (!stop) continue;
     std::vector<Vec2> pts;
-    for (const pugi::xml_node& p : stop.children("point")) pts.push_back(ReadPoint(at, p));
+    for (const pugi::xml_node& p : stop.children("point")) pts.push_back(ReadCommonRoadPoint(at, p));
     if (pts.size() != 2) continue;  // (a stop line given by the lanelet's end alone)
     const bool known = std::any_of(s.road.stop_lines.begin(), s.road.stop_lines.end(), [&](const StopLine& x) {
       return (x.from - pts[0]).norm() < 1e-9 && (x.to - pts[1]).norm() < 1e-9;
@@ -331,10 +268,12 @@ Scenario ImportCommonRoad(const std::string& text, const std::string& name, cons
     VehicleDef v;
     if (o->id <= 0 || o->id > INT_MAX) throw InputError(at.Of(o->node), "expected an id from 1 to 2147483647 for a vehicle");
     v.id = static_cast<int>(o->id);
-    ReadSize(at, *o, &v);
-    const StateAt& start = o->states.at(step);
+    v.length_m = o->track.length_m;
+    v.width_m = o->track.width_m;
+    const RecordedSample& start = *SampleAt(o->track, step, dt_s);
     std::vector<Vec2> later;
-    for (auto it = o->states.upper_bound(step); it != o->states.end(); ++it) later.push_back(it->second.position);
+    for (const RecordedSample& r : o->track.samples)
+      if (r.t_s > start.t_s) later.emplace_back(r.x_m, r.y_m);
     PathDef def;
     def.id = "v" + std::to_string(o->id);
     for (int i : PathLanes(lanelets, index, start, later, at, *o)) def.lanes.push_back(lanelets[i].lane.id);
@@ -346,9 +285,10 @@ Scenario ImportCommonRoad(const std::string& text, const std::string& name, cons
     } catch (const std::invalid_argument& e) {
       throw InputError(at.Of(o->node), "obstacle " + std::to_string(o->id) + ": its path " + e.what());
     }
-    v.s0_m = path.Project(start.position);
+    const Vec2 position(start.x_m, start.y_m);
+    v.s0_m = path.Project(position);
     const PathPose pose = path.PoseAt(v.s0_m);
-    report->largest_offset_m = std::max(report->largest_offset_m, (pose.position - start.position).norm());
+    report->largest_offset_m = std::max(report->largest_offset_m, (pose.position - position).norm());
     if (AngleBetween(pose.heading_rad, start.heading_rad) > kHeadingMatch_rad)
       throw InputError(at.Of(o->node), "obstacle " + std::to_string(o->id) + ": its heading differs from its path's by more than 45 degrees");
     def.kind = KindOf(v.s0_m, path);
@@ -360,16 +300,17 @@ Scenario ImportCommonRoad(const std::string& text, const std::string& name, cons
     s.vehicles.push_back(v);
   }
   s.game.trajectories = DefaultTrajectoryCounts(static_cast<int>(s.vehicles.size()));
+  try {
+    CheckScenario(s);
+  } catch (const InputError& e) {
+    throw InputError(name, std::string("the imported scenario cannot be played: ") + e.what());
+  }
   return s;
 }
 
 Scenario ImportCommonRoadFile(const std::string& path, const CommonRoadImportOptions& options,
                               CommonRoadImportReport* report) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ImportCommonRoad(text.str(), path, options, report);
+  return ImportCommonRoad(ReadCommonRoadText(path), path, options, report);
 }
 
 }  // namespace gdch

@@ -46,7 +46,8 @@ struct CommonRoadImportReport {
 /// "NAME: line L: /commonRoad/...": malformed XML, not CommonRoad, a missing element, a number
 /// that is not finite, a lanelet reference to no lanelet, a bound of fewer than two points,
 /// non-positive sizes; a chosen obstacle that is not a vehicle, has another shape, no state at
-/// the time or no lanelet running its way; no obstacle or more than kMaxVehicles kept.
+/// the time or no lanelet running its way; no obstacle or more than kMaxVehicles kept; a
+/// scenario CheckScenario refuses ("NAME: the imported scenario cannot be played: ...").
 Scenario ImportCommonRoad(const std::string& text, const std::string& name, const CommonRoadImportOptions& options,
                           CommonRoadImportReport* report = nullptr);
 Scenario ImportCommonRoadFile(const std::string& path, const CommonRoadImportOptions& options,

@@ -64,31 +64,6 @@ double XmlExactIn(const XmlPlace& at, const pugi::xml_node& value) {
   throw InputError(at.Of(value), "missing <exact>");
 }
 
-CommonRoadRoot ReadCommonRoadRoot(const XmlPlace& at, const std::string& text, pugi::xml_document* doc) {
-  ParseXml(at, text, doc);
-  CommonRoadRoot root;
-  root.node = doc->child("commonRoad");
-  if (!root.node) throw InputError(at.name() + ": line 1", "not a CommonRoad file: expected the root element <commonRoad>");
-  root.version = root.node.attribute("commonRoadVersion").value();
-  if (root.version != "2020a" && root.version != "2018b")
-    throw InputError(at.Of(root.node), "commonRoadVersion \"" + root.version + "\": gdch reads 2020a and 2018b");
-  const pugi::xml_attribute step = root.node.attribute("timeStepSize");
-  char* end = nullptr;
-  root.time_step_s = std::strtod(step.value(), &end);
-  if (!step || end == step.value() || *end || !(root.time_step_s > 0) || !std::isfinite(root.time_step_s))
-    throw InputError(at.Of(root.node), "expected a positive timeStepSize, found \"" + std::string(step.value()) + "\"");
-  return root;
-}
-
-bool IsCommonRoadVehicleType(const std::string& type) {
-  return type == "car" || type == "truck" || type == "bus" || type == "taxi" || type == "priorityVehicle";
-}
-
-bool IsCommonRoadDynamicObstacle(const pugi::xml_node& node) {
-  const std::string tag = node.name();
-  return tag == "dynamicObstacle" || (tag == "obstacle" && std::string(node.child("role").text().get()) == "dynamic");
-}
-
 int64_t XmlWholeAttribute(const XmlPlace& at, const pugi::xml_node& node, const char* name) {
   const pugi::xml_attribute a = node.attribute(name);
   char* end = nullptr;

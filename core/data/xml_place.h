@@ -39,22 +39,6 @@ double XmlNumberIn(const XmlPlace& at, const pugi::xml_node& node);
 /// <exact>v</exact> of a CommonRoad state value (an interval is refused).
 double XmlExactIn(const XmlPlace& at, const pugi::xml_node& value);
 
-/// The root of a CommonRoad document, parsed from `text` into `doc`: the <commonRoad> element,
-/// its version (2020a or 2018b) and its time step [s]. InputError for malformed XML, another
-/// root, another version or a time step that is not a positive number.
-struct CommonRoadRoot {
-  pugi::xml_node node;
-  std::string version;
-  double time_step_s = 0.0;
-};
-CommonRoadRoot ReadCommonRoadRoot(const XmlPlace& at, const std::string& text, pugi::xml_document* doc);
-
-/// CommonRoad obstacle types gdch takes as vehicles: car, truck, bus, taxi, priorityVehicle.
-bool IsCommonRoadVehicleType(const std::string& type);
-
-/// True for a 2020a <dynamicObstacle> or a 2018b <obstacle> whose role is dynamic.
-bool IsCommonRoadDynamicObstacle(const pugi::xml_node& node);
-
 /// A whole number attribute `name` of `node`; InputError when missing or not whole.
 int64_t XmlWholeAttribute(const XmlPlace& at, const pugi::xml_node& node, const char* name);
 

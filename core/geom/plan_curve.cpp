@@ -67,13 +67,6 @@ std::vector<Vec2> Sampled(const std::vector<CurvePiece>& pieces, double step_m) 
   return out;
 }
 
-double DistanceToPolyline(const Vec2& p, const std::vector<Vec2>& line) {
-  if (line.size() == 1) return (p - line[0]).norm();
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i + 1 < line.size(); ++i) best = std::min(best, PointSegmentDistance(p, line[i], line[i + 1]));
-  return best;
-}
-
 // the vertex of points[first..last] nearest the middle by arc length
 size_t MiddleVertex(const std::vector<Vec2>& points, size_t first, size_t last) {
   double total = 0.0;
@@ -101,8 +94,8 @@ double CurveHeading(const CurvePiece& piece, double s_m) { return piece.heading_
 double PlanCurveDeviation(const std::vector<CurvePiece>& pieces, const std::vector<Vec2>& points, double step_m) {
   const std::vector<Vec2> curve = Sampled(pieces, step_m);
   double worst = 0.0;
-  for (const Vec2& p : points) worst = std::max(worst, DistanceToPolyline(p, curve));
-  for (const Vec2& c : curve) worst = std::max(worst, DistanceToPolyline(c, points));
+  for (const Vec2& p : points) worst = std::max(worst, PointPolylineDistance(p, curve));
+  for (const Vec2& c : curve) worst = std::max(worst, PointPolylineDistance(c, points));
   return worst;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace gdch {
 
@@ -102,6 +103,32 @@ double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
   if (len2 <= 0.0) return (p - a).norm();
   const double t = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
   return (p - (a + t * ab)).norm();
+}
+
+std::vector<Vec2> ResampleCount(const std::vector<Vec2>& pts, size_t n) {
+  if (pts.size() == n) return pts;
+  const double total = PolylineLength(pts);
+  std::vector<Vec2> out;
+  size_t seg = 0;
+  double seg_start = 0.0;
+  for (size_t k = 0; k < n; ++k) {
+    const double s = total * static_cast<double>(k) / static_cast<double>(n - 1);
+    while (seg + 2 < pts.size() && seg_start + (pts[seg + 1] - pts[seg]).norm() < s) {
+      seg_start += (pts[seg + 1] - pts[seg]).norm();
+      ++seg;
+    }
+    const double len = (pts[seg + 1] - pts[seg]).norm();
+    const double u = len > 0 ? std::clamp((s - seg_start) / len, 0.0, 1.0) : 0.0;
+    out.push_back(pts[seg] + u * (pts[seg + 1] - pts[seg]));
+  }
+  return out;
+}
+
+double PointPolylineDistance(const Vec2& p, const std::vector<Vec2>& points) {
+  if (points.size() == 1) return (p - points[0]).norm();
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < points.size(); ++i) best = std::min(best, PointSegmentDistance(p, points[i], points[i + 1]));
+  return best;
 }
 
 }  // namespace gdch

@@ -22,6 +22,10 @@ std::vector<Vec2> ChaikinSmooth(const std::vector<Vec2>& points, int iterations)
 /// Resamples a polyline at uniform arc-length spacing (the last point is always kept).
 std::vector<Vec2> ResampleUniform(const std::vector<Vec2>& points, double spacing_m);
 
+/// Resamples a polyline (at least two points) at `n` >= 2 points evenly spaced by arc length,
+/// the first and last kept.
+std::vector<Vec2> ResampleCount(const std::vector<Vec2>& points, size_t n);
+
 /// True when segments [a0,a1] and [b0,b1] intersect; `t_a` receives the parameter along a.
 bool SegmentIntersection(const Vec2& a0, const Vec2& a1, const Vec2& b0, const Vec2& b1,
                          double* t_a);
@@ -31,5 +35,8 @@ bool PointInPolygon(const Vec2& p, const std::vector<Vec2>& polygon);
 
 /// Distance from `p` to the segment [a, b] [m].
 double PointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b);
+
+/// Distance from `p` to the polyline `points` (one point: to it) [m]; infinity for none.
+double PointPolylineDistance(const Vec2& p, const std::vector<Vec2>& points);
 
 }  // namespace gdch

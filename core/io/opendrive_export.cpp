@@ -6,7 +6,6 @@
 
 #include "core/base/version.h"
 #include "core/geom/plan_curve.h"
-#include "core/geom/polyline.h"
 #include "core/io/xml_text.h"
 #include "core/road/lane_graph.h"
 
@@ -18,19 +17,9 @@ constexpr int kFirstJunctionId = 1000;
 
 std::string RoadId(int lane) { return std::to_string(lane + 1); }
 
-// the box that holds the middle of junction j's connectors, else a numbered name
+// the junction's intersection box, else a numbered name
 std::string JunctionName(const Road& road, const LaneGraph& g, int j) {
-  for (const IntersectionBox& box : road.boxes) {
-    bool holds = true, any = false;
-    for (size_t i = 0; i < road.lanes.size(); ++i) {
-      if (g.junction[i] != j) continue;
-      const std::vector<Vec2>& c = road.lanes[i].centreline;
-      any = true;
-      holds = holds && PointInPolygon(c[c.size() / 2], box.polygon);
-    }
-    if (any && holds) return box.id;
-  }
-  return "junction " + std::to_string(j + 1);
+  return g.junction_box[j] >= 0 ? road.boxes[g.junction_box[j]].id : "junction " + std::to_string(j + 1);
 }
 
 // [SECTION] a road's parts

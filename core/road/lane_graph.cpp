@@ -56,13 +56,15 @@ LaneGraph BuildLaneGraph(const Road& road) {
           if (g.connector[j]) parent[root(j)] = root(i);
       }
   }
-  // and connectors inside one intersection box
-  for (const IntersectionBox& box : road.boxes) {
+  // and connectors inside one intersection box (the first box that holds a connector's middle)
+  std::vector<int> box_of(n, -1);
+  for (size_t b = 0; b < road.boxes.size(); ++b) {
     int first = -1;
     for (int i = 0; i < n; ++i) {
-      if (!g.connector[i]) continue;
+      if (!g.connector[i] || box_of[i] >= 0) continue;
       const std::vector<Vec2>& c = road.lanes[i].centreline;
-      if (!PointInPolygon(c[c.size() / 2], box.polygon)) continue;
+      if (!PointInPolygon(c[c.size() / 2], road.boxes[b].polygon)) continue;
+      box_of[i] = static_cast<int>(b);
       if (first < 0) first = i;
       else parent[root(i)] = root(first);
     }
@@ -72,8 +74,12 @@ LaneGraph BuildLaneGraph(const Road& road) {
   for (int i = 0; i < n; ++i) {
     if (!g.connector[i]) continue;
     int& id = id_of_root[root(i)];
-    if (id < 0) id = g.junction_count++;
+    if (id < 0) {
+      id = g.junction_count++;
+      g.junction_box.push_back(-1);
+    }
     g.junction[i] = id;
+    if (box_of[i] >= 0) g.junction_box[id] = box_of[i];
   }
   return g;
 }

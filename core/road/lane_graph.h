@@ -26,6 +26,9 @@ struct LaneGraph {
   /// belong to one junction.
   std::vector<int> junction;
   int junction_count = 0;
+  /// junction_box[j]: the intersection box (index into road.boxes) that holds a connector of
+  /// junction j, -1 for none.
+  std::vector<int> junction_box;
 };
 
 /// `road` itself when it has lanes; else (a game extracted from recorded traffic, whose

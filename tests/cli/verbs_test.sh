@@ -124,8 +124,11 @@ for s in lt rt ic mbi pp; do
   expect 0 "wrote $tmp/$s.cr.xml \(outcome" "$gdch" export "$root/scenarios/$s.json" --format commonroad --out "$tmp/$s.cr.xml"
   valid "$xsd_cr" "$tmp/$s.cr.xml" "CommonRoad 2020a"
 done
-# every template with its default parameters, road alone
-for t in $("$gdch" new --list | grep -E '^[a-z_]+$'); do
+# every template with its default parameters, road alone (all nine: a listing the loop cannot
+# read fails)
+templates=$("$gdch" new --list | grep -E '^[a-z_]+$')
+check "gdch new --list names the nine templates" test "$(wc -w <<<"$templates")" -eq 9
+for t in $templates; do
   "$gdch" new --template "$t" --out "$tmp/template-$t.json" --force 2>/dev/null
   expect 0 "wrote $tmp/template-$t.xodr \([0-9]+ lanes\)" "$gdch" export "$tmp/template-$t.json" --format xodr --out "$tmp/template-$t.xodr"
   valid "$xsd_odr" "$tmp/template-$t.xodr" "OpenDRIVE 1.6"

@@ -1,12 +1,11 @@
-// libFuzzer target for the CommonRoad import: any text must import as a scenario that checks,
-// or be refused with InputError; anything else (another exception, a crash, a sanitizer
-// report, a hang) is a bug. Each input is imported twice: every vehicle at step 0, and those
+// libFuzzer target for the CommonRoad import: any text must import as a scenario (which the
+// import checks) or be refused with InputError; anything else (another exception, a crash, a
+// sanitizer report, a hang) is a bug. Each input is imported twice: every vehicle at step 0, and those
 // within 30 m of the origin at 0.1 s.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
-#include "core/api/gdch.h"
 #include "core/base/input_error.h"
 #include "core/data/commonroad_import.h"
 
@@ -18,8 +17,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   near.radius_m = 30.0;
   for (const gdch::CommonRoadImportOptions& options : {gdch::CommonRoadImportOptions{}, near}) {
     try {
-      const gdch::Scenario s = gdch::ImportCommonRoad(text, "commonroad.xml", options);
-      gdch::ValidateScenario(s, "imported");
+      gdch::ImportCommonRoad(text, "commonroad.xml", options);  // (it checks what it builds)
     } catch (const gdch::InputError&) {
     }
   }

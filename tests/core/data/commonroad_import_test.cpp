@@ -153,8 +153,8 @@ TEST_CASE("CommonRoad import: what cannot be a vehicle or a road is refused with
   CHECK(ErrorOf(File(Obstacle(7, "pedestrian", 5, 0))) ==
         "f.xml: no vehicle obstacle has a state at the time chosen (and lies within the radius)");
   CHECK(ErrorOf(File(Obstacle(7, "car", 5, 0, "<circle><radius>2</radius></circle>"))) ==
-        "f.xml: line 9: /commonRoad/dynamicObstacle[@id='7']/shape: obstacle 7: expected one <rectangle>; other shapes "
-        "cannot be a vehicle's footprint");
+        "f.xml: line 9: /commonRoad/dynamicObstacle[@id='7']/shape: expected one <rectangle>; other shapes cannot be a "
+        "vehicle's footprint");
   CHECK(ErrorOf(File(car), Only({8})) == "f.xml: --vehicles: no dynamic obstacle has the id 8");
   CHECK(ErrorOf(File(Obstacle(7, "car", 5, M_PI))).find("obstacle 7 at (5.00, 0.30), heading 180 deg: no lanelet within 2 m runs its way") !=
         std::string::npos);
@@ -176,6 +176,13 @@ TEST_CASE("CommonRoad import: what cannot be a vehicle or a road is refused with
   CHECK(ErrorOf(File(car), off_step) ==
         "f.xml: line 7: /commonRoad/dynamicObstacle[@id='7']: obstacle 7 has no state at time step 5; its states run "
         "from step 0 to 0");
+  // a state given twice is refused, not overwritten
+  std::string twice = car;
+  const std::string initial = twice.substr(twice.find("<initialState>") + 14);
+  const std::string state = initial.substr(0, initial.find("</initialState>"));
+  twice.replace(twice.find("  </dynamicObstacle>"), 0, "    <trajectory><state>" + state + "</state></trajectory>\n");
+  CHECK(ErrorOf(File(twice)) ==
+        "f.xml: line 11: /commonRoad/dynamicObstacle[@id='7']/trajectory/state: a second state at time step 0");
   std::string nine;
   for (int i = 1; i <= 9; ++i) nine += Obstacle(10 + i, "car", 4.0 + 5 * i, 0);
   CHECK(ErrorOf(File(nine)) == "f.xml: 9 vehicles chosen; gdch plays at most 8: choose with --vehicles or a smaller --radius-m");

@@ -47,7 +47,7 @@ TEST_CASE("fuzz regressions of the CommonRoad import import or fail cleanly") {
     near.radius_m = 30.0;
     for (const gdch::CommonRoadImportOptions& options : {gdch::CommonRoadImportOptions{}, near}) {
       try {
-        gdch::CheckScenario(gdch::ImportCommonRoad(text, entry.path().string(), options));
+        gdch::ImportCommonRoad(text, entry.path().string(), options);
       } catch (const gdch::InputError& e) {
         CHECK_FALSE(std::string(e.message()).empty());
       }

@@ -22,6 +22,8 @@ TEST_CASE("LaneGraph: a four-way intersection's connectors form one junction") {
     const Road road = FourWayIntersection(p);
     const LaneGraph g = BuildLaneGraph(road);
     CHECK(g.junction_count == 1);
+    REQUIRE(g.junction_box.size() == 1);
+    CHECK(road.boxes[g.junction_box[0]].id == "box");
     for (size_t i = 0; i < road.lanes.size(); ++i) {
       const std::string& id = road.lanes[i].id;
       CAPTURE(id);
@@ -43,6 +45,7 @@ TEST_CASE("LaneGraph: a chain of lanes without forks has no junction") {
   const Road road = MergeTurnLane(MergeTurnLaneParams{});
   const LaneGraph g = BuildLaneGraph(road);
   CHECK(g.junction_count == 0);
+  CHECK(g.junction_box.empty());
   size_t links = 0;
   for (size_t i = 0; i < road.lanes.size(); ++i) {
     CHECK(!g.connector[i]);

@@ -176,7 +176,7 @@ CASES += [
      commonroad(second=c_state("state", "5.8", 1, time="<intervalStart>1</intervalStart><intervalEnd>2</intervalEnd>")),
      "FILE: line 13: " + C_OBST + "/trajectory/state/time: an interval; gdch reads exact values only"),
     ("c-time-twice", "commonroad", commonroad(second=c_state("state", "5.8", 0)),
-     "FILE: track 7: two samples at the same time 0.000000 s"),
+     "FILE: line 13: " + C_OBST + "/trajectory/state: a second state at time step 0"),
 ]
 
 def main():
