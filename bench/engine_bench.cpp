@@ -1,6 +1,9 @@
 // Engine benchmarks (scripts/bench.sh). The lattice is part of each benchmark's name.
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -65,17 +68,48 @@ void TreeBuild(benchmark::State& state, const std::string& name) {
   state.SetLabel(Lattice(s));
 }
 
-void TreeAndAllModels(benchmark::State& state, const std::string& name) {
-  const Scenario s = Load(name);
+// the process's peak resident memory so far [MiB] (run one benchmark per process, with
+// --benchmark_filter, to read it as that benchmark's peak)
+double PeakResidentMiB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+// LT with a deeper or finer game: `levels` decision levels (dt_p 2 s), `per_maneuver` wait
+// and proceed trajectories per node
+Scenario LtVariant(int levels, int per_maneuver) {
+  Scenario s = Load("lt");
+  s.game.dt_h_s = s.game.dt_p_s * levels;
+  s.game.trajectories.wait = s.game.trajectories.proceed = per_maneuver;
+  return s;
+}
+
+void TreeAndAllModelsOf(benchmark::State& state, const Scenario& s) {
   int64_t edges = 0;
+  double tree_mib = 0.0, tree_ms = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     const GameTree tree(s);
+    tree_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     edges = static_cast<int64_t>(tree.estimate().total_edges);
+    tree_mib = static_cast<double>(tree.memory_bytes()) / (1024.0 * 1024.0);
     benchmark::DoNotOptimize(SolveAllModelsAllTypes(tree));
   }
   state.counters["joint_actions_per_s"] =
       benchmark::Counter(static_cast<double>(edges), benchmark::Counter::kIsIterationInvariantRate);
-  state.SetLabel(Lattice(s));
+  state.counters["tree_ms"] = tree_ms;
+  state.counters["tree_MiB"] = tree_mib;
+  state.counters["peak_rss_MiB"] = PeakResidentMiB();
+  state.SetLabel(Lattice(s) + " " + std::to_string(std::lround(s.game.dt_h_s / s.game.dt_p_s)) + " levels");
+}
+
+void TreeAndAllModels(benchmark::State& state, const std::string& name) {
+  TreeAndAllModelsOf(state, Load(name));
+}
+
+void TreeAndAllModelsLt(benchmark::State& state, int levels, int per_maneuver) {
+  TreeAndAllModelsOf(state, LtVariant(levels, per_maneuver));
 }
 
 // one model for every type combination on a prebuilt tree (where the solve time goes)
@@ -100,6 +134,7 @@ void CriticalScenarioSweep(benchmark::State& state) {
   for (auto _ : state)
     rows = static_cast<int64_t>(RunSweep(PlanSweep(scenarios, o), o, nullptr, nullptr).size());
   state.counters["rollouts"] = static_cast<double>(rows);
+  state.counters["peak_rss_MiB"] = PeakResidentMiB();
 }
 
 // the inner loop: exact footprint gaps over paired samples, against the machine's arithmetic
@@ -194,6 +229,12 @@ BENCHMARK_CAPTURE(TreeAndAllModels, lt_2veh_4w4p_25types, std::string("lt"))
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 BENCHMARK_CAPTURE(TreeAndAllModels, ic_3veh_2w3p_125types, std::string("ic"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(TreeAndAllModelsLt, lt_2veh_4w4p_4levels_25types, 4, 4)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+BENCHMARK_CAPTURE(TreeAndAllModelsLt, lt_2veh_8w8p_25types, 3, 8)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 // one ModelAllTypes benchmark per registered model and tree, named <tree>_<model>

@@ -1,8 +1,10 @@
 // The studio's frame (building the whole UI and its draw lists, no GL) and the match rate
 // over synthetic games. Lattices are in the names.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 #include <imgui.h>
 
+#include "app/studio/app_state.h"
 #include "app/studio/studio_ui.h"
 #include "core/data/game_extraction.h"
 #include "core/data/match_rate.h"
@@ -43,8 +45,38 @@ void StudioFrame(benchmark::State& bench, const std::string& name) {
 BENCHMARK_CAPTURE(StudioFrame, ic_3veh_2w3p, std::string("ic"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(StudioFrame, lt_2veh_4w4p, std::string("lt"))->Unit(benchmark::kMillisecond);
 
+// an edit replayed through AppState: a vehicle dragged 0.5 m along its path (back and forth,
+// so every iteration solves a changed document), then the wait until the picture's solution
+// is current again; `model` empty plays the scenario's models
+void StudioEdit(benchmark::State& bench, const std::string& name, const std::string& model,
+                bool compare_models) {
+  studio::AppState state(
+      LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/" + name + ".json"));
+  state.cursor.model = model;
+  state.cursor.compare_models = compare_models;
+  state.StartSolve();
+  state.solve_job().Wait();
+  const double s0 = state.scenario().vehicles[0].s0_m;
+  int edits = 0;
+  for (auto _ : bench) {
+    const std::string error = state.MoveVehicle(0, s0 + ((++edits % 2) ? 0.5 : 0.0));
+    if (!error.empty()) bench.SkipWithError(error.c_str());
+    state.StartSolve();
+    state.solve_job().Wait();
+    if (!state.Solved()) bench.SkipWithError(("solve failed: " + state.solve_job().error()).c_str());
+  }
+}
+BENCHMARK_CAPTURE(StudioEdit, ic_scenario_models, std::string("ic"), std::string(""), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(StudioEdit, ic_robust, std::string("ic"), std::string("robust"), false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(StudioEdit, ic_compare_models, std::string("ic"), std::string(""), true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(StudioEdit, lt_scenario_models, std::string("lt"), std::string(""), false)
+    ->Unit(benchmark::kMillisecond);
+
 // match rate of the non-strategic models over synthetic games (4 + 4 trajectories)
-void MatchRate(benchmark::State& bench, int games) {
+void MatchRate(benchmark::State& bench, int games, const std::vector<std::string>& models) {
   SynthOptions o;
   o.games = games;
   o.seed = 3;
@@ -54,16 +86,23 @@ void MatchRate(benchmark::State& bench, int games) {
   for (ExtractedGame& g : ExtractGames(synth.recording, ExtractionOptions{}).games)
     scenarios.push_back(std::move(g.scenario));
   MatchOptions mo;
-  mo.models = {"ac", "nac", "maxmax", "maxmin"};
+  mo.models = models;
   for (auto _ : bench) {
     const MatchRun run = MatchGames(scenarios, mo, 0, {}, nullptr);
     benchmark::DoNotOptimize(run.results.size());
   }
   bench.counters["games"] = static_cast<double>(scenarios.size());
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  bench.counters["peak_rss_MiB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   bench.counters["games_per_s"] = benchmark::Counter(static_cast<double>(scenarios.size()),
                                                      benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK_CAPTURE(MatchRate, games_1000_4w4p_4models, 1000)
+BENCHMARK_CAPTURE(MatchRate, games_1000_4w4p_4models, 1000, std::vector<std::string>{"ac", "nac", "maxmax", "maxmin"})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+// the paper's corpus size, every built-in model
+BENCHMARK_CAPTURE(MatchRate, games_1678_4w4p_all_models, 1678, BuiltinModels().Names())
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

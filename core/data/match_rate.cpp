@@ -14,6 +14,7 @@
 #include "core/check/scenario_check.h"
 #include "core/data/observed_play.h"
 #include "core/model/model_options.h"
+#include "core/model/solve_play.h"
 #include "core/model/solve_session.h"
 
 namespace gdch {
@@ -295,8 +296,20 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_
   }
   if (out.dropped) return out;
   const std::vector<double>& grid = game.game.type_grid;
+  // what the queries below read, solved ahead on this thread: the equilibria of every type
+  // combination, level-k and robust for every own type together (sharing the last level's
+  // edge reads and the work of like nodes), QLk's distributions; the results are the same
+  std::vector<ModelSpec> specs;
+  std::vector<std::vector<VehicleModel>> assignments;
   for (const std::string& name : options.models) {
-    const ModelSpec spec = ParseModelSpec(name, session.registry(), "--models");
+    specs.push_back(ParseModelSpec(name, session.registry(), "--models"));
+    assignments.push_back(std::vector<VehicleModel>(game.vehicles.size(),
+                                                    VehicleModel{specs.back().model, specs.back().options}));
+  }
+  PrepareRuns(session, assignments, AllTypeCombinations(grid, tree.vehicle_count()), 1);
+  for (size_t m = 0; m < options.models.size(); ++m) {
+    const std::string& name = options.models[m];
+    const ModelSpec& spec = specs[m];
     const MatchTable matches =
         MatchesOverTypes(session, *session.registry().Find(spec.model), spec.options, joint, grid, options);
     ModelMatch mm = CountModelMatch(name, matches, grid, options.counting);

@@ -12,6 +12,7 @@
 #include "core/base/input_error.h"
 #include "core/check/scenario_check.h"
 #include "core/model/model_spec.h"
+#include "core/model/solve_play.h"
 #include "core/scenario/scenario_fields.h"
 #include "core/tree/game_tree.h"
 
@@ -136,6 +137,13 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& all_units, const Sw
         const EscapePath escape = FindEscapePath(tree);
         const auto populations = Populations(u.instance, options);
         const auto combos = Combos(u.instance, options);
+        // what the rollouts read, solved ahead on this thread: every combination's
+        // equilibria, level-k and robust for every own type together (sharing the last
+        // level's edge reads and the work of like nodes), QLk's distributions; the results are
+        // the same
+        std::vector<std::vector<VehicleModel>> assignments;
+        for (const auto& population : populations) assignments.push_back(population.second);
+        PrepareRuns(session, assignments, combos, 1, [&] { return cancel && cancel->load(); });
         for (size_t p = 0; p < populations.size(); ++p) {
           for (size_t c = 0; c < combos.size(); ++c) {
             if (cancel && cancel->load()) return;
