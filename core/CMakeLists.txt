@@ -82,7 +82,7 @@ gdch_add_module(check
   DEPENDS model)
 
 gdch_add_module(sim
-  SOURCES sim/escape_path.cpp sim/rollout.cpp sim/step_crash.cpp sim/success_predicate.cpp sim/sweep.cpp
+  SOURCES sim/escape_path.cpp sim/outcome_evaluations.cpp sim/rollout.cpp sim/step_crash.cpp sim/success_predicate.cpp sim/sweep.cpp
   DEPENDS check)
 
 gdch_add_module(data

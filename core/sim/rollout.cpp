@@ -4,7 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <unordered_map>
 
+#include "core/sim/outcome_evaluations.h"
 #include "core/sim/step_crash.h"
 #include "core/sim/success_predicate.h"
 
@@ -98,6 +100,42 @@ bool Enumerate(SolveSession& session, const std::vector<VehicleModel>& assignmen
   }
 }
 
+// the number of outcomes Enumerate would produce from a node, at most `cap` (a count above
+// it is returned as cap + 1); each node's count once (`counted`), so the cost is the nodes
+// reached, not the outcomes
+int64_t CountOutcomes(SolveSession& session, const std::vector<VehicleModel>& assignment,
+                      const std::vector<double>& types, PlayRule play, int level, int64_t node,
+                      int64_t cap, std::unordered_map<int64_t, int64_t>& counted) {
+  const GameTree& tree = session.tree();
+  const int64_t key = node * tree.levels() + level;
+  if (const auto it = counted.find(key); it != counted.end()) return it->second;
+  const NodeView view = MakeNodeView(tree, level, node);
+  const std::vector<Choices> choices = NodeChoices(session, assignment, types, play, level, node);
+  int64_t combinations = view.actions == 0 ? 0 : 1;
+  for (const Choices& c : choices) combinations *= static_cast<int64_t>(c.local.size());
+  int64_t total = 0;
+  if (combinations == 0) {
+    total = 1;  // a dead end: one outcome ends here
+  } else if (level + 1 == tree.levels()) {
+    total = std::min(combinations, cap + 1);
+  } else {
+    std::vector<size_t> pick(view.vehicles, 0);
+    for (int64_t k = 0; k < combinations && total <= cap; ++k) {
+      int64_t action = 0;
+      for (int i = 0; i < view.vehicles; ++i) action += choices[i].local[pick[i]] * view.stride[i];
+      total += CountOutcomes(session, assignment, types, play, level + 1,
+                             tree.Child(level, node, action), cap, counted);
+      for (int i = view.vehicles - 1; i >= 0; --i) {
+        if (++pick[i] < choices[i].local.size()) break;
+        pick[i] = 0;
+      }
+    }
+    total = std::min(total, cap + 1);
+  }
+  counted.emplace(key, total);
+  return total;
+}
+
 RolloutOutcome SampleOne(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
                          PlayRule play, std::mt19937_64& rng) {
   const GameTree& tree = session.tree();
@@ -172,8 +210,15 @@ SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>
   SimulationResult r;
   r.mode = options.mode;
   if (options.mode == ChoiceMode::kEnumerate) {
+    // counted first, so that a play with more outcomes than the budget is not enumerated up
+    // to the budget only to be sampled (Enumerate fails exactly when the count exceeds it)
+    std::unordered_map<int64_t, int64_t> counted;
+    const int64_t count =
+        CountOutcomes(session, assignment, types, options.play, 0, 0, options.max_outcomes, counted);
     RolloutOutcome path;
-    if (!Enumerate(session, assignment, types, options.play, 0, 0, 1.0, path, options.max_outcomes, r.outcomes)) {
+    if (count <= options.max_outcomes) r.outcomes.reserve(static_cast<size_t>(count));
+    if (count > options.max_outcomes ||
+        !Enumerate(session, assignment, types, options.play, 0, 0, 1.0, path, options.max_outcomes, r.outcomes)) {
       r.outcomes.clear();
       r.mode = ChoiceMode::kSample;
       r.fell_back = true;
@@ -189,9 +234,15 @@ SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>
   }
   r.min_gap_m = std::numeric_limits<double>::infinity();
   double best_weight = -1.0;
+  // paths evaluated by earlier rollouts on this session are looked up (a frozen session,
+  // which may be read by several threads, keeps nothing: each path is evaluated afresh)
+  OutcomeEvaluations* evaluations = session.frozen() ? nullptr : &session.Cache<OutcomeEvaluations>();
   for (size_t k = 0; k < r.outcomes.size(); ++k) {
     RolloutOutcome& o = r.outcomes[k];
-    EvaluateOutcome(tree, &o);
+    if (evaluations)
+      evaluations->Evaluate(&o);
+    else
+      EvaluateOutcome(tree, &o);
     r.success_probability += o.weight * (o.success ? 1.0 : 0.0);
     r.crash_probability += o.weight * (o.crash ? 1.0 : 0.0);
     r.expected_min_gap_m += o.weight * o.min_gap_m;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/sim/outcome_evaluations.h"
 #include "core/sim/rollout.h"
 #include "core/sim/success_predicate.h"
 #include "core/tree/game_tree.h"
@@ -78,6 +79,50 @@ TEST_CASE("enumerated weights are the products of uniform choices, sampling is s
   CHECK(f.fell_back);
   CHECK(f.mode == ChoiceMode::kSample);
   CHECK(f.outcomes.size() == 7);
+  // the budget is a bound on the count: exactly as many outcomes as it allows enumerate, one
+  // more falls back
+  RolloutOptions exact;
+  exact.max_outcomes = static_cast<int64_t>(e.outcomes.size());
+  const SimulationResult g = Simulate(session, assignment, {-1.0, -1.0}, exact);
+  CHECK_FALSE(g.fell_back);
+  REQUIRE(g.outcomes.size() == e.outcomes.size());
+  for (size_t k = 0; k < g.outcomes.size(); ++k) CHECK(g.outcomes[k].actions == e.outcomes[k].actions);
+  exact.max_outcomes -= 1;
+  CHECK(Simulate(session, assignment, {-1.0, -1.0}, exact).fell_back);
+}
+
+TEST_CASE("a path evaluated again on a session is evaluated as the first time") {
+  // the session keeps each path's evaluation: every model's outcomes on a fresh session (each
+  // path evaluated on its own) equal those on one session shared by all models, in order
+  Scenario s = test::Crossing(2, 2);
+  const GameTree tree(s);
+  SolveSession shared(tree);
+  size_t paths = 0;
+  for (const char* model : {"sspe", "l1", "nac", "robust", "qlk"}) {
+    CAPTURE(model);
+    for (const std::vector<double>& types : {std::vector<double>{-1.0, -1.0}, {0.5, 0.0}}) {
+      const auto assignment = HomogeneousAssignment(s, model);
+      SolveSession fresh(tree);
+      const SimulationResult a = Simulate(fresh, assignment, types, {});
+      const SimulationResult b = Simulate(shared, assignment, types, {});
+      REQUIRE(a.outcomes.size() == b.outcomes.size());
+      paths += a.outcomes.size();
+      for (size_t k = 0; k < a.outcomes.size(); ++k) {
+        const RolloutOutcome &x = a.outcomes[k], &y = b.outcomes[k];
+        CHECK(x.actions == y.actions);
+        CHECK(x.crash == y.crash);
+        CHECK(x.crash_time_s == y.crash_time_s);
+        CHECK(x.min_gap_m == y.min_gap_m);
+        CHECK(x.maneuvers == y.maneuvers);
+        CHECK(x.success == y.success);
+        CHECK(x.weight == y.weight);
+      }
+      CHECK(a.success_probability == b.success_probability);
+      CHECK(a.expected_min_gap_m == b.expected_min_gap_m);
+    }
+  }
+  // the shared session saw paths again (what the cache saves)
+  CHECK(shared.Cache<OutcomeEvaluations>().size() < paths);
 }
 
 TEST_CASE("--play selected plays each model's one representative choice") {
