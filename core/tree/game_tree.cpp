@@ -15,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <optional>
 
 #include "core/base/input_error.h"
@@ -215,6 +216,7 @@ GameTree::GameTree(const SyntheticGame& g)
   // (the given utilities are arbitrary per trajectory: no two nodes are alike)
   IndexLikeNodes(true);
   // pair tables straight from the given utilities
+  IndexSequencesIdentity();
   LayOutPairTables();
   for (int k = 0; k < levels_; ++k) {
     for (int i = 0; i < n; ++i) {
@@ -325,22 +327,43 @@ void GameTree::IndexLikeNodes(bool identity) {
 
 // [SECTION] pair tables: footprint gaps computed once per pair of trajectories
 
+void GameTree::IndexSequencesIdentity() {
+  const int n = vehicle_count();
+  step_sequence_.assign(n, std::vector<std::vector<int>>(levels_));
+  step_sequence_count_.assign(n, std::vector<int>(levels_));
+  continuation_sequence_.assign(n, {});
+  continuation_sequence_count_.assign(n, 0);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < levels_; ++k) {
+      const int count = lattices_[i].level_trajectory_count(k);
+      step_sequence_[i][k].resize(size_t(count));
+      std::iota(step_sequence_[i][k].begin(), step_sequence_[i][k].end(), 0);
+      step_sequence_count_[i][k] = count;
+    }
+    continuation_sequence_[i] = step_sequence_[i][levels_ - 1];
+    continuation_sequence_count_[i] = step_sequence_count_[i][levels_ - 1];
+  }
+}
+
 void GameTree::LayOutPairTables() {
   const int n = vehicle_count();
   pair_tables_.assign(levels_, std::vector<PairTable>(n * (n - 1) / 2));
   continuation_tables_.assign(n * (n - 1) / 2, PairTable{});
   size_t floats = 0;
-  auto lay_out = [&](PairTable& t, int level, int i, int j) {
-    t.rows = lattices_[i].level_trajectory_count(level);
-    t.cols = lattices_[j].level_trajectory_count(level);
+  auto lay_out = [&](PairTable& t, int rows, int cols) {
+    t.rows = rows;
+    t.cols = cols;
     t.begin = floats;
     floats += 2 * t.cells();
   };
   for (int k = 0; k < levels_; ++k)
     for (int i = 0; i < n; ++i)
       for (int j = i + 1; j < n; ++j) {
-        lay_out(pair_tables_[k][PairIndex(i, j, n)], k, i, j);
-        if (k + 1 == levels_) lay_out(continuation_tables_[PairIndex(i, j, n)], k, i, j);
+        lay_out(pair_tables_[k][PairIndex(i, j, n)], step_sequence_count_[i][k],
+                step_sequence_count_[j][k]);
+        if (k + 1 == levels_)
+          lay_out(continuation_tables_[PairIndex(i, j, n)], continuation_sequence_count_[i],
+                  continuation_sequence_count_[j]);
       }
   pair_store_.resize(floats);
 }
@@ -379,10 +402,10 @@ DistinctSequences PackDistinctSequences(const std::vector<VehicleLattice>& latti
   return out;
 }
 
-// a table's cells over the distinct sequences: gap, then u_s
+// a table's cells over the distinct sequences: gap, then u_s (in the tree's store)
 struct DistinctTable {
   const DistinctPackedSamples *a = nullptr, *b = nullptr;
-  std::vector<float> gap, value;  // [row * cols + col], rows and cols the distinct sequences
+  float *gap = nullptr, *value = nullptr;  // [row * cols + col]
   int rows() const { return a->packed.size(); }
   int cols() const { return b->packed.size(); }
 };
@@ -439,10 +462,6 @@ class BuildProgress {
 // exact distances, cluster in some rows, so equal shares would not take equal time
 void FillDistinctTables(const PairCellRule& rule, std::vector<DistinctTable>& distinct,
                         int threads, BuildProgress& progress) {
-  for (DistinctTable& d : distinct) {
-    d.gap.resize(size_t(d.rows()) * d.cols());
-    d.value.resize(d.gap.size());
-  }
   std::vector<std::pair<DistinctTable*, std::pair<int, int>>> blocks;
   for (DistinctTable& d : distinct) {
     const int used = std::max(1, std::min<int>(threads, d.rows() / 8));
@@ -456,18 +475,6 @@ void FillDistinctTables(const PairCellRule& rule, std::vector<DistinctTable>& di
   });
 }
 
-// spread to every pair of trajectories: a copy's cell is its distinct sequences'
-void SpreadDistinct(const DistinctTable& d, int rows, int cols, float* gaps, float* values) {
-  for (int a = 0; a < rows; ++a) {
-    const size_t from = size_t(d.a->index[a]) * d.cols();
-    for (int b = 0; b < cols; ++b) {
-      const size_t cell = size_t(a) * cols + b;
-      gaps[cell] = d.gap[from + d.b->index[b]];
-      values[cell] = d.value[from + d.b->index[b]];
-    }
-  }
-}
-
 }  // namespace
 
 void GameTree::BuildPairTables() {
@@ -476,8 +483,20 @@ void GameTree::BuildPairTables() {
   // pairs provably beyond this distance score u_s = 1 exactly; their gaps are left to
   // PairGap, which computes them when asked
   const double far = safety_.SaturationDistance();
-  LayOutPairTables();
   const DistinctSequences sequences = PackDistinctSequences(lattices_, levels_, threads_);
+  step_sequence_.assign(n, std::vector<std::vector<int>>(levels_));
+  step_sequence_count_.assign(n, std::vector<int>(levels_));
+  continuation_sequence_.assign(n, {});
+  continuation_sequence_count_.assign(n, 0);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < levels_; ++k) {
+      step_sequence_[i][k] = sequences.steps[i][k].index;
+      step_sequence_count_[i][k] = sequences.steps[i][k].packed.size();
+    }
+    continuation_sequence_[i] = sequences.continuations[i].index;
+    continuation_sequence_count_[i] = sequences.continuations[i].packed.size();
+  }
+  LayOutPairTables();
   int64_t cells = 0;
   for (int k = 0; k < levels_; ++k)
     for (int i = 0; i < n; ++i)
@@ -496,20 +515,14 @@ void GameTree::BuildPairTables() {
         const VehicleDef& vj = scenario_.vehicles[j];
         const PairCellRule rule{vi, vj, safety_, far, centre, CircumRadii(vi, vj)};
         std::vector<DistinctTable> distinct(last ? 2 : 1);
-        distinct[0].a = &sequences.steps[i][k];
-        distinct[0].b = &sequences.steps[j][k];
-        if (last) {
-          distinct[1].a = &sequences.continuations[i];
-          distinct[1].b = &sequences.continuations[j];
-        }
-        FillDistinctTables(rule, distinct, threads_, progress);
         const PairTable& step = pair_tables_[k][PairIndex(i, j, n)];
-        SpreadDistinct(distinct[0], step.rows, step.cols, Gaps(step), Values(step));
+        distinct[0] = {&sequences.steps[i][k], &sequences.steps[j][k], Gaps(step), Values(step)};
         if (last) {
           const PairTable& continuation = continuation_tables_[PairIndex(i, j, n)];
-          SpreadDistinct(distinct[1], continuation.rows, continuation.cols, Gaps(continuation),
-                         Values(continuation));
+          distinct[1] = {&sequences.continuations[i], &sequences.continuations[j],
+                         Gaps(continuation), Values(continuation)};
         }
+        FillDistinctTables(rule, distinct, threads_, progress);
       }
     }
   }
@@ -545,6 +558,12 @@ void GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
   const int n = vehicle_count();
   const bool last = k + 1 == levels_;
   std::array<int, kMaxVehicles> members{}, traj{}, local{}, first{}, count{};
+  // each vehicle's distinct step and continuation sequence of its level-k trajectories
+  std::array<const int*, kMaxVehicles> step_row{}, continuation_row{};
+  for (int i = 0; i < n; ++i) {
+    step_row[i] = step_sequence_[i][k].data();
+    if (last) continuation_row[i] = continuation_sequence_[i].data();
+  }
   for (int64_t node = node_begin; node < node_end; ++node) {
     NodeMembers(k, node, members.data());
     bool empty = false;
@@ -566,12 +585,13 @@ void GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
       for (int i = 0; i < n; ++i) {
         for (int j = i + 1; j < n; ++j) {
           const PairTable& t = pair_tables_[k][PairIndex(i, j, n)];
-          const float v = Values(t)[size_t(traj[i]) * t.cols + traj[j]];
+          const float v = Values(t)[size_t(step_row[i][traj[i]]) * t.cols + step_row[j][traj[j]]];
           out[i] = std::min(out[i], v);
           out[j] = std::min(out[j], v);
           if (cont) {
             const PairTable& c = continuation_tables_[PairIndex(i, j, n)];
-            const float cv = Values(c)[size_t(traj[i]) * c.cols + traj[j]];
+            const float cv =
+                Values(c)[size_t(continuation_row[i][traj[i]]) * c.cols + continuation_row[j][traj[j]]];
             cont[i] = std::min(cont[i], cv);
             cont[j] = std::min(cont[j], cv);
           }
@@ -616,12 +636,27 @@ const GameTree::PairTable& GameTree::Table(int level, int i, int j) const {
   return pair_tables_[level][PairIndex(i, j, vehicle_count())];
 }
 
-float GameTree::PairGap(int level, int i, int j, int ti, int tj) const {
-  const PairTable& t = Table(level, i, j);
-  int a = ti - lattices_[i].level_trajectory_begin(level);
-  int b = tj - lattices_[j].level_trajectory_begin(level);
+size_t GameTree::StepCell(int level, int i, int j, int ti, int tj, const PairTable** table) const {
+  *table = &Table(level, i, j);
+  int a = step_sequence_[i][level][ti - lattices_[i].level_trajectory_begin(level)];
+  int b = step_sequence_[j][level][tj - lattices_[j].level_trajectory_begin(level)];
   if (i > j) std::swap(a, b);
-  const float gap = Gaps(t)[size_t(a) * t.cols + b];
+  return size_t(a) * (*table)->cols + b;
+}
+
+size_t GameTree::ContinuationCell(int i, int j, int ti, int tj, const PairTable** table) const {
+  *table = &continuation_tables_[PairIndex(i, j, vehicle_count())];
+  const int last = levels_ - 1;
+  int a = continuation_sequence_[i][ti - lattices_[i].level_trajectory_begin(last)];
+  int b = continuation_sequence_[j][tj - lattices_[j].level_trajectory_begin(last)];
+  if (i > j) std::swap(a, b);
+  return size_t(a) * (*table)->cols + b;
+}
+
+float GameTree::PairGap(int level, int i, int j, int ti, int tj) const {
+  const PairTable* t = nullptr;
+  const size_t cell = StepCell(level, i, j, ti, tj, &t);
+  const float gap = Gaps(*t)[cell];
   if (!std::isnan(gap)) return gap;
   return static_cast<float>(
       MinGapOverSamples(lattices_[i].trajectories()[ti].step, scenario_.vehicles[i],
@@ -630,19 +665,15 @@ float GameTree::PairGap(int level, int i, int j, int ti, int tj) const {
 }
 
 float GameTree::PairSafety(int level, int i, int j, int ti, int tj) const {
-  const PairTable& t = Table(level, i, j);
-  int a = ti - lattices_[i].level_trajectory_begin(level);
-  int b = tj - lattices_[j].level_trajectory_begin(level);
-  if (i > j) std::swap(a, b);
-  return Values(t)[size_t(a) * t.cols + b];
+  const PairTable* t = nullptr;
+  const size_t cell = StepCell(level, i, j, ti, tj, &t);
+  return Values(*t)[cell];
 }
 
 float GameTree::PairContinuationGap(int i, int j, int ti, int tj) const {
-  const PairTable& t = continuation_tables_[PairIndex(i, j, vehicle_count())];
-  int a = ti - lattices_[i].level_trajectory_begin(levels_ - 1);
-  int b = tj - lattices_[j].level_trajectory_begin(levels_ - 1);
-  if (i > j) std::swap(a, b);
-  const float gap = Gaps(t)[size_t(a) * t.cols + b];
+  const PairTable* t = nullptr;
+  const size_t cell = ContinuationCell(i, j, ti, tj, &t);
+  const float gap = Gaps(*t)[cell];
   if (!std::isnan(gap)) return gap;
   return static_cast<float>(MinGapOverSamples(lattices_[i].continuation(ti), scenario_.vehicles[i],
                                               lattices_[j].continuation(tj), scenario_.vehicles[j])
@@ -664,6 +695,9 @@ size_t GameTree::memory_bytes() const {
   for (const auto& v : safety_edges_) bytes += v.size() * sizeof(float);
   bytes += continuation_safety_.size() * sizeof(float);
   bytes += pair_store_.size() * sizeof(float);
+  for (const auto& levels : step_sequence_)
+    for (const auto& rows : levels) bytes += rows.size() * sizeof(int);
+  for (const auto& rows : continuation_sequence_) bytes += rows.size() * sizeof(int);
   for (const auto& e : edge_begin_) bytes += e.size() * sizeof(int64_t);
   for (const VehicleLattice& l : lattices_) {
     for (const Trajectory& t : l.trajectories())

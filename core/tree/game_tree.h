@@ -147,15 +147,20 @@ class GameTree {
  private:
   // the large arrays, written once and read by every solve (huge pages where available)
   using FloatArray = std::vector<float, HugePageAllocator<float>>;
-  // a table over two vehicles' trajectories of a level, rows by the lower vehicle index,
-  // stored in pair_store_ from `begin`: the footprint gaps [m] (NaN beyond the saturation
-  // distance: PairGap computes them), then u_s of each pair
+  // a table over two vehicles' distinct sample sequences of a level (many histories reach
+  // the same trajectory: each distinct sequence is one row or column), rows by the lower
+  // vehicle index, stored in pair_store_ from `begin`: the footprint gaps [m] (NaN beyond the
+  // saturation distance: PairGap computes them), then u_s of each pair
   struct PairTable {
     int rows = 0, cols = 0;
     size_t begin = 0;
     size_t cells() const { return size_t(rows) * cols; }
   };
   const PairTable& Table(int level, int i, int j) const;
+  // the cell of trajectories ti of i and tj of j (lattice-wide) in the level's step table,
+  // or in the continuation table, and that table
+  size_t StepCell(int level, int i, int j, int ti, int tj, const PairTable** table) const;
+  size_t ContinuationCell(int i, int j, int ti, int tj, const PairTable** table) const;
   float* Gaps(const PairTable& t) { return pair_store_.data() + t.begin; }
   float* Values(const PairTable& t) { return pair_store_.data() + t.begin + t.cells(); }
   const float* Gaps(const PairTable& t) const { return pair_store_.data() + t.begin; }
@@ -169,8 +174,11 @@ class GameTree {
   void ComputeProgress();
   // LikeLatticeNode and LikeNode: from the trajectories (or each node itself, `identity`)
   void IndexLikeNodes(bool identity);
-  // sizes every pair table and allocates their common store
+  // sizes every pair table over the distinct sequences and allocates their common store
   void LayOutPairTables();
+  // every trajectory its own sequence (a synthetic game's utilities are arbitrary per
+  // trajectory)
+  void IndexSequencesIdentity();
   void BuildPairTables();
   void BuildEdges();
   // the edges of nodes [node_begin, node_end) of level k (BuildEdges runs blocks in parallel)
@@ -192,6 +200,13 @@ class GameTree {
   std::vector<std::vector<int64_t>> like_node_;            // [level][node]
   std::vector<std::vector<PairTable>> pair_tables_;        // [level][pair]
   std::vector<PairTable> continuation_tables_;             // [pair], last level
+  // the distinct sequence of each trajectory: steps [vehicle][level][trajectory - the
+  // level's first], continuations [vehicle][last-level trajectory - the level's first]; the
+  // number of distinct sequences, [vehicle][level] and [vehicle]
+  std::vector<std::vector<std::vector<int>>> step_sequence_;
+  std::vector<std::vector<int>> continuation_sequence_;
+  std::vector<std::vector<int>> step_sequence_count_;
+  std::vector<int> continuation_sequence_count_;
   FloatArray pair_store_;                                  // every pair table, one block
   std::vector<FloatArray> safety_edges_;                   // [level][edge * N + i]
   FloatArray continuation_safety_;                         // [edge * N + i], last level
