@@ -87,11 +87,11 @@ size_t SolvePlays(SolveSession& session, const std::vector<PlayRequest>& request
 /// jobs run one after another, with two threads or more one of them (QLk's) beside the
 /// others on a thread of its own (AheadJob::PrepareBeside). The results are unchanged;
 /// SolvePlay then finds them in the session. For callers that solve many runs on one tree
-/// (`gdch solve --types all`, and on one thread per game or state the match rates and sweeps,
-/// for the work it shares across types: level-k and robust for every own type together, the
-/// last level's best-response tables across type profiles). `stop`, when given, interrupts it (what was solved is kept). `progress`,
-/// when given, is called on the calling thread with the share of the plan's jobs done, in
-/// [0, 1], after each job (1 at the end).
+/// (`gdch solve --types all`; match rates and sweeps, on one thread per game or state, for
+/// the work it shares across types: level-k and robust for every own type together, the last
+/// level's best-response tables across type profiles). `stop`, when given, interrupts it
+/// (what was solved is kept). `progress`, when given, is called on the calling thread with
+/// the share of the plan's jobs done, in [0, 1], after each job (1 at the end).
 void PrepareRuns(SolveSession& session, const std::vector<std::vector<VehicleModel>>& assignments,
                  const std::vector<std::vector<double>>& combinations, int threads = 0,
                  const std::function<bool()>& stop = {},

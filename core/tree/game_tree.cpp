@@ -325,7 +325,7 @@ void GameTree::IndexLikeNodes(bool identity) {
   }
 }
 
-// [SECTION] pair tables: footprint gaps computed once per pair of trajectories
+// [SECTION] pair tables: footprint gaps computed once per pair of distinct sequences
 
 void GameTree::IndexSequencesIdentity() {
   const int n = vehicle_count();

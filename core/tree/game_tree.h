@@ -40,7 +40,9 @@ struct SyntheticGame {
 /// pairwise footprint gaps per level (tables over the vehicles' level-k trajectories), and from
 /// them each edge's safety u_s per vehicle (against the nearest other vehicle); progress per
 /// trajectory; for the last level, the continuation's safety and progress. Solving for any
-/// type combination reads these arrays and never recomputes geometry.
+/// type combination reads these arrays and never recomputes geometry. The pair tables are
+/// kept over each vehicle's distinct sample sequences (trajectories many histories reach are
+/// the same bit for bit), each trajectory naming its sequence.
 ///
 /// Joint nodes of level k are numbered in mixed radix over the vehicles' level-k lattice
 /// nodes; edges of level k are numbered consecutively, node by node.

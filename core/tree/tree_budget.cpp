@@ -22,7 +22,9 @@ double TreeBytes(int vehicles, const std::vector<double>& edges_per_level,
   for (int k = 0; k < levels; ++k) {
     // one float of safety per vehicle per edge, and the continuation's at the last level
     bytes += edges_per_level[k] * vehicles * sizeof(float) * (k + 1 == levels ? 2 : 1);
-    // pair tables: gap and value per pair of trajectories (and continuation at the last level)
+    // pair tables: gap and value per pair of trajectories (and continuation at the last level);
+    // the tree stores them over the distinct sequences, which are known only once the
+    // trajectories are packed, so this bounds them from above
     for (int i = 0; i < vehicles; ++i)
       for (int j = i + 1; j < vehicles; ++j)
         bytes += trajectories_per_level[i][k] * trajectories_per_level[j][k] * 2 * sizeof(float) * (k + 1 == levels ? 2 : 1);
