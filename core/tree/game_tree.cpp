@@ -484,10 +484,8 @@ void GameTree::BuildPairTables() {
   // PairGap, which computes them when asked
   const double far = safety_.SaturationDistance();
   const DistinctSequences sequences = PackDistinctSequences(lattices_, levels_, threads_);
-  step_sequence_.assign(n, std::vector<std::vector<int>>(levels_));
-  step_sequence_count_.assign(n, std::vector<int>(levels_));
-  continuation_sequence_.assign(n, {});
-  continuation_sequence_count_.assign(n, 0);
+  // sized as the identity, then each trajectory's distinct sequence
+  IndexSequencesIdentity();
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < levels_; ++k) {
       step_sequence_[i][k] = sequences.steps[i][k].index;
