@@ -47,7 +47,7 @@ Scene BuildUtilityMatrix(const UtilityViewOptions& o, int width, int height) {
   const double left = 70, bottom = 60, top = 40, bar_w = 90;
   const double cell = std::max(4.0, std::min((width - left - bar_w - 20) / std::max(cols, 1), (height - bottom - top) / std::max(rows, 1)));
   const double gx = left, gy = height - top - rows * cell;
-  const int64_t edge_begin = tree.edge_begin(o.level, o.node);
+  const int64_t first_row = tree.utility_row(o.level, o.node);
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       int64_t action = 0;
@@ -55,7 +55,7 @@ Scene BuildUtilityMatrix(const UtilityViewOptions& o, int width, int height) {
         const int local = i == o.row_vehicle ? r : i == o.column_vehicle ? c : (i < static_cast<int>(o.fixed.size()) ? o.fixed[i] : 0);
         action += std::min(local, std::max(count[i] - 1, 0)) * stride[i];
       }
-      const double v = tree.safety(o.level, edge_begin + action, o.row_vehicle);
+      const double v = tree.row_safety(o.level, first_row + action, o.row_vehicle);
       // row 0 at the top
       const double y1 = gy + (rows - r) * cell, y0 = y1 - cell;
       scene.Add(MakeRect(gx + c * cell, y0, gx + (c + 1) * cell - 1, y1 - 1, UtilityColor(v), "cell:" + std::to_string(r) + ":" + std::to_string(c)));

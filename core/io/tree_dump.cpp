@@ -111,14 +111,14 @@ Json ActionsJson(const GameTree& tree, const NodeView& view) {
     Json members = Json::array(), safety = Json::array();
     for (int i = 0; i < n; ++i) {
       members.push_back(view.Trajectory(i, a));
-      safety.push_back(tree.safety(level, view.edge_begin + a, i));
+      safety.push_back(tree.row_safety(level, view.utility_row + a, i));
     }
     Json ja = {{"members", members},
                {"safety", safety},
                {"min_gap_m", tree.EdgeMinGap(level, view.node, a)}};
     if (last) {
       Json cont = Json::array();
-      for (int i = 0; i < n; ++i) cont.push_back(tree.continuation_safety(view.edge_begin + a, i));
+      for (int i = 0; i < n; ++i) cont.push_back(tree.row_continuation_safety(view.utility_row + a, i));
       ja["continuation_safety"] = cont;
       // the smallest footprint gap over the continuation, of any pair [m]
       float gap = std::numeric_limits<float>::infinity();

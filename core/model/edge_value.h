@@ -12,12 +12,12 @@
 
 namespace gdch {
 
-/// Value of a last-level edge (tree-wide index) for vehicle i playing `trajectory` in it: its
-/// step followed by the continuation.
-inline PathValue LeafEdgeValue(const GameTree& tree, const ValueRule& rule, int64_t edge, int i,
+/// Value of a last-level edge (its utility row, GameTree::utility_row) for vehicle i playing
+/// `trajectory` in it: its step followed by the continuation.
+inline PathValue LeafEdgeValue(const GameTree& tree, const ValueRule& rule, int64_t row, int i,
                                int trajectory) {
-  return rule.Leaf(tree.safety(tree.levels() - 1, edge, i), tree.progress(i, trajectory),
-                   tree.continuation_safety(edge, i), tree.continuation_progress(i, trajectory));
+  return rule.Leaf(tree.row_safety(tree.levels() - 1, row, i), tree.progress(i, trajectory),
+                   tree.row_continuation_safety(row, i), tree.continuation_progress(i, trajectory));
 }
 
 /// A last-level edge's utilities for vehicle i and the parts of its value that do not depend
@@ -26,11 +26,11 @@ inline PathValue LeafEdgeValue(const GameTree& tree, const ValueRule& rule, int6
 struct LeafEdgeParts {
   double step_safety, step_progress, cont_safety, cont_progress;
   double safety, progress;  // the backed-up means (ValueRule::LeafSafety, LeafProgress)
-  LeafEdgeParts(const GameTree& tree, const ValueRule& any_rule, int64_t edge, int i,
+  LeafEdgeParts(const GameTree& tree, const ValueRule& any_rule, int64_t row, int i,
                 int trajectory)
-      : step_safety(tree.safety(tree.levels() - 1, edge, i)),
+      : step_safety(tree.row_safety(tree.levels() - 1, row, i)),
         step_progress(tree.progress(i, trajectory)),
-        cont_safety(tree.continuation_safety(edge, i)),
+        cont_safety(tree.row_continuation_safety(row, i)),
         cont_progress(tree.continuation_progress(i, trajectory)),
         safety(any_rule.LeafSafety(step_safety, cont_safety)),
         progress(any_rule.LeafProgress(step_progress, cont_progress)) {}
@@ -46,9 +46,9 @@ struct LeafEdgeParts {
 /// EdgeValue for vehicle i playing trajectory `trajectory` (lattice-wide) in `action`.
 inline PathValue EdgeValueOf(const GameTree& tree, const ValueRule& rule, const NodeView& view,
                              int64_t action, int i, int trajectory, const PathValue& child) {
-  const int64_t edge = view.edge_begin + action;
-  if (view.level + 1 == tree.levels()) return LeafEdgeValue(tree, rule, edge, i, trajectory);
-  return rule.Step(tree.safety(view.level, edge, i), tree.progress(i, trajectory), child,
+  const int64_t row = view.utility_row + action;
+  if (view.level + 1 == tree.levels()) return LeafEdgeValue(tree, rule, row, i, trajectory);
+  return rule.Step(tree.row_safety(view.level, row, i), tree.progress(i, trajectory), child,
                    view.level);
 }
 

@@ -246,7 +246,7 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
     for (int64_t e = 0; e < view.actions; ++e) {
       if (!AllOthersBelieved(believed, locals, e, n, i)) continue;
       // LeafEdgeValue's operations, its type-free parts once
-      const LeafEdgeParts parts(tree, shared, view.edge_begin + e, i,
+      const LeafEdgeParts parts(tree, shared, view.utility_row + e, i,
                                 view.first[i] + locals.Local(e, i));
       for (auto& s : solvers) {
         Pair& pair = s->pairs_.emplace_back();

@@ -20,6 +20,7 @@ struct NodeView {
   std::array<int, kMaxVehicles> count{};   // its number of trajectories
   std::array<int64_t, kMaxVehicles> stride{};
   int64_t edge_begin = 0;
+  int64_t utility_row = 0;  // the row of action 0 in the edge safeties (GameTree::utility_row)
   int64_t actions = 0;
 
   int Local(int vehicle, int64_t action) const {
@@ -73,6 +74,7 @@ inline NodeView MakeNodeView(const GameTree& tree, int level, int64_t node) {
     stride *= ln.trajectory_count;
   }
   v.edge_begin = tree.edge_begin(level, node);
+  v.utility_row = tree.utility_row(level, node);
   v.actions = tree.action_count(level, node);
   return v;
 }

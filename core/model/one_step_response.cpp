@@ -43,7 +43,7 @@ Solution ExtremalResponse(SolveSession& session, const ModelQuery& q, int level,
   table.Fit(view);
   for (int64_t e = 0; e < view.actions; ++e) {
     const int a = table.Local(e, i);
-    const double u = CombinedUtility(tree.safety(level, view.edge_begin + e, i), tree.progress(i, view.first[i] + a),
+    const double u = CombinedUtility(tree.row_safety(level, view.utility_row + e, i), tree.progress(i, view.first[i] + a),
                                      q.own_type(), agg);
     value[a] = best_case ? std::max(value[a], u) : std::min(value[a], u);
   }

@@ -47,7 +47,7 @@ QuantalMaxmax::QuantalMaxmax(const GameTree& tree, std::shared_ptr<const SliceOf
       u.assign(view.count[j], -1e300);
       for (int64_t e = 0; e < view.actions; ++e) {
         const int b = locals.Local(e, j);
-        u[b] = std::max(u[b], CombinedUtility(tree.safety(level, view.edge_begin + e, j),
+        u[b] = std::max(u[b], CombinedUtility(tree.row_safety(level, view.utility_row + e, j),
                                               tree.progress(j, view.first[j] + b), gamma, agg));
       }
     }

@@ -171,7 +171,7 @@ void FillLeafParts(const GameTree& tree, const ValueRule& any_rule, int i, const
                    const LocalIndexTable& locals, std::vector<LeafEdgeParts>* parts) {
   parts->clear();
   for (int64_t e = 0; e < view.actions; ++e)
-    parts->emplace_back(tree, any_rule, view.edge_begin + e, i, view.first[i] + locals.Local(e, i));
+    parts->emplace_back(tree, any_rule, view.utility_row + e, i, view.first[i] + locals.Local(e, i));
 }
 
 // Vehicle i's level-1 response at one node for the K profiles of a batch at once.
@@ -208,7 +208,7 @@ void SolveQlkNode(const GameTree& tree, const ValueRule& rule, int i, double lam
       for (int64_t e = 0; e < view.actions; ++e) {
         const int t = view.first[i] + locals.Local(e, i);
         x.value[size_t(e)] =
-            rule.Step(tree.safety(level, view.edge_begin + e, i), tree.progress(i, t),
+            rule.Step(tree.row_safety(level, view.utility_row + e, i), tree.progress(i, t),
                       child_value(k, ChildAt(children, view, locals, e)), level);
       }
       one[0] = level0[k];

@@ -224,7 +224,7 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
       for (auto& s : solvers) s->values_.resize(view.actions);
       for (int64_t e = 0; e < view.actions; ++e) {
         // LeafEdgeValue's operations, its type-free parts once
-        const LeafEdgeParts parts(tree, shared, view.edge_begin + e, i,
+        const LeafEdgeParts parts(tree, shared, view.utility_row + e, i,
                                   view.first[i] + locals.Local(e, i));
         for (auto& s : solvers) parts.WriteFor(s->rule_, &s->values_[e]);
       }

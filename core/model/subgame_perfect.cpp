@@ -140,8 +140,8 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
     step_safety.resize(size_t(view.actions));
     cont_safety.resize(size_t(view.actions));
     for (int64_t a = 0; a < view.actions; ++a) {
-      step_safety[size_t(a)] = tree.safety(last, view.edge_begin + a, i);
-      cont_safety[size_t(a)] = tree.continuation_safety(view.edge_begin + a, i);
+      step_safety[size_t(a)] = tree.row_safety(last, view.utility_row + a, i);
+      cont_safety[size_t(a)] = tree.row_continuation_safety(view.utility_row + a, i);
     }
     // every type's scores; with four types or more (of one game) each of a score's four
     // cases is computed once and each type takes its own (LeafScoreCase: the same operations,
@@ -235,7 +235,7 @@ const LeafBestResponses& LeafBestResponsesFor(SolveSession& session, int i, cons
 
 struct SubgamePerfect::LeafBuffer {
   std::vector<PathValue> values;  // [node * N + i] (see leaf_values_)
-  std::vector<int64_t> edge;      // [node] the selected edge, -1 at a dead end
+  std::vector<int64_t> row;       // [node] the selected edge's utility row, -1 at a dead end
   std::vector<int> trajectory;    // [node * N + i] vehicle i's trajectory in it
 };
 
@@ -323,9 +323,9 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
   // the last level's selected edges and the vehicles' trajectories in them: their values are
   // read from the tree's edge arrays after, prefetched ahead (scattered reads, a cache miss
   // each otherwise)
-  std::vector<int64_t>& leaf_edge = buffer.edge;
+  std::vector<int64_t>& leaf_row = buffer.row;
   std::vector<int>& leaf_trajectory = buffer.trajectory;
-  leaf_edge.assign(size_t(nodes), -1);
+  leaf_row.assign(size_t(nodes), -1);
   leaf_trajectory.resize(size_t(nodes) * n);
   for (int64_t node = 0; node < nodes; ++node) {
     const int64_t selected = selected_[last][size_t(node)];
@@ -334,7 +334,7 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
       continue;
     }
     const NodeView view = MakeNodeView(tree_, last, node);
-    leaf_edge[size_t(node)] = view.edge_begin + selected;
+    leaf_row[size_t(node)] = view.utility_row + selected;
     for (int i = 0; i < n; ++i)
       leaf_trajectory[size_t(node) * n + i] = view.Trajectory(i, selected);
   }
@@ -344,12 +344,12 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
   constexpr int64_t kAhead = 16;
   for (int64_t node = 0; node < nodes; ++node) {
     const int64_t ahead = node + kAhead;
-    if (ahead < nodes && leaf_edge[size_t(ahead)] >= 0 && FirstOfKind(tree_, last, ahead)) {
-      __builtin_prefetch(tree_.safety_row(last, leaf_edge[size_t(ahead)]));
-      __builtin_prefetch(tree_.continuation_safety_row(leaf_edge[size_t(ahead)]));
+    if (ahead < nodes && leaf_row[size_t(ahead)] >= 0 && FirstOfKind(tree_, last, ahead)) {
+      __builtin_prefetch(tree_.row_safeties(last, leaf_row[size_t(ahead)]));
+      __builtin_prefetch(tree_.row_continuation_safeties(leaf_row[size_t(ahead)]));
     }
-    const int64_t edge = leaf_edge[size_t(node)];
-    if (edge < 0) continue;
+    const int64_t row = leaf_row[size_t(node)];
+    if (row < 0) continue;
     const int64_t like = tree_.LikeNode(last, node);
     if (like != node) {
       std::copy(&leaf[size_t(like) * n], &leaf[size_t(like + 1) * n], &leaf[size_t(node) * n]);
@@ -357,7 +357,7 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
     }
     for (int i = 0; i < n; ++i)
       leaf[size_t(node) * n + i] =
-          LeafEdgeValue(tree_, rules_[i], edge, i, leaf_trajectory[size_t(node) * n + i]);
+          LeafEdgeValue(tree_, rules_[i], row, i, leaf_trajectory[size_t(node) * n + i]);
   }
   // bottom-up: a node's payoffs need the selected equilibria below it
   NodeScratch scratch;
@@ -518,10 +518,11 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch, bool
   scratch.locals.Fit(view);
   const LocalIndexTable& locals = scratch.locals;
   auto leaf_score = [&](int64_t a, int i) {
-    const int64_t e = view.edge_begin + a;
+    const int64_t row = view.utility_row + a;
     const int t = view.first[i] + locals.Local(a, i);
-    return rules_[i].LeafScore(tree_.safety(level, e, i), tree_.progress(i, t),
-                               tree_.continuation_safety(e, i), tree_.continuation_progress(i, t));
+    return rules_[i].LeafScore(tree_.row_safety(level, row, i), tree_.progress(i, t),
+                               tree_.row_continuation_safety(row, i),
+                               tree_.continuation_progress(i, t));
   };
   equilibria.clear();
   bool full_scores = true;
@@ -553,10 +554,10 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch, bool
     for (int64_t a = 0; a < view.actions; ++a) {
       int64_t child = 0;
       for (int i = 0; i < n; ++i) child += children.term[i][locals.Local(a, i)];
-      const int64_t e = view.edge_begin + a;
+      const int64_t row = view.utility_row + a;
       for (int i = 0; i < n; ++i)
         score[size_t(a) * n + i] = rules_[i].StepScore(
-            tree_.safety(level, e, i), tree_.progress(i, view.first[i] + locals.Local(a, i)),
+            tree_.row_safety(level, row, i), tree_.progress(i, view.first[i] + locals.Local(a, i)),
             Value(level + 1, child, i), level);
     }
     // best responses: the best score over each vehicle's own actions with the others fixed
@@ -696,10 +697,10 @@ PathValue SubgamePerfect::ActionValue(const NodeView& view, int64_t action, int 
 double SubgamePerfect::ActionSafety(const NodeView& view, int64_t action, int vehicle) const {
   const int last = tree_.levels() - 1;
   const ValueRule& rule = rules_[vehicle];
-  const int64_t edge = view.edge_begin + action;
+  const int64_t row = view.utility_row + action;
   if (view.level == last)
-    return rule.LeafSafety(tree_.safety(last, edge, vehicle),
-                           tree_.continuation_safety(edge, vehicle));
+    return rule.LeafSafety(tree_.row_safety(last, row, vehicle),
+                           tree_.row_continuation_safety(row, vehicle));
   // deeper, or while the last level's values are in the buffer: the whole value
   if (view.level + 1 < last || leaf_values_) return ActionValue(view, action, vehicle).safety;
   // the child is a last-level node: its value's safety is its selected edge's (Leaf's)
@@ -707,11 +708,11 @@ double SubgamePerfect::ActionSafety(const NodeView& view, int64_t action, int ve
   const int64_t selected = Selected(last, child);
   double child_safety = rule.DeadEnd().safety;
   if (selected >= 0) {
-    const int64_t child_edge = tree_.edge_begin(last, child) + selected;
-    child_safety = rule.LeafSafety(tree_.safety(last, child_edge, vehicle),
-                                   tree_.continuation_safety(child_edge, vehicle));
+    const int64_t child_row = tree_.utility_row(last, child) + selected;
+    child_safety = rule.LeafSafety(tree_.row_safety(last, child_row, vehicle),
+                                   tree_.row_continuation_safety(child_row, vehicle));
   }
-  return rule.StepSafety(tree_.safety(view.level, edge, vehicle), child_safety, view.level);
+  return rule.StepSafety(tree_.row_safety(view.level, row, vehicle), child_safety, view.level);
 }
 
 namespace {

@@ -323,6 +323,26 @@ void GameTree::IndexLikeNodes(bool identity) {
       like_node_[k][size_t(node)] = NodeOf(k, members.data());
     }
   }
+  IndexUtilityRows();
+}
+
+void GameTree::IndexUtilityRows() {
+  utility_row_.assign(levels_, {});
+  row_count_.assign(levels_, 0);
+  for (int k = 0; k < levels_; ++k) {
+    utility_row_[k].resize(size_t(node_count_[k]));
+    int64_t rows = 0;
+    for (int64_t node = 0; node < node_count_[k]; ++node) {
+      const int64_t like = like_node_[k][size_t(node)];
+      if (like != node) {
+        utility_row_[k][size_t(node)] = utility_row_[k][size_t(like)];  // (like < node)
+        continue;
+      }
+      utility_row_[k][size_t(node)] = rows;
+      rows += action_count(k, node);
+    }
+    row_count_[k] = rows;
+  }
 }
 
 // [SECTION] pair tables: footprint gaps computed once per pair of distinct sequences
@@ -531,14 +551,14 @@ void GameTree::BuildPairTables() {
 void GameTree::BuildEdges() {
   const int n = vehicle_count();
   safety_edges_.resize(levels_);
-  int64_t edges = 0;
-  for (int k = 0; k < levels_; ++k) edges += edge_count_[k];
-  BuildProgress progress(build_progress_, kEdgesFrom, 1.0, edges);
+  int64_t rows = 0;
+  for (int k = 0; k < levels_; ++k) rows += row_count_[k];
+  BuildProgress progress(build_progress_, kEdgesFrom, 1.0, rows);
   for (int k = 0; k < levels_; ++k) {
     const bool last = k + 1 == levels_;
-    // unwritten until the blocks below write every edge (each thread touches its own pages)
-    safety_edges_[k].resize(size_t(edge_count_[k]) * n);
-    if (last) continuation_safety_.resize(size_t(edge_count_[k]) * n);
+    // unwritten until the blocks below write every row (each thread touches its own pages)
+    safety_edges_[k].resize(size_t(row_count_[k]) * n);
+    if (last) continuation_safety_.resize(size_t(row_count_[k]) * n);
     // nodes are independent: blocks of them over the cores (the result does not depend on how)
     // (a synthetic game, with no thread count, builds on the calling thread)
     const int64_t nodes = node_count_[k];
@@ -546,13 +566,12 @@ void GameTree::BuildEdges() {
     const int blocks = nodes < 64 ? 1 : 4 * workers;
     ParallelFor(size_t(blocks), workers, [&](size_t b, int) {
       const int64_t begin = nodes * int64_t(b) / blocks, end = nodes * int64_t(b + 1) / blocks;
-      BuildEdgeBlock(k, begin, end);
-      progress.Add(edge_begin_[k][end] - edge_begin_[k][begin]);
+      progress.Add(BuildEdgeBlock(k, begin, end));
     });
   }
 }
 
-void GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
+int64_t GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
   const int n = vehicle_count();
   const bool last = k + 1 == levels_;
   std::array<int, kMaxVehicles> members{}, traj{}, local{}, first{}, count{};
@@ -562,7 +581,10 @@ void GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
     step_row[i] = step_sequence_[i][k].data();
     if (last) continuation_row[i] = continuation_sequence_[i].data();
   }
+  int64_t rows = 0;
   for (int64_t node = node_begin; node < node_end; ++node) {
+    // a node like an earlier one reads that one's rows
+    if (like_node_[k][size_t(node)] != node) continue;
     NodeMembers(k, node, members.data());
     bool empty = false;
     for (int i = 0; i < n; ++i) {
@@ -574,10 +596,12 @@ void GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
     }
     if (empty) continue;
     // odometer over the joint actions, vehicle n-1 fastest
-    for (int64_t e = edge_begin_[k][node]; e < edge_begin_[k][node + 1]; ++e) {
+    const int64_t row_begin = utility_row_[k][size_t(node)], actions = action_count(k, node);
+    rows += actions;
+    for (int64_t row = row_begin; row < row_begin + actions; ++row) {
       for (int i = 0; i < n; ++i) traj[i] = first[i] + local[i];
-      float* out = &safety_edges_[k][size_t(e) * n];
-      float* cont = last ? &continuation_safety_[size_t(e) * n] : nullptr;
+      float* out = &safety_edges_[k][size_t(row) * n];
+      float* cont = last ? &continuation_safety_[size_t(row) * n] : nullptr;
       std::fill(out, out + n, 1.0f);
       if (cont) std::fill(cont, cont + n, 1.0f);
       for (int i = 0; i < n; ++i) {
@@ -601,9 +625,18 @@ void GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
       }
     }
   }
+  return rows;
 }
 
 // [SECTION] accessors
+
+int64_t GameTree::EdgeRow(int level, int64_t edge) const {
+  // the last node whose first edge is at most `edge` (nodes without actions share their
+  // first edge with the next: upper_bound skips past them)
+  const std::vector<int64_t>& begin = edge_begin_[level];
+  const int64_t node = std::upper_bound(begin.begin(), begin.end() - 1, edge) - begin.begin() - 1;
+  return utility_row_[level][size_t(node)] + (edge - begin[size_t(node)]);
+}
 
 int64_t GameTree::NodeOf(int level, const int* lattice_nodes) const {
   int64_t node = 0;
@@ -697,6 +730,7 @@ size_t GameTree::memory_bytes() const {
     for (const auto& rows : levels) bytes += rows.size() * sizeof(int);
   for (const auto& rows : continuation_sequence_) bytes += rows.size() * sizeof(int);
   for (const auto& e : edge_begin_) bytes += e.size() * sizeof(int64_t);
+  for (const auto& r : utility_row_) bytes += r.size() * sizeof(int64_t);
   for (const VehicleLattice& l : lattices_) {
     for (const Trajectory& t : l.trajectories())
       bytes += sizeof(Trajectory) + t.step.size() * sizeof(TrajectorySample) +

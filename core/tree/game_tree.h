@@ -109,21 +109,36 @@ class GameTree {
   /// (and from beliefs, where they are the same too) it computes alike at both.
   int64_t LikeNode(int level, int64_t node) const { return like_node_[level][size_t(node)]; }
 
-  /// Step safety of vehicle i on an edge of a level, in [-1, 1].
+  /// The row of a node's first joint action in the level's edge safeties: action a of the
+  /// node is row utility_row + a. Like nodes (LikeNode) share their rows, so the tables hold
+  /// each kind's edges once.
+  int64_t utility_row(int level, int64_t node) const { return utility_row_[level][size_t(node)]; }
+  /// Step safety of vehicle i in a row of a level, in [-1, 1].
+  float row_safety(int level, int64_t row, int vehicle) const {
+    return safety_edges_[level][row * vehicle_count() + vehicle];
+  }
+  /// Safety of vehicle i over the continuation in a row of the last level, in [-1, 1].
+  float row_continuation_safety(int64_t row, int vehicle) const {
+    return continuation_safety_[row * vehicle_count() + vehicle];
+  }
+  /// Where a row's step safeties (one per vehicle) and, at the last level, its
+  /// continuation safeties are stored: for prefetching ahead of scattered reads.
+  const float* row_safeties(int level, int64_t row) const {
+    return &safety_edges_[level][row * vehicle_count()];
+  }
+  const float* row_continuation_safeties(int64_t row) const {
+    return &continuation_safety_[row * vehicle_count()];
+  }
+  /// The row of an edge (tree-wide index of a level): finds its node, in time logarithmic
+  /// in the level's nodes. For tools and checks that walk edges; the solvers read rows.
+  int64_t EdgeRow(int level, int64_t edge) const;
+  /// Step safety of vehicle i on an edge of a level (by tree-wide index), in [-1, 1].
   float safety(int level, int64_t edge, int vehicle) const {
-    return safety_edges_[level][edge * vehicle_count() + vehicle];
+    return row_safety(level, EdgeRow(level, edge), vehicle);
   }
   /// Safety of vehicle i over the continuation of a last-level edge, in [-1, 1].
   float continuation_safety(int64_t edge, int vehicle) const {
-    return continuation_safety_[edge * vehicle_count() + vehicle];
-  }
-  /// Where an edge's step safeties (one per vehicle) and, at the last level, its
-  /// continuation safeties are stored: for prefetching ahead of scattered reads.
-  const float* safety_row(int level, int64_t edge) const {
-    return &safety_edges_[level][edge * vehicle_count()];
-  }
-  const float* continuation_safety_row(int64_t edge) const {
-    return &continuation_safety_[edge * vehicle_count()];
+    return row_continuation_safety(EdgeRow(levels_ - 1, edge), vehicle);
   }
   /// Step progress of a trajectory of vehicle i, and (last level) its continuation's, in [0, 1].
   float progress(int vehicle, int trajectory) const { return progress_[vehicle][trajectory]; }
@@ -174,8 +189,10 @@ class GameTree {
   void CheckSizeAgainstBudget();
   void Index();
   void ComputeProgress();
-  // LikeLatticeNode and LikeNode: from the trajectories (or each node itself, `identity`)
+  // LikeLatticeNode and LikeNode: from the trajectories (or each node itself, `identity`);
+  // then each node's utility row (a kind's rows follow the kinds before it)
   void IndexLikeNodes(bool identity);
+  void IndexUtilityRows();
   // sizes every pair table over the distinct sequences and allocates their common store
   void LayOutPairTables();
   // every trajectory its own sequence (a synthetic game's utilities are arbitrary per
@@ -184,7 +201,8 @@ class GameTree {
   void BuildPairTables();
   void BuildEdges();
   // the edges of nodes [node_begin, node_end) of level k (BuildEdges runs blocks in parallel)
-  void BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end);
+  // (the number of rows written)
+  int64_t BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end);
 
   Scenario scenario_;
   World world_;
@@ -200,6 +218,8 @@ class GameTree {
   std::vector<std::vector<int>> node_members_;             // per level, [node * n + i]
   std::vector<std::vector<int>> like_lattice_node_;        // [vehicle][lattice node]
   std::vector<std::vector<int64_t>> like_node_;            // [level][node]
+  std::vector<std::vector<int64_t>> utility_row_;          // [level][node]
+  std::vector<int64_t> row_count_;                         // [level] rows of the edge tables
   std::vector<std::vector<PairTable>> pair_tables_;        // [level][pair]
   std::vector<PairTable> continuation_tables_;             // [pair], last level
   // the distinct sequence of each trajectory: steps [vehicle][level][trajectory - the
@@ -210,8 +230,8 @@ class GameTree {
   std::vector<std::vector<int>> step_sequence_count_;
   std::vector<int> continuation_sequence_count_;
   FloatArray pair_store_;                                  // every pair table, one block
-  std::vector<FloatArray> safety_edges_;                   // [level][edge * N + i]
-  FloatArray continuation_safety_;                         // [edge * N + i], last level
+  std::vector<FloatArray> safety_edges_;                   // [level][row * N + i]
+  FloatArray continuation_safety_;                         // [row * N + i], last level
   std::vector<std::vector<float>> progress_;               // [vehicle][trajectory]
   std::vector<std::vector<float>> continuation_progress_;  // [vehicle][last-level trajectory]
   TreeSizeEstimate estimate_;
