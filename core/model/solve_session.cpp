@@ -74,8 +74,15 @@ const std::vector<float>& SolveSession::StepSafety(StepSafetyReference reference
   std::vector<float>& slot = table->at(level, node);
   if (slot.empty()) {
     RequireWritable("step safety");
-    const NodeView view = MakeNodeView(tree_, level, node);
-    slot = ComputeStepSafety(reference, view, vehicle);
+    // a node like an earlier one (GameTree::LikeNode) has its trajectories and states in
+    // every number, so its row: copied (the table's rows do not move)
+    const int64_t like = tree_.LikeNode(level, node);
+    if (like != node) {
+      slot = StepSafety(reference, level, like, vehicle);
+    } else {
+      const NodeView view = MakeNodeView(tree_, level, node);
+      slot = ComputeStepSafety(reference, view, vehicle);
+    }
   }
   return slot;
 }
