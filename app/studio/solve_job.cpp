@@ -72,8 +72,13 @@ void SolveJob::Run(Scenario scenario, std::string model, std::vector<double> typ
     // the tree: pair tables over every trajectory pair (the longest phase)
     out->scenario = scenario;
     progress_ = 0.0;
+    // (a cancel abandons the build at its next report, so that a new drag position does not
+    // wait for a tree nobody will see)
     out->tree = std::make_unique<GameTree>(out->scenario, 0, GameTree::LikeNodes::kFind,
-                                           [this](double f) { progress_ = f; });
+                                           [this](double f) {
+                                             if (cancel_) throw std::runtime_error("cancelled");
+                                             progress_ = f;
+                                           });
     if (cancel_) throw std::runtime_error("cancelled");
     {
       std::lock_guard<std::mutex> lock(mutex_);
