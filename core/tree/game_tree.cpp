@@ -56,6 +56,7 @@ GameTree::GameTree(const Scenario& scenario, int threads, LikeNodes like,
   Index();
   ComputeProgress();
   IndexLikeNodes(like == LikeNodes::kNone);
+  CheckRowsAgainstBudget();
   BuildPairTables();
   BuildEdges();
   if (build_progress_) (*build_progress_)(1.0);
@@ -115,10 +116,33 @@ void GameTree::CheckSizeAgainstBudget() {
     exact.edges_per_level.push_back(edges);
     exact.total_edges += edges;
   }
-  exact.bytes = TreeBytes(n, exact.edges_per_level, traj);
+  // what the numbering and the like nodes take (known now), then the edge rows at most one
+  // per edge: the tree is refused here when its nodes alone exceed the budget, before they
+  // are numbered, and once the kinds of nodes are known when its rows do
+  exact.bytes = NodeIndexBytes(n, exact.nodes_per_level) + TreeBytes(n, exact.edges_per_level, traj);
   estimate_ = exact;
-  if (exact.bytes > game_.memory_budget_mib * 1024.0 * 1024.0)
-    throw ResourceError(exact.RefusalMessage(game_.memory_budget_mib));
+  const double nodes_and_trajectories =
+      NodeIndexBytes(n, exact.nodes_per_level) +
+      TreeBytes(n, std::vector<double>(size_t(levels_), 0.0), traj);
+  if (nodes_and_trajectories > game_.memory_budget_mib * 1024.0 * 1024.0) {
+    TreeSizeEstimate nodes_alone = exact;
+    nodes_alone.bytes = nodes_and_trajectories;
+    throw ResourceError(nodes_alone.RefusalMessage(game_.memory_budget_mib));
+  }
+}
+
+void GameTree::CheckRowsAgainstBudget() {
+  // the edge safeties are stored once per kind of node: the rows, not the edges, count
+  const int n = vehicle_count();
+  std::vector<double> rows(static_cast<size_t>(levels_));
+  std::vector<std::vector<double>> traj(n, std::vector<double>(static_cast<size_t>(levels_)));
+  for (int k = 0; k < levels_; ++k) {
+    rows[size_t(k)] = static_cast<double>(row_count_[size_t(k)]);
+    for (int i = 0; i < n; ++i) traj[i][size_t(k)] = lattices_[i].level_trajectory_count(k);
+  }
+  estimate_.bytes = NodeIndexBytes(n, estimate_.nodes_per_level) + TreeBytes(n, rows, traj);
+  if (estimate_.bytes > game_.memory_budget_mib * 1024.0 * 1024.0)
+    throw ResourceError(estimate_.RefusalMessage(game_.memory_budget_mib));
 }
 
 void GameTree::ComputeProgress() {

@@ -187,6 +187,8 @@ class GameTree {
   // (ResourceError), the numbering, the progress of every trajectory
   void BuildLattices();
   void CheckSizeAgainstBudget();
+  // the exact edge rows against the budget (ResourceError), once the like nodes are known
+  void CheckRowsAgainstBudget();
   void Index();
   void ComputeProgress();
   // LikeLatticeNode and LikeNode: from the trajectories (or each node itself, `identity`);

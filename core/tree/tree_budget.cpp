@@ -15,13 +15,13 @@ std::string TreeSizeEstimate::RefusalMessage(double budget_mib) const {
   return buf;
 }
 
-double TreeBytes(int vehicles, const std::vector<double>& edges_per_level,
+double TreeBytes(int vehicles, const std::vector<double>& rows_per_level,
                  const std::vector<std::vector<double>>& trajectories_per_level) {
-  const int levels = static_cast<int>(edges_per_level.size());
+  const int levels = static_cast<int>(rows_per_level.size());
   double bytes = 0.0;
   for (int k = 0; k < levels; ++k) {
-    // one float of safety per vehicle per edge, and the continuation's at the last level
-    bytes += edges_per_level[k] * vehicles * sizeof(float) * (k + 1 == levels ? 2 : 1);
+    // one float of safety per vehicle per row, and the continuation's at the last level
+    bytes += rows_per_level[k] * vehicles * sizeof(float) * (k + 1 == levels ? 2 : 1);
     // pair tables: gap and value per pair of trajectories (and continuation at the last level);
     // the tree stores them over the distinct sequences, which are known only once the
     // trajectories are packed, so this bounds them from above
@@ -33,6 +33,12 @@ double TreeBytes(int vehicles, const std::vector<double>& edges_per_level,
   for (int i = 0; i < vehicles; ++i)
     for (int k = 0; k < levels; ++k) bytes += trajectories_per_level[i][k] * 1200.0;
   return bytes;
+}
+
+double NodeIndexBytes(int vehicles, const std::vector<double>& nodes_per_level) {
+  double nodes = 0.0;
+  for (double count : nodes_per_level) nodes += count;
+  return nodes * (3 * sizeof(int64_t) + vehicles * sizeof(int));
 }
 
 TreeSizeEstimate UpperBoundTreeSize(const Scenario& s) {
@@ -53,7 +59,7 @@ TreeSizeEstimate UpperBoundTreeSize(const Scenario& s) {
     e.edges_per_level.push_back(edges);
     e.total_edges += edges;
   }
-  e.bytes = TreeBytes(n, e.edges_per_level, traj);
+  e.bytes = NodeIndexBytes(n, e.nodes_per_level) + TreeBytes(n, e.edges_per_level, traj);
   return e;
 }
 

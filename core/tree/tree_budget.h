@@ -24,9 +24,13 @@ struct TreeSizeEstimate {
   std::string RefusalMessage(double budget_mib) const;
 };
 
-/// Bytes the tree stores per edge and per pair-table entry (see GameTree).
-double TreeBytes(int vehicles, const std::vector<double>& edges_per_level,
+/// Bytes the tree stores per edge row (at most one per edge: like nodes share rows) and per
+/// pair-table entry (at most one per pair of trajectories: the tables are kept over distinct
+/// sequences), and per trajectory (see GameTree).
+double TreeBytes(int vehicles, const std::vector<double>& rows_per_level,
                  const std::vector<std::vector<double>>& trajectories_per_level);
+/// Bytes of the tree's per-node index: each node's first edge, members, like node and row.
+double NodeIndexBytes(int vehicles, const std::vector<double>& nodes_per_level);
 
 /// Upper bound from the counts: vehicle i has at most (wait + proceed)^(k+1) trajectories at
 /// level k, and level k has at most prod_i of those edges.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <set>
 #include <tuple>
@@ -261,6 +262,35 @@ TEST_CASE("a tree over the memory budget is refused before expansion, with the n
   CHECK(bound.edges_per_level[2] == 125.0 * 125.0 * 125.0);
   CHECK(tree.estimate().total_edges ==
         static_cast<double>(tree.edge_count(0) + tree.edge_count(1) + tree.edge_count(2)));
+}
+
+TEST_CASE("the budget counts the edge rows like nodes share, and bounds what the tree holds") {
+  // IC: one row per edge would be about 43 MiB; its kinds of nodes keep 18
+  const Scenario ic = test::Shipped("ic");
+  const GameTree full(ic);
+  const double row_mib = full.estimate().mib();
+  CHECK(full.memory_bytes() <= full.estimate().bytes);
+  const TreeSizeEstimate bound = UpperBoundTreeSize(ic);
+  REQUIRE(bound.mib() > 2.0 * row_mib);
+  // a budget between the two builds the tree: the rows fit
+  Scenario between = ic;
+  between.game.memory_budget_mib = 0.5 * (row_mib + bound.mib());
+  CHECK_NOTHROW(GameTree{between});
+  // a budget below the rows refuses it, naming what the rows need
+  Scenario below = ic;
+  below.game.memory_budget_mib = 0.9 * row_mib;
+  try {
+    GameTree tree(below);
+    FAIL("the tree was built");
+  } catch (const ResourceError& e) {
+    char need[32];
+    std::snprintf(need, sizeof need, "would need %.0f MiB", row_mib);
+    CHECK(std::string(e.what()).find(need) != std::string::npos);
+  }
+  // without like nodes every node has its own rows: more memory, still within its estimate
+  const GameTree own(ic, 0, GameTree::LikeNodes::kNone);
+  CHECK(own.memory_bytes() > full.memory_bytes());
+  CHECK(own.memory_bytes() <= own.estimate().bytes);
 }
 
 TEST_CASE("tree summary counts trajectories per vehicle, level and maneuver") {
