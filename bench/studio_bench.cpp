@@ -1,5 +1,6 @@
-// The studio's frame (building the whole UI and its draw lists, no GL) and the match rate
-// over synthetic games. Lattices are in the names.
+// The studio's frame (building the whole UI and its draw lists, no GL), an edit replayed
+// through AppState until its solution is current, and the match rate over synthetic games.
+// Lattices are in the names.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 #include <imgui.h>
