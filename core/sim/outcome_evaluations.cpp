@@ -14,14 +14,14 @@ size_t OutcomeEvaluations::ActionsHash::operator()(const std::vector<int64_t>& a
 void OutcomeEvaluations::Evaluate(RolloutOutcome* outcome) {
   auto it = paths_.find(outcome->actions);
   if (it == paths_.end()) {
-    RolloutOutcome evaluated;
-    evaluated.nodes = outcome->nodes;
-    evaluated.actions = outcome->actions;
-    EvaluateOutcome(tree_, &evaluated);
-    it = paths_.emplace(outcome->actions, std::move(evaluated)).first;
+    EvaluateOutcome(tree_, outcome);
+    paths_.emplace(outcome->actions,
+                   Evaluation{outcome->crash, outcome->crash_time_s, outcome->crash_a,
+                              outcome->crash_b, outcome->min_gap_m, outcome->maneuvers,
+                              outcome->success});
+    return;
   }
-  // what EvaluateOutcome writes; the path and its weight stay the outcome's own
-  const RolloutOutcome& e = it->second;
+  const Evaluation& e = it->second;
   outcome->crash = e.crash;
   outcome->crash_time_s = e.crash_time_s;
   outcome->crash_a = e.crash_a;

@@ -27,8 +27,17 @@ class OutcomeEvaluations {
   struct ActionsHash {
     size_t operator()(const std::vector<int64_t>& actions) const;
   };
+  // what EvaluateOutcome writes (the path is the key; the weight is each outcome's own)
+  struct Evaluation {
+    bool crash = false;
+    double crash_time_s = 0.0;
+    int crash_a = -1, crash_b = -1;
+    double min_gap_m = 0.0;
+    std::vector<std::vector<Maneuver>> maneuvers;
+    bool success = false;
+  };
   const GameTree& tree_;
-  std::unordered_map<std::vector<int64_t>, RolloutOutcome, ActionsHash> paths_;
+  std::unordered_map<std::vector<int64_t>, Evaluation, ActionsHash> paths_;
 };
 
 }  // namespace gdch

@@ -51,89 +51,99 @@ uint64_t Mix(uint64_t x) {
   return x ^ (x >> 31);
 }
 
-// depth-first enumeration; false when the outcome budget ran out
-bool Enumerate(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
-               PlayRule play, int level, int64_t node, double weight, RolloutOutcome& path, int64_t budget, std::vector<RolloutOutcome>& out) {
+// the nodes a play reaches, each with its vehicles' choices and the number of outcomes from
+// it, keyed by node * levels + level
+struct CountedNode {
+  std::vector<Choices> choices;
+  int64_t outcomes = 0;
+};
+using CountedPlay = std::unordered_map<int64_t, CountedNode>;
+
+// the choices of every vehicle at a node allow a joint action
+bool HasJointAction(const NodeView& view, const std::vector<Choices>& choices) {
+  if (view.actions == 0) return false;
+  for (const Choices& c : choices)
+    if (c.local.empty()) return false;
+  return true;
+}
+
+// the joint action of the choices `pick` (one index per vehicle) and their probability
+int64_t PickedAction(const NodeView& view, const std::vector<Choices>& choices,
+                     const std::vector<size_t>& pick, double* probability) {
+  int64_t action = 0;
+  for (int i = 0; i < view.vehicles; ++i) {
+    action += choices[i].local[pick[i]] * view.stride[i];
+    *probability *= choices[i].probability[pick[i]];
+  }
+  return action;
+}
+
+// the next combination of choices, vehicle n-1 fastest; false after the last
+bool NextPick(const std::vector<Choices>& choices, std::vector<size_t>& pick) {
+  for (int i = static_cast<int>(pick.size()) - 1; i >= 0; --i) {
+    if (++pick[i] < choices[i].local.size()) return true;
+    pick[i] = 0;
+  }
+  return false;
+}
+
+// the number of outcomes the play has from a node, at most `cap` (a count above it is
+// returned as cap + 1); each node once, its choices kept in `counted` for the enumeration,
+// so the cost is the nodes reached, not the outcomes
+int64_t CountOutcomes(SolveSession& session, const std::vector<VehicleModel>& assignment,
+                      const std::vector<double>& types, PlayRule play, int level, int64_t node,
+                      int64_t cap, CountedPlay& counted) {
   const GameTree& tree = session.tree();
+  const int64_t key = node * tree.levels() + level;
+  if (const auto it = counted.find(key); it != counted.end()) return it->second.outcomes;
   const NodeView view = MakeNodeView(tree, level, node);
-  const std::vector<Choices> choices = NodeChoices(session, assignment, types, play, level, node);
-  bool empty = view.actions == 0;
-  for (const Choices& c : choices) empty |= c.local.empty();
-  if (empty) {
+  CountedNode entry{NodeChoices(session, assignment, types, play, level, node), 0};
+  int64_t total = 0;
+  if (!HasJointAction(view, entry.choices)) {
+    total = 1;  // a dead end: one outcome ends here
+  } else {
+    std::vector<size_t> pick(view.vehicles, 0);
+    do {
+      double unused = 1.0;
+      const int64_t action = PickedAction(view, entry.choices, pick, &unused);
+      total += level + 1 == tree.levels()
+                   ? 1
+                   : CountOutcomes(session, assignment, types, play, level + 1,
+                                   tree.Child(level, node, action), cap, counted);
+    } while (total <= cap && NextPick(entry.choices, pick));
+    total = std::min(total, cap + 1);
+  }
+  entry.outcomes = total;
+  counted.emplace(key, std::move(entry));
+  return total;
+}
+
+// depth-first enumeration of a play counted in full (CountOutcomes at most the budget)
+void Enumerate(const GameTree& tree, const CountedPlay& counted, int level, int64_t node,
+               double weight, RolloutOutcome& path, std::vector<RolloutOutcome>& out) {
+  const NodeView view = MakeNodeView(tree, level, node);
+  const std::vector<Choices>& choices = counted.at(node * tree.levels() + level).choices;
+  if (!HasJointAction(view, choices)) {
     // a dead end before the horizon: the outcome ends here
-    if (static_cast<int64_t>(out.size()) >= budget) return false;
-    RolloutOutcome o = path;
+    RolloutOutcome& o = out.emplace_back(path);
     o.weight = weight;
-    out.push_back(std::move(o));
-    return true;
+    return;
   }
   std::vector<size_t> pick(view.vehicles, 0);
-  while (true) {
-    int64_t action = 0;
+  do {
     double w = weight;
-    for (int i = 0; i < view.vehicles; ++i) {
-      action += choices[i].local[pick[i]] * view.stride[i];
-      w *= choices[i].probability[pick[i]];
-    }
+    const int64_t action = PickedAction(view, choices, pick, &w);
     path.nodes.push_back(node);
     path.actions.push_back(action);
-    bool ok = true;
     if (level + 1 == tree.levels()) {
-      if (static_cast<int64_t>(out.size()) >= budget) ok = false;
-      else {
-        RolloutOutcome o = path;
-        o.weight = w;
-        out.push_back(std::move(o));
-      }
+      RolloutOutcome& o = out.emplace_back(path);
+      o.weight = w;
     } else {
-      ok = Enumerate(session, assignment, types, play, level + 1, tree.Child(level, node, action), w, path, budget, out);
+      Enumerate(tree, counted, level + 1, tree.Child(level, node, action), w, path, out);
     }
     path.nodes.pop_back();
     path.actions.pop_back();
-    if (!ok) return false;
-    int i = view.vehicles - 1;
-    for (; i >= 0; --i) {
-      if (++pick[i] < choices[i].local.size()) break;
-      pick[i] = 0;
-    }
-    if (i < 0) return true;
-  }
-}
-
-// the number of outcomes Enumerate would produce from a node, at most `cap` (a count above
-// it is returned as cap + 1); each node's count once (`counted`), so the cost is the nodes
-// reached, not the outcomes
-int64_t CountOutcomes(SolveSession& session, const std::vector<VehicleModel>& assignment,
-                      const std::vector<double>& types, PlayRule play, int level, int64_t node,
-                      int64_t cap, std::unordered_map<int64_t, int64_t>& counted) {
-  const GameTree& tree = session.tree();
-  const int64_t key = node * tree.levels() + level;
-  if (const auto it = counted.find(key); it != counted.end()) return it->second;
-  const NodeView view = MakeNodeView(tree, level, node);
-  const std::vector<Choices> choices = NodeChoices(session, assignment, types, play, level, node);
-  int64_t combinations = view.actions == 0 ? 0 : 1;
-  for (const Choices& c : choices) combinations *= static_cast<int64_t>(c.local.size());
-  int64_t total = 0;
-  if (combinations == 0) {
-    total = 1;  // a dead end: one outcome ends here
-  } else if (level + 1 == tree.levels()) {
-    total = std::min(combinations, cap + 1);
-  } else {
-    std::vector<size_t> pick(view.vehicles, 0);
-    for (int64_t k = 0; k < combinations && total <= cap; ++k) {
-      int64_t action = 0;
-      for (int i = 0; i < view.vehicles; ++i) action += choices[i].local[pick[i]] * view.stride[i];
-      total += CountOutcomes(session, assignment, types, play, level + 1,
-                             tree.Child(level, node, action), cap, counted);
-      for (int i = view.vehicles - 1; i >= 0; --i) {
-        if (++pick[i] < choices[i].local.size()) break;
-        pick[i] = 0;
-      }
-    }
-    total = std::min(total, cap + 1);
-  }
-  counted.emplace(key, total);
-  return total;
+  } while (NextPick(choices, pick));
 }
 
 RolloutOutcome SampleOne(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
@@ -210,16 +220,16 @@ SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>
   SimulationResult r;
   r.mode = options.mode;
   if (options.mode == ChoiceMode::kEnumerate) {
-    // counted first, so that a play with more outcomes than the budget is not enumerated up
-    // to the budget only to be sampled (Enumerate fails exactly when the count exceeds it)
-    std::unordered_map<int64_t, int64_t> counted;
+    // counted first: a play with more outcomes than the budget is sampled without being
+    // enumerated, and the enumeration reads the choices the count solved
+    CountedPlay counted;
     const int64_t count =
         CountOutcomes(session, assignment, types, options.play, 0, 0, options.max_outcomes, counted);
-    RolloutOutcome path;
-    if (count <= options.max_outcomes) r.outcomes.reserve(static_cast<size_t>(count));
-    if (count > options.max_outcomes ||
-        !Enumerate(session, assignment, types, options.play, 0, 0, 1.0, path, options.max_outcomes, r.outcomes)) {
-      r.outcomes.clear();
+    if (count <= options.max_outcomes) {
+      RolloutOutcome path;
+      r.outcomes.reserve(static_cast<size_t>(count));
+      Enumerate(tree, counted, 0, 0, 1.0, path, r.outcomes);
+    } else {
       r.mode = ChoiceMode::kSample;
       r.fell_back = true;
     }

@@ -98,17 +98,29 @@ void GameTree::BuildLattices() {
   }
 }
 
+namespace {
+
+// [vehicle][level] the lattice's trajectories (the budget's counts)
+std::vector<std::vector<double>> LevelTrajectoryCounts(const std::vector<VehicleLattice>& lattices,
+                                                       int levels) {
+  std::vector<std::vector<double>> counts(lattices.size(), std::vector<double>(size_t(levels)));
+  for (size_t i = 0; i < lattices.size(); ++i)
+    for (int k = 0; k < levels; ++k) counts[i][size_t(k)] = lattices[i].level_trajectory_count(k);
+  return counts;
+}
+
+}  // namespace
+
 void GameTree::CheckSizeAgainstBudget() {
   // exact counts from the lattices
   const int n = vehicle_count();
+  const std::vector<std::vector<double>> traj = LevelTrajectoryCounts(lattices_, levels_);
   TreeSizeEstimate exact;
   exact.exact = true;
   exact.levels = levels_;
-  std::vector<std::vector<double>> traj(n, std::vector<double>(levels_));
   for (int k = 0; k < levels_; ++k) {
     double nodes = 1.0, edges = 1.0;
     for (int i = 0; i < n; ++i) {
-      traj[i][k] = lattices_[i].level_trajectory_count(k);
       nodes *= lattices_[i].level_node_count(k);
       edges *= traj[i][k];
     }
@@ -116,31 +128,20 @@ void GameTree::CheckSizeAgainstBudget() {
     exact.edges_per_level.push_back(edges);
     exact.total_edges += edges;
   }
-  // what the numbering and the like nodes take (known now), then the edge rows at most one
-  // per edge: the tree is refused here when its nodes alone exceed the budget, before they
-  // are numbered, and once the kinds of nodes are known when its rows do
-  exact.bytes = NodeIndexBytes(n, exact.nodes_per_level) + TreeBytes(n, exact.edges_per_level, traj);
+  // all but the edge rows, which are known once the kinds of nodes are (CheckRowsAgainstBudget):
+  // a tree refused here is refused before its nodes are numbered
+  exact.bytes = NodeIndexBytes(n, exact.nodes_per_level) +
+                TreeBytes(n, std::vector<double>(size_t(levels_), 0.0), traj);
   estimate_ = exact;
-  const double nodes_and_trajectories =
-      NodeIndexBytes(n, exact.nodes_per_level) +
-      TreeBytes(n, std::vector<double>(size_t(levels_), 0.0), traj);
-  if (nodes_and_trajectories > game_.memory_budget_mib * 1024.0 * 1024.0) {
-    TreeSizeEstimate nodes_alone = exact;
-    nodes_alone.bytes = nodes_and_trajectories;
-    throw ResourceError(nodes_alone.RefusalMessage(game_.memory_budget_mib));
-  }
+  if (estimate_.bytes > game_.memory_budget_mib * 1024.0 * 1024.0)
+    throw ResourceError(estimate_.RefusalMessage(game_.memory_budget_mib));
 }
 
 void GameTree::CheckRowsAgainstBudget() {
   // the edge safeties are stored once per kind of node: the rows, not the edges, count
-  const int n = vehicle_count();
-  std::vector<double> rows(static_cast<size_t>(levels_));
-  std::vector<std::vector<double>> traj(n, std::vector<double>(static_cast<size_t>(levels_)));
-  for (int k = 0; k < levels_; ++k) {
-    rows[size_t(k)] = static_cast<double>(row_count_[size_t(k)]);
-    for (int i = 0; i < n; ++i) traj[i][size_t(k)] = lattices_[i].level_trajectory_count(k);
-  }
-  estimate_.bytes = NodeIndexBytes(n, estimate_.nodes_per_level) + TreeBytes(n, rows, traj);
+  const std::vector<double> rows(row_count_.begin(), row_count_.end());
+  estimate_.bytes = NodeIndexBytes(vehicle_count(), estimate_.nodes_per_level) +
+                    TreeBytes(vehicle_count(), rows, LevelTrajectoryCounts(lattices_, levels_));
   if (estimate_.bytes > game_.memory_budget_mib * 1024.0 * 1024.0)
     throw ResourceError(estimate_.RefusalMessage(game_.memory_budget_mib));
 }

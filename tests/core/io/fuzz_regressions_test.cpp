@@ -9,6 +9,7 @@
 #include "core/data/commonroad_import.h"
 #include "core/io/scenario_json.h"
 #include "tests/core/test_util.h"
+#include "tests/fuzz/commonroad_import_runs.h"
 
 // every scenario file the fuzzers once crashed on is accepted, or refused with an InputError
 // that says what is wrong; the folder must hold some (an empty or moved folder fails)
@@ -41,11 +42,8 @@ TEST_CASE("fuzz regressions of the CommonRoad import import or fail cleanly") {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     CAPTURE(entry.path().string());
     const std::string text = gdch::ReadFile(entry.path().string());
-    gdch::CommonRoadImportOptions near;
-    near.time_s = 0.1;
-    near.near = gdch::Vec2(0, 0);
-    near.radius_m = 30.0;
-    for (const gdch::CommonRoadImportOptions& options : {gdch::CommonRoadImportOptions{}, near}) {
+    // the options the fuzz target ran it with
+    for (const gdch::CommonRoadImportOptions& options : gdch::fuzz::CommonRoadImportRuns()) {
       try {
         gdch::ImportCommonRoad(text, entry.path().string(), options);
       } catch (const gdch::InputError& e) {
