@@ -16,6 +16,7 @@ add_library(gdch_cli STATIC
   cli/output_folder.cpp
   cli/verb_extract.cpp
   cli/verb_match.cpp
+  cli/verb_estimate.cpp
   cli/verb_synth.cpp
 )
 target_link_libraries(gdch_cli PUBLIC gdch_core gdch_render)

@@ -71,7 +71,8 @@ gdch_add_module(model
           model/subgame_perfect.cpp model/satisficing.cpp model/level_k_beliefs.cpp
           model/level_k.cpp model/robust_beliefs.cpp model/robust.cpp
           model/maxmax_model.cpp model/maxmin_model.cpp model/ac_model.cpp
-          model/nac_model.cpp model/level_k_model.cpp model/qlk_level0.cpp
+          model/nac_model.cpp model/impatient.cpp model/impatient_model.cpp
+          model/level_k_model.cpp model/qlk_level0.cpp
           model/qlk_solver.cpp model/qlk_ahead.cpp model/qlk_model.cpp
           model/spne_model.cpp model/sspe_model.cpp model/mspe_model.cpp
           model/robust_model.cpp model/solve_play.cpp
@@ -90,7 +91,8 @@ gdch_add_module(data
           data/track_geometry.cpp
           data/ind_format.cpp data/interaction_format.cpp data/ngsim_format.cpp
           data/dataset_format.cpp data/observed_play.cpp data/game_extraction.cpp
-          data/match_rate.cpp data/synthetic_traffic.cpp data/xml_place.cpp data/commonroad_elements.cpp data/commonroad_format.cpp data/commonroad_import.cpp
+          data/match_rate.cpp data/observation_likelihood.cpp data/population_estimate.cpp
+          data/synthetic_traffic.cpp data/xml_place.cpp data/commonroad_elements.cpp data/commonroad_format.cpp data/commonroad_import.cpp
   DEPENDS sim
   PRIVATE_LIBS pugixml::pugixml)
 
@@ -99,7 +101,7 @@ gdch_add_module(io
           io/tree_summary_json.cpp io/solve_json.cpp io/tree_dump.cpp io/match_files.cpp
           io/extraction_files.cpp io/json_duplicate_keys.cpp io/trajectories_csv.cpp
           io/xml_text.cpp io/openscenario_export.cpp io/opendrive_export.cpp io/commonroad_export.cpp
-          io/exchange_files.cpp
+          io/exchange_files.cpp io/estimate_files.cpp
   DEPENDS data
   PRIVATE_LIBS nlohmann_json::nlohmann_json)
 

@@ -19,6 +19,7 @@ add_library(gdch_render STATIC
   utility_view.cpp
   belief_view.cpp
   tree_view.cpp
+  population_view.cpp
   offscreen_renderer.cpp
   figure.cpp
   assets.cpp

@@ -30,6 +30,7 @@ add_executable(gdch_core_tests
   core/tree/sample_gap_test.cpp
   core/model/hand_built_games_test.cpp
   core/model/model_properties_test.cpp
+  core/model/impatient_test.cpp
   core/model/model_spec_test.cpp
   core/model/solver_groups_test.cpp
   core/model/added_model_test.cpp

@@ -3,7 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/cli/scenario_loading.h"
+#include "core/api/gdch.h"
+#include "core/base/input_error.h"
 #include "core/base/printable_text.h"
+#include "core/data/match_rate.h"
 #include "core/data/ind_format.h"
 #include "core/data/interaction_format.h"
 #include "core/data/row_checks.h"
@@ -94,6 +98,44 @@ std::vector<OptionSpec> ExtractionOptionSpecs() {
       {"nearest", true, "RULE",
        "observed step to trajectory: rms (default: position over the step) or length (the "
        "authors')"}};
+}
+
+std::vector<Scenario> GamesFromArgs(const Arguments& args, int threads) {
+  // extracted now from a recording, or read from files
+  std::vector<Scenario> games;
+  if (args.Has("format")) {
+    const DatasetFormat format = FormatFromArgs(args);
+    const ExtractionOptions extraction = ExtractionFromArgs(args);
+    ReadingTally tally;
+    for (const RecordingSource& src : FindRecordings(args.positional[0], format)) {
+      const Recording rec = ReadRecording(src);
+      tally.Add(rec);
+      for (ExtractedGame& g : ExtractGames(rec, extraction, threads).games)
+        games.push_back(std::move(g.scenario));
+    }
+    tally.Print(format);
+  } else {
+    games = LoadGames(args.positional[0]);
+  }
+  if (games.empty()) throw InputError(args.positional[0], "no games found");
+  if (args.Has("one-game-per-vehicle")) {
+    std::vector<Scenario> kept;
+    for (size_t k : OneGamePerTurner(games)) kept.push_back(std::move(games[k]));
+    std::fprintf(stderr, "one game per turner: %zu of %zu games kept\n", kept.size(),
+                 games.size());
+    games = std::move(kept);
+  }
+  return games;
+}
+
+std::vector<OptionSpec> GameInputOptionSpecs() {
+  std::vector<OptionSpec> specs = {
+      {"format", true, "FORMAT",
+       "read DATA as a recording (ind, interaction, ngsim) and extract its games first"},
+      {"one-game-per-vehicle", false, "",
+       "keep one game per turner, its first (a turner meets up to several vehicles)"}};
+  for (const OptionSpec& o : ExtractionOptionSpecs()) specs.push_back(o);
+  return specs;
 }
 
 }  // namespace gdch::cli

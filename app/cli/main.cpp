@@ -16,6 +16,7 @@ const std::vector<Verb>& Verbs() {
       {NewSpec, RunNew},     {ValidateSpec, RunValidate}, {TreeSpec, RunTree},
       {SolveSpec, RunSolve}, {SimulateSpec, RunSimulate}, {SweepSpec, RunSweep},
       {MergeSpec, RunMerge}, {ExtractSpec, RunExtract},   {MatchSpec, RunMatch},
+      {EstimateSpec, RunEstimate},
       {SynthSpec, RunSynth}, {RenderSpec, RunRender},   {ExportSpec, RunExport}, {ImportSpec, RunImport},
   };
   return verbs;

@@ -20,8 +20,6 @@ VerbSpec MatchSpec() {
       "[--counting game|vehicle|decision] [--ambiguous lenient|strict|drop] [--out DIR]";
   s.summary = "how often observed maneuvers lie in each model's solution (per model, LT and RT)";
   s.options = {
-      {"format", true, "FORMAT",
-       "read DATA as a recording (ind, interaction, ngsim) and extract its games first"},
       {"models", true, "LIST",
        "models to evaluate (default ac,nac,maxmax,l1,sspe,mspe,qlk,robust)"},
       {"counting", true, "HOW",
@@ -30,11 +28,9 @@ VerbSpec MatchSpec() {
       {"ambiguous", true, "RULE",
        "a level whose nearest trajectories hold both maneuvers: lenient (default: either "
        "matches), strict (only the one taken as observed) or drop (no observation)"},
-      {"one-game-per-vehicle", false, "",
-       "keep one game per turner, its first (a turner meets up to several vehicles)"},
       {"threads", true, "N", "worker threads (default: all cores)"},
       {"out", true, "DIR", "write match.csv, match.json, match.md and games.csv here (created)"}};
-  for (const OptionSpec& o : ExtractionOptionSpecs()) s.options.push_back(o);
+  for (const OptionSpec& o : GameInputOptionSpecs()) s.options.push_back(o);
   s.min_positional = 1;
   s.max_positional = 1;
   s.details =
@@ -57,30 +53,7 @@ int RunMatch(const Arguments& args) {
   if (args.Has("nearest") && !ParseNearestRule(args.Value("nearest"), &o.nearest))
     throw UsageError("--nearest: expected rms or length, got \"" + args.Value("nearest") + "\"");
   const int threads = args.Threads();
-  // the games: extracted now from a recording, or read from files
-  std::vector<Scenario> games;
-  if (args.Has("format")) {
-    const DatasetFormat format = FormatFromArgs(args);
-    const ExtractionOptions extraction = ExtractionFromArgs(args);
-    ReadingTally tally;
-    for (const RecordingSource& src : FindRecordings(args.positional[0], format)) {
-      const Recording rec = ReadRecording(src);
-      tally.Add(rec);
-      for (ExtractedGame& g : ExtractGames(rec, extraction, threads).games)
-        games.push_back(std::move(g.scenario));
-    }
-    tally.Print(format);
-  } else {
-    games = LoadGames(args.positional[0]);
-  }
-  if (games.empty()) throw InputError(args.positional[0], "no games found");
-  if (args.Has("one-game-per-vehicle")) {
-    std::vector<Scenario> kept;
-    for (size_t k : OneGamePerTurner(games)) kept.push_back(std::move(games[k]));
-    std::fprintf(stderr, "one game per turner: %zu of %zu games kept\n", kept.size(),
-                 games.size());
-    games = std::move(kept);
-  }
+  const std::vector<Scenario> games = GamesFromArgs(args, threads);
   std::atomic<bool> cancel{false};
   MatchRun run;
   {

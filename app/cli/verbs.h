@@ -32,6 +32,8 @@ VerbSpec ExtractSpec();
 int RunExtract(const Arguments& args);
 VerbSpec MatchSpec();
 int RunMatch(const Arguments& args);
+VerbSpec EstimateSpec();
+int RunEstimate(const Arguments& args);
 VerbSpec SynthSpec();
 int RunSynth(const Arguments& args);
 VerbSpec RenderSpec();

@@ -1,6 +1,7 @@
 #include "core/model/model_spec.h"
 #include "core/data/match_rate.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -12,6 +13,7 @@
 #include "core/base/input_error.h"
 #include "core/base/parallel_for.h"
 #include "core/check/scenario_check.h"
+#include "core/data/observation_likelihood.h"
 #include "core/data/observed_play.h"
 #include "core/model/model_options.h"
 #include "core/model/solve_play.h"
@@ -24,24 +26,6 @@ namespace {
 using LevelOutcomes = std::vector<LevelOutcome>;
 constexpr LevelOutcome kMiss = LevelOutcome::kMiss, kHit = LevelOutcome::kHit,
                        kNoObservation = LevelOutcome::kNoObservation;
-
-// the maneuvers (wait, proceed) that match vehicle `play`'s observation at level k under the
-// ambiguity rule; false when the level is no observation (an ambiguous level dropped)
-bool AllowedManeuvers(const VehicleLattice& lattice, const ObservedPlay& play, int k,
-                      AmbiguityRule rule, bool allowed[2]) {
-  allowed[0] = allowed[1] = false;
-  const bool ambiguous = play.ambiguous[static_cast<size_t>(k)];
-  if (ambiguous && rule == AmbiguityRule::kDrop) return false;
-  if (ambiguous && rule == AmbiguityRule::kStrict) {
-    allowed[play.maneuvers[static_cast<size_t>(k)] == Maneuver::kWait ? 0 : 1] = true;
-    return true;
-  }
-  // the maneuvers the observation is consistent with (both at an ambiguous level)
-  for (int t : play.candidates[static_cast<size_t>(k)])
-    allowed[lattice.trajectories()[static_cast<size_t>(t)].maneuver == Maneuver::kWait ? 0 : 1] =
-        true;
-  return true;
-}
 
 // does the vehicle's solution at each observed level hold its observed maneuver? With
 // `every_level` false the levels after the first miss are not solved (left as misses)
@@ -166,6 +150,32 @@ MatchTable MatchesOverTypes(SolveSession& session, const BehaviourModel& model, 
           matches[v][a][b] = VehicleOutcomes(session, name, model_options, joint, v,
                                              {grid[a], grid[b]}, options, every_level);
     }
+  }
+  return matches;
+}
+
+// the outcome table of the model whose cells start at `first_cell`, from its solutions'
+// maneuver probabilities: a level matches when an allowed maneuver is in the set, or for a
+// mixed solution has at least the threshold's probability (what VehicleOutcomes decides)
+MatchTable OutcomesFromChances(const GameLikelihoods& likelihoods, const CellChances& chances,
+                               size_t first_cell, bool complete, size_t n, int levels,
+                               const MatchOptions& options) {
+  MatchTable matches(2, std::vector<std::vector<LevelOutcomes>>(n, std::vector<LevelOutcomes>(n)));
+  for (int v = 0; v < 2; ++v) {
+    const VehicleLikelihoods& vl = likelihoods.vehicles[size_t(v)];
+    for (size_t a = 0; a < n; ++a)
+      for (size_t b = 0; b < n; ++b) {
+        const size_t own = v == 0 ? a : b, other = v == 0 ? b : a;
+        const size_t cell = first_cell + (complete ? own * n + other : own);
+        LevelOutcomes o(size_t(levels), kNoObservation);
+        for (size_t l = 0; l < vl.levels.size(); ++l) {
+          const ManeuverChance& c = chances[cell][size_t(v)][l];
+          const double floor = c.mixed ? options.mixed_threshold - 1e-12 : 1e-300;
+          const bool hit = (vl.allowed[l][0] && c.wait >= floor) || (vl.allowed[l][1] && c.proceed >= floor);
+          o[size_t(vl.levels[l])] = hit ? kHit : kMiss;
+        }
+        matches[size_t(v)][a][b] = std::move(o);
+      }
   }
   return matches;
 }
@@ -307,11 +317,24 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_
                                                     VehicleModel{specs.back().model, specs.back().options}));
   }
   PrepareRuns(session, assignments, AllTypeCombinations(grid, tree.vehicle_count()), 1);
+  // with the likelihoods, the outcomes follow from the same solves
+  CellChances chances;
+  std::vector<LikelihoodCell> cells;
+  if (options.likelihoods) {
+    out.likelihoods = ObservationLikelihoods(session, game.name, joint, specs, options.ambiguity, &chances);
+    cells = LikelihoodCells(specs, session.registry(), static_cast<int>(grid.size()));
+  }
+  size_t first_cell = 0;
   for (size_t m = 0; m < options.models.size(); ++m) {
     const std::string& name = options.models[m];
     const ModelSpec& spec = specs[m];
+    const BehaviourModel& model = *session.registry().Find(spec.model);
     const MatchTable matches =
-        MatchesOverTypes(session, *session.registry().Find(spec.model), spec.options, joint, grid, options);
+        options.likelihoods
+            ? OutcomesFromChances(out.likelihoods, chances, first_cell, model.complete_information(),
+                                  grid.size(), joint.levels(), options)
+            : MatchesOverTypes(session, model, spec.options, joint, grid, options);
+    first_cell += (model.complete_information() ? grid.size() : 1) * grid.size();
     ModelMatch mm = CountModelMatch(name, matches, grid, options.counting);
     mm.moderate_score = ModerateScore(matches, grid, options.counting);
     out.models.push_back(std::move(mm));

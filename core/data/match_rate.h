@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/data/game_extraction.h"
+#include "core/data/observation_likelihood.h"
 #include "core/scenario/scenario.h"
 
 namespace gdch {
@@ -54,6 +55,9 @@ struct MatchOptions {
   double mixed_threshold = 0.5;
   /// How observed steps map to generated trajectories.
   NearestRule nearest = NearestRule::kPositionRms;
+  /// Also compute every cell's probability of each observation (GameMatch::likelihoods), on
+  /// the same tree and session: the population estimate's input.
+  bool likelihoods = false;
 };
 
 /// One model on one game.
@@ -92,6 +96,9 @@ struct GameMatch {
   /// is left out of the table (`models` is empty).
   bool dropped = false;
   std::vector<ModelMatch> models;
+  /// With MatchOptions::likelihoods, what every cell makes of the observations (empty
+  /// otherwise, and for a dropped game).
+  GameLikelihoods likelihoods;
 };
 
 /// One vehicle's outcome at one observed level under one type combination.

@@ -98,12 +98,24 @@ GameDraw DrawGame(const SynthOptions& options, const std::vector<ModelSpec>& mod
     d.spec[v].kind =
         v == 0 ? (lt ? PathKind::kLeftTurn : PathKind::kRightTurn) : PathKind::kThrough;
   }
-  const std::vector<double>& grid = GameSettings{}.type_grid;
-  d.types = {grid[Pick(rng, grid.size())], grid[Pick(rng, grid.size())]};
-  for (int v = 0; v < 2; ++v) {
-    d.specs.push_back(models[Pick(rng, models.size())]);
-    d.assignment.push_back({d.specs.back().model, d.specs.back().options});
+  if (options.population.empty()) {
+    const std::vector<double>& grid = GameSettings{}.type_grid;
+    d.types = {grid[Pick(rng, grid.size())], grid[Pick(rng, grid.size())]};
+    for (int v = 0; v < 2; ++v) d.specs.push_back(models[Pick(rng, models.size())]);
+  } else {
+    // `models` holds the population's drivers' models, in order
+    double total = 0.0;
+    for (const SynthOptions::Driver& driver : options.population) total += driver.weight;
+    for (int v = 0; v < 2; ++v) {
+      const double u = Uniform(rng) * total;
+      size_t k = 0;
+      for (double sum = options.population[0].weight; k + 1 < options.population.size() && u >= sum;)
+        sum += options.population[++k].weight;
+      d.types.push_back(options.population[k].gamma);
+      d.specs.push_back(models[k]);
+    }
   }
+  for (int v = 0; v < 2; ++v) d.assignment.push_back({d.specs[size_t(v)].model, d.specs[size_t(v)].options});
   d.play_seed = rng();
   return d;
 }
@@ -242,14 +254,25 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
                               const std::function<void(int)>& progress,
                               const std::atomic<bool>* cancel) {
   if (options.games < 0) throw std::invalid_argument("SynthesizeTraffic: negative game count");
-  if (options.models.empty() || options.kinds.empty())
+  if ((options.models.empty() && options.population.empty()) || options.kinds.empty())
     throw std::invalid_argument("SynthesizeTraffic: no models or kinds");
+  for (const SynthOptions::Driver& driver : options.population)
+    if (!(driver.weight >= 0.0) || !std::isfinite(driver.weight) || !std::isfinite(driver.gamma))
+      throw std::invalid_argument("SynthesizeTraffic: a driver's weight must be finite and >= 0, its gamma finite");
+  double population_weight = 0.0;
+  for (const SynthOptions::Driver& driver : options.population) population_weight += driver.weight;
+  if (!options.population.empty() && !(population_weight > 0.0))
+    throw std::invalid_argument("SynthesizeTraffic: the population's weights sum to 0");
   const double frames_per_grid = frame_rate_hz * 0.2;
   if (!(frame_rate_hz > 0.0) || std::fabs(frames_per_grid - std::round(frames_per_grid)) > 1e-9)
     throw std::invalid_argument("SynthesizeTraffic: the frame rate must be a multiple of 5 Hz");
   const ModelRegistry models = BuiltinModels();
   std::vector<ModelSpec> specs;
-  for (const std::string& m : options.models) specs.push_back(ParseModelSpec(m, models, "--models"));
+  if (options.population.empty())
+    for (const std::string& m : options.models) specs.push_back(ParseModelSpec(m, models, "--models"));
+  else
+    for (const SynthOptions::Driver& driver : options.population)
+      specs.push_back(ParseModelSpec(driver.model, models, "--population"));
   // exits as long as an extracted game's path (which reaches path_after_m past the conflict,
   // inside the box): the game played and the game extracted from its tracks then have the
   // same paths, so the same trajectories

@@ -22,6 +22,14 @@ struct SynthOptions {
   /// with options: "qlk:lambda=20", ParseModelSpec); each type uniformly from the game's
   /// type grid.
   std::vector<std::string> models = {"ac"};
+  /// A known population instead: each vehicle draws one driver, a model and a type, with
+  /// probability weight / (sum of weights); `models` is then not read.
+  struct Driver {
+    std::string model;  // a name or a name with options, as in `models`
+    double gamma = 0.0;
+    double weight = 1.0;
+  };
+  std::vector<Driver> population;
   /// The kinds of game drawn, uniformly.
   std::vector<GameKind> kinds = {GameKind::kLeftTurn, GameKind::kRightTurn};
   /// Games are instantiated by the extraction rule, so extraction finds the same games.

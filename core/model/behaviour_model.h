@@ -45,6 +45,10 @@ class BehaviourModel {
                                     const std::string& pointer) const;
   /// True when the solution depends on the other vehicles' types (complete information).
   virtual bool complete_information() const { return false; }
+  /// The option sets ("patience=1") a population estimate expands the model into when it is
+  /// named without options: a parameter of its own that each cell carries beside the type,
+  /// for games of at most `levels` decision levels. Empty (the default): the model itself.
+  virtual std::vector<std::string> estimate_variants(int /*levels*/) const { return {}; }
   /// Adds to `plan` what PrepareRuns may solve ahead, on several threads, for vehicle
   /// `vehicle` playing this model with `options` at the plan's type combinations, before the
   /// runs (the profiles' equilibria, the vehicle's QLk distributions or its solvers); nothing
@@ -81,7 +85,7 @@ class ModelRegistry {
   std::vector<std::unique_ptr<BehaviourModel>> models_;
 };
 
-/// Adds maxmax, maxmin, ac, nac, l1, qlk, spne, sspe, mspe and robust.
+/// Adds maxmax, maxmin, ac, nac, impatient, l1, qlk, spne, sspe, mspe and robust.
 void RegisterBuiltinModels(ModelRegistry& registry);
 /// A registry holding every built-in model (RegisterBuiltinModels).
 ModelRegistry BuiltinModels();
@@ -91,6 +95,7 @@ std::unique_ptr<BehaviourModel> MakeMaxmaxModel();
 std::unique_ptr<BehaviourModel> MakeMaxminModel();
 std::unique_ptr<BehaviourModel> MakeAcModel();
 std::unique_ptr<BehaviourModel> MakeNacModel();
+std::unique_ptr<BehaviourModel> MakeImpatientModel();
 std::unique_ptr<BehaviourModel> MakeLevelKModel();
 std::unique_ptr<BehaviourModel> MakeQlkModel();
 std::unique_ptr<BehaviourModel> MakeSpneModel();

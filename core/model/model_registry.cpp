@@ -58,6 +58,7 @@ void RegisterBuiltinModels(ModelRegistry& registry) {
   registry.Register(MakeMaxminModel());
   registry.Register(MakeAcModel());
   registry.Register(MakeNacModel());
+  registry.Register(MakeImpatientModel());
   registry.Register(MakeLevelKModel());
   registry.Register(MakeQlkModel());
   registry.Register(MakeSpneModel());

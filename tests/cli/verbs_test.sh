@@ -60,7 +60,7 @@ expect 2 "gdch solve: --types: expected 2 types \(one per vehicle\), got 1" "$gd
 expect 2 'gdch solve: --model: unknown model "level9"' "$gdch" solve "$root/scenarios/lt.json" --model level9
 expect 2 "gdch solve: --depth goes with --dump-tree" "$gdch" solve "$root/scenarios/lt.json" --depth 2
 "$gdch" solve "$root/scenarios/lt.json" --model all --types 0,0 --json "$tmp/s.json" >/dev/null && json_ok "$tmp/s.json" \
-  && [[ $(grep -o '"label":' "$tmp/s.json" | wc -l) -eq 10 ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: solve --json"; }
+  && [[ $(grep -o '"label":' "$tmp/s.json" | wc -l) -eq 11 ]] && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: solve --json"; }
 # two levels of LT: the root and its 64 children (4 wait + 4 proceed for each vehicle)
 "$gdch" solve "$root/scenarios/lt.json" --dump-tree "$tmp/d.json" --depth 2 >/dev/null && json_ok "$tmp/d.json" \
   && [[ $(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(len(d["nodes"]), d["dumped_levels"])' "$tmp/d.json") == "65 2" ]] \

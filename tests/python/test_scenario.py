@@ -10,7 +10,7 @@ from conftest import scenario_path
 
 def test_version_and_models():
     assert gdch.__version__ == ".".join(map(str, gdch.version_info))
-    assert set(gdch.models()) == {"maxmax", "maxmin", "ac", "nac", "l1", "qlk", "spne", "sspe", "mspe", "robust"}
+    assert set(gdch.models()) == {"maxmax", "maxmin", "ac", "nac", "impatient", "l1", "qlk", "spne", "sspe", "mspe", "robust"}
     assert os.path.isfile(os.path.join(gdch.assets_dir(), "palette.txt"))
 
 

@@ -157,7 +157,7 @@ TEST_CASE(
   s.solve_job().Wait();
   const SolveOutput* out = s.Solved();
   REQUIRE(out);
-  REQUIRE(out->compared_models.size() == 10);
+  REQUIRE(out->compared_models.size() == 11);
   REQUIRE(out->compared.size() == out->play.nodes.size());
   const size_t m = static_cast<size_t>(
       std::find(out->compared_models.begin(), out->compared_models.end(), "sspe") -

@@ -71,7 +71,7 @@ cases = [
   ("id-not-integer", setp(V1 + "/id", 2.5), "/vehicles/1/id: expected an integer in [0, 1000000], got 2.5"),
   ("id-missing", delp(V1 + "/id"), "/vehicles/1: missing required key \"id\""),
   ("id-duplicate", setp(V1 + "/id", 1), "/vehicles/1/id: duplicate vehicle id \"1\" (also at /vehicles/0)"),
-  ("unknown-model", setp(V1 + "/model", "level7"), "/vehicles/1/model: expected one of maxmax, maxmin, ac, nac, l1, qlk, spne, sspe, mspe, robust, got \"level7\""),
+  ("unknown-model", setp(V1 + "/model", "level7"), "/vehicles/1/model: expected one of maxmax, maxmin, ac, nac, impatient, l1, qlk, spne, sspe, mspe, robust, got \"level7\""),
   ("unknown-path", setp(V1 + "/path", "westbound"), "/vehicles/1/path: unknown path \"westbound\" (known paths: northbound, eastbound)"),
   ("path-not-string", setp(V1 + "/path", 3), "/vehicles/1/path: expected a non-empty string, got 3"),
   ("unknown-vehicle-key", setp(V1 + "/colour", "red"), "/vehicles/1/colour: unknown key (known keys here: accel_mps2, gamma, id, length_m, model, name, options, path, s0_m, speed_mps, width_m)"),

@@ -1,0 +1,137 @@
+// The impatient automaton: its play at every node of random games, and the closed form of
+// the (patience, type) pairs a history is consistent with, against brute force.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "core/base/input_error.h"
+#include "core/model/impatient.h"
+#include "core/model/one_step_response.h"
+#include "core/model/solve_session.h"
+#include "tests/core/model/synthetic_games.h"
+
+using namespace gdch;
+using namespace gdch::test;
+
+namespace {
+
+ModelOptions Patience(int w) {
+  ImpatientOptions o;
+  o.patience = w;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("impatient: AC before `patience` waits, NAC from then on, at every node") {
+  auto rng = Rng(41);
+  int switched_nodes = 0, ac_nodes = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int vehicles = 2 + trial % 2, levels = 3;
+    const GameTree tree(RandomGame(rng, vehicles, levels, 3));
+    SolveSession session(tree);
+    const std::vector<double>& grid = session.type_grid();
+    for (int level = 0; level < levels; ++level)
+      for (int64_t node = 0; node < tree.node_count(level); ++node) {
+        const NodeView view = MakeNodeView(tree, level, node);
+        if (view.actions == 0) continue;
+        for (int i = 0; i < vehicles; ++i) {
+          // the own waits on the way here, counted from the joint history
+          int waits = 0;
+          for (int k = level, n = static_cast<int>(node); k > 0; --k) {
+            int64_t parent = 0, action = 0;
+            ParentOf(tree, k, n, &parent, &action);
+            const NodeView up = MakeNodeView(tree, k - 1, parent);
+            waits += tree.lattice(i).trajectories()[size_t(up.Trajectory(i, action))].maneuver == W;
+            n = static_cast<int>(parent);
+          }
+          const double gamma = grid[size_t(trial + i) % grid.size()];
+          const ModelQuery ac{i, std::vector<double>(size_t(vehicles), gamma), {}};
+          const std::vector<int> as_ac = session.Solve("ac", ac, level, node).trajectories;
+          const std::vector<int> as_nac = session.Solve("nac", ac, level, node).trajectories;
+          for (int w = 0; w <= levels + 1; ++w) {
+            const ModelQuery q{i, std::vector<double>(size_t(vehicles), gamma), Patience(w)};
+            const std::vector<int> got = session.Solve("impatient", q, level, node).trajectories;
+            CHECK(got == (waits >= w ? as_nac : as_ac));
+          }
+          switched_nodes += waits >= 1 ? 1 : 0;
+          ac_nodes += waits == 0 ? 1 : 0;
+        }
+      }
+  }
+  // both modes were exercised at nodes below the root
+  CHECK(switched_nodes > 100);
+  CHECK(ac_nodes > 100);
+}
+
+TEST_CASE("impatient: the closed-form (patience, type) pairs equal brute force at maneuver level") {
+  auto rng = Rng(43);
+  int consistent_switches = 0;
+  for (int trial = 0; trial < 800; ++trial) {
+    const int length = 1 + static_cast<int>(rng() % 5);
+    std::vector<ManeuverObservation> history;
+    std::vector<std::pair<std::vector<float>, std::vector<Maneuver>>> nodes;
+    std::vector<int> observed;
+    for (int k = 0; k < length; ++k) {
+      // up to three waits and three proceeds with random step safety, a maneuver sometimes
+      // missing (a forced observation)
+      std::vector<float> s;
+      std::vector<Maneuver> m;
+      const int waits = static_cast<int>(rng() % 4),
+                proceeds = waits == 0 ? 1 + static_cast<int>(rng() % 3) : static_cast<int>(rng() % 4);
+      for (int w = 0; w < waits; ++w) {
+        s.push_back(static_cast<float>(std::round(Uniform(rng, -1.0, 1.0) * 4) / 4));
+        m.push_back(W);
+      }
+      for (int p = 0; p < proceeds; ++p) {
+        s.push_back(static_cast<float>(std::round(Uniform(rng, -1.0, 1.0) * 4) / 4));
+        m.push_back(P);
+      }
+      const int obs = static_cast<int>(rng() % s.size());
+      nodes.push_back({s, m});
+      observed.push_back(obs);
+      history.push_back({BestStepSafety(s, m), m[size_t(obs)]});
+    }
+    const std::vector<PatienceRange> closed = ConsistentPatienceTypes(history);
+    // ranges are disjoint in patience and increasing
+    for (size_t r = 1; r < closed.size(); ++r)
+      CHECK(closed[r].min_patience > closed[r - 1].max_patience);
+    for (int w = 0; w <= length + 2; ++w)
+      for (int g = -100; g <= 100; ++g)
+        for (double eps : {0.0, 1e-6, -1e-6}) {
+          const double gamma = g / 100.0 + eps;
+          // brute force: replay the history level by level, the mode from the waits so far
+          bool brute = true;
+          int waits = 0;
+          for (int k = 0; k < length; ++k) {
+            brute = brute && AutomatonConsistent(ImpatientMode(waits, w), nodes[size_t(k)].first,
+                                                 nodes[size_t(k)].second, gamma, observed[size_t(k)],
+                                                 BeliefRule::kManeuver);
+            waits += history[size_t(k)].observed == W ? 1 : 0;
+          }
+          bool in = false;
+          for (const PatienceRange& r : closed) in = in || r.Contains(w, gamma);
+          CAPTURE(trial);
+          CAPTURE(w);
+          CAPTURE(gamma);
+          CHECK(in == brute);
+          if (brute && w > 0 && w <= waits - (history.back().observed == W ? 1 : 0))
+            ++consistent_switches;
+        }
+  }
+  // histories that a driver who did switch explains were among the cases
+  CHECK(consistent_switches > 1000);
+}
+
+TEST_CASE("impatient: options are checked") {
+  const ModelRegistry registry = BuiltinModels();
+  const BehaviourModel* m = registry.Find("impatient");
+  REQUIRE(m != nullptr);
+  CHECK(m->ParseOptions({{"patience", OptionValue(2.0)}}, "/o").As<ImpatientOptions>().patience == 2);
+  CHECK_THROWS_WITH_AS(m->ParseOptions({{"patience", OptionValue(1.5)}}, "/o"),
+                       doctest::Contains("/o/patience"), InputError);
+  CHECK_THROWS_WITH_AS(m->ParseOptions({{"patience", OptionValue(-1.0)}}, "/o"),
+                       doctest::Contains("/o/patience"), InputError);
+  CHECK_THROWS_WITH_AS(m->ParseOptions({{"wait", OptionValue(1.0)}}, "/o"),
+                       doctest::Contains("patience"), InputError);
+}
