@@ -41,6 +41,7 @@ add_executable(gdch_core_tests
   core/data/game_extraction_test.cpp
   core/data/row_checks_test.cpp
   core/data/match_rate_test.cpp
+  core/data/population_estimate_test.cpp
   core/data/observed_play_test.cpp
   core/data/commonroad_format_test.cpp
   core/data/commonroad_import_test.cpp
@@ -56,6 +57,7 @@ add_executable(gdch_study_tests
   core/model/scenario_models_test.cpp
   core/sim/sweep_test.cpp
   core/data/ground_truth_test.cpp
+  core/data/population_ground_truth_test.cpp
 )
 target_link_libraries(gdch_study_tests PRIVATE gdch_core doctest::doctest)
 target_compile_definitions(gdch_study_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
