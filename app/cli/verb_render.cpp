@@ -15,6 +15,7 @@
 #include "app/cli/verbs.h"
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
+#include "core/io/estimate_files.h"
 #include "core/io/sweep_files.h"
 #include "core/model/solve_play.h"
 #include "core/sim/rollout.h"
@@ -23,6 +24,7 @@
 #include "render/offscreen_renderer.h"
 #include "render/palette.h"
 #include "render/plot.h"
+#include "render/population_view.h"
 #include "render/publication.h"
 #include "render/scene_builder.h"
 #include "render/scene_overlay.h"
@@ -38,7 +40,8 @@ VerbSpec RenderSpec() {
   s.usage =
       "gdch render FILE [--view scene] [--level K --node N] [--model NAME] [--size WxH] --out "
       "OUT.png|OUT.svg\n"
-      "       gdch render --view sweep --summary SUMMARY.csv [--size WxH] --out OUT.png|OUT.svg";
+      "       gdch render --view sweep --summary SUMMARY.csv [--size WxH] --out OUT.png|OUT.svg\n"
+      "       gdch render --view population --estimate ESTIMATE.json [--size WxH] --out OUT.png|OUT.svg";
   s.summary = "draw a figure without a display: PNG by off-screen OpenGL (EGL), or SVG";
   s.options = {
       {"view", true, "VIEW",
@@ -46,7 +49,7 @@ VerbSpec RenderSpec() {
        "safety matrix; "
        "beliefs: what a vehicle believes along the most probable rollout; tree: the nodes reached "
        "under the models' "
-       "solutions; sweep: mean success vs SD per model"},
+       "solutions; sweep: mean success vs SD per model; population: an estimate's weights"},
       {"vehicle", true, "ID",
        "utilities: the rows' vehicle; beliefs: the observer (default: the first that forms "
        "beliefs)"},
@@ -59,6 +62,7 @@ VerbSpec RenderSpec() {
        "scene: write the most probable rollout as DIR/frame_NNNN.png (and DIR/rollout.mp4 with "
        "ffmpeg)"},
       {"summary", true, "FILE", "with --view sweep: the summary.csv of gdch sweep"},
+      {"estimate", true, "FILE", "with --view population: the estimate.json of gdch estimate"},
       {"level", true, "K", "decision level of the node shown (default 0)"},
       {"node", true, "N", "joint node within the level (default 0, the start)"},
       {"model", true, "NAME",
@@ -137,6 +141,23 @@ int RenderSweep(const Arguments& args, const FigureRequest& fig) {
   if (rows.empty()) throw InputError(file, "no rows to plot");
   const std::vector<render::PlotPanel> panels = render::SweepPanels(rows);
   WriteFigure(render::BuildPlotFigure(panels, width, height), render::FigureView(width, height), fig);
+  return kExitOk;
+}
+
+// an estimate's weights (gdch estimate writes the same figure as weights.png and .svg)
+int RenderPopulation(const Arguments& args, const FigureRequest& fig) {
+  if (!args.Has("estimate")) throw UsageError("--view population needs --estimate ESTIMATE.json");
+  const std::string file = args.Value("estimate");
+  std::string text;
+  try {
+    text = ReadFile(file);
+  } catch (const std::exception& e) {
+    throw InputError(file, e.what());
+  }
+  const PopulationEstimate estimate = ParseEstimateJson(text, file);
+  // two roles side by side need the width of two panels unless a size was asked for
+  const int width = args.Has("size") || estimate.roles.size() < 2 ? fig.width : 1500;
+  WriteFigure(render::BuildPopulationFigure(estimate, width, fig.height), render::FigureView(width, fig.height), fig);
   return kExitOk;
 }
 
@@ -228,11 +249,11 @@ FigureRequest ParseFigureRequest(const Arguments& args) {
     throw UsageError("--out: expected a file ending in .png or .svg, got \"" + f.out + "\"");
   f.view = args.Value("view", "scene");
   if (f.view != "scene" && f.view != "sweep" && f.view != "utilities" && f.view != "beliefs" &&
-      f.view != "tree")
-    throw UsageError("--view: expected scene, utilities, beliefs, tree or sweep, got \"" + f.view +
+      f.view != "tree" && f.view != "population")
+    throw UsageError("--view: expected scene, utilities, beliefs, tree, sweep or population, got \"" + f.view +
                      "\"");
-  f.width = f.view == "sweep" ? 1100 : 1200;
-  f.height = f.view == "sweep" ? 420 : 900;
+  f.width = f.view == "sweep" ? 1100 : f.view == "population" ? 900 : 1200;
+  f.height = f.view == "sweep" ? 420 : f.view == "population" ? 720 : 900;
   if (args.Has("size")) {
     const std::string size = args.Value("size");
     if (std::sscanf(size.c_str(), "%dx%d", &f.width, &f.height) != 2 || f.width < 16 ||
@@ -432,6 +453,7 @@ int RenderBeliefs(const Arguments& args, NodeFigure& f, const RolloutOutcome& pa
 int RunRender(const Arguments& args) {
   const FigureRequest fig = ParseFigureRequest(args);
   if (fig.view == "sweep") return RenderSweep(args, fig);
+  if (fig.view == "population") return RenderPopulation(args, fig);
   NodeFigure f = LoadNodeFigure(args);
   if (fig.view == "utilities") return RenderUtilities(args, f, fig);
   if (fig.view == "tree") return RenderTreeFigure(f, fig);

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "app/cli/data_arguments.h"
@@ -23,7 +24,7 @@ VerbSpec SynthSpec() {
   VerbSpec s;
   s.name = "synth";
   s.usage =
-      "gdch synth --format ind|interaction|ngsim|commonroad --games N --seed S --out DIR [--models LIST] "
+      "gdch synth --format ind|interaction|ngsim|commonroad --games N --seed S --out DIR [--models LIST | --population FILE] "
       "[--kinds lt,rt]";
   s.summary =
       "write a recording of simulated intersection traffic whose drivers follow known models and "
@@ -35,6 +36,9 @@ VerbSpec SynthSpec() {
       {"seed", true, "S", "seed of the generator (default 1)"},
       {"out", true, "DIR", "folder for the recording and ground_truth.csv (created)"},
       {"models", true, "LIST", "drivers' models, each drawn uniformly per vehicle (default ac)"},
+      {"population", true, "FILE",
+       "instead of --models: a CSV of drivers (model, gamma, weight), each vehicle drawing one "
+       "with probability weight / sum"},
       {"kinds", true, "LIST", "lt, rt or lt,rt (default)"}};
   s.details =
       "Every game is instantiated by gdch extract's rule, so extracting the recording finds the\n"
@@ -95,6 +99,13 @@ int RunSynth(const Arguments& args) {
   o.games = static_cast<int>(games);
   o.seed = static_cast<uint64_t>(seed);
   if (args.Has("models")) o.models = ParseModelList(args.Value("models"), "--models");
+  if (args.Has("population")) {
+    if (args.Has("models")) throw UsageError("--population and --models exclude each other");
+    const std::string file = args.Value("population");
+    std::ifstream in(file);
+    if (!in) throw InputError(file, "cannot be opened");
+    o.population = ReadSynthPopulation(in, file);
+  }
   if (args.Has("kinds")) {
     o.kinds.clear();
     std::stringstream ss(args.Value("kinds"));

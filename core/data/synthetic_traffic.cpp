@@ -1,11 +1,14 @@
 #include "core/data/synthetic_traffic.h"
 
+#include "core/data/csv_stream.h"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
 #include "core/base/input_error.h"
+#include "core/data/csv_stream.h"
 #include "core/data/text_table.h"
 #include "core/geom/path.h"
 #include "core/model/model_options.h"
@@ -300,6 +303,32 @@ SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
     }
     if (progress) progress(g + 1);
   }
+  return out;
+}
+
+std::vector<SynthOptions::Driver> ReadSynthPopulation(std::istream& in, const std::string& source) {
+  CsvStream csv(in, source);
+  const int model = csv.Require("model"), gamma = csv.Require("gamma"), weight = csv.Require("weight");
+  const ModelRegistry models = BuiltinModels();
+  std::vector<SynthOptions::Driver> out;
+  while (csv.Next()) {
+    SynthOptions::Driver d;
+    d.model = std::string(csv.Text(model));
+    try {
+      ParseModelSpec(d.model, models, "model");
+    } catch (const InputError& e) {
+      csv.Fail(model, e.message());
+    }
+    d.gamma = csv.Number(gamma);
+    if (d.gamma < -1.0 || d.gamma > 1.0) csv.Fail(gamma, "expected a type in [-1, 1]");
+    d.weight = csv.Number(weight);
+    if (d.weight < 0.0) csv.Fail(weight, "expected a weight >= 0");
+    out.push_back(d);
+  }
+  if (out.empty()) throw InputError(source, "no drivers after the header");
+  double total = 0.0;
+  for (const SynthOptions::Driver& d : out) total += d.weight;
+  if (!(total > 0.0)) throw InputError(source, "the weights sum to 0");
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,11 @@ struct SynthResult {
 SynthResult SynthesizeTraffic(const SynthOptions& options, double frame_rate_hz,
                               const std::function<void(int)>& progress = {},
                               const std::atomic<bool>* cancel = nullptr);
+
+/// A population from CSV (columns model, gamma, weight; any others ignored): each row a
+/// driver, its model checked against the built-in models, gamma in [-1, 1], weight >= 0.
+/// Throws InputError naming `source`, the line and the column.
+std::vector<SynthOptions::Driver> ReadSynthPopulation(std::istream& in, const std::string& source);
 
 /// The ground truth as CSV (game, kind, turner_track, other_track, t0_s, turner_model,
 /// turner_gamma, turner_maneuvers, other_model, other_gamma, other_maneuvers).

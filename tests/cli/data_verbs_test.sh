@@ -5,7 +5,7 @@ gdch=$1
 root=$2
 source "$(dirname "$0")/test_lib.sh"
 
-for verb in extract match synth; do expect 0 "^usage: gdch $verb" "$gdch" $verb --help; done
+for verb in extract match synth estimate; do expect 0 "^usage: gdch $verb" "$gdch" $verb --help; done
 
 # synth -> extract -> match on every format
 for format in ind interaction ngsim; do
@@ -161,6 +161,48 @@ found=$(awk -F, 'FNR == 1 { file++; next }
   file == 3 { split($5, id, "_"); g = id[3] - 1; if (truth[g] == $6 "," $7 "," $8 "," ($9 + from[g]) "," toupper($11) "," toupper($12)) n++ }
   END { print n + 0 }' "$tmp/syn-cr/games.csv" "$tmp/syn-cr/ground_truth.csv" "$tmp/syn-cr-x/index.csv")
 check "every synthetic game found again in CommonRoad, as played (found $found of 6)" test "$found" -eq 6
+
+# estimate: a known population of drivers, the files, the figure, the match files beside
+printf 'model,gamma,weight\nac,-0.5,2\nimpatient:patience=1,0,1\nnac,0.5,1\n' >"$tmp/population.csv"
+expect 0 "40 games, 80 tracks written" "$gdch" synth --format interaction --games 40 --seed 3 --population "$tmp/population.csv" --out "$tmp/pop"
+check "the ground truth names the population's drivers" grep -q "impatient:patience=1" "$tmp/pop/ground_truth.csv"
+"$gdch" extract "$tmp/pop" --format interaction --out "$tmp/pop-games" >/dev/null 2>&1
+expect 0 "\| impatient:patience=1 \|" "$gdch" estimate "$tmp/pop-games" --models ac,nac,impatient,l1 --bootstrap 50 --out "$tmp/est"
+for f in estimate.json weights.csv model_weights.csv cells.csv posterior.csv fits.csv weights.svg weights.png match.csv match.json match.md games.csv; do
+  check "estimate wrote $f" test -s "$tmp/est/$f"
+done
+check "weights.csv is tidy" grep -q "^role,group,label,cells,weight,ci_low,ci_high$" "$tmp/est/weights.csv"
+check "a bare impatient is one model per patience" grep -q "impatient:patience=2" "$tmp/est/model_weights.csv"
+check "fits.csv compares the mixture with each model alone" test "$(($(wc -l <"$tmp/est/fits.csv") - 1))" -eq 6
+python3 - "$tmp/est/model_weights.csv" <<'PY' && pass=$((pass + 1)) || { fail=$((fail + 1)); echo "FAIL: model weights sum to 1"; }
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert abs(sum(float(r["weight"]) for r in rows) - 1) < 1e-9, rows
+PY
+# the match files beside the estimate are gdch match's own
+"$gdch" match "$tmp/pop-games" --models ac,nac,impatient:patience=1,impatient:patience=2,l1 --out "$tmp/est-match" >/dev/null 2>&1
+for f in match.csv match.json games.csv; do check "estimate's $f equals match's" cmp -s "$tmp/est/$f" "$tmp/est-match/$f"; done
+# the figure again from estimate.json, byte for byte
+"$gdch" render --view population --estimate "$tmp/est/estimate.json" --out "$tmp/pop.svg" >/dev/null 2>&1
+check "render --view population draws estimate's figure" cmp -s "$tmp/pop.svg" "$tmp/est/weights.svg"
+# the same seed, the same estimate; roles apart
+"$gdch" estimate "$tmp/pop-games" --models ac,nac,impatient,l1 --bootstrap 50 --threads 1 --out "$tmp/est1" >/dev/null 2>&1
+check "estimate is deterministic across thread counts" cmp -s "$tmp/est/estimate.json" "$tmp/est1/estimate.json"
+expect 0 "## turner \(40 vehicles\)" "$gdch" estimate "$tmp/pop-games" --models ac,nac --roles separate --tremble 0.05 --bootstrap 0 --out "$tmp/est2"
+check "a given tremble is recorded" grep -q '"tremble_fitted": false' "$tmp/est2/estimate.json"
+expect 2 "--out DIR is required" "$gdch" estimate "$tmp/pop-games"
+expect 2 '--roles: expected shared or separate, got "both"' "$gdch" estimate "$tmp/pop-games" --roles both --out "$tmp/x"
+expect 2 '--tremble: expected fit or a probability in \[0, 1\), got "1.5"' "$gdch" estimate "$tmp/pop-games" --tremble 1.5 --out "$tmp/x"
+expect 2 "--bootstrap: expected a whole number" "$gdch" estimate "$tmp/pop-games" --bootstrap 2.5 --out "$tmp/x"
+expect 2 '--models: unknown model "lk9"' "$gdch" estimate "$tmp/pop-games" --models lk9 --out "$tmp/x"
+expect 2 "not a naturalistic game: no observed block" "$gdch" estimate "$root/scenarios/lt.json" --out "$tmp/x"
+printf 'model,gamma,weight\nac,3,1\n' >"$tmp/bad-pop.csv"
+expect 2 "bad-pop.csv: line 2, column 2 \(gamma\): expected a type in \[-1, 1\]" "$gdch" synth --format ind --population "$tmp/bad-pop.csv" --out "$tmp/x"
+printf 'model,gamma,weight\nlk9,0,1\n' >"$tmp/bad-pop.csv"
+expect 2 "bad-pop.csv: line 2, column 1 \(model\).*unknown model" "$gdch" synth --format ind --population "$tmp/bad-pop.csv" --out "$tmp/x"
+expect 2 "--population and --models exclude each other" "$gdch" synth --format ind --population "$tmp/population.csv" --models ac --out "$tmp/x"
+printf '{"format": "gdch-estimate"}\n' >"$tmp/bad-est.json"
+expect 2 "bad-est.json: .*missing" "$gdch" render --view population --estimate "$tmp/bad-est.json" --out "$tmp/x.svg"
 
 # bad input: exit 2 and a message naming what is wrong
 expect 2 "--format ind\|interaction\|ngsim\|commonroad is required" "$gdch" extract "$tmp/ind" --out "$tmp/x"
