@@ -52,6 +52,7 @@ add_library(gdch_studio_ui STATIC
   studio/history_panel.cpp
   studio/utilities_panel.cpp
   studio/sweep_panel.cpp
+  studio/population_panel.cpp
   studio/road_panel.cpp
 )
 # GLFW's header is read for key codes only (io.KeysDown is indexed by GLFW key in 1.86)

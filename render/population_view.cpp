@@ -17,6 +17,9 @@ std::string Percent(double w) {
   return buf;
 }
 
+// the least height of a row, so that its 12 px label stays legible
+constexpr double kMinRow_px = 16.0;
+
 struct Bar {
   std::string label, tag;
   double weight = 0, low = 0, high = 0;
@@ -80,14 +83,18 @@ Scene BuildPopulationFigure(const PopulationEstimate& e, int width, int height) 
                         colors.Vehicle(model)});
     }
     std::stable_sort(groups.begin(), groups.end(), [](const Bar& a, const Bar& b) { return a.weight > b.weight; });
-    hidden += groups.size() > size_t(kMaxBars) ? groups.size() - size_t(kMaxBars) : 0;
-    groups.resize(std::min(groups.size(), size_t(kMaxBars)));
     for (size_t m = 0; m < role.models.size(); ++m)
       if (role.models[m].weight >= kShownWeight)
         models.push_back({role.models[m].model, role.models[m].model, role.models[m].weight,
                           role.models[m].ci_low, role.models[m].ci_high, colors.Vehicle(static_cast<int>(m))});
     if (role.tied_across_models >= kShownWeight)
       models.push_back({"tied across models", "tied", role.tied_across_models, 0, 0, colors.path_guide});
+    // as many groups as rows of kMinRow_px fit beside the models (at most kMaxBars)
+    const double span = height - top - bottom;
+    const size_t fit = static_cast<size_t>(std::max(1.0, std::floor(span / kMinRow_px)));
+    const size_t room = std::min(size_t(kMaxBars), fit > models.size() + 2 ? fit - models.size() - 2 : 1);
+    hidden += groups.size() > room ? groups.size() - room : 0;
+    groups.resize(std::min(groups.size(), room));
     // the x axis reaches the largest interval, in round steps
     double x_max = 0.05;
     for (const std::vector<Bar>* bars : {&groups, &models})
@@ -95,7 +102,6 @@ Scene BuildPopulationFigure(const PopulationEstimate& e, int width, int height) 
     x_max = std::min(1.0, std::ceil(x_max * 10.0 - 1e-9) / 10.0);
     const double px0 = r * (panel_w + gap), x0 = px0 + label_w, x1 = px0 + panel_w - right;
     const size_t rows = groups.size() + models.size() + 1;  // and a gap row between sections
-    const double span = height - top - bottom;
     const double row_h = std::min(26.0, span / std::max<size_t>(rows, 1));
     const std::string prefix = role.role + ":";
     const double title_y = height - 18.0;

@@ -27,7 +27,7 @@ bool ParseFraction(const std::string& text, float* out) {
 
 Layout::Layout() {
   for (const char* p : {"Inspector", "Game", "Road"}) panels_.push_back({p, PanelArea::kSide, true});
-  for (const char* p : {"Tree", "Beliefs", "History", "Utilities", "Sweep"})
+  for (const char* p : {"Tree", "Beliefs", "History", "Utilities", "Sweep", "Population"})
     panels_.push_back({p, PanelArea::kBottom, true});
 }
 
@@ -42,7 +42,9 @@ std::vector<std::string> SplitList(const std::string& text) {
   return out;
 }
 
-// the areas' panels from `side=` and `bottom=` lists: every known panel exactly once
+// the areas' panels from `side=` and `bottom=` lists: each listed panel known and listed
+// once; a known panel the lists leave out (a layout saved before the panel existed) is added
+// at the end of its area in `known`
 bool ArrangePanels(const std::vector<PanelSlot>& known, const std::vector<std::string> lists[2],
                    std::vector<PanelSlot>* out) {
   std::vector<PanelSlot> arranged;
@@ -53,7 +55,9 @@ bool ArrangePanels(const std::vector<PanelSlot>& known, const std::vector<std::s
       if (it == known.end() || twice) return false;
       arranged.push_back({name, a == 0 ? PanelArea::kSide : PanelArea::kBottom, it->visible});
     }
-  if (arranged.size() != known.size()) return false;
+  for (const PanelSlot& k : known)
+    if (std::none_of(arranged.begin(), arranged.end(), [&](const PanelSlot& p) { return p.name == k.name; }))
+      arranged.push_back(k);
   *out = arranged;
   return true;
 }

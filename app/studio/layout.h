@@ -38,13 +38,13 @@ class Layout {
   /// Width of a splitter's strip [px].
   static constexpr float kSplitter_px = 6.0f;
   /// The built-in default: Inspector, Game and Road at the side; Tree, Beliefs, History,
-  /// Utilities and Sweep at the bottom; every panel shown; the side 30 % of the width, the
+  /// Utilities, Sweep and Population at the bottom; every panel shown; the side 30 % of the width, the
   /// bottom 30 % of the height.
   Layout();
   /// The layout a text describes; `fallback` when the text is empty, of another version or
-  /// broken in any line (an unknown panel, a panel listed twice or not at all, a fraction out
-  /// of range). Lines: `side=P,...` and `bottom=P,...` (the areas' panels in tab order; both
-  /// or neither), `hidden=P` (every panel not named shows), `side_fraction=F`, `bottom_fraction=F`, `side_tab=P`,
+  /// broken in any line (an unknown panel, a panel listed twice, a fraction out of range).
+  /// Lines: `side=P,...` and `bottom=P,...` (the areas' panels in tab order; both or neither;
+  /// a panel they leave out joins the end of its area in `fallback`), `hidden=P` (every panel not named shows), `side_fraction=F`, `bottom_fraction=F`, `side_tab=P`,
   /// `bottom_tab=P`, `ui_scale=S`, comments after `#`; the other settings a text leaves
   /// out are `fallback`'s.
   static Layout Parse(const std::string& text, const Layout& fallback = Layout());

@@ -299,6 +299,10 @@ class StudioRun {
       studio_.requests.quit = true;
     } else if (a.verb == "open") {
       studio_.open_panel = a.args[0];
+    } else if (a.verb == "estimate") {
+      // what the Population panel's Open does, the panel brought to the front
+      if (!studio_.OpenEstimate(a.args[0])) return Fail(a, studio_.estimate_error);
+      studio_.open_panel = "Population";
     } else if (a.verb == "export") {
       studio_.requests.export_path = a.args[0];
     } else if (a.verb == "recover") {

@@ -18,7 +18,8 @@ const std::map<std::string, int>& Arity() {
       {"select", 1},     {"set", 2},    {"move", 2}, {"model", 2}, {"gamma", 2},  {"add", 2},
       {"delete", 1},     {"undo", 0},   {"redo", 0}, {"solve", 0}, {"step", 1},   {"save", 1},
       {"screenshot", 1}, {"frames", 1}, {"quit", 0}, {"open", 1},  {"export", 1}, {"recover", 0},
-      {"interactive", 0}, {"time", 1}, {"import", 1}, {"exchange", 1}};
+      {"interactive", 0}, {"time", 1}, {"import", 1}, {"exchange", 1},
+      {"estimate", 1}};
   return arity;
 }
 

@@ -4,9 +4,10 @@
 //   add PATH S_M | delete ID | undo | redo | solve | step N | save PATH |
 //   screenshot PATH | export PATH.svg|PATH.png | frames N | open PANEL | recover | quit |
 //   import FILE.xml (CommonRoad, as File > Import) | exchange PATH.xosc|PATH.xodr|PATH.xml
-//   (File > Export played game)
+//   (File > Export played game) | estimate PATH (an estimate.json or its folder, opened in
+//   the Population panel)
 // (open expands a panel: Scene, Inspector, Game, Tree, Beliefs, History, Utilities,
-// Sweep, Road.)
+// Sweep, Population, Road.)
 // Vehicles are named by id, as in the scenario file.
 #pragma once
 
@@ -28,7 +29,7 @@ struct ScriptAction {
 std::vector<ScriptAction> ParseScript(const std::string& text, const std::string& name);
 
 /// Carries out an action on the state; the window-side actions (screenshot, export, frames, open,
-/// recover, quit) are the caller's. `solve` waits for the solve to finish. Returns "" or what went
+/// estimate, recover, quit) are the caller's. `solve` waits for the solve to finish. Returns "" or what went
 /// wrong.
 std::string RunScriptAction(AppState& state, const ScriptAction& action);
 

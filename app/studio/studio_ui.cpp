@@ -37,7 +37,8 @@ void DrawPanel(Studio& studio, const std::string& name) {
   static const std::pair<const char*, void (*)(Studio&)> kPanels[] = {
       {"Inspector", DrawInspectorPanel}, {"Game", DrawGamePanel},         {"Road", DrawRoadPanel},
       {"Tree", DrawTreePanel},           {"Beliefs", DrawBeliefsPanel},   {"History", DrawHistoryPanel},
-      {"Utilities", DrawUtilitiesPanel}, {"Sweep", DrawSweepPanel}};
+      {"Utilities", DrawUtilitiesPanel}, {"Sweep", DrawSweepPanel},
+      {"Population", DrawPopulationPanel}};
   for (const auto& p : kPanels)
     if (name == p.first) p.second(studio);
 }

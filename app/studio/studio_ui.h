@@ -11,6 +11,7 @@
 #include "app/studio/document_guard.h"
 #include "app/studio/layout.h"
 #include "app/studio/sweep_job.h"
+#include "core/data/population_estimate.h"
 #include "render/palette.h"
 #include "render/scene.h"
 #include "render/scene_builder.h"
@@ -139,6 +140,14 @@ class Studio {
   /// The belief whose history the Beliefs panel draws (index into the node's beliefs), and
   /// the lane and path the Road panel edits.
   int belief_pick = 0, road_lane = 0, road_path = 0;
+  /// The population estimate the Population panel shows (gdch estimate's estimate.json),
+  /// where it was read from, and what went wrong reading the last one ("" nothing).
+  PopulationEstimate estimate;
+  std::string estimate_path, estimate_error;
+  char estimate_path_buffer[1024] = {0};
+  /// Reads an estimate: `path` is an estimate.json or the folder holding one. False (the
+  /// message in estimate_error, the estimate shown before kept) when it cannot be read.
+  bool OpenEstimate(const std::string& path);
   /// The sweep of the open scenario.
   SweepJob sweep_job;
   SweepOptions sweep_options;
@@ -181,6 +190,7 @@ void DrawBeliefsPanel(Studio& studio);
 void DrawHistoryPanel(Studio& studio);
 void DrawUtilitiesPanel(Studio& studio);
 void DrawSweepPanel(Studio& studio);
+void DrawPopulationPanel(Studio& studio);
 void DrawRoadPanel(Studio& studio);
 
 /// Tables of numbers and trajectory names in the monospaced face (the second font of the

@@ -42,38 +42,12 @@ assert v[2]["speed_mps"] == 9, v[2]["speed_mps"]
 PY
 # the screenshot: a 1400 x 900 PNG with the light UI, the road's grey, and each vehicle's
 # colour from render/palette (decoded here with zlib alone)
-python3 - "$tmp/shot.png" <<'PY' && pass=$((pass + 1)) || fail=$((fail + 1))
-import struct, sys, zlib
-data = open(sys.argv[1], "rb").read()
-assert data[:8] == b"\x89PNG\r\n\x1a\n"
-pos, idat, w, h = 8, b"", 0, 0
-while pos < len(data):
-    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-    body = data[pos + 8:pos + 8 + n]
-    if kind == b"IHDR":
-        w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
-        assert depth == 8 and ctype == 6, (depth, ctype)
-    elif kind == b"IDAT":
-        idat += body
-    pos += 12 + n
+python3 - "$tmp/shot.png" "$(dirname "$0")" <<'PY' && pass=$((pass + 1)) || fail=$((fail + 1))
+import sys
+sys.path.insert(0, sys.argv[2])
+from png_pixels import read_png
+w, h, rows = read_png(sys.argv[1])
 assert (w, h) == (1400, 900), (w, h)
-raw = zlib.decompress(idat)
-stride, rows, prev = w * 4, [], bytearray(w * 4)
-for y in range(h):
-    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-    for i in range(stride):
-        a = line[i - 4] if i >= 4 else 0
-        b = prev[i]
-        c = prev[i - 4] if i >= 4 else 0
-        if f == 1: line[i] = (line[i] + a) & 255
-        elif f == 2: line[i] = (line[i] + b) & 255
-        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-        elif f == 4:
-            p = a + b - c
-            pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-    rows.append(bytes(line))
-    prev = line
 colours = {}
 for y in range(0, h, 2):
     r = rows[y]
@@ -102,6 +76,30 @@ bar = max(longest_dark_run(y) for y in range(500, 660))
 assert bar >= 40, bar
 print("legend pixels:", len(legend), "scale bar:", bar, "px")
 PY
+
+# the Population panel opens an estimate gdch estimate wrote and draws its weights: the bars
+# in the models' colours (render/palette, the first two: ac, nac) in the bottom area
+gdch=$(dirname "$studio")/gdch
+"$gdch" synth --format interaction --games 12 --seed 5 --models ac,nac --out "$tmp/synth" >/dev/null 2>&1
+"$gdch" extract "$tmp/synth" --format interaction --out "$tmp/synth-games" >/dev/null 2>&1
+"$gdch" estimate "$tmp/synth-games" --models ac,nac --bootstrap 20 --out "$tmp/est" >/dev/null 2>&1
+printf 'estimate %s\nframes 3\nscreenshot %s\nquit\n' "$tmp/est" "$tmp/pop.png" >"$tmp/pop.script"
+"$studio" "$root/scenarios/lt.json" --script "$tmp/pop.script" 2>"$tmp/pop.txt"
+check "the estimate opens ($(head -c 200 "$tmp/pop.txt"))" test $? -eq 0
+python3 - "$tmp/pop.png" "$(dirname "$0")" <<'PY' && pass=$((pass + 1)) || fail=$((fail + 1))
+import sys
+sys.path.insert(0, sys.argv[2])
+from png_pixels import read_png
+w, h, rows = read_png(sys.argv[1])
+bottom = [tuple(rows[y][4 * x:4 * x + 3]) for y in range(int(0.72 * h), h) for x in range(0, w)]
+ac, nac = bottom.count((0, 158, 115)), bottom.count((204, 121, 167))
+assert ac > 200 and nac > 200, (ac, nac)
+print("population bars:", ac, nac, "px")
+PY
+printf 'estimate %s\n' "$tmp/none" >"$tmp/no-est.script"
+"$studio" "$root/scenarios/lt.json" --script "$tmp/no-est.script" 2>"$tmp/no-est.txt"
+check "a missing estimate exits 1" test $? -eq 1
+check "a missing estimate names the file" grep -q "no-est.script: line 1: .*none" "$tmp/no-est.txt"
 
 # bad input: a broken script or scenario exits 2 before any window opens
 printf 'select 1\nfly away\n' >"$tmp/bad.script"

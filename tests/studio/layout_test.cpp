@@ -38,7 +38,7 @@ TEST_CASE("the default layout fills the window: Scene, side and bottom areas, sp
   CHECK(Bottom(r.bottom_splitter) == doctest::Approx(r.bottom.y));
   CHECK(layout.VisibleIn(PanelArea::kSide) == std::vector<std::string>{"Inspector", "Game", "Road"});
   CHECK(layout.VisibleIn(PanelArea::kBottom) ==
-        std::vector<std::string>{"Tree", "Beliefs", "History", "Utilities", "Sweep"});
+        std::vector<std::string>{"Tree", "Beliefs", "History", "Utilities", "Sweep", "Population"});
 }
 
 TEST_CASE("an area whose panels are all hidden gives its room to the Scene") {
@@ -106,7 +106,7 @@ TEST_CASE("the areas' panels and their order round-trip, a panel moves to the ot
   layout.MoveToOtherArea("Beliefs");
   CHECK(layout.AreaOf("Beliefs") == PanelArea::kSide);
   CHECK(layout.VisibleIn(PanelArea::kSide) == std::vector<std::string>{"Inspector", "Game", "Road", "Beliefs"});
-  CHECK(layout.VisibleIn(PanelArea::kBottom) == std::vector<std::string>{"Tree", "History", "Utilities", "Sweep"});
+  CHECK(layout.VisibleIn(PanelArea::kBottom) == std::vector<std::string>{"Tree", "History", "Utilities", "Sweep", "Population"});
   CHECK(layout.TakeSelectRequest(PanelArea::kSide) == "Beliefs");  // moved to the front of its new area
   layout.SetVisible("Road", false);
   layout.MoveToOtherArea("Road");  // a hidden panel moved shows
@@ -116,11 +116,10 @@ TEST_CASE("the areas' panels and their order round-trip, a panel moves to the ot
   CHECK(back.VisibleIn(PanelArea::kSide) == layout.VisibleIn(PanelArea::kSide));
   CHECK(back.VisibleIn(PanelArea::kBottom) == layout.VisibleIn(PanelArea::kBottom));
   CHECK(back.Serialize() == layout.Serialize());
-  // area lists that are not every panel exactly once, or only one of the two: the fallback
+  // area lists that name a panel twice or one unknown, or only one of the two: the fallback
   const std::string head = "gdch-studio layout 1\n";
   for (const std::string& lists :
-       {std::string("side=Inspector,Game\nbottom=Tree,Beliefs,History,Utilities,Sweep\n"),         // Road missing
-        std::string("side=Inspector,Game,Road,Tree\nbottom=Tree,Beliefs,History,Utilities,Sweep\n"),  // Tree twice
+       {std::string("side=Inspector,Game,Road,Tree\nbottom=Tree,Beliefs,History,Utilities,Sweep\n"),  // Tree twice
         std::string("side=Inspector,Game,Road,Map\nbottom=Tree,Beliefs,History,Utilities,Sweep\n"),   // unknown
         std::string("side=Inspector,Game,Road\n"),                                                   // bottom missing
         std::string("side=Inspector,Game,Road\nside=Inspector\nbottom=Tree\n")}) {
@@ -129,6 +128,11 @@ TEST_CASE("the areas' panels and their order round-trip, a panel moves to the ot
     CHECK_FALSE(Layout::TryParse(head + lists, Layout(), &out));
     CHECK(Layout::Parse(head + lists, layout).Serialize() == layout.Serialize());
   }
+  // a panel the lists leave out (saved before it existed) joins the end of its own area
+  Layout older;
+  REQUIRE(Layout::TryParse(head + "side=Inspector,Game\nbottom=Tree,Beliefs,History,Utilities,Sweep\n", Layout(), &older));
+  CHECK(older.VisibleIn(PanelArea::kSide) == std::vector<std::string>{"Inspector", "Game", "Road"});
+  CHECK(older.VisibleIn(PanelArea::kBottom).back() == "Population");
   // what a text leaves out is the fallback's: here the arrangement, not the visibility
   const Layout partial = Layout::Parse(head + "side_fraction=0.5\n", layout);
   CHECK(partial.VisibleIn(PanelArea::kSide) == layout.VisibleIn(PanelArea::kSide));
