@@ -41,9 +41,20 @@ std::vector<double> ParseTypeList(const std::string& text, int vehicles) {
 
 std::vector<VehicleModel> AssignmentFromArgs(const Arguments& args, const Scenario& scenario) {
   if (!args.Has("model")) return ScenarioAssignment(scenario);
-  const std::string model = args.Value("model");
-  RequireModel(BuiltinModels(), model, "--model");
-  return HomogeneousAssignment(scenario, model);
+  return SpecAssignment(scenario, args.Value("model"), "--model");
+}
+
+std::vector<VehicleModel> SpecAssignment(const Scenario& scenario, const std::string& text,
+                                         const std::string& option, const char* also) {
+  const ModelRegistry registry = BuiltinModels();
+  RequireModel(registry, text.substr(0, text.find(':')), option, also);
+  ModelSpec spec;
+  try {
+    spec = ParseModelSpec(text, registry, option);
+  } catch (const InputError& e) {
+    throw UsageError(e.what());
+  }
+  return std::vector<VehicleModel>(scenario.vehicles.size(), VehicleModel{spec.model, spec.options});
 }
 
 std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenario) {

@@ -23,7 +23,8 @@ std::unique_ptr<GameTree> BuildTreeForCli(const std::string& path, const Scenari
 /// "0.5,-1": one type in [-1, 1] per vehicle; UsageError (naming --types) otherwise.
 std::vector<double> ParseTypeList(const std::string& text, int vehicles);
 
-/// --model NAME: every vehicle plays NAME; without it, each vehicle its own model.
+/// --model NAME[:OPTION=VALUE...]: every vehicle plays that model; without it, each vehicle
+/// its own model.
 std::vector<VehicleModel> AssignmentFromArgs(const Arguments& args, const Scenario& scenario);
 /// --types LIST, or the file's types.
 std::vector<double> TypesFromArgs(const Arguments& args, const Scenario& scenario);
@@ -33,6 +34,10 @@ PlayRule PlayFromArgs(const Arguments& args);
 
 /// UsageError naming `option` and listing the registry's models (and `also`, when given, as
 /// one more choice) when `name` is not one of them.
+/// Every vehicle playing the model `text` names, with its options ("l1:level0=switching",
+/// ParseModelSpec); UsageError naming `option` for an unknown model or a bad option.
+std::vector<VehicleModel> SpecAssignment(const Scenario& scenario, const std::string& text,
+                                         const std::string& option, const char* also = nullptr);
 void RequireModel(const ModelRegistry& registry, const std::string& name, const std::string& option,
                   const char* also = nullptr);
 

@@ -120,8 +120,7 @@ std::vector<std::pair<std::string, std::vector<VehicleModel>>> AssignmentsFromAr
     for (const std::string& m : BuiltinModels().Names())
       assignments.push_back({m, HomogeneousAssignment(scenario, m)});
   } else {
-    RequireModel(BuiltinModels(), model, "--model", "all");
-    assignments.push_back({model, HomogeneousAssignment(scenario, model)});
+    assignments.push_back({model, SpecAssignment(scenario, model, "--model", "all")});
   }
   return assignments;
 }

@@ -18,6 +18,12 @@ ImpatientOptions ParseImpatientOptions(const std::map<std::string, OptionValue>&
   return o;
 }
 
+std::vector<int> BelievedPatiences(int levels) {
+  std::vector<int> out;
+  for (int w = 1; w <= std::min(levels - 1, kMaxBelievedPatiences); ++w) out.push_back(w);
+  return out;
+}
+
 int WaitsBefore(const VehicleLattice& lattice, int lattice_node) {
   int waits = 0;
   for (int n = lattice_node; lattice.nodes()[size_t(n)].parent_trajectory >= 0;) {

@@ -29,6 +29,12 @@ struct ImpatientOptions {
 /// The largest patience an option may give (a game has far fewer decision levels).
 inline constexpr int kMaxPatience = 100;
 
+/// The patiences of the impatient cells a level-1 agent with switching level-0 beliefs holds
+/// in a tree of `levels` decision levels: 1 .. min(levels - 1, kMaxBelievedPatiences) (patience
+/// 0 is NAC and patience >= levels AC, cells it holds already).
+inline constexpr int kMaxBelievedPatiences = 3;
+std::vector<int> BelievedPatiences(int levels);
+
 /// impatient's options from a vehicle's "options" object.
 ImpatientOptions ParseImpatientOptions(const std::map<std::string, OptionValue>& options,
                                        const std::string& pointer);

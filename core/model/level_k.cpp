@@ -1,5 +1,7 @@
 #include "core/model/level_k.h"
 
+#include "core/model/impatient.h"
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -79,9 +81,12 @@ PathValue Mean(const std::vector<PathValue>& values) {
 
 }  // namespace
 
-std::vector<std::string> LevelKCellModels(int level_k) {
-  if (level_k <= 1) return {"ac", "nac"};
-  return {"l" + std::to_string(level_k - 1)};
+std::vector<std::string> LevelKCellModels(const LevelKOptions& options, int levels) {
+  if (options.level > 1) return {"l" + std::to_string(options.level - 1)};
+  std::vector<std::string> names = {"ac", "nac"};
+  if (options.switching_level0)
+    for (int w : BelievedPatiences(levels)) names.push_back("impatient:patience=" + std::to_string(w));
+  return names;
 }
 
 LevelKSolver::LevelKSolver(const SolveSession& session, int vehicle, double gamma,

@@ -95,7 +95,9 @@ void SolveLevelKAhead(SolveSession& session, const std::vector<LevelKRequest>& r
 /// The level-k solvers of every vehicle playing l1 solved ahead.
 using LevelKAheadJob = SolversAheadJob<LevelKRequest, &SolveLevelKAhead>;
 
-/// The level-k-1 (k > 1) or automaton (k = 1) cell names a level-k agent believes over.
-std::vector<std::string> LevelKCellModels(int level_k);
+/// The level-k-1 (k > 1) or level-0 (k = 1: ac, nac, and with switching level-0 beliefs
+/// "impatient:patience=W" for each BelievedPatiences(levels)) cell names a level-k agent
+/// with `options` believes over, in a tree of `levels` decision levels.
+std::vector<std::string> LevelKCellModels(const LevelKOptions& options, int levels);
 
 }  // namespace gdch

@@ -6,6 +6,7 @@
 
 #include "core/base/parallel_for.h"
 #include "core/model/automaton.h"
+#include "core/model/impatient.h"
 #include "core/model/level_k.h"
 #include "core/model/one_step_response.h"
 
@@ -17,6 +18,7 @@ LevelKOptions LevelKBeliefFamily(const LevelKOptions& o) {
   k.belief_rule = o.belief_rule;
   k.step_safety = o.step_safety;
   k.response = o.level > 1 ? o.response : LevelKResponse::kPairs;
+  k.switching_level0 = o.switching_level0;
   return k;
 }
 
@@ -26,7 +28,11 @@ LevelKBeliefs::LevelKBeliefs(SolveSession& session, const LevelKOptions& options
       tracker_(session.tree()),
       believed_(size_t(session.tree().vehicle_count()),
                 NodeTable<std::vector<char>>(session.tree())),
-      filled_(size_t(session.tree().vehicle_count()), 0) {}
+      filled_(size_t(session.tree().vehicle_count()), 0),
+      patiences_(options.level <= 1 && options.switching_level0 ? BelievedPatiences(session.tree().levels())
+                                                                  : std::vector<int>{}) {
+  static_assert(2 + kMaxBelievedPatiences <= ModelMasks::kCapacity, "the cells must fit the masks");
+}
 
 void LevelKBeliefs::Fill(int j) {
   if (filled_[j]) return;
@@ -45,6 +51,18 @@ void LevelKBeliefs::Fill(int j) {
   filled_[j] = 1;
 }
 
+// the automaton level-0 cell m plays at the node: ac, nac, or an impatient driver's mode,
+// which its own waits on the way to the node decide
+Automaton LevelKBeliefs::CellAutomaton(const NodeView& view, int j, int m) const {
+  if (m < 2) return m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
+  const int waits = WaitsBefore(session_.tree().lattice(j), view.member[j]);
+  return ImpatientMode(waits, patiences_[size_t(m - 2)]);
+}
+
+int LevelKBeliefs::cell_models() const {
+  return options_.level <= 1 ? 2 + static_cast<int>(patiences_.size()) : 1;
+}
+
 // is cell (model m, type g) consistent with `observed` played by j at the node?
 bool LevelKBeliefs::Consistent(int level, int64_t node, int j, int m, int g, int observed) {
   const std::vector<double>& grid = session_.type_grid();
@@ -53,9 +71,8 @@ bool LevelKBeliefs::Consistent(int level, int64_t node, int j, int m, int g, int
   if (options_.level <= 1) {
     const std::vector<float>& safety =
         session_.FilledStepSafety(options_.step_safety, level, node, j);
-    const Automaton a = m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
-    return AutomatonConsistent(a, safety, NodeManeuvers(tree, view, j), grid[g], observed,
-                               options_.belief_rule);
+    return AutomatonConsistent(CellAutomaton(view, j, m), safety, NodeManeuvers(tree, view, j), grid[g],
+                               observed, options_.belief_rule);
   }
   LevelKOptions lower = options_;
   lower.level = options_.level - 1;
@@ -87,10 +104,9 @@ void LevelKBeliefs::ComputeBelieved(int level, int64_t node, int j) {
   std::vector<int> actions;
   for (size_t g = 0; g < grid.size(); ++g) {
     if (options_.level <= 1) {
-      for (int m = 0; m < 2; ++m) {
+      for (int m = 0; m < cell_models(); ++m) {
         if (!(masks.masks[m] >> g & 1)) continue;
-        const Automaton a = m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
-        AutomatonActionsInto(a, *safety, *maneuvers, grid[g], &actions);
+        AutomatonActionsInto(CellAutomaton(view, j, m), *safety, *maneuvers, grid[g], &actions);
         for (int x : actions) flags[x] = 1;
       }
     } else if (masks.masks[0] >> g & 1) {
@@ -121,7 +137,7 @@ std::vector<BeliefLevel> LevelKBeliefChain(SolveSession& session, const LevelKOp
     LevelKBeliefs& family = LevelKBeliefsFor(session, at);
     family.Fill(subject);
     const CellMasks& m = family.Beliefs(level, node, subject);
-    chain.push_back({k, holder, VehicleBelief{subject, LevelKCellModels(k), m.masks.ToVector(), m.reset}});
+    chain.push_back({k, holder, VehicleBelief{subject, LevelKCellModels(at, session.tree().levels()), m.masks.ToVector(), m.reset}});
   }
   return chain;
 }

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/model/automaton.h"
 #include "core/model/consistent_cells.h"
 #include "core/model/level_k_options.h"
 #include "core/model/solution.h"
@@ -40,11 +41,13 @@ class LevelKBeliefs {
   const std::vector<char>& Believed(int level, int64_t node, int j) const {
     return believed_[j].at(level, node);
   }
-  /// The cell models the masks are over: ac, nac for k = 1; l<k-1> for k > 1.
-  int cell_models() const { return options_.level <= 1 ? 2 : 1; }
+  /// The number of cell models the masks are over: ac, nac (and the switching level-0
+  /// cells, LevelKCellModels) for k = 1; l<k-1> for k > 1.
+  int cell_models() const;
 
  private:
   bool Consistent(int level, int64_t node, int j, int m, int g, int observed);
+  Automaton CellAutomaton(const NodeView& view, int j, int m) const;
   void ComputeBelieved(int level, int64_t node, int j);
 
   SolveSession& session_;
@@ -52,6 +55,7 @@ class LevelKBeliefs {
   ConsistentCellTracker tracker_;
   std::vector<NodeTable<std::vector<char>>> believed_;  // [vehicle]
   std::vector<char> filled_;                            // [vehicle]
+  std::vector<int> patiences_;  // of the impatient cells m = 2, 3, ... (k = 1, switching)
 };
 
 /// The session's belief family of a level-k agent with `options`.

@@ -14,7 +14,7 @@ class LevelKModel : public BehaviourModel {
     return "dLk(A) level-1 (option level up to 3): best response to the level-0 automata and types consistent with the history";
   }
   std::vector<std::string> option_names() const override {
-    return {"level", "response", "belief_rule", "step_safety"};
+    return {"level", "response", "belief_rule", "step_safety", "level0"};
   }
   ModelOptions ParseOptions(const std::map<std::string, OptionValue>& options,
                             const std::string& pointer) const override {
@@ -28,6 +28,8 @@ class LevelKModel : public BehaviourModel {
         o.response = static_cast<LevelKResponse>(OptionChoice(value, {"pairs", "expected", "union"}, where));
       else if (key == "belief_rule")
         o.belief_rule = ParseBeliefRule(value, where);
+      else if (key == "level0")
+        o.switching_level0 = OptionChoice(value, {"automata", "switching"}, where) == 1;
       else
         o.step_safety = ParseStepSafety(value, where);
     }
@@ -48,7 +50,7 @@ class LevelKModel : public BehaviourModel {
     for (int j = 0; j < session.tree().vehicle_count(); ++j) {
       if (j == q.vehicle) continue;
       const CellMasks& m = solver.Beliefs(level, node, j);
-      report.about.push_back({j, LevelKCellModels(options.level), m.masks.ToVector(), m.reset});
+      report.about.push_back({j, LevelKCellModels(options, session.tree().levels()), m.masks.ToVector(), m.reset});
     }
     return report;
   }

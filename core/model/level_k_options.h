@@ -20,11 +20,15 @@ struct LevelKOptions {
   LevelKResponse response = LevelKResponse::kPairs;
   BeliefRule belief_rule = BeliefRule::kTrajectory;
   StepSafetyReference step_safety = StepSafetyReference::kBestCase;
+  /// Option level0: the level-0 cells a level-1 agent believes over, "automata" (ac and nac,
+  /// the paper's; false) or "switching" (also impatient at each patience BelievedPatiences
+  /// gives; true).
+  bool switching_level0 = false;
 
   /// The fields as a comparable value (cache keys).
   auto Tuple() const {
     return std::make_tuple(level, static_cast<int>(response), static_cast<int>(belief_rule),
-                           static_cast<int>(step_safety));
+                           static_cast<int>(step_safety), switching_level0);
   }
 };
 

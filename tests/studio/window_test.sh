@@ -16,7 +16,7 @@ export XDG_CONFIG_HOME=$tmp/config  # never touch the user's settings
 # where the View menu and its items are at the default font (menu bar 20 px, rows 19 px)
 view_menu=(161 10)
 inspector_item=(175 135)
-reset_item=(175 310)
+reset_item=(175 329)
 
 # the window's title, after waiting up to 10 s for it to match PATTERN (grep -E)
 title_matches() {

@@ -2,10 +2,13 @@
 // the (patience, type) pairs a history is consistent with, against brute force.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/base/input_error.h"
 #include "core/model/impatient.h"
+#include "core/model/level_k.h"
+#include "core/model/level_k_beliefs.h"
 #include "core/model/one_step_response.h"
 #include "core/model/solve_session.h"
 #include "tests/core/model/synthetic_games.h"
@@ -134,4 +137,80 @@ TEST_CASE("impatient: options are checked") {
                        doctest::Contains("/o/patience"), InputError);
   CHECK_THROWS_WITH_AS(m->ParseOptions({{"wait", OptionValue(1.0)}}, "/o"),
                        doctest::Contains("patience"), InputError);
+}
+
+TEST_CASE("impatient as l1's level-0 cells: the beliefs equal the closed form along random histories") {
+  auto rng = Rng(47);
+  LevelKOptions o;
+  o.switching_level0 = true;
+  o.belief_rule = BeliefRule::kManeuver;
+  int checked = 0, switching_consistent = 0;
+  for (int trial = 0; trial < 80; ++trial) {
+    const GameTree tree(RandomGame(rng, 2, 3, 3));
+    SolveSession session(tree);
+    const std::vector<double>& grid = session.type_grid();
+    LevelKBeliefs& beliefs = LevelKBeliefsFor(session, o);
+    const int j = 1;
+    beliefs.Fill(j);
+    REQUIRE(LevelKCellModels(o, tree.levels()) ==
+            std::vector<std::string>{"ac", "nac", "impatient:patience=1", "impatient:patience=2"});
+    // a random path; at each node the beliefs about j against the closed form of its history
+    std::vector<ManeuverObservation> history;
+    int64_t node = 0;
+    for (int level = 0; level < tree.levels(); ++level) {
+      const CellMasks& masks = beliefs.Beliefs(level, node, j);
+      if (masks.reset) break;  // no cell explained the history: the beliefs restarted
+      REQUIRE(masks.masks.size() == 4);
+      const TypeInterval ac = ConsistentTypeInterval(Automaton::kAccommodating, history),
+                         nac = ConsistentTypeInterval(Automaton::kNonAccommodating, history);
+      const std::vector<PatienceRange> switching = ConsistentPatienceTypes(history);
+      for (size_t g = 0; g < grid.size(); ++g) {
+        const bool in[4] = {ac.Contains(grid[g]), nac.Contains(grid[g]),
+                            std::any_of(switching.begin(), switching.end(), [&](const PatienceRange& r) { return r.Contains(1, grid[g]); }),
+                            std::any_of(switching.begin(), switching.end(), [&](const PatienceRange& r) { return r.Contains(2, grid[g]); })};
+        for (size_t m = 0; m < 4; ++m) {
+          CAPTURE(trial);
+          CAPTURE(level);
+          CAPTURE(m);
+          CAPTURE(g);
+          CHECK(((masks.masks[m] >> g) & 1) == (in[m] ? 1u : 0u));
+        }
+        switching_consistent += level >= 2 && in[2] && !in[0] ? 1 : 0;
+      }
+      ++checked;
+      const NodeView view = MakeNodeView(tree, level, node);
+      if (view.actions == 0 || level + 1 == tree.levels()) break;
+      const int64_t action = static_cast<int64_t>(rng() % static_cast<uint64_t>(view.actions));
+      const std::vector<float>& s = session.StepSafety(o.step_safety, level, node, j);
+      const std::vector<Maneuver>& m = NodeManeuvers(tree, view, j);
+      history.push_back({BestStepSafety(s, m), m[size_t(view.Local(j, action))]});
+      node = tree.Child(level, node, action);
+    }
+  }
+  CHECK(checked > 150);
+  // histories only a switch explains (impatient consistent where AC is not) were among them
+  CHECK(switching_consistent > 0);
+}
+
+TEST_CASE("l1's level0 option: automata by default, switching on request, anything else refused") {
+  const ModelRegistry registry = BuiltinModels();
+  const BehaviourModel* l1 = registry.Find("l1");
+  CHECK_FALSE(l1->ParseOptions({}, "/o").As<LevelKOptions>().switching_level0);
+  CHECK(l1->ParseOptions({{"level0", OptionValue(std::string("switching"))}}, "/o").As<LevelKOptions>().switching_level0);
+  CHECK_THROWS_WITH_AS(l1->ParseOptions({{"level0", OptionValue(std::string("humans"))}}, "/o"),
+                       doctest::Contains("/o/level0"), InputError);
+  // a level-1 agent that believes in switching drivers is a model of its own on every game
+  auto rng = Rng(49);
+  int differ = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const GameTree tree(RandomGame(rng, 2, 3, 3));
+    SolveSession session(tree);
+    LevelKOptions sw;
+    sw.switching_level0 = true;
+    for (int64_t node = 0; node < tree.node_count(2); ++node) {
+      const ModelQuery plain{0, {0.0, 0.0}, {}}, switching{0, {0.0, 0.0}, sw};
+      differ += session.Solve("l1", plain, 2, node).trajectories != session.Solve("l1", switching, 2, node).trajectories;
+    }
+  }
+  CHECK(differ > 0);
 }

@@ -351,7 +351,9 @@ TEST_CASE("a level-3 belief chain: the observer's belief, then the believed leve
           CHECK(chain[d].level_k == 3 - d);
           CHECK(chain[d].holder == holder);
           CHECK(chain[d].belief.vehicle == subject);
-          CHECK(chain[d].belief.models == LevelKCellModels(3 - d));
+          LevelKOptions at;
+          at.level = 3 - d;
+          CHECK(chain[d].belief.models == LevelKCellModels(at, tree.levels()));
           CHECK(chain[d].belief.masks == solvers[d]->Beliefs(level, node, subject).masks.ToVector());
           CHECK(chain[d].belief.reset == solvers[d]->Beliefs(level, node, subject).reset);
         }
