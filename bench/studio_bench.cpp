@@ -1,14 +1,19 @@
 // The studio's frame (building the whole UI and its draw lists, no GL), an edit replayed
-// through AppState until its solution is current, and the match rate over synthetic games.
+// through AppState until its solution is current, and the match rate and the population
+// estimate over synthetic games.
 // Lattices are in the names.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+
+#include <chrono>
 #include <imgui.h>
 
 #include "app/studio/app_state.h"
 #include "app/studio/studio_ui.h"
 #include "core/data/game_extraction.h"
 #include "core/data/match_rate.h"
+#include "core/data/population_estimate.h"
+#include "core/model/model_spec.h"
 #include "core/data/synthetic_traffic.h"
 #include "core/io/scenario_json.h"
 
@@ -104,6 +109,52 @@ BENCHMARK_CAPTURE(MatchRate, games_1000_4w4p_4models, 1000, std::vector<std::str
     ->Iterations(1);
 // the paper's corpus size, every built-in model
 BENCHMARK_CAPTURE(MatchRate, games_1678_4w4p_all_models, 1678, BuiltinModels().Names())
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// the population estimate over 1,000 synthetic games of a known mixture: every model (a bare
+// impatient is its patiences) at the 5 types, each game solved once for the match and the
+// likelihoods, then EM with the fitted tremble, 200 bootstrap resamples and the single-model
+// fits; 2 cores
+void PopulationEstimate(benchmark::State& bench, int games) {
+  SynthOptions o;
+  o.games = games;
+  o.seed = 3;
+  o.population = {{"ac", -0.5, 2}, {"nac", 0.0, 1}, {"l1", 0.5, 1}, {"impatient:patience=1", 0.0, 1}};
+  const SynthResult synth = SynthesizeTraffic(o, 10.0);
+  std::vector<Scenario> scenarios;
+  for (ExtractedGame& g : ExtractGames(synth.recording, ExtractionOptions{}).games)
+    scenarios.push_back(std::move(g.scenario));
+  const ModelRegistry registry = BuiltinModels();
+  MatchOptions mo;
+  mo.models = ExpandEstimateModels(registry.Names(), registry, 3);
+  mo.likelihoods = true;
+  std::vector<ModelSpec> specs;
+  for (const std::string& m : mo.models) specs.push_back(ParseModelSpec(m, registry, "models"));
+  const std::vector<double> grid = GameSettings{}.type_grid;
+  const std::vector<LikelihoodCell> cells = LikelihoodCells(specs, registry, static_cast<int>(grid.size()));
+  double match_s = 0, fit_s = 0;
+  for (auto _ : bench) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const MatchRun run = MatchGames(scenarios, mo, 0, {}, nullptr);
+    std::vector<GameLikelihoods> likelihoods;
+    for (const GameMatch& g : run.results)
+      if (!g.dropped) likelihoods.push_back(g.likelihoods);
+    const auto t1 = std::chrono::steady_clock::now();
+    const gdch::PopulationEstimate e = EstimatePopulation(likelihoods, mo.models, cells, grid, EstimateOptions{});
+    benchmark::DoNotOptimize(e.log_likelihood);
+    match_s = std::chrono::duration<double>(t1 - t0).count();
+    fit_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  }
+  bench.counters["games"] = static_cast<double>(scenarios.size());
+  bench.counters["cells"] = static_cast<double>(cells.size());
+  bench.counters["match_s"] = match_s;
+  bench.counters["fit_s"] = fit_s;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  bench.counters["peak_rss_MiB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+BENCHMARK_CAPTURE(PopulationEstimate, games_1000_all_models_5types, 1000)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
 

@@ -119,7 +119,7 @@ void PrintSummary(const PopulationEstimate& e) {
 int RunEstimate(const Arguments& args) {
   InstallInterruptHandler();
   if (!args.Has("out")) throw UsageError("--out DIR is required");
-  const EstimateOptions eo = EstimateFromArgs(args);
+  EstimateOptions eo = EstimateFromArgs(args);
   MatchOptions mo;
   if (args.Has("counting") && !ParseMatchCounting(args.Value("counting"), &mo.counting))
     throw UsageError("--counting: expected game, vehicle or decision, got \"" + args.Value("counting") + "\"");
@@ -129,6 +129,7 @@ int RunEstimate(const Arguments& args) {
   const std::vector<std::string> named =
       args.Has("models") ? ParseModelList(args.Value("models"), "--models") : registry.Names();
   const int threads = args.Threads();
+  eo.threads = threads;
   const std::vector<Scenario> games = GamesFromArgs(args, threads);
   int levels = 1;
   for (const Scenario& g : games)

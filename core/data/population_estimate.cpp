@@ -6,6 +6,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/base/parallel_for.h"
 #include "core/data/text_table.h"
 
 namespace gdch {
@@ -206,6 +207,10 @@ void StartUniform(std::vector<RoleFitState>& roles) {
     r.weights.assign(r.data.groups.size(), r.data.groups.empty() ? 0.0 : 1.0 / r.data.groups.size());
 }
 
+// golden-section steps: each narrows log(tremble) by 0.618, so 24 leave 13.1 x 0.618^24 = 1.2e-4,
+// a relative precision of 1e-4 on the tremble
+constexpr int kGoldenSteps = 24;
+
 // the tremble maximizing the profile log-likelihood (each evaluation EM from the last
 // evaluation's weights), and the fit at it from uniform weights
 double FitTremble(std::vector<RoleFitState>& roles, const EstimateOptions& options) {
@@ -219,7 +224,7 @@ double FitTremble(std::vector<RoleFitState>& roles, const EstimateOptions& optio
   double a = std::log(kMinTremble), b = std::log(kMaxTremble);
   double x1 = b - phi * (b - a), x2 = a + phi * (b - a);
   double f1 = FitAt(roles, std::exp(x1), options), f2 = FitAt(roles, std::exp(x2), options);
-  for (int step = 0; step < 30; ++step) {
+  for (int step = 0; step < kGoldenSteps; ++step) {
     if (f1 >= f2) {
       b = x2;
       x2 = x1;
@@ -246,6 +251,14 @@ double Rank(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());
   const size_t r = static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())));
   return v[std::min(v.size() - 1, r == 0 ? 0 : r - 1)];
+}
+
+// a resample's seed: the estimate's seed and the resample's index mixed (SplitMix64's finalizer)
+uint64_t ResampleSeed(uint64_t seed, size_t resample) {
+  uint64_t z = seed + 0x9E3779B97F4A7C15ull * (uint64_t(resample) + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
 }
 
 std::vector<Unit> UnitsOf(const std::vector<GameLikelihoods>& games, bool separate_roles) {
@@ -373,8 +386,6 @@ PopulationEstimate EstimatePopulation(const std::vector<GameLikelihoods>& games,
   std::vector<std::vector<std::vector<double>>> draws(static_cast<size_t>(role_count));  // [role][b][group]
   std::vector<std::vector<std::vector<double>>> model_draws(static_cast<size_t>(role_count));
   if (options.bootstrap_resamples > 0 && !games.empty()) {
-    std::mt19937_64 rng(options.seed);
-    std::uniform_int_distribution<size_t> pick(0, games.size() - 1);
     // each game's rows per role
     std::vector<std::vector<std::pair<int, int>>> game_rows(games.size());  // (role, row)
     for (int r = 0; r < role_count; ++r)
@@ -382,7 +393,15 @@ PopulationEstimate EstimatePopulation(const std::vector<GameLikelihoods>& games,
         game_rows[units[fit[size_t(r)].data.units[k]].game].push_back({r, fit[size_t(r)].data.unit_row[k]});
     std::vector<std::vector<double>> L(static_cast<size_t>(role_count));
     for (int r = 0; r < role_count; ++r) L[size_t(r)] = RowLikelihoods(fit[size_t(r)].data, e.tremble);
-    for (int b = 0; b < options.bootstrap_resamples; ++b) {
+    for (int r = 0; r < role_count; ++r) {
+      draws[size_t(r)].resize(size_t(options.bootstrap_resamples));
+      model_draws[size_t(r)].resize(size_t(options.bootstrap_resamples));
+    }
+    // resample b draws from a generator of its own, seeded from the seed and b, so the
+    // intervals do not depend on the threads
+    ParallelFor(size_t(options.bootstrap_resamples), options.threads, [&](size_t b, int) {
+      std::mt19937_64 rng(ResampleSeed(options.seed, b));
+      std::uniform_int_distribution<size_t> pick(0, games.size() - 1);
       std::vector<std::vector<double>> counts(static_cast<size_t>(role_count));
       for (int r = 0; r < role_count; ++r) counts[size_t(r)].assign(fit[size_t(r)].data.counts.size(), 0.0);
       for (size_t d = 0; d < games.size(); ++d)
@@ -390,10 +409,10 @@ PopulationEstimate EstimatePopulation(const std::vector<GameLikelihoods>& games,
       for (int r = 0; r < role_count; ++r) {
         std::vector<double> w = fit[size_t(r)].weights;
         RunEm(L[size_t(r)], counts[size_t(r)], w, options);
-        model_draws[size_t(r)].push_back(model_weights(fit[size_t(r)], w));
-        draws[size_t(r)].push_back(std::move(w));
+        model_draws[size_t(r)][b] = model_weights(fit[size_t(r)], w);
+        draws[size_t(r)][b] = std::move(w);
       }
-    }
+    });
   }
   for (int r = 0; r < role_count; ++r) {
     RoleMixture& m = e.roles[size_t(r)];
@@ -419,21 +438,21 @@ PopulationEstimate EstimatePopulation(const std::vector<GameLikelihoods>& games,
   }
 
   // each model alone, its own tremble fitted the same way
-  for (size_t k = 0; k < models.size(); ++k) {
+  e.single_models.resize(models.size());
+  ParallelFor(models.size(), options.threads, [&](size_t k, int) {
     std::vector<int> own;
     for (size_t c = 0; c < cells.size(); ++c)
       if (cells[c].model == static_cast<int>(k)) own.push_back(static_cast<int>(c));
     std::vector<RoleFitState> alone(static_cast<size_t>(role_count));
     for (int r = 0; r < role_count; ++r) alone[size_t(r)].data = BuildRole(units, r, own);
-    ModelFit f;
+    ModelFit& f = e.single_models[k];
     f.model = models[k];
     f.tremble = FitTremble(alone, options);
     for (const RoleFitState& s : alone) f.log_likelihood += s.em.log_likelihood;
     f.parameters = FreeParameters(alone, options.fit_tremble);
     f.aic = 2.0 * f.parameters - 2.0 * f.log_likelihood;
     f.bic = f.parameters * std::log(std::max(1.0, n)) - 2.0 * f.log_likelihood;
-    e.single_models.push_back(f);
-  }
+  });
   return e;
 }
 

@@ -26,6 +26,9 @@ struct EstimateOptions {
   /// max_iterations (then `converged` is false).
   double tolerance = 1e-9;
   int max_iterations = 20000;
+  /// Threads for the bootstrap resamples and the single-model fits (0: one per core); the
+  /// results do not depend on it.
+  int threads = 0;
 };
 
 /// The bounds of a fitted tremble.
