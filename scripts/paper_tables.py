@@ -8,7 +8,9 @@ and RESULTS-DIR/table1-*/*/match.{csv,json} (gdch match), and writes beside them
 Markdown and CSV: critical (the critical-scenario table with the paper's crash rates),
 states (per initial state), confusion (drivers of each model matched by each model),
 table1-synthetic and table1-data (Table 1 under each counting mode and ambiguity rule, the
-paper's rows beside), and verdicts.md (each of the paper's findings: agrees or differs, with
+paper's rows beside), population-synthetic and population-data (the estimated mixture of
+models and types, RESULTS-DIR/population-*/estimate.json of gdch estimate, the known
+population beside for synthetic drivers), and verdicts.md (each of the paper's findings: agrees or differs, with
 the numbers). Only the Python standard library is used.
 """
 import csv
@@ -368,6 +370,55 @@ def causes(out, folder, label):
     return lines + [""]
 
 
+# [SECTION] the estimated population (gdch estimate)
+
+def population(out, folder, label):
+    """The models' weights with their intervals (and the true weights, when the folder holds
+    the population the drivers were drawn from), the groups of cells above 1 %, the fits."""
+    root = os.path.join(out, folder)
+    if not os.path.exists(os.path.join(root, "estimate.json")):
+        return
+    with open(os.path.join(root, "estimate.json")) as f:
+        e = json.load(f)
+    truth = {}
+    truth_path = os.path.join(root, "population.csv")
+    if os.path.exists(truth_path):
+        rows = read_csv(truth_path)
+        total = sum(float(r["weight"]) for r in rows)
+        for r in rows:
+            truth[r["model"]] = truth.get(r["model"], 0.0) + float(r["weight"]) / total
+    md = ["# %s: the estimated population\n" % label,
+          "%d games; tremble %s (%s); %d bootstrap resamples of the games; files in `%s/`.\n" % (
+              e["games"], "%.3g" % e["tremble"], "fitted" if e["tremble_fitted"] else "given",
+              e["bootstrap_resamples"], folder)]
+    for role in e["roles"]:
+        md += ["## %s (%d vehicles)\n" % (role["role"], role["vehicles"]),
+               "| model | weight [95 %% interval] |%s" % (" true weight |" if truth else ""),
+               "|---|---:|%s" % ("---:|" if truth else "")]
+        for m in role["models"]:
+            # a bare impatient is one model per patience: its true weight is the named patience's
+            if m["weight"] < 0.005 and m["ci_high"] < 0.005 and truth.get(m["model"], 0) == 0:
+                continue
+            md.append("| %s | %s |%s" % (name(m["model"]), interval(m["weight"], m["ci_low"], m["ci_high"]),
+                                          " %s |" % num(truth.get(m["model"], 0.0)) if truth else ""))
+        if role["tied_across_models"] > 0:
+            md.append("| (cells of several models tied on the data) | %s |%s" % (num(role["tied_across_models"]),
+                                                                                 " |" if truth else ""))
+        md += ["", "| cells (tied cells share one weight) | weight [95 % interval] |", "|---|---:|"]
+        for g in sorted(role["groups"], key=lambda g: -g["weight"]):
+            if g["weight"] >= 0.01:
+                md.append("| %s | %s |" % (g["label"], interval(g["weight"], g["ci_low"], g["ci_high"])))
+        md.append("")
+    md += ["| fit | log-likelihood | parameters | AIC | BIC |", "|---|---:|---:|---:|---:|",
+           "| mixture | %.2f | %d | %.1f | %.1f |" % (e["log_likelihood"], e["parameters"], e["aic"], e["bic"])]
+    for f in e["single_model_fits"]:
+        md.append("| %s alone | %.2f | %d | %.1f | %.1f |" % (name(f["model"]), f["log_likelihood"], f["parameters"],
+                                                              f["aic"], f["bic"]))
+    md.append("\n![weights](%s/weights.svg)" % folder)
+    with open(os.path.join(out, folder + ".md"), "w") as f:
+        f.write("\n".join(md) + "\n")
+
+
 # [SECTION] verdicts
 
 def write_verdicts(out, verdicts):
@@ -397,6 +448,8 @@ def main(argv):
         f.write("Each match rate under gdch's defaults and with one choice changed at a time: how much of a rate "
                 "comes from reading ambiguous levels leniently, from the counting, and from the freedom of very low "
                 "or very high types.\n\n" + "\n".join(lines))
+    population(out, "population-synthetic", "Synthetic drivers of a known mixture")
+    population(out, "population-data", "Recordings")
     write_verdicts(out, verdicts)
     return 0
 

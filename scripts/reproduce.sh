@@ -5,7 +5,8 @@
 #      precision varied on MBI and PP, and Fig. 4;
 #   2. synthetic drivers of every model matched by every model (the confusion matrix);
 #   3. Table 1 on a synthetic AC/NAC population under every counting mode and ambiguity rule;
-#   4. with --data, Table 1 on a folder of recordings.
+#   4. the population estimated on synthetic drivers of a known mixture (gdch estimate);
+#   5. with --data, Table 1 and the estimated population on a folder of recordings.
 # Every number in the generated tables comes from these runs (scripts/paper_tables.py); the
 # paper's own are in docs/paper-numbers.json. Deterministic: every run is seeded.
 #
@@ -60,20 +61,25 @@ if [[ $small -eq 1 ]]; then
   qlk_args=(--speeds 10:10:1)
   driver_games=6
   population_games=10
+  estimate_games=10
+  estimate_args=(--models ac,nac,impatient --bootstrap 20)
   drivers=(ac qlk:lambda=20)
 else
   sweep_args=(--models l1,sspe,mspe,qlk,robust)
   qlk_args=()
   driver_games=150
   population_games=300
+  estimate_games=1000
+  estimate_args=(--models all)
 fi
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$out"
 # what this run writes is written afresh (results of recordings stay unless --data is given)
-rm -rf "$out/critical" "$out/critical-selected" "$out/critical-qlk" "$out/confusion" "$out/table1-synthetic"
-[[ -n $data ]] && rm -rf "$out/table1-data"
+rm -rf "$out/critical" "$out/critical-selected" "$out/critical-qlk" "$out/confusion" "$out/table1-synthetic" \
+  "$out/population-synthetic"
+[[ -n $data ]] && rm -rf "$out/table1-data" "$out/population-data"
 start=$SECONDS
 step() { echo "== [$(( SECONDS - start )) s] $*" >&2; }
 
@@ -126,12 +132,37 @@ step "Table 1 on a synthetic AC/NAC population (${population_games} games)"
 "$gdch" extract "$work/synth-acnac" --format interaction --threads "$threads" --out "$work/games-acnac" >/dev/null
 table1_modes "$work/games-acnac" "$out/table1-synthetic"
 
+# an estimate keeps its summary files and figure (its posterior and match files stay in $work)
+estimate_into() {
+  local games=$1 dest=$2
+  "$gdch" estimate "$games" --threads "$threads" --out "$work/estimate" "${estimate_args[@]}" >/dev/null
+  mkdir -p "$dest"
+  cp "$work/estimate/"{estimate.json,weights.csv,model_weights.csv,fits.csv,weights.svg,weights.png} "$dest/"
+}
+
+step "the population estimated: ${estimate_games} games of drivers drawn from a known mixture"
+mkdir -p "$out/population-synthetic"
+cat >"$out/population-synthetic/population.csv" <<'CSV'
+model,gamma,weight
+ac,-0.5,0.25
+nac,0,0.2
+l1,0.5,0.2
+impatient:patience=1,0,0.2
+sspe,0.5,0.15
+CSV
+"$gdch" synth --format interaction --games "$estimate_games" --seed 3 --population "$out/population-synthetic/population.csv" \
+  --out "$work/synth-population" >/dev/null
+"$gdch" extract "$work/synth-population" --format interaction --threads "$threads" --out "$work/games-population" >/dev/null
+estimate_into "$work/games-population" "$out/population-synthetic"
+
 if [[ -n $data ]]; then
   step "Table 1 on $data ($format)"
   "$gdch" extract "$data" --format "$format" --threads "$threads" --out "$work/games-data" >/dev/null
   table1_modes "$work/games-data" "$out/table1-data"
   step "  --one-game-per-vehicle"
   match_into "$work/games-data" "$out/table1-data/game-lenient-one-per-vehicle" --models "$matchers" --one-game-per-vehicle
+  step "the population estimated on $data"
+  estimate_into "$work/games-data" "$out/population-data"
 fi
 
 step "tables and verdicts"

@@ -16,7 +16,8 @@ GDCH=$gdch "$root/scripts/reproduce.sh" --small --threads 2 --out "$tmp/a" 2>"$t
 for f in critical.md critical.csv states.md confusion.md confusion.csv table1-synthetic.md table1-synthetic.csv causes.md \
          verdicts.md fig4.png fig4.svg critical/summary.csv critical/states.csv critical/runs.csv \
          critical-selected/summary.csv confusion/strict/ac/match.csv confusion/lenient/qlk-lambda-20/match.csv \
-         qlk-precision.md qlk-precision.csv critical-qlk/summary.csv; do
+         qlk-precision.md qlk-precision.csv critical-qlk/summary.csv population-synthetic.md \
+         population-synthetic/estimate.json population-synthetic/weights.svg population-synthetic/population.csv; do
   [[ -s $tmp/a/$f ]] && ok || bad "$f missing or empty"
 done
 grep -q "^== \[[0-9]* s\] critical scenarios" "$tmp/a.log" && ok || bad "no progress shown"
@@ -56,13 +57,25 @@ for finding in "MBI crash rate of dLk(A)" "No crashes in PP" "No crashes in IC" 
   grep -q "$finding.* | \(agrees\|\*\*differs\*\*\) |" "$tmp/a/verdicts.md" && ok || bad "no verdict on \"$finding\""
 done
 
+# the estimated population: the models' weights from estimate.json, the true weights beside
+/usr/bin/python3 - "$tmp/a" <<'PY' && ok || bad "population-synthetic.md does not carry estimate.json's weights"
+import json, sys
+d = sys.argv[1]
+e = json.load(open(d + "/population-synthetic/estimate.json"))
+md = open(d + "/population-synthetic.md").read()
+ac = [m for m in e["roles"][0]["models"] if m["model"] == "ac"][0]
+row = "| ac | %.3f [%.3f, %.3f] | 0.250 |" % (ac["weight"], ac["ci_low"], ac["ci_high"])
+assert row in md, (row, md)
+PY
+
 # deterministic: a second run writes the same tables; given recordings, it adds their Table 1
 "$gdch" synth --format interaction --games 8 --seed 5 --models ac,l1 --out "$tmp/rec" >/dev/null 2>&1 || bad "synth failed"
 GDCH=$gdch "$root/scripts/reproduce.sh" --small --threads 1 --out "$tmp/b" --data "$tmp/rec" --format interaction 2>/dev/null ||
   bad "second run (with --data) failed"
 [[ $(grep -c '^### ' "$tmp/b/table1-data.md") -eq 10 ]] && ok || bad "table1-data.md does not show nine modes and one game per turner"
 [[ ! -e $tmp/a/table1-data.md ]] && ok || bad "a run without --data wrote recordings' tables"
-for f in critical.csv confusion.csv table1-synthetic.csv critical/runs.csv fig4.svg; do
+[[ -s $tmp/b/population-data.md && ! -e $tmp/a/population-data.md ]] && ok || bad "the recordings' population is not estimated with --data alone"
+for f in critical.csv confusion.csv table1-synthetic.csv critical/runs.csv fig4.svg population-synthetic.md; do
   cmp -s "$tmp/a/$f" "$tmp/b/$f" && ok || bad "$f differs between two runs"
 done
 # the verdicts too, but for the recordings' (the second run only) and the count
