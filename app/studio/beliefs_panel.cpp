@@ -76,15 +76,15 @@ void WorstCells(const SolveOutput& out, const ReachedNode& r) {
   const std::vector<double>& grid = s.game.type_grid;
   for (size_t i = 0; i < r.beliefs.size(); ++i) {
     if (out.assignment[i].model != "robust") continue;
-    const RobustNode& rn = RobustFor(*out.session, static_cast<int>(i), out.types[i],
-                                     out.assignment[i].options.As<RobustOptions>())
-                               .At(r.level, r.node);
+    const RobustSolver& solver = RobustFor(*out.session, static_cast<int>(i), out.types[i],
+                                           out.assignment[i].options.As<RobustOptions>());
+    const RobustNode& rn = solver.At(r.level, r.node);
     for (size_t j = 0; j < rn.worst_cell.size(); ++j) {
       const auto [m, g] = rn.worst_cell[j];
       if (m < 0 || g < 0) continue;
       ImGui::Text("%s's worst case about %s: the cell (%s, type %.2f)", s.vehicles[i].name.c_str(),
                   s.vehicles[j].name.c_str(),
-                  RobustSolver::CellModels()[static_cast<size_t>(m)].c_str(),
+                  solver.cell_models()[static_cast<size_t>(m)].c_str(),
                   grid[static_cast<size_t>(g)]);
     }
   }

@@ -16,8 +16,9 @@ namespace gdch {
 /// about a vehicle cost no allocation (the trackers hold one per node, vehicle and family).
 class ModelMasks {
  public:
-  /// The most cell models a family has (robust's ac, nac, l1, sspe, mspe).
-  static constexpr size_t kCapacity = 5;
+  /// The most cell models a family has: robust's ac, nac, l1, sspe, mspe and, with
+  /// switching cells, impatient at up to three patiences.
+  static constexpr size_t kCapacity = 8;
   size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
   uint64_t& operator[](size_t m) { return masks_[m]; }

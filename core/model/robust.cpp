@@ -81,7 +81,7 @@ void RobustSolver::CollectSets(const NodeView& view, LeafPredictions* shared) {
   const GameTree& tree = session_.tree();
   const int n = tree.vehicle_count(), i = vehicle_, level = view.level;
   const int types = static_cast<int>(session_.type_grid().size());
-  const int models = static_cast<int>(CellModels().size());
+  const int models = static_cast<int>(beliefs_->cell_models().size());
   // per other vehicle: the distinct predicted action sets of its consistent cells, and the
   // first cell with each (in buffers the solver reuses from node to node)
   std::vector<std::vector<std::vector<int>>>& sets = sets_;
@@ -205,7 +205,7 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
   LeafPredictions shared_predictions;
   {
     const size_t cells =
-        size_t(tree.vehicle_count()) * CellModels().size() * session.type_grid().size();
+        size_t(tree.vehicle_count()) * beliefs.front()->cell_models().size() * session.type_grid().size();
     shared_predictions.by_cell.resize(cells);
     shared_predictions.used.assign(cells, 0);
   }

@@ -74,12 +74,12 @@ class RobustSolver {
       const SolveSession& session, int vehicle, const std::vector<double>& gammas,
       const RobustOptions& options, const std::vector<const RobustBeliefs*>& beliefs);
   const RobustNode& At(int level, int64_t node) const { return nodes_.at(level, node); }
-  /// Consistent cells of another vehicle at a node (masks by CellModels()).
+  /// Consistent cells of another vehicle at a node (masks by cell_models()).
   const CellMasks& Beliefs(int level, int64_t node, int other) const {
     return beliefs_->Beliefs(level, node, other);
   }
-  /// The cell models of the type expansion: ac, nac, l1, sspe, mspe.
-  static const std::vector<std::string>& CellModels() { return RobustBeliefs::CellModels(); }
+  /// The cell models of the type expansion (RobustBeliefs::cell_models).
+  const std::vector<std::string>& cell_models() const { return beliefs_->cell_models(); }
   /// Predicted actions (local indices) of another vehicle j under cell (model m, type index g).
   std::vector<int> Predict(int level, int64_t node, int j, int m, int g) const;
 

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "core/model/automaton.h"
+#include "core/model/impatient.h"
 #include "core/model/level_k.h"
 #include "core/model/one_step_response.h"
 #include "core/model/satisficing.h"
@@ -27,8 +28,10 @@ std::vector<double> RobustCellProfile(int vehicles, double gamma, int j, double 
   return types;
 }
 
-const std::vector<std::string>& RobustBeliefs::CellModels() {
-  static const std::vector<std::string> m = {"ac", "nac", "l1", "sspe", "mspe"};
+std::vector<std::string> RobustBeliefs::CellModelsOf(const RobustOptions& options, int levels) {
+  std::vector<std::string> m = {"ac", "nac", "l1", "sspe", "mspe"};
+  if (options.switching_cells)
+    for (int w : BelievedPatiences(levels)) m.push_back("impatient:patience=" + std::to_string(w));
   return m;
 }
 
@@ -36,7 +39,10 @@ RobustBeliefs::RobustBeliefs(SolveSession& session, double gamma, const RobustOp
     : session_(session),
       gamma_(gamma),
       options_(RobustLevel1Options(options)),
+      cell_models_(CellModelsOf(options, session.tree().levels())),
+      patiences_(options.switching_cells ? BelievedPatiences(session.tree().levels()) : std::vector<int>{}),
       tracker_(session.tree()) {
+  static_assert(5 + kMaxBelievedPatiences <= ModelMasks::kCapacity, "the cells must fit the masks");
   const GameTree& tree = session.tree();
   const size_t n = size_t(tree.vehicle_count());
   int64_t offset = 0;
@@ -67,7 +73,7 @@ void RobustBeliefs::Fill(int j) {
   if (filled_[j]) return;
   if (!prepared_[j]) throw std::logic_error("robust beliefs filled before they were prepared");
   const GameTree& tree = session_.tree();
-  const int models = static_cast<int>(CellModels().size());
+  const int models = static_cast<int>(cell_models_.size());
   const int types = static_cast<int>(session_.type_grid().size());
   // is cell (m, g) consistent with `observed` played by j at the (parent) node?
   const CellTest test = [&](int level, int64_t node, int v, int m, int g, int observed) {
@@ -97,7 +103,7 @@ void RobustBeliefs::Fill(int j) {
 
 uint64_t RobustBeliefs::KeptKey(int level, int64_t node, int m, int g) const {
   const uint64_t types = session_.type_grid().size();
-  const uint64_t cells = CellModels().size() * types;
+  const uint64_t cells = cell_models_.size() * types;
   return uint64_t(level_offset_[level] + node) * cells + uint64_t(m) * types + uint64_t(g);
 }
 
@@ -132,17 +138,27 @@ void RobustBeliefs::PredictInto(const NodeView& view, int j, int m, int g,
                            safety, NodeManeuvers(tree, view, j), type, out);
       return;
     }
-    case 2: {
-      const IndexSpan& s = level1_[j][g]->At(view.level, view.node).solution;
-      out->assign(s.begin(), s.end());
-      return;
-    }
-    default:
+    case 3:
+    case 4:
       // the equilibrium cells: j has the cell's type, everyone else the robust agent's own
       if (m == 3)
         SafetySatisfiedInto(*equilibria_[j][g], view, j, out);
       else
         ManeuverSatisfiedInto(*equilibria_[j][g], view, j, out);
+      return;
+    case 2: {
+      const IndexSpan& s = level1_[j][g]->At(view.level, view.node).solution;
+      out->assign(s.begin(), s.end());
+      return;
+    }
+    default: {
+      // an impatient driver: its mode from its own waits on the way to the node
+      const auto& safety =
+          session_.FilledStepSafety(options_.step_safety, view.level, view.node, j);
+      const int waits = WaitsBefore(tree.lattice(j), view.member[j]);
+      AutomatonActionsInto(ImpatientMode(waits, patiences_[size_t(m - 5)]), safety,
+                           NodeManeuvers(tree, view, j), type, out);
+    }
   }
 }
 
@@ -153,19 +169,23 @@ int64_t RobustBeliefs::LeafPredictionInput(const NodeView& view, int j, int m, i
       return static_cast<int64_t>(options_.step_safety);
     case 2:
       return static_cast<int64_t>(reinterpret_cast<intptr_t>(level1_[j][g]));
-    default:
+    case 3:
+    case 4:
       return equilibria_[j][g]->Selected(view.level, view.node);
+    default:
+      // (its prediction is shared at the same node alone: PredictsFromNodeAlone)
+      return static_cast<int64_t>(options_.step_safety);
   }
 }
 
 RobustBeliefs& RobustBeliefsFor(SolveSession& session, double gamma, const RobustOptions& options) {
   struct Families {
     explicit Families(const GameTree&) {}
-    std::map<std::tuple<double, int, int>, std::unique_ptr<RobustBeliefs>> by_family;
+    std::map<std::tuple<double, int, int, bool>, std::unique_ptr<RobustBeliefs>> by_family;
   };
   Families& f = session.Cache<Families>();
-  const std::tuple<double, int, int> key{gamma, static_cast<int>(options.belief_rule),
-                                         static_cast<int>(options.step_safety)};
+  const std::tuple<double, int, int, bool> key{gamma, static_cast<int>(options.belief_rule),
+                                               static_cast<int>(options.step_safety), options.switching_cells};
   return *FindOrBuild(session, f.by_family, key, "a robust belief family",
                       [&] { return std::make_unique<RobustBeliefs>(session, gamma, options); });
 }

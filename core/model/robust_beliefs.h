@@ -19,16 +19,20 @@ namespace gdch {
 class LevelKSolver;
 class SubgamePerfect;
 
-/// The beliefs of robust agents of type gamma_R with one belief rule and step-safety reference,
-/// over the cells (ac, nac, l1, sspe, mspe) x type grid of every other vehicle. A cell's
-/// prediction: the automaton's actions, the level-1 solution, or the vehicle's satisficing
-/// set in the equilibrium of the profile where it has the cell's type and every other vehicle
-/// gamma_R.
+/// The beliefs of robust agents of type gamma_R with one belief rule, step-safety reference
+/// and type expansion, over the cells (ac, nac, l1, sspe, mspe, and with switching cells
+/// impatient at each believed patience) x type grid of every other vehicle. A cell's
+/// prediction: the automaton's actions (an impatient driver's mode from its own waits), the
+/// level-1 solution, or the vehicle's satisficing set in the equilibrium of the profile where
+/// it has the cell's type and every other vehicle gamma_R.
 class RobustBeliefs {
  public:
   RobustBeliefs(SolveSession& session, double gamma, const RobustOptions& options);
-  /// The cell models: ac, nac, l1, sspe, mspe.
-  static const std::vector<std::string>& CellModels();
+  /// The cell models: ac, nac, l1, sspe, mspe, then with switching cells
+  /// "impatient:patience=W" for each BelievedPatiences(levels).
+  const std::vector<std::string>& cell_models() const { return cell_models_; }
+  /// The cell models of `options` in a tree of `levels` decision levels.
+  static std::vector<std::string> CellModelsOf(const RobustOptions& options, int levels);
 
   /// Makes ready what the predictions about j read, solving what the session lacks: j's step
   /// safety at every node, j's level-1 solvers at every grid type, and the equilibria of the
@@ -60,7 +64,8 @@ class RobustBeliefs {
   /// so it is the same, for the same LeafPredictionInput, at every node like it
   /// (GameTree::LikeNode); l1's is its solver's solution there, which its beliefs on the way to
   /// the node decide.
-  static bool PredictsFromNodeAlone(int m) { return m != 2; }
+  /// An impatient cell's prediction depends on its own waits on the way to the node too.
+  static bool PredictsFromNodeAlone(int m) { return m != 2 && m < 5; }
   /// The prediction kept by Fill(j) at a node above the last level, for a cell consistent
   /// with j's history there. Throws std::logic_error for one not kept.
   const std::vector<int>& Kept(int level, int64_t node, int j, int m, int g) const;
@@ -73,6 +78,8 @@ class RobustBeliefs {
   SolveSession& session_;
   double gamma_;
   LevelKOptions options_;  // its l1 cells' options: its belief rule and step safety
+  std::vector<std::string> cell_models_;
+  std::vector<int> patiences_;  // of the impatient cells m = 5, 6, ...
   ConsistentCellTracker tracker_;
   std::vector<int64_t> level_offset_;  // first flat node index of each level
   std::vector<std::unordered_map<uint64_t, std::vector<int>>> kept_;  // [j] by KeptKey

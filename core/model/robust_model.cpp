@@ -14,7 +14,7 @@ class RobustModel : public BehaviourModel {
     return "robust response: argmax over own actions of the worst case over consistent (model, type) cells of others";
   }
   std::vector<std::string> option_names() const override {
-    return {"robust_inner", "belief_rule", "step_safety"};
+    return {"robust_inner", "belief_rule", "step_safety", "cells"};
   }
   ModelOptions ParseOptions(const std::map<std::string, OptionValue>& options,
                             const std::string& pointer) const override {
@@ -26,6 +26,8 @@ class RobustModel : public BehaviourModel {
         o.robust_inner = static_cast<RobustInner>(OptionChoice(value, {"max", "min", "mean"}, where));
       else if (key == "belief_rule")
         o.belief_rule = ParseBeliefRule(value, where);
+      else if (key == "cells")
+        o.switching_cells = OptionChoice(value, {"paper", "switching"}, where) == 1;
       else
         o.step_safety = ParseStepSafety(value, where);
     }
@@ -45,7 +47,7 @@ class RobustModel : public BehaviourModel {
     for (int j = 0; j < session.tree().vehicle_count(); ++j) {
       if (j == q.vehicle) continue;
       const CellMasks& m = solver.Beliefs(level, node, j);
-      report.about.push_back({j, RobustSolver::CellModels(), m.masks.ToVector(), m.reset});
+      report.about.push_back({j, solver.cell_models(), m.masks.ToVector(), m.reset});
     }
     return report;
   }

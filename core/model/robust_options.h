@@ -16,11 +16,14 @@ struct RobustOptions {
   RobustInner robust_inner = RobustInner::kMax;
   BeliefRule belief_rule = BeliefRule::kTrajectory;
   StepSafetyReference step_safety = StepSafetyReference::kBestCase;
+  /// Option cells: the type expansion "paper" (ac, nac, l1, sspe, mspe; false) or
+  /// "switching" (also impatient at each patience BelievedPatiences gives; true).
+  bool switching_cells = false;
 
   /// The fields as a comparable value (cache keys).
   auto Tuple() const {
     return std::make_tuple(static_cast<int>(robust_inner), static_cast<int>(belief_rule),
-                           static_cast<int>(step_safety));
+                           static_cast<int>(step_safety), switching_cells);
   }
 };
 

@@ -10,6 +10,8 @@
 #include "core/model/level_k.h"
 #include "core/model/level_k_beliefs.h"
 #include "core/model/one_step_response.h"
+#include "core/model/robust.h"
+#include "core/model/robust_beliefs.h"
 #include "core/model/solve_session.h"
 #include "tests/core/model/synthetic_games.h"
 
@@ -213,4 +215,81 @@ TEST_CASE("l1's level0 option: automata by default, switching on request, anythi
     }
   }
   CHECK(differ > 0);
+}
+
+TEST_CASE("impatient as robust's cells: the beliefs equal the closed form, and the paper's cells are unchanged") {
+  auto rng = Rng(53);
+  RobustOptions o;
+  o.switching_cells = true;
+  o.belief_rule = BeliefRule::kManeuver;
+  int checked = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const GameTree tree(RandomGame(rng, 2, 3, 3));
+    SolveSession session(tree);
+    const std::vector<double>& grid = session.type_grid();
+    const int j = 1;
+    RobustBeliefs& beliefs = RobustBeliefsFor(session, 0.0, o);
+    beliefs.Prepare(j);
+    beliefs.Fill(j);
+    REQUIRE(beliefs.cell_models() == std::vector<std::string>{"ac", "nac", "l1", "sspe", "mspe",
+                                                              "impatient:patience=1", "impatient:patience=2"});
+    // the paper's expansion: the same masks on its five cells, at every node
+    RobustOptions paper = o;
+    paper.switching_cells = false;
+    RobustBeliefs& plain = RobustBeliefsFor(session, 0.0, paper);
+    plain.Prepare(j);
+    plain.Fill(j);
+    // (below a reset of either, each restarted from every cell of its own expansion)
+    std::vector<std::vector<char>> reset_above(size_t(tree.levels()));
+    int compared = 0;
+    for (int level = 0; level < tree.levels(); ++level)
+      for (int64_t node = 0; node < tree.node_count(level); ++node) {
+        const CellMasks &a = beliefs.Beliefs(level, node, j), &b = plain.Beliefs(level, node, j);
+        bool reset = a.reset || b.reset;
+        if (level > 0) {
+          int64_t parent = 0, action = 0;
+          ParentOf(tree, level, node, &parent, &action);
+          reset = reset || reset_above[size_t(level - 1)][size_t(parent)];
+        }
+        reset_above[size_t(level)].push_back(reset);
+        if (reset) continue;
+        ++compared;
+        for (size_t m = 0; m < 5; ++m) CHECK(a.masks[m] == b.masks[m]);
+      }
+    CHECK(compared > 0);
+    // along a random path, the impatient cells against the closed form
+    std::vector<ManeuverObservation> history;
+    int64_t node = 0;
+    for (int level = 0; level < tree.levels(); ++level) {
+      const CellMasks& masks = beliefs.Beliefs(level, node, j);
+      if (masks.reset) break;
+      const std::vector<PatienceRange> switching = ConsistentPatienceTypes(history);
+      for (size_t g = 0; g < grid.size(); ++g)
+        for (int w = 1; w <= 2; ++w) {
+          const bool in = std::any_of(switching.begin(), switching.end(),
+                                      [&](const PatienceRange& r) { return r.Contains(w, grid[g]); });
+          CHECK(((masks.masks[size_t(4 + w)] >> g) & 1) == (in ? 1u : 0u));
+        }
+      ++checked;
+      const NodeView view = MakeNodeView(tree, level, node);
+      if (view.actions == 0 || level + 1 == tree.levels()) break;
+      const int64_t action = static_cast<int64_t>(rng() % static_cast<uint64_t>(view.actions));
+      const std::vector<float>& s = session.StepSafety(o.step_safety, level, node, j);
+      const std::vector<Maneuver>& m = NodeManeuvers(tree, view, j);
+      history.push_back({BestStepSafety(s, m), m[size_t(view.Local(j, action))]});
+      node = tree.Child(level, node, action);
+    }
+  }
+  CHECK(checked > 80);
+  // the option, and a robust agent of the switching expansion solves
+  const ModelRegistry registry = BuiltinModels();
+  CHECK(registry.Find("robust")->ParseOptions({{"cells", OptionValue(std::string("switching"))}}, "/o")
+            .As<RobustOptions>().switching_cells);
+  CHECK_THROWS_WITH_AS(registry.Find("robust")->ParseOptions({{"cells", OptionValue(std::string("all"))}}, "/o"),
+                       doctest::Contains("/o/cells"), InputError);
+  const GameTree tree(RandomGame(rng, 2, 3, 3));
+  SolveSession session(tree);
+  RobustOptions sw;
+  sw.switching_cells = true;
+  CHECK_FALSE(session.Solve("robust", ModelQuery{0, {0.0, 0.0}, sw}, 0, 0).trajectories.empty());
 }

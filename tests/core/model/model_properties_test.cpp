@@ -408,7 +408,7 @@ TEST_CASE("beliefs at every node are the parent's cells that explain the observe
             }
             // robust: every cell of the type expansion
             {
-              const int models = static_cast<int>(RobustSolver::CellModels().size());
+              const int models = static_cast<int>(robust.cell_models().size());
               const CellMasks& before = robust.Beliefs(level - 1, parent, j);
               std::vector<uint64_t> expected(models, 0);
               bool none = true;

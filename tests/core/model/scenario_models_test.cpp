@@ -192,7 +192,7 @@ TEST_CASE("robust cells predict alike at like nodes from the same input, except 
     const std::vector<VehicleModel> robust = HomogeneousAssignment(s, "robust");
     PrepareRuns(session, {robust}, combos);
     const int last = tree.levels() - 1;
-    const int models = static_cast<int>(RobustBeliefs::CellModels().size());
+    const int models = 5;  // the paper's type expansion
     const int types = static_cast<int>(s.game.type_grid.size());
     std::vector<int> at_node, at_like;
     for (double gamma : s.game.type_grid) {
