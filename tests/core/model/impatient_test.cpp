@@ -26,6 +26,21 @@ ModelOptions Patience(int w) {
   return o;
 }
 
+// one step of a random path from `node` of `level`: j's observation there appended to the
+// history, the node moved to the child; false at the last level or a node without actions
+bool StepAtRandom(std::mt19937_64& rng, SolveSession& session, StepSafetyReference reference, int j,
+                  int level, int64_t* node, std::vector<ManeuverObservation>* history) {
+  const GameTree& tree = session.tree();
+  const NodeView view = MakeNodeView(tree, level, *node);
+  if (view.actions == 0 || level + 1 == tree.levels()) return false;
+  const int64_t action = static_cast<int64_t>(rng() % static_cast<uint64_t>(view.actions));
+  const std::vector<float>& s = session.StepSafety(reference, level, *node, j);
+  const std::vector<Maneuver>& m = NodeManeuvers(tree, view, j);
+  history->push_back({BestStepSafety(s, m), m[size_t(view.Local(j, action))]});
+  *node = tree.Child(level, *node, action);
+  return true;
+}
+
 }  // namespace
 
 TEST_CASE("impatient: AC before `patience` waits, NAC from then on, at every node") {
@@ -74,29 +89,10 @@ TEST_CASE("impatient: the closed-form (patience, type) pairs equal brute force a
   int consistent_switches = 0;
   for (int trial = 0; trial < 800; ++trial) {
     const int length = 1 + static_cast<int>(rng() % 5);
-    std::vector<ManeuverObservation> history;
-    std::vector<std::pair<std::vector<float>, std::vector<Maneuver>>> nodes;
-    std::vector<int> observed;
-    for (int k = 0; k < length; ++k) {
-      // up to three waits and three proceeds with random step safety, a maneuver sometimes
-      // missing (a forced observation)
-      std::vector<float> s;
-      std::vector<Maneuver> m;
-      const int waits = static_cast<int>(rng() % 4),
-                proceeds = waits == 0 ? 1 + static_cast<int>(rng() % 3) : static_cast<int>(rng() % 4);
-      for (int w = 0; w < waits; ++w) {
-        s.push_back(static_cast<float>(std::round(Uniform(rng, -1.0, 1.0) * 4) / 4));
-        m.push_back(W);
-      }
-      for (int p = 0; p < proceeds; ++p) {
-        s.push_back(static_cast<float>(std::round(Uniform(rng, -1.0, 1.0) * 4) / 4));
-        m.push_back(P);
-      }
-      const int obs = static_cast<int>(rng() % s.size());
-      nodes.push_back({s, m});
-      observed.push_back(obs);
-      history.push_back({BestStepSafety(s, m), m[size_t(obs)]});
-    }
+    const RandomHistory h = MakeRandomHistory(rng, length);
+    const auto& nodes = h.nodes;
+    const auto& observed = h.observed;
+    const auto& history = h.history;
     const std::vector<PatienceRange> closed = ConsistentPatienceTypes(history);
     // ranges are disjoint in patience and increasing
     for (size_t r = 1; r < closed.size(); ++r)
@@ -180,13 +176,7 @@ TEST_CASE("impatient as l1's level-0 cells: the beliefs equal the closed form al
         switching_consistent += level >= 2 && in[2] && !in[0] ? 1 : 0;
       }
       ++checked;
-      const NodeView view = MakeNodeView(tree, level, node);
-      if (view.actions == 0 || level + 1 == tree.levels()) break;
-      const int64_t action = static_cast<int64_t>(rng() % static_cast<uint64_t>(view.actions));
-      const std::vector<float>& s = session.StepSafety(o.step_safety, level, node, j);
-      const std::vector<Maneuver>& m = NodeManeuvers(tree, view, j);
-      history.push_back({BestStepSafety(s, m), m[size_t(view.Local(j, action))]});
-      node = tree.Child(level, node, action);
+      if (!StepAtRandom(rng, session, o.step_safety, j, level, &node, &history)) break;
     }
   }
   CHECK(checked > 150);
@@ -271,13 +261,7 @@ TEST_CASE("impatient as robust's cells: the beliefs equal the closed form, and t
           CHECK(((masks.masks[size_t(4 + w)] >> g) & 1) == (in ? 1u : 0u));
         }
       ++checked;
-      const NodeView view = MakeNodeView(tree, level, node);
-      if (view.actions == 0 || level + 1 == tree.levels()) break;
-      const int64_t action = static_cast<int64_t>(rng() % static_cast<uint64_t>(view.actions));
-      const std::vector<float>& s = session.StepSafety(o.step_safety, level, node, j);
-      const std::vector<Maneuver>& m = NodeManeuvers(tree, view, j);
-      history.push_back({BestStepSafety(s, m), m[size_t(view.Local(j, action))]});
-      node = tree.Child(level, node, action);
+      if (!StepAtRandom(rng, session, o.step_safety, j, level, &node, &history)) break;
     }
   }
   CHECK(checked > 80);

@@ -203,30 +203,10 @@ TEST_CASE("automata: the closed-form consistent types equal brute force at maneu
     const Automaton automaton =
         trial % 2 ? Automaton::kAccommodating : Automaton::kNonAccommodating;
     const int length = 1 + static_cast<int>(rng() % 4);
-    std::vector<ManeuverObservation> history;
-    std::vector<std::pair<std::vector<float>, std::vector<Maneuver>>> nodes;
-    std::vector<int> observed;
-    for (int k = 0; k < length; ++k) {
-      // a node: up to three waits and three proceeds with random step safety, one maneuver
-      // sometimes missing
-      std::vector<float> s;
-      std::vector<Maneuver> m;
-      const int waits = static_cast<int>(rng() % 4),
-                proceeds =
-                    waits == 0 ? 1 + static_cast<int>(rng() % 3) : static_cast<int>(rng() % 4);
-      for (int w = 0; w < waits; ++w) {
-        s.push_back(static_cast<float>(std::round(Uniform(rng, -1.0, 1.0) * 4) / 4));
-        m.push_back(W);
-      }
-      for (int p = 0; p < proceeds; ++p) {
-        s.push_back(static_cast<float>(std::round(Uniform(rng, -1.0, 1.0) * 4) / 4));
-        m.push_back(P);
-      }
-      const int obs = static_cast<int>(rng() % s.size());
-      nodes.push_back({s, m});
-      observed.push_back(obs);
-      history.push_back({BestStepSafety(s, m), m[obs]});
-    }
+    const RandomHistory h = MakeRandomHistory(rng, length);
+    const auto& nodes = h.nodes;
+    const auto& observed = h.observed;
+    const auto& history = h.history;
     const TypeInterval closed = ConsistentTypeInterval(automaton, history);
     // brute force over a fine grid that contains every safety value and points just beside them
     for (int g = -100; g <= 100; ++g) {

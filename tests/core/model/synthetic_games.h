@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/model/automaton.h"
 #include "core/model/solve_play.h"
 #include "core/tree/game_tree.h"
 #include "tests/core/test_util.h"
@@ -58,6 +59,37 @@ inline SyntheticGame RandomGame(std::mt19937_64& rng, int vehicles, int levels, 
   g.progress = [hash](int i, int t) { return hash(5, i + 1, t + 1, 1, 1); };
   g.continuation_progress = [hash](int i, int t) { return hash(6, i + 1, t + 1, 2, 2); };
   return g;
+}
+
+/// A random history of observed nodes for the automata's closed forms: at each node up to
+/// three waits and three proceeds with step safeties on a quarter grid of [-1, 1] (a maneuver
+/// sometimes missing, so that the observed one was forced), and the trajectory observed there.
+struct RandomHistory {
+  std::vector<std::pair<std::vector<float>, std::vector<Maneuver>>> nodes;  // safeties, maneuvers
+  std::vector<int> observed;                                                 // local index
+  std::vector<ManeuverObservation> history;
+};
+inline RandomHistory MakeRandomHistory(std::mt19937_64& rng, int length) {
+  RandomHistory h;
+  for (int k = 0; k < length; ++k) {
+    std::vector<float> s;
+    std::vector<Maneuver> m;
+    const int waits = static_cast<int>(rng() % 4),
+              proceeds = waits == 0 ? 1 + static_cast<int>(rng() % 3) : static_cast<int>(rng() % 4);
+    for (int w = 0; w < waits; ++w) {
+      s.push_back(static_cast<float>(std::round(Uniform(rng, -1.0, 1.0) * 4) / 4));
+      m.push_back(W);
+    }
+    for (int p = 0; p < proceeds; ++p) {
+      s.push_back(static_cast<float>(std::round(Uniform(rng, -1.0, 1.0) * 4) / 4));
+      m.push_back(P);
+    }
+    const int obs = static_cast<int>(rng() % s.size());
+    h.nodes.push_back({s, m});
+    h.observed.push_back(obs);
+    h.history.push_back({BestStepSafety(s, m), m[size_t(obs)]});
+  }
+  return h;
 }
 
 /// The lattice-wide trajectories of a solution at the root, as local indices (root: equal).
