@@ -125,52 +125,30 @@ int RunEstimate(const Arguments& args) {
     throw UsageError("--counting: expected game, vehicle or decision, got \"" + args.Value("counting") + "\"");
   if (args.Has("ambiguous") && !ParseAmbiguityRule(args.Value("ambiguous"), &mo.ambiguity))
     throw UsageError("--ambiguous: expected lenient, strict or drop, got \"" + args.Value("ambiguous") + "\"");
-  const ModelRegistry registry = BuiltinModels();
   const std::vector<std::string> named =
-      args.Has("models") ? ParseModelList(args.Value("models"), "--models") : registry.Names();
+      args.Has("models") ? ParseModelList(args.Value("models"), "--models") : BuiltinModels().Names();
   const int threads = args.Threads();
   eo.threads = threads;
   const std::vector<Scenario> games = GamesFromArgs(args, threads);
-  int levels = 1;
-  for (const Scenario& g : games)
-    levels = std::max(levels, static_cast<int>(std::lround(g.game.dt_h_s / g.game.dt_p_s)));
-  mo.models = ExpandEstimateModels(named, registry, levels);
-  mo.likelihoods = true;
-  // one type grid for every game: the cells are its types
-  const std::vector<double>& grid = games.front().game.type_grid;
-  for (const Scenario& g : games)
-    if (g.game.type_grid != grid)
-      throw InputError(g.name, "its type grid differs from the first game's; an estimate needs one grid");
-
   std::atomic<bool> cancel{false};
-  MatchRun run;
+  EstimateRun er;
   {
     CancelOnInterrupt watcher(&cancel);
     Progress progress("estimate", static_cast<long>(games.size()));
-    run = MatchGames(games, mo, threads, [&](size_t done) { progress.Step(static_cast<long>(done)); }, &cancel);
+    er = EstimateGames(games, named, mo, eo, threads, [&](size_t done) { progress.Step(static_cast<long>(done)); },
+                       &cancel);
     progress.Finish();
   }
+  const MatchRun& run = er.match;
+  const PopulationEstimate& estimate = er.estimate;
   for (const std::string& e : run.errors) std::fprintf(stderr, "gdch estimate: skipped %s\n", e.c_str());
-  std::vector<GameLikelihoods> likelihoods;
-  std::vector<std::string> names;
-  for (const GameMatch& g : run.results)
-    if (!g.dropped) {
-      likelihoods.push_back(g.likelihoods);
-      names.push_back(g.game);
-    }
-  if (likelihoods.empty()) throw std::runtime_error("no game could be estimated");
-  std::vector<ModelSpec> specs;
-  for (const std::string& m : mo.models) specs.push_back(ParseModelSpec(m, registry, "--models"));
-  const PopulationEstimate estimate =
-      EstimatePopulation(likelihoods, mo.models, LikelihoodCells(specs, registry, static_cast<int>(grid.size())),
-                         grid, eo);
   const std::string out = args.Value("out");
-  WriteEstimateFiles(out, estimate, eo, names);
-  WriteMatchFiles(out, run.results, mo);
+  WriteEstimateFiles(out, estimate, eo, er.game_names);
+  WriteMatchFiles(out, run.results, er.match_options);
   WriteWeightsFigure(estimate, out);
   PrintSummary(estimate);
   std::fprintf(stderr, "%sestimated %zu of %zu games, %zu failed; files in %s\n",
-               run.cancelled ? "interrupted: " : "", likelihoods.size(), games.size(), run.errors.size(),
+               run.cancelled ? "interrupted: " : "", er.game_names.size(), games.size(), run.errors.size(),
                out.c_str());
   if (run.cancelled) return kExitRuntime;
   return run.errors.empty() ? kExitOk : kExitRuntime;

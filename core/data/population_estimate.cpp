@@ -6,7 +6,9 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/base/input_error.h"
 #include "core/base/parallel_for.h"
+#include "core/model/model_spec.h"
 #include "core/data/text_table.h"
 
 namespace gdch {
@@ -288,6 +290,40 @@ std::vector<std::string> ExpandEstimateModels(const std::vector<std::string>& na
     for (const std::string& v : variants) out.push_back(name + ":" + v);
   }
   return out;
+}
+
+EstimateRun EstimateGames(const std::vector<Scenario>& games, const std::vector<std::string>& models,
+                          MatchOptions match, const EstimateOptions& options, int threads,
+                          const std::function<void(size_t)>& progress, const std::atomic<bool>* cancel) {
+  if (games.empty()) throw InputError("games", "no games to estimate");
+  const ModelRegistry registry = BuiltinModels();
+  int levels = 1;
+  for (const Scenario& g : games)
+    levels = std::max(levels, static_cast<int>(std::lround(g.game.dt_h_s / g.game.dt_p_s)));
+  // one type grid for every game: the cells are its types
+  const std::vector<double>& grid = games.front().game.type_grid;
+  for (const Scenario& g : games)
+    if (g.game.type_grid != grid)
+      throw InputError(g.name, "its type grid differs from the first game's; an estimate needs one grid");
+  EstimateRun run;
+  match.models = ExpandEstimateModels(models, registry, levels);
+  match.likelihoods = true;
+  run.match_options = match;
+  run.match = MatchGames(games, match, threads, progress, cancel);
+  std::vector<GameLikelihoods> likelihoods;
+  for (const GameMatch& g : run.match.results)
+    if (!g.dropped) {
+      likelihoods.push_back(g.likelihoods);
+      run.game_names.push_back(g.game);
+    }
+  if (likelihoods.empty()) throw std::runtime_error("no game could be estimated");
+  std::vector<ModelSpec> specs;
+  for (const std::string& m : match.models) specs.push_back(ParseModelSpec(m, registry, "models"));
+  EstimateOptions o = options;
+  if (o.threads == 0) o.threads = threads;
+  run.estimate = EstimatePopulation(likelihoods, match.models,
+                                    LikelihoodCells(specs, registry, static_cast<int>(grid.size())), grid, o);
+  return run;
 }
 
 std::string CellLabel(const PopulationEstimate& e, int cell) {

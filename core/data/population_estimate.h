@@ -5,10 +5,13 @@
 // groups (docs/data.md, "Population estimate").
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "core/data/match_rate.h"
 #include "core/data/observation_likelihood.h"
 
 namespace gdch {
@@ -104,6 +107,23 @@ struct PopulationEstimate {
 /// decision levels; every other name stays as it is.
 std::vector<std::string> ExpandEstimateModels(const std::vector<std::string>& names,
                                               const ModelRegistry& registry, int levels);
+
+/// A whole estimate of games: each solved once for the match rate and the likelihoods
+/// (`match`'s options, its models replaced by ExpandEstimateModels of `models`), then
+/// EstimatePopulation over the games not dropped.
+struct EstimateRun {
+  MatchRun match;
+  MatchOptions match_options;  // as run: the expanded models, likelihoods on
+  std::vector<std::string> game_names;  // of the estimate's games, in its order
+  PopulationEstimate estimate;
+};
+/// Throws InputError when the games' type grids differ (the cells are one grid's types) or
+/// there is no game, std::runtime_error when no game could be estimated. `progress` and
+/// `cancel` as MatchGames'; a cancelled run estimates the games finished.
+EstimateRun EstimateGames(const std::vector<Scenario>& games, const std::vector<std::string>& models,
+                          MatchOptions match, const EstimateOptions& options, int threads,
+                          const std::function<void(size_t)>& progress = {},
+                          const std::atomic<bool>* cancel = nullptr);
 
 /// "ac gamma=0.5", "sspe gamma=0.5/-1" (own / other).
 std::string CellLabel(const PopulationEstimate& estimate, int cell);

@@ -23,6 +23,7 @@ import os as _os
 
 from ._gdch import (  # noqa: F401  (the extension's names, re-exported)
     Belief,
+    EstimateResult,
     GameSettings,
     MatchResult,
     Node,
@@ -52,9 +53,9 @@ from ._gdch import (  # noqa: F401  (the extension's names, re-exported)
 from . import _gdch
 
 __all__ = [
-    "Belief", "GameSettings", "MatchResult", "Node", "Outcome", "ResourceError", "Scenario",
+    "Belief", "EstimateResult", "GameSettings", "MatchResult", "Node", "Outcome", "ResourceError", "Scenario",
     "Simulation", "Solution", "SolveResult", "SweepResult", "Tree", "Vehicle", "VehicleList",
-    "__version__", "assets_dir", "extract", "load", "load_games", "match", "merge", "models",
+    "__version__", "assets_dir", "estimate", "extract", "load", "load_games", "match", "merge", "models",
     "read_table", "render", "settable_game_fields", "settable_vehicle_fields", "simulate", "solve",
     "sweep", "to_dict", "tree", "validate", "version_info",
 ]
@@ -170,6 +171,26 @@ def match(games, models=None, counting="game", ambiguous="lenient", nearest="rms
     return result
 
 
+def estimate(games, models=None, roles="shared", tremble="fit", bootstrap=200, seed=1, ambiguous="lenient",
+             threads=0):
+    """The mixture of (model, type) cells that best explains the games (gdch estimate).
+
+    games: a folder of gdch extract (or a game file), or a list of game Scenarios. models:
+    default every model (a bare "impatient" is one model per patience). roles: "shared" or
+    "separate" (the turner's and the other's mixtures). tremble: "fit" or a probability.
+    Returns an EstimateResult (read_table(r.weights_csv()) gives the weights as a DataFrame).
+    """
+    if isinstance(games, (str, _os.PathLike)):
+        games = load_games(_os.fspath(games))
+    if models == "all" or models == ["all"]:
+        models = None
+    result = _gdch._estimate(list(games), list(models or []), roles, str(tremble), int(bootstrap), int(seed),
+                             ambiguous, int(threads))
+    if result.interrupted:
+        raise KeyboardInterrupt("gdch.estimate interrupted; %d games finished" % len(result))
+    return result
+
+
 def render(scenario_or_tree, format="png", width=1200, height=900, level=0, node=0, model="",
            types=None, fit="vehicles", publication=False, width_cm=8.5, palette=None):
     """A node's scene as the bytes of a PNG (off-screen OpenGL through EGL) or SVG file.
@@ -203,3 +224,8 @@ SweepResult.states = property(lambda self: read_table(self.states_csv()), doc="s
 SweepResult.trajectories = property(lambda self: read_table(self.trajectories_csv()), doc="trajectories.csv as a table")
 MatchResult.table = property(lambda self: read_table(self.table_csv()), doc="match.csv as a table")
 MatchResult.games = property(lambda self: read_table(self.games_csv()), doc="games.csv as a table")
+EstimateResult.weights = property(lambda self: read_table(self.weights_csv()), doc="weights.csv as a table")
+EstimateResult.model_weights = property(lambda self: read_table(self.model_weights_csv()),
+                                        doc="model_weights.csv as a table")
+EstimateResult.posterior = property(lambda self: read_table(self.posterior_csv()), doc="posterior.csv as a table")
+EstimateResult.fits = property(lambda self: read_table(self.fits_csv()), doc="fits.csv as a table")

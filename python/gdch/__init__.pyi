@@ -4,6 +4,7 @@ from typing import Any, Dict, Iterable, List, Optional, Sequence, Tuple, Union
 
 from ._gdch import (
     Belief as Belief,
+    EstimateResult as EstimateResult,
     GameSettings as GameSettings,
     MatchResult as MatchResult,
     Node as Node,
@@ -48,6 +49,9 @@ def extract(path: _Path, format: str, threads: int = 0, approach_m: float = 40.0
 def match(games: Union[_Path, Iterable[Scenario]], models: Optional[Union[str, Sequence[str]]] = None,
           counting: str = "game", ambiguous: str = "lenient", nearest: str = "rms", threads: int = 0,
           one_game_per_vehicle: bool = False) -> MatchResult: ...
+def estimate(games: Union[_Path, Iterable[Scenario]], models: Optional[Union[str, Sequence[str]]] = None,
+             roles: str = "shared", tremble: Union[str, float] = "fit", bootstrap: int = 200, seed: int = 1,
+             ambiguous: str = "lenient", threads: int = 0) -> EstimateResult: ...
 def render(scenario_or_tree: Union[_ScenarioSource, Tree], format: str = "png", width: int = 1200, height: int = 900,
            level: int = 0, node: int = 0, model: str = "", types: Optional[Sequence[float]] = None,
            fit: str = "vehicles", publication: bool = False, width_cm: float = 8.5,

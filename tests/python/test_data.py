@@ -70,3 +70,37 @@ def test_commonroad_recordings_read_as_a_dataset(root):
     broken = os.path.join(root, "tests", "data", "commonroad", "README.md")
     with pytest.raises(ValueError, match="not a CommonRoad file|malformed XML"):
         gdch.extract(broken, "commonroad")
+
+
+def test_estimate_writes_the_cli_files_byte_for_byte(cli, recording, tmp_path):
+    code, _, err = cli("estimate", recording / "games", "--models", "ac,nac,impatient", "--bootstrap", "30",
+                       "--out", tmp_path / "cli")
+    assert code == 0, err
+    r = gdch.estimate(str(recording / "games"), models=["ac", "nac", "impatient"], bootstrap=30)
+    r.write(str(tmp_path / "py"))
+    for name in ["estimate.json", "weights.csv", "model_weights.csv", "cells.csv", "posterior.csv", "fits.csv",
+                 "match.csv", "match.json", "games.csv"]:
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    assert len(r) == 12 and r.errors == [] and not r.interrupted
+    assert r.models == ["ac", "nac", "impatient:patience=1", "impatient:patience=2"]
+    # the drivers are AC and NAC: their two models hold (nearly) all the weight
+    weights = gdch.read_table(r.model_weights_csv())
+    held = {m: float(w) for m, w in zip(weights["model"], weights["weight"])}
+    assert held["ac"] + held["nac"] > 0.8, held
+    assert abs(sum(held.values()) - 1) < 1e-9
+    assert r.tremble >= 0 and r.log_likelihood < 0
+
+
+def test_estimate_wrong_options(recording):
+    games = gdch.extract(recording / "rec", "interaction")
+    with pytest.raises(ValueError, match="roles"):
+        gdch.estimate(games, models=["ac"], roles="each")
+    with pytest.raises(ValueError, match="tremble"):
+        gdch.estimate(games, models=["ac"], tremble="often")
+    with pytest.raises(ValueError, match="unknown model"):
+        gdch.estimate(games, models=["lk9"])
+    with pytest.raises(ValueError, match="no games"):
+        gdch.estimate([])
+    r = gdch.estimate(games, models=["ac", "nac"], roles="separate", tremble=0.05, bootstrap=0)
+    assert set(gdch.read_table(r.weights_csv())["role"]) == {"turner", "other"}
+    assert r.tremble == 0.05
