@@ -339,6 +339,144 @@ std::string GroupLabel(const PopulationEstimate& e, const CellGroup& g) {
   return label;
 }
 
+namespace {
+
+// [SECTION] the estimate's parts
+
+// the fitted roles' mixtures, log-likelihood and criteria into `e`
+void RecordFit(const std::vector<RoleFitState>& fit, const EstimateOptions& options, double vehicles,
+               PopulationEstimate& e) {
+  for (size_t r = 0; r < fit.size(); ++r) {
+    const RoleFitState& s = fit[r];
+    RoleMixture m;
+    m.role = !options.separate_roles ? "all" : r == 0 ? "turner" : "other";
+    m.vehicles = static_cast<int>(s.data.units.size());
+    for (size_t g = 0; g < s.data.groups.size(); ++g)
+      m.groups.push_back({s.data.groups[g], s.weights[g], s.weights[g], s.weights[g]});
+    m.log_likelihood = s.em.log_likelihood;
+    m.iterations = s.em.iterations;
+    m.converged = s.em.converged;
+    e.log_likelihood += m.log_likelihood;
+    e.roles.push_back(std::move(m));
+  }
+  e.parameters = FreeParameters(fit, options.fit_tremble);
+  e.aic = 2.0 * e.parameters - 2.0 * e.log_likelihood;
+  e.bic = e.parameters * std::log(std::max(1.0, vehicles)) - 2.0 * e.log_likelihood;
+}
+
+// each model's weight in a role: the groups all of whose cells are that model's; the last
+// entry the groups tying cells of several models
+std::vector<double> ModelWeights(const RoleFitState& s, const std::vector<LikelihoodCell>& cells, size_t models,
+                                 const std::vector<double>& w) {
+  std::vector<double> out(models + 1, 0.0);
+  for (size_t g = 0; g < s.data.groups.size(); ++g) {
+    const std::vector<int>& group = s.data.groups[g];
+    int m = cells[size_t(group.front())].model;
+    for (int c : group)
+      if (cells[size_t(c)].model != m) m = -1;
+    out[m < 0 ? models : size_t(m)] += w[g];
+  }
+  return out;
+}
+
+// every observed vehicle's posterior over its role's groups, by game and vehicle
+std::vector<VehiclePosterior> Posteriors(const std::vector<RoleFitState>& fit, const std::vector<Unit>& units,
+                                         double tremble) {
+  std::vector<VehiclePosterior> out;
+  for (size_t r = 0; r < fit.size(); ++r) {
+    const RoleFitState& s = fit[r];
+    const std::vector<double> L = RowLikelihoods(s.data, tremble);
+    const size_t groups = s.data.groups.size();
+    for (size_t k = 0; k < s.data.units.size(); ++k) {
+      const Unit& u = units[s.data.units[k]];
+      const double* row = &L[size_t(s.data.unit_row[k]) * groups];
+      double sum = 0.0;
+      for (size_t g = 0; g < groups; ++g) sum += s.weights[g] * row[g];
+      VehiclePosterior p{u.game, u.vehicle, static_cast<int>(r), std::vector<double>(groups)};
+      for (size_t g = 0; g < groups; ++g) p.groups[g] = s.weights[g] * row[g] / sum;
+      out.push_back(std::move(p));
+    }
+  }
+  std::sort(out.begin(), out.end(), [](const VehiclePosterior& a, const VehiclePosterior& b) {
+    return a.game != b.game ? a.game < b.game : a.vehicle < b.vehicle;
+  });
+  return out;
+}
+
+// the weights of every bootstrap resample of the games: draws[role][b] the groups' weights,
+// then (after the groups) the models' (ModelWeights); the tremble held at its fit, EM from
+// the fitted weights
+using Draws = std::vector<std::vector<std::vector<double>>>;
+void Bootstrap(const std::vector<RoleFitState>& fit, const std::vector<Unit>& units, size_t games,
+               const std::vector<LikelihoodCell>& cells, size_t models, double tremble,
+               const EstimateOptions& options, Draws* groups, Draws* model_draws) {
+  const size_t roles = fit.size(), resamples = size_t(options.bootstrap_resamples);
+  groups->assign(roles, std::vector<std::vector<double>>(resamples));
+  model_draws->assign(roles, std::vector<std::vector<double>>(resamples));
+  if (resamples == 0 || games == 0) {
+    groups->assign(roles, {});
+    model_draws->assign(roles, {});
+    return;
+  }
+  // each game's rows per role
+  std::vector<std::vector<std::pair<size_t, int>>> game_rows(games);  // (role, row)
+  for (size_t r = 0; r < roles; ++r)
+    for (size_t k = 0; k < fit[r].data.units.size(); ++k)
+      game_rows[units[fit[r].data.units[k]].game].push_back({r, fit[r].data.unit_row[k]});
+  std::vector<std::vector<double>> L(roles);
+  for (size_t r = 0; r < roles; ++r) L[r] = RowLikelihoods(fit[r].data, tremble);
+  // resample b draws from a generator of its own, seeded from the seed and b, so the
+  // intervals do not depend on the threads
+  ParallelFor(resamples, options.threads, [&](size_t b, int) {
+    std::mt19937_64 rng(ResampleSeed(options.seed, b));
+    std::uniform_int_distribution<size_t> pick(0, games - 1);
+    std::vector<std::vector<double>> counts(roles);
+    for (size_t r = 0; r < roles; ++r) counts[r].assign(fit[r].data.counts.size(), 0.0);
+    for (size_t d = 0; d < games; ++d)
+      for (const auto& [r, row] : game_rows[pick(rng)]) counts[r][size_t(row)] += 1.0;
+    for (size_t r = 0; r < roles; ++r) {
+      std::vector<double> w = fit[r].weights;
+      RunEm(L[r], counts[r], w, options);
+      (*model_draws)[r][b] = ModelWeights(fit[r], cells, models, w);
+      (*groups)[r][b] = std::move(w);
+    }
+  });
+}
+
+// entry k of every draw, its 95 % interval (the value itself without draws)
+void Interval(const std::vector<std::vector<double>>& draws, size_t k, double value, double* low, double* high) {
+  *low = *high = value;
+  if (draws.empty()) return;
+  std::vector<double> v;
+  for (const std::vector<double>& d : draws) v.push_back(d[k]);
+  *low = Rank(v, 0.025);
+  *high = Rank(v, 0.975);
+}
+
+// each model alone: its own cells, its own tremble fitted the same way
+std::vector<ModelFit> SingleModelFits(const std::vector<Unit>& units, int roles, const std::vector<std::string>& models,
+                                      const std::vector<LikelihoodCell>& cells, const EstimateOptions& options) {
+  std::vector<ModelFit> out(models.size());
+  const double n = static_cast<double>(units.size());
+  ParallelFor(models.size(), options.threads, [&](size_t k, int) {
+    std::vector<int> own;
+    for (size_t c = 0; c < cells.size(); ++c)
+      if (cells[c].model == static_cast<int>(k)) own.push_back(static_cast<int>(c));
+    std::vector<RoleFitState> alone(static_cast<size_t>(roles));
+    for (int r = 0; r < roles; ++r) alone[size_t(r)].data = BuildRole(units, r, own);
+    ModelFit& f = out[k];
+    f.model = models[k];
+    f.tremble = FitTremble(alone, options);
+    for (const RoleFitState& s : alone) f.log_likelihood += s.em.log_likelihood;
+    f.parameters = FreeParameters(alone, options.fit_tremble);
+    f.aic = 2.0 * f.parameters - 2.0 * f.log_likelihood;
+    f.bic = f.parameters * std::log(std::max(1.0, n)) - 2.0 * f.log_likelihood;
+  });
+  return out;
+}
+
+}  // namespace
+
 PopulationEstimate EstimatePopulation(const std::vector<GameLikelihoods>& games,
                                       const std::vector<std::string>& models,
                                       const std::vector<LikelihoodCell>& cells,
@@ -356,139 +494,32 @@ PopulationEstimate EstimatePopulation(const std::vector<GameLikelihoods>& games,
   e.games = static_cast<int>(games.size());
   e.bootstrap_resamples = options.bootstrap_resamples;
   const std::vector<Unit> units = UnitsOf(games, options.separate_roles);
-  const int role_count = options.separate_roles ? 2 : 1;
+  const int roles = options.separate_roles ? 2 : 1;
   std::vector<int> all(cells.size());
   for (size_t c = 0; c < cells.size(); ++c) all[c] = static_cast<int>(c);
 
-  // the mixture of every cell
-  std::vector<RoleFitState> fit(static_cast<size_t>(role_count));
-  for (int r = 0; r < role_count; ++r) fit[size_t(r)].data = BuildRole(units, r, all);
+  // the mixture of every cell, then the posteriors and the intervals around it
+  std::vector<RoleFitState> fit(static_cast<size_t>(roles));
+  for (int r = 0; r < roles; ++r) fit[size_t(r)].data = BuildRole(units, r, all);
   e.tremble = FitTremble(fit, options);
   e.tremble_fitted = options.fit_tremble;
-  const double n = static_cast<double>(units.size());
-  for (int r = 0; r < role_count; ++r) {
-    const RoleFitState& s = fit[size_t(r)];
-    RoleMixture m;
-    m.role = !options.separate_roles ? "all" : r == 0 ? "turner" : "other";
-    m.vehicles = static_cast<int>(s.data.units.size());
-    for (size_t g = 0; g < s.data.groups.size(); ++g)
-      m.groups.push_back({s.data.groups[g], s.weights[g], s.weights[g], s.weights[g]});
-    m.log_likelihood = s.em.log_likelihood;
-    m.iterations = s.em.iterations;
-    m.converged = s.em.converged;
-    e.log_likelihood += m.log_likelihood;
-    e.roles.push_back(std::move(m));
-  }
-  e.parameters = FreeParameters(fit, options.fit_tremble);
-  e.aic = 2.0 * e.parameters - 2.0 * e.log_likelihood;
-  e.bic = e.parameters * std::log(std::max(1.0, n)) - 2.0 * e.log_likelihood;
-
-  // each model's weight: the groups all of whose cells are that model's
-  auto model_of_group = [&](const std::vector<int>& group) {
-    const int m = cells[size_t(group.front())].model;
-    for (int c : group)
-      if (cells[size_t(c)].model != m) return -1;
-    return m;
-  };
-  auto model_weights = [&](const RoleFitState& s, const std::vector<double>& w) {
-    std::vector<double> out(models.size() + 1, 0.0);  // the last: tied across models
-    for (size_t g = 0; g < s.data.groups.size(); ++g) {
-      const int m = model_of_group(s.data.groups[g]);
-      out[m < 0 ? models.size() : size_t(m)] += w[g];
-    }
-    return out;
-  };
-
-  // posterior of every observed vehicle
-  for (int r = 0; r < role_count; ++r) {
-    const RoleFitState& s = fit[size_t(r)];
-    const std::vector<double> L = RowLikelihoods(s.data, e.tremble);
-    const size_t groups = s.data.groups.size();
-    for (size_t k = 0; k < s.data.units.size(); ++k) {
-      const Unit& u = units[s.data.units[k]];
-      const double* row = &L[size_t(s.data.unit_row[k]) * groups];
-      double sum = 0.0;
-      for (size_t g = 0; g < groups; ++g) sum += s.weights[g] * row[g];
-      VehiclePosterior p{u.game, u.vehicle, r, std::vector<double>(groups)};
-      for (size_t g = 0; g < groups; ++g) p.groups[g] = s.weights[g] * row[g] / sum;
-      e.posterior.push_back(std::move(p));
-    }
-  }
-  std::sort(e.posterior.begin(), e.posterior.end(), [](const VehiclePosterior& a, const VehiclePosterior& b) {
-    return a.game != b.game ? a.game < b.game : a.vehicle < b.vehicle;
-  });
-
-  // bootstrap over games, the tremble held at its fit, EM from the fitted weights
-  std::vector<std::vector<std::vector<double>>> draws(static_cast<size_t>(role_count));  // [role][b][group]
-  std::vector<std::vector<std::vector<double>>> model_draws(static_cast<size_t>(role_count));
-  if (options.bootstrap_resamples > 0 && !games.empty()) {
-    // each game's rows per role
-    std::vector<std::vector<std::pair<int, int>>> game_rows(games.size());  // (role, row)
-    for (int r = 0; r < role_count; ++r)
-      for (size_t k = 0; k < fit[size_t(r)].data.units.size(); ++k)
-        game_rows[units[fit[size_t(r)].data.units[k]].game].push_back({r, fit[size_t(r)].data.unit_row[k]});
-    std::vector<std::vector<double>> L(static_cast<size_t>(role_count));
-    for (int r = 0; r < role_count; ++r) L[size_t(r)] = RowLikelihoods(fit[size_t(r)].data, e.tremble);
-    for (int r = 0; r < role_count; ++r) {
-      draws[size_t(r)].resize(size_t(options.bootstrap_resamples));
-      model_draws[size_t(r)].resize(size_t(options.bootstrap_resamples));
-    }
-    // resample b draws from a generator of its own, seeded from the seed and b, so the
-    // intervals do not depend on the threads
-    ParallelFor(size_t(options.bootstrap_resamples), options.threads, [&](size_t b, int) {
-      std::mt19937_64 rng(ResampleSeed(options.seed, b));
-      std::uniform_int_distribution<size_t> pick(0, games.size() - 1);
-      std::vector<std::vector<double>> counts(static_cast<size_t>(role_count));
-      for (int r = 0; r < role_count; ++r) counts[size_t(r)].assign(fit[size_t(r)].data.counts.size(), 0.0);
-      for (size_t d = 0; d < games.size(); ++d)
-        for (const auto& [r, row] : game_rows[pick(rng)]) counts[size_t(r)][size_t(row)] += 1.0;
-      for (int r = 0; r < role_count; ++r) {
-        std::vector<double> w = fit[size_t(r)].weights;
-        RunEm(L[size_t(r)], counts[size_t(r)], w, options);
-        model_draws[size_t(r)][b] = model_weights(fit[size_t(r)], w);
-        draws[size_t(r)][b] = std::move(w);
-      }
-    });
-  }
-  for (int r = 0; r < role_count; ++r) {
-    RoleMixture& m = e.roles[size_t(r)];
-    const auto& d = draws[size_t(r)];
-    for (size_t g = 0; g < m.groups.size() && !d.empty(); ++g) {
-      std::vector<double> v;
-      for (const auto& w : d) v.push_back(w[g]);
-      m.groups[g].ci_low = Rank(v, 0.025);
-      m.groups[g].ci_high = Rank(v, 0.975);
-    }
-    const std::vector<double> mw = model_weights(fit[size_t(r)], fit[size_t(r)].weights);
+  RecordFit(fit, options, static_cast<double>(units.size()), e);
+  e.posterior = Posteriors(fit, units, e.tremble);
+  Draws group_draws, model_draws;
+  Bootstrap(fit, units, games.size(), cells, models.size(), e.tremble, options, &group_draws, &model_draws);
+  for (size_t r = 0; r < fit.size(); ++r) {
+    RoleMixture& m = e.roles[r];
+    for (size_t g = 0; g < m.groups.size(); ++g)
+      Interval(group_draws[r], g, m.groups[g].weight, &m.groups[g].ci_low, &m.groups[g].ci_high);
+    const std::vector<double> mw = ModelWeights(fit[r], cells, models.size(), fit[r].weights);
     for (size_t k = 0; k < models.size(); ++k) {
       ModelWeight w{models[k], mw[k], mw[k], mw[k]};
-      if (!model_draws[size_t(r)].empty()) {
-        std::vector<double> v;
-        for (const auto& x : model_draws[size_t(r)]) v.push_back(x[k]);
-        w.ci_low = Rank(v, 0.025);
-        w.ci_high = Rank(v, 0.975);
-      }
+      Interval(model_draws[r], k, mw[k], &w.ci_low, &w.ci_high);
       m.models.push_back(w);
     }
     m.tied_across_models = mw[models.size()];
   }
-
-  // each model alone, its own tremble fitted the same way
-  e.single_models.resize(models.size());
-  ParallelFor(models.size(), options.threads, [&](size_t k, int) {
-    std::vector<int> own;
-    for (size_t c = 0; c < cells.size(); ++c)
-      if (cells[c].model == static_cast<int>(k)) own.push_back(static_cast<int>(c));
-    std::vector<RoleFitState> alone(static_cast<size_t>(role_count));
-    for (int r = 0; r < role_count; ++r) alone[size_t(r)].data = BuildRole(units, r, own);
-    ModelFit& f = e.single_models[k];
-    f.model = models[k];
-    f.tremble = FitTremble(alone, options);
-    for (const RoleFitState& s : alone) f.log_likelihood += s.em.log_likelihood;
-    f.parameters = FreeParameters(alone, options.fit_tremble);
-    f.aic = 2.0 * f.parameters - 2.0 * f.log_likelihood;
-    f.bic = f.parameters * std::log(std::max(1.0, n)) - 2.0 * f.log_likelihood;
-  });
+  e.single_models = SingleModelFits(units, roles, models, cells, options);
   return e;
 }
 
