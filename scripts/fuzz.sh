@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for SECONDS
 # (default 60) on its seed corpus: the scenario loader, the inD, INTERACTION, NGSIM and
-# CommonRoad readers, and the CommonRoad import. A crash is saved under build-fuzz/crashes/TARGET-*; copy it into
+# CommonRoad readers, the CommonRoad import and the estimate.json reader. A crash is saved under build-fuzz/crashes/TARGET-*; copy it into
 # tests/data/fuzz-regressions/ (scenario) or tests/data/fuzz-regressions/FORMAT/ so the
 # regular suite replays it.
 # Usage: scripts/fuzz.sh [SECONDS]   run each target for SECONDS (default 60)
@@ -19,7 +19,7 @@ fi
 scripts/deps.sh
 CXX=clang++ CC=clang cmake -S . -B build-fuzz -DGDCH_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build build-fuzz -j"$(nproc)" --target scenario_fuzz ind_fuzz interaction_fuzz ngsim_fuzz commonroad_fuzz \
-  commonroad_import_fuzz
+  commonroad_import_fuzz estimate_fuzz
 mkdir -p build-fuzz/corpus/scenario build-fuzz/crashes
 cp -n tests/data/good/*.json tests/data/bad/*.json scenarios/*.json build-fuzz/corpus/scenario/ 2>/dev/null || true
 cp -n tests/data/fuzz-regressions/*.json build-fuzz/corpus/scenario/ 2>/dev/null || true
@@ -57,3 +57,10 @@ cp -n build-fuzz/corpus/commonroad/* tests/fuzz/commonroad-import-seed.xml "$cor
 cp -n tests/data/fuzz-regressions/commonroad_import/* "$corpus/" 2>/dev/null || true
 build-fuzz/tests/fuzz/commonroad_import_fuzz "$corpus" "${data_limit[@]}" "${common[@]}" -max_len=16384 \
   -dict=tests/fuzz/commonroad.dict -artifact_prefix=build-fuzz/crashes/commonroad_import-
+# the estimate.json reader: seeded with a small estimate of two roles (tests/fuzz/estimate-seed.json)
+corpus=build-fuzz/corpus/estimate
+mkdir -p "$corpus"
+cp -n tests/fuzz/estimate-seed.json "$corpus/"
+cp -n tests/data/fuzz-regressions/estimate/* "$corpus/" 2>/dev/null || true
+build-fuzz/tests/fuzz/estimate_fuzz "$corpus" "${scenario_limit[@]}" "${common[@]}" -max_len=65536 \
+  -dict=tests/fuzz/scenario.dict -artifact_prefix=build-fuzz/crashes/estimate-

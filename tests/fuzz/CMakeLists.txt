@@ -15,3 +15,7 @@ endforeach()
 add_executable(commonroad_import_fuzz commonroad_import_fuzz.cpp)
 target_link_libraries(commonroad_import_fuzz PRIVATE gdch_core)
 target_link_options(commonroad_import_fuzz PRIVATE -fsanitize=fuzzer)
+
+add_executable(estimate_fuzz estimate_fuzz.cpp)
+target_link_libraries(estimate_fuzz PRIVATE gdch_core)
+target_link_options(estimate_fuzz PRIVATE -fsanitize=fuzzer)
