@@ -318,12 +318,10 @@ GameMatch MatchGame(const Scenario& game, const MatchOptions& options, int tree_
   }
   PrepareRuns(session, assignments, AllTypeCombinations(grid, tree.vehicle_count()), 1);
   // with the likelihoods, the outcomes follow from the same solves
+  // (the cells model by model, as LikelihoodCells lists them: first_cell is each model's first)
   CellChances chances;
-  std::vector<LikelihoodCell> cells;
-  if (options.likelihoods) {
+  if (options.likelihoods)
     out.likelihoods = ObservationLikelihoods(session, game.name, joint, specs, options.ambiguity, &chances);
-    cells = LikelihoodCells(specs, session.registry(), static_cast<int>(grid.size()));
-  }
   size_t first_cell = 0;
   for (size_t m = 0; m < options.models.size(); ++m) {
     const std::string& name = options.models[m];
