@@ -65,7 +65,7 @@ doctest_discover_tests(gdch_study_tests TEST_PREFIX "study: " PROPERTIES LABELS 
 
 # [SECTION] render (off-screen OpenGL through EGL on Mesa, no display)
 add_executable(gdch_render_tests core/test_main.cpp render/render_test.cpp render/scene_overlay_test.cpp
-               render/palette_test.cpp)
+               render/palette_test.cpp render/population_view_test.cpp)
 target_link_libraries(gdch_render_tests PRIVATE gdch_render doctest::doctest)
 target_compile_definitions(gdch_render_tests PRIVATE GDCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # Mesa's llvmpipe keeps JIT state (allocated from LLVM-generated code, so no suppression can
