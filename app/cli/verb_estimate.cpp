@@ -56,18 +56,11 @@ namespace {
 
 EstimateOptions EstimateFromArgs(const Arguments& args) {
   EstimateOptions o;
-  const std::string roles = args.Value("roles", "shared");
-  if (roles != "shared" && roles != "separate")
+  const std::string roles = args.Value("roles", "shared"), tremble = args.Value("tremble", "fit");
+  if (!ParseEstimateRoles(roles, &o))
     throw UsageError("--roles: expected shared or separate, got \"" + roles + "\"");
-  o.separate_roles = roles == "separate";
-  const std::string tremble = args.Value("tremble", "fit");
-  if (tremble != "fit") {
-    double e = 0;
-    if (!ParseNumber(tremble, &e) || !(e >= 0.0 && e < 1.0))
-      throw UsageError("--tremble: expected fit or a probability in [0, 1), got \"" + tremble + "\"");
-    o.fit_tremble = false;
-    o.tremble = e;
-  }
+  if (!ParseTremble(tremble, &o))
+    throw UsageError("--tremble: expected fit or a probability in [0, 1), got \"" + tremble + "\"");
   const double resamples = args.Number("bootstrap", o.bootstrap_resamples), seed = args.Number("seed", 1);
   if (resamples < 0 || resamples > 100000 || resamples != std::floor(resamples))
     throw UsageError("--bootstrap: expected a whole number in [0, 100000]");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <random>
 #include <stdexcept>
@@ -279,6 +280,25 @@ int FreeParameters(const std::vector<RoleFitState>& roles, bool fitted) {
 }
 
 }  // namespace
+
+bool ParseEstimateRoles(const std::string& text, EstimateOptions* options) {
+  if (text != "shared" && text != "separate") return false;
+  options->separate_roles = text == "separate";
+  return true;
+}
+
+bool ParseTremble(const std::string& text, EstimateOptions* options) {
+  if (text == "fit") {
+    options->fit_tremble = true;
+    return true;
+  }
+  char* end = nullptr;
+  const double e = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end || !(e >= 0.0 && e < 1.0)) return false;
+  options->fit_tremble = false;
+  options->tremble = e;
+  return true;
+}
 
 std::vector<std::string> ExpandEstimateModels(const std::vector<std::string>& names,
                                               const ModelRegistry& registry, int levels) {

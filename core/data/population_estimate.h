@@ -34,6 +34,11 @@ struct EstimateOptions {
   int threads = 0;
 };
 
+/// "shared" or "separate" into options.separate_roles; false for anything else.
+bool ParseEstimateRoles(const std::string& text, EstimateOptions* options);
+/// "fit", or a probability in [0, 1) (the tremble given), into options; false otherwise.
+bool ParseTremble(const std::string& text, EstimateOptions* options);
+
 /// The bounds of a fitted tremble.
 inline constexpr double kMinTremble = 1e-6, kMaxTremble = 0.5;
 

@@ -107,17 +107,10 @@ void BindData(py::module_& m) {
                         const std::string& tremble, int bootstrap, uint64_t seed, const std::string& ambiguous, int threads) {
     PyEstimate out;
     const MatchOptions match = ParseMatchOptions(models.empty() ? BuiltinModels().Names() : models, "game", ambiguous, "rms");
-    if (roles != "shared" && roles != "separate")
+    if (!ParseEstimateRoles(roles, &out.options))
       throw InputError("roles", "expected \"shared\" or \"separate\", got \"" + roles + "\"");
-    out.options.separate_roles = roles == "separate";
-    if (tremble != "fit") {
-      char* end = nullptr;
-      const double e = std::strtod(tremble.c_str(), &end);
-      if (end == tremble.c_str() || *end || !(e >= 0.0 && e < 1.0))
-        throw InputError("tremble", "expected \"fit\" or a probability in [0, 1), got \"" + tremble + "\"");
-      out.options.fit_tremble = false;
-      out.options.tremble = e;
-    }
+    if (!ParseTremble(tremble, &out.options))
+      throw InputError("tremble", "expected \"fit\" or a probability in [0, 1), got \"" + tremble + "\"");
     if (bootstrap < 0) throw InputError("bootstrap", "expected a number of resamples >= 0");
     out.options.bootstrap_resamples = bootstrap;
     out.options.seed = seed;

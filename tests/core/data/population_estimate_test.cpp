@@ -212,3 +212,18 @@ TEST_CASE("estimate files: estimate.json reads back, and a wrong one names where
 }
 
 }  // namespace gdch
+
+namespace gdch {
+TEST_CASE("estimate options: roles and the tremble read from their text") {
+  EstimateOptions o;
+  CHECK(ParseEstimateRoles("separate", &o));
+  CHECK(o.separate_roles);
+  CHECK_FALSE(ParseEstimateRoles("both", &o));
+  CHECK(ParseTremble("0.05", &o));
+  CHECK_FALSE(o.fit_tremble);
+  CHECK(o.tremble == 0.05);
+  CHECK(ParseTremble("fit", &o));
+  CHECK(o.fit_tremble);
+  for (const char* bad : {"1", "-0.1", "often", "0.1x", ""}) CHECK_FALSE(ParseTremble(bad, &o));
+}
+}  // namespace gdch
