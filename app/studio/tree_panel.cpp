@@ -145,7 +145,7 @@ void DrawTreePanel(Studio& studio) {
                   static_cast<long long>(tree.edge_count(k)));
     ImGui::Text("%zu nodes reached by the played branches%s", out->play.nodes.size(),
                 out->play.truncated ? " (truncated)" : "");
-    ImGui::Checkbox("compare every model at these nodes (solves all ten: slower)",
+    ImGui::Checkbox("compare every model at these nodes (solves each one: slower)",
                     &studio.state.cursor.compare_models);
     ImGui::Separator();
     if (!out->play.nodes.empty()) NodeOutline(studio, *out, 0);
