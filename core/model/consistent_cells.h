@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <stdexcept>
 #include <vector>
@@ -55,23 +56,33 @@ using CellTest = std::function<bool(int level, int64_t node, int vehicle, int mo
 
 /// Lazily filled per-node beliefs about every vehicle, for one family of cells. A test sees
 /// the parent node and the vehicle's action there only, so siblings reached with the same
-/// action of the vehicle share one computation. Each vehicle has its own table: beliefs about
-/// different vehicles may be filled at once on different threads.
+/// action of the vehicle share one computation, and one record: each node holds the index of
+/// its record (4 bytes; a record is 72), so the tables of a deep tree are a fraction of a
+/// record per node. Each vehicle has its own table: beliefs about different vehicles may be
+/// filled at once on different threads.
 class ConsistentCellTracker {
  public:
-  explicit ConsistentCellTracker(const GameTree& tree)
-      : tree_(&tree), by_vehicle_(size_t(tree.vehicle_count()), NodeTable<CellMasks>(tree)) {}
+  explicit ConsistentCellTracker(const GameTree& tree);
   /// Beliefs about `vehicle` at a node; computed from the parent's beliefs and the action
-  /// observed there (the root believes every cell).
+  /// observed there (the root believes every cell). The reference stays valid as long as the
+  /// tracker.
   const CellMasks& At(int level, int64_t node, int vehicle, int models, const CellTest& test);
   /// Beliefs about `vehicle` at a node already computed by At (empty masks when not).
   const CellMasks& Computed(int level, int64_t node, int vehicle) const {
-    return by_vehicle_[vehicle].at(level, node);
+    const uint32_t record = by_vehicle_[vehicle].record.at(level, node);
+    return record == kNone ? none_ : by_vehicle_[vehicle].records[record];
   }
 
  private:
+  static constexpr uint32_t kNone = ~uint32_t{0};
+  struct VehicleTable {
+    NodeTable<uint32_t> record;  // [level][node]: index into records, kNone before At
+    std::deque<CellMasks> records;  // (a deque: references stay valid as it grows)
+    explicit VehicleTable(const GameTree& tree) : record(tree, kNone) {}
+  };
   const GameTree* tree_;
-  std::vector<NodeTable<CellMasks>> by_vehicle_;  // [vehicle]
+  std::vector<VehicleTable> by_vehicle_;  // [vehicle]
+  CellMasks none_;  // what Computed answers before At
 };
 
 /// Every bit of a type grid of `types` entries.

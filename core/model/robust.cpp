@@ -181,7 +181,10 @@ void RobustSolver::Respond(const NodeView& view, RobustNode& out) {
   out.value = choice.worst[first];
   out.worst_cell = NoCells();
   for (int j = 0; j < n; ++j)
-    if (j != i) out.worst_cell[j] = cells_[j][choice.worst_groups[first][j]];
+    if (j != i) {
+      const auto [m, g] = cells_[j][choice.worst_groups[first][j]];
+      out.worst_cell[j] = {static_cast<int8_t>(m), static_cast<int8_t>(g)};
+    }
 }
 
 std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -18,10 +19,15 @@
 
 namespace gdch {
 
+/// A cell of another vehicle as (model index, type index), (-1, -1) when unset; in a byte
+/// each (at most ModelMasks::kCapacity models, and a scenario has at most 32 types), since every robust solver keeps
+/// one per vehicle at every node.
+using CellIndex = std::pair<int8_t, int8_t>;
+
 /// Every vehicle's cell unset: (-1, -1).
-inline std::array<std::pair<int, int>, kMaxVehicles> NoCells() {
-  std::array<std::pair<int, int>, kMaxVehicles> cells{};
-  for (auto& c : cells) c = {-1, -1};
+inline std::array<CellIndex, kMaxVehicles> NoCells() {
+  std::array<CellIndex, kMaxVehicles> cells{};
+  for (auto& c : cells) c = {int8_t{-1}, int8_t{-1}};
   return cells;
 }
 
@@ -31,9 +37,9 @@ struct RobustNode {
   /// Local indices of its response, increasing (kept by the solver).
   IndexSpan solution;
   /// For the first action of the solution, the cell of each other vehicle (by vehicle index;
-  /// (model, type index), or (-1, -1) for the vehicle itself and beyond the vehicles) whose
-  /// predictions set its worst case. (Fixed size: one allocation fewer per node.)
-  std::array<std::pair<int, int>, kMaxVehicles> worst_cell = NoCells();
+  /// (-1, -1) for the vehicle itself and beyond the vehicles) whose predictions set its worst
+  /// case. (Fixed size: one allocation fewer per node.)
+  std::array<CellIndex, kMaxVehicles> worst_cell = NoCells();
 };
 
 /// Equation (6) at one node, for the robust vehicle `vehicle`: `value[e]` is its value of

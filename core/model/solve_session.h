@@ -26,6 +26,11 @@ struct NodeTable {
     for (int k = 0; k < tree.levels(); ++k)
       levels.emplace_back(static_cast<size_t>(tree.node_count(k)));
   }
+  /// Every node's entry equal to `value`.
+  NodeTable(const GameTree& tree, const T& value) {
+    for (int k = 0; k < tree.levels(); ++k)
+      levels.emplace_back(static_cast<size_t>(tree.node_count(k)), value);
+  }
   T& at(int level, int64_t node) { return levels[level][static_cast<size_t>(node)]; }
   const T& at(int level, int64_t node) const { return levels[level][static_cast<size_t>(node)]; }
 };
