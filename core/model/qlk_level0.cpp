@@ -57,14 +57,9 @@ QuantalMaxmax::QuantalMaxmax(const GameTree& tree, std::shared_ptr<const SliceOf
   for (int level = 0; level < last; ++level)
     for (int64_t node = 0; node < tree.node_count(level); ++node) distribution_at(level, node);
   // a last-level node like an earlier one (GameTree::LikeNode) has its step safety and
-  // progress: its distribution
+  // progress, so its distribution: it reads its kind's slice (SliceOffsets)
   ForEachNodeByKind(
-      tree, last, [&](int64_t node) { distribution_at(last, node); },
-      [&](int64_t kind, int64_t node) {
-        const NodeView view = MakeNodeView(tree, last, node);
-        if (view.actions > 0)
-          std::copy(p.at(last, kind), p.at(last, kind) + view.count[j], p.at(last, node));
-      });
+      tree, last, [&](int64_t node) { distribution_at(last, node); }, [](int64_t, int64_t) {});
 }
 
 const QuantalMaxmax& QuantalMaxmaxFor(SolveSession& session, int j, double gamma, double lambda) {

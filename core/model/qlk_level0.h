@@ -28,14 +28,27 @@ inline void Softmax(const std::vector<double>& u, double lambda, double* p) {
 }
 
 // Where each joint node's slice of one vehicle's numbers over its own trajectories begins,
-// per level: the same for every profile, so computed once per vehicle and shared.
+// per level: the same for every profile, so computed once per vehicle and shared. At the last
+// level, nodes like each other (GameTree::LikeNode) share their kind's slice: what is stored
+// there (the level-0 distributions) follows from the node's numbers alone, and a deep tree has
+// several times fewer kinds than nodes.
 struct SliceOffsets {
-  std::vector<std::vector<uint32_t>> begin;  // [level][node + 1]
+  std::vector<std::vector<uint32_t>> begin;  // [level][node]; back(): the level's pool size
   SliceOffsets(const GameTree& tree, int vehicle) {
+    const int last = tree.levels() - 1;
     for (int level = 0; level < tree.levels(); ++level) {
       std::vector<uint32_t> b(size_t(tree.node_count(level)) + 1, 0);
-      for (int64_t node = 0; node < tree.node_count(level); ++node)
-        b[size_t(node) + 1] = b[size_t(node)] + MakeNodeView(tree, level, node).count[vehicle];
+      uint32_t next = 0;
+      for (int64_t node = 0; node < tree.node_count(level); ++node) {
+        const int64_t kind = level == last ? tree.LikeNode(level, node) : node;
+        if (kind != node) {
+          b[size_t(node)] = b[size_t(kind)];
+          continue;
+        }
+        b[size_t(node)] = next;
+        next += static_cast<uint32_t>(MakeNodeView(tree, level, node).count[vehicle]);
+      }
+      b.back() = next;
       begin.push_back(std::move(b));
     }
   }
@@ -50,7 +63,8 @@ struct SliceOffsetCache {
 std::shared_ptr<const SliceOffsets> SliceOffsetsFor(SolveSession& session, int vehicle);
 
 // Per-joint-node storage of one vehicle's numbers over its own trajectories (local indices):
-// a flat pool per level with each node's slice.
+// a flat pool per level with each node's slice (at the last level, a kind's slice is its like
+// nodes' too: written at the kind's first node only).
 struct NodeSlices {
   std::shared_ptr<const SliceOffsets> offsets;
   std::vector<std::vector<double>> pool;  // [level]

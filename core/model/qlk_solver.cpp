@@ -256,13 +256,15 @@ QlkBatch MakeBatch(int n, int i, const std::vector<std::vector<const QuantalMaxm
 
 namespace {
 
-// one batch's levels above the last, bottom up from its last-level values `leaf` (given back
-// as it was, keeping its capacity); each node's distributions into `out`
+// one batch's levels above the last, bottom up from its last-level values `leaf` (by kind,
+// [k * kinds + scratch.leaf_slot[node]]; given back as it was, keeping its capacity); each
+// node's distributions into `out`
 void SolveQlkLevelsAbove(const GameTree& tree, int i, double lambda, const ValueRule& rule,
                          const QlkBatch& batch, const QlkBatch& lone,
                          const std::vector<std::vector<const QuantalMaxmax*>>& level0,
                          std::vector<PathValue>& leaf,
                          std::vector<std::unique_ptr<QlkResult>>& out, QlkLevelScratch& scratch) {
+  const int last = tree.levels() - 1;
   const size_t K = out.size();
   std::vector<double*> probability(K);
   std::vector<PathValue> value(K);
@@ -271,9 +273,12 @@ void SolveQlkLevelsAbove(const GameTree& tree, int i, double lambda, const Value
   for (int level = tree.levels() - 2; level >= 0; --level) {
     const int64_t nodes = tree.node_count(level);
     scratch.here.resize(size_t(nodes) * K);
-    const int64_t below_nodes = tree.node_count(level + 1);
+    // the last level's values are stored by kind, the others' by node
+    const bool below_last = level + 1 == last;
+    const int64_t below_count = below_last ? scratch.leaf_kinds : tree.node_count(level + 1);
     auto child_value = [&](size_t k, int64_t child) -> const PathValue& {
-      return scratch.below[k * below_nodes + child];
+      const int64_t slot = below_last ? scratch.leaf_slot[size_t(child)] : child;
+      return scratch.below[k * below_count + slot];
     };
     for (int64_t node = 0; node < nodes; ++node) {
       const NodeView view = MakeNodeView(tree, level, node);
@@ -322,20 +327,31 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
   std::vector<double*> probability;
   std::vector<PathValue> value;
 
-  // the last level, every batch at each node
+  // the last level, every batch at each kind of node (like nodes have the same edges and the
+  // others' same level-0 distributions, computed from the same numbers: the same values);
+  // leaf_slot numbers the kinds
   const int64_t leaves = tree.node_count(last);
+  scratch.leaf_slot.resize(size_t(leaves));
+  scratch.leaf_kinds = 0;
+  for (int64_t node = 0; node < leaves; ++node) {
+    const int64_t kind = tree.LikeNode(last, node);
+    scratch.leaf_slot[size_t(node)] =
+        kind == node ? uint32_t(scratch.leaf_kinds++) : scratch.leaf_slot[size_t(kind)];
+  }
+  const int64_t kinds = scratch.leaf_kinds;
   scratch.leaf.resize(std::max(scratch.leaf.size(), B));
   for (size_t b = 0; b < B; ++b)
-    scratch.leaf[b].resize(size_t(leaves) * inputs[b].profiles->size());
+    scratch.leaf[b].resize(size_t(kinds) * inputs[b].profiles->size());
   QlkNodeScratch& x = scratch.node;
-  auto dead_end = [&](int64_t node) {
+  auto dead_end = [&](int64_t slot) {
     for (size_t b = 0; b < B; ++b)
       for (size_t k = 0; k < inputs[b].profiles->size(); ++k)
-        scratch.leaf[b][k * leaves + node] = rules[b].DeadEnd();
+        scratch.leaf[b][k * kinds + slot] = rules[b].DeadEnd();
   };
   auto leaf_values = [&](int64_t node) {
+    const int64_t slot = scratch.leaf_slot[size_t(node)];
     const NodeView view = MakeNodeView(tree, last, node);
-    if (view.actions == 0) return dead_end(node);
+    if (view.actions == 0) return dead_end(slot);
     x.locals.Fit(view);
     FillLeafParts(tree, rules[0], i, view, x.locals, &scratch.parts);
     for (size_t b = 0; b < B; ++b) {
@@ -343,7 +359,7 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
       FillLeafValues(rules[b], view, scratch.parts, x);
       if (b > 0 && same_others[b] && SameScores(x.value, scratch.previous)) {
         for (size_t k = 0; k < K; ++k)
-          scratch.leaf[b][k * leaves + node] = scratch.leaf[b - 1][k * leaves + node];
+          scratch.leaf[b][k * kinds + slot] = scratch.leaf[b - 1][k * kinds + slot];
         continue;
       }
       // the last level's distributions are not kept (recomputed when asked)
@@ -354,20 +370,13 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
       auto no_child = [](size_t, int64_t) { return PathValue{}; };
       SolveQlkNode(tree, rules[b], i, lambda, view, batches[b], lones[b], *inputs[b].level0,
                    no_child, x, probability.data(), value.data());
-      for (size_t k = 0; k < K; ++k) scratch.leaf[b][k * leaves + node] = value[k];
+      for (size_t k = 0; k < K; ++k) scratch.leaf[b][k * kinds + slot] = value[k];
       // (SolveQlkNode leaves x.value as it found it at the last level)
       std::swap(scratch.previous, x.value);
     }
   };
-  // a node like an earlier one has its edges and the others' level-0 distributions (they
-  // are computed from the same numbers): every batch's values there
-  auto copy_kind = [&](int64_t kind, int64_t node) {
-    if (tree.action_count(last, node) == 0) return dead_end(node);
-    for (size_t b = 0; b < B; ++b)
-      for (size_t k = 0; k < inputs[b].profiles->size(); ++k)
-        scratch.leaf[b][k * leaves + node] = scratch.leaf[b][k * leaves + kind];
-  };
-  ForEachNodeByKind(tree, last, leaf_values, copy_kind);
+  // a node like an earlier one reads its kind's values
+  ForEachNodeByKind(tree, last, leaf_values, [](int64_t, int64_t) {});
 
   // the levels above, batch by batch
   for (size_t b = 0; b < B; ++b)
