@@ -257,7 +257,7 @@ QlkBatch MakeBatch(int n, int i, const std::vector<std::vector<const QuantalMaxm
 namespace {
 
 // one batch's levels above the last, bottom up from its last-level values `leaf` (by kind,
-// [k * kinds + scratch.leaf_slot[node]]; given back as it was, keeping its capacity); each
+// [k * kinds + GameTree::KindIndex]; given back as it was, keeping its capacity); each
 // node's distributions into `out`
 void SolveQlkLevelsAbove(const GameTree& tree, int i, double lambda, const ValueRule& rule,
                          const QlkBatch& batch, const QlkBatch& lone,
@@ -275,9 +275,9 @@ void SolveQlkLevelsAbove(const GameTree& tree, int i, double lambda, const Value
     scratch.here.resize(size_t(nodes) * K);
     // the last level's values are stored by kind, the others' by node
     const bool below_last = level + 1 == last;
-    const int64_t below_count = below_last ? scratch.leaf_kinds : tree.node_count(level + 1);
+    const int64_t below_count = below_last ? tree.kind_count(last) : tree.node_count(level + 1);
     auto child_value = [&](size_t k, int64_t child) -> const PathValue& {
-      const int64_t slot = below_last ? scratch.leaf_slot[size_t(child)] : child;
+      const int64_t slot = below_last ? tree.KindIndex(last, child) : child;
       return scratch.below[k * below_count + slot];
     };
     for (int64_t node = 0; node < nodes; ++node) {
@@ -328,17 +328,8 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
   std::vector<PathValue> value;
 
   // the last level, every batch at each kind of node (like nodes have the same edges and the
-  // others' same level-0 distributions, computed from the same numbers: the same values);
-  // leaf_slot numbers the kinds
-  const int64_t leaves = tree.node_count(last);
-  scratch.leaf_slot.resize(size_t(leaves));
-  scratch.leaf_kinds = 0;
-  for (int64_t node = 0; node < leaves; ++node) {
-    const int64_t kind = tree.LikeNode(last, node);
-    scratch.leaf_slot[size_t(node)] =
-        kind == node ? uint32_t(scratch.leaf_kinds++) : scratch.leaf_slot[size_t(kind)];
-  }
-  const int64_t kinds = scratch.leaf_kinds;
+  // others' same level-0 distributions, computed from the same numbers: the same values)
+  const int64_t kinds = tree.kind_count(last);
   scratch.leaf.resize(std::max(scratch.leaf.size(), B));
   for (size_t b = 0; b < B; ++b)
     scratch.leaf[b].resize(size_t(kinds) * inputs[b].profiles->size());
@@ -349,7 +340,7 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
         scratch.leaf[b][k * kinds + slot] = rules[b].DeadEnd();
   };
   auto leaf_values = [&](int64_t node) {
-    const int64_t slot = scratch.leaf_slot[size_t(node)];
+    const int64_t slot = tree.KindIndex(last, node);
     const NodeView view = MakeNodeView(tree, last, node);
     if (view.actions == 0) return dead_end(slot);
     x.locals.Fit(view);

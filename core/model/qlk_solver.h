@@ -47,10 +47,8 @@ struct QlkLevelScratch {
   std::vector<double> probability;     // [k * count + a], last-level distributions
   QlkNodeScratch node;
   // SolveQlkBatches' last level: each batch's values by kind of node
-  // [b][k * leaf_kinds + leaf_slot[node]], the edges' parts and the previous own type's leaf
+  // [b][k * kinds + GameTree::KindIndex], the edges' parts and the previous own type's leaf
   // values
-  std::vector<uint32_t> leaf_slot;  // [node] of the last level: its kind's number
-  int64_t leaf_kinds = 0;
   std::vector<std::vector<PathValue>> leaf;
   std::vector<LeafEdgeParts> parts;
   std::vector<PathValue> previous;

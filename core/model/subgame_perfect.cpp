@@ -57,50 +57,57 @@ void BestResponseScores(const NodeView& view, const std::vector<double>& score,
 
 // For one vehicle and own type, at every last-level joint node, the joint actions at which
 // the vehicle's part is a best response to the others' parts (a bit per action): a leaf's
-// payoff depends on the vehicle's own type alone.
+// payoff depends on the vehicle's own type alone. Kept by kind of node (nodes like each other
+// have the same scores, so the same bits; GameTree::KindIndex).
 struct LeafBestResponses {
+  const GameTree* tree = nullptr;
+  int last = 0;                                             // the tree's last level
   using ScorePool = std::vector<double, HugePageAllocator<double>>;
   int words = 0;                                            // 64-bit words per node
-  std::vector<uint64_t, HugePageAllocator<uint64_t>> bits;  // [node * words + w]
-  // the scores at the set bits, a node's in increasing action order from score_begin[node]:
+  std::vector<uint64_t, HugePageAllocator<uint64_t>> bits;  // [Slot(node) * words + w]
+  // the scores at the set bits, a node's in increasing action order from score_begin[slot]:
   // an equilibrium's payoffs are read from here instead of from the tree's scattered edge
   // arrays. The pool is shared by the tables built together (BuildLeafBestResponses): a type
   // whose scores at a node are an earlier type's points at that one's
   std::shared_ptr<ScorePool> scores;
-  std::vector<size_t> score_begin;  // [node]
+  std::vector<size_t> score_begin;  // [Slot(node)]
 
+  /// Where a last-level node's bits and scores are kept: its kind's number.
+  size_t Slot(int64_t node) const { return size_t(tree->KindIndex(last, node)); }
+  /// A node's bits (words of them).
+  const uint64_t* Bits(int64_t node) const { return &bits[Slot(node) * size_t(words)]; }
   /// The number of scores of a node (its set bits).
   size_t ScoreCount(int64_t node) const {
     size_t count = 0;
-    for (int w = 0; w < words; ++w) count += PopCount(bits[size_t(node) * words + w]);
+    const uint64_t* w = Bits(node);
+    for (int k = 0; k < words; ++k) count += PopCount(w[k]);
     return count;
   }
   /// Asks the cache for a node's scores ahead of ScoreAt (a profile reads a few per node,
   /// scattered over a segment that a stride prefetcher does not foresee).
   void Prefetch(int64_t node) const {
-    const double* first = scores->data() + score_begin[size_t(node)];
+    const double* first = scores->data() + score_begin[Slot(node)];
     const char* begin = reinterpret_cast<const char*>(first);
     const char* end = reinterpret_cast<const char*>(first + ScoreCount(node));
     for (const char* p = begin; p < end; p += 64) __builtin_prefetch(p);
   }
   /// Score of the vehicle at best-responding joint action a of a node.
   double ScoreAt(int64_t node, int64_t a) const {
-    const uint64_t* w = &bits[size_t(node) * words];
+    const uint64_t* w = Bits(node);
     size_t rank = 0;
     for (int64_t k = 0; k < (a >> 6); ++k) rank += PopCount(w[k]);
     rank += PopCount(w[a >> 6] & ((uint64_t{1} << (a & 63)) - 1));
-    return (*scores)[score_begin[size_t(node)] + rank];
+    return (*scores)[score_begin[Slot(node)] + rank];
   }
 
   /// Sized for the tree's last level, nothing filled (BuildLeafBestResponses).
-  explicit LeafBestResponses(const GameTree& tree) {
-    const int last = tree.levels() - 1;
+  explicit LeafBestResponses(const GameTree& game_tree) : tree(&game_tree), last(game_tree.levels() - 1) {
     int64_t most = 0;
-    for (int64_t node = 0; node < tree.node_count(last); ++node)
-      most = std::max(most, tree.action_count(last, node));
+    for (int64_t node = 0; node < game_tree.node_count(last); ++node)
+      most = std::max(most, game_tree.action_count(last, node));
     words = static_cast<int>((most + 63) / 64);
-    bits.assign(size_t(tree.node_count(last)) * words, 0);
-    score_begin.assign(size_t(tree.node_count(last)), 0);
+    bits.assign(size_t(game_tree.kind_count(last)) * words, 0);
+    score_begin.assign(size_t(game_tree.kind_count(last)), 0);
   }
 };
 
@@ -172,16 +179,16 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
           break;
         }
       LeafBestResponses& table = *tables[t];
-      uint64_t* out = &table.bits[size_t(node) * table.words];
+      const size_t slot = table.Slot(node);
+      uint64_t* out = &table.bits[slot * table.words];
       if (same[t] != t) {
         // the same scores: the same best responses, read from the earlier type's
         const LeafBestResponses& from = *tables[same[t]];
-        const size_t w = size_t(node) * table.words;
-        std::copy(&from.bits[w], &from.bits[w] + table.words, out);
-        table.score_begin[size_t(node)] = from.score_begin[size_t(node)];
+        std::copy(from.Bits(node), from.Bits(node) + table.words, out);
+        table.score_begin[slot] = from.score_begin[slot];
         continue;
       }
-      table.score_begin[size_t(node)] = pool->size();
+      table.score_begin[slot] = pool->size();
       ForEachOwnGroup(view, i, [&](int64_t base) {
         double best = -1e300;
         for (int k = 0; k < count; ++k) best = std::max(best, sc[base + k * stride]);
@@ -196,18 +203,9 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
           pool->push_back(sc[int64_t(w) * 64 + __builtin_ctzll(m)]);
     }
   };
-  // a node like an earlier one (GameTree::LikeNode) has that one's scores, so its bits: the
-  // tables point at that one's
-  auto copy_kind = [&](int64_t kind, int64_t node) {
-    if (tree.action_count(last, node) == 0) return;
-    for (LeafBestResponses* table : tables) {
-      const size_t words = size_t(table->words);
-      std::copy(&table->bits[size_t(kind) * words], &table->bits[size_t(kind + 1) * words],
-                &table->bits[size_t(node) * words]);
-      table->score_begin[size_t(node)] = table->score_begin[size_t(kind)];
-    }
-  };
-  ForEachNodeByKind(tree, last, tables_at, copy_kind);
+  // a node like an earlier one (GameTree::LikeNode) has that one's scores, so its bits: kept
+  // by kind
+  ForEachNodeByKind(tree, last, tables_at, [](int64_t, int64_t) {});
 }
 
 }  // namespace
@@ -279,8 +277,9 @@ void SubgamePerfect::Allocate() {
   equilibria_.resize(levels);
   values_.resize(levels);
   for (int level = 0; level < levels; ++level) {
-    selected_[level].assign(size_t(tree_.node_count(level)), -1);
-    equilibria_[level].assign(size_t(tree_.node_count(level)), 0);
+    const int64_t slots = level + 1 == levels ? tree_.kind_count(level) : tree_.node_count(level);
+    selected_[level].assign(size_t(slots), -1);
+    equilibria_[level].assign(size_t(slots), 0);
     if (level + 1 < levels) values_[level].resize(size_t(tree_.node_count(level)) * n);
   }
 }
@@ -290,8 +289,9 @@ constexpr int64_t kLeafAhead = 4;
 
 void SubgamePerfect::SolveLeafNode(const NodeView& view, NodeScratch& scratch) {
   const int last = tree_.levels() - 1;
-  selected_[last][size_t(view.node)] = Analyse(view, scratch, false);
-  equilibria_[last][size_t(view.node)] = static_cast<int64_t>(scratch.equilibria_count);
+  const size_t slot = Slot(last, view.node);
+  selected_[last][slot] = Analyse(view, scratch, false);
+  equilibria_[last][slot] = static_cast<int64_t>(scratch.equilibria_count);
 }
 
 void SubgamePerfect::Solve(LeafBuffer& buffer) {
@@ -305,11 +305,8 @@ void SubgamePerfect::Solve(LeafBuffer& buffer) {
       for (int i = 0; i < n; ++i) responses_[i]->Prefetch(node + kLeafAhead);
     SolveLeafNode(view, scratch);
   };
-  // a node like an earlier one has its tables and scores: its selection
-  auto copy_kind = [&](int64_t kind, int64_t node) {
-    if (tree_.action_count(last, node) > 0) CopyLeafSelection(kind, node);
-  };
-  ForEachNodeByKind(tree_, last, solve_node, copy_kind);
+  // a node like an earlier one has its tables and scores: its selection, kept by kind
+  ForEachNodeByKind(tree_, last, solve_node, [](int64_t, int64_t) {});
   SolveAbove(buffer);
 }
 
@@ -328,7 +325,7 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
   leaf_row.assign(size_t(nodes), -1);
   leaf_trajectory.resize(size_t(nodes) * n);
   for (int64_t node = 0; node < nodes; ++node) {
-    const int64_t selected = selected_[last][size_t(node)];
+    const int64_t selected = Selected(last, node);
     if (selected < 0) {
       for (int i = 0; i < n; ++i) leaf[size_t(node) * n + i] = rules_[i].DeadEnd();
       continue;
@@ -385,10 +382,9 @@ namespace {
 // whether two best-response tables of one vehicle hold the same bits and scores at a node
 bool SameAtNode(const LeafBestResponses& a, const LeafBestResponses& b, int64_t node) {
   const size_t words = size_t(a.words);
-  const size_t w = size_t(node) * words;
-  if (!std::equal(&a.bits[w], &a.bits[w] + words, &b.bits[w])) return false;
+  if (!std::equal(a.Bits(node), a.Bits(node) + words, b.Bits(node))) return false;
   // equal bits: as many scores each (the same ones when a table points at the other's)
-  const size_t ab = a.score_begin[size_t(node)], bb = b.score_begin[size_t(node)];
+  const size_t ab = a.score_begin[a.Slot(node)], bb = b.score_begin[b.Slot(node)];
   if (a.scores == b.scores && ab == bb) return true;
   const size_t count = a.ScoreCount(node);
   for (size_t k = 0; k < count; ++k)
@@ -478,8 +474,9 @@ bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& pro
             SubgamePerfect& profile = *profiles[p];
             if (analysed[key] >= 0) {
               const SubgamePerfect& from = *profiles[size_t(analysed[key])];
-              profile.selected_[last][size_t(node)] = from.selected_[last][size_t(node)];
-              profile.equilibria_[last][size_t(node)] = from.equilibria_[last][size_t(node)];
+              const size_t slot = profile.Slot(last, node);
+              profile.selected_[last][slot] = from.selected_[last][slot];
+              profile.equilibria_[last][slot] = from.equilibria_[last][slot];
               continue;
             }
             profile.SolveLeafNode(view, scratch);
@@ -494,15 +491,9 @@ bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& pro
         ++done;
       },
       stop);
-  if (done != chunks) return false;
-  // a node like an earlier one (GameTree::LikeNode) has the same tables and scores in every
-  // profile: the same selection
-  ForEachNodeByKind(
-      tree, last, [](int64_t) {},
-      [&](int64_t kind, int64_t node) {
-        for (SubgamePerfect* profile : profiles) profile->CopyLeafSelection(kind, node);
-      });
-  return true;
+  // (a node like an earlier one (GameTree::LikeNode) has the same tables and scores in every
+  // profile: the same selection, kept by kind)
+  return done == chunks;
 }
 
 PathValue SubgamePerfect::LeafValue(int64_t node, int vehicle) const {
@@ -531,7 +522,7 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch, bool
     const int words = responses_[0]->words;
     for (int w = 0; w < words; ++w) {
       uint64_t m = ~uint64_t{0};
-      for (int i = 0; i < n; ++i) m &= responses_[i]->bits[size_t(view.node) * words + w];
+      for (int i = 0; i < n; ++i) m &= responses_[i]->Bits(view.node)[w];
       for (; m != 0; m &= m - 1) equilibria.push_back(int64_t(w) * 64 + __builtin_ctzll(m));
     }
     if (!equilibria.empty()) {
@@ -662,7 +653,7 @@ int64_t SubgamePerfect::Select(const NodeView& view, NodeScratch& scratch, bool 
 EquilibriumNode SubgamePerfect::At(int level, int64_t node) const {
   EquilibriumNode e;
   e.selected = Selected(level, node);
-  e.equilibria = equilibria_[level][size_t(node)];
+  e.equilibria = equilibria_[level][Slot(level, node)];
   for (int i = 0; i < tree_.vehicle_count(); ++i) e.value[i] = Value(level, node, i);
   if (e.equilibria > 0) {
     // the listed equilibria are not stored: the node's analysis is repeated (microseconds)

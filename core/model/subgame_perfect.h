@@ -70,7 +70,7 @@ class SubgamePerfect {
   /// The node's analysis (a copy, with its listed equilibria).
   EquilibriumNode At(int level, int64_t node) const;
   /// The selected joint action at a node (-1 without joint actions).
-  int64_t Selected(int level, int64_t node) const { return selected_[level][size_t(node)]; }
+  int64_t Selected(int level, int64_t node) const { return selected_[level][Slot(level, node)]; }
   /// Vehicle i's value under the selected equilibrium from a node on. Stored above the last
   /// level; at the last level recomputed from the selected action (a leaf's value is its
   /// edge's), which keeps a profile's memory to a few bytes per leaf node.
@@ -122,11 +122,10 @@ class SubgamePerfect {
   void Allocate();
   // the analysis of a last-level node: its selected action and number of equilibria stored
   void SolveLeafNode(const NodeView& view, NodeScratch& scratch);
-  // a last-level node takes the selection of `like`, a node like it (GameTree::LikeNode)
-  void CopyLeafSelection(int64_t like, int64_t node) {
-    const int last = static_cast<int>(selected_.size()) - 1;
-    selected_[last][size_t(node)] = selected_[last][size_t(like)];
-    equilibria_[last][size_t(node)] = equilibria_[last][size_t(like)];
+  // where a node's selection is kept: by node, and at the last level by kind (like nodes have
+  // the same tables and scores in every profile, so the same selection; GameTree::KindIndex)
+  size_t Slot(int level, int64_t node) const {
+    return size_t(level + 1 == tree_.levels() ? tree_.KindIndex(level, node) : node);
   }
   // backward induction over the whole tree (both constructors): every last-level node, then
   // the rest
@@ -150,8 +149,8 @@ class SubgamePerfect {
   std::vector<double> types_;
   std::vector<ValueRule> rules_;
   std::vector<const LeafBestResponses*> responses_;  // by vehicle, for its type (session-owned)
-  std::vector<std::vector<int64_t>> selected_;       // [level][node]
-  std::vector<std::vector<int64_t>> equilibria_;     // [level][node] number of pure equilibria
+  std::vector<std::vector<int64_t>> selected_;       // [level][Slot]
+  std::vector<std::vector<int64_t>> equilibria_;     // [level][Slot] number of pure equilibria
   std::vector<std::vector<PathValue>> values_;       // [level][node * N + i], levels above the last
   // while the constructor runs: the last level's values, in the LeafBuffer
   const std::vector<PathValue>* leaf_values_ = nullptr;

@@ -354,19 +354,25 @@ void GameTree::IndexLikeNodes(bool identity) {
 void GameTree::IndexUtilityRows() {
   utility_row_.assign(levels_, {});
   row_count_.assign(levels_, 0);
+  kind_index_.assign(levels_, {});
+  kind_count_.assign(levels_, 0);
   for (int k = 0; k < levels_; ++k) {
     utility_row_[k].resize(size_t(node_count_[k]));
-    int64_t rows = 0;
+    kind_index_[k].resize(size_t(node_count_[k]));
+    int64_t rows = 0, kinds = 0;
     for (int64_t node = 0; node < node_count_[k]; ++node) {
       const int64_t like = like_node_[k][size_t(node)];
       if (like != node) {
         utility_row_[k][size_t(node)] = utility_row_[k][size_t(like)];  // (like < node)
+        kind_index_[k][size_t(node)] = kind_index_[k][size_t(like)];
         continue;
       }
       utility_row_[k][size_t(node)] = rows;
+      kind_index_[k][size_t(node)] = static_cast<uint32_t>(kinds++);
       rows += action_count(k, node);
     }
     row_count_[k] = rows;
+    kind_count_[k] = kinds;
   }
 }
 
@@ -756,6 +762,7 @@ size_t GameTree::memory_bytes() const {
   for (const auto& rows : continuation_sequence_) bytes += rows.size() * sizeof(int);
   for (const auto& e : edge_begin_) bytes += e.size() * sizeof(int64_t);
   for (const auto& r : utility_row_) bytes += r.size() * sizeof(int64_t);
+  for (const auto& r : kind_index_) bytes += r.size() * sizeof(uint32_t);
   for (const VehicleLattice& l : lattices_) {
     for (const Trajectory& t : l.trajectories())
       bytes += sizeof(Trajectory) + t.step.size() * sizeof(TrajectorySample) +

@@ -108,6 +108,11 @@ class GameTree {
   /// progress for every vehicle, bit for bit: what a model computes at a node from these alone
   /// (and from beliefs, where they are the same too) it computes alike at both.
   int64_t LikeNode(int level, int64_t node) const { return like_node_[level][size_t(node)]; }
+  /// The number of a node's kind among the kinds of its level (LikeNode), counted in the
+  /// order of their first nodes: a table kept once per kind is indexed by it.
+  int64_t KindIndex(int level, int64_t node) const { return kind_index_[level][size_t(node)]; }
+  /// The number of kinds of joint nodes at `level` (KindIndex is below it).
+  int64_t kind_count(int level) const { return kind_count_[level]; }
 
   /// The row of a node's first joint action in the level's edge safeties: action a of the
   /// node is row utility_row + a. Like nodes (LikeNode) share their rows, so the tables hold
@@ -220,6 +225,8 @@ class GameTree {
   std::vector<std::vector<int>> node_members_;             // per level, [node * n + i]
   std::vector<std::vector<int>> like_lattice_node_;        // [vehicle][lattice node]
   std::vector<std::vector<int64_t>> like_node_;            // [level][node]
+  std::vector<std::vector<uint32_t>> kind_index_;          // [level][node]
+  std::vector<int64_t> kind_count_;                        // [level]
   std::vector<std::vector<int64_t>> utility_row_;          // [level][node]
   std::vector<int64_t> row_count_;                         // [level] rows of the edge tables
   std::vector<std::vector<PairTable>> pair_tables_;        // [level][pair]
