@@ -376,6 +376,33 @@ TEST_CASE("like nodes: an earlier node of the same kind with every edge's number
       CHECK(synthetic.LikeNode(k, node) == node);
 }
 
+TEST_CASE("kind numbers: 0, 1, 2, ... in order of the kinds' first nodes, shared by like nodes") {
+  for (const char* name : {"lt", "ic", "pp"}) {
+    CAPTURE(name);
+    const Scenario s = test::Shipped(name);
+    for (const GameTree::LikeNodes like : {GameTree::LikeNodes::kFind, GameTree::LikeNodes::kNone}) {
+      const GameTree tree(s, 0, like);
+      for (int k = 0; k < tree.levels(); ++k) {
+        CAPTURE(k);
+        // counted independently: a kind's number is how many first nodes come before it
+        int64_t firsts = 0;
+        std::vector<int64_t> number_of_first(size_t(tree.node_count(k)), -1);
+        int64_t wrong = 0;
+        for (int64_t node = 0; node < tree.node_count(k); ++node) {
+          const int64_t first = tree.LikeNode(k, node);
+          if (first == node) number_of_first[size_t(node)] = firsts++;
+          wrong += tree.KindIndex(k, node) != number_of_first[size_t(first)];
+        }
+        CHECK(wrong == 0);
+        CHECK(tree.kind_count(k) == firsts);
+        if (like == GameTree::LikeNodes::kNone) CHECK(tree.kind_count(k) == tree.node_count(k));
+      }
+      const int last = tree.levels() - 1;
+      if (like == GameTree::LikeNodes::kFind) CHECK(tree.kind_count(last) < tree.node_count(last));
+    }
+  }
+}
+
 TEST_CASE("visiting by kind: every node once, each kind's first before the nodes like it") {
   for (const char* name : {"lt", "pp", "ic"}) {
     CAPTURE(name);
