@@ -61,10 +61,10 @@ class TieKeys {
 
 // is every other vehicle's part of joint action e (of the view `locals` is fitted to)
 // believed? (believed[j]: j's flags by local index; vehicle i's own entry unused)
-bool AllOthersBelieved(const std::array<const std::vector<char>*, kMaxVehicles>& believed,
+bool AllOthersBelieved(const std::array<BelievedFlags, kMaxVehicles>& believed,
                        const LocalIndexTable& locals, int64_t e, int n, int i) {
   for (int j = 0; j < n; ++j)
-    if (j != i && !(*believed[j])[locals.Local(e, j)]) return false;
+    if (j != i && !believed[j][size_t(locals.Local(e, j))]) return false;
   return true;
 }
 
@@ -115,9 +115,9 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
     out.value = rule_.DeadEnd();
     return;
   }
-  std::array<const std::vector<char>*, kMaxVehicles> believed{};
+  std::array<BelievedFlags, kMaxVehicles> believed{};
   for (int j = 0; j < n; ++j)
-    if (j != i) believed[j] = &Believed(level, node, j);
+    if (j != i) believed[j] = Believed(level, node, j);
   const bool last = level + 1 == tree.levels();
   const ChildIndex children = last ? ChildIndex{} : MakeChildIndex(tree, view);
 
@@ -244,9 +244,9 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
     const NodeView view = MakeNodeView(tree, last, node);
     if (view.actions == 0) return dead_end(node);
     locals.Fit(view);
-    std::array<const std::vector<char>*, kMaxVehicles> believed{};
+    std::array<BelievedFlags, kMaxVehicles> believed{};
     for (int j = 0; j < n; ++j)
-      if (j != i) believed[j] = &beliefs.Believed(last, node, j);
+      if (j != i) believed[j] = beliefs.Believed(last, node, j);
     for (auto& s : solvers) s->pairs_.clear();
     for (int64_t e = 0; e < view.actions; ++e) {
       if (!AllOthersBelieved(believed, locals, e, n, i)) continue;

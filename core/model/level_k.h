@@ -41,7 +41,7 @@ class LevelKSolver {
   const LevelKNode& At(int level, int64_t node) const { return nodes_.at(level, node); }
   /// The believed actions of another vehicle at a node (flags by local index). They depend on
   /// the beliefs alone, not on who holds them, so the session keeps them for every observer.
-  const std::vector<char>& Believed(int level, int64_t node, int other) const {
+  BelievedFlags Believed(int level, int64_t node, int other) const {
     return beliefs_->Believed(level, node, other);
   }
   /// Beliefs about another vehicle at a node: cells (ac, nac) for k = 1, (l<k-1>) for k > 1.

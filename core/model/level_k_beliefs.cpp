@@ -26,8 +26,7 @@ LevelKBeliefs::LevelKBeliefs(SolveSession& session, const LevelKOptions& options
     : session_(session),
       options_(LevelKBeliefFamily(options)),
       tracker_(session.tree()),
-      believed_(size_t(session.tree().vehicle_count()),
-                NodeTable<std::vector<char>>(session.tree())),
+      believed_(size_t(session.tree().vehicle_count())),
       filled_(size_t(session.tree().vehicle_count()), 0),
       patiences_(options.level <= 1 && options.switching_level0 ? BelievedPatiences(session.tree().levels())
                                                                   : std::vector<int>{}) {
@@ -42,11 +41,25 @@ void LevelKBeliefs::Fill(int j) {
   const CellTest test = [this](int level, int64_t node, int v, int m, int g, int observed) {
     return Consistent(level, node, v, m, g, observed);
   };
+  // the flags' slices: j's trajectories at each node with joint actions
+  FlagTable& flags = believed_[j];
+  flags.begin.assign(size_t(tree.levels()), {});
+  flags.pool.assign(size_t(tree.levels()), {});
+  for (int level = 0; level < tree.levels(); ++level) {
+    std::vector<uint32_t>& begin = flags.begin[size_t(level)];
+    begin.assign(size_t(tree.node_count(level)) + 1, 0);
+    for (int64_t node = 0; node < tree.node_count(level); ++node) {
+      const NodeView view = MakeNodeView(tree, level, node);
+      begin[size_t(node) + 1] = begin[size_t(node)] + uint32_t(view.actions == 0 ? 0 : view.count[j]);
+    }
+    flags.pool[size_t(level)].assign(begin.back(), 0);
+  }
   // top down: a node's beliefs follow from its parent's
+  std::vector<int> actions;
   for (int level = 0; level < tree.levels(); ++level)
     for (int64_t node = 0; node < tree.node_count(level); ++node) {
       tracker_.At(level, node, j, cell_models(), test);
-      ComputeBelieved(level, node, j);
+      ComputeBelieved(level, node, j, &actions);
     }
   filled_[j] = 1;
 }
@@ -86,12 +99,12 @@ bool LevelKBeliefs::Consistent(int level, int64_t node, int j, int m, int g, int
 }
 
 // the flags of j's actions some consistent cell plays (a node without actions keeps none)
-void LevelKBeliefs::ComputeBelieved(int level, int64_t node, int j) {
+void LevelKBeliefs::ComputeBelieved(int level, int64_t node, int j, std::vector<int>* scratch) {
   const GameTree& tree = session_.tree();
   const NodeView view = MakeNodeView(tree, level, node);
   if (view.actions == 0) return;
-  std::vector<char>& flags = believed_[j].at(level, node);
-  flags.assign(view.count[j], 0);
+  FlagTable& table = believed_[j];
+  char* flags = table.pool[size_t(level)].data() + table.begin[size_t(level)][size_t(node)];
   const CellMasks& masks = tracker_.Computed(level, node, j);
   const std::vector<double>& grid = session_.type_grid();
   // the automata's inputs are the same for every type
@@ -101,7 +114,7 @@ void LevelKBeliefs::ComputeBelieved(int level, int64_t node, int j) {
     maneuvers = &NodeManeuvers(tree, view, j);
     safety = &session_.FilledStepSafety(options_.step_safety, level, node, j);
   }
-  std::vector<int> actions;
+  std::vector<int>& actions = *scratch;
   for (size_t g = 0; g < grid.size(); ++g) {
     if (options_.level <= 1) {
       for (int m = 0; m < cell_models(); ++m) {

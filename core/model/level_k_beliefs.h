@@ -3,6 +3,8 @@
 // so the session keeps one per belief family and the level-k solvers share it.
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <utility>
 #include <vector>
@@ -14,6 +16,27 @@
 #include "core/model/solve_session.h"
 
 namespace gdch {
+
+/// Flags by local index of a vehicle's actions at a node, nonzero where believed: a view of
+/// its family's tables (LevelKBeliefs), valid as long as they are.
+class BelievedFlags {
+ public:
+  BelievedFlags() = default;
+  BelievedFlags(const char* data, size_t size) : data_(data), size_(size) {}
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  char operator[](size_t k) const { return data_[k]; }
+  const char* begin() const { return data_; }
+  const char* end() const { return data_ + size_; }
+  friend bool operator==(const BelievedFlags& a, const BelievedFlags& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end());
+  }
+  friend bool operator!=(const BelievedFlags& a, const BelievedFlags& b) { return !(a == b); }
+
+ private:
+  const char* data_ = nullptr;
+  size_t size_ = 0;
+};
 
 /// The beliefs of one family (level, belief rule, step-safety reference, and the response for
 /// k > 1): about vehicle j at a node, the cells (ac, nac) for k = 1 or (l<k-1>) for k > 1
@@ -37,9 +60,12 @@ class LevelKBeliefs {
     return tracker_.Computed(level, node, j);
   }
   /// Flags by local index of j's actions believed at a node (after Fill(j); empty at a node
-  /// without joint actions).
-  const std::vector<char>& Believed(int level, int64_t node, int j) const {
-    return believed_[j].at(level, node);
+  /// without joint actions, and before Fill(j)).
+  BelievedFlags Believed(int level, int64_t node, int j) const {
+    const FlagTable& t = believed_[j];
+    if (t.begin.empty()) return {};
+    const uint32_t from = t.begin[level][size_t(node)], to = t.begin[level][size_t(node) + 1];
+    return {t.pool[level].data() + from, size_t(to - from)};
   }
   /// The number of cell models the masks are over: ac, nac (and the switching level-0
   /// cells, LevelKCellModels) for k = 1; l<k-1> for k > 1.
@@ -48,12 +74,20 @@ class LevelKBeliefs {
  private:
   bool Consistent(int level, int64_t node, int j, int m, int g, int observed);
   Automaton CellAutomaton(const NodeView& view, int j, int m) const;
-  void ComputeBelieved(int level, int64_t node, int j);
+  // (`scratch`: a buffer reused from node to node)
+  void ComputeBelieved(int level, int64_t node, int j, std::vector<int>* scratch);
 
   SolveSession& session_;
   LevelKOptions options_;  // the family's fields; the rest default
   ConsistentCellTracker tracker_;
-  std::vector<NodeTable<std::vector<char>>> believed_;  // [vehicle]
+  // one vehicle's flags: a pool per level, each node's slice (its count of the vehicle's
+  // trajectories, none without joint actions) from begin[level][node] to begin[level][node + 1]
+  // (a small vector per node cost an allocation and 24 bytes each)
+  struct FlagTable {
+    std::vector<std::vector<uint32_t>> begin;
+    std::vector<std::vector<char>> pool;
+  };
+  std::vector<FlagTable> believed_;  // [vehicle]
   std::vector<char> filled_;                            // [vehicle]
   std::vector<int> patiences_;  // of the impatient cells m = 2, 3, ... (k = 1, switching)
 };
