@@ -32,6 +32,7 @@ add_executable(gdch_core_tests
   core/model/model_properties_test.cpp
   core/model/impatient_test.cpp
   core/model/model_spec_test.cpp
+  core/model/shared_node_table_test.cpp
   core/model/solver_groups_test.cpp
   core/model/added_model_test.cpp
   core/model/path_value_test.cpp

@@ -110,7 +110,7 @@ void LevelKSolver::SolveNode(int level, int64_t node) {
   const GameTree& tree = session_.tree();
   const int n = tree.vehicle_count(), i = vehicle_;
   const NodeView view = MakeNodeView(tree, level, node);
-  LevelKNode& out = nodes_.at(level, node);
+  LevelKNode& out = nodes_.Fresh(level, node);
   if (view.actions == 0) {
     out.value = rule_.DeadEnd();
     return;
@@ -236,7 +236,7 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
   const int n = tree.vehicle_count(), i = vehicle, last = tree.levels() - 1;
   const ValueRule& shared = solvers.front()->rule_;
   auto dead_end = [&](int64_t node) {
-    for (auto& s : solvers) s->nodes_.at(last, node).value = s->rule_.DeadEnd();
+    for (auto& s : solvers) s->nodes_.Fresh(last, node).value = s->rule_.DeadEnd();
   };
   LocalIndexTable locals;
   // every type's believed pairs and choice at a node
@@ -261,7 +261,7 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
     }
     for (size_t k = 0; k < solvers.size(); ++k) {
       LevelKSolver& s = *solvers[k];
-      LevelKNode& out = s.nodes_.at(last, node);
+      LevelKNode& out = s.nodes_.Fresh(last, node);
       // a type whose scores are the previous type's bit for bit (no safety at the node lies
       // between the two types) chooses as it did: copied
       if (k > 0 && SameScores(solvers[k - 1]->pairs_, s.pairs_,
@@ -275,7 +275,7 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
     }
   };
   // a node like an earlier one where the same actions of the others are believed has that
-  // one's believed pairs and their values: every type's choice there, copied
+  // one's believed pairs and their values: every type's choice there, shared
   auto same_beliefs = [&](int64_t kind, int64_t node) {
     for (int j = 0; j < n; ++j)
       if (j != i && beliefs.Believed(last, node, j) != beliefs.Believed(last, kind, j)) return false;
@@ -284,12 +284,7 @@ std::vector<std::unique_ptr<LevelKSolver>> LevelKSolver::SolveMany(
   ForEachNodeByKind(tree, last, choose_at, [&](int64_t kind, int64_t node) {
     if (tree.action_count(last, node) == 0) return dead_end(node);
     if (!same_beliefs(kind, node)) return choose_at(node);
-    for (auto& s : solvers) {
-      const LevelKNode& from = s->nodes_.at(last, kind);
-      LevelKNode& out = s->nodes_.at(last, node);
-      out.value = from.value;
-      out.solution = from.solution;  // (the solver's own arena: shared, not copied)
-    }
+    for (auto& s : solvers) s->nodes_.Share(last, node, kind);
   });
   // the levels above, one solver at a time
   for (auto& s : solvers)

@@ -10,6 +10,7 @@
 #include "core/model/consistent_cells.h"
 #include "core/model/level_k_beliefs.h"
 #include "core/model/path_value.h"
+#include "core/model/shared_node_table.h"
 #include "core/model/solve_session.h"
 
 namespace gdch {
@@ -60,7 +61,7 @@ class LevelKSolver {
   int vehicle_;
   LevelKOptions options_;
   ValueRule rule_;
-  NodeTable<LevelKNode> nodes_;
+  SharedNodeTable<LevelKNode> nodes_;
   IndexArena solutions_;  // where the nodes' solutions are kept
   const LevelKBeliefs* beliefs_;  // session-owned
   // SolveNode's joint actions with their values, reused from node to node

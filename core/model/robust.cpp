@@ -54,7 +54,7 @@ void RobustSolver::SolveNode(int level, int64_t node) {
   const GameTree& tree = session_.tree();
   const int i = vehicle_;
   const NodeView view = MakeNodeView(tree, level, node);
-  RobustNode& out = nodes_.at(level, node);
+  RobustNode& out = nodes_.Fresh(level, node);
   if (view.actions == 0) {
     out.value = rule_.DeadEnd();
     return;
@@ -201,7 +201,7 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
   const int i = vehicle, last = tree.levels() - 1;
   const ValueRule& shared = solvers.front()->rule_;
   auto dead_end = [&](int64_t node) {
-    for (auto& s : solvers) s->nodes_.at(last, node).value = s->rule_.DeadEnd();
+    for (auto& s : solvers) s->nodes_.Fresh(last, node).value = s->rule_.DeadEnd();
   };
   // the other vehicles' predictions at nodes like each other, shared by the solvers whose
   // families predict from the same input
@@ -236,13 +236,12 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
     for (size_t k = 0; k < solvers.size(); ++k) {
       RobustSolver& s = *solvers[k];
       s.CollectSets(view, &shared_predictions);
-      RobustNode& out = s.nodes_.at(last, view.node);
       if (!first_of_kind && s.SameSets(s.kind_set_count_, s.kind_cells_, s.kind_sets_)) {
-        // the values and the sets of the kind's first node: its response, copied (its
-        // solution is in this solver's arena, which keeps it: shared)
-        out = s.nodes_.at(last, values_of);
+        // the values and the sets of the kind's first node: its response, shared
+        s.nodes_.Share(last, view.node, values_of);
         continue;
       }
+      RobustNode& out = s.nodes_.Fresh(last, view.node);
       if (k > 0 && s.SameInputs(*solvers[k - 1])) {
         // the previous type's scores and predicted sets, bit for bit: it responded as this
         // one would, so its response is copied

@@ -14,6 +14,7 @@
 #include "core/model/consistent_cells.h"
 #include "core/model/path_value.h"
 #include "core/model/robust_beliefs.h"
+#include "core/model/shared_node_table.h"
 #include "core/model/solve_session.h"
 #include "core/model/edge_value.h"
 
@@ -132,7 +133,7 @@ class RobustSolver {
   int vehicle_;
   RobustOptions options_;
   ValueRule rule_;
-  NodeTable<RobustNode> nodes_;
+  SharedNodeTable<RobustNode> nodes_;
   IndexArena solutions_;  // where the nodes' solutions are kept
   const RobustBeliefs* beliefs_;  // session-owned
   // SolveNode's buffers, reused from node to node

@@ -1,0 +1,53 @@
+// Per-node results of a solver where many nodes hold the same one: each node names a record,
+// and a node whose result is another's by construction (a node like an earlier one, with the
+// same beliefs) names that one's instead of holding a copy.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "core/tree/game_tree.h"
+
+namespace gdch {
+
+/// One T per joint node of every level, stored once per distinct record: 4 bytes per node and
+/// a T per record. References stay valid as long as the table (the records' storage is sized
+/// for one record per node up front; pages never written cost no memory).
+template <typename T>
+class SharedNodeTable {
+ public:
+  /// Every node naming one default record until it is written.
+  explicit SharedNodeTable(const GameTree& tree) {
+    size_t nodes = 0;
+    for (int k = 0; k < tree.levels(); ++k) {
+      index_.emplace_back(static_cast<size_t>(tree.node_count(k)), 0u);
+      nodes += static_cast<size_t>(tree.node_count(k));
+    }
+    records_.reserve(nodes + 1);
+    records_.emplace_back();
+  }
+  /// The node's record.
+  const T& at(int level, int64_t node) const {
+    return records_[index_[level][static_cast<size_t>(node)]];
+  }
+  /// A new default record for the node, to be written (at most once per node).
+  T& Fresh(int level, int64_t node) {
+    if (records_.size() == records_.capacity())
+      throw std::logic_error("SharedNodeTable: a node was given a record twice");
+    index_[level][static_cast<size_t>(node)] = static_cast<uint32_t>(records_.size());
+    return records_.emplace_back();
+  }
+  /// The node names the record of `from`, a node of the same level.
+  void Share(int level, int64_t node, int64_t from) {
+    index_[level][static_cast<size_t>(node)] = index_[level][static_cast<size_t>(from)];
+  }
+  /// The number of records (the default one included).
+  size_t record_count() const { return records_.size(); }
+
+ private:
+  std::vector<std::vector<uint32_t>> index_;  // [level][node]
+  std::vector<T> records_;
+};
+
+}  // namespace gdch
