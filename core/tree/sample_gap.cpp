@@ -125,26 +125,11 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
   constexpr double kSlack = 1e-9;
   // (reach2: the squared centre distance below which a sample could beat the gap)
   double reach2 = (r.gap + radii) * (r.gap + radii);
-  if (r.gap <= 0.0) return out;
-  // the samples within the first reach, in order, written without branches (most samples
-  // are beyond it); reach2 only falls as the gap does, so the loop below, which tests each
-  // candidate against the reach of its turn, visits the samples the plain loop would
-  thread_local std::vector<int> within;
-  within.resize(size_t(n) + 1);
-  int* candidate = within.data();
-  const double* dist2 = d2.data();
-  int count = 0;
-  for (int k = 0; k < n; ++k) {
-    candidate[count] = k;
-    count += !(dist2[k] >= reach2) & (k != closest);  // (as the plain test, NaN included)
-  }
-  for (int c = 0; c < count && r.gap > 0.0; ++c) {
-    const int k = candidate[c];
-    if (dist2[k] >= reach2) continue;
+  for (int k = 0; k < n && r.gap > 0.0; ++k) {
+    if (d2[k] >= reach2 || k == closest) continue;
     const OrientedBox ka = box_a_at(k), kb = box_b_at(k);
-    if (dist2[k] > 0.0 &&
-        ProjectedGapBound(ka, kb, bx[k] - ax[k], by[k] - ay[k], std::sqrt(dist2[k])) >=
-            r.gap + kSlack)
+    if (d2[k] > 0.0 &&
+        ProjectedGapBound(ka, kb, bx[k] - ax[k], by[k] - ay[k], std::sqrt(d2[k])) >= r.gap + kSlack)
       continue;
     if (AxisGapBound(ka, kb) >= r.gap + kSlack) continue;
     const double gap = BoxGap(ka, kb);
