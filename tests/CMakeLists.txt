@@ -28,6 +28,7 @@ add_executable(gdch_core_tests
   core/scenario/scenario_fields_test.cpp
   core/tree/game_tree_test.cpp
   core/tree/sample_gap_test.cpp
+  core/model/consistent_cells_test.cpp
   core/model/hand_built_games_test.cpp
   core/model/model_properties_test.cpp
   core/model/impatient_test.cpp

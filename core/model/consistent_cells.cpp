@@ -38,22 +38,60 @@ const CellMasks& ConsistentCellTracker::At(int level, int64_t node, int vehicle,
     record = table.record.at(level, holder);
     return shared;
   }
+  return add(After(parent_masks, level - 1, parent, vehicle, models, observed, test));
+}
+
+CellMasks ConsistentCellTracker::After(const CellMasks& parent_masks, int level, int64_t parent,
+                                       int vehicle, int models, int observed,
+                                       const CellTest& test) const {
+  const int types = static_cast<int>(tree_->scenario().game.type_grid.size());
   CellMasks out;
   out.masks.assign(size_t(models), 0);
   bool any = false;
   for (int m = 0; m < models; ++m) {
     for (int g = 0; g < types; ++g) {
       if (!(parent_masks.masks[m] >> g & 1)) continue;
-      if (test(level - 1, parent, vehicle, m, g, observed)) out.masks[m] |= uint64_t{1} << g;
+      if (test(level, parent, vehicle, m, g, observed)) out.masks[m] |= uint64_t{1} << g;
     }
     any |= out.masks[m] != 0;
   }
   // no cell explains the history: start again from every cell, and say so
   if (!any) {
-    out.masks.assign(size_t(models), all);
+    out.masks.assign(size_t(models), AllTypes(types));
     out.reset = true;
   }
-  return add(out);
+  return out;
+}
+
+void ConsistentCellTracker::FillLevel(int level, int vehicle, int models, const CellTest& test) {
+  VehicleTable& table = by_vehicle_[vehicle];
+  if (level == 0) {
+    At(0, 0, vehicle, models, test);
+    return;
+  }
+  std::vector<uint32_t> after;  // [observed local action] its record
+  for (int64_t parent = 0; parent < tree_->node_count(level - 1); ++parent) {
+    const NodeView view = MakeNodeView(*tree_, level - 1, parent);
+    if (view.actions == 0) continue;
+    const uint32_t parent_record = table.record.at(level - 1, parent);
+    if (parent_record == kNone)
+      throw std::logic_error("ConsistentCellTracker::FillLevel before the level above");
+    // (a copy: the test may add records)
+    const CellMasks parent_masks = table.records[parent_record];
+    const int count = view.count[vehicle];
+    after.assign(size_t(count), kNone);
+    const ChildIndex children = MakeChildIndex(*tree_, view);
+    for (int64_t e = 0; e < view.actions; ++e) {
+      const int observed = view.Local(vehicle, e);
+      uint32_t& record = after[size_t(observed)];
+      if (record == kNone) {
+        record = static_cast<uint32_t>(table.records.size());
+        table.records.push_back(
+            After(parent_masks, level - 1, parent, vehicle, models, observed, test));
+      }
+      table.record.at(level, children.Child(view, e)) = record;
+    }
+  }
 }
 
 }  // namespace gdch

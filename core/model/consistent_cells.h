@@ -67,6 +67,11 @@ class ConsistentCellTracker {
   /// observed there (the root believes every cell). The reference stays valid as long as the
   /// tracker.
   const CellMasks& At(int level, int64_t node, int vehicle, int models, const CellTest& test);
+  /// At for every node of `level`, the parent level filled before (in any order): each
+  /// parent's beliefs about `vehicle` after each of its actions are computed once and named
+  /// by the children reached with it. The same beliefs as At, by a walk over the parents
+  /// instead of a search from each child.
+  void FillLevel(int level, int vehicle, int models, const CellTest& test);
   /// Beliefs about `vehicle` at a node already computed by At (empty masks when not).
   const CellMasks& Computed(int level, int64_t node, int vehicle) const {
     const uint32_t record = by_vehicle_[vehicle].record.at(level, node);
@@ -75,6 +80,10 @@ class ConsistentCellTracker {
 
  private:
   static constexpr uint32_t kNone = ~uint32_t{0};
+  // the beliefs after `parent_masks` when `vehicle` was observed playing local action
+  // `observed` at `parent` of `level` (the consistent cells, or every cell after a reset)
+  CellMasks After(const CellMasks& parent_masks, int level, int64_t parent, int vehicle,
+                  int models, int observed, const CellTest& test) const;
   struct VehicleTable {
     NodeTable<uint32_t> record;  // [level][node]: index into records, kNone before At
     std::deque<CellMasks> records;  // (a deque: references stay valid as it grows)

@@ -56,11 +56,11 @@ void LevelKBeliefs::Fill(int j) {
   }
   // top down: a node's beliefs follow from its parent's
   std::vector<int> actions;
-  for (int level = 0; level < tree.levels(); ++level)
-    for (int64_t node = 0; node < tree.node_count(level); ++node) {
-      tracker_.At(level, node, j, cell_models(), test);
+  for (int level = 0; level < tree.levels(); ++level) {
+    tracker_.FillLevel(level, j, cell_models(), test);
+    for (int64_t node = 0; node < tree.node_count(level); ++node)
       ComputeBelieved(level, node, j, &actions);
-    }
+  }
   filled_[j] = 1;
 }
 

@@ -90,9 +90,11 @@ void RobustBeliefs::Fill(int j) {
   // robust solvers read the predictions of every consistent cell above the last level
   for (int level = 0; level < tree.levels(); ++level) {
     const bool last = level + 1 == tree.levels();
+    tracker_.FillLevel(level, j, models, test);
+    if (last) continue;
     for (int64_t node = 0; node < tree.node_count(level); ++node) {
-      const CellMasks& masks = tracker_.At(level, node, j, models, test);
-      if (last || MakeNodeView(tree, level, node).actions == 0) continue;
+      if (MakeNodeView(tree, level, node).actions == 0) continue;
+      const CellMasks& masks = tracker_.Computed(level, node, j);
       for (int m = 0; m < models; ++m)
         for (int g = 0; g < types; ++g)
           if (masks.masks[m] >> g & 1) Keep(level, node, j, m, g);

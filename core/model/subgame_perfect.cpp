@@ -232,9 +232,10 @@ const LeafBestResponses& LeafBestResponsesFor(SolveSession& session, int i, cons
 // [SECTION] backward induction for one type profile
 
 struct SubgamePerfect::LeafBuffer {
-  std::vector<PathValue> values;  // [node * N + i] (see leaf_values_)
-  std::vector<int64_t> row;       // [node] the selected edge's utility row, -1 at a dead end
-  std::vector<int> trajectory;    // [node * N + i] vehicle i's trajectory in it
+  // by kind of last-level node (GameTree::KindIndex)
+  std::vector<PathValue> values;  // [kind * N + i] (see leaf_values_)
+  std::vector<int64_t> row;       // [kind] the selected edge's utility row, -1 at a dead end
+  std::vector<int> trajectory;    // [kind * N + i] vehicle i's trajectory in it
 };
 
 namespace {
@@ -314,47 +315,44 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
   const int n = tree_.vehicle_count();
   const int last = tree_.levels() - 1;
   const int64_t nodes = tree_.node_count(last);
+  // the last level by kind (GameTree::KindIndex): like nodes selected the same joint action
+  // of the same numbers (SolveLeavesTogether), so they have the same values
+  const int64_t kinds = tree_.kind_count(last);
   std::vector<PathValue>& leaf = buffer.values;
-  leaf.resize(size_t(nodes) * n);
+  leaf.resize(size_t(kinds) * n);
   leaf_values_ = &leaf;
-  // the last level's selected edges and the vehicles' trajectories in them: their values are
-  // read from the tree's edge arrays after, prefetched ahead (scattered reads, a cache miss
-  // each otherwise)
+  // each kind's selected edge and the vehicles' trajectories in it: their values are read
+  // from the tree's edge arrays after, prefetched ahead (scattered reads, a cache miss each
+  // otherwise)
   std::vector<int64_t>& leaf_row = buffer.row;
   std::vector<int>& leaf_trajectory = buffer.trajectory;
-  leaf_row.assign(size_t(nodes), -1);
-  leaf_trajectory.resize(size_t(nodes) * n);
+  leaf_row.assign(size_t(kinds), -1);
+  leaf_trajectory.resize(size_t(kinds) * n);
   for (int64_t node = 0; node < nodes; ++node) {
-    const int64_t selected = Selected(last, node);
+    if (!FirstOfKind(tree_, last, node)) continue;
+    const size_t kind = size_t(tree_.KindIndex(last, node));
+    const int64_t selected = selected_[last][kind];
     if (selected < 0) {
-      for (int i = 0; i < n; ++i) leaf[size_t(node) * n + i] = rules_[i].DeadEnd();
+      for (int i = 0; i < n; ++i) leaf[kind * n + i] = rules_[i].DeadEnd();
       continue;
     }
     const NodeView view = MakeNodeView(tree_, last, node);
-    leaf_row[size_t(node)] = view.utility_row + selected;
-    for (int i = 0; i < n; ++i)
-      leaf_trajectory[size_t(node) * n + i] = view.Trajectory(i, selected);
+    leaf_row[kind] = view.utility_row + selected;
+    for (int i = 0; i < n; ++i) leaf_trajectory[kind * n + i] = view.Trajectory(i, selected);
   }
-  // a leaf's value is its edge's; a node like an earlier one selected the same joint action
-  // of the same numbers (SolveLeavesTogether): that one's value (a plain loop with the
-  // prefetch ahead: the visiting helpers' lambdas measured slower here)
+  // a leaf's value is its edge's (a plain loop with the prefetch ahead)
   constexpr int64_t kAhead = 16;
-  for (int64_t node = 0; node < nodes; ++node) {
-    const int64_t ahead = node + kAhead;
-    if (ahead < nodes && leaf_row[size_t(ahead)] >= 0 && FirstOfKind(tree_, last, ahead)) {
+  for (int64_t kind = 0; kind < kinds; ++kind) {
+    const int64_t ahead = kind + kAhead;
+    if (ahead < kinds && leaf_row[size_t(ahead)] >= 0) {
       __builtin_prefetch(tree_.row_safeties(last, leaf_row[size_t(ahead)]));
       __builtin_prefetch(tree_.row_continuation_safeties(leaf_row[size_t(ahead)]));
     }
-    const int64_t row = leaf_row[size_t(node)];
+    const int64_t row = leaf_row[size_t(kind)];
     if (row < 0) continue;
-    const int64_t like = tree_.LikeNode(last, node);
-    if (like != node) {
-      std::copy(&leaf[size_t(like) * n], &leaf[size_t(like + 1) * n], &leaf[size_t(node) * n]);
-      continue;
-    }
     for (int i = 0; i < n; ++i)
-      leaf[size_t(node) * n + i] =
-          LeafEdgeValue(tree_, rules_[i], row, i, leaf_trajectory[size_t(node) * n + i]);
+      leaf[size_t(kind) * n + i] =
+          LeafEdgeValue(tree_, rules_[i], row, i, leaf_trajectory[size_t(kind) * n + i]);
   }
   // bottom-up: a node's payoffs need the selected equilibria below it
   NodeScratch scratch;

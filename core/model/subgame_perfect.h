@@ -77,7 +77,8 @@ class SubgamePerfect {
   PathValue Value(int level, int64_t node, int vehicle) const {
     if (level + 1 < tree_.levels())
       return values_[level][size_t(node) * tree_.vehicle_count() + vehicle];
-    if (leaf_values_) return (*leaf_values_)[size_t(node) * tree_.vehicle_count() + vehicle];
+    if (leaf_values_)
+      return (*leaf_values_)[size_t(tree_.KindIndex(level, node)) * tree_.vehicle_count() + vehicle];
     return LeafValue(node, vehicle);
   }
   /// Value at the node of `view` (saves the view's construction at the last level).
@@ -152,7 +153,7 @@ class SubgamePerfect {
   std::vector<std::vector<int64_t>> selected_;       // [level][Slot]
   std::vector<std::vector<int64_t>> equilibria_;     // [level][Slot] number of pure equilibria
   std::vector<std::vector<PathValue>> values_;       // [level][node * N + i], levels above the last
-  // while the constructor runs: the last level's values, in the LeafBuffer
+  // while the constructor runs: the last level's values by kind, in the LeafBuffer
   const std::vector<PathValue>* leaf_values_ = nullptr;
 };
 
