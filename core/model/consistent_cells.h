@@ -82,16 +82,16 @@ class ConsistentCellTracker {
   static constexpr uint32_t kNone = ~uint32_t{0};
   // the beliefs after `parent_masks` when `vehicle` was observed playing local action
   // `observed` at `parent` of `level` (the consistent cells, or every cell after a reset)
-  CellMasks After(const CellMasks& parent_masks, int level, int64_t parent, int vehicle,
-                  int models, int observed, const CellTest& test) const;
+  CellMasks After(const CellMasks& parent_masks, int level, int64_t parent, int vehicle, int models,
+                  int observed, const CellTest& test) const;
   struct VehicleTable {
-    NodeTable<uint32_t> record;  // [level][node]: index into records, kNone before At
+    NodeTable<uint32_t> record;     // [level][node]: index into records, kNone before At
     std::deque<CellMasks> records;  // (a deque: references stay valid as it grows)
     explicit VehicleTable(const GameTree& tree) : record(tree, kNone) {}
   };
   const GameTree* tree_;
   std::vector<VehicleTable> by_vehicle_;  // [vehicle]
-  CellMasks none_;  // what Computed answers before At
+  CellMasks none_;                        // what Computed answers before At
 };
 
 /// Every bit of a type grid of `types` entries.

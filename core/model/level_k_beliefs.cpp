@@ -28,8 +28,9 @@ LevelKBeliefs::LevelKBeliefs(SolveSession& session, const LevelKOptions& options
       tracker_(session.tree()),
       believed_(size_t(session.tree().vehicle_count())),
       filled_(size_t(session.tree().vehicle_count()), 0),
-      patiences_(options.level <= 1 && options.switching_level0 ? BelievedPatiences(session.tree().levels())
-                                                                  : std::vector<int>{}) {
+      patiences_(options.level <= 1 && options.switching_level0
+                     ? BelievedPatiences(session.tree().levels())
+                     : std::vector<int>{}) {
   static_assert(2 + kMaxBelievedPatiences <= ModelMasks::kCapacity, "the cells must fit the masks");
 }
 
@@ -50,7 +51,8 @@ void LevelKBeliefs::Fill(int j) {
     begin.assign(size_t(tree.node_count(level)) + 1, 0);
     for (int64_t node = 0; node < tree.node_count(level); ++node) {
       const NodeView view = MakeNodeView(tree, level, node);
-      begin[size_t(node) + 1] = begin[size_t(node)] + uint32_t(view.actions == 0 ? 0 : view.count[j]);
+      begin[size_t(node) + 1] =
+          begin[size_t(node)] + uint32_t(view.actions == 0 ? 0 : view.count[j]);
     }
     flags.pool[size_t(level)].assign(begin.back(), 0);
   }

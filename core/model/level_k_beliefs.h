@@ -87,7 +87,7 @@ class LevelKBeliefs {
     std::vector<std::vector<uint32_t>> begin;
     std::vector<std::vector<char>> pool;
   };
-  std::vector<FlagTable> believed_;  // [vehicle]
+  std::vector<FlagTable> believed_;                     // [vehicle]
   std::vector<char> filled_;                            // [vehicle]
   std::vector<int> patiences_;  // of the impatient cells m = 2, 3, ... (k = 1, switching)
 };

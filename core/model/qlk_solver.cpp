@@ -331,8 +331,7 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
   // others' same level-0 distributions, computed from the same numbers: the same values)
   const int64_t kinds = tree.kind_count(last);
   scratch.leaf.resize(std::max(scratch.leaf.size(), B));
-  for (size_t b = 0; b < B; ++b)
-    scratch.leaf[b].resize(size_t(kinds) * inputs[b].profiles->size());
+  for (size_t b = 0; b < B; ++b) scratch.leaf[b].resize(size_t(kinds) * inputs[b].profiles->size());
   QlkNodeScratch& x = scratch.node;
   auto dead_end = [&](int64_t slot) {
     for (size_t b = 0; b < B; ++b)

@@ -12,17 +12,17 @@
 
 #include "core/base/index_arena.h"
 #include "core/model/consistent_cells.h"
+#include "core/model/edge_value.h"
 #include "core/model/path_value.h"
 #include "core/model/robust_beliefs.h"
 #include "core/model/shared_node_table.h"
 #include "core/model/solve_session.h"
-#include "core/model/edge_value.h"
 
 namespace gdch {
 
 /// A cell of another vehicle as (model index, type index), (-1, -1) when unset; in a byte
-/// each (at most ModelMasks::kCapacity models, and a scenario has at most 32 types), since every robust solver keeps
-/// one per vehicle at every node.
+/// each (at most ModelMasks::kCapacity models, and a scenario has at most 32 types), since every
+/// robust solver keeps one per vehicle at every node.
 using CellIndex = std::pair<int8_t, int8_t>;
 
 /// Every vehicle's cell unset: (-1, -1).

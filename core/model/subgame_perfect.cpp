@@ -61,7 +61,7 @@ void BestResponseScores(const NodeView& view, const std::vector<double>& score,
 // have the same scores, so the same bits; GameTree::KindIndex).
 struct LeafBestResponses {
   const GameTree* tree = nullptr;
-  int last = 0;                                             // the tree's last level
+  int last = 0;  // the tree's last level
   using ScorePool = std::vector<double, HugePageAllocator<double>>;
   int words = 0;                                            // 64-bit words per node
   std::vector<uint64_t, HugePageAllocator<uint64_t>> bits;  // [Slot(node) * words + w]
@@ -101,7 +101,8 @@ struct LeafBestResponses {
   }
 
   /// Sized for the tree's last level, nothing filled (BuildLeafBestResponses).
-  explicit LeafBestResponses(const GameTree& game_tree) : tree(&game_tree), last(game_tree.levels() - 1) {
+  explicit LeafBestResponses(const GameTree& game_tree)
+      : tree(&game_tree), last(game_tree.levels() - 1) {
     int64_t most = 0;
     for (int64_t node = 0; node < game_tree.node_count(last); ++node)
       most = std::max(most, game_tree.action_count(last, node));

@@ -78,7 +78,8 @@ class SubgamePerfect {
     if (level + 1 < tree_.levels())
       return values_[level][size_t(node) * tree_.vehicle_count() + vehicle];
     if (leaf_values_)
-      return (*leaf_values_)[size_t(tree_.KindIndex(level, node)) * tree_.vehicle_count() + vehicle];
+      return (
+          *leaf_values_)[size_t(tree_.KindIndex(level, node)) * tree_.vehicle_count() + vehicle];
     return LeafValue(node, vehicle);
   }
   /// Value at the node of `view` (saves the view's construction at the last level).

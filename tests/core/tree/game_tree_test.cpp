@@ -380,7 +380,8 @@ TEST_CASE("kind numbers: 0, 1, 2, ... in order of the kinds' first nodes, shared
   for (const char* name : {"lt", "ic", "pp"}) {
     CAPTURE(name);
     const Scenario s = test::Shipped(name);
-    for (const GameTree::LikeNodes like : {GameTree::LikeNodes::kFind, GameTree::LikeNodes::kNone}) {
+    for (const GameTree::LikeNodes like :
+         {GameTree::LikeNodes::kFind, GameTree::LikeNodes::kNone}) {
       const GameTree tree(s, 0, like);
       for (int k = 0; k < tree.levels(); ++k) {
         CAPTURE(k);
