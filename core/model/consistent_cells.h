@@ -57,7 +57,7 @@ using CellTest = std::function<bool(int level, int64_t node, int vehicle, int mo
 /// Lazily filled per-node beliefs about every vehicle, for one family of cells. A test sees
 /// the parent node and the vehicle's action there only, so siblings reached with the same
 /// action of the vehicle share one computation, and one record: each node holds the index of
-/// its record (4 bytes; a record is 72), so the tables of a deep tree are a fraction of a
+/// its record (4 bytes; a record is 80), so the tables of a deep tree are a fraction of a
 /// record per node. Each vehicle has its own table: beliefs about different vehicles may be
 /// filled at once on different threads.
 class ConsistentCellTracker {
@@ -72,7 +72,8 @@ class ConsistentCellTracker {
   /// by the children reached with it. The same beliefs as At, by a walk over the parents
   /// instead of a search from each child.
   void FillLevel(int level, int vehicle, int models, const CellTest& test);
-  /// Beliefs about `vehicle` at a node already computed by At (empty masks when not).
+  /// Beliefs about `vehicle` at a node already computed by At or FillLevel (empty masks when
+  /// not).
   const CellMasks& Computed(int level, int64_t node, int vehicle) const {
     const uint32_t record = by_vehicle_[vehicle].record.at(level, node);
     return record == kNone ? none_ : by_vehicle_[vehicle].records[record];
