@@ -7,6 +7,7 @@
 #include "core/base/atomic_file.h"
 #include "core/base/input_error.h"
 #include "core/io/scenario_json.h"
+#include "core/tree/game_tree.h"
 
 namespace gdch::test {
 
@@ -46,6 +47,19 @@ inline Scenario Crossing(int wait, int proceed) {
   s.vehicles = {v1, v2};
   s.game.trajectories = {wait, proceed};
   return s;
+}
+
+/// A synthetic game of two vehicles with a wait and a proceed trajectory each at every node,
+/// two levels (1 + 4 joint nodes), every safety and progress 0.5.
+inline SyntheticGame FlatSyntheticGame() {
+  SyntheticGame g;
+  g.maneuvers = {{Maneuver::kWait, Maneuver::kProceed}, {Maneuver::kWait, Maneuver::kProceed}};
+  g.levels = 2;
+  g.pair_safety = [](int, int, int, int, int) { return 0.5; };
+  g.continuation_safety = [](int, int, int, int) { return 0.5; };
+  g.progress = [](int, int) { return 0.5; };
+  g.continuation_progress = [](int, int) { return 0.5; };
+  return g;
 }
 
 /// The message of the InputError `f` throws ("" when it throws none).

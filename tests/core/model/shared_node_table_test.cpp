@@ -5,24 +5,13 @@
 #include <stdexcept>
 
 #include "core/tree/game_tree.h"
+#include "tests/core/test_util.h"
 
 namespace gdch {
 namespace {
 
-// a two-level game of two vehicles with two trajectories each: 1 + 4 joint nodes
-GameTree SmallTree() {
-  SyntheticGame g;
-  g.maneuvers = {{Maneuver::kWait, Maneuver::kProceed}, {Maneuver::kWait, Maneuver::kProceed}};
-  g.levels = 2;
-  g.pair_safety = [](int, int, int, int, int) { return 0.5; };
-  g.continuation_safety = [](int, int, int, int) { return 0.5; };
-  g.progress = [](int, int) { return 0.5; };
-  g.continuation_progress = [](int, int) { return 0.5; };
-  return GameTree(g);
-}
-
 TEST_CASE("shared node table: fresh records per node, shared ones read the same record") {
-  const GameTree tree = SmallTree();
+  const GameTree tree(test::FlatSyntheticGame());
   REQUIRE(tree.node_count(0) == 1);
   REQUIRE(tree.node_count(1) == 4);
   SharedNodeTable<int> table(tree);

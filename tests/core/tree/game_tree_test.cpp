@@ -363,14 +363,7 @@ TEST_CASE("like nodes: an earlier node of the same kind with every edge's number
     CHECK(shared > tree.node_count(last) / 5);
   }
   // a synthetic game's utilities are arbitrary per trajectory: no node is like another
-  SyntheticGame g;
-  g.maneuvers = {{Maneuver::kWait, Maneuver::kProceed}, {Maneuver::kWait, Maneuver::kProceed}};
-  g.levels = 2;
-  g.pair_safety = [](int, int, int, int, int) { return 0.5; };
-  g.continuation_safety = [](int, int, int, int) { return 0.5; };
-  g.progress = [](int, int) { return 0.5; };
-  g.continuation_progress = [](int, int) { return 0.5; };
-  const GameTree synthetic(g);
+  const GameTree synthetic(test::FlatSyntheticGame());
   for (int k = 0; k < synthetic.levels(); ++k)
     for (int64_t node = 0; node < synthetic.node_count(k); ++node)
       CHECK(synthetic.LikeNode(k, node) == node);
