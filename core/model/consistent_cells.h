@@ -65,7 +65,8 @@ class ConsistentCellTracker {
   explicit ConsistentCellTracker(const GameTree& tree);
   /// Beliefs about `vehicle` at a node; computed from the parent's beliefs and the action
   /// observed there (the root believes every cell). The reference stays valid as long as the
-  /// tracker.
+  /// tracker. The solvers fill whole levels (FillLevel); this node-by-node search is the plain
+  /// path FillLevel is tested against, and a caller's way to ask for one node alone.
   const CellMasks& At(int level, int64_t node, int vehicle, int models, const CellTest& test);
   /// At for every node of `level`, the parent level filled before (in any order): each
   /// parent's beliefs about `vehicle` after each of its actions are computed once and named
