@@ -2,23 +2,21 @@
 
 namespace gdch {
 
-size_t OutcomeEvaluations::ActionsHash::operator()(const std::vector<int64_t>& actions) const {
-  uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a over the actions' values
-  for (int64_t a : actions) {
-    h ^= static_cast<uint64_t>(a);
-    h *= 0x100000001b3ull;
-  }
-  return static_cast<size_t>(h);
+int64_t OutcomeEvaluations::PathKey(const RolloutOutcome& o) const {
+  const int played = static_cast<int>(o.actions.size());
+  if (played == 0) return 0;
+  const int level = played - 1;
+  const int64_t edge = tree_.edge_begin(level, o.nodes[size_t(level)]) + o.actions[size_t(level)];
+  return edge * (tree_.levels() + 1) + played;
 }
 
 void OutcomeEvaluations::Evaluate(RolloutOutcome* outcome) {
-  auto it = paths_.find(outcome->actions);
+  const int64_t key = PathKey(*outcome);
+  const auto it = paths_.find(key);
   if (it == paths_.end()) {
-    EvaluateOutcome(tree_, outcome);
-    paths_.emplace(outcome->actions,
-                   Evaluation{outcome->crash, outcome->crash_time_s, outcome->crash_a,
-                              outcome->crash_b, outcome->min_gap_m, outcome->maneuvers,
-                              outcome->success});
+    EvaluatePath(tree_, outcome);
+    paths_.emplace(key, Evaluation{outcome->crash, outcome->success, outcome->crash_a,
+                                   outcome->crash_b, outcome->crash_time_s, outcome->min_gap_m});
     return;
   }
   const Evaluation& e = it->second;
@@ -27,7 +25,6 @@ void OutcomeEvaluations::Evaluate(RolloutOutcome* outcome) {
   outcome->crash_a = e.crash_a;
   outcome->crash_b = e.crash_b;
   outcome->min_gap_m = e.min_gap_m;
-  outcome->maneuvers = e.maneuvers;
   outcome->success = e.success;
 }
 

@@ -5,39 +5,37 @@
 
 #include <cstdint>
 #include <unordered_map>
-#include <vector>
 
 #include "core/sim/rollout.h"
 #include "core/tree/game_tree.h"
 
 namespace gdch {
 
-/// A session's cache slot (SolveSession::Cache) of evaluated paths, keyed by their joint
-/// actions from the root (which fix the nodes).
+/// A session's cache slot (SolveSession::Cache) of evaluated paths, keyed by the last joint
+/// action played (in a tree it fixes every node and action before it).
 class OutcomeEvaluations {
  public:
   explicit OutcomeEvaluations(const GameTree& tree) : tree_(tree) {}
-  /// Fills the outcome's crash, crash time and pair, smallest gap, maneuvers and success as
-  /// EvaluateOutcome does, from the path's first evaluation when it was evaluated before.
+  /// Fills the outcome's crash, crash time and pair, smallest gap and success as
+  /// EvaluatePath does, from the path's first evaluation when it was evaluated before.
   void Evaluate(RolloutOutcome* outcome);
   /// Distinct paths evaluated so far.
   size_t size() const { return paths_.size(); }
 
  private:
-  struct ActionsHash {
-    size_t operator()(const std::vector<int64_t>& actions) const;
-  };
-  // what EvaluateOutcome writes (the path is the key; the weight is each outcome's own)
+  // what EvaluatePath writes (the weight and the maneuvers are each outcome's own)
   struct Evaluation {
     bool crash = false;
-    double crash_time_s = 0.0;
-    int crash_a = -1, crash_b = -1;
-    double min_gap_m = 0.0;
-    std::vector<std::vector<Maneuver>> maneuvers;
     bool success = false;
+    int crash_a = -1, crash_b = -1;
+    double crash_time_s = 0.0;
+    double min_gap_m = 0.0;
   };
+  // the path's last level and joint action, as one number: (edge at that level) * (levels
+  // + 1) + actions played; 0 for the path of no action (the root a dead end)
+  int64_t PathKey(const RolloutOutcome& outcome) const;
   const GameTree& tree_;
-  std::unordered_map<std::vector<int64_t>, Evaluation, ActionsHash> paths_;
+  std::unordered_map<int64_t, Evaluation> paths_;
 };
 
 }  // namespace gdch

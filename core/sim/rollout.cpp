@@ -118,15 +118,17 @@ int64_t CountOutcomes(SolveSession& session, const std::vector<VehicleModel>& as
   return total;
 }
 
-// depth-first enumeration of a play counted in full (CountOutcomes at most the budget)
+// depth-first enumeration of a play counted in full (CountOutcomes at most the budget):
+// visit(path) for every outcome in canonical order, the path's nodes, actions and weight set
+template <typename Visit>
 void Enumerate(const GameTree& tree, const CountedPlay& counted, int level, int64_t node,
-               double weight, RolloutOutcome& path, std::vector<RolloutOutcome>& out) {
+               double weight, RolloutOutcome& path, Visit& visit) {
   const NodeView view = MakeNodeView(tree, level, node);
   const std::vector<Choices>& choices = counted.at(node * tree.levels() + level).choices;
   if (!HasJointAction(view, choices)) {
     // a dead end before the horizon: the outcome ends here
-    RolloutOutcome& o = out.emplace_back(path);
-    o.weight = weight;
+    path.weight = weight;
+    visit(path);
     return;
   }
   std::vector<size_t> pick(view.vehicles, 0);
@@ -136,10 +138,10 @@ void Enumerate(const GameTree& tree, const CountedPlay& counted, int level, int6
     path.nodes.push_back(node);
     path.actions.push_back(action);
     if (level + 1 == tree.levels()) {
-      RolloutOutcome& o = out.emplace_back(path);
-      o.weight = w;
+      path.weight = w;
+      visit(path);
     } else {
-      Enumerate(tree, counted, level + 1, tree.Child(level, node, action), w, path, out);
+      Enumerate(tree, counted, level + 1, tree.Child(level, node, action), w, path, visit);
     }
     path.nodes.pop_back();
     path.actions.pop_back();
@@ -176,15 +178,117 @@ RolloutOutcome SampleOne(SolveSession& session, const std::vector<VehicleModel>&
   return o;
 }
 
+// how a play's outcomes come: enumerated (its choices counted) or sampled
+struct PlayPlan {
+  ChoiceMode mode = ChoiceMode::kEnumerate;
+  bool fell_back = false;
+  int64_t outcomes = 0;
+  CountedPlay counted;
+};
+
+PlayPlan PlanPlay(SolveSession& session, const std::vector<VehicleModel>& assignment,
+                  const std::vector<double>& types, const RolloutOptions& options) {
+  PlayPlan plan;
+  plan.mode = options.mode;
+  if (options.mode == ChoiceMode::kEnumerate) {
+    // counted first: a play with more outcomes than the budget is sampled without being
+    // enumerated, and the enumeration reads the choices the count solved
+    const int64_t count = CountOutcomes(session, assignment, types, options.play, 0, 0,
+                                        options.max_outcomes, plan.counted);
+    if (count <= options.max_outcomes) {
+      plan.outcomes = count;
+    } else {
+      plan.mode = ChoiceMode::kSample;
+      plan.fell_back = true;
+    }
+  }
+  if (plan.mode == ChoiceMode::kSample) plan.outcomes = options.samples;
+  return plan;
+}
+
+// visit(outcome) for every outcome of the plan in canonical order, its path and weight set
+template <typename Visit>
+void PlayOutcomes(SolveSession& session, const PlayPlan& plan,
+                  const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
+                  const RolloutOptions& options, Visit&& visit) {
+  if (plan.mode == ChoiceMode::kEnumerate) {
+    RolloutOutcome path;
+    Enumerate(session.tree(), plan.counted, 0, 0, 1.0, path, visit);
+    return;
+  }
+  for (int k = 0; k < options.samples; ++k) {
+    std::mt19937_64 rng(Mix(options.seed ^ Mix(static_cast<uint64_t>(k))));
+    RolloutOutcome o = SampleOne(session, assignment, types, options.play, rng);
+    o.weight = 1.0 / options.samples;
+    visit(o);
+  }
+}
+
+// the session's evaluated paths, or none for a frozen session (which may be read by several
+// threads and keeps nothing: each path is evaluated afresh)
+OutcomeEvaluations* EvaluationsOf(SolveSession& session) {
+  return session.frozen() ? nullptr : &session.Cache<OutcomeEvaluations>();
+}
+
+void Evaluate(OutcomeEvaluations* evaluations, const GameTree& tree, RolloutOutcome* o) {
+  if (evaluations)
+    evaluations->Evaluate(o);
+  else
+    EvaluatePath(tree, o);
+}
+
+// a rollout's totals over its evaluated outcomes, added in order
+struct OutcomeTotals {
+  int64_t count = 0;
+  double success = 0.0, crash = 0.0, expected_min_gap_m = 0.0;
+  double min_gap_m = std::numeric_limits<double>::infinity();
+  double best_weight = -1.0;
+  size_t most_probable = 0;
+  // true when `o` is the most probable so far (the first of the largest weight)
+  bool Add(const RolloutOutcome& o) {
+    success += o.weight * (o.success ? 1.0 : 0.0);
+    crash += o.weight * (o.crash ? 1.0 : 0.0);
+    expected_min_gap_m += o.weight * o.min_gap_m;
+    min_gap_m = std::min(min_gap_m, o.min_gap_m);
+    const bool best = o.weight > best_weight + 1e-12;
+    if (best) {
+      best_weight = o.weight;
+      most_probable = static_cast<size_t>(count);
+    }
+    ++count;
+    return best;
+  }
+  template <typename Result>
+  void WriteTo(Result* r) const {
+    r->success_probability = success;
+    r->crash_probability = crash;
+    r->expected_min_gap_m = expected_min_gap_m;
+    r->min_gap_m = min_gap_m;
+    r->most_probable = most_probable;
+  }
+};
+
 }  // namespace
 
-void EvaluateOutcome(const GameTree& tree, RolloutOutcome* o) {
+void FillManeuvers(const GameTree& tree, RolloutOutcome* o) {
+  const int n = tree.vehicle_count();
+  o->maneuvers.assign(n, {});
+  std::vector<int> traj(n);
+  for (size_t level = 0; level < o->actions.size(); ++level) {
+    tree.ActionMembers(static_cast<int>(level), o->nodes[level], o->actions[level], traj.data());
+    for (int i = 0; i < n; ++i)
+      o->maneuvers[i].push_back(tree.lattice(i).trajectories()[traj[i]].maneuver);
+  }
+}
+
+void EvaluatePath(const GameTree& tree, RolloutOutcome* o) {
   const Scenario& s = tree.scenario();
   const int n = tree.vehicle_count();
   const int played = static_cast<int>(o->actions.size());
-  o->maneuvers.assign(n, {});
   o->min_gap_m = std::numeric_limits<double>::infinity();
   o->crash = false;
+  o->crash_time_s = 0.0;
+  o->crash_a = o->crash_b = -1;
   PlayedMotion motion;
   motion.samples.assign(n, {});
   std::vector<int> traj(n);
@@ -192,7 +296,6 @@ void EvaluateOutcome(const GameTree& tree, RolloutOutcome* o) {
     tree.ActionMembers(level, o->nodes[level], o->actions[level], traj.data());
     for (int i = 0; i < n; ++i) {
       const Trajectory& t = tree.lattice(i).trajectories()[traj[i]];
-      o->maneuvers[i].push_back(t.maneuver);
       for (TrajectorySample x : t.step) {
         x.t_s += level * s.game.dt_p_s;
         motion.samples[i].push_back(x);
@@ -214,54 +317,50 @@ void EvaluateOutcome(const GameTree& tree, RolloutOutcome* o) {
   o->success = played == tree.levels() && EvaluateSuccess(s, tree.world(), motion, o->crash);
 }
 
+void EvaluateOutcome(const GameTree& tree, RolloutOutcome* o) {
+  FillManeuvers(tree, o);
+  EvaluatePath(tree, o);
+}
+
 SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
                           const RolloutOptions& options) {
   const GameTree& tree = session.tree();
+  const PlayPlan plan = PlanPlay(session, assignment, types, options);
   SimulationResult r;
-  r.mode = options.mode;
-  if (options.mode == ChoiceMode::kEnumerate) {
-    // counted first: a play with more outcomes than the budget is sampled without being
-    // enumerated, and the enumeration reads the choices the count solved
-    CountedPlay counted;
-    const int64_t count =
-        CountOutcomes(session, assignment, types, options.play, 0, 0, options.max_outcomes, counted);
-    if (count <= options.max_outcomes) {
-      RolloutOutcome path;
-      r.outcomes.reserve(static_cast<size_t>(count));
-      Enumerate(tree, counted, 0, 0, 1.0, path, r.outcomes);
-    } else {
-      r.mode = ChoiceMode::kSample;
-      r.fell_back = true;
-    }
-  }
-  if (r.mode == ChoiceMode::kSample) {
-    for (int k = 0; k < options.samples; ++k) {
-      std::mt19937_64 rng(Mix(options.seed ^ Mix(static_cast<uint64_t>(k))));
-      RolloutOutcome o = SampleOne(session, assignment, types, options.play, rng);
-      o.weight = 1.0 / options.samples;
-      r.outcomes.push_back(std::move(o));
-    }
-  }
-  r.min_gap_m = std::numeric_limits<double>::infinity();
-  double best_weight = -1.0;
-  // paths evaluated by earlier rollouts on this session are looked up (a frozen session,
-  // which may be read by several threads, keeps nothing: each path is evaluated afresh)
-  OutcomeEvaluations* evaluations = session.frozen() ? nullptr : &session.Cache<OutcomeEvaluations>();
-  for (size_t k = 0; k < r.outcomes.size(); ++k) {
-    RolloutOutcome& o = r.outcomes[k];
-    if (evaluations)
-      evaluations->Evaluate(&o);
-    else
-      EvaluateOutcome(tree, &o);
-    r.success_probability += o.weight * (o.success ? 1.0 : 0.0);
-    r.crash_probability += o.weight * (o.crash ? 1.0 : 0.0);
-    r.expected_min_gap_m += o.weight * o.min_gap_m;
-    r.min_gap_m = std::min(r.min_gap_m, o.min_gap_m);
-    if (o.weight > best_weight + 1e-12) {
-      best_weight = o.weight;
-      r.most_probable = k;
-    }
-  }
+  r.mode = plan.mode;
+  r.fell_back = plan.fell_back;
+  r.outcomes.reserve(static_cast<size_t>(plan.outcomes));
+  // paths evaluated by earlier rollouts on this session are looked up
+  OutcomeEvaluations* evaluations = EvaluationsOf(session);
+  OutcomeTotals totals;
+  PlayOutcomes(session, plan, assignment, types, options, [&](RolloutOutcome& path) {
+    RolloutOutcome& o = r.outcomes.emplace_back(path);
+    Evaluate(evaluations, tree, &o);
+    FillManeuvers(tree, &o);
+    totals.Add(o);
+  });
+  totals.WriteTo(&r);
+  return r;
+}
+
+SimulationSummary SimulateSummary(SolveSession& session,
+                                  const std::vector<VehicleModel>& assignment,
+                                  const std::vector<double>& types, const RolloutOptions& options) {
+  const GameTree& tree = session.tree();
+  const PlayPlan plan = PlanPlay(session, assignment, types, options);
+  SimulationSummary r;
+  r.mode = plan.mode;
+  r.fell_back = plan.fell_back;
+  OutcomeEvaluations* evaluations = EvaluationsOf(session);
+  OutcomeTotals totals;
+  // each outcome evaluated where it is made, and only the most probable kept
+  PlayOutcomes(session, plan, assignment, types, options, [&](RolloutOutcome& o) {
+    Evaluate(evaluations, tree, &o);
+    if (totals.Add(o)) r.most_probable_outcome = o;
+  });
+  if (totals.count > 0) FillManeuvers(tree, &r.most_probable_outcome);
+  r.outcome_count = totals.count;
+  totals.WriteTo(&r);
   return r;
 }
 

@@ -68,8 +68,36 @@ struct SimulationResult {
 SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>& assignment,
                           const std::vector<double>& types, const RolloutOptions& options);
 
-/// Crash, minimum gap and success of a path of joint actions (exposed for tests).
+/// What a rollout's outcomes add up to, without the outcomes: the fields of SimulationResult
+/// of the same name, bit for bit, and its most probable outcome.
+struct SimulationSummary {
+  ChoiceMode mode = ChoiceMode::kEnumerate;
+  bool fell_back = false;
+  /// The number of outcomes (SimulationResult::outcomes.size()).
+  int64_t outcome_count = 0;
+  double success_probability = 0.0;
+  double crash_probability = 0.0;
+  /// Expected and smallest minimum gap over the outcomes [m].
+  double expected_min_gap_m = 0.0;
+  double min_gap_m = 0.0;
+  /// The index of the most probable outcome among all (SimulationResult::most_probable) and
+  /// that outcome, evaluated (empty when there is no outcome).
+  size_t most_probable = 0;
+  RolloutOutcome most_probable_outcome;
+};
+
+/// Simulate's play with only the summary kept: for callers that read nothing else (the rows of
+/// a sweep), a rollout of many outcomes costs no memory per outcome and less time.
+SimulationSummary SimulateSummary(SolveSession& session,
+                                  const std::vector<VehicleModel>& assignment,
+                                  const std::vector<double>& types, const RolloutOptions& options);
+
+/// Crash, minimum gap, maneuvers and success of a path of joint actions (exposed for tests).
 void EvaluateOutcome(const GameTree& tree, RolloutOutcome* outcome);
+/// EvaluateOutcome without the maneuvers (left as they are).
+void EvaluatePath(const GameTree& tree, RolloutOutcome* outcome);
+/// The outcome's maneuvers from its path (EvaluateOutcome's).
+void FillManeuvers(const GameTree& tree, RolloutOutcome* outcome);
 
 /// Vehicle i's motion on an outcome: its initial state (t = 0), then the samples of every
 /// played step, t from the start [s] (level k's samples at k dt_p + their own time).

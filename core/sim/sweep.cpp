@@ -149,7 +149,8 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& all_units, const Sw
             if (cancel && cancel->load()) return;
             RolloutOptions ro = options.rollout;
             ro.seed = Mix(options.rollout.seed ^ Mix(u.scenario_index * 1000003ull + u.state) ^ Mix(p * 7919ull + c));
-            const SimulationResult r = Simulate(session, populations[p].second, combos[c], ro);
+            const SimulationSummary r =
+                SimulateSummary(session, populations[p].second, combos[c], ro);
             SweepRow row;
             row.scenario = u.scenario;
             row.state = u.state;
@@ -157,7 +158,7 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& all_units, const Sw
             row.population = populations[p].first;
             row.types = combos[c];
             row.mode = r.mode == ChoiceMode::kEnumerate ? "enumerated" : "sampled";
-            row.outcomes = static_cast<int64_t>(r.outcomes.size());
+            row.outcomes = r.outcome_count;
             row.success = r.success_probability;
             row.crash = r.crash_probability;
             row.expected_min_gap_m = r.expected_min_gap_m;
@@ -168,15 +169,16 @@ std::vector<SweepRow> RunSweep(const std::vector<SweepUnit>& all_units, const Sw
               row.vehicle_ids.push_back(u.instance.vehicles[i].id);
               row.models.push_back(populations[p].second[i].model);
               std::string letters;
-              if (!r.outcomes.empty())
-                for (Maneuver m : r.outcomes[r.most_probable].maneuvers[i]) letters += m == Maneuver::kWait ? 'W' : 'P';
+              const RolloutOutcome& shown = r.most_probable_outcome;
+              if (r.outcome_count > 0)
+                for (Maneuver m : shown.maneuvers[i]) letters += m == Maneuver::kWait ? 'W' : 'P';
               row.maneuvers.push_back(letters);
-              if (options.trajectories && !r.outcomes.empty())
-                row.motion.push_back(OutcomeMotion(tree, r.outcomes[r.most_probable], static_cast<int>(i)));
+              if (options.trajectories && r.outcome_count > 0)
+                row.motion.push_back(OutcomeMotion(tree, shown, static_cast<int>(i)));
             }
-            if (options.trajectories && !r.outcomes.empty()) {
+            if (options.trajectories && r.outcome_count > 0) {
               row.motion_outcome = static_cast<int64_t>(r.most_probable);
-              row.motion_weight = r.outcomes[r.most_probable].weight;
+              row.motion_weight = r.most_probable_outcome.weight;
             }
             std::lock_guard<std::mutex> g(lock);
             rows.push_back(std::move(row));

@@ -91,6 +91,77 @@ TEST_CASE("enumerated weights are the products of uniform choices, sampling is s
   CHECK(Simulate(session, assignment, {-1.0, -1.0}, exact).fell_back);
 }
 
+// every field of two outcomes
+void CheckSameOutcome(const RolloutOutcome& x, const RolloutOutcome& y) {
+  CHECK(x.nodes == y.nodes);
+  CHECK(x.actions == y.actions);
+  CHECK(x.weight == y.weight);
+  CHECK(x.crash == y.crash);
+  CHECK(x.crash_time_s == y.crash_time_s);
+  CHECK(x.crash_a == y.crash_a);
+  CHECK(x.crash_b == y.crash_b);
+  CHECK(x.min_gap_m == y.min_gap_m);
+  CHECK(x.maneuvers == y.maneuvers);
+  CHECK(x.success == y.success);
+}
+
+TEST_CASE(
+    "a rollout's summary is its outcomes' totals bit for bit, and its most probable outcome") {
+  // crossings close enough to crash in some plays, with set-valued and mixed choices
+  int crashing = 0;  // rollouts with a crash among their outcomes
+  for (const double offset_m : {0.0, 3.0}) {
+    Scenario s = test::Crossing(2, 2);
+    s.vehicles[1].s0_m += offset_m;
+    const GameTree tree(s);
+    RolloutOptions sampled;
+    sampled.mode = ChoiceMode::kSample;
+    sampled.samples = 50;
+    sampled.seed = 3;
+    RolloutOptions fallback;
+    fallback.max_outcomes = 2;
+    fallback.samples = 9;
+    RolloutOptions selected;
+    selected.play = PlayRule::kSelected;
+    // the summaries on a session of their own and, after the full rollouts, on the same one
+    // (each path then looked up)
+    SolveSession shared(tree);
+    for (const char* model : {"sspe", "l1", "qlk", "robust", "maxmin"}) {
+      CAPTURE(model);
+      for (const std::vector<double>& types : {std::vector<double>{-1.0, -1.0}, {0.5, 0.0}}) {
+        for (const RolloutOptions& ro : {RolloutOptions{}, sampled, fallback, selected}) {
+          const auto assignment = HomogeneousAssignment(s, model);
+          SolveSession own(tree);
+          const SimulationSummary alone = SimulateSummary(own, assignment, types, ro);
+          const SimulationResult r = Simulate(shared, assignment, types, ro);
+          const SimulationSummary again = SimulateSummary(shared, assignment, types, ro);
+          crashing += r.crash_probability > 0.0;
+          for (const SimulationSummary* m : {&alone, &again}) {
+            CHECK(m->mode == r.mode);
+            CHECK(m->fell_back == r.fell_back);
+            REQUIRE(m->outcome_count == static_cast<int64_t>(r.outcomes.size()));
+            CHECK(m->success_probability == r.success_probability);
+            CHECK(m->crash_probability == r.crash_probability);
+            CHECK(m->expected_min_gap_m == r.expected_min_gap_m);
+            CHECK(m->min_gap_m == r.min_gap_m);
+            REQUIRE(m->most_probable == r.most_probable);
+            CheckSameOutcome(m->most_probable_outcome, r.outcomes[r.most_probable]);
+          }
+          // and the outcomes are those EvaluateOutcome gives each path on its own
+          for (const RolloutOutcome& o : r.outcomes) {
+            RolloutOutcome fresh;
+            fresh.nodes = o.nodes;
+            fresh.actions = o.actions;
+            fresh.weight = o.weight;
+            EvaluateOutcome(tree, &fresh);
+            CheckSameOutcome(fresh, o);
+          }
+        }
+      }
+    }
+  }
+  CHECK(crashing > 0);  // the crash fields were compared where they are set
+}
+
 TEST_CASE("a path evaluated again on a session is evaluated as the first time") {
   // the session keeps each path's evaluation: every model's outcomes on a fresh session (each
   // path evaluated on its own) equal those on one session shared by all models, in order
