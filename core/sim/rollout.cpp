@@ -52,7 +52,7 @@ uint64_t Mix(uint64_t x) {
 }
 
 // the nodes a play reaches, each with its vehicles' choices and the number of outcomes from
-// it, keyed by node * levels + level
+// it (0 at a node reached only by samples), keyed by node * levels + level
 struct CountedNode {
   std::vector<Choices> choices;
   int64_t outcomes = 0;
@@ -148,14 +148,29 @@ void Enumerate(const GameTree& tree, const CountedPlay& counted, int level, int6
   } while (NextPick(choices, pick));
 }
 
+// the choices at a node, solved on its first visit and kept in `known` (with those the count
+// solved): the samples of a play reach the same few nodes again and again
+const std::vector<Choices>& ChoicesAt(SolveSession& session,
+                                      const std::vector<VehicleModel>& assignment,
+                                      const std::vector<double>& types, PlayRule play, int level,
+                                      int64_t node, CountedPlay& known) {
+  const int64_t key = node * session.tree().levels() + level;
+  auto it = known.find(key);
+  if (it == known.end())
+    it = known.emplace(key, CountedNode{NodeChoices(session, assignment, types, play, level, node), 0})
+             .first;
+  return it->second.choices;
+}
+
 RolloutOutcome SampleOne(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
-                         PlayRule play, std::mt19937_64& rng) {
+                         PlayRule play, std::mt19937_64& rng, CountedPlay& known) {
   const GameTree& tree = session.tree();
   RolloutOutcome o;
   int64_t node = 0;
   for (int level = 0; level < tree.levels(); ++level) {
     const NodeView view = MakeNodeView(tree, level, node);
-    const std::vector<Choices> choices = NodeChoices(session, assignment, types, play, level, node);
+    const std::vector<Choices>& choices =
+        ChoicesAt(session, assignment, types, play, level, node, known);
     bool empty = view.actions == 0;
     for (const Choices& c : choices) empty |= c.local.empty();
     if (empty) break;
@@ -178,7 +193,8 @@ RolloutOutcome SampleOne(SolveSession& session, const std::vector<VehicleModel>&
   return o;
 }
 
-// how a play's outcomes come: enumerated (its choices counted) or sampled
+// how a play's outcomes come: enumerated (its choices counted) or sampled; `counted` holds
+// the choices solved so far (by the count, then by the samples)
 struct PlayPlan {
   ChoiceMode mode = ChoiceMode::kEnumerate;
   bool fell_back = false;
@@ -208,7 +224,7 @@ PlayPlan PlanPlay(SolveSession& session, const std::vector<VehicleModel>& assign
 
 // visit(outcome) for every outcome of the plan in canonical order, its path and weight set
 template <typename Visit>
-void PlayOutcomes(SolveSession& session, const PlayPlan& plan,
+void PlayOutcomes(SolveSession& session, PlayPlan& plan,
                   const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
                   const RolloutOptions& options, Visit&& visit) {
   if (plan.mode == ChoiceMode::kEnumerate) {
@@ -218,7 +234,7 @@ void PlayOutcomes(SolveSession& session, const PlayPlan& plan,
   }
   for (int k = 0; k < options.samples; ++k) {
     std::mt19937_64 rng(Mix(options.seed ^ Mix(static_cast<uint64_t>(k))));
-    RolloutOutcome o = SampleOne(session, assignment, types, options.play, rng);
+    RolloutOutcome o = SampleOne(session, assignment, types, options.play, rng, plan.counted);
     o.weight = 1.0 / options.samples;
     visit(o);
   }
@@ -325,7 +341,7 @@ void EvaluateOutcome(const GameTree& tree, RolloutOutcome* o) {
 SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>& assignment, const std::vector<double>& types,
                           const RolloutOptions& options) {
   const GameTree& tree = session.tree();
-  const PlayPlan plan = PlanPlay(session, assignment, types, options);
+  PlayPlan plan = PlanPlay(session, assignment, types, options);
   SimulationResult r;
   r.mode = plan.mode;
   r.fell_back = plan.fell_back;
@@ -347,7 +363,7 @@ SimulationSummary SimulateSummary(SolveSession& session,
                                   const std::vector<VehicleModel>& assignment,
                                   const std::vector<double>& types, const RolloutOptions& options) {
   const GameTree& tree = session.tree();
-  const PlayPlan plan = PlanPlay(session, assignment, types, options);
+  PlayPlan plan = PlanPlay(session, assignment, types, options);
   SimulationSummary r;
   r.mode = plan.mode;
   r.fell_back = plan.fell_back;

@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <set>
 
 #include "core/sim/outcome_evaluations.h"
 #include "core/sim/rollout.h"
@@ -194,6 +195,46 @@ TEST_CASE("a path evaluated again on a session is evaluated as the first time") 
   }
   // the shared session saw paths again (what the cache saves)
   CHECK(shared.Cache<OutcomeEvaluations>().size() < paths);
+}
+
+TEST_CASE("every sampled outcome plays, at each level, trajectories its models give weight there") {
+  // the samples of a play share the choices solved at each node; each sample's trajectories
+  // are checked against the models' solutions asked afresh at its nodes, and the paths are
+  // the tree's (each node the child of the one before along the action played)
+  Scenario s = test::Crossing(2, 2);
+  const GameTree tree(s);
+  SolveSession session(tree);
+  RolloutOptions sampled;
+  sampled.mode = ChoiceMode::kSample;
+  sampled.samples = 300;
+  sampled.seed = 21;
+  for (const std::string model : {"qlk", "sspe", "l1", "robust"}) {
+    CAPTURE(model);
+    const std::vector<double> types{-0.5, 0.5};
+    const auto assignment = HomogeneousAssignment(s, model);
+    const SimulationResult r = Simulate(session, assignment, types, sampled);
+    REQUIRE(r.outcomes.size() == 300);
+    std::set<std::vector<int64_t>> distinct;
+    for (const RolloutOutcome& o : r.outcomes) {
+      distinct.insert(o.actions);
+      REQUIRE(o.nodes.size() == o.actions.size());
+      for (size_t k = 0; k < o.actions.size(); ++k) {
+        const int level = static_cast<int>(k);
+        if (k > 0) CHECK(o.nodes[k] == tree.Child(level - 1, o.nodes[k - 1], o.actions[k - 1]));
+        int played[2];
+        tree.ActionMembers(level, o.nodes[k], o.actions[k], played);
+        for (int i = 0; i < 2; ++i) {
+          const Solution sol = session.registry().Find(model)->Solve(
+              session, ModelQuery{i, types, assignment[i].options}, level, o.nodes[k]);
+          bool weighted = false;
+          for (size_t j = 0; j < sol.trajectories.size(); ++j)
+            weighted |= sol.trajectories[j] == played[i] && sol.probabilities[j] > 0.0;
+          CHECK(weighted);
+        }
+      }
+    }
+    if (model == "qlk") CHECK(distinct.size() > 1);  // a mixed play goes more than one way
+  }
 }
 
 TEST_CASE("--play selected plays each model's one representative choice") {
