@@ -414,9 +414,12 @@ std::vector<double> LastLevelQlk(SolveSession& session, int i, double lambda,
     if (j != i) level0[0][j] = &QuantalMaxmaxFor(session, j, types[j], lambda);
   const QlkBatch lone = MakeBatch(n, i, level0);
   const ValueRule rule(tree.scenario().game, types[i]);
-  QlkNodeScratch scratch;
+  // the buffers of the thread (the runs of a frozen session ask from several at once), kept
+  // from call to call: a play asks at every last-level node it reaches
+  thread_local QlkNodeScratch scratch;
+  thread_local std::vector<LeafEdgeParts> parts;
+  scratch.action_vehicle = -1;  // (the expectation's action order: rebuilt for this tree)
   scratch.locals.Fit(view);
-  std::vector<LeafEdgeParts> parts;
   FillLeafParts(tree, rule, i, view, scratch.locals, &parts);
   FillLeafValues(rule, view, parts, scratch);
   double* out = p.data();
