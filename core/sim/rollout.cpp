@@ -218,7 +218,7 @@ PlayPlan PlanPlay(SolveSession& session, const std::vector<VehicleModel>& assign
       plan.fell_back = true;
     }
   }
-  if (plan.mode == ChoiceMode::kSample) plan.outcomes = options.samples;
+  if (plan.mode == ChoiceMode::kSample) plan.outcomes = std::max(0, options.samples);
   return plan;
 }
 
