@@ -312,6 +312,8 @@ void EvaluatePath(const GameTree& tree, RolloutOutcome* o) {
     tree.ActionMembers(level, o->nodes[level], o->actions[level], traj.data());
     for (int i = 0; i < n; ++i) {
       const Trajectory& t = tree.lattice(i).trajectories()[traj[i]];
+      // (every step has the first one's number of samples: the motion's room at once)
+      if (level == 0) motion.samples[i].reserve(size_t(played) * t.step.size());
       for (TrajectorySample x : t.step) {
         x.t_s += level * s.game.dt_p_s;
         motion.samples[i].push_back(x);
