@@ -76,8 +76,8 @@ void ConsistentCellTracker::FillLevel(int level, int vehicle, int models, const 
     const uint32_t parent_record = table.record.at(level - 1, parent);
     if (parent_record == kNone)
       throw std::logic_error("ConsistentCellTracker::FillLevel before the level above");
-    // (a copy: the test may add records)
-    const CellMasks parent_masks = table.records[parent_record];
+    // (the records are a deque: the test may add some, and this reference stays valid)
+    const CellMasks& parent_masks = table.records[parent_record];
     const int count = view.count[vehicle];
     after.assign(size_t(count), kNone);
     const ChildIndex children = MakeChildIndex(*tree_, view);

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/tree/game_tree.h"
+#include "core/model/solve_session.h"
 
 namespace gdch {
 
@@ -18,35 +18,31 @@ template <typename T>
 class SharedNodeTable {
  public:
   /// Every node naming one default record until it is written.
-  explicit SharedNodeTable(const GameTree& tree) {
+  explicit SharedNodeTable(const GameTree& tree) : index_(tree, 0u) {
     size_t nodes = 0;
-    for (int k = 0; k < tree.levels(); ++k) {
-      index_.emplace_back(static_cast<size_t>(tree.node_count(k)), 0u);
-      nodes += static_cast<size_t>(tree.node_count(k));
-    }
+    for (int k = 0; k < tree.levels(); ++k) nodes += static_cast<size_t>(tree.node_count(k));
     records_.reserve(nodes + 1);
     records_.emplace_back();
   }
   /// The node's record.
-  const T& at(int level, int64_t node) const {
-    return records_[index_[level][static_cast<size_t>(node)]];
-  }
+  const T& at(int level, int64_t node) const { return records_[index_.at(level, node)]; }
   /// A new default record for the node, to be written (at most once per node).
   T& Fresh(int level, int64_t node) {
+    // (more records than nodes: some node was given two, and the storage would move)
     if (records_.size() == records_.capacity())
-      throw std::logic_error("SharedNodeTable: a node was given a record twice");
-    index_[level][static_cast<size_t>(node)] = static_cast<uint32_t>(records_.size());
+      throw std::logic_error("SharedNodeTable: more fresh records than nodes");
+    index_.at(level, node) = static_cast<uint32_t>(records_.size());
     return records_.emplace_back();
   }
   /// The node names the record of `from`, a node of the same level.
   void Share(int level, int64_t node, int64_t from) {
-    index_[level][static_cast<size_t>(node)] = index_[level][static_cast<size_t>(from)];
+    index_.at(level, node) = index_.at(level, from);
   }
   /// The number of records (the default one included).
   size_t record_count() const { return records_.size(); }
 
  private:
-  std::vector<std::vector<uint32_t>> index_;  // [level][node]
+  NodeTable<uint32_t> index_;  // each node's record
   std::vector<T> records_;
 };
 

@@ -52,12 +52,17 @@ uint64_t Mix(uint64_t x) {
 }
 
 // the nodes a play reaches, each with its vehicles' choices and the number of outcomes from
-// it (0 at a node reached only by samples), keyed by node * levels + level
+// it (0 at a node reached only by samples), keyed by PlayKey
 struct CountedNode {
   std::vector<Choices> choices;
   int64_t outcomes = 0;
 };
 using CountedPlay = std::unordered_map<int64_t, CountedNode>;
+
+// a node's key in a CountedPlay: node * levels + level
+int64_t PlayKey(const GameTree& tree, int level, int64_t node) {
+  return node * tree.levels() + level;
+}
 
 // the choices of every vehicle at a node allow a joint action
 bool HasJointAction(const NodeView& view, const std::vector<Choices>& choices) {
@@ -94,7 +99,7 @@ int64_t CountOutcomes(SolveSession& session, const std::vector<VehicleModel>& as
                       const std::vector<double>& types, PlayRule play, int level, int64_t node,
                       int64_t cap, CountedPlay& counted) {
   const GameTree& tree = session.tree();
-  const int64_t key = node * tree.levels() + level;
+  const int64_t key = PlayKey(tree, level, node);
   if (const auto it = counted.find(key); it != counted.end()) return it->second.outcomes;
   const NodeView view = MakeNodeView(tree, level, node);
   CountedNode entry{NodeChoices(session, assignment, types, play, level, node), 0};
@@ -124,7 +129,7 @@ template <typename Visit>
 void Enumerate(const GameTree& tree, const CountedPlay& counted, int level, int64_t node,
                double weight, RolloutOutcome& path, Visit& visit) {
   const NodeView view = MakeNodeView(tree, level, node);
-  const std::vector<Choices>& choices = counted.at(node * tree.levels() + level).choices;
+  const std::vector<Choices>& choices = counted.at(PlayKey(tree, level, node)).choices;
   if (!HasJointAction(view, choices)) {
     // a dead end before the horizon: the outcome ends here
     path.weight = weight;
@@ -154,7 +159,7 @@ const std::vector<Choices>& ChoicesAt(SolveSession& session,
                                       const std::vector<VehicleModel>& assignment,
                                       const std::vector<double>& types, PlayRule play, int level,
                                       int64_t node, CountedPlay& known) {
-  const int64_t key = node * session.tree().levels() + level;
+  const int64_t key = PlayKey(session.tree(), level, node);
   auto it = known.find(key);
   if (it == known.end())
     it = known.emplace(key, CountedNode{NodeChoices(session, assignment, types, play, level, node), 0})
@@ -274,8 +279,7 @@ struct OutcomeTotals {
     ++count;
     return best;
   }
-  template <typename Result>
-  void WriteTo(Result* r) const {
+  void WriteTo(RolloutTotals* r) const {
     r->success_probability = success;
     r->crash_probability = crash;
     r->expected_min_gap_m = expected_min_gap_m;

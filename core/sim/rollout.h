@@ -48,19 +48,23 @@ struct RolloutOutcome {
   bool success = false;
 };
 
-/// All outcomes of one rollout (one assignment and type combination).
-struct SimulationResult {
+/// What a rollout's outcomes add up to (one assignment and type combination).
+struct RolloutTotals {
   /// The mode actually used ("sampled" when enumeration exceeded max_outcomes).
   ChoiceMode mode = ChoiceMode::kEnumerate;
   bool fell_back = false;
-  std::vector<RolloutOutcome> outcomes;
   double success_probability = 0.0;
   double crash_probability = 0.0;
   /// Expected and smallest minimum gap over the outcomes [m].
   double expected_min_gap_m = 0.0;
   double min_gap_m = 0.0;
-  /// The most probable outcome (first in canonical order on ties).
+  /// The index of the most probable outcome (first in canonical order on ties).
   size_t most_probable = 0;
+};
+
+/// All outcomes of one rollout, with their totals.
+struct SimulationResult : RolloutTotals {
+  std::vector<RolloutOutcome> outcomes;
 };
 
 /// Plays the game: at every level each vehicle picks from its model's solution at the node
@@ -68,21 +72,12 @@ struct SimulationResult {
 SimulationResult Simulate(SolveSession& session, const std::vector<VehicleModel>& assignment,
                           const std::vector<double>& types, const RolloutOptions& options);
 
-/// What a rollout's outcomes add up to, without the outcomes: the fields of SimulationResult
-/// of the same name, bit for bit, and its most probable outcome.
-struct SimulationSummary {
-  ChoiceMode mode = ChoiceMode::kEnumerate;
-  bool fell_back = false;
+/// A rollout's totals without its outcomes: Simulate's, bit for bit, their number and the
+/// most probable outcome.
+struct SimulationSummary : RolloutTotals {
   /// The number of outcomes (SimulationResult::outcomes.size()).
   int64_t outcome_count = 0;
-  double success_probability = 0.0;
-  double crash_probability = 0.0;
-  /// Expected and smallest minimum gap over the outcomes [m].
-  double expected_min_gap_m = 0.0;
-  double min_gap_m = 0.0;
-  /// The index of the most probable outcome among all (SimulationResult::most_probable) and
-  /// that outcome, evaluated (empty when there is no outcome).
-  size_t most_probable = 0;
+  /// Outcome `most_probable`, evaluated (empty when there is no outcome).
   RolloutOutcome most_probable_outcome;
 };
 

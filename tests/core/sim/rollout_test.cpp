@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -147,6 +148,23 @@ TEST_CASE(
             REQUIRE(m->most_probable == r.most_probable);
             CheckSameOutcome(m->most_probable_outcome, r.outcomes[r.most_probable]);
           }
+          // the totals are the outcomes' (summed here in their order: the same bits), the
+          // most probable the first of the largest weight (to 1e-12)
+          double success = 0.0, crash = 0.0, expected = 0.0, least = 1e300, top = 0.0;
+          for (const RolloutOutcome& o : r.outcomes) {
+            success += o.weight * (o.success ? 1.0 : 0.0);
+            crash += o.weight * (o.crash ? 1.0 : 0.0);
+            expected += o.weight * o.min_gap_m;
+            least = std::min(least, o.min_gap_m);
+            top = std::max(top, o.weight);
+          }
+          CHECK(r.success_probability == success);
+          CHECK(r.crash_probability == crash);
+          CHECK(r.expected_min_gap_m == expected);
+          CHECK(r.min_gap_m == least);
+          const double chosen = r.outcomes[r.most_probable].weight;
+          CHECK(chosen >= top - 1e-12);
+          for (size_t k = 0; k < r.most_probable; ++k) CHECK(r.outcomes[k].weight < chosen);
           // and the outcomes are those EvaluateOutcome gives each path on its own
           for (const RolloutOutcome& o : r.outcomes) {
             RolloutOutcome fresh;
