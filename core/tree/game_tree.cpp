@@ -582,14 +582,16 @@ void GameTree::BuildPairTables() {
 void GameTree::BuildEdges() {
   const int n = vehicle_count();
   safety_edges_.resize(levels_);
+  row_width_ = RowWidth(n);
+  vehicle_in_row_ = row_width_ == n ? ~0 : 0;
   int64_t rows = 0;
   for (int k = 0; k < levels_; ++k) rows += row_count_[k];
   BuildProgress progress(build_progress_, kEdgesFrom, 1.0, rows);
   for (int k = 0; k < levels_; ++k) {
     const bool last = k + 1 == levels_;
     // unwritten until the blocks below write every row (each thread touches its own pages)
-    safety_edges_[k].resize(size_t(row_count_[k]) * n);
-    if (last) continuation_safety_.resize(size_t(row_count_[k]) * n);
+    safety_edges_[k].resize(size_t(row_count_[k]) * row_width_);
+    if (last) continuation_safety_.resize(size_t(row_count_[k]) * row_width_);
     // nodes are independent: blocks of them over the cores (the result does not depend on how)
     // (a synthetic game, with no thread count, builds on the calling thread)
     const int64_t nodes = node_count_[k];
@@ -631,10 +633,12 @@ int64_t GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
     rows += actions;
     for (int64_t row = row_begin; row < row_begin + actions; ++row) {
       for (int i = 0; i < n; ++i) traj[i] = first[i] + local[i];
-      float* out = &safety_edges_[k][size_t(row) * n];
-      float* cont = last ? &continuation_safety_[size_t(row) * n] : nullptr;
-      std::fill(out, out + n, 1.0f);
-      if (cont) std::fill(cont, cont + n, 1.0f);
+      // each vehicle's safety against the nearest other: the least u_s of its pairs
+      std::array<float, kMaxVehicles> step{}, continuation{};
+      std::fill(step.begin(), step.begin() + n, 1.0f);
+      std::fill(continuation.begin(), continuation.begin() + n, 1.0f);
+      float* out = step.data();
+      float* cont = last ? continuation.data() : nullptr;
       for (int i = 0; i < n; ++i) {
         for (int j = i + 1; j < n; ++j) {
           const PairTable& t = pair_tables_[k][PairIndex(i, j, n)];
@@ -650,6 +654,8 @@ int64_t GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
           }
         }
       }
+      std::copy(out, out + row_width_, &safety_edges_[k][RowSlot(row, 0)]);
+      if (cont) std::copy(cont, cont + row_width_, &continuation_safety_[RowSlot(row, 0)]);
       for (int i = n - 1; i >= 0; --i) {
         if (++local[i] < count[i]) break;
         local[i] = 0;

@@ -120,20 +120,23 @@ class GameTree {
   int64_t utility_row(int level, int64_t node) const { return utility_row_[level][size_t(node)]; }
   /// Step safety of vehicle i in a row of a level, in [-1, 1].
   float row_safety(int level, int64_t row, int vehicle) const {
-    return safety_edges_[level][row * vehicle_count() + vehicle];
+    return safety_edges_[level][RowSlot(row, vehicle)];
   }
   /// Safety of vehicle i over the continuation in a row of the last level, in [-1, 1].
   float row_continuation_safety(int64_t row, int vehicle) const {
-    return continuation_safety_[row * vehicle_count() + vehicle];
+    return continuation_safety_[RowSlot(row, vehicle)];
   }
-  /// Where a row's step safeties (one per vehicle) and, at the last level, its
-  /// continuation safeties are stored: for prefetching ahead of scattered reads.
+  /// Where a row's step safeties and, at the last level, its continuation safeties are
+  /// stored: for prefetching ahead of scattered reads.
   const float* row_safeties(int level, int64_t row) const {
-    return &safety_edges_[level][row * vehicle_count()];
+    return &safety_edges_[level][RowSlot(row, 0)];
   }
   const float* row_continuation_safeties(int64_t row) const {
-    return &continuation_safety_[row * vehicle_count()];
+    return &continuation_safety_[RowSlot(row, 0)];
   }
+  /// Floats per row of the edge safeties: one per vehicle, but one for both of two vehicles,
+  /// whose safeties are the same number (each is its pair's u_s, the only other vehicle).
+  int row_width() const { return row_width_; }
   /// The row of an edge (tree-wide index of a level): finds its node, in time logarithmic
   /// in the level's nodes. For tools and checks that walk edges; the solvers read rows.
   int64_t EdgeRow(int level, int64_t edge) const;
@@ -239,8 +242,15 @@ class GameTree {
   std::vector<std::vector<int>> step_sequence_count_;
   std::vector<int> continuation_sequence_count_;
   FloatArray pair_store_;                                  // every pair table, one block
-  std::vector<FloatArray> safety_edges_;                   // [level][row * N + i]
-  FloatArray continuation_safety_;                         // [row * N + i], last level
+  std::vector<FloatArray> safety_edges_;                   // [level][RowSlot(row, i)]
+  FloatArray continuation_safety_;                         // [RowSlot(row, i)], last level
+  // a vehicle's safety in a row: row * row_width_ + i, or the row's one float with two
+  // vehicles (vehicle_in_row_ masks i to 0 then)
+  int row_width_ = 1;
+  int vehicle_in_row_ = 0;
+  size_t RowSlot(int64_t row, int vehicle) const {
+    return size_t(row) * size_t(row_width_) + size_t(vehicle & vehicle_in_row_);
+  }
   std::vector<std::vector<float>> progress_;               // [vehicle][trajectory]
   std::vector<std::vector<float>> continuation_progress_;  // [vehicle][last-level trajectory]
   TreeSizeEstimate estimate_;

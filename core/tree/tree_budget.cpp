@@ -15,13 +15,15 @@ std::string TreeSizeEstimate::RefusalMessage(double budget_mib) const {
   return buf;
 }
 
+int RowWidth(int vehicles) { return vehicles == 2 ? 1 : vehicles; }
+
 double TreeBytes(int vehicles, const std::vector<double>& rows_per_level,
                  const std::vector<std::vector<double>>& trajectories_per_level) {
   const int levels = static_cast<int>(rows_per_level.size());
   double bytes = 0.0;
   for (int k = 0; k < levels; ++k) {
-    // one float of safety per vehicle per row, and the continuation's at the last level
-    bytes += rows_per_level[k] * vehicles * sizeof(float) * (k + 1 == levels ? 2 : 1);
+    // the row's floats of safety (RowWidth), and the continuation's at the last level
+    bytes += rows_per_level[k] * RowWidth(vehicles) * sizeof(float) * (k + 1 == levels ? 2 : 1);
     // pair tables: gap and value per pair of trajectories (and continuation at the last level);
     // the tree stores them over the distinct sequences, which are known only once the
     // trajectories are packed, so this bounds them from above

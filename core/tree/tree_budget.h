@@ -24,6 +24,10 @@ struct TreeSizeEstimate {
   std::string RefusalMessage(double budget_mib) const;
 };
 
+/// Floats of safety per edge row for `vehicles` vehicles: one each, but one for both of two
+/// (each one's safety is their pair's u_s).
+int RowWidth(int vehicles);
+
 /// Bytes the tree stores per edge row (at most one per edge: like nodes share rows) and per
 /// pair-table entry (at most one per pair of trajectories: the tables are kept over distinct
 /// sequences), and per trajectory (see GameTree).
