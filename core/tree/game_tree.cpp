@@ -131,7 +131,7 @@ void GameTree::CheckSizeAgainstBudget() {
   // all but the edge rows, which are known once the kinds of nodes are (CheckRowsAgainstBudget):
   // a tree refused here is refused before its nodes are numbered
   exact.bytes = NodeIndexBytes(n, exact.nodes_per_level) +
-                TreeBytes(n, std::vector<double>(size_t(levels_), 0.0), traj);
+                TreeBytes(n, std::vector<double>(size_t(levels_), 0.0), traj, game_);
   estimate_ = exact;
   if (estimate_.bytes > game_.memory_budget_mib * 1024.0 * 1024.0)
     throw ResourceError(estimate_.RefusalMessage(game_.memory_budget_mib));
@@ -141,7 +141,7 @@ void GameTree::CheckRowsAgainstBudget() {
   // the edge safeties are stored once per kind of node: the rows, not the edges, count
   const std::vector<double> rows(row_count_.begin(), row_count_.end());
   estimate_.bytes = NodeIndexBytes(vehicle_count(), estimate_.nodes_per_level) +
-                    TreeBytes(vehicle_count(), rows, LevelTrajectoryCounts(lattices_, levels_));
+                    TreeBytes(vehicle_count(), rows, LevelTrajectoryCounts(lattices_, levels_), game_);
   if (estimate_.bytes > game_.memory_budget_mib * 1024.0 * 1024.0)
     throw ResourceError(estimate_.RefusalMessage(game_.memory_budget_mib));
 }
@@ -769,12 +769,7 @@ size_t GameTree::memory_bytes() const {
   for (const auto& e : edge_begin_) bytes += e.size() * sizeof(int64_t);
   for (const auto& r : utility_row_) bytes += r.size() * sizeof(int64_t);
   for (const auto& r : kind_index_) bytes += r.size() * sizeof(uint32_t);
-  for (const VehicleLattice& l : lattices_) {
-    for (const Trajectory& t : l.trajectories())
-      bytes += sizeof(Trajectory) + t.step.size() * sizeof(TrajectorySample) +
-               t.profile.segments().size() * 64;
-    bytes += l.nodes().size() * sizeof(LatticeNode);
-  }
+  for (const VehicleLattice& l : lattices_) bytes += l.memory_bytes();
   return bytes;
 }
 

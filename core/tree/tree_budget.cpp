@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/traj/trajectory.h"
+
 namespace gdch {
 
 std::string TreeSizeEstimate::RefusalMessage(double budget_mib) const {
@@ -18,7 +20,7 @@ std::string TreeSizeEstimate::RefusalMessage(double budget_mib) const {
 int RowWidth(int vehicles) { return vehicles == 2 ? 1 : vehicles; }
 
 double TreeBytes(int vehicles, const std::vector<double>& rows_per_level,
-                 const std::vector<std::vector<double>>& trajectories_per_level) {
+                 const std::vector<std::vector<double>>& trajectories_per_level, const GameSettings& game) {
   const int levels = static_cast<int>(rows_per_level.size());
   double bytes = 0.0;
   for (int k = 0; k < levels; ++k) {
@@ -31,9 +33,16 @@ double TreeBytes(int vehicles, const std::vector<double>& rows_per_level,
       for (int j = i + 1; j < vehicles; ++j)
         bytes += trajectories_per_level[i][k] * trajectories_per_level[j][k] * 2 * sizeof(float) * (k + 1 == levels ? 2 : 1);
   }
-  // trajectories with their samples (about 60 doubles each plus the profile)
+  // trajectories with their step's samples and profile (a few jerk segments), and at the last
+  // level each one's continuation (copies share theirs: this bounds them from above)
+  const double step_samples = std::lround(game.dt_p_s / game.sample_dt_s);
+  const double continuation_samples = std::lround(game.dt_h_s / game.sample_dt_s);
+  const double trajectory_bytes = sizeof(Trajectory) + step_samples * sizeof(TrajectorySample) + 8 * 64;
+  const double continuation_bytes =
+      sizeof(std::vector<TrajectorySample>) + continuation_samples * sizeof(TrajectorySample) + sizeof(int);
   for (int i = 0; i < vehicles; ++i)
-    for (int k = 0; k < levels; ++k) bytes += trajectories_per_level[i][k] * 1200.0;
+    for (int k = 0; k < levels; ++k)
+      bytes += trajectories_per_level[i][k] * (trajectory_bytes + (k + 1 == levels ? continuation_bytes : 0.0));
   return bytes;
 }
 
@@ -61,7 +70,7 @@ TreeSizeEstimate UpperBoundTreeSize(const Scenario& s) {
     e.edges_per_level.push_back(edges);
     e.total_edges += edges;
   }
-  e.bytes = NodeIndexBytes(n, e.nodes_per_level) + TreeBytes(n, e.edges_per_level, traj);
+  e.bytes = NodeIndexBytes(n, e.nodes_per_level) + TreeBytes(n, e.edges_per_level, traj, s.game);
   return e;
 }
 

@@ -30,9 +30,10 @@ int RowWidth(int vehicles);
 
 /// Bytes the tree stores per edge row (at most one per edge: like nodes share rows) and per
 /// pair-table entry (at most one per pair of trajectories: the tables are kept over distinct
-/// sequences), and per trajectory (see GameTree).
+/// sequences), and per trajectory with its samples and, at the last level, its continuation's
+/// (see GameTree and VehicleLattice).
 double TreeBytes(int vehicles, const std::vector<double>& rows_per_level,
-                 const std::vector<std::vector<double>>& trajectories_per_level);
+                 const std::vector<std::vector<double>>& trajectories_per_level, const GameSettings& game);
 /// Bytes of the tree's per-node index: each node's first edge, members, like node and row.
 double NodeIndexBytes(int vehicles, const std::vector<double>& nodes_per_level);
 

@@ -84,18 +84,14 @@ VehicleLattice::VehicleLattice(const World& world, const VehicleDef& v, const Ga
     return set;
   });
   // continuation of the last level: the same profile for another dt_h (once per generated
-  // trajectory: a copy's is its first last-level copy's)
+  // trajectory: its copies name the same samples)
   const int last = levels - 1;
   const int count = static_cast<int>(std::lround(game.dt_h_s / game.sample_dt_s));
-  std::map<int, int> continued;  // generated trajectory -> its first last-level copy
+  std::map<int, int> continued;  // generated trajectory -> its continuation
   for (int t = level_traj_begin_[last]; t < level_traj_begin_[last + 1]; ++t) {
-    const auto first = continued.emplace(generated_as[t], t);
-    if (!first.second) {
-      std::vector<TrajectorySample> copy =
-          continuation_[first.first->second - level_traj_begin_[last]];
-      continuation_.push_back(std::move(copy));
-      continue;
-    }
+    const auto first = continued.emplace(generated_as[t], static_cast<int>(continuation_.size()));
+    continuation_of_.push_back(first.first->second);
+    if (!first.second) continue;
     const Trajectory& tr = trajectories_[t];
     continuation_.push_back(
         SampleTrajectory(path, tr.profile, tr.s_start_m, game.dt_p_s, game.sample_dt_s, count));
@@ -111,7 +107,17 @@ void VehicleLattice::IndexManeuvers() {
 }
 
 const std::vector<TrajectorySample>& VehicleLattice::continuation(int trajectory) const {
-  return continuation_[trajectory - level_traj_begin_[levels() - 1]];
+  return continuation_[size_t(continuation_of_[size_t(trajectory - level_traj_begin_[levels() - 1])])];
+}
+
+size_t VehicleLattice::memory_bytes() const {
+  size_t bytes = nodes_.size() * sizeof(LatticeNode);
+  for (const Trajectory& t : trajectories_)
+    bytes += sizeof(Trajectory) + t.step.size() * sizeof(TrajectorySample) +
+             t.profile.segments().size() * 64;
+  for (const auto& c : continuation_) bytes += sizeof(c) + c.size() * sizeof(TrajectorySample);
+  bytes += continuation_of_.size() * sizeof(int);
+  return bytes;
 }
 
 }  // namespace gdch
@@ -130,7 +136,8 @@ VehicleLattice::VehicleLattice(const std::vector<Maneuver>& maneuvers, int level
     }
     return set;
   });
-  continuation_.assign(level_traj_begin_[levels] - level_traj_begin_[levels - 1], {TrajectorySample{}});
+  continuation_.assign(1, {TrajectorySample{}});
+  continuation_of_.assign(size_t(level_traj_begin_[levels] - level_traj_begin_[levels - 1]), 0);
   IndexManeuvers();
 }
 

@@ -49,7 +49,11 @@ class VehicleLattice {
   /// The maneuvers of a node's trajectories, in order (one entry per trajectory).
   const std::vector<Maneuver>& node_maneuvers(int node) const { return node_maneuvers_[node]; }
   /// Samples of the continuation: the trajectory extended for dt_h after its step (last level).
+  /// Copies of a trajectory (a state reached again) share their original's.
   const std::vector<TrajectorySample>& continuation(int trajectory) const;
+  /// Bytes held: nodes, trajectories with their samples and profiles, the distinct
+  /// continuations.
+  size_t memory_bytes() const;
   /// Generation diagnostics summed over all nodes.
   const GenerationReport& report() const { return report_; }
   int path_index() const { return path_index_; }
@@ -60,7 +64,8 @@ class VehicleLattice {
   std::vector<int> traj_child_, traj_node_;
   std::vector<std::vector<Maneuver>> node_maneuvers_;  // by node
   std::vector<int> level_node_begin_, level_traj_begin_;
-  std::vector<std::vector<TrajectorySample>> continuation_;  // indexed by trajectory - last level begin
+  std::vector<std::vector<TrajectorySample>> continuation_;  // the distinct continuations
+  std::vector<int> continuation_of_;  // [trajectory - last level begin] -> continuation_
   GenerationReport report_;
   int path_index_ = -1;
   // fills node_maneuvers_ once the nodes and trajectories are in place

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <set>
 #include <tuple>
 
@@ -451,7 +452,8 @@ TEST_CASE("visiting by kind: every node once, each kind's first before the nodes
 
 TEST_CASE("every lattice node's trajectories are the generator's for its state, bit for bit") {
   // the lattice generates a repeated state's trajectories once and copies them (and their
-  // continuations): check every node against a generation of its own, and the summed counts
+  // continuations, which copies share): check every node against a generation of its own, the
+  // summed counts, and that a repeated last-level state names its first node's continuations
   auto same_samples = [](const std::vector<TrajectorySample>& a,
                          const std::vector<TrajectorySample>& b) {
     return a.size() == b.size() &&
@@ -464,15 +466,25 @@ TEST_CASE("every lattice node's trajectories are the generator's for its state, 
     const World& world = tree.world();
     const GameSettings& game = s.game;
     int repeated = 0;
+    int64_t shared_states = 0;  // last-level nodes naming an earlier node's continuations
     for (int i = 0; i < tree.vehicle_count(); ++i) {
       const VehicleLattice& lat = tree.lattice(i);
       const Path& path = world.path(lat.path_index());
       GenerationReport report;
       int64_t wrong = 0;
       std::set<std::tuple<double, double, double>> states;
+      std::map<std::tuple<double, double, double>, const LatticeNode*> first_at_last;
+      int64_t unshared = 0;
       const int last = tree.levels() - 1;
       for (const LatticeNode& node : lat.nodes()) {
         repeated += !states.insert({node.state.s_m, node.state.v_mps, node.state.a_mps2}).second;
+        if (node.level == last) {
+          const auto first =
+              first_at_last.emplace(std::make_tuple(node.state.s_m, node.state.v_mps, node.state.a_mps2), &node);
+          for (int k = 0; !first.second && k < node.trajectory_count; ++k)
+            unshared += &lat.continuation(node.first_trajectory + k) !=
+                        &lat.continuation(first.first->second->first_trajectory + k);
+        }
         const TrajectoryRequest rq = TrajectoryRequestFor(world, s.vehicles[i], game, node.state);
         const std::vector<Trajectory> own = GenerateTrajectories(rq, &report);
         REQUIRE(static_cast<int>(own.size()) == node.trajectory_count);
@@ -491,11 +503,14 @@ TEST_CASE("every lattice node's trajectories are the generator's for its state, 
         }
       }
       CHECK(wrong == 0);
+      CHECK(unshared == 0);
+      shared_states += lat.level_node_count(last) - static_cast<int64_t>(first_at_last.size());
       CHECK(report.candidates == lat.report().candidates);
       CHECK(report.dropped_infeasible == lat.report().dropped_infeasible);
       CHECK(report.dropped_merged == lat.report().dropped_merged);
     }
     CHECK(repeated > 10);  // states are reached again on these roads
+    CHECK(shared_states > 0);
   }
 }
 
