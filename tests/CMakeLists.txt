@@ -37,6 +37,7 @@ add_executable(gdch_core_tests
   core/model/solver_groups_test.cpp
   core/model/added_model_test.cpp
   core/model/path_value_test.cpp
+  core/model/step_safety_test.cpp
   core/sim/escape_path_test.cpp
   core/sim/rollout_test.cpp
   core/data/dataset_readers_test.cpp

@@ -146,9 +146,9 @@ void ValuesAtNode(const SolveOutput& out, const ReachedNode& r) {
   for (int i = 0; i < tree.vehicle_count(); ++i) {
     const LatticeNode& n =
         tree.lattice(i).nodes()[static_cast<size_t>(members[static_cast<size_t>(i)])];
-    const std::vector<float>& best =
+    const FloatSpan best =
         out.session->StepSafety(StepSafetyReference::kBestCase, r.level, r.node, i);
-    const std::vector<float>& worst =
+    const FloatSpan worst =
         out.session->StepSafety(StepSafetyReference::kWorstCase, r.level, r.node, i);
     ImGui::Text("%s (%s, type %.2f)", s.vehicles[static_cast<size_t>(i)].name.c_str(),
                 out.assignment[static_cast<size_t>(i)].model.c_str(),

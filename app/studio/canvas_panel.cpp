@@ -51,7 +51,7 @@ void TrajectoryTooltip(const Studio& studio, const render::ViewTransform& screen
   const int local = best_t - tree.lattice(best_v)
                                  .nodes()[static_cast<size_t>(members[static_cast<size_t>(best_v)])]
                                  .first_trajectory;
-  const std::vector<float>& safety = out->session->StepSafety(
+  const FloatSpan safety = out->session->StepSafety(
       StepSafetyReference::kBestCase, studio.state.cursor.level, studio.state.cursor.node, best_v);
   ImGui::BeginTooltip();
   ImGui::Text("%s %s", studio.state.scenario().vehicles[static_cast<size_t>(best_v)].name.c_str(),

@@ -15,7 +15,7 @@ AutomatonOptions ParseAutomatonOptions(const std::string& model,
   return o;
 }
 
-ManeuverSafety BestStepSafety(const std::vector<float>& s, const std::vector<Maneuver>& m) {
+ManeuverSafety BestStepSafety(FloatSpan s, const std::vector<Maneuver>& m) {
   ManeuverSafety out;
   for (size_t a = 0; a < s.size(); ++a) {
     if (m[a] == Maneuver::kWait) {
@@ -41,14 +41,14 @@ struct AutomatonCase {
   /// The set's trajectories all share one maneuver: the preferred one unless it falls back.
   bool plays_preferred() const { return satisfied || !other; }
   /// True when trajectory a is in the set.
-  bool Plays(const std::vector<float>& s, const std::vector<Maneuver>& m, double gamma,
+  bool Plays(FloatSpan s, const std::vector<Maneuver>& m, double gamma,
              size_t a) const {
     if (satisfied) return m[a] == preferred && s[a] >= gamma;
     return (m[a] == preferred) == plays_preferred();
   }
 };
 
-AutomatonCase CaseAt(Automaton automaton, const std::vector<float>& s,
+AutomatonCase CaseAt(Automaton automaton, FloatSpan s,
                      const std::vector<Maneuver>& m, double gamma) {
   // the preferred maneuver is W for AC and P for NAC
   AutomatonCase c{automaton == Automaton::kAccommodating ? Maneuver::kWait : Maneuver::kProceed};
@@ -63,7 +63,7 @@ AutomatonCase CaseAt(Automaton automaton, const std::vector<float>& s,
 
 }  // namespace
 
-void AutomatonActionsInto(Automaton automaton, const std::vector<float>& s,
+void AutomatonActionsInto(Automaton automaton, FloatSpan s,
                           const std::vector<Maneuver>& m, double gamma, std::vector<int>* out) {
   const AutomatonCase c = CaseAt(automaton, s, m, gamma);
   out->clear();
@@ -71,14 +71,14 @@ void AutomatonActionsInto(Automaton automaton, const std::vector<float>& s,
     if (c.Plays(s, m, gamma, a)) out->push_back(static_cast<int>(a));
 }
 
-std::vector<int> AutomatonActions(Automaton automaton, const std::vector<float>& s,
+std::vector<int> AutomatonActions(Automaton automaton, FloatSpan s,
                                   const std::vector<Maneuver>& m, double gamma) {
   std::vector<int> out;
   AutomatonActionsInto(automaton, s, m, gamma, &out);
   return out;
 }
 
-bool AutomatonConsistent(Automaton automaton, const std::vector<float>& s,
+bool AutomatonConsistent(Automaton automaton, FloatSpan s,
                          const std::vector<Maneuver>& m, double gamma, int observed,
                          BeliefRule rule) {
   // the set's case decides without building the set

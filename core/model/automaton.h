@@ -7,6 +7,7 @@
 #include <tuple>
 #include <vector>
 
+#include "core/base/float_span.h"
 #include "core/model/model_options.h"
 #include "core/scenario/scenario.h"
 
@@ -36,7 +37,7 @@ struct ManeuverSafety {
   bool has_proceed = false;
 };
 
-ManeuverSafety BestStepSafety(const std::vector<float>& step_safety,
+ManeuverSafety BestStepSafety(FloatSpan step_safety,
                               const std::vector<Maneuver>& maneuvers);
 
 /// The automaton's actions (local indices) at a node for type gamma.
@@ -44,17 +45,17 @@ ManeuverSafety BestStepSafety(const std::vector<float>& step_safety,
 /// with step safety >= gamma, else (P_AC) every proceed trajectory. NAC mirrors it: the
 /// proceed trajectories with step safety >= gamma when there is one, else every wait. When the
 /// state's maneuver has no trajectory at the node, the automaton plays the other maneuver.
-std::vector<int> AutomatonActions(Automaton automaton, const std::vector<float>& step_safety,
+std::vector<int> AutomatonActions(Automaton automaton, FloatSpan step_safety,
                                   const std::vector<Maneuver>& maneuvers, double gamma);
 /// AutomatonActions written into `out` (cleared first), which keeps its capacity.
-void AutomatonActionsInto(Automaton automaton, const std::vector<float>& step_safety,
+void AutomatonActionsInto(Automaton automaton, FloatSpan step_safety,
                           const std::vector<Maneuver>& maneuvers, double gamma,
                           std::vector<int>* out);
 
 /// True when playing `observed` (a local index) at this node is consistent with the automaton
 /// of type gamma: the observed trajectory is one the automaton may play (trajectory rule,
 /// Definition 1's trace), or its maneuver is the automaton's (maneuver rule, Theorem 1).
-bool AutomatonConsistent(Automaton automaton, const std::vector<float>& step_safety,
+bool AutomatonConsistent(Automaton automaton, FloatSpan step_safety,
                          const std::vector<Maneuver>& maneuvers, double gamma, int observed,
                          BeliefRule rule);
 

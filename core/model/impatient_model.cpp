@@ -33,7 +33,7 @@ class ImpatientModel : public BehaviourModel {
     const NodeView view = MakeNodeView(tree, level, node);
     // the mode follows from the driver's own history, which its lattice node holds
     const int waits = WaitsBefore(tree.lattice(q.vehicle), view.member[q.vehicle]);
-    const std::vector<float>& s = session.StepSafety(o.step_safety, level, node, q.vehicle);
+    const FloatSpan s = session.StepSafety(o.step_safety, level, node, q.vehicle);
     return LocalSolution(view, q.vehicle,
                          AutomatonActions(ImpatientMode(waits, o.patience), s,
                                           NodeManeuvers(tree, view, q.vehicle), q.own_type()));

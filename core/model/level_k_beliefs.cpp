@@ -84,7 +84,7 @@ bool LevelKBeliefs::Consistent(int level, int64_t node, int j, int m, int g, int
   const GameTree& tree = session_.tree();
   const NodeView view = MakeNodeView(tree, level, node);
   if (options_.level <= 1) {
-    const std::vector<float>& safety =
+    const FloatSpan safety =
         session_.FilledStepSafety(options_.step_safety, level, node, j);
     return AutomatonConsistent(CellAutomaton(view, j, m), safety, NodeManeuvers(tree, view, j), grid[g],
                                observed, options_.belief_rule);
@@ -111,17 +111,17 @@ void LevelKBeliefs::ComputeBelieved(int level, int64_t node, int j, std::vector<
   const std::vector<double>& grid = session_.type_grid();
   // the automata's inputs are the same for every type
   const std::vector<Maneuver>* maneuvers = nullptr;
-  const std::vector<float>* safety = nullptr;
+  FloatSpan safety;
   if (options_.level <= 1) {
     maneuvers = &NodeManeuvers(tree, view, j);
-    safety = &session_.FilledStepSafety(options_.step_safety, level, node, j);
+    safety = session_.FilledStepSafety(options_.step_safety, level, node, j);
   }
   std::vector<int>& actions = *scratch;
   for (size_t g = 0; g < grid.size(); ++g) {
     if (options_.level <= 1) {
       for (int m = 0; m < cell_models(); ++m) {
         if (!(masks.masks[m] >> g & 1)) continue;
-        AutomatonActionsInto(CellAutomaton(view, j, m), *safety, *maneuvers, grid[g], &actions);
+        AutomatonActionsInto(CellAutomaton(view, j, m), safety, *maneuvers, grid[g], &actions);
         for (int x : actions) flags[x] = 1;
       }
     } else if (masks.masks[0] >> g & 1) {

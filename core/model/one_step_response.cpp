@@ -57,7 +57,7 @@ Solution ExtremalResponse(SolveSession& session, const ModelQuery& q, int level,
 
 Solution AutomatonSolution(SolveSession& session, Automaton automaton, const ModelQuery& q, int level, int64_t node) {
   const NodeView view = MakeNodeView(session.tree(), level, node);
-  const std::vector<float>& s = session.StepSafety(q.options.As<AutomatonOptions>().step_safety, level, node, q.vehicle);
+  const FloatSpan s = session.StepSafety(q.options.As<AutomatonOptions>().step_safety, level, node, q.vehicle);
   return LocalSolution(view, q.vehicle, AutomatonActions(automaton, s, NodeManeuvers(session.tree(), view, q.vehicle), q.own_type()));
 }
 

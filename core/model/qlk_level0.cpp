@@ -37,7 +37,7 @@ QuantalMaxmax::QuantalMaxmax(const GameTree& tree, std::shared_ptr<const SliceOf
     const NodeView view = MakeNodeView(tree, level, node);
     if (view.actions == 0) return;
     if (best_case) {
-      const std::vector<float>& best =
+      const FloatSpan best =
           best_case->FilledStepSafety(StepSafetyReference::kBestCase, level, node, j);
       u.resize(view.count[j]);
       for (int b = 0; b < view.count[j]; ++b)

@@ -134,7 +134,7 @@ void RobustBeliefs::PredictInto(const NodeView& view, int j, int m, int g,
   switch (m) {
     case 0:
     case 1: {
-      const auto& safety =
+      const FloatSpan safety =
           session_.FilledStepSafety(options_.step_safety, view.level, view.node, j);
       AutomatonActionsInto(m == 0 ? Automaton::kAccommodating : Automaton::kNonAccommodating,
                            safety, NodeManeuvers(tree, view, j), type, out);
@@ -155,7 +155,7 @@ void RobustBeliefs::PredictInto(const NodeView& view, int j, int m, int g,
     }
     default: {
       // an impatient driver: its mode from its own waits on the way to the node
-      const auto& safety =
+      const FloatSpan safety =
           session_.FilledStepSafety(options_.step_safety, view.level, view.node, j);
       const int waits = WaitsBefore(tree.lattice(j), view.member[j]);
       AutomatonActionsInto(ImpatientMode(waits, patiences_[size_t(m - 5)]), safety,

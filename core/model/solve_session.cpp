@@ -59,32 +59,55 @@ bool SolveSession::KeyLess(const NodeView& view, int64_t a, int64_t b) const {
   return false;
 }
 
-namespace {
-using StepSafetyTable = NodeTable<std::vector<float>>;
-}
-
-const std::vector<float>& SolveSession::StepSafety(StepSafetyReference reference, int level, int64_t node, int vehicle) {
-  auto& table = step_safety_[static_cast<int>(reference)][vehicle];
-  // filled: every node's row is there (an empty one where the vehicle has no trajectory)
-  if (step_safety_filled_[static_cast<int>(reference)][vehicle]) return table->at(level, node);
-  if (!table) {
-    RequireWritable("step safety");
-    table = std::make_unique<StepSafetyTable>(tree_);
-  }
-  std::vector<float>& slot = table->at(level, node);
-  if (slot.empty()) {
-    RequireWritable("step safety");
-    // a node like an earlier one (GameTree::LikeNode) has its trajectories and states in
-    // every number, so its row: copied (the table's rows do not move)
-    const int64_t like = tree_.LikeNode(level, node);
-    if (like != node) {
-      slot = StepSafety(reference, level, like, vehicle);
-    } else {
-      const NodeView view = MakeNodeView(tree_, level, node);
-      slot = ComputeStepSafety(reference, view, vehicle);
+// the rows of one vehicle and reference: a pool per level with each kind's slice of the
+// vehicle's trajectories there (like nodes have the same trajectories' numbers, so the same
+// row), and whether it is computed yet
+struct SolveSession::StepSafetyRows {
+  std::vector<std::vector<size_t>> begin;      // [level][kind]; back(): the pool's size
+  std::vector<std::vector<float>> pool;        // [level]
+  std::vector<std::vector<uint8_t>> computed;  // [level][kind]
+  StepSafetyRows(const GameTree& tree, int vehicle) {
+    for (int level = 0; level < tree.levels(); ++level) {
+      std::vector<size_t> b(size_t(tree.kind_count(level)) + 1, 0);
+      size_t next = 0;
+      for (int64_t node = 0; node < tree.node_count(level); ++node) {
+        if (tree.LikeNode(level, node) != node) continue;
+        b[size_t(tree.KindIndex(level, node))] = next;
+        next += size_t(MakeNodeView(tree, level, node).count[vehicle]);
+      }
+      b.back() = next;
+      begin.push_back(std::move(b));
+      pool.emplace_back(next, 0.0f);
+      computed.emplace_back(size_t(tree.kind_count(level)), uint8_t{0});
     }
   }
-  return slot;
+  FloatSpan Row(int level, size_t kind) const {
+    const size_t b = begin[size_t(level)][kind];
+    return FloatSpan(pool[size_t(level)].data() + b, begin[size_t(level)][kind + 1] - b);
+  }
+};
+
+SolveSession::~SolveSession() = default;
+
+FloatSpan SolveSession::StepSafety(StepSafetyReference reference, int level, int64_t node, int vehicle) {
+  auto& rows = step_safety_[static_cast<int>(reference)][vehicle];
+  const size_t kind = size_t(tree_.KindIndex(level, node));
+  // filled: every kind's row is there (an empty one where the vehicle has no trajectory)
+  if (step_safety_filled_[static_cast<int>(reference)][vehicle]) return rows->Row(level, kind);
+  if (!rows) {
+    RequireWritable("step safety");
+    rows = std::make_unique<StepSafetyRows>(tree_, vehicle);
+  }
+  if (!rows->computed[size_t(level)][kind]) {
+    RequireWritable("step safety");
+    // computed at the kind's first node: a node like it has its trajectories and states in
+    // every number, so its row
+    const NodeView view = MakeNodeView(tree_, level, tree_.LikeNode(level, node));
+    ComputeStepSafety(reference, view, vehicle,
+                      &rows->pool[size_t(level)][rows->begin[size_t(level)][kind]]);
+    rows->computed[size_t(level)][kind] = 1;
+  }
+  return rows->Row(level, kind);
 }
 
 void SolveSession::FillStepSafety(StepSafetyReference reference, int vehicle) {
@@ -93,21 +116,21 @@ void SolveSession::FillStepSafety(StepSafetyReference reference, int vehicle) {
   RequireWritable("step safety");
   for (int level = 0; level < tree_.levels(); ++level)
     for (int64_t node = 0; node < tree_.node_count(level); ++node)
-      StepSafety(reference, level, node, vehicle);
+      if (tree_.LikeNode(level, node) == node) StepSafety(reference, level, node, vehicle);
   filled = true;
 }
 
-const std::vector<float>& SolveSession::FilledStepSafety(StepSafetyReference reference, int level,
-                                                         int64_t node, int vehicle) const {
+FloatSpan SolveSession::FilledStepSafety(StepSafetyReference reference, int level, int64_t node,
+                                         int vehicle) const {
   if (!step_safety_filled_[static_cast<int>(reference)][vehicle])
     throw std::logic_error("step safety read before FillStepSafety");
-  return step_safety_[static_cast<int>(reference)][vehicle]->at(level, node);
+  return step_safety_[static_cast<int>(reference)][vehicle]->Row(level, size_t(tree_.KindIndex(level, node)));
 }
 
-std::vector<float> SolveSession::ComputeStepSafety(StepSafetyReference reference, const NodeView& view, int j) const {
+void SolveSession::ComputeStepSafety(StepSafetyReference reference, const NodeView& view, int j,
+                                     float* out) const {
   const int n = tree_.vehicle_count();
   const int level = view.level;
-  std::vector<float> out(view.count[j], 1.0f);
   const GameSettings& game = tree_.scenario().game;
 
   // the others' constant-velocity motion over the step, when that is the reference
@@ -145,7 +168,6 @@ std::vector<float> SolveSession::ComputeStepSafety(StepSafetyReference reference
     }
     out[a] = static_cast<float>(s);
   }
-  return out;
 }
 
 }  // namespace gdch

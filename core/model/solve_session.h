@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/float_span.h"
 #include "core/base/type_tag.h"
 #include "core/model/behaviour_model.h"
 #include "core/model/node_view.h"
@@ -49,6 +50,7 @@ class SolveSession {
   SolveSession(const GameTree& tree, const ModelRegistry& registry);
   /// A session over `tree` with a registry of its own holding the built-in models.
   explicit SolveSession(const GameTree& tree);
+  ~SolveSession();
 
   const GameTree& tree() const { return tree_; }
   const ModelRegistry& registry() const { return registry_; }
@@ -61,8 +63,9 @@ class SolveSession {
   /// Step safety of each of `vehicle`'s trajectories at a node (by local index), as a
   /// non-strategic agent reads it: against the nearest other vehicle, taking the others'
   /// available trajectories in the best or worst case, or their constant-velocity motion.
-  const std::vector<float>& StepSafety(StepSafetyReference reference, int level, int64_t node,
-                                       int vehicle);
+  /// Kept once per kind of node (GameTree::KindIndex) in one pool per level, valid while the
+  /// session lives.
+  FloatSpan StepSafety(StepSafetyReference reference, int level, int64_t node, int vehicle);
   /// Computes StepSafety of `vehicle` at every node now (once; later calls return at once).
   /// It writes that vehicle's table alone, so different vehicles may be filled at once on
   /// different threads (PrepareRuns).
@@ -73,8 +76,8 @@ class SolveSession {
   }
   /// StepSafety after FillStepSafety(reference, vehicle): a read only, so several threads may
   /// call it at once. Throws std::logic_error when the vehicle was not filled.
-  const std::vector<float>& FilledStepSafety(StepSafetyReference reference, int level,
-                                             int64_t node, int vehicle) const;
+  FloatSpan FilledStepSafety(StepSafetyReference reference, int level, int64_t node,
+                            int vehicle) const;
 
   /// True when joint action a precedes b in the tie-break order: vehicles in increasing id,
   /// each compared by its trajectory's geometric key (maneuver, target speed, end of the
@@ -122,16 +125,17 @@ class SolveSession {
 
   // the session owning `own` (the built-in models)
   SolveSession(const GameTree& tree, std::unique_ptr<const ModelRegistry> own);
-  std::vector<float> ComputeStepSafety(StepSafetyReference reference, const NodeView& view,
-                                       int vehicle) const;
+  // writes StepSafety of `vehicle` at a node to out (view.count[vehicle] floats)
+  void ComputeStepSafety(StepSafetyReference reference, const NodeView& view, int vehicle,
+                         float* out) const;
+  struct StepSafetyRows;  // one vehicle's rows for one reference, by kind
 
   const GameTree& tree_;
   std::unique_ptr<const ModelRegistry> own_registry_;  // the built-in models, when its own
   const ModelRegistry& registry_;
   std::vector<std::vector<int>> ranks_;  // [vehicle][trajectory]
   std::vector<int> id_order_;            // vehicle indices by increasing id
-  std::array<std::array<std::unique_ptr<NodeTable<std::vector<float>>>, kMaxVehicles>, 3>
-      step_safety_;
+  std::array<std::array<std::unique_ptr<StepSafetyRows>, kMaxVehicles>, 3> step_safety_;
   std::array<std::array<bool, kMaxVehicles>, 3> step_safety_filled_{};
   std::vector<std::pair<const void*, std::unique_ptr<HolderBase>>> caches_;  // by TypeTag
   bool frozen_ = false;

@@ -34,7 +34,7 @@ bool StepAtRandom(std::mt19937_64& rng, SolveSession& session, StepSafetyReferen
   const NodeView view = MakeNodeView(tree, level, *node);
   if (view.actions == 0 || level + 1 == tree.levels()) return false;
   const int64_t action = static_cast<int64_t>(rng() % static_cast<uint64_t>(view.actions));
-  const std::vector<float>& s = session.StepSafety(reference, level, *node, j);
+  const FloatSpan s = session.StepSafety(reference, level, *node, j);
   const std::vector<Maneuver>& m = NodeManeuvers(tree, view, j);
   history->push_back({BestStepSafety(s, m), m[size_t(view.Local(j, action))]});
   *node = tree.Child(level, *node, action);
