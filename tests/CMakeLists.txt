@@ -38,6 +38,7 @@ add_executable(gdch_core_tests
   core/model/added_model_test.cpp
   core/model/path_value_test.cpp
   core/model/step_safety_test.cpp
+  core/model/robust_beliefs_test.cpp
   core/sim/escape_path_test.cpp
   core/sim/rollout_test.cpp
   core/data/dataset_readers_test.cpp

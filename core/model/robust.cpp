@@ -98,9 +98,9 @@ void RobustSolver::CollectSets(const NodeView& view, LeafPredictions* shared) {
         for (uint64_t bits = masks.masks[m] & AllTypes(types); bits != 0; bits &= bits - 1) {
           const int g = __builtin_ctzll(bits);
           // kept above the last level (the beliefs at the children tested them), else computed
-          const std::vector<int>* kept = &scratch_;
+          IndexSpan p;
           if (level + 1 < tree.levels()) {
-            kept = &beliefs_->Kept(level, view.node, j, m, g);
+            p = beliefs_->Kept(level, view.node, j, m, g);
           } else if (shared) {
             // another family's prediction from the same input, or this one's, kept for the next
             const int64_t input = beliefs_->LeafPredictionInput(view, j, m, g);
@@ -118,16 +118,16 @@ void RobustSolver::CollectSets(const NodeView& view, LeafPredictions* shared) {
               beliefs_->PredictInto(view, j, m, g, &entries[e].set);
               ++used;
             }
-            kept = &entries[e].set;
+            p = IndexSpan(entries[e].set.data(), entries[e].set.size());
           } else {
             beliefs_->PredictInto(view, j, m, g, &scratch_);
+            p = IndexSpan(scratch_.data(), scratch_.size());
           }
-          const std::vector<int>& p = *kept;
-          if (std::find(sets[j].begin(), sets[j].begin() + distinct, p) !=
-              sets[j].begin() + distinct)
+          if (std::any_of(sets[j].begin(), sets[j].begin() + distinct,
+                          [&](const std::vector<int>& s) { return p == s; }))
             continue;
           if (distinct == sets[j].size()) sets[j].emplace_back();
-          sets[j][distinct++] = p;
+          sets[j][distinct++].assign(p.begin(), p.end());
           cells[j].push_back({m, g});
         }
       }

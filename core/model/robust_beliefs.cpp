@@ -76,8 +76,13 @@ void RobustBeliefs::Fill(int j) {
   const int models = static_cast<int>(cell_models_.size());
   const int types = static_cast<int>(session_.type_grid().size());
   // is cell (m, g) consistent with `observed` played by j at the (parent) node?
+  // every cell of every node above the last level has a slot
+  const size_t cells = cell_models_.size() * session_.type_grid().size();
+  kept_[j] = std::make_unique<KeptPredictions>();
+  kept_[j]->span.assign(size_t(level_offset_.back()) * cells, IndexSpan());
+  kept_[j]->kept.assign(size_t(level_offset_.back()) * cells, 0);
   const CellTest test = [&](int level, int64_t node, int v, int m, int g, int observed) {
-    const std::vector<int>& p = Keep(level, node, v, m, g);
+    const IndexSpan p = Keep(level, node, v, m, g);
     if (options_.belief_rule == BeliefRule::kTrajectory)
       return std::binary_search(p.begin(), p.end(), observed);
     const NodeView view = MakeNodeView(tree, level, node);
@@ -109,22 +114,24 @@ uint64_t RobustBeliefs::KeptKey(int level, int64_t node, int m, int g) const {
   return uint64_t(level_offset_[level] + node) * cells + uint64_t(m) * types + uint64_t(g);
 }
 
-const std::vector<int>& RobustBeliefs::Keep(int level, int64_t node, int j, int m, int g) {
-  auto& kept = kept_[j];
+IndexSpan RobustBeliefs::Keep(int level, int64_t node, int j, int m, int g) {
+  if (level + 1 >= session_.tree().levels())
+    throw std::logic_error("robust predictions are kept above the last level only");
+  KeptPredictions& k = *kept_[j];
   const uint64_t key = KeptKey(level, node, m, g);
-  auto it = kept.find(key);
-  if (it == kept.end()) {
-    std::vector<int> p;
-    PredictInto(MakeNodeView(session_.tree(), level, node), j, m, g, &p);
-    it = kept.emplace(key, std::move(p)).first;
+  if (!k.kept[key]) {
+    PredictInto(MakeNodeView(session_.tree(), level, node), j, m, g, &k.scratch);
+    k.span[key] = k.arena.Store(k.scratch);
+    k.kept[key] = 1;
   }
-  return it->second;
+  return k.span[key];
 }
 
-const std::vector<int>& RobustBeliefs::Kept(int level, int64_t node, int j, int m, int g) const {
-  const auto it = kept_[j].find(KeptKey(level, node, m, g));
-  if (it == kept_[j].end()) throw std::logic_error("robust prediction read before it was kept");
-  return it->second;
+IndexSpan RobustBeliefs::Kept(int level, int64_t node, int j, int m, int g) const {
+  const KeptPredictions* k = kept_[j].get();
+  if (!k || level + 1 >= session_.tree().levels() || !k->kept[KeptKey(level, node, m, g)])
+    throw std::logic_error("robust prediction read before it was kept");
+  return k->span[KeptKey(level, node, m, g)];
 }
 
 void RobustBeliefs::PredictInto(const NodeView& view, int j, int m, int g,

@@ -6,9 +6,10 @@
 
 #include <cstdint>
 #include <string>
-#include <unordered_map>
+#include <memory>
 #include <vector>
 
+#include "core/base/index_arena.h"
 #include "core/model/consistent_cells.h"
 #include "core/model/level_k_options.h"
 #include "core/model/robust_options.h"
@@ -67,13 +68,23 @@ class RobustBeliefs {
   /// An impatient cell's prediction depends on its own waits on the way to the node too.
   static bool PredictsFromNodeAlone(int m) { return m != 2 && m < 5; }
   /// The prediction kept by Fill(j) at a node above the last level, for a cell consistent
-  /// with j's history there. Throws std::logic_error for one not kept.
-  const std::vector<int>& Kept(int level, int64_t node, int j, int m, int g) const;
+  /// with j's history there (valid as long as the beliefs). Throws std::logic_error for one
+  /// not kept.
+  IndexSpan Kept(int level, int64_t node, int j, int m, int g) const;
 
  private:
   // the prediction at a node above the last level, computed and kept on first use
-  const std::vector<int>& Keep(int level, int64_t node, int j, int m, int g);
+  IndexSpan Keep(int level, int64_t node, int j, int m, int g);
   uint64_t KeptKey(int level, int64_t node, int m, int g) const;
+  // the predictions about one vehicle kept above the last level: a span per KeptKey (every
+  // cell of every node there, flagged once kept) into one arena, instead of a hash map of
+  // vectors (an allocation per cell and node: the most memory of a deep tree's robust solve)
+  struct KeptPredictions {
+    std::vector<IndexSpan> span;  // [KeptKey]
+    std::vector<uint8_t> kept;    // [KeptKey]
+    IndexArena arena;
+    std::vector<int> scratch;     // a prediction before it is stored
+  };
 
   SolveSession& session_;
   double gamma_;
@@ -82,7 +93,7 @@ class RobustBeliefs {
   std::vector<int> patiences_;  // of the impatient cells m = 5, 6, ...
   ConsistentCellTracker tracker_;
   std::vector<int64_t> level_offset_;  // first flat node index of each level
-  std::vector<std::unordered_map<uint64_t, std::vector<int>>> kept_;  // [j] by KeptKey
+  std::vector<std::unique_ptr<KeptPredictions>> kept_;                 // [j], sized by Fill(j)
   std::vector<std::vector<const LevelKSolver*>> level1_;              // [j][g], session-owned
   std::vector<std::vector<const SubgamePerfect*>> equilibria_;        // [j][g], session-owned
   std::vector<char> prepared_, filled_;                               // [j]
