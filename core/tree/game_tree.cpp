@@ -633,12 +633,14 @@ int64_t GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
     rows += actions;
     for (int64_t row = row_begin; row < row_begin + actions; ++row) {
       for (int i = 0; i < n; ++i) traj[i] = first[i] + local[i];
-      // each vehicle's safety against the nearest other: the least u_s of its pairs
-      std::array<float, kMaxVehicles> step{}, continuation{};
-      std::fill(step.begin(), step.begin() + n, 1.0f);
-      std::fill(continuation.begin(), continuation.begin() + n, 1.0f);
-      float* out = step.data();
-      float* cont = last ? continuation.data() : nullptr;
+      // each vehicle's safety against the nearest other: the least u_s of its pairs, written
+      // in place, or with two vehicles (one float per row, RowWidth) beside it first
+      std::array<float, kMaxVehicles> step, continuation;
+      const bool in_place = row_width_ == n;
+      float* out = in_place ? &safety_edges_[k][RowSlot(row, 0)] : step.data();
+      float* cont = !last ? nullptr : in_place ? &continuation_safety_[RowSlot(row, 0)] : continuation.data();
+      std::fill(out, out + n, 1.0f);
+      if (cont) std::fill(cont, cont + n, 1.0f);
       for (int i = 0; i < n; ++i) {
         for (int j = i + 1; j < n; ++j) {
           const PairTable& t = pair_tables_[k][PairIndex(i, j, n)];
@@ -654,8 +656,10 @@ int64_t GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
           }
         }
       }
-      std::copy(out, out + row_width_, &safety_edges_[k][RowSlot(row, 0)]);
-      if (cont) std::copy(cont, cont + row_width_, &continuation_safety_[RowSlot(row, 0)]);
+      if (!in_place) {
+        safety_edges_[k][RowSlot(row, 0)] = out[0];
+        if (cont) continuation_safety_[RowSlot(row, 0)] = cont[0];
+      }
       for (int i = n - 1; i >= 0; --i) {
         if (++local[i] < count[i]) break;
         local[i] = 0;
