@@ -75,12 +75,12 @@ void RobustBeliefs::Fill(int j) {
   const GameTree& tree = session_.tree();
   const int models = static_cast<int>(cell_models_.size());
   const int types = static_cast<int>(session_.type_grid().size());
-  // is cell (m, g) consistent with `observed` played by j at the (parent) node?
   // every cell of every node above the last level has a slot
   const size_t cells = cell_models_.size() * session_.type_grid().size();
   kept_[j] = std::make_unique<KeptPredictions>();
   kept_[j]->span.assign(size_t(level_offset_.back()) * cells, IndexSpan());
   kept_[j]->kept.assign(size_t(level_offset_.back()) * cells, 0);
+  // is cell (m, g) consistent with `observed` played by j at the (parent) node?
   const CellTest test = [&](int level, int64_t node, int v, int m, int g, int observed) {
     const IndexSpan p = Keep(level, node, v, m, g);
     if (options_.belief_rule == BeliefRule::kTrajectory)

@@ -5,8 +5,8 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/base/index_arena.h"
@@ -77,8 +77,8 @@ class RobustBeliefs {
   IndexSpan Keep(int level, int64_t node, int j, int m, int g);
   uint64_t KeptKey(int level, int64_t node, int m, int g) const;
   // the predictions about one vehicle kept above the last level: a span per KeptKey (every
-  // cell of every node there, flagged once kept) into one arena, instead of a hash map of
-  // vectors (an allocation per cell and node: the most memory of a deep tree's robust solve)
+  // cell of every node there, flagged once kept) into one arena (an allocation per cell and
+  // node would be the most memory of a deep tree's robust solve)
   struct KeptPredictions {
     std::vector<IndexSpan> span;  // [KeptKey]
     std::vector<uint8_t> kept;    // [KeptKey]
