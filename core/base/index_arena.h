@@ -7,33 +7,9 @@
 #include <memory>
 #include <vector>
 
+#include "core/base/const_span.h"
+
 namespace gdch {
-
-/// A run of ints stored in an IndexArena (valid while the arena lives), read like a const
-/// vector.
-class IndexSpan {
- public:
-  IndexSpan() = default;
-  IndexSpan(const int* data, size_t size) : data_(data), size_(size) {}
-  const int* begin() const { return data_; }
-  const int* end() const { return data_ + size_; }
-  size_t size() const { return size_; }
-  bool empty() const { return size_ == 0; }
-  int front() const { return data_[0]; }
-  int operator[](size_t k) const { return data_[k]; }
-  std::vector<int> ToVector() const { return std::vector<int>(begin(), end()); }
-  friend bool operator==(const IndexSpan& a, const IndexSpan& b) {
-    return std::equal(a.begin(), a.end(), b.begin(), b.end());
-  }
-  friend bool operator==(const IndexSpan& a, const std::vector<int>& b) {
-    return std::equal(a.begin(), a.end(), b.begin(), b.end());
-  }
-  friend bool operator!=(const IndexSpan& a, const IndexSpan& b) { return !(a == b); }
-
- private:
-  const int* data_ = nullptr;
-  size_t size_ = 0;
-};
 
 /// Append-only storage of many short runs of ints: each run is copied into the current
 /// block, blocks grow from 256 to 16,384 ints (a larger run gets a block of its own), and

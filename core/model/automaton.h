@@ -7,7 +7,7 @@
 #include <tuple>
 #include <vector>
 
-#include "core/base/float_span.h"
+#include "core/base/const_span.h"
 #include "core/model/model_options.h"
 #include "core/scenario/scenario.h"
 

@@ -129,9 +129,10 @@ IndexSpan RobustBeliefs::Keep(int level, int64_t node, int j, int m, int g) {
 
 IndexSpan RobustBeliefs::Kept(int level, int64_t node, int j, int m, int g) const {
   const KeptPredictions* k = kept_[j].get();
-  if (!k || level + 1 >= session_.tree().levels() || !k->kept[KeptKey(level, node, m, g)])
+  const uint64_t key = KeptKey(level, node, m, g);
+  if (!k || level + 1 >= session_.tree().levels() || !k->kept[key])
     throw std::logic_error("robust prediction read before it was kept");
-  return k->span[KeptKey(level, node, m, g)];
+  return k->span[key];
 }
 
 void RobustBeliefs::PredictInto(const NodeView& view, int j, int m, int g,

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/base/float_span.h"
+#include "core/base/const_span.h"
 #include "core/base/type_tag.h"
 #include "core/model/behaviour_model.h"
 #include "core/model/node_view.h"
