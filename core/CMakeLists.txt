@@ -61,7 +61,6 @@ gdch_add_module(utility
 gdch_add_module(tree
   SOURCES tree/vehicle_lattice.cpp tree/tree_budget.cpp tree/game_tree.cpp
           tree/packed_samples.cpp tree/sample_gap.cpp tree/tree_summary.cpp
-          tree/like_nodes.cpp
   DEPENDS traj utility)
 
 gdch_add_module(model

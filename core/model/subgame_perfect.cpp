@@ -292,8 +292,8 @@ constexpr int64_t kLeafAhead = 4;
 void SubgamePerfect::SolveLeafNode(const NodeView& view, NodeScratch& scratch) {
   const int last = tree_.levels() - 1;
   const size_t slot = Slot(last, view.node);
-  selected_[last][slot] = Analyse(view, scratch, false);
-  equilibria_[last][slot] = static_cast<int64_t>(scratch.equilibria_count);
+  selected_[last][slot] = static_cast<int32_t>(Analyse(view, scratch, false));
+  equilibria_[last][slot] = static_cast<int32_t>(scratch.equilibria_count);
 }
 
 void SubgamePerfect::Solve(LeafBuffer& buffer) {
@@ -366,8 +366,8 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
         continue;
       }
       const int64_t selected = Analyse(view, scratch, false);
-      selected_[level][size_t(node)] = selected;
-      equilibria_[level][size_t(node)] = static_cast<int64_t>(scratch.equilibria_count);
+      selected_[level][size_t(node)] = static_cast<int32_t>(selected);
+      equilibria_[level][size_t(node)] = static_cast<int32_t>(scratch.equilibria_count);
       for (int i = 0; i < n; ++i) value[i] = ActionValue(view, selected, i);
     }
   }

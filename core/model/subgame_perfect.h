@@ -151,8 +151,9 @@ class SubgamePerfect {
   std::vector<double> types_;
   std::vector<ValueRule> rules_;
   std::vector<const LeafBestResponses*> responses_;  // by vehicle, for its type (session-owned)
-  std::vector<std::vector<int64_t>> selected_;       // [level][Slot]
-  std::vector<std::vector<int64_t>> equilibria_;     // [level][Slot] number of pure equilibria
+  // (32 bits: a node's joint actions are fewer than 2^31, GameTree::Index)
+  std::vector<std::vector<int32_t>> selected_;       // [level][Slot]
+  std::vector<std::vector<int32_t>> equilibria_;     // [level][Slot] number of pure equilibria
   std::vector<std::vector<PathValue>> values_;       // [level][node * N + i], levels above the last
   // while the constructor runs: the last level's values by kind, in the LeafBuffer
   const std::vector<PathValue>* leaf_values_ = nullptr;

@@ -178,6 +178,10 @@ void GameTree::Index() {
   for (int k = 0; k < levels_; ++k) {
     int64_t nodes = 1;
     for (int i = 0; i < n; ++i) nodes *= lattices_[i].level_node_count(k);
+    // a level's nodes and kinds are numbered in 32 bits (KindIndex, nodes_by_kind)
+    if (nodes > int64_t(std::numeric_limits<uint32_t>::max()))
+      throw ResourceError("level " + std::to_string(k) + " of the game tree has " + std::to_string(nodes) +
+                          " joint nodes, more than a level can number (2^32 - 1)");
     node_count_[k] = nodes;
     edge_begin_[k].resize(node_count_[k] + 1);
     node_members_[k].resize(size_t(nodes) * n);
@@ -194,6 +198,10 @@ void GameTree::Index() {
       }
       int64_t actions = 1;
       for (int i = 0; i < n; ++i) actions *= lattices_[i].nodes()[members[i]].trajectory_count;
+      // a node's joint actions are numbered in 31 bits (the models' selections)
+      if (actions > int64_t(std::numeric_limits<int32_t>::max()))
+        throw ResourceError("a joint node at level " + std::to_string(k) + " of the game tree has " +
+                            std::to_string(actions) + " joint actions, more than a node can number (2^31 - 1)");
       offset += actions;
     }
     edge_begin_[k][node_count_[k]] = offset;
@@ -373,6 +381,22 @@ void GameTree::IndexUtilityRows() {
     }
     row_count_[k] = rows;
     kind_count_[k] = kinds;
+  }
+  IndexNodesByKind();
+}
+
+void GameTree::IndexNodesByKind() {
+  nodes_by_kind_.assign(levels_, {});
+  for (int k = 0; k < levels_; ++k) {
+    // counting sort by kind index (kinds are numbered in the order of their first nodes)
+    const std::vector<uint32_t>& kind = kind_index_[k];
+    std::vector<uint32_t> begin(size_t(kind_count_[k]) + 1, 0);
+    for (const uint32_t c : kind) ++begin[size_t(c) + 1];
+    for (size_t c = 1; c < begin.size(); ++c) begin[c] += begin[c - 1];
+    std::vector<uint32_t>& order = nodes_by_kind_[k];
+    order.resize(kind.size());
+    for (size_t node = 0; node < kind.size(); ++node)
+      order[begin[kind[node]]++] = static_cast<uint32_t>(node);
   }
 }
 
@@ -773,6 +797,7 @@ size_t GameTree::memory_bytes() const {
   for (const auto& e : edge_begin_) bytes += e.size() * sizeof(int64_t);
   for (const auto& r : utility_row_) bytes += r.size() * sizeof(int64_t);
   for (const auto& r : kind_index_) bytes += r.size() * sizeof(uint32_t);
+  for (const auto& r : nodes_by_kind_) bytes += r.size() * sizeof(uint32_t);
   for (const VehicleLattice& l : lattices_) bytes += l.memory_bytes();
   return bytes;
 }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/base/const_span.h"
 #include "core/base/huge_page_allocator.h"
 #include "core/scenario/scenario.h"
 #include "core/scenario/world.h"
@@ -113,6 +114,11 @@ class GameTree {
   int64_t KindIndex(int level, int64_t node) const { return kind_index_[level][size_t(node)]; }
   /// The number of kinds of joint nodes at `level` (KindIndex is below it).
   int64_t kind_count(int level) const { return kind_count_[level]; }
+  /// The joint nodes of `level` grouped by kind: each kind's first node, followed at once by
+  /// the nodes like it, in increasing order within each kind and the kinds in the order of
+  /// their first nodes (node_count(level) of them). Kept with the tree: a solver that visits
+  /// a level kind by kind reads it instead of sorting the level again.
+  ConstSpan<uint32_t> nodes_by_kind(int level) const { return nodes_by_kind_[level]; }
 
   /// The row of a node's first joint action in the level's edge safeties: action a of the
   /// node is row utility_row + a. Like nodes (LikeNode) share their rows, so the tables hold
@@ -203,6 +209,7 @@ class GameTree {
   // then each node's utility row (a kind's rows follow the kinds before it)
   void IndexLikeNodes(bool identity);
   void IndexUtilityRows();
+  void IndexNodesByKind();
   // sizes every pair table over the distinct sequences and allocates their common store
   void LayOutPairTables();
   // every trajectory its own sequence (a synthetic game's utilities are arbitrary per
@@ -230,6 +237,7 @@ class GameTree {
   std::vector<std::vector<int64_t>> like_node_;            // [level][node]
   std::vector<std::vector<uint32_t>> kind_index_;          // [level][node]
   std::vector<int64_t> kind_count_;                        // [level]
+  std::vector<std::vector<uint32_t>> nodes_by_kind_;       // [level][position]
   std::vector<std::vector<int64_t>> utility_row_;          // [level][node]
   std::vector<int64_t> row_count_;                         // [level] rows of the edge tables
   std::vector<std::vector<PairTable>> pair_tables_;        // [level][pair]

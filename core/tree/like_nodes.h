@@ -35,16 +35,12 @@ void ForEachNodeByKind(const GameTree& tree, int level, First first, Like like) 
   ForEachNodeByKind(tree, level, 0, tree.node_count(level), first, like);
 }
 
-/// The joint nodes of `level` grouped by kind: each kind's first node, followed at once by the
-/// nodes like it, in increasing order within each kind (and the kinds by their first node).
-std::vector<int64_t> NodesByKind(const GameTree& tree, int level);
-
-/// visit(kind, node) for every joint node of `level` in NodesByKind order (`kind` == `node` at
-/// a kind's first node): a solver keeps what it computed at a kind's first node for the nodes
-/// that follow.
+/// visit(kind, node) for every joint node of `level` in GameTree::nodes_by_kind order
+/// (`kind` == `node` at a kind's first node): a solver keeps what it computed at a kind's
+/// first node for the nodes that follow.
 template <typename Visit>
 void VisitByKind(const GameTree& tree, int level, Visit visit) {
-  for (const int64_t node : NodesByKind(tree, level)) visit(tree.LikeNode(level, node), node);
+  for (const uint32_t node : tree.nodes_by_kind(level)) visit(tree.LikeNode(level, node), int64_t(node));
 }
 
 /// True when `node` of `level` is the first of its kind.

@@ -74,8 +74,13 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
   const int chunks = std::min(a.chunks(qa), b.chunks(qb));
   const ChunkBox* box_a = a.boxes(qa);
   const ChunkBox* box_b = b.boxes(qb);
+  // the test below only fails more as the nearest distance falls, so the scan stops at the
+  // first chunk pair clearly within reach (below `within_d2`, with a margin far above the
+  // rounding of the square root): a near pair is known near without reading all its boxes
+  const double reach_m = centre_kind ? far_m : far_m + radii;
+  const double within_d2 = reach_m > 0.0 ? reach_m * reach_m * (1.0 - 1e-9) : 0.0;
   double nearest_d2 = kInfinity;
-  for (int c = 0; c < chunks; ++c) {
+  for (int c = 0; c < chunks && nearest_d2 >= within_d2; ++c) {
     const double dx =
         std::max({0.0, box_a[c].min_x - box_b[c].max_x, box_b[c].min_x - box_a[c].max_x});
     const double dy =

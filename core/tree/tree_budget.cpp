@@ -49,7 +49,7 @@ double TreeBytes(int vehicles, const std::vector<double>& rows_per_level,
 double NodeIndexBytes(int vehicles, const std::vector<double>& nodes_per_level) {
   double nodes = 0.0;
   for (double count : nodes_per_level) nodes += count;
-  return nodes * (3 * sizeof(int64_t) + vehicles * sizeof(int));
+  return nodes * (3 * sizeof(int64_t) + vehicles * sizeof(int) + 2 * sizeof(uint32_t));
 }
 
 TreeSizeEstimate UpperBoundTreeSize(const Scenario& s) {

@@ -34,7 +34,8 @@ int RowWidth(int vehicles);
 /// (see GameTree and VehicleLattice).
 double TreeBytes(int vehicles, const std::vector<double>& rows_per_level,
                  const std::vector<std::vector<double>>& trajectories_per_level, const GameSettings& game);
-/// Bytes of the tree's per-node index: each node's first edge, members, like node and row.
+/// Bytes of the tree's per-node index: each node's first edge, members, like node, row, kind
+/// number and place in the by-kind order.
 double NodeIndexBytes(int vehicles, const std::vector<double>& nodes_per_level);
 
 /// Upper bound from the counts: vehicle i has at most (wait + proceed)^(k+1) trajectories at

@@ -424,7 +424,7 @@ TEST_CASE("visiting by kind: every node once, each kind's first before the nodes
       CHECK(std::count(seen.begin(), seen.end(), 1) == nodes);
       // by kind: a permutation whose kinds are contiguous, each opened by its first node, in
       // increasing order within a kind
-      const std::vector<int64_t> order = NodesByKind(tree, level);
+      const ConstSpan<uint32_t> order = tree.nodes_by_kind(level);
       REQUIRE(int64_t(order.size()) == nodes);
       std::set<int64_t> closed;
       int64_t kinds = 0, current = -1, previous = -1;
