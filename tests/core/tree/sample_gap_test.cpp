@@ -1,8 +1,10 @@
 // The packed gap kernel against the plain one, and the tree's use of it.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include "core/geom/footprint.h"
@@ -65,6 +67,19 @@ TEST_CASE(
     for (const bool centre_kind : {false, true}) {
       const double far_m = centre_kind ? 30.0 : 7.0;
       const BoundedGap g = MinGapPacked(pa, trial, va, pb, trial, vb, far_m, centre_kind, radii);
+      // far exactly when the nearest pair of same-chunk boxes says so (every box read: the
+      // kernel may stop early, never decide otherwise)
+      double nearest = std::numeric_limits<double>::infinity();
+      const int chunks = std::min(pa.chunks(trial), pb.chunks(trial));
+      for (int c = 0; c < chunks; ++c) {
+        const ChunkBox &x = pa.boxes(trial)[c], &y = pb.boxes(trial)[c];
+        const double dx = std::max({0.0, x.min_x - y.max_x, y.min_x - x.max_x});
+        const double dy = std::max({0.0, x.min_y - y.max_y, y.min_y - x.max_y});
+        nearest = std::min(nearest, std::hypot(dx, dy));
+      }
+      const double bound = std::max(0.0, nearest - 1e-9) - (centre_kind ? 0.0 : radii);
+      // (hypot and the kernel's square root of the sum may differ in the last bit)
+      if (std::abs(bound - far_m) > 1e-12) CHECK(g.far == (bound >= far_m));
       if (g.far) {
         ++far;
         // far is a promise about every sample: no centre distance (less the radii) below far_m
