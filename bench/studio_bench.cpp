@@ -1,6 +1,6 @@
 // The studio's frame (building the whole UI and its draw lists, no GL), an edit replayed
 // through AppState until its solution is current, and the match rate and the population
-// estimate over synthetic games.
+// estimate over synthetic games, and the trees of a match's games.
 // Lattices are in the names.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -16,6 +16,7 @@
 #include "core/model/model_spec.h"
 #include "core/data/synthetic_traffic.h"
 #include "core/io/scenario_json.h"
+#include "core/tree/game_tree.h"
 
 namespace {
 
@@ -111,6 +112,29 @@ BENCHMARK_CAPTURE(MatchRate, games_1000_4w4p_4models, 1000, std::vector<std::str
 BENCHMARK_CAPTURE(MatchRate, games_1678_4w4p_all_models, 1678, BuiltinModels().Names())
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+
+// the trees a match builds: every game of 40 synthetic ones, one after another on one
+// thread, as each of the match's threads builds its games' trees (the half of a match's time
+// that does not depend on the models)
+void MatchTrees(benchmark::State& bench) {
+  SynthOptions o;
+  o.games = 40;
+  o.seed = 3;
+  o.models = {"ac", "nac"};
+  const SynthResult synth = SynthesizeTraffic(o, 10.0);
+  std::vector<Scenario> scenarios;
+  for (ExtractedGame& g : ExtractGames(synth.recording, ExtractionOptions{}).games)
+    scenarios.push_back(std::move(g.scenario));
+  for (auto _ : bench)
+    for (const Scenario& s : scenarios) {
+      const GameTree tree(s, 1);
+      benchmark::DoNotOptimize(tree.memory_bytes());
+    }
+  bench.counters["games"] = static_cast<double>(scenarios.size());
+  bench.counters["trees_per_s"] = benchmark::Counter(static_cast<double>(scenarios.size()),
+                                                     benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(MatchTrees)->Unit(benchmark::kMillisecond);
 
 // the population estimate over 1,000 synthetic games of a known mixture: every model (a bare
 // impatient is its patiences) at the 5 types, each game solved once for the match and the

@@ -655,14 +655,16 @@ int64_t GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
     // odometer over the joint actions, vehicle n-1 fastest
     const int64_t row_begin = utility_row_[k][size_t(node)], actions = action_count(k, node);
     rows += actions;
+    if (n == 2) {
+      WritePairRows(k, row_begin, first, count, step_row, continuation_row);
+      continue;
+    }
     for (int64_t row = row_begin; row < row_begin + actions; ++row) {
       for (int i = 0; i < n; ++i) traj[i] = first[i] + local[i];
       // each vehicle's safety against the nearest other: the least u_s of its pairs, written
-      // in place, or with two vehicles (one float per row, RowWidth) beside it first
-      std::array<float, kMaxVehicles> step, continuation;
-      const bool in_place = row_width_ == n;
-      float* out = in_place ? &safety_edges_[k][RowSlot(row, 0)] : step.data();
-      float* cont = !last ? nullptr : in_place ? &continuation_safety_[RowSlot(row, 0)] : continuation.data();
+      // in place (a row holds every vehicle's with more than two, RowWidth)
+      float* out = &safety_edges_[k][RowSlot(row, 0)];
+      float* cont = last ? &continuation_safety_[RowSlot(row, 0)] : nullptr;
       std::fill(out, out + n, 1.0f);
       if (cont) std::fill(cont, cont + n, 1.0f);
       for (int i = 0; i < n; ++i) {
@@ -680,10 +682,6 @@ int64_t GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
           }
         }
       }
-      if (!in_place) {
-        safety_edges_[k][RowSlot(row, 0)] = out[0];
-        if (cont) continuation_safety_[RowSlot(row, 0)] = cont[0];
-      }
       for (int i = n - 1; i >= 0; --i) {
         if (++local[i] < count[i]) break;
         local[i] = 0;
@@ -691,6 +689,31 @@ int64_t GameTree::BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end) {
     }
   }
   return rows;
+}
+
+void GameTree::WritePairRows(int k, int64_t row_begin, const std::array<int, kMaxVehicles>& first,
+                             const std::array<int, kMaxVehicles>& count,
+                             const std::array<const int*, kMaxVehicles>& step_row,
+                             const std::array<const int*, kMaxVehicles>& continuation_row) {
+  // two vehicles: a row is one float of each safety, the pair's u_s, as the general loop
+  // writes it (the least of 1 and the pair's), vehicle 1 fastest
+  const bool last = k + 1 == levels_;
+  const PairTable& step = pair_tables_[k][PairIndex(0, 1, 2)];
+  const float* step_values = static_cast<const GameTree&>(*this).Values(step);
+  const float* continuation_values =
+      last ? static_cast<const GameTree&>(*this).Values(continuation_tables_[PairIndex(0, 1, 2)]) : nullptr;
+  const int64_t continuation_cols = last ? continuation_tables_[PairIndex(0, 1, 2)].cols : 0;
+  float* out = &safety_edges_[k][RowSlot(row_begin, 0)];
+  float* cont = last ? &continuation_safety_[RowSlot(row_begin, 0)] : nullptr;
+  for (int a = 0; a < count[0]; ++a) {
+    const float* step_of_a = step_values + size_t(step_row[0][first[0] + a]) * step.cols;
+    for (int b = 0; b < count[1]; ++b) *out++ = std::min(1.0f, step_of_a[step_row[1][first[1] + b]]);
+    if (!last) continue;
+    const float* continuation_of_a =
+        continuation_values + size_t(continuation_row[0][first[0] + a]) * continuation_cols;
+    for (int b = 0; b < count[1]; ++b)
+      *cont++ = std::min(1.0f, continuation_of_a[continuation_row[1][first[1] + b]]);
+  }
 }
 
 // [SECTION] accessors

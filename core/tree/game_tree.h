@@ -1,6 +1,7 @@
 // The game tree of N vehicles with its raw (type-independent) utilities.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -220,6 +221,12 @@ class GameTree {
   // the edges of nodes [node_begin, node_end) of level k (BuildEdges runs blocks in parallel)
   // (the number of rows written)
   int64_t BuildEdgeBlock(int k, int64_t node_begin, int64_t node_end);
+  // with two vehicles, a node's rows from its trajectories (`first`, `count` by vehicle) and
+  // their distinct sequences' rows in the pair tables
+  void WritePairRows(int k, int64_t row_begin, const std::array<int, kMaxVehicles>& first,
+                     const std::array<int, kMaxVehicles>& count,
+                     const std::array<const int*, kMaxVehicles>& step_row,
+                     const std::array<const int*, kMaxVehicles>& continuation_row);
 
   Scenario scenario_;
   World world_;
