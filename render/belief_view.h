@@ -23,8 +23,10 @@ struct BeliefHistory {
 
 /// Two cell models or fewer (l1): the consistent types of each model as markers on a type
 /// axis over time, with the consistent interval as a bar. More (robust): per level, a grid of
-/// models (rows) x types (columns), consistent cells filled. Tags: "belief:LEVEL:MODEL:TYPE"
-/// for every consistent cell, "reset:LEVEL".
+/// models (rows) x types (columns), consistent cells filled. Type sizes follow the figure's
+/// height. Tags: "belief:LEVEL:MODEL:TYPE" for every consistent cell, "reset:LEVEL",
+/// "axis:type" and "axis:time" (the axis titles), and with two models or fewer a legend
+/// above the plot: "legend:swatch:MODEL" (in the model's colour) and "legend:MODEL".
 Scene BuildBeliefView(const BeliefHistory& history, int width_px, int height_px);
 
 }  // namespace gdch::render

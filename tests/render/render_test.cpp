@@ -1,6 +1,7 @@
 // The render layer on Mesa without a display (DISPLAY is unset by scripts/test.sh).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cmath>
 #include <cstdlib>
@@ -243,6 +244,31 @@ TEST_CASE("belief views mark exactly the consistent cells") {
   CHECK(interval.Count("belief:1:nac:0.5") == 1);
   CHECK(interval.Count("belief:2:ac:-1") == 0);
   CHECK(interval.Count("interval:") == 5);  // every model-level with two types or more
+  // a legend above the plot (every marker below it): a swatch in each model's colour by
+  // its name; both axes titled; the type sizes follow the figure
+  auto tagged = [](const Scene& scene, const std::string& tag) -> const Primitive* {
+    for (const Primitive& p : scene.items)
+      if (p.tag == tag) return &p;
+    return nullptr;
+  };
+  double highest_marker = 0.0;
+  for (const Primitive& p : interval.items)
+    if (p.tag.rfind("belief:", 0) == 0) highest_marker = std::max(highest_marker, p.points[0].y());
+  for (const char* model : {"ac", "nac"}) {
+    CAPTURE(model);
+    const Primitive* swatch = tagged(interval, std::string("legend:swatch:") + model);
+    const Primitive* name = tagged(interval, std::string("legend:") + model);
+    REQUIRE(swatch);
+    REQUIRE(name);
+    CHECK(swatch->color == Palette().Vehicle(std::string(model) == "ac" ? 0 : 2));
+    CHECK(swatch->points[0].x() < name->points[0].x());
+    CHECK(swatch->points[0].y() > highest_marker);
+    CHECK(name->points[0].y() - name->text_size_px > highest_marker);  // (a text hangs from its top)
+  }
+  CHECK(tagged(interval, "axis:type"));
+  CHECK(tagged(interval, "axis:time"));
+  CHECK(tagged(interval, "legend:ac")->text_size_px == 12.0);
+  CHECK(tagged(BuildBeliefView(h, 1200, 900), "legend:ac")->text_size_px == 18.0);
   h.models = {"ac", "nac", "l1", "sspe", "mspe"};
   h.masks = {{31, 31, 31, 31, 31}, {1, 0, 0, 2, 0}};
   h.resets = {false, true};
@@ -250,6 +276,11 @@ TEST_CASE("belief views mark exactly the consistent cells") {
   CHECK(grid.Count("belief:") == 25 + 2);
   CHECK(grid.Count("belief:1:sspe:-0.5") == 1);
   CHECK(grid.Count("reset:1") == 1);
+  // the grids say what their fills mean
+  CHECK(grid.Count("legend:swatch:consistent") == 1);
+  CHECK(grid.Count("legend:swatch:ruled_out") == 1);
+  for (const Primitive& p : grid.items)
+    if (p.tag == "legend:swatch:consistent") CHECK(p.color == Palette().Vehicle(0));
 }
 
 TEST_CASE("tree view: one node per reached node, one edge to each from its parent") {
