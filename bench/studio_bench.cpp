@@ -82,8 +82,9 @@ BENCHMARK_CAPTURE(StudioEdit, ic_compare_models, std::string("ic"), std::string(
 BENCHMARK_CAPTURE(StudioEdit, lt_scenario_models, std::string("lt"), std::string(""), false)
     ->Unit(benchmark::kMillisecond);
 
-// match rate of the non-strategic models over synthetic games (4 + 4 trajectories)
-void MatchRate(benchmark::State& bench, int games, const std::vector<std::string>& models) {
+// the games extracted from `games` synthetic INTERACTION games at 10 Hz (ac and nac drivers,
+// seed 3; 4 + 4 trajectories)
+std::vector<Scenario> SyntheticMatchGames(int games) {
   SynthOptions o;
   o.games = games;
   o.seed = 3;
@@ -92,6 +93,12 @@ void MatchRate(benchmark::State& bench, int games, const std::vector<std::string
   std::vector<Scenario> scenarios;
   for (ExtractedGame& g : ExtractGames(synth.recording, ExtractionOptions{}).games)
     scenarios.push_back(std::move(g.scenario));
+  return scenarios;
+}
+
+// match rate of the non-strategic models over synthetic games (4 + 4 trajectories)
+void MatchRate(benchmark::State& bench, int games, const std::vector<std::string>& models) {
+  const std::vector<Scenario> scenarios = SyntheticMatchGames(games);
   MatchOptions mo;
   mo.models = models;
   for (auto _ : bench) {
@@ -117,14 +124,7 @@ BENCHMARK_CAPTURE(MatchRate, games_1678_4w4p_all_models, 1678, BuiltinModels().N
 // thread, as each of the match's threads builds its games' trees (the half of a match's time
 // that does not depend on the models)
 void MatchTrees(benchmark::State& bench) {
-  SynthOptions o;
-  o.games = 40;
-  o.seed = 3;
-  o.models = {"ac", "nac"};
-  const SynthResult synth = SynthesizeTraffic(o, 10.0);
-  std::vector<Scenario> scenarios;
-  for (ExtractedGame& g : ExtractGames(synth.recording, ExtractionOptions{}).games)
-    scenarios.push_back(std::move(g.scenario));
+  const std::vector<Scenario> scenarios = SyntheticMatchGames(40);
   for (auto _ : bench)
     for (const Scenario& s : scenarios) {
       const GameTree tree(s, 1);
