@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <tuple>
 
 #include "render/primitives.h"
 
@@ -32,6 +31,9 @@ Primitive RightAligned(const Vec2& at, const std::string& text, double size_px, 
   p.align_right = true;
   return p;
 }
+
+// the fill of a grid cell that is not consistent
+constexpr Color kRuledOut{230, 230, 230, 255};
 
 // the colour of cell model m on the type axis
 Color ModelColor(int m) { return Palette().Vehicle(m == 0 ? 0 : 2); }
@@ -140,18 +142,23 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
   const double grid_title_top = std::min(axis_title_top, bottom + models * cell + 1.3 * text.tick + 1.8 * text.label);
   scene.Add(MakeText(Vec2(20, grid_title_top), "cell model (rows) x type of " + h.about + " (columns)", text.label,
                      "axis:type"));
+  // (right to left: the key's entries end at the right margin)
+  struct KeyEntry {
+    const char* label;
+    const char* name;  // of the tags "legend:NAME" and "legend:swatch:NAME"
+    Color color;
+  };
   double key_x = width - right;
-  for (const auto& [label, color, tag] :
-       {std::tuple<const char*, Color, const char*>{"ruled out", Color{230, 230, 230, 255}, "legend:ruled_out"},
-        {"consistent", Palette().Vehicle(0), "legend:consistent"}}) {
-    scene.Add(RightAligned(Vec2(key_x, grid_title_top), label, text.label, tag));
-    key_x -= TextWidth(std::string(label).size(), text.label) + 0.4 * text.label;
+  for (const KeyEntry& entry : {KeyEntry{"ruled out", "ruled_out", kRuledOut},
+                                KeyEntry{"consistent", "consistent", Palette().Vehicle(0)}}) {
+    scene.Add(RightAligned(Vec2(key_x, grid_title_top), entry.label, text.label, std::string("legend:") + entry.name));
+    key_x -= TextWidth(std::string(entry.label).size(), text.label) + 0.4 * text.label;
     const double side = 0.8 * text.label, y = grid_title_top - 0.1 * text.label;
     Primitive key;
     key.kind = PrimitiveKind::kPolygon;
     key.points = {{key_x - side, y - side}, {key_x, y - side}, {key_x, y}, {key_x - side, y}};
-    key.color = color;
-    key.tag = std::string("legend:swatch:") + (tag + 7);
+    key.color = entry.color;
+    key.tag = std::string("legend:swatch:") + entry.name;
     scene.Add(key);
     key_x -= side + 1.2 * text.label;
   }
@@ -170,7 +177,7 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
         Primitive r;
         r.kind = PrimitiveKind::kPolygon;
         r.points = {{x, y1 - cell + 1}, {x + cell - 1, y1 - cell + 1}, {x + cell - 1, y1}, {x, y1}};
-        r.color = on ? Palette().Vehicle(0) : Color{230, 230, 230, 255};
+        r.color = on ? Palette().Vehicle(0) : kRuledOut;
         r.tag = on ? "belief:" + std::to_string(k) + ":" + h.models[m] + ":" + Num(h.type_grid[g]) : "empty";
         scene.Add(r);
       }
