@@ -72,14 +72,14 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
   const TextSizes text(height);
   // margins: the title, legend and axis title above; the level labels and time axis below
   const double left = 20 + TextWidth(5, text.tick) + 0.8 * text.label, right = 30;
-  const double top = 4.2 * text.label, bottom = 3.6 * text.label;
+  const double top = 4.6 * text.label, bottom = 3.6 * text.label;
   const double w = width - left - right, hgt = height - bottom - top;
   // (texts hang from their anchors: y is a text's top)
   scene.Add(MakeText(Vec2(20, height - 0.8 * text.title), h.observer + " believes about " + h.about,
                      text.title, "title"));
   scene.Add(MakeText(Vec2(left + 0.5 * w - TextWidth(13, text.label) / 2, bottom - 1.9 * text.label),
                      "decision time", text.label, "axis:time"));
-  const double axis_title_top = height - top + 1.5 * text.label;
+  const double axis_title_top = height - top + 1.9 * text.label;
   auto level_label = [&](int k) { return "t = " + Num(k * h.dt_p_s) + " s"; };
   if (models <= 2) {
     // type axis (y) over decision levels (x); one column of markers per model per level

@@ -3,12 +3,12 @@
 // so the session keeps one per belief family and the level-k solvers share it.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <utility>
 #include <vector>
 
+#include "core/base/const_span.h"
 #include "core/model/automaton.h"
 #include "core/model/consistent_cells.h"
 #include "core/model/level_k_options.h"
@@ -19,24 +19,7 @@ namespace gdch {
 
 /// Flags by local index of a vehicle's actions at a node, nonzero where believed: a view of
 /// its family's tables (LevelKBeliefs), valid as long as they are.
-class BelievedFlags {
- public:
-  BelievedFlags() = default;
-  BelievedFlags(const char* data, size_t size) : data_(data), size_(size) {}
-  size_t size() const { return size_; }
-  bool empty() const { return size_ == 0; }
-  char operator[](size_t k) const { return data_[k]; }
-  const char* begin() const { return data_; }
-  const char* end() const { return data_ + size_; }
-  friend bool operator==(const BelievedFlags& a, const BelievedFlags& b) {
-    return std::equal(a.begin(), a.end(), b.begin(), b.end());
-  }
-  friend bool operator!=(const BelievedFlags& a, const BelievedFlags& b) { return !(a == b); }
-
- private:
-  const char* data_ = nullptr;
-  size_t size_ = 0;
-};
+using BelievedFlags = ConstSpan<char>;
 
 /// The beliefs of one family (level, belief rule, step-safety reference, and the response for
 /// k > 1): about vehicle j at a node, the cells (ac, nac) for k = 1 or (l<k-1>) for k > 1

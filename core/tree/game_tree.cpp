@@ -699,10 +699,10 @@ void GameTree::WritePairRows(int k, int64_t row_begin, const std::array<int, kMa
   // writes it (the least of 1 and the pair's), vehicle 1 fastest
   const bool last = k + 1 == levels_;
   const PairTable& step = pair_tables_[k][PairIndex(0, 1, 2)];
-  const float* step_values = static_cast<const GameTree&>(*this).Values(step);
-  const float* continuation_values =
-      last ? static_cast<const GameTree&>(*this).Values(continuation_tables_[PairIndex(0, 1, 2)]) : nullptr;
-  const int64_t continuation_cols = last ? continuation_tables_[PairIndex(0, 1, 2)].cols : 0;
+  const PairTable* continuation = last ? &continuation_tables_[PairIndex(0, 1, 2)] : nullptr;
+  const float* step_values = Values(step);
+  const float* continuation_values = last ? Values(*continuation) : nullptr;
+  const int64_t continuation_cols = last ? continuation->cols : 0;
   float* out = &safety_edges_[k][RowSlot(row_begin, 0)];
   float* cont = last ? &continuation_safety_[RowSlot(row_begin, 0)] : nullptr;
   for (int a = 0; a < count[0]; ++a) {

@@ -268,7 +268,9 @@ TEST_CASE("belief views mark exactly the consistent cells") {
   CHECK(tagged(interval, "axis:type"));
   CHECK(tagged(interval, "axis:time"));
   CHECK(tagged(interval, "legend:ac")->text_size_px == 12.0);
-  CHECK(tagged(BuildBeliefView(h, 1200, 900), "legend:ac")->text_size_px == 18.0);
+  const Scene large = BuildBeliefView(h, 1200, 900);
+  REQUIRE(tagged(large, "legend:ac"));
+  CHECK(tagged(large, "legend:ac")->text_size_px == 18.0);
   h.models = {"ac", "nac", "l1", "sspe", "mspe"};
   h.masks = {{31, 31, 31, 31, 31}, {1, 0, 0, 2, 0}};
   h.resets = {false, true};
