@@ -1,9 +1,9 @@
 // Values over the horizon, shared by every model that looks ahead.
 #pragma once
 
-#include <cstring>
 #include <vector>
 
+#include "core/base/same_bits.h"
 #include "core/scenario/scenario.h"
 #include "core/utility/combined_utility.h"
 
@@ -16,12 +16,6 @@ struct PathValue {
   double progress = 0.0;
   double score = -1.0;
 };
-
-/// Whether two numbers are the same bits (not ==, which equates 0 and -0): a computation
-/// fed the same bits gives the same bits, so its result may be copied instead.
-inline bool SameBits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof(double)) == 0;
-}
 
 /// The score of a PathValue (SameScores' default).
 struct ScoreOfValue {

@@ -1,6 +1,7 @@
 #include "core/traj/speed_profile.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace gdch {
@@ -24,6 +25,7 @@ SpeedProfile::SpeedProfile(double v0_mps, double a0_mps2, std::vector<JerkSegmen
   LongitudinalState x{0.0, v0_, a0_, 0.0};
   peak_accel_ = std::abs(a0_);
   min_speed_ = max_speed_ = v0_;
+  starts_.reserve(segments_.size());
   for (const JerkSegment& seg : segments_) {
     starts_.push_back(x);
     peak_jerk_ = std::max(peak_jerk_, std::abs(seg.jerk_mps3));
@@ -47,10 +49,21 @@ SpeedProfile::SpeedProfile(double v0_mps, double a0_mps2, std::vector<JerkSegmen
   if (stop_at_zero_) final_.v_mps = 0.0;
 }
 
-SpeedProfile SpeedProfile::ToSpeed(double v0, double a0, double vt, double accel_peak, double jerk) {
+namespace {
+
+// ToSpeed's phases: at most three segments, and whether the profile stops at zero
+struct SpeedChange {
+  std::array<JerkSegment, 3> segments{};
+  size_t count = 0;
+  bool stop_at_zero = false;
+  void Add(double duration_s, double jerk_mps3) { segments[count++] = {duration_s, jerk_mps3}; }
+};
+
+SpeedChange SpeedChangeOf(double v0, double a0, double vt, double accel_peak, double jerk) {
   const double J = std::max(jerk, 1e-6);
   const double A = std::max(accel_peak, 1e-6);
-  std::vector<JerkSegment> segs;
+  SpeedChange out;
+  out.stop_at_zero = vt <= 0.0;
 
   // speed reached by bringing the acceleration straight to zero
   const double v_zero = v0 + a0 * std::abs(a0) / (2.0 * J);
@@ -61,14 +74,14 @@ SpeedProfile SpeedProfile::ToSpeed(double v0, double a0, double vt, double accel
     // v(t) = v0 + a0 t + j t^2 / 2 = 0, first positive root
     const double disc = a0 * a0 - 2.0 * j * v0;
     const double t = disc >= 0.0 ? (-a0 - std::sqrt(disc)) / j : -v0 / a0;
-    segs.push_back({std::max(t, 0.0), j});
-    return SpeedProfile(v0, a0, segs, /*stop_at_zero=*/true);
+    out.Add(std::max(t, 0.0), j);
+    return out;
   }
 
   const double gap = vt - v_zero;
   if (std::abs(gap) < 1e-9) {
-    if (a0 != 0.0) segs.push_back({std::abs(a0) / J, -Sign(a0) * J});
-    return SpeedProfile(v0, a0, segs, vt <= 0.0);
+    if (a0 != 0.0) out.Add(std::abs(a0) / J, -Sign(a0) * J);
+    return out;
   }
   const double d = Sign(gap);
   const double delta = vt - v0;
@@ -86,10 +99,27 @@ SpeedProfile SpeedProfile::ToSpeed(double v0, double a0, double vt, double accel
   }
   const double t1 = std::abs(peak - a0) / J;
   const double t3 = std::abs(peak) / J;
-  if (t1 > 0.0) segs.push_back({t1, Sign(peak - a0) * J});
-  if (plateau > 0.0) segs.push_back({plateau, 0.0});
-  if (t3 > 0.0) segs.push_back({t3, -d * J});
-  return SpeedProfile(v0, a0, segs, vt <= 0.0);
+  if (t1 > 0.0) out.Add(t1, Sign(peak - a0) * J);
+  if (plateau > 0.0) out.Add(plateau, 0.0);
+  if (t3 > 0.0) out.Add(t3, -d * J);
+  return out;
+}
+
+}  // namespace
+
+SpeedProfile SpeedProfile::ToSpeed(double v0, double a0, double vt, double accel_peak, double jerk) {
+  const SpeedChange change = SpeedChangeOf(v0, a0, vt, accel_peak, jerk);
+  return SpeedProfile(v0, a0, std::vector<JerkSegment>(change.segments.begin(), change.segments.begin() + change.count),
+                      change.stop_at_zero);
+}
+
+double SpeedProfile::TransientDistance(double v0, double a0, double vt, double accel_peak, double jerk) {
+  // the constructor's advance over the segments, without keeping them
+  const SpeedChange change = SpeedChangeOf(v0, a0, vt, accel_peak, jerk);
+  LongitudinalState x{0.0, v0, a0, 0.0};
+  for (size_t k = 0; k < change.count; ++k)
+    x = Advance(x, change.segments[k].jerk_mps3, change.segments[k].duration_s);
+  return x.s_m;
 }
 
 LongitudinalState SpeedProfile::At(double t_s) const {

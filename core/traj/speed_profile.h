@@ -35,6 +35,10 @@ class SpeedProfile {
   static SpeedProfile ToSpeed(double v0_mps, double a0_mps2, double v_target_mps, double accel_peak_mps2,
                               double jerk_mps3);
 
+  /// ToSpeed(...).transient_distance_m(), the same number, without building the profile (the
+  /// trajectory generator's stop search asks for many) [m].
+  static double TransientDistance(double v0_mps, double a0_mps2, double v_target_mps,
+                                  double accel_peak_mps2, double jerk_mps3);
   /// State at time t >= 0 after the profile start.
   LongitudinalState At(double t_s) const;
   /// Duration of the transient part; the final speed holds after it [s].

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/base/same_bits.h"
+
 namespace gdch {
 namespace {
 
@@ -12,7 +14,7 @@ constexpr double kEps = 1e-9;
 constexpr double kGentlestDecel = 0.05;
 
 double StopDistance(const VehicleState& x, double accel, double jerk) {
-  return SpeedProfile::ToSpeed(x.v_mps, x.a_mps2, 0.0, accel, jerk).transient_distance_m();
+  return SpeedProfile::TransientDistance(x.v_mps, x.a_mps2, 0.0, accel, jerk);
 }
 
 // the weakest stop (within one jerk style) that comes to rest within `distance` [m]
@@ -101,12 +103,20 @@ std::vector<TrajectorySample> SampleTrajectory(const Path& path, const SpeedProf
                                                double t0_s, double sample_dt_s, int count) {
   std::vector<TrajectorySample> out;
   out.reserve(count);
+  // a heading repeats along a straight stretch and at rest: its cosine and sine are the last
+  // sample's (the same argument, so the same numbers)
+  double heading = 0.0, cos_heading = 1.0, sin_heading = 0.0;
   for (int k = 1; k <= count; ++k) {
     const double t = t0_s + k * sample_dt_s;
     const LongitudinalState st = profile.At(t);
     const PathPose pose = path.PoseAt(s_start_m + st.s_m);
+    if (k == 1 || !SameBits(pose.heading_rad, heading)) {
+      heading = pose.heading_rad;
+      cos_heading = std::cos(heading);
+      sin_heading = std::sin(heading);
+    }
     out.push_back({t, s_start_m + st.s_m, st.v_mps, st.a_mps2, pose.position.x(), pose.position.y(), pose.heading_rad,
-                   std::cos(pose.heading_rad), std::sin(pose.heading_rad)});
+                   cos_heading, sin_heading});
   }
   return out;
 }

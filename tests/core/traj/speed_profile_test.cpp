@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "core/traj/speed_profile.h"
 #include "tests/core/test_util.h"
@@ -75,4 +76,24 @@ TEST_CASE("random speed changes: continuity, limits, end state") {
       CHECK((x1.v_mps - x0.v_mps) / (2 * h) == doctest::Approx(p.At(t).a_mps2).epsilon(1e-3).scale(1.0));
     }
   }
+}
+
+TEST_CASE("the transient distance without a profile is the profile's, bit for bit") {
+  // every branch of ToSpeed: speed-ups, slow-downs, stops with and without a brake hold,
+  // and changes that only bring the acceleration to zero
+  auto rng = gdch::test::Rng(11);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double v0 = gdch::test::Uniform(rng, 0, 20), a0 = gdch::test::Uniform(rng, -4, 3);
+    const double vt = trial % 3 == 0 ? 0.0 : gdch::test::Uniform(rng, 0, 20);
+    const double A = gdch::test::Uniform(rng, 0.05, 6), J = gdch::test::Uniform(rng, 0.3, 3);
+    const double from_profile = SpeedProfile::ToSpeed(v0, a0, vt, A, J).transient_distance_m();
+    const double direct = SpeedProfile::TransientDistance(v0, a0, vt, A, J);
+    CHECK(std::memcmp(&from_profile, &direct, sizeof(double)) == 0);
+  }
+  // the exact case of a change that only brings the acceleration to zero
+  const double v0 = 10.0, a0 = -2.0, J = 1.0;  // v_zero = 10 - 2 * 2 / 2 = 8
+  CHECK(SpeedProfile::TransientDistance(v0, a0, 8.0, 3.0, J) ==
+        SpeedProfile::ToSpeed(v0, a0, 8.0, 3.0, J).transient_distance_m());
+  // hand-computed: 2 s at jerk +1 from (10, -2): 10 * 2 - 0.5 * 2 * 4 + 8 / 6 = 17.333...
+  CHECK(SpeedProfile::TransientDistance(v0, a0, 8.0, 3.0, J) == doctest::Approx(52.0 / 3.0));
 }

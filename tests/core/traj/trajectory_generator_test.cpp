@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "core/traj/trajectory_generator.h"
 #include "tests/core/test_util.h"
@@ -221,4 +222,19 @@ TEST_CASE("merging near-identical trajectories keeps the first of each cluster")
   const auto merged = GenerateTrajectories(rq, &report);
   CHECK(merged.size() == 1);
   CHECK(report.dropped_merged == 3);
+}
+
+TEST_CASE("each sample's cosine and sine are those of its own heading, also where headings repeat") {
+  // a straight stretch (repeated headings), a bend (changing ones), and a stop (the same pose)
+  const Path path({{0, 0}, {40, 0}, {60, 10}, {70, 30}, {70, 120}});
+  for (double v : {0.0, 6.0, 14.0}) {
+    TrajectoryRequest rq = StraightRequest(path, 25.0, v, 0.0);
+    rq.stop_centre_s_m = 45.0;
+    for (const Trajectory& t : GenerateTrajectories(rq))
+      for (const TrajectorySample& s : t.step) {
+        const double c = std::cos(s.heading_rad), sn = std::sin(s.heading_rad);
+        CHECK(std::memcmp(&s.cos_heading, &c, sizeof(double)) == 0);
+        CHECK(std::memcmp(&s.sin_heading, &sn, sizeof(double)) == 0);
+      }
+  }
 }
