@@ -124,9 +124,14 @@ double Path::ProjectNear(const Vec2& p, double s_hint_m, double window_m) const 
 double Path::MaxAbsCurvature(double s0_m, double s1_m) const {
   double best = 0.0;
   if (curvature_.empty()) return best;
-  for (size_t i = 0; i < s_.size(); ++i) {
-    if (s_[i] + spacing_ < s0_m || s_[i] - spacing_ > s1_m) continue;
-    best = std::max(best, std::abs(curvature_[i]));
+  // the points within a spacing of the span (s_ increases): from a bisection, two points
+  // early so that the exact test below (whose rounding may differ from the bisection's)
+  // decides the first; the end test is monotone in s
+  auto first = std::lower_bound(s_.begin(), s_.end(), s0_m - spacing_);
+  first -= std::min<std::ptrdiff_t>(2, first - s_.begin());
+  for (auto it = first; it != s_.end() && !(*it - spacing_ > s1_m); ++it) {
+    if (*it + spacing_ < s0_m) continue;
+    best = std::max(best, std::abs(curvature_[size_t(it - s_.begin())]));
   }
   return best;
 }

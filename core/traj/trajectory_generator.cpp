@@ -52,7 +52,11 @@ bool Realise(const TrajectoryRequest& rq, Maneuver maneuver, double target, cons
   const double span = std::max(profile.transient_duration_s(), rq.dt_h_s);
   double peak_lat = 0.0;
   const int n = static_cast<int>(std::ceil(span / rq.sample_dt_s - 1e-9));
-  for (int k = 0; k <= n; ++k) {
+  // a straight stretch (no curvature within a metre of the samples' arc positions, which
+  // move on at speed >= 0) has none at any sample: the peak stays 0
+  const double reach_m = profile.At(n * rq.sample_dt_s).s_m;
+  const bool straight = rq.path->MaxAbsCurvature(rq.state.s_m - 1.0, rq.state.s_m + reach_m + 1.0) == 0.0;
+  for (int k = 0; k <= n && !straight; ++k) {
     const LongitudinalState st = profile.At(k * rq.sample_dt_s);
     const double kappa = std::abs(rq.path->PoseAt(rq.state.s_m + st.s_m).curvature_per_m);
     peak_lat = std::max(peak_lat, st.v_mps * st.v_mps * kappa);

@@ -57,3 +57,19 @@ TEST_CASE("degenerate polylines are refused") {
   CHECK_THROWS_AS(Path({{0, 0}, {0.1, 0}}), std::invalid_argument);
   CHECK_THROWS_AS(Path({{0, 0}, {NAN, 1}}), std::invalid_argument);
 }
+
+TEST_CASE("the largest curvature over a span bounds every pose in it, and is 0 on a straight stretch") {
+  // straight for 50 m, then a bend, then straight again
+  const Path p({{0, 0}, {50, 0}, {60, 2}, {68, 8}, {72, 18}, {72, 80}});
+  for (int trial = 0; trial < 200; ++trial) {
+    const double s0 = -5.0 + 0.61 * trial, s1 = s0 + 3.0 + 0.37 * (trial % 40);
+    const double bound = p.MaxAbsCurvature(s0, s1);
+    for (double s = s0; s <= s1; s += 0.05) CHECK(std::abs(p.PoseAt(s).curvature_per_m) <= bound);
+    // a wider span never has less
+    CHECK(p.MaxAbsCurvature(s0 - 1.0, s1 + 1.0) >= bound);
+  }
+  CHECK(p.MaxAbsCurvature(0.0, 12.0) == 0.0);
+  CHECK(p.MaxAbsCurvature(-20.0, -5.0) == 0.0);  // before the start: extrapolated straight
+  CHECK(p.MaxAbsCurvature(0.0, p.length()) > 0.05);
+  CHECK(p.MaxAbsCurvature(p.length() + 1.0, p.length() + 9.0) == 0.0);
+}

@@ -238,3 +238,25 @@ TEST_CASE("each sample's cosine and sine are those of its own heading, also wher
       }
   }
 }
+
+TEST_CASE("the peak lateral acceleration is the largest over the checked samples, bit for bit") {
+  // starts on the straight before a bend, far from it (every sample straight), and in it
+  const Path path({{0, 0}, {80, 0}, {95, 4}, {105, 14}, {108, 30}, {108, 200}});
+  for (double s : {5.0, 40.0, 75.0, 100.0, 140.0}) {
+    for (double v : {0.0, 4.0, 9.0, 15.0}) {
+      const TrajectoryRequest rq = StraightRequest(path, s, v, 0.0);
+      for (const Trajectory& t : GenerateTrajectories(rq)) {
+        // Realise's sampling, recomputed here over every sample
+        const double span = std::max(t.profile.transient_duration_s(), rq.dt_h_s);
+        const int n = static_cast<int>(std::ceil(span / rq.sample_dt_s - 1e-9));
+        double peak = 0.0;
+        for (int k = 0; k <= n; ++k) {
+          const LongitudinalState st = t.profile.At(k * rq.sample_dt_s);
+          const double kappa = std::abs(path.PoseAt(s + st.s_m).curvature_per_m);
+          peak = std::max(peak, st.v_mps * st.v_mps * kappa);
+        }
+        CHECK(std::memcmp(&peak, &t.peak_lat_accel_mps2, sizeof(double)) == 0);
+      }
+    }
+  }
+}
