@@ -11,6 +11,7 @@ void PackedSamples::Reserve(int sequences, size_t samples) {
   sample_count_.reserve(sample_count_.size() + sequences);
   value_begin_.reserve(value_begin_.size() + sequences);
   box_begin_.reserve(box_begin_.size() + sequences);
+  bounds_.reserve(bounds_.size() + sequences);
   values_.reserve(values_.size() + 4 * samples);
   // a sequence has at most samples / kChunk + 1 chunks
   boxes_.reserve(boxes_.size() + samples / kChunk + sequences);
@@ -42,6 +43,20 @@ void PackedSamples::Add(const std::vector<TrajectorySample>& s) {
     }
     boxes_.push_back(b);
   }
+  // the chunk boxes' box (a sequence without samples has an empty box at the origin)
+  ChunkBox all;
+  for (size_t c = box_begin_.back(); c < boxes_.size(); ++c) {
+    const ChunkBox& b = boxes_[c];
+    if (c == box_begin_.back()) {
+      all = b;
+      continue;
+    }
+    all.min_x = std::min(all.min_x, b.min_x);
+    all.min_y = std::min(all.min_y, b.min_y);
+    all.max_x = std::max(all.max_x, b.max_x);
+    all.max_y = std::max(all.max_y, b.max_y);
+  }
+  bounds_.push_back(all);
 }
 
 namespace {

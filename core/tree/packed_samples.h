@@ -18,7 +18,7 @@ struct ChunkBox {
 /// after another, each as four runs (centre x, centre y [m], world frame; cos and sin of the
 /// heading), with one ChunkBox per kChunk consecutive samples. The gap kernel reads a pair's
 /// positions from two contiguous blocks instead of whole sample records, and a pair's far
-/// test from two short runs of boxes.
+/// test from the two sequences' bounds, else from two short runs of boxes.
 class PackedSamples {
  public:
   /// Samples per chunk box.
@@ -41,12 +41,15 @@ class PackedSamples {
   const double* sin(int q) const { return cos(q) + sample_count_[q]; }
   /// The chunk boxes of sequence q, chunks(q) of them.
   const ChunkBox* boxes(int q) const { return boxes_.data() + box_begin_[q]; }
+  /// The box around every centre of sequence q (around all its chunk boxes).
+  const ChunkBox& bounds(int q) const { return bounds_[size_t(q)]; }
 
  private:
   std::vector<int> sample_count_;
   std::vector<size_t> value_begin_, box_begin_;
   std::vector<double> values_;
   std::vector<ChunkBox> boxes_;
+  std::vector<ChunkBox> bounds_;  // [q]
 };
 
 /// Sequences packed once each: the trajectories many histories reach (a vehicle that stands

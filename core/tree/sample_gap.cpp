@@ -71,6 +71,23 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
   // far test: the nearest pair of same-chunk boxes bounds every sample pair's centre distance
   // (a chunk's boxes contain both sequences' centres there, also when one sequence ends
   // inside it); squared, one square root for the nearest
+  auto squared_distance = [](const ChunkBox& p, const ChunkBox& q) {
+    const double dx = std::max({0.0, p.min_x - q.max_x, q.min_x - p.max_x});
+    const double dy = std::max({0.0, p.min_y - q.max_y, q.min_y - p.max_y});
+    return dx * dx + dy * dy;
+  };
+  // less a nanometre, so rounding never lifts the bound above a true distance
+  auto far_beyond = [&](double nearest_d2) {
+    const double nearest_bound = std::max(0.0, std::sqrt(nearest_d2) - 1e-9);
+    return (centre_kind ? nearest_bound : nearest_bound - radii) >= far_m;
+  };
+  // first the two sequences' bounds, which hold their chunk boxes: their distance is at most
+  // every chunk pair's (the same operations on numbers no nearer), so when it is far the
+  // chunk test is too; most far pairs end here
+  if (far_beyond(squared_distance(a.bounds(qa), b.bounds(qb)))) {
+    out.far = true;
+    return out;
+  }
   const int chunks = std::min(a.chunks(qa), b.chunks(qb));
   const ChunkBox* box_a = a.boxes(qa);
   const ChunkBox* box_b = b.boxes(qb);
@@ -80,16 +97,9 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
   const double reach_m = centre_kind ? far_m : far_m + radii;
   const double within_d2 = reach_m > 0.0 ? reach_m * reach_m * (1.0 - 1e-9) : 0.0;
   double nearest_d2 = kInfinity;
-  for (int c = 0; c < chunks && nearest_d2 >= within_d2; ++c) {
-    const double dx =
-        std::max({0.0, box_a[c].min_x - box_b[c].max_x, box_b[c].min_x - box_a[c].max_x});
-    const double dy =
-        std::max({0.0, box_a[c].min_y - box_b[c].max_y, box_b[c].min_y - box_a[c].max_y});
-    nearest_d2 = std::min(nearest_d2, dx * dx + dy * dy);
-  }
-  // less a nanometre, so rounding never lifts the bound above a true distance
-  const double nearest_bound = std::max(0.0, std::sqrt(nearest_d2) - 1e-9);
-  if ((centre_kind ? nearest_bound : nearest_bound - radii) >= far_m) {
+  for (int c = 0; c < chunks && nearest_d2 >= within_d2; ++c)
+    nearest_d2 = std::min(nearest_d2, squared_distance(box_a[c], box_b[c]));
+  if (far_beyond(nearest_d2)) {
     out.far = true;
     return out;
   }

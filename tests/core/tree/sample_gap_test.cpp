@@ -119,6 +119,18 @@ TEST_CASE("packed samples: runs and chunk boxes hold the sequence") {
     CHECK(b.min_y <= s[k].y_m);
     CHECK(b.max_y >= s[k].y_m);
   }
+  // the sequence's bounds are its centres' extremes, exactly
+  double min_x = s[0].x_m, max_x = s[0].x_m, min_y = s[0].y_m, max_y = s[0].y_m;
+  for (const auto& sample : s) {
+    min_x = std::min(min_x, sample.x_m);
+    max_x = std::max(max_x, sample.x_m);
+    min_y = std::min(min_y, sample.y_m);
+    max_y = std::max(max_y, sample.y_m);
+  }
+  CHECK(p.bounds(1).min_x == min_x);
+  CHECK(p.bounds(1).max_x == max_x);
+  CHECK(p.bounds(1).min_y == min_y);
+  CHECK(p.bounds(1).max_y == max_y);
   // the last chunk's box is spanned by its two samples alone
   CHECK(p.boxes(1)[2].min_x == std::min(s[10].x_m, s[11].x_m));
   CHECK(p.boxes(1)[2].max_y == std::max(s[10].y_m, s[11].y_m));
