@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <utility>
 
 #include "core/base/huge_page_allocator.h"
@@ -19,20 +21,6 @@ namespace gdch {
 namespace {
 
 constexpr double kTie = 1e-9;
-
-// set bits of a word: the instruction where the build targets it, else a few inline
-// operations (the library call the builtin becomes otherwise cost more than the rest of a
-// score lookup)
-inline int PopCount(uint64_t x) {
-#ifdef __POPCNT__
-  return __builtin_popcountll(x);
-#else
-  x -= (x >> 1) & 0x5555555555555555ULL;
-  x = (x & 0x3333333333333333ULL) + ((x >> 2) & 0x3333333333333333ULL);
-  x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0fULL;
-  return static_cast<int>((x * 0x0101010101010101ULL) >> 56);
-#endif
-}
 
 // best[a * n + i]: vehicle i's best score over its own actions with the others' parts of joint
 // action a fixed, from the full table score[a * n + i]
@@ -58,47 +46,26 @@ void BestResponseScores(const NodeView& view, const std::vector<double>& score,
 // For one vehicle and own type, at every last-level joint node, the joint actions at which
 // the vehicle's part is a best response to the others' parts (a bit per action): a leaf's
 // payoff depends on the vehicle's own type alone. Kept by kind of node (nodes like each other
-// have the same scores, so the same bits; GameTree::KindIndex).
+// have the same scores, so the same bits; GameTree::KindIndex). The scores themselves are not
+// kept: an equilibrium's payoffs are computed again where they are read (a few per node, from
+// the node's own rows), which costs less than a fresh pool of them (tens of MiB in a deep tree,
+// most never read).
 struct LeafBestResponses {
   const GameTree* tree = nullptr;
   int last = 0;  // the tree's last level
-  using ScorePool = std::vector<double, HugePageAllocator<double>>;
   int words = 0;                                            // 64-bit words per node
   std::vector<uint64_t, HugePageAllocator<uint64_t>> bits;  // [Slot(node) * words + w]
-  // the scores at the set bits, a node's in increasing action order from score_begin[slot]:
-  // an equilibrium's payoffs are read from here instead of from the tree's scattered edge
-  // arrays. The pool is shared by the tables built together (BuildLeafBestResponses): a type
-  // whose scores at a node are an earlier type's points at that one's
-  std::shared_ptr<ScorePool> scores;
-  std::vector<size_t> score_begin;  // [Slot(node)]
+  // the tables built together (BuildLeafBestResponses) share a token, and each is numbered
+  // in it; at each node, score_class[slot] is the number of the first of them with the same
+  // bits and the same scores at them (SameAtNode)
+  std::shared_ptr<const char> build;
+  uint16_t number = 0;
+  std::vector<uint16_t> score_class;  // [Slot(node)]
 
-  /// Where a last-level node's bits and scores are kept: its kind's number.
+  /// Where a last-level node's bits are kept: its kind's number.
   size_t Slot(int64_t node) const { return size_t(tree->KindIndex(last, node)); }
   /// A node's bits (words of them).
   const uint64_t* Bits(int64_t node) const { return &bits[Slot(node) * size_t(words)]; }
-  /// The number of scores of a node (its set bits).
-  size_t ScoreCount(int64_t node) const {
-    size_t count = 0;
-    const uint64_t* w = Bits(node);
-    for (int k = 0; k < words; ++k) count += PopCount(w[k]);
-    return count;
-  }
-  /// Asks the cache for a node's scores ahead of ScoreAt (a profile reads a few per node,
-  /// scattered over a segment that a stride prefetcher does not foresee).
-  void Prefetch(int64_t node) const {
-    const double* first = scores->data() + score_begin[Slot(node)];
-    const char* begin = reinterpret_cast<const char*>(first);
-    const char* end = reinterpret_cast<const char*>(first + ScoreCount(node));
-    for (const char* p = begin; p < end; p += 64) __builtin_prefetch(p);
-  }
-  /// Score of the vehicle at best-responding joint action a of a node.
-  double ScoreAt(int64_t node, int64_t a) const {
-    const uint64_t* w = Bits(node);
-    size_t rank = 0;
-    for (int64_t k = 0; k < (a >> 6); ++k) rank += PopCount(w[k]);
-    rank += PopCount(w[a >> 6] & ((uint64_t{1} << (a & 63)) - 1));
-    return (*scores)[score_begin[Slot(node)] + rank];
-  }
 
   /// Sized for the tree's last level, nothing filled (BuildLeafBestResponses).
   explicit LeafBestResponses(const GameTree& game_tree)
@@ -108,7 +75,7 @@ struct LeafBestResponses {
       most = std::max(most, game_tree.action_count(last, node));
     words = static_cast<int>((most + 63) / 64);
     bits.assign(size_t(game_tree.kind_count(last)) * words, 0);
-    score_begin.assign(size_t(game_tree.kind_count(last)), 0);
+    score_class.assign(size_t(game_tree.kind_count(last)), 0);
   }
 };
 
@@ -116,22 +83,22 @@ namespace {
 
 // Fills vehicle i's tables for several own types of one game (tables[t] for rules[t]) in one
 // pass over the last level. At a node where a type's scores are the same bits as an earlier
-// type's, its bits are copied from that type's and its scores are that type's (one pool); the
-// edges' type-free inputs are read once for all of them.
+// type's, its bits are copied from that type's; the edges' type-free inputs are read once for
+// all of them.
 void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<ValueRule>& rules,
                             const std::vector<LeafBestResponses*>& tables) {
   const int last = tree.levels() - 1;
   const size_t types = rules.size();
+  if (types > size_t(std::numeric_limits<uint16_t>::max()))
+    throw std::length_error("more own types than a best-response build numbers");
   std::vector<double> progress, continuation, step_safety, cont_safety;
   std::vector<std::vector<double>> score(types);
   std::vector<size_t> same(types);  // per type: the first type with the same scores at the node
-  // one pool for the tables' scores, a type that copies an earlier one at a node adding
-  // nothing to it; at most one score per joint action and type, but a best response is one
-  // action of a vehicle's few and types copy each other often, so one joint action's worth is
-  // reserved (it grows past that if need be; pages never written are never touched)
-  auto pool = std::make_shared<LeafBestResponses::ScorePool>();
-  pool->reserve(size_t(tree.edge_count(last)));
-  for (LeafBestResponses* table : tables) table->scores = pool;
+  const auto build = std::make_shared<const char>(0);
+  for (size_t t = 0; t < types; ++t) {
+    tables[t]->build = build;
+    tables[t]->number = static_cast<uint16_t>(t);
+  }
   LocalIndexTable locals;
   auto tables_at = [&](int64_t node) {
     const NodeView view = MakeNodeView(tree, last, node);
@@ -186,10 +153,9 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
         // the same scores: the same best responses, read from the earlier type's
         const LeafBestResponses& from = *tables[same[t]];
         std::copy(from.Bits(node), from.Bits(node) + table.words, out);
-        table.score_begin[slot] = from.score_begin[slot];
+        table.score_class[slot] = from.score_class[slot];
         continue;
       }
-      table.score_begin[slot] = pool->size();
       ForEachOwnGroup(view, i, [&](int64_t base) {
         double best = -1e300;
         for (int k = 0; k < count; ++k) best = std::max(best, sc[base + k * stride]);
@@ -199,12 +165,27 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
           if (best - sc[a] <= kTie) out[a >> 6] |= uint64_t{1} << (a & 63);
         }
       });
-      for (int w = 0; w < table.words; ++w)
-        for (uint64_t m = out[w]; m != 0; m &= m - 1)
-          pool->push_back(sc[int64_t(w) * 64 + __builtin_ctzll(m)]);
+      // the first earlier type with these bits and these scores at them (its own class)
+      table.score_class[slot] = static_cast<uint16_t>(t);
+      for (size_t u = 0; u < t; ++u) {
+        const LeafBestResponses& other = *tables[u];
+        if (other.score_class[slot] != u) continue;
+        const uint64_t* theirs = other.Bits(node);
+        if (!std::equal(out, out + table.words, theirs)) continue;
+        bool equal = true;
+        for (int w = 0; w < table.words && equal; ++w)
+          for (uint64_t m = out[w]; m != 0 && equal; m &= m - 1) {
+            const size_t a = size_t(w) * 64 + size_t(__builtin_ctzll(m));
+            equal = SameBits(score[u][a], sc[a]);
+          }
+        if (equal) {
+          table.score_class[slot] = static_cast<uint16_t>(u);
+          break;
+        }
+      }
     }
   };
-  // a node like an earlier one (GameTree::LikeNode) has that one's scores, so its bits: kept
+// a node like an earlier one (GameTree::LikeNode) has that one's scores, so its bits: kept
   // by kind
   ForEachNodeByKind(tree, last, tables_at, [](int64_t, int64_t) {});
 }
@@ -286,9 +267,6 @@ void SubgamePerfect::Allocate() {
   }
 }
 
-// a best-response score lookup of the node this many ahead is prefetched
-constexpr int64_t kLeafAhead = 4;
-
 void SubgamePerfect::SolveLeafNode(const NodeView& view, NodeScratch& scratch) {
   const int last = tree_.levels() - 1;
   const size_t slot = Slot(last, view.node);
@@ -303,8 +281,6 @@ void SubgamePerfect::Solve(LeafBuffer& buffer) {
   auto solve_node = [&](int64_t node) {
     const NodeView view = MakeNodeView(tree_, last, node);
     if (view.actions == 0) return;
-    if (node + kLeafAhead < tree_.node_count(last))
-      for (int i = 0; i < n; ++i) responses_[i]->Prefetch(node + kLeafAhead);
     SolveLeafNode(view, scratch);
   };
   // a node like an earlier one has its tables and scores: its selection, kept by kind
@@ -378,17 +354,14 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
 
 namespace {
 
-// whether two best-response tables of one vehicle hold the same bits and scores at a node
+// whether two best-response tables of one vehicle hold the same bits and scores at a node:
+// told by their score classes when they were built together; else not known, and the caller
+// analyses both (the same result, only not shared)
 bool SameAtNode(const LeafBestResponses& a, const LeafBestResponses& b, int64_t node) {
-  const size_t words = size_t(a.words);
-  if (!std::equal(a.Bits(node), a.Bits(node) + words, b.Bits(node))) return false;
-  // equal bits: as many scores each (the same ones when a table points at the other's)
-  const size_t ab = a.score_begin[a.Slot(node)], bb = b.score_begin[b.Slot(node)];
-  if (a.scores == b.scores && ab == bb) return true;
-  const size_t count = a.ScoreCount(node);
-  for (size_t k = 0; k < count; ++k)
-    if (!SameBits((*a.scores)[ab + k], (*b.scores)[bb + k])) return false;
-  return true;
+  if (&a == &b) return true;
+  if (a.build != b.build) return false;
+  const size_t slot = a.Slot(node);
+  return a.score_class[slot] == b.score_class[slot];
 }
 
 }  // namespace
@@ -446,9 +419,6 @@ bool SubgamePerfect::SolveLeavesTogether(const std::vector<SubgamePerfect*>& pro
           if (!FirstOfKind(tree, last, node)) continue;
           const NodeView view = MakeNodeView(tree, last, node);
           if (view.actions == 0) continue;
-          if (node + kLeafAhead < end)
-            for (int i = 0; i < n; ++i)
-              for (const LeafBestResponses* t : tables[size_t(i)]) t->Prefetch(node + kLeafAhead);
           if (!share) {
             for (SubgamePerfect* profile : profiles) profile->SolveLeafNode(view, scratch);
             continue;
@@ -530,8 +500,7 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch, bool
       score.resize(equilibria.size() * n);
       if (equilibria.size() > 1)
         for (size_t k = 0; k < equilibria.size(); ++k)
-          for (int i = 0; i < n; ++i)
-            score[k * n + i] = responses_[i]->ScoreAt(view.node, equilibria[k]);
+          for (int i = 0; i < n; ++i) score[k * n + i] = leaf_score(equilibria[k], i);
     } else {
       score.resize(size_t(view.actions) * n);
       for (int64_t a = 0; a < view.actions; ++a)
