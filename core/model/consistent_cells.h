@@ -79,6 +79,16 @@ class ConsistentCellTracker {
     const uint32_t record = by_vehicle_[vehicle].record.at(level, node);
     return record == kNone ? none_ : by_vehicle_[vehicle].records[record];
   }
+  /// Asks the cache for what Computed(level, node, vehicle) reads first, its record's index
+  /// (a walk over nodes in kind order reads them scattered: a miss each otherwise).
+  void PrefetchIndex(int level, int64_t node, int vehicle) const {
+    __builtin_prefetch(&by_vehicle_[vehicle].record.at(level, node));
+  }
+  /// Asks the cache for the record itself (its index read, best prefetched some nodes before).
+  void PrefetchRecord(int level, int64_t node, int vehicle) const {
+    const uint32_t record = by_vehicle_[vehicle].record.at(level, node);
+    if (record != kNone) __builtin_prefetch(&by_vehicle_[vehicle].records[record]);
+  }
 
  private:
   static constexpr uint32_t kNone = ~uint32_t{0};

@@ -128,7 +128,11 @@ void RobustSolver::CollectSets(const NodeView& view, LeafPredictions* shared) {
             continue;
           if (distinct == sets[j].size()) sets[j].emplace_back();
           sets[j][distinct++].assign(p.begin(), p.end());
-          cells[j].push_back({m, g});
+          // (the two fields stored one by one: a pair built whole went through the stack, and
+          // its reload waited on the two narrower stores)
+          std::pair<int, int>& cell = cells[j].emplace_back();
+          cell.first = m;
+          cell.second = g;
         }
       }
     }
@@ -217,9 +221,30 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
   // beliefs may differ: each has its own sets and response)
   int64_t values_of = -1;  // the first node of the kind whose values the buffers hold
   LocalIndexTable locals;
-  VisitByKind(tree, last, [&](int64_t kind, int64_t node) {
+  // in kind order the nodes' beliefs are scattered reads: each solver's about every other
+  // vehicle asked for ahead, their indices 2 * kAhead nodes and their records kAhead before
+  constexpr size_t kAhead = 4;
+  const ConstSpan<uint32_t> order = tree.nodes_by_kind(last);
+  const int n = tree.vehicle_count();
+  auto prefetch = [&](size_t position) {
+    if (position + 2 * kAhead < order.size())
+      for (int j = 0; j < n; ++j)
+        if (j != i)
+          for (const RobustBeliefs* b : beliefs) b->PrefetchBeliefIndex(last, order[position + 2 * kAhead], j);
+    if (position + kAhead < order.size())
+      for (int j = 0; j < n; ++j)
+        if (j != i)
+          for (const RobustBeliefs* b : beliefs) b->PrefetchBeliefRecord(last, order[position + kAhead], j);
+  };
+  for (size_t position = 0; position < order.size(); ++position) {
+    prefetch(position);
+    const int64_t node = order[position];
+    const int64_t kind = tree.LikeNode(last, node);
     const NodeView view = MakeNodeView(tree, last, node);
-    if (view.actions == 0) return dead_end(node);
+    if (view.actions == 0) {
+      dead_end(node);
+      continue;
+    }
     locals.Fit(view);
     if (kind != values_of) {
       values_of = kind;
@@ -254,7 +279,7 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
       }
       if (first_of_kind) s.KeepSetsOfKind();
     }
-  });
+  }
   // the levels above, one solver at a time
   for (auto& s : solvers)
     SolveLevelsBottomUp(tree, last, [&](int level, int64_t node) { s->SolveNode(level, node); });
