@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/base/huge_page_allocator.h"
 #include "core/model/solve_session.h"
 
 namespace gdch {
@@ -43,7 +44,8 @@ class SharedNodeTable {
 
  private:
   NodeTable<uint32_t> index_;  // each node's record
-  std::vector<T> records_;
+  // (reserved for every node, written as records are made: on huge pages where large)
+  std::vector<T, HugePageAllocator<T>> records_;
 };
 
 }  // namespace gdch

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/base/const_span.h"
+#include "core/base/huge_page_allocator.h"
 #include "core/base/type_tag.h"
 #include "core/model/behaviour_model.h"
 #include "core/model/node_view.h"
@@ -22,7 +23,9 @@ namespace gdch {
 /// Per-node storage over the whole tree: one T for every joint node of every level.
 template <typename T>
 struct NodeTable {
-  std::vector<std::vector<T>> levels;
+  // (a deep tree's tables are MiB per level, written once: on huge pages, 512 times fewer
+  // first-touch faults)
+  std::vector<std::vector<T, HugePageAllocator<T>>> levels;
   explicit NodeTable(const GameTree& tree) {
     for (int k = 0; k < tree.levels(); ++k)
       levels.emplace_back(static_cast<size_t>(tree.node_count(k)));
