@@ -23,7 +23,7 @@ class SharedNodeTable {
     size_t nodes = 0;
     for (int k = 0; k < tree.levels(); ++k) nodes += static_cast<size_t>(tree.node_count(k));
     records_.reserve(nodes + 1);
-    records_.emplace_back();
+    records_.push_back(T{});
   }
   /// The node's record.
   const T& at(int level, int64_t node) const { return records_[index_.at(level, node)]; }
@@ -33,7 +33,9 @@ class SharedNodeTable {
     if (records_.size() == records_.capacity())
       throw std::logic_error("SharedNodeTable: more fresh records than nodes");
     index_.at(level, node) = static_cast<uint32_t>(records_.size());
-    return records_.emplace_back();
+    // (value-initialised: the allocator alone would leave a plain T unwritten)
+    records_.push_back(T{});
+    return records_.back();
   }
   /// The node names the record of `from`, a node of the same level.
   void Share(int level, int64_t node, int64_t from) {

@@ -26,10 +26,8 @@ struct NodeTable {
   // (a deep tree's tables are MiB per level, written once: on huge pages, 512 times fewer
   // first-touch faults)
   std::vector<std::vector<T, HugePageAllocator<T>>> levels;
-  explicit NodeTable(const GameTree& tree) {
-    for (int k = 0; k < tree.levels(); ++k)
-      levels.emplace_back(static_cast<size_t>(tree.node_count(k)));
-  }
+  /// Every node's entry value-initialised (the allocator alone would leave them unwritten).
+  explicit NodeTable(const GameTree& tree) : NodeTable(tree, T{}) {}
   /// Every node's entry equal to `value`.
   NodeTable(const GameTree& tree, const T& value) {
     for (int k = 0; k < tree.levels(); ++k)
