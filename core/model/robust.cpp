@@ -159,7 +159,7 @@ bool RobustSolver::SameInputs(const RobustSolver& other) const {
          SameSets(other.set_count_, other.cells_, other.sets_);
 }
 
-void RobustSolver::KeepSetsOfKind() {
+void RobustSolver::KeepSetsOfKind(const NodeView& view) {
   kind_set_count_ = set_count_;
   kind_cells_.resize(cells_.size());
   kind_sets_.resize(sets_.size());
@@ -168,6 +168,40 @@ void RobustSolver::KeepSetsOfKind() {
     kind_sets_[j].resize(std::max(kind_sets_[j].size(), set_count_[j]));
     for (size_t g = 0; g < set_count_[j]; ++g) kind_sets_[j][g] = sets_[j][g];
   }
+  // what SameBeliefsAsKind compares a like node's beliefs with
+  const int n = view.vehicles, types = static_cast<int>(session_.type_grid().size());
+  kind_masks_.resize(size_t(n));
+  kind_l1_.resize(size_t(n));
+  for (int j = 0; j < n; ++j) {
+    if (j == vehicle_) continue;
+    kind_masks_[size_t(j)] = beliefs_->Beliefs(view.level, view.node, j).masks;
+    kind_l1_[size_t(j)].resize(size_t(types));
+    for (uint64_t bits = kind_masks_[size_t(j)][RobustBeliefs::kLevel1Cell] & AllTypes(types); bits != 0; bits &= bits - 1) {
+      const int g = __builtin_ctzll(bits);
+      kind_l1_[size_t(j)][size_t(g)] = beliefs_->Level1Prediction(view.level, view.node, j, g);
+    }
+  }
+}
+
+bool RobustSolver::SameBeliefsAsKind(const NodeView& view) const {
+  const int n = view.vehicles, types = static_cast<int>(session_.type_grid().size());
+  for (int j = 0; j < n; ++j) {
+    if (j == vehicle_) continue;
+    const ModelMasks& masks = beliefs_->Beliefs(view.level, view.node, j).masks;
+    if (masks != kind_masks_[size_t(j)]) return false;
+    // the cells predicting from the node alone predict here as at the kind's first node
+    // (RobustBeliefs::PredictsFromNodeAlone); l1's are compared; impatient's are not known
+    for (size_t m = 0; m < masks.size(); ++m)
+      if (m != size_t(RobustBeliefs::kLevel1Cell) && !RobustBeliefs::PredictsFromNodeAlone(int(m)) &&
+          (masks[m] & AllTypes(types)) != 0)
+        return false;
+    for (uint64_t bits = masks[RobustBeliefs::kLevel1Cell] & AllTypes(types); bits != 0; bits &= bits - 1) {
+      const int g = __builtin_ctzll(bits);
+      if (beliefs_->Level1Prediction(view.level, view.node, j, g) != kind_l1_[size_t(j)][size_t(g)])
+        return false;
+    }
+  }
+  return true;
 }
 
 void RobustSolver::Respond(const NodeView& view, RobustNode& out) {
@@ -221,6 +255,7 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
   // beliefs may differ: each has its own sets and response)
   int64_t values_of = -1;  // the first node of the kind whose values the buffers hold
   LocalIndexTable locals;
+  std::vector<char> collected;
   // in kind order the nodes' beliefs are scattered reads: each solver's about every other
   // vehicle asked for ahead, their indices 2 * kAhead nodes and their records kAhead before
   constexpr size_t kAhead = 4;
@@ -258,16 +293,24 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
       }
     }
     const bool first_of_kind = kind == node;
+    // (whether each solver's sets and cells are this node's: SameInputs compares them)
+    collected.assign(solvers.size(), 0);
     for (size_t k = 0; k < solvers.size(); ++k) {
       RobustSolver& s = *solvers[k];
+      if (!first_of_kind && s.SameBeliefsAsKind(view)) {
+        // the values and the beliefs of the kind's first node, so its sets: its response
+        s.nodes_.Share(last, view.node, values_of);
+        continue;
+      }
       s.CollectSets(view, &shared_predictions);
+      collected[k] = 1;
       if (!first_of_kind && s.SameSets(s.kind_set_count_, s.kind_cells_, s.kind_sets_)) {
         // the values and the sets of the kind's first node: its response, shared
         s.nodes_.Share(last, view.node, values_of);
         continue;
       }
       RobustNode& out = s.nodes_.Fresh(last, view.node);
-      if (k > 0 && s.SameInputs(*solvers[k - 1])) {
+      if (k > 0 && collected[k - 1] && s.SameInputs(*solvers[k - 1])) {
         // the previous type's scores and predicted sets, bit for bit: it responded as this
         // one would, so its response is copied
         const RobustNode& previous = solvers[k - 1]->nodes_.at(last, view.node);
@@ -277,7 +320,7 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
       } else {
         s.Respond(view, out);
       }
-      if (first_of_kind) s.KeepSetsOfKind();
+      if (first_of_kind) s.KeepSetsOfKind(view);
     }
   }
   // the levels above, one solver at a time

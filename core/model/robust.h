@@ -127,7 +127,12 @@ class RobustSolver {
   // SolveMany's last level visits like nodes (GameTree::LikeNode) one after another, their
   // values computed once: the sets and cells of the kind's first node are kept, and a node of
   // the kind with the same ones responds as it did
-  void KeepSetsOfKind();
+  void KeepSetsOfKind(const NodeView& view);
+  // whether a node of the kind kept (KeepSetsOfKind) would collect the kind's sets and cells,
+  // known without collecting them: the same consistent cells about every other vehicle and,
+  // of the cells whose predictions differ between like nodes, the same predictions (l1's; a
+  // consistent impatient cell, whose prediction reads the node's history, answers false)
+  bool SameBeliefsAsKind(const NodeView& view) const;
 
   const SolveSession& session_;
   int vehicle_;
@@ -148,6 +153,8 @@ class RobustSolver {
   std::array<size_t, kMaxVehicles> kind_set_count_{};
   std::vector<std::vector<std::pair<int, int>>> kind_cells_;
   std::vector<std::vector<std::vector<int>>> kind_sets_;
+  std::vector<ModelMasks> kind_masks_;           // [j] the kind's consistent cells
+  std::vector<std::vector<IndexSpan>> kind_l1_;  // [j][g] its l1 cells' predictions
 };
 
 /// The session's solver for (vehicle, gamma, options), built on first use (with the beliefs

@@ -157,7 +157,7 @@ void RobustBeliefs::PredictInto(const NodeView& view, int j, int m, int g,
         ManeuverSatisfiedInto(*equilibria_[j][g], view, j, out);
       return;
     case 2: {
-      const IndexSpan& s = level1_[j][g]->At(view.level, view.node).solution;
+      const IndexSpan s = Level1Prediction(view.level, view.node, j, g);
       out->assign(s.begin(), s.end());
       return;
     }
@@ -170,6 +170,10 @@ void RobustBeliefs::PredictInto(const NodeView& view, int j, int m, int g,
                            NodeManeuvers(tree, view, j), type, out);
     }
   }
+}
+
+IndexSpan RobustBeliefs::Level1Prediction(int level, int64_t node, int j, int g) const {
+  return level1_[j][g]->At(level, node).solution;
 }
 
 int64_t RobustBeliefs::LeafPredictionInput(const NodeView& view, int j, int m, int g) const {

@@ -64,13 +64,18 @@ class RobustBeliefs {
   /// set depends on that selection and j's type alone). Families whose keys are equal for a
   /// cell at a node predict the same there (RobustSolver::SolveMany shares the prediction).
   int64_t LeafPredictionInput(const NodeView& view, int j, int m, int g) const;
+  /// The prediction of j's l1 cell at type index g (cell model 2): its level-1 solver's
+  /// solution at the node (after Prepare(j); valid as long as the session).
+  IndexSpan Level1Prediction(int level, int64_t node, int j, int g) const;
   /// Whether cell model m's prediction at a last-level node is computed from the node's edges
   /// alone (ac, nac: the step safety; sspe, mspe: the edges and the equilibrium's selection),
   /// so it is the same, for the same LeafPredictionInput, at every node like it
   /// (GameTree::LikeNode); l1's is its solver's solution there, which its beliefs on the way to
   /// the node decide.
   /// An impatient cell's prediction depends on its own waits on the way to the node too.
-  static bool PredictsFromNodeAlone(int m) { return m != 2 && m < 5; }
+  static bool PredictsFromNodeAlone(int m) { return m != kLevel1Cell && m < 5; }
+  /// The index of the l1 cell model among cell_models().
+  static constexpr int kLevel1Cell = 2;
   /// The prediction kept by Fill(j) at a node above the last level, for a cell consistent
   /// with j's history there (valid as long as the beliefs). Throws std::logic_error for one
   /// not kept.

@@ -928,6 +928,29 @@ TEST_CASE("level-1 at every node: the best believed pair's value, ties by the ge
   CHECK(ties > 100);  // the tie-break was exercised
 }
 
+TEST_CASE("robust solved ahead at like nodes whose level-1 cells predict differently") {
+  // at the last level of LT at four decision levels many nodes like each other (the same
+  // edges) believe the same cells about the other vehicle but its l1 cells predict
+  // differently (the level-1 solvers' beliefs on the way differ): solving ahead must not
+  // take such a node's response from its kind's first node
+  for (int per_maneuver : {2, 3}) {
+    CAPTURE(per_maneuver);
+    Scenario s = LoadScenarioFile(std::string(GDCH_SOURCE_DIR) + "/scenarios/lt.json");
+    s.game.dt_h_s = 4 * s.game.dt_p_s;
+    s.game.trajectories.wait = s.game.trajectories.proceed = per_maneuver;
+    const GameTree tree(s, 1);
+    const std::vector<double>& grid = s.game.type_grid;
+    std::vector<RobustRequest> requests;
+    for (int i = 0; i < tree.vehicle_count(); ++i)
+      for (double gamma : grid) requests.push_back({i, gamma, RobustOptions{}});
+    SolveSession ahead(tree), alone(tree);
+    SolveRobustAhead(ahead, requests, 2);
+    for (const RobustRequest& r : requests)
+      CheckSameRobust(tree, r.vehicle, RobustFor(ahead, r.vehicle, r.gamma, r.options),
+                      RobustFor(alone, r.vehicle, r.gamma, r.options));
+  }
+}
+
 TEST_CASE("level-k and robust solvers solved ahead on two threads equal those solved one by one") {
   // SolveLevelKAhead fills the beliefs about each vehicle and builds the solvers on two
   // threads (level 2 through its level-1 solvers); SolveRobustAhead adds its cells' level-1
