@@ -176,7 +176,8 @@ void RobustSolver::KeepSetsOfKind(const NodeView& view) {
     if (j == vehicle_) continue;
     kind_masks_[size_t(j)] = beliefs_->Beliefs(view.level, view.node, j).masks;
     kind_l1_[size_t(j)].resize(size_t(types));
-    for (uint64_t bits = kind_masks_[size_t(j)][RobustBeliefs::kLevel1Cell] & AllTypes(types); bits != 0; bits &= bits - 1) {
+    for (uint64_t bits = kind_masks_[size_t(j)][RobustBeliefs::kLevel1Cell] & AllTypes(types);
+         bits != 0; bits &= bits - 1) {
       const int g = __builtin_ctzll(bits);
       kind_l1_[size_t(j)][size_t(g)] = beliefs_->Level1Prediction(view.level, view.node, j, g);
     }
@@ -192,10 +193,11 @@ bool RobustSolver::SameBeliefsAsKind(const NodeView& view) const {
     // the cells predicting from the node alone predict here as at the kind's first node
     // (RobustBeliefs::PredictsFromNodeAlone); l1's are compared; impatient's are not known
     for (size_t m = 0; m < masks.size(); ++m)
-      if (m != size_t(RobustBeliefs::kLevel1Cell) && !RobustBeliefs::PredictsFromNodeAlone(int(m)) &&
-          (masks[m] & AllTypes(types)) != 0)
+      if (m != size_t(RobustBeliefs::kLevel1Cell) &&
+          !RobustBeliefs::PredictsFromNodeAlone(int(m)) && (masks[m] & AllTypes(types)) != 0)
         return false;
-    for (uint64_t bits = masks[RobustBeliefs::kLevel1Cell] & AllTypes(types); bits != 0; bits &= bits - 1) {
+    for (uint64_t bits = masks[RobustBeliefs::kLevel1Cell] & AllTypes(types); bits != 0;
+         bits &= bits - 1) {
       const int g = __builtin_ctzll(bits);
       if (beliefs_->Level1Prediction(view.level, view.node, j, g) != kind_l1_[size_t(j)][size_t(g)])
         return false;
@@ -265,11 +267,13 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
     if (position + 2 * kAhead < order.size())
       for (int j = 0; j < n; ++j)
         if (j != i)
-          for (const RobustBeliefs* b : beliefs) b->PrefetchBeliefIndex(last, order[position + 2 * kAhead], j);
+          for (const RobustBeliefs* b : beliefs)
+            b->PrefetchBeliefIndex(last, order[position + 2 * kAhead], j);
     if (position + kAhead < order.size())
       for (int j = 0; j < n; ++j)
         if (j != i)
-          for (const RobustBeliefs* b : beliefs) b->PrefetchBeliefRecord(last, order[position + kAhead], j);
+          for (const RobustBeliefs* b : beliefs)
+            b->PrefetchBeliefRecord(last, order[position + kAhead], j);
   };
   for (size_t position = 0; position < order.size(); ++position) {
     prefetch(position);

@@ -53,8 +53,12 @@ class RobustBeliefs {
   }
   /// Asks the cache ahead of Beliefs(level, node, j): first the record's index, then (some
   /// nodes later) the record (ConsistentCellTracker::PrefetchIndex, PrefetchRecord).
-  void PrefetchBeliefIndex(int level, int64_t node, int j) const { tracker_.PrefetchIndex(level, node, j); }
-  void PrefetchBeliefRecord(int level, int64_t node, int j) const { tracker_.PrefetchRecord(level, node, j); }
+  void PrefetchBeliefIndex(int level, int64_t node, int j) const {
+    tracker_.PrefetchIndex(level, node, j);
+  }
+  void PrefetchBeliefRecord(int level, int64_t node, int j) const {
+    tracker_.PrefetchRecord(level, node, j);
+  }
   /// Predicted actions (local indices, increasing) of j under cell (model m, type index g) at
   /// the node of `view`, written into `out` (after Prepare(j)). A read only.
   void PredictInto(const NodeView& view, int j, int m, int g, std::vector<int>* out) const;

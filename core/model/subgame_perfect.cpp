@@ -52,7 +52,7 @@ void BestResponseScores(const NodeView& view, const std::vector<double>& score,
 // most never read).
 struct LeafBestResponses {
   const GameTree* tree = nullptr;
-  int last = 0;  // the tree's last level
+  int last = 0;                                             // the tree's last level
   int words = 0;                                            // 64-bit words per node
   std::vector<uint64_t, HugePageAllocator<uint64_t>> bits;  // [Slot(node) * words + w]
   // the tables built together (BuildLeafBestResponses) share a token, and each is numbered
@@ -185,7 +185,7 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
       }
     }
   };
-// a node like an earlier one (GameTree::LikeNode) has that one's scores, so its bits: kept
+  // a node like an earlier one (GameTree::LikeNode) has that one's scores, so its bits: kept
   // by kind
   ForEachNodeByKind(tree, last, tables_at, [](int64_t, int64_t) {});
 }

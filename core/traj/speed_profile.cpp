@@ -107,13 +107,17 @@ SpeedChange SpeedChangeOf(double v0, double a0, double vt, double accel_peak, do
 
 }  // namespace
 
-SpeedProfile SpeedProfile::ToSpeed(double v0, double a0, double vt, double accel_peak, double jerk) {
+SpeedProfile SpeedProfile::ToSpeed(double v0, double a0, double vt, double accel_peak,
+                                   double jerk) {
   const SpeedChange change = SpeedChangeOf(v0, a0, vt, accel_peak, jerk);
-  return SpeedProfile(v0, a0, std::vector<JerkSegment>(change.segments.begin(), change.segments.begin() + change.count),
-                      change.stop_at_zero);
+  return SpeedProfile(
+      v0, a0,
+      std::vector<JerkSegment>(change.segments.begin(), change.segments.begin() + change.count),
+      change.stop_at_zero);
 }
 
-double SpeedProfile::TransientDistance(double v0, double a0, double vt, double accel_peak, double jerk) {
+double SpeedProfile::TransientDistance(double v0, double a0, double vt, double accel_peak,
+                                       double jerk) {
   // the constructor's advance over the segments, without keeping them
   const SpeedChange change = SpeedChangeOf(v0, a0, vt, accel_peak, jerk);
   LongitudinalState x{0.0, v0, a0, 0.0};

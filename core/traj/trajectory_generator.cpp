@@ -55,7 +55,8 @@ bool Realise(const TrajectoryRequest& rq, Maneuver maneuver, double target, cons
   // a straight stretch (no curvature within a metre of the samples' arc positions, which
   // move on at speed >= 0) has none at any sample: the peak stays 0
   const double reach_m = profile.At(n * rq.sample_dt_s).s_m;
-  const bool straight = rq.path->MaxAbsCurvature(rq.state.s_m - 1.0, rq.state.s_m + reach_m + 1.0) == 0.0;
+  const bool straight =
+      rq.path->MaxAbsCurvature(rq.state.s_m - 1.0, rq.state.s_m + reach_m + 1.0) == 0.0;
   for (int k = 0; k <= n && !straight; ++k) {
     const LongitudinalState st = profile.At(k * rq.sample_dt_s);
     const double kappa = std::abs(rq.path->PoseAt(rq.state.s_m + st.s_m).curvature_per_m);
@@ -119,8 +120,8 @@ std::vector<TrajectorySample> SampleTrajectory(const Path& path, const SpeedProf
       cos_heading = std::cos(heading);
       sin_heading = std::sin(heading);
     }
-    out.push_back({t, s_start_m + st.s_m, st.v_mps, st.a_mps2, pose.position.x(), pose.position.y(), pose.heading_rad,
-                   cos_heading, sin_heading});
+    out.push_back({t, s_start_m + st.s_m, st.v_mps, st.a_mps2, pose.position.x(), pose.position.y(),
+                   pose.heading_rad, cos_heading, sin_heading});
   }
   return out;
 }

@@ -81,10 +81,13 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
     const double nearest_bound = std::max(0.0, std::sqrt(nearest_d2) - 1e-9);
     return (centre_kind ? nearest_bound : nearest_bound - radii) >= far_m;
   };
-  // first the two sequences' bounds, which hold their chunk boxes: their distance is at most
-  // every chunk pair's (the same operations on numbers no nearer), so when it is far the
-  // chunk test is too; most far pairs end here
-  if (far_beyond(squared_distance(a.bounds(qa), b.bounds(qb)))) {
+  // first the two sequences' bounds, which hold their chunk boxes: their squared distance is
+  // at most every chunk pair's (the same operations on numbers no nearer), so when it is
+  // clearly beyond reach (a micrometre, far above the rounding of the square root the chunk
+  // test takes) the chunk test is far too; most far pairs end here, without a square root
+  const double reach_m = centre_kind ? far_m : far_m + radii;
+  const double beyond_d2 = (reach_m + 1e-6) * (reach_m + 1e-6);
+  if (reach_m > 0.0 && squared_distance(a.bounds(qa), b.bounds(qb)) >= beyond_d2) {
     out.far = true;
     return out;
   }
@@ -94,7 +97,6 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
   // the test below only fails more as the nearest distance falls, so the scan stops at the
   // first chunk pair clearly within reach (below `within_d2`, with a margin far above the
   // rounding of the square root): a near pair is known near without reading all its boxes
-  const double reach_m = centre_kind ? far_m : far_m + radii;
   const double within_d2 = reach_m > 0.0 ? reach_m * reach_m * (1.0 - 1e-9) : 0.0;
   double nearest_d2 = kInfinity;
   for (int c = 0; c < chunks && nearest_d2 >= within_d2; ++c)

@@ -58,7 +58,8 @@ TEST_CASE("degenerate polylines are refused") {
   CHECK_THROWS_AS(Path({{0, 0}, {NAN, 1}}), std::invalid_argument);
 }
 
-TEST_CASE("the largest curvature over a span bounds every pose in it, and is 0 on a straight stretch") {
+TEST_CASE(
+    "the largest curvature over a span bounds every pose in it, and is 0 on a straight stretch") {
   // straight for 50 m, then a bend, then straight again
   const Path p({{0, 0}, {50, 0}, {60, 2}, {68, 8}, {72, 18}, {72, 80}});
   for (int trial = 0; trial < 200; ++trial) {

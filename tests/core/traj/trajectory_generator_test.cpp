@@ -224,7 +224,8 @@ TEST_CASE("merging near-identical trajectories keeps the first of each cluster")
   CHECK(report.dropped_merged == 3);
 }
 
-TEST_CASE("each sample's cosine and sine are those of its own heading, also where headings repeat") {
+TEST_CASE(
+    "each sample's cosine and sine are those of its own heading, also where headings repeat") {
   // a straight stretch (repeated headings), a bend (changing ones), and a stop (the same pose)
   const Path path({{0, 0}, {40, 0}, {60, 10}, {70, 30}, {70, 120}});
   for (double v : {0.0, 6.0, 14.0}) {
