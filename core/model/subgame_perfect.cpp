@@ -55,11 +55,10 @@ struct LeafBestResponses {
   int last = 0;                                             // the tree's last level
   int words = 0;                                            // 64-bit words per node
   std::vector<uint64_t, HugePageAllocator<uint64_t>> bits;  // [Slot(node) * words + w]
-  // the tables built together (BuildLeafBestResponses) share a token, and each is numbered
-  // in it; at each node, score_class[slot] is the number of the first of them with the same
-  // bits and the same scores at them (SameAtNode)
+  // the tables built together (BuildLeafBestResponses) share a token; at each node,
+  // score_class[slot] is the place, among them, of the first with the same bits and the same
+  // scores at them (SameAtNode)
   std::shared_ptr<const char> build;
-  uint16_t number = 0;
   std::vector<uint16_t> score_class;  // [Slot(node)]
 
   /// Where a last-level node's bits are kept: its kind's number.
@@ -95,10 +94,7 @@ void BuildLeafBestResponses(const GameTree& tree, int i, const std::vector<Value
   std::vector<std::vector<double>> score(types);
   std::vector<size_t> same(types);  // per type: the first type with the same scores at the node
   const auto build = std::make_shared<const char>(0);
-  for (size_t t = 0; t < types; ++t) {
-    tables[t]->build = build;
-    tables[t]->number = static_cast<uint16_t>(t);
-  }
+  for (LeafBestResponses* table : tables) table->build = build;
   LocalIndexTable locals;
   auto tables_at = [&](int64_t node) {
     const NodeView view = MakeNodeView(tree, last, node);
@@ -275,7 +271,6 @@ void SubgamePerfect::SolveLeafNode(const NodeView& view, NodeScratch& scratch) {
 }
 
 void SubgamePerfect::Solve(LeafBuffer& buffer) {
-  const int n = tree_.vehicle_count();
   const int last = tree_.levels() - 1;
   NodeScratch scratch;
   auto solve_node = [&](int64_t node) {
