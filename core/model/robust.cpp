@@ -264,16 +264,15 @@ std::vector<std::unique_ptr<RobustSolver>> RobustSolver::SolveMany(
   const ConstSpan<uint32_t> order = tree.nodes_by_kind(last);
   const int n = tree.vehicle_count();
   auto prefetch = [&](size_t position) {
-    if (position + 2 * kAhead < order.size())
-      for (int j = 0; j < n; ++j)
-        if (j != i)
-          for (const RobustBeliefs* b : beliefs)
-            b->PrefetchBeliefIndex(last, order[position + 2 * kAhead], j);
-    if (position + kAhead < order.size())
-      for (int j = 0; j < n; ++j)
-        if (j != i)
-          for (const RobustBeliefs* b : beliefs)
-            b->PrefetchBeliefRecord(last, order[position + kAhead], j);
+    const bool index = position + 2 * kAhead < order.size();
+    const bool record = position + kAhead < order.size();
+    for (int j = 0; j < n; ++j) {
+      if (j == i) continue;
+      for (const RobustBeliefs* b : beliefs) {
+        if (index) b->PrefetchBeliefIndex(last, order[position + 2 * kAhead], j);
+        if (record) b->PrefetchBeliefRecord(last, order[position + kAhead], j);
+      }
+    }
   };
   for (size_t position = 0; position < order.size(); ++position) {
     prefetch(position);
