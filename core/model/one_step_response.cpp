@@ -36,8 +36,11 @@ Solution ExtremalResponse(SolveSession& session, const ModelQuery& q, int level,
   const NodeView view = MakeNodeView(tree, level, node);
   const int i = q.vehicle;
   const Aggregation agg = tree.scenario().game.aggregation;
-  std::vector<double> value(view.count[i], best_case ? -std::numeric_limits<double>::infinity()
-                                                     : std::numeric_limits<double>::infinity());
+  // (the buffers of the thread, kept from call to call: a play asks at every node it reaches)
+  thread_local std::vector<double> value;
+  thread_local std::vector<int> locals;
+  value.assign(view.count[i], best_case ? -std::numeric_limits<double>::infinity()
+                                        : std::numeric_limits<double>::infinity());
   // the others' joint actions are the node's joint actions with the own local index fixed
   thread_local LocalIndexTable table;
   table.Fit(view);
@@ -48,8 +51,7 @@ Solution ExtremalResponse(SolveSession& session, const ModelQuery& q, int level,
     value[a] = best_case ? std::max(value[a], u) : std::min(value[a], u);
   }
   const double top = value.empty() ? 0.0 : *std::max_element(value.begin(), value.end());
-  std::vector<int> locals;
-  locals.reserve(view.count[i]);
+  locals.clear();
   for (int a = 0; a < view.count[i]; ++a)
     if (value[a] >= top - 1e-9) locals.push_back(a);
   return LocalSolution(view, i, locals);

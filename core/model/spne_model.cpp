@@ -33,12 +33,14 @@ class SpneModel : public BehaviourModel {
   Solution Solve(SolveSession& session, const ModelQuery& q, int level,
                  int64_t node) const override {
     const SubgamePerfect& spne = SpneFor(session, q.types);
-    const EquilibriumNode e = spne.At(level, node);
     const NodeView view = MakeNodeView(session.tree(), level, node);
-    if (e.selected < 0) return {};
-    std::vector<int> locals = {view.Local(q.vehicle, e.selected)};
+    // the selected action alone is stored; the listed equilibria take the node's analysis
+    // again (SubgamePerfect::At), so only the "all" set asks for them
+    const int64_t selected = spne.Selected(level, node);
+    if (selected < 0) return {};
+    std::vector<int> locals = {view.Local(q.vehicle, selected)};
     if (q.options.As<SpneOptions>().spne_set == SpneSet::kAll)
-      for (int64_t a : e.listed) locals.push_back(view.Local(q.vehicle, a));
+      for (int64_t a : spne.At(level, node).listed) locals.push_back(view.Local(q.vehicle, a));
     return LocalSolution(view, q.vehicle, locals);
   }
 };

@@ -109,22 +109,23 @@ BoundedGap MinGapPacked(const PackedSamples& a, int qa, const VehicleDef& va,
   // every sample's squared centre distance; the closest sample first
   const double *ax = a.x(qa), *ay = a.y(qa), *ac = a.cos(qa), *as = a.sin(qa);
   const double *bx = b.x(qb), *by = b.y(qb), *bc = b.cos(qb), *bs = b.sin(qb);
-  thread_local std::vector<double> d2;
-  d2.resize(n);
+  thread_local std::vector<double> d2_buffer;
+  d2_buffer.resize(n);
+  // (through a plain pointer: the loops below call out, and a thread-local vector's data
+  // would be loaded again through the thread pointer at every sample)
+  double* const d2 = d2_buffer.data();
   for (int k = 0; k < n; ++k) {
     const double dx = ax[k] - bx[k], dy = ay[k] - by[k];
     d2[k] = dx * dx + dy * dy;
   }
-  // the least, in two independent chains (a minimum in any order is the same number), then
+  // the least, in four independent chains (a minimum in any order is the same number), then
   // its first sample
-  double least_even = d2[0], least_odd = d2[0];
-  int odd = 1;
-  for (; odd + 1 < n; odd += 2) {
-    least_odd = std::min(least_odd, d2[odd]);
-    least_even = std::min(least_even, d2[odd + 1]);
-  }
-  if (odd < n) least_odd = std::min(least_odd, d2[odd]);
-  const double least = std::min(least_even, least_odd);
+  double least4[4] = {d2[0], d2[0], d2[0], d2[0]};
+  int k4 = 1;
+  for (; k4 + 3 < n; k4 += 4)
+    for (int c = 0; c < 4; ++c) least4[c] = std::min(least4[c], d2[k4 + c]);
+  for (; k4 < n; ++k4) least4[0] = std::min(least4[0], d2[k4]);
+  const double least = std::min(std::min(least4[0], least4[1]), std::min(least4[2], least4[3]));
   int closest = 0;
   while (closest + 1 < n && d2[closest] != least) ++closest;
   r.centre = std::sqrt(least);
