@@ -137,9 +137,14 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
   for (const std::string& m : h.models) model_width = std::max(model_width, TextWidth(m.size(), text.tick));
   const double grid_left = 20 + model_width + 0.6 * text.label;
   const double panel_w = (width - grid_left - right) / levels - 20;
-  const double cell = std::min(panel_w / types, hgt / models);
-  // the title over the grids, and what their fills mean at the right of it
-  const double grid_title_top = std::min(axis_title_top, bottom + models * cell + 1.3 * text.tick + 1.8 * text.label);
+  // cells fill the panels' width and the height under the titles (up to three times as tall
+  // as wide): square cells left most of a landscape figure empty above a flat grid
+  const double cell_w = panel_w / types;
+  const double grid_top = height - top - 1.4 * text.label;
+  const double cell_h = std::min((grid_top - bottom) / models, 3.0 * cell_w);
+  // the title over the grids (clear of their type labels and of the figure's title), and
+  // what their fills mean at the right of it
+  const double grid_title_top = bottom + models * cell_h + 1.3 * text.tick + 1.8 * text.label;
   scene.Add(MakeText(Vec2(20, grid_title_top), "cell model (rows) x type of " + h.about + " (columns)", text.label,
                      "axis:type"));
   // (right to left: the key's entries end at the right margin)
@@ -169,14 +174,14 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
                        h.resets[k] ? "reset:" + std::to_string(k) : "levellabel"));
     for (int m = 0; m < models; ++m) {
       if (k == 0)
-        scene.Add(MakeText(Vec2(20, bottom + (models - m - 0.5) * cell + 0.55 * text.tick), h.models[m], text.tick,
-                           "modellabel"));
+        scene.Add(MakeText(Vec2(20, bottom + (models - m - 0.5) * cell_h + 0.55 * text.tick), h.models[m],
+                           text.tick, "modellabel"));
       for (int g = 0; g < types; ++g) {
         const bool on = h.masks[k][m] >> g & 1;
-        const double y1 = bottom + (models - m) * cell, x = x0 + g * cell;
+        const double y1 = bottom + (models - m) * cell_h, x = x0 + g * cell_w;
         Primitive r;
         r.kind = PrimitiveKind::kPolygon;
-        r.points = {{x, y1 - cell + 1}, {x + cell - 1, y1 - cell + 1}, {x + cell - 1, y1}, {x, y1}};
+        r.points = {{x, y1 - cell_h + 1}, {x + cell_w - 1, y1 - cell_h + 1}, {x + cell_w - 1, y1}, {x, y1}};
         r.color = on ? Palette().Vehicle(0) : kRuledOut;
         r.tag = on ? "belief:" + std::to_string(k) + ":" + h.models[m] + ":" + Num(h.type_grid[g]) : "empty";
         scene.Add(r);
@@ -184,8 +189,8 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
     }
     for (int g = 0; g < types; ++g) {
       const std::string tick = Num(h.type_grid[g]);
-      scene.Add(MakeText(Vec2(x0 + (g + 0.5) * cell - TextWidth(tick.size(), text.tick) / 2,
-                              bottom + models * cell + 1.3 * text.tick),
+      scene.Add(MakeText(Vec2(x0 + (g + 0.5) * cell_w - TextWidth(tick.size(), text.tick) / 2,
+                              bottom + models * cell_h + 1.3 * text.tick),
                          tick, text.tick, "typelabel"));
     }
   }

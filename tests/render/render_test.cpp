@@ -283,6 +283,35 @@ TEST_CASE("belief views mark exactly the consistent cells") {
   CHECK(grid.Count("legend:swatch:ruled_out") == 1);
   for (const Primitive& p : grid.items)
     if (p.tag == "legend:swatch:consistent") CHECK(p.color == Palette().Vehicle(0));
+  // on a landscape figure the grids fill the height under the titles (square cells left the
+  // top half empty), and the titles, type labels and cells do not overlap (a text hangs from
+  // its top)
+  for (const auto& [width, height] : {std::pair{1200, 900}, std::pair{900, 500}, std::pair{600, 900}}) {
+    CAPTURE(width);
+    CAPTURE(height);
+    const Scene tall = BuildBeliefView(h, width, height);
+    double cells_low = 1e9, cells_high = -1e9, type_label_low = 1e9;
+    for (const Primitive& p : tall.items) {
+      if (p.tag.rfind("belief:", 0) == 0 || p.tag == "empty")
+        for (const Vec2& q : p.points) {
+          cells_low = std::min(cells_low, q.y());
+          cells_high = std::max(cells_high, q.y());
+        }
+      if (p.tag == "typelabel") type_label_low = std::min(type_label_low, p.points[0].y() - p.text_size_px);
+    }
+    const Primitive* title = tagged(tall, "title");
+    const Primitive* grid_title = tagged(tall, "axis:type");
+    REQUIRE(title);
+    REQUIRE(grid_title);
+    const double title_low = title->points[0].y() - title->text_size_px;
+    CHECK(type_label_low > cells_high);
+    CHECK(grid_title->points[0].y() - grid_title->text_size_px > type_label_low);
+    CHECK(title_low > grid_title->points[0].y());
+    // cells up to three times as tall as wide: a tall narrow figure keeps some room
+    const double used = (cells_high - cells_low) / (title_low - cells_low);
+    if (width > height) CHECK(used > 0.8);
+    CHECK(used > 0.25);
+  }
 }
 
 TEST_CASE("tree view: one node per reached node, one edge to each from its parent") {
