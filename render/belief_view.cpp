@@ -174,14 +174,15 @@ Scene BuildBeliefView(const BeliefHistory& h, int width, int height) {
                        h.resets[k] ? "reset:" + std::to_string(k) : "levellabel"));
     for (int m = 0; m < models; ++m) {
       if (k == 0)
-        scene.Add(MakeText(Vec2(20, bottom + (models - m - 0.5) * cell_h + 0.55 * text.tick), h.models[m],
-                           text.tick, "modellabel"));
+        scene.Add(MakeText(Vec2(20, bottom + (models - m - 0.5) * cell_h + 0.55 * text.tick),
+                           h.models[m], text.tick, "modellabel"));
       for (int g = 0; g < types; ++g) {
         const bool on = h.masks[k][m] >> g & 1;
         const double y1 = bottom + (models - m) * cell_h, x = x0 + g * cell_w;
         Primitive r;
         r.kind = PrimitiveKind::kPolygon;
-        r.points = {{x, y1 - cell_h + 1}, {x + cell_w - 1, y1 - cell_h + 1}, {x + cell_w - 1, y1}, {x, y1}};
+        r.points = {
+            {x, y1 - cell_h + 1}, {x + cell_w - 1, y1 - cell_h + 1}, {x + cell_w - 1, y1}, {x, y1}};
         r.color = on ? Palette().Vehicle(0) : kRuledOut;
         r.tag = on ? "belief:" + std::to_string(k) + ":" + h.models[m] + ":" + Num(h.type_grid[g]) : "empty";
         scene.Add(r);

@@ -286,7 +286,8 @@ TEST_CASE("belief views mark exactly the consistent cells") {
   // on a landscape figure the grids fill the height under the titles (square cells left the
   // top half empty), and the titles, type labels and cells do not overlap (a text hangs from
   // its top)
-  for (const auto& [width, height] : {std::pair{1200, 900}, std::pair{900, 500}, std::pair{600, 900}}) {
+  for (const auto& [width, height] :
+       {std::pair{1200, 900}, std::pair{900, 500}, std::pair{600, 900}}) {
     CAPTURE(width);
     CAPTURE(height);
     const Scene tall = BuildBeliefView(h, width, height);
@@ -297,7 +298,8 @@ TEST_CASE("belief views mark exactly the consistent cells") {
           cells_low = std::min(cells_low, q.y());
           cells_high = std::max(cells_high, q.y());
         }
-      if (p.tag == "typelabel") type_label_low = std::min(type_label_low, p.points[0].y() - p.text_size_px);
+      if (p.tag == "typelabel")
+        type_label_low = std::min(type_label_low, p.points[0].y() - p.text_size_px);
     }
     const Primitive* title = tagged(tall, "title");
     const Primitive* grid_title = tagged(tall, "axis:type");
