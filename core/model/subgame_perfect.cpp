@@ -212,16 +212,70 @@ const LeafBestResponses& LeafBestResponsesFor(SolveSession& session, int i, cons
 struct SubgamePerfect::LeafBuffer {
   // by kind of last-level node (GameTree::KindIndex)
   std::vector<PathValue> values;  // [kind * N + i] (see leaf_values_)
-  std::vector<int64_t> row;       // [kind] the selected edge's utility row, -1 at a dead end
-  std::vector<int> trajectory;    // [kind * N + i] vehicle i's trajectory in it
 };
+
+// Each profile reads the same of the tree above its selections: a leaf's edge from the kind's
+// view, and at the level above the last each joint action's child kind. Read once for all the
+// profiles (a view per kind and per profile cost more than the values read through it).
+struct SubgamePerfect::KindPlan {
+  explicit KindPlan(const GameTree& tree);
+  // [kind] the utility row of the kind's first node (of its action 0)
+  std::vector<int64_t> row;
+  // [kind * N + i] vehicle i's first trajectory, trajectory count and stride there (as the
+  // kind's NodeView)
+  std::vector<int> first, count;
+  std::vector<int64_t> stride;
+  // the level above the last: node k's joint actions' child kinds from action_begin[k]
+  std::vector<int64_t> action_begin;
+  std::vector<int32_t> child_kind;
+};
+
+SubgamePerfect::KindPlan::KindPlan(const GameTree& tree) {
+  const int n = tree.vehicle_count(), last = tree.levels() - 1;
+  const int64_t kinds = tree.kind_count(last);
+  row.assign(size_t(kinds), 0);
+  first.assign(size_t(kinds) * n, 0);
+  count.assign(size_t(kinds) * n, 1);
+  stride.assign(size_t(kinds) * n, 1);
+  for (int64_t node = 0; node < tree.node_count(last); ++node) {
+    if (!FirstOfKind(tree, last, node)) continue;
+    const size_t kind = size_t(tree.KindIndex(last, node));
+    const NodeView view = MakeNodeView(tree, last, node);
+    row[kind] = view.utility_row;
+    for (int i = 0; i < n; ++i) {
+      first[kind * n + i] = view.first[i];
+      count[kind * n + i] = view.count[i];
+      stride[kind * n + i] = view.stride[i];
+    }
+  }
+  if (last == 0) return;
+  const int above = last - 1;
+  action_begin.assign(size_t(tree.node_count(above)) + 1, 0);
+  for (int64_t node = 0; node < tree.node_count(above); ++node)
+    action_begin[size_t(node) + 1] = action_begin[size_t(node)] + tree.action_count(above, node);
+  child_kind.resize(size_t(action_begin.back()));
+  LocalIndexTable locals;
+  for (int64_t node = 0; node < tree.node_count(above); ++node) {
+    const NodeView view = MakeNodeView(tree, above, node);
+    if (view.actions == 0) continue;
+    locals.Fit(view);
+    const ChildIndex children = MakeChildIndex(tree, view);
+    int32_t* out = child_kind.data() + action_begin[size_t(node)];
+    for (int64_t a = 0; a < view.actions; ++a) {
+      int64_t child = 0;
+      for (int i = 0; i < n; ++i) child += children.term[i][locals.Local(a, i)];
+      out[a] = static_cast<int32_t>(tree.KindIndex(last, child));
+    }
+  }
+}
 
 namespace {
 
-// the session's LeafBuffer, for profiles solved one at a time
+// the session's LeafBuffer and plan, for profiles solved one at a time
 struct SpneLeafScratch {
-  explicit SpneLeafScratch(const GameTree&) {}
+  explicit SpneLeafScratch(const GameTree& tree) : plan(tree) {}
   SubgamePerfect::LeafBuffer buffer;
+  SubgamePerfect::KindPlan plan;
 };
 
 }  // namespace
@@ -232,13 +286,8 @@ SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>&
   for (int i = 0; i < n; ++i) rules_.emplace_back(tree_.scenario().game, types_[i]);
   for (int i = 0; i < n; ++i) responses_.push_back(&LeafBestResponsesFor(session, i, rules_[i]));
   Allocate();
-  Solve(session.Cache<SpneLeafScratch>().buffer);
-}
-
-SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>& types,
-                               std::vector<const LeafBestResponses*> responses, LeafBuffer& buffer)
-    : SubgamePerfect(session, types, std::move(responses), Unsolved{}) {
-  Solve(buffer);
+  SpneLeafScratch& scratch = session.Cache<SpneLeafScratch>();
+  Solve(scratch.buffer, scratch.plan);
 }
 
 SubgamePerfect::SubgamePerfect(SolveSession& session, const std::vector<double>& types,
@@ -270,7 +319,7 @@ void SubgamePerfect::SolveLeafNode(const NodeView& view, NodeScratch& scratch) {
   equilibria_[last][slot] = static_cast<int32_t>(scratch.equilibria_count);
 }
 
-void SubgamePerfect::Solve(LeafBuffer& buffer) {
+void SubgamePerfect::Solve(LeafBuffer& buffer, const KindPlan& plan) {
   const int last = tree_.levels() - 1;
   NodeScratch scratch;
   auto solve_node = [&](int64_t node) {
@@ -280,51 +329,43 @@ void SubgamePerfect::Solve(LeafBuffer& buffer) {
   };
   // a node like an earlier one has its tables and scores: its selection, kept by kind
   ForEachNodeByKind(tree_, last, solve_node, [](int64_t, int64_t) {});
-  SolveAbove(buffer);
+  SolveAbove(buffer, plan);
 }
 
-void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
+void SubgamePerfect::SolveAbove(LeafBuffer& buffer, const KindPlan& plan) {
   const int n = tree_.vehicle_count();
   const int last = tree_.levels() - 1;
-  const int64_t nodes = tree_.node_count(last);
   // the last level by kind (GameTree::KindIndex): like nodes selected the same joint action
   // of the same numbers (SolveLeavesTogether), so they have the same values
   const int64_t kinds = tree_.kind_count(last);
   std::vector<PathValue>& leaf = buffer.values;
   leaf.resize(size_t(kinds) * n);
   leaf_values_ = &leaf;
-  // each kind's selected edge and the vehicles' trajectories in it: their values are read
-  // from the tree's edge arrays after, prefetched ahead (scattered reads, a cache miss each
-  // otherwise)
-  std::vector<int64_t>& leaf_row = buffer.row;
-  std::vector<int>& leaf_trajectory = buffer.trajectory;
-  leaf_row.assign(size_t(kinds), -1);
-  leaf_trajectory.resize(size_t(kinds) * n);
-  for (int64_t node = 0; node < nodes; ++node) {
-    if (!FirstOfKind(tree_, last, node)) continue;
-    const size_t kind = size_t(tree_.KindIndex(last, node));
-    const int64_t selected = selected_[last][kind];
-    if (selected < 0) {
-      for (int i = 0; i < n; ++i) leaf[kind * n + i] = rules_[i].DeadEnd();
-      continue;
-    }
-    const NodeView view = MakeNodeView(tree_, last, node);
-    leaf_row[kind] = view.utility_row + selected;
-    for (int i = 0; i < n; ++i) leaf_trajectory[kind * n + i] = view.Trajectory(i, selected);
-  }
-  // a leaf's value is its edge's (a plain loop with the prefetch ahead)
+  plan_ = &plan;
+  const std::vector<int32_t>& selected = selected_[last];
+  // a leaf's value is its selected edge's: the edge's row from the kind's, read from the
+  // tree's edge arrays with the prefetch ahead (scattered reads, a cache miss each otherwise)
   constexpr int64_t kAhead = 16;
   for (int64_t kind = 0; kind < kinds; ++kind) {
     const int64_t ahead = kind + kAhead;
-    if (ahead < kinds && leaf_row[size_t(ahead)] >= 0) {
-      __builtin_prefetch(tree_.row_safeties(last, leaf_row[size_t(ahead)]));
-      __builtin_prefetch(tree_.row_continuation_safeties(leaf_row[size_t(ahead)]));
+    if (ahead < kinds && selected[size_t(ahead)] >= 0) {
+      const int64_t row = plan.row[size_t(ahead)] + selected[size_t(ahead)];
+      __builtin_prefetch(tree_.row_safeties(last, row));
+      __builtin_prefetch(tree_.row_continuation_safeties(row));
     }
-    const int64_t row = leaf_row[size_t(kind)];
-    if (row < 0) continue;
-    for (int i = 0; i < n; ++i)
-      leaf[size_t(kind) * n + i] =
-          LeafEdgeValue(tree_, rules_[i], row, i, leaf_trajectory[size_t(kind) * n + i]);
+    const int64_t action = selected[size_t(kind)];
+    PathValue* value = &leaf[size_t(kind) * n];
+    if (action < 0) {
+      for (int i = 0; i < n; ++i) value[i] = rules_[i].DeadEnd();
+      continue;
+    }
+    const int64_t row = plan.row[size_t(kind)] + action;
+    for (int i = 0; i < n; ++i) {
+      const size_t at = size_t(kind) * n + i;
+      // (NodeView::Trajectory of the kind's view)
+      const int t = plan.first[at] + static_cast<int>((action / plan.stride[at]) % plan.count[at]);
+      value[i] = LeafEdgeValue(tree_, rules_[i], row, i, t);
+    }
   }
   // bottom-up: a node's payoffs need the selected equilibria below it
   NodeScratch scratch;
@@ -343,6 +384,7 @@ void SubgamePerfect::SolveAbove(LeafBuffer& buffer) {
     }
   }
   leaf_values_ = nullptr;
+  plan_ = nullptr;
 }
 
 // [SECTION] profiles solved together
@@ -501,6 +543,8 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch, bool
       for (int64_t a = 0; a < view.actions; ++a)
         for (int i = 0; i < n; ++i) score[size_t(a) * n + i] = leaf_score(a, i);
     }
+  } else if (plan_ && level + 2 == tree_.levels()) {
+    ScoresAboveLeaves(view, locals, score);
   } else {
     // payoffs: each edge's step backed up with the selected equilibrium below it
     const ChildIndex children = MakeChildIndex(tree_, view);
@@ -514,6 +558,8 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch, bool
             tree_.row_safety(level, row, i), tree_.progress(i, view.first[i] + locals.Local(a, i)),
             Value(level + 1, child, i), level);
     }
+  }
+  if (!last) {
     // best responses: the best score over each vehicle's own actions with the others fixed
     std::vector<double>& best = scratch.best;
     BestResponseScores(view, score, &best);
@@ -526,6 +572,24 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch, bool
   }
   scratch.equilibria_count = equilibria.size();
   return Select(view, scratch, full_scores, order_all);
+}
+
+void SubgamePerfect::ScoresAboveLeaves(const NodeView& view, const LocalIndexTable& locals,
+                                       std::vector<double>& score) const {
+  const int n = tree_.vehicle_count();
+  const int level = view.level;
+  // (Value(level + 1, child, i) of the loop in Analyse: the child's value by its kind)
+  const int32_t* child_kind = plan_->child_kind.data() + plan_->action_begin[size_t(view.node)];
+  const PathValue* leaf = leaf_values_->data();
+  score.resize(size_t(view.actions) * n);
+  for (int64_t a = 0; a < view.actions; ++a) {
+    const PathValue* below = leaf + size_t(child_kind[a]) * n;
+    const int64_t row = view.utility_row + a;
+    for (int i = 0; i < n; ++i)
+      score[size_t(a) * n + i] = rules_[i].StepScore(
+          tree_.row_safety(level, row, i), tree_.progress(i, view.first[i] + locals.Local(a, i)),
+          below[i], level);
+  }
 }
 
 int64_t SubgamePerfect::Select(const NodeView& view, NodeScratch& scratch, bool full_scores,
@@ -749,11 +813,12 @@ void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double
   }
   if (!SubgamePerfect::SolveLeavesTogether(unsolved, workers, stop)) return;
   std::vector<SubgamePerfect::LeafBuffer> buffers(static_cast<size_t>(workers));
+  const SubgamePerfect::KindPlan plan(tree);
   std::vector<char> finished(todo.size(), 0);
   ParallelFor(
       todo.size(), workers,
       [&](size_t p, int worker) {
-        solved[p]->SolveAbove(buffers[worker]);
+        solved[p]->SolveAbove(buffers[worker], plan);
         finished[p] = 1;
       },
       stop);

@@ -57,15 +57,13 @@ inline constexpr int kListedEquilibria = 16;
 class SubgamePerfect {
  public:
   SubgamePerfect(SolveSession& session, const std::vector<double>& types);
-  /// The last level's values and selected edges while a profile is solved: a buffer reused
-  /// from profile to profile (fresh memory per profile costs more in page faults than the
-  /// solve). The session holds one; SolveEquilibria one per thread.
+  /// The last level's values while a profile is solved: a buffer reused from profile to
+  /// profile (fresh memory per profile costs more in page faults than the solve). The
+  /// session holds one; SolveEquilibria one per thread.
   struct LeafBuffer;
-  /// Solves a profile from the given best-response tables (one per vehicle, for its type)
-  /// with `buffer` for the last level. Reads the session through its const members only, so
-  /// several may run at once on different buffers (SolveEquilibria).
-  SubgamePerfect(SolveSession& session, const std::vector<double>& types,
-                 std::vector<const LeafBestResponses*> responses, LeafBuffer& buffer);
+  /// What the levels above the last read of the tree, the same in every profile: built once
+  /// for the profiles solved together (subgame_perfect.cpp).
+  struct KindPlan;
 
   /// The node's analysis (a copy, with its listed equilibria).
   EquilibriumNode At(int level, int64_t node) const;
@@ -131,9 +129,13 @@ class SubgamePerfect {
   }
   // backward induction over the whole tree (both constructors): every last-level node, then
   // the rest
-  void Solve(LeafBuffer& buffer);
+  void Solve(LeafBuffer& buffer, const KindPlan& plan);
   // with the last level's selections stored: its values, then the levels above
-  void SolveAbove(LeafBuffer& buffer);
+  void SolveAbove(LeafBuffer& buffer, const KindPlan& plan);
+  // the level above the last's joint-action payoffs from the last level's values by kind
+  // (SolveAbove's: the children's kinds read from `plan`) into `score`
+  void ScoresAboveLeaves(const NodeView& view, const LocalIndexTable& locals,
+                         std::vector<double>& score) const;
   // the last level of several profiles node by node, a profile copying the selection of an
   // earlier one wherever its vehicles' best-response tables hold the same bits and scores;
   // false when `stop` cut it short (subgame_perfect.cpp, "profiles solved together")
@@ -155,8 +157,10 @@ class SubgamePerfect {
   std::vector<std::vector<int32_t>> selected_;       // [level][Slot]
   std::vector<std::vector<int32_t>> equilibria_;     // [level][Slot] number of pure equilibria
   std::vector<std::vector<PathValue>> values_;       // [level][node * N + i], levels above the last
-  // while the constructor runs: the last level's values by kind, in the LeafBuffer
+  // while the constructor runs: the last level's values by kind, in the LeafBuffer, and the
+  // plan they were computed with
   const std::vector<PathValue>* leaf_values_ = nullptr;
+  const KindPlan* plan_ = nullptr;
 };
 
 /// The session's SubgamePerfect for a type profile (computed once, then reused).
