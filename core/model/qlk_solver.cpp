@@ -175,18 +175,18 @@ void FillLeafParts(const GameTree& tree, const ValueRule& any_rule, int i, const
 }
 
 // Vehicle i's level-1 response at one node for the K profiles of a batch at once.
-// child_value(k, child): the value of the child node reached under profile k (interior
-// levels). Writes each profile's distribution to probability[k] and its value to value[k].
-// At the last level the edge values depend on i's own type alone and the partial sums are
-// shared by the profiles; the caller has written the edges' leaf values to x.value
-// (FillLeafValues). Above it the values depend on the profile, which is then solved alone (a
-// lone batch has the same sums in the same order).
-template <typename ChildValue>
+// child_slot(child): where a child node's values are kept, child_value(k, slot): the value
+// of the child kept at `slot` under profile k (interior levels). Writes each profile's distribution
+// to probability[k] and its value to value[k]. At the last level the edge values depend on i's own
+// type alone and the partial sums are shared by the profiles; the caller has written the edges'
+// leaf values to x.value (FillLeafValues). Above it the values depend on the profile, which is then
+// solved alone (a lone batch has the same sums in the same order).
+template <typename ChildSlot, typename ChildValue>
 void SolveQlkNode(const GameTree& tree, const ValueRule& rule, int i, double lambda,
                   const NodeView& view, const QlkBatch& batch, const QlkBatch& lone,
                   const std::vector<std::vector<const QuantalMaxmax*>>& level0,
-                  ChildValue child_value, QlkNodeScratch& x, double* const* probability,
-                  PathValue* value) {
+                  ChildSlot child_slot, ChildValue child_value, QlkNodeScratch& x,
+                  double* const* probability, PathValue* value) {
   const int level = view.level;
   const bool last = level + 1 == tree.levels();
   const size_t K = level0.size();
@@ -202,14 +202,18 @@ void SolveQlkNode(const GameTree& tree, const ValueRule& rule, int i, double lam
                       x.eu_score.data(), x);
   } else {
     x.value.resize(size_t(view.actions));
+    // each edge's child, found once for every profile
     const ChildIndex children = MakeChildIndex(tree, view);
+    x.child_slot.resize(size_t(view.actions));
+    for (int64_t e = 0; e < view.actions; ++e)
+      x.child_slot[size_t(e)] = child_slot(ChildAt(children, view, locals, e));
     std::vector<std::vector<const QuantalMaxmax*>> one(1);
     for (size_t k = 0; k < K; ++k) {
       for (int64_t e = 0; e < view.actions; ++e) {
         const int t = view.first[i] + locals.Local(e, i);
         x.value[size_t(e)] =
             rule.Step(tree.row_safety(level, view.utility_row + e, i), tree.progress(i, t),
-                      child_value(k, ChildAt(children, view, locals, e)), level);
+                      child_value(k, x.child_slot[size_t(e)]), level);
       }
       one[0] = level0[k];
       // the lone batch's single column is column k
@@ -276,8 +280,10 @@ void SolveQlkLevelsAbove(const GameTree& tree, int i, double lambda, const Value
     // the last level's values are stored by kind, the others' by node
     const bool below_last = level + 1 == last;
     const int64_t below_count = below_last ? tree.kind_count(last) : tree.node_count(level + 1);
-    auto child_value = [&](size_t k, int64_t child) -> const PathValue& {
-      const int64_t slot = below_last ? tree.KindIndex(last, child) : child;
+    auto child_slot = [&](int64_t child) {
+      return below_last ? tree.KindIndex(last, child) : child;
+    };
+    auto child_value = [&](size_t k, int64_t slot) -> const PathValue& {
       return scratch.below[k * below_count + slot];
     };
     for (int64_t node = 0; node < nodes; ++node) {
@@ -287,7 +293,7 @@ void SolveQlkLevelsAbove(const GameTree& tree, int i, double lambda, const Value
         continue;
       }
       for (size_t k = 0; k < K; ++k) probability[k] = out[k]->probability.at(level, node);
-      SolveQlkNode(tree, rule, i, lambda, view, batch, lone, level0, child_value, x,
+      SolveQlkNode(tree, rule, i, lambda, view, batch, lone, level0, child_slot, child_value, x,
                    probability.data(), value.data());
       for (size_t k = 0; k < K; ++k) scratch.here[k * nodes + node] = value[k];
     }
@@ -357,9 +363,10 @@ std::vector<std::vector<std::unique_ptr<QlkResult>>> SolveQlkBatches(
       probability.resize(K);
       value.resize(K);
       for (size_t k = 0; k < K; ++k) probability[k] = &scratch.probability[k * view.count[i]];
+      auto no_slot = [](int64_t child) { return child; };
       auto no_child = [](size_t, int64_t) { return PathValue{}; };
       SolveQlkNode(tree, rules[b], i, lambda, view, batches[b], lones[b], *inputs[b].level0,
-                   no_child, x, probability.data(), value.data());
+                   no_slot, no_child, x, probability.data(), value.data());
       for (size_t k = 0; k < K; ++k) scratch.leaf[b][k * kinds + slot] = value[k];
       // (SolveQlkNode leaves x.value as it found it at the last level)
       std::swap(scratch.previous, x.value);
@@ -425,8 +432,8 @@ std::vector<double> LastLevelQlk(SolveSession& session, int i, double lambda,
   double* out = p.data();
   PathValue value;
   SolveQlkNode(
-      tree, rule, i, lambda, view, lone, lone, level0, [](size_t, int64_t) { return PathValue{}; },
-      scratch, &out, &value);
+      tree, rule, i, lambda, view, lone, lone, level0, [](int64_t child) { return child; },
+      [](size_t, int64_t) { return PathValue{}; }, scratch, &out, &value);
   return p;
 }
 

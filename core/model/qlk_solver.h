@@ -28,6 +28,7 @@ struct QlkNodeScratch {
   int action_vehicle = -1;      // the vehicle and counts `action` was built for
   std::array<int, kMaxVehicles> action_count{};
   std::vector<PathValue> value;  // [e] the edge values the expectation averages
+  std::vector<int64_t> child_slot;  // [e] above the last level: where the edge's child is kept
   // [r] partial sums of layer r: [prefix * entries + s], prefix over (own, b_0 .. b_{r-1})
   std::vector<std::vector<PathValue>> layer;
   std::vector<const double*> p;  // [s] the distributions of a layer's entries at the node
