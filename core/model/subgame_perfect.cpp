@@ -271,7 +271,7 @@ SubgamePerfect::KindPlan::KindPlan(const GameTree& tree) {
 
 namespace {
 
-// the session's LeafBuffer and plan, for profiles solved one at a time
+// the session's LeafBuffer, for profiles solved one at a time, and its plan, for all
 struct SpneLeafScratch {
   explicit SpneLeafScratch(const GameTree& tree) : plan(tree) {}
   SubgamePerfect::LeafBuffer buffer;
@@ -813,7 +813,8 @@ void SolveEquilibria(SolveSession& session, const std::vector<std::vector<double
   }
   if (!SubgamePerfect::SolveLeavesTogether(unsolved, workers, stop)) return;
   std::vector<SubgamePerfect::LeafBuffer> buffers(static_cast<size_t>(workers));
-  const SubgamePerfect::KindPlan plan(tree);
+  // (the session's plan, which profiles solved one at a time read too; the threads only read it)
+  const SubgamePerfect::KindPlan& plan = session.Cache<SpneLeafScratch>().plan;
   std::vector<char> finished(todo.size(), 0);
   ParallelFor(
       todo.size(), workers,
