@@ -156,7 +156,7 @@ void RobustBeliefs::PredictInto(const NodeView& view, int j, int m, int g,
       else
         ManeuverSatisfiedInto(*equilibria_[j][g], view, j, out);
       return;
-    case 2: {
+    case kLevel1Cell: {
       const IndexSpan s = Level1Prediction(view.level, view.node, j, g);
       out->assign(s.begin(), s.end());
       return;

@@ -225,8 +225,8 @@ struct SubgamePerfect::KindPlan {
   // kind's NodeView)
   std::vector<int> first, count;
   std::vector<int64_t> stride;
-  // the level above the last: node k's joint actions' child kinds from action_begin[k]
-  std::vector<int64_t> action_begin;
+  // the level above the last: each joint action's child kind, by the tree's edge numbering
+  // (node k's actions from GameTree::edge_begin(level, k))
   std::vector<int32_t> child_kind;
 };
 
@@ -250,22 +250,16 @@ SubgamePerfect::KindPlan::KindPlan(const GameTree& tree) {
   }
   if (last == 0) return;
   const int above = last - 1;
-  action_begin.assign(size_t(tree.node_count(above)) + 1, 0);
-  for (int64_t node = 0; node < tree.node_count(above); ++node)
-    action_begin[size_t(node) + 1] = action_begin[size_t(node)] + tree.action_count(above, node);
-  child_kind.resize(size_t(action_begin.back()));
+  child_kind.resize(size_t(tree.edge_count(above)));
   LocalIndexTable locals;
   for (int64_t node = 0; node < tree.node_count(above); ++node) {
     const NodeView view = MakeNodeView(tree, above, node);
     if (view.actions == 0) continue;
     locals.Fit(view);
     const ChildIndex children = MakeChildIndex(tree, view);
-    int32_t* out = child_kind.data() + action_begin[size_t(node)];
-    for (int64_t a = 0; a < view.actions; ++a) {
-      int64_t child = 0;
-      for (int i = 0; i < n; ++i) child += children.term[i][locals.Local(a, i)];
-      out[a] = static_cast<int32_t>(tree.KindIndex(last, child));
-    }
+    int32_t* out = child_kind.data() + view.edge_begin;
+    for (int64_t a = 0; a < view.actions; ++a)
+      out[a] = static_cast<int32_t>(tree.KindIndex(last, ChildAt(children, view, locals, a)));
   }
 }
 
@@ -550,8 +544,7 @@ int64_t SubgamePerfect::Analyse(const NodeView& view, NodeScratch& scratch, bool
     const ChildIndex children = MakeChildIndex(tree_, view);
     score.resize(size_t(view.actions) * n);
     for (int64_t a = 0; a < view.actions; ++a) {
-      int64_t child = 0;
-      for (int i = 0; i < n; ++i) child += children.term[i][locals.Local(a, i)];
+      const int64_t child = ChildAt(children, view, locals, a);
       const int64_t row = view.utility_row + a;
       for (int i = 0; i < n; ++i)
         score[size_t(a) * n + i] = rules_[i].StepScore(
@@ -579,7 +572,7 @@ void SubgamePerfect::ScoresAboveLeaves(const NodeView& view, const LocalIndexTab
   const int n = tree_.vehicle_count();
   const int level = view.level;
   // (Value(level + 1, child, i) of the loop in Analyse: the child's value by its kind)
-  const int32_t* child_kind = plan_->child_kind.data() + plan_->action_begin[size_t(view.node)];
+  const int32_t* child_kind = plan_->child_kind.data() + view.edge_begin;
   const PathValue* leaf = leaf_values_->data();
   score.resize(size_t(view.actions) * n);
   for (int64_t a = 0; a < view.actions; ++a) {
